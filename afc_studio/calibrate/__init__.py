@@ -1,0 +1,1 @@
+"""Fitting a project's unknown parameters to published or measured figures (no Qt)."""
