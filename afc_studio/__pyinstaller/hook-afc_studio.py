@@ -33,8 +33,8 @@ def _ships(relative: Path) -> bool:
     return relative.parts[0] != "translations" or relative.suffix == ".qm"
 
 
-# The command modules are imported by name (afc_studio.cli.COMMAND_MODULES) and the catalog
-# and design packages load lazily, which PyInstaller's import scan cannot see. The hook
+# The command handlers (afc_studio.cli.*) import what they run inside the handler, and the
+# catalog and design packages load lazily, which PyInstaller's import scan cannot see. The hook
 # itself and the migrations (read as files by Alembic, below) are not modules of the app.
 hiddenimports = collect_submodules(
     "afc_studio",

@@ -28,9 +28,9 @@ def test_list_json_has_every_column(kind: str, capsys: pytest.CaptureFixture[str
 
 
 def test_command_line_kinds_are_the_catalog_kinds() -> None:
-    from afc_studio.catalog import cli
+    from afc_studio.cli import catalog
 
-    assert cli.KINDS == KINDS
+    assert catalog.KINDS == KINDS
 
 
 def test_list_prints_a_table_with_units(capsys: pytest.CaptureFixture[str]) -> None:

@@ -121,4 +121,4 @@ def test_gui_command_is_registered():
     from afc_studio.cli import build_parser
 
     args = build_parser().parse_args(["gui", "x.afc"])
-    assert str(args.project) == "x.afc" and args.handler.__module__ == "afc_studio.qt.cli"
+    assert str(args.project) == "x.afc" and args.handler.__module__ == "afc_studio.cli.gui"

@@ -77,7 +77,8 @@ def test_report_package_imports_no_qt_and_no_plotting_backend() -> None:
     import subprocess
     import sys
 
-    code = ("import sys, afc_studio.report.cli, afc_studio.report.pdf, afc_studio.report.html; "
+    code = ("import sys, afc_studio.cli.report, afc_studio.cli.export, afc_studio.report.pdf, "
+            "afc_studio.report.html; "
             "import matplotlib; "
             "qt = ('PySide6', 'pyqtgraph', 'shiboken6'); "
             "print(sorted(m for m in sys.modules if m.split('.')[0] in qt), "

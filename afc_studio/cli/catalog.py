@@ -8,6 +8,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError
+
 # The kinds of afc_studio.catalog.records.KINDS, spelled out so `--help` needs no imports.
 KINDS = ("motors", "couplers", "gearboxes", "chains", "chain_grades", "sprockets", "conveyors",
          "schemes")
@@ -88,7 +90,6 @@ def run(args: argparse.Namespace) -> int:
     from afc_studio.catalog import files
     from afc_studio.catalog.records import RecordError, record_to_dict
     from afc_studio.catalog.repository import CatalogError, CatalogInputError, open_catalog
-    from afc_studio.cli import EXIT_FAILURE, EXIT_OK, UsageError
 
     try:
         with open_catalog() as catalog:

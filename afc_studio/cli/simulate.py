@@ -5,9 +5,10 @@ from __future__ import annotations
 import argparse
 import json
 import sys
-import time
 from pathlib import Path
 from typing import Any
+
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, load, run_with_progress
 
 
 def register(subparsers: Any) -> None:
@@ -26,65 +27,11 @@ def register(subparsers: Any) -> None:
     parser.set_defaults(handler=run)
 
 
-class ProgressBar:
-    """A one-line progress bar on stderr, redrawn at most 10 times a second."""
-
-    def __init__(self, label: str, enabled: bool) -> None:
-        self.label, self.enabled, self._last = label, enabled, 0.0
-
-    def update(self, fraction: float, simulated: float, force: bool = False) -> None:
-        now = time.monotonic()
-        if not self.enabled or (not force and now - self._last < 0.1):
-            return
-        self._last = now
-        filled = int(30 * fraction)
-        sys.stderr.write(
-            f"\r{self.label} [{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f} %"
-            f"  t = {simulated:7.2f} s"
-        )
-        sys.stderr.flush()
-
-    def close(self) -> None:
-        if self.enabled:
-            sys.stderr.write("\n")
-
-
-def run_with_progress(
-    project: Any, scenario: str | None, elements: int | None, quiet: bool, label: str = "{name}"
-) -> tuple[Any, bool]:
-    """Run one scenario with a progress bar on stderr: (the Simulation, whether it finished
-    without a solver failure). Bad input raises :class:`afc_studio.cli.UsageError`."""
-    from afc_studio.cli import UsageError
-    from afc_studio.engine.simulation import Simulation, SolverError
-
-    try:
-        sim = Simulation(project, scenario, elements)
-    except (KeyError, ValueError) as exc:
-        raise UsageError(str(exc).strip("'\"")) from None
-    bar = ProgressBar(label.format(name=sim.scenario.name), not quiet)
-    ok = True
-    try:
-        for _ in sim.run():
-            bar.update(sim.progress, sim.simulated_time)
-        bar.update(1.0, sim.simulated_time, force=True)
-    except SolverError as exc:
-        bar.close()
-        print(f"afc-studio: {sim.scenario.name}: {exc}", file=sys.stderr)
-        return sim, False
-    bar.close()
-    return sim, ok
-
-
 def run(args: argparse.Namespace) -> int:
     from afc_studio.atomic import atomic_write_text
-    from afc_studio.cli import EXIT_FAILURE, EXIT_OK, UsageError
-    from afc_studio.project import ProjectError, load_project
     from afc_studio.report.exports import summary_document, write_csv
 
-    try:
-        project = load_project(args.project)
-    except ProjectError as exc:
-        raise UsageError(str(exc)) from None
+    project = load(args.project)
     sim, ok = run_with_progress(project, args.scenario, args.elements, args.quiet)
     code = EXIT_OK if ok else EXIT_FAILURE
     result = sim.result()

@@ -8,6 +8,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError
+
 
 def register(subparsers: Any) -> None:
     parser = subparsers.add_parser(
@@ -27,8 +29,6 @@ def register(subparsers: Any) -> None:
 
 
 def _overrides(items: list[str]) -> dict[str, str]:
-    from afc_studio.cli import UsageError
-
     chosen = {}
     for item in items:
         part, sep, name = item.partition("=")
@@ -85,7 +85,6 @@ def print_report(design: Any, selection: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from afc_studio.catalog.repository import CatalogError, open_catalog
-    from afc_studio.cli import EXIT_FAILURE, EXIT_OK, UsageError
     from afc_studio.design.physics import DesignError
     from afc_studio.design.preliminary import preliminary_design
     from afc_studio.design.selection import SelectionError, select_components
