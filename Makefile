@@ -1,12 +1,16 @@
-# Two entry points for a fresh Debian machine (Python 3.11, root, maybe no display):
+# Entry points for a fresh Debian machine (Python 3.11, root, maybe no display):
 #   make run   set up and open the example project in AFC Studio
-#   make test  set up and run the whole test suite (Qt offscreen)
+#   make test  set up and run the whole test suite (Qt offscreen) and every static check
+#   make quick the tests without the wall-clock ones (pytest -m "not slow") and the checks
 PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 EXAMPLE := resources/examples/sgz1000-2000.afc
 
-.PHONY: run test lint bench setup sysdeps bundle
+.PHONY: run test quick lint bench setup sysdeps bundle
+
+# The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
+TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate
 
 setup: $(VENV)/.stamp-installed
 
@@ -30,12 +34,18 @@ $(VENV)/.stamp-installed: pyproject.toml
 run: setup
 	$(BIN)/afc-studio $(EXAMPLE)
 
-test: setup
+# The static checks first: they take seconds and fail fast.
+test: lint
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q
-	$(BIN)/ruff check afc_studio tests benchmarks
 
+quick: lint
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -m "not slow"
+
+# Style, types and the import contracts (pyproject.toml [tool.importlinter]).
 lint: setup
 	$(BIN)/ruff check afc_studio tests benchmarks
+	$(BIN)/mypy $(TYPED)
+	$(BIN)/lint-imports
 
 bench: setup
 	$(BIN)/python benchmarks/bench_engine.py

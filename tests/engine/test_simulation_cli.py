@@ -154,6 +154,7 @@ def test_python_m_runs_the_same_command_line(example_path: Path) -> None:
     assert done.returncode == 2 and "elements = 7" in done.stderr
 
 
+@pytest.mark.slow
 def test_the_kernel_releases_the_gil(example: Project) -> None:
     """A GUI thread must keep running while another thread integrates (numba nogil)."""
     import threading

@@ -27,6 +27,7 @@ BUNDLED_EXAMPLE = BUNDLE / "_internal/afc_studio/_data/resources/examples/sgz100
 SUMMARY_KEYS = {"scenario", "elements", "simulated_time_s", "solve_wall_time_s", "status",
                 "steady", "extremes", "fatigue", "final"}
 GUI_SETTLE_S = 8.0
+pytestmark = pytest.mark.slow  # builds the bundle and times it
 
 
 @pytest.fixture(scope="module")

@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+import pytest
 from PySide6.QtCore import QTimer
 
 from afc_studio.qt.main_window import DONE, OUT_OF_DATE
@@ -84,6 +85,7 @@ def qtbot_button():
     return Qt.MouseButton.LeftButton
 
 
+@pytest.mark.slow
 def test_event_loop_stays_responsive_during_a_long_run(qtbot, make_window, type_text, example):
     """A 2000-volume run: the GUI thread must never wait more than 50 ms."""
     data = example.model_dump()

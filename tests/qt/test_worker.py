@@ -5,11 +5,13 @@ from __future__ import annotations
 import time
 
 import numpy as np
+import pytest
 
 from afc_studio.engine.simulation import simulate
 from afc_studio.qt.worker import ResultBuffer, RunController
 
 
+@pytest.mark.slow
 def test_paced_chunks_join_to_the_headless_result(qtbot, short_project):
     controller = RunController()
     arrivals: list[float] = []
