@@ -1,16 +1,24 @@
 """SQLAlchemy 2.0 tables of the catalog. Only the repository touches these classes.
 
-Column names equal the field names of the records in :mod:`afc_studio.catalog.records`;
-lists and curve tables are JSON columns. Each schema change needs a migration in
-``migrations/versions`` (the test suite compares these tables with the migrated database).
+The component tables are derived from the records in :mod:`afc_studio.catalog.records`:
+one column per record field, of the same name, so a field is declared once (in the record,
+typed from :mod:`afc_studio.project.fields`). Numbers are FLOAT or INTEGER, text of a bounded
+length VARCHAR(max_length), longer text TEXT, lists, mappings and curve tables JSON. Each
+schema change needs a migration in ``migrations/versions`` (the test suite compares these
+tables with the migrated database).
 """
 
 from __future__ import annotations
 
-from typing import Any
+import dataclasses
+import typing
+from typing import Any, Literal
 
 from sqlalchemy import JSON, Float, Integer, MetaData, String, Text
-from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column
+from sqlalchemy.orm import DeclarativeBase, Mapped, MappedColumn, mapped_column
+from sqlalchemy.types import TypeEngine
+
+from afc_studio.catalog.records import RECORD_TYPES, CatalogRecord
 
 NAMING = {
     "uq": "uq_%(table_name)s_%(column_0_name)s",
@@ -31,89 +39,47 @@ class _Keyed:
     source: Mapped[str] = mapped_column(String(8), default="user")
 
 
-class MotorRow(_Keyed, Base):
-    __tablename__ = "motors"
-    rated_power_kW: Mapped[float] = mapped_column(Float)
-    line_voltage_V: Mapped[float] = mapped_column(Float)
-    frequency_Hz: Mapped[float] = mapped_column(Float)
-    pole_pairs: Mapped[int] = mapped_column(Integer)
-    rated_speed_rpm: Mapped[float] = mapped_column(Float)
-    rated_torque_Nm: Mapped[float] = mapped_column(Float)
-    breakdown_torque_ratio: Mapped[float] = mapped_column(Float)
-    starting_torque_ratio: Mapped[float] = mapped_column(Float)
-    efficiency: Mapped[float] = mapped_column(Float)
-    power_factor: Mapped[float] = mapped_column(Float)
-    rotor_inertia_kgm2: Mapped[float] = mapped_column(Float)
-    rotor_resistance_ohm: Mapped[float] = mapped_column(Float)
+# Tables whose name is not the record kind (kept from the first schema).
+TABLE_NAMES = {"conveyors": "reference_conveyors", "schemes": "design_schemes"}
+# Enumerations stored as text: the longest value fits with room to grow.
+ENUM_LENGTH = 16
 
 
-class CouplerRow(_Keyed, Base):
-    __tablename__ = "couplers"
-    diameter_m: Mapped[float] = mapped_column(Float)
-    fluid_density_kg_m3: Mapped[float] = mapped_column(Float)
-    impeller_inertia_kgm2: Mapped[float] = mapped_column(Float)
-    turbine_inertia_kgm2: Mapped[float] = mapped_column(Float)
-    min_power_kW: Mapped[float] = mapped_column(Float)
-    max_power_kW: Mapped[float] = mapped_column(Float)
-    reference_speed_rpm: Mapped[float] = mapped_column(Float)
-    fill_control: Mapped[str] = mapped_column(String(16))
-    torque_curves: Mapped[list[dict[str, Any]]] = mapped_column(JSON)
+def _sql_type(hint: Any) -> TypeEngine[Any]:
+    """The column type of a record field's type hint (``Annotated[...]`` included)."""
+    base, metadata = hint, ()
+    if typing.get_origin(hint) is typing.Annotated:
+        base, *extra = typing.get_args(hint)
+        metadata = tuple(m for item in extra for m in getattr(item, "metadata", [item]))
+    origin = typing.get_origin(base)
+    if origin in (list, dict):
+        return JSON()
+    if origin is Literal:
+        return String(ENUM_LENGTH)
+    if base is float:
+        return Float()
+    if base is int:
+        return Integer()
+    if base is str:
+        lengths = [m.max_length for m in metadata if getattr(m, "max_length", None) is not None]
+        return String(lengths[0]) if lengths else Text()
+    raise TypeError(f"no column type for a record field of type {hint!r}")
 
 
-class GearboxRow(_Keyed, Base):
-    __tablename__ = "gearboxes"
-    stage_ratios: Mapped[list[float]] = mapped_column(JSON)
-    shaft_inertias_kgm2: Mapped[list[float]] = mapped_column(JSON)
-    efficiency: Mapped[float] = mapped_column(Float)
-    rated_output_torque_kNm: Mapped[float] = mapped_column(Float)
+def _columns(record: type[CatalogRecord]) -> dict[str, MappedColumn[Any]]:
+    """One NOT NULL column per field of ``record`` beyond the keyed ones."""
+    hints = typing.get_type_hints(record, include_extras=True)
+    keyed = {f.name for f in dataclasses.fields(CatalogRecord)}
+    return {field.name: mapped_column(_sql_type(hints[field.name]), nullable=False)
+            for field in dataclasses.fields(record) if field.name not in keyed}
 
 
-class ChainRow(_Keyed, Base):
-    __tablename__ = "chains"
-    link_diameter_mm: Mapped[float] = mapped_column(Float)
-    link_pitch_mm: Mapped[float] = mapped_column(Float)
-    grade: Mapped[str] = mapped_column(String(8))
-    strands: Mapped[int] = mapped_column(Integer)
-    breaking_force_kN: Mapped[float] = mapped_column(Float)
-    mass_per_m_kg: Mapped[float] = mapped_column(Float)
-    axial_stiffness_MN: Mapped[float] = mapped_column(Float)
-
-
-class ChainGradeRow(_Keyed, Base):
-    __tablename__ = "chain_grades"
-    grade: Mapped[str] = mapped_column(String(8))
-    min_tensile_stress_MPa: Mapped[float] = mapped_column(Float)
-    fatigue_reference_range_MPa: Mapped[float] = mapped_column(Float)
-    fatigue_reference_cycles: Mapped[float] = mapped_column(Float)
-    fatigue_slope: Mapped[float] = mapped_column(Float)
-    fatigue_limit_MPa: Mapped[float] = mapped_column(Float)
-
-
-class SprocketRow(_Keyed, Base):
-    __tablename__ = "sprockets"
-    link_diameter_mm: Mapped[float] = mapped_column(Float)
-    link_pitch_mm: Mapped[float] = mapped_column(Float)
-    strands: Mapped[int] = mapped_column(Integer)
-    teeth: Mapped[int] = mapped_column(Integer)
-    pitch_radius_m: Mapped[float] = mapped_column(Float)
-    inertia_kgm2: Mapped[float] = mapped_column(Float)
-
-
-class ConveyorRow(_Keyed, Base):
-    __tablename__ = "reference_conveyors"
-    length_m: Mapped[float] = mapped_column(Float)
-    capacity_t_h: Mapped[float] = mapped_column(Float)
-    chain_speed_m_s: Mapped[float] = mapped_column(Float)
-    installed_power_kW: Mapped[float] = mapped_column(Float)
-    drive_count: Mapped[int] = mapped_column(Integer)
-    chain: Mapped[str] = mapped_column(String(80))
-
-
-class SchemeRow(_Keyed, Base):
-    __tablename__ = "design_schemes"
-    created_at: Mapped[str] = mapped_column(String(40))
-    project_json: Mapped[str] = mapped_column(Text)
-    key_figures: Mapped[dict[str, float]] = mapped_column(JSON)
+def _row_type(kind: str, record: type[CatalogRecord]) -> type[_Keyed]:
+    """The mapped class of a catalog kind, e.g. ``MotorRow`` for :class:`MotorRecord`."""
+    name = record.__name__.removesuffix("Record") + "Row"
+    namespace = {"__tablename__": TABLE_NAMES.get(kind, kind), "__module__": __name__,
+                 "__doc__": f"Table of {kind}: the fields of {record.__name__}.", **_columns(record)}
+    return typing.cast(type[_Keyed], type(name, (_Keyed, Base), namespace))
 
 
 class MetaRow(Base):
@@ -124,13 +90,4 @@ class MetaRow(Base):
     value: Mapped[str] = mapped_column(Text)
 
 
-ROW_TYPES: dict[str, type[_Keyed]] = {
-    "motors": MotorRow,
-    "couplers": CouplerRow,
-    "gearboxes": GearboxRow,
-    "chains": ChainRow,
-    "chain_grades": ChainGradeRow,
-    "sprockets": SprocketRow,
-    "conveyors": ConveyorRow,
-    "schemes": SchemeRow,
-}
+ROW_TYPES: dict[str, type[_Keyed]] = {kind: _row_type(kind, record) for kind, record in RECORD_TYPES.items()}

@@ -1,6 +1,7 @@
 """Plain catalog records: what the repository hands out and takes in.
 
-Each record is a frozen dataclass with the units in its field names and in the field metadata;
+Each record is a frozen dataclass with the units in its field names and in the field metadata
+(the fields a project's components share come typed from :mod:`afc_studio.project.fields`);
 :func:`validate_record` turns raw data (a JSON object, a CSV row, a database row) into a
 record and reports every problem as ``field = value: what is wrong (allowed range)``.
 The ORM classes in :mod:`afc_studio.catalog.orm` never leave the repository.
@@ -9,7 +10,6 @@ The ORM classes in :mod:`afc_studio.catalog.orm` never leave the repository.
 from __future__ import annotations
 
 import dataclasses
-import itertools
 import json
 import math
 import typing
@@ -20,15 +20,11 @@ from typing import Annotated, Any, ClassVar, Literal
 from pydantic import Field, TypeAdapter, ValidationError
 from pydantic.fields import FieldInfo
 
-from afc_studio.project.model import allowed_range
+from afc_studio.project import fields as f
+from afc_studio.project.fields import allowed_range, described
 
 Source = Literal["seed", "user"]
 REPRESENTATIVE = "representative value, verify with the manufacturer"
-
-
-def q(unit: str, description: str, **limits: float) -> FieldInfo:
-    """Field metadata: unit, description and the allowed range."""
-    return Field(description=description, json_schema_extra={"unit": unit}, **limits)  # type: ignore[arg-type]
 
 
 class RecordError(ValueError):
@@ -46,7 +42,7 @@ class CatalogRecord:
     KIND: ClassVar[str] = ""
     ORDER: ClassVar[tuple[str, ...]] = ("name",)
 
-    name: Annotated[str, Field(min_length=1, max_length=80, description="Catalog designation")]
+    name: f.Designation
     provenance: Annotated[
         str, Field(max_length=500, description="Standard, catalogue or note on where values come from")
     ] = ""
@@ -65,18 +61,18 @@ class MotorRecord(CatalogRecord):
     KIND: ClassVar[str] = "motors"
     ORDER: ClassVar[tuple[str, ...]] = ("rated_power_kW", "line_voltage_V", "name")
 
-    rated_power_kW: Annotated[float, q("kW", "Rated shaft power", gt=0, le=10000)]
-    line_voltage_V: Annotated[float, q("V", "Rated line voltage", gt=0, le=20000)]
-    frequency_Hz: Annotated[float, q("Hz", "Supply frequency", gt=0, le=400)]
-    pole_pairs: Annotated[int, q("1", "Number of pole pairs", ge=1, le=12)]
-    rated_speed_rpm: Annotated[float, q("r/min", "Rated speed", gt=0, le=6000)]
-    rated_torque_Nm: Annotated[float, q("N·m", "Rated torque", gt=0, le=1e6)]
-    breakdown_torque_ratio: Annotated[float, q("1", "λm = T_max / T_N", gt=1, le=6)]
-    starting_torque_ratio: Annotated[float, q("1", "λst = T_start / T_N", gt=0, le=6)]
-    efficiency: Annotated[float, q("1", "Rated efficiency", gt=0, le=1)]
-    power_factor: Annotated[float, q("1", "Rated power factor", gt=0, le=1)]
-    rotor_inertia_kgm2: Annotated[float, q("kg·m²", "Rotor inertia", gt=0, le=1e4)]
-    rotor_resistance_ohm: Annotated[float, q("Ω", "Rotor resistance per phase", ge=0, le=100)]
+    rated_power_kW: f.RatedPowerKW
+    line_voltage_V: f.LineVoltageV
+    frequency_Hz: f.FrequencyHz
+    pole_pairs: f.PolePairs
+    rated_speed_rpm: f.RatedSpeedRpm
+    rated_torque_Nm: f.RatedTorqueNm
+    breakdown_torque_ratio: f.BreakdownTorqueRatio
+    starting_torque_ratio: f.StartingTorqueRatio
+    efficiency: f.MotorEfficiency
+    power_factor: f.PowerFactor
+    rotor_inertia_kgm2: f.RotorInertiaKgm2
+    rotor_resistance_ohm: f.RotorResistanceOhm
 
     @property
     def synchronous_speed_rpm(self) -> float:
@@ -84,12 +80,8 @@ class MotorRecord(CatalogRecord):
         return 60.0 * self.frequency_Hz / self.pole_pairs
 
     def problems(self) -> list[str]:
-        found = []
-        if not self.rated_speed_rpm < self.synchronous_speed_rpm:
-            found.append(
-                f"rated_speed_rpm = {self.rated_speed_rpm:g}: must be below the synchronous speed "
-                f"{self.synchronous_speed_rpm:g} r/min (60·frequency_Hz/pole_pairs)"
-            )
+        below = f.below_synchronous(self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs)
+        found = [below] if below else []
         # A typo in power, speed or torque shows as a nameplate that does not add up.
         torque = self.rated_power_kW * 1e3 / (self.rated_speed_rpm * math.pi / 30.0)
         if abs(self.rated_torque_Nm - torque) > 0.05 * torque:
@@ -104,23 +96,15 @@ class MotorRecord(CatalogRecord):
 class TorqueCurve:
     """λ(i) of a fluid coupler at one filling level (T = λ ρ D⁵ ω_in²)."""
 
-    fill: Annotated[float, q("1", "Filling level, 1 = full working fill", gt=0, le=1)]
-    speed_ratio: Annotated[list[float], q("1", "Speed ratios i = turbine/impeller, 0 to 1")]
-    torque_coefficient: Annotated[list[float], q("1", "Torque coefficient λ(i), ending at 0")]
+    fill: Annotated[float, described("1", "Filling level, 1 = full working fill", gt=0, le=1)]
+    speed_ratio: Annotated[list[float], described("1", "Speed ratios i = turbine/impeller, 0 to 1")]
+    torque_coefficient: Annotated[list[float], described("1", "Torque coefficient λ(i), ending at 0")]
 
 
 def _curve_problems(index: int, curve: TorqueCurve) -> list[str]:
     where = f"torque_curves[{index}] (fill {curve.fill:g})"
-    i, lam = curve.speed_ratio, curve.torque_coefficient
-    if len(i) != len(lam) or len(i) < 3:
-        return [f"{where}: speed_ratio has {len(i)} and torque_coefficient {len(lam)} points; "
-                "they must be of equal length, at least 3"]
-    found = []
-    if i[0] != 0.0 or i[-1] != 1.0 or any(b <= a for a, b in itertools.pairwise(i)):
-        found.append(f"{where}: speed_ratio = {i}: must rise strictly from 0 to 1")
-    if lam[-1] != 0.0 or any(v < 0 for v in lam):
-        found.append(f"{where}: torque_coefficient = {lam}: must be ≥ 0 and end at 0")
-    return found
+    return [f"{where}: {problem}" for problem in f.torque_table_problems(curve.speed_ratio,
+                                                                         curve.torque_coefficient)]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -130,14 +114,18 @@ class CouplerRecord(CatalogRecord):
     KIND: ClassVar[str] = "couplers"
     ORDER: ClassVar[tuple[str, ...]] = ("max_power_kW", "name")
 
-    diameter_m: Annotated[float, q("m", "Active (turbine) diameter D", gt=0, le=3)]
-    fluid_density_kg_m3: Annotated[float, q("kg/m³", "Working fluid density ρ_F", gt=0, le=2000)]
-    impeller_inertia_kgm2: Annotated[float, q("kg·m²", "Impeller-shaft inertia J_Fin", ge=0, le=1e4)]
-    turbine_inertia_kgm2: Annotated[float, q("kg·m²", "Turbine-shaft inertia J_Fout", ge=0, le=1e4)]
-    min_power_kW: Annotated[float, q("kW", "Lowest rated power at the reference speed", gt=0, le=10000)]
-    max_power_kW: Annotated[float, q("kW", "Highest rated power at the reference speed", gt=0, le=10000)]
+    diameter_m: f.CouplerDiameterM
+    fluid_density_kg_m3: f.FluidDensityKgM3
+    impeller_inertia_kgm2: f.ImpellerInertiaKgm2
+    turbine_inertia_kgm2: f.TurbineInertiaKgm2
+    min_power_kW: Annotated[
+        float, described("kW", "Lowest rated power at the reference speed", gt=0, le=10000)
+    ]
+    max_power_kW: Annotated[
+        float, described("kW", "Highest rated power at the reference speed", gt=0, le=10000)
+    ]
     reference_speed_rpm: Annotated[
-        float, q("r/min", "Input speed the power range applies at (power ∝ speed³)", gt=0, le=6000)
+        float, described("r/min", "Input speed the power range applies at (power ∝ speed³)", gt=0, le=6000)
     ]
     fill_control: Literal["valve", "constant"] = "constant"
     torque_curves: list[TorqueCurve]
@@ -171,13 +159,10 @@ class GearboxRecord(CatalogRecord):
     KIND: ClassVar[str] = "gearboxes"
     ORDER: ClassVar[tuple[str, ...]] = ("rated_output_torque_kNm", "name")
 
-    stage_ratios: Annotated[list[Annotated[float, Field(gt=0, le=100)]], q("1", "Ratio of each stage")]
-    shaft_inertias_kgm2: Annotated[
-        list[Annotated[float, Field(ge=0, le=1e6)]],
-        q("kg·m²", "Effective inertia of each shaft, input first (stages + 1)"),
-    ]
-    efficiency: Annotated[float, q("1", "Gearbox efficiency η_G", gt=0, le=1)]
-    rated_output_torque_kNm: Annotated[float, q("kN·m", "Rated output torque", gt=0, le=1e4)]
+    stage_ratios: f.StageRatios
+    shaft_inertias_kgm2: f.ShaftInertiasKgm2
+    efficiency: f.GearboxEfficiency
+    rated_output_torque_kNm: Annotated[float, described("kN·m", "Rated output torque", gt=0, le=1e4)]
 
     @property
     def total_ratio(self) -> float:
@@ -185,10 +170,8 @@ class GearboxRecord(CatalogRecord):
         return math.prod(self.stage_ratios)
 
     def problems(self) -> list[str]:
-        if len(self.shaft_inertias_kgm2) != len(self.stage_ratios) + 1 or not self.stage_ratios:
-            return [f"shaft_inertias_kgm2 has {len(self.shaft_inertias_kgm2)} values for "
-                    f"{len(self.stage_ratios)} stages: give one per shaft (stages + 1)"]
-        return []
+        problem = f.shafts_problem(self.stage_ratios, self.shaft_inertias_kgm2)
+        return [problem] if problem else []
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -198,13 +181,13 @@ class ChainRecord(CatalogRecord):
     KIND: ClassVar[str] = "chains"
     ORDER: ClassVar[tuple[str, ...]] = ("breaking_force_kN", "name")
 
-    link_diameter_mm: Annotated[float, q("mm", "Round-link wire diameter d", gt=0, le=100)]
-    link_pitch_mm: Annotated[float, q("mm", "Link pitch p", gt=0, le=400)]
-    grade: Annotated[str, Field(min_length=1, max_length=8, description="Steel grade (B, C, D)")]
-    strands: Annotated[int, q("1", "Number of chain strands", ge=1, le=3)]
-    breaking_force_kN: Annotated[float, q("kN", "Minimum breaking force, all strands", gt=0, le=1e5)]
-    mass_per_m_kg: Annotated[float, q("kg/m", "Chain with scrapers, per metre of loop", gt=0, le=2000)]
-    axial_stiffness_MN: Annotated[float, q("MN", "Axial stiffness EA, all strands", gt=0, le=1e5)]
+    link_diameter_mm: f.LinkDiameterMm
+    link_pitch_mm: f.LinkPitchMm
+    grade: f.Grade
+    strands: f.Strands
+    breaking_force_kN: f.BreakingForceKN
+    mass_per_m_kg: f.ChainMassKgPerM
+    axial_stiffness_MN: f.AxialStiffnessMN
 
     @property
     def size(self) -> str:
@@ -231,18 +214,14 @@ class ChainGradeRecord(CatalogRecord):
         str, Field(min_length=1, max_length=8, description="Steel grade (B, C, D) as the chains name it")
     ]
     min_tensile_stress_MPa: Annotated[
-        float, q("MPa", "Minimum tensile (breaking) stress σ: F_min = 2·(πd²/4)·σ per strand", gt=0, le=2000)
+        float,
+        described("MPa", "Minimum tensile (breaking) stress σ: F_min = 2·(πd²/4)·σ per strand",
+                  gt=0, le=2000),
     ]
-    fatigue_reference_range_MPa: Annotated[
-        float, q("MPa", "S-N curve: stress range Δσ_ref lasting fatigue_reference_cycles", gt=0, le=2000)
-    ]
-    fatigue_reference_cycles: Annotated[
-        float, q("1", "S-N curve: cycles to failure N_ref at the reference stress range", gt=0, le=1e12)
-    ]
-    fatigue_slope: Annotated[float, q("1", "S-N curve: exponent m of N ∝ Δσ^−m", gt=0, le=20)]
-    fatigue_limit_MPa: Annotated[
-        float, q("MPa", "S-N curve: stress ranges below this cause no damage", ge=0, le=2000)
-    ]
+    fatigue_reference_range_MPa: f.FatigueReferenceRangeMPa
+    fatigue_reference_cycles: f.FatigueReferenceCycles
+    fatigue_slope: f.FatigueSlope
+    fatigue_limit_MPa: f.FatigueLimitMPa
 
     def problems(self) -> list[str]:
         found = []
@@ -264,12 +243,12 @@ class SprocketRecord(CatalogRecord):
     KIND: ClassVar[str] = "sprockets"
     ORDER: ClassVar[tuple[str, ...]] = ("link_diameter_mm", "link_pitch_mm", "strands", "teeth", "name")
 
-    link_diameter_mm: Annotated[float, q("mm", "Chain wire diameter d it takes", gt=0, le=100)]
-    link_pitch_mm: Annotated[float, q("mm", "Chain link pitch p it takes", gt=0, le=400)]
-    strands: Annotated[int, q("1", "Chain strands it takes", ge=1, le=3)]
-    teeth: Annotated[int, q("1", "Number of teeth (pockets)", ge=3, le=20)]
-    pitch_radius_m: Annotated[float, q("m", "Effective pitch radius r", gt=0, le=2)]
-    inertia_kgm2: Annotated[float, q("kg·m²", "Sprocket and shaft inertia", ge=0, le=1e5)]
+    link_diameter_mm: Annotated[float, described("mm", "Chain wire diameter d it takes", gt=0, le=100)]
+    link_pitch_mm: Annotated[float, described("mm", "Chain link pitch p it takes", gt=0, le=400)]
+    strands: Annotated[int, described("1", "Chain strands it takes", ge=1, le=3)]
+    teeth: f.Teeth
+    pitch_radius_m: f.PitchRadiusM
+    inertia_kgm2: f.SprocketInertiaKgm2
 
     def fits(self, chain: ChainRecord) -> bool:
         """Whether this sprocket takes ``chain`` (same d×p and strand count)."""
@@ -284,11 +263,11 @@ class ConveyorRecord(CatalogRecord):
     KIND: ClassVar[str] = "conveyors"
     ORDER: ClassVar[tuple[str, ...]] = ("installed_power_kW", "name")
 
-    length_m: Annotated[float, q("m", "Conveying length", gt=0, le=1000)]
-    capacity_t_h: Annotated[float, q("t/h", "Rated capacity", gt=0, le=10000)]
-    chain_speed_m_s: Annotated[float, q("m/s", "Chain speed", gt=0, le=5)]
-    installed_power_kW: Annotated[float, q("kW", "Installed power, all drives", gt=0, le=20000)]
-    drive_count: Annotated[int, q("1", "Number of drives", ge=1, le=4)]
+    length_m: Annotated[float, described("m", "Conveying length", gt=0, le=1000)]
+    capacity_t_h: Annotated[float, described("t/h", "Rated capacity", gt=0, le=10000)]
+    chain_speed_m_s: Annotated[float, described("m/s", "Chain speed", gt=0, le=5)]
+    installed_power_kW: Annotated[float, described("kW", "Installed power, all drives", gt=0, le=20000)]
+    drive_count: Annotated[int, described("1", "Number of drives", ge=1, le=4)]
     chain: Annotated[str, Field(min_length=1, max_length=80, description="Chain designation")]
 
 

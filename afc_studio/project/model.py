@@ -1,50 +1,26 @@
 """The project document: every parameter of one conveyor design and its scenarios.
 
 Field names carry their unit (``rated_power_kW``); the unit and a description also sit in
-each field's metadata so forms and error messages can show them. Values are the engineering
+each field's metadata so forms and error messages can show them. The component fields the
+catalog shares are typed with :mod:`afc_studio.project.fields`. Values are the engineering
 units of catalogs and data sheets; the engine converts to SI once, in
 :mod:`afc_studio.engine.assembly`.
 """
 
 from __future__ import annotations
 
-import itertools
 import math
-from typing import Annotated, Any, Literal
+from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
-from pydantic.fields import FieldInfo
+
+from afc_studio.project import fields as f
+from afc_studio.project.fields import allowed_range as allowed_range
+from afc_studio.project.fields import field_bounds as field_bounds
+from afc_studio.project.fields import field_unit as field_unit
+from afc_studio.project.fields import quantity
 
 SCHEMA_VERSION = 1
-
-
-def quantity(default: Any, unit: str, description: str, **limits: Any) -> Any:
-    """A model field with its unit and description in the metadata."""
-    return Field(default, description=description, json_schema_extra={"unit": unit}, **limits)
-
-
-def field_unit(info: FieldInfo) -> str:
-    """The unit in a field's metadata; empty for dimensionless ("1") or unitless fields."""
-    extra = info.json_schema_extra if isinstance(info.json_schema_extra, dict) else {}
-    unit = str(extra.get("unit", ""))
-    return "" if unit == "1" else unit
-
-
-def field_bounds(info: FieldInfo, joiner: str = " and ") -> str:
-    """``> 0 and ≤ 1000`` from a field's constraints (empty when unbounded)."""
-    bounds = []
-    for item in info.metadata:
-        for attr, sign in (("gt", ">"), ("ge", "≥"), ("lt", "<"), ("le", "≤")):
-            value = getattr(item, attr, None)
-            if value is not None:
-                bounds.append(f"{sign} {value:g}")
-    return joiner.join(bounds)
-
-
-def allowed_range(info: FieldInfo) -> str:
-    """``allowed > 0 and ≤ 1000 kW`` for error messages (empty when unbounded)."""
-    bounds = field_bounds(info)
-    return f"allowed {bounds} {field_unit(info)}".rstrip() if bounds else ""
 
 
 class Document(BaseModel):
@@ -129,27 +105,23 @@ class Motor(Document):
     dq: DqParameters | None = Field(
         None, description="Equivalent circuit of the dq model; empty = estimated from the nameplate"
     )
-    rated_power_kW: float = quantity(1000.0, "kW", "Rated shaft power", gt=0, le=10000)
-    rated_speed_rpm: float = quantity(1489.0, "r/min", "Rated speed", gt=0, le=6000)
-    rated_torque_Nm: float = quantity(6410.0, "N·m", "Rated torque", gt=0, le=1e6)
-    line_voltage_V: float = quantity(3300.0, "V", "Rated line voltage", gt=0, le=20000)
-    frequency_Hz: float = quantity(50.0, "Hz", "Supply frequency", gt=0, le=400)
-    pole_pairs: int = quantity(2, "1", "Number of pole pairs", ge=1, le=12)
-    power_factor: float = quantity(0.89, "1", "Rated power factor", gt=0, le=1)
-    efficiency: float = quantity(0.95, "1", "Rated efficiency", gt=0, le=1)
-    breakdown_torque_ratio: float = quantity(2.5, "1", "λm = T_max / T_N", gt=1, le=6)
-    starting_torque_ratio: float = quantity(1.7, "1", "λst = T_start / T_N", gt=0, le=6)
-    rotor_inertia_kgm2: float = quantity(26.0, "kg·m²", "Rotor inertia", gt=0, le=1e4)
-    rotor_resistance_ohm: float = quantity(0.0638, "Ω", "Rotor resistance per phase", ge=0, le=100)
+    rated_power_kW: f.RatedPowerKW = 1000.0
+    rated_speed_rpm: f.RatedSpeedRpm = 1489.0
+    rated_torque_Nm: f.RatedTorqueNm = 6410.0
+    line_voltage_V: f.LineVoltageV = 3300.0
+    frequency_Hz: f.FrequencyHz = 50.0
+    pole_pairs: f.PolePairs = 2
+    power_factor: f.PowerFactor = 0.89
+    efficiency: f.MotorEfficiency = 0.95
+    breakdown_torque_ratio: f.BreakdownTorqueRatio = 2.5
+    starting_torque_ratio: f.StartingTorqueRatio = 1.7
+    rotor_inertia_kgm2: f.RotorInertiaKgm2 = 26.0
+    rotor_resistance_ohm: f.RotorResistanceOhm = 0.0638
 
     @model_validator(mode="after")
     def _below_synchronous(self) -> Motor:
-        synchronous = 60.0 * self.frequency_Hz / self.pole_pairs
-        if not self.rated_speed_rpm < synchronous:
-            raise ValueError(
-                f"rated_speed_rpm = {self.rated_speed_rpm:g}: must be below the synchronous "
-                f"speed {synchronous:g} r/min (60·frequency_Hz/pole_pairs)"
-            )
+        if problem := f.below_synchronous(self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs):
+            raise ValueError(problem)
         return self
 
 
@@ -160,10 +132,10 @@ class FillingPoint(Document):
 
 class Coupler(Document):
     name: str = Field("562DTPKWL2-800", description="Catalog designation")
-    diameter_m: float = quantity(0.517, "m", "Active (turbine) diameter D", gt=0, le=3)
-    fluid_density_kg_m3: float = quantity(1000.0, "kg/m³", "Working fluid density ρ_F", gt=0, le=2000)
-    impeller_inertia_kgm2: float = quantity(6.92, "kg·m²", "Impeller-shaft inertia J_Fin", ge=0, le=1e4)
-    turbine_inertia_kgm2: float = quantity(2.2, "kg·m²", "Turbine-shaft inertia J_Fout", ge=0, le=1e4)
+    diameter_m: f.CouplerDiameterM = 0.517
+    fluid_density_kg_m3: f.FluidDensityKgM3 = 1000.0
+    impeller_inertia_kgm2: f.ImpellerInertiaKgm2 = 6.92
+    turbine_inertia_kgm2: f.TurbineInertiaKgm2 = 2.2
     speed_ratio: list[float] = Field(
         description="Speed ratios i = turbine/impeller of the λ table, rising from 0 to 1",
         json_schema_extra={"unit": "1"},
@@ -175,37 +147,21 @@ class Coupler(Document):
 
     @model_validator(mode="after")
     def _check_table(self) -> Coupler:
-        i, lam = self.speed_ratio, self.torque_coefficient
-        if len(i) != len(lam) or len(i) < 3:
-            raise ValueError(
-                f"speed_ratio has {len(i)} and torque_coefficient {len(lam)} points: "
-                "they must be of equal length, at least 3"
-            )
-        if i[0] != 0.0 or i[-1] != 1.0 or any(b <= a for a, b in itertools.pairwise(i)):
-            raise ValueError(f"speed_ratio = {i}: must rise strictly from 0 to 1")
-        if lam[-1] != 0.0 or any(v < 0 for v in lam):
-            raise ValueError(f"torque_coefficient = {lam}: must be ≥ 0 and end at 0 (no torque at i = 1)")
+        if problems := f.torque_table_problems(self.speed_ratio, self.torque_coefficient):
+            raise ValueError(problems[0])
         return self
 
 
 class Gearbox(Document):
     name: str = Field("PKPL-65Z", description="Catalog designation")
-    stage_ratios: list[Annotated[float, Field(gt=0, le=100)]] = Field(
-        description="Ratio of each stage, input to output", json_schema_extra={"unit": "1"}
-    )
-    shaft_inertias_kgm2: list[Annotated[float, Field(ge=0, le=1e6)]] = Field(
-        description="Effective inertia of each shaft, input first (one more than stages)",
-        json_schema_extra={"unit": "kg·m²"},
-    )
-    efficiency: float = quantity(0.97, "1", "Gearbox efficiency η_G", gt=0, le=1)
+    stage_ratios: f.StageRatios
+    shaft_inertias_kgm2: f.ShaftInertiasKgm2
+    efficiency: f.GearboxEfficiency = 0.97
 
     @model_validator(mode="after")
     def _check_shafts(self) -> Gearbox:
-        if len(self.shaft_inertias_kgm2) != len(self.stage_ratios) + 1 or not self.stage_ratios:
-            raise ValueError(
-                f"shaft_inertias_kgm2 has {len(self.shaft_inertias_kgm2)} values for "
-                f"{len(self.stage_ratios)} stages: give one per shaft (stages + 1)"
-            )
+        if problem := f.shafts_problem(self.stage_ratios, self.shaft_inertias_kgm2):
+            raise ValueError(problem)
         return self
 
     @property
@@ -215,9 +171,9 @@ class Gearbox(Document):
 
 class Sprocket(Document):
     name: str = Field("", description="Catalog designation")
-    teeth: int = quantity(6, "1", "Number of teeth (pockets)", ge=3, le=20)
-    pitch_radius_m: float = quantity(0.257, "m", "Effective pitch radius r", gt=0, le=2)
-    inertia_kgm2: float = quantity(60.0, "kg·m²", "Sprocket and shaft inertia", ge=0, le=1e5)
+    teeth: f.Teeth = 6
+    pitch_radius_m: f.PitchRadiusM = 0.257
+    inertia_kgm2: f.SprocketInertiaKgm2 = 60.0
 
 
 class Drive(Document):
@@ -229,31 +185,20 @@ class Drive(Document):
 
 class Chain(Document):
     name: str = Field("42x152 twin", description="Chain designation")
-    link_diameter_mm: float = quantity(42.0, "mm", "Round-link wire diameter d", gt=0, le=100)
-    link_pitch_mm: float = quantity(152.0, "mm", "Link pitch p", gt=0, le=400)
-    strands: int = quantity(2, "1", "Number of chain strands", ge=1, le=3)
-    mass_per_m_kg: float = quantity(172.9, "kg/m", "Chain with scrapers, per metre of loop", gt=0, le=2000)
-    axial_stiffness_MN: float = quantity(
-        301.0, "MN", "Axial stiffness EA of all strands together", gt=0, le=1e5
-    )
+    link_diameter_mm: f.LinkDiameterMm = 42.0
+    link_pitch_mm: f.LinkPitchMm = 152.0
+    strands: f.Strands = 2
+    mass_per_m_kg: f.ChainMassKgPerM = 172.9
+    axial_stiffness_MN: f.AxialStiffnessMN = 301.0
     damping_ratio: float = quantity(
         0.1, "1", "Damping ratio of one control volume's spring–damper", ge=0, le=2
     )
-    breaking_force_kN: float = quantity(
-        4480.0, "kN", "Minimum breaking force of all strands together", gt=0, le=1e5
-    )
-    grade: str = Field("C", min_length=1, max_length=8, description="Steel grade (B, C, D)")
-    fatigue_reference_range_MPa: float = quantity(
-        100.0, "MPa", "S-N curve: stress range that the chain survives fatigue_reference_cycles times",
-        gt=0, le=2000,
-    )
-    fatigue_reference_cycles: float = quantity(
-        1.2e5, "1", "S-N curve: cycles to failure at the reference stress range", gt=0, le=1e12
-    )
-    fatigue_slope: float = quantity(3.0, "1", "S-N curve: exponent m of N ∝ Δσ^−m", gt=0, le=20)
-    fatigue_limit_MPa: float = quantity(
-        20.0, "MPa", "S-N curve: stress ranges below this cause no damage", ge=0, le=2000
-    )
+    breaking_force_kN: f.BreakingForceKN = 4480.0
+    grade: f.Grade = "C"
+    fatigue_reference_range_MPa: f.FatigueReferenceRangeMPa = 100.0
+    fatigue_reference_cycles: f.FatigueReferenceCycles = 1.2e5
+    fatigue_slope: f.FatigueSlope = 3.0
+    fatigue_limit_MPa: f.FatigueLimitMPa = 20.0
 
 
 class FrictionRun(Document):
