@@ -13,7 +13,8 @@ from pydantic import ValidationError
 from afc_studio.atomic import atomic_write_text
 from afc_studio.project.model import SCHEMA_VERSION, Project, allowed_range
 
-# Migrations take the raw JSON of version k and return version k + 1.
+# Migrations take the raw JSON of version k and return version k + 1; every version below
+# SCHEMA_VERSION needs one (tests/project/test_migrations.py checks the registry).
 MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {}
 
 
@@ -88,15 +89,27 @@ def project_from_dict(data: Any, source: str = "project") -> Project:
             f"{SCHEMA_VERSION}; the file was written by a newer version",
             "schema_version",
         )
-    while version < SCHEMA_VERSION:
-        data = MIGRATIONS[version](data)
-        version += 1
-        data["schema_version"] = version
+    data = migrate(data, version, source)
     try:
         return Project.model_validate(data)
     except ValidationError as exc:
         first = exc.errors()[0]["loc"] if exc.errors() else ()
         raise ProjectError(f"{source}: {format_validation_error(exc)}", field_path(tuple(first))) from None
+
+
+def migrate(data: dict[str, Any], version: int, source: str = "project") -> dict[str, Any]:
+    """The raw document of schema ``version`` raised to :data:`SCHEMA_VERSION`, one registered
+    migration at a time (each sees its own version's layout)."""
+    while version < SCHEMA_VERSION:
+        step = MIGRATIONS.get(version)
+        if step is None:
+            raise ProjectError(
+                f"{source}: schema_version = {version}: this AFC Studio has no migration from it "
+                f"to {version + 1}", "schema_version")
+        data = step(data)
+        version += 1
+        data["schema_version"] = version
+    return data
 
 
 def load_project(path: str | os.PathLike[str]) -> Project:
