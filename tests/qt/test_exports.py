@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import csv
 import json
 import threading
 import xml.etree.ElementTree as ElementTree
 from pathlib import Path
 
+import numpy as np
 import pytest
 from PySide6.QtGui import QAction
 from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
@@ -82,19 +84,31 @@ def test_run_data_exports_from_the_menu(qtbot, make_window, short_project, tmp_p
     answer_save_dialog(monkeypatch, target)
     action = next(a for a in window.findChildren(QAction) if a.shortcut().toString() == "Ctrl+E")
     action.trigger()
-    assert target.exists() and target.stat().st_size > 0
+    columns = dict(result.columns())  # name_unit → samples, as the exports name them
     if suffix == ".csv":
-        lines = target.read_text(encoding="utf-8").splitlines()
-        rows = [line for line in lines if line and line[0].isdigit()]
-        assert len(rows) == len(result)
+        with target.open(encoding="utf-8", newline="") as handle:
+            header, *rows = list(csv.reader(handle))
+        assert header == list(columns)
+        table = np.array(rows, dtype=float)
+        assert table.shape == (len(result), len(columns))
+        for k, name in enumerate(header):  # written with 9 significant digits
+            np.testing.assert_allclose(table[:, k], columns[name], rtol=1e-8, atol=1e-300, err_msg=name)
     elif suffix == ".mat":
         from scipy.io import loadmat
 
-        data = loadmat(target)
-        assert data["time"].shape[0] == len(result)
+        data = loadmat(target, squeeze_me=True)
+        np.testing.assert_array_equal(data["time"], result.time)
+        np.testing.assert_array_equal(data["tension"], result["tension"])
+        assert str(data["units"]["time"]) == "s" and str(data["units"]["tension"]) == result.units["tension"]
     else:
         summary = json.loads(target.read_text(encoding="utf-8"))
-        assert summary["scenario"] == "start-pretension-190"
+        shown = result.meta["summary"]
+        assert summary["scenario"] == shown["scenario"] == "start-pretension-190"
+        assert summary["elements"] == result.elements
+        for key in ("chain_speed_m_s", "capacity_t_h"):
+            assert summary["steady"][key] == pytest.approx(shown["steady"][key], rel=1e-12), key
+        names = [check["name"] for check in summary["evaluation"]]
+        assert names == [check.name for check in window.stage3.checks]
 
 
 def test_every_stage_plot_exports_png_and_svg(qtbot, make_window, short_project, tmp_path):

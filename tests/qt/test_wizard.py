@@ -72,8 +72,14 @@ def test_run_shows_live_data_then_evaluation(qtbot, make_window, type_text, shor
     assert len(curve.getData()[0]) > 0
     window.navigator.setCurrentRow(2)
     table = window.stage3.table
-    assert table.rowCount() >= 8
-    assert {table.item(r, 4).text() for r in range(table.rowCount())} <= {"PASS", "FAIL"}
+    # One row per objective of the project, in the order an engineer reads them.
+    assert [table.item(r, 0).text() for r in range(table.rowCount())] == [
+        "Steady chain speed", "Steady capacity", "Head motor utilisation", "Tail motor utilisation",
+        "Head load share", "Maximum tension safety factor", "Minimum tension while running",
+        "Time to steady state", "Chain fatigue life",
+    ]
+    assert [table.item(r, 4).text() for r in range(table.rowCount())] == [
+        "PASS" if check.passed else "FAIL" for check in window.stage3.checks]
     assert window.stage_states() == [DONE, DONE, DONE]
     type_text(window, "scenarios[1].pretension_kN", "200")
     assert window.stage_states()[1:] == [OUT_OF_DATE, OUT_OF_DATE]
