@@ -176,6 +176,10 @@ def model_reference_html() -> str:
                 "and analysis of armored face conveyor power train</i>, Sci China Tech Sci "
                 "58(12):2153–2168, 2015. Equation numbers are the paper’s."
             ),
+            _paragraph(
+                "The full statement of the model, its assumptions and where it departs from the "
+                "paper is docs/model.md in AFC Studio’s source."
+            ),
             _heading("Stage 1 — preliminary design (steady state)"),
             _equations(STAGE1_EQUATIONS),
             _paragraph(
