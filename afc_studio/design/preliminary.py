@@ -3,12 +3,16 @@
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from typing import Any, Literal
 
 from afc_studio.design import physics
+from afc_studio.design.figures import KEY_FIGURES, design_figures
 from afc_studio.design.physics import RunSplit, SlackPoint
 from afc_studio.project.model import Project
+
+# The four sprocket points of the split, in the order of RunSplit.
+TENSION_POINTS = ("leaving_head", "entering_tail", "leaving_tail", "entering_head")
 
 
 @dataclass(frozen=True)
@@ -101,54 +105,46 @@ class DesignResult:
         """The project chain's breaking force over the maximum static tension [1]."""
         return self.chain_breaking_force_N / self.max_static_tension_N
 
+    def figures(self) -> dict[str, float | str]:
+        """The values of :func:`~afc_studio.design.figures.design_figures` by key."""
+        return {f.key: f.value for f in design_figures(self)}
+
     def key_figures(self) -> dict[str, float]:
         """Headline figures in engineering units (units in the names), for schemes and reports."""
-        return {
-            "capacity_t_h": self.capacity_t_h,
-            "power_demand_kW": self.power_demand_W / 1e3,
-            "head_drive_power_kW": self.drive_power_W[0] / 1e3,
-            "tail_drive_power_kW": self.drive_power_W[1] / 1e3,
-            "F0_kN": self.F0_N / 1e3,
-            "Fu_kN": self.Fu_N / 1e3,
-            "max_static_tension_kN": self.max_static_tension_N / 1e3,
-            "chain_safety_factor": self.chain_safety_factor,
-        }
+        figures = self.figures()
+        return {key: float(figures[key]) for key in KEY_FIGURES}
 
     def to_json(self) -> dict[str, Any]:
         """The result in engineering units, the figures ``afc-studio design --json`` writes."""
+        f = self.figures()
         return {
             "length_m": self.length_m,
             "chain_speed_m_s": self.chain_speed_m_s,
             "installation_angle_deg": math.degrees(self.installation_angle_rad),
             "chain_mass_per_m_kg": self.chain_mass_per_m_kg,
-            "bulk_mass_per_m_kg": self.bulk_mass_per_m_kg,
+            "bulk_mass_per_m_kg": f["bulk_mass_per_m_kg"],
             "bulk_mass_from": self.bulk_mass_from,
-            "capacity_t_h": self.capacity_t_h,
-            "capacity_from_geometry_t_h": self.capacity_from_geometry_t_h,
-            "target_capacity_t_h": self.target_capacity_t_h,
-            "bulk_mass_for_target_kg_per_m": self.bulk_mass_for_target_kg_m,
-            "chute_area_for_target_m2": self.chute_area_for_target_m2,
-            "resistance_loaded_N_per_m": self.resistance_loaded_N_per_m,
-            "resistance_unloaded_N_per_m": self.resistance_unloaded_N_per_m,
-            "bend_angle_rad_per_m": self.bend_angle_rad_per_m,
-            "total_bend_angle_rad": self.bend_angle_rad_per_m * self.length_m,
+            **{key: f[key] for key in (
+                "capacity_t_h", "capacity_from_geometry_t_h", "target_capacity_t_h",
+                "bulk_mass_for_target_kg_per_m", "chute_area_for_target_m2",
+                "resistance_loaded_N_per_m", "resistance_unloaded_N_per_m",
+                "bend_angle_rad_per_m", "total_bend_angle_rad")},
             "friction_bend_mu": self.friction_bend_mu,
             "drives": self.drives,
             "power_ratio_K": self.power_ratio_K,
-            "critical_power_ratio": self.critical_power_ratio,
-            "slack_point": self.slack_point,
-            "F0_kN": self.F0_N / 1e3,
-            "Fu_kN": self.Fu_N / 1e3,
-            "tensions_kN": {k.removesuffix("_N"): v / 1e3 for k, v in asdict(self.split).items()
-                            if k.endswith("_N") and k not in ("loaded_N", "unloaded_N")},
+            "critical_power_ratio": f["critical_power_ratio"],
+            "slack_point": f["slack_point"],
+            "F0_kN": f["F0_kN"],
+            "Fu_kN": f["Fu_kN"],
+            "tensions_kN": {point: f[f"{point}_kN"] for point in TENSION_POINTS},
             "drive_force_kN": [self.split.head_drive_force_N / 1e3, self.split.tail_drive_force_N / 1e3],
             "drive_efficiency": self.drive_efficiency,
-            "power_demand_kW": self.power_demand_W / 1e3,
-            "drive_power_kW": [p / 1e3 for p in self.drive_power_W],
+            "power_demand_kW": f["power_demand_kW"],
+            "drive_power_kW": [f["head_drive_power_kW"], f["tail_drive_power_kW"]],
             "pretension_kN": self.pretension_N / 1e3,
-            "max_static_tension_kN": self.max_static_tension_N / 1e3,
+            "max_static_tension_kN": f["max_static_tension_kN"],
             "chain_breaking_force_kN": self.chain_breaking_force_N / 1e3,
-            "chain_safety_factor": self.chain_safety_factor,
+            "chain_safety_factor": f["chain_safety_factor"],
             "required_chain_safety_factor": self.required_chain_safety_factor,
             "power_margin": self.power_margin,
         }

@@ -12,7 +12,6 @@ reason says what was needed and what the catalog offers.
 from __future__ import annotations
 
 import dataclasses
-import math
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -28,6 +27,7 @@ from afc_studio.catalog.records import (
 )
 from afc_studio.catalog.repository import CatalogRepository
 from afc_studio.design.preliminary import DesignResult
+from afc_studio.engine.components import rated_chain_speed_m_s
 from afc_studio.project import model
 
 DRIVE_PARTS = ("motor", "coupler", "gearbox", "sprocket")
@@ -249,7 +249,7 @@ def _pick_coupler(catalog: CatalogRepository, motor: MotorRecord | None, part: s
 # -- sprocket and gearbox -------------------------------------------------------------------
 
 def _chain_speed(motor: MotorRecord, gearbox: GearboxRecord, sprocket: SprocketRecord) -> float:
-    return motor.rated_speed_rpm * math.pi / 30.0 / gearbox.total_ratio * sprocket.pitch_radius_m
+    return rated_chain_speed_m_s(motor.rated_speed_rpm, gearbox.total_ratio, sprocket.pitch_radius_m)
 
 
 def _gearbox_torque(motor: MotorRecord, gearbox: GearboxRecord) -> tuple[bool, str]:
@@ -297,14 +297,34 @@ def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, dr
     torque_ok, torque = _gearbox_torque(motor, gearbox)
     g_reason = (f"chosen by the user; {speed}; {torque}" + ("" if torque_ok else " — overloaded")
                 if forced_gearbox is not None else f"closest to the target chain speed: {speed}; {torque}")
-    fits = chain is None or sprocket.fits(chain)
-    s_reason = (f"chosen by the user; {'takes' if fits else 'does not take'} the "
+    takes = chain is None or sprocket.fits(chain)
+    s_reason = (f"chosen by the user; {'takes' if takes else 'does not take'} the "
                 f"{chain.name if chain else 'chain'}; pitch radius {sprocket.pitch_radius_m:g} m"
                 if forced_sprocket is not None else
                 f"takes the {chain.name if chain else 'chain'}, {sprocket.teeth} teeth; pitch radius "
                 f"{sprocket.pitch_radius_m:g} m gives the chain speed closest to {target:g} m/s")
     return (Pick(g_part, gearbox, g_reason, forced_gearbox is not None),
             Pick(s_part, sprocket, s_reason, forced_sprocket is not None))
+
+
+def fits(part: str, record: Any, design: DesignResult, chosen: Mapping[str, Any]) -> bool:
+    """Whether catalog ``record`` can serve as ``part`` ("chain", "head.motor", "tail.coupler"
+    …) of ``design``, by the checks of the automatic selection; ``chosen`` maps parts to the
+    records picked so far (a coupler is checked against its drive's motor, a sprocket against
+    the chain; without them it fits). Gearboxes always fit: their check needs the sprocket."""
+    drive = part.split(".")[0]
+    kind = record.KIND
+    if kind == "motors":
+        return _motor_check(record, design, design.drive_power_W[0 if drive == "head" else 1])[0]
+    if kind == "chains":
+        return _chain_check(record, design)[0]
+    if kind == "couplers":
+        motor = chosen.get(f"{drive}.motor")
+        return motor is None or _coupler_check(record, motor)[0]
+    if kind == "sprockets":
+        chain = chosen.get("chain")
+        return chain is None or bool(record.fits(chain))
+    return True
 
 
 def select_components(design: DesignResult, catalog: CatalogRepository,

@@ -221,3 +221,21 @@ def _pchip_end(h0: float, h1: float, m0: float, m1: float) -> float:
     if np.sign(m0) != np.sign(m1) and abs(d) > abs(3 * m0):
         return 3 * m0
     return float(d)
+
+
+# -- nameplate figures the design and the report state --------------------------------------
+
+def synchronous_speed_rpm(frequency_Hz: float, pole_pairs: int) -> float:
+    """n0 = 60·f/p [r/min] of a motor on a supply of ``frequency_Hz``."""
+    return 60.0 * frequency_Hz / pole_pairs
+
+
+def stall_torque_Nm(coupler: Coupler, impeller_speed_rpm: float) -> float:
+    """λ(0)·ρ·D⁵·ω² [N·m]: the torque a full coupler passes with its turbine held."""
+    omega = impeller_speed_rpm * math.pi / 30.0
+    return coupler.torque_coefficient[0] * coupler.fluid_density_kg_m3 * coupler.diameter_m**5 * omega**2
+
+
+def rated_chain_speed_m_s(motor_speed_rpm: float, total_ratio: float, pitch_radius_m: float) -> float:
+    """V = ω·r/N_eq [m/s]: the chain speed at ``motor_speed_rpm`` without coupler slip."""
+    return motor_speed_rpm * math.pi / 30.0 / total_ratio * pitch_radius_m

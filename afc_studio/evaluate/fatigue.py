@@ -45,15 +45,6 @@ class FatigueResult:
     life_critical_element: int  # 1-based, where the dynamic damage is largest
     critical_spectrum: LoadSpectrum
 
-    def to_json(self) -> dict:
-        """The summary's ``fatigue`` entry; an unlimited life is written as null."""
-        return {
-            "damage_per_hour_by_element": self.damage_per_hour_by_element.tolist(),
-            "circulation_damage_per_hour": self.circulation_damage_per_hour,
-            "life_hours_min": self.life_hours_min if math.isfinite(self.life_hours_min) else None,
-            "life_critical_element": self.life_critical_element,
-        }
-
 
 def link_section_mm2(chain: Chain) -> float:
     """Load-bearing section of one link across all strands: strands·2·πd²/4, mm²."""

@@ -2,14 +2,12 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
-from afc_studio.evaluate.summary import steady_window, summarize
+from afc_studio.evaluate.summary import RunSummary, steady_window, summarize
 from afc_studio.project.model import Project
 
 SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its steady value
@@ -50,30 +48,30 @@ def tension_envelope(result: SimulationResult) -> tuple[np.ndarray, np.ndarray]:
 
 
 def evaluate(
-    result: SimulationResult, project: Project, summary: dict[str, Any] | None = None
+    result: SimulationResult, project: Project, summary: RunSummary | None = None
 ) -> list[Check]:
     """All stage-3 checks of one run, in the order an engineer reads them. Pass the run's
     :func:`summarize` when it is at hand: its fatigue count is the costly part."""
     obj = project.objectives
     summary = summarize(result) if summary is None else summary
-    steady, extremes = summary["steady"], summary["extremes"]
+    steady, extremes = summary.steady, summary.extremes
     checks: list[Check] = []
 
-    speed = steady["chain_speed_m_s"]
+    speed = steady.chain_speed_m_s
     checks.append(Check(
         "Steady chain speed", speed, "m/s",
         f"{obj.min_chain_speed_m_s:g} … {obj.max_chain_speed_m_s:g} m/s",
         obj.min_chain_speed_m_s <= speed <= obj.max_chain_speed_m_s,
         min(speed - obj.min_chain_speed_m_s, obj.max_chain_speed_m_s - speed),
-        "mean over {:.0f}–{:.0f} s".format(*steady["window_s"]),
+        "mean over {:.0f}–{:.0f} s".format(*steady.window_s),
     ))
-    capacity = steady["capacity_t_h"]
+    capacity = steady.capacity_t_h
     checks.append(Check(
         "Steady capacity", capacity, "t/h", f"≥ {obj.min_capacity_t_h:g} t/h",
         capacity >= obj.min_capacity_t_h, capacity - obj.min_capacity_t_h,
     ))
-    for drive, pct, kw in zip(("Head", "Tail"), steady["motor_power_pct_rated"],
-                              steady["motor_power_kW"], strict=True):
+    for drive, pct, kw in zip(("Head", "Tail"), steady.motor_power_pct_rated,
+                              steady.motor_power_kW, strict=True):
         checks.append(Check(
             f"{drive} motor utilisation", pct, "%", f"≤ {obj.max_motor_utilisation_pct:g} % of rated",
             pct <= obj.max_motor_utilisation_pct, obj.max_motor_utilisation_pct - pct,
@@ -81,21 +79,21 @@ def evaluate(
         ))
     k = project.design.power_ratio_K
     expected = 100.0 * k / (1.0 + k)
-    share = steady["head_load_share_pct"]
+    share = steady.head_load_share_pct
     deviation = abs(share - expected) if np.isfinite(share) else float("inf")
     checks.append(Check(
         "Head load share", share, "%", f"{expected:.0f} ± {obj.load_share_tolerance_pct:g} %",
         deviation <= obj.load_share_tolerance_pct, obj.load_share_tolerance_pct - deviation,
         f"power ratio K = {k:g}",
     ))
-    peak = extremes["max_tension_kN"]
+    peak = extremes.max_tension_kN
     breaking = project.chain.breaking_force_kN
     factor = breaking / peak if peak > 0 else float("inf")
     checks.append(Check(
         "Maximum tension safety factor", factor, "1", f"≥ {obj.min_safety_factor:g}",
         factor >= obj.min_safety_factor, factor - obj.min_safety_factor,
-        f"{peak:.0f} kN at element {extremes['max_tension_element']}, "
-        f"t = {extremes['max_tension_time_s']:.2f} s; breaking force {breaking:.0f} kN",
+        f"{peak:.0f} kN at element {extremes.max_tension_element}, "
+        f"t = {extremes.max_tension_time_s:.2f} s; breaking force {breaking:.0f} kN",
     ))
     # Slack matters once the chain runs: at standstill a chain without pretension is slack
     # by definition. So the minimum is taken from the end of the run-up on.
@@ -118,12 +116,11 @@ def evaluate(
         "chain never reached a steady speed" if settle is None
         else f"chain speed within ±{100 * SETTLE_TOLERANCE:.0f} % of steady",
     ))
-    life = summary["fatigue"]["life_hours_min"]
-    life = math.inf if life is None else life
+    life = summary.fatigue.life_hours_min
     checks.append(Check(
         "Chain fatigue life", life, "h", f"≥ {obj.min_fatigue_life_h:g} h",
         life >= obj.min_fatigue_life_h, life - obj.min_fatigue_life_h,
-        f"Miner's rule, worst at element {summary['fatigue']['life_critical_element']}, "
+        f"Miner's rule, worst at element {summary.fatigue.life_critical_element}, "
         f"if the {result.duration:g} s duty repeats",
     ))
     return checks

@@ -1,16 +1,169 @@
-"""The run summary of the command-line contract (``simulate --summary``), from a result."""
+"""The run summary of the command-line contract (``simulate --summary``), from a result.
+
+:func:`summarize` gives a typed :class:`RunSummary`; :meth:`RunSummary.to_json` is the
+contract's document (units in the key names) and :meth:`RunSummary.from_json` reads it back,
+e.g. from the runs a project keeps for comparison.
+"""
 
 from __future__ import annotations
 
+import math
+from dataclasses import asdict, dataclass, fields
 from typing import Any
 
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.fatigue import FatigueResult, LoadSpectrum
 
 STEADY_WINDOW_S = 10.0
 RUN_UP_FRACTION = 0.95  # of synchronous speed: after this the motor counts as run up
 DRIVES = ("head", "tail")
+
+Pair = tuple[float, float]  # (head, tail)
+PerVolume = tuple[float, ...]  # volume 1 first
+
+
+class EvaluationError(ValueError):
+    """A run that cannot be summarized or checked (e.g. it computed no samples)."""
+
+
+@dataclass(frozen=True)
+class SteadyFigures:
+    """Means over the steady window (s), before any event."""
+
+    window_s: Pair
+    chain_speed_m_s: float
+    capacity_t_h: float
+    motor_power_kW: Pair
+    motor_power_pct_rated: Pair
+    head_load_share_pct: float  # NaN when neither motor delivers power
+    tension_kN: PerVolume
+
+
+@dataclass(frozen=True)
+class Extremes:
+    """Extremes over the whole run; elements are 1-based."""
+
+    max_tension_kN: float
+    max_tension_element: int
+    max_tension_time_s: float
+    min_tension_kN: float
+    min_tension_element: int
+    min_tension_time_s: float
+    max_tension_kN_by_element: PerVolume
+    min_tension_kN_by_element: PerVolume
+    motor_min_speed_rpm: Pair  # once run up, see motor_min_speed_after_run_up
+    motor_max_torque_Nm: Pair
+    motor_max_power_kW: Pair
+
+
+@dataclass(frozen=True)
+class FatigueFigures:
+    """Miner's damage per hour of the simulated duty; ``life_hours_min`` is ∞ when unlimited."""
+
+    damage_per_hour_by_element: PerVolume
+    circulation_damage_per_hour: float
+    life_hours_min: float
+    life_critical_element: int  # 1-based
+
+    @classmethod
+    def of(cls, fatigue: FatigueResult) -> FatigueFigures:
+        return cls(tuple(fatigue.damage_per_hour_by_element.tolist()),
+                   float(fatigue.circulation_damage_per_hour), float(fatigue.life_hours_min),
+                   int(fatigue.life_critical_element))
+
+
+@dataclass(frozen=True)
+class FinalState:
+    """The last sample of the run."""
+
+    chain_speed_m_s: float
+    motor_speed_rpm: Pair
+    motor_torque_Nm: Pair
+    turbine_speed_rpm: Pair
+    tension_kN: PerVolume
+
+
+@dataclass(frozen=True)
+class RunSummary:
+    """Steady figures, extremes, fatigue and final state of one run."""
+
+    scenario: str
+    elements: int
+    simulated_time_s: float
+    solve_wall_time_s: float
+    status: str
+    steady: SteadyFigures
+    extremes: Extremes
+    fatigue: FatigueFigures
+    final: FinalState
+
+    def to_json(self) -> dict[str, Any]:
+        """The ``simulate --summary`` document (lists for tuples; an unlimited life is null).
+        NaN stays NaN here: :func:`finite_or_none` makes it null."""
+        document: dict[str, Any] = _lists(asdict(self))
+        if not math.isfinite(self.fatigue.life_hours_min):
+            document["fatigue"]["life_hours_min"] = None
+        return document
+
+    @classmethod
+    def from_json(cls, document: dict[str, Any]) -> RunSummary:
+        """The summary of a :meth:`to_json` document (null read as NaN, a null life as ∞).
+        Raises ``KeyError`` or ``TypeError`` for a document that is not one."""
+        fatigue = dict(document["fatigue"])
+        if fatigue["life_hours_min"] is None:
+            fatigue["life_hours_min"] = math.inf
+        return cls(
+            scenario=str(document["scenario"]),
+            elements=int(document["elements"]),
+            simulated_time_s=_number(document["simulated_time_s"]),
+            solve_wall_time_s=_number(document["solve_wall_time_s"]),
+            status=str(document["status"]),
+            steady=_read(SteadyFigures, document["steady"]),
+            extremes=_read(Extremes, document["extremes"]),
+            fatigue=_read(FatigueFigures, fatigue),
+            final=_read(FinalState, document["final"]),
+        )
+
+
+def finite_or_none(value: Any) -> Any:
+    """JSON has no NaN or infinity: they become null (recursively through lists and dicts)."""
+    if isinstance(value, dict):
+        return {k: finite_or_none(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [finite_or_none(v) for v in value]
+    if isinstance(value, np.generic):
+        value = value.item()
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
+
+
+def _lists(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _lists(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_lists(v) for v in value]
+    return value
+
+
+def _number(value: Any) -> float:
+    return math.nan if value is None else float(value)
+
+
+def _read(cls: Any, entry: dict[str, Any]) -> Any:
+    """One figures dataclass from its JSON entry: ints stay ints, lists become tuples."""
+    values: dict[str, Any] = {}
+    for item in fields(cls):
+        raw = entry[item.name]
+        if item.type == "int":
+            values[item.name] = int(raw)
+        elif isinstance(raw, list):
+            values[item.name] = tuple(_number(v) for v in raw)
+        else:
+            values[item.name] = _number(raw)
+    return cls(**values)
 
 
 def steady_window(result: SimulationResult) -> tuple[float, float]:
@@ -31,60 +184,83 @@ def motor_min_speed_after_run_up(result: SimulationResult, drive: str) -> float:
     return float(speed[reached[0]:].min() if reached.size else speed.min())
 
 
-def summarize(result: SimulationResult) -> dict[str, Any]:
-    """Steady figures, extremes and final values of one run (units in the key names)."""
+def summarize(result: SimulationResult) -> RunSummary:
+    """Steady figures, extremes, fatigue and final values of one run. Raises
+    :class:`EvaluationError` for a run without samples."""
+    return summarize_with_spectrum(result)[0]
+
+
+def summarize_with_spectrum(result: SimulationResult) -> tuple[RunSummary, LoadSpectrum]:
+    """:func:`summarize` and the load spectrum of the most damaged volume, counted together."""
     if len(result) == 0:
-        raise ValueError("the run computed no samples")
+        raise EvaluationError("the run computed no samples")
     start, end = steady_window(result)
     # A sample holds the state at the start of its step, so the event's own sample is
     # still undisturbed and belongs to the window.
     window = result.between(start, end)
+    fatigue = _fatigue(result, window)
+    summary = RunSummary(
+        scenario=str(result.meta["scenario"]),
+        elements=result.elements,
+        simulated_time_s=float(result.time[-1]),
+        solve_wall_time_s=float(result.meta["solve_wall_time_s"]),
+        status=str(result.meta["status"]),
+        steady=_steady(result, window, (start, end)),
+        extremes=_extremes(result),
+        fatigue=FatigueFigures.of(fatigue),
+        final=_final(result),
+    )
+    return summary, fatigue.critical_spectrum
+
+
+def _pair(values: list[float]) -> Pair:
+    return float(values[0]), float(values[1])
+
+
+def _steady(result: SimulationResult, window: SimulationResult, span: Pair) -> SteadyFigures:
     power = [float(window[f"{d}_motor_power"].mean()) for d in DRIVES]
     rated = result.meta["rated_power_kW"]
-    tension = result["tension"]
-    max_flat = int(np.argmax(tension))
-    t_max, e_max = np.unravel_index(max_flat, tension.shape)
-    min_flat = int(np.argmin(tension))
-    t_min, e_min = np.unravel_index(min_flat, tension.shape)
     total = sum(power)
+    return SteadyFigures(
+        window_s=(float(span[0]), float(span[1])),
+        chain_speed_m_s=float(window["chain_speed"].mean()),
+        capacity_t_h=float(window["capacity"].mean()),
+        motor_power_kW=_pair(power),
+        motor_power_pct_rated=_pair([100.0 * p / r for p, r in zip(power, rated, strict=True)]),
+        head_load_share_pct=100.0 * power[0] / total if total > 0 else float("nan"),
+        tension_kN=tuple(window["tension"].mean(axis=0).tolist()),
+    )
+
+
+def _extremes(result: SimulationResult) -> Extremes:
+    tension = result["tension"]
+    max_flat, min_flat = int(np.argmax(tension)), int(np.argmin(tension))
+    t_max, e_max = np.unravel_index(max_flat, tension.shape)
+    t_min, e_min = np.unravel_index(min_flat, tension.shape)
+    return Extremes(
+        max_tension_kN=float(tension.flat[max_flat]),
+        max_tension_element=int(e_max) + 1,
+        max_tension_time_s=float(result.time[t_max]),
+        min_tension_kN=float(tension.flat[min_flat]),
+        min_tension_element=int(e_min) + 1,
+        min_tension_time_s=float(result.time[t_min]),
+        max_tension_kN_by_element=tuple(tension.max(axis=0).tolist()),
+        min_tension_kN_by_element=tuple(tension.min(axis=0).tolist()),
+        motor_min_speed_rpm=_pair([motor_min_speed_after_run_up(result, d) for d in DRIVES]),
+        motor_max_torque_Nm=_pair([float(result[f"{d}_motor_torque"].max()) for d in DRIVES]),
+        motor_max_power_kW=_pair([float(result[f"{d}_motor_power"].max()) for d in DRIVES]),
+    )
+
+
+def _final(result: SimulationResult) -> FinalState:
     last = -1
-    return {
-        "scenario": result.meta["scenario"],
-        "elements": result.elements,
-        "simulated_time_s": float(result.time[-1]),
-        "solve_wall_time_s": float(result.meta["solve_wall_time_s"]),
-        "status": result.meta["status"],
-        "steady": {
-            "window_s": [start, end],
-            "chain_speed_m_s": float(window["chain_speed"].mean()),
-            "capacity_t_h": float(window["capacity"].mean()),
-            "motor_power_kW": power,
-            "motor_power_pct_rated": [100.0 * p / r for p, r in zip(power, rated, strict=True)],
-            "head_load_share_pct": 100.0 * power[0] / total if total > 0 else float("nan"),
-            "tension_kN": window["tension"].mean(axis=0).tolist(),
-        },
-        "extremes": {
-            "max_tension_kN": float(tension.flat[max_flat]),
-            "max_tension_element": int(e_max) + 1,
-            "max_tension_time_s": float(result.time[t_max]),
-            "min_tension_kN": float(tension.flat[min_flat]),
-            "min_tension_element": int(e_min) + 1,
-            "min_tension_time_s": float(result.time[t_min]),
-            "max_tension_kN_by_element": tension.max(axis=0).tolist(),
-            "min_tension_kN_by_element": tension.min(axis=0).tolist(),
-            "motor_min_speed_rpm": [motor_min_speed_after_run_up(result, d) for d in DRIVES],
-            "motor_max_torque_Nm": [float(result[f"{d}_motor_torque"].max()) for d in DRIVES],
-            "motor_max_power_kW": [float(result[f"{d}_motor_power"].max()) for d in DRIVES],
-        },
-        "fatigue": _fatigue(result, window),
-        "final": {
-            "chain_speed_m_s": float(result["chain_speed"][last]),
-            "motor_speed_rpm": [float(result[f"{d}_motor_speed"][last]) for d in DRIVES],
-            "motor_torque_Nm": [float(result[f"{d}_motor_torque"][last]) for d in DRIVES],
-            "turbine_speed_rpm": [float(_turbine(result, d)[last]) for d in DRIVES],
-            "tension_kN": tension[last].tolist(),
-        },
-    }
+    return FinalState(
+        chain_speed_m_s=float(result["chain_speed"][last]),
+        motor_speed_rpm=_pair([float(result[f"{d}_motor_speed"][last]) for d in DRIVES]),
+        motor_torque_Nm=_pair([float(result[f"{d}_motor_torque"][last]) for d in DRIVES]),
+        turbine_speed_rpm=_pair([float(_turbine(result, d)[last]) for d in DRIVES]),
+        tension_kN=tuple(result["tension"][last].tolist()),
+    )
 
 
 def _turbine(result: SimulationResult, drive: str) -> np.ndarray:
@@ -93,7 +269,7 @@ def _turbine(result: SimulationResult, drive: str) -> np.ndarray:
     return result[name] if name in result.signals else result[f"{drive}_motor_speed"]
 
 
-def _fatigue(result: SimulationResult, window: SimulationResult) -> dict[str, Any]:
+def _fatigue(result: SimulationResult, window: SimulationResult) -> FatigueResult:
     from afc_studio.evaluate.fatigue import fatigue
     from afc_studio.project.model import Chain
 
@@ -103,4 +279,4 @@ def _fatigue(result: SimulationResult, window: SimulationResult) -> dict[str, An
         result.meta["loop_length_m"],
         window["tension"].mean(axis=0),
         float(window["chain_speed"].mean()),
-    ).to_json()
+    )

@@ -1,23 +1,24 @@
 """Stage 3's fatigue figures: damage per hour along the loop and the critical volume's rainflow
 histogram, with the life in hours and where it is decided.
 
-Nothing is counted here: the worker attaches the summary's fatigue entry and the critical
-volume's spectrum to the result (rainflow over every volume takes seconds on a long run).
+Nothing is counted here: the worker's EvaluatedRun holds the summary's fatigue figures and the
+critical volume's spectrum (rainflow over every volume takes seconds on a long run).
 """
 
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QRectF, Qt
 from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
-from afc_studio.engine.result import SimulationResult
 from afc_studio.qt.plots import add_curve, make_plot
-from afc_studio.qt.worker import FATIGUE_SPECTRUM, critical_spectrum
+
+if TYPE_CHECKING:
+    from afc_studio.evaluate.run import EvaluatedRun
 
 # Empty bins white, any counted bin at least light blue (one bin often holds most cycles, and
 # a linear map would leave the rare large ranges, which do the damage, all but white).
@@ -92,37 +93,32 @@ class FatiguePanel(QGroupBox):
     def plots(self) -> list[pg.PlotWidget]:
         return [self.damage_plot, self.histogram_plot]
 
-    def show_result(self, result: SimulationResult | None, objective_h: float) -> None:
-        """Show the fatigue figures of ``result`` (None: clear), the life against ``objective_h``."""
-        fatigue: dict[str, Any] | None = None
-        if result is not None and len(result):
-            fatigue = result.meta.get("summary", {}).get("fatigue")
-        if fatigue is None:
+    def show_result(self, run: EvaluatedRun | None, objective_h: float) -> None:
+        """Show the fatigue figures of ``run`` (None: clear), the life against ``objective_h``."""
+        if run is None or run.summary is None or run.spectrum is None:
             self._clear(
                 self.tr("No run evaluated yet.")
-                if result is None
+                if run is None
                 else self.tr("This run has no fatigue figures: {0}").format(
-                    result.meta.get("evaluation_error", self.tr("it computed no samples"))
+                    run.error or self.tr("it computed no samples")
                 )
             )
             return
-        damage = np.asarray(fatigue["damage_per_hour_by_element"], dtype=float)
+        fatigue, spectrum = run.summary.fatigue, run.spectrum
+        damage = np.asarray(fatigue.damage_per_hour_by_element, dtype=float)
         volumes = np.arange(1, damage.shape[0] + 1)
         # A volume with no damaging cycle has no place on a log axis: a gap, not −∞.
         self.damage_curve.setData(volumes, np.where(damage > 0, damage, np.nan), connect="finite")
-        circulation = float(fatigue["circulation_damage_per_hour"])
+        circulation = fatigue.circulation_damage_per_hour
         if circulation > 0:
             self.circulation_curve.setData([1, damage.shape[0]], [circulation, circulation])
         else:
             self.circulation_curve.setData([], [])
-        critical = int(fatigue["life_critical_element"])
+        critical = fatigue.life_critical_element
         self.critical_line.setPos(critical)
         self.critical_line.label.setFormat(self.tr("critical volume {0}").format(critical))
         self.critical_line.show()
 
-        if FATIGUE_SPECTRUM not in result.meta:  # a run evaluated before the worker attached it
-            result.meta[FATIGUE_SPECTRUM] = critical_spectrum(result)
-        spectrum = result.meta[FATIGUE_SPECTRUM]
         counts = np.asarray(spectrum.counts, dtype=float)
         self.histogram.setImage(counts.T, autoLevels=False)  # x = mean, y = range
         m_edges, r_edges = spectrum.mean_edges_kN, spectrum.range_edges_kN
@@ -134,8 +130,7 @@ class FatiguePanel(QGroupBox):
             self.tr("Rainflow histogram, volume {0}").format(critical), size="10pt"
         )
 
-        life = fatigue["life_hours_min"]
-        life = math.inf if life is None else float(life)
+        life = fatigue.life_hours_min
         life_text = self.tr("unlimited") if math.isinf(life) else f"{life:,.0f} h"
         verdict = self.tr("meets") if life >= objective_h else self.tr("is below")
         self.life_label.setText(

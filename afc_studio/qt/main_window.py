@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, QThread, QTimer, Signal
 from PySide6.QtGui import QAction, QCloseEvent, QColor, QIcon, QKeySequence
@@ -24,7 +24,7 @@ from PySide6.QtWidgets import (
 )
 
 from afc_studio import __version__, paths
-from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.result import UNIT_SUFFIX
 from afc_studio.project.io import ProjectError, load_project, project_from_dict, project_to_json, save_project
 from afc_studio.project.model import Project
 from afc_studio.qt import preferences
@@ -34,7 +34,10 @@ from afc_studio.qt.preferences import PreferencesDialog, settings
 from afc_studio.qt.stage1 import Stage1Page
 from afc_studio.qt.stage2 import Stage2Page
 from afc_studio.qt.stage3 import Stage3Page
-from afc_studio.qt.worker import ReportWorker, RunController, without_evaluation
+from afc_studio.qt.worker import ReportWorker, RunController
+
+if TYPE_CHECKING:
+    from afc_studio.evaluate.run import EvaluatedRun
 
 AUTOSAVE_FILE = "autosave.json"
 AUTOSAVE_INTERVAL_MS = 60_000
@@ -156,7 +159,7 @@ class MainWindow(QMainWindow):
             return
         self._language_pending = False
         row = self.navigator.currentRow()
-        results = dict(self.stage3.results)
+        runs = dict(self.stage3.runs)
         evaluated = self.stage3.run_choice.currentText()
         last_result = self.stage2.last_result
         scenario, tab = self.stage2.scenarios.current, self.stage2.tabs.currentIndex()
@@ -183,8 +186,8 @@ class MainWindow(QMainWindow):
         self.stage2.last_result = last_result
         if last_result is not None:
             self.stage2.plots.show(last_result)
-        for result in results.values():
-            self.stage3.add_result(result)
+        for run in runs.values():
+            self.stage3.add_result(run)
         self.stage3.run_choice.setCurrentText(evaluated)
         self.stage2.scenarios.list.setCurrentRow(scenario)
         self.stage2.tabs.setCurrentIndex(tab)
@@ -323,11 +326,11 @@ class MainWindow(QMainWindow):
         self.statusBar().showMessage(self.tr("Simulating {scenario}…").format(scenario=scenario))
         self._update_states()
 
-    def _on_run_ended(self, result: SimulationResult | None) -> None:
-        if result is not None and len(result):
-            if result.meta.get("status") == "finished":
+    def _on_run_ended(self, run: EvaluatedRun | None) -> None:
+        if run is not None and len(run.result):
+            if run.result.meta.get("status") == "finished":
                 self._run_basis = _run_basis(self.document.project)
-            self.stage3.add_result(result)
+            self.stage3.add_result(run)
         self.statusBar().showMessage(self.stage2.status.text(), 8000)
         self._update_states()
         if self._language_pending:
@@ -576,7 +579,7 @@ class MainWindow(QMainWindow):
             figures.update(self.stage1.design.key_figures())
         for check in self.stage3.checks:
             key = check.name.lower().replace(" ", "_")
-            unit = {"m/s": "m_s", "t/h": "t_h", "%": "pct", "1": ""}.get(check.unit, check.unit)
+            unit = UNIT_SUFFIX.get(check.unit, check.unit)
             value = float(check.value)
             if value == value and abs(value) != float("inf"):
                 figures[f"run_{key}_{unit}".rstrip("_")] = value
@@ -598,7 +601,7 @@ class MainWindow(QMainWindow):
         if not path:
             return
         try:
-            export_result(without_evaluation(result), path, self.document.project)
+            export_result(result, path, self.document.project)
         except (OSError, ValueError) as exc:
             QMessageBox.critical(self, self.tr("Export failed"), str(exc))
             return

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import math
 from typing import Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, QTimer, Signal
@@ -126,135 +125,6 @@ def specification(record: Any) -> str:
             f"{record.installed_power_kW:g} kW"
         )
     return ""
-
-
-def design_rows(design: Any) -> list[tuple[str, float | str, str, str]]:
-    """(quantity, value, unit, source) rows of the design table, engineering units; the
-    quantities are English, translated where shown (context Stage1Page)."""
-    d = design
-    split = d.split
-    rows: list[tuple[str, float | str, str, str]] = [
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Capacity from the bulk mass, Q = 3.6 m_b V"),
-            d.capacity_t_h,
-            "t/h",
-            "(1)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Capacity from the chute, Q = 3600 A V ρ ψ"),
-            d.capacity_from_geometry_t_h,
-            "t/h",
-            "(1)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Target capacity"),
-            d.target_capacity_t_h,
-            "t/h",
-            QT_TRANSLATE_NOOP("Stage1Page", "input"),
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Bulk mass the target needs"),
-            d.bulk_mass_for_target_kg_m,
-            "kg/m",
-            "(1)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Chute section the target needs"),
-            d.chute_area_for_target_m2,
-            "m²",
-            "(1)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Loaded-run resistance C0"),
-            d.resistance_loaded_N_per_m,
-            "N/m",
-            "(2)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Return-run resistance Cu"),
-            d.resistance_unloaded_N_per_m,
-            "N/m",
-            "(3)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Bend angle per metre α"),
-            d.bend_angle_rad_per_m * 1e3,
-            "mrad/m",
-            "(4)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Total bend angle αL"),
-            math.degrees(d.bend_angle_rad_per_m * d.length_m),
-            "°",
-            "(4)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Critical power ratio C0/Cu"),
-            d.critical_power_ratio,
-            "",
-            "(7)–(12)",
-        ),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Slack point (zero tension)"), str(d.slack_point), "", "(7)–(12)"),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Loaded-run resistance with bends F0"),
-            d.F0_N / 1e3,
-            "kN",
-            "(5)–(12)",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Return-run resistance with bends Fu"),
-            d.Fu_N / 1e3,
-            "kN",
-            "(5)–(12)",
-        ),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Tension entering the head"), split.entering_head_N / 1e3, "kN", ""),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Tension leaving the head"), split.leaving_head_N / 1e3, "kN", ""),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Tension entering the tail"), split.entering_tail_N / 1e3, "kN", ""),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Tension leaving the tail"), split.leaving_tail_N / 1e3, "kN", ""),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Total power demand P"), d.power_demand_W / 1e3, "kW", "(13)"),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Head drive share"), d.drive_power_W[0] / 1e3, "kW", "K"),
-        (QT_TRANSLATE_NOOP("Stage1Page", "Tail drive share"), d.drive_power_W[1] / 1e3, "kW", "K"),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Maximum static tension (with pretension)"),
-            d.max_static_tension_N / 1e3,
-            "kN",
-            "",
-        ),
-        (
-            QT_TRANSLATE_NOOP("Stage1Page", "Chain safety factor (project's chain)"),
-            d.chain_safety_factor,
-            "",
-            f"≥ {d.required_chain_safety_factor:g}",
-        ),
-    ]
-    return rows
-
-
-def _fits(part: str, record: Any, design: Any, chosen: dict[str, Any]) -> bool:
-    """Whether ``record`` can serve as ``part`` for the design (the filter of the pickers)."""
-    kind = record.KIND
-    drive = part.split(".")[0]
-    if kind == "motors":
-        demand = design.drive_power_W[0 if drive == "head" else 1] / 1e3
-        return (
-            record.rated_power_kW >= design.power_margin * demand
-            and record.frequency_Hz == design.supply_frequency_Hz
-        )
-    if kind == "chains":
-        return (
-            record.breaking_force_kN * 1e3
-            >= design.required_chain_safety_factor * design.max_static_tension_N
-        )
-    if kind == "couplers":
-        motor = chosen.get(f"{drive}.motor")
-        if motor is None:
-            return True
-        low, high = record.power_range_kW(motor.rated_speed_rpm)
-        return low <= motor.rated_power_kW <= high
-    if kind == "sprockets":
-        chain = chosen.get("chain")
-        return chain is None or record.fits(chain)
-    return True
 
 
 class ReferenceDialog(QDialog):
@@ -444,6 +314,7 @@ class Stage1Page(QWidget):
     # -- design --------------------------------------------------------------------------
     def recompute(self) -> None:
         """Redo the preliminary design for the current project and refresh the table."""
+        from afc_studio.design.figures import design_figures
         from afc_studio.design.physics import DesignError
         from afc_studio.design.preliminary import preliminary_design
 
@@ -456,11 +327,12 @@ class Stage1Page(QWidget):
             self.table.setRowCount(0)
             return
         self.message.hide()
-        rows = design_rows(self.design)
+        rows = design_figures(self.design)
         self.table.setRowCount(len(rows))
-        for row, (label, value, unit, source) in enumerate(rows):
-            text = f"{value:.4g}" if isinstance(value, float) else self.tr(value)
-            for col, cell in enumerate((self.tr(label), text, unit, self.tr(source))):
+        for row, figure in enumerate(rows):
+            # The labels, sources and slack points are English from afc_studio.design.figures.
+            cells = (self.tr(figure.label), self.tr(figure.text()), figure.unit, self.tr(figure.source))
+            for col, cell in enumerate(cells):
                 item = QTableWidgetItem(cell)
                 if col == 1:
                     item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
@@ -527,6 +399,8 @@ class Stage1Page(QWidget):
         self._schedule_selection()
 
     def _fill_pickers(self) -> None:
+        from afc_studio.design.selection import fits
+
         if self.selection is None or self.design is None:
             return
         chosen = self.picked()
@@ -553,7 +427,7 @@ class Stage1Page(QWidget):
                 if (
                     not keep
                     and self.fitting_only.isChecked()
-                    and not _fits(part, record, self.design, chosen)
+                    and not fits(part, record, self.design, chosen)
                 ):
                     continue
                 combo.addItem(f"{record.name} — {specification(record)}", record.name)

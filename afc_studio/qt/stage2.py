@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
@@ -31,6 +32,9 @@ from afc_studio.qt.dq_panel import DqCircuitPanel
 from afc_studio.qt.forms import INVALID_STYLE, ModelForm
 from afc_studio.qt.plots import RunPlots, typical_volumes
 from afc_studio.qt.worker import DEFAULT_PLAYBACK_S, RunController
+
+if TYPE_CHECKING:
+    from afc_studio.evaluate.run import EvaluatedRun
 
 SCENARIO_LABELS = {
     "description": QT_TRANSLATE_NOOP("fields", "Description"),
@@ -224,7 +228,7 @@ class Stage2Page(QWidget):
     """Parameters on the left, the run bar and live plots on the right."""
 
     run_started = Signal(str)
-    run_ended = Signal(object)  # SimulationResult | None, when a run finishes, fails or is cancelled
+    run_ended = Signal(object)  # EvaluatedRun | None, when a run finishes, fails or is cancelled
 
     def __init__(
         self, document: ProjectDocument, controller: RunController, parent: QWidget | None = None
@@ -439,9 +443,10 @@ class Stage2Page(QWidget):
             + left
         )
 
-    def _on_finished(self, result: SimulationResult) -> None:
+    def _on_finished(self, run: EvaluatedRun) -> None:
+        result = run.result
         self._end(
-            result,
+            run,
             self.tr(
                 "Finished {name}: {simulated} s simulated ({wall} s of computing). "
                 "See stage 3 for the evaluation."
@@ -453,37 +458,37 @@ class Stage2Page(QWidget):
             error=False,
         )
 
-    def _on_failed(self, message: str, result: SimulationResult | None) -> None:
+    def _on_failed(self, message: str, run: EvaluatedRun | None) -> None:
         kept = (
-            self.tr(" The {count} samples computed before are kept.").format(count=len(result))
-            if result is not None
+            self.tr(" The {count} samples computed before are kept.").format(count=len(run.result))
+            if run is not None
             else ""
         )
-        self._end(result, self.tr("Run failed: {message}.").format(message=message) + kept, error=True)
+        self._end(run, self.tr("Run failed: {message}.").format(message=message) + kept, error=True)
 
-    def _on_cancelled(self, result: SimulationResult | None) -> None:
-        if result is None:
+    def _on_cancelled(self, run: EvaluatedRun | None) -> None:
+        if run is None:
             self._end(None, self.tr("Cancelled before any samples were computed."), error=False)
         else:
             self._end(
-                result,
+                run,
                 self.tr(
                     "{message}; the {count} samples computed are kept (stage 3 can evaluate them)."
-                ).format(message=result.meta["message"].capitalize(), count=len(result)),
+                ).format(message=run.result.meta["message"].capitalize(), count=len(run.result)),
                 error=False,
             )
 
-    def _end(self, result: SimulationResult | None, text: str, error: bool) -> None:
+    def _end(self, run: EvaluatedRun | None, text: str, error: bool) -> None:
         self.cancel_button.setEnabled(self.controller.running)
         self.status.setText(text)
         self.status.setStyleSheet("color: #c62828;" if error else "")
-        if result is not None:
-            self.last_result = result
-            self.plots.show(result)
-        self.progress.setFormat("%p %" if result is not None else "")
+        if run is not None:
+            self.last_result = run.result
+            self.plots.show(run.result)
+        self.progress.setFormat("%p %" if run is not None else "")
         self._scenario_running = None
         self._update_run_button()
-        self.run_ended.emit(result)
+        self.run_ended.emit(run)
 
     # -- helpers -------------------------------------------------------------------------
     def _volumes(self) -> list[int] | None:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pyqtgraph as pg
@@ -32,7 +32,10 @@ from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.plots import add_curve, make_plot
 from afc_studio.qt.stage2 import column, scroll
-from afc_studio.qt.worker import evaluation_basis
+
+if TYPE_CHECKING:
+    from afc_studio.evaluate.run import EvaluatedRun
+    from afc_studio.evaluate.summary import RunSummary
 
 PASS_COLOUR, FAIL_COLOUR = QColor("#d7f0dd"), QColor("#f9d6d5")
 CHECK_COLUMNS = (
@@ -71,36 +74,36 @@ OVERLAYS = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension F(n/2+1) (entering the tail)"), "tension:half+1", "kN"),
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension Fn (leaving the head)"), "tension:n", "kN"),
 )
-# Rows of the comparison table: (label, unit, how to read it from a summary).
+# Rows of the comparison table: (label, unit, how to read it from a RunSummary).
 COMPARED_FIGURES: tuple[tuple[str, str, Any], ...] = (
-    (QT_TRANSLATE_NOOP("Stage3Page", "Status"), "", lambda s: s["status"]),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Simulated time"), "s", lambda s: s["simulated_time_s"]),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Steady chain speed"), "m/s", lambda s: s["steady"]["chain_speed_m_s"]),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Steady capacity"), "t/h", lambda s: s["steady"]["capacity_t_h"]),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Status"), "", lambda s: s.status),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Simulated time"), "s", lambda s: s.simulated_time_s),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Steady chain speed"), "m/s", lambda s: s.steady.chain_speed_m_s),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Steady capacity"), "t/h", lambda s: s.steady.capacity_t_h),
     (
         QT_TRANSLATE_NOOP("Stage3Page", "Head motor, % of rated"),
         "%",
-        lambda s: s["steady"]["motor_power_pct_rated"][0],
+        lambda s: s.steady.motor_power_pct_rated[0],
     ),
     (
         QT_TRANSLATE_NOOP("Stage3Page", "Tail motor, % of rated"),
         "%",
-        lambda s: s["steady"]["motor_power_pct_rated"][1],
+        lambda s: s.steady.motor_power_pct_rated[1],
     ),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Head load share"), "%", lambda s: s["steady"]["head_load_share_pct"]),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Maximum tension"), "kN", lambda s: s["extremes"]["max_tension_kN"]),
-    (QT_TRANSLATE_NOOP("Stage3Page", "  at element"), "", lambda s: s["extremes"]["max_tension_element"]),
-    (QT_TRANSLATE_NOOP("Stage3Page", "  at time"), "s", lambda s: s["extremes"]["max_tension_time_s"]),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Minimum tension"), "kN", lambda s: s["extremes"]["min_tension_kN"]),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Head load share"), "%", lambda s: s.steady.head_load_share_pct),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Maximum tension"), "kN", lambda s: s.extremes.max_tension_kN),
+    (QT_TRANSLATE_NOOP("Stage3Page", "  at element"), "", lambda s: s.extremes.max_tension_element),
+    (QT_TRANSLATE_NOOP("Stage3Page", "  at time"), "s", lambda s: s.extremes.max_tension_time_s),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Minimum tension"), "kN", lambda s: s.extremes.min_tension_kN),
     (
         QT_TRANSLATE_NOOP("Stage3Page", "Lowest motor speed after run-up, head"),
         "r/min",
-        lambda s: s["extremes"]["motor_min_speed_rpm"][0],
+        lambda s: s.extremes.motor_min_speed_rpm[0],
     ),
     (
         QT_TRANSLATE_NOOP("Stage3Page", "Lowest motor speed after run-up, tail"),
         "r/min",
-        lambda s: s["extremes"]["motor_min_speed_rpm"][1],
+        lambda s: s.extremes.motor_min_speed_rpm[1],
     ),
 )
 
@@ -138,9 +141,9 @@ class Stage3Page(QWidget):
     def __init__(self, document: ProjectDocument, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.document = document
-        self.results: dict[str, SimulationResult] = {}
+        self.runs: dict[str, EvaluatedRun] = {}
         self.checks: list[Any] = []
-        self._summaries: dict[str, dict[str, Any]] = {}
+        self._summaries: dict[str, RunSummary] = {}
 
         self.run_choice = QComboBox()
         self.run_choice.setObjectName("evaluatedRun")
@@ -264,34 +267,43 @@ class Stage3Page(QWidget):
         self.refresh_runs()
 
     # -- runs ----------------------------------------------------------------------------
-    def add_result(self, result: SimulationResult) -> None:
-        """A run ended (finished, cancelled or failed with samples): evaluate it."""
-        name = result.meta["scenario"]
-        self.results[name] = result
-        self.refresh_runs(select=name)
+    def add_result(self, run: EvaluatedRun) -> None:
+        """A run ended (finished, cancelled or failed with samples): show its evaluation."""
+        self.runs[run.scenario] = run
+        self.refresh_runs(select=run.scenario)
 
     def clear_results(self) -> None:
-        self.results.clear()
+        self.runs.clear()
         self.refresh_runs()
 
     @property
+    def results(self) -> dict[str, SimulationResult]:
+        """This session's runs by scenario name."""
+        return {name: run.result for name, run in self.runs.items()}
+
+    @property
+    def current_run(self) -> EvaluatedRun | None:
+        return self.runs.get(self.run_choice.currentText())
+
+    @property
     def current_result(self) -> SimulationResult | None:
-        return self.results.get(self.run_choice.currentText())
+        run = self.current_run
+        return None if run is None else run.result
 
     def refresh_runs(self, select: str | None = None) -> None:
         current = select or self.run_choice.currentText()
         self.run_choice.blockSignals(True)
         self.run_choice.clear()
-        self.run_choice.addItems(list(self.results))
-        if current in self.results:
+        self.run_choice.addItems(list(self.runs))
+        if current in self.runs:
             self.run_choice.setCurrentText(current)
         self.run_choice.blockSignals(False)
         ticked = self._ticked() | ({select} if select else set())
         self.compare_list.blockSignals(True)
         self.compare_list.clear()
-        names = list(dict.fromkeys([*self.results, *self.document.project.compared_runs]))
+        names = list(dict.fromkeys([*self.runs, *self.document.project.compared_runs]))
         for name in names:
-            where = self.tr("this session") if name in self.results else self.tr("kept in the project")
+            where = self.tr("this session") if name in self.runs else self.tr("kept in the project")
             item = QListWidgetItem(f"{name}  ({where})")
             item.setData(Qt.ItemDataRole.UserRole, name)
             item.setFlags(item.flags() | Qt.ItemFlag.ItemIsUserCheckable)
@@ -312,34 +324,30 @@ class Stage3Page(QWidget):
     # -- evaluation ----------------------------------------------------------------------
     def evaluate(self) -> None:
         """Checks of the chosen run against the project's current objectives."""
-        from afc_studio.evaluate.objectives import evaluate, tension_envelope
+        from afc_studio.evaluate.objectives import tension_envelope
 
-        result = self.current_result
+        run = self.current_run
         self.table.setRowCount(0)
         self.checks = []
-        if result is None or len(result) == 0:
+        if run is None or len(run.result) == 0:
             self.headline.setText(
                 self.tr("No run yet: run a scenario in stage 2.")
-                if not self.results
+                if not self.runs
                 else self.tr("Choose a run.")
             )
             self.env_max.setData([], [])
             self.env_min.setData([], [])
             self.fatigue.show_result(None, self.document.project.objectives.min_fatigue_life_h)
             return
-        if result.meta.get("checks_for") == evaluation_basis(self.document.project):
-            self.checks = result.meta["checks"]  # computed by the worker, off this thread
-        else:
-            try:
-                # The worker's summary holds the fatigue count: new objectives need no recount.
-                self.checks = evaluate(result, self.document.project, result.meta.get("summary"))
-            except (ValueError, KeyError, IndexError, ZeroDivisionError) as exc:
-                self.headline.setText(self.tr("This run cannot be evaluated: {error}").format(error=exc))
-                self.headline.setStyleSheet("color: #c62828;")
-                self.fatigue.show_result(result, self.document.project.objectives.min_fatigue_life_h)
-                return
-            result.meta["checks"] = self.checks
-            result.meta["checks_for"] = evaluation_basis(self.document.project)
+        # The worker checked the run off this thread; changed objectives reuse its fatigue count.
+        run = self.runs[run.scenario] = run.reevaluated(self.document.project)
+        result = run.result
+        if run.error is not None:
+            self.headline.setText(self.tr("This run cannot be evaluated: {error}").format(error=run.error))
+            self.headline.setStyleSheet("color: #c62828;")
+            self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
+            return
+        self.checks = run.checks
         failed = [self.tr(c.name) for c in self.checks if not c.passed]
         status = result.meta.get("status", "")
         partial = (
@@ -380,7 +388,7 @@ class Stage3Page(QWidget):
                     item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
                 self.table.setItem(row, col, item)
         self.table.resizeRowsToContents()
-        self.fatigue.show_result(result, self.document.project.objectives.min_fatigue_life_h)
+        self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
         top, bottom = tension_envelope(result)
         volumes = np.arange(1, top.shape[0] + 1)
         self.env_max.setData(volumes, top)
@@ -393,7 +401,7 @@ class Stage3Page(QWidget):
 
     # -- comparison ----------------------------------------------------------------------
     def refresh_comparison(self) -> None:
-        from afc_studio.evaluate.summary import summarize
+        from afc_studio.evaluate.summary import RunSummary
 
         names = [
             n
@@ -411,23 +419,22 @@ class Stage3Page(QWidget):
         for curve in self._overlay_curves:
             item.removeItem(curve)
         self._overlay_curves = []
-        summaries: dict[str, dict[str, Any]] = {}
+        summaries: dict[str, RunSummary] = {}
         for index, name in enumerate(names):
-            result = self.results.get(name)
-            if result is not None and len(result):
-                data = _series(result, key)
+            run = self.runs.get(name)
+            if run is not None and len(run.result):
+                data = _series(run.result, key)
                 if data is not None:
                     curve = add_curve(self.overlay, name, index)
-                    curve.setData(result.time, data)
+                    curve.setData(run.result.time, data)
                     self._overlay_curves.append(curve)
-                if "summary" not in result.meta:
-                    try:
-                        result.meta["summary"] = summarize(result)
-                    except ValueError:
-                        continue
-                summaries[name] = result.meta["summary"]
+                if run.summary is not None:
+                    summaries[name] = run.summary
             elif name in self.document.project.compared_runs:
-                summaries[name] = self.document.project.compared_runs[name]
+                try:
+                    summaries[name] = RunSummary.from_json(self.document.project.compared_runs[name])
+                except (KeyError, TypeError, ValueError):
+                    continue  # kept by an older version without some figure
         self.compare_table.setColumnCount(1 + len(summaries))
         self.compare_table.setHorizontalHeaderLabels([self.tr("Figure"), *summaries])
         header = self.compare_table.horizontalHeader()
@@ -447,7 +454,9 @@ class Stage3Page(QWidget):
     def keep_comparison(self) -> None:
         """Store the ticked runs' summaries in the project (one undo step)."""
         self.refresh_comparison()
-        kept = {name: _json_safe(summary) for name, summary in self._summaries.items()}
+        from afc_studio.evaluate.summary import finite_or_none
+
+        kept = {name: finite_or_none(summary.to_json()) for name, summary in self._summaries.items()}
         if kept == self.document.project.compared_runs:
             return
         project = self.document.project.model_copy(update={"compared_runs": kept})
@@ -460,16 +469,3 @@ class Stage3Page(QWidget):
             self.refresh_runs()
         elif path[:1] in (("objectives",), ("chain",)) or path == ("design", "power_ratio_K"):
             self.evaluate()
-
-
-def _json_safe(value: Any) -> Any:
-    """Summaries hold NumPy scalars and NaN; the project file wants plain JSON numbers or null."""
-    if isinstance(value, dict):
-        return {k: _json_safe(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_json_safe(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value

@@ -9,8 +9,9 @@ fast as it is computed. Either way the user sees progress, live curves and can c
 Signals (all queued to the GUI thread):
 ``chunk(SimulationResult)`` the next released samples; ``progress(float, float, float)``
 fraction 0…1, simulated time s, estimated wall time left s (NaN while unknown);
-``finished(SimulationResult)``; ``failed(str, SimulationResult | None)``;
-``cancelled(SimulationResult | None)``. The results hold the samples released so far.
+``finished(EvaluatedRun)``; ``failed(str, EvaluatedRun | None)``;
+``cancelled(EvaluatedRun | None)``. The runs hold the samples released so far, evaluated
+against the project the run was started with.
 """
 
 from __future__ import annotations
@@ -29,39 +30,10 @@ from afc_studio.project.model import Project
 
 if TYPE_CHECKING:
     from afc_studio.engine.simulation import Simulation
-    from afc_studio.evaluate.fatigue import LoadSpectrum
+    from afc_studio.evaluate.run import EvaluatedRun
 
 EMIT_INTERVAL_S = 0.1  # 10 updates a second: smooth enough, and leaves the GUI thread idle
 DEFAULT_PLAYBACK_S = 3.0
-
-
-# Keys of a result's meta that the worker adds for stage 3 (Python objects, not run data).
-FATIGUE_SPECTRUM = "fatigue_spectrum"
-EVALUATION_KEYS = ("summary", "checks", "checks_for", FATIGUE_SPECTRUM, "evaluation_error")
-
-
-def without_evaluation(result: SimulationResult) -> SimulationResult:
-    """The run as the engine made it: exporters write every meta entry, and the checks and
-    spectra attached for stage 3 have no MATLAB or JSON form."""
-    meta = {k: v for k, v in result.meta.items() if k not in EVALUATION_KEYS}
-    return SimulationResult(result.time, result.signals, result.units, result.descriptions, meta)
-
-
-def critical_spectrum(result: SimulationResult) -> LoadSpectrum:
-    """Rainflow range/mean histogram (kN) of the volume the summary found most damaged."""
-    from afc_studio.evaluate.fatigue import spectrum
-
-    element = result.meta["summary"]["fatigue"]["life_critical_element"]
-    return spectrum(result.element("tension", element))
-
-
-def evaluation_basis(project: Project) -> dict[str, Any]:
-    """What stage 3's checks depend on besides the run: objectives, chain and power ratio."""
-    return {
-        "objectives": project.objectives.model_dump(),
-        "chain": project.chain.model_dump(),
-        "power_ratio_K": project.design.power_ratio_K,
-    }
 
 
 class ResultBuffer:
@@ -262,20 +234,12 @@ class SimulationWorker(QObject):
                     self.finished.emit(self.run_id, self._evaluated(buffer.result(**final)))
                 return
 
-    def _evaluated(self, result: SimulationResult) -> SimulationResult:
-        """Attach the run's summary and stage-3 checks, computed here and not on the GUI thread
-        (a 2000-volume run takes a second or two: the fatigue count covers every volume)."""
-        from afc_studio.evaluate.objectives import evaluate
-        from afc_studio.evaluate.summary import summarize
+    def _evaluated(self, result: SimulationResult) -> EvaluatedRun:
+        """The run's summary, stage-3 checks and load spectrum, computed here and not on the GUI
+        thread (a 2000-volume run takes a second or two: the fatigue count covers every volume)."""
+        from afc_studio.evaluate.run import evaluate_run
 
-        try:
-            result.meta["summary"] = summarize(result)
-            result.meta["checks"] = evaluate(result, self._project, result.meta["summary"])
-            result.meta["checks_for"] = evaluation_basis(self._project)
-            result.meta[FATIGUE_SPECTRUM] = critical_spectrum(result)
-        except (ValueError, KeyError, IndexError, ZeroDivisionError) as exc:
-            result.meta["evaluation_error"] = str(exc)
-        return result
+        return evaluate_run(result, self._project)
 
     def _report(self, buffer: ResultBuffer, elapsed_s: float) -> None:
         fraction = min(1.0, buffer.end_time / self.duration_s) if self.duration_s else 1.0
@@ -380,19 +344,19 @@ class RunController(QObject):
             self.progress.emit(fraction, simulated_s, left_s)
 
     @Slot(int, object)
-    def _on_finished(self, run_id: int, result: SimulationResult) -> None:
+    def _on_finished(self, run_id: int, run: EvaluatedRun) -> None:
         if self._end(run_id):
-            self.finished.emit(result)
+            self.finished.emit(run)
 
     @Slot(int, str, object)
-    def _on_failed(self, run_id: int, message: str, result: SimulationResult | None) -> None:
+    def _on_failed(self, run_id: int, message: str, run: EvaluatedRun | None) -> None:
         if self._end(run_id):
-            self.failed.emit(message, result)
+            self.failed.emit(message, run)
 
     @Slot(int, object)
-    def _on_cancelled(self, run_id: int, result: SimulationResult | None) -> None:
+    def _on_cancelled(self, run_id: int, run: EvaluatedRun | None) -> None:
         if self._end(run_id):
-            self.cancelled.emit(result)
+            self.cancelled.emit(run)
 
     def _end(self, run_id: int) -> bool:
         """Retire the run's thread; whether it was the current run (whose end is news)."""

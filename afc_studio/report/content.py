@@ -18,9 +18,10 @@ from matplotlib.figure import Figure
 from pydantic import BaseModel
 
 from afc_studio import __version__
+from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm, synchronous_speed_rpm
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import Check, evaluate, time_to_steady
-from afc_studio.evaluate.summary import summarize
+from afc_studio.evaluate.summary import RunSummary, summarize
 from afc_studio.project.model import Project, Scenario
 from afc_studio.report import figures
 
@@ -189,44 +190,22 @@ def _inputs_section(project: Project, number: str) -> Section:
     return section
 
 
-def _design_rows(project: Project) -> tuple[list[list[str]], dict[str, Any]] | str:
-    """The preliminary design's table rows and figures, or the reason it cannot be computed."""
+def _design_rows(project: Project) -> tuple[list[list[str]], list[float]] | str:
+    """The preliminary design's table rows and the demand per drive (kW), or the reason it
+    cannot be computed."""
+    from afc_studio.design.figures import design_figures
     from afc_studio.design.physics import DesignError
     from afc_studio.design.preliminary import preliminary_design
 
     try:
-        f = preliminary_design(project).to_json()
+        design = preliminary_design(project)
     except DesignError as exc:
         return str(exc)
-    tensions = f["tensions_kN"]
-    return [
-        ["Bulk mass on the loaded run m_b (from the " + f["bulk_mass_from"] + ")",
-         fmt(f["bulk_mass_per_m_kg"], 1), "kg/m"],
-        ["Capacity at the target speed (1): 3.6·m_b·V / from the chute, 3600·A·V·ρ·ψ",
-         f"{fmt(f['capacity_t_h'], 0)} / {fmt(f['capacity_from_geometry_t_h'], 0)}", "t/h"],
-        [f"Bulk mass needed for {f['target_capacity_t_h']:g} t/h", fmt(f["bulk_mass_for_target_kg_per_m"], 1),
-         "kg/m"],
-        ["Run resistance per metre, loaded C0 (2) / return Cu (3)",
-         f"{fmt(f['resistance_loaded_N_per_m'], 1)} / {fmt(f['resistance_unloaded_N_per_m'], 1)}", "N/m"],
-        ["Bend angle α (4) / total bend angle αL",
-         f"{f['bend_angle_rad_per_m']:.3e} / {f['total_bend_angle_rad']:.3f}", "rad/m / rad"],
-        ["Power ratio K / critical ratio C0/Cu",
-         f"{_plain(f['power_ratio_K']) if f['power_ratio_K'] is not None else '—'} / "
-         f"{f['critical_power_ratio']:.2f}", "–"],
-        ["Slack point (zero tension leaving the sprocket)", str(f["slack_point"]), ""],
-        ["Run resistance with bend friction, loaded F0 / return Fu",
-         f"{fmt(f['F0_kN'], 1)} / {fmt(f['Fu_kN'], 1)}", "kN"],
-        ["Static tension entering / leaving the head sprocket",
-         f"{fmt(tensions['entering_head'], 1)} / {fmt(tensions['leaving_head'], 1)}", "kN"],
-        ["Static tension entering / leaving the tail sprocket",
-         f"{fmt(tensions['entering_tail'], 1)} / {fmt(tensions['leaving_tail'], 1)}", "kN"],
-        ["Power demand P = (F0 + Fu)·V/η (13)", fmt(f["power_demand_kW"], 0), "kW"],
-        ["Demand per drive, head / tail", " / ".join(fmt(p, 0) for p in f["drive_power_kW"]), "kW"],
-        [f"Maximum static tension (pretension {f['pretension_kN']:g} kN)",
-         fmt(f["max_static_tension_kN"], 1), "kN"],
-        [f"Chain safety factor, static (required {f['required_chain_safety_factor']:g})",
-         fmt(f["chain_safety_factor"], 2), "–"],
-    ], f
+    rows = []
+    for f in design_figures(design):
+        where = f.source if f.source.startswith("(") else f"({f.source})" if f.source else ""
+        rows.append([f"{f.label} {where}".strip(), f.text(), _unit(f.unit or "1")])
+    return rows, [p / 1e3 for p in design.drive_power_W]
 
 
 def _components_table(project: Project, number: str, demand_kW: list[float] | None) -> Table:
@@ -253,7 +232,8 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
                      *(fmt(d.motor.rated_power_kW / p, 2) if p > 0 else "—"
                        for d, p in zip((head, tail), demand_kW, strict=True)), "–"])
     row("Rated speed / synchronous speed", "r/min",
-        lambda d: f"{d.motor.rated_speed_rpm:g} / {60 * d.motor.frequency_Hz / d.motor.pole_pairs:g}")
+        lambda d: f"{d.motor.rated_speed_rpm:g} / "
+        f"{synchronous_speed_rpm(d.motor.frequency_Hz, d.motor.pole_pairs):g}")
     row("Rated torque", "N·m", lambda d: d.motor.rated_torque_Nm)
     row("Breakdown / starting torque ratio λm / λst", "–",
         lambda d: f"{d.motor.breakdown_torque_ratio:g} / {d.motor.starting_torque_ratio:g}")
@@ -264,7 +244,8 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
     row("Active diameter D", "m", lambda d: d.coupler.diameter_m)
     row("Impeller / turbine inertia", "kg·m²",
         lambda d: f"{d.coupler.impeller_inertia_kgm2:g} / {d.coupler.turbine_inertia_kgm2:g}")
-    row("Stall torque at full fill, λ(0)·ρ·D⁵·ω_N²", "N·m", lambda d: fmt(_stall_torque_Nm(d), 0))
+    row("Stall torque at full fill, λ(0)·ρ·D⁵·ω_N²", "N·m",
+        lambda d: fmt(stall_torque_Nm(d.coupler, d.motor.rated_speed_rpm), 0))
     group("Gearbox")
     row("Designation", "", lambda d: d.gearbox.name)
     row("Stage ratios", "–", lambda d: " × ".join(f"{r:g}" for r in d.gearbox.stage_ratios))
@@ -273,7 +254,8 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
     group("Sprocket")
     row("Designation", "", lambda d: d.sprocket.name or "—")
     row("Teeth / pitch radius", "– / m", lambda d: f"{d.sprocket.teeth} / {d.sprocket.pitch_radius_m:g}")
-    row("Chain speed at rated motor speed (no coupler slip)", "m/s", lambda d: fmt(_rated_chain_speed(d), 3))
+    row("Chain speed at rated motor speed (no coupler slip)", "m/s", lambda d: fmt(rated_chain_speed_m_s(
+        d.motor.rated_speed_rpm, d.gearbox.total_ratio, d.sprocket.pitch_radius_m), 3))
     group("Chain (whole loop)")
     chain = project.chain
     for label, value, unit in (
@@ -291,19 +273,6 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
                  group_rows=frozenset(groups), merged_rows=frozenset(merged))
 
 
-def _stall_torque_Nm(drive: Any) -> float:
-    """λ(0)·ρ·D⁵·ω_N² [N·m]: the torque a full coupler passes with its turbine held."""
-    omega = drive.motor.rated_speed_rpm * math.pi / 30.0
-    c = drive.coupler
-    return c.torque_coefficient[0] * c.fluid_density_kg_m3 * c.diameter_m**5 * omega**2
-
-
-def _rated_chain_speed(drive: Any) -> float:
-    """V = ω_N·r/N_eq [m/s]: what the selection aims at the target chain speed."""
-    omega = drive.motor.rated_speed_rpm * math.pi / 30.0
-    return omega / drive.gearbox.total_ratio * drive.sprocket.pitch_radius_m
-
-
 def _design_section(project: Project, number: str) -> Section:
     section = Section(number, "Preliminary design and selected components", "design", 1)
     design = _design_rows(project)
@@ -311,8 +280,7 @@ def _design_section(project: Project, number: str) -> Section:
     if isinstance(design, str):
         section.blocks.append(Paragraph(f"The preliminary design cannot be computed: {design}", "warning"))
     else:
-        rows, figures_json = design
-        demand = figures_json["drive_power_kW"]
+        rows, demand = design
         section.blocks.append(Paragraph(
             "Steady-state design by the closed forms (1)–(13) of the method, at the target chain "
             f"speed {project.design.target_chain_speed_m_s:g} m/s; equation numbers refer to "
@@ -374,31 +342,31 @@ def _status_text(result: SimulationResult, scenario: Scenario) -> str | None:
             "run the scenario to its end for a report of it.")
 
 
-def _key_figures_table(summary: dict[str, Any], settle: float | None, elements: int, caption: str) -> Table:
-    steady, ext = summary["steady"], summary["extremes"]
-    window = "mean over {:.0f}–{:.0f} s".format(*steady["window_s"])
+def _key_figures_table(summary: RunSummary, settle: float | None, elements: int, caption: str) -> Table:
+    steady, ext = summary.steady, summary.extremes
+    window = "mean over {:.0f}–{:.0f} s".format(*steady.window_s)
     rows = [
-        ["Steady chain speed", fmt(steady["chain_speed_m_s"], 3), "m/s", window],
-        ["Steady capacity at the head", fmt(steady["capacity_t_h"], 0), "t/h", window],
+        ["Steady chain speed", fmt(steady.chain_speed_m_s, 3), "m/s", window],
+        ["Steady capacity at the head", fmt(steady.capacity_t_h, 0), "t/h", window],
     ]
     for k, drive in enumerate(("Head", "Tail")):
-        rows.append([f"{drive} motor steady power", fmt(steady["motor_power_kW"][k], 0), "kW",
-                     f"{fmt(steady['motor_power_pct_rated'][k], 1)} % of rated"])
-    rows.append(["Head load share", fmt(steady["head_load_share_pct"], 1), "%", "head / (head + tail)"])
+        rows.append([f"{drive} motor steady power", fmt(steady.motor_power_kW[k], 0), "kW",
+                     f"{fmt(steady.motor_power_pct_rated[k], 1)} % of rated"])
+    rows.append(["Head load share", fmt(steady.head_load_share_pct, 1), "%", "head / (head + tail)"])
     for j, where in figures.typical_volumes(elements):
-        rows.append([f"Steady tension F{j} ({where})", fmt(steady["tension_kN"][j - 1], 1), "kN", window])
+        rows.append([f"Steady tension F{j} ({where})", fmt(steady.tension_kN[j - 1], 1), "kN", window])
     rows += [
-        ["Maximum tension", fmt(ext["max_tension_kN"], 1), "kN",
-         f"F{ext['max_tension_element']} at t = {ext['max_tension_time_s']:.2f} s"],
-        ["Minimum tension", fmt(ext["min_tension_kN"], 1), "kN",
-         f"F{ext['min_tension_element']} at t = {ext['min_tension_time_s']:.2f} s"],
+        ["Maximum tension", fmt(ext.max_tension_kN, 1), "kN",
+         f"F{ext.max_tension_element} at t = {ext.max_tension_time_s:.2f} s"],
+        ["Minimum tension", fmt(ext.min_tension_kN, 1), "kN",
+         f"F{ext.min_tension_element} at t = {ext.min_tension_time_s:.2f} s"],
         ["Time to steady state", fmt(settle, 1), "s", "chain speed within ±2 % of steady"],
     ]
     rows += [
         ["Lowest motor speed after run-up, head / tail",
-         " / ".join(fmt(v, 0) for v in ext["motor_min_speed_rpm"]), "r/min",
+         " / ".join(fmt(v, 0) for v in ext.motor_min_speed_rpm), "r/min",
          "after first reaching 95 % of synchronous"],
-        ["Peak motor torque, head / tail", " / ".join(fmt(v, 0) for v in ext["motor_max_torque_Nm"]), "N·m",
+        ["Peak motor torque, head / tail", " / ".join(fmt(v, 0) for v in ext.motor_max_torque_Nm), "N·m",
          "whole run"],
     ]
     return Table(["Figure", "Value", "Unit", "Where / how"], rows, "lrll", [4.3, 1.6, 1.3, 3.2], caption)
@@ -463,9 +431,9 @@ def _overview_section(runs: list[tuple[Scenario, SimulationResult, list[Check] |
             continue
         s = summarize(result)
         failed = [c.name.lower() for c in checks if not c.passed]
-        rows.append([scenario.name, fmt(s["steady"]["chain_speed_m_s"], 3),
-                     fmt(s["steady"]["capacity_t_h"], 0), fmt(s["extremes"]["max_tension_kN"], 1),
-                     fmt(s["extremes"]["min_tension_kN"], 1),
+        rows.append([scenario.name, fmt(s.steady.chain_speed_m_s, 3),
+                     fmt(s.steady.capacity_t_h, 0), fmt(s.extremes.max_tension_kN, 1),
+                     fmt(s.extremes.min_tension_kN, 1),
                      f"{len(checks) - len(failed)} of {len(checks)} pass"
                      + (f"; fails: {', '.join(failed)}" if failed else "")])
         verdicts.append(not failed)
@@ -480,13 +448,13 @@ def _overview_section(runs: list[tuple[Scenario, SimulationResult, list[Check] |
 def _comparison_section(finished: dict[str, SimulationResult], number: str) -> Section:
     section = Section(number, "Comparison of the scenarios", "comparison", 1, new_page=True)
     columns = [
-        ("Chain speed [m/s]", lambda s: s["steady"]["chain_speed_m_s"], 3),
-        ("Capacity [t/h]", lambda s: s["steady"]["capacity_t_h"], 0),
-        ("Head [% rated]", lambda s: s["steady"]["motor_power_pct_rated"][0], 1),
-        ("Tail [% rated]", lambda s: s["steady"]["motor_power_pct_rated"][1], 1),
-        ("Head share [%]", lambda s: s["steady"]["head_load_share_pct"], 1),
-        ("Max tension [kN]", lambda s: s["extremes"]["max_tension_kN"], 1),
-        ("Min tension [kN]", lambda s: s["extremes"]["min_tension_kN"], 1),
+        ("Chain speed [m/s]", lambda s: s.steady.chain_speed_m_s, 3),
+        ("Capacity [t/h]", lambda s: s.steady.capacity_t_h, 0),
+        ("Head [% rated]", lambda s: s.steady.motor_power_pct_rated[0], 1),
+        ("Tail [% rated]", lambda s: s.steady.motor_power_pct_rated[1], 1),
+        ("Head share [%]", lambda s: s.steady.head_load_share_pct, 1),
+        ("Max tension [kN]", lambda s: s.extremes.max_tension_kN, 1),
+        ("Min tension [kN]", lambda s: s.extremes.min_tension_kN, 1),
     ]
     rows = []
     for name, result in finished.items():

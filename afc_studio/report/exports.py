@@ -7,7 +7,6 @@ an interrupted export never leaves half a file under the user's chosen name.
 from __future__ import annotations
 
 import json
-import math
 import os
 import re
 from pathlib import Path
@@ -17,6 +16,7 @@ import numpy as np
 
 from afc_studio.atomic import atomic_output, atomic_write_text
 from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.summary import finite_or_none
 from afc_studio.project.model import Project
 
 DATA_FORMATS = {".csv": "time series, CSV", ".mat": "time series, MATLAB", ".json": "summary, JSON"}
@@ -122,19 +122,6 @@ def write_mat(result: SimulationResult, path: str | os.PathLike[str]) -> None:
         savemat(tmp, variables, oned_as="column", do_compression=True, long_field_names=True)
 
 
-def finite_or_none(value: Any) -> Any:
-    """JSON has no NaN or infinity: they become null (recursively through lists and dicts)."""
-    if isinstance(value, dict):
-        return {k: finite_or_none(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [finite_or_none(v) for v in value]
-    if isinstance(value, np.generic):
-        value = value.item()
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    return value
-
-
 def summary_document(result: SimulationResult, project: Project | None = None) -> dict[str, Any]:
     """The JSON summary: :func:`~afc_studio.evaluate.summary.summarize` of the run, its
     status message and, with a project, the evaluation checks (value, limit, margin, pass)."""
@@ -144,10 +131,11 @@ def summary_document(result: SimulationResult, project: Project | None = None) -
     from afc_studio.evaluate.summary import summarize
 
     _require_samples(result)
-    document = summarize(result)
+    summary = summarize(result)
+    document = summary.to_json()
     document["message"] = result.meta.get("message", "")
     if project is not None:
-        document["evaluation"] = [asdict(check) for check in evaluate(result, project, document)]
+        document["evaluation"] = [asdict(check) for check in evaluate(result, project, summary)]
     return finite_or_none(document)
 
 

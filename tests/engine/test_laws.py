@@ -20,7 +20,7 @@ def _variant(project: Project, **scenario_changes) -> Project:
 
 
 def test_steady_state_reproduces_the_case_study(run, example: Project) -> None:
-    steady = summarize(run("start-pretension-190"))["steady"]
+    steady = summarize(run("start-pretension-190")).to_json()["steady"]
     assert steady["chain_speed_m_s"] == pytest.approx(1.4, rel=0.03)
     assert steady["capacity_t_h"] == pytest.approx(2326, rel=0.03)
     for pct in steady["motor_power_pct_rated"]:
@@ -95,7 +95,7 @@ def test_chain_slides_once_gravity_exceeds_static_friction(example: Project) -> 
 
 @pytest.mark.parametrize("scenario", ["start-pretension-190", "jam-with-couplers"])
 def test_halving_the_step_changes_little(run, scenario: str) -> None:
-    coarse, fine = summarize(run(scenario)), summarize(run(scenario, 0.5))
+    coarse, fine = summarize(run(scenario)).to_json(), summarize(run(scenario, 0.5)).to_json()
     assert fine["steady"]["chain_speed_m_s"] == pytest.approx(coarse["steady"]["chain_speed_m_s"], rel=1e-3)
     assert fine["extremes"]["max_tension_kN"] == pytest.approx(coarse["extremes"]["max_tension_kN"], rel=1e-2)
 
@@ -135,7 +135,7 @@ def test_results_do_not_depend_on_chunking(example: Project, monkeypatch: pytest
 
 
 def test_more_control_volumes_give_the_same_steady_state(example: Project) -> None:
-    base = summarize(simulate(example, "start-pretension-190"))["steady"]
-    fine = summarize(simulate(example, "start-pretension-190", elements=80))["steady"]
+    base = summarize(simulate(example, "start-pretension-190")).to_json()["steady"]
+    fine = summarize(simulate(example, "start-pretension-190", elements=80)).to_json()["steady"]
     assert fine["chain_speed_m_s"] == pytest.approx(base["chain_speed_m_s"], rel=5e-3)
     assert sum(fine["motor_power_kW"]) == pytest.approx(sum(base["motor_power_kW"]), rel=0.03)

@@ -70,8 +70,8 @@ def test_spectrum_counts_every_cycle() -> None:
 
 
 def test_summary_reports_fatigue_and_the_jam_shortens_life(run) -> None:
-    start = summarize(run("start-pretension-190"))["fatigue"]
-    jam = summarize(run("jam-with-couplers"))["fatigue"]
+    start = summarize(run("start-pretension-190")).to_json()["fatigue"]
+    jam = summarize(run("jam-with-couplers")).to_json()["fatigue"]
     for figures in (start, jam):
         assert set(figures) >= {"damage_per_hour_by_element", "life_hours_min", "life_critical_element"}
         assert len(figures["damage_per_hour_by_element"]) == 20
@@ -84,6 +84,6 @@ def test_fatigue_life_is_an_evaluation_check(run, example: Project) -> None:
 
     checks = {c.name: c for c in evaluate(run("jam-with-couplers"), example)}
     life = checks["Chain fatigue life"]
-    assert life.value == pytest.approx(summarize(run("jam-with-couplers"))["fatigue"]["life_hours_min"])
+    assert life.value == pytest.approx(summarize(run("jam-with-couplers")).fatigue.life_hours_min)
     assert life.passed is (life.value >= example.objectives.min_fatigue_life_h)
     assert life.margin == pytest.approx(life.value - example.objectives.min_fatigue_life_h)

@@ -59,7 +59,7 @@ def test_key_figures_at_the_precision_shown(full_pdf: tuple[str, PdfReader],
                                             finished: dict[str, SimulationResult]) -> None:
     text, _ = full_pdf
     for name, result in finished.items():
-        s = summarize(result)
+        s = summarize(result).to_json()
         steady, ext = s["steady"], s["extremes"]
         assert f"Scenario “{name}”" in text
         assert f"Steady chain speed {steady['chain_speed_m_s']:.3f} m/s" in text
@@ -137,7 +137,7 @@ def test_html_is_self_contained(project: Project, finished: dict[str, Simulation
     assert html.count("<svg") == 4 and "<?xml" not in html
     assert not re.search(r"""(src|href)=["'](?!#)""", html), "no external files or links"
     assert "@page" in html and "@media print" in html
-    steady = summarize(finished[STARTUP])["steady"]
+    steady = summarize(finished[STARTUP]).to_json()["steady"]
     assert f"{steady['chain_speed_m_s']:.3f}" in html and project.name in html
     assert "RUN CANCELLED" in html
     assert 'href="#scenario-' in html  # contents link to the scenario sections

@@ -12,13 +12,12 @@ from scipy.io import loadmat
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate
-from afc_studio.evaluate.summary import summarize
+from afc_studio.evaluate.summary import finite_or_none, summarize
 from afc_studio.project import Project
 from afc_studio.report.exports import (
     ExportError,
     atomic_output,
     export_result,
-    finite_or_none,
     matlab_name,
 )
 from afc_studio.report.figures import RESULT_FIGURES, decimate, result_figure, save_figure
@@ -91,7 +90,7 @@ def test_json_summary_is_strict_json_with_the_evaluation(project: Project, cance
     path = tmp_path / "summary.json"
     export_result(result, path, project)
     data = json.loads(path.read_text(encoding="utf-8"), parse_constant=no_nan)
-    assert data["steady"]["capacity_t_h"] == pytest.approx(summarize(result)["steady"]["capacity_t_h"])
+    assert data["steady"]["capacity_t_h"] == pytest.approx(summarize(result).steady.capacity_t_h)
     checks = evaluate(result, project)
     assert [c["name"] for c in data["evaluation"]] == [c.name for c in checks]
     assert [c["passed"] for c in data["evaluation"]] == [c.passed for c in checks]

@@ -1,0 +1,87 @@
+"""The figures of a preliminary design, declared once: what stage 1's table, the report,
+the catalog's design schemes (``key_figures``) and ``design --json`` say about a design.
+
+Values are in the unit given (engineering units); ``key`` is the figure's name in the JSON
+document (units in the names). Labels are English; the GUI translates them (context
+``Stage1Page``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from afc_studio.design.preliminary import DesignResult
+
+# The headline figures a saved design scheme keeps.
+KEY_FIGURES = ("capacity_t_h", "power_demand_kW", "head_drive_power_kW", "tail_drive_power_kW",
+               "F0_kN", "Fu_kN", "max_static_tension_kN", "chain_safety_factor")
+
+
+@dataclass(frozen=True)
+class DesignFigure:
+    """One figure: ``value`` in ``unit`` (a string for the slack point), shown with
+    ``digits`` significant digits; ``source`` is the equation of the method (or "input")."""
+
+    key: str
+    label: str
+    unit: str
+    value: float | str
+    digits: int = 4
+    source: str = ""
+
+    def text(self) -> str:
+        """The value as shown: ``digits`` significant digits, never in exponent notation
+        above 10^digits; a dash for a non-finite number."""
+        value = self.value
+        if isinstance(value, str):
+            return value
+        if value != value or value in (float("inf"), float("-inf")):
+            return "—"
+        if abs(value) >= 10**self.digits:
+            return f"{value:.0f}"
+        return f"{value:.{self.digits}g}"
+
+
+def design_figures(design: DesignResult) -> list[DesignFigure]:
+    """The figures of ``design`` in the order stage 1 and the report list them."""
+    d, split = design, design.split
+    figure = DesignFigure
+    return [
+        figure("bulk_mass_per_m_kg", "Bulk mass on the loaded run m_b", "kg/m", d.bulk_mass_per_m_kg,
+               source=f"from the {d.bulk_mass_from}"),
+        figure("capacity_t_h", "Capacity from the bulk mass, Q = 3.6 m_b V", "t/h", d.capacity_t_h,
+               source="(1)"),
+        figure("capacity_from_geometry_t_h", "Capacity from the chute, Q = 3600 A V ρ ψ", "t/h",
+               d.capacity_from_geometry_t_h, source="(1)"),
+        figure("target_capacity_t_h", "Target capacity", "t/h", d.target_capacity_t_h, source="input"),
+        figure("bulk_mass_for_target_kg_per_m", "Bulk mass the target needs", "kg/m",
+               d.bulk_mass_for_target_kg_m, source="(1)"),
+        figure("chute_area_for_target_m2", "Chute section the target needs", "m²",
+               d.chute_area_for_target_m2, source="(1)"),
+        figure("resistance_loaded_N_per_m", "Loaded-run resistance C0", "N/m",
+               d.resistance_loaded_N_per_m, source="(2)"),
+        figure("resistance_unloaded_N_per_m", "Return-run resistance Cu", "N/m",
+               d.resistance_unloaded_N_per_m, source="(3)"),
+        figure("bend_angle_rad_per_m", "Bend angle per metre α", "rad/m", d.bend_angle_rad_per_m,
+               source="(4)"),
+        figure("total_bend_angle_rad", "Total bend angle αL", "rad", d.bend_angle_rad_per_m * d.length_m,
+               source="(4)"),
+        figure("critical_power_ratio", "Critical power ratio C0/Cu", "", d.critical_power_ratio,
+               source="(7)–(12)"),
+        figure("slack_point", "Slack point (zero tension)", "", str(d.slack_point), source="(7)–(12)"),
+        figure("F0_kN", "Loaded-run resistance with bends F0", "kN", d.F0_N / 1e3, source="(5)–(12)"),
+        figure("Fu_kN", "Return-run resistance with bends Fu", "kN", d.Fu_N / 1e3, source="(5)–(12)"),
+        figure("entering_head_kN", "Tension entering the head", "kN", split.entering_head_N / 1e3),
+        figure("leaving_head_kN", "Tension leaving the head", "kN", split.leaving_head_N / 1e3),
+        figure("entering_tail_kN", "Tension entering the tail", "kN", split.entering_tail_N / 1e3),
+        figure("leaving_tail_kN", "Tension leaving the tail", "kN", split.leaving_tail_N / 1e3),
+        figure("power_demand_kW", "Total power demand P", "kW", d.power_demand_W / 1e3, source="(13)"),
+        figure("head_drive_power_kW", "Head drive share", "kW", d.drive_power_W[0] / 1e3, source="K"),
+        figure("tail_drive_power_kW", "Tail drive share", "kW", d.drive_power_W[1] / 1e3, source="K"),
+        figure("max_static_tension_kN", "Maximum static tension (with pretension)", "kN",
+               d.max_static_tension_N / 1e3),
+        figure("chain_safety_factor", "Chain safety factor (project's chain)", "", d.chain_safety_factor,
+               digits=3, source=f"≥ {d.required_chain_safety_factor:g}"),
+    ]
