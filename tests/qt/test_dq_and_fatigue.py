@@ -9,8 +9,6 @@ import pytest
 from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QComboBox
 
-from afc_studio.qt.worker import FATIGUE_SPECTRUM
-
 
 def choose_dq(qtbot, window, drive: int = 0) -> None:
     """Pick the dq model in the drive's motor form, as a user would."""
@@ -43,7 +41,7 @@ def test_dq_run_feeds_the_stator_current_plot(qtbot, make_window, short_project)
     window.stage2.controller.chunk.connect(
         lambda _c: received.append(len(plots._series.get("head_stator_current")[1]))
     )
-    result = run(qtbot, window, "start-pretension-190")
+    result = run(qtbot, window, "start-pretension-190").result
     assert received and received[0] > 0  # the current plot got samples while running
     x, y = plots._curves["head_stator_current"].getData()
     assert x is not None and len(x) == len(result)
@@ -68,22 +66,23 @@ def test_fatigue_panel_filled_after_a_run(qtbot, make_window, short_project):
     window = make_window(short_project)
     panel = window.stage3.fatigue
     assert "No run" in panel.life_label.text()
-    result = run(qtbot, window, "jam-with-couplers")
-    assert FATIGUE_SPECTRUM in result.meta  # counted on the worker thread
-    fatigue = result.meta["summary"]["fatigue"]
-    critical = fatigue["life_critical_element"]
+    evaluated = run(qtbot, window, "jam-with-couplers")
+    result = evaluated.result
+    assert evaluated.spectrum is not None  # counted on the worker thread
+    fatigue = evaluated.summary.fatigue
+    critical = fatigue.life_critical_element
     assert f"control volume {critical} of {result.elements}" in panel.life_label.text()
     assert " h of this duty" in panel.life_label.text() or "unlimited" in panel.life_label.text()
     x, y = panel.damage_curve.getData()
     assert len(x) == result.elements
-    damage = np.asarray(fatigue["damage_per_hour_by_element"])
+    damage = np.asarray(fatigue.damage_per_hour_by_element)
     assert damage.max() > 0  # a jam loads the chain: some volume is damaged
     assert np.isfinite(y).sum() == (damage > 0).sum()  # undamaged volumes are gaps on the log axis
     assert panel.damage_plot.getPlotItem().ctrl.logYCheck.isChecked()
     assert panel.critical_line.value() == critical
     image = panel.histogram.image
     assert image is not None and image.sum() > 0
-    spectrum = result.meta[FATIGUE_SPECTRUM]
+    spectrum = evaluated.spectrum
     assert image.shape == spectrum.counts.T.shape
     rect = panel.histogram.boundingRect()
     assert rect.width() > 0

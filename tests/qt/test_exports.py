@@ -20,7 +20,7 @@ def finished_run(qtbot, window, scenario: str = "start-pretension-190"):
     stage2.playback.setValue(0.0)
     with qtbot.waitSignal(stage2.run_ended, timeout=90_000) as ended:
         stage2.run()
-    return ended.args[0]
+    return ended.args[0].result
 
 
 def answer_save_dialog(monkeypatch, path: Path) -> None:

@@ -64,7 +64,7 @@ def test_run_shows_live_data_then_evaluation(qtbot, make_window, type_text, shor
     stage2.controller.chunk.connect(lambda _c: live.append(stage2.plots.samples_received))
     with qtbot.waitSignal(window.controller.finished, timeout=60_000) as finished:
         qtbot.mouseClick(stage2.run_button, qtbot_button())
-    result = finished.args[0]
+    result = finished.args[0].result
     assert result.meta["status"] == "finished"
     assert len(live) >= 5 and live[0] > 0 and live[0] < len(result)  # curves grew while it ran
     curve = stage2.plots._curves["head_motor_speed"]
@@ -136,8 +136,9 @@ def test_cancel_midway_keeps_the_samples_and_a_new_run_works(qtbot, make_window,
     assert stage2.cancel_button.isEnabled()
     with qtbot.waitSignal(window.controller.cancelled, timeout=10_000) as cancelled:
         qtbot.mouseClick(stage2.cancel_button, qtbot_button())
-    kept = cancelled.args[0]
-    assert kept is not None and 0 < kept.time[-1] < 100.0
+    assert cancelled.args[0] is not None
+    kept = cancelled.args[0].result
+    assert 0 < kept.time[-1] < 100.0
     assert kept.meta["status"] == "cancelled"
     assert "Cancelled" in stage2.status.text()
     assert window.stage3.current_result is kept
@@ -146,8 +147,8 @@ def test_cancel_midway_keeps_the_samples_and_a_new_run_works(qtbot, make_window,
     stage2.scenarios.select("start-pretension-0")
     with qtbot.waitSignal(window.controller.finished, timeout=60_000) as finished:
         stage2.run()
-    assert finished.args[0].meta["scenario"] == "start-pretension-0"
-    assert np.isclose(finished.args[0].time[-1], 100.0)
+    assert finished.args[0].result.meta["scenario"] == "start-pretension-0"
+    assert np.isclose(finished.args[0].result.time[-1], 100.0)
 
 
 def test_invalid_input_shows_its_message_and_blocks_run(qtbot, make_window, type_text, example):

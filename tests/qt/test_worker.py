@@ -17,7 +17,7 @@ def test_paced_chunks_join_to_the_headless_result(qtbot, short_project):
     controller.chunk.connect(lambda c: (arrivals.append(time.perf_counter()), pieces.append(c)))
     with qtbot.waitSignal(controller.finished, timeout=60_000) as finished:
         controller.start(short_project, "start-pretension-190", playback_s=1.0)
-    result = finished.args[0]
+    result = finished.args[0].result
     expected = simulate(short_project, "start-pretension-190")
     np.testing.assert_array_equal(result.time, expected.time)
     np.testing.assert_array_equal(result["tension"], expected["tension"])
@@ -38,7 +38,7 @@ def test_starting_a_run_cancels_the_one_before(qtbot, short_project):
     qtbot.waitSignal(controller.chunk, timeout=30_000).wait()
     with qtbot.waitSignal(controller.finished, timeout=60_000):
         controller.start(short_project, "start-pretension-200", playback_s=0.0)
-    assert [r.meta["scenario"] for r in finished] == ["start-pretension-200"]
+    assert [r.result.meta["scenario"] for r in finished] == ["start-pretension-200"]
     assert cancelled == []  # the superseded run's end is not news
     controller.shutdown()
 
