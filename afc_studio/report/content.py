@@ -60,6 +60,7 @@ class FigureBlock:
 
 
 Block = Paragraph | Table | FigureBlock
+Evaluation = tuple[RunSummary, list[Check]]  # of a complete run
 
 
 @dataclass
@@ -381,7 +382,7 @@ def _evaluation_table(checks: list[Check], caption: str) -> Table:
 
 
 def _scenario_section(project: Project, scenario: Scenario, result: SimulationResult, number: str,
-                      evaluation: list[Check] | None) -> Section:
+                      evaluation: Evaluation | None) -> Section:
     section = Section(number, f"Scenario “{scenario.name}”", f"scenario-{number}", 1, new_page=True)
     blocks = section.blocks
     if scenario.description:
@@ -393,13 +394,13 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
         blocks.append(Paragraph(status, "warning"))
         return section
     assert evaluation is not None
-    summary = summarize(result)
-    passed = sum(c.passed for c in evaluation)
-    failed = [c.name.lower() for c in evaluation if not c.passed]
-    verdict = (f"All {len(evaluation)} checks pass." if not failed else
-               f"{passed} of {len(evaluation)} checks pass; fails: {', '.join(failed)}.")
+    summary, checks = evaluation
+    passed = sum(c.passed for c in checks)
+    failed = [c.name.lower() for c in checks if not c.passed]
+    verdict = (f"All {len(checks)} checks pass." if not failed else
+               f"{passed} of {len(checks)} checks pass; fails: {', '.join(failed)}.")
     blocks.append(Paragraph(f"Evaluation: {verdict}", "note" if not failed else "warning"))
-    blocks.append(_evaluation_table(evaluation, f"Table {number}.2 — Evaluation against the objectives "
+    blocks.append(_evaluation_table(checks, f"Table {number}.2 — Evaluation against the objectives "
                                     "(a positive margin passes)"))
     blocks.append(_key_figures_table(summary, time_to_steady(result), result.elements,
                                      f"Table {number}.3 — Key figures of the run"))
@@ -419,17 +420,17 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
     return section
 
 
-def _overview_section(runs: list[tuple[Scenario, SimulationResult, list[Check] | None]],
+def _overview_section(runs: list[tuple[Scenario, SimulationResult, Evaluation | None]],
                       number: str) -> Section:
     section = Section(number, "Results at a glance", "overview", 1)
     rows, verdicts = [], []
-    for scenario, result, checks in runs:
-        if checks is None:
+    for scenario, result, evaluation in runs:
+        if evaluation is None:
             status = str(result.meta.get("status", "not run"))
             rows.append([scenario.name, "—", "—", "—", "—", f"run {status}: not evaluated"])
             verdicts.append(False)
             continue
-        s = summarize(result)
+        s, checks = evaluation
         failed = [c.name.lower() for c in checks if not c.passed]
         rows.append([scenario.name, fmt(s.steady.chain_speed_m_s, 3),
                      fmt(s.steady.capacity_t_h, 0), fmt(s.extremes.max_tension_kN, 1),
@@ -445,7 +446,7 @@ def _overview_section(runs: list[tuple[Scenario, SimulationResult, list[Check] |
     return section
 
 
-def _comparison_section(finished: dict[str, SimulationResult], number: str) -> Section:
+def _comparison_section(finished: dict[str, tuple[SimulationResult, RunSummary]], number: str) -> Section:
     section = Section(number, "Comparison of the scenarios", "comparison", 1, new_page=True)
     columns = [
         ("Chain speed [m/s]", lambda s: s.steady.chain_speed_m_s, 3),
@@ -457,15 +458,15 @@ def _comparison_section(finished: dict[str, SimulationResult], number: str) -> S
         ("Min tension [kN]", lambda s: s.extremes.min_tension_kN, 1),
     ]
     rows = []
-    for name, result in finished.items():
-        summary = summarize(result)
+    for name, (result, summary) in finished.items():
         rows.append([name, *(fmt(get(summary), digits) for _, get, digits in columns),
                      fmt(time_to_steady(result), 1)])
     section.blocks.append(Table(["Scenario", *(title for title, _, _ in columns), "To steady [s]"], rows,
                                 "l" + "r" * (len(columns) + 1), [2.6] + [1.0] * (len(columns) + 1),
                                 f"Table {number}.1 — Steady figures (before any event) and extremes "
                                 "side by side"))
-    section.blocks.append(FigureBlock(lambda: figures.comparison_figure(finished),
+    results = {name: result for name, (result, _) in finished.items()}
+    section.blocks.append(FigureBlock(lambda: figures.comparison_figure(results),
                                       f"Figure {number}.1 — Chain speed and head-entry tension during "
                                       "the start-up all scenarios share, and the maximum tension along "
                                       "the loop over each whole run."))
@@ -516,6 +517,12 @@ def _assumptions_section(project: Project, number: str) -> Section:
     return section
 
 
+def _evaluation(result: SimulationResult, project: Project) -> Evaluation:
+    """The run's summary and checks; the summary (its fatigue count) is computed once."""
+    summary = summarize(result)
+    return summary, evaluate(result, project, summary)
+
+
 def build_report(project: Project, results: Mapping[str, SimulationResult],
                  date: dt.date | None = None) -> Report:
     """The content of the report of ``project`` with one result per scenario name.
@@ -534,13 +541,13 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
         if scenario.name in results:
             result = results[scenario.name]
             complete = _status_text(result, scenario) is None
-            runs.append((scenario, result, evaluate(result, project) if complete else None))
+            runs.append((scenario, result, _evaluation(result, project) if complete else None))
     sections = [_overview_section(runs, "1")] if runs else []
     sections.append(_inputs_section(project, str(len(sections) + 1)))
     sections.append(_design_section(project, str(len(sections) + 1)))
-    for scenario, result, checks in runs:
-        sections.append(_scenario_section(project, scenario, result, str(len(sections) + 1), checks))
-    finished = {s.name: r for s, r, checks in runs if checks is not None}
+    for scenario, result, evaluation in runs:
+        sections.append(_scenario_section(project, scenario, result, str(len(sections) + 1), evaluation))
+    finished = {s.name: (r, evaluation[0]) for s, r, evaluation in runs if evaluation is not None}
     if len(finished) >= 2:
         sections.append(_comparison_section(finished, str(len(sections) + 1)))
     sections.append(_assumptions_section(project, str(len(sections) + 1)))

@@ -123,7 +123,7 @@ def write_mat(result: SimulationResult, path: str | os.PathLike[str]) -> None:
 
 
 def summary_document(result: SimulationResult, project: Project | None = None) -> dict[str, Any]:
-    """The JSON summary: :func:`~afc_studio.evaluate.summary.summarize` of the run, its
+    """The JSON summary: :meth:`~afc_studio.evaluate.summary.RunSummary.to_json` of the run, its
     status message and, with a project, the evaluation checks (value, limit, margin, pass)."""
     from dataclasses import asdict
 
