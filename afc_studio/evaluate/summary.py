@@ -69,6 +69,7 @@ class FatigueFigures:
 
     @classmethod
     def of(cls, fatigue: FatigueResult) -> FatigueFigures:
+        """The figures of a fatigue count (its spectrum is not part of the summary)."""
         return cls(tuple(fatigue.damage_per_hour_by_element.tolist()),
                    float(fatigue.circulation_damage_per_hour), float(fatigue.life_hours_min),
                    int(fatigue.life_critical_element))
@@ -157,7 +158,7 @@ def _read(cls: Any, entry: dict[str, Any]) -> Any:
     values: dict[str, Any] = {}
     for item in fields(cls):
         raw = entry[item.name]
-        if item.type == "int":
+        if item.type == "int":  # annotations are strings here (postponed evaluation)
             values[item.name] = int(raw)
         elif isinstance(raw, list):
             values[item.name] = tuple(_number(v) for v in raw)

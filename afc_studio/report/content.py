@@ -22,7 +22,7 @@ from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm,
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import Check, evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
-from afc_studio.project.model import Project, Scenario
+from afc_studio.project.model import Chain, Project, Scenario
 from afc_studio.report import figures
 
 # -- the document model ---------------------------------------------------------------------
@@ -209,6 +209,18 @@ def _design_rows(project: Project) -> tuple[list[list[str]], list[float]] | str:
     return rows, [p / 1e3 for p in design.drive_power_W]
 
 
+def _chain_rows(chain: Chain) -> list[tuple[str, Any, str]]:
+    """(label, value, unit) of the chain, one value for the whole loop."""
+    return [
+        ("Designation", chain.name, ""),
+        ("Link d × p, strands",
+         f"{chain.link_diameter_mm:g} × {chain.link_pitch_mm:g}, {chain.strands}", "mm"),
+        ("Mass with scrapers", chain.mass_per_m_kg, "kg/m"),
+        ("Axial stiffness EA, all strands", chain.axial_stiffness_MN, "MN"),
+        ("Minimum breaking force, all strands", chain.breaking_force_kN, "kN"),
+    ]
+
+
 def _components_table(project: Project, number: str, demand_kW: list[float] | None) -> Table:
     head, tail = project.head, project.tail
     rows: list[list[str]] = []
@@ -258,15 +270,7 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
     row("Chain speed at rated motor speed (no coupler slip)", "m/s", lambda d: fmt(rated_chain_speed_m_s(
         d.motor.rated_speed_rpm, d.gearbox.total_ratio, d.sprocket.pitch_radius_m), 3))
     group("Chain (whole loop)")
-    chain = project.chain
-    for label, value, unit in (
-        ("Designation", chain.name, ""),
-        ("Link d × p, strands",
-         f"{chain.link_diameter_mm:g} × {chain.link_pitch_mm:g}, {chain.strands}", "mm"),
-        ("Mass with scrapers", chain.mass_per_m_kg, "kg/m"),
-        ("Axial stiffness EA, all strands", chain.axial_stiffness_MN, "MN"),
-        ("Minimum breaking force, all strands", chain.breaking_force_kN, "kN"),
-    ):
+    for label, value, unit in _chain_rows(project.chain):
         merged.add(len(rows))
         rows.append([label, _plain(value), "", unit])
     return Table(["Component", "Head drive", "Tail drive", "Unit"], rows, "lccl", [4.6, 2.2, 2.2, 1.0],
