@@ -77,9 +77,9 @@ def test_fatigue_panel_filled_after_a_run(qtbot, make_window, short_project):
     damage = np.asarray(fatigue.damage_per_hour_by_element)
     assert damage.max() > 0  # a jam loads the chain: some volume is damaged
     # So the life is finite: one over the worst volume's damage per hour plus the circulation's.
-    life = fatigue["life_hours_min"]
-    assert life is not None
-    assert life == pytest.approx(1.0 / (damage.max() + fatigue["circulation_damage_per_hour"]), rel=1e-12)
+    life = fatigue.life_hours_min
+    assert math.isfinite(life)
+    assert life == pytest.approx(1.0 / (damage.max() + fatigue.circulation_damage_per_hour), rel=1e-12)
     assert f"{life:,.0f} h of this duty" in panel.life_label.text()
     assert "unlimited" not in panel.life_label.text()
     assert np.isfinite(y).sum() == (damage > 0).sum()  # undamaged volumes are gaps on the log axis

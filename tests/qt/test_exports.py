@@ -102,13 +102,13 @@ def test_run_data_exports_from_the_menu(qtbot, make_window, short_project, tmp_p
         assert str(data["units"]["time"]) == "s" and str(data["units"]["tension"]) == result.units["tension"]
     else:
         summary = json.loads(target.read_text(encoding="utf-8"))
-        shown = result.meta["summary"]
-        assert summary["scenario"] == shown["scenario"] == "start-pretension-190"
+        shown = window.stage3.current_run  # what stage 3 evaluated
+        assert summary["scenario"] == shown.summary.scenario == "start-pretension-190"
         assert summary["elements"] == result.elements
-        for key in ("chain_speed_m_s", "capacity_t_h"):
-            assert summary["steady"][key] == pytest.approx(shown["steady"][key], rel=1e-12), key
-        names = [check["name"] for check in summary["evaluation"]]
-        assert names == [check.name for check in window.stage3.checks]
+        assert summary["steady"]["chain_speed_m_s"] == pytest.approx(shown.summary.steady.chain_speed_m_s)
+        assert summary["steady"]["capacity_t_h"] == pytest.approx(shown.summary.steady.capacity_t_h)
+        assert [(c["name"], c["passed"]) for c in summary["evaluation"]] == [
+            (c.name, c.passed) for c in shown.checks]
 
 
 def test_every_stage_plot_exports_png_and_svg(qtbot, make_window, short_project, tmp_path):
