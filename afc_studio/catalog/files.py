@@ -3,17 +3,27 @@
 CSV: one header row of field names, one record per row; list and curve fields hold JSON text
 in their cell. The ``id`` column is never written and ``source`` is ignored on reading: the
 caller decides whether rows are seed or user rows.
+
+A text cell that a spreadsheet would run as a formula (starting with ``=``, ``+``, ``-``,
+``@``, a tab or a carriage return) is written with a leading ``'``, as spreadsheets expect; so
+is a text starting with ``'`` itself. Reading removes that one ``'`` again, so export → import
+gives back the original text. Numbers are never quoted (-5 stays a number). Non-finite
+numbers (NaN, ±∞, 1e400) are refused on reading, in plain and in JSON cells.
 """
 
 from __future__ import annotations
 
 import csv
+import io
 import json
+import math
 import os
+import typing
 from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
+from afc_studio.atomic import atomic_output
 from afc_studio.catalog.records import (
     CatalogRecord,
     RecordError,
@@ -26,6 +36,12 @@ from afc_studio.catalog.records import (
 
 # Columns the caller sets, not the file.
 _ASSIGNED = ("id", "source")
+# Leading characters that make a spreadsheet evaluate a cell (OWASP "CSV injection"), and the
+# quote that neutralises them.
+FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
+_QUOTE = "'"
+# Larger files are refused before reading: a catalog CSV is kilobytes, /dev/zero is endless.
+MAX_FILE_BYTES = 20_000_000
 
 
 def csv_columns(kind: str) -> list[str]:
@@ -33,25 +49,98 @@ def csv_columns(kind: str) -> list[str]:
     return [f for f in record_fields(record_type(kind)) if f != "id"]
 
 
+def _text_fields(kind: str) -> set[str]:
+    """Fields holding text (str or a choice of words): the cells formula quoting applies to."""
+    hints = typing.get_type_hints(record_type(kind))
+    return {name for name in csv_columns(kind)
+            if hints[name] is str or typing.get_origin(hints[name]) is typing.Literal}
+
+
+def neutralise(text: str) -> str:
+    """A text cell as written to CSV: a leading ``'`` if a spreadsheet would take it for a formula."""
+    return _QUOTE + text if text.startswith((*FORMULA_STARTS, _QUOTE)) else text
+
+
+def unneutralise(cell: str) -> str:
+    """The text :func:`neutralise` was given (a hand-typed ``'abc`` stays as it is)."""
+    return cell[1:] if cell.startswith(_QUOTE) and cell[1:].startswith((*FORMULA_STARTS, _QUOTE)) else cell
+
+
+def _no_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a number a catalog may hold")
+
+
+def _non_finite(value: Any) -> bool:
+    if isinstance(value, float):
+        return not math.isfinite(value)
+    if isinstance(value, dict):
+        return any(_non_finite(v) for v in value.values())
+    if isinstance(value, list):
+        return any(_non_finite(v) for v in value)
+    return False
+
+
+def _cell_value(column: str, cell: str, structured: set[str], text: set[str]) -> Any:
+    """The value of one non-empty cell; ValueError says what is wrong with it."""
+    if column in structured:
+        try:
+            value = json.loads(cell, parse_constant=_no_constant)
+        except json.JSONDecodeError as exc:
+            raise ValueError(f"not valid JSON ({exc.msg})") from None
+        except RecursionError:
+            raise ValueError("JSON nested too deeply") from None
+        if _non_finite(value):
+            raise ValueError("holds a number too large to store (use finite values)")
+        return value
+    value = cell.strip()
+    if column in text:
+        return unneutralise(value)
+    try:
+        number = float(value)
+    except ValueError:
+        return value  # the record's validation names the field and the expected type
+    if not math.isfinite(number):
+        raise ValueError("must be a finite number")
+    return value
+
+
 def _parse_row(kind: str, row: dict[str, str], source: str) -> CatalogRecord:
     structured = structured_fields(record_type(kind))
+    text = _text_fields(kind)
     data: dict[str, Any] = {}
     problems = []
     for column, cell in row.items():
         if column in _ASSIGNED or cell is None or cell.strip() == "":
             continue
-        if column in structured:
-            try:
-                data[column] = json.loads(cell)
-            except json.JSONDecodeError as exc:
-                problems.append(f"{column} = {cell!r}: not valid JSON ({exc.msg})")
-                continue
-        else:
-            data[column] = cell.strip()
+        try:
+            data[column] = _cell_value(column, cell, structured, text)
+        except ValueError as exc:
+            shown = cell if len(cell) <= 60 else cell[:57] + "..."
+            problems.append(f"{column} = {shown!r}: {exc}")
     if problems:
         raise RecordError(problems)
     data["source"] = source
     return validate_record(kind, data)
+
+
+def _read_text(path: Path) -> str:
+    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES`; RecordError if not."""
+    try:
+        if not path.is_file():
+            what = "a folder" if path.is_dir() else "not a regular file" if path.exists() else "missing"
+            raise RecordError([f"{path}: cannot read the file (it is {what})"])
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise RecordError([f"{path}: the file is larger than {MAX_FILE_BYTES // 1_000_000} MB; "
+                               "a catalog file is far smaller, is it the right one?"])
+        data = path.read_bytes()
+    except OSError as exc:
+        raise RecordError([f"{path}: cannot read the file ({exc.strerror})"]) from None
+    try:
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
+        line = data[: exc.start].count(b"\n") + 1
+        raise RecordError([f"{path} line {line}: not UTF-8 text (byte {exc.start}); "
+                           "save the file as UTF-8"]) from None
 
 
 def read_csv(kind: str, path: str | os.PathLike[str], source: str = "user") -> list[CatalogRecord]:
@@ -60,57 +149,63 @@ def read_csv(kind: str, path: str | os.PathLike[str], source: str = "user") -> l
     Either the whole file is good or nothing is returned.
     """
     path = Path(path)
-    try:
-        handle = path.open(newline="", encoding="utf-8-sig")
-    except OSError as exc:
-        raise RecordError([f"{path}: cannot read the file ({exc.strerror})"]) from None
+    reader = csv.DictReader(io.StringIO(_read_text(path), newline=""))
     records: list[CatalogRecord] = []
     problems: list[str] = []
-    seen: dict[str, int] = {}
-    with handle:
-        try:
-            reader = csv.DictReader(handle)
-            header = reader.fieldnames or []
-            allowed = set(csv_columns(kind)) | set(_ASSIGNED)
-            unknown = [c for c in header if c not in allowed]
-            if not header:
-                problems.append(f"{path}: empty file, expected a header row ({', '.join(csv_columns(kind))})")
-            elif unknown:
-                problems.append(f"{path} line 1: unknown column(s) {', '.join(unknown)} for {kind} "
-                                f"(columns: {', '.join(csv_columns(kind))})")
-            else:
-                for row in reader:
-                    line = reader.line_num
-                    if None in row:
-                        problems.append(f"{path} line {line}: more cells than header columns")
-                        continue
-                    try:
-                        record = _parse_row(kind, row, source)
-                    except RecordError as exc:
-                        problems.extend(f"{path} line {line}: {p}" for p in exc.problems)
-                        continue
-                    if record.name in seen:
-                        problems.append(f"{path} line {line}: name = {record.name!r}: "
-                                        f"already used on line {seen[record.name]}")
-                        continue
-                    seen[record.name] = line
-                    records.append(record)
-        except (csv.Error, UnicodeDecodeError) as exc:
-            problems.append(f"{path}: not a readable CSV file ({exc})")
+    try:
+        header = reader.fieldnames or []
+        problems.extend(f"{path} line 1: {p}" for p in _header_problems(kind, header))
+        if not problems:
+            _read_rows(kind, path, reader, source, records, problems)
+    except csv.Error as exc:
+        problems.append(f"{path} line {reader.line_num}: not a readable CSV file ({exc})")
     if problems:
         raise RecordError(problems)
     return records
+
+
+def _header_problems(kind: str, header: list[str]) -> list[str]:
+    columns = ", ".join(csv_columns(kind))
+    if not header:
+        return [f"empty file, expected a header row ({columns})"]
+    allowed = set(csv_columns(kind)) | set(_ASSIGNED)
+    unknown = [c for c in header if c not in allowed]
+    if unknown:
+        return [f"unknown column(s) {', '.join(unknown)} for {kind} (columns: {columns})"]
+    twice = sorted({c for c in header if header.count(c) > 1})
+    return [f"column(s) {', '.join(twice)} appear more than once"] if twice else []
+
+
+def _read_rows(kind: str, path: Path, reader: csv.DictReader[str], source: str,
+               records: list[CatalogRecord], problems: list[str]) -> None:
+    seen: dict[str, int] = {}
+    for row in reader:
+        line = reader.line_num
+        if None in row:
+            problems.append(f"{path} line {line}: more cells than header columns")
+            continue
+        try:
+            record = _parse_row(kind, row, source)
+        except RecordError as exc:
+            problems.extend(f"{path} line {line}: {p}" for p in exc.problems)
+            continue
+        if record.name in seen:
+            problems.append(f"{path} line {line}: name = {record.name!r}: "
+                            f"already used on line {seen[record.name]}")
+            continue
+        seen[record.name] = line
+        records.append(record)
 
 
 def read_json(kind: str, path: str | os.PathLike[str], source: str = "user") -> list[CatalogRecord]:
     """Records from a JSON file holding one object or a list of objects."""
     path = Path(path)
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise RecordError([f"{path}: cannot read the file ({exc.strerror})"]) from None
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        data = json.loads(_read_text(path), parse_constant=_no_constant)
+    except (json.JSONDecodeError, ValueError) as exc:
         raise RecordError([f"{path}: not valid JSON ({exc})"]) from None
+    except RecursionError:
+        raise RecordError([f"{path}: not valid JSON (nested too deeply)"]) from None
     items = data if isinstance(data, list) else [data]
     records: list[CatalogRecord] = []
     problems: list[str] = []
@@ -139,17 +234,37 @@ def _cells(record: CatalogRecord) -> Iterator[tuple[str, str]]:
         value = data[column]
         if column in structured:
             yield column, json.dumps(value, ensure_ascii=False)
+        elif isinstance(value, str):
+            yield column, neutralise(value)
         else:
             # repr keeps every digit of a float, so export → import is exact.
             yield column, repr(value) if isinstance(value, float) else str(value)
 
 
 def write_csv(kind: str, records: list[CatalogRecord], path: str | os.PathLike[str]) -> None:
-    """Write records as CSV (header of :func:`csv_columns`)."""
+    """Write records as CSV (header of :func:`csv_columns`), atomically.
+
+    A failure (missing folder, a folder in the way, disk full) leaves any old file as it was,
+    removes the temporary file and raises ``OSError`` with the file name and a message.
+    """
     path = Path(path)
-    with path.open("w", newline="", encoding="utf-8") as handle:
-        writer = csv.writer(handle)
-        writer.writerow(csv_columns(kind))
-        for record in records:
-            writer.writerow([cell for _, cell in _cells(record)])
+    try:
+        with atomic_output(path) as tmp, tmp.open("w", newline="", encoding="utf-8") as handle:
+            writer = csv.writer(handle)
+            writer.writerow(csv_columns(kind))
+            for record in records:
+                writer.writerow([cell for _, cell in _cells(record)])
+    except OSError as exc:
+        raise OSError(exc.errno, _write_problem(path, exc), str(path)) from None
+
+
+def _write_problem(path: Path, error: OSError) -> str:
+    if path.is_dir():
+        problem = "it is a folder; give a file name"
+    elif not path.parent.is_dir():
+        problem = f"the folder {path.parent} does not exist"
+    else:
+        problem = error.strerror or str(error)
+    kept = "the old file is unchanged" if path.exists() else "nothing was written"
+    return f"cannot write the CSV file: {problem} ({kept})"
 

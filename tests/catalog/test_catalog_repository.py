@@ -25,6 +25,7 @@ from afc_studio.catalog.records import (
     same_content,
 )
 from afc_studio.catalog.repository import (
+    CatalogCorruptError,
     CatalogError,
     CatalogInputError,
     create_catalog_engine,
@@ -388,15 +389,21 @@ def test_migrated_schema_matches_the_tables() -> None:
     (b"this is not a database at all, just text" * 10, "not an SQLite database"),
     (b"SQLite format 3\x00" + b"\x00" * 84 + b"\xff" * 4000, "catalog database"),
 ])
-def test_corrupt_file_is_reported_and_left_alone(isolated_user_data: Path, content: bytes,
-                                                 problem: str) -> None:
+def test_corrupt_file_is_reported_and_moved_aside_intact(isolated_user_data: Path, content: bytes,
+                                                          problem: str) -> None:
     path = isolated_user_data / "catalog.sqlite"
     isolated_user_data.mkdir(parents=True, exist_ok=True)
     path.write_bytes(content)
-    with pytest.raises(CatalogError, match=problem) as caught:
+    with pytest.raises(CatalogCorruptError, match=problem) as caught:
         open_catalog()
-    assert str(path) in str(caught.value)
-    assert path.read_bytes() == content
+    aside = caught.value.moved_to
+    assert str(path) in str(caught.value) and f"moved to {aside}" in str(caught.value)
+    assert re.fullmatch(r"catalog\.sqlite\.corrupt-\d{8}T\d{6}", aside.name)
+    assert aside.read_bytes() == content and not path.exists()
+    # The next open starts afresh; the moved file is left as it was.
+    with open_catalog() as catalog:
+        assert len(catalog.list("motors")) == 10
+    assert aside.read_bytes() == content
 
 
 def test_truncated_catalog_is_reported(tmp_path: Path) -> None:
