@@ -131,6 +131,8 @@ _OS_PROBLEMS = {
     errno.ENOTDIR: "part of the folder path is a file, not a folder; move that file away or set "
                    "AFC_STUDIO_DATA_DIR to another folder",
 }
+# Creating a folder where a file of that name exists.
+_OS_PROBLEMS[errno.EEXIST] = _OS_PROBLEMS[errno.ENOTDIR]
 
 
 def _sqlite_problem(error: BaseException) -> tuple[int | None, str | None]:
