@@ -171,7 +171,8 @@ def _header_problems(kind: str, header: list[str]) -> list[str]:
     allowed = set(csv_columns(kind)) | set(_ASSIGNED)
     unknown = [c for c in header if c not in allowed]
     if unknown:
-        return [f"unknown column(s) {', '.join(unknown)} for {kind} (columns: {columns})"]
+        shown = ", ".join(c if c.isprintable() and c.strip() == c else repr(c) for c in unknown)
+        return [f"unknown column(s) {shown} for {kind} (columns: {columns})"]
     twice = sorted({c for c in header if header.count(c) > 1})
     return [f"column(s) {', '.join(twice)} appear more than once"] if twice else []
 
