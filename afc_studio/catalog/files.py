@@ -19,7 +19,7 @@ import json
 import math
 import os
 import typing
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -164,7 +164,7 @@ def read_csv(kind: str, path: str | os.PathLike[str], source: str = "user") -> l
     return records
 
 
-def _header_problems(kind: str, header: list[str]) -> list[str]:
+def _header_problems(kind: str, header: Sequence[str]) -> list[str]:
     columns = ", ".join(csv_columns(kind))
     if not header:
         return [f"empty file, expected a header row ({columns})"]

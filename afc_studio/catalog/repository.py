@@ -439,7 +439,7 @@ class CatalogRepository:
             except IntegrityError as exc:
                 if not kind or "UNIQUE" not in str(exc.orig):
                     raise
-                taken = [name for name in names if self.find(kind, name) is not None] or list(names)
+                taken = [name for name in names if self.find(kind, name) is not None] or [*names]
                 raise CatalogInputError("\n".join(self._taken(kind, name) for name in taken)) from None
 
     @staticmethod
