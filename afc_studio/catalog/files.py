@@ -201,9 +201,10 @@ def _read_rows(kind: str, path: Path, reader: csv.DictReader[str], source: str,
 def read_json(kind: str, path: str | os.PathLike[str], source: str = "user") -> list[CatalogRecord]:
     """Records from a JSON file holding one object or a list of objects."""
     path = Path(path)
+    text = _read_text(path)
     try:
-        data = json.loads(_read_text(path), parse_constant=_no_constant)
-    except (json.JSONDecodeError, ValueError) as exc:
+        data = json.loads(text, parse_constant=_no_constant)
+    except ValueError as exc:  # also JSONDecodeError
         raise RecordError([f"{path}: not valid JSON ({exc})"]) from None
     except RecursionError:
         raise RecordError([f"{path}: not valid JSON (nested too deeply)"]) from None
@@ -216,6 +217,11 @@ def read_json(kind: str, path: str | os.PathLike[str], source: str = "user") -> 
             problems.append(f"{where}: must be a JSON object with the fields of {kind}")
             continue
         fields = {k: v for k, v in item.items() if k not in _ASSIGNED}
+        huge = [k for k, v in fields.items() if _non_finite(v)]
+        if huge:
+            problems.extend(f"{where}: {k}: holds a number too large to store (use finite values)"
+                            for k in huge)
+            continue
         try:
             records.append(validate_record(kind, {**fields, "source": source}))
         except RecordError as exc:

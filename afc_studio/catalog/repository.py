@@ -121,8 +121,8 @@ _SQLITE_PROBLEMS = (
     ((14,), ("unable to open",), "SQLite cannot open the file or create its journal beside it; "
      "check that the folder exists and is writable"),
     ((10,), ("disk i/o error",), "the disk reported an input/output error; check the disk and try again"),
-    ((11, 26), ("malformed", "not a database"), "the database is damaged; restart AFC Studio, "
-     "which then moves the damaged file aside and starts a fresh catalog"),
+    ((11, 26), ("malformed", "not a database"), "the database is damaged; close AFC Studio and open "
+     "the catalog again: a file found damaged then is moved aside and a fresh catalog started"),
 )
 _OS_PROBLEMS = {
     errno.EROFS: _READ_ONLY, errno.EACCES: _READ_ONLY, errno.EPERM: _READ_ONLY,
@@ -340,6 +340,7 @@ def _setup_lock(path: Path) -> Iterator[None]:
     lock = FileLock(path.with_name(path.name + ".lock"), timeout=LOCK_TIMEOUT_S)
     try:
         lock.acquire()
+        held = True
     except Timeout:
         raise CatalogBusyError(
             f"{path}: another AFC Studio has been creating or upgrading this catalog for over "
@@ -350,12 +351,12 @@ def _setup_lock(path: Path) -> Iterator[None]:
             raise storage_error(path, exc, "cannot lock the catalog") from None
         # A read-only folder: nobody can create or change a catalog there, so there is no race
         # to guard; an up-to-date catalog can still be read, anything else fails as read-only.
-        yield
-        return
+        held = False
     try:
         yield
     finally:
-        lock.release()
+        if held:
+            lock.release()
 
 
 def _prepare(engine: Engine, path: Path) -> CatalogRepository:

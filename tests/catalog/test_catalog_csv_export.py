@@ -119,3 +119,30 @@ def test_the_command_names_the_export_file_not_none(tmp_path: Path, monkeypatch:
     err = capsys.readouterr().err
     assert f"{out}: cannot write the CSV file: No space left on device (nothing was written)" in err
     assert "None" not in err and not out.exists() and _leftovers(tmp_path) == []
+
+
+@pytest.mark.parametrize("kind, text, problem", [
+    ("motors", '{"name": "X", "rated_power_kW": NaN}',
+     ": not valid JSON (NaN is not a number a catalog may hold)"),
+    ("schemes", '[{"name": "X", "key_figures": {"a": 1e400}}]',
+     " [0]: key_figures: holds a number too large to store (use finite values)"),
+    ("motors", "[" * 100_000 + "]" * 100_000, ": not valid JSON (nested too deeply)"),
+])
+def test_json_files_with_non_finite_or_nested_numbers_are_refused(tmp_path: Path, kind: str, text: str,
+                                                                  problem: str) -> None:
+    path = tmp_path / "rows.json"
+    path.write_text(text, encoding="utf-8")
+    with pytest.raises(files.RecordError) as caught:
+        files.read_json(kind, path)
+    assert str(caught.value) == f"{path}{problem}"
+
+
+def test_a_missing_or_binary_file_is_named(tmp_path: Path) -> None:
+    with pytest.raises(files.RecordError) as caught:
+        files.read_json("motors", tmp_path / "missing.json")
+    assert str(caught.value) == f"{tmp_path / 'missing.json'}: cannot read the file (it is missing)"
+    binary = tmp_path / "binary.csv"
+    binary.write_bytes(b"name,provenance\nA,ok\n\xff\xfe\x00\n")
+    with pytest.raises(files.RecordError) as caught:
+        files.read_csv("motors", binary)
+    assert str(caught.value) == f"{binary} line 3: not UTF-8 text (byte 21); save the file as UTF-8"
