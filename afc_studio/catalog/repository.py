@@ -252,10 +252,10 @@ def _set_aside(path: Path, what: str) -> CatalogCorruptError:
             journal.rename(aside.with_name(aside.name + "-journal"))
     except OSError as exc:
         return CatalogCorruptError(
-            f"{path}: the catalog {what}, and it cannot be moved aside ({exc.strerror}); move or rename "
+            f"{path}: {what}, and it cannot be moved aside ({exc.strerror}); move or rename "
             "it yourself, then AFC Studio creates a fresh catalog from the shipped data", path)
     return CatalogCorruptError(
-        f"{path}: the catalog {what}. It was moved to {aside} and is kept there as it was; nothing was "
+        f"{path}: {what}. It was moved to {aside} and is kept there as it was; nothing was "
         "deleted. The next time the catalog is opened a fresh one is created from the shipped data: "
         "import your own rows again from a CSV export, or have the moved file repaired.", aside)
 
@@ -269,7 +269,7 @@ def _check_file(path: Path) -> None:
             raise CatalogError(f"{path}: is {kind}, not the catalog file; move or rename it, then AFC "
                                "Studio creates the catalog file there")
         if info.st_size == 0:
-            raise _set_aside(path, "file is empty (0 bytes): its rows are lost")
+            raise _set_aside(path, "the catalog file is empty (0 bytes): its rows are lost")
         with path.open("rb") as handle:
             header = handle.read(len(_SQLITE_HEADER))
     except FileNotFoundError:
@@ -277,7 +277,7 @@ def _check_file(path: Path) -> None:
     except OSError as exc:
         raise storage_error(path, exc, "cannot read the catalog") from None
     if header != _SQLITE_HEADER:
-        raise _set_aside(path, "file is not an SQLite database (wrong file header): it is corrupt")
+        raise _set_aside(path, "not an SQLite database (wrong file header); the catalog file is corrupt")
 
 
 def _check_database(engine: Engine, path: Path) -> str | None:
@@ -292,11 +292,12 @@ def _check_database(engine: Engine, path: Path) -> str | None:
     except SQLAlchemyError as exc:
         if _sqlite_problem(exc)[0] in (11, 26):
             engine.dispose()
-            raise _set_aside(path, f"database is unreadable (SQLite: {getattr(exc, 'orig', exc)})") from None
+            reason = getattr(exc, "orig", exc)
+            raise _set_aside(path, f"the catalog database is unreadable ({reason})") from None
         raise database_error(path, exc, "cannot read the catalog") from None
     if verdict != ["ok"]:
         engine.dispose()
-        raise _set_aside(path, f"database is damaged ({'; '.join(verdict[:5])})")
+        raise _set_aside(path, f"the catalog database is damaged: {'; '.join(verdict[:5])}")
     if tables and "alembic_version" not in tables:
         raise CatalogError(
             f"{path}: an SQLite file but not an AFC Studio catalog (tables {', '.join(sorted(tables))}, "
