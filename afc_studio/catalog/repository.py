@@ -32,6 +32,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any, Protocol
 
+from filelock import FileLock, Timeout
 from sqlalchemy import URL, Engine, create_engine, event, inspect, select, text
 from sqlalchemy.exc import IntegrityError, SQLAlchemyError
 from sqlalchemy.orm import Session, sessionmaker
@@ -336,8 +337,6 @@ def create_catalog_engine(path: Path) -> Engine:
 @contextmanager
 def _setup_lock(path: Path) -> Iterator[None]:
     """Hold ``NAME.lock`` beside the catalog while it is created, migrated or seeded."""
-    from filelock import FileLock, Timeout
-
     lock = FileLock(path.with_name(path.name + ".lock"), timeout=LOCK_TIMEOUT_S)
     try:
         lock.acquire()

@@ -11,6 +11,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from filelock import FileLock
 
 from afc_studio.catalog import repository
 from afc_studio.catalog.repository import (
@@ -144,6 +145,20 @@ def test_a_locked_catalog_is_reported_as_busy_and_works_once_released(
         other.execute("ROLLBACK")
         other.close()
         assert catalog.add("motors", {**MOTOR, "name": "LATER"}).name == "LATER"
+
+
+def test_a_catalog_being_set_up_elsewhere_too_long_is_reported_as_busy(
+        tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    path = tmp_path / "catalog.sqlite"
+    monkeypatch.setattr(repository, "LOCK_TIMEOUT_S", 0.2)
+    with FileLock(tmp_path / "catalog.sqlite.lock"), pytest.raises(CatalogBusyError) as caught:
+        open_catalog(path)
+    assert str(caught.value) == (
+        f"{path}: another AFC Studio has been creating or upgrading this catalog for over 0.2 s "
+        f"(lock file {path}.lock); close the other AFC Studio windows and try again")
+    assert not path.exists()
+    with open_catalog(path) as catalog:
+        assert len(catalog.list("motors")) == SEEDED_MOTORS
 
 
 # -- damaged, empty, in the way -----------------------------------------------------------
