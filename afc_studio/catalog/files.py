@@ -80,6 +80,15 @@ def _non_finite(value: Any) -> bool:
     return False
 
 
+def _has_bool(value: Any) -> bool:
+    # No catalog field is a truth value; the record validation would take true for 1.
+    if isinstance(value, dict):
+        return any(_has_bool(v) for v in value.values())
+    if isinstance(value, list):
+        return any(_has_bool(v) for v in value)
+    return isinstance(value, bool)
+
+
 def _cell_value(column: str, cell: str, structured: set[str], text: set[str]) -> Any:
     """The value of one non-empty cell; ValueError says what is wrong with it."""
     if column in structured:
@@ -91,6 +100,8 @@ def _cell_value(column: str, cell: str, structured: set[str], text: set[str]) ->
             raise ValueError("JSON nested too deeply") from None
         if _non_finite(value):
             raise ValueError("holds a number too large to store (use finite values)")
+        if _has_bool(value):
+            raise ValueError("holds true/false where a number or text belongs")
         return value
     value = cell.strip()
     if column in text:
@@ -217,10 +228,12 @@ def read_json(kind: str, path: str | os.PathLike[str], source: str = "user") -> 
             problems.append(f"{where}: must be a JSON object with the fields of {kind}")
             continue
         fields = {k: v for k, v in item.items() if k not in _ASSIGNED}
-        huge = [k for k, v in fields.items() if _non_finite(v)]
-        if huge:
-            problems.extend(f"{where}: {k}: holds a number too large to store (use finite values)"
-                            for k in huge)
+        wrong = [f"{where}: {k}: holds a number too large to store (use finite values)"
+                 for k, v in fields.items() if _non_finite(v)]
+        wrong += [f"{where}: {k}: holds true/false where a number or text belongs"
+                  for k, v in fields.items() if _has_bool(v)]
+        if wrong:
+            problems.extend(wrong)
             continue
         try:
             records.append(validate_record(kind, {**fields, "source": source}))

@@ -127,9 +127,11 @@ def test_the_command_names_the_export_file_not_none(tmp_path: Path, monkeypatch:
     ("schemes", '[{"name": "X", "key_figures": {"a": 1e400}}]',
      " [0]: key_figures: holds a number too large to store (use finite values)"),
     ("motors", "[" * 100_000 + "]" * 100_000, ": not valid JSON (nested too deeply)"),
+    ("motors", '{"name": "X", "pole_pairs": true}',
+     ": pole_pairs: holds true/false where a number or text belongs"),
 ])
-def test_json_files_with_non_finite_or_nested_numbers_are_refused(tmp_path: Path, kind: str, text: str,
-                                                                  problem: str) -> None:
+def test_json_files_with_non_finite_nested_or_true_false_values_are_refused(
+        tmp_path: Path, kind: str, text: str, problem: str) -> None:
     path = tmp_path / "rows.json"
     path.write_text(text, encoding="utf-8")
     with pytest.raises(files.RecordError) as caught:
