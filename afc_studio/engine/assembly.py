@@ -97,6 +97,48 @@ class AssembledModel:
     def output_interval(self) -> float:
         return self.dt * self.stride
 
+    def kernel_inputs(self) -> tuple[kernel.Chain, kernel.Drives, kernel.Events]:
+        """The kernel's grouped inputs. A moving load changes mass and friction as it
+        goes, so the chain's volume table is a fresh copy: one set per run."""
+        volumes = np.zeros((kernel.VOLUME_ROWS, self.elements))
+        volumes[kernel.V_MASS] = self.mass
+        volumes[kernel.V_STIFFNESS] = self.stiffness
+        volumes[kernel.V_DAMPING] = self.damping
+        volumes[kernel.V_REST] = self.rest_stretch
+        volumes[kernel.V_F_STATIC] = self.f_static
+        volumes[kernel.V_F_SLIDING] = self.f_sliding
+        volumes[kernel.V_F_VISCOUS] = self.f_viscous
+        volumes[kernel.V_F_GRAVITY] = self.f_gravity
+        chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef)
+        d0, d1 = self.drives
+
+        def pair(a: float, b: float) -> tuple[float, float]:
+            return float(a), float(b)
+
+        params = kernel.DriveParams(
+            element=(d0.element, d1.element),
+            motor_inertia=pair(*(d.motor.inertia + d.coupler.impeller_inertia for d in self.drives)),
+            coupler_size=pair(d0.coupler.size_factor, d1.coupler.size_factor),
+            ratio=pair(d0.gearbox.ratio, d1.gearbox.ratio),
+            radius=pair(d0.radius, d1.radius),
+            loss_damping=pair(d0.gearbox.loss_damping, d1.gearbox.loss_damping),
+            start_step=(int(self.start_step[0]), int(self.start_step[1])),
+            trip_step=(int(self.trip_step[0]), int(self.trip_step[1])),
+            coupled=bool(self.coupled),
+        )
+        drives = kernel.Drives(
+            motor=np.vstack([d0.motor.params(), d1.motor.params()]),
+            coupler_table=np.vstack([d0.coupler.table, d1.coupler.table]),
+            params=params,
+        )
+        jam = kernel.Jam(element=int(self.jam_element), step=int(self.jam_step),
+                         force=float(self.jam_force))
+        events = kernel.Events(
+            fill_t=self.fill_t, fill_v=self.fill_v, supply_t=self.supply_t,
+            supply_v=self.supply_v, jam=jam, loading=self.loading, surges=self.surges,
+        )
+        return chain, drives, events
+
     def event_times(self) -> list[float]:
         """Times of disturbances (jam, trips) in s, as placed on the step grid."""
         times = [int(s) * self.dt for s in self.trip_step if s < self.steps]

@@ -12,11 +12,18 @@ State: displacement x and velocity v of every control volume (index 0 = head spr
 n/2 = tail sprocket, as in the spec but 0-based), the motor speed of each drive that has
 a coupler (a rigid drive's motor turns with its sprocket), the dq motors' flux linkages,
 and the bulk carried by each volume when the load moves.
+
+The arguments come grouped in named tuples (numba passes them as structs of arrays, as
+fast as loose arguments): :class:`State` is advanced in place, :class:`Chain`,
+:class:`Drives` and :class:`Events` describe the model, :class:`Output` receives the
+samples. Each step first runs both drives (:func:`_drive_step`), then the chain
+(:func:`_chain_step`) on the drive forces.
 """
 
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numba
 import numpy as np
@@ -44,8 +51,98 @@ BULK_ROWS = 11
 (L_MODE, L_RATE, L_START, L_POSITION, L_SPEED, L_DIRECTION, L_FACE, L_PITCH) = range(8)
 LOADING_PARAMS = 8
 LOAD_CONSTANT, LOAD_UNIFORM, LOAD_SHEARER = 0, 1, 2
+# Columns of the surge table.
+S_START, S_END, S_FACTOR = range(3)
+SURGE_COLUMNS = 3
 
 STATUS_OK, STATUS_NONFINITE, STATUS_RUNAWAY = 0, 1, 2
+
+
+# Rows of the per-volume chain properties (Chain.volumes).
+(V_MASS, V_STIFFNESS, V_DAMPING, V_REST, V_F_STATIC, V_F_SLIDING, V_F_VISCOUS,
+ V_F_GRAVITY) = range(8)
+VOLUME_ROWS = 8
+
+
+class State(NamedTuple):
+    """What the kernel advances, in place."""
+
+    x: np.ndarray  # m per volume
+    v: np.ndarray  # m/s per volume
+    wm: np.ndarray  # rad/s, speed of each coupled motor (unused for rigid drives)
+    locked: np.ndarray  # uint8 per volume: 1 once the obstacle holds it
+    force: np.ndarray  # N per spring, from the start of the last step
+    psi: np.ndarray  # (2, 2) complex V·s: [ψ_s, ψ_r] of each dq motor
+    bulk: np.ndarray  # kg carried by each volume
+    totals: np.ndarray  # kg: [fed, discharged] since the start
+
+
+class Chain(NamedTuple):
+    """The control volumes and springs."""
+
+    # (VOLUME_ROWS, n), rows V_*: mass kg, stiffness N/m, damping N·s/m, rest stretch m,
+    # static, sliding friction N, viscous drag N·s/m, gravity N (springs: j joins j, j+1).
+    # With a moving load the kernel refreshes mass, friction and gravity: pass a copy.
+    volumes: np.ndarray
+    stick_band: float  # m/s
+    bulk_coef: np.ndarray  # (BULK_ROWS, n): how mass and friction follow the bulk
+
+
+class DriveParams(NamedTuple):
+    """Head (0) and tail (1) drive: a pair of numbers per field.
+
+    Pairs are tuples, not arrays: numba hands tuples of numbers to a function without
+    reference counting, which costs two atomic updates per array and call at every step.
+    """
+
+    element: tuple[int, int]  # the sprocket's volume
+    motor_inertia: tuple[float, float]  # kg·m², motor and impeller
+    coupler_size: tuple[float, float]  # N·m·s², the coupler's size factor
+    ratio: tuple[float, float]  # gearbox ratio
+    radius: tuple[float, float]  # m, sprocket pitch radius
+    loss_damping: tuple[float, float]  # N·m·s, gearbox loss at the input shaft
+    start_step: tuple[int, int]  # step the motor is switched on
+    trip_step: tuple[int, int]  # step the motor is switched off
+    coupled: bool  # fluid couplers between motor and gearbox
+
+
+class Drives(NamedTuple):
+    """Both drives: a row per drive in each table, and the numbers."""
+
+    motor: np.ndarray  # (2, MOTOR_PARAMS): parameter rows, see drive_kernels
+    coupler_table: np.ndarray  # (2, m): λ on an even grid of speed ratio 0 … 1
+    params: DriveParams
+
+
+class Jam(NamedTuple):
+    """An obstacle that stops one volume."""
+
+    element: int  # the volume, −1 when none
+    step: int  # from this step on
+    force: float  # N, the braking force until the volume stops (then it holds)
+
+
+class Events(NamedTuple):
+    """Schedules and disturbances of the scenario."""
+
+    fill_t: np.ndarray  # s, coupler filling schedule (empty: full all the time)
+    fill_v: np.ndarray  # 1
+    supply_t: np.ndarray  # s, supply level schedule of dq motors (empty: rated)
+    supply_v: np.ndarray  # 1
+    jam: Jam
+    loading: np.ndarray  # LOADING_PARAMS entries, SI
+    surges: np.ndarray  # (k, SURGE_COLUMNS): start s, end s, feed factor
+
+
+class Output(NamedTuple):
+    """One row per recorded step."""
+
+    t: np.ndarray  # s
+    drive: np.ndarray  # (rows, 2, DRIVE_OUTPUTS), columns OUT_*
+    v: np.ndarray  # (rows, n) m/s
+    force: np.ndarray  # (rows, n) N
+    bulk: np.ndarray  # (rows, n) kg/m
+    discharge: np.ndarray  # kg/s at the head
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -69,15 +166,19 @@ def spring_forces(
 def _schedule(t: float, times: np.ndarray, values: np.ndarray) -> float:
     """Piecewise-linear schedule; 1 when empty."""
     m = times.shape[0]
+    value: float = 1.0
     if m == 0:
-        return 1.0
+        return value
     if t <= times[0]:
-        return values[0]
+        value = values[0]
+        return value
     for q in range(1, m):
         if t < times[q]:
             a = (t - times[q - 1]) / (times[q] - times[q - 1])
-            return values[q - 1] + a * (values[q] - values[q - 1])
-    return values[m - 1]
+            value = values[q - 1] + a * (values[q] - values[q - 1])
+            return value
+    value = values[m - 1]
+    return value
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -102,8 +203,8 @@ def _project(
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray,
-          half: int, out: np.ndarray) -> None:
+def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray, half: int,
+          out: np.ndarray) -> None:
     """Bulk fed onto each volume at time t, kg/s (uniform feed or the shearer's cut)."""
     out[:] = 0.0
     mode = int(loading[L_MODE])
@@ -111,8 +212,8 @@ def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray,
         return
     rate = loading[L_RATE]
     for q in range(surges.shape[0]):
-        if surges[q, 0] <= t < surges[q, 1]:
-            rate *= surges[q, 2]
+        if surges[q, S_START] <= t < surges[q, S_END]:
+            rate *= surges[q, S_FACTOR]
     if mode == LOAD_UNIFORM:
         for i in range(half + 1):
             out[i] = rate * coef[B_FEED, i]
@@ -127,10 +228,11 @@ def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray,
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def _carry_bulk(v, bulk, coef, feed, dt, totals, mass, dt_over_m, f_static, f_sliding,
-                f_gravity, f_viscous):
-    """Upwind transport of the bulk on the loaded run (volumes 0 … n/2), feed in,
-    discharge out at the head; then mass and friction follow the carried bulk.
+def _carry_bulk(v: np.ndarray, bulk: np.ndarray, totals: np.ndarray, coef: np.ndarray,
+                vol: np.ndarray, feed: np.ndarray, dt: float, dt_over_m: np.ndarray) -> None:
+    """Upwind transport of the bulk (kg per volume) on the loaded run (volumes 0 … n/2),
+    feed in (kg/s), discharge out at the head; then the mass, friction and gravity rows of
+    ``vol`` and ``dt_over_m`` follow the carried bulk.
 
     totals[0] accumulates the fed mass, totals[1] the discharged mass (kg).
     """
@@ -155,184 +257,262 @@ def _carry_bulk(v, bulk, coef, feed, dt, totals, mass, dt_over_m, f_static, f_sl
         bulk[i] += feed[i] * dt
         totals[0] += feed[i] * dt
         b = bulk[i]
-        mass[i] = coef[B_BASE_MASS, i] + b
-        dt_over_m[i] = dt / mass[i]
-        f_static[i] = coef[B_FS, i] + coef[B_FS_KG, i] * b
-        f_sliding[i] = coef[B_FC, i] + coef[B_FC_KG, i] * b
-        f_gravity[i] = coef[B_FG, i] + coef[B_FG_KG, i] * b
-        f_viscous[i] = coef[B_FV, i] + coef[B_FV_KG, i] * b
+        vol[V_MASS, i] = coef[B_BASE_MASS, i] + b
+        dt_over_m[i] = dt / vol[V_MASS, i]
+        vol[V_F_STATIC, i] = coef[B_FS, i] + coef[B_FS_KG, i] * b
+        vol[V_F_SLIDING, i] = coef[B_FC, i] + coef[B_FC_KG, i] * b
+        vol[V_F_GRAVITY, i] = coef[B_FG, i] + coef[B_FG_KG, i] * b
+        vol[V_F_VISCOUS, i] = coef[B_FV, i] + coef[B_FV_KG, i] * b
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _dq_drive(
+    p: np.ndarray, psi: np.ndarray, table: np.ndarray, size: float, fill: float, w: float,
+    wt: float, inertia: float, coupled: bool, powered: bool, level: float, t: float, dt: float,
+    substeps: int,
+) -> tuple[float, float, float, float, float]:
+    """A dq motor over one step: electrical sub-steps at a fixed turbine (or rigid shaft)
+    speed ``wt``, the fluxes ``psi`` advanced in place; the chain sees the mean torque.
+
+    Returns (motor torque N·m and coupler torque N·m at the step's start, mean transmitted
+    torque N·m, its slope in turbine speed N·m·s, motor acceleration rad/s²).
+    """
+    h = 1e-4 * p[1]
+    h_sub = dt / substeps
+    tm = dq_torque(p, psi[0], psi[1])
+    tf = coupler_torque(table, size, fill, w, wt) if coupled else tm
+    tf_sum = 0.0
+    w_end = w
+    for q in range(substeps):
+        tm_q = dq_torque(p, psi[0], psi[1])
+        tf_q = coupler_torque(table, size, fill, w_end, wt) if coupled else tm_q
+        dq_step(p, psi, w_end, t + q * h_sub, h_sub, powered, level)
+        if coupled:
+            w_end += h_sub * (tm_q - tf_q) / inertia
+        tf_sum += tf_q
+    if not coupled:
+        return tm, tf, tf_sum / substeps, 0.0, 0.0  # the electrical lag makes a slope meaningless
+    slope = (coupler_torque(table, size, fill, w_end, wt + h)
+             - coupler_torque(table, size, fill, w_end, wt - h)) / (2.0 * h)
+    return tm, tf, tf_sum / substeps, slope, (w_end - w) / dt
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _dq_sample(p: np.ndarray, psi: np.ndarray, powered: bool, level: float, t: float,
+               sample: np.ndarray) -> None:
+    """A dq motor's electrical outputs at time t (s) into ``sample``'s OUT_* columns."""
+    i_s, _ = dq_currents(p, psi[0], psi[1])
+    u_s = supply_voltage(p, t, level) if powered else 0.0j
+    s_apparent = 1.5 * abs(u_s) * abs(i_s)
+    p_el = 1.5 * (u_s * i_s.conjugate()).real
+    sample[OUT_CURRENT_RMS] = abs(i_s) / math.sqrt(2.0)
+    sample[OUT_CURRENT_A] = i_s.real
+    sample[OUT_ELECTRIC_POWER] = p_el
+    sample[OUT_POWER_FACTOR] = p_el / s_apparent if s_apparent > 0.0 else 0.0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _coupled_drive(
+    p: np.ndarray, table: np.ndarray, size: float, fill: float, w: float, wt: float,
+    inertia: float, powered: bool, dt: float,
+) -> tuple[float, float, float, float]:
+    """A simplified motor behind a coupler. Returns (motor torque N·m, coupler torque N·m,
+    coupler torque's slope in turbine speed N·m·s, motor acceleration rad/s²)."""
+    h = 1e-4 * p[1]
+    tm = motor_torque(p, w) if powered else 0.0
+    tf = coupler_torque(table, size, fill, w, wt)
+    # Motor speed, implicit in its own slope (the motor's time constant is ms).
+    tmp = motor_torque(p, w + h) if powered else 0.0
+    tmm = motor_torque(p, w - h) if powered else 0.0
+    tfp = coupler_torque(table, size, fill, w + h, wt)
+    tfm = coupler_torque(table, size, fill, w - h, wt)
+    rate = (tm - tf) / inertia
+    slope = ((tmp - tfp) - (tmm - tfm)) / (2.0 * h * inertia)
+    # Sprocket side: the coupler's slope in chain speed.
+    tfo_p = coupler_torque(table, size, fill, w, wt + h)
+    tfo_m = coupler_torque(table, size, fill, w, wt - h)
+    return tm, tf, (tfo_p - tfo_m) / (2.0 * h), rate / (1.0 - dt * min(slope, 0.0))
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _drive_step(
+    params: DriveParams, d: int, motor: np.ndarray, tables: np.ndarray, w: float, wt: float,
+    step: int, dt: float, fill: float,
+) -> tuple[float, float, float, float, float]:
+    """Drive d with a simplified motor over step ``step``, from motor speed w and turbine
+    speed wt (rad/s) at its start; its motor and coupler are rows d of ``motor``, ``tables``.
+
+    Returns (motor torque N·m, coupler torque N·m, torque transmitted to the gearbox N·m,
+    its slope in turbine speed N·m·s, motor acceleration rad/s², 0 for a rigid drive).
+    """
+    p, table = motor[d], tables[d]
+    powered = params.start_step[d] <= step < params.trip_step[d]
+    if params.coupled:
+        tm, tf, slope, rate = _coupled_drive(
+            p, table, params.coupler_size[d], fill, w, wt, params.motor_inertia[d], powered, dt
+        )
+        return tm, tf, tf, slope, rate
+    h = 1e-4 * p[1]
+    tm = motor_torque(p, w) if powered else 0.0
+    tmp = motor_torque(p, w + h) if powered else 0.0
+    tmm = motor_torque(p, w - h) if powered else 0.0
+    return tm, tm, tm, (tmp - tmm) / (2.0 * h), 0.0
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _chain_step(
+    x: np.ndarray, v: np.ndarray, force: np.ndarray, locked: np.ndarray, vol: np.ndarray,
+    dt_over_m: np.ndarray, feed: np.ndarray, stick_band: float, params: DriveParams, jam: Jam,
+    step: int, dt: float, drive_force: np.ndarray, drive_slope: np.ndarray,
+) -> None:
+    """One step of the chain: new velocities v by velocity projection from the spring
+    forces at the step's start and the drive forces (N) and slopes (N·s/m), then the
+    displacements x with the new velocities (symplectic Euler)."""
+    n = v.shape[0]
+    # Volumes with a drive or an obstacle first, from the old state; then all others.
+    # A drive's torque slope enters its volume's mass: implicit in the chain speed.
+    # Fed bulk arrives at rest, so the chain must accelerate it: a drag of feed·v.
+    head_v, tail_v = 0.0, 0.0
+    for d in range(2):
+        e = params.element[d]
+        external = (force[e - 1 if e > 0 else n - 1] - force[e] + vol[V_F_GRAVITY, e]
+                    + drive_force[d] - feed[e] * v[e])
+        dt_m = dt / (vol[V_MASS, e] - dt * min(drive_slope[d], 0.0))
+        new_v, _ = _project(v[e], external, dt_m, vol[V_F_STATIC, e], vol[V_F_SLIDING, e],
+                            vol[V_F_VISCOUS, e], stick_band)
+        if d == 0:
+            head_v = new_v
+        else:
+            tail_v = new_v
+    e = jam.element
+    jam_on = e >= 0 and step >= jam.step
+    jam_v = 0.0
+    if jam_on and not locked[e]:
+        external = force[e - 1 if e > 0 else n - 1] - force[e] + vol[V_F_GRAVITY, e] - feed[e] * v[e]
+        m_eff = vol[V_MASS, e]
+        for d in range(2):
+            if params.element[d] == e:
+                external += drive_force[d]
+                m_eff -= dt * min(drive_slope[d], 0.0)
+        # The obstacle brakes with a large force, then holds without limit.
+        jam_v, stuck = _project(v[e], external, dt / m_eff, jam.force, jam.force,
+                                vol[V_F_VISCOUS, e], stick_band)
+        if stuck:
+            locked[e] = 1
+    for i in range(n):
+        external = force[i - 1 if i > 0 else n - 1] - force[i] + vol[V_F_GRAVITY, i] - feed[i] * v[i]
+        v[i], _ = _project(v[i], external, dt_over_m[i], vol[V_F_STATIC, i], vol[V_F_SLIDING, i],
+                           vol[V_F_VISCOUS, i], stick_band)
+    v[params.element[0]] = head_v
+    v[params.element[1]] = tail_v
+    if jam_on:
+        v[e] = jam_v
+    for i in range(n):
+        x[i] += dt * v[i]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _record(v: np.ndarray, force: np.ndarray, bulk: np.ndarray, coef: np.ndarray, t: float,
+            sample: np.ndarray, out: Output, row: int) -> bool:
+    """Write the state at time t (s) and the drives' ``sample`` into row ``row``; False (and
+    the row incomplete) when the state is no longer finite."""
+    out_v, out_force, out_bulk, out_drive = out.v, out.force, out.bulk, out.drive
+    out.t[row] = t
+    for d in range(2):
+        for q in range(DRIVE_OUTPUTS):
+            out_drive[row, d, q] = sample[d, q]
+    for i in range(v.shape[0]):
+        out_v[row, i] = v[i]
+        out_force[row, i] = force[i]
+        carry = coef[B_CARRY, i]
+        out_bulk[row, i] = bulk[i] / carry if carry > 0.0 else 0.0
+        if not (np.isfinite(v[i]) and np.isfinite(force[i])):
+            return False
+    out.discharge[row] = max(v[0], 0.0) * bulk[0] / coef[B_CARRY, 0]
+    return True
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def advance(
-    x, v, wm, locked, force, psi, bulk, totals,  # state, modified in place
-    mass, k, c, rest, f_static, f_sliding, f_viscous, f_gravity, stick_band,
-    drive_elem, motor_p, motor_inertia, coupler_table, coupler_size, coupled,
-    ratio, radius, loss_damping, start_step, trip_step,
-    fill_t, fill_v, supply_t, supply_v, jam_elem, jam_step, jam_force,
-    bulk_coef, loading, surges,
-    dt, substeps, stride, k_begin, k_end, record_end,
-    out_t, out_drive, out_v, out_f, out_bulk, out_discharge, out_begin,
-):
-    """Advance from step k_begin to k_end, recording every ``stride`` steps.
+    state: State, chain: Chain, drives: Drives, events: Events, dt: float, substeps: int,
+    stride: int, k_begin: int, k_end: int, record_end: bool, out: Output,
+) -> tuple[int, int]:
+    """Advance from step k_begin to k_end (steps of dt s, ``substeps`` electrical sub-steps
+    for a dq motor), recording every ``stride`` steps into ``out`` from row 0; the state at
+    k_end is recorded only when ``record_end``.
 
-    With a moving load, ``mass`` and the friction and gravity arrays are refreshed in place
-    every step, so the caller passes its own copies. Returns (status, step): status 0 when
-    all went well, else the step where the state stopped being finite or a speed ran away.
-    Rows are written from ``out_begin``.
+    Returns (status, step): status STATUS_OK when all went well, else the step where the
+    state stopped being finite or a motor ran away.
     """
+    # Arrays come out of the tuples here, once: taken out inside the loop, each would cost
+    # two atomic reference-count updates per step (a quarter of a small model's step time).
+    x, v, wm, locked, force, psi = state.x, state.v, state.wm, state.locked, state.force, state.psi
+    bulk, totals = state.bulk, state.totals
+    vol, coef, stick_band = chain.volumes, chain.bulk_coef, chain.stick_band
+    stiffness, damping, rest = vol[V_STIFFNESS], vol[V_DAMPING], vol[V_REST]
+    motor, tables, params = drives.motor, drives.coupler_table, drives.params
+    fill_t, fill_v, supply_t, supply_v = events.fill_t, events.fill_v, events.supply_t, events.supply_v
+    loading, surges = events.loading, events.surges
     n = x.shape[0]
-    half = n // 2
     moving = int(loading[L_MODE]) != LOAD_CONSTANT
-    row = out_begin
-    dt_over_m = dt / mass
-    special_v = np.zeros(2)
+    row = 0
+    dt_over_m = dt / vol[V_MASS]
     drive_force = np.zeros(2)
     drive_slope = np.zeros(2)
     motor_rate = np.zeros(2)
+    sample = np.zeros((2, DRIVE_OUTPUTS))
     feed = np.zeros(n)
-    h_sub = dt / substeps
     for step in range(k_begin, k_end + 1):
         if step == k_end and not record_end:
             break
         t = step * dt
-        spring_forces(x, v, k, c, rest, force)
+        spring_forces(x, v, stiffness, damping, rest, force)
         fill = _schedule(t, fill_t, fill_v)
         level = _schedule(t, supply_t, supply_v)
         record = step % stride == 0
+        # Both drives from the state at the step's start (a rigid drive's motor turns with
+        # its sprocket): force N and slope N·s/m on the sprocket, motor acceleration rad/s².
         for d in range(2):
-            e = drive_elem[d]
-            p = motor_p[d]
-            g = ratio[d] / radius[d]  # gearbox input rad/s per m/s of chain
-            powered = start_step[d] <= step < trip_step[d]
-            h = 1e-4 * p[1]
-            table = coupler_table[d]
-            size = coupler_size[d]
-            w = wm[d] if coupled else g * v[e]
-            wt = g * v[e] if coupled else w
-            if int(p[0]) == MOTOR_DQ:
-                # Electrical sub-steps at a fixed turbine (or rigid shaft) speed; the chain
-                # sees the mean transmitted torque of the step.
-                tm = dq_torque(p, psi[d, 0], psi[d, 1])
-                tf = coupler_torque(table, size, fill, w, wt) if coupled else tm
-                tm_sum = 0.0
-                tf_sum = 0.0
-                for q in range(substeps):
-                    ts = t + q * h_sub
-                    tm_q = dq_torque(p, psi[d, 0], psi[d, 1])
-                    tf_q = coupler_torque(table, size, fill, w, wt) if coupled else tm_q
-                    dq_step(p, psi[d], w, ts, h_sub, powered, level)
-                    if coupled:
-                        w += h_sub * (tm_q - tf_q) / motor_inertia[d]
-                    tm_sum += tm_q
-                    tf_sum += tf_q
-                transmitted = tf_sum / substeps
-                if coupled:
-                    motor_rate[d] = (w - wm[d]) / dt
-                    slope = (coupler_torque(table, size, fill, w, wt + h)
-                             - coupler_torque(table, size, fill, w, wt - h)) / (2.0 * h)
-                else:
-                    slope = 0.0  # the electrical lag makes an instantaneous slope meaningless
-                drive_force[d] = g * (transmitted - loss_damping[d] * wt)
-                drive_slope[d] = g * g * (slope - loss_damping[d])
+            g = params.ratio[d] / params.radius[d]  # gearbox input rad/s per m/s of chain
+            wt = g * v[params.element[d]]  # turbine speed
+            w = wm[d] if params.coupled else wt  # motor (impeller) speed
+            if int(motor[d, 0]) == MOTOR_DQ:
+                powered = params.start_step[d] <= step < params.trip_step[d]
+                tm, tf, transmitted, slope, motor_rate[d] = _dq_drive(
+                    motor[d], psi[d], tables[d], params.coupler_size[d], fill, w, wt,
+                    params.motor_inertia[d], params.coupled, powered, level, t, dt, substeps,
+                )
                 if record:
-                    i_s, _ = dq_currents(p, psi[d, 0], psi[d, 1])
-                    u_s = supply_voltage(p, t + dt, level) if powered else 0.0j
-                    s_apparent = 1.5 * abs(u_s) * abs(i_s)
-                    p_el = 1.5 * (u_s * i_s.conjugate()).real
-                    out_drive[row, d, 5] = abs(i_s) / math.sqrt(2.0)
-                    out_drive[row, d, 6] = i_s.real
-                    out_drive[row, d, 7] = p_el
-                    out_drive[row, d, 8] = p_el / s_apparent if s_apparent > 0.0 else 0.0
-                w = wm[d] if coupled else g * v[e]  # report the state at the step's start
-            elif coupled:
-                tm = motor_torque(p, w) if powered else 0.0
-                tf = coupler_torque(table, size, fill, w, wt)
-                # Motor speed, implicit in its own slope (the motor's time constant is ms).
-                tmp = motor_torque(p, w + h) if powered else 0.0
-                tmm = motor_torque(p, w - h) if powered else 0.0
-                tfp = coupler_torque(table, size, fill, w + h, wt)
-                tfm = coupler_torque(table, size, fill, w - h, wt)
-                rate = (tm - tf) / motor_inertia[d]
-                slope = ((tmp - tfp) - (tmm - tfm)) / (2.0 * h * motor_inertia[d])
-                motor_rate[d] = rate / (1.0 - dt * min(slope, 0.0))
-                # Sprocket side: the coupler's and the gearbox loss's slope in chain speed.
-                tfo_p = coupler_torque(table, size, fill, w, wt + h)
-                tfo_m = coupler_torque(table, size, fill, w, wt - h)
-                drive_force[d] = g * (tf - loss_damping[d] * wt)
-                drive_slope[d] = g * g * ((tfo_p - tfo_m) / (2.0 * h) - loss_damping[d])
+                    _dq_sample(motor[d], psi[d], powered, level, t + dt, sample[d])
             else:
-                tm = motor_torque(p, w) if powered else 0.0
-                tf = tm
-                tmp = motor_torque(p, w + h) if powered else 0.0
-                tmm = motor_torque(p, w - h) if powered else 0.0
-                drive_force[d] = g * (tm - loss_damping[d] * w)
-                drive_slope[d] = g * g * ((tmp - tmm) / (2.0 * h) - loss_damping[d])
+                tm, tf, transmitted, slope, motor_rate[d] = _drive_step(
+                    params, d, motor, tables, w, wt, step, dt, fill
+                )
+            # The gearbox loss brakes the sprocket in proportion to the input shaft's speed.
+            loss = params.loss_damping[d]
+            drive_force[d] = g * (transmitted - loss * wt)
+            drive_slope[d] = g * g * (slope - loss)
             if record:
-                out_drive[row, d, 0] = w
-                out_drive[row, d, 1] = tm
-                out_drive[row, d, 2] = wt
-                out_drive[row, d, 3] = tf
-                out_drive[row, d, 4] = fill
+                sample[d, OUT_MOTOR_SPEED] = w
+                sample[d, OUT_MOTOR_TORQUE] = tm
+                sample[d, OUT_TURBINE_SPEED] = wt
+                sample[d, OUT_COUPLER_TORQUE] = tf
+                sample[d, OUT_FILL] = fill
         if record:
-            out_t[row] = t
-            for i in range(n):
-                out_v[row, i] = v[i]
-                out_f[row, i] = force[i]
-                carry = bulk_coef[B_CARRY, i]
-                out_bulk[row, i] = bulk[i] / carry if carry > 0.0 else 0.0
-                if not (np.isfinite(v[i]) and np.isfinite(force[i])):
-                    return STATUS_NONFINITE, step
-            out_discharge[row] = max(v[0], 0.0) * bulk[0] / bulk_coef[B_CARRY, 0]
+            if not _record(v, force, bulk, coef, t, sample, out, row):
+                return STATUS_NONFINITE, step
             row += 1
         if step == k_end:
             break
         if moving:
-            _feed(t, loading, surges, bulk_coef, half, feed)
-        # Volumes with a drive or an obstacle first, from the old state; then all others.
-        # Fed bulk arrives at rest, so the chain must accelerate it: a drag of feed·v.
-        for d in range(2):
-            e = drive_elem[d]
-            external = (force[e - 1 if e > 0 else n - 1] - force[e] + f_gravity[e] + drive_force[d]
-                        - feed[e] * v[e])
-            dt_m = dt / (mass[e] - dt * min(drive_slope[d], 0.0))
-            special_v[d], _ = _project(
-                v[e], external, dt_m, f_static[e], f_sliding[e], f_viscous[e], stick_band
-            )
-        jam_on = jam_elem >= 0 and step >= jam_step
-        if jam_on:
-            e = jam_elem
-            external = force[e - 1 if e > 0 else n - 1] - force[e] + f_gravity[e] - feed[e] * v[e]
-            m_eff = mass[e]
-            for d in range(2):
-                if drive_elem[d] == e:
-                    external += drive_force[d]
-                    m_eff -= dt * min(drive_slope[d], 0.0)
-            jam_v = 0.0
-            if not locked[e]:
-                # The obstacle brakes with a large force, then holds without limit.
-                jam_v, stuck = _project(
-                    v[e], external, dt / m_eff, jam_force, jam_force, f_viscous[e], stick_band
-                )
-                if stuck:
-                    locked[e] = 1
-        for i in range(n):
-            external = force[i - 1 if i > 0 else n - 1] - force[i] + f_gravity[i] - feed[i] * v[i]
-            v[i], _ = _project(
-                v[i], external, dt_over_m[i], f_static[i], f_sliding[i], f_viscous[i], stick_band
-            )
-        for d in range(2):
-            v[drive_elem[d]] = special_v[d]
-        if jam_on:
-            v[jam_elem] = jam_v
-        for i in range(n):
-            x[i] += dt * v[i]
+            _feed(t, loading, surges, coef, n // 2, feed)
+        _chain_step(x, v, force, locked, vol, dt_over_m, feed, stick_band, params, events.jam,
+                    step, dt, drive_force, drive_slope)
         if moving:
-            _carry_bulk(v, bulk, bulk_coef, feed, dt, totals, mass, dt_over_m, f_static,
-                        f_sliding, f_gravity, f_viscous)
-        if coupled:
+            _carry_bulk(v, bulk, totals, coef, vol, feed, dt, dt_over_m)
+        if params.coupled:
             for d in range(2):
                 wm[d] += dt * motor_rate[d]
-                if not np.isfinite(wm[d]) or abs(wm[d]) > 4.0 * motor_p[d][1]:
+                if not np.isfinite(wm[d]) or abs(wm[d]) > 4.0 * motor[d, 1]:
                     return STATUS_RUNAWAY, step
     return STATUS_OK, k_end

@@ -12,12 +12,12 @@ from __future__ import annotations
 import math
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 import numpy as np
 
 from afc_studio.engine import kernel
-from afc_studio.engine.assembly import AssembledModel, assemble
+from afc_studio.engine.assembly import AssembledModel, DriveModel, assemble
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
@@ -49,16 +49,12 @@ class Simulation:
         self.scenario = project.scenario(scenario)
         self.model: AssembledModel = assemble(project, self.scenario, elements, step_scale)
         m = self.model
-        self._x = np.zeros(m.elements)
-        self._v = np.zeros(m.elements)
-        self._wm = np.zeros(2)
-        self._locked = np.zeros(m.elements, dtype=np.uint8)
-        self._force = np.zeros(m.elements)
-        self._psi = np.zeros((2, 2), dtype=np.complex128)  # dq fluxes [ψ_s, ψ_r] per drive
-        self._bulk = m.bulk.copy()
-        self._totals = np.zeros(2)  # bulk fed, discharged (kg)
-        # A moving load changes mass and friction as it goes: the kernel works on copies.
-        self._volumes = [a.copy() for a in (m.mass, m.f_static, m.f_sliding, m.f_viscous, m.f_gravity)]
+        self._state = kernel.State(
+            x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(2),
+            locked=np.zeros(m.elements, dtype=np.uint8), force=np.zeros(m.elements),
+            psi=np.zeros((2, 2), dtype=np.complex128), bulk=m.bulk.copy(), totals=np.zeros(2),
+        )
+        self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
         self._chunks: list[SimulationResult] = []
         self._cancel = threading.Event()
@@ -80,13 +76,14 @@ class Simulation:
     def state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Copies of the current displacement (m) and velocity (m/s) of each volume, and
         of the coupled motors' speeds (rad/s)."""
-        return self._x.copy(), self._v.copy(), self._wm.copy()
+        return self._state.x.copy(), self._state.v.copy(), self._state.wm.copy()
 
     @property
     def bulk_totals(self) -> tuple[float, float, float]:
         """(fed, carried, discharged) bulk in kg since the start; fed + initial load equals
         carried + discharged (mass conservation)."""
-        return float(self._totals[0]), float(self._bulk.sum()), float(self._totals[1])
+        totals = self._state.totals
+        return float(totals[0]), float(self._state.bulk.sum()), float(totals[1])
 
     @property
     def simulated_time(self) -> float:
@@ -164,39 +161,22 @@ class Simulation:
             return SimulationResult(np.zeros(0), {}, {}, meta=meta)
         return SimulationResult.concatenate(self._chunks, meta)
 
-    def _advance(self, begin: int, end: int, record_end: bool):
+    def _advance(
+        self, begin: int, end: int, record_end: bool
+    ) -> tuple[int, int, SimulationResult | None]:
+        """Steps begin … end through the kernel: (status, step reached, chunk or None)."""
         m = self.model
         first = -(-begin // m.stride)  # first sample index at or after begin
         last = (end // m.stride) if record_end else (end - 1) // m.stride
         rows = max(0, last - first + 1) if end > begin or record_end else 0
-        out_t = np.zeros(rows)
-        out_drive = np.zeros((rows, 2, kernel.DRIVE_OUTPUTS))
-        out_v = np.zeros((rows, m.elements))
-        out_f = np.zeros((rows, m.elements))
-        out_bulk = np.zeros((rows, m.elements))
-        out_discharge = np.zeros(rows)
-        d0, d1 = m.drives
-        mass, f_static, f_sliding, f_viscous, f_gravity = self._volumes
+        out = kernel.Output(
+            t=np.zeros(rows), drive=np.zeros((rows, 2, kernel.DRIVE_OUTPUTS)),
+            v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
+            bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
+        )
         status, at = kernel.advance(
-            self._x, self._v, self._wm, self._locked, self._force, self._psi, self._bulk,
-            self._totals,
-            mass, m.stiffness, m.damping, m.rest_stretch, f_static, f_sliding,
-            f_viscous, f_gravity, m.stick_band,
-            np.array([d0.element, d1.element], dtype=np.int64),
-            np.vstack([d0.motor.params(), d1.motor.params()]),
-            np.array([d0.motor.inertia + d0.coupler.impeller_inertia,
-                      d1.motor.inertia + d1.coupler.impeller_inertia]),
-            np.vstack([d0.coupler.table, d1.coupler.table]),
-            np.array([d0.coupler.size_factor, d1.coupler.size_factor]),
-            m.coupled,
-            np.array([d0.gearbox.ratio, d1.gearbox.ratio]),
-            np.array([d0.radius, d1.radius]),
-            np.array([d0.gearbox.loss_damping, d1.gearbox.loss_damping]),
-            m.start_step, m.trip_step, m.fill_t, m.fill_v, m.supply_t, m.supply_v,
-            m.jam_element, m.jam_step, m.jam_force,
-            m.bulk_coef, m.loading, m.surges,
-            m.dt, m.substeps, m.stride, begin, end, record_end,
-            out_t, out_drive, out_v, out_f, out_bulk, out_discharge, 0,
+            self._state, self._chain, self._drives, self._events,
+            m.dt, m.substeps, m.stride, begin, end, record_end, out,
         )
         if end == begin and not record_end:
             return status, at, None
@@ -205,11 +185,11 @@ class Simulation:
             # Rows up to the failing step are whole; a NaN row at that step is not.
             whole_until = at if status == kernel.STATUS_NONFINITE else at + 1
             written = max(0, min(rows, -(-whole_until // m.stride) - first))
-        chunk = self._signals(out_t[:written], out_drive[:written], out_v[:written], out_f[:written],
-                              out_bulk[:written], out_discharge[:written])
+        chunk = self._signals(kernel.Output(*(column[:written] for column in out)))
         return status, at, chunk if written else None
 
-    def _signals(self, t, drive, v, f, bulk, discharge) -> SimulationResult:
+    def _signals(self, out: kernel.Output) -> SimulationResult:
+        """The named signals of a stretch of kernel output."""
         m = self.model
         signals: dict[str, np.ndarray] = {}
         units: dict[str, str] = {}
@@ -219,36 +199,44 @@ class Simulation:
             signals[name], units[name], desc[name] = data, unit, text
 
         for d, dm in enumerate(m.drives):
-            w, torque, wt, tf, fill = (drive[:, d, q] for q in range(kernel.OUT_CURRENT_RMS))
-            p = dm.name
-            add(f"{p}_motor_speed", w * RPM, "r/min", f"{p} motor speed")
-            add(f"{p}_motor_torque", torque, "N·m", f"{p} motor torque")
-            add(f"{p}_motor_power", torque * w / 1e3, "kW", f"{p} motor power")
-            if m.coupled:
-                add(f"{p}_impeller_speed", w * RPM, "r/min", f"{p} coupler impeller speed")
-                add(f"{p}_turbine_speed", wt * RPM, "r/min", f"{p} coupler turbine speed")
-                add(f"{p}_coupler_torque", tf, "N·m", f"{p} coupler torque")
-                with np.errstate(divide="ignore", invalid="ignore"):
-                    slip = np.where(np.abs(w) > 1e-9, 100.0 * (1.0 - wt / w), 100.0)
-                add(f"{p}_coupler_slip", slip, "%", f"{p} coupler slip")
-                add(f"{p}_coupler_fill", fill, "1", f"{p} coupler filling level")
-            add(f"{p}_sprocket_speed", v[:, dm.element] / dm.radius * RPM, "r/min",
-                f"{p} sprocket speed")
-            if isinstance(dm.motor, DqMotor):
-                add(f"{p}_stator_current", drive[:, d, kernel.OUT_CURRENT_RMS], "A",
-                    f"{p} stator current, RMS envelope")
-                add(f"{p}_phase_current", drive[:, d, kernel.OUT_CURRENT_A], "A",
-                    f"{p} instantaneous phase-a current (sampled at the output interval)")
-                add(f"{p}_electric_power", drive[:, d, kernel.OUT_ELECTRIC_POWER] / 1e3, "kW",
-                    f"{p} electrical input power")
-                add(f"{p}_power_factor", drive[:, d, kernel.OUT_POWER_FACTOR], "1",
-                    f"{p} power factor")
-        add("chain_speed", v.mean(axis=1), "m/s", "mean chain speed over the loop")
-        add("capacity", 3.6 * discharge, "t/h", "conveyed capacity at the head discharge")
-        add("bulk", bulk, "kg/m", "bulk carried per metre of each volume's loaded run")
-        add("tension", f / 1e3, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
-        add("velocity", v, "m/s", "velocity of each control volume")
-        return SimulationResult(t, signals, units, desc)
+            _drive_signals(add, dm, out.drive[:, d], out.v[:, dm.element], m.coupled)
+        add("chain_speed", out.v.mean(axis=1), "m/s", "mean chain speed over the loop")
+        add("capacity", 3.6 * out.discharge, "t/h", "conveyed capacity at the head discharge")
+        add("bulk", out.bulk, "kg/m", "bulk carried per metre of each volume's loaded run")
+        add("tension", out.force / 1e3, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
+        add("velocity", out.v, "m/s", "velocity of each control volume")
+        return SimulationResult(out.t, signals, units, desc)
+
+
+def _drive_signals(
+    add: Callable[[str, np.ndarray, str, str], None], dm: DriveModel, drive: np.ndarray,
+    sprocket_v: np.ndarray, coupled: bool,
+) -> None:
+    """The signals of one drive from its kernel columns ``drive`` (samples, DRIVE_OUTPUTS)
+    and the chain speed at its sprocket ``sprocket_v`` (m/s)."""
+    w, torque = drive[:, kernel.OUT_MOTOR_SPEED], drive[:, kernel.OUT_MOTOR_TORQUE]
+    p = dm.name
+    add(f"{p}_motor_speed", w * RPM, "r/min", f"{p} motor speed")
+    add(f"{p}_motor_torque", torque, "N·m", f"{p} motor torque")
+    add(f"{p}_motor_power", torque * w / 1e3, "kW", f"{p} motor power")
+    if coupled:
+        wt = drive[:, kernel.OUT_TURBINE_SPEED]
+        add(f"{p}_impeller_speed", w * RPM, "r/min", f"{p} coupler impeller speed")
+        add(f"{p}_turbine_speed", wt * RPM, "r/min", f"{p} coupler turbine speed")
+        add(f"{p}_coupler_torque", drive[:, kernel.OUT_COUPLER_TORQUE], "N·m", f"{p} coupler torque")
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slip = np.where(np.abs(w) > 1e-9, 100.0 * (1.0 - wt / w), 100.0)
+        add(f"{p}_coupler_slip", slip, "%", f"{p} coupler slip")
+        add(f"{p}_coupler_fill", drive[:, kernel.OUT_FILL], "1", f"{p} coupler filling level")
+    add(f"{p}_sprocket_speed", sprocket_v / dm.radius * RPM, "r/min", f"{p} sprocket speed")
+    if isinstance(dm.motor, DqMotor):
+        add(f"{p}_stator_current", drive[:, kernel.OUT_CURRENT_RMS], "A",
+            f"{p} stator current, RMS envelope")
+        add(f"{p}_phase_current", drive[:, kernel.OUT_CURRENT_A], "A",
+            f"{p} instantaneous phase-a current (sampled at the output interval)")
+        add(f"{p}_electric_power", drive[:, kernel.OUT_ELECTRIC_POWER] / 1e3, "kW",
+            f"{p} electrical input power")
+        add(f"{p}_power_factor", drive[:, kernel.OUT_POWER_FACTOR], "1", f"{p} power factor")
 
 
 def simulate(
