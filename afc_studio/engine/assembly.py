@@ -9,7 +9,9 @@ A sprocket volume holds half a volume of each run, so both runs have the full le
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -164,6 +166,21 @@ def face_position(elements: int, face_length: float) -> np.ndarray:
     return np.where(idx <= half, idx, elements - idx) * pitch
 
 
+class _Loop(NamedTuple):
+    """Per-volume properties of the chain loop and its load, before the drives are added."""
+
+    ell: float  # m, volume length
+    bulk: float  # kg/m on the loaded run
+    lay: np.ndarray  # rad
+    chain_mass: np.ndarray  # kg
+    normal: np.ndarray  # N
+    f_static: np.ndarray  # N
+    f_sliding: np.ndarray  # N
+    f_gravity: np.ndarray  # N
+    f_viscous: np.ndarray  # N·s/m
+    carry: np.ndarray  # m, loaded length of each volume
+
+
 def assemble(
     project: Project,
     scenario: Scenario,
@@ -175,6 +192,41 @@ def assemble(
     n = project.discretisation.elements if elements is None else elements
     if n % 2 or not 8 <= n <= 2000:
         raise ValueError(f"elements = {n}: must be even, from 8 to 2000")
+    loop = _loop(project, scenario, n)
+    drives = (_drive(project, "head", 0), _drive(project, "tail", n // 2))
+    coupled = scenario.couplers
+    mass = loop.chain_mass.copy()
+    for drive in drives:
+        mass[drive.element] += drive.reflected_mass(coupled)
+
+    k = np.full(n, project.chain.axial_stiffness_MN * 1e6 / loop.ell)
+    # Damping from a damping ratio of each spring on the reduced mass of the pair it joins.
+    behind = np.roll(mass, -1)
+    reduced = mass * behind / (mass + behind)
+    zeta = project.chain.damping_ratio
+    c = 2.0 * zeta * np.sqrt(k * reduced)
+    rest = np.full(n, scenario.pretension_kN * 1e3) / k
+
+    dt, stride = _time_step(k, loop.chain_mass, zeta, drives, coupled, scenario.output_interval_s,
+                            step_scale)
+    events = _events(project, scenario, n, dt)
+    loading, surges = _loading(scenario, project.conveyor.sprocket_centre_distance_m, n,
+                               lambda t: round(t / dt), dt)
+    return AssembledModel(
+        scenario=scenario, elements=n, volume_length=loop.ell, bulk_per_m=loop.bulk,
+        chain_mass=loop.chain_mass, mass=mass, stiffness=k, damping=c, rest_stretch=rest,
+        f_static=loop.f_static, f_sliding=loop.f_sliding, f_viscous=loop.f_viscous,
+        f_gravity=loop.f_gravity, normal_force=loop.normal,
+        stick_band=project.friction.stick_band_m_s, drives=drives, coupled=coupled, dt=dt,
+        stride=stride, steps=round(scenario.duration_s / dt),
+        substeps=max(1, math.ceil(dt / DQ_SUBSTEP_S - 1e-9)), **events,
+        bulk=loop.carry * loop.bulk, bulk_coef=_bulk_coefficients(project, loop, mass),
+        loading=loading, surges=surges, lay_angle=loop.lay,
+    )
+
+
+def _loop(project: Project, scenario: Scenario, n: int) -> _Loop:
+    """Mass, friction and gravity of each of the n volumes with the scenario's load."""
     conveyor, chain, friction = project.conveyor, project.chain, project.friction
     ell = conveyor.chain_loop_length_m / n
     upper = upper_fraction(n)
@@ -198,25 +250,14 @@ def assemble(
         -upper * (chain.mass_per_m_kg + bulk) + lower * chain.mass_per_m_kg
     )
     f_viscous = friction.viscous_Ns_m_per_t * chain_mass / 1000.0
-    carry = ell * upper  # loaded length of each volume, m
+    return _Loop(ell=ell, bulk=bulk, lay=lay, chain_mass=chain_mass, normal=normal,
+                 f_static=f_static, f_sliding=f_sliding, f_gravity=f_gravity, f_viscous=f_viscous,
+                 carry=ell * upper)
 
-    drives = tuple(_drive(project, name, elem) for name, elem in (("head", 0), ("tail", n // 2)))
-    coupled = scenario.couplers
-    mass = chain_mass.copy()
-    for d in drives:
-        mass[d.element] += d.reflected_mass(coupled)
 
-    k = np.full(n, chain.axial_stiffness_MN * 1e6 / ell)
-    # Damping from a damping ratio of each spring on the reduced mass of the pair it joins.
-    behind = np.roll(mass, -1)
-    reduced = mass * behind / (mass + behind)
-    zeta = chain.damping_ratio
-    c = 2.0 * zeta * np.sqrt(k * reduced)
-    rest = np.full(n, scenario.pretension_kN * 1e3) / k
-
-    dt, stride = _time_step(k, chain_mass, zeta, drives, coupled, scenario.output_interval_s, step_scale)
-    steps = round(scenario.duration_s / dt)
-    substeps = max(1, math.ceil(dt / DQ_SUBSTEP_S - 1e-9))
+def _events(project: Project, scenario: Scenario, n: int, dt: float) -> dict[str, Any]:
+    """Starts, trips, the jam, the filling and supply schedules, placed on the step grid of
+    dt s: the AssembledModel fields of the same names."""
 
     def to_step(t: float) -> int:
         return round(t / dt)
@@ -224,8 +265,8 @@ def assemble(
     start = np.array([to_step(s) for s in scenario.start_delay_s], dtype=np.int64)
     trip = np.full(2, np.iinfo(np.int64).max // 4, dtype=np.int64)
     for tr in scenario.trips:
-        d = 0 if tr.drive == "head" else 1
-        trip[d] = min(trip[d], to_step(tr.time_s))
+        which = 0 if tr.drive == "head" else 1
+        trip[which] = min(trip[which], to_step(tr.time_s))
     jam_elem, jam_step, jam_force = -1, 0, 0.0
     if scenario.jam is not None:
         # The jam is a place on the loop: with another n, take the volume at the same place.
@@ -237,44 +278,43 @@ def assemble(
         jam_elem = round((scenario.jam.element - 1) * n / base_n)
         jam_step = to_step(scenario.jam.time_s)
         jam_force = scenario.jam.stopping_force_kN * 1e3
-    fill_t = np.array([p.time_s for p in scenario.filling], dtype=float)
-    fill_v = np.array([p.fill for p in scenario.filling], dtype=float)
     supply_t, supply_v = np.zeros(0), np.zeros(0)
     if scenario.voltage_dip is not None:
         dip = scenario.voltage_dip
         start_dip, end_dip = to_step(dip.time_s) * dt, to_step(dip.time_s + dip.duration_s) * dt
         supply_t = np.array([start_dip, start_dip, end_dip, end_dip])
         supply_v = np.array([1.0, dip.remaining, dip.remaining, 1.0])
+    return {
+        "start_step": start, "trip_step": trip,
+        "jam_element": jam_elem, "jam_step": jam_step, "jam_force": jam_force,
+        "fill_t": np.array([p.time_s for p in scenario.filling], dtype=float),
+        "fill_v": np.array([p.fill for p in scenario.filling], dtype=float),
+        "supply_t": supply_t, "supply_v": supply_v,
+    }
 
-    # How mass, friction and gravity of each volume grow with its bulk (per kg carried).
-    g_cos, g_sin = GRAVITY * np.cos(lay), GRAVITY * np.sin(lay)
-    bulk_coef = np.zeros((kernel.BULK_ROWS, n))
-    bulk_coef[kernel.B_CARRY] = carry
-    bulk_coef[kernel.B_BASE_MASS] = mass - carry * bulk
-    bulk_coef[kernel.B_FS] = f_static - friction.loaded.static * carry * bulk * g_cos
-    bulk_coef[kernel.B_FC] = f_sliding - friction.loaded.sliding * carry * bulk * g_cos
-    bulk_coef[kernel.B_FG] = f_gravity + carry * bulk * g_sin
-    bulk_coef[kernel.B_FV] = f_viscous - friction.viscous_Ns_m_per_t * carry * bulk / 1000.0
-    bulk_coef[kernel.B_FS_KG] = np.where(carry > 0, friction.loaded.static * g_cos, 0.0)
-    bulk_coef[kernel.B_FC_KG] = np.where(carry > 0, friction.loaded.sliding * g_cos, 0.0)
-    bulk_coef[kernel.B_FG_KG] = np.where(carry > 0, -g_sin, 0.0)
-    bulk_coef[kernel.B_FV_KG] = np.where(carry > 0, friction.viscous_Ns_m_per_t / 1000.0, 0.0)
-    bulk_coef[kernel.B_FEED] = carry / carry.sum()
-    loading, surges = _loading(scenario, conveyor.sprocket_centre_distance_m, n, to_step, dt)
-    return AssembledModel(
-        scenario=scenario, elements=n, volume_length=ell, bulk_per_m=bulk,
-        chain_mass=chain_mass, mass=mass, stiffness=k, damping=c, rest_stretch=rest,
-        f_static=f_static, f_sliding=f_sliding, f_viscous=f_viscous, f_gravity=f_gravity,
-        normal_force=normal, stick_band=friction.stick_band_m_s, drives=drives,  # type: ignore[arg-type]
-        coupled=coupled, dt=dt, stride=stride, steps=steps, jam_element=jam_elem,
-        jam_step=jam_step, jam_force=jam_force, start_step=start, trip_step=trip,
-        fill_t=fill_t, fill_v=fill_v, supply_t=supply_t, supply_v=supply_v, substeps=substeps,
-        bulk=carry * bulk, bulk_coef=bulk_coef, loading=loading, surges=surges, lay_angle=lay,
-    )
+
+def _bulk_coefficients(project: Project, loop: _Loop, mass: np.ndarray) -> np.ndarray:
+    """(kernel.BULK_ROWS, n): how mass, friction and gravity of each volume grow with its
+    bulk (per kg carried), from their values with the scenario's initial load."""
+    friction, carry, bulk = project.friction, loop.carry, loop.bulk
+    g_cos, g_sin = GRAVITY * np.cos(loop.lay), GRAVITY * np.sin(loop.lay)
+    coef = np.zeros((kernel.BULK_ROWS, carry.shape[0]))
+    coef[kernel.B_CARRY] = carry
+    coef[kernel.B_BASE_MASS] = mass - carry * bulk
+    coef[kernel.B_FS] = loop.f_static - friction.loaded.static * carry * bulk * g_cos
+    coef[kernel.B_FC] = loop.f_sliding - friction.loaded.sliding * carry * bulk * g_cos
+    coef[kernel.B_FG] = loop.f_gravity + carry * bulk * g_sin
+    coef[kernel.B_FV] = loop.f_viscous - friction.viscous_Ns_m_per_t * carry * bulk / 1000.0
+    coef[kernel.B_FS_KG] = np.where(carry > 0, friction.loaded.static * g_cos, 0.0)
+    coef[kernel.B_FC_KG] = np.where(carry > 0, friction.loaded.sliding * g_cos, 0.0)
+    coef[kernel.B_FG_KG] = np.where(carry > 0, -g_sin, 0.0)
+    coef[kernel.B_FV_KG] = np.where(carry > 0, friction.viscous_Ns_m_per_t / 1000.0, 0.0)
+    coef[kernel.B_FEED] = carry / carry.sum()
+    return coef
 
 
 def _loading(
-    scenario: Scenario, face: float, n: int, to_step, dt: float
+    scenario: Scenario, face: float, n: int, to_step: Callable[[float], int], dt: float
 ) -> tuple[np.ndarray, np.ndarray]:
     """The kernel's loading parameters (SI) and surge table; times placed on the step grid."""
     spec = scenario.loading

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.drive_kernels import MOTOR_PARAMS, MOTOR_SIMPLIFIED
 from afc_studio.project.model import Coupler, Gearbox, Motor
 
@@ -165,7 +166,7 @@ class GearboxModel:
     loss_damping: float  # c_eq in N·m·s/rad
 
     @classmethod
-    def from_catalog(cls, gearbox: Gearbox, motor: SimplifiedMotor) -> GearboxModel:
+    def from_catalog(cls, gearbox: Gearbox, motor: SimplifiedMotor | DqMotor) -> GearboxModel:
         return cls(
             ratio=gearbox.total_ratio,
             inertia=equivalent_inertia(gearbox.stage_ratios, gearbox.shaft_inertias_kgm2),
@@ -205,12 +206,13 @@ def pchip(x: list[float] | np.ndarray, y: list[float] | np.ndarray, at: np.ndarr
     d[-1] = _pchip_end(h[-1], h[-2], delta[-1], delta[-2])
     k = np.clip(np.searchsorted(x, at, side="right") - 1, 0, len(x) - 2)
     t = (at - x[k]) / h[k]
-    return (
+    interpolated: np.ndarray = (
         (2 * t**3 - 3 * t**2 + 1) * y[k]
         + (t**3 - 2 * t**2 + t) * h[k] * d[k]
         + (-2 * t**3 + 3 * t**2) * y[k + 1]
         + (t**3 - t**2) * h[k] * d[k + 1]
     )
+    return interpolated
 
 
 def _pchip_end(h0: float, h1: float, m0: float, m1: float) -> float:

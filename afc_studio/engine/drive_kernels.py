@@ -40,7 +40,8 @@ def motor_torque(p: np.ndarray, speed: float) -> float:
         s_c = s_m + (s_m1 - s_m) * frac
     else:
         t_c, s_c = t_m, s_m
-    return 2.0 * t_c / (s_c / s + s / s_c)
+    torque: float = 2.0 * t_c / (s_c / s + s / s_c)
+    return torque
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -48,10 +49,10 @@ def _lambda(table: np.ndarray, i: float) -> float:
     last = table.shape[0] - 1
     pos = i * last
     j = int(pos)
-    if j >= last:
-        return table[last]
-    frac = pos - j
-    return table[j] + (table[j + 1] - table[j]) * frac
+    value: float = table[last]
+    if j < last:
+        value = table[j] + (table[j + 1] - table[j]) * (pos - j)
+    return value
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -84,20 +85,23 @@ def dq_currents(p: np.ndarray, psi_s: complex, psi_r: complex) -> tuple[complex,
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def dq_torque(p: np.ndarray, psi_s: complex, psi_r: complex) -> float:
     i_s, _ = dq_currents(p, psi_s, psi_r)
-    return 1.5 * p[2] * (psi_s.conjugate() * i_s).imag
+    torque: float = 1.5 * p[2] * (psi_s.conjugate() * i_s).imag
+    return torque
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def supply_voltage(p: np.ndarray, t: float, level: float) -> complex:
     """u_s = √2·U_ph·e^{jωt}, scaled by the supply level (1 = rated, less in a dip)."""
-    return level * p[8] * cmath.exp(1j * p[9] * t)
+    u: complex = level * p[8] * cmath.exp(1j * p[9] * t)
+    return u
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def rotor_resistance(p: np.ndarray, speed: float) -> float:
     """Rotor resistance in Ω at mechanical speed (rad/s). The skin effect grows with the
     rotor's frequency |s|·f, also beyond standstill when the chain drives the motor back."""
-    return p[4] * (1.0 + p[10] * abs((p[1] - speed) / p[1]))
+    r_r: float = p[4] * (1.0 + p[10] * abs((p[1] - speed) / p[1]))
+    return r_r
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
