@@ -21,19 +21,24 @@ import numpy as np
 
 MOTOR_SIMPLIFIED, MOTOR_DQ = 0, 1
 MOTOR_PARAMS = 12
+# Entries of a motor's row: both models, then the simplified model's, then the dq model's.
+M_MODEL, M_SYNC_SPEED = 0, 1
+M_S_M, M_T_M, M_S_M1, M_T_M1 = 2, 3, 4, 5
+(DQ_POLE_PAIRS, DQ_R_S, DQ_R_R, DQ_L_SIGMA_S, DQ_L_SIGMA_R, DQ_L_M, DQ_U_PEAK, DQ_W_SUPPLY,
+ DQ_K_SKIN) = range(2, 11)
 DQ_SUBSTEP_S = 2e-4  # electrical sub-step: 100 per period at 50 Hz
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def motor_torque(p: np.ndarray, speed: float) -> float:
     """Simplified model (18), (26): N·m at mechanical speed in rad/s."""
-    w0 = p[1]
+    w0 = p[M_SYNC_SPEED]
     # Beyond standstill (plugging) the torque stays at its locked-rotor value: the curve of
     # (26) ends at s = 1, and a deep-bar rotor keeps about that torque when driven backwards.
     s = min((w0 - speed) / w0, 1.0)
     if s == 0.0:
         return 0.0
-    s_m, t_m, s_m1, t_m1 = p[2], p[3], p[4], p[5]
+    s_m, t_m, s_m1, t_m1 = p[M_S_M], p[M_T_M], p[M_S_M1], p[M_T_M1]
     if s > s_m:
         frac = (s - s_m) / (1.0 - s_m)
         t_c = t_m + (t_m1 - t_m) * frac
@@ -76,8 +81,8 @@ def coupler_torque(
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def dq_currents(p: np.ndarray, psi_s: complex, psi_r: complex) -> tuple[complex, complex]:
     """Stator and rotor current space vectors (A) from the flux linkages (V·s)."""
-    l_m = p[7]
-    l_s, l_r = p[5] + l_m, p[6] + l_m
+    l_m = p[DQ_L_M]
+    l_s, l_r = p[DQ_L_SIGMA_S] + l_m, p[DQ_L_SIGMA_R] + l_m
     det = l_s * l_r - l_m * l_m
     return (l_r * psi_s - l_m * psi_r) / det, (l_s * psi_r - l_m * psi_s) / det
 
@@ -85,14 +90,14 @@ def dq_currents(p: np.ndarray, psi_s: complex, psi_r: complex) -> tuple[complex,
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def dq_torque(p: np.ndarray, psi_s: complex, psi_r: complex) -> float:
     i_s, _ = dq_currents(p, psi_s, psi_r)
-    torque: float = 1.5 * p[2] * (psi_s.conjugate() * i_s).imag
+    torque: float = 1.5 * p[DQ_POLE_PAIRS] * (psi_s.conjugate() * i_s).imag
     return torque
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def supply_voltage(p: np.ndarray, t: float, level: float) -> complex:
     """u_s = √2·U_ph·e^{jωt}, scaled by the supply level (1 = rated, less in a dip)."""
-    u: complex = level * p[8] * cmath.exp(1j * p[9] * t)
+    u: complex = level * p[DQ_U_PEAK] * cmath.exp(1j * p[DQ_W_SUPPLY] * t)
     return u
 
 
@@ -100,7 +105,8 @@ def supply_voltage(p: np.ndarray, t: float, level: float) -> complex:
 def rotor_resistance(p: np.ndarray, speed: float) -> float:
     """Rotor resistance in Ω at mechanical speed (rad/s). The skin effect grows with the
     rotor's frequency |s|·f, also beyond standstill when the chain drives the motor back."""
-    r_r: float = p[4] * (1.0 + p[10] * abs((p[1] - speed) / p[1]))
+    w0 = p[M_SYNC_SPEED]
+    r_r: float = p[DQ_R_R] * (1.0 + p[DQ_K_SKIN] * abs((w0 - speed) / w0))
     return r_r
 
 
@@ -113,10 +119,10 @@ def dq_step(p: np.ndarray, psi: np.ndarray, speed: float, t: float, h: float,
     of the supply's oscillation); off the supply the stator carries no current and the
     rotor flux decays exactly, ψ_r·exp((−R_r/L_r + jω_r)h), with ψ_s = (L_m/L_r)·ψ_r.
     """
-    r_s, l_m = p[3], p[7]
+    r_s, l_m = p[DQ_R_S], p[DQ_L_M]
     r_r = rotor_resistance(p, speed)
-    l_s, l_r = p[5] + l_m, p[6] + l_m
-    w_r = p[2] * speed
+    l_s, l_r = p[DQ_L_SIGMA_S] + l_m, p[DQ_L_SIGMA_R] + l_m
+    w_r = p[DQ_POLE_PAIRS] * speed
     if not powered:
         psi[1] = psi[1] * cmath.exp((-r_r / l_r + 1j * w_r) * h)
         psi[0] = l_m / l_r * psi[1]
@@ -139,11 +145,13 @@ def dq_steady_state(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The dq model's equivalent circuit at steady mechanical speed(s) in rad/s:
     (torque N·m, power factor, stator current A RMS)."""
-    r_s, x_s, x_r, x_m = p[3], p[5] * p[9], p[6] * p[9], p[7] * p[9]
-    w_sync = p[9] / p[2]
+    w_supply = p[DQ_W_SUPPLY]
+    r_s, x_s = p[DQ_R_S], p[DQ_L_SIGMA_S] * w_supply
+    x_r, x_m = p[DQ_L_SIGMA_R] * w_supply, p[DQ_L_M] * w_supply
+    w_sync = w_supply / p[DQ_POLE_PAIRS]
     slip = (w_sync - np.asarray(speed, dtype=float)) / w_sync
-    r_r = p[4] * (1.0 + p[10] * np.abs(slip))
-    u_rms = level * p[8] / math.sqrt(2.0)
+    r_r = p[DQ_R_R] * (1.0 + p[DQ_K_SKIN] * np.abs(slip))
+    u_rms = level * p[DQ_U_PEAK] / math.sqrt(2.0)
     with np.errstate(divide="ignore", invalid="ignore"):
         z_r = r_r / slip + 1j * x_r
         z = r_s + 1j * x_s + (1j * x_m * z_r) / (1j * x_m + z_r)

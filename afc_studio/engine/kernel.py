@@ -29,6 +29,8 @@ import numba
 import numpy as np
 
 from afc_studio.engine.drive_kernels import (
+    M_MODEL,
+    M_SYNC_SPEED,
     MOTOR_DQ,
     coupler_torque,
     dq_currents,
@@ -56,6 +58,9 @@ S_START, S_END, S_FACTOR = range(3)
 SURGE_COLUMNS = 3
 
 STATUS_OK, STATUS_NONFINITE, STATUS_RUNAWAY = 0, 1, 2
+# Entries of State.totals and of a drive's row of State.psi.
+T_FED, T_DISCHARGED = 0, 1
+PSI_S, PSI_R = 0, 1
 
 
 # Rows of the per-volume chain properties (Chain.volumes).
@@ -72,9 +77,9 @@ class State(NamedTuple):
     wm: np.ndarray  # rad/s, speed of each coupled motor (unused for rigid drives)
     locked: np.ndarray  # uint8 per volume: 1 once the obstacle holds it
     force: np.ndarray  # N per spring, from the start of the last step
-    psi: np.ndarray  # (2, 2) complex V·s: [ψ_s, ψ_r] of each dq motor
+    psi: np.ndarray  # (2, 2) complex V·s: ψ_s, ψ_r (PSI_*) of each dq motor
     bulk: np.ndarray  # kg carried by each volume
-    totals: np.ndarray  # kg: [fed, discharged] since the start
+    totals: np.ndarray  # kg fed and discharged (T_*) since the start
 
 
 class Chain(NamedTuple):
@@ -234,7 +239,7 @@ def _carry_bulk(v: np.ndarray, bulk: np.ndarray, totals: np.ndarray, coef: np.nd
     feed in (kg/s), discharge out at the head; then the mass, friction and gravity rows of
     ``vol`` and ``dt_over_m`` follow the carried bulk.
 
-    totals[0] accumulates the fed mass, totals[1] the discharged mass (kg).
+    totals[T_FED] accumulates the fed mass, totals[T_DISCHARGED] the discharged mass (kg).
     """
     half = v.shape[0] // 2
     moved = np.zeros(half + 1)
@@ -246,7 +251,7 @@ def _carry_bulk(v: np.ndarray, bulk: np.ndarray, totals: np.ndarray, coef: np.nd
             continue
         if v[i] > 0.0:  # toward the head; the head volume discharges
             if i == 0:
-                totals[1] += moved[i]
+                totals[T_DISCHARGED] += moved[i]
             else:
                 bulk[i - 1] += moved[i]
             bulk[i] -= moved[i]
@@ -255,7 +260,7 @@ def _carry_bulk(v: np.ndarray, bulk: np.ndarray, totals: np.ndarray, coef: np.nd
             bulk[i] -= moved[i]
     for i in range(half + 1):
         bulk[i] += feed[i] * dt
-        totals[0] += feed[i] * dt
+        totals[T_FED] += feed[i] * dt
         b = bulk[i]
         vol[V_MASS, i] = coef[B_BASE_MASS, i] + b
         dt_over_m[i] = dt / vol[V_MASS, i]
@@ -277,14 +282,14 @@ def _dq_drive(
     Returns (motor torque N·m and coupler torque N·m at the step's start, mean transmitted
     torque N·m, its slope in turbine speed N·m·s, motor acceleration rad/s²).
     """
-    h = 1e-4 * p[1]
+    h = 1e-4 * p[M_SYNC_SPEED]
     h_sub = dt / substeps
-    tm = dq_torque(p, psi[0], psi[1])
+    tm = dq_torque(p, psi[PSI_S], psi[PSI_R])
     tf = coupler_torque(table, size, fill, w, wt) if coupled else tm
     tf_sum = 0.0
     w_end = w
     for q in range(substeps):
-        tm_q = dq_torque(p, psi[0], psi[1])
+        tm_q = dq_torque(p, psi[PSI_S], psi[PSI_R])
         tf_q = coupler_torque(table, size, fill, w_end, wt) if coupled else tm_q
         dq_step(p, psi, w_end, t + q * h_sub, h_sub, powered, level)
         if coupled:
@@ -301,7 +306,7 @@ def _dq_drive(
 def _dq_sample(p: np.ndarray, psi: np.ndarray, powered: bool, level: float, t: float,
                sample: np.ndarray) -> None:
     """A dq motor's electrical outputs at time t (s) into ``sample``'s OUT_* columns."""
-    i_s, _ = dq_currents(p, psi[0], psi[1])
+    i_s, _ = dq_currents(p, psi[PSI_S], psi[PSI_R])
     u_s = supply_voltage(p, t, level) if powered else 0.0j
     s_apparent = 1.5 * abs(u_s) * abs(i_s)
     p_el = 1.5 * (u_s * i_s.conjugate()).real
@@ -318,7 +323,7 @@ def _coupled_drive(
 ) -> tuple[float, float, float, float]:
     """A simplified motor behind a coupler. Returns (motor torque N·m, coupler torque N·m,
     coupler torque's slope in turbine speed N·m·s, motor acceleration rad/s²)."""
-    h = 1e-4 * p[1]
+    h = 1e-4 * p[M_SYNC_SPEED]
     tm = motor_torque(p, w) if powered else 0.0
     tf = coupler_torque(table, size, fill, w, wt)
     # Motor speed, implicit in its own slope (the motor's time constant is ms).
@@ -352,7 +357,7 @@ def _drive_step(
             p, table, params.coupler_size[d], fill, w, wt, params.motor_inertia[d], powered, dt
         )
         return tm, tf, tf, slope, rate
-    h = 1e-4 * p[1]
+    h = 1e-4 * p[M_SYNC_SPEED]
     tm = motor_torque(p, w) if powered else 0.0
     tmp = motor_torque(p, w + h) if powered else 0.0
     tmm = motor_torque(p, w - h) if powered else 0.0
@@ -476,7 +481,7 @@ def advance(
             g = params.ratio[d] / params.radius[d]  # gearbox input rad/s per m/s of chain
             wt = g * v[params.element[d]]  # turbine speed
             w = wm[d] if params.coupled else wt  # motor (impeller) speed
-            if int(motor[d, 0]) == MOTOR_DQ:
+            if int(motor[d, M_MODEL]) == MOTOR_DQ:
                 powered = params.start_step[d] <= step < params.trip_step[d]
                 tm, tf, transmitted, slope, motor_rate[d] = _dq_drive(
                     motor[d], psi[d], tables[d], params.coupler_size[d], fill, w, wt,
@@ -513,6 +518,6 @@ def advance(
         if params.coupled:
             for d in range(2):
                 wm[d] += dt * motor_rate[d]
-                if not np.isfinite(wm[d]) or abs(wm[d]) > 4.0 * motor[d, 1]:
+                if not np.isfinite(wm[d]) or abs(wm[d]) > 4.0 * motor[d, M_SYNC_SPEED]:
                     return STATUS_RUNAWAY, step
     return STATUS_OK, k_end

@@ -83,7 +83,8 @@ class Simulation:
         """(fed, carried, discharged) bulk in kg since the start; fed + initial load equals
         carried + discharged (mass conservation)."""
         totals = self._state.totals
-        return float(totals[0]), float(self._state.bulk.sum()), float(totals[1])
+        fed, discharged = totals[kernel.T_FED], totals[kernel.T_DISCHARGED]
+        return float(fed), float(self._state.bulk.sum()), float(discharged)
 
     @property
     def simulated_time(self) -> float:
