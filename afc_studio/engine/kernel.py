@@ -13,11 +13,17 @@ n/2 = tail sprocket, as in the spec but 0-based), the motor speed of each drive 
 a coupler (a rigid drive's motor turns with its sprocket), the dq motors' flux linkages,
 and the bulk carried by each volume when the load moves.
 
-The arguments come grouped in named tuples (numba passes them as structs of arrays, as
-fast as loose arguments): :class:`State` is advanced in place, :class:`Chain`,
-:class:`Drives` and :class:`Events` describe the model, :class:`Output` receives the
-samples. Each step first runs both drives (:func:`_drive_step`), then the chain
-(:func:`_chain_step`) on the drive forces.
+The arguments come grouped in named tuples: :class:`State` is advanced in place,
+:class:`Chain`, :class:`Drives` and :class:`Events` describe the model, :class:`Output`
+receives the samples; tables carry named rows and columns (V_*, OUT_*, B_*, L_*). Each step
+runs both drives from the state at its start (:func:`_drive_step`, or :func:`_dq_drive`
+for a dq motor), then the chain (:func:`_chain_step`) on the drive forces.
+
+Why the arrays are handled as they are: each array that compiled code takes out of a
+tuple, slices, or hands to a function that is not inlined costs two atomic
+reference-count updates, and at n = 20 a few dozen of those per step weigh as much as the
+physics. So :func:`advance` takes the arrays out of the tuples once per call, per-drive
+numbers travel as tuples of floats, and the drive helpers are inlined (``inline="always"``).
 """
 
 from __future__ import annotations
@@ -96,8 +102,7 @@ class Chain(NamedTuple):
 class DriveParams(NamedTuple):
     """Head (0) and tail (1) drive: a pair of numbers per field.
 
-    Pairs are tuples, not arrays: numba hands tuples of numbers to a function without
-    reference counting, which costs two atomic updates per array and call at every step.
+    Pairs are tuples, not arrays: numba reads tuples of numbers without reference counting.
     """
 
     element: tuple[int, int]  # the sprocket's volume
@@ -450,7 +455,7 @@ def advance(
     state stopped being finite or a motor ran away.
     """
     # Arrays come out of the tuples here, once: taken out inside the loop, each would cost
-    # two atomic reference-count updates per step (a quarter of a small model's step time).
+    # two atomic reference-count updates per step (see the module's docstring).
     x, v, wm, locked, force, psi = state.x, state.v, state.wm, state.locked, state.force, state.psi
     bulk, totals = state.bulk, state.totals
     vol, coef, stick_band = chain.volumes, chain.bulk_coef, chain.stick_band
