@@ -54,10 +54,10 @@ def _lambda(table: np.ndarray, i: float) -> float:
     last = table.shape[0] - 1
     pos = i * last
     j = int(pos)
-    value: float = table[last]
-    if j < last:
-        value = table[j] + (table[j + 1] - table[j]) * (pos - j)
-    return value
+    if j >= last:
+        return float(table[last])
+    frac = pos - j
+    return float(table[j] + (table[j + 1] - table[j]) * frac)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
