@@ -369,7 +369,7 @@ def _drive_step(
     return tm, tm, tm, (tmp - tmm) / (2.0 * h), 0.0
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _chain_step(
     x: np.ndarray, v: np.ndarray, force: np.ndarray, locked: np.ndarray, vol: np.ndarray,
     dt_over_m: np.ndarray, feed: np.ndarray, stick_band: float, params: DriveParams, jam: Jam,
