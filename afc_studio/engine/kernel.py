@@ -23,7 +23,7 @@ Why the arrays are handled as they are: each array that compiled code takes out 
 tuple, slices, or hands to a function that is not inlined costs two atomic
 reference-count updates, and at n = 20 a few dozen of those per step weigh as much as the
 physics. So :func:`advance` takes the arrays out of the tuples once per call, per-drive
-numbers travel as tuples of floats, and the drive helpers are inlined (``inline="always"``).
+numbers travel as tuples of floats, and the step helpers are inlined (``inline="always"``).
 """
 
 from __future__ import annotations
