@@ -405,6 +405,10 @@ class Scenario(Document):
         return self
 
 
+# How far the GUI's stages got: a stage is out of date when an input it depends on changed since.
+StageState = Literal["not started", "done", "out of date"]
+
+
 class Project(Document):
     schema_version: int = Field(SCHEMA_VERSION, description="Version of this file format")
     name: str = Field("Untitled", min_length=1, max_length=200)
@@ -422,6 +426,11 @@ class Project(Document):
         default_factory=dict,
         description="Runs kept for comparison in stage 3: scenario name → its run summary "
         "(afc_studio.evaluate.summary.summarize, units in the key names)",
+    )
+    stage_states: tuple[StageState, StageState, StageState] | None = Field(
+        None,
+        description="The GUI's three stages (design, simulation, evaluation) when the file was "
+        "saved; None in files from before they were kept",
     )
 
     @model_validator(mode="after")

@@ -62,6 +62,6 @@ def run_gui(project_path: Path | None) -> int:
     # The shipped example is read-only data: editing it starts a new, unsaved file.
     window = MainWindow(project, None if path == paths.example_project() else Path(path).resolve())
     window.show()
-    if not window.offer_recovery():
-        window.offer_getting_started()
+    if not window.files.offer_recovery():
+        window.guide.offer_getting_started()
     return int(app.exec())

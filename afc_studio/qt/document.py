@@ -158,7 +158,11 @@ class ProjectDocument(QObject):
         self.changed.emit(None)
         self.dirty_changed.emit(False)
 
-    def mark_saved(self, path: Path) -> None:
+    def mark_saved(self, path: Path, saved: Project | None = None) -> None:
+        """The document is in the file at ``path``; ``saved``, the project as written, holds
+        the document's inputs and what the file adds to them (the stage states)."""
+        if saved is not None:
+            self._project = saved
         self._set_path(path)
         self.undo_stack.setClean()
 

@@ -30,7 +30,8 @@ from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.dq_panel import DqCircuitPanel
 from afc_studio.qt.forms import INVALID_STYLE, ModelForm
 from afc_studio.qt.plots import RunPlots, typical_volumes
-from afc_studio.qt.worker import DEFAULT_PLAYBACK_S, RunController
+from afc_studio.qt.session import Session
+from afc_studio.qt.worker import DEFAULT_PLAYBACK_S
 
 SCENARIO_LABELS = {
     "description": QT_TRANSLATE_NOOP("fields", "Description"),
@@ -221,18 +222,17 @@ class ScenarioList(QGroupBox):
 
 
 class Stage2Page(QWidget):
-    """Parameters on the left, the run bar and live plots on the right."""
+    """Parameters on the left, the run bar and live plots on the right: a view of the session's
+    document and of its run controller."""
 
     run_started = Signal(str)
     run_ended = Signal(object)  # SimulationResult | None, when a run finishes, fails or is cancelled
 
-    def __init__(
-        self, document: ProjectDocument, controller: RunController, parent: QWidget | None = None
-    ) -> None:
+    def __init__(self, session: Session, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.document = document
-        self.controller = controller
-        self.last_result: SimulationResult | None = None
+        self.session = session
+        self.document = document = session.document
+        self.controller = controller = session.controller
         self._scenario_running: str | None = None
 
         self.scenarios = ScenarioList(document)
@@ -394,6 +394,13 @@ class Stage2Page(QWidget):
         self.scenario_editor.show_scenario(0)
         self._update_run_button()
         self._arrange_plots()
+        if self.last_result is not None:
+            self.plots.show(self.last_result)
+
+    @property
+    def last_result(self) -> SimulationResult | None:
+        """The run this page showed last (the session's, so it outlives the page)."""
+        return self.session.last_run
 
     # -- running -------------------------------------------------------------------------
     def run(self) -> None:
@@ -478,7 +485,6 @@ class Stage2Page(QWidget):
         self.status.setText(text)
         self.status.setStyleSheet("color: #c62828;" if error else "")
         if result is not None:
-            self.last_result = result
             self.plots.show(result)
         self.progress.setFormat("%p %" if result is not None else "")
         self._scenario_running = None

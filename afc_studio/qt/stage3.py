@@ -27,10 +27,10 @@ from PySide6.QtWidgets import (
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project import model
-from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.plots import add_curve, make_plot
+from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
 from afc_studio.qt.worker import evaluation_basis
 
@@ -131,20 +131,20 @@ def _series(result: SimulationResult, key: str) -> np.ndarray | None:
 
 
 class Stage3Page(QWidget):
-    """The evaluation of one run and the comparison of several."""
+    """The evaluation of one run and the comparison of several: a view of the session's runs."""
 
     scheme_requested = Signal()
 
-    def __init__(self, document: ProjectDocument, parent: QWidget | None = None) -> None:
+    def __init__(self, session: Session, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.document = document
-        self.results: dict[str, SimulationResult] = {}
+        self.session = session
+        self.document = document = session.document
         self.checks: list[Any] = []
         self._summaries: dict[str, dict[str, Any]] = {}
 
         self.run_choice = QComboBox()
         self.run_choice.setObjectName("evaluatedRun")
-        self.run_choice.currentTextChanged.connect(lambda _t: self.evaluate())
+        self.run_choice.currentTextChanged.connect(session.choose)
         self.headline = QLabel(self.tr("No run yet: run a scenario in stage 2."))
         self.headline.setObjectName("evaluationHeadline")
         self.headline.setWordWrap(True)
@@ -261,25 +261,22 @@ class Stage3Page(QWidget):
         layout.setContentsMargins(4, 4, 4, 4)
         layout.addWidget(splitter)
         document.changed.connect(self._on_changed)
+        session.runs_changed.connect(self.refresh_runs)
         self.refresh_runs()
 
     # -- runs ----------------------------------------------------------------------------
-    def add_result(self, result: SimulationResult) -> None:
-        """A run ended (finished, cancelled or failed with samples): evaluate it."""
-        name = result.meta["scenario"]
-        self.results[name] = result
-        self.refresh_runs(select=name)
-
-    def clear_results(self) -> None:
-        self.results.clear()
-        self.refresh_runs()
+    @property
+    def results(self) -> dict[str, SimulationResult]:
+        """The session's runs, by scenario name."""
+        return self.session.runs
 
     @property
     def current_result(self) -> SimulationResult | None:
-        return self.results.get(self.run_choice.currentText())
+        return self.session.current_run
 
     def refresh_runs(self, select: str | None = None) -> None:
-        current = select or self.run_choice.currentText()
+        """Show the session's runs, the current one evaluated; ``select``, a new run, ticked."""
+        current = self.session.current_name
         self.run_choice.blockSignals(True)
         self.run_choice.clear()
         self.run_choice.addItems(list(self.results))

@@ -1,34 +1,32 @@
-"""The one worker abstraction: a QObject on a QThread that runs a simulation and streams it.
+"""Simulation runs on the task runner, and their playback on the GUI thread.
 
-The worker paces what it hands to the GUI. The engine is far faster than anyone can watch
-(the 100 s example start-up takes ~30 ms), so the worker releases the computed samples at most
-``EMIT_INTERVAL_S`` apart and no faster than the run's ``playback_s``: the whole scenario is
-shown over at least that much wall time, and a run the engine needs longer for is shown as
-fast as it is computed. Either way the user sees progress, live curves and can cancel.
-
-Signals (all queued to the GUI thread):
-``chunk(SimulationResult)`` the next released samples; ``progress(float, float, float)``
-fraction 0…1, simulated time s, estimated wall time left s (NaN while unknown);
-``finished(SimulationResult)``; ``failed(str, SimulationResult | None)``;
-``cancelled(SimulationResult | None)``. The results hold the samples released so far.
+:func:`simulation_task` runs a scenario on a task thread, yielding the engine's chunks and
+returning the evaluated run. :class:`RunController` starts it on a
+:class:`~afc_studio.qt.tasks.TaskRunner` and paces what the GUI sees: the engine is far faster
+than anyone can watch (the 100 s example start-up takes ~30 ms), so a QTimer reveals the
+received chunks at most ``EMIT_INTERVAL_S`` apart and no faster than the run's ``playback_s``:
+the whole scenario is shown over at least that much wall time, and a run the engine needs
+longer for is shown as fast as it is computed. Either way the user sees progress, live
+curves and can cancel; a cancelled run keeps the samples shown.
 """
 
 from __future__ import annotations
 
 import math
-import threading
 import time
-import traceback
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
-from PySide6.QtCore import QObject, QThread, Signal, Slot
+from PySide6.QtCore import QObject, QTimer, Signal
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
+from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 
 if TYPE_CHECKING:
-    from afc_studio.engine.simulation import Simulation
+    from collections.abc import Iterator
+
     from afc_studio.evaluate.fatigue import LoadSpectrum
 
 EMIT_INTERVAL_S = 0.1  # 10 updates a second: smooth enough, and leaves the GUI thread idle
@@ -148,141 +146,6 @@ def _join(parts: list[SimulationResult]) -> SimulationResult:
     )
 
 
-class SimulationWorker(QObject):
-    """Runs one scenario on its thread and streams it out as signals; not reusable.
-
-    The compiled kernel releases the GIL while it integrates, so the GUI thread keeps running
-    Python while this thread waits for the next chunk.
-    """
-
-    chunk = Signal(int, object)
-    progress = Signal(int, float, float, float)
-    finished = Signal(int, object)
-    failed = Signal(int, str, object)
-    cancelled = Signal(int, object)
-
-    def __init__(
-        self,
-        run_id: int,
-        project: Project,
-        scenario: str,
-        elements: int | None = None,
-        playback_s: float = DEFAULT_PLAYBACK_S,
-    ) -> None:
-        super().__init__()
-        self.run_id = run_id
-        self._project = project
-        self._scenario = scenario
-        self._elements = elements
-        self._playback_s = max(0.0, playback_s)
-        self._stop = threading.Event()
-        # An unknown scenario is reported by ``failed`` from the run, like any other bad input.
-        self.duration_s = next((s.duration_s for s in project.scenarios if s.name == scenario), 0.0)
-
-    def cancel(self) -> None:
-        """Stop soon (safe from any thread); ``cancelled`` follows with what was shown."""
-        self._stop.set()
-
-    @Slot()
-    def run(self) -> None:
-        # Imported here: NumPy's and Numba's start-up cost is paid by the first run, not at launch.
-        from afc_studio.engine.simulation import Simulation
-
-        try:
-            simulation = Simulation(self._project, self._scenario, self._elements)
-        except (KeyError, ValueError) as exc:
-            self.failed.emit(self.run_id, str(exc).strip("'\""), None)
-            return
-        try:
-            self._relay(simulation)
-        except Exception:  # an engine bug must not leave the GUI waiting forever
-            self.failed.emit(self.run_id, traceback.format_exc(limit=6), None)
-
-    def _relay(self, simulation: Simulation) -> None:
-        from afc_studio.engine.simulation import SolverError
-
-        buffer = ResultBuffer(simulation.result().meta)  # cheap before the first chunk
-        chunks = simulation.run()
-        pending: list[SimulationResult] = []
-        failure: Exception | None = None
-        computing = True
-        started = last_emit = time.monotonic()
-        rate = self.duration_s / self._playback_s if self._playback_s > 0 else math.inf
-        while True:
-            if self._stop.is_set():
-                simulation.cancel()
-                chunks.close()
-                kept = None
-                if len(buffer):
-                    kept = self._evaluated(
-                        buffer.result(
-                            status="cancelled",
-                            message=f"cancelled at {buffer.end_time:.2f} s of {self.duration_s:g} s",
-                        )
-                    )
-                self.cancelled.emit(self.run_id, kept)
-                return
-            now = time.monotonic()
-            due = last_emit + EMIT_INTERVAL_S
-            short = not pending or (now < due and pending[-1].time[-1] < (due - started) * rate)
-            if computing and short:
-                try:
-                    chunk = next(chunks)
-                except StopIteration:
-                    computing = False
-                except SolverError as exc:
-                    computing, failure = False, exc
-                else:
-                    if not len(buffer) and not pending:
-                        # The pace clock starts with the first samples, not while the kernel loads.
-                        started = last_emit = time.monotonic()
-                    pending.append(chunk)
-                continue
-            if now < due:
-                self._stop.wait(due - now)
-                continue
-            last_emit = now
-            if pending:
-                released, pending = _release(pending, (now - started) * rate)
-                if released is not None:
-                    buffer.append(released)
-                    self.chunk.emit(self.run_id, released)
-                    self._report(buffer, now - started)
-            if not computing and not pending:
-                final = {
-                    "status": simulation.status,
-                    "message": simulation.message,
-                    "solve_wall_time_s": simulation.solve_wall_time_s,
-                }
-                if failure is not None:
-                    kept = self._evaluated(buffer.result(**final)) if len(buffer) else None
-                    self.failed.emit(self.run_id, str(failure), kept)
-                else:
-                    self.progress.emit(self.run_id, 1.0, buffer.end_time, 0.0)
-                    self.finished.emit(self.run_id, self._evaluated(buffer.result(**final)))
-                return
-
-    def _evaluated(self, result: SimulationResult) -> SimulationResult:
-        """Attach the run's summary and stage-3 checks, computed here and not on the GUI thread
-        (a 2000-volume run takes a second or two: the fatigue count covers every volume)."""
-        from afc_studio.evaluate.objectives import evaluate
-        from afc_studio.evaluate.summary import summarize
-
-        try:
-            result.meta["summary"] = summarize(result)
-            result.meta["checks"] = evaluate(result, self._project, result.meta["summary"])
-            result.meta["checks_for"] = evaluation_basis(self._project)
-            result.meta[FATIGUE_SPECTRUM] = critical_spectrum(result)
-        except (ValueError, KeyError, IndexError, ZeroDivisionError) as exc:
-            result.meta["evaluation_error"] = str(exc)
-        return result
-
-    def _report(self, buffer: ResultBuffer, elapsed_s: float) -> None:
-        fraction = min(1.0, buffer.end_time / self.duration_s) if self.duration_s else 1.0
-        left = elapsed_s * (1.0 - fraction) / fraction if fraction > 0.02 else math.nan
-        self.progress.emit(self.run_id, fraction, buffer.end_time, left)
-
-
 def _release(
     pending: list[SimulationResult], until_s: float
 ) -> tuple[SimulationResult | None, list[SimulationResult]]:
@@ -301,11 +164,98 @@ def _release(
     return (_join(out) if out else None), rest
 
 
-class RunController(QObject):
-    """Starts runs on their own QThread; starting one cancels the one before.
 
-    Re-emits the current worker's signals and drops those of superseded runs, so a slow
-    "cancelled" of an old run cannot land in the new run's plots.
+def _evaluated(result: SimulationResult, project: Project) -> SimulationResult:
+    """Attach the run's summary and stage-3 checks, computed on the task thread and not on the GUI thread
+    (a 2000-volume run takes a second or two: the fatigue count covers every volume)."""
+    from afc_studio.evaluate.objectives import evaluate
+    from afc_studio.evaluate.summary import summarize
+
+    try:
+        result.meta["summary"] = summarize(result)
+        result.meta["checks"] = evaluate(result, project, result.meta["summary"])
+        result.meta["checks_for"] = evaluation_basis(project)
+        result.meta[FATIGUE_SPECTRUM] = critical_spectrum(result)
+    except (ValueError, KeyError, IndexError, ZeroDivisionError) as exc:
+        result.meta["evaluation_error"] = str(exc)
+    return result
+
+
+def simulation_task(
+    state: TaskState, project: Project, scenario: str, elements: int | None
+) -> Iterator[dict[str, Any] | SimulationResult]:
+    """Run ``scenario`` of ``project``: yields the run's meta (a dict) first, then each chunk
+    the engine computes; returns ``(evaluated run, failure message or None)``.
+
+    On :class:`TaskCancelled` the engine stops and the task ends with nothing: the controller
+    keeps the samples it has shown."""
+    # Imported here: NumPy's and Numba's start-up cost is paid by the first run, not at launch.
+    from afc_studio.engine.simulation import Simulation, SolverError
+
+    simulation = Simulation(project, scenario, elements)
+    buffer = ResultBuffer(simulation.result().meta)  # cheap before the first chunk
+    yield buffer.meta
+    chunks = simulation.run()
+    failure: str | None = None
+    try:
+        for chunk in chunks:
+            buffer.append(chunk)
+            yield chunk
+    except SolverError as exc:
+        failure = str(exc)
+    except TaskCancelled:
+        simulation.cancel()
+        chunks.close()
+        raise
+    final = {
+        "status": simulation.status,
+        "message": simulation.message,
+        "solve_wall_time_s": simulation.solve_wall_time_s,
+    }
+    kept = _evaluated(buffer.result(**final), project) if len(buffer) or failure is None else None
+    return kept, failure
+
+
+def kept_task(
+    state: TaskState, meta: dict[str, Any], chunks: list[SimulationResult], project: Project, message: str
+) -> SimulationResult:
+    """The samples shown of a cancelled run joined and evaluated, off the GUI thread."""
+    buffer = ResultBuffer(meta)
+    for chunk in chunks:
+        buffer.append(chunk)
+    return _evaluated(buffer.result(status="cancelled", message=message), project)
+
+
+@dataclass
+class _Playback:
+    """One run as the GUI shows it: chunks received, chunks revealed, and its pace."""
+
+    run_id: int
+    project: Project
+    duration_s: float
+    rate: float  # simulated seconds revealed per wall second (inf: as received)
+    meta: dict[str, Any] = field(default_factory=dict)
+    pending: list[SimulationResult] = field(default_factory=list)
+    shown: list[SimulationResult] = field(default_factory=list)
+    started: float | None = None  # wall clock of the first samples, s
+    computed: tuple[SimulationResult | None, str | None] | None = None
+    keeping: bool = False  # cancelled: the shown samples are being evaluated
+
+    @property
+    def shown_until(self) -> float:
+        """Simulated time of the last sample revealed, s."""
+        return float(self.shown[-1].time[-1]) if self.shown else 0.0
+
+
+class RunController(QObject):
+    """Runs simulations on a task runner and plays them back; starting one supersedes the one
+    before, whose end is not news (a slow "cancelled" cannot land in the new run's plots).
+
+    Signals: ``started(int)`` the run's id; ``chunk(SimulationResult)`` the next revealed
+    samples; ``progress(float, float, float)`` fraction 0…1, simulated time s, estimated wall
+    time left s (NaN while unknown); ``finished(SimulationResult)``;
+    ``failed(str, SimulationResult | None)``; ``cancelled(SimulationResult | None)``. The
+    results hold the samples revealed, evaluated.
     """
 
     started = Signal(int)
@@ -317,13 +267,18 @@ class RunController(QObject):
 
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
-        self._next_id = 0
-        self._current: SimulationWorker | None = None
-        self._threads: dict[int, tuple[QThread, SimulationWorker]] = {}
+        self.runner = TaskRunner("simulation", self)
+        self.runner.yielded.connect(self._on_yielded)
+        self.runner.finished.connect(self._on_task_finished)
+        self.runner.failed.connect(self._on_task_failed)
+        self._run: _Playback | None = None
+        self._timer = QTimer(self)
+        self._timer.setInterval(round(1000 * EMIT_INTERVAL_S))
+        self._timer.timeout.connect(self._reveal)
 
     @property
     def running(self) -> bool:
-        return self._current is not None
+        return self._run is not None
 
     def start(
         self,
@@ -332,106 +287,90 @@ class RunController(QObject):
         elements: int | None = None,
         playback_s: float = DEFAULT_PLAYBACK_S,
     ) -> int:
-        """Run ``scenario`` of ``project``; returns the run's id."""
-        self.cancel()
-        self._next_id += 1
-        run_id = self._next_id
-        worker = SimulationWorker(run_id, project, scenario, elements, playback_s)
-        thread = QThread()
-        thread.setObjectName(f"simulation-{run_id}")
-        worker.moveToThread(thread)
-        thread.started.connect(worker.run)
-        worker.chunk.connect(self._on_chunk)
-        worker.progress.connect(self._on_progress)
-        worker.finished.connect(self._on_finished)
-        worker.failed.connect(self._on_failed)
-        worker.cancelled.connect(self._on_cancelled)
-        self._threads[run_id] = (thread, worker)
-        self._current = worker
-        thread.start()
+        """Run ``scenario`` of ``project``, shown over at least ``playback_s`` s; the run's id."""
+        self._timer.stop()
+        # An unknown scenario is reported by ``failed`` from the task, like any other bad input.
+        duration = next((s.duration_s for s in project.scenarios if s.name == scenario), 0.0)
+        rate = duration / playback_s if playback_s > 0 else math.inf
+        run_id = self.runner.start(simulation_task, project, scenario, elements)
+        self._run = _Playback(run_id, project, duration, rate)
         self.started.emit(run_id)
         return run_id
 
     def cancel(self) -> None:
-        """Ask the current run to stop; its ``cancelled`` signal follows."""
-        if self._current is not None:
-            self._current.cancel()
+        """Stop the run; ``cancelled`` follows with the samples shown, evaluated."""
+        run = self._run
+        if run is None or run.keeping:
+            return
+        self._timer.stop()
+        if not run.shown:
+            self.runner.cancel()
+            self._run = None
+            self.cancelled.emit(None)
+            return
+        run.keeping = True
+        message = f"cancelled at {run.shown_until:.2f} s of {run.duration_s:g} s"
+        self.runner.start(kept_task, run.meta, list(run.shown), run.project, message)
 
     def shutdown(self, timeout_ms: int = 5000) -> None:
-        """Cancel everything and wait for the threads (at window close)."""
-        for thread, worker in list(self._threads.values()):
-            worker.cancel()
-            thread.quit()
-            thread.wait(timeout_ms)
-        self._threads.clear()
-        self._current = None
+        """Cancel everything and wait for the task threads (at window close)."""
+        self._timer.stop()
+        self._run = None
+        self.runner.shutdown(timeout_ms)
 
-    def _is_current(self, run_id: int) -> bool:
-        return self._current is not None and self._current.run_id == run_id
+    def _on_yielded(self, item: dict[str, Any] | SimulationResult) -> None:
+        run = self._run
+        if run is None or run.keeping:
+            return
+        if isinstance(item, dict):
+            run.meta = item
+            return
+        run.pending.append(item)
+        if run.started is None:
+            # The pace clock starts with the first samples, not while the kernel loads.
+            run.started = time.monotonic()
+            self._timer.start()
 
-    @Slot(int, object)
-    def _on_chunk(self, run_id: int, chunk: SimulationResult) -> None:
-        if self._is_current(run_id):
-            self.chunk.emit(chunk)
+    def _on_task_finished(self, value: Any) -> None:
+        run = self._run
+        if run is None:
+            return
+        if run.keeping:
+            self._run = None
+            self.cancelled.emit(value)
+            return
+        run.computed = value
+        if run.started is None:  # no samples to show
+            self._end(run)
 
-    @Slot(int, float, float, float)
-    def _on_progress(self, run_id: int, fraction: float, simulated_s: float, left_s: float) -> None:
-        if self._is_current(run_id):
-            self.progress.emit(fraction, simulated_s, left_s)
+    def _on_task_failed(self, message: str) -> None:
+        self._timer.stop()
+        self._run = None
+        self.failed.emit(message, None)
 
-    @Slot(int, object)
-    def _on_finished(self, run_id: int, result: SimulationResult) -> None:
-        if self._end(run_id):
-            self.finished.emit(result)
+    def _reveal(self) -> None:
+        """Hand the GUI the received samples the pace allows; end the run once all are shown."""
+        run = self._run
+        if run is None or run.started is None:
+            return
+        elapsed = time.monotonic() - run.started
+        until = math.inf if math.isinf(run.rate) else elapsed * run.rate
+        released, run.pending = _release(run.pending, until)
+        if released is not None:
+            run.shown.append(released)
+            self.chunk.emit(released)
+            fraction = min(1.0, run.shown_until / run.duration_s) if run.duration_s else 1.0
+            left = elapsed * (1.0 - fraction) / fraction if fraction > 0.02 else math.nan
+            self.progress.emit(fraction, run.shown_until, left)
+        if run.computed is not None and not run.pending:
+            self._end(run)
 
-    @Slot(int, str, object)
-    def _on_failed(self, run_id: int, message: str, result: SimulationResult | None) -> None:
-        if self._end(run_id):
-            self.failed.emit(message, result)
-
-    @Slot(int, object)
-    def _on_cancelled(self, run_id: int, result: SimulationResult | None) -> None:
-        if self._end(run_id):
-            self.cancelled.emit(result)
-
-    def _end(self, run_id: int) -> bool:
-        """Retire the run's thread; whether it was the current run (whose end is news)."""
-        is_current = self._is_current(run_id)
-        if is_current:
-            self._current = None
-        thread, _worker = self._threads.pop(run_id, (None, None))
-        if thread is not None:
-            thread.quit()
-            thread.wait()
-        return is_current
-
-
-class ReportWorker(QObject):
-    """Writes one report on its own QThread (figures take seconds), forwarding
-    ``write_report``'s progress calls as signals queued to the GUI thread.
-
-    Signals: ``progress(float, str)`` fraction 0…1 and the step; ``finished(str)`` the path;
-    ``failed(str)`` what went wrong. Not reusable."""
-
-    progress = Signal(float, str)
-    finished = Signal(str)
-    failed = Signal(str)
-
-    def __init__(
-        self, project: Project, results: dict[str, SimulationResult], path: str
-    ) -> None:
-        super().__init__()
-        self._project, self._results, self.path = project, dict(results), path
-
-    @Slot()
-    def run(self) -> None:
-        from afc_studio.report import write_report
-
-        try:
-            write_report(self._project, self._results, self.path, self.progress.emit)
-        except (OSError, ValueError) as exc:
-            self.failed.emit(str(exc))
-        except Exception:  # a bug in the report must reach the user, not end the thread silently
-            self.failed.emit(traceback.format_exc(limit=6))
+    def _end(self, run: _Playback) -> None:
+        self._timer.stop()
+        self._run = None
+        result, failure = run.computed or (None, None)
+        if failure is not None:
+            self.failed.emit(failure, result)
         else:
-            self.finished.emit(self.path)
+            self.progress.emit(1.0, run.shown_until, 0.0)
+            self.finished.emit(result)

@@ -51,23 +51,23 @@ def test_save_design_as_scheme(qtbot, make_window, short_project, monkeypatch):
     window.stage1.update_selection()
     run(qtbot, window, "start-pretension-190")
     monkeypatch.setattr(QInputDialog, "getText", lambda *a, **k: ("SGZ test scheme", True))
-    window.save_scheme()
-    scheme = window.catalog().get("schemes", "SGZ test scheme")
+    window.tools.save_scheme()
+    scheme = window.tools.catalog().get("schemes", "SGZ test scheme")
     assert scheme.key_figures["power_demand_kW"] > 0
     assert any(k.startswith("run_steady_chain_speed") for k in scheme.key_figures)
-    assert window.catalog().load_scheme("SGZ test scheme") == window.document.project
+    assert window.tools.catalog().load_scheme("SGZ test scheme") == window.document.project
     monkeypatch.setattr(QMessageBox, "question", lambda *a: QMessageBox.StandardButton.Yes)
-    window.save_scheme()  # same name: replaced after asking
-    assert [s.name for s in window.catalog().list("schemes")] == ["SGZ test scheme"]
+    window.tools.save_scheme()  # same name: replaced after asking
+    assert [s.name for s in window.tools.catalog().list("schemes")] == ["SGZ test scheme"]
 
 
 def test_catalog_window_adds_edits_and_rejects_bad_records(qtbot, make_window, example, monkeypatch):
     window = make_window(example)
-    catalog_window = CatalogWindow(window.catalog, window)
+    catalog_window = CatalogWindow(window.tools.catalog, window)
     qtbot.addWidget(catalog_window)
     catalog_window.tabs.setCurrentIndex(list(catalog_window.tables).index("motors"))
     motors = catalog_window.tables["motors"].rowCount()
-    dialog = RecordDialog(window.catalog(), "motors", None, catalog_window)
+    dialog = RecordDialog(window.tools.catalog(), "motors", None, catalog_window)
     values = {
         "name": "TEST-800",
         "rated_power_kW": "800",
@@ -96,18 +96,18 @@ def test_catalog_window_adds_edits_and_rejects_bad_records(qtbot, make_window, e
     catalog_window._changed()
     assert catalog_window.tables["motors"].rowCount() == motors + 1
     edit = RecordDialog(
-        window.catalog(), "motors", window.catalog().get("motors", "TEST-800"), catalog_window
+        window.tools.catalog(), "motors", window.tools.catalog().get("motors", "TEST-800"), catalog_window
     )
     edit.findChild(QLineEdit, "rotor_inertia_kgm2").setText("22")
     edit.save()
-    assert window.catalog().get("motors", "TEST-800").rotor_inertia_kgm2 == 22.0
+    assert window.tools.catalog().get("motors", "TEST-800").rotor_inertia_kgm2 == 22.0
     catalog_window.filter_edit.setText("TEST-")
     assert catalog_window.tables["motors"].rowCount() == 1
 
 
 def test_new_project_starts_stage_one_not_started(qtbot, make_window, example):
     window = make_window(example)
-    window.new_project()
+    window.files.new_project()
     assert window.document.project.name == "Untitled"
     assert window.document.path is None
     assert window.stage_states() == [NOT_STARTED, NOT_STARTED, NOT_STARTED]

@@ -7,7 +7,7 @@ import json
 from PySide6.QtWidgets import QFileDialog, QMessageBox
 
 from afc_studio.project import load_project
-from afc_studio.qt.main_window import autosave_path
+from afc_studio.qt.files import autosave_path, recent_files
 
 
 def test_save_close_reopen_gives_the_same_document(
@@ -18,7 +18,7 @@ def test_save_close_reopen_gives_the_same_document(
     assert window.isWindowModified() and window.windowTitle().endswith("— AFC Studio")
     target = tmp_path / "my face"
     monkeypatch.setattr(QFileDialog, "getSaveFileName", lambda *a, **k: (str(target), ""))
-    assert window.save()  # no file yet: asks where, adds .afc
+    assert window.files.save()  # no file yet: asks where, adds .afc
     saved = tmp_path / "my face.afc"
     assert saved.is_file() and not window.isWindowModified()
     assert "my face.afc" in window.windowTitle()
@@ -28,7 +28,7 @@ def test_save_close_reopen_gives_the_same_document(
     again = make_window(load_project(saved), saved)
     assert again.document.project == edited
     assert again.document.project.material.bulk_density_t_m3 == 0.95
-    assert str(saved.resolve()) in again.recent_files()
+    assert str(saved.resolve()) in recent_files()
 
 
 def test_unsaved_changes_prompt(qtbot, make_window, type_text, example, tmp_path, monkeypatch):
@@ -66,17 +66,17 @@ def test_autosave_is_offered_after_a_crash_and_removed_on_clean_close(
     qtbot, make_window, type_text, example, monkeypatch
 ):
     window = make_window(example)
-    window.autosave()
+    window.files.autosave()
     assert not autosave_path().exists()  # nothing unsaved, nothing written
     type_text(window, "conveyor.conveying_length_m", "333")
-    window.autosave()
+    window.files.autosave()
     payload = json.loads(autosave_path().read_text(encoding="utf-8"))
     assert payload["project"]["conveyor"]["conveying_length_m"] == 333.0
     # "Crash": the window goes away without closing; the next start finds the file.
     window.document.undo_stack.setClean()
     restarted = make_window(example)
     monkeypatch.setattr(QMessageBox, "question", lambda *a: QMessageBox.StandardButton.Yes)
-    assert restarted.offer_recovery()
+    assert restarted.files.offer_recovery()
     assert restarted.document.project.conveyor.conveying_length_m == 333.0
     assert restarted.isWindowModified()
     monkeypatch.setattr(QMessageBox, "question", lambda *a: QMessageBox.StandardButton.Discard)
@@ -94,7 +94,7 @@ def test_broken_file_is_reported_and_the_project_kept(
     broken.write_text(json.dumps(data), encoding="utf-8")
     shown: list[str] = []
     monkeypatch.setattr(QMessageBox, "critical", lambda _p, _t, text: shown.append(text))
-    assert not window.open_path(broken)
+    assert not window.files.open_path(broken)
     assert "conveyor.conveying_length_m = -3" in shown[0] and "> 0" in shown[0]
     assert window.document.project == example
 

@@ -27,11 +27,11 @@ def test_first_start_opens_the_example_with_the_getting_started_panel(qtbot, mon
         assert window.document.project.name.startswith("SGZ1000/2000")
         assert window.document.path is None  # the shipped example is never overwritten
         assert not window.windowIcon().isNull()
-        panel = window.getting_started
+        panel = window.guide.getting_started
         assert isinstance(panel, GettingStartedDialog) and panel.isVisible()
         assert panel.dont_show_again.isChecked()
         # The catalog is created and seeded in the (test's) user data folder on first use.
-        assert window.catalog().list("motors")
+        assert window.tools.catalog().list("motors")
         assert (paths.user_data_dir()).is_dir()
     finally:
         window.controller.shutdown()
@@ -41,33 +41,33 @@ def test_first_start_opens_the_example_with_the_getting_started_panel(qtbot, mon
 
 def test_the_panel_explains_the_three_stages_and_shows_once(make_window) -> None:
     window = make_window()
-    assert window.offer_getting_started()
-    panel = window.getting_started
+    assert window.guide.offer_getting_started()
+    panel = window.guide.getting_started
     page = panel.browser.toPlainText()
     for stage in ("Preliminary design", "Dynamic simulation", "Result evaluation"):
         assert stage in page
     panel.reject()  # closed with "Don't show again" ticked, as it comes
 
-    assert not window.offer_getting_started()
-    assert not make_window().offer_getting_started()  # nor at the next start
+    assert not window.guide.offer_getting_started()
+    assert not make_window().guide.offer_getting_started()  # nor at the next start
 
 
 def test_unticking_dont_show_again_keeps_the_panel_coming(make_window) -> None:
     window = make_window()
-    window.offer_getting_started()
-    window.getting_started.dont_show_again.setChecked(False)
-    window.getting_started.reject()
-    assert make_window().offer_getting_started()
+    window.guide.offer_getting_started()
+    window.guide.getting_started.dont_show_again.setChecked(False)
+    window.guide.getting_started.reject()
+    assert make_window().guide.offer_getting_started()
 
 
 def test_help_menu_opens_the_panel_after_it_was_dismissed(make_window, qtbot) -> None:
     window = make_window()
-    window.offer_getting_started()
-    window.getting_started.reject()
+    window.guide.offer_getting_started()
+    window.guide.getting_started.reject()
     help_action(window, "&Getting started").trigger()
-    assert window.getting_started.isVisible()
-    assert window.getting_started.dont_show_again.isChecked()  # the user's earlier answer
-    window.getting_started.reject()
+    assert window.guide.getting_started.isVisible()
+    assert window.guide.getting_started.dont_show_again.isChecked()  # the user's earlier answer
+    window.guide.getting_started.reject()
 
 
 @pytest.mark.parametrize("language", ["en", "zh_CN"])
@@ -78,7 +78,7 @@ def test_model_reference_shows_equations_units_and_assumptions(make_window, lang
     try:
         window = make_window()
         help_action(window, "&Model reference" if language == "en" else "模型说明(&M)").trigger()
-        dialog = window.model_reference
+        dialog = window.guide.model_reference
         assert isinstance(dialog, ModelReferenceDialog) and dialog.isVisible()
         page = dialog.browser.toPlainText()
         for equation in (

@@ -50,7 +50,7 @@ def test_switching_language_relabels_navigator_menus_and_pages(make_window) -> N
     window.stage2.scenarios.list.setCurrentRow(2)
     window.stage2.tabs.setCurrentIndex(1)
 
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
 
     assert stage_names(window) == ["1  初步设计", "2  动态仿真", "3  结果评价"]
     # Where the user was: the stage, the scenario and the parameter tab.
@@ -65,14 +65,14 @@ def test_switching_language_relabels_navigator_menus_and_pages(make_window) -> N
     window.undo_action.trigger()
     assert window.document.project.conveyor.conveying_length_m != 250.0
 
-    window.change_language(preferences.ENGLISH)
+    window.guide.change_language(preferences.ENGLISH)
     assert stage_names(window)[0] == "1  Preliminary design"
     assert menu_titles(window)[0] == "&File"
 
 
 def test_the_edited_pages_still_follow_the_document_after_a_switch(make_window, type_text) -> None:
     window = make_window()
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
     editor = type_text(window, "conveyor.conveying_length_m", "260")
     assert window.document.project.conveyor.conveying_length_m == 260.0
     window.document.undo_stack.undo()
@@ -80,7 +80,7 @@ def test_the_edited_pages_still_follow_the_document_after_a_switch(make_window, 
 
 
 def test_the_choice_persists_and_a_new_start_uses_it(make_window) -> None:
-    make_window().change_language(preferences.CHINESE)
+    make_window().guide.change_language(preferences.CHINESE)
     assert preferences.language_choice() == preferences.CHINESE
     preferences.install_language(preferences.ENGLISH)  # as in a new process
 
@@ -117,14 +117,14 @@ def test_preferences_dialog_offers_the_languages_and_applies_the_choice(make_win
         return QDialog.DialogCode.Accepted
 
     monkeypatch.setattr(PreferencesDialog, "exec", choose_chinese)
-    window.show_preferences()
+    window.guide.show_preferences()
     assert stage_names(window)[0] == "1  初步设计"
 
 
 def test_a_switch_during_a_run_waits_for_its_end(make_window, monkeypatch, qtbot) -> None:
     window = make_window()
     monkeypatch.setattr(type(window.controller), "running", property(lambda _self: True))
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
     assert stage_names(window)[0] == "1  Preliminary design"  # the running pages are left alone
 
     monkeypatch.setattr(type(window.controller), "running", property(lambda _self: False))
@@ -140,7 +140,7 @@ def test_this_sessions_runs_survive_a_switch(make_window, short_project, qtbot) 
     name = window.stage2.scenarios.current_name
     assert window.stage3.checks
 
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
 
     assert list(window.stage3.results) == [name] and window.stage3.checks
     assert window.stage3.table.horizontalHeaderItem(0).text() == "指标"

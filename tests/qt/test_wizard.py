@@ -41,7 +41,7 @@ def test_selection_from_the_catalog_and_reference_conveyor(qtbot, make_window, t
     stage1.update_selection()
     assert stage1.selection is not None and stage1.selection.complete
     assert "YBSS2-1000G" in stage1.pickers["head.motor"].itemText(0)
-    reference = next(c for c in window.catalog().list("conveyors") if c.name == "SGZ1250/3200")
+    reference = next(c for c in window.tools.catalog().list("conveyors") if c.name == "SGZ1250/3200")
     stage1.apply_reference(reference)
     assert window.document.project.design.target_capacity_t_h == reference.capacity_t_h
     assert window.stage_states()[0] == OUT_OF_DATE

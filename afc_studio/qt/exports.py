@@ -1,0 +1,136 @@
+"""Exports from the window: the evaluated run's data, and the report written on the task runner
+(drawing its figures takes seconds) with a progress dialog that does not block the window."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import TYPE_CHECKING
+
+from PySide6.QtCore import QObject, Qt, Signal
+from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
+
+from afc_studio.engine.result import SimulationResult
+from afc_studio.project.model import Project
+from afc_studio.qt.tasks import TaskState
+from afc_studio.qt.worker import without_evaluation
+
+if TYPE_CHECKING:
+    from afc_studio.qt.main_window import MainWindow
+
+
+def report_task(
+    state: TaskState, project: Project, results: Mapping[str, SimulationResult], path: str
+) -> str:
+    """Write the report of ``project`` and ``results`` to ``path`` (a task); returns the path."""
+    from afc_studio import report
+
+    report.write_report(project, results, path, state.set_progress)
+    return path
+
+
+class Exports(QObject):
+    """Run data and report exports of a window's session.
+
+    Signals: ``report_finished(str)`` the report's path, once written; ``report_failed(str)``
+    the message shown to the user."""
+
+    report_finished = Signal(str)
+    report_failed = Signal(str)
+
+    def __init__(self, window: MainWindow) -> None:
+        super().__init__(window)
+        self.window = window
+        self.session = window.session
+        self.dialog: QProgressDialog | None = None  # while a report is being written
+        reports = self.session.reports
+        reports.progress.connect(self._on_report_progress)
+        reports.finished.connect(self._on_report_finished)
+        reports.failed.connect(self._on_report_failed)
+
+    def tr(self, text: str) -> str:  # type: ignore[override]
+        return self.window.tr(text)
+
+    def export_run(self) -> None:
+        from afc_studio.report.exports import export_result
+
+        result = self.session.current_run
+        if result is None:
+            QMessageBox.information(
+                self.window, self.tr("Export run"), self.tr("Run a scenario first (stage 2).")
+            )
+            return
+        path, _ = QFileDialog.getSaveFileName(
+            self.window,
+            self.tr("Export run"),
+            f"{result.meta['scenario']}.csv",
+            self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)"),
+        )
+        if not path:
+            return
+        try:
+            export_result(without_evaluation(result), path, self.session.document.project)
+        except (OSError, ValueError) as exc:
+            QMessageBox.critical(self.window, self.tr("Export failed"), str(exc))
+            return
+        self.window.statusBar().showMessage(self.tr("Exported {path}").format(path=path), 5000)
+
+    def export_report(self) -> None:
+        """Ask for a file and write the report in the background."""
+        if self.dialog is not None:
+            self.dialog.raise_()
+            self.window.statusBar().showMessage(
+                self.tr("A report is being written; wait for it first."), 5000
+            )
+            return
+        path, _ = QFileDialog.getSaveFileName(
+            self.window,
+            self.tr("Write report"),
+            f"{self.session.document.project.name}.pdf",
+            "PDF (*.pdf);;HTML (*.html)",
+        )
+        if path:
+            self.write_report_in_background(path)
+
+    def write_report_in_background(self, path: str) -> None:
+        """Write the report of the project and this session's runs to ``path`` off the GUI
+        thread; ``report_finished`` or ``report_failed`` follows."""
+        dialog = QProgressDialog(self.tr("Writing the report…"), "", 0, 100, self.window)
+        dialog.setObjectName("reportProgress")
+        dialog.setWindowTitle(self.tr("Write report"))
+        dialog.setCancelButton(None)  # a half-written report is never left behind; nothing to cancel
+        dialog.setWindowModality(Qt.WindowModality.NonModal)  # the project stays usable meanwhile
+        dialog.setMinimumDuration(0)
+        dialog.setAutoClose(False)
+        dialog.setAutoReset(False)
+        self.dialog = dialog
+        dialog.show()
+        self.session.reports.start(report_task, self.session.document.project, dict(self.session.runs), path)
+        self.window.statusBar().showMessage(self.tr("Writing the report…"))
+
+    def _on_report_progress(self, fraction: float, step: str) -> None:
+        if self.dialog is not None:
+            self.dialog.setValue(round(100 * fraction))
+            self.dialog.setLabelText(self.tr("Writing the report: {step}").format(step=step))
+
+    def _end_report(self) -> None:
+        if self.dialog is not None:
+            self.dialog.close()
+            self.dialog.deleteLater()
+            self.dialog = None
+
+    def _on_report_finished(self, path: str) -> None:
+        self._end_report()
+        self.window.statusBar().showMessage(self.tr("Wrote {path}").format(path=path), 5000)
+        self.report_finished.emit(path)
+
+    def _on_report_failed(self, message: str) -> None:
+        self._end_report()
+        self.window.statusBar().clearMessage()
+        QMessageBox.critical(self.window, self.tr("Report failed"), message)
+        self.report_failed.emit(message)
+
+    def close(self) -> None:
+        """At window close: a report being written is finished first (a thread left running
+        would crash the interpreter's exit)."""
+        self.session.reports.shutdown(timeout_ms=120_000)
+        self._end_report()

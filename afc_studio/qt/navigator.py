@@ -1,0 +1,49 @@
+"""The stage navigator: the three stages, each with its state (mark, colour, explanation)."""
+
+from __future__ import annotations
+
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
+from PySide6.QtGui import QColor
+from PySide6.QtWidgets import QListWidget, QListWidgetItem, QWidget
+
+from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING
+
+# English names are the keys; the navigator and menus show them translated (context MainWindow).
+STAGES = (
+    QT_TRANSLATE_NOOP("MainWindow", "Preliminary design"),
+    QT_TRANSLATE_NOOP("MainWindow", "Dynamic simulation"),
+    QT_TRANSLATE_NOOP("MainWindow", "Result evaluation"),
+)
+STATE_MARK = {NOT_STARTED: "○", DONE: "✔", OUT_OF_DATE: "⚠", RUNNING: "▶"}
+STATE_COLOUR = {NOT_STARTED: "#666666", DONE: "#1b5e20", OUT_OF_DATE: "#b26a00", RUNNING: "#0d47a1"}
+STATE_TIP = {
+    NOT_STARTED: QT_TRANSLATE_NOOP("MainWindow", "Not started yet"),
+    DONE: QT_TRANSLATE_NOOP("MainWindow", "Done and up to date"),
+    RUNNING: QT_TRANSLATE_NOOP("MainWindow", "A simulation is running"),
+    OUT_OF_DATE: QT_TRANSLATE_NOOP("MainWindow", "An input it depends on changed since: redo this stage"),
+}
+
+
+def _tr(text: str) -> str:
+    return QCoreApplication.translate("MainWindow", text)
+
+
+class StageNavigator(QListWidget):
+    """One row a stage: its number, name and state; the row's data is the state's key."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setObjectName("stageNavigator")
+        self.setMaximumWidth(230)
+        self.setMinimumWidth(190)
+        self.setSpacing(3)
+        for _ in STAGES:
+            self.addItem(QListWidgetItem())
+
+    def show_states(self, states: list[str]) -> None:
+        for index, (name, state) in enumerate(zip(STAGES, states, strict=True)):
+            item = self.item(index)
+            item.setText(f"{index + 1}  {_tr(name)}\n     {STATE_MARK[state]} {_tr(state)}")
+            item.setToolTip(_tr(STATE_TIP[state]))
+            item.setData(Qt.ItemDataRole.UserRole, state)
+            item.setForeground(QColor(STATE_COLOUR[state]))
