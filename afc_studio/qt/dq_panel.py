@@ -96,6 +96,22 @@ class DqCircuitPanel(QGroupBox):
         self.message.setWordWrap(True)
         self.message.hide()
 
+        buttons = self._buttons()
+        self._build_curve_plot()
+
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.status)
+        layout.addWidget(self.estimate_table)
+        layout.addWidget(self.circuit_form)
+        layout.addLayout(buttons)
+        layout.addWidget(self.figures_table)
+        layout.addWidget(self.message)
+        layout.addWidget(self.curve_plot)
+        document.changed.connect(self._on_changed)
+        self.refresh()
+
+    def _buttons(self) -> QHBoxLayout:
+        """Use the estimate as the circuit, or go back to the estimate."""
         self.use_button = QPushButton(self.tr("Use the estimate as my circuit"))
         self.use_button.setObjectName("useDqEstimate")
         self.use_button.setToolTip(
@@ -112,9 +128,16 @@ class DqCircuitPanel(QGroupBox):
         buttons.addWidget(self.use_button)
         buttons.addWidget(self.back_button)
         buttons.addStretch(1)
+        return buttons
 
+    def _build_curve_plot(self) -> None:
+        """The steady torque–speed curves, simplified and dq, with the nameplate points."""
         self.curve_plot = make_plot(
-            self.tr("Steady torque–speed curve"), self.tr("Torque"), "kN·m", self.tr("Motor speed"), "r/min",
+            self.tr("Steady torque–speed curve"),
+            self.tr("Torque"),
+            "kN·m",
+            self.tr("Motor speed"),
+            "r/min",
             legend_columns=1,
         )
         self.curve_plot.setObjectName("dqTorqueSpeed")
@@ -130,17 +153,6 @@ class DqCircuitPanel(QGroupBox):
             symbolSize=7,
             symbolBrush="#000000",
         )
-
-        layout = QVBoxLayout(self)
-        layout.addWidget(self.status)
-        layout.addWidget(self.estimate_table)
-        layout.addWidget(self.circuit_form)
-        layout.addLayout(buttons)
-        layout.addWidget(self.figures_table)
-        layout.addWidget(self.message)
-        layout.addWidget(self.curve_plot)
-        document.changed.connect(self._on_changed)
-        self.refresh()
 
     @property
     def motor(self) -> Motor:
@@ -188,9 +200,7 @@ class DqCircuitPanel(QGroupBox):
         self.use_button.setEnabled(not own)
         self.back_button.setEnabled(own)
         self.status.setText(
-            self.tr(
-                "Your circuit is used for the run. Its figures below are compared with the nameplate."
-            )
+            self.tr("Your circuit is used for the run. Its figures below are compared with the nameplate.")
             if own
             else self.tr(
                 "No circuit given: the run uses this estimate, fitted to the nameplate's rated, "

@@ -9,7 +9,9 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
+from functools import partial
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
@@ -183,83 +185,82 @@ class _Series:
         return self.time[: self.length], self.values[key][: self.length]
 
 
+# The live plots of stage 2, in their order: (attribute, title, axis, unit, make_plot options).
+# Only a dq drive has a stator circuit, and only a varying loading a varying capacity: those
+# plots are shown when they can receive data (see ``RunPlots.visible_widgets``).
+LIVE_PLOTS: tuple[tuple[str, str, str, str, dict[str, Any]], ...] = (
+    (
+        "speed",
+        QT_TRANSLATE_NOOP("plots", "Motor speed"),
+        QT_TRANSLATE_NOOP("plots", "Speed"),
+        "r/min",
+        {"legend_at_bottom": True},
+    ),
+    ("torque", QT_TRANSLATE_NOOP("plots", "Motor torque"), QT_TRANSLATE_NOOP("plots", "Torque"), "kN·m", {}),
+    ("power", QT_TRANSLATE_NOOP("plots", "Motor power"), QT_TRANSLATE_NOOP("plots", "Power"), "kW", {}),
+    (
+        "coupler",
+        QT_TRANSLATE_NOOP("plots", "Fluid coupler speeds"),
+        QT_TRANSLATE_NOOP("plots", "Speed"),
+        "r/min",
+        {"legend_columns": 2, "legend_at_bottom": True},
+    ),
+    (
+        "velocity",
+        QT_TRANSLATE_NOOP("plots", "Chain velocity of chosen volumes"),
+        QT_TRANSLATE_NOOP("plots", "Velocity"),
+        "m/s",
+        {},
+    ),
+    (
+        "tension",
+        QT_TRANSLATE_NOOP("plots", "Chain tension of chosen volumes"),
+        QT_TRANSLATE_NOOP("plots", "Tension"),
+        "kN",
+        {},
+    ),
+    (
+        "current",
+        QT_TRANSLATE_NOOP("plots", "Stator current (dq drives)"),
+        QT_TRANSLATE_NOOP("plots", "Current, RMS envelope"),
+        "A",
+        {},
+    ),
+    (
+        "electric_power",
+        QT_TRANSLATE_NOOP("plots", "Electrical input power (dq drives)"),
+        QT_TRANSLATE_NOOP("plots", "Power"),
+        "kW",
+        {},
+    ),
+    (
+        "capacity",
+        QT_TRANSLATE_NOOP("plots", "Capacity at the head"),
+        QT_TRANSLATE_NOOP("plots", "Capacity"),
+        "t/h",
+        {},
+    ),
+)
+
+
 class RunPlots:
     """The live plots of stage 2: drives, couplers, chain velocity and tension of chosen volumes."""
 
     def __init__(self, parent: QWidget | None = None) -> None:
-        self.speed = make_plot(
-            QCoreApplication.translate("plots", "Motor speed"),
-            QCoreApplication.translate("plots", "Speed"),
-            "r/min",
-            parent=parent,
-            legend_at_bottom=True,
-        )
-        self.torque = make_plot(
-            QCoreApplication.translate("plots", "Motor torque"),
-            QCoreApplication.translate("plots", "Torque"),
-            "kN·m",
-            parent=parent,
-        )
-        self.power = make_plot(
-            QCoreApplication.translate("plots", "Motor power"),
-            QCoreApplication.translate("plots", "Power"),
-            "kW",
-            parent=parent,
-        )
-        self.coupler = make_plot(
-            QCoreApplication.translate("plots", "Fluid coupler speeds"),
-            QCoreApplication.translate("plots", "Speed"),
-            "r/min",
-            parent=parent,
-            legend_columns=2,
-            legend_at_bottom=True,
-        )
-        self.velocity = make_plot(
-            QCoreApplication.translate("plots", "Chain velocity of chosen volumes"),
-            QCoreApplication.translate("plots", "Velocity"),
-            "m/s",
-            parent=parent,
-        )
-        self.tension = make_plot(
-            QCoreApplication.translate("plots", "Chain tension of chosen volumes"),
-            QCoreApplication.translate("plots", "Tension"),
-            "kN",
-            parent=parent,
-        )
-        # Only a dq drive has a stator circuit, and only a varying loading a varying capacity:
-        # these plots are shown when they can receive data (see ``optional_widgets``).
-        self.current = make_plot(
-            QCoreApplication.translate("plots", "Stator current (dq drives)"),
-            QCoreApplication.translate("plots", "Current, RMS envelope"),
-            "A",
-            parent=parent,
-        )
-        self.electric_power = make_plot(
-            QCoreApplication.translate("plots", "Electrical input power (dq drives)"),
-            QCoreApplication.translate("plots", "Power"),
-            "kW",
-            parent=parent,
-        )
-        self.capacity = make_plot(
-            QCoreApplication.translate("plots", "Capacity at the head"),
-            QCoreApplication.translate("plots", "Capacity"),
-            "t/h",
-            parent=parent,
-        )
-        self.widgets = [
-            self.speed,
-            self.torque,
-            self.power,
-            self.coupler,
-            self.velocity,
-            self.tension,
-            self.current,
-            self.electric_power,
-            self.capacity,
-        ]
+        tr = partial(QCoreApplication.translate, "plots")
+        for name, title, axis, unit, options in LIVE_PLOTS:
+            setattr(self, name, make_plot(tr(title), tr(axis), unit, parent=parent, **options))
+        self.widgets: list[pg.PlotWidget] = [getattr(self, name) for name, *_rest in LIVE_PLOTS]
         for widget in self.widgets[1:]:
             widget.setXLink(self.speed)
         self._curves: dict[str, pg.PlotDataItem] = {}
+        self._add_curves()
+        self._volumes: list[int] = []
+        self._series = _Series()
+        self.samples_received = 0
+
+    def _add_curves(self) -> None:
+        """A curve per drive in each drive plot, and the capacity's."""
         for d, drive in enumerate(DRIVES):
             drive_name = QCoreApplication.translate("plots", DRIVE_NAMES[drive])
             impeller = QCoreApplication.translate("plots", "{0} impeller").format(drive_name)
@@ -274,9 +275,6 @@ class RunPlots:
         self._curves["capacity"] = add_curve(
             self.capacity, QCoreApplication.translate("plots", "at the head discharge"), 2
         )
-        self._volumes: list[int] = []
-        self._series = _Series()
-        self.samples_received = 0
 
     def visible_widgets(self, dq_drives: bool, varying_load: bool) -> list[pg.PlotWidget]:
         """The plots worth showing: stator current and electrical power only with a dq drive,

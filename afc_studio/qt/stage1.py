@@ -355,6 +355,37 @@ class Stage1Page(QWidget):
         top.addWidget(self.catalog_button)
         top.addStretch(1)
 
+        design_box = self._design_box()
+        picks = self._pickers()
+
+        right = QSplitter(Qt.Orientation.Vertical)
+        right.addWidget(design_box)
+        right.addWidget(scroll(picks))
+        right.setSizes([480, 420])
+        holder = QWidget()
+        holder_layout = QVBoxLayout(holder)
+        holder_layout.setContentsMargins(0, 0, 0, 0)
+        holder_layout.addLayout(top)
+        holder_layout.addWidget(right, 1)
+
+        splitter = QSplitter(Qt.Orientation.Horizontal)
+        splitter.addWidget(inputs)
+        splitter.addWidget(holder)
+        splitter.setSizes([470, 1100])
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(splitter)
+
+        # Selecting queries the catalog: debounce it, the design table itself is instant.
+        self._selection_timer = QTimer(self)
+        self._selection_timer.setSingleShot(True)
+        self._selection_timer.setInterval(150)
+        self._selection_timer.timeout.connect(self.update_selection)
+        document.changed.connect(lambda _path: self.recompute())
+        self.recompute()
+
+    def _design_box(self) -> QGroupBox:
+        """The preliminary design's table and its message."""
         self.table = QTableWidget(0, 4)
         self.table.setObjectName("designTable")
         self.table.setHorizontalHeaderLabels(
@@ -375,7 +406,10 @@ class Stage1Page(QWidget):
         design_layout = QVBoxLayout(design_box)
         design_layout.addWidget(self.message)
         design_layout.addWidget(self.table)
+        return design_box
 
+    def _pickers(self) -> QGroupBox:
+        """A component picker per part, the filter, and the button applying the selection."""
         picks = QGroupBox(self.tr("Components from the catalog"))
         grid = QGridLayout(picks)
         self.filter_edit = QLineEdit()
@@ -414,32 +448,7 @@ class Stage1Page(QWidget):
         self.selection_status.setWordWrap(True)
         grid.addWidget(self.selection_status, len(PARTS) + 1, 0, 1, 2)
         grid.addWidget(self.apply_button, len(PARTS) + 1, 2, alignment=Qt.AlignmentFlag.AlignRight)
-
-        right = QSplitter(Qt.Orientation.Vertical)
-        right.addWidget(design_box)
-        right.addWidget(scroll(picks))
-        right.setSizes([480, 420])
-        holder = QWidget()
-        holder_layout = QVBoxLayout(holder)
-        holder_layout.setContentsMargins(0, 0, 0, 0)
-        holder_layout.addLayout(top)
-        holder_layout.addWidget(right, 1)
-
-        splitter = QSplitter(Qt.Orientation.Horizontal)
-        splitter.addWidget(inputs)
-        splitter.addWidget(holder)
-        splitter.setSizes([470, 1100])
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(4, 4, 4, 4)
-        layout.addWidget(splitter)
-
-        # Selecting queries the catalog: debounce it, the design table itself is instant.
-        self._selection_timer = QTimer(self)
-        self._selection_timer.setSingleShot(True)
-        self._selection_timer.setInterval(150)
-        self._selection_timer.timeout.connect(self.update_selection)
-        document.changed.connect(lambda _path: self.recompute())
-        self.recompute()
+        return picks
 
     # -- design --------------------------------------------------------------------------
     def recompute(self) -> None:

@@ -240,6 +240,52 @@ class Stage2Page(QWidget):
         self.scenarios.selected.connect(self.scenario_editor.show_scenario)
         self.scenarios.selected.connect(lambda _row: self._update_run_button())
 
+        self.tabs = self._parameter_tabs()
+        bar = self._run_bar()
+
+        self.plots = RunPlots()
+        grid = QGridLayout()
+        grid.setSpacing(4)
+        self.plot_grid = grid
+        right = QWidget()
+        right_layout = QVBoxLayout(right)
+        right_layout.addLayout(bar)
+        right_layout.addLayout(grid, 1)
+
+        splitter = QSplitter(Qt.Orientation.Horizontal)
+        splitter.addWidget(self.tabs)
+        splitter.addWidget(right)
+        splitter.setStretchFactor(0, 0)
+        splitter.setStretchFactor(1, 1)
+        splitter.setSizes([470, 1100])
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(splitter)
+
+        controller.chunk.connect(self._on_chunk)
+        controller.progress.connect(self._on_progress)
+        controller.finished.connect(self._on_finished)
+        controller.failed.connect(self._on_failed)
+        controller.cancelled.connect(self._on_cancelled)
+        document.validity_changed.connect(lambda _valid: self._update_run_button())
+        document.changed.connect(lambda _path: self._update_run_button())
+        document.changed.connect(lambda _path: self._arrange_plots())
+        self.scenarios.selected.connect(lambda _row: self._arrange_plots())
+        self.plots.set_volumes(typical_volumes(document.project.discretisation.elements))
+        self.scenario_editor.show_scenario(0)
+        self._update_run_button()
+        self._arrange_plots()
+        if self.last_result is not None:
+            self.plots.show(self.last_result)
+
+    @property
+    def last_result(self) -> SimulationResult | None:
+        """The run this page showed last (the session's, so it outlives the page)."""
+        return self.session.last_run
+
+    def _parameter_tabs(self) -> QTabWidget:
+        """The inputs of a run: the scenario, each drive, the chain and friction."""
+        document = self.document
         tabs = QTabWidget()
         tabs.setObjectName("parameterTabs")
         tabs.addTab(scroll(column(self.scenarios, self.scenario_editor)), self.tr("Scenario"))
@@ -265,47 +311,49 @@ class Stage2Page(QWidget):
                 ),
                 tab,
             )
-        tabs.addTab(
-            scroll(
-                column(
-                    ModelForm(
-                        self.tr("Discretisation"),
-                        document,
-                        ("discretisation",),
-                        model.Discretisation,
-                        labels={
-                            "elements": QT_TRANSLATE_NOOP(
-                                "fields", "Control volumes n in the chain loop (even, 8–2000)"
-                            )
-                        },
-                    ),
-                    ModelForm(self.tr("Chain"), document, ("chain",), model.Chain),
-                    ModelForm(
-                        self.tr("Friction on the loaded run"),
-                        document,
-                        ("friction", "loaded"),
-                        model.FrictionRun,
-                    ),
-                    ModelForm(
-                        self.tr("Friction on the return run"),
-                        document,
-                        ("friction", "unloaded"),
-                        model.FrictionRun,
-                    ),
-                    ModelForm(
-                        self.tr("Friction model"),
-                        document,
-                        ("friction",),
-                        model.Friction,
-                        ("viscous_Ns_m_per_t", "stick_band_m_s"),
-                    ),
-                )
-            ),
-            self.tr("Chain and friction"),
-        )
-        self.tabs = tabs
+        tabs.addTab(self._chain_and_friction(), self.tr("Chain and friction"))
+        return tabs
 
-        # Run bar
+    def _chain_and_friction(self) -> QScrollArea:
+        document = self.document
+        return scroll(
+            column(
+                ModelForm(
+                    self.tr("Discretisation"),
+                    document,
+                    ("discretisation",),
+                    model.Discretisation,
+                    labels={
+                        "elements": QT_TRANSLATE_NOOP(
+                            "fields", "Control volumes n in the chain loop (even, 8–2000)"
+                        )
+                    },
+                ),
+                ModelForm(self.tr("Chain"), document, ("chain",), model.Chain),
+                ModelForm(
+                    self.tr("Friction on the loaded run"),
+                    document,
+                    ("friction", "loaded"),
+                    model.FrictionRun,
+                ),
+                ModelForm(
+                    self.tr("Friction on the return run"),
+                    document,
+                    ("friction", "unloaded"),
+                    model.FrictionRun,
+                ),
+                ModelForm(
+                    self.tr("Friction model"),
+                    document,
+                    ("friction",),
+                    model.Friction,
+                    ("viscous_Ns_m_per_t", "stick_band_m_s"),
+                ),
+            )
+        )
+
+    def _run_bar(self) -> QGridLayout:
+        """Run and Cancel, progress, status, playback time and the volumes plotted."""
         self.run_button = QPushButton(self.tr("Run"))
         self.run_button.setObjectName("runButton")
         self.run_button.setToolTip(self.tr("Simulate the selected scenario (F5)"))
@@ -361,46 +409,7 @@ class Stage2Page(QWidget):
         bar.addWidget(self.volumes_edit, 1, 4)
         bar.addWidget(self.volumes_message, 2, 0, 1, 5)
         bar.setColumnStretch(2, 1)
-
-        self.plots = RunPlots()
-        grid = QGridLayout()
-        grid.setSpacing(4)
-        self.plot_grid = grid
-        right = QWidget()
-        right_layout = QVBoxLayout(right)
-        right_layout.addLayout(bar)
-        right_layout.addLayout(grid, 1)
-
-        splitter = QSplitter(Qt.Orientation.Horizontal)
-        splitter.addWidget(tabs)
-        splitter.addWidget(right)
-        splitter.setStretchFactor(0, 0)
-        splitter.setStretchFactor(1, 1)
-        splitter.setSizes([470, 1100])
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(0, 0, 0, 0)
-        layout.addWidget(splitter)
-
-        controller.chunk.connect(self._on_chunk)
-        controller.progress.connect(self._on_progress)
-        controller.finished.connect(self._on_finished)
-        controller.failed.connect(self._on_failed)
-        controller.cancelled.connect(self._on_cancelled)
-        document.validity_changed.connect(lambda _valid: self._update_run_button())
-        document.changed.connect(lambda _path: self._update_run_button())
-        document.changed.connect(lambda _path: self._arrange_plots())
-        self.scenarios.selected.connect(lambda _row: self._arrange_plots())
-        self.plots.set_volumes(typical_volumes(document.project.discretisation.elements))
-        self.scenario_editor.show_scenario(0)
-        self._update_run_button()
-        self._arrange_plots()
-        if self.last_result is not None:
-            self.plots.show(self.last_result)
-
-    @property
-    def last_result(self) -> SimulationResult | None:
-        """The run this page showed last (the session's, so it outlives the page)."""
-        return self.session.last_run
+        return bar
 
     # -- running -------------------------------------------------------------------------
     def run(self) -> None:

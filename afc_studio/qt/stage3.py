@@ -158,6 +158,46 @@ class Stage3Page(QWidget):
         self.scheme_button.clicked.connect(self.scheme_requested)
         top.addWidget(self.scheme_button)
 
+        self._build_checks_table()
+        objectives = ModelForm(
+            self.tr("Objectives (edit to re-evaluate)"), document, ("objectives",), model.Objectives
+        )
+        self._build_envelope()
+        compare_box = self._build_comparison()
+
+        # Left: what is evaluated (checks, comparison, objectives); right: the two plots.
+        left_split = QSplitter(Qt.Orientation.Vertical)
+        left_split.addWidget(self.table)
+        left_split.addWidget(compare_box)
+        left_split.addWidget(scroll(column(objectives)))
+        left_split.setSizes([290, 330, 300])
+        left = QWidget()
+        left_layout = QVBoxLayout(left)
+        left_layout.setContentsMargins(0, 0, 0, 0)
+        left_layout.addLayout(top)
+        left_layout.addWidget(self.headline)
+        left_layout.addWidget(left_split, 1)
+
+        self.fatigue = FatiguePanel()
+        right = QSplitter(Qt.Orientation.Vertical)
+        right.addWidget(self.envelope)
+        right.addWidget(self.overlay)
+        right.addWidget(self.fatigue)
+        right.setSizes([280, 280, 420])  # the fatigue panel holds two plots and their text
+
+        splitter = QSplitter(Qt.Orientation.Horizontal)
+        splitter.addWidget(left)
+        splitter.addWidget(right)
+        splitter.setSizes([800, 800])  # the fatigue panel sets two plots side by side
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(splitter)
+        document.changed.connect(self._on_changed)
+        session.runs_changed.connect(self.refresh_runs)
+        self.refresh_runs()
+
+    def _build_checks_table(self) -> None:
+        """The checks of the evaluated run against the objectives."""
         self.table = QTableWidget(0, len(CHECK_COLUMNS))
         self.table.setObjectName("checksTable")
         self.table.setHorizontalHeaderLabels([self.tr(c) for c in CHECK_COLUMNS])
@@ -170,9 +210,8 @@ class Stage3Page(QWidget):
         self.table.setWordWrap(True)
         self.table.setMinimumHeight(150)
 
-        objectives = ModelForm(
-            self.tr("Objectives (edit to re-evaluate)"), document, ("objectives",), model.Objectives
-        )
+    def _build_envelope(self) -> None:
+        """The tension envelope along the loop and the allowed tension."""
         self.envelope = make_plot(
             self.tr("Tension envelope along the loop"),
             self.tr("Tension"),
@@ -195,6 +234,8 @@ class Stage3Page(QWidget):
         self.zero_line = pg.InfiniteLine(angle=0, pos=0.0, pen=pg.mkPen("#777777", width=1))
         self.envelope.addItem(self.zero_line)
 
+    def _build_comparison(self) -> QGroupBox:
+        """Runs to compare, the overlaid signal and the table of figures."""
         compare_box = QGroupBox(self.tr("Compare runs"))
         self.compare_list = QListWidget()
         self.compare_list.setObjectName("compareList")
@@ -232,37 +273,7 @@ class Stage3Page(QWidget):
         compare_layout.addWidget(self.compare_list)
         compare_layout.addLayout(controls)
         compare_layout.addWidget(self.compare_table, 1)
-
-        # Left: what is evaluated (checks, comparison, objectives); right: the two plots.
-        left_split = QSplitter(Qt.Orientation.Vertical)
-        left_split.addWidget(self.table)
-        left_split.addWidget(compare_box)
-        left_split.addWidget(scroll(column(objectives)))
-        left_split.setSizes([290, 330, 300])
-        left = QWidget()
-        left_layout = QVBoxLayout(left)
-        left_layout.setContentsMargins(0, 0, 0, 0)
-        left_layout.addLayout(top)
-        left_layout.addWidget(self.headline)
-        left_layout.addWidget(left_split, 1)
-
-        self.fatigue = FatiguePanel()
-        right = QSplitter(Qt.Orientation.Vertical)
-        right.addWidget(self.envelope)
-        right.addWidget(self.overlay)
-        right.addWidget(self.fatigue)
-        right.setSizes([280, 280, 420])  # the fatigue panel holds two plots and their text
-
-        splitter = QSplitter(Qt.Orientation.Horizontal)
-        splitter.addWidget(left)
-        splitter.addWidget(right)
-        splitter.setSizes([800, 800])  # the fatigue panel sets two plots side by side
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(4, 4, 4, 4)
-        layout.addWidget(splitter)
-        document.changed.connect(self._on_changed)
-        session.runs_changed.connect(self.refresh_runs)
-        self.refresh_runs()
+        return compare_box
 
     # -- runs ----------------------------------------------------------------------------
     @property

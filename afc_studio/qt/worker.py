@@ -164,7 +164,6 @@ def _release(
     return (_join(out) if out else None), rest
 
 
-
 def _evaluated(result: SimulationResult, project: Project) -> SimulationResult:
     """Attach the run's summary and stage-3 checks, computed on the task thread and not on the GUI thread
     (a 2000-volume run takes a second or two: the fatigue count covers every volume)."""
