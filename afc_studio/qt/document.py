@@ -90,7 +90,9 @@ class ProjectDocument(QObject):
         self._path = path
         self._invalid: dict[str, str] = {}
         self.undo_stack = QUndoStack(self)
-        self.undo_stack.cleanChanged.connect(lambda clean: self.dirty_changed.emit(not clean))
+        # A method, not a lambda: the connection ends with this document (the stack's
+        # destruction announces a clean change too).
+        self.undo_stack.cleanChanged.connect(self._on_clean_changed)
 
     # -- state ---------------------------------------------------------------------------
     @property
@@ -175,6 +177,9 @@ class ProjectDocument(QObject):
             self._invalid[key] = message
         if was_valid != (not self._invalid):
             self.validity_changed.emit(not self._invalid)
+
+    def _on_clean_changed(self, clean: bool) -> None:
+        self.dirty_changed.emit(not clean)
 
     def _install(self, project: Project, path: FieldPath | None) -> None:
         self._project = project

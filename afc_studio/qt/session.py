@@ -167,12 +167,20 @@ class Session(QObject):
     def stage_states(self) -> list[str]:
         """State of each stage: not started, done, out of date after an upstream edit, or
         (stage 2) running."""
+        return self._states(running=self.controller.running)
+
+    def saved_states(self) -> tuple[str, str, str]:
+        """The stage states to write into the file: a running stage as it was before the run."""
+        first, second, third = self._states(running=False)
+        return first, second, third
+
+    def _states(self, running: bool) -> list[str]:
         project = self.document.project
         if self.design_basis is None:
             first = NOT_STARTED
         else:
             first = DONE if design_basis(project) == self.design_basis else OUT_OF_DATE
-        if self.controller.running:
+        if running:
             second = RUNNING
         elif self.run_basis is None:
             second = NOT_STARTED
@@ -182,16 +190,6 @@ class Session(QObject):
             second = OUT_OF_DATE
         third = NOT_STARTED if self.current_run is None else (DONE if second == DONE else OUT_OF_DATE)
         return [first, second, third]
-
-    def saved_states(self) -> tuple[str, str, str]:
-        """The stage states to write into the file: a running stage is saved as it was before."""
-        first, second, third = self.stage_states()
-        if second == RUNNING:
-            base = run_basis(self.document.project)
-            second = (
-                NOT_STARTED if self.run_basis is None else (DONE if base == self.run_basis else OUT_OF_DATE)
-            )
-        return first, second, third
 
     def project_to_save(self) -> Project:
         """The document's project with the stage states, as it is written to a file."""

@@ -103,3 +103,19 @@ def load_project_text(project) -> str:
     from afc_studio.project.io import project_to_json
 
     return project_to_json(project)
+
+
+def test_stage_states_are_saved_and_come_back_on_open(qtbot, make_window, example, tmp_path, monkeypatch):
+    window = make_window(example)
+    window.document.set_value(("conveyor", "conveying_length_m"), 250.0, "conveying length")
+    assert window.stage_states()[0] == "out of date"
+    target = tmp_path / "states.afc"
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", lambda *a, **k: (str(target), ""))
+    assert window.files.save()
+    assert load_project(target).stage_states == ("out of date", "not started", "not started")
+    assert not window.document.dirty  # the states written are no edit
+    window.files.new_project()
+    assert window.stage_states() == ["not started"] * 3
+    assert window.files.open_path(target)
+    assert window.stage_states()[0] == "out of date"
+    assert window.navigator.item(0).data(256) == "out of date"  # Qt.UserRole

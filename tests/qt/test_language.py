@@ -146,3 +146,11 @@ def test_this_sessions_runs_survive_a_switch(make_window, short_project, qtbot) 
     assert window.stage3.table.horizontalHeaderItem(0).text() == "指标"
     assert window.stage2.last_result is not None
     assert window.stage_states()[1] == "done"  # the run still matches the document
+
+
+def test_a_switch_keeps_the_session_and_rebuilds_the_views(make_window) -> None:
+    window = make_window()
+    session, document, stage3 = window.session, window.document, window.stage3
+    window.guide.change_language(preferences.CHINESE)
+    assert window.session is session and window.document is document
+    assert window.stage3 is not stage3 and window.stage3.session is session
