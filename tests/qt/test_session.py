@@ -14,7 +14,10 @@ from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Sessi
 def run_of(scenario: str, status: str = "finished", samples: int = 3) -> SimulationResult:
     time = np.arange(samples) * 0.1
     return SimulationResult(
-        time, {"tension": np.ones((samples, 4))}, {"tension": "kN"}, meta={"scenario": scenario, "status": status}
+        time,
+        {"tension": np.ones((samples, 4))},
+        {"tension": "kN"},
+        meta={"scenario": scenario, "status": status},
     )
 
 
