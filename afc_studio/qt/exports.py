@@ -47,9 +47,6 @@ class Exports(QObject):
         reports.finished.connect(self._on_report_finished)
         reports.failed.connect(self._on_report_failed)
 
-    def tr(self, text: str) -> str:  # type: ignore[override]
-        return self.window.tr(text)
-
     def export_run(self) -> None:
         from afc_studio.report.exports import export_result
 

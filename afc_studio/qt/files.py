@@ -7,7 +7,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, QTimer
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, QTimer
 from PySide6.QtWidgets import QFileDialog, QMenu, QMessageBox
 
 from afc_studio import paths
@@ -57,9 +57,6 @@ class ProjectFiles(QObject):
         self.autosave_timer.timeout.connect(self.autosave)
         self.autosave_timer.start()
 
-    def tr(self, text: str) -> str:  # type: ignore[override]
-        return self.window.tr(text)
-
     def _status(self, text: str, timeout_ms: int = 5000) -> None:
         self.window.statusBar().showMessage(text, timeout_ms)
 
@@ -105,7 +102,10 @@ class ProjectFiles(QObject):
         document = self.session.document
         start = str(document.path.parent) if document.path else str(Path.home())
         path, _ = QFileDialog.getOpenFileName(
-            self.window, self.tr("Open project"), start, self.tr(PROJECT_FILTER)
+            self.window,
+            self.tr("Open project"),
+            start,
+            QCoreApplication.translate("MainWindow", PROJECT_FILTER),
         )
         if path:
             self.open_path(Path(path), confirm=False)
@@ -138,7 +138,10 @@ class ProjectFiles(QObject):
             else str(Path.home() / f"{document.project.name.replace('/', '-')}.afc")
         )
         path, _ = QFileDialog.getSaveFileName(
-            self.window, self.tr("Save project as"), start, self.tr(PROJECT_FILTER)
+            self.window,
+            self.tr("Save project as"),
+            start,
+            QCoreApplication.translate("MainWindow", PROJECT_FILTER),
         )
         if not path:
             return False

@@ -27,9 +27,6 @@ class LanguageAndHelp(QObject):
         self.getting_started: GettingStartedDialog | None = None
         self.model_reference: ModelReferenceDialog | None = None
 
-    def tr(self, text: str) -> str:  # type: ignore[override]
-        return self.window.tr(text)
-
     def show_preferences(self) -> None:
         dialog = PreferencesDialog(self.window)
         if dialog.exec() == QDialog.DialogCode.Accepted:

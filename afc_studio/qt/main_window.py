@@ -18,7 +18,7 @@ from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.exports import Exports
 from afc_studio.qt.files import ProjectFiles
 from afc_studio.qt.guide import LanguageAndHelp
-from afc_studio.qt.menus import build_menus
+from afc_studio.qt.menus import MainMenuBar
 from afc_studio.qt.navigator import StageNavigator
 from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Session
 from afc_studio.qt.stage1 import Stage1Page
@@ -84,7 +84,7 @@ class MainWindow(QMainWindow):
         splitter.setStretchFactor(1, 1)
         splitter.setSizes([210, 1390])
         self.setCentralWidget(splitter)
-        build_menus(self)
+        self.setMenuBar(MainMenuBar(self))  # deletes the previous bar with its menus
         self.stage1.design_applied.connect(self._on_design_applied)
         self.stage1.catalog_requested.connect(self.tools.show_catalog)
         self.stage2.run_started.connect(self._on_run_started)

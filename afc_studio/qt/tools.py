@@ -24,9 +24,6 @@ class CatalogTools(QObject):
         self._catalog: Any = None
         self.catalog_window: Any = None
 
-    def tr(self, text: str) -> str:  # type: ignore[override]
-        return self.window.tr(text)
-
     def catalog(self) -> Any:
         """The component catalog, opened on first use."""
         if self._catalog is None:

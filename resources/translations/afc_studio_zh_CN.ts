@@ -2,6 +2,33 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
   <context>
+    <name>CatalogTools</name>
+    <message>
+      <source>Catalog unavailable</source>
+      <translation>部件库不可用</translation>
+    </message>
+    <message>
+      <source>Save design as scheme</source>
+      <translation>将设计保存为方案</translation>
+    </message>
+    <message>
+      <source>Scheme name:</source>
+      <translation>方案名称：</translation>
+    </message>
+    <message>
+      <source>Cannot save the scheme</source>
+      <translation>无法保存方案</translation>
+    </message>
+    <message>
+      <source>Saved scheme {name} with {count} key figures</source>
+      <translation>已保存方案 {name}，含 {count} 项关键指标</translation>
+    </message>
+    <message>
+      <source>A scheme called {name} exists. Replace it?</source>
+      <translation>已存在名为 {name} 的方案。是否替换？</translation>
+    </message>
+  </context>
+  <context>
     <name>CatalogWindow</name>
     <message>
       <source>Motors</source>
@@ -208,6 +235,53 @@
     </message>
   </context>
   <context>
+    <name>Exports</name>
+    <message>
+      <source>Export run</source>
+      <translation>导出运行结果</translation>
+    </message>
+    <message>
+      <source>Run a scenario first (stage 2).</source>
+      <translation>请先运行一个工况（阶段 2）。</translation>
+    </message>
+    <message>
+      <source>Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)</source>
+      <translation>时间序列 (*.csv);;MATLAB (*.mat);;含评价的摘要 (*.json)</translation>
+    </message>
+    <message>
+      <source>Export failed</source>
+      <translation>导出失败</translation>
+    </message>
+    <message>
+      <source>Exported {path}</source>
+      <translation>已导出 {path}</translation>
+    </message>
+    <message>
+      <source>A report is being written; wait for it first.</source>
+      <translation>正在生成报告，请稍候。</translation>
+    </message>
+    <message>
+      <source>Write report</source>
+      <translation>生成报告</translation>
+    </message>
+    <message>
+      <source>Writing the report…</source>
+      <translation>正在生成报告…</translation>
+    </message>
+    <message>
+      <source>Writing the report: {step}</source>
+      <translation>正在生成报告：{step}</translation>
+    </message>
+    <message>
+      <source>Wrote {path}</source>
+      <translation>已写入 {path}</translation>
+    </message>
+    <message>
+      <source>Report failed</source>
+      <translation>报告生成失败</translation>
+    </message>
+  </context>
+  <context>
     <name>FatiguePanel</name>
     <message>
       <source>Chain fatigue (rainflow counting, Miner's rule)</source>
@@ -298,6 +372,29 @@
     </message>
   </context>
   <context>
+    <name>LanguageAndHelp</name>
+    <message>
+      <source>The translation is missing: the interface stays in English.</source>
+      <translation>缺少翻译文件：界面保持英文。</translation>
+    </message>
+    <message>
+      <source>The language changes when the run ends.</source>
+      <translation>运行结束后切换语言。</translation>
+    </message>
+    <message>
+      <source>About AFC Studio</source>
+      <translation>关于 AFC Studio</translation>
+    </message>
+    <message>
+      <source>Design and dynamic analysis of armored face conveyor power trains, after Nie et al., Sci China Tech Sci 58 (2015) 2153–2168.</source>
+      <translation>刮板输送机传动系统的设计与动态分析，方法依据 Nie 等，Sci China Tech Sci 58 (2015) 2153–2168。</translation>
+    </message>
+    <message>
+      <source>Open source under the MIT licence.</source>
+      <translation>基于 MIT 许可证开源。</translation>
+    </message>
+  </context>
+  <context>
     <name>ListTable</name>
     <message>
       <source>Add row</source>
@@ -306,6 +403,117 @@
     <message>
       <source>Remove row</source>
       <translation>删除行</translation>
+    </message>
+  </context>
+  <context>
+    <name>MainMenuBar</name>
+    <message>
+      <source>&amp;File</source>
+      <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+      <source>&amp;Edit</source>
+      <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+      <source>&amp;Stage</source>
+      <translation>阶段(&amp;S)</translation>
+    </message>
+    <message>
+      <source>&amp;Tools</source>
+      <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+      <source>&amp;Catalog…</source>
+      <translation>部件库(&amp;C)…</translation>
+    </message>
+    <message>
+      <source>Browse, add, edit and import components</source>
+      <translation>浏览、添加、编辑和导入部件</translation>
+    </message>
+    <message>
+      <source>Setti&amp;ngs</source>
+      <translation>设置(&amp;N)</translation>
+    </message>
+    <message>
+      <source>&amp;Preferences…</source>
+      <translation>首选项(&amp;P)…</translation>
+    </message>
+    <message>
+      <source>Language of the interface</source>
+      <translation>界面语言</translation>
+    </message>
+    <message>
+      <source>&amp;Help</source>
+      <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+      <source>&amp;New</source>
+      <translation>新建(&amp;N)</translation>
+    </message>
+    <message>
+      <source>A new project from the SGZ1000/2000 template</source>
+      <translation>以 SGZ1000/2000 为模板新建项目</translation>
+    </message>
+    <message>
+      <source>&amp;Open…</source>
+      <translation>打开(&amp;O)…</translation>
+    </message>
+    <message>
+      <source>Open &amp;Recent</source>
+      <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+      <source>&amp;Save</source>
+      <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+      <source>Save &amp;As…</source>
+      <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+      <source>&amp;Export</source>
+      <translation>导出(&amp;E)</translation>
+    </message>
+    <message>
+      <source>Run results (CSV, MAT or JSON summary)…</source>
+      <translation>运行结果（CSV、MAT 或 JSON 摘要）…</translation>
+    </message>
+    <message>
+      <source>The evaluated run's time series or summary, by the file's extension</source>
+      <translation>所评价运行的时间序列或摘要，格式由文件扩展名决定</translation>
+    </message>
+    <message>
+      <source>Report (PDF or HTML)…</source>
+      <translation>报告（PDF 或 HTML）…</translation>
+    </message>
+    <message>
+      <source>The project, its design and every run of this session</source>
+      <translation>项目、设计及本次会话的全部运行</translation>
+    </message>
+    <message>
+      <source>&amp;Quit</source>
+      <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+      <source>&amp;Undo</source>
+      <translation>撤销(&amp;U)</translation>
+    </message>
+    <message>
+      <source>&amp;Redo</source>
+      <translation>重做(&amp;R)</translation>
+    </message>
+    <message>
+      <source>&amp;Getting started</source>
+      <translation>入门指南(&amp;G)</translation>
+    </message>
+    <message>
+      <source>&amp;Model reference</source>
+      <translation>模型说明(&amp;M)</translation>
+    </message>
+    <message>
+      <source>&amp;About AFC Studio</source>
+      <translation>关于 AFC Studio(&amp;A)</translation>
     </message>
   </context>
   <context>
@@ -367,114 +575,6 @@
       <translation>AFC Studio 项目 (*.afc);;所有文件 (*)</translation>
     </message>
     <message>
-      <source>&amp;File</source>
-      <translation>文件(&amp;F)</translation>
-    </message>
-    <message>
-      <source>&amp;New</source>
-      <translation>新建(&amp;N)</translation>
-    </message>
-    <message>
-      <source>A new project from the SGZ1000/2000 template</source>
-      <translation>以 SGZ1000/2000 为模板新建项目</translation>
-    </message>
-    <message>
-      <source>&amp;Open…</source>
-      <translation>打开(&amp;O)…</translation>
-    </message>
-    <message>
-      <source>Open &amp;Recent</source>
-      <translation>最近打开(&amp;R)</translation>
-    </message>
-    <message>
-      <source>&amp;Save</source>
-      <translation>保存(&amp;S)</translation>
-    </message>
-    <message>
-      <source>Save &amp;As…</source>
-      <translation>另存为(&amp;A)…</translation>
-    </message>
-    <message>
-      <source>&amp;Export</source>
-      <translation>导出(&amp;E)</translation>
-    </message>
-    <message>
-      <source>Run results (CSV, MAT or JSON summary)…</source>
-      <translation>运行结果（CSV、MAT 或 JSON 摘要）…</translation>
-    </message>
-    <message>
-      <source>The evaluated run's time series or summary, by the file's extension</source>
-      <translation>所评价运行的时间序列或摘要，格式由文件扩展名决定</translation>
-    </message>
-    <message>
-      <source>Report (PDF or HTML)…</source>
-      <translation>报告（PDF 或 HTML）…</translation>
-    </message>
-    <message>
-      <source>The project, its design and every run of this session</source>
-      <translation>项目、设计及本次会话的全部运行</translation>
-    </message>
-    <message>
-      <source>&amp;Quit</source>
-      <translation>退出(&amp;Q)</translation>
-    </message>
-    <message>
-      <source>&amp;Edit</source>
-      <translation>编辑(&amp;E)</translation>
-    </message>
-    <message>
-      <source>&amp;Undo</source>
-      <translation>撤销(&amp;U)</translation>
-    </message>
-    <message>
-      <source>&amp;Redo</source>
-      <translation>重做(&amp;R)</translation>
-    </message>
-    <message>
-      <source>&amp;Stage</source>
-      <translation>阶段(&amp;S)</translation>
-    </message>
-    <message>
-      <source>&amp;Tools</source>
-      <translation>工具(&amp;T)</translation>
-    </message>
-    <message>
-      <source>&amp;Catalog…</source>
-      <translation>部件库(&amp;C)…</translation>
-    </message>
-    <message>
-      <source>Browse, add, edit and import components</source>
-      <translation>浏览、添加、编辑和导入部件</translation>
-    </message>
-    <message>
-      <source>Setti&amp;ngs</source>
-      <translation>设置(&amp;N)</translation>
-    </message>
-    <message>
-      <source>&amp;Preferences…</source>
-      <translation>首选项(&amp;P)…</translation>
-    </message>
-    <message>
-      <source>Language of the interface</source>
-      <translation>界面语言</translation>
-    </message>
-    <message>
-      <source>&amp;Help</source>
-      <translation>帮助(&amp;H)</translation>
-    </message>
-    <message>
-      <source>&amp;Getting started</source>
-      <translation>入门指南(&amp;G)</translation>
-    </message>
-    <message>
-      <source>&amp;Model reference</source>
-      <translation>模型说明(&amp;M)</translation>
-    </message>
-    <message>
-      <source>&amp;About AFC Studio</source>
-      <translation>关于 AFC Studio(&amp;A)</translation>
-    </message>
-    <message>
       <source>The catalog selection is in the project: stage 2 starts from it.</source>
       <translation>部件库选型已写入项目：阶段 2 以此为起点。</translation>
     </message>
@@ -486,6 +586,42 @@
       <source>not saved yet</source>
       <translation>尚未保存</translation>
     </message>
+  </context>
+  <context>
+    <name>ModelReferenceDialog</name>
+    <message>
+      <source>Model reference</source>
+      <translation>模型说明</translation>
+    </message>
+  </context>
+  <context>
+    <name>PreferencesDialog</name>
+    <message>
+      <source>Preferences</source>
+      <translation>首选项</translation>
+    </message>
+    <message>
+      <source>System</source>
+      <translation>跟随系统</translation>
+    </message>
+    <message>
+      <source>Language:</source>
+      <translation>语言：</translation>
+    </message>
+    <message>
+      <source>System follows the language of the operating system.</source>
+      <translation>“跟随系统”使用操作系统的语言。</translation>
+    </message>
+  </context>
+  <context>
+    <name>ProjectDocument</name>
+    <message>
+      <source>Edit {what}</source>
+      <translation>编辑 {what}</translation>
+    </message>
+  </context>
+  <context>
+    <name>ProjectFiles</name>
     <message>
       <source>Unsaved changes</source>
       <translation>未保存的更改</translation>
@@ -497,6 +633,10 @@
     <message>
       <source>Open project</source>
       <translation>打开项目</translation>
+    </message>
+    <message>
+      <source>Cannot open the project</source>
+      <translation>无法打开项目</translation>
     </message>
     <message>
       <source>Save project as</source>
@@ -541,127 +681,6 @@ Recover them?</source>
     <message>
       <source>a new project</source>
       <translation>新项目</translation>
-    </message>
-    <message>
-      <source>Catalog unavailable</source>
-      <translation>部件库不可用</translation>
-    </message>
-    <message>
-      <source>Save design as scheme</source>
-      <translation>将设计保存为方案</translation>
-    </message>
-    <message>
-      <source>Scheme name:</source>
-      <translation>方案名称：</translation>
-    </message>
-    <message>
-      <source>A scheme called {name} exists. Replace it?</source>
-      <translation>已存在名为 {name} 的方案。是否替换？</translation>
-    </message>
-    <message>
-      <source>Cannot save the scheme</source>
-      <translation>无法保存方案</translation>
-    </message>
-    <message>
-      <source>Saved scheme {name} with {count} key figures</source>
-      <translation>已保存方案 {name}，含 {count} 项关键指标</translation>
-    </message>
-    <message>
-      <source>Export run</source>
-      <translation>导出运行结果</translation>
-    </message>
-    <message>
-      <source>Run a scenario first (stage 2).</source>
-      <translation>请先运行一个工况（阶段 2）。</translation>
-    </message>
-    <message>
-      <source>Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)</source>
-      <translation>时间序列 (*.csv);;MATLAB (*.mat);;含评价的摘要 (*.json)</translation>
-    </message>
-    <message>
-      <source>Export failed</source>
-      <translation>导出失败</translation>
-    </message>
-    <message>
-      <source>Exported {path}</source>
-      <translation>已导出 {path}</translation>
-    </message>
-    <message>
-      <source>A report is being written; wait for it first.</source>
-      <translation>正在生成报告，请稍候。</translation>
-    </message>
-    <message>
-      <source>Write report</source>
-      <translation>生成报告</translation>
-    </message>
-    <message>
-      <source>Writing the report…</source>
-      <translation>正在生成报告…</translation>
-    </message>
-    <message>
-      <source>Writing the report: {step}</source>
-      <translation>正在生成报告：{step}</translation>
-    </message>
-    <message>
-      <source>Wrote {path}</source>
-      <translation>已写入 {path}</translation>
-    </message>
-    <message>
-      <source>Report failed</source>
-      <translation>报告生成失败</translation>
-    </message>
-    <message>
-      <source>The translation is missing: the interface stays in English.</source>
-      <translation>缺少翻译文件：界面保持英文。</translation>
-    </message>
-    <message>
-      <source>The language changes when the run ends.</source>
-      <translation>运行结束后切换语言。</translation>
-    </message>
-    <message>
-      <source>About AFC Studio</source>
-      <translation>关于 AFC Studio</translation>
-    </message>
-    <message>
-      <source>Design and dynamic analysis of armored face conveyor power trains, after Nie et al., Sci China Tech Sci 58 (2015) 2153–2168.</source>
-      <translation>刮板输送机传动系统的设计与动态分析，方法依据 Nie 等，Sci China Tech Sci 58 (2015) 2153–2168。</translation>
-    </message>
-    <message>
-      <source>Open source under the MIT licence.</source>
-      <translation>基于 MIT 许可证开源。</translation>
-    </message>
-  </context>
-  <context>
-    <name>ModelReferenceDialog</name>
-    <message>
-      <source>Model reference</source>
-      <translation>模型说明</translation>
-    </message>
-  </context>
-  <context>
-    <name>PreferencesDialog</name>
-    <message>
-      <source>Preferences</source>
-      <translation>首选项</translation>
-    </message>
-    <message>
-      <source>System</source>
-      <translation>跟随系统</translation>
-    </message>
-    <message>
-      <source>Language:</source>
-      <translation>语言：</translation>
-    </message>
-    <message>
-      <source>System follows the language of the operating system.</source>
-      <translation>“跟随系统”使用操作系统的语言。</translation>
-    </message>
-  </context>
-  <context>
-    <name>ProjectDocument</name>
-    <message>
-      <source>Edit {what}</source>
-      <translation>编辑 {what}</translation>
     </message>
   </context>
   <context>
@@ -2148,6 +2167,10 @@ Recover them?</source>
     <message>
       <source>Supply voltage during the dip, share of rated</source>
       <translation>跌落期间电源电压占额定值的比例</translation>
+    </message>
+    <message>
+      <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
+      <translation>保存文件时图形界面三个阶段（设计、仿真、评价）的状态；早于此功能的文件中为 None</translation>
     </message>
     <message>
       <source>The minimum tension must stay above this (≤ 0 is slack chain)</source>

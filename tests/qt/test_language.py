@@ -36,7 +36,7 @@ def test_the_compiled_translation_loads_and_holds_the_stage_names() -> None:
     translator = QTranslator()
     assert translator.load("afc_studio_zh_CN", preferences.translations_dir())
     assert translator.translate("MainWindow", "Preliminary design") == "初步设计"
-    assert translator.translate("MainWindow", "&File") == "文件(&F)"
+    assert translator.translate("MainMenuBar", "&File") == "文件(&F)"
     # A form label is the model field's description, translated under "fields".
     assert translator.translate("fields", "Conveying length along the face") == "沿工作面的输送长度"
 
