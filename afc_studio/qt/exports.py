@@ -12,7 +12,6 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
 from afc_studio.qt.tasks import TaskState
-from afc_studio.qt.worker import without_evaluation
 
 if TYPE_CHECKING:
     from afc_studio.qt.main_window import MainWindow
@@ -50,8 +49,8 @@ class Exports(QObject):
     def export_run(self) -> None:
         from afc_studio.report.exports import export_result
 
-        result = self.session.current_run
-        if result is None:
+        run = self.session.current_run
+        if run is None:
             QMessageBox.information(
                 self.window, self.tr("Export run"), self.tr("Run a scenario first (stage 2).")
             )
@@ -59,13 +58,13 @@ class Exports(QObject):
         path, _ = QFileDialog.getSaveFileName(
             self.window,
             self.tr("Export run"),
-            f"{result.meta['scenario']}.csv",
+            f"{run.scenario}.csv",
             self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)"),
         )
         if not path:
             return
         try:
-            export_result(without_evaluation(result), path, self.session.document.project)
+            export_result(run.result, path, self.session.document.project)
         except (OSError, ValueError) as exc:
             QMessageBox.critical(self.window, self.tr("Export failed"), str(exc))
             return
@@ -101,7 +100,8 @@ class Exports(QObject):
         dialog.setAutoReset(False)
         self.dialog = dialog
         dialog.show()
-        self.session.reports.start(report_task, self.session.document.project, dict(self.session.runs), path)
+        results = {name: run.result for name, run in self.session.runs.items()}
+        self.session.reports.start(report_task, self.session.document.project, results, path)
         self.window.statusBar().showMessage(self.tr("Writing the report…"))
 
     def _on_report_progress(self, fraction: float, step: str) -> None:

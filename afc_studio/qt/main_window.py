@@ -5,13 +5,13 @@ help)."""
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QCloseEvent, QIcon
 from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget
 
 from afc_studio import paths
-from afc_studio.engine.result import SimulationResult
 from afc_studio.project.io import load_project
 from afc_studio.project.model import Project
 from afc_studio.qt.document import ProjectDocument
@@ -26,6 +26,9 @@ from afc_studio.qt.stage2 import Stage2Page
 from afc_studio.qt.stage3 import Stage3Page
 from afc_studio.qt.tools import CatalogTools
 from afc_studio.qt.worker import RunController
+
+if TYPE_CHECKING:
+    from afc_studio.evaluate.run import EvaluatedRun
 
 __all__ = ["DONE", "NOT_STARTED", "OUT_OF_DATE", "RUNNING", "MainWindow"]
 
@@ -141,7 +144,7 @@ class MainWindow(QMainWindow):
     def _on_run_started(self, scenario: str) -> None:
         self.statusBar().showMessage(self.tr("Simulating {scenario}…").format(scenario=scenario))
 
-    def _on_run_ended(self, _result: SimulationResult | None) -> None:
+    def _on_run_ended(self, _run: EvaluatedRun | None) -> None:
         self.statusBar().showMessage(self.stage2.status.text(), 8000)
         self.update_states()
         if self._language_pending:

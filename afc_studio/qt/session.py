@@ -16,15 +16,17 @@ from __future__ import annotations
 
 import warnings
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 
-from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.tasks import TaskRunner
 from afc_studio.qt.worker import RunController
+
+if TYPE_CHECKING:
+    from afc_studio.evaluate.run import EvaluatedRun
 
 # English names are the keys; the views show them translated (context MainWindow).
 NOT_STARTED, DONE, OUT_OF_DATE, RUNNING = (
@@ -74,9 +76,9 @@ class Session(QObject):
         self.document = ProjectDocument(project, path, self)
         self.controller = RunController(self)
         self.reports = TaskRunner("report", self)
-        self.runs: dict[str, SimulationResult] = {}
+        self.runs: dict[str, EvaluatedRun] = {}
         self.current_name: str | None = None
-        self.last_run: SimulationResult | None = None  # the run stage 2 showed last
+        self.last_run: EvaluatedRun | None = None  # the run stage 2 showed last
         self.design_basis: Basis | None = None
         self.run_basis: Basis | None = None
         self._restore_stages(project)
@@ -121,28 +123,37 @@ class Session(QObject):
     def _on_run_started(self, _run_id: int) -> None:
         self.states_changed.emit()
 
-    def _on_run_failed(self, _message: str, result: SimulationResult | None) -> None:
-        self.add_run(result)
+    def _on_run_failed(self, _message: str, run: EvaluatedRun | None) -> None:
+        self.add_run(run)
 
     # -- runs ----------------------------------------------------------------------------
     @property
-    def current_run(self) -> SimulationResult | None:
+    def current_run(self) -> EvaluatedRun | None:
         """The run evaluated in stage 3, if any."""
         return self.runs.get(self.current_name) if self.current_name else None
 
-    def add_run(self, result: SimulationResult | None) -> None:
+    def add_run(self, run: EvaluatedRun | None) -> None:
         """A run ended (finished, cancelled or failed): the last one shown, and, with samples,
         the session's run of its scenario and the current run."""
-        if result is not None:
-            self.last_run = result
-        if result is not None and len(result):
-            if result.meta.get("status") == "finished":
+        if run is not None:
+            self.last_run = run
+        if run is not None and len(run.result):
+            if run.result.meta.get("status") == "finished":
                 self.run_basis = run_basis(self.document.project)
-            name = result.meta["scenario"]
-            self.runs[name] = result
-            self.current_name = name
-            self.runs_changed.emit(name)
+            self.runs[run.scenario] = run
+            self.current_name = run.scenario
+            self.runs_changed.emit(run.scenario)
         self.states_changed.emit()
+
+    def reevaluate(self, run: EvaluatedRun) -> EvaluatedRun:
+        """``run`` checked against the document's current objectives and kept in its place
+        (its summary, the costly fatigue count, is reused)."""
+        run = run.reevaluated(self.document.project)
+        if run.scenario in self.runs:
+            self.runs[run.scenario] = run
+        if self.last_run is not None and self.last_run.result is run.result:
+            self.last_run = run
+        return run
 
     def choose(self, name: str | None) -> None:
         """Make the session's run of scenario ``name`` current (None or unknown: none)."""

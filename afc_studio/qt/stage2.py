@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
@@ -32,6 +33,9 @@ from afc_studio.qt.forms import INVALID_STYLE, ModelForm
 from afc_studio.qt.plots import RunPlots, typical_volumes
 from afc_studio.qt.session import Session
 from afc_studio.qt.worker import DEFAULT_PLAYBACK_S
+
+if TYPE_CHECKING:
+    from afc_studio.evaluate.run import EvaluatedRun
 
 SCENARIO_LABELS = {
     "description": QT_TRANSLATE_NOOP("fields", "Description"),
@@ -226,7 +230,7 @@ class Stage2Page(QWidget):
     document and of its run controller."""
 
     run_started = Signal(str)
-    run_ended = Signal(object)  # SimulationResult | None, when a run finishes, fails or is cancelled
+    run_ended = Signal(object)  # EvaluatedRun | None, when a run finishes, fails or is cancelled
 
     def __init__(self, session: Session, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -281,7 +285,8 @@ class Stage2Page(QWidget):
     @property
     def last_result(self) -> SimulationResult | None:
         """The run this page showed last (the session's, so it outlives the page)."""
-        return self.session.last_run
+        run = self.session.last_run
+        return None if run is None else run.result
 
     def _parameter_tabs(self) -> QTabWidget:
         """The inputs of a run: the scenario, each drive, the chain and friction."""
@@ -455,9 +460,10 @@ class Stage2Page(QWidget):
             + left
         )
 
-    def _on_finished(self, result: SimulationResult) -> None:
+    def _on_finished(self, run: EvaluatedRun) -> None:
+        result = run.result
         self._end(
-            result,
+            run,
             self.tr(
                 "Finished {name}: {simulated} s simulated ({wall} s of computing). "
                 "See stage 3 for the evaluation."
@@ -469,36 +475,36 @@ class Stage2Page(QWidget):
             error=False,
         )
 
-    def _on_failed(self, message: str, result: SimulationResult | None) -> None:
+    def _on_failed(self, message: str, run: EvaluatedRun | None) -> None:
         kept = (
-            self.tr(" The {count} samples computed before are kept.").format(count=len(result))
-            if result is not None
+            self.tr(" The {count} samples computed before are kept.").format(count=len(run.result))
+            if run is not None
             else ""
         )
-        self._end(result, self.tr("Run failed: {message}.").format(message=message) + kept, error=True)
+        self._end(run, self.tr("Run failed: {message}.").format(message=message) + kept, error=True)
 
-    def _on_cancelled(self, result: SimulationResult | None) -> None:
-        if result is None:
+    def _on_cancelled(self, run: EvaluatedRun | None) -> None:
+        if run is None:
             self._end(None, self.tr("Cancelled before any samples were computed."), error=False)
         else:
             self._end(
-                result,
+                run,
                 self.tr(
                     "{message}; the {count} samples computed are kept (stage 3 can evaluate them)."
-                ).format(message=result.meta["message"].capitalize(), count=len(result)),
+                ).format(message=run.result.meta["message"].capitalize(), count=len(run.result)),
                 error=False,
             )
 
-    def _end(self, result: SimulationResult | None, text: str, error: bool) -> None:
+    def _end(self, run: EvaluatedRun | None, text: str, error: bool) -> None:
         self.cancel_button.setEnabled(self.controller.running)
         self.status.setText(text)
         self.status.setStyleSheet("color: #c62828;" if error else "")
-        if result is not None:
-            self.plots.show(result)
-        self.progress.setFormat("%p %" if result is not None else "")
+        if run is not None:
+            self.plots.show(run.result)
+        self.progress.setFormat("%p %" if run is not None else "")
         self._scenario_running = None
         self._update_run_button()
-        self.run_ended.emit(result)
+        self.run_ended.emit(run)
 
     # -- helpers -------------------------------------------------------------------------
     def _volumes(self) -> list[int] | None:

@@ -8,12 +8,10 @@ from typing import TYPE_CHECKING, Any
 from PySide6.QtCore import QObject
 from PySide6.QtWidgets import QInputDialog, QMessageBox
 
+from afc_studio.engine.result import UNIT_SUFFIX
+
 if TYPE_CHECKING:
     from afc_studio.qt.main_window import MainWindow
-
-# Units as they appear in key-figure names.
-UNIT_NAMES = {"m/s": "m_s", "t/h": "t_h", "%": "pct", "1": ""}
-
 
 class CatalogTools(QObject):
     """Catalog, catalog window and design schemes of a window."""
@@ -97,7 +95,7 @@ class CatalogTools(QObject):
             figures.update(self.window.stage1.design.key_figures())
         for check in self.window.stage3.checks:
             key = check.name.lower().replace(" ", "_")
-            unit = UNIT_NAMES.get(check.unit, check.unit)
+            unit = UNIT_SUFFIX.get(check.unit, check.unit)
             value = float(check.value)
             if value == value and abs(value) != float("inf"):
                 figures[f"run_{key}_{unit}".rstrip("_")] = value

@@ -27,39 +27,10 @@ from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 if TYPE_CHECKING:
     from collections.abc import Iterator
 
-    from afc_studio.evaluate.fatigue import LoadSpectrum
+    from afc_studio.evaluate.run import EvaluatedRun
 
 EMIT_INTERVAL_S = 0.1  # 10 updates a second: smooth enough, and leaves the GUI thread idle
 DEFAULT_PLAYBACK_S = 3.0
-
-
-# Keys of a result's meta that the worker adds for stage 3 (Python objects, not run data).
-FATIGUE_SPECTRUM = "fatigue_spectrum"
-EVALUATION_KEYS = ("summary", "checks", "checks_for", FATIGUE_SPECTRUM, "evaluation_error")
-
-
-def without_evaluation(result: SimulationResult) -> SimulationResult:
-    """The run as the engine made it: exporters write every meta entry, and the checks and
-    spectra attached for stage 3 have no MATLAB or JSON form."""
-    meta = {k: v for k, v in result.meta.items() if k not in EVALUATION_KEYS}
-    return SimulationResult(result.time, result.signals, result.units, result.descriptions, meta)
-
-
-def critical_spectrum(result: SimulationResult) -> LoadSpectrum:
-    """Rainflow range/mean histogram (kN) of the volume the summary found most damaged."""
-    from afc_studio.evaluate.fatigue import spectrum
-
-    element = result.meta["summary"]["fatigue"]["life_critical_element"]
-    return spectrum(result.element("tension", element))
-
-
-def evaluation_basis(project: Project) -> dict[str, Any]:
-    """What stage 3's checks depend on besides the run: objectives, chain and power ratio."""
-    return {
-        "objectives": project.objectives.model_dump(),
-        "chain": project.chain.model_dump(),
-        "power_ratio_K": project.design.power_ratio_K,
-    }
 
 
 class ResultBuffer:
@@ -164,32 +135,19 @@ def _release(
     return (_join(out) if out else None), rest
 
 
-def _evaluated(result: SimulationResult, project: Project) -> SimulationResult:
-    """Attach the run's summary and stage-3 checks, computed on the task thread and not on the GUI thread
-    (a 2000-volume run takes a second or two: the fatigue count covers every volume)."""
-    from afc_studio.evaluate.objectives import evaluate
-    from afc_studio.evaluate.summary import summarize
-
-    try:
-        result.meta["summary"] = summarize(result)
-        result.meta["checks"] = evaluate(result, project, result.meta["summary"])
-        result.meta["checks_for"] = evaluation_basis(project)
-        result.meta[FATIGUE_SPECTRUM] = critical_spectrum(result)
-    except (ValueError, KeyError, IndexError, ZeroDivisionError) as exc:
-        result.meta["evaluation_error"] = str(exc)
-    return result
-
-
 def simulation_task(
     state: TaskState, project: Project, scenario: str, elements: int | None
 ) -> Iterator[dict[str, Any] | SimulationResult]:
     """Run ``scenario`` of ``project``: yields the run's meta (a dict) first, then each chunk
-    the engine computes; returns ``(evaluated run, failure message or None)``.
+    the engine computes; returns ``(evaluated run, failure message or None)``, evaluated here
+    and not on the GUI thread (a 2000-volume run takes a second or two: the fatigue count
+    covers every volume).
 
     On :class:`TaskCancelled` the engine stops and the task ends with nothing: the controller
     keeps the samples it has shown."""
     # Imported here: NumPy's and Numba's start-up cost is paid by the first run, not at launch.
     from afc_studio.engine.simulation import Simulation, SolverError
+    from afc_studio.evaluate.run import evaluate_run
 
     simulation = Simulation(project, scenario, elements)
     buffer = ResultBuffer(simulation.result().meta)  # cheap before the first chunk
@@ -211,18 +169,20 @@ def simulation_task(
         "message": simulation.message,
         "solve_wall_time_s": simulation.solve_wall_time_s,
     }
-    kept = _evaluated(buffer.result(**final), project) if len(buffer) or failure is None else None
+    kept = evaluate_run(buffer.result(**final), project) if len(buffer) or failure is None else None
     return kept, failure
 
 
 def kept_task(
     state: TaskState, meta: dict[str, Any], chunks: list[SimulationResult], project: Project, message: str
-) -> SimulationResult:
+) -> EvaluatedRun:
     """The samples shown of a cancelled run joined and evaluated, off the GUI thread."""
+    from afc_studio.evaluate.run import evaluate_run
+
     buffer = ResultBuffer(meta)
     for chunk in chunks:
         buffer.append(chunk)
-    return _evaluated(buffer.result(status="cancelled", message=message), project)
+    return evaluate_run(buffer.result(status="cancelled", message=message), project)
 
 
 @dataclass
@@ -237,7 +197,7 @@ class _Playback:
     pending: list[SimulationResult] = field(default_factory=list)
     shown: list[SimulationResult] = field(default_factory=list)
     started: float | None = None  # wall clock of the first samples, s
-    computed: tuple[SimulationResult | None, str | None] | None = None
+    computed: tuple[EvaluatedRun | None, str | None] | None = None
     keeping: bool = False  # cancelled: the shown samples are being evaluated
 
     @property
@@ -252,9 +212,9 @@ class RunController(QObject):
 
     Signals: ``started(int)`` the run's id; ``chunk(SimulationResult)`` the next revealed
     samples; ``progress(float, float, float)`` fraction 0…1, simulated time s, estimated wall
-    time left s (NaN while unknown); ``finished(SimulationResult)``;
-    ``failed(str, SimulationResult | None)``; ``cancelled(SimulationResult | None)``. The
-    results hold the samples revealed, evaluated.
+    time left s (NaN while unknown); ``finished(EvaluatedRun)``;
+    ``failed(str, EvaluatedRun | None)``; ``cancelled(EvaluatedRun | None)``. The runs hold
+    the samples revealed, evaluated against the project the run was started with.
     """
 
     started = Signal(int)

@@ -6,19 +6,18 @@ from __future__ import annotations
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.run import EvaluatedRun
 from afc_studio.project import load_project
 from afc_studio.project.io import save_project
 from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Session
 
 
-def run_of(scenario: str, status: str = "finished", samples: int = 3) -> SimulationResult:
+def run_of(scenario: str, status: str = "finished", samples: int = 3) -> EvaluatedRun:
+    """A run as the controller hands it over (its evaluation does not matter here)."""
     time = np.arange(samples) * 0.1
-    return SimulationResult(
-        time,
-        {"tension": np.ones((samples, 4))},
-        {"tension": "kN"},
-        meta={"scenario": scenario, "status": status},
-    )
+    meta = {"scenario": scenario, "status": status}
+    result = SimulationResult(time, {"tension": np.ones((samples, 4))}, {"tension": "kN"}, meta=meta)
+    return EvaluatedRun(result, None, [], None, {}, "not evaluated")
 
 
 def test_runs_current_run_and_stage_states(qtbot, example):
@@ -34,7 +33,7 @@ def test_runs_current_run_and_stage_states(qtbot, example):
     assert list(session.runs) == ["a", "b"] and session.current_run is session.runs["b"]
     assert session.stage_states()[1] == DONE  # a cancelled run moves no baseline
     session.add_run(run_of("c", samples=0))  # nothing computed: not a run of the session
-    assert "c" not in session.runs and session.last_run.meta["scenario"] == "c"
+    assert "c" not in session.runs and session.last_run.scenario == "c"
     session.choose("a")
     assert session.current_run is session.runs["a"]
     assert changes == ["a", "b", None]
