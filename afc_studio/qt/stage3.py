@@ -333,8 +333,6 @@ class Stage3Page(QWidget):
     # -- evaluation ----------------------------------------------------------------------
     def evaluate(self) -> None:
         """Checks of the chosen run against the project's current objectives."""
-        from afc_studio.evaluate.objectives import tension_envelope
-
         run = self.current_run
         self.table.setRowCount(0)
         self.checks = []
@@ -376,6 +374,12 @@ class Stage3Page(QWidget):
             + (self.tr(" Failing: {names}.").format(names=", ".join(failed)) if failed else "")
         )
         self.headline.setStyleSheet("color: #c62828;" if failed or partial else "color: #1b5e20;")
+        self._fill_checks()
+        self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
+        self._show_envelope(result)
+
+    def _fill_checks(self) -> None:
+        """One row a check: figure, value, unit, objective, pass or fail, margin, detail."""
         self.table.setRowCount(len(self.checks))
         for row, check in enumerate(self.checks):
             unit = "" if check.unit == "1" else check.unit
@@ -397,7 +401,11 @@ class Stage3Page(QWidget):
                     item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
                 self.table.setItem(row, col, item)
         self.table.resizeRowsToContents()
-        self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
+
+    def _show_envelope(self, result: SimulationResult) -> None:
+        """Maximum and minimum tension of each volume, and the tension the objectives allow."""
+        from afc_studio.evaluate.objectives import tension_envelope
+
         top, bottom = tension_envelope(result)
         volumes = np.arange(1, top.shape[0] + 1)
         self.env_max.setData(volumes, top)
