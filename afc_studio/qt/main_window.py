@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer, Signal
-from PySide6.QtGui import QCloseEvent, QIcon
+from PySide6.QtGui import QAction, QCloseEvent, QIcon
 from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget
 
 from afc_studio import paths
@@ -40,6 +40,8 @@ class MainWindow(QMainWindow):
     stage_states_changed = Signal()
     report_finished = Signal(str)  # the report's path, once it is written
     report_failed = Signal(str)  # the message shown to the user
+    undo_action: QAction  # Edit ▸ Undo and Redo, set by the menu bar
+    redo_action: QAction
 
     def __init__(self, project: Project | None = None, path: Path | None = None) -> None:
         super().__init__()

@@ -79,6 +79,7 @@ class Session(QObject):
         self.runs: dict[str, EvaluatedRun] = {}
         self.current_name: str | None = None
         self.last_run: EvaluatedRun | None = None  # the run stage 2 showed last
+        self.compared: set[str] = set()  # runs ticked for comparison in stage 3 (scenario names)
         self.design_basis: Basis | None = None
         self.run_basis: Basis | None = None
         self._restore_stages(project)
@@ -142,6 +143,7 @@ class Session(QObject):
                 self.run_basis = run_basis(self.document.project)
             self.runs[run.scenario] = run
             self.current_name = run.scenario
+            self.compared.add(run.scenario)  # a new run is compared with those before
             self.runs_changed.emit(run.scenario)
         self.states_changed.emit()
 
@@ -165,6 +167,7 @@ class Session(QObject):
 
     def clear_runs(self) -> None:
         self.runs.clear()
+        self.compared.clear()
         self.current_name = None
         self.last_run = None
         self.runs_changed.emit(None)

@@ -243,7 +243,7 @@ class Stage3Page(QWidget):
         self.compare_list = QListWidget()
         self.compare_list.setObjectName("compareList")
         self.compare_list.setMaximumHeight(80)
-        self.compare_list.itemChanged.connect(lambda _i: self.refresh_comparison())
+        self.compare_list.itemChanged.connect(lambda _i: self._on_ticked())
         self.overlay_choice = QComboBox()
         for label, _key, _unit in OVERLAYS:
             self.overlay_choice.addItem(self.tr(label))
@@ -298,8 +298,8 @@ class Stage3Page(QWidget):
         run = self.current_run
         return None if run is None else run.result
 
-    def refresh_runs(self, select: str | None = None) -> None:
-        """Show the session's runs, the current one evaluated; ``select``, a new run, ticked."""
+    def refresh_runs(self, _added: str | None = None) -> None:
+        """Show the session's runs, the current one evaluated, and those compared ticked."""
         current = self.session.current_name
         self.run_choice.blockSignals(True)
         self.run_choice.clear()
@@ -307,7 +307,7 @@ class Stage3Page(QWidget):
         if current in self.runs:
             self.run_choice.setCurrentText(current)
         self.run_choice.blockSignals(False)
-        ticked = self._ticked() | ({select} if select else set())
+        ticked = self.session.compared
         self.compare_list.blockSignals(True)
         self.compare_list.clear()
         names = list(dict.fromkeys([*self.runs, *self.document.project.compared_runs]))
@@ -320,7 +320,12 @@ class Stage3Page(QWidget):
             item.setCheckState(Qt.CheckState.Checked if checked else Qt.CheckState.Unchecked)
             self.compare_list.addItem(item)
         self.compare_list.blockSignals(False)
+        self.session.compared = self._ticked()  # runs kept in the project are ticked by default
         self.evaluate()
+        self.refresh_comparison()
+
+    def _on_ticked(self) -> None:
+        self.session.compared = self._ticked()
         self.refresh_comparison()
 
     def _ticked(self) -> set[str]:

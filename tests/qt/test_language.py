@@ -154,3 +154,14 @@ def test_a_switch_keeps_the_session_and_rebuilds_the_views(make_window) -> None:
     window.guide.change_language(preferences.CHINESE)
     assert window.session is session and window.document is document
     assert window.stage3 is not stage3 and window.stage3.session is session
+
+
+def test_the_runs_compared_stay_ticked_after_a_switch(make_window, short_project, qtbot) -> None:
+    window = make_window(short_project)
+    window.stage2.playback.setValue(0.0)
+    with qtbot.waitSignal(window.stage2.run_ended, timeout=60_000):
+        window.stage2.run()
+    assert window.stage3._ticked() == {window.stage2.scenarios.current_name}
+    window.guide.change_language(preferences.CHINESE)
+    assert window.stage3._ticked() == {window.stage2.scenarios.current_name}
+    assert window.stage3._overlay_curves  # the overlay shows the run again
