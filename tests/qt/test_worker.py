@@ -62,3 +62,19 @@ def test_result_buffer_grows_and_copies():
     result = buffer.result(status="finished")
     assert len(result) == 3500 and result["tension"][-1, 0] == 4
     assert result.meta == {"scenario": "x", "status": "finished", "simulated_time_s": 34.99}
+
+
+def test_cancel_during_playback_keeps_the_samples_shown(qtbot, short_project):
+    controller = RunController()
+    shown: list[float] = []
+    controller.chunk.connect(lambda c: shown.append(float(c.time[-1])))
+    controller.start(short_project, "start-pretension-190", playback_s=20.0)
+    qtbot.waitUntil(lambda: len(shown) >= 3, timeout=30_000)
+    with qtbot.waitSignal(controller.cancelled, timeout=30_000) as cancelled:
+        controller.cancel()
+    kept = cancelled.args[0].result
+    assert kept.meta["status"] == "cancelled" and "cancelled at" in kept.meta["message"]
+    assert kept.time[-1] == shown[-1] < 12.0  # what was shown, not what was computed
+    assert cancelled.args[0].summary is not None  # evaluated off the GUI thread
+    assert not controller.running
+    controller.shutdown()
