@@ -31,6 +31,7 @@ if TYPE_CHECKING:
 
 EMIT_INTERVAL_S = 0.1  # 10 updates a second: smooth enough, and leaves the GUI thread idle
 DEFAULT_PLAYBACK_S = 3.0
+CATCH_UP = 1.5  # a tick reveals at most this many intervals' worth of the playback
 
 
 class ResultBuffer:
@@ -313,7 +314,10 @@ class RunController(QObject):
         if run is None or run.started is None:
             return
         elapsed = time.monotonic() - run.started
-        until = math.inf if math.isinf(run.rate) else elapsed * run.rate
+        until = math.inf
+        if 0 < run.rate < math.inf:
+            # A late tick (the GUI thread was busy) catches up over the next ticks, not at once.
+            until = min(elapsed, (run.shown_until / run.rate) + CATCH_UP * EMIT_INTERVAL_S) * run.rate
         released, run.pending = _release(run.pending, until)
         if released is not None:
             run.shown.append(released)
