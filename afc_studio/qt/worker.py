@@ -304,6 +304,8 @@ class RunController(QObject):
             self._end(run)
 
     def _on_task_failed(self, message: str) -> None:
+        if self._run is None:  # cancelled before any samples: its end was announced then
+            return
         self._timer.stop()
         self._run = None
         self.failed.emit(message, None)
