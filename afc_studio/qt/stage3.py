@@ -27,10 +27,10 @@ from PySide6.QtWidgets import (
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project import model
-from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.plots import add_curve, make_plot
+from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
 
 if TYPE_CHECKING:
@@ -134,20 +134,20 @@ def _series(result: SimulationResult, key: str) -> np.ndarray | None:
 
 
 class Stage3Page(QWidget):
-    """The evaluation of one run and the comparison of several."""
+    """The evaluation of one run and the comparison of several: a view of the session's runs."""
 
     scheme_requested = Signal()
 
-    def __init__(self, document: ProjectDocument, parent: QWidget | None = None) -> None:
+    def __init__(self, session: Session, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.document = document
-        self.runs: dict[str, EvaluatedRun] = {}
+        self.session = session
+        self.document = document = session.document
         self.checks: list[Any] = []
         self._summaries: dict[str, RunSummary] = {}
 
         self.run_choice = QComboBox()
         self.run_choice.setObjectName("evaluatedRun")
-        self.run_choice.currentTextChanged.connect(lambda _t: self.evaluate())
+        self.run_choice.currentTextChanged.connect(session.choose)
         self.headline = QLabel(self.tr("No run yet: run a scenario in stage 2."))
         self.headline.setObjectName("evaluationHeadline")
         self.headline.setWordWrap(True)
@@ -161,6 +161,46 @@ class Stage3Page(QWidget):
         self.scheme_button.clicked.connect(self.scheme_requested)
         top.addWidget(self.scheme_button)
 
+        self._build_checks_table()
+        objectives = ModelForm(
+            self.tr("Objectives (edit to re-evaluate)"), document, ("objectives",), model.Objectives
+        )
+        self._build_envelope()
+        compare_box = self._build_comparison()
+
+        # Left: what is evaluated (checks, comparison, objectives); right: the two plots.
+        left_split = QSplitter(Qt.Orientation.Vertical)
+        left_split.addWidget(self.table)
+        left_split.addWidget(compare_box)
+        left_split.addWidget(scroll(column(objectives)))
+        left_split.setSizes([290, 330, 300])
+        left = QWidget()
+        left_layout = QVBoxLayout(left)
+        left_layout.setContentsMargins(0, 0, 0, 0)
+        left_layout.addLayout(top)
+        left_layout.addWidget(self.headline)
+        left_layout.addWidget(left_split, 1)
+
+        self.fatigue = FatiguePanel()
+        right = QSplitter(Qt.Orientation.Vertical)
+        right.addWidget(self.envelope)
+        right.addWidget(self.overlay)
+        right.addWidget(self.fatigue)
+        right.setSizes([280, 280, 420])  # the fatigue panel holds two plots and their text
+
+        splitter = QSplitter(Qt.Orientation.Horizontal)
+        splitter.addWidget(left)
+        splitter.addWidget(right)
+        splitter.setSizes([800, 800])  # the fatigue panel sets two plots side by side
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(4, 4, 4, 4)
+        layout.addWidget(splitter)
+        document.changed.connect(self._on_changed)
+        session.runs_changed.connect(self.refresh_runs)
+        self.refresh_runs()
+
+    def _build_checks_table(self) -> None:
+        """The checks of the evaluated run against the objectives."""
         self.table = QTableWidget(0, len(CHECK_COLUMNS))
         self.table.setObjectName("checksTable")
         self.table.setHorizontalHeaderLabels([self.tr(c) for c in CHECK_COLUMNS])
@@ -173,9 +213,8 @@ class Stage3Page(QWidget):
         self.table.setWordWrap(True)
         self.table.setMinimumHeight(150)
 
-        objectives = ModelForm(
-            self.tr("Objectives (edit to re-evaluate)"), document, ("objectives",), model.Objectives
-        )
+    def _build_envelope(self) -> None:
+        """The tension envelope along the loop and the allowed tension."""
         self.envelope = make_plot(
             self.tr("Tension envelope along the loop"),
             self.tr("Tension"),
@@ -198,11 +237,13 @@ class Stage3Page(QWidget):
         self.zero_line = pg.InfiniteLine(angle=0, pos=0.0, pen=pg.mkPen("#777777", width=1))
         self.envelope.addItem(self.zero_line)
 
+    def _build_comparison(self) -> QGroupBox:
+        """Runs to compare, the overlaid signal and the table of figures."""
         compare_box = QGroupBox(self.tr("Compare runs"))
         self.compare_list = QListWidget()
         self.compare_list.setObjectName("compareList")
         self.compare_list.setMaximumHeight(80)
-        self.compare_list.itemChanged.connect(lambda _i: self.refresh_comparison())
+        self.compare_list.itemChanged.connect(lambda _i: self._on_ticked())
         self.overlay_choice = QComboBox()
         for label, _key, _unit in OVERLAYS:
             self.overlay_choice.addItem(self.tr(label))
@@ -235,70 +276,38 @@ class Stage3Page(QWidget):
         compare_layout.addWidget(self.compare_list)
         compare_layout.addLayout(controls)
         compare_layout.addWidget(self.compare_table, 1)
-
-        # Left: what is evaluated (checks, comparison, objectives); right: the two plots.
-        left_split = QSplitter(Qt.Orientation.Vertical)
-        left_split.addWidget(self.table)
-        left_split.addWidget(compare_box)
-        left_split.addWidget(scroll(column(objectives)))
-        left_split.setSizes([290, 330, 300])
-        left = QWidget()
-        left_layout = QVBoxLayout(left)
-        left_layout.setContentsMargins(0, 0, 0, 0)
-        left_layout.addLayout(top)
-        left_layout.addWidget(self.headline)
-        left_layout.addWidget(left_split, 1)
-
-        self.fatigue = FatiguePanel()
-        right = QSplitter(Qt.Orientation.Vertical)
-        right.addWidget(self.envelope)
-        right.addWidget(self.overlay)
-        right.addWidget(self.fatigue)
-        right.setSizes([280, 280, 420])  # the fatigue panel holds two plots and their text
-
-        splitter = QSplitter(Qt.Orientation.Horizontal)
-        splitter.addWidget(left)
-        splitter.addWidget(right)
-        splitter.setSizes([800, 800])  # the fatigue panel sets two plots side by side
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(4, 4, 4, 4)
-        layout.addWidget(splitter)
-        document.changed.connect(self._on_changed)
-        self.refresh_runs()
+        return compare_box
 
     # -- runs ----------------------------------------------------------------------------
-    def add_result(self, run: EvaluatedRun) -> None:
-        """A run ended (finished, cancelled or failed with samples): show its evaluation."""
-        self.runs[run.scenario] = run
-        self.refresh_runs(select=run.scenario)
-
-    def clear_results(self) -> None:
-        self.runs.clear()
-        self.refresh_runs()
+    @property
+    def runs(self) -> dict[str, EvaluatedRun]:
+        """The session's runs, by scenario name."""
+        return self.session.runs
 
     @property
     def results(self) -> dict[str, SimulationResult]:
-        """This session's runs by scenario name."""
+        """The session's runs' results, by scenario name."""
         return {name: run.result for name, run in self.runs.items()}
 
     @property
     def current_run(self) -> EvaluatedRun | None:
-        return self.runs.get(self.run_choice.currentText())
+        return self.session.current_run
 
     @property
     def current_result(self) -> SimulationResult | None:
         run = self.current_run
         return None if run is None else run.result
 
-    def refresh_runs(self, select: str | None = None) -> None:
-        current = select or self.run_choice.currentText()
+    def refresh_runs(self, _added: str | None = None) -> None:
+        """Show the session's runs, the current one evaluated, and those compared ticked."""
+        current = self.session.current_name
         self.run_choice.blockSignals(True)
         self.run_choice.clear()
         self.run_choice.addItems(list(self.runs))
         if current in self.runs:
             self.run_choice.setCurrentText(current)
         self.run_choice.blockSignals(False)
-        ticked = self._ticked() | ({select} if select else set())
+        ticked = self.session.compared
         self.compare_list.blockSignals(True)
         self.compare_list.clear()
         names = list(dict.fromkeys([*self.runs, *self.document.project.compared_runs]))
@@ -311,7 +320,12 @@ class Stage3Page(QWidget):
             item.setCheckState(Qt.CheckState.Checked if checked else Qt.CheckState.Unchecked)
             self.compare_list.addItem(item)
         self.compare_list.blockSignals(False)
+        self.session.compared = self._ticked()  # runs kept in the project are ticked by default
         self.evaluate()
+        self.refresh_comparison()
+
+    def _on_ticked(self) -> None:
+        self.session.compared = self._ticked()
         self.refresh_comparison()
 
     def _ticked(self) -> set[str]:
@@ -324,8 +338,6 @@ class Stage3Page(QWidget):
     # -- evaluation ----------------------------------------------------------------------
     def evaluate(self) -> None:
         """Checks of the chosen run against the project's current objectives."""
-        from afc_studio.evaluate.objectives import tension_envelope
-
         run = self.current_run
         self.table.setRowCount(0)
         self.checks = []
@@ -340,7 +352,7 @@ class Stage3Page(QWidget):
             self.fatigue.show_result(None, self.document.project.objectives.min_fatigue_life_h)
             return
         # The worker checked the run off this thread; changed objectives reuse its fatigue count.
-        run = self.runs[run.scenario] = run.reevaluated(self.document.project)
+        run = self.session.reevaluate(run)
         result = run.result
         if run.error is not None:
             self.headline.setText(self.tr("This run cannot be evaluated: {error}").format(error=run.error))
@@ -367,6 +379,12 @@ class Stage3Page(QWidget):
             + (self.tr(" Failing: {names}.").format(names=", ".join(failed)) if failed else "")
         )
         self.headline.setStyleSheet("color: #c62828;" if failed or partial else "color: #1b5e20;")
+        self._fill_checks()
+        self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
+        self._show_envelope(result)
+
+    def _fill_checks(self) -> None:
+        """One row a check: figure, value, unit, objective, pass or fail, margin, detail."""
         self.table.setRowCount(len(self.checks))
         for row, check in enumerate(self.checks):
             unit = "" if check.unit == "1" else check.unit
@@ -388,7 +406,11 @@ class Stage3Page(QWidget):
                     item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
                 self.table.setItem(row, col, item)
         self.table.resizeRowsToContents()
-        self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
+
+    def _show_envelope(self, result: SimulationResult) -> None:
+        """Maximum and minimum tension of each volume, and the tension the objectives allow."""
+        from afc_studio.evaluate.objectives import tension_envelope
+
         top, bottom = tension_envelope(result)
         volumes = np.arange(1, top.shape[0] + 1)
         self.env_max.setData(volumes, top)
