@@ -36,7 +36,7 @@ def test_the_compiled_translation_loads_and_holds_the_stage_names() -> None:
     translator = QTranslator()
     assert translator.load("afc_studio_zh_CN", preferences.translations_dir())
     assert translator.translate("MainWindow", "Preliminary design") == "初步设计"
-    assert translator.translate("MainWindow", "&File") == "文件(&F)"
+    assert translator.translate("MainMenuBar", "&File") == "文件(&F)"
     # A form label is the model field's description, translated under "fields".
     assert translator.translate("fields", "Conveying length along the face") == "沿工作面的输送长度"
 
@@ -50,7 +50,7 @@ def test_switching_language_relabels_navigator_menus_and_pages(make_window) -> N
     window.stage2.scenarios.list.setCurrentRow(2)
     window.stage2.tabs.setCurrentIndex(1)
 
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
 
     assert stage_names(window) == ["1  初步设计", "2  动态仿真", "3  结果评价"]
     # Where the user was: the stage, the scenario and the parameter tab.
@@ -65,14 +65,14 @@ def test_switching_language_relabels_navigator_menus_and_pages(make_window) -> N
     window.undo_action.trigger()
     assert window.document.project.conveyor.conveying_length_m != 250.0
 
-    window.change_language(preferences.ENGLISH)
+    window.guide.change_language(preferences.ENGLISH)
     assert stage_names(window)[0] == "1  Preliminary design"
     assert menu_titles(window)[0] == "&File"
 
 
 def test_the_edited_pages_still_follow_the_document_after_a_switch(make_window, type_text) -> None:
     window = make_window()
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
     editor = type_text(window, "conveyor.conveying_length_m", "260")
     assert window.document.project.conveyor.conveying_length_m == 260.0
     window.document.undo_stack.undo()
@@ -80,7 +80,7 @@ def test_the_edited_pages_still_follow_the_document_after_a_switch(make_window, 
 
 
 def test_the_choice_persists_and_a_new_start_uses_it(make_window) -> None:
-    make_window().change_language(preferences.CHINESE)
+    make_window().guide.change_language(preferences.CHINESE)
     assert preferences.language_choice() == preferences.CHINESE
     preferences.install_language(preferences.ENGLISH)  # as in a new process
 
@@ -117,14 +117,14 @@ def test_preferences_dialog_offers_the_languages_and_applies_the_choice(make_win
         return QDialog.DialogCode.Accepted
 
     monkeypatch.setattr(PreferencesDialog, "exec", choose_chinese)
-    window.show_preferences()
+    window.guide.show_preferences()
     assert stage_names(window)[0] == "1  初步设计"
 
 
 def test_a_switch_during_a_run_waits_for_its_end(make_window, monkeypatch, qtbot) -> None:
     window = make_window()
     monkeypatch.setattr(type(window.controller), "running", property(lambda _self: True))
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
     assert stage_names(window)[0] == "1  Preliminary design"  # the running pages are left alone
 
     monkeypatch.setattr(type(window.controller), "running", property(lambda _self: False))
@@ -140,9 +140,28 @@ def test_this_sessions_runs_survive_a_switch(make_window, short_project, qtbot) 
     name = window.stage2.scenarios.current_name
     assert window.stage3.checks
 
-    window.change_language(preferences.CHINESE)
+    window.guide.change_language(preferences.CHINESE)
 
     assert list(window.stage3.results) == [name] and window.stage3.checks
     assert window.stage3.table.horizontalHeaderItem(0).text() == "指标"
     assert window.stage2.last_result is not None
     assert window.stage_states()[1] == "done"  # the run still matches the document
+
+
+def test_a_switch_keeps_the_session_and_rebuilds_the_views(make_window) -> None:
+    window = make_window()
+    session, document, stage3 = window.session, window.document, window.stage3
+    window.guide.change_language(preferences.CHINESE)
+    assert window.session is session and window.document is document
+    assert window.stage3 is not stage3 and window.stage3.session is session
+
+
+def test_the_runs_compared_stay_ticked_after_a_switch(make_window, short_project, qtbot) -> None:
+    window = make_window(short_project)
+    window.stage2.playback.setValue(0.0)
+    with qtbot.waitSignal(window.stage2.run_ended, timeout=60_000):
+        window.stage2.run()
+    assert window.stage3._ticked() == {window.stage2.scenarios.current_name}
+    window.guide.change_language(preferences.CHINESE)
+    assert window.stage3._ticked() == {window.stage2.scenarios.current_name}
+    assert window.stage3._overlay_curves  # the overlay shows the run again
