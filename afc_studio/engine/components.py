@@ -2,7 +2,7 @@
 
 Each class turns one part of the project document into SI parameters once, before the
 integration; the compiled kernel (:mod:`afc_studio.engine.kernel`) evaluates them.
-Equation numbers refer to ``shared/spec/power-train-model.md`` (the paper's numbering).
+Equation numbers are the paper's, as in ``docs/model.md``.
 """
 
 from __future__ import annotations
