@@ -15,6 +15,8 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 from pydantic.fields import FieldInfo
 
+from afc_studio.project.calibration import Calibration
+
 SCHEMA_VERSION = 1
 
 
@@ -422,6 +424,10 @@ class Project(Document):
         default_factory=dict,
         description="Runs kept for comparison in stage 3: scenario name → its run summary "
         "(afc_studio.evaluate.summary.summarize, units in the key names)",
+    )
+    calibrations: list[Calibration] = Field(
+        default_factory=list,
+        description="Fits of unknown parameters to published or measured figures, with their last result",
     )
 
     @model_validator(mode="after")

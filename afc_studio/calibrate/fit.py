@@ -1,0 +1,237 @@
+"""The fit: bounded, scaled least squares over full engine runs.
+
+Each parameter is mapped onto [0, 1] by its bounds, so that the trust region, the finite-
+difference step (a thousandth of the bound width) and the convergence tests see every
+unknown alike. One evaluation runs every scenario the targets name; the points of one
+finite-difference Jacobian are independent and run in parallel threads (the compiled
+kernel releases the GIL). Residuals are (model − target)/tolerance, so the tolerances
+act as the standard deviations of the targets: the standard errors and correlations come
+from the Jacobian at the solution with that weighting.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import threading
+import time
+from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from scipy.optimize import OptimizeResult, least_squares
+
+from afc_studio.calibrate.parameters import (
+    CalibrationInputError,
+    Values,
+    apply_values,
+    check_parameters,
+    current_value,
+)
+from afc_studio.calibrate.report import build_result
+from afc_studio.calibrate.targets import MeasuredSeries, load_series, series_residuals, target_value
+from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.simulation import SolverError, simulate
+from afc_studio.evaluate.summary import summarize
+from afc_studio.project.calibration import Calibration, CalibrationResult, SeriesTarget
+from afc_studio.project.model import Project
+
+DIFF_STEP = 1e-3  # finite-difference step, share of each parameter's bound width
+FAILED_RUN_RESIDUAL = 1e3  # per target when a run breaks down: far worse than any real fit
+
+
+@dataclass(frozen=True)
+class Iteration:
+    """Progress after one iteration of the fit."""
+
+    iteration: int
+    cost: float  # ½ Σ (residual / tolerance)²
+    values: dict[str, float]  # parameter path → value
+    runs: int
+    wall_time_s: float
+
+
+@dataclass
+class Fit:
+    """The outcome: the result record (also stored in the calibration) and the fitted project."""
+
+    name: str  # of the calibration
+    result: CalibrationResult
+    project: Project  # the input project with the fitted values, the calibration updated
+
+    @property
+    def ok(self) -> bool:
+        """Converged with every target within its tolerance."""
+        within = all(abs(t.normalized) <= 1.0 for t in self.result.targets)
+        return self.result.status == "converged" and within
+
+
+class _CancelledError(Exception):
+    """The user cancelled the fit."""
+
+
+class Problem:
+    """Parameters → engine runs → weighted residuals, counting runs (thread-safe)."""
+
+    def __init__(self, project: Project, calibration: Calibration, base_dir: Path) -> None:
+        self.project, self.calibration = project, calibration
+        self.parameters = calibration.parameters
+        check_parameters(project, self.parameters)
+        names = [s.name for s in project.scenarios]
+        for k, t in enumerate(calibration.targets):
+            if t.scenario not in names:
+                raise CalibrationInputError(
+                    f"targets[{k}].scenario = {t.scenario!r}: not in the project (has {', '.join(names)})",
+                    f"targets[{k}].scenario",
+                )
+        self.scenarios = list(dict.fromkeys(t.scenario for t in calibration.targets))
+        self.lower = np.array([p.lower for p in self.parameters])
+        self.width = np.array([p.upper - p.lower for p in self.parameters])
+        self.initial = np.array([
+            p.initial if p.initial is not None else current_value(project, p.path) for p in self.parameters
+        ])
+        self._lock = threading.Lock()
+        self.runs = 0
+        self.cancel = threading.Event()
+        self.best: tuple[float, np.ndarray] = (math.inf, self.to_unit(self.initial))
+        self.series: dict[int, MeasuredSeries] = {}
+        self._base_dir = base_dir
+
+    def to_unit(self, values: np.ndarray) -> np.ndarray:
+        return np.asarray(np.clip((values - self.lower) / self.width, 0.0, 1.0))
+
+    def to_values(self, z: np.ndarray) -> np.ndarray:
+        return np.asarray(self.lower + np.clip(z, 0.0, 1.0) * self.width)
+
+    def run(self, values: Values) -> tuple[dict[str, SimulationResult], dict[str, Any]]:
+        """Every scenario the targets use, at these parameter values."""
+        project = apply_values(self.project, self.parameters, values)
+        results: dict[str, SimulationResult] = {}
+        for name in self.scenarios:
+            if self.cancel.is_set():
+                raise _CancelledError
+            with self._lock:
+                self.runs += 1
+            results[name] = simulate(project, name)
+        return results, {name: summarize(r) for name, r in results.items()}
+
+    def model_values(self, values: Values) -> list[float | np.ndarray]:
+        """Per target: the model's value, or a series target's normalised residual vector."""
+        results, summaries = self.run(values)
+        out: list[float | np.ndarray] = []
+        for k, t in enumerate(self.calibration.targets):
+            result = results[t.scenario]
+            if isinstance(t, SeriesTarget):
+                if k not in self.series:
+                    self.series[k] = load_series(t, self._base_dir, result.units)
+                out.append(series_residuals(result, t, self.series[k]))
+            else:
+                out.append(target_value(t, result, summaries[t.scenario]))
+        return out
+
+    def residuals(self, z: np.ndarray) -> np.ndarray:
+        try:
+            values = self.model_values(self.to_values(z))
+        except SolverError:
+            size = sum(len(t.columns) * t.samples if isinstance(t, SeriesTarget) else 1
+                       for t in self.calibration.targets)
+            return np.full(size, FAILED_RUN_RESIDUAL)
+        parts = []
+        for t, v in zip(self.calibration.targets, values, strict=True):
+            if isinstance(t, SeriesTarget):
+                parts.append(np.asarray(v))
+            else:
+                parts.append(np.array([(float(v) - t.value) / t.tolerance]))
+        r = np.concatenate(parts)
+        cost = 0.5 * float(r @ r)
+        with self._lock:
+            if cost < self.best[0]:
+                self.best = (cost, np.array(z, dtype=float))
+        return r
+
+
+def calibrate(
+    project: Project,
+    calibration: str | Calibration | None = None,
+    *,
+    base_dir: str | os.PathLike[str] = ".",
+    workers: int | None = None,
+    progress: Callable[[Iteration], None] | None = None,
+    cancel: threading.Event | None = None,
+    max_iterations: int = 40,
+) -> Fit:
+    """Fit the calibration's parameters (by name, given, or the project's first).
+
+    ``base_dir``: where relative measured-series files are; ``workers``: threads for the
+    Jacobian's runs (default: the CPU count); ``progress`` is called after each iteration;
+    setting ``cancel`` stops the fit at the next run and returns the best point found.
+    Raises :class:`CalibrationInputError` naming the field when the calibration cannot run.
+    """
+    cal = _choose(project, calibration)
+    problem = Problem(project, cal, Path(base_dir))
+    if cancel is not None:
+        problem.cancel = cancel
+    started = time.perf_counter()
+    iterations = 0
+
+    def on_iteration(intermediate_result: OptimizeResult) -> None:
+        nonlocal iterations
+        iterations += 1
+        if problem.cancel.is_set():
+            raise _CancelledError
+        if progress is not None:
+            values = problem.to_values(np.asarray(intermediate_result.x))
+            progress(Iteration(iterations, float(intermediate_result.cost),
+                               {p.path: float(v) for p, v in zip(cal.parameters, values, strict=True)},
+                               problem.runs, time.perf_counter() - started))
+        if iterations >= max_iterations:
+            raise StopIteration
+
+    threads = workers or os.cpu_count() or 1
+    status, message, solution = "failed", "", None
+    with ThreadPoolExecutor(threads) as pool:
+        try:
+            solution = least_squares(
+                problem.residuals, problem.to_unit(problem.initial), bounds=(0.0, 1.0),
+                method="trf", x_scale=1.0, diff_step=DIFF_STEP, xtol=1e-6, ftol=1e-8,
+                callback=on_iteration, workers=pool.map,
+            )
+            status = "converged" if solution.status > 0 else "stopped"
+            message = str(solution.message)
+        except _CancelledError:
+            status, message = "cancelled", "cancelled by the user"
+    # The best point evaluated, which is the solution unless the fit was cancelled.
+    jac = None if solution is None else np.asarray(solution.jac) / problem.width
+    z = problem.best[1]
+    if solution is not None and solution.cost <= problem.best[0]:
+        z = np.asarray(solution.x)
+    values = problem.to_values(z)
+    problem.cancel = threading.Event()  # the final evaluation must run even after a cancel
+    record = build_result(problem, values, jac, status, message, iterations,
+                          time.perf_counter() - started, datetime.now(UTC))
+    fitted = apply_values(project, cal.parameters, values)
+    fitted.calibrations = [
+        c.model_copy(update={"last_result": record}) if c.name == cal.name else c
+        for c in project.calibrations
+    ]
+    return Fit(cal.name, record, fitted)
+
+
+def _choose(project: Project, calibration: str | Calibration | None) -> Calibration:
+    if isinstance(calibration, Calibration):
+        return calibration
+    if not project.calibrations:
+        raise CalibrationInputError("calibrations: the project has none", "calibrations")
+    if calibration is None:
+        return project.calibrations[0]
+    for c in project.calibrations:
+        if c.name == calibration:
+            return c
+    have = ", ".join(c.name for c in project.calibrations)
+    raise CalibrationInputError(
+        f"calibration = {calibration!r}: not in the project (has {have})", "calibration"
+    )

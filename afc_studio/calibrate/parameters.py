@@ -1,0 +1,144 @@
+"""Setting a calibration's parameters on a copy of the project.
+
+Values are written into the project's JSON form and the whole document is validated once,
+so that coupled constraints (static ≥ sliding friction) are checked on the final set and
+not on each assignment. Paths: ``friction.loaded.sliding``, ``chain.damping_ratio``,
+``drives[*].sprocket.pitch_radius_m`` (both drives), ``drives[0]…`` (head), ``drives[1]…``
+(tail), and the coupler factors ``drives[*].coupler.lambda_scale`` / ``stall_scale``.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+from pydantic import ValidationError
+
+from afc_studio.project.calibration import COUPLER_FACTORS, Parameter
+from afc_studio.project.io import format_validation_error
+from afc_studio.project.model import Project
+
+_PATH = re.compile(r"[A-Za-z_]\w*(?:\.[A-Za-z_]\w*|\[(?:\d+|\*)\])*")
+_TOKEN = re.compile(r"([A-Za-z_]\w*)|\[(\d+|\*)\]")
+ALL = -1  # the index "[*]"
+Values = Sequence[float] | np.ndarray
+
+
+class CalibrationInputError(ValueError):
+    """A calibration that cannot be run; ``field`` names the offending entry."""
+
+    def __init__(self, message: str, field: str = "") -> None:
+        super().__init__(message)
+        self.field = field
+
+
+def parse_path(path: str) -> list[str | int]:
+    """``drives[*].sprocket.r`` → ['drives', ALL, 'sprocket', 'r'] (``[k]`` gives k)."""
+    if not _PATH.fullmatch(path):
+        raise CalibrationInputError(f"path = {path!r}: not a field path like friction.loaded.sliding")
+    return [
+        name if name else (ALL if index == "*" else int(index))
+        for name, index in _TOKEN.findall(path)
+    ]
+
+
+def _targets(data: Any, tokens: Sequence[str | int], path: str) -> list[tuple[Any, str | int]]:
+    """Every (container, key) the path reaches in the JSON data ([*] fans out)."""
+    found: list[tuple[Any, str | int]] = [(None, "")]
+    current: list[Any] = [data]
+    for depth, token in enumerate(tokens):
+        found, nxt = [], []
+        for node in current:
+            keys: list[str | int]
+            if token == ALL:
+                if not isinstance(node, list):
+                    raise CalibrationInputError(f"path = {path!r}: [*] on a field that is not a list")
+                keys = list(range(len(node)))
+            else:
+                keys = [token]
+            for key in keys:
+                ok = (isinstance(node, dict) and isinstance(key, str) and key in node) or (
+                    isinstance(node, list) and isinstance(key, int) and 0 <= key < len(node)
+                )
+                if not ok:
+                    shown = ".".join(str(t) for t in tokens[: depth + 1])
+                    raise CalibrationInputError(f"path = {path!r}: the project has no {shown}")
+                found.append((node, key))
+                nxt.append(node[key])
+        current = nxt
+    return found
+
+
+def coupler_factor(path: str) -> str | None:
+    """``lambda_scale`` or ``stall_scale`` when the path is a coupler factor, else None."""
+    tokens = parse_path(path)
+    if len(tokens) == 4 and tokens[0] == "drives" and tokens[2] == "coupler" and tokens[3] in COUPLER_FACTORS:
+        return str(tokens[3])
+    return None
+
+
+def current_value(project: Project, path: str) -> float:
+    """The project's value at ``path`` (the first drive's with ``[*]``; 1 for a coupler factor)."""
+    if coupler_factor(path):
+        return 1.0
+    data = project.model_dump(mode="json")
+    node, key = _targets(data, parse_path(path), path)[0]
+    value = node[key]
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise CalibrationInputError(f"path = {path!r}: {value!r} is not a number")
+    return float(value)
+
+
+def check_parameters(project: Project, parameters: Sequence[Parameter]) -> None:
+    """Raise :class:`CalibrationInputError` for a path the project does not have."""
+    for k, p in enumerate(parameters):
+        try:
+            current_value(project, p.path)
+            for tie in p.tied:
+                current_value(project, tie.path)
+        except CalibrationInputError as exc:
+            raise CalibrationInputError(str(exc), f"parameters[{k}].path") from None
+    apply_values(project, parameters, [p.lower for p in parameters])
+    apply_values(project, parameters, [p.upper for p in parameters])
+
+
+def scaled_curve(
+    speed_ratio: Sequence[float], curve: Sequence[float], lam: float, stall: float
+) -> list[float]:
+    """λ(i)·lam·(1 + (stall − 1)(1 − i)): the whole curve scaled, its stall end once more."""
+    return [v * lam * (1.0 + (stall - 1.0) * (1.0 - i)) for i, v in zip(speed_ratio, curve, strict=True)]
+
+
+def apply_values(project: Project, parameters: Sequence[Parameter], values: Values) -> Project:
+    """A validated copy of ``project`` with each parameter (and its ties) set to its value."""
+    data = project.model_dump(mode="json")
+    factors: dict[tuple[int, str], float] = {}
+    for p, value in zip(parameters, values, strict=True):
+        name = coupler_factor(p.path)
+        if name is not None:
+            index = parse_path(p.path)[1]
+            for d in range(len(data["drives"])) if index == ALL else [int(index)]:
+                factors[(d, name)] = float(value)
+            continue
+        _set(data, p.path, float(value))
+        for tie in p.tied:
+            _set(data, tie.path, float(value) * tie.factor)
+    for d, drive in enumerate(data["drives"]):
+        lam, stall = factors.get((d, "lambda_scale"), 1.0), factors.get((d, "stall_scale"), 1.0)
+        if lam != 1.0 or stall != 1.0:
+            c = drive["coupler"]
+            c["torque_coefficient"] = scaled_curve(c["speed_ratio"], c["torque_coefficient"], lam, stall)
+    try:
+        return Project.model_validate(data)
+    except ValidationError as exc:
+        shown = ", ".join(f"{p.path} = {v:g}" for p, v in zip(parameters, values, strict=True))
+        raise CalibrationInputError(
+            f"parameters ({shown}) make an invalid project: {format_validation_error(exc)}", "parameters"
+        ) from None
+
+
+def _set(data: Any, path: str, value: float) -> None:
+    for node, key in _targets(data, parse_path(path), path):
+        node[key] = value

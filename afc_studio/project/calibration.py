@@ -1,0 +1,168 @@
+"""Calibrations kept in the project file: which unknowns to fit, to what, and the last result.
+
+A calibration names parameters by their path in the project document
+(``friction.loaded.sliding``; ``drives[*]`` for both drives, ``drives[0]`` the head,
+``drives[1]`` the tail) and targets by the scenario they come from. Two paths are not fields
+but factors on a coupler's λ(i) table, relative to the table when the fit starts:
+``drives[*].coupler.lambda_scale`` multiplies the whole curve, and
+``drives[*].coupler.stall_scale`` multiplies λ(0), blending linearly to no change at i = 1.
+Fitting is done by :mod:`afc_studio.calibrate`; this module is only the data.
+"""
+
+from __future__ import annotations
+
+from typing import Annotated, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+COUPLER_FACTORS = ("lambda_scale", "stall_scale")
+
+
+class _Data(BaseModel):
+    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+
+
+class Tie(_Data):
+    """Another field that follows a fitted parameter: value = factor × the parameter."""
+
+    path: str = Field(min_length=1, description="Path of the field that follows")
+    factor: float = Field(gt=0, description="Ratio of the tied field to the parameter")
+
+
+class Parameter(_Data):
+    """One unknown: bounds for the fit inside a stated physically plausible range."""
+
+    path: str = Field(min_length=1, description="Field path, e.g. friction.loaded.sliding")
+    lower: float = Field(description="Lowest value the fit may try (the field's unit)")
+    upper: float = Field(description="Highest value the fit may try (the field's unit)")
+    plausible: tuple[float, float] = Field(
+        description="Range of physically plausible values; the bounds must lie inside it"
+    )
+    initial: float | None = Field(
+        None, description="Start value; empty = the project's value (1 for a coupler factor)"
+    )
+    reason: str = Field("", description="Why the value is unknown and where the range comes from")
+    tied: list[Tie] = Field(default_factory=list, description="Fields that follow this parameter")
+
+    @model_validator(mode="after")
+    def _ranges(self) -> Parameter:
+        low, high = self.plausible
+        if not low <= self.lower < self.upper <= high:
+            raise ValueError(
+                f"{self.path}: bounds [{self.lower:g}, {self.upper:g}] must rise and lie inside "
+                f"the plausible range [{low:g}, {high:g}]"
+            )
+        if self.initial is not None and not self.lower <= self.initial <= self.upper:
+            raise ValueError(
+                f"{self.path}: initial = {self.initial:g} must lie within the bounds "
+                f"[{self.lower:g}, {self.upper:g}]"
+            )
+        return self
+
+
+class _Target(_Data):
+    name: str = Field(min_length=1, description="Label of the target in reports")
+    scenario: str = Field(min_length=1, description="Scenario whose run gives the model's value")
+
+
+class SummaryTarget(_Target):
+    """A figure of a run's summary, by its JSON key path (``steady.tension_kN[9]``)."""
+
+    kind: Literal["summary"] = "summary"
+    figure: str = Field(min_length=1, description="Key path in the run summary")
+    value: float = Field(description="Target value, in the figure's unit")
+    tolerance: float = Field(gt=0, description="Accepted deviation; residuals are divided by it")
+    unit: str = Field("", description="Unit of value and tolerance (for reports)")
+
+
+class SignalTarget(_Target):
+    """An extreme or mean of one signal over a time window (``head_motor_torque`` max after 100 s)."""
+
+    kind: Literal["signal"] = "signal"
+    signal: str = Field(min_length=1, description="Signal name of the simulation result")
+    element: int | None = Field(None, ge=1, description="Control volume of a per-volume signal")
+    statistic: Literal["max", "min", "mean"] = "max"
+    start_s: float = Field(0.0, ge=0, description="Window start, s")
+    end_s: float | None = Field(None, description="Window end, s; empty = the end of the run")
+    value: float = Field(description="Target value, in the signal's unit")
+    tolerance: float = Field(gt=0, description="Accepted deviation; residuals are divided by it")
+    unit: str = Field("", description="Unit of value and tolerance (for reports)")
+
+
+class SeriesColumn(_Data):
+    """One measured column and the model signal it is compared with."""
+
+    column: str = Field(min_length=1, description="Column name in the CSV file")
+    signal: str = Field(min_length=1, description="Signal name of the simulation result")
+    element: int | None = Field(None, ge=1, description="Control volume of a per-volume signal")
+    unit: str = Field(min_length=1, description="Unit of the measured column (kW, kN, r/min, …)")
+    tolerance: float = Field(gt=0, description="Accepted RMS deviation, in the column's unit")
+
+
+class SeriesTarget(_Target):
+    """A measured time series (CSV: a time column and named columns), resampled onto the run."""
+
+    kind: Literal["series"] = "series"
+    file: str = Field(min_length=1, description="CSV file, relative to the project file")
+    time_column: str = Field("time_s", min_length=1, description="Column of time in s")
+    columns: list[SeriesColumn] = Field(min_length=1)
+    start_s: float = Field(0.0, ge=0, description="Window start, s")
+    end_s: float | None = Field(None, description="Window end, s; empty = the last common time")
+    samples: int = Field(50, ge=2, le=10000, description="Points the window is resampled to")
+
+
+Target = Annotated[SummaryTarget | SignalTarget | SeriesTarget, Field(discriminator="kind")]
+
+
+class FittedParameter(_Data):
+    path: str
+    value: float
+    initial: float
+    std_error: float | None = Field(description="From the Jacobian, with the tolerances as σ")
+    lower: float
+    upper: float
+    on_bound: bool
+
+
+class TargetResult(_Data):
+    name: str
+    scenario: str
+    target: float | None = Field(description="Target value (empty for a series: RMS of residuals)")
+    model: float | None = Field(description="The model's value at the fitted parameters")
+    tolerance: float
+    residual: float = Field(description="model − target (RMS deviation for a series), target's unit")
+    normalized: float = Field(description="residual / tolerance")
+
+
+class CalibrationResult(_Data):
+    date: str = Field(description="When the fit finished, ISO 8601 UTC")
+    status: Literal["converged", "stopped", "cancelled", "failed"]
+    message: str = ""
+    cost: float = Field(description="½ Σ (residual / tolerance)²")
+    iterations: int
+    runs: int = Field(description="Engine runs (one scenario each)")
+    wall_time_s: float
+    parameters: list[FittedParameter]
+    correlation: list[list[float | None]]
+    targets: list[TargetResult]
+    warnings: list[str] = Field(default_factory=list)
+
+
+class Calibration(_Data):
+    """Unknown parameters of the project fitted to target figures of its scenarios."""
+
+    name: str = Field(min_length=1, max_length=80)
+    description: str = ""
+    parameters: list[Parameter] = Field(min_length=1)
+    targets: list[Target] = Field(min_length=1)
+    last_result: CalibrationResult | None = None
+
+    @model_validator(mode="after")
+    def _unique(self) -> Calibration:
+        paths = [p.path for p in self.parameters]
+        if len(set(paths)) != len(paths):
+            raise ValueError(f"parameters: paths {paths} must be unique")
+        names = [t.name for t in self.targets]
+        if len(set(names)) != len(names):
+            raise ValueError(f"targets: names {names} must be unique")
+        return self
