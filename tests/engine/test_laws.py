@@ -39,7 +39,7 @@ def test_drive_forces_balance_friction_and_gravity_at_steady_state(example: Proj
     for d in m.drives:
         turbine = window[f"{d.name}_turbine_speed"] * math.pi / 30
         torque = window[f"{d.name}_coupler_torque"]
-        drive += float(np.mean(d.chain_to_input * (torque - d.gearbox.loss_damping * turbine)))
+        drive += float(np.mean(d.chain_to_input * d.gearbox.output(torque, turbine)))
     v = window["velocity"].mean(axis=0)
     assert np.all(v > 0), "every volume slides at steady state"
     resistance = float(np.sum(m.f_sliding + m.f_viscous * v) - np.sum(m.f_gravity))
