@@ -15,7 +15,7 @@ import math
 import os
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import UTC, datetime
@@ -37,11 +37,12 @@ from afc_studio.calibrate.targets import MeasuredSeries, load_series, series_res
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.simulation import SolverError, simulate
 from afc_studio.evaluate.summary import summarize
-from afc_studio.project.calibration import Calibration, CalibrationResult, SeriesTarget
+from afc_studio.project.calibration import Calibration, CalibrationResult, SeriesTarget, Status
 from afc_studio.project.model import Project
 
 DIFF_STEP = 1e-3  # finite-difference step, share of each parameter's bound width
 FAILED_RUN_RESIDUAL = 1e3  # per target when a run breaks down: far worse than any real fit
+Mapper = Callable[..., Iterator[Any]]  # map-like: Executor.map
 
 
 @dataclass(frozen=True)
@@ -65,9 +66,8 @@ class Fit:
 
     @property
     def ok(self) -> bool:
-        """Converged with every target within its tolerance."""
-        within = all(abs(t.normalized) <= 1.0 for t in self.result.targets)
-        return self.result.status == "converged" and within
+        """The fit converged (targets beyond their tolerance are listed in the warnings)."""
+        return self.result.status == "converged"
 
 
 class _CancelledError(Exception):
@@ -133,13 +133,14 @@ class Problem:
                 out.append(target_value(t, result, summaries[t.scenario]))
         return out
 
-    def residuals(self, z: np.ndarray) -> np.ndarray:
+    def evaluate(self, z: np.ndarray) -> tuple[np.ndarray, list[float | np.ndarray] | None]:
+        """(weighted residuals, model values) at unit point ``z``; values None if a run failed."""
         try:
             values = self.model_values(self.to_values(z))
         except SolverError:
             size = sum(len(t.columns) * t.samples if isinstance(t, SeriesTarget) else 1
                        for t in self.calibration.targets)
-            return np.full(size, FAILED_RUN_RESIDUAL)
+            return np.full(size, FAILED_RUN_RESIDUAL), None
         parts = []
         for t, v in zip(self.calibration.targets, values, strict=True):
             if isinstance(t, SeriesTarget):
@@ -151,7 +152,22 @@ class Problem:
         with self._lock:
             if cost < self.best[0]:
                 self.best = (cost, np.array(z, dtype=float))
-        return r
+        return r, values
+
+    def residuals(self, z: np.ndarray) -> np.ndarray:
+        return self.evaluate(z)[0]
+
+    def jacobian(
+        self, z: np.ndarray, mapper: Mapper
+    ) -> tuple[np.ndarray, list[float | np.ndarray] | None]:
+        """d(residual)/d(value) at ``z`` by one-sided differences pointing into the bounds
+        (the solver's own Jacobian is rescaled at active bounds), and the model values at z."""
+        steps = np.where(z + DIFF_STEP <= 1.0, DIFF_STEP, -DIFF_STEP)
+        points = [z] + [z + steps[j] * np.eye(z.size)[j] for j in range(z.size)]
+        evaluated = list(mapper(self.evaluate, points))
+        base, values = evaluated[0]
+        columns = [(r - base) / steps[j] for j, (r, _) in enumerate(evaluated[1:])]
+        return np.column_stack(columns) / self.width, values
 
 
 def calibrate(
@@ -176,49 +192,61 @@ def calibrate(
     if cancel is not None:
         problem.cancel = cancel
     started = time.perf_counter()
-    iterations = 0
-
-    def on_iteration(intermediate_result: OptimizeResult) -> None:
-        nonlocal iterations
-        iterations += 1
-        if problem.cancel.is_set():
-            raise _CancelledError
-        if progress is not None:
-            values = problem.to_values(np.asarray(intermediate_result.x))
-            progress(Iteration(iterations, float(intermediate_result.cost),
-                               {p.path: float(v) for p, v in zip(cal.parameters, values, strict=True)},
-                               problem.runs, time.perf_counter() - started))
-        if iterations >= max_iterations:
-            raise StopIteration
-
-    threads = workers or os.cpu_count() or 1
-    status, message, solution = "failed", "", None
-    with ThreadPoolExecutor(threads) as pool:
-        try:
-            solution = least_squares(
-                problem.residuals, problem.to_unit(problem.initial), bounds=(0.0, 1.0),
-                method="trf", x_scale=1.0, diff_step=DIFF_STEP, xtol=1e-6, ftol=1e-8,
-                callback=on_iteration, workers=pool.map,
-            )
-            status = "converged" if solution.status > 0 else "stopped"
-            message = str(solution.message)
-        except _CancelledError:
-            status, message = "cancelled", "cancelled by the user"
-    # The best point evaluated, which is the solution unless the fit was cancelled.
-    jac = None if solution is None else np.asarray(solution.jac) / problem.width
-    z = problem.best[1]
-    if solution is not None and solution.cost <= problem.best[0]:
-        z = np.asarray(solution.x)
-    values = problem.to_values(z)
-    problem.cancel = threading.Event()  # the final evaluation must run even after a cancel
-    record = build_result(problem, values, jac, status, message, iterations,
+    with ThreadPoolExecutor(workers or os.cpu_count() or 1) as pool:
+        status, message, iterations = _solve(problem, pool.map, progress, max_iterations, started)
+        z = problem.best[1]
+        problem.cancel = threading.Event()  # the final evaluation runs even after a cancel
+        if status == "cancelled":
+            jac, values = None, problem.evaluate(z)[1]
+        else:
+            jac, values = problem.jacobian(z, pool.map)
+    if values is None:
+        raise SolverError("the engine run failed at the best point of the fit", 0.0, None)
+    record = build_result(problem, problem.to_values(z), values, jac, status, message, iterations,
                           time.perf_counter() - started, datetime.now(UTC))
-    fitted = apply_values(project, cal.parameters, values)
+    fitted = apply_values(project, cal.parameters, problem.to_values(z))
     fitted.calibrations = [
         c.model_copy(update={"last_result": record}) if c.name == cal.name else c
         for c in project.calibrations
     ]
     return Fit(cal.name, record, fitted)
+
+
+def _solve(
+    problem: Problem, mapper: Mapper, progress: Callable[[Iteration], None] | None,
+    max_iterations: int, started: float,
+) -> tuple[Status, str, int]:
+    """Run least squares from the initial values; returns (status, message, iterations).
+    The best point evaluated is ``problem.best``."""
+    iterations = 0
+
+    def on_iteration(intermediate_result: OptimizeResult) -> None:
+        nonlocal iterations
+        iterations += 1
+        if progress is not None:
+            values = problem.to_values(np.asarray(intermediate_result.x))
+            paths = [p.path for p in problem.parameters]
+            progress(Iteration(iterations, float(intermediate_result.cost),
+                               dict(zip(paths, map(float, values), strict=True)),
+                               problem.runs, time.perf_counter() - started))
+        if problem.cancel.is_set():
+            raise _CancelledError
+        if iterations >= max_iterations:
+            raise StopIteration
+
+    try:
+        solution = least_squares(
+            problem.residuals, problem.to_unit(problem.initial), bounds=(0.0, 1.0),
+            method="trf", x_scale=1.0, diff_step=DIFF_STEP, xtol=1e-6, ftol=1e-8,
+            callback=on_iteration, workers=mapper,
+        )
+    except _CancelledError:
+        return "cancelled", "cancelled by the user", iterations
+    if solution.status > 0:
+        return "converged", str(solution.message), iterations
+    if solution.status == -2:
+        return "stopped", f"stopped after {iterations} iterations", iterations
+    return "failed", str(solution.message), iterations
 
 
 def _choose(project: Project, calibration: str | Calibration | None) -> Calibration:

@@ -23,6 +23,8 @@ from afc_studio.project.model import Project
 _PATH = re.compile(r"[A-Za-z_]\w*(?:\.[A-Za-z_]\w*|\[(?:\d+|\*)\])*")
 _TOKEN = re.compile(r"([A-Za-z_]\w*)|\[(\d+|\*)\]")
 ALL = -1  # the index "[*]"
+# Where a coupler's running end begins: it passes its rated torque at 3–5 % slip.
+STALL_KNEE = 0.96
 Values = Sequence[float] | np.ndarray
 
 
@@ -107,8 +109,22 @@ def check_parameters(project: Project, parameters: Sequence[Parameter]) -> None:
 def scaled_curve(
     speed_ratio: Sequence[float], curve: Sequence[float], lam: float, stall: float
 ) -> list[float]:
-    """λ(i)·lam·(1 + (stall − 1)(1 − i)): the whole curve scaled, its stall end once more."""
-    return [v * lam * (1.0 + (stall - 1.0) * (1.0 - i)) for i, v in zip(speed_ratio, curve, strict=True)]
+    """A coupler's λ table with the whole curve times ``lam`` and λ(0) times ``stall``.
+
+    The stall factor leaves the running end (i ≥ :data:`STALL_KNEE`) alone and moves the
+    rest of the curve toward λ(knee) in proportion, λ' = λ_k + e·(λ − λ_k), with e such that
+    λ'(0) = stall·λ(0): the curve stays falling, so its highest torque remains at stall.
+    """
+    knee = float(np.interp(STALL_KNEE, speed_ratio, curve))
+    excess = curve[0] - knee
+    if stall * curve[0] < knee or excess <= 0.0:
+        raise CalibrationInputError(
+            f"stall_scale = {stall:g}: λ(0) would fall below λ({STALL_KNEE:g}) = {knee:.4g}, "
+            f"or the table does not fall toward i = 1"
+        )
+    share = (stall * curve[0] - knee) / excess
+    return [lam * (knee + share * (v - knee) if i < STALL_KNEE and v > knee else v)
+            for i, v in zip(speed_ratio, curve, strict=True)]
 
 
 def apply_values(project: Project, parameters: Sequence[Parameter], values: Values) -> Project:

@@ -12,6 +12,7 @@ from afc_studio.project.calibration import (
     CalibrationResult,
     FittedParameter,
     SeriesTarget,
+    Status,
     TargetResult,
 )
 
@@ -26,21 +27,25 @@ BOUND_SHARE = 1e-3  # within this share of the bound width a value sits on its b
 def build_result(
     problem: Problem,
     values: np.ndarray,
+    model: list[float | np.ndarray],
     jac: np.ndarray | None,
-    status: str,
+    status: Status,
     message: str,
     iterations: int,
     wall_time_s: float,
     date: datetime,
 ) -> CalibrationResult:
-    """The record of a fit at ``values``; ``jac`` is d(residual)/d(value) there (None if
-    the fit was cancelled before it had one). Runs every target's scenario once more."""
-    targets = _target_results(problem, values)
+    """The record of a fit at parameter ``values`` with the targets' ``model`` values there;
+    ``jac`` is d(residual)/d(value) (None when the fit was cancelled)."""
+    targets = _target_results(problem, model)
     warnings: list[str] = []
     std: list[float | None] = [None] * len(values)
     corr: list[list[float | None]] = [[None] * len(values) for _ in values]
     if jac is not None:
         std, corr, warnings = _uncertainty(problem, jac)
+    for t in targets:
+        if abs(t.normalized) > 1.0:
+            warnings.append(f"{t.name}: the model misses its target by {abs(t.normalized):.2f} tolerances")
     fitted = []
     for k, p in enumerate(problem.parameters):
         width = p.upper - p.lower
@@ -48,6 +53,10 @@ def build_result(
         if on_bound:
             side = "lower" if values[k] - p.lower <= BOUND_SHARE * width else "upper"
             warnings.append(f"{p.path} = {values[k]:.6g} sits on its {side} bound")
+        error = std[k]
+        if error is not None and error > width:
+            warnings.append(f"{p.path}: not identifiable, its standard error {error:.3g} exceeds its "
+                            f"bound range {width:g}")
         fitted.append(FittedParameter(
             path=p.path, value=float(values[k]), initial=float(problem.initial[k]), std_error=std[k],
             lower=p.lower, upper=p.upper, on_bound=bool(on_bound),
@@ -61,18 +70,18 @@ def build_result(
     )
 
 
-def _target_results(problem: Problem, values: np.ndarray) -> list[TargetResult]:
+def _target_results(problem: Problem, model: list[float | np.ndarray]) -> list[TargetResult]:
     out = []
-    for t, v in zip(problem.calibration.targets, problem.model_values(values), strict=True):
+    for t, v in zip(problem.calibration.targets, model, strict=True):
         if isinstance(t, SeriesTarget):
             normalized = float(np.sqrt(np.sum(np.asarray(v) ** 2) / len(t.columns)))
             out.append(TargetResult(name=t.name, scenario=t.scenario, target=None, model=None,
                                     tolerance=1.0, residual=normalized, normalized=normalized))
             continue
-        model = float(v)
+        value = float(v)
         out.append(TargetResult(
-            name=t.name, scenario=t.scenario, target=t.value, model=model, tolerance=t.tolerance,
-            residual=model - t.value, normalized=(model - t.value) / t.tolerance,
+            name=t.name, scenario=t.scenario, target=t.value, model=value, tolerance=t.tolerance,
+            residual=value - t.value, normalized=(value - t.value) / t.tolerance,
         ))
     return out
 

@@ -118,20 +118,25 @@ def evaluate(project: Project) -> tuple[list[Row], dict[str, bool]]:
 
 
 def render(rows: list[Row], checks: dict[str, bool]) -> str:
-    """The generated Markdown table."""
+    """The generated Markdown table: errors in the figure's unit, or relative for ±x % limits."""
     lines = [
-        "| figure (scenario) | paper | model | error | accepted | |",
-        "|---|---|---|---|---|---|",
+        "| figure | scenario | paper | model | error | accepted | |",
+        "|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         f = r.figure
-        accepted = f"±{100 * f.tolerance:g} %" if f.relative else f"±{f.tolerance:g} {f.unit}"
+        err = f.error(r.value)
+        if f.relative:
+            edge = max(abs(f.low), abs(f.high))
+            error, accepted = f"{100 * err / edge:+.1f} %", f"±{100 * f.tolerance:g} %"
+        else:
+            error, accepted = f"{err:+.2f} {f.unit}", f"±{f.tolerance:g} {f.unit}"
         lines.append(
-            f"| {f.name} (`{f.scenario}`) | {f.published()} {f.unit} | {r.value:.3g} {f.unit} | "
-            f"{f.error(r.value):+.2g} {f.unit} | {accepted} | {'pass' if r.ok else 'FAIL'} |"
+            f"| {f.name} | `{f.scenario}` | {f.published()} {f.unit} | {r.value:.4g} {f.unit} | "
+            f"{error} | {accepted} | {'pass' if r.ok else 'FAIL'} |"
         )
     for name, holds in checks.items():
-        lines.append(f"| {name} | holds | {'holds' if holds else 'does not hold'} | | | "
+        lines.append(f"| {name} | | holds | {'holds' if holds else 'does not hold'} | | | "
                      f"{'pass' if holds else 'FAIL'} |")
     return "\n".join(lines)
 

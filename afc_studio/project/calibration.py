@@ -5,7 +5,8 @@ A calibration names parameters by their path in the project document
 ``drives[1]`` the tail) and targets by the scenario they come from. Two paths are not fields
 but factors on a coupler's λ(i) table, relative to the table when the fit starts:
 ``drives[*].coupler.lambda_scale`` multiplies the whole curve, and
-``drives[*].coupler.stall_scale`` multiplies λ(0), blending linearly to no change at i = 1.
+``drives[*].coupler.stall_scale`` multiplies λ(0) and moves the curve below i = 0.96 toward
+λ(0.96) in proportion, leaving the running end (rated slip and below) as it is.
 Fitting is done by :mod:`afc_studio.calibrate`; this module is only the data.
 """
 
@@ -16,6 +17,7 @@ from typing import Annotated, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 COUPLER_FACTORS = ("lambda_scale", "stall_scale")
+Status = Literal["converged", "stopped", "cancelled", "failed"]
 
 
 class _Data(BaseModel):
@@ -136,7 +138,7 @@ class TargetResult(_Data):
 
 class CalibrationResult(_Data):
     date: str = Field(description="When the fit finished, ISO 8601 UTC")
-    status: Literal["converged", "stopped", "cancelled", "failed"]
+    status: Status
     message: str = ""
     cost: float = Field(description="½ Σ (residual / tolerance)²")
     iterations: int

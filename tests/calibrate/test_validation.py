@@ -1,0 +1,49 @@
+"""The example project against the paper's published figures (docs/validation.md).
+
+The tolerances are the issue's acceptance limits: F_10 within 3 kN at each pretension, power,
+speed and capacity within 3 %, the jam torque within 5 %. The example's unknowns were fitted
+to these figures by its calibration ``paper-5.1``; nothing here is tuned.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from afc_studio.calibrate import validation
+from afc_studio.project import Project
+
+DOC = Path(__file__).resolve().parents[2] / "docs" / "validation.md"
+
+
+@pytest.fixture(scope="module")
+def evaluated(example: Project) -> tuple[list[validation.Row], dict[str, bool]]:
+    return validation.evaluate(example)
+
+
+def test_every_published_figure_is_reproduced_within_its_tolerance(evaluated) -> None:
+    rows, checks = evaluated
+    assert len(rows) == len(validation.FIGURES)
+    for row in rows:
+        assert row.ok, f"{row.figure.name}: {row.value:.4g} {row.figure.unit}"
+    for name, holds in checks.items():
+        assert holds, name
+
+
+def test_the_tolerances_are_the_acceptance_limits() -> None:
+    limits = {f.name: f.limit() for f in validation.FIGURES}
+    assert limits["F_10, pretension 190 kN"] == 3.0
+    assert limits["steady chain speed"] == pytest.approx(0.042)
+    assert limits["head motor power, share of rated"] == pytest.approx(0.03 * 35.0)
+    assert limits["head motor torque under the jam, couplers"] == pytest.approx(0.05 * 8.2)
+    band = next(f for f in validation.FIGURES if f.unit == "%")
+    assert band.error(32.0) == 0.0 and band.error(36.0) == pytest.approx(1.0)
+    assert band.error(29.0) == pytest.approx(-1.0)
+
+
+def test_docs_validation_shows_the_current_model(evaluated) -> None:
+    """``make validate`` rewrites the table; it must have been run after the last change."""
+    text = DOC.read_text(encoding="utf-8")
+    start = text.index(validation.BEGIN) + len(validation.BEGIN)
+    assert text[start:text.index(validation.END)].strip() == validation.render(*evaluated)
