@@ -117,7 +117,7 @@ class Problem:
             with self._lock:
                 self.runs += 1
             results[name] = simulate(project, name)
-        return results, {name: summarize(r) for name, r in results.items()}
+        return results, {name: summarize(r).to_json() for name, r in results.items()}
 
     def model_values(self, values: Values) -> list[float | np.ndarray]:
         """Per target: the model's value, or a series target's normalised residual vector."""

@@ -97,7 +97,7 @@ def evaluate(project: Project) -> tuple[list[Row], dict[str, bool]]:
     runs: dict[str, tuple[dict[str, Any], SimulationResult]] = {}
     for name in dict.fromkeys([f.scenario for f in FIGURES] + ["jam-without-couplers"]):
         result = simulate(project, name)
-        runs[name] = (summarize(result), result)
+        runs[name] = (summarize(result).to_json(), result)
     rows = [Row(f, f.model(*runs[f.scenario])) for f in FIGURES]
     checks = {}
     for p in (190, 200):

@@ -59,7 +59,7 @@ def _jam_target(value: float, tolerance: float) -> dict:
 
 
 def _truth(project: Project) -> tuple[dict, float]:
-    steady = summarize(simulate(project, STEADY))
+    steady = summarize(simulate(project, STEADY)).to_json()
     jam = simulate(project, JAM).between(40.0, 50.0)
     return steady, float(jam["head_motor_torque"].max())
 
