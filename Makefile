@@ -6,7 +6,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 EXAMPLE := resources/examples/sgz1000-2000.afc
 
-.PHONY: run test lint bench setup sysdeps bundle
+.PHONY: run test lint bench validate setup sysdeps bundle
 
 setup: $(VENV)/.stamp-installed
 
@@ -39,6 +39,10 @@ lint: setup
 
 bench: setup
 	$(BIN)/python benchmarks/bench_engine.py
+
+# The example against the paper's published figures: rewrites the table in docs/validation.md.
+validate: setup
+	$(BIN)/python -m afc_studio.calibrate.validation --write docs/validation.md
 
 # The frozen one-folder application in dist/afc-studio (PyInstaller's work files in build/).
 bundle: setup

@@ -31,6 +31,7 @@ from afc_studio.calibrate.parameters import (
     apply_values,
     check_parameters,
     current_value,
+    rebase,
 )
 from afc_studio.calibrate.report import build_result
 from afc_studio.calibrate.targets import MeasuredSeries, load_series, series_residuals, target_value
@@ -205,10 +206,10 @@ def calibrate(
     record = build_result(problem, problem.to_values(z), values, jac, status, message, iterations,
                           time.perf_counter() - started, datetime.now(UTC))
     fitted = apply_values(project, cal.parameters, problem.to_values(z))
-    fitted.calibrations = [
-        c.model_copy(update={"last_result": record}) if c.name == cal.name else c
-        for c in project.calibrations
-    ]
+    updated = cal.model_copy(update={
+        "last_result": record, "parameters": rebase(cal.parameters, problem.to_values(z)),
+    })
+    fitted.calibrations = [updated if c.name == cal.name else c for c in project.calibrations]
     return Fit(cal.name, record, fitted)
 
 

@@ -158,3 +158,19 @@ def apply_values(project: Project, parameters: Sequence[Parameter], values: Valu
 def _set(data: Any, path: str, value: float) -> None:
     for node, key in _targets(data, parse_path(path), path):
         node[key] = value
+
+
+def rebase(parameters: Sequence[Parameter], values: Values) -> list[Parameter]:
+    """The parameters for the project once ``values`` are applied: a coupler factor is
+    relative to the curve it starts from, so its bounds, range and start are divided by the
+    fitted factor (the same λ limits on the new curve); field parameters stay as they are."""
+    out = []
+    for p, value in zip(parameters, values, strict=True):
+        if coupler_factor(p.path) is None or value <= 0.0:
+            out.append(p)
+            continue
+        out.append(p.model_copy(update={
+            "lower": p.lower / value, "upper": p.upper / value, "initial": None,
+            "plausible": (p.plausible[0] / value, p.plausible[1] / value),
+        }))
+    return out

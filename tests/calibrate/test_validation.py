@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from afc_studio.calibrate import validation
+from afc_studio.calibrate import calibrate, validation
 from afc_studio.project import Project
 
 DOC = Path(__file__).resolve().parents[2] / "docs" / "validation.md"
@@ -47,3 +47,14 @@ def test_docs_validation_shows_the_current_model(evaluated) -> None:
     text = DOC.read_text(encoding="utf-8")
     start = text.index(validation.BEGIN) + len(validation.BEGIN)
     assert text[start:text.index(validation.END)].strip() == validation.render(*evaluated)
+
+
+def test_rerunning_the_example_calibration_stays_at_its_fit(example: Project) -> None:
+    stored = example.calibrations[0].last_result
+    fit = calibrate(example)
+    assert fit.ok and fit.result.iterations <= 3
+    # Field values stay; a coupler factor is relative to the curve, which already holds its fit.
+    for before, after in zip(stored.parameters, fit.result.parameters, strict=True):
+        expected = 1.0 if "coupler" in before.path else before.value
+        assert after.value == pytest.approx(expected, rel=0.01), before.path
+    assert fit.result.runs < stored.runs
