@@ -35,9 +35,9 @@ def notes_entry(name: str, result: CalibrationResult) -> str:
     lines.append("to the targets (model value, target, tolerance):")
     for t in result.targets:
         if t.target is None:
-            lines.append(f"- {t.name} [{t.scenario}]: RMS deviation {t.normalized:.3g} tolerances")
+            lines.append(f"- {t.name}: RMS deviation {t.normalized:.3g} tolerances")
         else:
-            lines.append(f"- {t.name} [{t.scenario}]: {t.model:.5g} for {t.target:g} ± {t.tolerance:g}")
+            lines.append(f"- {t.name}: {t.model:.5g} for {t.target:g} ± {t.tolerance:g}")
     lines.extend(f"Warning: {w}" for w in result.warnings)
     return "\n".join(lines)
 
