@@ -79,7 +79,9 @@ def gearbox_output(p: np.ndarray, torque: float, speed: float) -> float:
     (rad/s): the load-dependent loss ``p[0]·|T|`` opposes the motion, fading out within a
     band ``p[2]`` about standstill (where the mesh friction is static and indeterminate),
     and the no-load loss is viscous, ``p[1]·ω``."""
-    return torque - p[0] * abs(torque) * math.tanh(speed / p[2]) - p[1] * speed
+    x = speed / p[2]
+    direction = math.copysign(1.0, x) if abs(x) > 20.0 else math.tanh(x)  # tanh(20) = 1 − 8e-18
+    return torque - p[0] * abs(torque) * direction - p[1] * speed
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
