@@ -15,7 +15,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from afc_studio.atomic import atomic_write_text
-from afc_studio.calibrate.fit import Fit, Iteration, calibrate
+from afc_studio.calibrate.fit import MAX_ITERATIONS, Fit, Iteration, calibrate
 from afc_studio.project.calibration import CalibrationResult
 from afc_studio.project.io import load_project, save_project
 
@@ -55,6 +55,7 @@ def calibrate_file(
     report: str | os.PathLike[str] | None = None,
     progress: Callable[[Iteration], None] | None = None,
     cancel: threading.Event | None = None,
+    max_iterations: int = MAX_ITERATIONS,
 ) -> Fit:
     """Fit a project file's calibration (default: its first); write the calibrated project
     (the fitted values, the result in its calibration, an entry in its notes) to ``output``
@@ -62,7 +63,8 @@ def calibrate_file(
     ``CalibrationInputError`` for bad input, before any file is written."""
     source = Path(path)
     project = load_project(source)
-    fit = calibrate(project, calibration, base_dir=source.parent, progress=progress, cancel=cancel)
+    fit = calibrate(project, calibration, base_dir=source.parent, progress=progress, cancel=cancel,
+                    max_iterations=max_iterations)
     entry = notes_entry(fit.name, fit.result)
     fit.project.notes = f"{fit.project.notes.rstrip()}\n\n{entry}" if fit.project.notes.strip() else entry
     if output is not None:

@@ -43,6 +43,7 @@ from afc_studio.project.model import Project
 
 DIFF_STEP = 1e-3  # finite-difference step, share of each parameter's bound width
 FAILED_RUN_RESIDUAL = 1e3  # per target when a run breaks down: far worse than any real fit
+MAX_ITERATIONS = 40  # the example converges in 6
 Mapper = Callable[..., Iterator[Any]]  # map-like: Executor.map
 
 
@@ -179,7 +180,7 @@ def calibrate(
     workers: int | None = None,
     progress: Callable[[Iteration], None] | None = None,
     cancel: threading.Event | None = None,
-    max_iterations: int = 40,
+    max_iterations: int = MAX_ITERATIONS,
 ) -> Fit:
     """Fit the calibration's parameters (by name, given, or the project's first).
 
