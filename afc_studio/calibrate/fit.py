@@ -38,7 +38,13 @@ from afc_studio.calibrate.targets import MeasuredSeries, load_series, series_res
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.simulation import SolverError, simulate
 from afc_studio.evaluate.summary import summarize
-from afc_studio.project.calibration import Calibration, CalibrationResult, SeriesTarget, Status
+from afc_studio.project.calibration import (
+    Calibration,
+    CalibrationResult,
+    SeriesTarget,
+    Status,
+    SummaryTarget,
+)
 from afc_studio.project.model import Project
 
 DIFF_STEP = 1e-3  # finite-difference step, share of each parameter's bound width
@@ -91,6 +97,8 @@ class Problem:
                     f"targets[{k}].scenario",
                 )
         self.scenarios = list(dict.fromkeys(t.scenario for t in calibration.targets))
+        # The run summary (with its fatigue count) only where a target reads it.
+        self._summarized = {t.scenario for t in calibration.targets if isinstance(t, SummaryTarget)}
         self.lower = np.array([p.lower for p in self.parameters])
         self.width = np.array([p.upper - p.lower for p in self.parameters])
         self.initial = np.array([
@@ -119,7 +127,7 @@ class Problem:
             with self._lock:
                 self.runs += 1
             results[name] = simulate(project, name)
-        return results, {name: summarize(r).to_json() for name, r in results.items()}
+        return results, {name: summarize(results[name]).to_json() for name in self._summarized}
 
     def model_values(self, values: Values) -> list[float | np.ndarray]:
         """Per target: the model's value, or a series target's normalised residual vector."""
@@ -132,7 +140,7 @@ class Problem:
                     self.series[k] = load_series(t, self._base_dir, result.units)
                 out.append(series_residuals(result, t, self.series[k]))
             else:
-                out.append(target_value(t, result, summaries[t.scenario]))
+                out.append(target_value(t, result, summaries.get(t.scenario)))
         return out
 
     def evaluate(self, z: np.ndarray) -> tuple[np.ndarray, list[float | np.ndarray] | None]:
