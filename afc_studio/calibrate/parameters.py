@@ -83,14 +83,17 @@ def coupler_factor(path: str) -> str | None:
 
 def current_value(project: Project, path: str) -> float:
     """The project's value at ``path`` (the first drive's with ``[*]``; 1 for a coupler factor)."""
-    if coupler_factor(path):
-        return 1.0
     data = project.model_dump(mode="json")
+    if coupler_factor(path):
+        _targets(data, parse_path(path)[:3], path)  # the drive must exist
+        return 1.0
     node, key = _targets(data, parse_path(path), path)[0]
     value = node[key]
-    if isinstance(value, bool) or not isinstance(value, int | float):
+    if isinstance(value, int) and not isinstance(value, bool):
+        raise CalibrationInputError(f"path = {path!r}: a whole number; only real-valued fields are fitted")
+    if not isinstance(value, float):
         raise CalibrationInputError(f"path = {path!r}: {value!r} is not a number")
-    return float(value)
+    return value
 
 
 def check_parameters(project: Project, parameters: Sequence[Parameter]) -> None:

@@ -207,6 +207,8 @@ def test_paths_reach_one_drive_both_drives_and_the_coupler_curve(example: Projec
     ("drives[2].sprocket.teeth", "no drives.2"),
     ("name", "not a number"),
     ("friction..sliding", "not a field path"),
+    ("drives[0].sprocket.teeth", "a whole number"),
+    ("drives[2].coupler.stall_scale", "no drives.2"),
 ])
 def test_a_bad_path_names_the_parameter(example: Project, path: str, message: str) -> None:
     cal = Calibration(name="bad", parameters=[Parameter(path=path, lower=0.1, upper=0.3, plausible=(0, 1))],
