@@ -114,19 +114,6 @@ def upper_fraction(elements: int) -> np.ndarray:
     return frac
 
 
-def pan_share(elements: int, loop_length: float, centre_distance: float) -> np.ndarray:
-    """Length of pan line per metre of chain in each volume: 0 at the sprockets, whose chain
-    the sprocket carries, and the centre distance over the run volumes' length on a run.
-
-    Friction and gravity act where the chain lies in the pans: along the sprocket centre
-    distance on each run. The loop is longer by the chain in the drive frames.
-    """
-    half = elements // 2
-    share = np.full(elements, centre_distance / ((half - 1) * loop_length / elements))
-    share[0] = share[half] = 0.0
-    return share
-
-
 def face_position(elements: int, face_length: float) -> np.ndarray:
     """Distance of each volume's centre from the head along the face, m."""
     half = elements // 2
@@ -159,17 +146,16 @@ def assemble(
         * np.sin(2.0 * math.pi * conveyor.lay_angle_waves * pos / conveyor.sprocket_centre_distance_m)
     )
     chain_mass = ell * (chain.mass_per_m_kg + upper * bulk)
-    pan = pan_share(n, conveyor.chain_loop_length_m, conveyor.sprocket_centre_distance_m)
-    normal = pan * chain_mass * GRAVITY * np.cos(lay)
-    loaded_normal = pan * ell * upper * (chain.mass_per_m_kg + bulk) * GRAVITY * np.cos(lay)
+    normal = chain_mass * GRAVITY * np.cos(lay)
+    loaded_normal = ell * upper * (chain.mass_per_m_kg + bulk) * GRAVITY * np.cos(lay)
     unloaded_normal = normal - loaded_normal
     f_static = friction.loaded.static * loaded_normal + friction.unloaded.static * unloaded_normal
     f_sliding = friction.loaded.sliding * loaded_normal + friction.unloaded.sliding * unloaded_normal
     # The loaded run climbs toward the head when the angle is positive; the return run descends.
-    f_gravity = GRAVITY * np.sin(lay) * pan * ell * (
+    f_gravity = GRAVITY * np.sin(lay) * ell * (
         -upper * (chain.mass_per_m_kg + bulk) + lower * chain.mass_per_m_kg
     )
-    f_viscous = friction.viscous_Ns_m_per_t * pan * chain_mass / 1000.0
+    f_viscous = friction.viscous_Ns_m_per_t * chain_mass / 1000.0
     carry = ell * upper  # loaded length of each volume, m
 
     drives = tuple(_drive(project, name, elem) for name, elem in (("head", 0), ("tail", n // 2)))
@@ -223,15 +209,14 @@ def assemble(
     bulk_coef = np.zeros((kernel.BULK_ROWS, n))
     bulk_coef[kernel.B_CARRY] = carry
     bulk_coef[kernel.B_BASE_MASS] = mass - carry * bulk
-    loaded_pan = np.where(carry > 0, pan, 0.0)
-    bulk_coef[kernel.B_FS_KG] = loaded_pan * friction.loaded.static * g_cos
-    bulk_coef[kernel.B_FC_KG] = loaded_pan * friction.loaded.sliding * g_cos
-    bulk_coef[kernel.B_FG_KG] = -loaded_pan * g_sin
-    bulk_coef[kernel.B_FV_KG] = loaded_pan * friction.viscous_Ns_m_per_t / 1000.0
-    bulk_coef[kernel.B_FS] = f_static - bulk_coef[kernel.B_FS_KG] * carry * bulk
-    bulk_coef[kernel.B_FC] = f_sliding - bulk_coef[kernel.B_FC_KG] * carry * bulk
-    bulk_coef[kernel.B_FG] = f_gravity - bulk_coef[kernel.B_FG_KG] * carry * bulk
-    bulk_coef[kernel.B_FV] = f_viscous - bulk_coef[kernel.B_FV_KG] * carry * bulk
+    bulk_coef[kernel.B_FS] = f_static - friction.loaded.static * carry * bulk * g_cos
+    bulk_coef[kernel.B_FC] = f_sliding - friction.loaded.sliding * carry * bulk * g_cos
+    bulk_coef[kernel.B_FG] = f_gravity + carry * bulk * g_sin
+    bulk_coef[kernel.B_FV] = f_viscous - friction.viscous_Ns_m_per_t * carry * bulk / 1000.0
+    bulk_coef[kernel.B_FS_KG] = np.where(carry > 0, friction.loaded.static * g_cos, 0.0)
+    bulk_coef[kernel.B_FC_KG] = np.where(carry > 0, friction.loaded.sliding * g_cos, 0.0)
+    bulk_coef[kernel.B_FG_KG] = np.where(carry > 0, -g_sin, 0.0)
+    bulk_coef[kernel.B_FV_KG] = np.where(carry > 0, friction.viscous_Ns_m_per_t / 1000.0, 0.0)
     bulk_coef[kernel.B_FEED] = carry / carry.sum()
     loading, surges = _loading(scenario, conveyor.sprocket_centre_distance_m, n, to_step, dt)
     return AssembledModel(

@@ -156,51 +156,23 @@ class FluidCoupler:
         return coupler_torque(self.table, self.size_factor, 1.0, impeller_speed, turbine_speed)
 
 
-# Share of a gearbox's rated loss that does not depend on the load (churning, seals, bearing
-# drag): a fifth is typical of oil-bath planetary gearboxes at rated speed.
-NO_LOAD_LOSS_SHARE = 0.2
-# The load-dependent loss fades out below this share of rated input speed (static mesh friction).
-LOSS_SPEED_BAND = 0.01
-
-
 @dataclass(frozen=True)
 class GearboxModel:
-    """Multi-stage gearbox reduced to its input shaft, (33)–(37), with a loss law.
-
-    The catalog's efficiency η holds at rated load and speed. Most of the loss is tooth and
-    bearing friction, proportional to the transmitted torque (an efficiency that holds at
-    any load); a fifth is load-independent drag, proportional to speed. (38)'s viscous
-    damping would put the whole rated loss on the speed: 9 % of the power at a third of
-    load, where a real gearbox loses about 3 %.
-    """
+    """Multi-stage gearbox reduced to its input shaft, (33)–(38)."""
 
     ratio: float
     inertia: float  # J_eq referred to the input shaft, kg·m²
-    load_loss: float  # loss per N·m transmitted, 1
-    no_load_damping: float  # N·m·s/rad at the input shaft
-    loss_band: float  # rad/s at the input shaft
+    loss_damping: float  # c_eq in N·m·s/rad
 
     @classmethod
     def from_catalog(cls, gearbox: Gearbox, motor: SimplifiedMotor) -> GearboxModel:
-        rated_speed = motor.synchronous_speed * (1.0 - motor.rated_slip)
-        loss = 1.0 - gearbox.efficiency
         return cls(
             ratio=gearbox.total_ratio,
             inertia=equivalent_inertia(gearbox.stage_ratios, gearbox.shaft_inertias_kgm2),
-            load_loss=(1.0 - NO_LOAD_LOSS_SHARE) * loss,
-            no_load_damping=NO_LOAD_LOSS_SHARE * loss * motor.rated_torque / rated_speed,
-            loss_band=LOSS_SPEED_BAND * rated_speed,
-        )
-
-    def params(self) -> np.ndarray:
-        """The kernel's parameter row (see ``drive_kernels.gearbox_output``)."""
-        return np.array([self.load_loss, self.no_load_damping, self.loss_band])
-
-    def output(self, torque: float | np.ndarray, speed: float | np.ndarray) -> np.ndarray:
-        """Torque passed on (N·m at the input shaft) for input torque (N·m) and speed (rad/s)."""
-        torque, speed = np.asarray(torque, dtype=float), np.asarray(speed, dtype=float)
-        return torque - self.load_loss * np.abs(torque) * np.tanh(speed / self.loss_band) - (
-            self.no_load_damping * speed
+            # (38): the rated loss (1 − η)·T_N at rated speed, as viscous damping.
+            loss_damping=(1.0 - gearbox.efficiency)
+            * motor.rated_torque
+            / (motor.synchronous_speed * (1.0 - motor.rated_slip)),
         )
 
 

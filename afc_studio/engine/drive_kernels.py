@@ -21,7 +21,6 @@ import numpy as np
 
 MOTOR_SIMPLIFIED, MOTOR_DQ = 0, 1
 MOTOR_PARAMS = 12
-GEARBOX_PARAMS = 3  # load-dependent loss share, no-load damping N·m·s/rad, speed band rad/s
 DQ_SUBSTEP_S = 2e-4  # electrical sub-step: 100 per period at 50 Hz
 
 
@@ -71,17 +70,6 @@ def coupler_torque(
             return 0.0
         return fill * _lambda(table, max(w_out / w_in, 0.0)) * size * w_in * w_in
     return -fill * _lambda(table, max(w_in / w_out, 0.0)) * size * w_out * w_out
-
-
-@numba.njit(cache=True, nogil=True, error_model="numpy")
-def gearbox_output(p: np.ndarray, torque: float, speed: float) -> float:
-    """Torque the gearbox passes on (referred to its input, N·m) at input torque and speed
-    (rad/s): the load-dependent loss ``p[0]·|T|`` opposes the motion, fading out within a
-    band ``p[2]`` about standstill (where the mesh friction is static and indeterminate),
-    and the no-load loss is viscous, ``p[1]·ω``."""
-    x = speed / p[2]
-    direction = math.copysign(1.0, x) if abs(x) > 20.0 else math.tanh(x)  # tanh(20) = 1 − 8e-18
-    return torque - p[0] * abs(torque) * direction - p[1] * speed
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

@@ -27,7 +27,6 @@ from afc_studio.engine.drive_kernels import (
     dq_currents,
     dq_step,
     dq_torque,
-    gearbox_output,
     motor_torque,
     supply_voltage,
 )
@@ -169,7 +168,7 @@ def advance(
     x, v, wm, locked, force, psi, bulk, totals,  # state, modified in place
     mass, k, c, rest, f_static, f_sliding, f_viscous, f_gravity, stick_band,
     drive_elem, motor_p, motor_inertia, coupler_table, coupler_size, coupled,
-    ratio, radius, gear_p, start_step, trip_step,
+    ratio, radius, loss_damping, start_step, trip_step,
     fill_t, fill_v, supply_t, supply_v, jam_elem, jam_step, jam_force,
     bulk_coef, loading, surges,
     dt, substeps, stride, k_begin, k_end, record_end,
@@ -209,7 +208,6 @@ def advance(
             h = 1e-4 * p[1]
             table = coupler_table[d]
             size = coupler_size[d]
-            gp = gear_p[d]
             w = wm[d] if coupled else g * v[e]
             wt = g * v[e] if coupled else w
             if int(p[0]) == MOTOR_DQ:
@@ -231,13 +229,12 @@ def advance(
                 transmitted = tf_sum / substeps
                 if coupled:
                     motor_rate[d] = (w - wm[d]) / dt
-                    up = coupler_torque(table, size, fill, w, wt + h)
-                    down = coupler_torque(table, size, fill, w, wt - h)
+                    slope = (coupler_torque(table, size, fill, w, wt + h)
+                             - coupler_torque(table, size, fill, w, wt - h)) / (2.0 * h)
                 else:
-                    up = down = transmitted  # the electrical lag makes the motor's slope meaningless
-                drive_force[d] = g * gearbox_output(gp, transmitted, wt)
-                drive_slope[d] = g * g * (gearbox_output(gp, up, wt + h)
-                                          - gearbox_output(gp, down, wt - h)) / (2.0 * h)
+                    slope = 0.0  # the electrical lag makes an instantaneous slope meaningless
+                drive_force[d] = g * (transmitted - loss_damping[d] * wt)
+                drive_slope[d] = g * g * (slope - loss_damping[d])
                 if record:
                     i_s, _ = dq_currents(p, psi[d, 0], psi[d, 1])
                     u_s = supply_voltage(p, t + dt, level) if powered else 0.0j
@@ -262,17 +259,15 @@ def advance(
                 # Sprocket side: the coupler's and the gearbox loss's slope in chain speed.
                 tfo_p = coupler_torque(table, size, fill, w, wt + h)
                 tfo_m = coupler_torque(table, size, fill, w, wt - h)
-                drive_force[d] = g * gearbox_output(gp, tf, wt)
-                drive_slope[d] = g * g * (gearbox_output(gp, tfo_p, wt + h)
-                                          - gearbox_output(gp, tfo_m, wt - h)) / (2.0 * h)
+                drive_force[d] = g * (tf - loss_damping[d] * wt)
+                drive_slope[d] = g * g * ((tfo_p - tfo_m) / (2.0 * h) - loss_damping[d])
             else:
                 tm = motor_torque(p, w) if powered else 0.0
                 tf = tm
                 tmp = motor_torque(p, w + h) if powered else 0.0
                 tmm = motor_torque(p, w - h) if powered else 0.0
-                drive_force[d] = g * gearbox_output(gp, tm, w)
-                drive_slope[d] = g * g * (gearbox_output(gp, tmp, w + h)
-                                          - gearbox_output(gp, tmm, w - h)) / (2.0 * h)
+                drive_force[d] = g * (tm - loss_damping[d] * w)
+                drive_slope[d] = g * g * ((tmp - tmm) / (2.0 * h) - loss_damping[d])
             if record:
                 out_drive[row, d, 0] = w
                 out_drive[row, d, 1] = tm

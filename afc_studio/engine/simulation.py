@@ -191,7 +191,7 @@ class Simulation:
             m.coupled,
             np.array([d0.gearbox.ratio, d1.gearbox.ratio]),
             np.array([d0.radius, d1.radius]),
-            np.vstack([d0.gearbox.params(), d1.gearbox.params()]),
+            np.array([d0.gearbox.loss_damping, d1.gearbox.loss_damping]),
             m.start_step, m.trip_step, m.fill_t, m.fill_v, m.supply_t, m.supply_v,
             m.jam_element, m.jam_step, m.jam_force,
             m.bulk_coef, m.loading, m.surges,
