@@ -31,7 +31,8 @@ from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.dq_panel import DqCircuitPanel
 from afc_studio.qt.forms import INVALID_STYLE, ModelForm
 from afc_studio.qt.plots import RunPlots, typical_volumes
-from afc_studio.qt.worker import DEFAULT_PLAYBACK_S, RunController
+from afc_studio.qt.session import Session
+from afc_studio.qt.worker import DEFAULT_PLAYBACK_S
 
 if TYPE_CHECKING:
     from afc_studio.evaluate.run import EvaluatedRun
@@ -225,18 +226,17 @@ class ScenarioList(QGroupBox):
 
 
 class Stage2Page(QWidget):
-    """Parameters on the left, the run bar and live plots on the right."""
+    """Parameters on the left, the run bar and live plots on the right: a view of the session's
+    document and of its run controller."""
 
     run_started = Signal(str)
     run_ended = Signal(object)  # EvaluatedRun | None, when a run finishes, fails or is cancelled
 
-    def __init__(
-        self, document: ProjectDocument, controller: RunController, parent: QWidget | None = None
-    ) -> None:
+    def __init__(self, session: Session, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.document = document
-        self.controller = controller
-        self.last_result: SimulationResult | None = None
+        self.session = session
+        self.document = document = session.document
+        self.controller = controller = session.controller
         self._scenario_running: str | None = None
 
         self.scenarios = ScenarioList(document)
@@ -244,6 +244,53 @@ class Stage2Page(QWidget):
         self.scenarios.selected.connect(self.scenario_editor.show_scenario)
         self.scenarios.selected.connect(lambda _row: self._update_run_button())
 
+        self.tabs = self._parameter_tabs()
+        bar = self._run_bar()
+
+        self.plots = RunPlots()
+        grid = QGridLayout()
+        grid.setSpacing(4)
+        self.plot_grid = grid
+        right = QWidget()
+        right_layout = QVBoxLayout(right)
+        right_layout.addLayout(bar)
+        right_layout.addLayout(grid, 1)
+
+        splitter = QSplitter(Qt.Orientation.Horizontal)
+        splitter.addWidget(self.tabs)
+        splitter.addWidget(right)
+        splitter.setStretchFactor(0, 0)
+        splitter.setStretchFactor(1, 1)
+        splitter.setSizes([470, 1100])
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(splitter)
+
+        controller.chunk.connect(self._on_chunk)
+        controller.progress.connect(self._on_progress)
+        controller.finished.connect(self._on_finished)
+        controller.failed.connect(self._on_failed)
+        controller.cancelled.connect(self._on_cancelled)
+        document.validity_changed.connect(lambda _valid: self._update_run_button())
+        document.changed.connect(lambda _path: self._update_run_button())
+        document.changed.connect(lambda _path: self._arrange_plots())
+        self.scenarios.selected.connect(lambda _row: self._arrange_plots())
+        self.plots.set_volumes(typical_volumes(document.project.discretisation.elements))
+        self.scenario_editor.show_scenario(0)
+        self._update_run_button()
+        self._arrange_plots()
+        if self.last_result is not None:
+            self.plots.show(self.last_result)
+
+    @property
+    def last_result(self) -> SimulationResult | None:
+        """The run this page showed last (the session's, so it outlives the page)."""
+        run = self.session.last_run
+        return None if run is None else run.result
+
+    def _parameter_tabs(self) -> QTabWidget:
+        """The inputs of a run: the scenario, each drive, the chain and friction."""
+        document = self.document
         tabs = QTabWidget()
         tabs.setObjectName("parameterTabs")
         tabs.addTab(scroll(column(self.scenarios, self.scenario_editor)), self.tr("Scenario"))
@@ -269,47 +316,49 @@ class Stage2Page(QWidget):
                 ),
                 tab,
             )
-        tabs.addTab(
-            scroll(
-                column(
-                    ModelForm(
-                        self.tr("Discretisation"),
-                        document,
-                        ("discretisation",),
-                        model.Discretisation,
-                        labels={
-                            "elements": QT_TRANSLATE_NOOP(
-                                "fields", "Control volumes n in the chain loop (even, 8–2000)"
-                            )
-                        },
-                    ),
-                    ModelForm(self.tr("Chain"), document, ("chain",), model.Chain),
-                    ModelForm(
-                        self.tr("Friction on the loaded run"),
-                        document,
-                        ("friction", "loaded"),
-                        model.FrictionRun,
-                    ),
-                    ModelForm(
-                        self.tr("Friction on the return run"),
-                        document,
-                        ("friction", "unloaded"),
-                        model.FrictionRun,
-                    ),
-                    ModelForm(
-                        self.tr("Friction model"),
-                        document,
-                        ("friction",),
-                        model.Friction,
-                        ("viscous_Ns_m_per_t", "stick_band_m_s"),
-                    ),
-                )
-            ),
-            self.tr("Chain and friction"),
-        )
-        self.tabs = tabs
+        tabs.addTab(self._chain_and_friction(), self.tr("Chain and friction"))
+        return tabs
 
-        # Run bar
+    def _chain_and_friction(self) -> QScrollArea:
+        document = self.document
+        return scroll(
+            column(
+                ModelForm(
+                    self.tr("Discretisation"),
+                    document,
+                    ("discretisation",),
+                    model.Discretisation,
+                    labels={
+                        "elements": QT_TRANSLATE_NOOP(
+                            "fields", "Control volumes n in the chain loop (even, 8–2000)"
+                        )
+                    },
+                ),
+                ModelForm(self.tr("Chain"), document, ("chain",), model.Chain),
+                ModelForm(
+                    self.tr("Friction on the loaded run"),
+                    document,
+                    ("friction", "loaded"),
+                    model.FrictionRun,
+                ),
+                ModelForm(
+                    self.tr("Friction on the return run"),
+                    document,
+                    ("friction", "unloaded"),
+                    model.FrictionRun,
+                ),
+                ModelForm(
+                    self.tr("Friction model"),
+                    document,
+                    ("friction",),
+                    model.Friction,
+                    ("viscous_Ns_m_per_t", "stick_band_m_s"),
+                ),
+            )
+        )
+
+    def _run_bar(self) -> QGridLayout:
+        """Run and Cancel, progress, status, playback time and the volumes plotted."""
         self.run_button = QPushButton(self.tr("Run"))
         self.run_button.setObjectName("runButton")
         self.run_button.setToolTip(self.tr("Simulate the selected scenario (F5)"))
@@ -365,39 +414,7 @@ class Stage2Page(QWidget):
         bar.addWidget(self.volumes_edit, 1, 4)
         bar.addWidget(self.volumes_message, 2, 0, 1, 5)
         bar.setColumnStretch(2, 1)
-
-        self.plots = RunPlots()
-        grid = QGridLayout()
-        grid.setSpacing(4)
-        self.plot_grid = grid
-        right = QWidget()
-        right_layout = QVBoxLayout(right)
-        right_layout.addLayout(bar)
-        right_layout.addLayout(grid, 1)
-
-        splitter = QSplitter(Qt.Orientation.Horizontal)
-        splitter.addWidget(tabs)
-        splitter.addWidget(right)
-        splitter.setStretchFactor(0, 0)
-        splitter.setStretchFactor(1, 1)
-        splitter.setSizes([470, 1100])
-        layout = QVBoxLayout(self)
-        layout.setContentsMargins(0, 0, 0, 0)
-        layout.addWidget(splitter)
-
-        controller.chunk.connect(self._on_chunk)
-        controller.progress.connect(self._on_progress)
-        controller.finished.connect(self._on_finished)
-        controller.failed.connect(self._on_failed)
-        controller.cancelled.connect(self._on_cancelled)
-        document.validity_changed.connect(lambda _valid: self._update_run_button())
-        document.changed.connect(lambda _path: self._update_run_button())
-        document.changed.connect(lambda _path: self._arrange_plots())
-        self.scenarios.selected.connect(lambda _row: self._arrange_plots())
-        self.plots.set_volumes(typical_volumes(document.project.discretisation.elements))
-        self.scenario_editor.show_scenario(0)
-        self._update_run_button()
-        self._arrange_plots()
+        return bar
 
     # -- running -------------------------------------------------------------------------
     def run(self) -> None:
@@ -483,7 +500,6 @@ class Stage2Page(QWidget):
         self.status.setText(text)
         self.status.setStyleSheet("color: #c62828;" if error else "")
         if run is not None:
-            self.last_result = run.result
             self.plots.show(run.result)
         self.progress.setFormat("%p %" if run is not None else "")
         self._scenario_running = None

@@ -5,6 +5,7 @@ from __future__ import annotations
 import time
 
 import numpy as np
+import pytest
 from PySide6.QtCore import QTimer
 
 from afc_studio.qt.main_window import DONE, OUT_OF_DATE
@@ -41,7 +42,7 @@ def test_selection_from_the_catalog_and_reference_conveyor(qtbot, make_window, t
     stage1.update_selection()
     assert stage1.selection is not None and stage1.selection.complete
     assert "YBSS2-1000G" in stage1.pickers["head.motor"].itemText(0)
-    reference = next(c for c in window.catalog().list("conveyors") if c.name == "SGZ1250/3200")
+    reference = next(c for c in window.tools.catalog().list("conveyors") if c.name == "SGZ1250/3200")
     stage1.apply_reference(reference)
     assert window.document.project.design.target_capacity_t_h == reference.capacity_t_h
     assert window.stage_states()[0] == OUT_OF_DATE
@@ -71,8 +72,14 @@ def test_run_shows_live_data_then_evaluation(qtbot, make_window, type_text, shor
     assert len(curve.getData()[0]) > 0
     window.navigator.setCurrentRow(2)
     table = window.stage3.table
-    assert table.rowCount() >= 8
-    assert {table.item(r, 4).text() for r in range(table.rowCount())} <= {"PASS", "FAIL"}
+    # One row per objective of the project, in the order an engineer reads them.
+    assert [table.item(r, 0).text() for r in range(table.rowCount())] == [
+        "Steady chain speed", "Steady capacity", "Head motor utilisation", "Tail motor utilisation",
+        "Head load share", "Maximum tension safety factor", "Minimum tension while running",
+        "Time to steady state", "Chain fatigue life",
+    ]
+    assert [table.item(r, 4).text() for r in range(table.rowCount())] == [
+        "PASS" if check.passed else "FAIL" for check in window.stage3.checks]
     assert window.stage_states() == [DONE, DONE, DONE]
     type_text(window, "scenarios[1].pretension_kN", "200")
     assert window.stage_states()[1:] == [OUT_OF_DATE, OUT_OF_DATE]
@@ -84,6 +91,7 @@ def qtbot_button():
     return Qt.MouseButton.LeftButton
 
 
+@pytest.mark.slow
 def test_event_loop_stays_responsive_during_a_long_run(qtbot, make_window, type_text, example):
     """A 2000-volume run: the GUI thread must never wait more than 50 ms."""
     data = example.model_dump()
