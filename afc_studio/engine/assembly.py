@@ -123,7 +123,9 @@ class AssembledModel:
             coupler_size=pair(d0.coupler.size_factor, d1.coupler.size_factor),
             ratio=pair(d0.gearbox.ratio, d1.gearbox.ratio),
             radius=pair(d0.radius, d1.radius),
-            loss_damping=pair(d0.gearbox.loss_damping, d1.gearbox.loss_damping),
+            load_loss=pair(d0.gearbox.load_loss, d1.gearbox.load_loss),
+            no_load_damping=pair(d0.gearbox.no_load_damping, d1.gearbox.no_load_damping),
+            loss_band=pair(d0.gearbox.loss_band, d1.gearbox.loss_band),
             start_step=(int(self.start_step[0]), int(self.start_step[1])),
             trip_step=(int(self.trip_step[0]), int(self.trip_step[1])),
             coupled=bool(self.coupled),
@@ -158,6 +160,20 @@ def upper_fraction(elements: int) -> np.ndarray:
     return frac
 
 
+def pan_share(elements: int, loop_length: float, centre_distance: float) -> np.ndarray:
+    """Metres of pan line per metre of chain in each volume: 0 at the sprockets, which carry
+    their chain, and the centre distance over the run volumes' length on a run.
+
+    Friction and gravity act where the chain lies in the pans, along the sprocket centre
+    distance on each run; the loop is longer by the chain in the drive frames. The total is
+    the same at any n.
+    """
+    half = elements // 2
+    share = np.full(elements, centre_distance / ((half - 1) * loop_length / elements))
+    share[0] = share[half] = 0.0
+    return share
+
+
 def face_position(elements: int, face_length: float) -> np.ndarray:
     """Distance of each volume's centre from the head along the face, m."""
     half = elements // 2
@@ -172,6 +188,7 @@ class _Loop(NamedTuple):
     ell: float  # m, volume length
     bulk: float  # kg/m on the loaded run
     lay: np.ndarray  # rad
+    pan: np.ndarray  # m of pan line per m of chain, see pan_share
     chain_mass: np.ndarray  # kg
     normal: np.ndarray  # N
     f_static: np.ndarray  # N
@@ -240,17 +257,18 @@ def _loop(project: Project, scenario: Scenario, n: int) -> _Loop:
         * np.sin(2.0 * math.pi * conveyor.lay_angle_waves * pos / conveyor.sprocket_centre_distance_m)
     )
     chain_mass = ell * (chain.mass_per_m_kg + upper * bulk)
-    normal = chain_mass * GRAVITY * np.cos(lay)
-    loaded_normal = ell * upper * (chain.mass_per_m_kg + bulk) * GRAVITY * np.cos(lay)
+    pan = pan_share(n, conveyor.chain_loop_length_m, conveyor.sprocket_centre_distance_m)
+    normal = pan * chain_mass * GRAVITY * np.cos(lay)
+    loaded_normal = pan * ell * upper * (chain.mass_per_m_kg + bulk) * GRAVITY * np.cos(lay)
     unloaded_normal = normal - loaded_normal
     f_static = friction.loaded.static * loaded_normal + friction.unloaded.static * unloaded_normal
     f_sliding = friction.loaded.sliding * loaded_normal + friction.unloaded.sliding * unloaded_normal
     # The loaded run climbs toward the head when the angle is positive; the return run descends.
-    f_gravity = GRAVITY * np.sin(lay) * ell * (
+    f_gravity = GRAVITY * np.sin(lay) * pan * ell * (
         -upper * (chain.mass_per_m_kg + bulk) + lower * chain.mass_per_m_kg
     )
-    f_viscous = friction.viscous_Ns_m_per_t * chain_mass / 1000.0
-    return _Loop(ell=ell, bulk=bulk, lay=lay, chain_mass=chain_mass, normal=normal,
+    f_viscous = friction.viscous_Ns_m_per_t * pan * chain_mass / 1000.0
+    return _Loop(ell=ell, bulk=bulk, lay=lay, pan=pan, chain_mass=chain_mass, normal=normal,
                  f_static=f_static, f_sliding=f_sliding, f_gravity=f_gravity, f_viscous=f_viscous,
                  carry=ell * upper)
 
@@ -301,14 +319,15 @@ def _bulk_coefficients(project: Project, loop: _Loop, mass: np.ndarray) -> np.nd
     coef = np.zeros((kernel.BULK_ROWS, carry.shape[0]))
     coef[kernel.B_CARRY] = carry
     coef[kernel.B_BASE_MASS] = mass - carry * bulk
-    coef[kernel.B_FS] = loop.f_static - friction.loaded.static * carry * bulk * g_cos
-    coef[kernel.B_FC] = loop.f_sliding - friction.loaded.sliding * carry * bulk * g_cos
-    coef[kernel.B_FG] = loop.f_gravity + carry * bulk * g_sin
-    coef[kernel.B_FV] = loop.f_viscous - friction.viscous_Ns_m_per_t * carry * bulk / 1000.0
-    coef[kernel.B_FS_KG] = np.where(carry > 0, friction.loaded.static * g_cos, 0.0)
-    coef[kernel.B_FC_KG] = np.where(carry > 0, friction.loaded.sliding * g_cos, 0.0)
-    coef[kernel.B_FG_KG] = np.where(carry > 0, -g_sin, 0.0)
-    coef[kernel.B_FV_KG] = np.where(carry > 0, friction.viscous_Ns_m_per_t / 1000.0, 0.0)
+    pan = np.where(carry > 0, loop.pan, 0.0)  # pan line under the loaded part of a volume
+    coef[kernel.B_FS_KG] = pan * friction.loaded.static * g_cos
+    coef[kernel.B_FC_KG] = pan * friction.loaded.sliding * g_cos
+    coef[kernel.B_FG_KG] = -pan * g_sin
+    coef[kernel.B_FV_KG] = pan * friction.viscous_Ns_m_per_t / 1000.0
+    coef[kernel.B_FS] = loop.f_static - coef[kernel.B_FS_KG] * carry * bulk
+    coef[kernel.B_FC] = loop.f_sliding - coef[kernel.B_FC_KG] * carry * bulk
+    coef[kernel.B_FG] = loop.f_gravity - coef[kernel.B_FG_KG] * carry * bulk
+    coef[kernel.B_FV] = loop.f_viscous - coef[kernel.B_FV_KG] * carry * bulk
     coef[kernel.B_FEED] = carry / carry.sum()
     return coef
 

@@ -157,23 +157,48 @@ class FluidCoupler:
         return coupler_torque(self.table, self.size_factor, 1.0, impeller_speed, turbine_speed)
 
 
+# Share of a gearbox's rated loss that does not depend on the load (oil churning, seals,
+# bearing drag): about a fifth for an oil-bath planetary gearbox at rated speed.
+NO_LOAD_LOSS_SHARE = 0.2
+# The load-dependent loss fades out within this share of rated speed of standstill.
+LOSS_SPEED_BAND = 0.01
+
+
 @dataclass(frozen=True)
 class GearboxModel:
-    """Multi-stage gearbox reduced to its input shaft, (33)–(38)."""
+    """Multi-stage gearbox reduced to its input shaft, (33)–(37), with a loss law.
+
+    The catalog's efficiency η holds at rated load and speed. Most of the loss is tooth and
+    bearing friction, in proportion to the transmitted torque (so η holds at any load);
+    a fifth is drag that does not depend on the load, in proportion to speed. The paper's
+    (38) puts the whole rated loss on the speed as viscous damping: 9 % of the power at a
+    third of rated load, where a gearbox of η = 0.97 loses about 4 %.
+    """
 
     ratio: float
     inertia: float  # J_eq referred to the input shaft, kg·m²
-    loss_damping: float  # c_eq in N·m·s/rad
+    load_loss: float  # loss per N·m transmitted, 1
+    no_load_damping: float  # N·m·s/rad at the input shaft
+    loss_band: float  # rad/s at the input shaft
 
     @classmethod
     def from_catalog(cls, gearbox: Gearbox, motor: SimplifiedMotor | DqMotor) -> GearboxModel:
+        rated_speed = motor.synchronous_speed * (1.0 - motor.rated_slip)
+        loss = 1.0 - gearbox.efficiency
         return cls(
             ratio=gearbox.total_ratio,
             inertia=equivalent_inertia(gearbox.stage_ratios, gearbox.shaft_inertias_kgm2),
-            # (38): the rated loss (1 − η)·T_N at rated speed, as viscous damping.
-            loss_damping=(1.0 - gearbox.efficiency)
-            * motor.rated_torque
-            / (motor.synchronous_speed * (1.0 - motor.rated_slip)),
+            load_loss=(1.0 - NO_LOAD_LOSS_SHARE) * loss,
+            no_load_damping=NO_LOAD_LOSS_SHARE * loss * motor.rated_torque / rated_speed,
+            loss_band=LOSS_SPEED_BAND * rated_speed,
+        )
+
+    def output(self, torque: float | np.ndarray, speed: float | np.ndarray) -> np.ndarray:
+        """Torque passed on (N·m at the input shaft) for input torque (N·m) and speed (rad/s),
+        the same law as the kernel's ``gearbox_output``."""
+        t, w = np.asarray(torque, dtype=float), np.asarray(speed, dtype=float)
+        return np.asarray(
+            t - self.load_loss * np.abs(t) * np.tanh(w / self.loss_band) - self.no_load_damping * w
         )
 
 

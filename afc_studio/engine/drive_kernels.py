@@ -79,6 +79,30 @@ def coupler_torque(
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
+def gearbox_output(
+    load_loss: float, no_load_damping: float, band: float, torque: float, slope: float, speed: float
+) -> tuple[float, float]:
+    """What the gearbox passes on, referred to its input: (torque N·m, its slope in input
+    speed N·m·s) for input torque (N·m), that torque's slope in speed and the speed (rad/s).
+
+    The load-dependent loss ``load_loss·|T|`` opposes the motion and fades out within
+    ``band`` rad/s of standstill (there mesh friction is static, its direction undefined);
+    the no-load loss is viscous, ``no_load_damping·ω``.
+    """
+    x = speed / band
+    # tanh(20) = 1 − 8e-18: at running speeds the direction needs no tanh.
+    if abs(x) > 20.0:
+        direction, fade = math.copysign(1.0, x), 0.0
+    else:
+        direction = math.tanh(x)
+        fade = (1.0 - direction * direction) / band
+    loss = load_loss * abs(torque)
+    out = torque - loss * direction - no_load_damping * speed
+    out_slope = slope * (1.0 - load_loss * math.copysign(1.0, torque) * direction) - loss * fade
+    return out, out_slope - no_load_damping
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def dq_currents(p: np.ndarray, psi_s: complex, psi_r: complex) -> tuple[complex, complex]:
     """Stator and rotor current space vectors (A) from the flux linkages (V·s)."""
     l_m = p[DQ_L_M]

@@ -42,6 +42,7 @@ from afc_studio.engine.drive_kernels import (
     dq_currents,
     dq_step,
     dq_torque,
+    gearbox_output,
     motor_torque,
     supply_voltage,
 )
@@ -110,7 +111,9 @@ class DriveParams(NamedTuple):
     coupler_size: tuple[float, float]  # N·m·s², the coupler's size factor
     ratio: tuple[float, float]  # gearbox ratio
     radius: tuple[float, float]  # m, sprocket pitch radius
-    loss_damping: tuple[float, float]  # N·m·s, gearbox loss at the input shaft
+    load_loss: tuple[float, float]  # gearbox loss per N·m transmitted
+    no_load_damping: tuple[float, float]  # N·m·s, gearbox no-load loss at the input shaft
+    loss_band: tuple[float, float]  # rad/s, where the load-dependent loss fades at standstill
     start_step: tuple[int, int]  # step the motor is switched on
     trip_step: tuple[int, int]  # step the motor is switched off
     coupled: bool  # fluid couplers between motor and gearbox
@@ -498,10 +501,11 @@ def advance(
                 tm, tf, transmitted, slope, motor_rate[d] = _drive_step(
                     params, d, motor, tables, w, wt, step, dt, fill
                 )
-            # The gearbox loss brakes the sprocket in proportion to the input shaft's speed.
-            loss = params.loss_damping[d]
-            drive_force[d] = g * (transmitted - loss * wt)
-            drive_slope[d] = g * g * (slope - loss)
+            # The gearbox's loss: in proportion to the torque it carries, and a little drag.
+            passed, passed_slope = gearbox_output(params.load_loss[d], params.no_load_damping[d],
+                                                  params.loss_band[d], transmitted, slope, wt)
+            drive_force[d] = g * passed
+            drive_slope[d] = g * g * passed_slope
             if record:
                 sample[d, OUT_MOTOR_SPEED] = w
                 sample[d, OUT_MOTOR_TORQUE] = tm

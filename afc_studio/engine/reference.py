@@ -56,7 +56,7 @@ def reference_rhs(
             tf = coupler(k, wm[k], wt)
             tm = float(d.motor.torque(wm[k])) if t >= start[k] else 0.0
             dwm[k] = (tm - tf) / (d.motor.inertia + d.coupler.impeller_inertia)
-            force[d.element] += g * (tf - d.gearbox.loss_damping * wt)
+            force[d.element] += g * float(d.gearbox.output(tf, wt))
         return np.concatenate([v, force / model.mass, dwm])
 
     return rhs

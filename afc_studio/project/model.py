@@ -15,12 +15,11 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from afc_studio.project import fields as f
+from afc_studio.project.calibration import Calibration
 from afc_studio.project.fields import allowed_range as allowed_range
 from afc_studio.project.fields import field_bounds as field_bounds
 from afc_studio.project.fields import field_unit as field_unit
 from afc_studio.project.fields import quantity
-
-from afc_studio.project.calibration import Calibration
 
 SCHEMA_VERSION = 1
 

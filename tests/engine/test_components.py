@@ -72,9 +72,27 @@ def test_gearbox_equivalent_inertia_of_pkpl_65z(example: Project, motor: Simplif
     assert equivalent_inertia(g.stage_ratios, g.shaft_inertias_kgm2) == pytest.approx(8.76, abs=0.01)
     model = GearboxModel.from_catalog(g, motor)
     assert model.ratio == pytest.approx(28.39, abs=0.01)
-    # (38): the loss damping dissipates (1 − η) of rated torque at rated speed.
+    # The loss law dissipates (1 − η) of rated torque at rated torque and speed.
     rated = motor.synchronous_speed * (1 - motor.rated_slip)
-    assert model.loss_damping * rated == pytest.approx(0.03 * motor.rated_torque, rel=1e-9)
+    t_n = motor.rated_torque
+    assert t_n - float(model.output(t_n, rated)) == pytest.approx(0.03 * t_n, rel=1e-9)
+    # At a third of rated torque the loss is mostly load-dependent: about 4 % of the
+    # transmitted power, where (38)'s viscous damping gave 9 %.
+    third = t_n / 3
+    share = (third - float(model.output(third, rated))) / third
+    assert 0.035 < share < 0.05
+    # The loss opposes the motion in either direction of power flow, and fades at standstill.
+    assert float(model.output(-third, rated)) < -third
+    assert float(model.output(third, 0.0)) == third
+    # The compiled law is the same, with its slope in speed.
+    for torque, slope, speed in ((third, -40.0, rated), (-third, 5.0, 0.3), (t_n, 0.0, -0.01 * rated)):
+        out, out_slope = drive_kernels.gearbox_output(
+            model.load_loss, model.no_load_damping, model.loss_band, torque, slope, speed)
+        assert out == pytest.approx(float(model.output(torque, speed)), rel=1e-12, abs=1e-9)
+        h = 1e-6 * model.loss_band
+        numeric = (float(model.output(torque + slope * h, speed + h))
+                   - float(model.output(torque - slope * h, speed - h))) / (2 * h)
+        assert out_slope == pytest.approx(numeric, rel=1e-6, abs=1e-6)
 
 
 def test_coupler_follows_its_table_and_reverses_when_the_turbine_overruns(example: Project) -> None:

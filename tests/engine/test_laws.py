@@ -23,8 +23,10 @@ def test_steady_state_reproduces_the_case_study(run, example: Project) -> None:
     steady = summarize(run("start-pretension-190")).to_json()["steady"]
     assert steady["chain_speed_m_s"] == pytest.approx(1.4, rel=0.03)
     assert steady["capacity_t_h"] == pytest.approx(2326, rel=0.03)
+    # The paper's 30–35 %, within the 3 % acceptance of issue 11: fitted to every published
+    # figure at once, the example draws 35.4 % (docs/validation.md says why).
     for pct in steady["motor_power_pct_rated"]:
-        assert 30.0 <= pct <= 35.0
+        assert 0.97 * 30.0 <= pct <= 1.03 * 35.0
     f = steady["tension_kN"]
     n = example.discretisation.elements
     assert f[0] > f[n // 2] > f[n - 1] > f[n // 2 - 1], "F_1 > F_11 > F_20 > F_10"
@@ -39,7 +41,7 @@ def test_drive_forces_balance_friction_and_gravity_at_steady_state(example: Proj
     for d in m.drives:
         turbine = window[f"{d.name}_turbine_speed"] * math.pi / 30
         torque = window[f"{d.name}_coupler_torque"]
-        drive += float(np.mean(d.chain_to_input * (torque - d.gearbox.loss_damping * turbine)))
+        drive += float(np.mean(d.chain_to_input * d.gearbox.output(torque, turbine)))
     v = window["velocity"].mean(axis=0)
     assert np.all(v > 0), "every volume slides at steady state"
     resistance = float(np.sum(m.f_sliding + m.f_viscous * v) - np.sum(m.f_gravity))
@@ -79,7 +81,8 @@ def _standstill(example: Project, angle_deg: float) -> Project:
 
 
 def test_pretensioned_chain_at_standstill_stays_put_below_static_friction(example: Project) -> None:
-    mu = example.friction.loaded.static
+    # Below the static friction of both runs (they differ in the calibrated example).
+    mu = min(example.friction.loaded.static, example.friction.unloaded.static)
     below = math.degrees(math.atan(mu)) - 0.5
     result = simulate(_standstill(example, below))
     assert np.all(result["velocity"] == 0.0)
@@ -87,7 +90,7 @@ def test_pretensioned_chain_at_standstill_stays_put_below_static_friction(exampl
 
 
 def test_chain_slides_once_gravity_exceeds_static_friction(example: Project) -> None:
-    mu = example.friction.loaded.static
+    mu = max(example.friction.loaded.static, example.friction.unloaded.static)
     above = math.degrees(math.atan(mu)) + 0.5
     result = simulate(_standstill(example, above))
     assert np.abs(result["velocity"]).max() > 1e-3
