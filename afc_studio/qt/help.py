@@ -107,11 +107,16 @@ STAGE2_EQUATIONS = (
         "J<sub>eq</sub> = J<sub>G1</sub> + Σ J<sub>Gk</sub>/(N<sub>12</sub>…N<sub>(k−1)k</sub>)²",
         "gearbox inertia referred to the input shaft",
     ),
-    ("(38)", "c<sub>eq</sub> = (1 − η<sub>G</sub>)·T<sub>N</sub>/ω<sub>N</sub>", "gearbox loss damping"),
+    (
+        "(38)",
+        "T<sub>loss</sub> = 0.8(1 − η<sub>G</sub>)|T<sub>Gin</sub>| + 0.2(1 − η<sub>G</sub>)"
+        "T<sub>N</sub>·ω/ω<sub>N</sub>",
+        "gearbox loss, load-dependent plus no-load (in place of the paper's viscous damping)",
+    ),
     (
         "(35)",
-        "J<sub>eq</sub> dω<sub>G1</sub>/dt + c<sub>eq</sub>ω<sub>G1</sub> = "
-        "T<sub>Gin</sub> − T<sub>Gload</sub>/N<sub>eq</sub>",
+        "J<sub>eq</sub> dω<sub>G1</sub>/dt = T<sub>Gin</sub> − T<sub>loss</sub> − "
+        "T<sub>Gload</sub>/N<sub>eq</sub>",
         "gearbox motion",
     ),
     (

@@ -484,8 +484,9 @@ ASSUMPTIONS = [
     "Fluid couplers: transmitted torque λ(i)·ρ·D⁵·ω² of the impeller speed, λ(i) interpolated "
     "monotonically from the project's table and scaled by the filling level; without couplers the motor "
     "drives the gearbox rigidly.",
-    "Gearboxes: rigid stages, inertias referred to the input shaft (33), losses as the equivalent "
-    "damping (1 − η_G)·T_N/ω_N (38).",
+    "Gearboxes: rigid stages, inertias referred to the input shaft (33); the rated loss (1 − η_G)·T_N "
+    "taken four fifths in proportion to the transmitted torque and one fifth as no-load drag in "
+    "proportion to speed (instead of the viscous damping of (38)).",
     "Chain: the loop split into n fixed (Euler) control volumes joined by Kelvin spring–dampers "
     "k = EA/ℓ that carry no compression; pretension as an initial stretch; Karnopp friction with "
     "separate static and sliding coefficients on the loaded and return runs; gravity along the "

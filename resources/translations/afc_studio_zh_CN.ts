@@ -2408,8 +2408,8 @@ Recover them?</source>
       <translation>折算到输入轴的减速器转动惯量</translation>
     </message>
     <message>
-      <source>gearbox loss damping</source>
-      <translation>减速器损耗阻尼</translation>
+      <source>gearbox loss, load-dependent plus no-load (in place of the paper's viscous damping)</source>
+      <translation>减速器损耗：随负载变化的部分加空载部分（代替论文中的粘性阻尼）</translation>
     </message>
     <message>
       <source>gearbox motion</source>
