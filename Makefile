@@ -10,7 +10,7 @@ EXAMPLE := resources/examples/sgz1000-2000.afc
 .PHONY: run test quick lint bench validate setup sysdeps bundle
 
 # The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
-TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate
+TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate afc_studio/study
 
 setup: $(VENV)/.stamp-installed
 

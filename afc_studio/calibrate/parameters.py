@@ -1,5 +1,6 @@
 """Setting a calibration's parameters on a copy of the project.
 
+The path handling is :mod:`afc_studio.project.field_paths` (shared with design studies).
 Values are written into the project's JSON form and the whole document is validated once,
 so that coupled constraints (static ≥ sliding friction) are checked on the final set and
 not on each assignment. Paths: ``friction.loaded.sliding``, ``chain.damping_ratio``,
@@ -9,20 +10,18 @@ not on each assignment. Paths: ``friction.loaded.sliding``, ``chain.damping_rati
 
 from __future__ import annotations
 
-import re
 from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 from pydantic import ValidationError
 
+from afc_studio.project import field_paths
 from afc_studio.project.calibration import COUPLER_FACTORS, Parameter
+from afc_studio.project.field_paths import ALL, FieldPathError
 from afc_studio.project.io import format_validation_error
 from afc_studio.project.model import Project
 
-_PATH = re.compile(r"[A-Za-z_]\w*(?:\.[A-Za-z_]\w*|\[(?:\d+|\*)\])*")
-_TOKEN = re.compile(r"([A-Za-z_]\w*)|\[(\d+|\*)\]")
-ALL = -1  # the index "[*]"
 # Where a coupler's running end begins: it passes its rated torque at 3–5 % slip.
 STALL_KNEE = 0.96
 Values = Sequence[float] | np.ndarray
@@ -38,39 +37,18 @@ class CalibrationInputError(ValueError):
 
 def parse_path(path: str) -> list[str | int]:
     """``drives[*].sprocket.r`` → ['drives', ALL, 'sprocket', 'r'] (``[k]`` gives k)."""
-    if not _PATH.fullmatch(path):
-        raise CalibrationInputError(f"path = {path!r}: not a field path like friction.loaded.sliding")
-    return [
-        name if name else (ALL if index == "*" else int(index))
-        for name, index in _TOKEN.findall(path)
-    ]
+    try:
+        return field_paths.parse_path(path)
+    except FieldPathError as exc:
+        raise CalibrationInputError(str(exc)) from None
 
 
 def _targets(data: Any, tokens: Sequence[str | int], path: str) -> list[tuple[Any, str | int]]:
     """Every (container, key) the path reaches in the JSON data ([*] fans out)."""
-    found: list[tuple[Any, str | int]] = [(None, "")]
-    current: list[Any] = [data]
-    for depth, token in enumerate(tokens):
-        found, nxt = [], []
-        for node in current:
-            keys: list[str | int]
-            if token == ALL:
-                if not isinstance(node, list):
-                    raise CalibrationInputError(f"path = {path!r}: [*] on a field that is not a list")
-                keys = list(range(len(node)))
-            else:
-                keys = [token]
-            for key in keys:
-                ok = (isinstance(node, dict) and isinstance(key, str) and key in node) or (
-                    isinstance(node, list) and isinstance(key, int) and 0 <= key < len(node)
-                )
-                if not ok:
-                    shown = ".".join(str(t) for t in tokens[: depth + 1])
-                    raise CalibrationInputError(f"path = {path!r}: the project has no {shown}")
-                found.append((node, key))
-                nxt.append(node[key])
-        current = nxt
-    return found
+    try:
+        return field_paths.targets(data, tokens, path)
+    except FieldPathError as exc:
+        raise CalibrationInputError(str(exc)) from None
 
 
 def coupler_factor(path: str) -> str | None:

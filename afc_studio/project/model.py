@@ -20,6 +20,7 @@ from afc_studio.project.fields import allowed_range as allowed_range
 from afc_studio.project.fields import field_bounds as field_bounds
 from afc_studio.project.fields import field_unit as field_unit
 from afc_studio.project.fields import quantity
+from afc_studio.project.study import Studies
 
 SCHEMA_VERSION = 1
 
@@ -381,6 +382,10 @@ class Project(Document):
     calibrations: list[Calibration] = Field(
         default_factory=list,
         description="Fits of unknown parameters to published or measured figures, with their last result",
+    )
+    studies: Studies = Field(
+        default_factory=list,
+        description="Design studies: parameter sweeps, samples and optimisations over a base scenario",
     )
 
     @model_validator(mode="after")

@@ -1,0 +1,89 @@
+"""Numeric fields of the project document named by a path, read and written in its JSON form.
+
+A path is dotted field names with list indices: ``friction.loaded.sliding``,
+``drives[0].sprocket.pitch_radius_m`` (head), ``drives[1]…`` (tail), and ``drives[*]…`` for
+every drive at once (reading gives the first). Values are set in the JSON form
+(``project.model_dump(mode="json")``) so that the caller validates the whole document once,
+after every value is in. Shared by calibrations and design studies.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Sequence
+from typing import Any
+
+_PATH = re.compile(r"[A-Za-z_]\w*(?:\.[A-Za-z_]\w*|\[(?:\d+|\*)\])*")
+_TOKEN = re.compile(r"([A-Za-z_]\w*)|\[(\d+|\*)\]")
+ALL = -1  # the index "[*]"
+
+
+class FieldPathError(ValueError):
+    """A path that is malformed or that the document does not have."""
+
+
+def parse_path(path: str) -> list[str | int]:
+    """``drives[*].sprocket.r`` → ['drives', ALL, 'sprocket', 'r'] (``[k]`` gives k)."""
+    if not _PATH.fullmatch(path):
+        raise FieldPathError(f"path = {path!r}: not a field path like friction.loaded.sliding")
+    return [
+        name if name else (ALL if index == "*" else int(index))
+        for name, index in _TOKEN.findall(path)
+    ]
+
+
+def targets(data: Any, tokens: Sequence[str | int], path: str) -> list[tuple[Any, str | int]]:
+    """Every (container, key) the path reaches in the JSON data ([*] fans out)."""
+    found: list[tuple[Any, str | int]] = [(None, "")]
+    current: list[Any] = [data]
+    for depth, token in enumerate(tokens):
+        found, nxt = [], []
+        for node in current:
+            keys: list[str | int]
+            if token == ALL:
+                if not isinstance(node, list):
+                    raise FieldPathError(f"path = {path!r}: [*] on a field that is not a list")
+                keys = list(range(len(node)))
+            else:
+                keys = [token]
+            for key in keys:
+                ok = (isinstance(node, dict) and isinstance(key, str) and key in node) or (
+                    isinstance(node, list) and isinstance(key, int) and 0 <= key < len(node)
+                )
+                if not ok:
+                    shown = ".".join(str(t) for t in tokens[: depth + 1])
+                    raise FieldPathError(f"path = {path!r}: the project has no {shown}")
+                found.append((node, key))
+                nxt.append(node[key])
+        current = nxt
+    return found
+
+
+def get_value(data: Any, path: str) -> Any:
+    """The JSON value at ``path`` (the first one with ``[*]``)."""
+    node, key = targets(data, parse_path(path), path)[0]
+    return node[key]
+
+
+def set_value(data: Any, path: str, value: Any) -> None:
+    """Write ``value`` at every place ``path`` reaches in the JSON data."""
+    for node, key in targets(data, parse_path(path), path):
+        node[key] = value
+
+
+def set_number(data: Any, path: str, value: float) -> None:
+    """Write a number in the field's own kind: a real as float, a whole-number field only a
+    whole value, a yes/no field 0 or 1. Raises :class:`FieldPathError` otherwise."""
+    current = get_value(data, path)
+    if isinstance(current, bool):
+        if value not in (0.0, 1.0):
+            raise FieldPathError(f"{path} = {value:g}: a yes/no field takes 0 or 1")
+        set_value(data, path, bool(value))
+    elif isinstance(current, int):
+        if float(value) != round(value):
+            raise FieldPathError(f"{path} = {value:g}: a whole-number field")
+        set_value(data, path, round(value))
+    elif isinstance(current, float):
+        set_value(data, path, float(value))
+    else:
+        raise FieldPathError(f"path = {path!r}: {current!r} is not a number")
