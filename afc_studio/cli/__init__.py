@@ -1,7 +1,7 @@
 """The ``afc-studio`` command line: the GUI and every headless command.
 
 One module per command in this package (``simulate``, ``export``, ``report``, ``design``,
-``calibrate``, ``catalog``, ``gui``); each exposes ``register(subparsers)``, which adds its
+``calibrate``, ``study``, ``catalog``, ``gui``); each exposes ``register(subparsers)``, which adds its
 parser and sets ``handler`` to a function ``(args) -> int`` returning the exit code. This
 package sits on top of the layers: it imports the others, none imports it. Handlers import
 heavy modules themselves, so ``afc-studio --help`` stays quick.
@@ -17,13 +17,13 @@ import sys
 from collections.abc import Sequence
 
 from afc_studio import __version__
-from afc_studio.cli import calibrate, catalog, design, export, gui, report, simulate
+from afc_studio.cli import calibrate, catalog, design, export, gui, report, simulate, study
 from afc_studio.cli.common import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, UsageError
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_FAILURE", "EXIT_OK", "UsageError", "build_parser", "main"]
 
 # In the order `afc-studio --help` lists them.
-COMMANDS = (simulate, export, report, design, calibrate, catalog, gui)
+COMMANDS = (simulate, export, report, design, calibrate, study, catalog, gui)
 
 
 def build_parser() -> argparse.ArgumentParser:

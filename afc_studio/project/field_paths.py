@@ -71,6 +71,31 @@ def set_value(data: Any, path: str, value: Any) -> None:
         node[key] = value
 
 
+def copy_along(data: Any, path: str) -> Any:
+    """A copy of the JSON data in which every container ``path`` passes through is new and the
+    rest is shared: writing at ``path`` in it leaves ``data`` as it was (cheaper than a deep
+    copy of the whole document)."""
+    tokens = parse_path(path)
+    top = _shallow(data)
+    current = [top]
+    for token in tokens[:-1]:
+        nxt = []
+        for node in current:
+            keys = range(len(node)) if token == ALL and isinstance(node, list) else [token]
+            for key in keys:
+                try:
+                    node[key] = _shallow(node[key])
+                except (KeyError, IndexError, TypeError):
+                    continue  # get_value/set_value report the missing field
+                nxt.append(node[key])
+        current = nxt
+    return top
+
+
+def _shallow(value: Any) -> Any:
+    return dict(value) if isinstance(value, dict) else list(value) if isinstance(value, list) else value
+
+
 def set_number(data: Any, path: str, value: float) -> None:
     """Write a number in the field's own kind: a real as float, a whole-number field only a
     whole value, a yes/no field 0 or 1. Raises :class:`FieldPathError` otherwise."""

@@ -17,7 +17,7 @@ import numpy as np
 from pydantic import ValidationError
 from scipy.stats import qmc
 
-from afc_studio.project.field_paths import FieldPathError, set_number
+from afc_studio.project.field_paths import FieldPathError, copy_along, set_number
 from afc_studio.project.io import format_validation_error
 from afc_studio.project.model import Project
 from afc_studio.project.study import Study
@@ -91,11 +91,13 @@ def scenario_index(project: Project, name: str) -> int:
 
 def apply_case(data: dict[str, Any], scenario: int, paths: Sequence[str],
                values: Sequence[float]) -> Project:
-    """A validated project: ``data`` (a project's JSON form, changed in place) with each path
-    set to its value. Raises :class:`StudyInputError` for a path or value that does not fit."""
+    """A validated project: ``data`` (a project's JSON form, left as it is) with each path set
+    to its value. Raises :class:`StudyInputError` for a path or value that does not fit."""
     try:
         for path, value in zip(paths, values, strict=True):
-            set_number(data, document_path(path, scenario), value)
+            full = document_path(path, scenario)
+            data = copy_along(data, full)
+            set_number(data, full, value)
         return Project.model_validate(data)
     except FieldPathError as exc:
         raise StudyInputError(str(exc), "parameters") from None

@@ -155,13 +155,15 @@ class DaskExecutor(Executor):
 
         self._own = client is None
         if client is None:
-            client = (Client(scheduler_file=str(scheduler_file), timeout=timeout_s)
-                      if scheduler_file is not None else Client(address, timeout=timeout_s))
+            # dask.distributed is not typed.
+            client = (Client(scheduler_file=str(scheduler_file), timeout=timeout_s)  # type: ignore[no-untyped-call]
+                      if scheduler_file is not None
+                      else Client(address, timeout=timeout_s))  # type: ignore[no-untyped-call]
         self.client = client
 
     @property
     def workers(self) -> int:
-        return max(1, sum(self.client.nthreads().values()))
+        return max(1, int(sum(self.client.nthreads().values())))
 
     def run(self, document: str, job: CaseJob, batches: Sequence[Batch],
             cancel: threading.Event) -> Iterator[list[CaseResult]]:
@@ -178,7 +180,8 @@ class DaskExecutor(Executor):
         try:
             while pending and not cancel.is_set():
                 try:  # a short wait, so that cancel is seen
-                    done = wait(pending, timeout=POLL_S, return_when="FIRST_COMPLETED").done
+                    done = wait(pending, timeout=POLL_S,  # type: ignore[no-untyped-call]
+                                return_when="FIRST_COMPLETED").done
                 except TimeoutError:
                     continue
                 for future in done:

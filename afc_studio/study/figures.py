@@ -18,56 +18,102 @@ Anything else is a JSON key path into the run summary (``steady.motor_power_kW[1
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Callable
-from typing import Any
 
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import time_to_steady
-from afc_studio.evaluate.summary import Pair, RunSummary
+from afc_studio.evaluate.summary import DRIVES, Pair, RunSummary, steady_window, summarize
 from afc_studio.project.field_paths import FieldPathError, get_value
 from afc_studio.project.model import Project
 from afc_studio.project.study import DriveChoice, StudyFigure
 
-Reader = Callable[[SimulationResult, RunSummary, Project], float]
-PerDrive = Callable[[RunSummary], Pair]
+
+class RunFigures:
+    """What the figures read from one run, each computed once when first asked for. The
+    full summary (with its costly fatigue count) only for ``fatigue_life_h`` and summary
+    paths; the rest as :func:`afc_studio.evaluate.summary.summarize` computes it."""
+
+    def __init__(self, result: SimulationResult, project: Project) -> None:
+        self.result, self.project = result, project
+
+    @functools.cached_property
+    def summary(self) -> RunSummary:
+        return summarize(self.result)
+
+    @functools.cached_property
+    def document(self) -> dict[str, object]:
+        return self.summary.to_json()
+
+    @functools.cached_property
+    def window(self) -> SimulationResult:
+        return self.result.between(*steady_window(self.result))
+
+    @functools.cached_property
+    def steady_tension_kN(self) -> np.ndarray:
+        return np.asarray(self.window["tension"].mean(axis=0))
+
+    @functools.cached_property
+    def motor_power_kW(self) -> Pair:
+        power = [float(self.window[f"{d}_motor_power"].mean()) for d in DRIVES]
+        return power[0], power[1]
+
+    def motor_power_pct_rated(self) -> Pair:
+        rated = self.result.meta["rated_power_kW"]
+        return 100.0 * self.motor_power_kW[0] / rated[0], 100.0 * self.motor_power_kW[1] / rated[1]
+
+    def max_torque_Nm(self) -> Pair:
+        peak = [float(self.result[f"{d}_motor_torque"].max()) for d in DRIVES]
+        return peak[0], peak[1]
+
+    def mean(self, signal: str) -> float:
+        return float(self.window[signal].mean())
+
+    def max_tension_kN(self) -> float:
+        return float(np.max(self.result["tension"]))
+
+    def min_running_tension_kN(self) -> float:
+        # As the stage-3 check: at standstill an unpretensioned chain is slack by definition.
+        settle = time_to_steady(self.result)
+        result = self.result
+        running = result.between(settle, float(result.time[-1])) if settle is not None else result
+        return float(np.min(running["tension"]))
+
+    def safety_factor(self) -> float:
+        peak = self.max_tension_kN()
+        return self.project.chain.breaking_force_kN / peak if peak > 0 else math.inf
+
+    def head_load_share_pct(self) -> float:
+        total = sum(self.motor_power_kW)
+        return 100.0 * self.motor_power_kW[0] / total if total > 0 else math.nan
+
+    def time_to_steady_s(self) -> float:
+        settle = time_to_steady(self.result)
+        return math.nan if settle is None else settle
 
 
-def _min_running_tension(result: SimulationResult, summary: RunSummary, project: Project) -> float:
-    # As the stage-3 check: at standstill an unpretensioned chain is slack by definition.
-    settle = time_to_steady(result)
-    running = result.between(settle, float(result.time[-1])) if settle is not None else result
-    return float(np.min(running["tension"]))
-
-
-def _safety_factor(result: SimulationResult, summary: RunSummary, project: Project) -> float:
-    peak = summary.extremes.max_tension_kN
-    return project.chain.breaking_force_kN / peak if peak > 0 else math.inf
-
-
-def _time_to_steady(result: SimulationResult, summary: RunSummary, project: Project) -> float:
-    settle = time_to_steady(result)
-    return math.nan if settle is None else settle
-
+Reader = Callable[[RunFigures], float]
+PerDrive = Callable[[RunFigures], Pair]
 
 SCALARS: dict[str, tuple[str, Reader]] = {
-    "tail_tension_kN": ("kN", lambda r, s, p: s.steady.tension_kN[s.elements // 2 - 1]),
-    "max_tension_kN": ("kN", lambda r, s, p: s.extremes.max_tension_kN),
-    "min_tension_kN": ("kN", lambda r, s, p: s.extremes.min_tension_kN),
-    "min_running_tension_kN": ("kN", _min_running_tension),
-    "max_tension_safety_factor": ("1", _safety_factor),
-    "fatigue_life_h": ("h", lambda r, s, p: s.fatigue.life_hours_min),
-    "chain_speed_m_s": ("m/s", lambda r, s, p: s.steady.chain_speed_m_s),
-    "capacity_t_h": ("t/h", lambda r, s, p: s.steady.capacity_t_h),
-    "head_load_share_pct": ("%", lambda r, s, p: s.steady.head_load_share_pct),
-    "time_to_steady_s": ("s", _time_to_steady),
+    "tail_tension_kN": ("kN", lambda r: float(r.steady_tension_kN[r.result.elements // 2 - 1])),
+    "max_tension_kN": ("kN", RunFigures.max_tension_kN),
+    "min_tension_kN": ("kN", lambda r: float(np.min(r.result["tension"]))),
+    "min_running_tension_kN": ("kN", RunFigures.min_running_tension_kN),
+    "max_tension_safety_factor": ("1", RunFigures.safety_factor),
+    "fatigue_life_h": ("h", lambda r: r.summary.fatigue.life_hours_min),
+    "chain_speed_m_s": ("m/s", lambda r: r.mean("chain_speed")),
+    "capacity_t_h": ("t/h", lambda r: r.mean("capacity")),
+    "head_load_share_pct": ("%", RunFigures.head_load_share_pct),
+    "time_to_steady_s": ("s", RunFigures.time_to_steady_s),
 }
 PER_DRIVE: dict[str, tuple[str, PerDrive]] = {
-    "motor_power_pct_rated": ("%", lambda s: s.steady.motor_power_pct_rated),
-    "motor_power_kW": ("kW", lambda s: s.steady.motor_power_kW),
-    "motor_max_torque_Nm": ("N·m", lambda s: s.extremes.motor_max_torque_Nm),
+    "motor_power_pct_rated": ("%", RunFigures.motor_power_pct_rated),
+    "motor_power_kW": ("kW", lambda r: r.motor_power_kW),
+    "motor_max_torque_Nm": ("N·m", RunFigures.max_torque_Nm),
 }
 VOCABULARY = (*SCALARS, *PER_DRIVE)
 # Unit suffixes of the summary's key names, longest first.
@@ -93,20 +139,20 @@ def check_figure(figure: StudyFigure) -> None:
         )
 
 
-def read_figure(figure: StudyFigure, result: SimulationResult, summary: RunSummary,
-                project: Project, document: dict[str, Any] | None = None) -> float:
-    """The figure's value for one run; ``document`` is ``summary.to_json()`` if already made."""
+def read_figure(figure: StudyFigure, run: RunFigures) -> float:
+    """The figure's value for one run."""
     source = figure.source
     if source in SCALARS:
-        return float(SCALARS[source][1](result, summary, project))
+        return float(SCALARS[source][1](run))
     if source in PER_DRIVE:
-        return float(_choose(PER_DRIVE[source][1](summary), figure.drive))
-    value = get_value(summary.to_json() if document is None else document, source)
+        return float(_choose(PER_DRIVE[source][1](run), figure.drive))
+    value = get_value(run.document, source)
     if value is None:  # an unlimited life or a NaN in the JSON form
         return math.inf if source.endswith("life_hours_min") else math.nan
     if isinstance(value, list):
-        return float(_choose((float(value[0]), float(value[1])), figure.drive)) if len(value) == 2 \
-            else math.nan
+        if len(value) != 2:
+            raise FieldPathError(f"figure {figure.name}: {source} is one value per volume; give the index")
+        return float(_choose((float(value[0]), float(value[1])), figure.drive))
     return float(value)
 
 

@@ -83,7 +83,7 @@ class StudyRun:
         self.cases: list[Case] = study_cases(self.study)
         self.results: dict[int, CaseResult] = {}
         self.optimisation: dict[str, object] | None = None
-        self._executor = executor
+        self.executor = executor  # may be set until run() starts
         self._batch_size = batch_size
         self._cancel = threading.Event()
         self._started = 0.0
@@ -115,13 +115,13 @@ class StudyRun:
     def run(self) -> Iterator[CaseResult]:
         """Every case's result as it arrives (see the module's description)."""
         self._started = time.monotonic()
-        executor = self._executor or PoolExecutor()
+        executor = self.executor or PoolExecutor()
         try:
             yield from self._evaluate(executor, self.cases)
             if self.study.optimisation is not None and not self.cancelled:
                 yield from self._optimise(executor)
         finally:
-            if self._executor is None:
+            if self.executor is None:
                 executor.close()
 
     def _evaluate(self, executor: Executor, cases: Sequence[Case]) -> Iterator[CaseResult]:

@@ -8,7 +8,6 @@ summarised) comes back with its message; the batch itself never raises for one c
 
 from __future__ import annotations
 
-import copy
 import json
 import math
 import time
@@ -93,8 +92,7 @@ def run_batch(document: str | None, job: CaseJob, cases: Sequence[Case]) -> list
 def run_case(data: dict[str, Any], job: CaseJob, case: Case) -> CaseResult:
     """One case: set its values on a copy of the project's JSON form, run, read the figures."""
     from afc_studio.engine.simulation import Simulation, SolverError
-    from afc_studio.evaluate.summary import summarize
-    from afc_studio.study.figures import read_figure
+    from afc_studio.study.figures import RunFigures, read_figure
 
     started = time.perf_counter()
     nan = {f.name: math.nan for f in job.figures}
@@ -104,13 +102,12 @@ def run_case(data: dict[str, Any], job: CaseJob, case: Case) -> CaseResult:
                           time.perf_counter() - started, case.origin)
 
     try:
-        project = apply_case(copy.deepcopy(data), job.scenario_index, job.paths, case.values)
+        project = apply_case(data, job.scenario_index, job.paths, case.values)
         sim = Simulation(project, job.scenario, job.elements)
         _RUNS[0] += 1
         result = sim.run_to_end()
-        summary = summarize(result)
-        document = summary.to_json()
-        figures = {f.name: read_figure(f, result, summary, project, document) for f in job.figures}
+        run = RunFigures(result, project)
+        figures = {f.name: read_figure(f, run) for f in job.figures}
     except StudyInputError as exc:
         return failed(str(exc))
     except SolverError as exc:
