@@ -13,7 +13,7 @@ its cases run where the study's run. Methods:
 - ``differential_evolution``: over every parameter's bounds, the population evaluated a
   generation at a time through the executor (scipy's ``workers`` as a map-like callable).
 
-Penalty: an infeasible case scores 1e200·(1 + Σ violations), so any feasible case beats it.
+Penalty: an infeasible case scores 1e30·(1 + Σ violations), so any feasible case beats it.
 """
 
 from __future__ import annotations
@@ -29,8 +29,8 @@ from afc_studio.project.study import Optimisation, Study
 from afc_studio.study.worker import CaseResult
 
 Evaluate = Callable[[Sequence[tuple[float, ...]]], list[CaseResult]]
-INFEASIBLE = 1e200
-LARGE = 1e150  # a finite stand-in for an infinite objective (an unlimited fatigue life)
+INFEASIBLE = 1e30
+LARGE = 1e20  # a finite stand-in for an infinite objective (an unlimited fatigue life)
 
 
 def quantity(study: Study, result: CaseResult, name: str) -> float:
@@ -67,7 +67,7 @@ def score(study: Study, result: CaseResult) -> float:
     assert opt is not None
     excess = violation(study, result)
     if excess > 0:
-        return INFEASIBLE * (1.0 + min(excess, 1e90))
+        return INFEASIBLE * (1.0 + min(excess, LARGE))
     value = quantity(study, result, opt.objective) * (1.0 if opt.sense == "minimise" else -1.0)
     return float(np.clip(value, -LARGE, LARGE)) if not math.isnan(value) else INFEASIBLE
 
