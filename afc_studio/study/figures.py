@@ -111,7 +111,7 @@ SCALARS: dict[str, tuple[str, Reader]] = {
     "time_to_steady_s": ("s", RunFigures.time_to_steady_s),
 }
 PER_DRIVE: dict[str, tuple[str, PerDrive]] = {
-    "motor_power_pct_rated": ("%", RunFigures.motor_power_pct_rated),
+    "motor_power_pct_rated": ("% of rated", RunFigures.motor_power_pct_rated),
     "motor_power_kW": ("kW", lambda r: r.motor_power_kW),
     "motor_max_torque_Nm": ("N·m", RunFigures.max_torque_Nm),
 }
@@ -154,6 +154,17 @@ def read_figure(figure: StudyFigure, run: RunFigures) -> float:
             raise FieldPathError(f"figure {figure.name}: {source} is one value per volume; give the index")
         return float(_choose((float(value[0]), float(value[1])), figure.drive))
     return float(value)
+
+
+def figure_label(name: str, source: str) -> str:
+    """An axis label: ``tail_tension_kN`` → ``tail tension [kN]`` (the unit suffix as unit)."""
+    unit = figure_unit(source)
+    for suffix, known in _SUFFIXES:
+        if known == unit and name.endswith(suffix):
+            name = name[: -len(suffix)]
+            break
+    text = name.replace("_", " ")
+    return f"{text} [{unit}]" if unit else text
 
 
 def figure_unit(source: str) -> str:

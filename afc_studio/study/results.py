@@ -28,13 +28,14 @@ from afc_studio.project.fields import field_unit
 from afc_studio.project.model import Project, Scenario
 from afc_studio.project.study import Study
 from afc_studio.study.cases import SCENARIO_PREFIX
-from afc_studio.study.figures import figure_unit
+from afc_studio.study.figures import figure_label
 from afc_studio.study.optimise import best_case, quantity
 from afc_studio.study.runner import StudyRun
 from afc_studio.study.sensitivity import sensitivity
 from afc_studio.study.worker import CaseResult
 
 TABLE_SUFFIXES = (".parquet", ".csv")
+FEW_VALUES = 5  # a parameter with this many values or fewer gets a line per value, not a map
 
 
 def table(study: Study, results: Sequence[CaseResult]) -> pa.Table:
@@ -149,12 +150,13 @@ def _label(name: str, unit: str) -> str:
 
 
 def plot_study(fig: Figure, study: Study, results: Sequence[CaseResult]) -> None:
-    """Draw the computed cases into ``fig``: a line per figure over one parameter, a heat map
-    with contours per figure over two, a scatter matrix (figures × parameters) for more."""
+    """Draw the computed cases into ``fig``: a line per figure over one parameter; over two a
+    heat map with contours per figure (or, when one of them takes only a few values, a line
+    per value of it); a scatter matrix (figures × parameters) for more."""
     ok = sorted((r for r in results if r.status == "ok"), key=lambda r: r.values)
     fig.clear()
     names = [f.name for f in study.figures]
-    units = {f.name: figure_unit(f.source) for f in study.figures}
+    labels = {f.name: figure_label(f.name, f.source) for f in study.figures}
     paths = [p.path for p in study.parameters]
     x = np.array([r.values for r in ok], dtype=float).reshape(len(ok), len(paths))
     y = {n: np.array([r.figures[n] for r in ok], dtype=float) for n in names}
@@ -162,28 +164,62 @@ def plot_study(fig: Figure, study: Study, results: Sequence[CaseResult]) -> None
         fig.text(0.5, 0.5, "no computed case yet", ha="center", va="center")
         return
     if len(paths) == 1:
+        own = np.array([r.origin == "study" for r in ok])
         axes = fig.subplots(len(names), 1, sharex=True, squeeze=False)[:, 0]
         for ax, n in zip(axes, names, strict=True):
-            ax.plot(x[:, 0], y[n], marker="o", markersize=3)
-            ax.set_ylabel(_label(n, units[n]))
+            ax.plot(x[own, 0], y[n][own], marker="o", markersize=3)
+            if not own.all():
+                ax.plot(x[~own, 0], y[n][~own], "x", color="C3", label="optimisation")
+                ax.legend(loc="best", fontsize=7)
+            _flat_axis(ax, y[n])
+            ax.set_ylabel(labels[n])
             ax.grid(True, alpha=0.3)
         axes[-1].set_xlabel(_label(paths[0], parameter_unit(paths[0])))
+    elif len(paths) == 2 and min(len(np.unique(x[:, 0])), len(np.unique(x[:, 1]))) <= FEW_VALUES:
+        _lines_per_value(fig, paths, labels, x, y)
     elif len(paths) == 2:
-        _heat_maps(fig, paths, names, units, x, y)
+        _heat_maps(fig, paths, labels, x, y)
     else:
         grid = fig.subplots(len(names), len(paths), squeeze=False, sharex="col", sharey="row")
         for i, n in enumerate(names):
             for j, p in enumerate(paths):
                 grid[i, j].scatter(x[:, j], y[n], s=4)
                 grid[-1, j].set_xlabel(_label(p, parameter_unit(p)), fontsize=7)
-            grid[i, 0].set_ylabel(_label(n, units[n]), fontsize=7)
+            grid[i, 0].set_ylabel(labels[n], fontsize=7)
     fig.suptitle(study.name)
 
 
-def _heat_maps(fig: Figure, paths: list[str], names: list[str], units: dict[str, str],
+def _flat_axis(ax: Axes, values: np.ndarray) -> None:
+    """A figure that hardly varies is shown as flat over ±1 %, not as noise in the 8th digit."""
+    ax.ticklabel_format(axis="y", useOffset=False)
+    finite = values[np.isfinite(values)]
+    if finite.size and np.ptp(finite) <= 1e-6 * max(abs(float(finite.mean())), 1e-12):
+        middle = float(finite.mean())
+        ax.set_ylim(middle - 0.01 * abs(middle) - 1e-9, middle + 0.01 * abs(middle) + 1e-9)
+
+
+def _lines_per_value(fig: Figure, paths: list[str], labels: dict[str, str],
+                     x: np.ndarray, y: dict[str, np.ndarray]) -> None:
+    few = 0 if len(np.unique(x[:, 0])) <= len(np.unique(x[:, 1])) else 1
+    along = 1 - few
+    axes: list[Axes] = list(fig.subplots(len(labels), 1, sharex=True, squeeze=False)[:, 0])
+    unit = parameter_unit(paths[few])
+    for ax, n in zip(axes, labels, strict=True):
+        for value in np.unique(x[:, few]):
+            rows = x[:, few] == value
+            order = np.argsort(x[rows, along])
+            ax.plot(x[rows, along][order], y[n][rows][order], marker="o", markersize=3,
+                    label=f"{paths[few]} = {value:g} {unit}".rstrip())
+        ax.set_ylabel(labels[n])
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[-1].set_xlabel(_label(paths[along], parameter_unit(paths[along])))
+
+
+def _heat_maps(fig: Figure, paths: list[str], labels: dict[str, str],
                x: np.ndarray, y: dict[str, np.ndarray]) -> None:
-    axes: list[Axes] = list(fig.subplots(1, len(names), squeeze=False)[0])
-    for ax, n in zip(axes, names, strict=True):
+    axes: list[Axes] = list(fig.subplots(1, len(labels), squeeze=False)[0])
+    for ax, n in zip(axes, labels, strict=True):
         finite = np.isfinite(y[n])
         shown: Any
         if finite.sum() >= 3 and np.ptp(x[finite, 0]) > 0 and np.ptp(x[finite, 1]) > 0:
@@ -191,7 +227,7 @@ def _heat_maps(fig: Figure, paths: list[str], names: list[str], units: dict[str,
             ax.tricontour(x[finite, 0], x[finite, 1], y[n][finite], levels=6, colors="k", linewidths=0.5)
         else:
             shown = ax.scatter(x[finite, 0], x[finite, 1], c=y[n][finite])
-        fig.colorbar(shown, ax=ax, label=_label(n, units[n]))
+        fig.colorbar(shown, ax=ax, label=labels[n])
         ax.set_xlabel(_label(paths[0], parameter_unit(paths[0])))
         ax.set_ylabel(_label(paths[1], parameter_unit(paths[1])))
 
@@ -199,8 +235,11 @@ def _heat_maps(fig: Figure, paths: list[str], names: list[str], units: dict[str,
 def save_plot(run: StudyRun, path: Path) -> None:
     """The study's plot as an image (format from the suffix), written atomically."""
     count = len(run.study.figures)
-    height = 2.0 * count + 1 if len(run.study.parameters) == 1 else 4.5
-    width = 7.0 if len(run.study.parameters) == 1 else max(7.0, 4.2 * count)
+    height, width = 2.0 * count + 1.5, 7.0
+    if len(run.study.parameters) == 2:
+        height, width = 4.5, max(7.0, 4.2 * count)
+    elif len(run.study.parameters) > 2:
+        height, width = 1.8 * count + 1.0, 2.2 * len(run.study.parameters) + 1.0
     fig = Figure(figsize=(width, height), layout="constrained")
     plot_study(fig, run.study, run.ordered_results())
     with atomic_output(path) as tmp:
