@@ -6,8 +6,11 @@ event stops it at the next completion, dropping what has not started. The projec
 goes to each worker once: the pool's initializer, a broadcast ``scatter`` on Dask.
 
 - :class:`SerialExecutor`: one batch after the other, here (tests, one-case evaluations).
-- :class:`PoolExecutor`: ``concurrent.futures.ProcessPoolExecutor`` on the ``spawn``
-  context (no fork of a threaded, Qt-carrying parent). When a worker dies the pool breaks;
+- :class:`PoolExecutor`: ``concurrent.futures.ProcessPoolExecutor`` on the ``forkserver``
+  context where there is one (else ``spawn``): never a fork of the threaded, Qt-carrying
+  parent, but of a clean server that has imported the engine and loaded the compiled kernel
+  once (:mod:`afc_studio.study.warm`), so a worker, or a new pool, starts in a fraction of a
+  second instead of a few seconds each. When a worker dies the pool breaks;
   the unfinished batches are resubmitted on a new pool (up to :data:`MAX_RESTARTS` times,
   then recorded as errors).
 - :class:`DaskExecutor`: a ``dask.distributed.Client`` on an existing scheduler; Dask itself
@@ -96,11 +99,16 @@ class PoolExecutor(Executor):
     def workers(self) -> int:
         return self._workers
 
+    def worker_pids(self) -> list[int]:
+        """Process ids of the current pool's workers (for monitoring; empty before the first task)."""
+        processes = getattr(self._pool, "_processes", None) or {}  # CPython keeps them here
+        return [int(pid) for pid in processes]
+
     def _ensure_pool(self, document: str, digest: str) -> cf.ProcessPoolExecutor:
         if self._pool is None or self._digest != digest:
             self.close()
             self._pool = cf.ProcessPoolExecutor(
-                self._workers, mp_context=multiprocessing.get_context("spawn"),
+                self._workers, mp_context=pool_context(),
                 initializer=remember, initargs=(document, digest),
             )
             self._digest = digest
@@ -143,6 +151,15 @@ class PoolExecutor(Executor):
         if self._pool is not None:
             self._pool.shutdown(wait=False, cancel_futures=True)
             self._pool = None
+
+
+def pool_context() -> multiprocessing.context.BaseContext:
+    """The fork server preloaded with the warm engine, or spawn where there is no fork server."""
+    if "forkserver" not in multiprocessing.get_all_start_methods():
+        return multiprocessing.get_context("spawn")
+    context = multiprocessing.get_context("forkserver")
+    context.set_forkserver_preload(["afc_studio.study.warm"])
+    return context
 
 
 class DaskExecutor(Executor):

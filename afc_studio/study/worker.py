@@ -128,3 +128,14 @@ def job_key(job: CaseJob) -> str:
     """A stable text of the job for the cache key."""
     return json.dumps({"scenario": job.scenario, "elements": job.elements, "paths": job.paths,
                        "figures": [f.model_dump() for f in job.figures]}, sort_keys=True)
+
+
+def warm_up() -> None:
+    """Load the compiled kernel: a 1 s start-up of the shipped example at n = 8."""
+    from afc_studio.engine.simulation import Simulation
+    from afc_studio.paths import example_project
+    from afc_studio.project.io import load_project
+
+    project = load_project(example_project())
+    project.scenarios = [project.scenarios[0].model_copy(update={"duration_s": 1.0})]
+    Simulation(project, elements=8).run_to_end()

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import os
 import signal
+import time
 from typing import Any
 
-import psutil
 import pyarrow as pa
 import pytest
 
@@ -37,20 +37,16 @@ def test_serial_pool_and_dask_give_identical_tables(sweep: Project, cluster: Any
     assert _table(sweep, DaskExecutor(client=cluster), batch_size=1).equals(serial)
 
 
-def _pool_workers() -> list[psutil.Process]:
-    return [p for p in psutil.Process().children(recursive=True)
-            if "spawn_main" in " ".join(p.cmdline())]
-
-
-def test_a_killed_pool_worker_breaks_the_pool_and_its_cases_are_rerun(
-    sweep: Project, serial: pa.Table
-) -> None:
+def test_a_killed_pool_worker_breaks_the_pool_and_its_cases_are_rerun(make_project: Any) -> None:
+    # Eight cases, one per task: most are still to run when the first one arrives.
+    project = make_project({"figures": [{"name": "tail_tension_kN"}], "parameters": [
+        {"path": "scenario.pretension_kN", "start": 160.0, "stop": 230.0, "step": 10.0}]})
+    serial = _table(project, SerialExecutor())
     with PoolExecutor(2) as pool:
-        run = StudyRun(sweep, "s", executor=pool, batch_size=1)
+        run = StudyRun(project, "s", executor=pool, batch_size=1)
         for k, _ in enumerate(run.run()):
             if k == 0:
-                for worker in _pool_workers():
-                    worker.send_signal(signal.SIGKILL)
+                os.kill(pool.worker_pids()[0], signal.SIGKILL)
         assert pool.restarts >= 1
     got = table(run.study, run.ordered_results()).drop_columns(["wall_time_s"]).sort_by("case")
     assert got.equals(serial)
@@ -64,5 +60,18 @@ def test_dask_reruns_the_cases_of_a_killed_worker(sweep: Project, cluster: Any, 
             os.kill(next(iter(pids.values())), signal.SIGKILL)
     got = table(run.study, run.ordered_results()).drop_columns(["wall_time_s"]).sort_by("case")
     assert got.equals(serial)
-    cluster.wait_for_workers(2, timeout=30)  # the nanny restarted the killed one
-    assert set(cluster.run(os.getpid).values()) != set(pids.values())
+    assert _restarted(cluster, set(pids.values()))  # the nanny restarted the killed one
+
+
+def _restarted(client: Any, before: set[int], timeout_s: float = 30.0) -> bool:
+    """Whether two workers are up again with a process that was not there ``before``."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        try:
+            now = set(client.run(os.getpid).values())
+        except OSError:  # the scheduler still lists the killed worker
+            now = set()
+        if len(now) == 2 and now != before:
+            return True
+        time.sleep(0.2)
+    return False
