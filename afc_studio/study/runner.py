@@ -100,8 +100,8 @@ class StudyRun:
 
     @property
     def progress(self) -> StudyProgress:
-        results = self.results.values()
-        done = len(self.results)
+        results = list(self.results.values())  # one C-level copy: safe against the running thread
+        done = len(results)
         computed = sum(1 for r in results if not r.cached)
         elapsed = time.monotonic() - self._started if self._started else 0.0
         remaining = None
@@ -120,6 +120,9 @@ class StudyRun:
             yield from self._evaluate(executor, self.cases)
             if self.study.optimisation is not None and not self.cancelled:
                 yield from self._optimise(executor)
+        except GeneratorExit:  # the caller stopped listening: stop the optimisation thread too
+            self.cancel()
+            raise
         finally:
             if self.executor is None:
                 executor.close()
