@@ -89,6 +89,29 @@ def kernel_time(project: Project, study: Study, count: int = 10) -> float:
     return statistics.mean(times)
 
 
+def cpu_per_case(project: Project, study: Study, count: int = 40) -> tuple[float, float]:
+    """CPU seconds per case (independent of what else runs on the machine): the engine run
+    alone (assembly, kernel, its result) and the whole case as a worker does it (values set,
+    project validated, run, figures)."""
+    from afc_studio.study import study_cases
+    from afc_studio.study.worker import CaseJob, run_case
+
+    data = project.model_dump(mode="json")
+    index = scenario_index(project, study.scenario)
+    paths = [p.path for p in study.parameters]
+    cases = study_cases(study)[:count]
+    projects = [apply_case(data, index, paths, c.values) for c in cases]
+    started = time.process_time()
+    for case_project in projects:
+        Simulation(case_project, study.scenario).run_to_end()
+    engine = (time.process_time() - started) / count
+    job = CaseJob("bench", study.scenario, index, None, tuple(paths), tuple(study.figures))
+    started = time.process_time()
+    for case in cases:
+        run_case(data, job, case)
+    return engine, (time.process_time() - started) / count
+
+
 def overhead(wall: float, workers: int, cases: int, kernel: float) -> float:
     return wall * workers / cases - kernel
 
@@ -98,6 +121,10 @@ def sweep(project: Project) -> bool:
 
     study = project.studies[0].model_copy(update={"optimisation": None})
     kernel = kernel_time(project, study)
+    engine_cpu, case_cpu = cpu_per_case(project, study, 31)
+    print(f"sweep CPU time per case: engine run {engine_cpu * 1e3:.1f} ms, "
+          f"whole case {case_cpu * 1e3:.1f} ms "
+          f"(with the fatigue count: figures {1e3 * (case_cpu - engine_cpu):.1f} ms)")
     n = 31
     walls: dict[str, float] = {}
     for workers in (1, 2):
@@ -124,6 +151,10 @@ def sweep(project: Project) -> bool:
 def lhs(project: Project) -> bool:
     study = Study.model_validate(LHS)
     kernel = kernel_time(project, study)
+    engine_cpu, case_cpu = cpu_per_case(project, study)
+    print(f"LHS CPU time per case: engine run {engine_cpu * 1e3:.1f} ms, whole case {case_cpu * 1e3:.1f} ms "
+          f"(values, validation, figures {1e3 * (case_cpu - engine_cpu):.1f} ms); on 2 idle cores "
+          f"1000 cases would take about {1000 * case_cpu / 2:.1f} s plus transport")
     with PoolExecutor(2) as pool:
         cold = warm(project, study, pool)
         wall, run = timed(project, study, pool)

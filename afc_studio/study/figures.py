@@ -18,6 +18,7 @@ Anything else is a JSON key path into the run summary (``steady.motor_power_kW[1
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 from collections.abc import Callable
@@ -38,11 +39,15 @@ class RunFigures:
     paths; the rest as :func:`afc_studio.evaluate.summary.summarize` computes it."""
 
     def __init__(self, result: SimulationResult, project: Project) -> None:
-        self.result, self.project = result, project
+        self.project = project
+        self.full = result
+        # Windows of the run copy every signal; the figures need only these few.
+        kept = {k: v for k, v in result.signals.items() if k in _SIGNALS}
+        self.result: SimulationResult = dataclasses.replace(result, signals=kept)
 
     @functools.cached_property
     def summary(self) -> RunSummary:
-        return summarize(self.result)
+        return summarize(self.full)
 
     @functools.cached_property
     def document(self) -> dict[str, object]:
@@ -95,6 +100,8 @@ class RunFigures:
         return math.nan if settle is None else settle
 
 
+_SIGNALS = frozenset({"tension", "chain_speed", "capacity", *(f"{d}_motor_{q}" for d in DRIVES
+                                                            for q in ("power", "torque"))})
 Reader = Callable[[RunFigures], float]
 PerDrive = Callable[[RunFigures], Pair]
 
