@@ -11,6 +11,8 @@ from typing import Any
 _EXPORTS = {
     **dict.fromkeys(("DesignError", "RunSplit", "drive_split"), "afc_studio.design.physics"),
     **dict.fromkeys(("DesignResult", "preliminary_design"), "afc_studio.design.preliminary"),
+    **dict.fromkeys(("Check", "design_checks"), "afc_studio.design.checks"),
+    **dict.fromkeys(("Settled", "settle_selection"), "afc_studio.design.settle"),
     **dict.fromkeys(("Pick", "Selection", "SelectionError", "apply_selection", "select_components"),
                     "afc_studio.design.selection"),
 }

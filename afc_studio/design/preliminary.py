@@ -79,6 +79,12 @@ class DesignResult:
     """Line voltage of the project's head motor, preferred by the selection [V]."""
     supply_frequency_Hz: float
     """Supply frequency of the project's head motor, required of every motor [Hz]."""
+    chain_speed_tolerance: float = 0.05
+    """Allowed deviation of the drives' chain speed from the target, (V − V_target)/V_target [1]."""
+    simulation_mu: tuple[float, float] = (0.0, 0.0)
+    """Sliding friction the simulation uses on the loaded and the return run [1]."""
+    simulation_resistance_N_per_m: tuple[float, float] = (0.0, 0.0)
+    """(2), (3) with the simulation's friction: C0 and Cu as the simulation sees them [N/m]."""
 
     @property
     def F0_N(self) -> float:
@@ -147,6 +153,9 @@ class DesignResult:
             "chain_safety_factor": f["chain_safety_factor"],
             "required_chain_safety_factor": self.required_chain_safety_factor,
             "power_margin": self.power_margin,
+            "simulation_friction_mu": list(self.simulation_mu),
+            "resistance_ratio_design_to_simulation": [f["resistance_ratio_loaded"],
+                                                      f["resistance_ratio_unloaded"]],
         }
 
 
@@ -157,8 +166,9 @@ def preliminary_design(project: Project, drives: Literal[1, 2] = 2) -> DesignRes
     head. Raises :class:`afc_studio.design.physics.DesignError` for inputs outside the laws.
     """
     conveyor, material, design = project.conveyor, project.material, project.design
+    objectives = project.objectives
     L = conveyor.conveying_length_m
-    V = design.target_chain_speed_m_s
+    V = objectives.target_chain_speed_m_s
     beta = math.radians(conveyor.installation_angle_deg)
     density = material.bulk_density_t_m3 * 1000.0
     psi = material.loading_coefficient
@@ -184,10 +194,10 @@ def preliminary_design(project: Project, drives: Literal[1, 2] = 2) -> DesignRes
         bulk_mass_from="geometry" if from_geometry else "material",
         capacity_t_h=physics.capacity_from_bulk_mass_t_h(m_b, V),
         capacity_from_geometry_t_h=physics.capacity_from_geometry_t_h(design.chute_area_m2, V, density, psi),
-        target_capacity_t_h=design.target_capacity_t_h,
-        bulk_mass_for_target_kg_m=physics.bulk_mass_for_capacity_kg_m(design.target_capacity_t_h, V),
+        target_capacity_t_h=objectives.min_capacity_t_h,
+        bulk_mass_for_target_kg_m=physics.bulk_mass_for_capacity_kg_m(objectives.min_capacity_t_h, V),
         chute_area_for_target_m2=physics.chute_area_for_capacity_m2(
-            design.target_capacity_t_h, V, density, psi),
+            objectives.min_capacity_t_h, V, density, psi),
         resistance_loaded_N_per_m=C0,
         resistance_unloaded_N_per_m=Cu,
         bend_angle_rad_per_m=alpha,
@@ -202,7 +212,17 @@ def preliminary_design(project: Project, drives: Literal[1, 2] = 2) -> DesignRes
         pretension_N=pretension,
         chain_breaking_force_N=project.chain.breaking_force_kN * 1e3,
         power_margin=design.power_margin,
-        required_chain_safety_factor=design.required_chain_safety_factor,
+        required_chain_safety_factor=objectives.min_static_safety_factor,
         supply_voltage_V=project.head.motor.line_voltage_V,
         supply_frequency_Hz=project.head.motor.frequency_Hz,
+        chain_speed_tolerance=objectives.chain_speed_tolerance_pct / 100.0,
+        simulation_mu=(project.friction.loaded.sliding, project.friction.unloaded.sliding),
+        simulation_resistance_N_per_m=_as_simulated(project, m_L, m_b, beta),
     )
+
+
+def _as_simulated(project: Project, m_L: float, m_b: float, beta: float) -> tuple[float, float]:
+    """(2), (3) with the simulation's sliding friction: C0 and Cu [N/m] (masses kg/m, β rad)."""
+    loaded, unloaded = project.friction.loaded.sliding, project.friction.unloaded.sliding
+    return (physics.loaded_run_resistance_N_m(loaded, m_L, m_b, beta),
+            physics.unloaded_run_resistance_N_m(unloaded, m_L, beta))

@@ -29,6 +29,7 @@ from afc_studio.catalog.repository import CatalogRepository
 from afc_studio.design.preliminary import DesignResult
 from afc_studio.engine.components import rated_chain_speed_m_s
 from afc_studio.project import model
+from afc_studio.project.consistency import follow_geometry
 
 DRIVE_PARTS = ("motor", "coupler", "gearbox", "sprocket")
 _KIND_OF = {"motor": "motors", "coupler": "couplers", "gearbox": "gearboxes",
@@ -362,7 +363,7 @@ def apply_selection(project: model.Project, selection: Selection) -> model.Proje
     Parts the selection left empty keep the project's component. Couplers take their
     full-fill λ(i) curve; the chain keeps the project's damping ratio and takes its grade and
     the S-N curve of the selection's ``chain_grade`` (the project's S-N curve stays when the
-    catalog has no row for the grade).
+    catalog has no row for the grade). The centre distance and loop follow the new sprockets.
     """
     drives = list(project.drives)
     for index, chosen in enumerate(selection.drives):
@@ -401,7 +402,7 @@ def apply_selection(project: model.Project, selection: Selection) -> model.Proje
     data = project.model_dump()
     data["drives"] = [d.model_dump() for d in drives]
     data["chain"] = new_chain.model_dump()
-    return model.Project.model_validate(data)
+    return model.Project.model_validate(follow_geometry(data))  # the loop follows the sprockets
 
 
 __all__ = ["OVERRIDE_KEYS", "DriveSelection", "Pick", "Selection", "SelectionError",

@@ -14,6 +14,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from afc_studio.project import consistency
 from afc_studio.project import fields as f
 from afc_studio.project.fields import allowed_range as allowed_range
 from afc_studio.project.fields import field_bounds as field_bounds
@@ -45,6 +46,22 @@ class Conveyor(Document):
     lay_angle_waves: float = quantity(
         1.0, "1", "Number of full undulation waves along the face", ge=0, le=50
     )
+    # The geometry's inputs; the centre distance and loop above follow from them
+    # (afc_studio.project.consistency).
+    head_overhang_m: float = quantity(
+        consistency.DEFAULT_OVERHANG_M, "m",
+        "Conveying length beyond the head sprocket centre (the head drive frame)", ge=-100, le=100
+    )
+    tail_overhang_m: float = quantity(
+        consistency.DEFAULT_OVERHANG_M, "m",
+        "Conveying length beyond the tail sprocket centre (the tail drive frame)", ge=-100, le=100
+    )
+    chain_extra_length_m: float = quantity(
+        consistency.DEFAULT_EXTRA_M, "m",
+        "Chain in the loop beyond twice the centre distance and the sprocket wraps "
+        "(slack held at the drive frames; the measured chain length less that path)",
+        ge=-100, le=1000,
+    )
 
 
 class Material(Document):
@@ -59,12 +76,9 @@ class Material(Document):
 
 
 class DesignInputs(Document):
-    """Stage-1 inputs that only the preliminary design uses (section 1 of the model)."""
+    """Stage-1 inputs that only the preliminary design uses (section 1 of the model); its
+    targets are among the project's :class:`Objectives`."""
 
-    target_capacity_t_h: float = quantity(2500.0, "t/h", "Required conveying capacity", gt=0, le=10000)
-    target_chain_speed_m_s: float = quantity(
-        1.537, "m/s", "Chain speed aimed at by the drive selection", gt=0, le=5
-    )
     chute_area_m2: float = quantity(
         0.2, "m²", "Usable chute cross-section for the bulk", gt=0, le=5
     )
@@ -77,9 +91,6 @@ class DesignInputs(Document):
     power_ratio_K: float = quantity(1.0, "1", "Power ratio K = P_head / P_tail", gt=0, le=20)
     drive_efficiency: float = quantity(0.85, "1", "Overall drive efficiency η", gt=0, le=1)
     power_margin: float = quantity(1.2, "1", "Installed / demanded power per drive", ge=1, le=5)
-    required_chain_safety_factor: float = quantity(
-        2.5, "1", "Chain breaking force / maximum static tension", ge=1, le=20
-    )
 
 
 class DqParameters(Document):
@@ -223,6 +234,11 @@ class Friction(Document):
     stick_band_m_s: float = quantity(
         1e-3, "m/s", "Karnopp zero-velocity band DV", gt=0, le=0.1
     )
+    basis: Literal["own", "design"] = Field(
+        "own",
+        description="Where the sliding friction comes from: 'own' (these values) or 'design' "
+        "(stage 1's coefficients μ0 and μx; static keeps its ratio to sliding)",
+    )
 
 
 class Discretisation(Document):
@@ -236,11 +252,16 @@ class Discretisation(Document):
 
 
 class Objectives(Document):
-    """What a simulated run must achieve to pass stage 3's evaluation."""
+    """What the design (stage 1's checks) and a simulated run (stage 3's evaluation) must
+    achieve: one set for both. The chain has two safety factors: on the static tension of the
+    design and on the peak tension of a run."""
 
     min_chain_speed_m_s: float = quantity(1.3, "m/s", "Lowest acceptable steady chain speed", ge=0, le=5)
     max_chain_speed_m_s: float = quantity(1.6, "m/s", "Highest acceptable steady chain speed", gt=0, le=5)
-    min_capacity_t_h: float = quantity(2200.0, "t/h", "Lowest acceptable steady capacity", ge=0, le=10000)
+    min_capacity_t_h: float = quantity(
+        2500.0, "t/h", "Required capacity: the design's (stage 1) and a run's steady capacity (stage 3)",
+        ge=0, le=10000,
+    )
     max_motor_utilisation_pct: float = quantity(
         100.0, "%", "Highest steady motor power as a share of rated", gt=0, le=200
     )
@@ -260,6 +281,16 @@ class Objectives(Document):
     min_fatigue_life_h: float = quantity(
         1000.0, "h", "Shortest acceptable chain fatigue life when the scenario's duty repeats",
         gt=0, le=1e7,
+    )
+    target_chain_speed_m_s: float = quantity(
+        1.537, "m/s", "Chain speed aimed at by the drive selection", gt=0, le=5
+    )
+    chain_speed_tolerance_pct: float = quantity(
+        10.0, "%", "Allowed deviation of the selected drives' chain speed from the target", ge=0, le=50
+    )
+    min_static_safety_factor: float = quantity(
+        2.5, "1", "Lowest acceptable safety factor, breaking force over maximum static tension "
+        "(stage 1)", ge=1, le=20,
     )
 
     @model_validator(mode="after")
@@ -378,11 +409,19 @@ class Project(Document):
         "saved; None in files from before they were kept",
     )
 
+    @model_validator(mode="before")
+    @classmethod
+    def _earlier_layouts(cls, data: Any) -> Any:
+        return consistency.follow_friction(consistency.upgrade_layout(data))
+
     @model_validator(mode="after")
     def _check(self) -> Project:
         names = [s.name for s in self.scenarios]
         if len(set(names)) != len(names):
             raise ValueError(f"scenarios: names {names} must be unique")
+        radii = (self.head.sprocket.pitch_radius_m, self.tail.sprocket.pitch_radius_m)
+        if problems := consistency.geometry_problems(self.conveyor, *radii):
+            raise ValueError("; ".join(problems))
         return self
 
     @property

@@ -16,6 +16,7 @@ from pydantic import BaseModel, ValidationError
 from PySide6.QtCore import QCoreApplication, QObject, Signal
 from PySide6.QtGui import QUndoCommand, QUndoStack
 
+from afc_studio.project.consistency import follow_geometry
 from afc_studio.project.io import field_path, format_validation_error
 from afc_studio.project.model import Project
 
@@ -40,6 +41,9 @@ def with_value(project: Project, path: FieldPath, value: Any) -> Project:
     if isinstance(target, tuple):  # pydantic dumps tuples as tuples; they cannot be assigned into
         raise ValueError(f"{field_path(path)}: cannot be edited element by element")
     target[path[-1]] = value.model_dump() if isinstance(value, BaseModel) else value
+    if path[0] in ("conveyor", "drives"):
+        # The centre distance and the loop follow the length, overhangs and sprocket radii.
+        follow_geometry(data, str(path[-1]) if path[0] == "conveyor" else None)
     try:
         return Project.model_validate(data)
     except ValidationError as exc:

@@ -1,0 +1,82 @@
+"""Stage 1's checks: every shortfall of the preliminary design against the objectives.
+
+The design's figures and the project's own components (what stage 2 simulates) are checked:
+capacity, the chain's static safety factor, installed over demanded power per drive and the
+drives' chain speed against the target. Each check has the shape of stage 3's (name, value,
+unit, limit, passed, margin in the unit; positive passes), so the table, the navigator and the
+report treat both alike. Names are English; the GUI translates them (context ``design``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from afc_studio.design.preliminary import DesignResult
+from afc_studio.engine.components import rated_chain_speed_m_s
+from afc_studio.project.model import Project
+
+DRIVE_NAMES = ("Head", "Tail")
+# The check names, in the order of design_checks (translation sources of context "design").
+CHECK_NAMES = (
+    "Capacity", "Chain static safety factor",
+    "Head drive installed / demanded power", "Tail drive installed / demanded power",
+    "Head drive chain speed", "Tail drive chain speed",
+)
+
+
+@dataclass(frozen=True)
+class Check:
+    """One checked figure of the design. ``margin`` is in ``unit``; positive means it passes."""
+
+    name: str
+    value: float
+    unit: str
+    limit: str
+    passed: bool
+    margin: float
+    detail: str = ""
+
+
+def _at_least(name: str, value: float, unit: str, limit: float, detail: str = "") -> Check:
+    shown = f"≥ {limit:g} {unit}".rstrip()
+    return Check(name, value, unit, shown, value >= limit, value - limit, detail)
+
+
+def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Check]:
+    drive, name = project.drives[index], DRIVE_NAMES[index]
+    demand_kW = design.drive_power_W[index] / 1e3
+    installed = drive.motor.rated_power_kW
+    power = _at_least(f"{name} drive installed / demanded power", installed / demand_kW, "",
+                      design.power_margin,
+                      f"{drive.motor.name}: {installed:g} kW installed for {demand_kW:.0f} kW demanded")
+    target, tolerance = design.chain_speed_m_s, design.chain_speed_tolerance
+    speed = rated_chain_speed_m_s(drive.motor.rated_speed_rpm, drive.gearbox.total_ratio,
+                                  drive.sprocket.pitch_radius_m)
+    low, high = target * (1.0 - tolerance), target * (1.0 + tolerance)
+    margin = min(speed - low, high - speed)
+    chain_speed = Check(
+        f"{name} drive chain speed", speed, "m/s",
+        f"{low:.3f} … {high:.3f} m/s ({target:g} ± {100 * tolerance:g} %)", margin >= 0, margin,
+        f"{drive.motor.rated_speed_rpm:g} r/min, ratio {drive.gearbox.total_ratio:.2f}, "
+        f"pitch radius {drive.sprocket.pitch_radius_m:g} m")
+    return [power, chain_speed]
+
+
+def design_checks(project: Project, design: DesignResult) -> list[Check]:
+    """Every check of ``design`` (computed from ``project``) with the project's components."""
+    checks = [
+        _at_least("Capacity", design.capacity_t_h, "t/h", design.target_capacity_t_h,
+                  f"Q = 3.6 m_b V with {design.bulk_mass_per_m_kg:.1f} kg/m at {design.chain_speed_m_s:g} m/s"),
+        _at_least("Chain static safety factor", design.chain_safety_factor, "",
+                  design.required_chain_safety_factor,
+                  f"{project.chain.name}: {design.chain_breaking_force_N / 1e3:.0f} kN breaking over "
+                  f"{design.max_static_tension_N / 1e3:.0f} kN maximum static tension"),
+    ]
+    per_drive = [c for index in range(design.drives) for c in _drive_checks(project, design, index)]
+    # Power checks first, then chain speeds: the order of CHECK_NAMES.
+    return checks + per_drive[0::2] + per_drive[1::2]
+
+
+def failed(checks: list[Check]) -> list[Check]:
+    """The checks that do not pass."""
+    return [c for c in checks if not c.passed]
