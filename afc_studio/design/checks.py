@@ -66,7 +66,8 @@ def design_checks(project: Project, design: DesignResult) -> list[Check]:
     """Every check of ``design`` (computed from ``project``) with the project's components."""
     checks = [
         _at_least("Capacity", design.capacity_t_h, "t/h", design.target_capacity_t_h,
-                  f"Q = 3.6 m_b V with {design.bulk_mass_per_m_kg:.1f} kg/m at {design.chain_speed_m_s:g} m/s"),
+                  f"Q = 3.6 m_b V with {design.bulk_mass_per_m_kg:.1f} kg/m at "
+                  f"{design.chain_speed_m_s:g} m/s"),
         _at_least("Chain static safety factor", design.chain_safety_factor, "",
                   design.required_chain_safety_factor,
                   f"{project.chain.name}: {design.chain_breaking_force_N / 1e3:.0f} kN breaking over "

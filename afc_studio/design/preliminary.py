@@ -79,7 +79,7 @@ class DesignResult:
     """Line voltage of the project's head motor, preferred by the selection [V]."""
     supply_frequency_Hz: float
     """Supply frequency of the project's head motor, required of every motor [Hz]."""
-    chain_speed_tolerance: float = 0.05
+    chain_speed_tolerance: float = 0.10
     """Allowed deviation of the drives' chain speed from the target, (V − V_target)/V_target [1]."""
     simulation_mu: tuple[float, float] = (0.0, 0.0)
     """Sliding friction the simulation uses on the loaded and the return run [1]."""

@@ -193,8 +193,9 @@ def follow_friction(data: Any) -> Any:
     design = _as_dict(data.get("design"))
     for run, key, default in (("loaded", "mu_loaded", 0.4), ("unloaded", "mu_unloaded", 0.3)):
         values = _as_dict(friction.get(run)) or {"static": 0.25, "sliding": 0.2}
-        mu, static, sliding = design.get(key, default), values.get("static"), values.get("sliding")
-        if not all(isinstance(x, int | float) for x in (mu, static, sliding)):
+        mu = _number(design, key, default)
+        static, sliding = _number(values, "static", 0.25), _number(values, "sliding", 0.2)
+        if mu is None or static is None or sliding is None:
             continue  # validation names what is not a number
         ratio = static / sliding if sliding > 0 else 1.0
         friction[run] = {**values, "sliding": mu, "static": max(ratio, 1.0) * mu}

@@ -92,6 +92,7 @@ class MainWindow(QMainWindow):
         self.setMenuBar(MainMenuBar(self))  # deletes the previous bar with its menus
         self.stage1.design_applied.connect(self._on_design_applied)
         self.stage1.catalog_requested.connect(self.tools.show_catalog)
+        self.stage1.checks_changed.connect(self.update_states)
         self.stage2.run_started.connect(self._on_run_started)
         self.stage2.run_ended.connect(self._on_run_ended)
         self.stage3.scheme_requested.connect(self.tools.save_scheme)
@@ -127,7 +128,8 @@ class MainWindow(QMainWindow):
         return True
 
     def update_states(self) -> None:
-        self.navigator.show_states(self.stage_states())
+        failed = [check.name for check in self.stage1.failed_checks]
+        self.navigator.show_states(self.stage_states(), [failed])
         self.stage_states_changed.emit()
 
     def update_title(self) -> None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QListWidget, QListWidgetItem, QWidget
@@ -16,6 +18,7 @@ STAGES = (
 )
 STATE_MARK = {NOT_STARTED: "○", DONE: "✔", OUT_OF_DATE: "⚠", RUNNING: "▶"}
 STATE_COLOUR = {NOT_STARTED: "#666666", DONE: "#1b5e20", OUT_OF_DATE: "#b26a00", RUNNING: "#0d47a1"}
+WARNING_COLOUR = "#c62828"
 STATE_TIP = {
     NOT_STARTED: QT_TRANSLATE_NOOP("MainWindow", "Not started yet"),
     DONE: QT_TRANSLATE_NOOP("MainWindow", "Done and up to date"),
@@ -40,10 +43,18 @@ class StageNavigator(QListWidget):
         for _ in STAGES:
             self.addItem(QListWidgetItem())
 
-    def show_states(self, states: list[str]) -> None:
+    def show_states(self, states: list[str], warnings: Sequence[Sequence[str]] = ()) -> None:
+        """Each stage's state; ``warnings`` are the names of a stage's failed checks (stage 1's
+        design checks), shown as "done with 2 warnings" in amber with the names as the tip."""
         for index, (name, state) in enumerate(zip(STAGES, states, strict=True)):
             item = self.item(index)
-            item.setText(f"{index + 1}  {_tr(name)}\n     {STATE_MARK[state]} {_tr(state)}")
-            item.setToolTip(_tr(STATE_TIP[state]))
+            failed = list(warnings[index]) if index < len(warnings) else []
+            text, tip, colour = _tr(state), _tr(STATE_TIP[state]), STATE_COLOUR[state]
+            if state == DONE and failed:
+                text = QCoreApplication.translate("MainWindow", "done with %n warning(s)", "", len(failed))
+                tip = "\n".join([_tr("Checks that fail:"), *failed])
+                colour = WARNING_COLOUR
+            item.setText(f"{index + 1}  {_tr(name)}\n     {STATE_MARK[state]} {text}")
+            item.setToolTip(tip)
             item.setData(Qt.ItemDataRole.UserRole, state)
-            item.setForeground(QColor(STATE_COLOUR[state]))
+            item.setForeground(QColor(colour))

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, QTimer, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, QTimer, Signal
+from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -24,25 +25,42 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from afc_studio.design.figures import FRICTION_NOTE
 from afc_studio.project import model
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.stage2 import column, scroll
 
 DESIGN_GROUPS: tuple[tuple[str, FieldPath, type, tuple[str, ...] | None], ...] = (
-    (QT_TRANSLATE_NOOP("Stage1Page", "Conveyor"), ("conveyor",), model.Conveyor, None),
-    (QT_TRANSLATE_NOOP("Stage1Page", "Material"), ("material",), model.Material, None),
     (
-        QT_TRANSLATE_NOOP("Stage1Page", "Objectives of the design"),
-        ("design",),
-        model.DesignInputs,
-        ("target_capacity_t_h", "target_chain_speed_m_s", "chute_area_m2", "required_chain_safety_factor"),
+        QT_TRANSLATE_NOOP("Stage1Page", "Conveyor"),
+        ("conveyor",),
+        model.Conveyor,
+        # The geometry's inputs first; the centre distance and the loop follow them.
+        ("type_name", "conveying_length_m", "head_overhang_m", "tail_overhang_m", "chain_extra_length_m",
+         "sprocket_centre_distance_m", "chain_loop_length_m", "installation_angle_deg",
+         "lay_angle_amplitude_deg", "lay_angle_waves"),
+    ),
+    (QT_TRANSLATE_NOOP("Stage1Page", "Material"), ("material",), model.Material, None),
+    (QT_TRANSLATE_NOOP("Stage1Page", "Chute"), ("design",), model.DesignInputs, ("chute_area_m2",)),
+    (
+        QT_TRANSLATE_NOOP("Stage1Page", "Objectives of the design (shared with stage 3)"),
+        ("objectives",),
+        model.Objectives,
+        ("min_capacity_t_h", "target_chain_speed_m_s", "chain_speed_tolerance_pct",
+         "min_static_safety_factor"),
     ),
     (
         QT_TRANSLATE_NOOP("Stage1Page", "Running resistance and bend friction"),
         ("design",),
         model.DesignInputs,
         ("mu_loaded", "mu_unloaded", "mu_bend"),
+    ),
+    (
+        QT_TRANSLATE_NOOP("Stage1Page", "Friction of the simulation"),
+        ("friction",),
+        model.Friction,
+        ("basis",),
     ),
     (
         QT_TRANSLATE_NOOP("Stage1Page", "Bend of the snaked pan line"),
@@ -76,6 +94,8 @@ KIND_OF = {
     "sprocket": "sprockets",
 }
 AUTOMATIC = QT_TRANSLATE_NOOP("Stage1Page", "Automatic (best fit)")
+CHECKS_HEADING = QT_TRANSLATE_NOOP("Stage1Page", "Checks against the objectives")
+FAILED_COLOUR, PASSED_COLOUR = "#c62828", "#1b5e20"
 # Where the design puts zero tension (the slack point row shows them translated).
 SLACK_POINTS = (
     QT_TRANSLATE_NOOP("Stage1Page", "head"),
@@ -93,6 +113,11 @@ PART_NAMES = {
     "tail.gearbox": QT_TRANSLATE_NOOP("Stage1Page", "Tail gearbox"),
     "tail.sprocket": QT_TRANSLATE_NOOP("Stage1Page", "Tail sprocket"),
 }
+
+
+def _design_tr(text: str) -> str:
+    """A text of afc_studio.design (figure labels, check names, notes) in the interface's language."""
+    return QCoreApplication.translate("design", text)
 
 
 def specification(record: Any) -> str:
@@ -198,6 +223,7 @@ class Stage1Page(QWidget):
 
     design_applied = Signal()
     catalog_requested = Signal()
+    checks_changed = Signal()
 
     def __init__(
         self, document: ProjectDocument, catalog_provider: Any, parent: QWidget | None = None
@@ -207,6 +233,8 @@ class Stage1Page(QWidget):
         self._catalog_provider = catalog_provider
         self.design: Any = None
         self.selection: Any = None
+        self.settled: Any = None
+        self.checks: list[Any] = []
         self._records: dict[str, list[Any]] = {}
 
         forms = [
@@ -272,10 +300,15 @@ class Stage1Page(QWidget):
         self.message.setWordWrap(True)
         self.message.setStyleSheet("color: #c62828;")
         self.message.hide()
+        self.friction_note = QLabel(_design_tr(FRICTION_NOTE))
+        self.friction_note.setObjectName("frictionNote")
+        self.friction_note.setWordWrap(True)
+        self.friction_note.setStyleSheet("color: #444444;")
         design_box = QGroupBox(self.tr("Preliminary design (recomputed as you type)"))
         design_layout = QVBoxLayout(design_box)
         design_layout.addWidget(self.message)
         design_layout.addWidget(self.table)
+        design_layout.addWidget(self.friction_note)
         return design_box
 
     def _pickers(self) -> QGroupBox:
@@ -323,6 +356,7 @@ class Stage1Page(QWidget):
     # -- design --------------------------------------------------------------------------
     def recompute(self) -> None:
         """Redo the preliminary design for the current project and refresh the table."""
+        from afc_studio.design.checks import design_checks
         from afc_studio.design.figures import design_figures
         from afc_studio.design.physics import DesignError
         from afc_studio.design.preliminary import preliminary_design
@@ -331,22 +365,60 @@ class Stage1Page(QWidget):
             self.design = preliminary_design(self.document.project)
         except (DesignError, ValueError, ZeroDivisionError) as exc:
             self.design = None
+            self.checks = []
             self.message.setText(self.tr("The design cannot be computed: {error}").format(error=exc))
             self.message.show()
             self.table.setRowCount(0)
+            self.checks_changed.emit()
             return
         self.message.hide()
+        self.checks = design_checks(self.document.project, self.design)
         rows = design_figures(self.design)
-        self.table.setRowCount(len(rows))
+        self.table.setRowCount(len(rows) + 1 + len(self.checks))
         for row, figure in enumerate(rows):
-            # The labels, sources and slack points are English from afc_studio.design.figures.
-            cells = (self.tr(figure.label), self.tr(figure.text()), figure.unit, self.tr(figure.source))
-            for col, cell in enumerate(cells):
-                item = QTableWidgetItem(cell)
-                if col == 1:
-                    item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-                self.table.setItem(row, col, item)
+            # Labels and sources are English from afc_studio.design.figures; slack points are ours.
+            self._set_row(row, (_design_tr(figure.label), self.tr(figure.text()), figure.shown_unit,
+                                _design_tr(figure.source)))
+        heading = QTableWidgetItem(self.tr(CHECKS_HEADING))
+        font = heading.font()
+        font.setBold(True)
+        heading.setFont(font)
+        self.table.setItem(len(rows), 0, heading)
+        for col in (1, 2, 3):
+            self.table.setItem(len(rows), col, QTableWidgetItem(""))
+        for row, check in enumerate(self.checks, start=len(rows) + 1):
+            self._set_check_row(row, check)
+        self.checks_changed.emit()
         self._schedule_selection()
+
+    def _set_row(self, row: int, cells: tuple[str, str, str, str]) -> list[QTableWidgetItem]:
+        items = []
+        for col, cell in enumerate(cells):
+            item = QTableWidgetItem(cell)
+            if col == 1:
+                item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
+            self.table.setItem(row, col, item)
+            items.append(item)
+        return items
+
+    def _set_check_row(self, row: int, check: Any) -> None:
+        """A check: ✔ or ✘ and its name, value, unit, and its limit with the margin; red when
+        it fails (the detail in the tooltip)."""
+        digits = 4 if check.unit == "t/h" else 3
+        mark = "✔" if check.passed else "✘"
+        limit = self.tr("{limit}, margin {margin}").format(
+            limit=_design_tr(check.limit), margin=f"{check.margin:+.{digits}g}")
+        items = self._set_row(row, (f"{mark} {_design_tr(check.name)}", f"{check.value:.{digits}g}",
+                                    check.unit, limit))
+        colour = QColor(PASSED_COLOUR if check.passed else FAILED_COLOUR)
+        for item in items:
+            item.setForeground(colour)
+            item.setToolTip(check.detail)
+
+    @property
+    def failed_checks(self) -> list[Any]:
+        """The checks of the current design that do not pass."""
+        return [c for c in self.checks if not c.passed]
 
     def _schedule_selection(self) -> None:
         self._selection_timer.start()
@@ -357,7 +429,9 @@ class Stage1Page(QWidget):
     def update_selection(self) -> None:
         """Draw the power train from the catalog, honouring the user's picks."""
         from afc_studio.catalog.repository import CatalogError
-        from afc_studio.design.selection import SelectionError, select_components
+        from afc_studio.design.physics import DesignError
+        from afc_studio.design.selection import SelectionError
+        from afc_studio.design.settle import settle_selection
 
         if self.design is None:
             return
@@ -365,23 +439,35 @@ class Stage1Page(QWidget):
             catalog = self.catalog()
             if not self._records:
                 self._records = {kind: catalog.list(kind) for kind in set(KIND_OF.values())}
-            self.selection = select_components(self.design, catalog, self.overrides())
-        except (CatalogError, SelectionError) as exc:
-            self.selection = None
+            # Redone with the chain it picks until the picks repeat: what is shown is what is copied.
+            self.settled = settle_selection(self.document.project, catalog, self.overrides())
+            self.selection = self.settled.selection
+        except (CatalogError, SelectionError, DesignError) as exc:
+            self.selection = self.settled = None
             self.selection_status.setText(self.tr("No selection: {error}").format(error=exc))
             self.apply_button.setEnabled(False)
             return
         self._fill_pickers()
-        complete = self.selection.complete
-        self.selection_status.setText(
+        self.selection_status.setText(self._selection_text())
+        self.apply_button.setEnabled(True)
+
+    def _selection_text(self) -> str:
+        settled = self.settled
+        found = (
             self.tr("Every component found.")
-            if complete
+            if settled.selection.complete
             else self.tr(
                 "Some components are missing from the catalog (see the reasons); "
                 "the project keeps its own for those."
             )
         )
-        self.apply_button.setEnabled(True)
+        demand = max(settled.design.drive_power_W) / 1e3
+        basis = self.tr("Selected for the design with the {chain} chain: {demand:.0f} kW per drive.").format(
+            chain=settled.project.chain.name, demand=demand)
+        if not settled.converged:
+            basis += " " + self.tr("The picks still changed after {rounds} rounds; check them.").format(
+                rounds=settled.rounds)
+        return f"{found} {basis}"
 
     def overrides(self) -> dict[str, str]:
         """The parts the user chose by hand (catalog names)."""
@@ -410,8 +496,9 @@ class Stage1Page(QWidget):
     def _fill_pickers(self) -> None:
         from afc_studio.design.selection import fits
 
-        if self.selection is None or self.design is None:
+        if self.selection is None or self.settled is None:
             return
+        design = self.settled.design  # the design the picks were made for (their chain)
         chosen = self.picked()
         overrides = self.overrides()
         needle = self.filter_edit.text().strip().lower()
@@ -436,7 +523,7 @@ class Stage1Page(QWidget):
                 if (
                     not keep
                     and self.fitting_only.isChecked()
-                    and not fits(part, record, self.design, chosen)
+                    and not fits(part, record, design, chosen)
                 ):
                     continue
                 combo.addItem(f"{record.name} — {specification(record)}", record.name)
@@ -451,13 +538,9 @@ class Stage1Page(QWidget):
 
     def apply_selection(self) -> None:
         """Copy the selected components into the project (one undo step)."""
-        from afc_studio.design.selection import apply_selection
-
-        if self.selection is None:
+        if self.settled is None:
             return
-        self.document.replace(
-            apply_selection(self.document.project, self.selection), self.tr("Use the catalog selection")
-        )
+        self.document.replace(self.settled.project, self.tr("Use the catalog selection"))
         self.design_applied.emit()
 
     def start_from_reference(self) -> None:
@@ -476,14 +559,19 @@ class Stage1Page(QWidget):
         self.apply_reference(dialog.chosen)
 
     def apply_reference(self, reference: Any) -> None:
+        """Take the reference's length (the centre distance and loop follow), capacity and
+        chain speed."""
+        from afc_studio.project.consistency import follow_geometry
+
         project = self.document.project
         data = project.model_dump()
         data["conveyor"]["type_name"] = reference.name
         data["conveyor"]["conveying_length_m"] = reference.length_m
-        data["design"]["target_capacity_t_h"] = reference.capacity_t_h
-        data["design"]["target_chain_speed_m_s"] = reference.chain_speed_m_s
+        data["objectives"]["min_capacity_t_h"] = reference.capacity_t_h
+        data["objectives"]["target_chain_speed_m_s"] = reference.chain_speed_m_s
         self.document.replace(
-            model.Project.model_validate(data), self.tr("Start from {name}").format(name=reference.name)
+            model.Project.model_validate(follow_geometry(data)),
+            self.tr("Start from {name}").format(name=reference.name),
         )
         # The reference names its chain in words; prefer it only if the catalog has it by that name.
         if any(r.name == reference.chain for r in self.catalog().list("chains")):

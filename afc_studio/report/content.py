@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import datetime as dt
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -18,6 +18,8 @@ from matplotlib.figure import Figure
 from pydantic import BaseModel
 
 from afc_studio import __version__
+from afc_studio.design.checks import Check as DesignCheck
+from afc_studio.design.figures import FRICTION_NOTE
 from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm, synchronous_speed_rpm
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import Check, evaluate, time_to_steady
@@ -191,9 +193,10 @@ def _inputs_section(project: Project, number: str) -> Section:
     return section
 
 
-def _design_rows(project: Project) -> tuple[list[list[str]], list[float]] | str:
-    """The preliminary design's table rows and the demand per drive (kW), or the reason it
-    cannot be computed."""
+def _design_rows(project: Project) -> tuple[list[list[str]], list[float], list[DesignCheck]] | str:
+    """The preliminary design's table rows, the demand per drive (kW) and the design's checks,
+    or the reason it cannot be computed."""
+    from afc_studio.design.checks import design_checks
     from afc_studio.design.figures import design_figures
     from afc_studio.design.physics import DesignError
     from afc_studio.design.preliminary import preliminary_design
@@ -205,8 +208,8 @@ def _design_rows(project: Project) -> tuple[list[list[str]], list[float]] | str:
     rows = []
     for f in design_figures(design):
         where = f.source if f.source.startswith("(") else f"({f.source})" if f.source else ""
-        rows.append([f"{f.label} {where}".strip(), f.text(), _unit(f.unit or "1")])
-    return rows, [p / 1e3 for p in design.drive_power_W]
+        rows.append([f"{f.label} {where}".strip(), f.text(), _unit(f.shown_unit or "1")])
+    return rows, [p / 1e3 for p in design.drive_power_W], design_checks(project, design)
 
 
 def _chain_rows(chain: Chain) -> list[tuple[str, Any, str]]:
@@ -285,14 +288,23 @@ def _design_section(project: Project, number: str) -> Section:
     if isinstance(design, str):
         section.blocks.append(Paragraph(f"The preliminary design cannot be computed: {design}", "warning"))
     else:
-        rows, demand = design
+        rows, demand, checks = design
         section.blocks.append(Paragraph(
             "Steady-state design by the closed forms (1)–(13) of the method, at the target chain "
-            f"speed {project.design.target_chain_speed_m_s:g} m/s; equation numbers refer to "
+            f"speed {project.objectives.target_chain_speed_m_s:g} m/s; equation numbers refer to "
             "Nie et al. (2015)."))
         section.blocks.append(Table(["Quantity", "Value", "Unit"], rows, "lrl", [6.2, 2.4, 1.4],
                                     f"Table {number}.1 — Preliminary design"))
+        section.blocks.append(Paragraph(FRICTION_NOTE, "note"))
+        if failed := [c.name.lower() for c in checks if not c.passed]:
+            section.blocks.append(Paragraph(
+                f"{len(failed)} check{'s' if len(failed) > 1 else ''} of the design fail"
+                f"{'s' if len(failed) == 1 else ''}: {', '.join(failed)}.", "warning"))
     section.blocks.append(_components_table(project, number, demand))
+    if not isinstance(design, str):
+        section.blocks.append(_evaluation_table(
+            checks, f"Table {number}.3 — Checks of the design and the project's components against "
+            "the objectives"))
     return section
 
 
@@ -377,7 +389,7 @@ def _key_figures_table(summary: RunSummary, settle: float | None, elements: int,
     return Table(["Figure", "Value", "Unit", "Where / how"], rows, "lrll", [4.3, 1.6, 1.3, 3.2], caption)
 
 
-def _evaluation_table(checks: list[Check], caption: str) -> Table:
+def _evaluation_table(checks: Sequence[Check | DesignCheck], caption: str) -> Table:
     rows = [[c.name, fmt_unit(c.value, c.unit), _unit(c.unit), c.limit, _signed(c.margin, c.unit),
              "PASS" if c.passed else "FAIL", c.detail] for c in checks]
     return Table(["Check", "Value", "Unit", "Required", "Margin", "Result", "Detail"], rows, "lrllrcl",

@@ -44,7 +44,7 @@ def test_selection_from_the_catalog_and_reference_conveyor(qtbot, make_window, t
     assert "YBSS2-1000G" in stage1.pickers["head.motor"].itemText(0)
     reference = next(c for c in window.tools.catalog().list("conveyors") if c.name == "SGZ1250/3200")
     stage1.apply_reference(reference)
-    assert window.document.project.design.target_capacity_t_h == reference.capacity_t_h
+    assert window.document.project.objectives.min_capacity_t_h == reference.capacity_t_h
     assert window.stage_states()[0] == OUT_OF_DATE
     stage1.update_selection()
     stage1.apply_selection()
@@ -52,7 +52,7 @@ def test_selection_from_the_catalog_and_reference_conveyor(qtbot, make_window, t
     assert window.document.project.head.motor.name == stage1.selection.drives[0].motor.name
     window.undo_action.trigger()
     window.undo_action.trigger()
-    assert window.document.project.design.target_capacity_t_h == 2500.0
+    assert window.document.project.objectives.min_capacity_t_h == 2500.0
 
 
 def test_run_shows_live_data_then_evaluation(qtbot, make_window, type_text, short_project):
