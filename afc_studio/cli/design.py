@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
+import math
 import sys
 from pathlib import Path
 from typing import Any
@@ -42,8 +44,8 @@ def _fmt(value: float | None, spec: str) -> str:
     return "—" if value is None else format(value, spec)
 
 
-def print_report(design: Any, selection: Any) -> None:
-    """The design figures and picks as a readable table with units."""
+def print_report(design: Any, selection: Any, checks: list[Any]) -> None:
+    """The design figures, its checks and the picks as a readable table with units."""
     f = design.to_json()
     rows = [
         ("conveying length L", f"{f['length_m']:.1f}", "m"),
@@ -56,7 +58,8 @@ def print_report(design: Any, selection: Any) -> None:
         ("loaded run resistance C0", f"{f['resistance_loaded_N_per_m']:.1f}", "N/m"),
         ("return run resistance Cu", f"{f['resistance_unloaded_N_per_m']:.1f}", "N/m"),
         ("bend angle α (total αL)",
-         f"{f['bend_angle_rad_per_m']:.4g} ({f['total_bend_angle_rad']:.3f})", "rad/m (rad)"),
+         f"{1e3 * f['bend_angle_rad_per_m']:.4g} ({math.degrees(f['total_bend_angle_rad']):.3g})",
+         "mrad/m (°)"),
         ("power ratio K (critical C0/Cu)",
          f"{_fmt(f['power_ratio_K'], 'g')} ({f['critical_power_ratio']:.3f})", "1"),
         ("slack point", f["slack_point"], ""),
@@ -70,6 +73,11 @@ def print_report(design: Any, selection: Any) -> None:
     width = max(len(r[0]) for r in rows)
     for label, value, unit in rows:
         print(f"{label.ljust(width)}  {value:>18}  {unit}")
+    print()
+    for check in checks:
+        verdict = "PASS" if check.passed else "FAIL"
+        value = f"{check.value:.4g} {check.unit}".rstrip()
+        print(f"{verdict}  {check.name}: {value} ({check.limit}, margin {check.margin:+.3g})")
     print()
     picks = [selection.chain] + [p for d in selection.drives for p in d.picks()]
     for pick in picks:
@@ -86,29 +94,35 @@ def print_report(design: Any, selection: Any) -> None:
 def run(args: argparse.Namespace) -> int:
     from afc_studio.catalog.repository import CatalogError, open_catalog
     from afc_studio.design.physics import DesignError
+    from afc_studio.design.checks import design_checks
     from afc_studio.design.preliminary import preliminary_design
-    from afc_studio.design.selection import SelectionError, select_components
+    from afc_studio.design.selection import SelectionError
+    from afc_studio.design.settle import settle_selection
     from afc_studio.project import ProjectError, load_project
 
     overrides = _overrides(args.choose)
     try:
-        design = preliminary_design(load_project(args.project))
+        project = load_project(args.project)
+        design = preliminary_design(project)
     except (ProjectError, DesignError) as exc:
         raise UsageError(str(exc)) from None
+    checks = design_checks(project, design)
     try:
         with open_catalog() as catalog:
-            selection = select_components(design, catalog, overrides)
+            # Redone with the chain it picks until the picks repeat (the GUI's selection).
+            selection = settle_selection(project, catalog, overrides).selection
     except SelectionError as exc:
         raise UsageError(str(exc)) from None
     except CatalogError as exc:
         print(f"afc-studio: {exc}", file=sys.stderr)
         return EXIT_FAILURE
     if args.json:
-        data = {**design.to_json(), "selection": selection.to_json()}
+        data = {**design.to_json(), "selection": selection.to_json(),
+                "checks": [dataclasses.asdict(check) for check in checks]}
         try:
             args.json.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
         except OSError as exc:
             raise UsageError(f"--json {args.json}: cannot write ({exc.strerror})") from None
     else:
-        print_report(design, selection)
+        print_report(design, selection, checks)
     return EXIT_OK

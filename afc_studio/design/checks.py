@@ -56,7 +56,7 @@ def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Ch
     margin = min(speed - low, high - speed)
     chain_speed = Check(
         f"{name} drive chain speed", speed, "m/s",
-        f"{low:.3f} … {high:.3f} m/s ({target:g} ± {100 * tolerance:g} %)", margin >= 0, margin,
+        f"{target:g} m/s ± {100 * tolerance:g} % ({low:.3f} … {high:.3f})", margin >= 0, margin,
         f"{drive.motor.rated_speed_rpm:g} r/min, ratio {drive.gearbox.total_ratio:.2f}, "
         f"pitch radius {drive.sprocket.pitch_radius_m:g} m")
     return [power, chain_speed]

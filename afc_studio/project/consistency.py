@@ -90,7 +90,7 @@ def follow_geometry(data: dict[str, Any], edited: str | None = None) -> dict[str
     """Raw project ``data`` with the derived geometry following its inputs (in place, returned).
 
     ``edited`` is the conveyor field the user just changed: a centre distance moves the tail
-    overhang, a loop length the extra chain; anything else (or None) recomputes the centre
+    overhang (and the loop), a loop length the extra chain; anything else (or None) recomputes the centre
     distance and the loop from the inputs and the sprocket radii. Non-numbers are left for
     validation to name.
     """
@@ -105,6 +105,7 @@ def follow_geometry(data: dict[str, Any], edited: str | None = None) -> dict[str
     v: dict[str, float] = {k: x for k, x in values.items() if x is not None}
     if edited == "sprocket_centre_distance_m":
         conveyor["tail_overhang_m"] = v["conveying_length_m"] - v["head_overhang_m"] - v[edited]
+        conveyor["chain_loop_length_m"] = loop_length_m(v[edited], head_r, tail_r, v["chain_extra_length_m"])
     elif edited == "chain_loop_length_m":
         conveyor["chain_extra_length_m"] = v[edited] - 2.0 * v["sprocket_centre_distance_m"] - wrap_m(
             head_r, tail_r)

@@ -168,7 +168,7 @@ def test_example_project_figures(example_path) -> None:
     result = preliminary_design(project)
     # The paper's bulk load at the handbook speed gives about the handbook 2500 t/h.
     assert result.capacity_t_h == pytest.approx(2500.0, rel=0.03)
-    assert result.capacity_t_h == pytest.approx(3.6 * 461.5 * project.design.target_chain_speed_m_s)
+    assert result.capacity_t_h == pytest.approx(3.6 * 461.5 * project.objectives.target_chain_speed_m_s)
     # K = 1 lies below C0/Cu for a loaded face: the chain leaves the tail slack.
     assert result.power_ratio_K < result.critical_power_ratio
     assert result.slack_point == "tail"
@@ -178,7 +178,7 @@ def test_example_project_figures(example_path) -> None:
     assert sum(result.drive_power_W) == pytest.approx(result.power_demand_W)
     assert result.max_static_tension_N == pytest.approx(
         result.split.entering_head_N + project.scenarios[0].pretension_kN * 1e3)
-    assert result.chain_safety_factor >= project.design.required_chain_safety_factor
+    assert result.chain_safety_factor >= project.objectives.min_static_safety_factor
     # The tail leaves the loaded run slack, so F0 is the integrated loaded run from zero, and
     # the return run starts with what the head leaves.
     mu_alpha = result.friction_bend_mu * result.bend_angle_rad_per_m

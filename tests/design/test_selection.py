@@ -113,7 +113,7 @@ def test_bad_overrides_name_the_key(project: Project, catalog: CatalogRepository
 
 def test_no_candidate_gives_a_reason(project: Project, catalog: CatalogRepository) -> None:
     project.design.power_margin = 5.0
-    project.design.required_chain_safety_factor = 20.0
+    project.objectives.min_static_safety_factor = 20.0
     design: DesignResult = preliminary_design(project)
     selection = select_components(design, catalog)
     assert not selection.complete

@@ -38,7 +38,12 @@ def test_the_first_layout_loads_with_its_values_and_defaults_for_what_came_later
     project = load_project(FIRST_LAYOUT)
     assert project.schema_version == SCHEMA_VERSION
     new = project.model_dump(mode="json")
+    # Stage 1's targets moved into the one set of objectives (the first layout had none).
+    moved = {key: old["design"].pop(key) for key in
+             ("target_capacity_t_h", "target_chain_speed_m_s", "required_chain_safety_factor")}
     assert _subset({k: v for k, v in old.items() if k != "schema_version"}, new) == []
+    assert (project.objectives.min_capacity_t_h, project.objectives.target_chain_speed_m_s,
+            project.objectives.min_static_safety_factor) == tuple(moved.values())
     assert project.objectives == Objectives()
     assert project.compared_runs == {}
     assert [s.loading for s in project.scenarios] == [Loading()] * len(old["scenarios"])

@@ -9,6 +9,8 @@ import pytest
 from pypdf import PdfReader
 
 from afc_studio import __version__
+from afc_studio.design.checks import design_checks
+from afc_studio.design.preliminary import preliminary_design
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.summary import summarize
@@ -74,7 +76,7 @@ def test_key_figures_at_the_precision_shown(full_pdf: tuple[str, PdfReader],
 def test_evaluation_table_has_verdicts_and_margins(full_pdf: tuple[str, PdfReader], project: Project,
                                                    finished: dict[str, SimulationResult]) -> None:
     text, _ = full_pdf
-    verdicts = 0
+    verdicts = len(design_checks(project, preliminary_design(project)))  # the design section's
     for result in finished.values():
         checks = evaluate(result, project)
         verdicts += len(checks)

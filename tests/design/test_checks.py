@@ -1,0 +1,106 @@
+"""Stage 1's checks, the selection settled to a fixed point, display units and friction figures."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from afc_studio.catalog.repository import CatalogRepository, open_catalog
+from afc_studio.design.checks import CHECK_NAMES, design_checks, failed
+from afc_studio.design.figures import design_figures
+from afc_studio.design.preliminary import preliminary_design
+from afc_studio.design.selection import apply_selection, select_components
+from afc_studio.design.settle import settle_selection
+from afc_studio.project import Project, load_project, save_project
+from afc_studio.project.consistency import follow_geometry
+
+
+@pytest.fixture
+def example(example_path: Path) -> Project:
+    return load_project(example_path)
+
+
+@pytest.fixture
+def catalog() -> Iterator[CatalogRepository]:
+    with open_catalog() as repository:
+        yield repository
+
+
+def at_length(project: Project, length_m: float) -> Project:
+    data = project.model_dump()
+    data["conveyor"]["conveying_length_m"] = length_m
+    return Project.model_validate(follow_geometry(data))
+
+
+def test_the_example_passes_every_check(example: Project) -> None:
+    checks = design_checks(example, preliminary_design(example))
+    assert [c.name for c in checks] == list(CHECK_NAMES)
+    assert failed(checks) == []
+    for check in checks:
+        assert check.margin >= 0 and check.limit and check.detail
+
+
+def test_a_3000_t_h_target_fails_the_capacity_check(example: Project) -> None:
+    example.objectives.min_capacity_t_h = 3000.0
+    design = preliminary_design(example)
+    capacity = next(c for c in design_checks(example, design) if c.name == "Capacity")
+    assert not capacity.passed
+    assert capacity.margin == pytest.approx(design.capacity_t_h - 3000.0)
+    assert capacity.limit == "≥ 3000 t/h"
+
+
+def test_each_shortfall_is_a_failed_check(example: Project) -> None:
+    longer = at_length(example, 350.0)  # the project's 1000 kW motors and 42 mm chain fall short
+    names = {c.name for c in failed(design_checks(longer, preliminary_design(longer)))}
+    assert {"Chain static safety factor", "Head drive installed / demanded power",
+            "Tail drive installed / demanded power"} <= names
+    example.objectives.target_chain_speed_m_s = 1.7
+    names = {c.name for c in failed(design_checks(example, preliminary_design(example)))}
+    assert "Head drive chain speed" in names
+
+
+def test_at_350_m_the_settled_selection_meets_the_power_margin(
+        example: Project, catalog: CatalogRepository, tmp_path: Path) -> None:
+    project = at_length(example, 350.0)
+    once = apply_selection(project, select_components(preliminary_design(project), catalog))
+    # One round is not enough: the heavier chain it picks raises the demand past its motors.
+    assert failed(design_checks(once, preliminary_design(once)))
+    settled = settle_selection(project, catalog)
+    assert settled.converged and settled.rounds >= 2
+    path = tmp_path / "350.afc"
+    save_project(settled.project, path)
+    saved = load_project(path)
+    design = preliminary_design(saved)
+    for index, drive in enumerate(saved.drives):
+        assert drive.motor.name == settled.selection.drives[index].motor.name
+        assert drive.motor.rated_power_kW >= 1.15 * design.drive_power_W[index] / 1e3
+    assert saved.chain.name == settled.selection.chain.name
+    assert failed(design_checks(saved, design)) == []
+    # The design the picks were made for is the saved project's.
+    assert design.power_demand_W == pytest.approx(settled.design.power_demand_W)
+
+
+def test_the_bend_shows_in_mrad_per_m_and_degrees_and_the_json_keeps_radians(example: Project) -> None:
+    design = preliminary_design(example)
+    figures = {f.key: f for f in design_figures(design)}
+    per_m, total = figures["bend_angle_rad_per_m"], figures["total_bend_angle_rad"]
+    assert (per_m.unit, per_m.shown_unit, total.unit, total.shown_unit) == ("rad/m", "mrad/m", "rad", "°")
+    assert float(per_m.text()) == pytest.approx(1e3 * design.bend_angle_rad_per_m, rel=1e-3)
+    assert float(total.text()) == pytest.approx(math.degrees(design.bend_angle_rad_per_m * 299), rel=1e-3)
+    data = design.to_json()
+    assert data["bend_angle_rad_per_m"] == design.bend_angle_rad_per_m
+    assert data["total_bend_angle_rad"] == pytest.approx(design.bend_angle_rad_per_m * 299)
+
+
+def test_the_simulation_friction_beside_the_design_coefficients(example: Project) -> None:
+    design = preliminary_design(example)
+    figures = design.figures()
+    assert (figures["simulation_mu_loaded"], figures["simulation_mu_unloaded"]) == (0.17, 0.17)
+    m_L, m_b, g = example.chain.mass_per_m_kg, 461.5, 9.81
+    assert figures["resistance_ratio_loaded"] == pytest.approx(
+        design.resistance_loaded_N_per_m / (0.17 * (m_L + m_b) * g))
+    assert figures["resistance_ratio_unloaded"] == pytest.approx(0.3 / 0.17)
+    assert design.to_json()["simulation_friction_mu"] == [0.17, 0.17]
