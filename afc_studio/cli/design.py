@@ -93,8 +93,8 @@ def print_report(design: Any, selection: Any, checks: list[Any]) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from afc_studio.catalog.repository import CatalogError, open_catalog
-    from afc_studio.design.physics import DesignError
     from afc_studio.design.checks import design_checks
+    from afc_studio.design.physics import DesignError
     from afc_studio.design.preliminary import preliminary_design
     from afc_studio.design.selection import SelectionError
     from afc_studio.design.settle import settle_selection

@@ -34,9 +34,12 @@ class Conveyor(Document):
     type_name: str = Field("SGZ1000/2000", description="Conveyor type designation")
     conveying_length_m: float = quantity(299.0, "m", "Conveying length along the face", gt=0, le=1000)
     sprocket_centre_distance_m: float = quantity(
-        280.0, "m", "Distance between head and tail sprocket centres", gt=0, le=1000
+        280.0, "m", "Distance between head and tail sprocket centres (follows length − overhangs)",
+        gt=0, le=1000
     )
-    chain_loop_length_m: float = quantity(602.0, "m", "Length of the closed chain loop", gt=0, le=2500)
+    chain_loop_length_m: float = quantity(
+        602.0, "m", "Length of the closed chain loop (follows 2 × centres + wraps + extra)", gt=0, le=2500
+    )
     installation_angle_deg: float = quantity(
         0.0, "°", "Mean inclination of the face; > 0 climbs toward the head", ge=-30, le=30
     )
@@ -50,16 +53,15 @@ class Conveyor(Document):
     # (afc_studio.project.consistency).
     head_overhang_m: float = quantity(
         consistency.DEFAULT_OVERHANG_M, "m",
-        "Conveying length beyond the head sprocket centre (the head drive frame)", ge=-100, le=100
+        "Head overhang: conveying length beyond the head sprocket centre", ge=-100, le=100
     )
     tail_overhang_m: float = quantity(
         consistency.DEFAULT_OVERHANG_M, "m",
-        "Conveying length beyond the tail sprocket centre (the tail drive frame)", ge=-100, le=100
+        "Tail overhang: conveying length beyond the tail sprocket centre", ge=-100, le=100
     )
     chain_extra_length_m: float = quantity(
         consistency.DEFAULT_EXTRA_M, "m",
-        "Chain in the loop beyond twice the centre distance and the sprocket wraps "
-        "(slack held at the drive frames; the measured chain length less that path)",
+        "Extra chain in the loop beyond 2 × centre distance + sprocket wraps (slack at the drives)",
         ge=-100, le=1000,
     )
 

@@ -51,8 +51,11 @@ class StageNavigator(QListWidget):
             failed = list(warnings[index]) if index < len(warnings) else []
             text, tip, colour = _tr(state), _tr(STATE_TIP[state]), STATE_COLOUR[state]
             if state == DONE and failed:
-                text = QCoreApplication.translate("MainWindow", "done with %n warning(s)", "", len(failed))
-                tip = "\n".join([_tr("Checks that fail:"), *failed])
+                translate = QCoreApplication.translate
+                text = (translate("MainWindow", "done with 1 warning") if len(failed) == 1 else
+                        translate("MainWindow", "done with {count} warnings").format(count=len(failed)))
+                names = [translate("design", name) for name in failed]
+                tip = "\n".join([translate("MainWindow", "Checks of the design that fail:"), *names])
                 colour = WARNING_COLOUR
             item.setText(f"{index + 1}  {_tr(name)}\n     {STATE_MARK[state]} {text}")
             item.setToolTip(tip)

@@ -95,6 +95,7 @@ KIND_OF = {
 }
 AUTOMATIC = QT_TRANSLATE_NOOP("Stage1Page", "Automatic (best fit)")
 CHECKS_HEADING = QT_TRANSLATE_NOOP("Stage1Page", "Checks against the objectives")
+FIGURES_HEADING = QT_TRANSLATE_NOOP("Stage1Page", "Figures of the design")
 FAILED_COLOUR, PASSED_COLOUR = "#c62828", "#1b5e20"
 # Where the design puts zero tension (the slack point row shows them translated).
 SLACK_POINTS = (
@@ -287,7 +288,7 @@ class Stage1Page(QWidget):
         self.table = QTableWidget(0, 4)
         self.table.setObjectName("designTable")
         self.table.setHorizontalHeaderLabels(
-            [self.tr("Quantity"), self.tr("Value"), self.tr("Unit"), self.tr("Eq.")]
+            [self.tr("Quantity"), self.tr("Value"), self.tr("Unit"), self.tr("Eq. / required")]
         )
         self.table.verticalHeader().hide()
         self.table.verticalHeader().setDefaultSectionSize(22)
@@ -374,22 +375,25 @@ class Stage1Page(QWidget):
         self.message.hide()
         self.checks = design_checks(self.document.project, self.design)
         rows = design_figures(self.design)
-        self.table.setRowCount(len(rows) + 1 + len(self.checks))
-        for row, figure in enumerate(rows):
+        # The checks first: a shortfall is what the user must see without scrolling.
+        self.table.setRowCount(len(self.checks) + len(rows) + 2)
+        self._set_heading(0, self.tr(CHECKS_HEADING))
+        for row, check in enumerate(self.checks, start=1):
+            self._set_check_row(row, check)
+        first = len(self.checks) + 2
+        self._set_heading(first - 1, self.tr(FIGURES_HEADING))
+        for row, figure in enumerate(rows, start=first):
             # Labels and sources are English from afc_studio.design.figures; slack points are ours.
             self._set_row(row, (_design_tr(figure.label), self.tr(figure.text()), figure.shown_unit,
                                 _design_tr(figure.source)))
-        heading = QTableWidgetItem(self.tr(CHECKS_HEADING))
-        font = heading.font()
-        font.setBold(True)
-        heading.setFont(font)
-        self.table.setItem(len(rows), 0, heading)
-        for col in (1, 2, 3):
-            self.table.setItem(len(rows), col, QTableWidgetItem(""))
-        for row, check in enumerate(self.checks, start=len(rows) + 1):
-            self._set_check_row(row, check)
         self.checks_changed.emit()
         self._schedule_selection()
+
+    def _set_heading(self, row: int, text: str) -> None:
+        items = self._set_row(row, (text, "", "", ""))
+        font = items[0].font()
+        font.setBold(True)
+        items[0].setFont(font)
 
     def _set_row(self, row: int, cells: tuple[str, str, str, str]) -> list[QTableWidgetItem]:
         items = []
@@ -404,7 +408,7 @@ class Stage1Page(QWidget):
     def _set_check_row(self, row: int, check: Any) -> None:
         """A check: ✔ or ✘ and its name, value, unit, and its limit with the margin; red when
         it fails (the detail in the tooltip)."""
-        digits = 4 if check.unit == "t/h" else 3
+        digits = 4 if check.unit in ("t/h", "m/s") else 3
         mark = "✔" if check.passed else "✘"
         limit = self.tr("{limit}, margin {margin}").format(
             limit=_design_tr(check.limit), margin=f"{check.margin:+.{digits}g}")
