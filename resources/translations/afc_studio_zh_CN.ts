@@ -571,6 +571,18 @@
       <translation>所依赖的输入已更改：请重新执行此阶段</translation>
     </message>
     <message>
+      <source>done with 1 warning</source>
+      <translation>已完成，1 项警告</translation>
+    </message>
+    <message>
+      <source>done with {count} warnings</source>
+      <translation>已完成，{count} 项警告</translation>
+    </message>
+    <message>
+      <source>Checks of the design that fail:</source>
+      <translation>未通过的设计校核：</translation>
+    </message>
+    <message>
       <source>AFC Studio project (*.afc);;All files (*)</source>
       <translation>AFC Studio 项目 (*.afc);;所有文件 (*)</translation>
     </message>
@@ -802,12 +814,20 @@ Recover them?</source>
       <translation>物料</translation>
     </message>
     <message>
-      <source>Objectives of the design</source>
-      <translation>设计目标</translation>
+      <source>Chute</source>
+      <translation>溜槽</translation>
+    </message>
+    <message>
+      <source>Objectives of the design (shared with stage 3)</source>
+      <translation>设计目标（与第 3 阶段共用）</translation>
     </message>
     <message>
       <source>Running resistance and bend friction</source>
       <translation>运行阻力与弯曲段摩擦</translation>
+    </message>
+    <message>
+      <source>Friction of the simulation</source>
+      <translation>仿真所用摩擦</translation>
     </message>
     <message>
       <source>Bend of the snaked pan line</source>
@@ -820,6 +840,14 @@ Recover them?</source>
     <message>
       <source>Automatic (best fit)</source>
       <translation>自动（最佳匹配）</translation>
+    </message>
+    <message>
+      <source>Checks against the objectives</source>
+      <translation>对照目标的校核</translation>
+    </message>
+    <message>
+      <source>Figures of the design</source>
+      <translation>设计结果</translation>
     </message>
     <message>
       <source>head</source>
@@ -870,96 +898,8 @@ Recover them?</source>
       <translation>机尾链轮</translation>
     </message>
     <message>
-      <source>Capacity from the bulk mass, Q = 3.6 m_b V</source>
-      <translation>按物料线质量计算的运量 Q = 3.6 m_b V</translation>
-    </message>
-    <message>
-      <source>Capacity from the chute, Q = 3600 A V ρ ψ</source>
-      <translation>按中部槽断面计算的运量 Q = 3600 A V ρ ψ</translation>
-    </message>
-    <message>
-      <source>Target capacity</source>
-      <translation>目标运量</translation>
-    </message>
-    <message>
-      <source>input</source>
-      <translation>输入</translation>
-    </message>
-    <message>
-      <source>Bulk mass the target needs</source>
-      <translation>目标运量所需的物料线质量</translation>
-    </message>
-    <message>
-      <source>Chute section the target needs</source>
-      <translation>目标运量所需的装载断面</translation>
-    </message>
-    <message>
-      <source>Loaded-run resistance C0</source>
-      <translation>重载段运行阻力 C0</translation>
-    </message>
-    <message>
-      <source>Return-run resistance Cu</source>
-      <translation>回空段运行阻力 Cu</translation>
-    </message>
-    <message>
-      <source>Bend angle per metre α</source>
-      <translation>每米弯曲角 α</translation>
-    </message>
-    <message>
-      <source>Total bend angle αL</source>
-      <translation>总弯曲角 αL</translation>
-    </message>
-    <message>
-      <source>Critical power ratio C0/Cu</source>
-      <translation>临界功率比 C0/Cu</translation>
-    </message>
-    <message>
-      <source>Slack point (zero tension)</source>
-      <translation>最小张力点（零张力）</translation>
-    </message>
-    <message>
-      <source>Loaded-run resistance with bends F0</source>
-      <translation>含弯曲段的重载段阻力 F0</translation>
-    </message>
-    <message>
-      <source>Return-run resistance with bends Fu</source>
-      <translation>含弯曲段的回空段阻力 Fu</translation>
-    </message>
-    <message>
-      <source>Tension entering the head</source>
-      <translation>机头链轮趋入点张力</translation>
-    </message>
-    <message>
-      <source>Tension leaving the head</source>
-      <translation>机头链轮奔离点张力</translation>
-    </message>
-    <message>
-      <source>Tension entering the tail</source>
-      <translation>机尾链轮趋入点张力</translation>
-    </message>
-    <message>
-      <source>Tension leaving the tail</source>
-      <translation>机尾链轮奔离点张力</translation>
-    </message>
-    <message>
-      <source>Total power demand P</source>
-      <translation>总需用功率 P</translation>
-    </message>
-    <message>
-      <source>Head drive share</source>
-      <translation>机头驱动分担</translation>
-    </message>
-    <message>
-      <source>Tail drive share</source>
-      <translation>机尾驱动分担</translation>
-    </message>
-    <message>
-      <source>Maximum static tension (with pretension)</source>
-      <translation>最大静张力（含预紧力）</translation>
-    </message>
-    <message>
-      <source>Chain safety factor (project's chain)</source>
-      <translation>链条安全系数（项目所用链条）</translation>
+      <source>Eq. / required</source>
+      <translation>公式 / 要求</translation>
     </message>
     <message>
       <source>Start from a reference conveyor…</source>
@@ -980,10 +920,6 @@ Recover them?</source>
     <message>
       <source>Unit</source>
       <translation>单位</translation>
-    </message>
-    <message>
-      <source>Eq.</source>
-      <translation>公式</translation>
     </message>
     <message>
       <source>Preliminary design (recomputed as you type)</source>
@@ -1014,6 +950,10 @@ Recover them?</source>
       <translation>无法计算设计：{error}</translation>
     </message>
     <message>
+      <source>{limit}, margin {margin}</source>
+      <translation>{limit}，裕量 {margin}</translation>
+    </message>
+    <message>
       <source>No selection: {error}</source>
       <translation>无选型结果：{error}</translation>
     </message>
@@ -1024,6 +964,14 @@ Recover them?</source>
     <message>
       <source>Some components are missing from the catalog (see the reasons); the project keeps its own for those.</source>
       <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
+    </message>
+    <message>
+      <source>Selected for the design with the {chain} chain: {demand:.0f} kW per drive.</source>
+      <translation>按采用 {chain} 链条的设计选型：每台驱动 {demand:.0f} kW。</translation>
+    </message>
+    <message>
+      <source>The picks still changed after {rounds} rounds; check them.</source>
+      <translation>经过 {rounds} 轮选型结果仍在变化，请检查。</translation>
     </message>
     <message>
       <source>Use the catalog selection</source>
@@ -1601,16 +1549,16 @@ Recover them?</source>
       <translation>机头功率分配相对功率比 K 的允许偏差</translation>
     </message>
     <message>
+      <source>Allowed deviation of the selected drives' chain speed from the target</source>
+      <translation>所选驱动的链速相对目标值的允许偏差</translation>
+    </message>
+    <message>
       <source>Amplitude of the pan line's undulation about the mean angle</source>
       <translation>中部槽起伏相对平均倾角的幅值</translation>
     </message>
     <message>
       <source>Axial stiffness EA of all strands together</source>
       <translation>全部链股的轴向刚度 EA</translation>
-    </message>
-    <message>
-      <source>Axial stiffness EA, all strands</source>
-      <translation>轴向刚度 EA，全部链股</translation>
     </message>
     <message>
       <source>Bulk mass per metre of the loaded run at full load</source>
@@ -1627,10 +1575,6 @@ Recover them?</source>
     <message>
       <source>Catalog designation</source>
       <translation>产品型号</translation>
-    </message>
-    <message>
-      <source>Chain breaking force / maximum static tension</source>
-      <translation>链条破断载荷 / 最大静张力</translation>
     </message>
     <message>
       <source>Chain designation</source>
@@ -1713,8 +1657,8 @@ Recover them?</source>
       <translation>采煤机起始割煤方向（在工作面端头折返）</translation>
     </message>
     <message>
-      <source>Distance between head and tail sprocket centres</source>
-      <translation>机头与机尾链轮中心距</translation>
+      <source>Distance between head and tail sprocket centres (follows length − overhangs)</source>
+      <translation>机头与机尾链轮中心距（= 输送长度 − 伸出长度）</translation>
     </message>
     <message>
       <source>Drive</source>
@@ -1733,16 +1677,16 @@ Recover them?</source>
       <translation>各轴的等效转动惯量，自输入轴起（比级数多一个）</translation>
     </message>
     <message>
-      <source>Effective inertia of each shaft, input first (stages + 1)</source>
-      <translation>各轴等效转动惯量，自输入轴起（级数 + 1）</translation>
-    </message>
-    <message>
       <source>Effective pitch radius r</source>
       <translation>有效节圆半径 r</translation>
     </message>
     <message>
       <source>Equivalent circuit of the dq model; empty = estimated from the nameplate</source>
       <translation>dq 模型的等效电路；留空 = 按铭牌估算</translation>
+    </message>
+    <message>
+      <source>Extra chain in the loop beyond 2 × centre distance + sprocket wraps (slack at the drives)</source>
+      <translation>链环中超出 2 × 中心距 + 链轮包绕长度的附加链长（驱动处的松弛）</translation>
     </message>
     <message>
       <source>Factor</source>
@@ -1791,6 +1735,10 @@ Recover them?</source>
     <message>
       <source>Head drive, then tail drive</source>
       <translation>先机头驱动，后机尾驱动</translation>
+    </message>
+    <message>
+      <source>Head overhang: conveying length beyond the head sprocket centre</source>
+      <translation>机头伸出长度：超出机头链轮中心的输送长度</translation>
     </message>
     <message>
       <source>Headline figures, units in the keys</source>
@@ -1849,8 +1797,8 @@ Recover them?</source>
       <translation>单节中部槽长度 l</translation>
     </message>
     <message>
-      <source>Length of the closed chain loop</source>
-      <translation>闭合链环长度</translation>
+      <source>Length of the closed chain loop (follows 2 × centres + wraps + extra)</source>
+      <translation>闭合链环长度（= 2 × 中心距 + 包绕 + 附加链长）</translation>
     </message>
     <message>
       <source>Length of the dip</source>
@@ -1893,8 +1841,8 @@ Recover them?</source>
       <translation>最低允许安全系数（破断载荷 / 最大动张力）</translation>
     </message>
     <message>
-      <source>Lowest acceptable steady capacity</source>
-      <translation>最低允许稳态运量</translation>
+      <source>Lowest acceptable safety factor, breaking force over maximum static tension (stage 1)</source>
+      <translation>最低可接受安全系数：破断力 / 最大静张力（第 1 阶段）</translation>
     </message>
     <message>
       <source>Lowest acceptable steady chain speed</source>
@@ -1919,10 +1867,6 @@ Recover them?</source>
     <message>
       <source>Minimum breaking force of all strands together</source>
       <translation>全部链股的最小破断载荷</translation>
-    </message>
-    <message>
-      <source>Minimum breaking force, all strands</source>
-      <translation>最小破断载荷，全部链股</translation>
     </message>
     <message>
       <source>Minimum tensile (breaking) stress σ: F_min = 2·(πd²/4)·σ per strand</source>
@@ -2021,16 +1965,12 @@ Recover them?</source>
       <translation>额定转矩</translation>
     </message>
     <message>
-      <source>Ratio of each stage</source>
-      <translation>各级传动比</translation>
-    </message>
-    <message>
       <source>Ratio of each stage, input to output</source>
       <translation>各级传动比，自输入至输出</translation>
     </message>
     <message>
-      <source>Required conveying capacity</source>
-      <translation>要求的输送运量</translation>
+      <source>Required capacity: the design's (stage 1) and a run's steady capacity (stage 3)</source>
+      <translation>要求运量：设计运量（第 1 阶段）与仿真稳态运量（第 3 阶段）</translation>
     </message>
     <message>
       <source>Resistance coefficient μ0 of the loaded run</source>
@@ -2069,10 +2009,6 @@ Recover them?</source>
       <translation>阶段 3 中保存用于对比的运行：工况名称 → 运行摘要（afc_studio.evaluate.summary.summarize，单位见键名）</translation>
     </message>
     <message>
-      <source>S-N curve: cycles to failure N_ref at the reference stress range</source>
-      <translation>S-N 曲线：参考应力幅下的失效循环次数 N_ref</translation>
-    </message>
-    <message>
       <source>S-N curve: cycles to failure at the reference stress range</source>
       <translation>S-N 曲线：参考应力幅下的失效循环次数</translation>
     </message>
@@ -2083,10 +2019,6 @@ Recover them?</source>
     <message>
       <source>S-N curve: stress range that the chain survives fatigue_reference_cycles times</source>
       <translation>S-N 曲线：链条可承受 fatigue_reference_cycles 次的应力幅</translation>
-    </message>
-    <message>
-      <source>S-N curve: stress range Δσ_ref lasting fatigue_reference_cycles</source>
-      <translation>S-N 曲线：可承受 fatigue_reference_cycles 次的应力幅 Δσ_ref</translation>
     </message>
     <message>
       <source>S-N curve: stress ranges below this cause no damage</source>
@@ -2169,6 +2101,10 @@ Recover them?</source>
       <translation>跌落期间电源电压占额定值的比例</translation>
     </message>
     <message>
+      <source>Tail overhang: conveying length beyond the tail sprocket centre</source>
+      <translation>机尾伸出长度：超出机尾链轮中心的输送长度</translation>
+    </message>
+    <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
       <translation>保存文件时图形界面三个阶段（设计、仿真、评价）的状态；早于此功能的文件中为 None</translation>
     </message>
@@ -2235,6 +2171,10 @@ Recover them?</source>
     <message>
       <source>Voltage dip</source>
       <translation>电压跌落</translation>
+    </message>
+    <message>
+      <source>Where the sliding friction comes from: 'own' (these values) or 'design' (stage 1's coefficients μ0 and μx; static keeps its ratio to sliding)</source>
+      <translation>滑动摩擦的来源：'own'（此处数值）或 'design'（第 1 阶段的系数 μ0 与 μx；静摩擦保持与滑动摩擦之比）</translation>
     </message>
     <message>
       <source>Working fluid density ρ_F</source>
@@ -2330,6 +2270,10 @@ Recover them?</source>
     <message>
       <source>After Nie, He, Yuan, Zhang &amp;amp; Li, &lt;i&gt;Novel approach to and implementation of design and analysis of armored face conveyor power train&lt;/i&gt;, Sci China Tech Sci 58(12):2153–2168, 2015. Equation numbers are the paper’s.</source>
       <translation>依据 Nie, He, Yuan, Zhang &amp;amp; Li, &lt;i&gt;Novel approach to and implementation of design and analysis of armored face conveyor power train&lt;/i&gt;（刮板输送机传动系统设计与分析的新方法及其实现），Sci China Tech Sci 58(12):2153–2168, 2015。公式编号与原文一致。</translation>
+    </message>
+    <message>
+      <source>The full statement of the model, its assumptions and where it departs from the paper is docs/model.md in AFC Studio’s source.</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Stage 1 — preliminary design (steady state)</source>
@@ -2478,6 +2422,165 @@ Recover them?</source>
     <message>
       <source>The navigator on the left shows whether each stage is done or out of date after an edit. Help ▸ Model reference lists the equations and assumptions.</source>
       <translation>左侧导航栏显示各阶段是否已完成，或在修改后需要更新。“帮助 ▸ 模型说明”列出了公式和基本假设。</translation>
+    </message>
+  </context>
+  <context>
+    <name>design</name>
+    <message>
+      <source>Bulk mass on the loaded run m_b</source>
+      <translation>重载段物料质量 m_b</translation>
+    </message>
+    <message>
+      <source>Capacity from the bulk mass, Q = 3.6 m_b V</source>
+      <translation>按物料线质量计算的运量 Q = 3.6 m_b V</translation>
+    </message>
+    <message>
+      <source>Capacity from the chute, Q = 3600 A V ρ ψ</source>
+      <translation>按中部槽断面计算的运量 Q = 3600 A V ρ ψ</translation>
+    </message>
+    <message>
+      <source>Required capacity</source>
+      <translation>要求运量</translation>
+    </message>
+    <message>
+      <source>Bulk mass the target needs</source>
+      <translation>目标运量所需的物料线质量</translation>
+    </message>
+    <message>
+      <source>Chute section the target needs</source>
+      <translation>目标运量所需的装载断面</translation>
+    </message>
+    <message>
+      <source>Loaded-run resistance C0</source>
+      <translation>重载段运行阻力 C0</translation>
+    </message>
+    <message>
+      <source>Return-run resistance Cu</source>
+      <translation>回空段运行阻力 Cu</translation>
+    </message>
+    <message>
+      <source>Simulation's sliding friction, loaded run</source>
+      <translation>仿真滑动摩擦系数，重载段</translation>
+    </message>
+    <message>
+      <source>Simulation's sliding friction, return run</source>
+      <translation>仿真滑动摩擦系数，回空段</translation>
+    </message>
+    <message>
+      <source>Loaded-run resistance, design / simulation</source>
+      <translation>重载段阻力，设计 / 仿真</translation>
+    </message>
+    <message>
+      <source>Return-run resistance, design / simulation</source>
+      <translation>回空段阻力，设计 / 仿真</translation>
+    </message>
+    <message>
+      <source>Bend angle per metre α</source>
+      <translation>每米弯曲角 α</translation>
+    </message>
+    <message>
+      <source>Total bend angle αL</source>
+      <translation>总弯曲角 αL</translation>
+    </message>
+    <message>
+      <source>Critical power ratio C0/Cu</source>
+      <translation>临界功率比 C0/Cu</translation>
+    </message>
+    <message>
+      <source>Slack point (zero tension)</source>
+      <translation>最小张力点（零张力）</translation>
+    </message>
+    <message>
+      <source>Loaded-run resistance with bends F0</source>
+      <translation>含弯曲段的重载段阻力 F0</translation>
+    </message>
+    <message>
+      <source>Return-run resistance with bends Fu</source>
+      <translation>含弯曲段的回空段阻力 Fu</translation>
+    </message>
+    <message>
+      <source>Tension entering the head</source>
+      <translation>机头链轮趋入点张力</translation>
+    </message>
+    <message>
+      <source>Tension leaving the head</source>
+      <translation>机头链轮奔离点张力</translation>
+    </message>
+    <message>
+      <source>Tension entering the tail</source>
+      <translation>机尾链轮趋入点张力</translation>
+    </message>
+    <message>
+      <source>Tension leaving the tail</source>
+      <translation>机尾链轮奔离点张力</translation>
+    </message>
+    <message>
+      <source>Total power demand P</source>
+      <translation>总需用功率 P</translation>
+    </message>
+    <message>
+      <source>Head drive share</source>
+      <translation>机头驱动分担</translation>
+    </message>
+    <message>
+      <source>Tail drive share</source>
+      <translation>机尾驱动分担</translation>
+    </message>
+    <message>
+      <source>Maximum static tension (with pretension)</source>
+      <translation>最大静张力（含预紧力）</translation>
+    </message>
+    <message>
+      <source>Chain safety factor (project's chain)</source>
+      <translation>链条安全系数（项目所用链条）</translation>
+    </message>
+    <message>
+      <source>K</source>
+      <translation>K</translation>
+    </message>
+    <message>
+      <source>from the geometry</source>
+      <translation>由溜槽截面计算</translation>
+    </message>
+    <message>
+      <source>from the material</source>
+      <translation>由物料参数</translation>
+    </message>
+    <message>
+      <source>objective</source>
+      <translation>目标</translation>
+    </message>
+    <message>
+      <source>stage 2</source>
+      <translation>第 2 阶段</translation>
+    </message>
+    <message>
+      <source>Capacity</source>
+      <translation>运量</translation>
+    </message>
+    <message>
+      <source>Chain static safety factor</source>
+      <translation>链条静安全系数</translation>
+    </message>
+    <message>
+      <source>Head drive installed / demanded power</source>
+      <translation>机头驱动装机 / 需求功率</translation>
+    </message>
+    <message>
+      <source>Tail drive installed / demanded power</source>
+      <translation>机尾驱动装机 / 需求功率</translation>
+    </message>
+    <message>
+      <source>Head drive chain speed</source>
+      <translation>机头驱动链速</translation>
+    </message>
+    <message>
+      <source>Tail drive chain speed</source>
+      <translation>机尾驱动链速</translation>
+    </message>
+    <message>
+      <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance.</source>
+      <translation>设计系数 μ0 与 μx 有意取得保守：它们按磨损、脏污、弯曲的溜槽并留有启动裕量来确定驱动。仿真使用链条在溜槽上的等效滑动摩擦（第 2 阶段），因此功率较小；比值表示设计高估运行阻力的程度。</translation>
     </message>
   </context>
 </TS>

@@ -28,7 +28,7 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 LANGUAGES = ("zh_CN",)
 # Contexts this script owns; lupdate would drop them as obsolete.
-GENERATED = ("fields", "Help")
+GENERATED = ("fields", "Help", "design")
 
 
 def model_strings() -> list[str]:
@@ -98,6 +98,21 @@ def help_strings() -> list[str]:
     return list(dict.fromkeys(recorded))
 
 
+def design_strings() -> list[str]:
+    """The texts of afc_studio.design that stage 1 shows (context ``design``): the figure
+    labels and word sources of the example's design, the check names and the friction note."""
+    from afc_studio.design.checks import CHECK_NAMES
+    from afc_studio.design.figures import FRICTION_NOTE, design_figures
+    from afc_studio.design.preliminary import preliminary_design
+    from afc_studio.project import load_project
+
+    design = preliminary_design(load_project(ROOT / "resources" / "examples" / "sgz1000-2000.afc"))
+    figures = design_figures(design)
+    sources = {f.source for f in figures if any(c.isalpha() for c in f.source) and "≥" not in f.source}
+    sources |= {"from the material", "from the geometry"}
+    return [*(f.label for f in figures), *sorted(sources), *CHECK_NAMES, FRICTION_NOTE]
+
+
 def _translations(ts: Path) -> dict[tuple[str, str], str]:
     """(context, source) → translation of an existing .ts file."""
     if not ts.is_file():
@@ -112,14 +127,17 @@ def _translations(ts: Path) -> dict[tuple[str, str], str]:
     return done
 
 
-def _add_context(root: ET.Element, name: str, sources: list[str], done: dict[tuple[str, str], str]) -> None:
+def _add_context(root: ET.Element, name: str, sources: list[str], done: dict[tuple[str, str], str],
+                 fallback: str = "") -> None:
+    """A context of ``sources`` with their translations in ``done`` (or, failing that, those of
+    the same text in context ``fallback``, where it was translated before it moved)."""
     context = ET.SubElement(root, "context")
     ET.SubElement(context, "name").text = name
     for source in sources:
         message = ET.SubElement(context, "message")
         ET.SubElement(message, "source").text = source
         translation = ET.SubElement(message, "translation")
-        text = done.get((name, source))
+        text = done.get((name, source)) or done.get((fallback, source))
         if text:
             translation.text = text
         else:
@@ -148,6 +166,8 @@ def update(language: str) -> Path:
     fields = set(found["fields"]) | set(model_strings()) | set(catalog_strings())
     _add_context(root, "fields", sorted(fields), done)
     _add_context(root, "Help", list(dict.fromkeys([*found["Help"], *help_strings()])), done)
+    _add_context(root, "design", list(dict.fromkeys([*found["design"], *design_strings()])), done,
+                 fallback="Stage1Page")
     ET.indent(tree)
     ts.write_text(
         '<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE TS>\n'
