@@ -40,6 +40,9 @@ DEFAULT_EXTRA_M = DEFAULT_LOOP_M - 2.0 * DEFAULT_CENTRES_M - 2.0 * math.pi * DEF
 
 INPUTS = ("conveying_length_m", "head_overhang_m", "tail_overhang_m", "chain_extra_length_m")
 DERIVED = ("sprocket_centre_distance_m", "chain_loop_length_m")
+# The objectives stage 1 designs and checks against (the rest are stage 3's).
+DESIGN_OBJECTIVES = ("min_capacity_t_h", "target_chain_speed_m_s", "chain_speed_tolerance_pct",
+                     "min_static_safety_factor")
 # Stage 1's old targets and the objective each became.
 MOVED_OBJECTIVES = {
     "target_chain_speed_m_s": "target_chain_speed_m_s",

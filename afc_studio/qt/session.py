@@ -20,6 +20,7 @@ from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 
+from afc_studio.project.consistency import DESIGN_OBJECTIVES
 from afc_studio.project.model import Project
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.tasks import TaskRunner
@@ -45,8 +46,11 @@ Basis = dict[str, Any]
 
 
 def design_basis(project: Project) -> Basis:
-    """What stage 1's selection depends on: conveyor, material and design inputs."""
-    return {part: getattr(project, part).model_dump() for part in DESIGN_INPUTS}
+    """What stage 1's selection depends on: conveyor, material and design inputs, and the
+    objectives stage 1 checks."""
+    basis = {part: getattr(project, part).model_dump() for part in DESIGN_INPUTS}
+    basis["objectives"] = {key: getattr(project.objectives, key) for key in DESIGN_OBJECTIVES}
+    return basis
 
 
 def run_basis(project: Project) -> Basis:

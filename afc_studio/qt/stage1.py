@@ -27,6 +27,7 @@ from PySide6.QtWidgets import (
 
 from afc_studio.design.figures import FRICTION_NOTE
 from afc_studio.project import model
+from afc_studio.project.consistency import DESIGN_OBJECTIVES
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.stage2 import column, scroll
@@ -47,8 +48,7 @@ DESIGN_GROUPS: tuple[tuple[str, FieldPath, type, tuple[str, ...] | None], ...] =
         QT_TRANSLATE_NOOP("Stage1Page", "Objectives of the design (shared with stage 3)"),
         ("objectives",),
         model.Objectives,
-        ("min_capacity_t_h", "target_chain_speed_m_s", "chain_speed_tolerance_pct",
-         "min_static_safety_factor"),
+        DESIGN_OBJECTIVES,
     ),
     (
         QT_TRANSLATE_NOOP("Stage1Page", "Running resistance and bend friction"),

@@ -11,7 +11,7 @@ from PySide6.QtGui import QColor
 from afc_studio.design.preliminary import preliminary_design
 from afc_studio.engine.assembly import assemble
 from afc_studio.project import load_project, save_project
-from afc_studio.qt.main_window import DONE
+from afc_studio.qt.main_window import DONE, OUT_OF_DATE
 from afc_studio.report.content import Paragraph, Table, build_report
 
 
@@ -92,3 +92,12 @@ def test_a_3000_t_h_target_is_a_warning_in_stage_1_the_navigator_and_the_report(
     checks = next(b for b in design.blocks if isinstance(b, Table) and "Checks of the design" in b.caption)
     capacity = next(i for i, r in enumerate(checks.rows) if r[0] == "Capacity")
     assert checks.rows[capacity][5] == "FAIL" and checks.verdicts[capacity] is False
+
+
+def test_an_objective_stage_1_checks_puts_it_out_of_date(make_window, type_text, example):
+    window = make_window(example)
+    type_text(window, "objectives.target_chain_speed_m_s", "1.45")
+    assert window.stage_states()[0] == OUT_OF_DATE
+    window.undo_action.trigger()
+    type_text(window, "objectives.min_fatigue_life_h", "2000")  # stage 3's alone
+    assert window.stage_states()[0] == DONE
