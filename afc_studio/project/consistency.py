@@ -185,19 +185,44 @@ def geometry_problems(conveyor: Any, head_radius_m: float, tail_radius_m: float)
     return problems
 
 
+FRICTION_PATHS = {"loaded": "friction.loaded.sliding", "unloaded": "friction.unloaded.sliding"}
+
+
+def calibrated_friction(data: dict[str, Any]) -> dict[str, float]:
+    """The sliding friction per run ("loaded", "unloaded") fitted by the project's last
+    converged calibration that fitted it (raw ``calibrations`` data); empty when none did."""
+    fitted: dict[str, float] = {}
+    calibrations = data.get("calibrations")
+    for calibration in calibrations if isinstance(calibrations, list) else []:
+        result = _as_dict(_as_dict(calibration).get("last_result"))
+        if result.get("status") != "converged":
+            continue
+        for parameter in result.get("parameters") or []:
+            parameter = _as_dict(parameter)
+            for run, path in FRICTION_PATHS.items():
+                value = _number(parameter, "value", math.nan)
+                if parameter.get("path") == path and value is not None and math.isfinite(value):
+                    fitted[run] = value
+    return fitted
+
+
 def follow_friction(data: Any) -> Any:
-    """Raw project ``data`` with the simulation's sliding friction set to stage 1's design
-    coefficients (loaded run μ0, return run μx) when ``friction.basis`` is ``design``; each
-    run's static coefficient keeps its ratio to sliding. Other data is returned as is."""
+    """Raw project ``data`` with the simulation's sliding friction derived when
+    ``friction.basis`` asks for it: ``design`` takes stage 1's coefficients (loaded run μ0,
+    return run μx); ``calibration`` the values the project's calibration fitted, and the design
+    coefficients for a run it did not fit. Each run's static coefficient keeps its ratio to
+    sliding. Other data (basis ``own``) is returned as is."""
     if not isinstance(data, dict):
         return data
     friction = _as_dict(data.get("friction"))
-    if friction.get("basis") != "design":
+    basis = friction.get("basis")
+    if basis not in ("design", "calibration"):
         return data
     design = _as_dict(data.get("design"))
+    fitted = calibrated_friction(data) if basis == "calibration" else {}
     for run, key, default in (("loaded", "mu_loaded", 0.4), ("unloaded", "mu_unloaded", 0.3)):
         values = _as_dict(friction.get(run)) or {"static": 0.25, "sliding": 0.2}
-        mu = _number(design, key, default)
+        mu = fitted[run] if run in fitted else _number(design, key, default)
         static, sliding = _number(values, "static", 0.25), _number(values, "sliding", 0.2)
         if mu is None or static is None or sliding is None:
             continue  # validation names what is not a number

@@ -236,10 +236,11 @@ class Friction(Document):
     stick_band_m_s: float = quantity(
         1e-3, "m/s", "Karnopp zero-velocity band DV", gt=0, le=0.1
     )
-    basis: Literal["own", "design"] = Field(
+    basis: Literal["own", "design", "calibration"] = Field(
         "own",
-        description="Where the sliding friction comes from: 'own' (these values) or 'design' "
-        "(stage 1's coefficients μ0 and μx; static keeps its ratio to sliding)",
+        description="Where the sliding friction comes from: 'own' (these values), 'design' "
+        "(stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else "
+        "μ0 and μx); static keeps its ratio to sliding",
     )
 
 

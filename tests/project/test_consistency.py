@@ -9,7 +9,7 @@ from pathlib import Path
 import pytest
 
 from afc_studio.project import ProjectError, load_project, project_from_dict
-from afc_studio.project.consistency import TOLERANCE_M, follow_geometry
+from afc_studio.project.consistency import TOLERANCE_M, follow_friction, follow_geometry
 from afc_studio.project.model import Project
 
 
@@ -101,3 +101,23 @@ def test_the_simulation_friction_can_follow_the_design_coefficients(example: Pro
     assert friction.loaded.static == pytest.approx(1.25 * example.design.mu_loaded)
     assert friction.unloaded.sliding == example.design.mu_unloaded
     assert example.friction.basis == "own" and example.friction.loaded.sliding == 0.17
+
+
+def test_a_calibration_basis_takes_the_fitted_friction_else_the_design_coefficients(example: Project) -> None:
+    data = example.model_dump()
+    data["friction"]["basis"] = "calibration"
+    data["calibrations"] = [
+        {"last_result": {"status": "failed", "parameters": [
+            {"path": "friction.loaded.sliding", "value": 0.9}]}},
+        {"last_result": {"status": "converged", "parameters": [
+            {"path": "friction.loaded.sliding", "value": 0.15},
+            {"path": "chain.damping_ratio", "value": 0.2}]}},
+    ]
+    follow_friction(data)
+    friction = data["friction"]
+    assert friction["loaded"]["sliding"] == 0.15  # the converged fit
+    assert friction["loaded"]["static"] == pytest.approx(0.15 * 0.21 / 0.17)
+    assert friction["unloaded"]["sliding"] == example.design.mu_unloaded  # not fitted
+    del data["calibrations"]
+    data["friction"]["basis"] = "calibration"
+    assert Project.model_validate(data).friction.loaded.sliding == example.design.mu_loaded
