@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 from collections.abc import Iterator
 from pathlib import Path
@@ -9,6 +10,7 @@ from pathlib import Path
 import pytest
 
 from afc_studio.catalog.repository import CatalogRepository, open_catalog
+from afc_studio.cli import main
 from afc_studio.design.checks import CHECK_NAMES, design_checks, failed
 from afc_studio.design.figures import design_figures
 from afc_studio.design.preliminary import preliminary_design
@@ -104,3 +106,17 @@ def test_the_simulation_friction_beside_the_design_coefficients(example: Project
         design.resistance_loaded_N_per_m / (0.17 * (m_L + m_b) * g))
     assert figures["resistance_ratio_unloaded"] == pytest.approx(0.3 / 0.17)
     assert design.to_json()["simulation_friction_mu"] == [0.17, 0.17]
+
+
+def test_design_json_has_the_checks_and_the_settled_selection(example: Project, tmp_path: Path) -> None:
+    project = at_length(example, 350.0)
+    source, out = tmp_path / "350.afc", tmp_path / "design.json"
+    save_project(project, source)
+    assert main(["design", str(source), "--json", str(out)]) == 0
+    data = json.loads(out.read_text(encoding="utf-8"))
+    checks = {c["name"]: c for c in data["checks"]}
+    assert list(checks) == list(CHECK_NAMES)
+    assert checks["Head drive installed / demanded power"]["passed"] is False  # the project's 1000 kW
+    with open_catalog() as catalog:
+        settled = settle_selection(project, catalog)
+    assert data["selection"]["head"]["motor"]["item"] == settled.selection.drives[0].motor.name
