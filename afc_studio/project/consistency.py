@@ -143,7 +143,7 @@ def _upgrade_objectives(data: dict[str, Any]) -> None:
     design = data.get("design")
     if not isinstance(design, dict) or not (set(design) & {"target_capacity_t_h", *MOVED_OBJECTIVES}):
         return
-    objectives = _as_dict(data.get("objectives"))
+    design, objectives = dict(design), _as_dict(data.get("objectives"))  # the caller's stay as they are
     target = design.pop("target_capacity_t_h", None)
     floor = objectives.get("min_capacity_t_h", 2200.0)
     numbers = [x for x in (target, floor) if isinstance(x, int | float) and not isinstance(x, bool)]
@@ -152,7 +152,7 @@ def _upgrade_objectives(data: dict[str, Any]) -> None:
     for old, new in MOVED_OBJECTIVES.items():
         if old in design:
             objectives.setdefault(new, design.pop(old))
-    data["objectives"] = objectives
+    data["design"], data["objectives"] = design, objectives
 
 
 def upgrade_layout(data: Any) -> Any:

@@ -3,6 +3,7 @@ the simulation's friction from the design coefficients; older layouts load uncha
 
 from __future__ import annotations
 
+import json
 import math
 from pathlib import Path
 
@@ -121,3 +122,12 @@ def test_a_calibration_basis_takes_the_fitted_friction_else_the_design_coefficie
     del data["calibrations"]
     data["friction"]["basis"] = "calibration"
     assert Project.model_validate(data).friction.loaded.sliding == example.design.mu_loaded
+
+
+def test_reading_an_older_layout_leaves_the_callers_data_alone(example: Project) -> None:
+    data = example.model_dump(mode="json")
+    data["design"]["target_capacity_t_h"] = 2600.0
+    del data["conveyor"]["head_overhang_m"], data["conveyor"]["tail_overhang_m"]
+    before = json.dumps(data, sort_keys=True)
+    assert project_from_dict(data).objectives.min_capacity_t_h == 2600.0
+    assert json.dumps(data, sort_keys=True) == before
