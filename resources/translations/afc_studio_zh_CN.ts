@@ -2173,8 +2173,8 @@ Recover them?</source>
       <translation>电压跌落</translation>
     </message>
     <message>
-      <source>Where the sliding friction comes from: 'own' (these values) or 'design' (stage 1's coefficients μ0 and μx; static keeps its ratio to sliding)</source>
-      <translation>滑动摩擦的来源：'own'（此处数值）或 'design'（第 1 阶段的系数 μ0 与 μx；静摩擦保持与滑动摩擦之比）</translation>
+      <source>Where the sliding friction comes from: 'own' (these values), 'design' (stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else μ0 and μx); static keeps its ratio to sliding</source>
+      <translation>滑动摩擦的来源：'own'（此处数值）、'design'（第 1 阶段的系数 μ0 与 μx）或 'calibration'（项目标定的拟合值，否则为 μ0 与 μx）；静摩擦保持与滑动摩擦之比</translation>
     </message>
     <message>
       <source>Working fluid density ρ_F</source>
