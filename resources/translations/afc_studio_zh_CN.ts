@@ -1713,6 +1713,10 @@ Recover them?</source>
       <translation>充液率，1 = 全工作充液</translation>
     </message>
     <message>
+      <source>Fits of unknown parameters to published or measured figures, with their last result</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Fluid couplers fitted (else rigid motor–gearbox)</source>
       <translation>装有液力偶合器（否则电动机与减速器刚性连接）</translation>
     </message>
@@ -1791,6 +1795,10 @@ Recover them?</source>
     <message>
       <source>Karnopp zero-velocity band DV</source>
       <translation>Karnopp 零速带宽 DV</translation>
+    </message>
+    <message>
+      <source>Last result</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Length l of one line pan</source>
@@ -1923,6 +1931,10 @@ Recover them?</source>
     <message>
       <source>Overall drive efficiency η</source>
       <translation>传动总效率 η</translation>
+    </message>
+    <message>
+      <source>Parameters</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Power ratio K = P_head / P_tail</source>
@@ -2103,6 +2115,10 @@ Recover them?</source>
     <message>
       <source>Tail overhang: conveying length beyond the tail sprocket centre</source>
       <translation>机尾伸出长度：超出机尾链轮中心的输送长度</translation>
+    </message>
+    <message>
+      <source>Targets</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
@@ -2352,8 +2368,8 @@ Recover them?</source>
       <translation>折算到输入轴的减速器转动惯量</translation>
     </message>
     <message>
-      <source>gearbox loss damping</source>
-      <translation>减速器损耗阻尼</translation>
+      <source>gearbox loss, load-dependent plus no-load (in place of the paper's viscous damping)</source>
+      <translation>减速器损耗：随负载变化的部分加空载部分（代替论文中的粘性阻尼）</translation>
     </message>
     <message>
       <source>gearbox motion</source>

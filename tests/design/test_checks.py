@@ -100,12 +100,14 @@ def test_the_bend_shows_in_mrad_per_m_and_degrees_and_the_json_keeps_radians(exa
 def test_the_simulation_friction_beside_the_design_coefficients(example: Project) -> None:
     design = preliminary_design(example)
     figures = design.figures()
-    assert (figures["simulation_mu_loaded"], figures["simulation_mu_unloaded"]) == (0.17, 0.17)
+    loaded, unloaded = example.friction.loaded.sliding, example.friction.unloaded.sliding
+    assert (figures["simulation_mu_loaded"], figures["simulation_mu_unloaded"]) == (loaded, unloaded)
     m_L, m_b, g = example.chain.mass_per_m_kg, 461.5, 9.81
     assert figures["resistance_ratio_loaded"] == pytest.approx(
-        design.resistance_loaded_N_per_m / (0.17 * (m_L + m_b) * g))
-    assert figures["resistance_ratio_unloaded"] == pytest.approx(0.3 / 0.17)
-    assert design.to_json()["simulation_friction_mu"] == [0.17, 0.17]
+        design.resistance_loaded_N_per_m / (loaded * (m_L + m_b) * g))
+    assert figures["resistance_ratio_unloaded"] == pytest.approx(0.3 / unloaded)
+    assert figures["resistance_ratio_loaded"] > 1 and figures["resistance_ratio_unloaded"] > 1
+    assert design.to_json()["simulation_friction_mu"] == [loaded, unloaded]
 
 
 def test_design_json_has_the_checks_and_the_settled_selection(example: Project, tmp_path: Path) -> None:

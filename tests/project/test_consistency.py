@@ -23,8 +23,10 @@ def test_the_example_reads_as_overhangs_and_extra_chain(example: Project) -> Non
     c = example.conveyor
     assert (c.conveying_length_m, c.sprocket_centre_distance_m, c.chain_loop_length_m) == (299, 280, 602)
     assert c.head_overhang_m == c.tail_overhang_m == pytest.approx(9.5)
-    # 602 m of chain: 2 × 280 m of runs, half of each 0.257 m pitch circle, and the rest.
-    assert c.chain_extra_length_m == pytest.approx(602 - 560 - 2 * math.pi * 0.257)
+    # 602 m of chain: 2 × 280 m of runs, half of each sprocket's pitch circle, and the rest.
+    r = example.head.sprocket.pitch_radius_m
+    assert c.chain_extra_length_m == pytest.approx(602 - 560 - 2 * math.pi * r)
+    assert 40.3 < c.chain_extra_length_m < 40.5
 
 
 def test_a_longer_face_moves_the_centres_and_the_loop(example: Project) -> None:
@@ -33,15 +35,16 @@ def test_a_longer_face_moves_the_centres_and_the_loop(example: Project) -> None:
     project = Project.model_validate(follow_geometry(data))
     extra = project.conveyor.chain_extra_length_m
     assert project.conveyor.sprocket_centre_distance_m == pytest.approx(331.0)
-    assert project.conveyor.chain_loop_length_m == pytest.approx(2 * 331 + 2 * math.pi * 0.257 + extra)
-    assert project.conveyor.chain_loop_length_m == pytest.approx(704.0)
+    r = example.head.sprocket.pitch_radius_m
+    assert project.conveyor.chain_loop_length_m == pytest.approx(2 * 331 + 2 * math.pi * r + extra)
+    assert project.conveyor.chain_loop_length_m == pytest.approx(704.0)  # 602 m + 2 × 51 m
 
 
 def test_the_loop_follows_the_sprockets_and_edits_of_derived_values_move_an_input(example: Project) -> None:
     data = example.model_dump()
     data["drives"][0]["sprocket"]["pitch_radius_m"] = 0.3
     loop = Project.model_validate(follow_geometry(data)).conveyor.chain_loop_length_m
-    assert loop == pytest.approx(602 + math.pi * (0.3 - 0.257))
+    assert loop == pytest.approx(602 + math.pi * (0.3 - example.head.sprocket.pitch_radius_m))
     data = example.model_dump()
     data["conveyor"]["sprocket_centre_distance_m"] = 285.0
     moved = Project.model_validate(follow_geometry(data, "sprocket_centre_distance_m")).conveyor
@@ -75,7 +78,8 @@ def test_an_older_file_keeps_its_centres_and_loop(example: Project) -> None:
     c = project_from_dict(data).conveyor
     assert (c.conveying_length_m, c.sprocket_centre_distance_m, c.chain_loop_length_m) == (310, 300, 650)
     assert c.head_overhang_m == c.tail_overhang_m == 5.0
-    assert c.chain_extra_length_m == pytest.approx(650 - 600 - 2 * math.pi * 0.257)
+    radius = example.head.sprocket.pitch_radius_m
+    assert c.chain_extra_length_m == pytest.approx(650 - 600 - 2 * math.pi * radius)
 
 
 def test_the_two_sets_of_objectives_become_one(example: Project) -> None:
@@ -101,12 +105,12 @@ def test_the_simulation_friction_can_follow_the_design_coefficients(example: Pro
     assert friction.loaded.sliding == example.design.mu_loaded
     assert friction.loaded.static == pytest.approx(1.25 * example.design.mu_loaded)
     assert friction.unloaded.sliding == example.design.mu_unloaded
-    assert example.friction.basis == "own" and example.friction.loaded.sliding == 0.17
+    assert example.friction.basis == "own" and example.friction.loaded.sliding < example.design.mu_loaded
 
 
 def test_a_calibration_basis_takes_the_fitted_friction_else_the_design_coefficients(example: Project) -> None:
     data = example.model_dump()
-    data["friction"]["basis"] = "calibration"
+    data["friction"].update(basis="calibration", loaded={"static": 0.21, "sliding": 0.17})
     data["calibrations"] = [
         {"last_result": {"status": "failed", "parameters": [
             {"path": "friction.loaded.sliding", "value": 0.9}]}},
@@ -119,7 +123,7 @@ def test_a_calibration_basis_takes_the_fitted_friction_else_the_design_coefficie
     assert friction["loaded"]["sliding"] == 0.15  # the converged fit
     assert friction["loaded"]["static"] == pytest.approx(0.15 * 0.21 / 0.17)
     assert friction["unloaded"]["sliding"] == example.design.mu_unloaded  # not fitted
-    del data["calibrations"]
+    data["calibrations"] = []
     data["friction"]["basis"] = "calibration"
     assert Project.model_validate(data).friction.loaded.sliding == example.design.mu_loaded
 

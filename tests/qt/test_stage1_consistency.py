@@ -33,7 +33,8 @@ def test_a_longer_face_moves_the_loop_the_simulation_uses(make_window, type_text
     type_text(window, "conveyor.conveying_length_m", "350")
     conveyor = window.document.project.conveyor
     assert conveyor.sprocket_centre_distance_m == pytest.approx(331.0)
-    assert conveyor.chain_loop_length_m == pytest.approx(2 * 331 + 2 * math.pi * 0.257
+    radius = window.document.project.head.sprocket.pitch_radius_m
+    assert conveyor.chain_loop_length_m == pytest.approx(2 * 331 + 2 * math.pi * radius
                                                          + conveyor.chain_extra_length_m)
     assert simulated_loop_m(window.document.project) == pytest.approx(704.0)
 
