@@ -123,7 +123,9 @@ def follow_geometry(data: dict[str, Any], edited: str | None = None) -> dict[str
 def _upgrade_geometry(data: dict[str, Any]) -> None:
     """Fill the geometry inputs a file lacks (from its centre distance and loop) and the
     derived values it lacks (from its inputs)."""
-    conveyor = _as_dict(data.get("conveyor"))
+    if not isinstance(data.get("conveyor", {}), dict):
+        return  # a Conveyor already (a constructor's argument, an assignment): complete as it is
+    conveyor = dict(data.get("conveyor", {}))
     if not any(key in conveyor for key in INPUTS[1:]):
         length = _number(conveyor, "conveying_length_m", DEFAULT_CONVEYING_M)
         centre = _number(conveyor, "sprocket_centre_distance_m", DEFAULT_CENTRES_M)
@@ -143,6 +145,8 @@ def _upgrade_objectives(data: dict[str, Any]) -> None:
     design = data.get("design")
     if not isinstance(design, dict) or not (set(design) & {"target_capacity_t_h", *MOVED_OBJECTIVES}):
         return
+    if not isinstance(data.get("objectives", {}), dict):
+        raise ValueError("design: holds targets of an older layout beside objectives given as a model")
     design, objectives = dict(design), _as_dict(data.get("objectives"))  # the caller's stay as they are
     target = design.pop("target_capacity_t_h", None)
     floor = objectives.get("min_capacity_t_h", 2200.0)
@@ -214,7 +218,9 @@ def follow_friction(data: Any) -> Any:
     sliding. Other data (basis ``own``) is returned as is."""
     if not isinstance(data, dict):
         return data
-    friction = _as_dict(data.get("friction"))
+    if not isinstance(data.get("friction"), dict):
+        return data  # a Friction already: its own values stand
+    friction = dict(data["friction"])
     basis = friction.get("basis")
     if basis not in ("design", "calibration"):
         return data

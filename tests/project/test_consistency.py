@@ -135,3 +135,11 @@ def test_reading_an_older_layout_leaves_the_callers_data_alone(example: Project)
     before = json.dumps(data, sort_keys=True)
     assert project_from_dict(data).objectives.min_capacity_t_h == 2600.0
     assert json.dumps(data, sort_keys=True) == before
+
+
+def test_assignments_and_models_as_arguments_are_checked_not_rewritten(example: Project) -> None:
+    example.scenarios = example.scenarios[:1]  # an assignment validates the project again
+    assert example.conveyor.chain_loop_length_m == 602.0
+    wrong = example.conveyor.model_copy(update={"sprocket_centre_distance_m": 250.0})
+    with pytest.raises(ValueError, match="sprocket_centre_distance_m = 250"):
+        Project(conveyor=wrong, drives=example.drives)
