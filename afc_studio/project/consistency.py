@@ -12,8 +12,8 @@ length); the sprocket pitch radii come with the drives. From them:
 engine and the positions along the loop read them); :func:`follow_geometry` recomputes them
 after an edit, and :func:`geometry_problems` names both fields of any mismatch in a file.
 
-The SGZ1000/2000 example (299 m conveying, 280 m centres, 602 m loop, pitch radius 0.257 m)
-reads as 9.5 m overhang at each end and 602 − 560 − 0.514·π = 40.39 m of extra chain: the
+The SGZ1000/2000 example (299 m conveying, 280 m centres, 602 m loop, pitch radius 0.253 m)
+reads as 9.5 m overhang at each end and 602 − 560 − 2π·0.253 = 40.4 m of extra chain: the
 602 m is the chain's length as given, 42 m more than the two 280 m runs need.
 
 Files from before these inputs existed carry only C and the loop: :func:`upgrade_layout`
