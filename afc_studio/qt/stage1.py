@@ -542,9 +542,13 @@ class Stage1Page(QWidget):
 
     def apply_selection(self) -> None:
         """Copy the selected components into the project (one undo step)."""
+        from afc_studio.design.selection import apply_selection
+
         if self.settled is None:
             return
-        self.document.replace(self.settled.project, self.tr("Use the catalog selection"))
+        # The settled picks onto the project as it is now (an edit may have come since).
+        project = apply_selection(self.document.project, self.settled.selection)
+        self.document.replace(project, self.tr("Use the catalog selection"))
         self.design_applied.emit()
 
     def start_from_reference(self) -> None:
