@@ -97,6 +97,7 @@ AUTOMATIC = QT_TRANSLATE_NOOP("Stage1Page", "Automatic (best fit)")
 CHECKS_HEADING = QT_TRANSLATE_NOOP("Stage1Page", "Checks against the objectives")
 FIGURES_HEADING = QT_TRANSLATE_NOOP("Stage1Page", "Figures of the design")
 FAILED_COLOUR, PASSED_COLOUR = "#c62828", "#1b5e20"
+CHECK_DECIMALS = {"t/h": 0, "m/s": 3}  # a check's value and margin; ratios get 2
 # Where the design puts zero tension (the slack point row shows them translated).
 SLACK_POINTS = (
     QT_TRANSLATE_NOOP("Stage1Page", "head"),
@@ -408,11 +409,11 @@ class Stage1Page(QWidget):
     def _set_check_row(self, row: int, check: Any) -> None:
         """A check: ✔ or ✘ and its name, value, unit, and its limit with the margin; red when
         it fails (the detail in the tooltip)."""
-        digits = 4 if check.unit in ("t/h", "m/s") else 3
+        decimals = CHECK_DECIMALS.get(check.unit, 2)
         mark = "✔" if check.passed else "✘"
         limit = self.tr("{limit}, margin {margin}").format(
-            limit=_design_tr(check.limit), margin=f"{check.margin:+.{digits}g}")
-        items = self._set_row(row, (f"{mark} {_design_tr(check.name)}", f"{check.value:.{digits}g}",
+            limit=_design_tr(check.limit), margin=f"{check.margin:+.{decimals}f}")
+        items = self._set_row(row, (f"{mark} {_design_tr(check.name)}", f"{check.value:.{decimals}f}",
                                     check.unit, limit))
         colour = QColor(PASSED_COLOUR if check.passed else FAILED_COLOUR)
         for item in items:

@@ -80,7 +80,7 @@ def test_a_3000_t_h_target_is_a_warning_in_stage_1_the_navigator_and_the_report(
     row = check_row(stage1.table, "Capacity")
     assert stage1.table.item(row, 0).text().startswith("✘")
     assert stage1.table.item(row, 0).foreground().color() == QColor("#c62828")
-    assert "margin -446" in stage1.table.item(row, 3).text()
+    assert stage1.table.item(row, 3).text().endswith("margin -446")
     stage1.update_selection()
     stage1.apply_selection()
     assert window.stage_states()[0] == DONE
