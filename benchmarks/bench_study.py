@@ -50,7 +50,7 @@ LHS = {
 
 
 def timed(project: Project, study: Study, executor: Executor) -> tuple[float, StudyRun]:
-    run = StudyRun(project, study, executor=executor)
+    run = StudyRun(project, study, executor=executor, cache_dir=None)
     started = time.perf_counter()
     for _ in run.run():
         pass
@@ -67,7 +67,7 @@ def warm(project: Project, study: Study, executor: Executor) -> float:
     values = [first.bounds()[0]] * (2 * executor.workers)
     warmup = study.model_copy(update={"name": "warm-up", "sampling": "grid", "parameters": [
         first.model_copy(update={"values": values, "start": None, "stop": None, "step": None})]})
-    run = StudyRun(project, warmup, executor=executor, batch_size=1)
+    run = StudyRun(project, warmup, executor=executor, batch_size=1, cache_dir=None)
     started = time.perf_counter()
     for _ in run.run():
         pass

@@ -17,6 +17,7 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 from afc_studio.project.model import Project
 from afc_studio.project.study import Study
@@ -25,6 +26,7 @@ from afc_studio.study.cases import Case, check_study, find_study, scenario_index
 from afc_studio.study.executor import Executor, PoolExecutor
 from afc_studio.study.worker import CaseJob, CaseResult, document_digest, job_key
 
+USER_CACHE: Literal["user"] = "user"  # the cache_dir that means the user data folder's cache
 MAX_BATCH = 64  # cases per task at most; smaller batches report progress more often
 BATCHES_PER_WORKER = 8  # so that the last batches even out the workers' load
 Evaluate = Callable[[Sequence[tuple[float, ...]]], list[CaseResult]]
@@ -59,12 +61,14 @@ def default_cache_dir() -> Path:
 class StudyRun:
     """One run of ``study`` (its name, the Study, or None for the project's first) of
     ``project``. ``executor`` defaults to a :class:`PoolExecutor` on every core, made and
-    closed by the run; ``cache_dir=None`` keeps no cache; ``elements`` overrides the
+    closed by the run; ``cache_dir`` is the cache folder (default :data:`USER_CACHE`: the
+    user data folder's, see :func:`default_cache_dir`; None keeps no cache); ``elements`` overrides the
     project's number of control volumes."""
 
     def __init__(self, project: Project, study: str | Study | None = None, *,
                  executor: Executor | None = None, elements: int | None = None,
-                 cache_dir: Path | None = None, batch_size: int | None = None) -> None:
+                 cache_dir: Path | Literal["user"] | None = USER_CACHE,
+                 batch_size: int | None = None) -> None:
         if isinstance(study, Study):
             self.study = study
         else:
@@ -79,7 +83,8 @@ class StudyRun:
         self.job = CaseJob(document_digest(self.document), self.study.scenario,
                            scenario_index(project, self.study.scenario), elements, paths,
                            tuple(self.study.figures))
-        self.cache = CaseCache(cache_dir, run_inputs(document), job_key(self.job)) if cache_dir else None
+        folder = default_cache_dir() if cache_dir == USER_CACHE else cache_dir
+        self.cache = CaseCache(Path(folder), run_inputs(document), job_key(self.job)) if folder else None
         self.cases: list[Case] = study_cases(self.study)
         self.results: dict[int, CaseResult] = {}
         self.optimisation: dict[str, object] | None = None
@@ -195,7 +200,7 @@ class StudyRun:
 
 
 def run_study(project: Project, study: str | Study | None = None, *, executor: Executor | None = None,
-              elements: int | None = None, cache_dir: Path | None = None) -> StudyRun:
+              elements: int | None = None, cache_dir: Path | Literal["user"] | None = USER_CACHE) -> StudyRun:
     """Run a study to its end and return it (``ordered_results()``, ``optimisation``)."""
     run = StudyRun(project, study, executor=executor, elements=elements, cache_dir=cache_dir)
     for _ in run.run():

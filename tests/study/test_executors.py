@@ -16,7 +16,7 @@ from afc_studio.study.results import table
 
 
 def _table(project: Project, executor: Any, **options: Any) -> pa.Table:
-    run = StudyRun(project, "s", executor=executor, **options)
+    run = StudyRun(project, "s", executor=executor, cache_dir=None, **options)
     for _ in run.run():
         pass
     return table(run.study, run.ordered_results()).drop_columns(["wall_time_s"])
@@ -43,7 +43,7 @@ def test_a_killed_pool_worker_breaks_the_pool_and_its_cases_are_rerun(make_proje
         {"path": "scenario.pretension_kN", "start": 160.0, "stop": 230.0, "step": 10.0}]})
     serial = _table(project, SerialExecutor())
     with PoolExecutor(2) as pool:
-        run = StudyRun(project, "s", executor=pool, batch_size=1)
+        run = StudyRun(project, "s", executor=pool, batch_size=1, cache_dir=None)
         for k, _ in enumerate(run.run()):
             if k == 0:
                 os.kill(pool.worker_pids()[0], signal.SIGKILL)
@@ -54,7 +54,7 @@ def test_a_killed_pool_worker_breaks_the_pool_and_its_cases_are_rerun(make_proje
 
 def test_dask_reruns_the_cases_of_a_killed_worker(sweep: Project, cluster: Any, serial: pa.Table) -> None:
     pids = cluster.run(os.getpid)
-    run = StudyRun(sweep, "s", executor=DaskExecutor(client=cluster), batch_size=1)
+    run = StudyRun(sweep, "s", executor=DaskExecutor(client=cluster), batch_size=1, cache_dir=None)
     for k, _ in enumerate(run.run()):
         if k == 0:
             os.kill(next(iter(pids.values())), signal.SIGKILL)

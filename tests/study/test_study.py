@@ -55,6 +55,14 @@ def test_the_cache_key_follows_the_project_but_not_its_studies(sweep: Project, t
     assert engine_runs() == before + 4
 
 
+def test_the_cache_is_in_the_user_data_folder_by_default(sweep: Project, isolated_user_data: Path) -> None:
+    _run(sweep)
+    assert len(list((isolated_user_data / "study-cache").rglob("*.json"))) == 4
+    before = engine_runs()
+    _run(sweep)
+    assert engine_runs() == before
+
+
 def test_a_failing_case_is_recorded_and_the_study_goes_on(make_project: Any) -> None:
     project = make_project({
         "parameters": [{"path": "scenario.pretension_kN", "values": [190.0, -10.0, 230.0]}],
