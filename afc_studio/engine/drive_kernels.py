@@ -79,6 +79,19 @@ def coupler_torque(
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
+def gearbox_output(
+    torque: float, speed: float, load_loss: float, no_load_damping: float, band: float
+) -> float:
+    """Torque the gearbox passes on (referred to its input, N·m) at input torque and speed
+    (rad/s): the load-dependent loss ``load_loss·|T|`` opposes the motion, fading out within
+    a ``band`` (rad/s) about standstill (where the mesh friction is static and
+    indeterminate), and the no-load loss is viscous, ``no_load_damping·ω`` (N·m·s/rad)."""
+    x = speed / band
+    direction = math.copysign(1.0, x) if abs(x) > 20.0 else math.tanh(x)  # tanh(20) = 1 − 8e-18
+    return torque - load_loss * abs(torque) * direction - no_load_damping * speed
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
 def dq_currents(p: np.ndarray, psi_s: complex, psi_r: complex) -> tuple[complex, complex]:
     """Stator and rotor current space vectors (A) from the flux linkages (V·s)."""
     l_m = p[DQ_L_M]

@@ -42,6 +42,7 @@ from afc_studio.engine.drive_kernels import (
     dq_currents,
     dq_step,
     dq_torque,
+    gearbox_output,
     motor_torque,
     supply_voltage,
 )
@@ -110,7 +111,9 @@ class DriveParams(NamedTuple):
     coupler_size: tuple[float, float]  # N·m·s², the coupler's size factor
     ratio: tuple[float, float]  # gearbox ratio
     radius: tuple[float, float]  # m, sprocket pitch radius
-    loss_damping: tuple[float, float]  # N·m·s, gearbox loss at the input shaft
+    gear_loss: tuple[float, float]  # gearbox loss per N·m transmitted, 1
+    gear_drag: tuple[float, float]  # N·m·s/rad, gearbox no-load loss at the input shaft
+    gear_band: tuple[float, float]  # rad/s, where the load-dependent loss fades out
     start_step: tuple[int, int]  # step the motor is switched on
     trip_step: tuple[int, int]  # step the motor is switched off
     coupled: bool  # fluid couplers between motor and gearbox
@@ -498,10 +501,15 @@ def advance(
                 tm, tf, transmitted, slope, motor_rate[d] = _drive_step(
                     params, d, motor, tables, w, wt, step, dt, fill
                 )
-            # The gearbox loss brakes the sprocket in proportion to the input shaft's speed.
-            loss = params.loss_damping[d]
-            drive_force[d] = g * (transmitted - loss * wt)
-            drive_slope[d] = g * g * (slope - loss)
+            # The gearbox passes on the transmitted torque less its loss; its slope in chain
+            # speed by central differences on the transmitted torque's own slope.
+            a, b, band = params.gear_loss[d], params.gear_drag[d], params.gear_band[d]
+            h = 1e-4 * motor[d, M_SYNC_SPEED]
+            drive_force[d] = g * gearbox_output(transmitted, wt, a, b, band)
+            drive_slope[d] = g * g * (
+                gearbox_output(transmitted + slope * h, wt + h, a, b, band)
+                - gearbox_output(transmitted - slope * h, wt - h, a, b, band)
+            ) / (2.0 * h)
             if record:
                 sample[d, OUT_MOTOR_SPEED] = w
                 sample[d, OUT_MOTOR_TORQUE] = tm

@@ -15,6 +15,7 @@ from typing import Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from afc_studio.project import fields as f
+from afc_studio.project.calibration import Calibration
 from afc_studio.project.fields import allowed_range as allowed_range
 from afc_studio.project.fields import field_bounds as field_bounds
 from afc_studio.project.fields import field_unit as field_unit
@@ -376,6 +377,10 @@ class Project(Document):
         None,
         description="The GUI's three stages (design, simulation, evaluation) when the file was "
         "saved; None in files from before they were kept",
+    )
+    calibrations: list[Calibration] = Field(
+        default_factory=list,
+        description="Fits of unknown parameters to published or measured figures, with their last result",
     )
 
     @model_validator(mode="after")
