@@ -8,12 +8,13 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer, Signal
-from PySide6.QtGui import QAction, QCloseEvent, QIcon
+from PySide6.QtGui import QAction, QCloseEvent, QGuiApplication, QIcon
 from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget
 
 from afc_studio import paths
 from afc_studio.project.io import load_project
 from afc_studio.project.model import Project
+from afc_studio.qt.calibrate_page import CalibratePage
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.exports import Exports
 from afc_studio.qt.files import ProjectFiles
@@ -56,6 +57,7 @@ class MainWindow(QMainWindow):
         self.tools = CatalogTools(self)
         self.guide = LanguageAndHelp(self)
         self._language_pending = False
+        self.calibrate_page: CalibratePage | None = None
         self.setWindowIcon(QIcon(str(paths.resources_dir() / "icons" / "afc-studio.svg")))
         self._build_views()
         self.resize(1600, 1000)
@@ -117,6 +119,7 @@ class MainWindow(QMainWindow):
         scenario, tab = self.stage2.scenarios.current, self.stage2.tabs.currentIndex()
         self.session.release_views()
         self.tools.close_catalog_window()
+        self.close_calibrate()
         # Out of the window at once (findChild must not meet them), deleted when idle; the new
         # menu bar replaces and deletes the old menus.
         self.takeCentralWidget().deleteLater()
@@ -162,12 +165,45 @@ class MainWindow(QMainWindow):
         """The progress dialog of the report being written, None when none is."""
         return self.exports.dialog
 
+    # -- calibration ---------------------------------------------------------------------
+    def show_calibrate(self) -> CalibratePage:
+        """Tools ▸ Calibrate…: the Calibrate page, a window of its own on the session."""
+        if self.calibrate_page is None:
+            self.calibrate_page = CalibratePage(self.session, self)
+            self.calibrate_page.setWindowFlag(Qt.WindowType.Window)
+        self.calibrate_page.show()
+        if QGuiApplication.platformName() != "offscreen":  # which has no window stack to raise in
+            self.calibrate_page.raise_()
+        return self.calibrate_page
+
+    def load_measured(self) -> None:
+        """Tools ▸ Overlay measured CSV…: a measured series on the plots of stages 2 and 3."""
+        from afc_studio.qt.measured_dialog import MeasuredDialog
+
+        dialog = MeasuredDialog(self.document.project, self.document.path, self)
+        if dialog.choose_file() and dialog.exec():
+            try:
+                _target, measured = dialog.result_target(set())
+            except ValueError as exc:
+                self.statusBar().showMessage(str(exc), 8000)
+                return
+            self.session.measured.set(measured)
+
+    def close_calibrate(self) -> None:
+        """Close the Calibrate page (its fit stopped): the views are rebuilt or the window closes."""
+        if self.calibrate_page is not None:
+            self.calibrate_page.shutdown()
+            self.calibrate_page.close()
+            self.calibrate_page.deleteLater()
+            self.calibrate_page = None
+
     # -- closing -------------------------------------------------------------------------
     def closeEvent(self, event: QCloseEvent) -> None:
         if not self.files.confirm_discard():
             event.ignore()
             return
         self.controller.shutdown()
+        self.close_calibrate()
         self.exports.close()
         self.files.close()
         self.tools.close()

@@ -60,6 +60,19 @@ class MainMenuBar(QMenuBar):
             "Ctrl+Shift+K",
             self.tr("Browse, add, edit and import components"),
         )
+        add_action(
+            tools,
+            self.tr("C&alibrate…"),
+            window.show_calibrate,
+            "Ctrl+Shift+L",
+            self.tr("Fit unknown parameters to published or measured figures (from the stage 2 runs)"),
+        )
+        add_action(
+            tools,
+            self.tr("&Overlay measured CSV…"),
+            window.load_measured,
+            tip=self.tr("Show a measured series as dashed curves on the stage 2 and stage 3 plots"),
+        )
         settings_menu = self.addMenu(self.tr("Setti&ngs"))
         add_action(
             settings_menu,

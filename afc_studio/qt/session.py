@@ -22,6 +22,7 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 
 from afc_studio.project.model import Project
 from afc_studio.qt.document import ProjectDocument
+from afc_studio.qt.measured import MeasuredSeries
 from afc_studio.qt.tasks import TaskRunner
 from afc_studio.qt.worker import RunController
 
@@ -76,6 +77,7 @@ class Session(QObject):
         self.document = ProjectDocument(project, path, self)
         self.controller = RunController(self)
         self.reports = TaskRunner("report", self)
+        self.measured = MeasuredSeries(self)  # a measured CSV overlaid on the plots
         self.runs: dict[str, EvaluatedRun] = {}
         self.current_name: str | None = None
         self.last_run: EvaluatedRun | None = None  # the run stage 2 showed last
@@ -111,6 +113,7 @@ class Session(QObject):
             controller.cancelled,
             self.runs_changed,
             self.states_changed,
+            self.measured.changed,
         ):
             with warnings.catch_warnings():  # a signal no view listened to has nothing to drop
                 warnings.simplefilter("ignore", RuntimeWarning)

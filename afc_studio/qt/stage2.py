@@ -30,6 +30,7 @@ from afc_studio.project import model
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.dq_panel import DqCircuitPanel
 from afc_studio.qt.forms import INVALID_STYLE, ModelForm
+from afc_studio.qt.measured import overlay_run_plots
 from afc_studio.qt.plots import RunPlots, typical_volumes
 from afc_studio.qt.session import Session
 from afc_studio.qt.worker import DEFAULT_PLAYBACK_S
@@ -248,6 +249,7 @@ class Stage2Page(QWidget):
         bar = self._run_bar()
 
         self.plots = RunPlots()
+        self.measured_overlays = overlay_run_plots(session.measured, self.plots)
         grid = QGridLayout()
         grid.setSpacing(4)
         self.plot_grid = grid

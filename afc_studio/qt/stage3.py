@@ -29,6 +29,7 @@ from afc_studio.engine.result import SimulationResult
 from afc_studio.project import model
 from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
+from afc_studio.qt.measured import overlay_choice_plot
 from afc_studio.qt.plots import add_curve, make_plot
 from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
@@ -256,6 +257,12 @@ class Stage3Page(QWidget):
         self.keep_button.clicked.connect(self.keep_comparison)
         self.overlay = make_plot(self.tr("Overlay"), self.tr("Value"), "")
         self._overlay_curves: list[pg.PlotDataItem] = []
+        self.measured_overlay = overlay_choice_plot(  # a measured series of the chosen signal
+            self.session.measured, self.overlay,
+            lambda: (*OVERLAYS[self.overlay_choice.currentIndex()][1:],
+                     self.document.project.discretisation.elements),
+        )
+        self.overlay_choice.currentIndexChanged.connect(lambda _i: self.measured_overlay.refresh())
         self.compare_table = QTableWidget(len(COMPARED_FIGURES), 1)
         self.compare_table.setObjectName("compareTable")
         self.compare_table.verticalHeader().hide()

@@ -1,0 +1,349 @@
+"""The tables and plots of the Calibrate page: parameters (editable bounds), targets, the live
+iterations, and the result (fitted values ± standard error, residuals, correlations,
+warnings; targets against the model and the cost per iteration)."""
+
+from __future__ import annotations
+
+import math
+import re
+from typing import Any
+
+import numpy as np
+import pyqtgraph as pg
+from pydantic import ValidationError
+from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtWidgets import (
+    QAbstractItemView,
+    QHeaderView,
+    QLabel,
+    QSplitter,
+    QTableWidget,
+    QTableWidgetItem,
+    QTabWidget,
+    QVBoxLayout,
+    QWidget,
+)
+
+from afc_studio.calibrate import Iteration
+from afc_studio.calibrate.parameters import current_value
+from afc_studio.project.calibration import Calibration, CalibrationResult, Parameter, SeriesTarget
+from afc_studio.project.io import format_validation_error
+from afc_studio.qt.calibrate_inputs import parameter_label, target_label
+from afc_studio.qt.document import ProjectDocument
+from afc_studio.qt.plots import add_curve, make_plot, pen
+
+INVALID = "#fdecea"
+_RANGE = re.compile(r"\s*(-?[\d.eE+-]+)\s*(?:–|-|,|to)\s*(-?[\d.eE+-]+)\s*$")
+
+
+def tr(text: str) -> str:
+    return QCoreApplication.translate("calibrate", text)
+
+
+def _table(columns: list[str], name: str) -> QTableWidget:
+    table = QTableWidget(0, len(columns))
+    table.setObjectName(name)
+    table.setHorizontalHeaderLabels(columns)
+    table.verticalHeader().hide()
+    table.verticalHeader().setDefaultSectionSize(22)
+    table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+    table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+    table.horizontalHeader().setStretchLastSection(True)
+    return table
+
+
+def _item(text: str, editable: bool = False, tip: str = "") -> QTableWidgetItem:
+    item = QTableWidgetItem(text)
+    if not editable:
+        item.setFlags(item.flags() & ~Qt.ItemFlag.ItemIsEditable)
+    if tip:
+        item.setToolTip(tip)
+    return item
+
+
+def _g(value: float | None) -> str:
+    return "—" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.5g}"
+
+
+def _mark(item: QTableWidgetItem, problem: str | None) -> None:
+    """Mark a cell whose entry was refused (``problem`` says why), or clear the mark."""
+    item.setBackground(pg.mkColor(INVALID) if problem else Qt.GlobalColor.transparent)
+    item.setToolTip(problem or "")
+
+
+class ParameterTable(QTableWidget):
+    """The parameters: label, unit, start, lower, upper, plausible range, path; start and the
+    ranges are edited in place, an invalid entry is marked and left as it was."""
+
+    COLUMNS = ("Parameter", "Unit", "Start", "Lower", "Upper", "Plausible range", "Path")
+
+    def __init__(self, document: ProjectDocument) -> None:
+        super().__init__(0, len(self.COLUMNS))
+        self.setObjectName("parameterTable")
+        self.setHorizontalHeaderLabels([tr(c) for c in self.COLUMNS])
+        self.verticalHeader().hide()
+        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+        self.horizontalHeader().setStretchLastSection(True)
+        self.document = document
+        self.parameters: list[Parameter] = []
+        self.itemChanged.connect(self._edited)
+
+    def set_parameters(self, parameters: list[Parameter]) -> None:
+        self.parameters = list(parameters)
+        self.blockSignals(True)
+        self.setRowCount(0)
+        for p in self.parameters:
+            self._append_row(p)
+        self.blockSignals(False)
+
+    def add(self, parameter: Parameter) -> None:
+        self.parameters.append(parameter)
+        self.blockSignals(True)
+        self._append_row(parameter)
+        self.blockSignals(False)
+
+    def remove_selected(self) -> None:
+        rows = sorted({i.row() for i in self.selectedIndexes()}, reverse=True)
+        for row in rows:
+            del self.parameters[row]
+            self.removeRow(row)
+
+    def _append_row(self, p: Parameter) -> None:
+        row = self.rowCount()
+        self.insertRow(row)
+        label, unit = parameter_label(p.path)
+        start = p.initial if p.initial is not None else current_value(self.document.project, p.path)
+        cells = [_item(label, tip=p.reason or p.path), _item(unit), _item(f"{start:.6g}", True),
+                 _item(f"{p.lower:.6g}", True), _item(f"{p.upper:.6g}", True),
+                 _item(f"{p.plausible[0]:.4g} – {p.plausible[1]:.4g}", True), _item(p.path)]
+        for col, cell in enumerate(cells):
+            self.setItem(row, col, cell)
+
+    def _edited(self, item: QTableWidgetItem) -> None:
+        row, col = item.row(), item.column()
+        data = self.parameters[row].model_dump()
+        try:
+            text = item.text().replace(",", ".") if col != 5 else item.text()
+            if col == 2:
+                data["initial"] = float(text)
+            elif col in (3, 4):
+                data["lower" if col == 3 else "upper"] = float(text)
+            elif col == 5:
+                match = _RANGE.match(text)
+                if not match:
+                    raise ValueError(tr("write the range as low – high"))
+                data["plausible"] = (float(match.group(1)), float(match.group(2)))
+            self.parameters[row] = Parameter.model_validate(data)
+        except ValidationError as exc:
+            _mark(item, format_validation_error(exc))
+        except ValueError as exc:
+            _mark(item, str(exc))
+        else:
+            _mark(item, None)
+
+
+class TargetTable(QTableWidget):
+    """The targets: name, scenario, what is compared, unit, value, tolerance."""
+
+    COLUMNS = ("Target", "Scenario", "Figure", "Value", "Tolerance", "Unit")
+
+    def __init__(self) -> None:
+        super().__init__(0, len(self.COLUMNS))
+        self.setObjectName("targetTable")
+        self.setHorizontalHeaderLabels([tr(c) for c in self.COLUMNS])
+        self.verticalHeader().hide()
+        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+        self.horizontalHeader().setStretchLastSection(True)
+        self.targets: list[Any] = []
+        self.itemChanged.connect(self._edited)
+
+    def set_targets(self, targets: list[Any]) -> None:
+        self.targets = []
+        self.setRowCount(0)
+        for t in targets:
+            self.add(t)
+
+    def add(self, target: Any) -> None:
+        self.targets.append(target)
+        self.blockSignals(True)
+        row = self.rowCount()
+        self.insertRow(row)
+        series = isinstance(target, SeriesTarget)
+        value = "—" if series else f"{target.value:.6g}"
+        tolerance = ", ".join(f"{c.tolerance:g} {c.unit}" for c in target.columns) if series else (
+            f"{target.tolerance:.6g}")
+        unit = "" if series else target.unit
+        cells = [_item(target.name), _item(target.scenario), _item(target_label(target)),
+                 _item(value, not series), _item(tolerance, not series), _item(unit)]
+        for col, cell in enumerate(cells):
+            self.setItem(row, col, cell)
+        self.blockSignals(False)
+
+    def remove_selected(self) -> None:
+        for row in sorted({i.row() for i in self.selectedIndexes()}, reverse=True):
+            del self.targets[row]
+            self.removeRow(row)
+
+    def _edited(self, item: QTableWidgetItem) -> None:
+        row, col = item.row(), item.column()
+        key = {3: "value", 4: "tolerance"}.get(col)
+        if key is None:
+            return
+        target = self.targets[row]
+        try:
+            self.targets[row] = type(target).model_validate(
+                {**target.model_dump(), key: float(item.text().replace(",", "."))})
+        except ValidationError as exc:
+            _mark(item, format_validation_error(exc))
+        except ValueError as exc:
+            _mark(item, str(exc))
+        else:
+            _mark(item, None)
+
+
+def make_iterations_table() -> QTableWidget:
+    table = _table([tr("Iteration"), tr("Cost"), tr("Engine runs"), tr("Time (s)")], "iterationsTable")
+    table.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+    return table
+
+
+class ResultView:
+    """The result's tables (``tables``: fitted values, targets, correlation, warnings) and
+    plots (``plots``: targets against the model, cost per iteration)."""
+
+    def __init__(self) -> None:
+        self.fitted = _table([tr(c) for c in ("Parameter", "Fitted", "± standard error", "Unit",
+                                               "Start", "Bounds")], "fittedTable")
+        self.residuals = _table([tr(c) for c in ("Target", "Target value", "Model", "Residual",
+                                                  "Residual / tolerance")], "residualTable")
+        self.correlation = _table([], "correlationTable")
+        self.warnings = QLabel()
+        self.warnings.setObjectName("calibrationWarnings")
+        self.warnings.setWordWrap(True)
+        self.warnings.setStyleSheet("color: #8a4b00;")
+        self.summary = QLabel()
+        self.summary.setWordWrap(True)
+        tabs = QTabWidget()
+        for widget, title in ((self.fitted, tr("Fitted values")), (self.residuals, tr("Residuals")),
+                              (self.correlation, tr("Correlation"))):
+            widget.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
+            tabs.addTab(widget, title)
+        self.tables = QWidget()
+        layout = QVBoxLayout(self.tables)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(QLabel(tr("<b>Result</b>")))
+        layout.addWidget(self.summary)
+        layout.addWidget(tabs, 1)
+        layout.addWidget(self.warnings)
+        self._build_plots()
+
+    def _build_plots(self) -> None:
+        self.targets_plot = make_plot(tr("Targets and the model"), tr("(model − target) / tolerance"), "1",
+                                      tr("Target"), "")
+        self.targets_plot.setObjectName("targetsPlot")
+        band = pg.LinearRegionItem((-1.0, 1.0), orientation="horizontal", movable=False,
+                                   brush=pg.mkBrush(0, 158, 115, 40), pen=pg.mkPen(None))
+        self.targets_plot.addItem(band)
+        self.target_points = add_curve(self.targets_plot, tr("target ± tolerance"), 2)
+        self.target_points.setPen(None)
+        self.target_points.setSymbol("s")
+        self.target_points.setSymbolBrush(pg.mkBrush("#009E73"))
+        self.model_points = add_curve(self.targets_plot, tr("model"), 1)
+        self.model_points.setPen(None)
+        self.model_points.setSymbol("o")
+        self.model_points.setSymbolBrush(pg.mkBrush("#D55E00"))
+        self.cost_plot = make_plot(tr("Cost per iteration"), tr("Cost ½ Σ (residual / tolerance)²"), "1",
+                                   tr("Iteration"), "")
+        self.cost_plot.setObjectName("costPlot")
+        self.cost_plot.getPlotItem().setLogMode(y=True)
+        self.cost_curve = add_curve(self.cost_plot, tr("cost"), 0)
+        self.cost_curve.setSymbol("o")
+        self.cost_curve.setSymbolSize(6)
+        self.plots = QSplitter(Qt.Orientation.Vertical)
+        self.plots.addWidget(self.targets_plot)
+        self.plots.addWidget(self.cost_plot)
+        self._costs: list[tuple[int, float]] = []
+
+    def start(self, calibration: Calibration) -> None:
+        """A fit of ``calibration`` starts: the plots and tables empty."""
+        self._costs = []
+        self.cost_curve.setData([], [])
+        self.show_result(None, list(calibration.parameters))
+
+    def add_iteration(self, table: QTableWidget, it: Iteration, parameters: list[Parameter]) -> None:
+        """A row of the iterations table and a point of the cost plot."""
+        if table.columnCount() != 4 + len(it.values):
+            table.setColumnCount(4 + len(it.values))
+        headers = [tr("Iteration"), tr("Cost"), tr("Engine runs"), tr("Time (s)")]
+        for path in it.values:
+            label, unit = parameter_label(path)
+            headers.append(f"{label} ({unit})" if unit else label)
+        table.setHorizontalHeaderLabels(headers)
+        row = table.rowCount()
+        table.insertRow(row)
+        cells = [str(it.iteration), f"{it.cost:.5g}", str(it.runs), f"{it.wall_time_s:.1f}"]
+        cells += [f"{v:.6g}" for v in it.values.values()]
+        for col, text in enumerate(cells):
+            table.setItem(row, col, _item(text))
+        table.scrollToBottom()
+        self._costs.append((it.iteration, max(it.cost, 1e-12)))
+        x, y = zip(*self._costs, strict=True)
+        self.cost_curve.setData(np.array(x, dtype=float), np.array(y))
+
+    def show_result(self, result: CalibrationResult | None, parameters: list[Parameter]) -> None:
+        """Fill tables and the targets plot from ``result`` (None: empty them)."""
+        for table in (self.fitted, self.residuals, self.correlation):
+            table.setRowCount(0)
+        self.target_points.setData([], [])
+        self.model_points.setData([], [])
+        if result is None:
+            self.summary.setText(tr("No result yet."))
+            self.warnings.setText("")
+            return
+        self.summary.setText(tr("{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine "
+                                "runs, {t:.0f} s").format(status=result.status, date=result.date,
+                                                          cost=result.cost, iterations=result.iterations,
+                                                          runs=result.runs, t=result.wall_time_s))
+        self._fill_fitted(result)
+        self._fill_residuals(result)
+        self._fill_correlation(result)
+        self.warnings.setText("\n".join(tr("Warning: {w}").format(w=w) for w in result.warnings))
+
+    def _fill_fitted(self, result: CalibrationResult) -> None:
+        for p in result.parameters:
+            label, unit = parameter_label(p.path)
+            row = self.fitted.rowCount()
+            self.fitted.insertRow(row)
+            bound = tr(" (on a bound)") if p.on_bound else ""
+            for col, text in enumerate((label, f"{p.value:.6g}", _g(p.std_error), unit, f"{p.initial:.6g}",
+                                        f"{p.lower:.4g} – {p.upper:.4g}{bound}")):
+                self.fitted.setItem(row, col, _item(text, tip=p.path))
+
+    def _fill_residuals(self, result: CalibrationResult) -> None:
+        names = []
+        for k, t in enumerate(result.targets):
+            self.residuals.insertRow(k)
+            cells = (t.name, _g(t.target), _g(t.model), _g(t.residual), f"{t.normalized:+.3g}")
+            for col, text in enumerate(cells):
+                self.residuals.setItem(k, col, _item(text))
+            names.append((k, t.name if len(t.name) <= 18 else t.name[:17] + "…"))
+        x = np.arange(len(result.targets), dtype=float)
+        self.target_points.setData(x, np.zeros_like(x))
+        self.model_points.setData(x, np.array([t.normalized for t in result.targets]))
+        self.targets_plot.getPlotItem().getAxis("bottom").setTicks([names])
+        self.targets_plot.getPlotItem().setXRange(-0.5, max(len(names) - 0.5, 0.5))
+        self.model_points.setPen(None)
+        self.target_points.setSymbolPen(pen(2))
+
+    def _fill_correlation(self, result: CalibrationResult) -> None:
+        labels = [parameter_label(p.path)[0] for p in result.parameters]
+        short = [s if len(s) <= 24 else s[:23] + "…" for s in labels]
+        self.correlation.setColumnCount(1 + len(labels))
+        self.correlation.setHorizontalHeaderLabels(["", *short])
+        for i, row in enumerate(result.correlation):
+            self.correlation.insertRow(i)
+            self.correlation.setItem(i, 0, _item(short[i], tip=labels[i]))
+            for j, value in enumerate(row):
+                self.correlation.setItem(i, j + 1, _item("—" if value is None else f"{value:+.3f}"))

@@ -1,0 +1,221 @@
+"""Measured time series of the session: a CSV read once, its columns mapped to model signals,
+overlaid as dashed curves on the plots of stage 2 and stage 3 and used by calibrations.
+
+A file has a header row of names (a unit may follow in brackets, ``power (kW)``, or as the
+name's last word, ``power_kW``), a time column in s and numeric rows. Each column used is
+mapped to a model signal (``head_motor_power``, ``tension`` of a volume, …) in a unit of
+:data:`afc_studio.calibrate.targets.UNITS`; an overlay converts it to the plot's unit.
+"""
+
+from __future__ import annotations
+
+import csv
+import re
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, Signal
+
+from afc_studio.calibrate.targets import UNITS
+from afc_studio.qt.plots import add_curve
+
+# Model signals a measured column can stand for: (signal, label, unit of the model, per volume).
+SIGNALS: tuple[tuple[str, str, str, bool], ...] = (
+    ("head_motor_power", QT_TRANSLATE_NOOP("measured", "Head motor power"), "kW", False),
+    ("tail_motor_power", QT_TRANSLATE_NOOP("measured", "Tail motor power"), "kW", False),
+    ("head_motor_speed", QT_TRANSLATE_NOOP("measured", "Head motor speed"), "r/min", False),
+    ("tail_motor_speed", QT_TRANSLATE_NOOP("measured", "Tail motor speed"), "r/min", False),
+    ("head_motor_torque", QT_TRANSLATE_NOOP("measured", "Head motor torque"), "N·m", False),
+    ("tail_motor_torque", QT_TRANSLATE_NOOP("measured", "Tail motor torque"), "N·m", False),
+    ("head_stator_current", QT_TRANSLATE_NOOP("measured", "Head stator current"), "A", False),
+    ("tail_stator_current", QT_TRANSLATE_NOOP("measured", "Tail stator current"), "A", False),
+    ("chain_speed", QT_TRANSLATE_NOOP("measured", "Mean chain speed"), "m/s", False),
+    ("capacity", QT_TRANSLATE_NOOP("measured", "Capacity at the head"), "t/h", False),
+    ("tension", QT_TRANSLATE_NOOP("measured", "Chain tension of a volume"), "kN", True),
+    ("velocity", QT_TRANSLATE_NOOP("measured", "Chain velocity of a volume"), "m/s", True),
+)
+SIGNAL_UNITS = {name: unit for name, _label, unit, _per in SIGNALS}
+PER_VOLUME = {name for name, _label, _unit, per in SIGNALS if per}
+_BRACKETED = re.compile(r"^(.*?)\s*[\(\[]([^\)\]]+)[\)\]]\s*$")
+# Unit spellings of column names (``power_kW``, ``speed_rpm``): the last word of the name.
+_SUFFIXES = {"kW": "kW", "W": "W", "MW": "MW", "kN": "kN", "N": "N", "Nm": "N·m", "kNm": "kN·m",
+             "rpm": "r/min", "A": "A", "m_s": "m/s", "t_h": "t/h", "s": "s"}
+
+
+def column_unit(name: str) -> tuple[str, str]:
+    """(name without its unit, unit or "") from a header cell."""
+    bracketed = _BRACKETED.match(name)
+    if bracketed:
+        return bracketed.group(1), bracketed.group(2).strip()
+    for suffix, unit in sorted(_SUFFIXES.items(), key=lambda s: -len(s[0])):
+        if name.endswith("_" + suffix):
+            return name[: -len(suffix) - 1], unit
+    return name, ""
+
+
+@dataclass
+class MeasuredFile:
+    """The numbers of a CSV file: ``columns[name]`` against ``time`` (s)."""
+
+    path: Path
+    time_column: str
+    time: np.ndarray
+    columns: dict[str, np.ndarray]
+    units: dict[str, str]  # from the header, "" when it names none
+
+
+def read_measured(path: str | Path, time_column: str | None = None) -> MeasuredFile:
+    """Read a measured CSV; the time column is ``time_column`` or the first. Raises ValueError
+    (or OSError) saying what is wrong with the file."""
+    source = Path(path)
+    with open(source, newline="", encoding="utf-8-sig") as handle:
+        rows = [row for row in csv.reader(handle) if row]
+    if len(rows) < 3:
+        raise ValueError(f"{source.name}: needs a header row and at least two rows of numbers")
+    header = [h.strip() for h in rows[0]]
+    try:
+        table = np.array([[float(c) for c in row] for row in rows[1:]], dtype=float)
+    except ValueError as exc:
+        raise ValueError(f"{source.name}: {exc}") from None
+    if table.shape[1] != len(header):
+        raise ValueError(f"{source.name}: rows must have one number per header name")
+    time_column = time_column or header[0]
+    if time_column not in header:
+        raise ValueError(f"{source.name}: no column {time_column!r}")
+    time = table[:, header.index(time_column)]
+    if np.any(np.diff(time) <= 0):
+        raise ValueError(f"{source.name}: the time column {time_column!r} must rise")
+    columns = {h: table[:, k] for k, h in enumerate(header) if h != time_column}
+    units = {h: column_unit(h)[1] for h in columns}
+    return MeasuredFile(source, time_column, time, columns, units)
+
+
+@dataclass(frozen=True)
+class Mapping:
+    """A measured column standing for a model signal (of a volume, for a per-volume signal)."""
+
+    column: str
+    signal: str
+    unit: str
+    element: int | None = None
+
+    def legend(self) -> str:
+        """``measured head power``, with the volume where the name does not give it."""
+        name = column_unit(self.column)[0]
+        if self.element is not None and f"F{self.element}" not in name:
+            name += f" (F{self.element})"
+        return QCoreApplication.translate("measured", "measured {column}").format(column=name)
+
+
+def conversion(unit: str, to: str) -> float:
+    """Factor from ``unit`` to ``to``; raises ValueError when they measure different things."""
+    if unit not in UNITS or to not in UNITS or UNITS[unit][0] != UNITS[to][0]:
+        raise ValueError(f"a value in {unit or '(no unit)'} cannot be shown in {to}")
+    return UNITS[unit][1] / UNITS[to][1]
+
+
+@dataclass
+class MeasuredSet:
+    """A loaded file and its mapped columns."""
+
+    file: MeasuredFile
+    mappings: list[Mapping] = field(default_factory=list)
+
+    def series(self, signal: str, element: int | None, unit: str) -> list[tuple[str, np.ndarray, np.ndarray]]:
+        """(legend, time s, values in ``unit``) of every column mapped to the signal."""
+        out = []
+        for m in self.mappings:
+            if m.signal == signal and (element is None or m.element == element):
+                values = self.file.columns[m.column] * conversion(m.unit, unit)
+                out.append((m.legend(), self.file.time, values))
+        return out
+
+
+class MeasuredSeries(QObject):
+    """The session's measured series (None until a file is loaded); ``changed`` follows
+    every load or mapping change."""
+
+    changed = Signal()
+
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+        self.current: MeasuredSet | None = None
+
+    def set(self, measured: MeasuredSet | None) -> None:
+        self.current = measured
+        self.changed.emit()
+
+    def series(self, signal: str, element: int | None, unit: str) -> list[tuple[str, np.ndarray, np.ndarray]]:
+        return [] if self.current is None else self.current.series(signal, element, unit)
+
+
+class PlotOverlay(QObject):
+    """Dashed measured curves on one plot: ``wanted()`` gives the (signal, volume or None,
+    the plot's unit) shown there now; redrawn when the measured series change and on
+    :meth:`refresh`."""
+
+    def __init__(
+        self,
+        measured: MeasuredSeries,
+        widget: pg.PlotWidget,
+        wanted: Callable[[], list[tuple[str, int | None, str]]],
+    ) -> None:
+        super().__init__(widget)
+        self._measured, self._widget, self._wanted = measured, widget, wanted
+        self.curves: list[pg.PlotDataItem] = []
+        measured.changed.connect(self.refresh)
+        self.refresh()
+
+    def refresh(self) -> None:
+        item = self._widget.getPlotItem()
+        for curve in self.curves:
+            item.removeItem(curve)
+        self.curves = []
+        index = 6  # black in the palette: a measurement stands apart from the model's colours
+        for signal, element, unit in self._wanted():
+            for legend, time, values in self._measured.series(signal, element, unit):
+                curve = add_curve(self._widget, legend, index, dashed=True)
+                curve.setData(time, values)
+                self.curves.append(curve)
+                index += 1
+
+
+# Stage 2's live plots (attribute of RunPlots) and the signals they show, in their units.
+_STAGE2 = {
+    "speed": ("r/min", ("head_motor_speed", "tail_motor_speed")),
+    "torque": ("kN·m", ("head_motor_torque", "tail_motor_torque")),
+    "power": ("kW", ("head_motor_power", "tail_motor_power")),
+    "current": ("A", ("head_stator_current", "tail_stator_current")),
+    "velocity": ("m/s", ("velocity", "chain_speed")),
+    "tension": ("kN", ("tension",)),
+    "capacity": ("t/h", ("capacity",)),
+}
+
+
+def overlay_run_plots(measured: MeasuredSeries, plots: object) -> list[PlotOverlay]:
+    """Measured curves on stage 2's live plots (a ``RunPlots``), each on the plot of its signal."""
+    overlays = []
+    for name, (unit, signals) in _STAGE2.items():
+        wanted = [(s, None, unit) for s in signals]
+        overlays.append(PlotOverlay(measured, getattr(plots, name), lambda w=wanted: w))
+    return overlays
+
+
+def overlay_choice_plot(
+    measured: MeasuredSeries, widget: pg.PlotWidget, choice: Callable[[], tuple[str, str, int]]
+) -> PlotOverlay:
+    """Measured curves on stage 3's overlay plot: ``choice()`` gives its signal key (as in
+    stage 3's OVERLAYS: ``head_motor_power``, ``tension:1``, ``tension:half``…), unit and n."""
+
+    def wanted() -> list[tuple[str, int | None, str]]:
+        key, unit, n = choice()
+        signal, _, where = key.partition(":")
+        if not where:
+            return [(signal, None, unit)]
+        element = {"half": n // 2, "half+1": n // 2 + 1, "n": n}.get(where) or int(where)
+        return [(signal, element, unit)]
+
+    return PlotOverlay(measured, widget, wanted)

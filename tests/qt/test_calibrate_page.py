@@ -1,0 +1,160 @@
+"""The Calibrate page on real widgets: definition, a small fit on the task runner, cancel,
+apply and undo, saving in the project, measured series overlaid on the plots."""
+
+from __future__ import annotations
+
+import pytest
+from PySide6.QtGui import QKeySequence
+
+from afc_studio.project.model import Project
+from afc_studio.qt.calibrate_inputs import FIGURES, ParameterPicker, TargetDialog
+from afc_studio.qt.measured_dialog import MeasuredDialog
+
+SCENARIO = "start-pretension-190"
+PATH = "friction.loaded.sliding"
+
+
+def _one_scenario(example: Project, duration_s: float) -> Project:
+    """The example (n = 20) with only the 190 kN start, cut to ``duration_s``."""
+    data = example.model_dump()
+    data["scenarios"] = [s for s in data["scenarios"] if s["name"] == SCENARIO]
+    data["scenarios"][0]["duration_s"] = duration_s
+    return Project.model_validate(data)
+
+
+def _legend(widget) -> list[str]:
+    return [label.text for _sample, label in widget.getPlotItem().legend.items]
+
+
+def _define(page, qtbot, value: float, tolerance: float) -> None:
+    """A new calibration: the loaded run's sliding friction picked from the tree, the head
+    motor's steady power (share of rated) as target, entered through the dialogs."""
+    page.new_calibration()
+    assert page.parameters.rowCount() == 0
+    picker = ParameterPicker(page.document.project, set(), page)
+    leaf = picker.leaf(PATH)
+    assert leaf is not None and leaf.text(0) != "sliding"  # a description, not the name
+    picker.tree.itemDoubleClicked.emit(leaf, 0)
+    assert picker.path == PATH
+    page.add_parameter(picker.path)
+    dialog = TargetDialog(page.document.project, page)
+    labels = [label for label, *_rest in FIGURES]
+    dialog.figure.setCurrentRow(labels.index("Steady motor power, share of rated"))
+    dialog.drive.setCurrentIndex(0)
+    dialog.value.setValue(value)
+    dialog.tolerance.setValue(tolerance)
+    page.targets.add(dialog.target(set()))
+
+
+def test_the_page_opens_the_projects_calibration(make_window) -> None:
+    window = make_window()
+    page = window.show_calibrate()
+    assert page.name.text() == "paper-5.1"
+    assert page.parameters.rowCount() == 4 and page.targets.rowCount() >= 8
+    # Labels and units come from the model's metadata; the plausible range from the calibration.
+    row = [page.parameters.item(0, c).text() for c in range(page.parameters.columnCount())]
+    assert row[-1] == PATH and row[0] != PATH and "0.15 – 0.45" in row
+    # The stored result shows at once: a fitted value and its standard error per parameter.
+    assert page.result.fitted.rowCount() == 4
+    assert page.result.fitted.item(0, 2).text() != "—"
+
+
+def test_a_small_fit_fills_the_iterations_and_apply_is_one_undo_step(make_window, example, qtbot) -> None:
+    window = make_window(_one_scenario(example, 15.0))
+    page = window.show_calibrate()
+    _define(page, qtbot, value=30.0, tolerance=1.0)
+    before = window.document.project.friction.loaded.sliding
+    page.max_iterations.setValue(3)
+    iterations = []
+    page.runner.yielded.connect(iterations.append)
+    with qtbot.waitSignal(page.fit_ended, timeout=60000) as ended:
+        page.run_button.click()
+        assert not page.run_button.isEnabled()  # returned at once: the fit runs on the task thread
+    fit = ended.args[0]
+    assert fit is not None and iterations
+    assert page.iterations.rowCount() == len(iterations)
+    assert float(page.iterations.item(0, 1).text()) == pytest.approx(iterations[0].cost, rel=1e-4)
+    assert page.result.residuals.rowCount() == 1
+    fitted = fit.result.parameters[0].value
+    assert fitted != pytest.approx(before)
+    assert fit.result.cost < iterations[0].cost * 1.0001
+    page.apply_button.click()
+    project = window.document.project
+    assert project.friction.loaded.sliding == pytest.approx(fitted)
+    assert project.friction.loaded.static == pytest.approx(1.25 * fitted)  # the tie of paper-5.1
+    assert project.calibrations[-1].last_result is not None
+    assert window.undo_action.shortcut() == QKeySequence(QKeySequence.StandardKey.Undo)  # Ctrl+Z
+    window.undo_action.trigger()
+    assert window.document.project.friction.loaded.sliding == before
+    assert [c.name for c in window.document.project.calibrations] == ["paper-5.1"]
+
+
+def test_cancel_keeps_the_best_point_found(make_window, example, qtbot) -> None:
+    window = make_window(_one_scenario(example, 60.0))
+    page = window.show_calibrate()
+    _define(page, qtbot, value=26.0, tolerance=0.001)  # strict: the fit would go on for long
+    costs = []
+    page.runner.yielded.connect(lambda it: (costs.append(it.cost), page.cancel_button.click()))
+    with qtbot.waitSignal(page.fit_ended, timeout=60000) as ended:
+        page.run_button.click()
+    fit = ended.args[0]
+    assert fit is not None and fit.result.status == "cancelled"
+    assert fit.result.cost <= min(costs) * 1.0001
+    assert page.apply_button.isEnabled() and "Cancelled" in page.status.text()
+
+
+def test_saving_keeps_the_calibration_and_it_opens_again(make_window, example, qtbot) -> None:
+    window = make_window(_one_scenario(example, 15.0))
+    page = window.show_calibrate()
+    _define(page, qtbot, value=30.0, tolerance=1.0)
+    page.name.setText("power")
+    page.save_button.click()
+    names = [c.name for c in window.document.project.calibrations]
+    assert names == ["paper-5.1", "power"]
+    page.open_calibration("paper-5.1")
+    assert page.parameters.rowCount() == 4
+    page.open_calibration("power")
+    assert page.parameters.rowCount() == 1 and page.targets.targets[0].value == 30.0
+    window.undo_action.trigger()
+    assert [c.name for c in window.document.project.calibrations] == ["paper-5.1"]
+
+
+def test_a_bound_outside_the_plausible_range_is_refused(make_window) -> None:
+    page = make_window().show_calibrate()
+    item = page.parameters.item(0, 4)  # upper bound of the loaded run's sliding friction
+    item.setText("0.9")
+    assert page.parameters.parameters[0].upper == 0.4
+    assert "plausible" in item.toolTip()
+
+
+def test_a_measured_csv_is_a_target_and_overlays_the_plots(make_window, tmp_path, monkeypatch) -> None:
+    csv = tmp_path / "measured.csv"
+    csv.write_text("time_s,head power (kW),F10_kN\n0,0,190\n5,300,20\n10,310,5\n")
+    window = make_window()
+    page = window.show_calibrate()
+    from PySide6.QtWidgets import QFileDialog
+
+    monkeypatch.setattr(QFileDialog, "getOpenFileName", lambda *a, **k: (str(csv), ""))
+    chosen = {}
+
+    def accept(dialog: MeasuredDialog) -> bool:
+        # Map F10 to the tension of volume 10 (the name alone does not tell the volume).
+        dialog.table.cellWidget(1, 3).setValue(10)
+        chosen["mappings"] = dialog.mappings()
+        return True
+
+    monkeypatch.setattr(MeasuredDialog, "exec", accept)
+    page.import_measured()
+    target = page.targets.targets[-1]
+    assert target.kind == "series" and [c.signal for c in target.columns] == ["head_motor_power", "tension"]
+    assert target.columns[0].unit == "kW" and target.columns[1].element == 10
+    # The overlay: dashed curves with their own legend entries on stage 2 and stage 3.
+    assert "measured head power" in _legend(window.stage2.plots.power)
+    assert "measured F10" in _legend(window.stage2.plots.tension)
+    curve = window.stage2.measured_overlays[2].curves[0]
+    assert list(curve.yData) == [0.0, 300.0, 310.0]
+    stage3 = window.stage3
+    stage3.overlay_choice.setCurrentIndex(2)  # head motor power
+    assert "measured head power" in _legend(stage3.overlay)
+    stage3.overlay_choice.setCurrentIndex(0)  # chain speed: no measured series of it
+    assert not any(t.startswith("measured") for t in _legend(stage3.overlay))
