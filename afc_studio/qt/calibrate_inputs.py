@@ -48,6 +48,19 @@ COUPLER_FACTORS = (
     ("lambda_scale", QT_TRANSLATE_NOOP("calibrate", "Factor on the coupler's whole λ(i) curve"), ""),
     ("stall_scale", QT_TRANSLATE_NOOP("calibrate", "Factor on the coupler's stall end λ(0)"), ""),
 )
+# Names of the project's parts (the model gives its fields descriptions, not its parts).
+PARTS = {
+    "conveyor": QT_TRANSLATE_NOOP("calibrate", "conveyor"),
+    "material": QT_TRANSLATE_NOOP("calibrate", "material"),
+    "chain": QT_TRANSLATE_NOOP("calibrate", "chain"),
+    "friction": QT_TRANSLATE_NOOP("calibrate", "friction"),
+    "loaded": QT_TRANSLATE_NOOP("calibrate", "loaded run"),
+    "unloaded": QT_TRANSLATE_NOOP("calibrate", "return run"),
+    "motor": QT_TRANSLATE_NOOP("calibrate", "motor"),
+    "coupler": QT_TRANSLATE_NOOP("calibrate", "fluid coupler"),
+    "gearbox": QT_TRANSLATE_NOOP("calibrate", "gearbox"),
+    "sprocket": QT_TRANSLATE_NOOP("calibrate", "sprocket"),
+}
 # Summary figures a target can name: (label, JSON key path with {d} drive or {k} volume, unit).
 FIGURES: tuple[tuple[str, str, str], ...] = (
     (QT_TRANSLATE_NOOP("calibrate", "Steady chain speed"), "steady.chain_speed_m_s", "m/s"),
@@ -102,8 +115,12 @@ def numeric_fields(model: type[BaseModel], prefix: str) -> list[tuple[str, str, 
     out: list[tuple[str, str, str, list[Any]]] = []
     for name, info in model.model_fields.items():
         path = f"{prefix}.{name}" if prefix else name
-        label = field_text(info.description) if info.description else name.replace("_", " ")
         sub = _submodel(info.annotation)
+        if sub is not None or not info.description:
+            label = tr(PARTS[name]) if name in PARTS else name.replace("_", " ")
+            label = label[:1].upper() + label[1:]
+        else:
+            label = field_text(info.description)
         if sub is not None:
             children = numeric_fields(sub, path)
             if children:
@@ -114,14 +131,16 @@ def numeric_fields(model: type[BaseModel], prefix: str) -> list[tuple[str, str, 
 
 
 def parameter_label(path: str) -> tuple[str, str]:
-    """(label, unit) of a parameter path: the field's description, with the drive it is on."""
+    """(label, unit) of a parameter path: the field's description, with the part (and the
+    drive) it belongs to: ``Sliding friction coefficient μ_c (friction, loaded run)``."""
     parts = path.split(".")
-    drive = ""
+    where = [tr(PARTS[p]) for p in parts[:-1] if p in PARTS]
     if parts[0].startswith("drives["):
-        drive = next(tr(label) for key, label in DRIVE_CHOICES if key == parts[0])
+        where.append(next(tr(label) for key, label in DRIVE_CHOICES if key == parts[0]).lower())
         for name, label, unit in COUPLER_FACTORS:
             if parts[-1] == name:
-                return f"{tr(label)} ({drive})", unit
+                return f"{tr(label)} ({where[-1]})", unit
+    drive = ", ".join(where)
     model: type[BaseModel] = Project
     label, unit = path, ""
     for part in parts:

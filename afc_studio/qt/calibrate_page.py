@@ -20,7 +20,7 @@ from pathlib import Path
 from typing import Any
 
 from pydantic import ValidationError
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtWidgets import (
     QComboBox,
     QGridLayout,
@@ -47,6 +47,13 @@ from afc_studio.qt.measured_dialog import MeasuredDialog
 from afc_studio.qt.session import Session
 from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 
+# How a fit ended, for the status line (the result's status).
+STATUS_TEXT = {
+    "converged": QT_TRANSLATE_NOOP("CalibratePage", "Converged"),
+    "stopped": QT_TRANSLATE_NOOP("CalibratePage", "Stopped at the most iterations allowed"),
+    "cancelled": QT_TRANSLATE_NOOP("CalibratePage", "Cancelled: the best point found is kept"),
+    "failed": QT_TRANSLATE_NOOP("CalibratePage", "Not converged: the best point found is kept"),
+}
 POLL_S = 0.05  # how often the task looks for a cancel while the fit computes
 
 
@@ -115,9 +122,8 @@ class CalibratePage(QWidget):
         layout.addLayout(self._header())
         layout.addWidget(splitter, 1)
         self.runner.yielded.connect(self._on_iteration)
-        self.runner.finished.connect(lambda fit: self._on_end(fit, self.tr("Converged or stopped")))
-        self.runner.cancelled.connect(
-            lambda fit: self._on_end(fit, self.tr("Cancelled: the best point found")))
+        self.runner.finished.connect(self._on_end)
+        self.runner.cancelled.connect(self._on_end)
         self.runner.failed.connect(self._on_failed)
         self.document.changed.connect(lambda _path: self._refresh_choices())
         self._refresh_choices()
@@ -246,6 +252,7 @@ class CalibratePage(QWidget):
                          targets: list[Any], result: CalibrationResult | None) -> None:
         self.name.setText(name)
         self.description.setText(description)
+        self.description.setCursorPosition(0)  # a long description shows its beginning
         self.parameters.set_parameters(parameters)
         self.targets.set_targets(targets)
         self.iterations.setRowCount(0)
@@ -312,7 +319,7 @@ class CalibratePage(QWidget):
         text = self.tr("Iteration {i}: cost {cost:.4g} after {runs} engine runs, {t:.0f} s")
         self.status.setText(text.format(i=it.iteration, cost=it.cost, runs=it.runs, t=it.wall_time_s))
 
-    def _on_end(self, fit: Fit | None, text: str) -> None:
+    def _on_end(self, fit: Fit | None) -> None:
         self.run_button.setEnabled(True)
         self.cancel_button.setEnabled(False)
         self.fit = fit
@@ -320,9 +327,9 @@ class CalibratePage(QWidget):
             r = fit.result
             self.result.show_result(r, self._ran.parameters if self._ran else [])
             self.apply_button.setEnabled(True)
-            done = self.tr("{what} ({status}): cost {cost:.4g}, {runs} engine runs, {t:.0f} s.")
-            self.status.setText(done.format(what=text, status=r.status, cost=r.cost, runs=r.runs,
-                                            t=r.wall_time_s))
+            done = self.tr("{what}: cost {cost:.4g}, {runs} engine runs, {t:.0f} s.")
+            what = QCoreApplication.translate("CalibratePage", STATUS_TEXT[r.status])
+            self.status.setText(done.format(what=what, cost=r.cost, runs=r.runs, t=r.wall_time_s))
         self.fit_ended.emit(fit)
 
     def _on_failed(self, message: str) -> None:

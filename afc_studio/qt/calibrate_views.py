@@ -240,20 +240,21 @@ class ResultView:
         self._build_plots()
 
     def _build_plots(self) -> None:
-        self.targets_plot = make_plot(tr("Targets and the model"), tr("(model − target) / tolerance"), "1",
-                                      tr("Target"), "")
+        # Targets down the side, where their names have room; the deviation along the bottom.
+        self.targets_plot = make_plot(tr("Targets and the model"), tr("Target"), "",
+                                      tr("(model − target) / tolerance"), "1", legend_columns=2)
         self.targets_plot.setObjectName("targetsPlot")
-        band = pg.LinearRegionItem((-1.0, 1.0), orientation="horizontal", movable=False,
+        self.targets_plot.getPlotItem().invertY(True)  # the first target at the top, as in the table
+        band = pg.LinearRegionItem((-1.0, 1.0), orientation="vertical", movable=False,
                                    brush=pg.mkBrush(0, 158, 115, 40), pen=pg.mkPen(None))
         self.targets_plot.addItem(band)
-        self.target_points = add_curve(self.targets_plot, tr("target ± tolerance"), 2)
-        self.target_points.setPen(None)
-        self.target_points.setSymbol("s")
-        self.target_points.setSymbolBrush(pg.mkBrush("#009E73"))
-        self.model_points = add_curve(self.targets_plot, tr("model"), 1)
-        self.model_points.setPen(None)
-        self.model_points.setSymbol("o")
-        self.model_points.setSymbolBrush(pg.mkBrush("#D55E00"))
+        # Scatter items: a curve would clip its points to the view as if x rose along them.
+        self.target_points = pg.ScatterPlotItem(name=tr("target ± tolerance (band)"), symbol="s", size=9,
+                                                brush=pg.mkBrush("#009E73"), pen=pen(2))
+        self.model_points = pg.ScatterPlotItem(name=tr("model"), symbol="o", size=9,
+                                               brush=pg.mkBrush("#D55E00"), pen=pen(1))
+        for points in (self.target_points, self.model_points):
+            self.targets_plot.addItem(points)
         self.cost_plot = make_plot(tr("Cost per iteration"), tr("Cost ½ Σ (residual / tolerance)²"), "1",
                                    tr("Iteration"), "")
         self.cost_plot.setObjectName("costPlot")
@@ -291,6 +292,12 @@ class ResultView:
         self._costs.append((it.iteration, max(it.cost, 1e-12)))
         x, y = zip(*self._costs, strict=True)
         self.cost_curve.setData(np.array(x, dtype=float), np.array(y))
+        item = self.cost_plot.getPlotItem()
+        item.getAxis("bottom").setTickSpacing(max(1, len(x) // 8), 1)  # whole iterations
+        # At least a decade of cost: a nearly flat cost must look flat, not fill the plot.
+        low, high = np.log10(min(y)), np.log10(max(y))
+        middle = 0.5 * (low + high)
+        item.setYRange(min(low, middle - 0.5), max(high, middle + 0.5))
 
     def show_result(self, result: CalibrationResult | None, parameters: list[Parameter]) -> None:
         """Fill tables and the targets plot from ``result`` (None: empty them)."""
@@ -328,14 +335,16 @@ class ResultView:
             cells = (t.name, _g(t.target), _g(t.model), _g(t.residual), f"{t.normalized:+.3g}")
             for col, text in enumerate(cells):
                 self.residuals.setItem(k, col, _item(text))
-            names.append((k, t.name if len(t.name) <= 18 else t.name[:17] + "…"))
-        x = np.arange(len(result.targets), dtype=float)
-        self.target_points.setData(x, np.zeros_like(x))
-        self.model_points.setData(x, np.array([t.normalized for t in result.targets]))
-        self.targets_plot.getPlotItem().getAxis("bottom").setTicks([names])
-        self.targets_plot.getPlotItem().setXRange(-0.5, max(len(names) - 0.5, 0.5))
-        self.model_points.setPen(None)
-        self.target_points.setSymbolPen(pen(2))
+            names.append((k, t.name if len(t.name) <= 32 else t.name[:31] + "…"))
+        y = np.arange(len(result.targets), dtype=float)
+        self.target_points.setData(np.zeros_like(y), y)
+        deviation = np.array([t.normalized for t in result.targets])
+        self.model_points.setData(deviation, y)
+        item = self.targets_plot.getPlotItem()
+        reach = max(1.5, float(np.max(np.abs(deviation), initial=0.0)) + 0.3)
+        item.setXRange(-reach, reach, padding=0)
+        item.getAxis("left").setTicks([names])
+        item.setYRange(-1.6, max(len(names) - 0.3, 0.5), padding=0)  # a free row for the legend
 
     def _fill_correlation(self, result: CalibrationResult) -> None:
         labels = [parameter_label(p.path)[0] for p in result.parameters]
