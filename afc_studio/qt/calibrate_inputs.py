@@ -37,8 +37,16 @@ from afc_studio.project.model import Project, field_unit
 from afc_studio.qt.forms import field_text
 
 # Parts of the project a calibration does not fit (scenarios are what the targets come from).
-NOT_FITTED = {"schema_version", "scenarios", "compared_runs", "stage_states", "calibrations",
-              "discretisation", "objectives", "design"}
+NOT_FITTED = {
+    "schema_version",
+    "scenarios",
+    "compared_runs",
+    "stage_states",
+    "calibrations",
+    "discretisation",
+    "objectives",
+    "design",
+}
 DRIVE_CHOICES = (
     ("drives[*]", QT_TRANSLATE_NOOP("calibrate", "Both drives")),
     ("drives[0]", QT_TRANSLATE_NOOP("calibrate", "Head drive")),
@@ -66,18 +74,27 @@ FIGURES: tuple[tuple[str, str, str], ...] = (
     (QT_TRANSLATE_NOOP("calibrate", "Steady chain speed"), "steady.chain_speed_m_s", "m/s"),
     (QT_TRANSLATE_NOOP("calibrate", "Steady capacity"), "steady.capacity_t_h", "t/h"),
     (QT_TRANSLATE_NOOP("calibrate", "Steady motor power"), "steady.motor_power_kW[{d}]", "kW"),
-    (QT_TRANSLATE_NOOP("calibrate", "Steady motor power, share of rated"),
-     "steady.motor_power_pct_rated[{d}]", "%"),
+    (
+        QT_TRANSLATE_NOOP("calibrate", "Steady motor power, share of rated"),
+        "steady.motor_power_pct_rated[{d}]",
+        "%",
+    ),
     (QT_TRANSLATE_NOOP("calibrate", "Steady head load share"), "steady.head_load_share_pct", "%"),
     (QT_TRANSLATE_NOOP("calibrate", "Steady tension of a volume"), "steady.tension_kN[{k}]", "kN"),
     (QT_TRANSLATE_NOOP("calibrate", "Highest tension"), "extremes.max_tension_kN", "kN"),
     (QT_TRANSLATE_NOOP("calibrate", "Lowest tension"), "extremes.min_tension_kN", "kN"),
-    (QT_TRANSLATE_NOOP("calibrate", "Highest tension of a volume"),
-     "extremes.max_tension_kN_by_element[{k}]", "kN"),
+    (
+        QT_TRANSLATE_NOOP("calibrate", "Highest tension of a volume"),
+        "extremes.max_tension_kN_by_element[{k}]",
+        "kN",
+    ),
     (QT_TRANSLATE_NOOP("calibrate", "Highest motor torque"), "extremes.motor_max_torque_Nm[{d}]", "N·m"),
     (QT_TRANSLATE_NOOP("calibrate", "Highest motor power"), "extremes.motor_max_power_kW[{d}]", "kW"),
-    (QT_TRANSLATE_NOOP("calibrate", "Lowest motor speed once run up"),
-     "extremes.motor_min_speed_rpm[{d}]", "r/min"),
+    (
+        QT_TRANSLATE_NOOP("calibrate", "Lowest motor speed once run up"),
+        "extremes.motor_min_speed_rpm[{d}]",
+        "r/min",
+    ),
     (QT_TRANSLATE_NOOP("calibrate", "Final chain speed"), "final.chain_speed_m_s", "m/s"),
 )
 # Extremes of a signal after a given time (SignalTarget): (label, signal, unit).
@@ -93,6 +110,7 @@ _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButto
 
 
 def tr(text: str) -> str:
+    """A label marked with QT_TRANSLATE_NOOP("calibrate", …), in the interface language."""
     return QCoreApplication.translate("calibrate", text)
 
 
@@ -229,8 +247,9 @@ class ParameterPicker(QDialog):
         self.resize(640, 560)
         self.path: str | None = None
 
-    def _add(self, parent: QTreeWidgetItem, path: str, label: str, unit: str,
-             children: list[Any], taken: set[str]) -> None:
+    def _add(
+        self, parent: QTreeWidgetItem, path: str, label: str, unit: str, children: list[Any], taken: set[str]
+    ) -> None:
         if children:
             node = QTreeWidgetItem(parent, [label])
             for child in children:
@@ -277,10 +296,10 @@ def target_label(target: Any) -> str:
                 return f"{tr(label)}, {which}"
         return target.figure
     if isinstance(target, SignalTarget):
-        return tr("{statistic} of {signal} from {start:g} s").format(
+        return QCoreApplication.translate("calibrate", "{statistic} of {signal} from {start:g} s").format(
             statistic=target.statistic, signal=target.signal, start=target.start_s
         )
-    return tr("measured series {file}").format(file=target.file)
+    return QCoreApplication.translate("calibrate", "measured series {file}").format(file=target.file)
 
 
 class TargetDialog(QDialog):
@@ -354,8 +373,13 @@ class TargetDialog(QDialog):
         base, k = name, 2
         while name in taken:
             name, k = f"{base} {k}", k + 1
-        common = {"name": name, "scenario": self.scenario.currentText(), "value": self.value.value(),
-                  "tolerance": self.tolerance.value(), "unit": unit}
+        common = {
+            "name": name,
+            "scenario": self.scenario.currentText(),
+            "value": self.value.value(),
+            "tolerance": self.tolerance.value(),
+            "unit": unit,
+        }
         if kind == "signal":
             return SignalTarget(signal=template, statistic="max", start_s=self.after.value(), **common)
         figure = figure_key(template, self.drive.currentIndex(), self.volume.value())

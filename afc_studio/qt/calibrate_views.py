@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import pyqtgraph as pg
 from pydantic import ValidationError
-from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QHeaderView,
@@ -33,10 +33,26 @@ from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.plots import add_curve, make_plot, pen
 
 INVALID = "#fdecea"
+FITTED_COLUMNS = (
+    QT_TRANSLATE_NOOP("calibrate", "Parameter"),
+    QT_TRANSLATE_NOOP("calibrate", "Fitted"),
+    QT_TRANSLATE_NOOP("calibrate", "± standard error"),
+    QT_TRANSLATE_NOOP("calibrate", "Unit"),
+    QT_TRANSLATE_NOOP("calibrate", "Start"),
+    QT_TRANSLATE_NOOP("calibrate", "Bounds"),
+)
+RESIDUAL_COLUMNS = (
+    QT_TRANSLATE_NOOP("calibrate", "Target"),
+    QT_TRANSLATE_NOOP("calibrate", "Target value"),
+    QT_TRANSLATE_NOOP("calibrate", "Model"),
+    QT_TRANSLATE_NOOP("calibrate", "Residual"),
+    QT_TRANSLATE_NOOP("calibrate", "Residual / tolerance"),
+)
 _RANGE = re.compile(r"\s*(-?[\d.eE+-]+)\s*(?:–|-|,|to)\s*(-?[\d.eE+-]+)\s*$")
 
 
 def tr(text: str) -> str:
+    """A label marked with QT_TRANSLATE_NOOP("calibrate", …), in the interface language."""
     return QCoreApplication.translate("calibrate", text)
 
 
@@ -75,7 +91,15 @@ class ParameterTable(QTableWidget):
     """The parameters: label, unit, start, lower, upper, plausible range, path; start and the
     ranges are edited in place, an invalid entry is marked and left as it was."""
 
-    COLUMNS = ("Parameter", "Unit", "Start", "Lower", "Upper", "Plausible range", "Path")
+    COLUMNS = (
+        QT_TRANSLATE_NOOP("calibrate", "Parameter"),
+        QT_TRANSLATE_NOOP("calibrate", "Unit"),
+        QT_TRANSLATE_NOOP("calibrate", "Start"),
+        QT_TRANSLATE_NOOP("calibrate", "Lower"),
+        QT_TRANSLATE_NOOP("calibrate", "Upper"),
+        QT_TRANSLATE_NOOP("calibrate", "Plausible range"),
+        QT_TRANSLATE_NOOP("calibrate", "Path"),
+    )
 
     def __init__(self, document: ProjectDocument) -> None:
         super().__init__(0, len(self.COLUMNS))
@@ -114,9 +138,15 @@ class ParameterTable(QTableWidget):
         self.insertRow(row)
         label, unit = parameter_label(p.path)
         start = p.initial if p.initial is not None else current_value(self.document.project, p.path)
-        cells = [_item(label, tip=p.reason or p.path), _item(unit), _item(f"{start:.6g}", True),
-                 _item(f"{p.lower:.6g}", True), _item(f"{p.upper:.6g}", True),
-                 _item(f"{p.plausible[0]:.4g} – {p.plausible[1]:.4g}", True), _item(p.path)]
+        cells = [
+            _item(label, tip=p.reason or p.path),
+            _item(unit),
+            _item(f"{start:.6g}", True),
+            _item(f"{p.lower:.6g}", True),
+            _item(f"{p.upper:.6g}", True),
+            _item(f"{p.plausible[0]:.4g} – {p.plausible[1]:.4g}", True),
+            _item(p.path),
+        ]
         for col, cell in enumerate(cells):
             self.setItem(row, col, cell)
 
@@ -132,7 +162,7 @@ class ParameterTable(QTableWidget):
             elif col == 5:
                 match = _RANGE.match(text)
                 if not match:
-                    raise ValueError(tr("write the range as low – high"))
+                    raise ValueError(QCoreApplication.translate("calibrate", "write the range as low – high"))
                 data["plausible"] = (float(match.group(1)), float(match.group(2)))
             self.parameters[row] = Parameter.model_validate(data)
         except ValidationError as exc:
@@ -146,7 +176,14 @@ class ParameterTable(QTableWidget):
 class TargetTable(QTableWidget):
     """The targets: name, scenario, what is compared, unit, value, tolerance."""
 
-    COLUMNS = ("Target", "Scenario", "Figure", "Value", "Tolerance", "Unit")
+    COLUMNS = (
+        QT_TRANSLATE_NOOP("calibrate", "Target"),
+        QT_TRANSLATE_NOOP("calibrate", "Scenario"),
+        QT_TRANSLATE_NOOP("calibrate", "Figure"),
+        QT_TRANSLATE_NOOP("calibrate", "Value"),
+        QT_TRANSLATE_NOOP("calibrate", "Tolerance"),
+        QT_TRANSLATE_NOOP("calibrate", "Unit"),
+    )
 
     def __init__(self) -> None:
         super().__init__(0, len(self.COLUMNS))
@@ -172,11 +209,20 @@ class TargetTable(QTableWidget):
         self.insertRow(row)
         series = isinstance(target, SeriesTarget)
         value = "—" if series else f"{target.value:.6g}"
-        tolerance = ", ".join(f"{c.tolerance:g} {c.unit}" for c in target.columns) if series else (
-            f"{target.tolerance:.6g}")
+        tolerance = (
+            ", ".join(f"{c.tolerance:g} {c.unit}" for c in target.columns)
+            if series
+            else (f"{target.tolerance:.6g}")
+        )
         unit = "" if series else target.unit
-        cells = [_item(target.name), _item(target.scenario), _item(target_label(target)),
-                 _item(value, not series), _item(tolerance, not series), _item(unit)]
+        cells = [
+            _item(target.name),
+            _item(target.scenario),
+            _item(target_label(target)),
+            _item(value, not series),
+            _item(tolerance, not series),
+            _item(unit),
+        ]
         for col, cell in enumerate(cells):
             self.setItem(row, col, cell)
         self.blockSignals(False)
@@ -194,7 +240,8 @@ class TargetTable(QTableWidget):
         target = self.targets[row]
         try:
             self.targets[row] = type(target).model_validate(
-                {**target.model_dump(), key: float(item.text().replace(",", "."))})
+                {**target.model_dump(), key: float(item.text().replace(",", "."))}
+            )
         except ValidationError as exc:
             _mark(item, format_validation_error(exc))
         except ValueError as exc:
@@ -204,7 +251,15 @@ class TargetTable(QTableWidget):
 
 
 def make_iterations_table() -> QTableWidget:
-    table = _table([tr("Iteration"), tr("Cost"), tr("Engine runs"), tr("Time (s)")], "iterationsTable")
+    table = _table(
+        [
+            QCoreApplication.translate("calibrate", "Iteration"),
+            QCoreApplication.translate("calibrate", "Cost"),
+            QCoreApplication.translate("calibrate", "Engine runs"),
+            QCoreApplication.translate("calibrate", "Time (s)"),
+        ],
+        "iterationsTable",
+    )
     table.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
     return table
 
@@ -214,10 +269,14 @@ class ResultView:
     plots (``plots``: targets against the model, cost per iteration)."""
 
     def __init__(self) -> None:
-        self.fitted = _table([tr(c) for c in ("Parameter", "Fitted", "± standard error", "Unit",
-                                               "Start", "Bounds")], "fittedTable")
-        self.residuals = _table([tr(c) for c in ("Target", "Target value", "Model", "Residual",
-                                                  "Residual / tolerance")], "residualTable")
+        self.fitted = _table(
+            [tr(c) for c in FITTED_COLUMNS],
+            "fittedTable",
+        )
+        self.residuals = _table(
+            [tr(c) for c in RESIDUAL_COLUMNS],
+            "residualTable",
+        )
         self.correlation = _table([], "correlationTable")
         self.warnings = QLabel()
         self.warnings.setObjectName("calibrationWarnings")
@@ -226,14 +285,17 @@ class ResultView:
         self.summary = QLabel()
         self.summary.setWordWrap(True)
         tabs = QTabWidget()
-        for widget, title in ((self.fitted, tr("Fitted values")), (self.residuals, tr("Residuals")),
-                              (self.correlation, tr("Correlation"))):
+        for widget, title in (
+            (self.fitted, QCoreApplication.translate("calibrate", "Fitted values")),
+            (self.residuals, QCoreApplication.translate("calibrate", "Residuals")),
+            (self.correlation, QCoreApplication.translate("calibrate", "Correlation")),
+        ):
             widget.setEditTriggers(QAbstractItemView.EditTrigger.NoEditTriggers)
             tabs.addTab(widget, title)
         self.tables = QWidget()
         layout = QVBoxLayout(self.tables)
         layout.setContentsMargins(0, 0, 0, 0)
-        layout.addWidget(QLabel(tr("<b>Result</b>")))
+        layout.addWidget(QLabel(QCoreApplication.translate("calibrate", "<b>Result</b>")))
         layout.addWidget(self.summary)
         layout.addWidget(tabs, 1)
         layout.addWidget(self.warnings)
@@ -241,25 +303,51 @@ class ResultView:
 
     def _build_plots(self) -> None:
         # Targets down the side, where their names have room; the deviation along the bottom.
-        self.targets_plot = make_plot(tr("Targets and the model"), tr("Target"), "",
-                                      tr("(model − target) / tolerance"), "1", legend_columns=2)
+        self.targets_plot = make_plot(
+            QCoreApplication.translate("calibrate", "Targets and the model"),
+            QCoreApplication.translate("calibrate", "Target"),
+            "",
+            QCoreApplication.translate("calibrate", "(model − target) / tolerance"),
+            "1",
+            legend_columns=2,
+        )
         self.targets_plot.setObjectName("targetsPlot")
         self.targets_plot.getPlotItem().invertY(True)  # the first target at the top, as in the table
-        band = pg.LinearRegionItem((-1.0, 1.0), orientation="vertical", movable=False,
-                                   brush=pg.mkBrush(0, 158, 115, 40), pen=pg.mkPen(None))
+        band = pg.LinearRegionItem(
+            (-1.0, 1.0),
+            orientation="vertical",
+            movable=False,
+            brush=pg.mkBrush(0, 158, 115, 40),
+            pen=pg.mkPen(None),
+        )
         self.targets_plot.addItem(band)
         # Scatter items: a curve would clip its points to the view as if x rose along them.
-        self.target_points = pg.ScatterPlotItem(name=tr("target ± tolerance (band)"), symbol="s", size=9,
-                                                brush=pg.mkBrush("#009E73"), pen=pen(2))
-        self.model_points = pg.ScatterPlotItem(name=tr("model"), symbol="o", size=9,
-                                               brush=pg.mkBrush("#D55E00"), pen=pen(1))
+        self.target_points = pg.ScatterPlotItem(
+            name=QCoreApplication.translate("calibrate", "target ± tolerance (band)"),
+            symbol="s",
+            size=9,
+            brush=pg.mkBrush("#009E73"),
+            pen=pen(2),
+        )
+        self.model_points = pg.ScatterPlotItem(
+            name=QCoreApplication.translate("calibrate", "model"),
+            symbol="o",
+            size=9,
+            brush=pg.mkBrush("#D55E00"),
+            pen=pen(1),
+        )
         for points in (self.target_points, self.model_points):
             self.targets_plot.addItem(points)
-        self.cost_plot = make_plot(tr("Cost per iteration"), tr("Cost ½ Σ (residual / tolerance)²"), "1",
-                                   tr("Iteration"), "")
+        self.cost_plot = make_plot(
+            QCoreApplication.translate("calibrate", "Cost per iteration"),
+            QCoreApplication.translate("calibrate", "Cost ½ Σ (residual / tolerance)²"),
+            "1",
+            QCoreApplication.translate("calibrate", "Iteration"),
+            "",
+        )
         self.cost_plot.setObjectName("costPlot")
         self.cost_plot.getPlotItem().setLogMode(y=True)
-        self.cost_curve = add_curve(self.cost_plot, tr("cost"), 0)
+        self.cost_curve = add_curve(self.cost_plot, QCoreApplication.translate("calibrate", "cost"), 0)
         self.cost_curve.setSymbol("o")
         self.cost_curve.setSymbolSize(6)
         self.plots = QSplitter(Qt.Orientation.Vertical)
@@ -277,7 +365,12 @@ class ResultView:
         """A row of the iterations table and a point of the cost plot."""
         if table.columnCount() != 4 + len(it.values):
             table.setColumnCount(4 + len(it.values))
-        headers = [tr("Iteration"), tr("Cost"), tr("Engine runs"), tr("Time (s)")]
+        headers = [
+            QCoreApplication.translate("calibrate", "Iteration"),
+            QCoreApplication.translate("calibrate", "Cost"),
+            QCoreApplication.translate("calibrate", "Engine runs"),
+            QCoreApplication.translate("calibrate", "Time (s)"),
+        ]
         for path in it.values:
             label, unit = parameter_label(path)
             headers.append(f"{label} ({unit})" if unit else label)
@@ -306,26 +399,47 @@ class ResultView:
         self.target_points.setData([], [])
         self.model_points.setData([], [])
         if result is None:
-            self.summary.setText(tr("No result yet."))
+            self.summary.setText(QCoreApplication.translate("calibrate", "No result yet."))
             self.warnings.setText("")
             return
-        self.summary.setText(tr("{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine "
-                                "runs, {t:.0f} s").format(status=result.status, date=result.date,
-                                                          cost=result.cost, iterations=result.iterations,
-                                                          runs=result.runs, t=result.wall_time_s))
+        self.summary.setText(
+            QCoreApplication.translate(
+                "calibrate",
+                "{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s",
+            ).format(
+                status=result.status,
+                date=result.date,
+                cost=result.cost,
+                iterations=result.iterations,
+                runs=result.runs,
+                t=result.wall_time_s,
+            )
+        )
         self._fill_fitted(result)
         self._fill_residuals(result)
         self._fill_correlation(result)
-        self.warnings.setText("\n".join(tr("Warning: {w}").format(w=w) for w in result.warnings))
+        self.warnings.setText(
+            "\n".join(
+                QCoreApplication.translate("calibrate", "Warning: {w}").format(w=w) for w in result.warnings
+            )
+        )
 
     def _fill_fitted(self, result: CalibrationResult) -> None:
         for p in result.parameters:
             label, unit = parameter_label(p.path)
             row = self.fitted.rowCount()
             self.fitted.insertRow(row)
-            bound = tr(" (on a bound)") if p.on_bound else ""
-            for col, text in enumerate((label, f"{p.value:.6g}", _g(p.std_error), unit, f"{p.initial:.6g}",
-                                        f"{p.lower:.4g} – {p.upper:.4g}{bound}")):
+            bound = QCoreApplication.translate("calibrate", " (on a bound)") if p.on_bound else ""
+            for col, text in enumerate(
+                (
+                    label,
+                    f"{p.value:.6g}",
+                    _g(p.std_error),
+                    unit,
+                    f"{p.initial:.6g}",
+                    f"{p.lower:.4g} – {p.upper:.4g}{bound}",
+                )
+            ):
                 self.fitted.setItem(row, col, _item(text, tip=p.path))
 
     def _fill_residuals(self, result: CalibrationResult) -> None:

@@ -7,7 +7,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -39,9 +39,7 @@ def _guess_signal(name: str, unit: str) -> int:
     lowered = name.lower()
     for k, (signal, _label, _model_unit, _per) in enumerate(SIGNALS):
         words = signal.split("_")
-        if all(w in lowered for w in words) or (
-            signal in ("tension", "capacity") and signal in lowered
-        ):
+        if all(w in lowered for w in words) or (signal in ("tension", "capacity") and signal in lowered):
             return k
     dimension = UNITS.get(unit, ("", 1.0))[0]
     for k, (_signal, _label, model_unit, _per) in enumerate(SIGNALS):
@@ -54,7 +52,14 @@ class MeasuredDialog(QDialog):
     """The mapping of one measured file; :meth:`load` reads it, :meth:`result_target` gives
     the series target and the measured set."""
 
-    COLUMNS = ("Use", "Column", "Model signal", "Volume", "Unit", "Tolerance (RMS)")
+    COLUMNS = (
+        QT_TRANSLATE_NOOP("MeasuredDialog", "Use"),
+        QT_TRANSLATE_NOOP("MeasuredDialog", "Column"),
+        QT_TRANSLATE_NOOP("MeasuredDialog", "Model signal"),
+        QT_TRANSLATE_NOOP("MeasuredDialog", "Volume"),
+        QT_TRANSLATE_NOOP("MeasuredDialog", "Unit"),
+        QT_TRANSLATE_NOOP("MeasuredDialog", "Tolerance (RMS)"),
+    )
 
     def __init__(self, project: Project, project_path: Path | None, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -165,13 +170,21 @@ class MeasuredDialog(QDialog):
         base = name
         while name in taken:
             name, k = f"{base} {k}", k + 1
-        columns = [SeriesColumn(column=m.column, signal=m.signal, element=m.element, unit=m.unit,
-                                tolerance=tol) for m, tol in chosen]
+        columns = [
+            SeriesColumn(column=m.column, signal=m.signal, element=m.element, unit=m.unit, tolerance=tol)
+            for m, tol in chosen
+        ]
         end = self.end.value()
-        target = SeriesTarget(name=name, scenario=self.scenario.currentText(), file=path_text,
-                              time_column=self.file.time_column, columns=columns,
-                              start_s=self.start.value(), end_s=end if end > self.start.value() else None,
-                              samples=self.samples.value())
+        target = SeriesTarget(
+            name=name,
+            scenario=self.scenario.currentText(),
+            file=path_text,
+            time_column=self.file.time_column,
+            columns=columns,
+            start_s=self.start.value(),
+            end_s=end if end > self.start.value() else None,
+            samples=self.samples.value(),
+        )
         return target, MeasuredSet(self.file, [m for m, _tol in chosen])
 
 

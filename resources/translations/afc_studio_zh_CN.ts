@@ -2,6 +2,161 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
   <context>
+    <name>CalibratePage</name>
+    <message>
+      <source>Converged</source>
+      <translation>已收敛</translation>
+    </message>
+    <message>
+      <source>Stopped at the most iterations allowed</source>
+      <translation>已达到最大迭代次数而停止</translation>
+    </message>
+    <message>
+      <source>Cancelled: the best point found is kept</source>
+      <translation>已取消：保留找到的最佳点</translation>
+    </message>
+    <message>
+      <source>Not converged: the best point found is kept</source>
+      <translation>未收敛：保留找到的最佳点</translation>
+    </message>
+    <message>
+      <source>Calibrate — AFC Studio</source>
+      <translation>标定 — AFC Studio</translation>
+    </message>
+    <message>
+      <source>Calibrations kept in the project: choose one to open it</source>
+      <translation>项目中保存的标定：选择一个以打开</translation>
+    </message>
+    <message>
+      <source>New</source>
+      <translation>新建</translation>
+    </message>
+    <message>
+      <source>Start an empty calibration</source>
+      <translation>新建一个空标定</translation>
+    </message>
+    <message>
+      <source>What is fitted to what, and why</source>
+      <translation>拟合什么、依据什么、为什么</translation>
+    </message>
+    <message>
+      <source>Calibration</source>
+      <translation>标定</translation>
+    </message>
+    <message>
+      <source>Name</source>
+      <translation>名称</translation>
+    </message>
+    <message>
+      <source>Description</source>
+      <translation>说明</translation>
+    </message>
+    <message>
+      <source>Parameters to fit</source>
+      <translation>待拟合参数</translation>
+    </message>
+    <message>
+      <source>Add parameter…</source>
+      <translation>添加参数…</translation>
+    </message>
+    <message>
+      <source>Remove</source>
+      <translation>移除</translation>
+    </message>
+    <message>
+      <source>Targets</source>
+      <translation>目标</translation>
+    </message>
+    <message>
+      <source>Add target figure…</source>
+      <translation>添加目标指标…</translation>
+    </message>
+    <message>
+      <source>Import measured CSV…</source>
+      <translation>导入实测 CSV…</translation>
+    </message>
+    <message>
+      <source>Run</source>
+      <translation>运行</translation>
+    </message>
+    <message>
+      <source>Cancel</source>
+      <translation>取消</translation>
+    </message>
+    <message>
+      <source>The fit stops after this many iterations</source>
+      <translation>拟合在此迭代次数后停止</translation>
+    </message>
+    <message>
+      <source>Apply to project</source>
+      <translation>应用到项目</translation>
+    </message>
+    <message>
+      <source>Write the fitted values into the project (undoable)</source>
+      <translation>将拟合值写入项目（可撤销）</translation>
+    </message>
+    <message>
+      <source>Save calibration in project</source>
+      <translation>在项目中保存标定</translation>
+    </message>
+    <message>
+      <source>Keep this calibration (and its last result) in the project file</source>
+      <translation>将此标定（及其最近结果）保存在项目文件中</translation>
+    </message>
+    <message>
+      <source>Add parameters and targets, then Run.</source>
+      <translation>添加参数和目标，然后运行。</translation>
+    </message>
+    <message>
+      <source>Iterations at most</source>
+      <translation>最大迭代次数</translation>
+    </message>
+    <message>
+      <source>Iterations (cost ½ Σ (residual / tolerance)²)</source>
+      <translation>迭代（代价 ½ Σ (残差 / 容差)²）</translation>
+    </message>
+    <message>
+      <source>Cannot run: {message}</source>
+      <translation>无法运行：{message}</translation>
+    </message>
+    <message>
+      <source>Fitting: each iteration runs every scenario the targets name…</source>
+      <translation>拟合中：每次迭代运行目标涉及的所有工况…</translation>
+    </message>
+    <message>
+      <source>Iteration {i}: cost {cost:.4g} after {runs} engine runs, {t:.0f} s</source>
+      <translation>第 {i} 次迭代：代价 {cost:.4g}，已运行 {runs} 次仿真，{t:.0f} s</translation>
+    </message>
+    <message>
+      <source>{what}: cost {cost:.4g}, {runs} engine runs, {t:.0f} s.</source>
+      <translation>{what}：代价 {cost:.4g}，{runs} 次仿真，{t:.0f} s。</translation>
+    </message>
+    <message>
+      <source>The fit failed: {message}</source>
+      <translation>拟合失败：{message}</translation>
+    </message>
+    <message>
+      <source>Apply calibration {name}</source>
+      <translation>应用标定 {name}</translation>
+    </message>
+    <message>
+      <source>The fitted values are in the project (Edit ▸ Undo takes them back).</source>
+      <translation>拟合值已写入项目（编辑 ▸ 撤销可还原）。</translation>
+    </message>
+    <message>
+      <source>Cannot save: {message}</source>
+      <translation>无法保存：{message}</translation>
+    </message>
+    <message>
+      <source>Save calibration {name}</source>
+      <translation>保存标定 {name}</translation>
+    </message>
+    <message>
+      <source>Calibration {name} is kept in the project.</source>
+      <translation>标定 {name} 已保存在项目中。</translation>
+    </message>
+  </context>
+  <context>
     <name>CatalogTools</name>
     <message>
       <source>Catalog unavailable</source>
@@ -432,6 +587,22 @@
       <translation>浏览、添加、编辑和导入部件</translation>
     </message>
     <message>
+      <source>C&amp;alibrate…</source>
+      <translation>标定(&amp;A)…</translation>
+    </message>
+    <message>
+      <source>Fit unknown parameters to published or measured figures (from the stage 2 runs)</source>
+      <translation>将未知参数拟合到公布或实测的指标（基于阶段 2 的仿真）</translation>
+    </message>
+    <message>
+      <source>&amp;Overlay measured CSV…</source>
+      <translation>叠加实测 CSV(&amp;O)…</translation>
+    </message>
+    <message>
+      <source>Show a measured series as dashed curves on the stage 2 and stage 3 plots</source>
+      <translation>在阶段 2 和阶段 3 的曲线图上以虚线显示实测序列</translation>
+    </message>
+    <message>
       <source>Setti&amp;ngs</source>
       <translation>设置(&amp;N)</translation>
     </message>
@@ -588,10 +759,92 @@
     </message>
   </context>
   <context>
+    <name>MeasuredDialog</name>
+    <message>
+      <source>Use</source>
+      <translation>使用</translation>
+    </message>
+    <message>
+      <source>Column</source>
+      <translation>列</translation>
+    </message>
+    <message>
+      <source>Model signal</source>
+      <translation>模型信号</translation>
+    </message>
+    <message>
+      <source>Volume</source>
+      <translation>控制体</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Tolerance (RMS)</source>
+      <translation>容差（均方根）</translation>
+    </message>
+    <message>
+      <source>Import a measured CSV</source>
+      <translation>导入实测 CSV</translation>
+    </message>
+    <message>
+      <source>File</source>
+      <translation>文件</translation>
+    </message>
+    <message>
+      <source>Compared with the run of</source>
+      <translation>与此工况的仿真比较</translation>
+    </message>
+    <message>
+      <source>Window from</source>
+      <translation>时间窗起点</translation>
+    </message>
+    <message>
+      <source>Window to</source>
+      <translation>时间窗终点</translation>
+    </message>
+    <message>
+      <source>Points in the window</source>
+      <translation>时间窗内的点数</translation>
+    </message>
+    <message>
+      <source>tick at least one column</source>
+      <translation>请至少勾选一列</translation>
+    </message>
+    <message>
+      <source>measured {file}</source>
+      <translation>实测 {file}</translation>
+    </message>
+  </context>
+  <context>
     <name>ModelReferenceDialog</name>
     <message>
       <source>Model reference</source>
       <translation>模型说明</translation>
+    </message>
+  </context>
+  <context>
+    <name>ParameterPicker</name>
+    <message>
+      <source>Add a parameter to fit</source>
+      <translation>添加待拟合参数</translation>
+    </message>
+    <message>
+      <source>Field</source>
+      <translation>字段</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Choose the field whose value is unknown (double-click):</source>
+      <translation>选择数值未知的字段（双击）：</translation>
     </message>
   </context>
   <context>
@@ -870,6 +1123,78 @@ Recover them?</source>
       <translation>机尾链轮</translation>
     </message>
     <message>
+      <source>Start from a reference conveyor…</source>
+      <translation>以参考输送机为起点…</translation>
+    </message>
+    <message>
+      <source>Catalog…</source>
+      <translation>部件库…</translation>
+    </message>
+    <message>
+      <source>Quantity</source>
+      <translation>物理量</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Eq.</source>
+      <translation>公式</translation>
+    </message>
+    <message>
+      <source>Preliminary design (recomputed as you type)</source>
+      <translation>初步设计（随输入实时计算）</translation>
+    </message>
+    <message>
+      <source>Components from the catalog</source>
+      <translation>部件库选型</translation>
+    </message>
+    <message>
+      <source>Filter by name, e.g. YBSS or 42x146</source>
+      <translation>按名称筛选，如 YBSS 或 42x146</translation>
+    </message>
+    <message>
+      <source>Only components that fit the design</source>
+      <translation>仅显示符合设计的部件</translation>
+    </message>
+    <message>
+      <source>Use these components in the project</source>
+      <translation>将这些部件用于项目</translation>
+    </message>
+    <message>
+      <source>Copy the selected components into the drives and chain for stage 2 (undoable)</source>
+      <translation>将所选部件写入驱动和链条，供阶段 2 使用（可撤销）</translation>
+    </message>
+    <message>
+      <source>The design cannot be computed: {error}</source>
+      <translation>无法计算设计：{error}</translation>
+    </message>
+    <message>
+      <source>No selection: {error}</source>
+      <translation>无选型结果：{error}</translation>
+    </message>
+    <message>
+      <source>Every component found.</source>
+      <translation>所有部件均已选定。</translation>
+    </message>
+    <message>
+      <source>Some components are missing from the catalog (see the reasons); the project keeps its own for those.</source>
+      <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
+    </message>
+    <message>
+      <source>Use the catalog selection</source>
+      <translation>采用部件库选型</translation>
+    </message>
+    <message>
+      <source>Start from {name}</source>
+      <translation>以 {name} 为起点</translation>
+    </message>
+    <message>
       <source>Capacity from the bulk mass, Q = 3.6 m_b V</source>
       <translation>按物料线质量计算的运量 Q = 3.6 m_b V</translation>
     </message>
@@ -960,78 +1285,6 @@ Recover them?</source>
     <message>
       <source>Chain safety factor (project's chain)</source>
       <translation>链条安全系数（项目所用链条）</translation>
-    </message>
-    <message>
-      <source>Start from a reference conveyor…</source>
-      <translation>以参考输送机为起点…</translation>
-    </message>
-    <message>
-      <source>Catalog…</source>
-      <translation>部件库…</translation>
-    </message>
-    <message>
-      <source>Quantity</source>
-      <translation>物理量</translation>
-    </message>
-    <message>
-      <source>Value</source>
-      <translation>数值</translation>
-    </message>
-    <message>
-      <source>Unit</source>
-      <translation>单位</translation>
-    </message>
-    <message>
-      <source>Eq.</source>
-      <translation>公式</translation>
-    </message>
-    <message>
-      <source>Preliminary design (recomputed as you type)</source>
-      <translation>初步设计（随输入实时计算）</translation>
-    </message>
-    <message>
-      <source>Components from the catalog</source>
-      <translation>部件库选型</translation>
-    </message>
-    <message>
-      <source>Filter by name, e.g. YBSS or 42x146</source>
-      <translation>按名称筛选，如 YBSS 或 42x146</translation>
-    </message>
-    <message>
-      <source>Only components that fit the design</source>
-      <translation>仅显示符合设计的部件</translation>
-    </message>
-    <message>
-      <source>Use these components in the project</source>
-      <translation>将这些部件用于项目</translation>
-    </message>
-    <message>
-      <source>Copy the selected components into the drives and chain for stage 2 (undoable)</source>
-      <translation>将所选部件写入驱动和链条，供阶段 2 使用（可撤销）</translation>
-    </message>
-    <message>
-      <source>The design cannot be computed: {error}</source>
-      <translation>无法计算设计：{error}</translation>
-    </message>
-    <message>
-      <source>No selection: {error}</source>
-      <translation>无选型结果：{error}</translation>
-    </message>
-    <message>
-      <source>Every component found.</source>
-      <translation>所有部件均已选定。</translation>
-    </message>
-    <message>
-      <source>Some components are missing from the catalog (see the reasons); the project keeps its own for those.</source>
-      <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
-    </message>
-    <message>
-      <source>Use the catalog selection</source>
-      <translation>采用部件库选型</translation>
-    </message>
-    <message>
-      <source>Start from {name}</source>
-      <translation>以 {name} 为起点</translation>
     </message>
   </context>
   <context>
@@ -1457,6 +1710,344 @@ Recover them?</source>
     </message>
   </context>
   <context>
+    <name>TargetDialog</name>
+    <message>
+      <source>Add a target figure</source>
+      <translation>添加目标指标</translation>
+    </message>
+    <message>
+      <source>Scenario</source>
+      <translation>工况</translation>
+    </message>
+    <message>
+      <source>Figure</source>
+      <translation>指标</translation>
+    </message>
+    <message>
+      <source>Drive</source>
+      <translation>驱动</translation>
+    </message>
+    <message>
+      <source>Control volume</source>
+      <translation>控制体</translation>
+    </message>
+    <message>
+      <source>After</source>
+      <translation>起始时间</translation>
+    </message>
+    <message>
+      <source>Target value</source>
+      <translation>目标值</translation>
+    </message>
+    <message>
+      <source>Tolerance (its weight)</source>
+      <translation>容差（即其权重）</translation>
+    </message>
+  </context>
+  <context>
+    <name>calibrate</name>
+    <message>
+      <source>Both drives</source>
+      <translation>两个驱动</translation>
+    </message>
+    <message>
+      <source>Head drive</source>
+      <translation>机头驱动</translation>
+    </message>
+    <message>
+      <source>Tail drive</source>
+      <translation>机尾驱动</translation>
+    </message>
+    <message>
+      <source>Factor on the coupler's whole λ(i) curve</source>
+      <translation>耦合器整条 λ(i) 曲线的系数</translation>
+    </message>
+    <message>
+      <source>Factor on the coupler's stall end λ(0)</source>
+      <translation>耦合器失速端 λ(0) 的系数</translation>
+    </message>
+    <message>
+      <source>conveyor</source>
+      <translation>输送机</translation>
+    </message>
+    <message>
+      <source>material</source>
+      <translation>物料</translation>
+    </message>
+    <message>
+      <source>chain</source>
+      <translation>链条</translation>
+    </message>
+    <message>
+      <source>friction</source>
+      <translation>摩擦</translation>
+    </message>
+    <message>
+      <source>loaded run</source>
+      <translation>重载段</translation>
+    </message>
+    <message>
+      <source>return run</source>
+      <translation>回程段</translation>
+    </message>
+    <message>
+      <source>motor</source>
+      <translation>电动机</translation>
+    </message>
+    <message>
+      <source>fluid coupler</source>
+      <translation>液力耦合器</translation>
+    </message>
+    <message>
+      <source>gearbox</source>
+      <translation>减速器</translation>
+    </message>
+    <message>
+      <source>sprocket</source>
+      <translation>链轮</translation>
+    </message>
+    <message>
+      <source>Steady chain speed</source>
+      <translation>稳态链速</translation>
+    </message>
+    <message>
+      <source>Steady capacity</source>
+      <translation>稳态运量</translation>
+    </message>
+    <message>
+      <source>Steady motor power</source>
+      <translation>稳态电动机功率</translation>
+    </message>
+    <message>
+      <source>Steady motor power, share of rated</source>
+      <translation>稳态电动机功率占额定的比例</translation>
+    </message>
+    <message>
+      <source>Steady head load share</source>
+      <translation>稳态机头负载分配</translation>
+    </message>
+    <message>
+      <source>Steady tension of a volume</source>
+      <translation>某控制体的稳态张力</translation>
+    </message>
+    <message>
+      <source>Highest tension</source>
+      <translation>最大张力</translation>
+    </message>
+    <message>
+      <source>Lowest tension</source>
+      <translation>最小张力</translation>
+    </message>
+    <message>
+      <source>Highest tension of a volume</source>
+      <translation>某控制体的最大张力</translation>
+    </message>
+    <message>
+      <source>Highest motor torque</source>
+      <translation>电动机最大转矩</translation>
+    </message>
+    <message>
+      <source>Highest motor power</source>
+      <translation>电动机最大功率</translation>
+    </message>
+    <message>
+      <source>Lowest motor speed once run up</source>
+      <translation>起动后电动机最低转速</translation>
+    </message>
+    <message>
+      <source>Final chain speed</source>
+      <translation>最终链速</translation>
+    </message>
+    <message>
+      <source>Highest head motor torque after a time</source>
+      <translation>某时刻后机头电动机最大转矩</translation>
+    </message>
+    <message>
+      <source>Highest tail motor torque after a time</source>
+      <translation>某时刻后机尾电动机最大转矩</translation>
+    </message>
+    <message>
+      <source>Highest head motor power after a time</source>
+      <translation>某时刻后机头电动机最大功率</translation>
+    </message>
+    <message>
+      <source>Highest tail motor power after a time</source>
+      <translation>某时刻后机尾电动机最大功率</translation>
+    </message>
+    <message>
+      <source>head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
+      <source>{statistic} of {signal} from {start:g} s</source>
+      <translation>{signal} 自 {start:g} s 起的 {statistic}</translation>
+    </message>
+    <message>
+      <source>measured series {file}</source>
+      <translation>实测序列 {file}</translation>
+    </message>
+    <message>
+      <source>Parameter</source>
+      <translation>参数</translation>
+    </message>
+    <message>
+      <source>Fitted</source>
+      <translation>拟合值</translation>
+    </message>
+    <message>
+      <source>± standard error</source>
+      <translation>± 标准误差</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Start</source>
+      <translation>初值</translation>
+    </message>
+    <message>
+      <source>Bounds</source>
+      <translation>边界</translation>
+    </message>
+    <message>
+      <source>Target</source>
+      <translation>目标</translation>
+    </message>
+    <message>
+      <source>Target value</source>
+      <translation>目标值</translation>
+    </message>
+    <message>
+      <source>Model</source>
+      <translation>模型</translation>
+    </message>
+    <message>
+      <source>Residual</source>
+      <translation>残差</translation>
+    </message>
+    <message>
+      <source>Residual / tolerance</source>
+      <translation>残差 / 容差</translation>
+    </message>
+    <message>
+      <source>Lower</source>
+      <translation>下限</translation>
+    </message>
+    <message>
+      <source>Upper</source>
+      <translation>上限</translation>
+    </message>
+    <message>
+      <source>Plausible range</source>
+      <translation>合理范围</translation>
+    </message>
+    <message>
+      <source>Path</source>
+      <translation>路径</translation>
+    </message>
+    <message>
+      <source>write the range as low – high</source>
+      <translation>请按 下限 – 上限 的格式填写范围</translation>
+    </message>
+    <message>
+      <source>Scenario</source>
+      <translation>工况</translation>
+    </message>
+    <message>
+      <source>Figure</source>
+      <translation>指标</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Tolerance</source>
+      <translation>容差</translation>
+    </message>
+    <message>
+      <source>Iteration</source>
+      <translation>迭代</translation>
+    </message>
+    <message>
+      <source>Cost</source>
+      <translation>代价</translation>
+    </message>
+    <message>
+      <source>Engine runs</source>
+      <translation>仿真次数</translation>
+    </message>
+    <message>
+      <source>Time (s)</source>
+      <translation>时间 (s)</translation>
+    </message>
+    <message>
+      <source>Fitted values</source>
+      <translation>拟合值</translation>
+    </message>
+    <message>
+      <source>Residuals</source>
+      <translation>残差</translation>
+    </message>
+    <message>
+      <source>Correlation</source>
+      <translation>相关系数</translation>
+    </message>
+    <message>
+      <source>&lt;b&gt;Result&lt;/b&gt;</source>
+      <translation>&lt;b&gt;结果&lt;/b&gt;</translation>
+    </message>
+    <message>
+      <source>Targets and the model</source>
+      <translation>目标与模型</translation>
+    </message>
+    <message>
+      <source>(model − target) / tolerance</source>
+      <translation>(模型 − 目标) / 容差</translation>
+    </message>
+    <message>
+      <source>target ± tolerance (band)</source>
+      <translation>目标 ± 容差（带）</translation>
+    </message>
+    <message>
+      <source>model</source>
+      <translation>模型</translation>
+    </message>
+    <message>
+      <source>Cost per iteration</source>
+      <translation>每次迭代的代价</translation>
+    </message>
+    <message>
+      <source>Cost ½ Σ (residual / tolerance)²</source>
+      <translation>代价 ½ Σ (残差 / 容差)²</translation>
+    </message>
+    <message>
+      <source>cost</source>
+      <translation>代价</translation>
+    </message>
+    <message>
+      <source>No result yet.</source>
+      <translation>尚无结果。</translation>
+    </message>
+    <message>
+      <source>{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s</source>
+      <translation>{status}，{date}：代价 {cost:.4g}，{iterations} 次迭代，{runs} 次仿真，{t:.0f} s</translation>
+    </message>
+    <message>
+      <source>Warning: {w}</source>
+      <translation>警告：{w}</translation>
+    </message>
+    <message>
+      <source> (on a bound)</source>
+      <translation>（位于边界）</translation>
+    </message>
+  </context>
+  <context>
     <name>forms</name>
     <message>
       <source> and </source>
@@ -1477,6 +2068,61 @@ Recover them?</source>
     <message>
       <source>not a number</source>
       <translation>不是数字</translation>
+    </message>
+  </context>
+  <context>
+    <name>measured</name>
+    <message>
+      <source>Head motor power</source>
+      <translation>机头电动机功率</translation>
+    </message>
+    <message>
+      <source>Tail motor power</source>
+      <translation>机尾电动机功率</translation>
+    </message>
+    <message>
+      <source>Head motor speed</source>
+      <translation>机头电动机转速</translation>
+    </message>
+    <message>
+      <source>Tail motor speed</source>
+      <translation>机尾电动机转速</translation>
+    </message>
+    <message>
+      <source>Head motor torque</source>
+      <translation>机头电动机转矩</translation>
+    </message>
+    <message>
+      <source>Tail motor torque</source>
+      <translation>机尾电动机转矩</translation>
+    </message>
+    <message>
+      <source>Head stator current</source>
+      <translation>机头定子电流</translation>
+    </message>
+    <message>
+      <source>Tail stator current</source>
+      <translation>机尾定子电流</translation>
+    </message>
+    <message>
+      <source>Mean chain speed</source>
+      <translation>平均链速</translation>
+    </message>
+    <message>
+      <source>Capacity at the head</source>
+      <translation>机头运量</translation>
+    </message>
+    <message>
+      <source>Chain tension of a volume</source>
+      <translation>某控制体的链条张力</translation>
+    </message>
+    <message>
+      <source>Chain velocity of a volume</source>
+      <translation>某控制体的链速</translation>
+    </message>
+    <message>
+      <source>measured {column}</source>
+      <translation>实测 {column}</translation>
     </message>
   </context>
   <context>
@@ -1609,10 +2255,6 @@ Recover them?</source>
       <translation>全部链股的轴向刚度 EA</translation>
     </message>
     <message>
-      <source>Axial stiffness EA, all strands</source>
-      <translation>轴向刚度 EA，全部链股</translation>
-    </message>
-    <message>
       <source>Bulk mass per metre of the loaded run at full load</source>
       <translation>满载时重载段每米物料质量</translation>
     </message>
@@ -1733,10 +2375,6 @@ Recover them?</source>
       <translation>各轴的等效转动惯量，自输入轴起（比级数多一个）</translation>
     </message>
     <message>
-      <source>Effective inertia of each shaft, input first (stages + 1)</source>
-      <translation>各轴等效转动惯量，自输入轴起（级数 + 1）</translation>
-    </message>
-    <message>
       <source>Effective pitch radius r</source>
       <translation>有效节圆半径 r</translation>
     </message>
@@ -1767,6 +2405,10 @@ Recover them?</source>
     <message>
       <source>Filling level, 1 = full working fill</source>
       <translation>充液率，1 = 全工作充液</translation>
+    </message>
+    <message>
+      <source>Fits of unknown parameters to published or measured figures, with their last result</source>
+      <translation>未知参数对公布或实测指标的拟合，及其最近结果</translation>
     </message>
     <message>
       <source>Fluid couplers fitted (else rigid motor–gearbox)</source>
@@ -1845,6 +2487,10 @@ Recover them?</source>
       <translation>Karnopp 零速带宽 DV</translation>
     </message>
     <message>
+      <source>Last result</source>
+      <translation>最近结果</translation>
+    </message>
+    <message>
       <source>Length l of one line pan</source>
       <translation>单节中部槽长度 l</translation>
     </message>
@@ -1921,10 +2567,6 @@ Recover them?</source>
       <translation>全部链股的最小破断载荷</translation>
     </message>
     <message>
-      <source>Minimum breaking force, all strands</source>
-      <translation>最小破断载荷，全部链股</translation>
-    </message>
-    <message>
       <source>Minimum tensile (breaking) stress σ: F_min = 2·(πd²/4)·σ per strand</source>
       <translation>最小抗拉（破断）应力 σ：每股 F_min = 2·(πd²/4)·σ</translation>
     </message>
@@ -1981,6 +2623,10 @@ Recover them?</source>
       <translation>传动总效率 η</translation>
     </message>
     <message>
+      <source>Parameters</source>
+      <translation>参数</translation>
+    </message>
+    <message>
       <source>Power ratio K = P_head / P_tail</source>
       <translation>功率比 K = P_机头 / P_机尾</translation>
     </message>
@@ -2019,10 +2665,6 @@ Recover them?</source>
     <message>
       <source>Rated torque</source>
       <translation>额定转矩</translation>
-    </message>
-    <message>
-      <source>Ratio of each stage</source>
-      <translation>各级传动比</translation>
     </message>
     <message>
       <source>Ratio of each stage, input to output</source>
@@ -2069,10 +2711,6 @@ Recover them?</source>
       <translation>阶段 3 中保存用于对比的运行：工况名称 → 运行摘要（afc_studio.evaluate.summary.summarize，单位见键名）</translation>
     </message>
     <message>
-      <source>S-N curve: cycles to failure N_ref at the reference stress range</source>
-      <translation>S-N 曲线：参考应力幅下的失效循环次数 N_ref</translation>
-    </message>
-    <message>
       <source>S-N curve: cycles to failure at the reference stress range</source>
       <translation>S-N 曲线：参考应力幅下的失效循环次数</translation>
     </message>
@@ -2083,10 +2721,6 @@ Recover them?</source>
     <message>
       <source>S-N curve: stress range that the chain survives fatigue_reference_cycles times</source>
       <translation>S-N 曲线：链条可承受 fatigue_reference_cycles 次的应力幅</translation>
-    </message>
-    <message>
-      <source>S-N curve: stress range Δσ_ref lasting fatigue_reference_cycles</source>
-      <translation>S-N 曲线：可承受 fatigue_reference_cycles 次的应力幅 Δσ_ref</translation>
     </message>
     <message>
       <source>S-N curve: stress ranges below this cause no damage</source>
@@ -2169,6 +2803,10 @@ Recover them?</source>
       <translation>跌落期间电源电压占额定值的比例</translation>
     </message>
     <message>
+      <source>Targets</source>
+      <translation>目标</translation>
+    </message>
+    <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
       <translation>保存文件时图形界面三个阶段（设计、仿真、评价）的状态；早于此功能的文件中为 None</translation>
     </message>
@@ -2246,11 +2884,11 @@ Recover them?</source>
     </message>
     <message>
       <source>id</source>
-      <translation type="unfinished" />
+      <translation>标识</translation>
     </message>
     <message>
       <source>source</source>
-      <translation type="unfinished" />
+      <translation>来源</translation>
     </message>
     <message>
       <source>torque_curves</source>
@@ -2263,6 +2901,30 @@ Recover them?</source>
     <message>
       <source>λst = T_start / T_N</source>
       <translation>λst = T_start / T_N</translation>
+    </message>
+    <message>
+      <source>Axial stiffness EA, all strands</source>
+      <translation>轴向刚度 EA，全部链股</translation>
+    </message>
+    <message>
+      <source>Effective inertia of each shaft, input first (stages + 1)</source>
+      <translation>各轴等效转动惯量，自输入轴起（级数 + 1）</translation>
+    </message>
+    <message>
+      <source>Minimum breaking force, all strands</source>
+      <translation>最小破断载荷，全部链股</translation>
+    </message>
+    <message>
+      <source>Ratio of each stage</source>
+      <translation>各级传动比</translation>
+    </message>
+    <message>
+      <source>S-N curve: cycles to failure N_ref at the reference stress range</source>
+      <translation>S-N 曲线：参考应力幅下的失效循环次数 N_ref</translation>
+    </message>
+    <message>
+      <source>S-N curve: stress range Δσ_ref lasting fatigue_reference_cycles</source>
+      <translation>S-N 曲线：可承受 fatigue_reference_cycles 次的应力幅 Δσ_ref</translation>
     </message>
   </context>
   <context>
@@ -2330,6 +2992,10 @@ Recover them?</source>
     <message>
       <source>After Nie, He, Yuan, Zhang &amp;amp; Li, &lt;i&gt;Novel approach to and implementation of design and analysis of armored face conveyor power train&lt;/i&gt;, Sci China Tech Sci 58(12):2153–2168, 2015. Equation numbers are the paper’s.</source>
       <translation>依据 Nie, He, Yuan, Zhang &amp;amp; Li, &lt;i&gt;Novel approach to and implementation of design and analysis of armored face conveyor power train&lt;/i&gt;（刮板输送机传动系统设计与分析的新方法及其实现），Sci China Tech Sci 58(12):2153–2168, 2015。公式编号与原文一致。</translation>
+    </message>
+    <message>
+      <source>The full statement of the model, its assumptions and where it departs from the paper is docs/model.md in AFC Studio’s source.</source>
+      <translation>模型的完整表述、假设及其与论文的不同之处见 AFC Studio 源代码中的 docs/model.md。</translation>
     </message>
     <message>
       <source>Stage 1 — preliminary design (steady state)</source>
