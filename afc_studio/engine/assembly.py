@@ -123,9 +123,9 @@ class AssembledModel:
             coupler_size=pair(d0.coupler.size_factor, d1.coupler.size_factor),
             ratio=pair(d0.gearbox.ratio, d1.gearbox.ratio),
             radius=pair(d0.radius, d1.radius),
-            gear_loss=pair(d0.gearbox.load_loss, d1.gearbox.load_loss),
-            gear_drag=pair(d0.gearbox.no_load_damping, d1.gearbox.no_load_damping),
-            gear_band=pair(d0.gearbox.loss_band, d1.gearbox.loss_band),
+            load_loss=pair(d0.gearbox.load_loss, d1.gearbox.load_loss),
+            no_load_damping=pair(d0.gearbox.no_load_damping, d1.gearbox.no_load_damping),
+            loss_band=pair(d0.gearbox.loss_band, d1.gearbox.loss_band),
             start_step=(int(self.start_step[0]), int(self.start_step[1])),
             trip_step=(int(self.trip_step[0]), int(self.trip_step[1])),
             coupled=bool(self.coupled),
@@ -161,11 +161,12 @@ def upper_fraction(elements: int) -> np.ndarray:
 
 
 def pan_share(elements: int, loop_length: float, centre_distance: float) -> np.ndarray:
-    """Length of pan line per metre of chain in each volume: 0 at the sprockets, whose chain
-    the sprocket carries, and the centre distance over the run volumes' length on a run.
+    """Metres of pan line per metre of chain in each volume: 0 at the sprockets, which carry
+    their chain, and the centre distance over the run volumes' length on a run.
 
-    Friction and gravity act where the chain lies in the pans: along the sprocket centre
-    distance on each run. The loop is longer by the chain in the drive frames.
+    Friction and gravity act where the chain lies in the pans, along the sprocket centre
+    distance on each run; the loop is longer by the chain in the drive frames. The total is
+    the same at any n.
     """
     half = elements // 2
     share = np.full(elements, centre_distance / ((half - 1) * loop_length / elements))
@@ -187,7 +188,7 @@ class _Loop(NamedTuple):
     ell: float  # m, volume length
     bulk: float  # kg/m on the loaded run
     lay: np.ndarray  # rad
-    pan: np.ndarray  # m of pan line per m of chain (pan_share)
+    pan: np.ndarray  # m of pan line per m of chain, see pan_share
     chain_mass: np.ndarray  # kg
     normal: np.ndarray  # N
     f_static: np.ndarray  # N
@@ -318,11 +319,11 @@ def _bulk_coefficients(project: Project, loop: _Loop, mass: np.ndarray) -> np.nd
     coef = np.zeros((kernel.BULK_ROWS, carry.shape[0]))
     coef[kernel.B_CARRY] = carry
     coef[kernel.B_BASE_MASS] = mass - carry * bulk
-    loaded_pan = np.where(carry > 0, loop.pan, 0.0)
-    coef[kernel.B_FS_KG] = loaded_pan * friction.loaded.static * g_cos
-    coef[kernel.B_FC_KG] = loaded_pan * friction.loaded.sliding * g_cos
-    coef[kernel.B_FG_KG] = -loaded_pan * g_sin
-    coef[kernel.B_FV_KG] = loaded_pan * friction.viscous_Ns_m_per_t / 1000.0
+    pan = np.where(carry > 0, loop.pan, 0.0)  # pan line under the loaded part of a volume
+    coef[kernel.B_FS_KG] = pan * friction.loaded.static * g_cos
+    coef[kernel.B_FC_KG] = pan * friction.loaded.sliding * g_cos
+    coef[kernel.B_FG_KG] = -pan * g_sin
+    coef[kernel.B_FV_KG] = pan * friction.viscous_Ns_m_per_t / 1000.0
     coef[kernel.B_FS] = loop.f_static - coef[kernel.B_FS_KG] * carry * bulk
     coef[kernel.B_FC] = loop.f_sliding - coef[kernel.B_FC_KG] * carry * bulk
     coef[kernel.B_FG] = loop.f_gravity - coef[kernel.B_FG_KG] * carry * bulk

@@ -157,10 +157,10 @@ class FluidCoupler:
         return coupler_torque(self.table, self.size_factor, 1.0, impeller_speed, turbine_speed)
 
 
-# Share of a gearbox's rated loss that does not depend on the load (churning, seals, bearing
-# drag): a fifth is typical of oil-bath planetary gearboxes at rated speed.
+# Share of a gearbox's rated loss that does not depend on the load (oil churning, seals,
+# bearing drag): about a fifth for an oil-bath planetary gearbox at rated speed.
 NO_LOAD_LOSS_SHARE = 0.2
-# The load-dependent loss fades out below this share of rated input speed (static mesh friction).
+# The load-dependent loss fades out within this share of rated speed of standstill.
 LOSS_SPEED_BAND = 0.01
 
 
@@ -169,10 +169,10 @@ class GearboxModel:
     """Multi-stage gearbox reduced to its input shaft, (33)–(37), with a loss law.
 
     The catalog's efficiency η holds at rated load and speed. Most of the loss is tooth and
-    bearing friction, proportional to the transmitted torque (an efficiency that holds at
-    any load); a fifth is load-independent drag, proportional to speed. (38)'s viscous
-    damping would put the whole rated loss on the speed: 9 % of the power at a third of
-    load, where a real gearbox loses about 3 %.
+    bearing friction, in proportion to the transmitted torque (so η holds at any load);
+    a fifth is drag that does not depend on the load, in proportion to speed. The paper's
+    (38) puts the whole rated loss on the speed as viscous damping: 9 % of the power at a
+    third of rated load, where a gearbox of η = 0.97 loses about 4 %.
     """
 
     ratio: float
@@ -194,12 +194,12 @@ class GearboxModel:
         )
 
     def output(self, torque: float | np.ndarray, speed: float | np.ndarray) -> np.ndarray:
-        """Torque passed on (N·m at the input shaft) for input torque (N·m) and speed (rad/s)."""
-        torque, speed = np.asarray(torque, dtype=float), np.asarray(speed, dtype=float)
-        passed: np.ndarray = torque - self.load_loss * np.abs(torque) * np.tanh(
-            speed / self.loss_band
-        ) - self.no_load_damping * speed
-        return passed
+        """Torque passed on (N·m at the input shaft) for input torque (N·m) and speed (rad/s),
+        the same law as the kernel's ``gearbox_output``."""
+        t, w = np.asarray(torque, dtype=float), np.asarray(speed, dtype=float)
+        return np.asarray(
+            t - self.load_loss * np.abs(t) * np.tanh(w / self.loss_band) - self.no_load_damping * w
+        )
 
 
 def equivalent_inertia(stage_ratios: list[float], shaft_inertias: list[float]) -> float:

@@ -111,9 +111,9 @@ class DriveParams(NamedTuple):
     coupler_size: tuple[float, float]  # N·m·s², the coupler's size factor
     ratio: tuple[float, float]  # gearbox ratio
     radius: tuple[float, float]  # m, sprocket pitch radius
-    gear_loss: tuple[float, float]  # gearbox loss per N·m transmitted, 1
-    gear_drag: tuple[float, float]  # N·m·s/rad, gearbox no-load loss at the input shaft
-    gear_band: tuple[float, float]  # rad/s, where the load-dependent loss fades out
+    load_loss: tuple[float, float]  # gearbox loss per N·m transmitted
+    no_load_damping: tuple[float, float]  # N·m·s, gearbox no-load loss at the input shaft
+    loss_band: tuple[float, float]  # rad/s, where the load-dependent loss fades at standstill
     start_step: tuple[int, int]  # step the motor is switched on
     trip_step: tuple[int, int]  # step the motor is switched off
     coupled: bool  # fluid couplers between motor and gearbox
@@ -501,15 +501,11 @@ def advance(
                 tm, tf, transmitted, slope, motor_rate[d] = _drive_step(
                     params, d, motor, tables, w, wt, step, dt, fill
                 )
-            # The gearbox passes on the transmitted torque less its loss; its slope in chain
-            # speed by central differences on the transmitted torque's own slope.
-            a, b, band = params.gear_loss[d], params.gear_drag[d], params.gear_band[d]
-            h = 1e-4 * motor[d, M_SYNC_SPEED]
-            drive_force[d] = g * gearbox_output(transmitted, wt, a, b, band)
-            drive_slope[d] = g * g * (
-                gearbox_output(transmitted + slope * h, wt + h, a, b, band)
-                - gearbox_output(transmitted - slope * h, wt - h, a, b, band)
-            ) / (2.0 * h)
+            # The gearbox's loss: in proportion to the torque it carries, and a little drag.
+            passed, passed_slope = gearbox_output(params.load_loss[d], params.no_load_damping[d],
+                                                  params.loss_band[d], transmitted, slope, wt)
+            drive_force[d] = g * passed
+            drive_slope[d] = g * g * passed_slope
             if record:
                 sample[d, OUT_MOTOR_SPEED] = w
                 sample[d, OUT_MOTOR_TORQUE] = tm

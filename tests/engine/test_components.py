@@ -84,6 +84,15 @@ def test_gearbox_equivalent_inertia_of_pkpl_65z(example: Project, motor: Simplif
     # The loss opposes the motion in either direction of power flow, and fades at standstill.
     assert float(model.output(-third, rated)) < -third
     assert float(model.output(third, 0.0)) == third
+    # The compiled law is the same, with its slope in speed.
+    for torque, slope, speed in ((third, -40.0, rated), (-third, 5.0, 0.3), (t_n, 0.0, -0.01 * rated)):
+        out, out_slope = drive_kernels.gearbox_output(
+            model.load_loss, model.no_load_damping, model.loss_band, torque, slope, speed)
+        assert out == pytest.approx(float(model.output(torque, speed)), rel=1e-12, abs=1e-9)
+        h = 1e-6 * model.loss_band
+        numeric = (float(model.output(torque + slope * h, speed + h))
+                   - float(model.output(torque - slope * h, speed - h))) / (2 * h)
+        assert out_slope == pytest.approx(numeric, rel=1e-6, abs=1e-6)
 
 
 def test_coupler_follows_its_table_and_reverses_when_the_turbine_overruns(example: Project) -> None:
