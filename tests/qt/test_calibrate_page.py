@@ -4,6 +4,7 @@ apply and undo, saving in the project, measured series overlaid on the plots."""
 from __future__ import annotations
 
 import pytest
+from PySide6.QtCore import QTimer
 from PySide6.QtGui import QKeySequence
 
 from afc_studio.project.model import Project
@@ -22,13 +23,32 @@ def _one_scenario(example: Project, duration_s: float) -> Project:
     return Project.model_validate(data)
 
 
+@pytest.fixture(autouse=True, scope="module")
+def _engine_loaded() -> None:
+    """The engine's compiled code and the catalog's modules loaded before a window opens:
+    stage 1 opens the catalog just after the window shows, and importing its modules on
+    the GUI thread while the fit computes would take longer than a small fit does (a
+    one-time cost of the first seconds after start, not of the fit)."""
+    import alembic.context  # noqa: F401
+
+    import afc_studio.catalog.repository  # noqa: F401
+    from afc_studio import paths
+    from afc_studio.engine.simulation import simulate
+    from afc_studio.project import load_project
+
+    simulate(_one_scenario(load_project(paths.example_project()), 1.0))
+
+
 def _legend(widget) -> list[str]:
     return [label.text for _sample, label in widget.getPlotItem().legend.items]
 
 
 def _define(page, qtbot, value: float, tolerance: float) -> None:
-    """A new calibration: the loaded run's sliding friction picked from the tree, the head
+    """Stage 1's first catalog selection done (it runs on the GUI thread just after the
+    window shows, importing and opening the catalog: longer than a small fit takes); a new
+    calibration: the loaded run's sliding friction picked from the tree, the head
     motor's steady power (share of rated) as target, entered through the dialogs."""
+    page.parent().stage1.update_selection()  # stage 1's first selection done (imports, catalog)
     page.new_calibration()
     assert page.parameters.rowCount() == 0
     picker = ParameterPicker(page.document.project, set(), page)
@@ -65,11 +85,17 @@ def test_a_small_fit_fills_the_iterations_and_apply_is_one_undo_step(make_window
     _define(page, qtbot, value=30.0, tolerance=1.0)
     before = window.document.project.friction.loaded.sliding
     page.max_iterations.setValue(3)
-    iterations = []
+    iterations, rows = [], []
     page.runner.yielded.connect(iterations.append)
+    # Each iteration reaches the table as it comes (the page's own slot ran first).
+    page.runner.yielded.connect(lambda _it: rows.append(page.iterations.rowCount()))
     with qtbot.waitSignal(page.fit_ended, timeout=60000) as ended:
         page.run_button.click()
-        assert not page.run_button.isEnabled()  # returned at once: the fit runs on the task thread
+        # Back at once with nothing computed yet: the fit runs on the task thread.
+        assert page.runner.running and page.iterations.rowCount() == 0
+        assert not page.run_button.isEnabled() and page.cancel_button.isEnabled()
+    assert page.run_button.isEnabled()
+    assert rows == list(range(1, len(iterations) + 1))
     fit = ended.args[0]
     assert fit is not None and iterations
     assert page.iterations.rowCount() == len(iterations)
@@ -92,11 +118,13 @@ def test_a_small_fit_fills_the_iterations_and_apply_is_one_undo_step(make_window
 def test_cancel_keeps_the_best_point_found(make_window, example, qtbot) -> None:
     window = make_window(_one_scenario(example, 60.0))
     page = window.show_calibrate()
-    _define(page, qtbot, value=26.0, tolerance=0.001)  # strict: the fit would go on for long
+    # Strict, and two unknowns for one figure: the fit would go on for many iterations.
+    _define(page, qtbot, value=31.0, tolerance=1e-4)
+    page.add_parameter("friction.unloaded.sliding")
     costs = []
     page.runner.yielded.connect(lambda it: (costs.append(it.cost), page.cancel_button.click()))
     with qtbot.waitSignal(page.fit_ended, timeout=60000) as ended:
-        page.run_button.click()
+        QTimer.singleShot(0, page.run_button.click)  # clicked from the event loop, as a user does
     fit = ended.args[0]
     assert fit is not None and fit.result.status == "cancelled"
     assert fit.result.cost <= min(costs) * 1.0001
