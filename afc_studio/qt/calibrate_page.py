@@ -125,7 +125,7 @@ class CalibratePage(QWidget):
         self.runner.finished.connect(self._on_end)
         self.runner.cancelled.connect(self._on_end)
         self.runner.failed.connect(self._on_failed)
-        self.document.changed.connect(lambda _path: self._refresh_choices())
+        self.document.changed.connect(self._on_document_changed)
         self._refresh_choices()
         if self.document.project.calibrations:
             self.open_calibration(self.document.project.calibrations[0].name)
@@ -226,6 +226,9 @@ class CalibratePage(QWidget):
         return column
 
     # -- the calibration being edited ----------------------------------------------------
+    def _on_document_changed(self, _path: object) -> None:
+        self._refresh_choices()
+
     def _refresh_choices(self) -> None:
         current = self.choice.currentText()
         self.choice.clear()

@@ -73,6 +73,7 @@ class MainMenuBar(QMenuBar):
             window.load_measured,
             tip=self.tr("Show a measured series as dashed curves on the stage 2 and stage 3 plots"),
         )
+        add_action(tools, self.tr("Clear measured overlay"), lambda: window.session.measured.set(None))
         settings_menu = self.addMenu(self.tr("Setti&ngs"))
         add_action(
             settings_menu,

@@ -603,6 +603,10 @@
       <translation>在阶段 2 和阶段 3 的曲线图上以虚线显示实测序列</translation>
     </message>
     <message>
+      <source>Clear measured overlay</source>
+      <translation>清除实测叠加曲线</translation>
+    </message>
+    <message>
       <source>Setti&amp;ngs</source>
       <translation>设置(&amp;N)</translation>
     </message>

@@ -186,3 +186,15 @@ def test_a_measured_csv_is_a_target_and_overlays_the_plots(make_window, tmp_path
     assert "measured head power" in _legend(stage3.overlay)
     stage3.overlay_choice.setCurrentIndex(0)  # chain speed: no measured series of it
     assert not any(t.startswith("measured") for t in _legend(stage3.overlay))
+    window.session.measured.set(None)  # Tools ▸ Clear measured overlay
+    assert not any(t.startswith("measured") for t in _legend(window.stage2.plots.power))
+
+
+def test_the_page_closes_with_a_language_switch_and_opens_again(make_window) -> None:
+    window = make_window()
+    window.show_calibrate()
+    assert window.retranslate_ui()
+    assert window.calibrate_page is None
+    page = window.show_calibrate()
+    window.document.replace(window.document.project.model_copy(update={"notes": "edited"}), "notes")
+    assert page.choice.count() == 1  # the new page follows the document
