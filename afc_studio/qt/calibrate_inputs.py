@@ -8,7 +8,6 @@ apart.
 
 from __future__ import annotations
 
-import math
 import types
 import typing
 from typing import Any
@@ -180,18 +179,22 @@ def parameter_label(path: str) -> tuple[str, str]:
 
 def default_parameter(project: Project, path: str) -> Parameter:
     """A new parameter at ``path``: the plausible range and bounds of a calibration of the
-    project that fits it already, else ½ to 2 × the project's value (the field's own limits
-    narrow them)."""
+    project that fits it already, else ½ to 2 × the project's value (±1 about 0), narrowed to
+    the field's own limits."""
     for calibration in project.calibrations:
         for p in calibration.parameters:
             if p.path == path:
                 return p.model_copy(update={"initial": None})
     value = current_value(project, path)
-    low, high = sorted((0.5 * value, 2.0 * value)) if value else (0.0, 1.0)
+    low, high = sorted((0.5 * value, 2.0 * value)) if value else (-1.0, 1.0)
     info = _field_info(path)
     for item in info.metadata if info is not None else []:
-        low = max(low, getattr(item, "ge", None) or getattr(item, "gt", None) or -math.inf)
-        high = min(high, getattr(item, "le", None) or getattr(item, "lt", None) or math.inf)
+        for attr in ("ge", "gt"):
+            if getattr(item, attr, None) is not None:
+                low = max(low, float(getattr(item, attr)))
+        for attr in ("le", "lt"):
+            if getattr(item, attr, None) is not None:
+                high = min(high, float(getattr(item, attr)))
     return Parameter(path=path, lower=low, upper=high, plausible=(low, high))
 
 
@@ -220,8 +223,6 @@ class ParameterPicker(QDialog):
         self._project = project
         for path, label, unit, children in numeric_fields(Project, ""):
             if path.split(".")[0] in NOT_FITTED:
-                continue
-            if path == "drives":
                 continue
             self._add(self.tree.invisibleRootItem(), path, label, unit, children, taken)
         drive_model = typing.get_args(Project.model_fields["drives"].annotation)[0]
