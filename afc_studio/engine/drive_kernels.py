@@ -69,13 +69,15 @@ def coupler_torque(
     When the turbine overruns the impeller the roles swap and the torque reverses;
     a turbine turning backwards sees the stall coefficient λ(0).
     """
-    if w_in < 0.0 or (w_in == 0.0 and w_out < 0.0):
-        return -coupler_torque(table, size, fill, -w_in, -w_out)
+    # Mirrored (not recursive), so that LLVM can inline it into the kernel.
+    mirrored = w_in < 0.0 or (w_in == 0.0 and w_out < 0.0)
+    if mirrored:
+        w_in, w_out = -w_in, -w_out
     if w_out <= w_in:
-        if w_in == 0.0:
-            return 0.0
-        return fill * _lambda(table, max(w_out / w_in, 0.0)) * size * w_in * w_in
-    return -fill * _lambda(table, max(w_in / w_out, 0.0)) * size * w_out * w_out
+        torque = 0.0 if w_in == 0.0 else fill * _lambda(table, max(w_out / w_in, 0.0)) * size * w_in * w_in
+    else:
+        torque = -fill * _lambda(table, max(w_in / w_out, 0.0)) * size * w_out * w_out
+    return -torque if mirrored else torque
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

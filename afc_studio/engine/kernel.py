@@ -15,15 +15,30 @@ and the bulk carried by each volume when the load moves.
 
 The arguments come grouped in named tuples: :class:`State` is advanced in place,
 :class:`Chain`, :class:`Drives` and :class:`Events` describe the model, :class:`Output`
-receives the samples; tables carry named rows and columns (V_*, OUT_*, B_*, L_*). Each step
-runs both drives from the state at its start (:func:`_drive_step`, or :func:`_dq_drive`
-for a dq motor), then the chain (:func:`_chain_step`) on the drive forces.
+receives the samples, :class:`Work` holds the kernel's own per-step numbers; tables carry
+named rows and columns (V_*, OUT_*, B_*, L_*). Each step runs both drives from the state at
+its start (:func:`_drive_step`, or :func:`_dq_drive` for a dq motor), then the chain
+(:func:`_chain_step`) on the drive forces.
 
-Why the arrays are handled as they are: each array that compiled code takes out of a
-tuple, slices, or hands to a function that is not inlined costs two atomic
-reference-count updates, and at n = 20 a few dozen of those per step weigh as much as the
-physics. So :func:`advance` takes the arrays out of the tuples once per call, per-drive
-numbers travel as tuples of floats, and the step helpers are inlined (``inline="always"``).
+Why the arrays are handled as they are: in compiled code every array bound to a name of its
+own (a function's array argument, an array taken out of a tuple or sliced into a local)
+costs two atomic reference-count updates, unless numba's reference-count pruning removes
+them, and it removes them only where no other release lies between. At n = 20 a step
+takes ~0.35 µs and a dozen such pairs weigh some 20 %. Measured (numba 0.68, NRT counters
+patched in, CPU time best of 25, alternating with the pre-refactor kernel): a chain step
+taking its seven arrays and two drive arrays as arguments cost 9 pairs per step (13 in all,
+against 4 before the refactor) and ran 18–26 % slower at n = 20; ``inline="never"`` (left to
+LLVM's inlining) kept them as well. Passing the named tuples themselves and indexing
+their fields in place (``state.v[i]``, ``chain.volumes[V_MASS, i]``) costs none: the
+pruning removes every pair. So the step helpers take the tuples (State, Chain, Work,
+Drives) and never bind an array to a local; per-drive numbers travel as tuples of floats;
+the helpers are inlined (``inline="always"``: 4–11 % faster than leaving them to LLVM).
+What remains per step are the two drives' motor and coupler rows handed to
+:func:`motor_torque` and :func:`coupler_torque` (4 pairs, as before the refactor);
+:func:`coupler_torque` mirrors instead of recursing, so LLVM inlines it. Result, against
+the pre-refactor kernel: n = 20 coupled 0.90–0.98, rigid 0.96–0.97, shearer 0.86–0.93,
+n = 200 0.95–0.98, dq 0.94–0.97 of its time, results bit-identical to the refactored
+kernel's.
 """
 
 from __future__ import annotations
@@ -145,6 +160,15 @@ class Events(NamedTuple):
     jam: Jam
     loading: np.ndarray  # LOADING_PARAMS entries, SI
     surges: np.ndarray  # (k, SURGE_COLUMNS): start s, end s, feed factor
+
+
+class Work(NamedTuple):
+    """The kernel's own per-step numbers, grouped to reach the step helpers (see above)."""
+
+    dt_over_m: np.ndarray  # s/kg per volume
+    feed: np.ndarray  # kg/s per volume
+    drive_force: np.ndarray  # N per drive
+    drive_slope: np.ndarray  # N·s/m per drive
 
 
 class Output(NamedTuple):
@@ -326,73 +350,73 @@ def _dq_sample(p: np.ndarray, psi: np.ndarray, powered: bool, level: float, t: f
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _coupled_drive(
-    p: np.ndarray, table: np.ndarray, size: float, fill: float, w: float, wt: float,
+    drives: Drives, d: int, size: float, fill: float, w: float, wt: float,
     inertia: float, powered: bool, dt: float,
 ) -> tuple[float, float, float, float]:
-    """A simplified motor behind a coupler. Returns (motor torque N·m, coupler torque N·m,
-    coupler torque's slope in turbine speed N·m·s, motor acceleration rad/s²)."""
-    h = 1e-4 * p[M_SYNC_SPEED]
-    tm = motor_torque(p, w) if powered else 0.0
-    tf = coupler_torque(table, size, fill, w, wt)
+    """Drive d's simplified motor behind its coupler (rows d of ``drives``' tables).
+    Returns (motor torque N·m, coupler torque N·m, coupler torque's slope in turbine speed
+    N·m·s, motor acceleration rad/s²)."""
+    h = 1e-4 * drives.motor[d, M_SYNC_SPEED]
+    tm = motor_torque(drives.motor[d], w) if powered else 0.0
+    tf = coupler_torque(drives.coupler_table[d], size, fill, w, wt)
     # Motor speed, implicit in its own slope (the motor's time constant is ms).
-    tmp = motor_torque(p, w + h) if powered else 0.0
-    tmm = motor_torque(p, w - h) if powered else 0.0
-    tfp = coupler_torque(table, size, fill, w + h, wt)
-    tfm = coupler_torque(table, size, fill, w - h, wt)
+    tmp = motor_torque(drives.motor[d], w + h) if powered else 0.0
+    tmm = motor_torque(drives.motor[d], w - h) if powered else 0.0
+    tfp = coupler_torque(drives.coupler_table[d], size, fill, w + h, wt)
+    tfm = coupler_torque(drives.coupler_table[d], size, fill, w - h, wt)
     rate = (tm - tf) / inertia
     slope = ((tmp - tfp) - (tmm - tfm)) / (2.0 * h * inertia)
     # Sprocket side: the coupler's slope in chain speed.
-    tfo_p = coupler_torque(table, size, fill, w, wt + h)
-    tfo_m = coupler_torque(table, size, fill, w, wt - h)
+    tfo_p = coupler_torque(drives.coupler_table[d], size, fill, w, wt + h)
+    tfo_m = coupler_torque(drives.coupler_table[d], size, fill, w, wt - h)
     return tm, tf, (tfo_p - tfo_m) / (2.0 * h), rate / (1.0 - dt * min(slope, 0.0))
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _drive_step(
-    params: DriveParams, d: int, motor: np.ndarray, tables: np.ndarray, w: float, wt: float,
-    step: int, dt: float, fill: float,
+    drives: Drives, d: int, w: float, wt: float, step: int, dt: float, fill: float,
 ) -> tuple[float, float, float, float, float]:
     """Drive d with a simplified motor over step ``step``, from motor speed w and turbine
-    speed wt (rad/s) at its start; its motor and coupler are rows d of ``motor``, ``tables``.
+    speed wt (rad/s) at its start; its motor and coupler are rows d of ``drives``' tables.
 
     Returns (motor torque N·m, coupler torque N·m, torque transmitted to the gearbox N·m,
     its slope in turbine speed N·m·s, motor acceleration rad/s², 0 for a rigid drive).
     """
-    p, table = motor[d], tables[d]
+    params = drives.params
     powered = params.start_step[d] <= step < params.trip_step[d]
     if params.coupled:
         tm, tf, slope, rate = _coupled_drive(
-            p, table, params.coupler_size[d], fill, w, wt, params.motor_inertia[d], powered, dt
+            drives, d, params.coupler_size[d], fill, w, wt, params.motor_inertia[d], powered, dt
         )
         return tm, tf, tf, slope, rate
-    h = 1e-4 * p[M_SYNC_SPEED]
-    tm = motor_torque(p, w) if powered else 0.0
-    tmp = motor_torque(p, w + h) if powered else 0.0
-    tmm = motor_torque(p, w - h) if powered else 0.0
+    h = 1e-4 * drives.motor[d, M_SYNC_SPEED]
+    tm = motor_torque(drives.motor[d], w) if powered else 0.0
+    tmp = motor_torque(drives.motor[d], w + h) if powered else 0.0
+    tmm = motor_torque(drives.motor[d], w - h) if powered else 0.0
     return tm, tm, tm, (tmp - tmm) / (2.0 * h), 0.0
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _chain_step(
-    x: np.ndarray, v: np.ndarray, force: np.ndarray, locked: np.ndarray, vol: np.ndarray,
-    dt_over_m: np.ndarray, feed: np.ndarray, stick_band: float, params: DriveParams, jam: Jam,
-    step: int, dt: float, drive_force: np.ndarray, drive_slope: np.ndarray,
+    state: State, chain: Chain, work: Work, params: DriveParams, jam: Jam, step: int, dt: float,
 ) -> None:
     """One step of the chain: new velocities v by velocity projection from the spring
     forces at the step's start and the drive forces (N) and slopes (N·s/m), then the
     displacements x with the new velocities (symplectic Euler)."""
-    n = v.shape[0]
+    n = state.v.shape[0]
     # Volumes with a drive or an obstacle first, from the old state; then all others.
     # A drive's torque slope enters its volume's mass: implicit in the chain speed.
     # Fed bulk arrives at rest, so the chain must accelerate it: a drag of feed·v.
     head_v, tail_v = 0.0, 0.0
     for d in range(2):
         e = params.element[d]
-        external = (force[e - 1 if e > 0 else n - 1] - force[e] + vol[V_F_GRAVITY, e]
-                    + drive_force[d] - feed[e] * v[e])
-        dt_m = dt / (vol[V_MASS, e] - dt * min(drive_slope[d], 0.0))
-        new_v, _ = _project(v[e], external, dt_m, vol[V_F_STATIC, e], vol[V_F_SLIDING, e],
-                            vol[V_F_VISCOUS, e], stick_band)
+        external = (state.force[e - 1 if e > 0 else n - 1] - state.force[e]
+                    + chain.volumes[V_F_GRAVITY, e] + work.drive_force[d]
+                    - work.feed[e] * state.v[e])
+        dt_m = dt / (chain.volumes[V_MASS, e] - dt * min(work.drive_slope[d], 0.0))
+        new_v, _ = _project(state.v[e], external, dt_m, chain.volumes[V_F_STATIC, e],
+                            chain.volumes[V_F_SLIDING, e], chain.volumes[V_F_VISCOUS, e],
+                            chain.stick_band)
         if d == 0:
             head_v = new_v
         else:
@@ -400,28 +424,31 @@ def _chain_step(
     e = jam.element
     jam_on = e >= 0 and step >= jam.step
     jam_v = 0.0
-    if jam_on and not locked[e]:
-        external = force[e - 1 if e > 0 else n - 1] - force[e] + vol[V_F_GRAVITY, e] - feed[e] * v[e]
-        m_eff = vol[V_MASS, e]
+    if jam_on and not state.locked[e]:
+        external = (state.force[e - 1 if e > 0 else n - 1] - state.force[e]
+                    + chain.volumes[V_F_GRAVITY, e] - work.feed[e] * state.v[e])
+        m_eff = chain.volumes[V_MASS, e]
         for d in range(2):
             if params.element[d] == e:
-                external += drive_force[d]
-                m_eff -= dt * min(drive_slope[d], 0.0)
+                external += work.drive_force[d]
+                m_eff -= dt * min(work.drive_slope[d], 0.0)
         # The obstacle brakes with a large force, then holds without limit.
-        jam_v, stuck = _project(v[e], external, dt / m_eff, jam.force, jam.force,
-                                vol[V_F_VISCOUS, e], stick_band)
+        jam_v, stuck = _project(state.v[e], external, dt / m_eff, jam.force, jam.force,
+                                chain.volumes[V_F_VISCOUS, e], chain.stick_band)
         if stuck:
-            locked[e] = 1
+            state.locked[e] = 1
     for i in range(n):
-        external = force[i - 1 if i > 0 else n - 1] - force[i] + vol[V_F_GRAVITY, i] - feed[i] * v[i]
-        v[i], _ = _project(v[i], external, dt_over_m[i], vol[V_F_STATIC, i], vol[V_F_SLIDING, i],
-                           vol[V_F_VISCOUS, i], stick_band)
-    v[params.element[0]] = head_v
-    v[params.element[1]] = tail_v
+        external = (state.force[i - 1 if i > 0 else n - 1] - state.force[i]
+                    + chain.volumes[V_F_GRAVITY, i] - work.feed[i] * state.v[i])
+        state.v[i], _ = _project(state.v[i], external, work.dt_over_m[i],
+                                 chain.volumes[V_F_STATIC, i], chain.volumes[V_F_SLIDING, i],
+                                 chain.volumes[V_F_VISCOUS, i], chain.stick_band)
+    state.v[params.element[0]] = head_v
+    state.v[params.element[1]] = tail_v
     if jam_on:
-        v[e] = jam_v
+        state.v[e] = jam_v
     for i in range(n):
-        x[i] += dt * v[i]
+        state.x[i] += dt * state.v[i]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -457,11 +484,12 @@ def advance(
     Returns (status, step): status STATUS_OK when all went well, else the step where the
     state stopped being finite or a motor ran away.
     """
-    # Arrays come out of the tuples here, once: taken out inside the loop, each would cost
-    # two atomic reference-count updates per step (see the module's docstring).
-    x, v, wm, locked, force, psi = state.x, state.v, state.wm, state.locked, state.force, state.psi
+    # The loop's own code takes its arrays out of the tuples here, once (taken out inside
+    # the loop, each would cost reference-count updates every step); the step helpers get
+    # the tuples themselves (see the module's docstring).
+    x, v, wm, force, psi = state.x, state.v, state.wm, state.force, state.psi
     bulk, totals = state.bulk, state.totals
-    vol, coef, stick_band = chain.volumes, chain.bulk_coef, chain.stick_band
+    vol, coef = chain.volumes, chain.bulk_coef
     stiffness, damping, rest = vol[V_STIFFNESS], vol[V_DAMPING], vol[V_REST]
     motor, tables, params = drives.motor, drives.coupler_table, drives.params
     fill_t, fill_v, supply_t, supply_v = events.fill_t, events.fill_v, events.supply_t, events.supply_v
@@ -475,6 +503,7 @@ def advance(
     motor_rate = np.zeros(2)
     sample = np.zeros((2, DRIVE_OUTPUTS))
     feed = np.zeros(n)
+    work = Work(dt_over_m, feed, drive_force, drive_slope)
     for step in range(k_begin, k_end + 1):
         if step == k_end and not record_end:
             break
@@ -499,7 +528,7 @@ def advance(
                     _dq_sample(motor[d], psi[d], powered, level, t + dt, sample[d])
             else:
                 tm, tf, transmitted, slope, motor_rate[d] = _drive_step(
-                    params, d, motor, tables, w, wt, step, dt, fill
+                    drives, d, w, wt, step, dt, fill
                 )
             # The gearbox's loss: in proportion to the torque it carries, and a little drag.
             passed, passed_slope = gearbox_output(params.load_loss[d], params.no_load_damping[d],
@@ -520,8 +549,7 @@ def advance(
             break
         if moving:
             _feed(t, loading, surges, coef, n // 2, feed)
-        _chain_step(x, v, force, locked, vol, dt_over_m, feed, stick_band, params, events.jam,
-                    step, dt, drive_force, drive_slope)
+        _chain_step(state, chain, work, params, events.jam, step, dt)
         if moving:
             _carry_bulk(v, bulk, totals, coef, vol, feed, dt, dt_over_m)
         if params.coupled:
