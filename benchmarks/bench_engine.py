@@ -2,9 +2,12 @@
 
     python benchmarks/bench_engine.py            # everything (the SciPy baseline takes ~1 min)
     python benchmarks/bench_engine.py --no-scipy # skip the SciPy LSODA baseline
+    python benchmarks/bench_engine.py --against /tmp/old   # CPU time against another tree
+        (e.g. `git worktree add /tmp/old cd48174`, the kernel before its refactor)
 
-Wall times are the best of several repeats (integration only; compilation excluded unless
-said). Targets from the engine issue are printed beside each figure.
+Times are CPU seconds of this process (time.process_time: the figures hold on a loaded
+machine), best of several repeats, compilation excluded; the command line's are wall times
+of a fresh process. Targets from the engine issue are printed beside each figure.
 """
 
 from __future__ import annotations
@@ -27,17 +30,20 @@ from afc_studio.project import Project, load_project
 
 
 def best_solve_time(project: Project, scenario: str, elements: int | None = None, repeat: int = 5) -> float:
+    """Best CPU time of a whole run, s (the kernel is loaded or compiled before)."""
     times = []
     for _ in range(repeat):
         sim = Simulation(project, scenario, elements)
+        sim._advance(0, 0, record_end=False)
+        started = time.process_time()
         sim.run_to_end()
-        times.append(sim.solve_wall_time_s)
+        times.append(time.process_time() - started)
     return min(times)
 
 
 def scenarios(project: Project, repeat: int) -> dict[str, float]:
     print(f"== Scenarios of the example project, n = 20 (best of {repeat})")
-    print(f"{'scenario':28} {'simulated s':>11} {'wall s':>9} {'× real time':>12}")
+    print(f"{'scenario':28} {'simulated s':>11} {'CPU s':>9} {'× real time':>12}")
     walls = {}
     for s in project.scenarios:
         wall = best_solve_time(project, s.name, repeat=repeat)
@@ -59,7 +65,7 @@ def scaling(project: Project, repeat: int) -> None:
     print("== Cost against n: 10 s of start-up (start-pretension-190)")
     short = project.model_copy(deep=True)
     short.scenario("start-pretension-190").duration_s = 10.0
-    print(f"{'n':>6} {'dt ms':>8} {'steps':>8} {'wall s':>9} {'s per sim s':>12} {'ns/(vol·step)':>14}")
+    print(f"{'n':>6} {'dt ms':>8} {'steps':>8} {'CPU s':>9} {'s per sim s':>12} {'ns/(vol·step)':>14}")
     rows = []
     for n in (20, 50, 100, 200, 500, 1000, 2000):
         sim = Simulation(short, "start-pretension-190", n)
@@ -86,7 +92,7 @@ def scipy_baseline(project: Project, fast_wall: float) -> None:
     rhs = reference_rhs(project, sim.model, friction_band=0.01)
     n = sim.model.elements
     y = np.zeros(2 * n + 2)
-    started = time.perf_counter()
+    started, cpu_started = time.perf_counter(), time.process_time()
     budget = 180.0
     t_reached = 0.0
     cuts = [0.0, *sorted(set(sim.scenario.start_delay_s) - {0.0}), sim.scenario.duration_s]
@@ -97,10 +103,10 @@ def scipy_baseline(project: Project, fast_wall: float) -> None:
         t_reached = sol.t[-1]
         if sol.status != 0 or time.perf_counter() - started > budget:
             break
-    wall = time.perf_counter() - started
+    wall = time.process_time() - cpu_started
     scaled = wall * sim.scenario.duration_s / max(t_reached, 1e-9)
     note = "" if math.isclose(t_reached, 100.0) else f" (stopped at {t_reached:.1f} s; scaled to 100 s)"
-    print(f"LSODA: {wall:.1f} s wall{note}; fast engine {fast_wall * 1e3:.1f} ms: "
+    print(f"LSODA: {wall:.1f} s CPU{note}; fast engine {fast_wall * 1e3:.1f} ms: "
           f"{scaled / fast_wall:.0f} times faster\n")
 
 
@@ -122,11 +128,78 @@ def command_line() -> None:
     print(f"cold compilation cache: {cold:.2f} s\n")
 
 
+# Cases for --against: (scenario, elements, motor model, steps); the same work in both trees.
+AGAINST_CASES = {
+    "n = 20, couplers": ("start-pretension-190", None, "simplified", 20000),
+    "n = 20, rigid": ("jam-without-couplers", None, "simplified", 20000),
+    "n = 20, shearer": ("shearer-cutting", None, "simplified", 20000),
+    "n = 200, couplers": ("start-pretension-190", 200, "simplified", 20000),
+    "n = 20, dq motors": ("jam-with-couplers", None, "dq", 2000),
+}
+
+
+def against_worker() -> None:
+    """Read case names from stdin; print the CPU seconds of each (kernel compiled first)."""
+    project = load_project(paths.example_project())
+
+    def simulation(case: str) -> Simulation:
+        scenario, elements, model, _ = AGAINST_CASES[case]
+        p = project.model_copy(deep=True)
+        for drive in p.drives:
+            drive.motor.model = model
+        return Simulation(p, scenario, elements)
+
+    for case in AGAINST_CASES:
+        simulation(case)._advance(0, 0, False)
+    print("ready", flush=True)
+    for line in sys.stdin:
+        sim = simulation(line.strip())
+        started = time.process_time()
+        sim._advance(0, AGAINST_CASES[line.strip()][3], True)
+        print(time.process_time() - started, flush=True)
+
+
+def against(other: str, repeat: int) -> None:
+    """CPU time (best of ``repeat``, alternating case by case, each tree in its own process)
+    of this tree's kernel against the one in the source tree ``other``."""
+    print(f"== CPU time against {other} (best of {repeat}, alternating)")
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    workers = [subprocess.Popen([sys.executable, __file__, "--worker"], stdin=subprocess.PIPE,
+                                stdout=subprocess.PIPE, text=True, env=dict(os.environ, PYTHONPATH=tree))
+               for tree in (here, other)]
+    for w in workers:
+        assert w.stdin and w.stdout and w.stdout.readline().strip() == "ready"
+    best = {case: [math.inf, math.inf] for case in AGAINST_CASES}
+    for _ in range(repeat):
+        for case in AGAINST_CASES:
+            for i, w in enumerate(workers):
+                assert w.stdin and w.stdout
+                w.stdin.write(case + "\n")
+                w.stdin.flush()
+                best[case][i] = min(best[case][i], float(w.stdout.readline()))
+    print(f"{'case':20} {'steps':>6} {'this ms':>9} {'other ms':>9} {'ratio':>7}")
+    for case, (this, that) in best.items():
+        print(f"{case:20} {AGAINST_CASES[case][3]:6d} {this * 1e3:9.2f} {that * 1e3:9.2f} {this / that:7.3f}")
+    for w in workers:
+        assert w.stdin
+        w.stdin.close()
+        w.wait()
+    print()
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     parser.add_argument("--no-scipy", action="store_true", help="skip the SciPy LSODA baseline")
     parser.add_argument("--repeat", type=int, default=5)
+    parser.add_argument("--against", metavar="TREE", help="only compare CPU time with the source tree TREE")
+    parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
+    if args.worker:
+        against_worker()
+        return
+    if args.against:
+        against(args.against, max(args.repeat, 15))
+        return
     project = load_project(paths.example_project())
     Simulation(project).run_to_end()  # load or compile the kernel once
     walls = scenarios(project, args.repeat)
