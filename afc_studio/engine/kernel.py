@@ -24,21 +24,24 @@ Why the arrays are handled as they are: in compiled code every array bound to a 
 own (a function's array argument, an array taken out of a tuple or sliced into a local)
 costs two atomic reference-count updates, unless numba's reference-count pruning removes
 them, and it removes them only where no other release lies between. At n = 20 a step
-takes ~0.35 µs and a dozen such pairs weigh some 20 %. Measured (numba 0.68, NRT counters
+takes ~0.35 µs, so a handful of such pairs shows. Measured (numba 0.68, NRT counters
 patched in, CPU time best of 25, alternating with the pre-refactor kernel): a chain step
 taking its seven arrays and two drive arrays as arguments cost 9 pairs per step (13 in all,
 against 4 before the refactor) and ran 18–26 % slower at n = 20; ``inline="never"`` (left to
 LLVM's inlining) kept them as well. Passing the named tuples themselves and indexing
 their fields in place (``state.v[i]``, ``chain.volumes[V_MASS, i]``) costs none: the
-pruning removes every pair. So the step helpers take the tuples (State, Chain, Work,
-Drives) and never bind an array to a local; per-drive numbers travel as tuples of floats;
-the helpers are inlined (``inline="always"``: 4–11 % faster than leaving them to LLVM).
+pruning removes every pair. So the chain and drive step helpers take the tuples (State, Chain,
+Work, Drives) and never bind an array to a local; per-drive numbers travel as tuples of
+floats; the helpers are inlined (``inline="always"``: leaving them to LLVM was 1–13 % slower).
+The dq motor's helpers still take its rows: its electrical sub-steps outweigh them, and it
+runs at 28 pairs per step against 36 before the refactor. ``boundscheck`` is off by default;
+``fastmath`` was not tried, as it would change the results.
 What remains per step are the two drives' motor and coupler rows handed to
 :func:`motor_torque` and :func:`coupler_torque` (4 pairs, as before the refactor);
 :func:`coupler_torque` mirrors instead of recursing, so LLVM inlines it. Result, against
-the pre-refactor kernel: n = 20 coupled 0.90–0.98, rigid 0.96–0.97, shearer 0.86–0.93,
-n = 200 0.95–0.98, dq 0.94–0.97 of its time, results bit-identical to the refactored
-kernel's.
+the pre-refactor kernel, over four runs: n = 20 coupled 0.90–1.04, rigid 0.96–1.02, shearer
+0.86–0.93, n = 200 0.95–0.98, dq 0.87–0.97 of its time (``bench_engine.py --against``),
+results bit-identical to the refactored kernel's.
 """
 
 from __future__ import annotations
