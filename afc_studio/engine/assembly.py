@@ -20,6 +20,7 @@ from afc_studio.engine.components import FluidCoupler, GearboxModel, SimplifiedM
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.drive_kernels import DQ_SUBSTEP_S
 from afc_studio.project.model import Project, Scenario
+from afc_studio.project.positions import volume_at
 
 GRAVITY = 9.81  # m/s²
 STEP_SAFETY = 0.5  # fraction of the explicit stability limit used as the time step
@@ -269,13 +270,12 @@ def _events(project: Project, scenario: Scenario, n: int, dt: float) -> dict[str
         trip[which] = min(trip[which], to_step(tr.time_s))
     jam_elem, jam_step, jam_force = -1, 0, 0.0
     if scenario.jam is not None:
-        # The jam is a place on the loop: with another n, take the volume at the same place.
-        base_n = project.discretisation.elements
-        if scenario.jam.element > base_n:
-            raise ValueError(
-                f"jam.element = {scenario.jam.element}: must be from 1 to {base_n} (the elements)"
-            )
-        jam_elem = round((scenario.jam.element - 1) * n / base_n)
+        # The jam is a place on the loop: the volume nearest to it for this n.
+        jam = scenario.jam
+        try:
+            jam_elem = volume_at(jam.run, jam.position_m, n, project.conveyor.sprocket_centre_distance_m)
+        except ValueError as exc:
+            raise ValueError(f"jam.{exc}") from None
         jam_step = to_step(scenario.jam.time_s)
         jam_force = scenario.jam.stopping_force_kN * 1e3
     supply_t, supply_v = np.zeros(0), np.zeros(0)

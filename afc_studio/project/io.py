@@ -11,11 +11,40 @@ from typing import Any
 from pydantic import ValidationError
 
 from afc_studio.atomic import atomic_write_text
-from afc_studio.project.model import SCHEMA_VERSION, Project, allowed_range
+from afc_studio.project.model import (
+    SCHEMA_VERSION,
+    Conveyor,
+    Discretisation,
+    Project,
+    allowed_range,
+)
+from afc_studio.project.positions import position_of
 
 # Migrations take the raw JSON of version k and return version k + 1; every version below
 # SCHEMA_VERSION needs one (tests/project/test_migrations.py checks the registry).
 MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {}
+
+
+def _jam_volume_to_position(data: dict[str, Any]) -> dict[str, Any]:
+    """Schema 1 → 2: a jam was a control volume (1-based) of the file's n; it becomes the place
+    of that volume on the loop (run and metres from the head), so it stays put for any n."""
+    n = data.get("discretisation", {}).get("elements", Discretisation().elements)
+    centre = data.get("conveyor", {}).get(
+        "sprocket_centre_distance_m", Conveyor().sprocket_centre_distance_m
+    )
+    for scenario in data.get("scenarios", []):
+        jam = scenario.get("jam") if isinstance(scenario, dict) else None
+        if isinstance(jam, dict) and "element" in jam:
+            element = jam.pop("element")
+            if isinstance(element, int) and isinstance(n, int) and 1 <= element <= n and n >= 2:
+                run, from_head = position_of(element - 1, n, float(centre))
+                jam["run"], jam["position_m"] = run, round(from_head, 6)
+            else:
+                jam["element"] = element  # left for validation to name
+    return data
+
+
+MIGRATIONS[1] = _jam_volume_to_position
 
 
 class ProjectError(ValueError):

@@ -20,7 +20,7 @@ from afc_studio.project.fields import field_bounds as field_bounds
 from afc_studio.project.fields import field_unit as field_unit
 from afc_studio.project.fields import quantity
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 
 class Document(BaseModel):
@@ -276,7 +276,14 @@ DriveName = Literal["head", "tail"]
 
 
 class Jam(Document):
-    element: int = quantity(6, "1", "Control volume that jams (1-based)", ge=1, le=2000)
+    """An obstacle catching the chain at a place on the loop, whatever the n of a run."""
+
+    run: Literal["upper", "return"] = Field(
+        "upper", description="Run of the chain that jams: the upper (loaded) run or the return run"
+    )
+    position_m: float = quantity(
+        140.0, "m", "Place of the jam: distance from the head sprocket along the face", ge=0, le=1000
+    )
     time_s: float = quantity(100.0, "s", "Time the obstacle catches the chain", ge=0)
     stopping_force_kN: float = quantity(
         5000.0, "kN", "Force of the obstacle while the volume still moves", gt=0, le=1e6

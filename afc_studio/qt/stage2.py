@@ -45,7 +45,7 @@ SCENARIO_LABELS = {
     "pretension_kN": QT_TRANSLATE_NOOP("fields", "Chain pretension at standstill"),
     "start_delay_s": QT_TRANSLATE_NOOP("fields", "Motor switch-on times, head and tail"),
     "couplers": QT_TRANSLATE_NOOP("fields", "Fluid couplers fitted (off: rigid motor–gearbox)"),
-    "jam": QT_TRANSLATE_NOOP("fields", "A control volume jams (an obstacle catches the chain)"),
+    "jam": QT_TRANSLATE_NOOP("fields", "A jam (an obstacle catches the chain at a place on the loop)"),
     "trips": QT_TRANSLATE_NOOP("fields", "Motor trips (a motor cut from the supply)"),
     "filling": QT_TRANSLATE_NOOP("fields", "Coupler filling schedule, both drives (no rows: always full)"),
 }

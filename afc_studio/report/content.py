@@ -309,7 +309,8 @@ def _scenario_rows(scenario: Scenario, result: SimulationResult) -> list[list[st
         ["Motor switch-on, head / tail", f"{delays[0]:g} s / {delays[1]:g} s"],
         ["Drive coupling", "fluid couplers" if scenario.couplers else "rigid (no fluid couplers)"],
         ["Coupler filling schedule", filling if scenario.couplers else "—"],
-        ["Chain jam", f"volume {jam.element} at {jam.time_s:g} s, stopping force {jam.stopping_force_kN:g} kN"
+        ["Chain jam", f"{jam.run} run at {jam.position_m:g} m from the head, at {jam.time_s:g} s, "
+         f"stopping force {jam.stopping_force_kN:g} kN"
          if jam else "none"],
         ["Motor trips", trips],
         ["Supply voltage dip", "none" if dip is None else

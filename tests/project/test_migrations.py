@@ -38,7 +38,9 @@ def test_the_first_layout_loads_with_its_values_and_defaults_for_what_came_later
     project = load_project(FIRST_LAYOUT)
     assert project.schema_version == SCHEMA_VERSION
     new = project.model_dump(mode="json")
+    jams = [s.pop("jam") for s in old["scenarios"]]  # schema 2 moved the jam to a place, below
     assert _subset({k: v for k, v in old.items() if k != "schema_version"}, new) == []
+    assert [s.jam is None for s in project.scenarios] == [j is None for j in jams]
     assert project.objectives == Objectives()
     assert project.compared_runs == {}
     assert [s.loading for s in project.scenarios] == [Loading()] * len(old["scenarios"])
@@ -62,8 +64,8 @@ def _pretend_newer(monkeypatch: pytest.MonkeyPatch, steps: int) -> list[tuple[in
 
 
 def test_migrations_run_in_order_each_on_its_own_version(monkeypatch: pytest.MonkeyPatch) -> None:
+    data = io.migrate(json.loads(FIRST_LAYOUT.read_text(encoding="utf-8")), 1)  # today's layout
     seen = _pretend_newer(monkeypatch, 2)
-    data = json.loads(FIRST_LAYOUT.read_text(encoding="utf-8"))
     data["schema_version"] = SCHEMA_VERSION
     v = SCHEMA_VERSION
     project = project_from_dict(data)
@@ -87,3 +89,24 @@ def test_a_newer_file_is_refused_with_both_versions() -> None:
     data["schema_version"] = newer = SCHEMA_VERSION + 1
     with pytest.raises(ProjectError, match=f"schema_version = {newer}: .*up to {SCHEMA_VERSION}"):
         project_from_dict(data)
+
+
+def test_a_jam_volume_of_schema_1_becomes_its_place_on_the_loop() -> None:
+    """Volume 6 of 20 on a 280 m face is 5 pitches of 28 m from the head on the upper run;
+    volume 17 of 20 (index 16) is 4 pitches from the head on the return run."""
+    old = json.loads(FIRST_LAYOUT.read_text(encoding="utf-8"))
+    jammed = [s for s in old["scenarios"] if s["jam"]]
+    assert jammed and old["discretisation"]["elements"] == 20
+    jammed[1]["jam"]["element"] = 17
+    project = project_from_dict(old)
+    first, second = (project.scenario(s["name"]).jam for s in jammed)
+    assert (first.run, first.position_m) == ("upper", pytest.approx(140.0))
+    assert (second.run, second.position_m) == ("return", pytest.approx(112.0))
+    assert first.time_s == 100.0 and first.stopping_force_kN == 5000.0
+
+
+def test_a_jam_volume_outside_the_files_n_is_named() -> None:
+    old = json.loads(FIRST_LAYOUT.read_text(encoding="utf-8"))
+    next(s for s in old["scenarios"] if s["jam"])["jam"]["element"] = 21
+    with pytest.raises(ProjectError, match=r"jam\.element"):
+        project_from_dict(old)

@@ -146,7 +146,7 @@ def test_figures_save_as_png_and_svg(kind: str, project: Project, finished: dict
 def test_jam_figure_names_the_event(project: Project, finished: dict[str, SimulationResult]) -> None:
     figure = result_figure(finished[JAM], "motors", project)
     labels = [text.get_text() for ax in figure.axes for text in ax.get_legend().get_texts()]
-    assert "jam of volume 6" in labels
+    assert "jam at 140 m (upper run)" in labels
 
 
 def test_decimation_keeps_every_peak() -> None:
