@@ -257,6 +257,7 @@ class RunPlots:
         self._add_curves()
         self._volumes: list[int] = []
         self._series = _Series()
+        self.run_label = ""
         self.samples_received = 0
 
     def _add_curves(self) -> None:
@@ -290,17 +291,27 @@ class RunPlots:
     def volumes(self) -> list[int]:
         return list(self._volumes)
 
-    def set_volumes(self, volumes: Sequence[int]) -> None:
-        """Which control volumes (1-based) the velocity and tension plots show."""
+    def set_run(self, label: str) -> None:
+        """Say which run the plots show (its name and time) in every plot's title; "" for none."""
+        tr = partial(QCoreApplication.translate, "plots")
+        for widget, (_name, title, *_rest) in zip(self.widgets, LIVE_PLOTS, strict=True):
+            widget.getPlotItem().setTitle(f"{tr(title)} — {label}" if label else tr(title), size="10pt")
+        self.run_label = label
+
+    def set_volumes(self, volumes: Sequence[int], places: Sequence[str] = ()) -> None:
+        """Which control volumes (1-based) the velocity and tension plots show; ``places``
+        names where each is on the loop (legend text), in the same order."""
         for key in [k for k in self._curves if k.startswith(("velocity_", "tension_"))]:
             plot = self.velocity if key.startswith("velocity_") else self.tension
             plot.getPlotItem().removeItem(self._curves.pop(key))
         self._volumes = list(volumes)
-        for index, k in enumerate(self._volumes):
+        places = list(places) + [""] * (len(self._volumes) - len(places))
+        for index, (k, place) in enumerate(zip(self._volumes, places, strict=True)):
+            where = f" ({place})" if place else ""
             self._curves[f"velocity_{k}"] = add_curve(
-                self.velocity, QCoreApplication.translate("plots", "volume {0}").format(k), index
+                self.velocity, QCoreApplication.translate("plots", "volume {0}").format(k) + where, index
             )
-            self._curves[f"tension_{k}"] = add_curve(self.tension, f"F{k}", index)
+            self._curves[f"tension_{k}"] = add_curve(self.tension, f"F{k}{where}", index)
 
     def clear(self) -> None:
         """Empty every curve (a new run starts)."""

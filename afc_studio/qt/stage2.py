@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from datetime import datetime
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
@@ -27,9 +28,11 @@ from PySide6.QtWidgets import (
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project import model
+from afc_studio.project.positions import RunName, position_of, volume_at
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.dq_panel import DqCircuitPanel
 from afc_studio.qt.forms import INVALID_STYLE, ModelForm
+from afc_studio.qt.loop_diagram import LoopDiagram
 from afc_studio.qt.plots import RunPlots, typical_volumes
 from afc_studio.qt.session import Session
 from afc_studio.qt.worker import DEFAULT_PLAYBACK_S
@@ -67,6 +70,24 @@ DRIVE_TITLES = (
         QT_TRANSLATE_NOOP("Stage2Page", "Tail drive"),
     ),
 )
+
+
+def run_label(scenario: str, when: datetime) -> str:
+    """``jam-with-couplers, 14:05`` — a run's scenario and the time it started."""
+    return f"{scenario}, {when:%H:%M}"
+
+
+def _place_volume(token: str, elements: int, centre_m: float) -> int:
+    """The 1-based volume nearest to ``140`` (upper run, m from the head) or ``r140``
+    (return run); ValueError names a token that is neither or off the face."""
+    token = token.strip().lower()
+    run: RunName = "return" if token.startswith("r") else "upper"
+    number = token.removeprefix("r").removesuffix("m").strip()
+    try:
+        x = float(number)
+    except ValueError:
+        raise ValueError(f"{token!r} is not a distance") from None
+    return volume_at(run, x, elements, centre_m) + 1
 
 
 def scroll(widget: QWidget) -> QScrollArea:
@@ -254,6 +275,8 @@ class Stage2Page(QWidget):
         right = QWidget()
         right_layout = QVBoxLayout(right)
         right_layout.addLayout(bar)
+        self.loop = LoopDiagram()
+        right_layout.addWidget(self.loop)
         right_layout.addLayout(grid, 1)
 
         splitter = QSplitter(Qt.Orientation.Horizontal)
@@ -275,8 +298,11 @@ class Stage2Page(QWidget):
         document.changed.connect(lambda _path: self._update_run_button())
         document.changed.connect(lambda _path: self._arrange_plots())
         self.scenarios.selected.connect(lambda _row: self._arrange_plots())
-        self.plots.set_volumes(typical_volumes(document.project.discretisation.elements))
+        document.changed.connect(lambda _path: self._update_loop())
+        self.scenarios.selected.connect(lambda _row: self._update_loop())
+        self._set_plot_volumes(typical_volumes(document.project.discretisation.elements))
         self.scenario_editor.show_scenario(0)
+        self._update_loop()
         self._update_run_button()
         self._arrange_plots()
         if self.last_result is not None:
@@ -393,11 +419,13 @@ class Stage2Page(QWidget):
         self.volumes_edit.setObjectName("volumesEdit")
         self.volumes_edit.setToolTip(
             self.tr(
-                "Control volumes (1-based, comma separated) whose velocity and "
-                "tension are plotted; empty = the typical four 1, n/2, n/2+1, n"
+                "Places whose velocity and tension are plotted, each the control volume nearest "
+                "to it: metres from the head along the face on the upper run, r… on the return "
+                "run, comma separated (e.g. 0, 140, r28); empty = head, either side of the tail "
+                "and the last volume"
             )
         )
-        self.volumes_edit.setPlaceholderText("1, n/2, n/2+1, n")
+        self.volumes_edit.setPlaceholderText(self.tr("e.g. 0, 140, r28 (m)"))
         self.volumes_edit.editingFinished.connect(self._apply_volumes)
         self.volumes_message = QLabel()
         self.volumes_message.setStyleSheet("color: #c62828;")
@@ -410,7 +438,7 @@ class Stage2Page(QWidget):
         bar.addWidget(QLabel(self.tr("Show over at least")), 0, 3)
         bar.addWidget(self.playback, 0, 4)
         bar.addWidget(self.status, 1, 0, 1, 3)
-        bar.addWidget(QLabel(self.tr("Volumes plotted")), 1, 3)
+        bar.addWidget(QLabel(self.tr("Places plotted")), 1, 3)
         bar.addWidget(self.volumes_edit, 1, 4)
         bar.addWidget(self.volumes_message, 2, 0, 1, 5)
         bar.setColumnStretch(2, 1)
@@ -427,8 +455,9 @@ class Stage2Page(QWidget):
         volumes = self._volumes()
         if volumes is None:
             return
-        self.plots.set_volumes(volumes)
+        self._set_plot_volumes(volumes)
         self.plots.clear()
+        self.plots.set_run(run_label(name, datetime.now()))
         self.plots.expect(self.document.project.scenario(name).duration_s)
         self._scenario_running = name
         self.progress.setValue(0)
@@ -508,33 +537,56 @@ class Stage2Page(QWidget):
 
     # -- helpers -------------------------------------------------------------------------
     def _volumes(self) -> list[int] | None:
-        n = self.document.project.discretisation.elements
+        """The 1-based volumes nearest to the places typed (metres from the head, ``r`` for
+        the return run), or the typical four when empty; None (and a message) when invalid."""
+        project = self.document.project
+        n, centre = project.discretisation.elements, project.conveyor.sprocket_centre_distance_m
         text = self.volumes_edit.text().strip()
         message = None
         volumes = typical_volumes(n)
         if text:
             try:
-                volumes = sorted({int(t) for t in text.replace(";", ",").split(",") if t.strip()})
-            except ValueError:
+                volumes = sorted({_place_volume(t, n, centre) for t in text.replace(";", ",").split(",")
+                                  if t.strip()})
+            except ValueError as exc:
                 message = self.tr(
-                    "volumes plotted = {text}: give whole numbers from 1 to {n}, comma separated"
-                ).format(text=repr(text), n=n)
-            else:
-                bad = [k for k in volumes if not 1 <= k <= n]
-                if bad or not volumes:
-                    message = self.tr("volumes plotted = {text}: {bad} not from 1 to n = {n}").format(
-                        text=repr(text), bad=bad or self.tr("none"), n=n
-                    )
+                    "places plotted = {text}: {problem}; give metres from the head, r… for the "
+                    "return run, comma separated (e.g. 0, 140, r28)"
+                ).format(text=repr(text), problem=str(exc))
+            if not volumes and message is None:
+                message = self.tr("places plotted = {text}: none given").format(text=repr(text))
         self.volumes_message.setText(message or "")
         self.volumes_message.setVisible(bool(message))
         self.volumes_edit.setStyleSheet(INVALID_STYLE if message else "")
         return None if message else volumes
 
+    def _set_plot_volumes(self, volumes: list[int]) -> None:
+        """Plot these 1-based volumes, each named by its place on the loop."""
+        project = self.document.project
+        n, centre = project.discretisation.elements, project.conveyor.sprocket_centre_distance_m
+        places = []
+        for k in volumes:
+            run, x = position_of(k - 1, n, centre)
+            places.append(self.tr("{run} {x} m").format(run=self.tr(run), x=f"{x:.4g}"))
+        self.plots.set_volumes(volumes, places)
+
+    def _update_loop(self) -> None:
+        """The loop diagram for the project's n, the selected scenario's jam and the plotted
+        volumes (as they will be plotted: the typed places when they are valid)."""
+        project = self.document.project
+        self.loop.set_loop(project.discretisation.elements, project.conveyor.sprocket_centre_distance_m)
+        scenarios = project.scenarios
+        jam = scenarios[self.scenarios.current].jam if scenarios else None
+        self.loop.set_jam(None if jam is None else (jam.run, jam.position_m))
+        volumes = self._volumes()
+        self.loop.set_volumes(self.plots.volumes if volumes is None else volumes)
+
     def _apply_volumes(self) -> None:
         volumes = self._volumes()
+        self._update_loop()
         if volumes is None or volumes == self.plots.volumes:
             return
-        self.plots.set_volumes(volumes)
+        self._set_plot_volumes(volumes)
         if not self.controller.running and self.last_result is not None:
             self.plots.show(self.last_result)
 

@@ -83,7 +83,8 @@ def _event_labels(result: SimulationResult, project: Project | None) -> list[tup
         scenario = next((s for s in project.scenarios if s.name == result.meta.get("scenario")), None)
         if scenario is not None:
             if scenario.jam is not None:
-                named.append((scenario.jam.time_s, f"jam at {scenario.jam.position_m:g} m ({scenario.jam.run} run)"))
+                jam = scenario.jam
+                named.append((jam.time_s, f"jam at {jam.position_m:g} m ({jam.run} run)"))
             named += [(trip.time_s, f"{trip.drive} motor trips") for trip in scenario.trips]
     times = result.meta.get("event_times_s", [])
     return sorted(named) if named else [(t, "event") for t in times]
