@@ -361,6 +361,35 @@ class Scenario(Document):
 StageState = Literal["not started", "done", "out of date"]
 
 
+class ProjectInfo(Document):
+    """Who the design is for and who made and checked it: the report's title page."""
+
+    customer: str = Field("", description="Customer", max_length=200)
+    site: str = Field("", description="Site (mine, face)", max_length=200)
+    revision: str = Field("", description="Revision of the design", max_length=40)
+    engineer: str = Field("", description="Engineer", max_length=120)
+    checked_by: str = Field("", description="Checked by", max_length=120)
+    approved_by: str = Field("", description="Approved by", max_length=120)
+    date: str = Field("", description="Date of this revision (e.g. 2026-12-15)", max_length=40)
+
+
+class KeptRun(Document):
+    """A run saved with the project: what it ran (a hash of its inputs) and its summary."""
+
+    scenario: str = Field(description="Scenario the run belongs to (follows a rename)", min_length=1)
+    status: Literal["finished", "cancelled", "failed"] = Field(
+        "finished", description="How the run ended"
+    )
+    started: str = Field("", description="Local time the run started (ISO 8601)")
+    inputs_sha256: str = Field(
+        "", description="SHA-256 of the project inputs and the scenario the run simulated"
+    )
+    summary: dict[str, Any] | None = Field(
+        None, description="Run summary (afc_studio.evaluate.summary.summarize), units in the key names"
+    )
+    series: bool = Field(False, description="Its time series are in the sidecar file next to the project")
+
+
 class Project(Document):
     schema_version: int = Field(SCHEMA_VERSION, description="Version of this file format")
     name: str = Field("Untitled", min_length=1, max_length=200)
@@ -383,6 +412,10 @@ class Project(Document):
         None,
         description="The GUI's three stages (design, simulation, evaluation) when the file was "
         "saved; None in files from before they were kept",
+    )
+    info: ProjectInfo = Field(default_factory=ProjectInfo, description="Project metadata for the report")
+    kept_runs: list[KeptRun] = Field(
+        default_factory=list, description="Runs saved with the project, the last one run last"
     )
 
     @model_validator(mode="after")

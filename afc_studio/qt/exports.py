@@ -12,6 +12,7 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
 from afc_studio.qt.tasks import TaskState
+from afc_studio.report.files import safe_file_stem
 
 if TYPE_CHECKING:
     from afc_studio.qt.main_window import MainWindow
@@ -58,7 +59,7 @@ class Exports(QObject):
         path, _ = QFileDialog.getSaveFileName(
             self.window,
             self.tr("Export run"),
-            f"{run.scenario}.csv",
+            f"{safe_file_stem(run.scenario, 'run')}.csv",
             self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)"),
         )
         if not path:
@@ -81,7 +82,7 @@ class Exports(QObject):
         path, _ = QFileDialog.getSaveFileName(
             self.window,
             self.tr("Write report"),
-            f"{self.session.document.project.name}.pdf",
+            f"{safe_file_stem(self.session.document.project.name)}.pdf",
             "PDF (*.pdf);;HTML (*.html)",
         )
         if path:
@@ -100,7 +101,9 @@ class Exports(QObject):
         dialog.setAutoReset(False)
         self.dialog = dialog
         dialog.show()
-        results = {name: run.result for name, run in self.session.runs.items()}
+        # A cancelled or failed run is no result to hand over: only finished runs are reported.
+        results = {name: run.result for name, run in self.session.runs.items()
+                   if run.result.meta.get("status", "finished") == "finished"}
         self.session.reports.start(report_task, self.session.document.project, results, path)
         self.window.statusBar().showMessage(self.tr("Writing the report…"))
 

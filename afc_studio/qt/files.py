@@ -13,8 +13,9 @@ from PySide6.QtWidgets import QFileDialog, QMenu, QMessageBox
 from afc_studio import paths
 from afc_studio.atomic import atomic_write_text
 from afc_studio.project.io import ProjectError, load_project, project_from_dict, project_to_json, save_project
-from afc_studio.project.model import Project
+from afc_studio.project.model import Project, ProjectInfo
 from afc_studio.qt.preferences import settings
+from afc_studio.report.files import safe_file_stem
 
 if TYPE_CHECKING:
     from afc_studio.qt.main_window import MainWindow
@@ -42,6 +43,11 @@ def add_recent(path: Path) -> None:
     store = settings()
     recent = [p for p in store.value("recent", [], list) if p != str(path)]
     store.setValue("recent", [str(path), *recent][:MAX_RECENT])
+
+
+def is_read_only(path: Path) -> bool:
+    """True for a file inside the installation's resources (the shipped examples)."""
+    return Path(path).resolve().is_relative_to(paths.resources_dir().resolve())
 
 
 class ProjectFiles(QObject):
@@ -89,7 +95,8 @@ class ProjectFiles(QObject):
         blank = ("not started",) * 3
         self._load(
             template.model_copy(
-                update={"name": "Untitled", "notes": "", "compared_runs": {}, "stage_states": blank}
+                update={"name": "Untitled", "notes": "", "compared_runs": {}, "stage_states": blank,
+                        "kept_runs": [], "info": ProjectInfo()}
             ),
             None,
         )
@@ -120,13 +127,19 @@ class ProjectFiles(QObject):
             QMessageBox.critical(self.window, self.tr("Cannot open the project"), str(exc))
             return False
         self._load(project, Path(path).resolve())
+        if self.session.load_problem:
+            self._status(self.tr("The runs' time series were not restored: {problem}").format(
+                problem=self.session.load_problem), 10000)
         add_recent(Path(path).resolve())
         remove_autosave()
         return True
 
     # -- saving --------------------------------------------------------------------------
     def save(self) -> bool:
-        if self.session.document.path is None:
+        """Save to the document's file; a new document, or one opened from the installation's
+        examples (read-only), asks for a file first."""
+        path = self.session.document.path
+        if path is None or is_read_only(path):
             return self.save_as()
         return self._write(self.session.document.path)
 
@@ -134,8 +147,8 @@ class ProjectFiles(QObject):
         document = self.session.document
         start = (
             str(document.path)
-            if document.path
-            else str(Path.home() / f"{document.project.name.replace('/', '-')}.afc")
+            if document.path and not is_read_only(document.path)
+            else str(Path.home() / f"{safe_file_stem(document.project.name)}.afc")
         )
         path, _ = QFileDialog.getSaveFileName(
             self.window,
@@ -151,9 +164,16 @@ class ProjectFiles(QObject):
         return self._write(target)
 
     def _write(self, path: Path) -> bool:
+        if is_read_only(path):
+            QMessageBox.warning(
+                self.window, self.tr("Cannot save the project"),
+                self.tr("{path} is one of the installed examples, which stay as shipped; "
+                        "save the project to a file of your own.").format(path=path))
+            return False
         project = self.session.project_to_save()
         try:
             save_project(project, path)
+            self.session.save_series(path)
         except OSError as exc:
             QMessageBox.critical(
                 self.window, self.tr("Cannot save the project"), f"{path}: {exc.strerror or exc}"

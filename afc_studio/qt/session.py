@@ -15,13 +15,15 @@ and restored when it is opened.
 from __future__ import annotations
 
 import warnings
+from datetime import datetime
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 
-from afc_studio.project.model import Project
+from afc_studio.project.model import KeptRun, Project
 from afc_studio.qt.document import ProjectDocument
+from afc_studio.qt.run_store import NOT_SIMULATED, inputs_hash, load_series, save_series, sidecar_path
 from afc_studio.qt.tasks import TaskRunner
 from afc_studio.qt.worker import RunController
 
@@ -35,8 +37,6 @@ NOT_STARTED, DONE, OUT_OF_DATE, RUNNING = (
     QT_TRANSLATE_NOOP("MainWindow", "out of date"),
     QT_TRANSLATE_NOOP("MainWindow", "running…"),
 )
-# What a run depends on: everything but the evaluation's objectives and bookkeeping.
-NOT_SIMULATED = {"objectives", "compared_runs", "name", "notes", "stage_states"}
 DESIGN_INPUTS = ("conveyor", "material", "design")
 # A baseline no project matches: the stage was saved out of date.
 STALE: dict[str, Any] = {"stale": True}
@@ -82,7 +82,15 @@ class Session(QObject):
         self.compared: set[str] = set()  # runs ticked for comparison in stage 3 (scenario names)
         self.design_basis: Basis | None = None
         self.run_basis: Basis | None = None
+        # Per scenario name: where its run came from (hash, start time, status); runs saved
+        # with the project without their time series are here and not in ``runs``.
+        self.records: dict[str, KeptRun] = {}
+        self._starting: KeptRun | None = None
+        self._scenario_names = [sc.name for sc in project.scenarios]
+        self.keep_series = False  # save the runs' time series in the sidecar file
+        self.load_problem: str | None = None  # why the sidecar of the file opened was not read
         self._restore_stages(project)
+        self._restore_runs(project, path)
         self._link()
 
     def _link(self) -> None:
@@ -119,7 +127,31 @@ class Session(QObject):
         self._link()
 
     def _on_document_changed(self, _path: object) -> None:
+        self._follow_renames()
         self.states_changed.emit()
+
+    def _follow_renames(self) -> None:
+        """A scenario renamed (or a rename undone) takes its run along: one name replaced by
+        another in the same place of the scenario list."""
+        names = [sc.name for sc in self.document.project.scenarios]
+        before, self._scenario_names = self._scenario_names, names
+        if len(before) != len(names):
+            return
+        changed = [(a, b) for a, b in zip(before, names, strict=True) if a != b]
+        if len(changed) != 1:
+            return
+        old, new = changed[0]
+        moved = False
+        for table in (self.runs, self.records):
+            if old in table and new not in table:
+                table[new] = table.pop(old)  # type: ignore[assignment]
+                moved = True
+        if old in self.compared:
+            self.compared = (self.compared - {old}) | {new}
+        if self.current_name == old:
+            self.current_name = new
+        if moved:
+            self.runs_changed.emit(None)
 
     def _on_run_started(self, _run_id: int) -> None:
         self.states_changed.emit()
@@ -141,11 +173,46 @@ class Session(QObject):
         if run is not None and len(run.result):
             if run.result.meta.get("status") == "finished":
                 self.run_basis = run_basis(self.document.project)
+            self.runs.pop(run.scenario, None)  # the newest run last
             self.runs[run.scenario] = run
+            self.records.pop(run.scenario, None)
+            self.records[run.scenario] = self._record(run)
             self.current_name = run.scenario
             self.compared.add(run.scenario)  # a new run is compared with those before
             self.runs_changed.emit(run.scenario)
         self.states_changed.emit()
+
+    def start_run(self, scenario: str, playback_s: float) -> None:
+        """Run ``scenario`` of the document's project, noting what it simulates."""
+        project = self.document.project
+        self._starting = KeptRun(
+            scenario=scenario,
+            started=datetime.now().isoformat(timespec="seconds"),
+            inputs_sha256=inputs_hash(project, scenario),
+        )
+        self.controller.start(project, scenario, None, playback_s)
+
+    def _record(self, run: EvaluatedRun) -> KeptRun:
+        """The record of a run that ended: its origin (noted at its start) and status."""
+        origin = self._starting
+        if origin is None or origin.scenario != run.scenario:
+            origin = KeptRun(scenario=run.scenario, inputs_sha256=inputs_hash(self.document.project,
+                                                                              run.scenario))
+        status = run.result.meta.get("status", "finished")
+        return origin.model_copy(update={
+            "status": status if status in ("finished", "cancelled", "failed") else "failed"})
+
+    def is_stale(self, scenario: str) -> bool:
+        """True when the design or the scenario changed since ``scenario``'s run."""
+        record = self.records.get(scenario)
+        if record is None:
+            return False
+        return record.inputs_sha256 != inputs_hash(self.document.project, scenario)
+
+    def saved_summaries(self) -> dict[str, dict[str, Any]]:
+        """Summaries of the runs reopened without their time series (scenario → summary)."""
+        return {name: r.summary for name, r in self.records.items()
+                if name not in self.runs and r.summary is not None}
 
     def reevaluate(self, run: EvaluatedRun) -> EvaluatedRun:
         """``run`` checked against the document's current objectives and kept in its place
@@ -167,6 +234,7 @@ class Session(QObject):
 
     def clear_runs(self) -> None:
         self.runs.clear()
+        self.records.clear()
         self.compared.clear()
         self.current_name = None
         self.last_run = None
@@ -206,15 +274,67 @@ class Session(QObject):
         return [first, second, third]
 
     def project_to_save(self) -> Project:
-        """The document's project with the stage states, as it is written to a file."""
-        return self.document.project.model_copy(update={"stage_states": self.saved_states()})
+        """The document's project with the stage states and its runs' records and summaries,
+        as it is written to a file."""
+        return self.document.project.model_copy(
+            update={"stage_states": self.saved_states(), "kept_runs": self._kept_runs()}
+        )
+
+    def _kept_runs(self) -> list[KeptRun]:
+        from afc_studio.evaluate.summary import finite_or_none
+
+        kept = []
+        for name, record in self.records.items():
+            run = self.runs.get(name)
+            summary = record.summary
+            if run is not None and run.summary is not None:
+                summary = finite_or_none(run.summary.to_json())
+            kept.append(record.model_copy(update={
+                "summary": summary, "series": bool(self.keep_series and run is not None)}))
+        return kept
+
+    def save_series(self, project_path: Path) -> None:
+        """Write the runs' time series beside ``project_path`` when asked to (else remove a
+        sidecar left from before, which would no longer match). Raises OSError."""
+        target = sidecar_path(project_path)
+        if self.keep_series and self.runs:
+            save_series(target, {name: run.result for name, run in self.runs.items()})
+        else:
+            target.unlink(missing_ok=True)
 
     def load(self, project: Project, path: Path | None) -> None:
-        """Start over on ``project`` (opened, new or recovered): no runs; the stages as the file
-        saved them, or stage 1 done when it saved none (its design is the file's)."""
+        """Start over on ``project`` (opened, new or recovered): the stages as the file saved
+        them, or stage 1 done when it saved none (its design is the file's); its kept runs."""
         self.clear_runs()
         self._restore_stages(project)
+        self._scenario_names = [sc.name for sc in project.scenarios]
+        self._restore_runs(project, path)
         self.document.load(project, path)
+        if self.runs or self.records:
+            self.runs_changed.emit(None)
+
+    def _restore_runs(self, project: Project, path: Path | None) -> None:
+        """The file's kept runs: records and summaries; with the sidecar's time series, whole
+        evaluated runs (the last one is stage 2's last run)."""
+        from afc_studio.evaluate.run import evaluate_run
+
+        self.load_problem = None
+        self.records = {r.scenario: r for r in project.kept_runs}
+        if path is None or not any(r.series for r in project.kept_runs):
+            return
+        try:
+            series = load_series(sidecar_path(path))
+        except ValueError as exc:
+            self.load_problem = str(exc)
+            return
+        for name, record in self.records.items():
+            if record.series and name in series:
+                run = evaluate_run(series[name], project)
+                self.runs[name] = run
+                self.last_run = run
+                self.current_name = name
+                self.compared.add(name)
+        self.keep_series = bool(self.runs)
 
     def _restore_stages(self, project: Project) -> None:
         saved = project.stage_states or (DONE, NOT_STARTED, NOT_STARTED)

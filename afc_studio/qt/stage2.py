@@ -305,8 +305,44 @@ class Stage2Page(QWidget):
         self._update_loop()
         self._update_run_button()
         self._arrange_plots()
-        if self.last_result is not None:
-            self.plots.show(self.last_result)
+        session.runs_changed.connect(lambda _name: self._on_project_replaced(False))
+        document.file_changed.connect(lambda *_args: self._on_project_replaced(True))
+        self._show_last_run()
+
+    def _show_last_run(self) -> None:
+        """The plots of the session's last run (one reopened with its time series too)."""
+        run = self.session.last_run
+        if run is not None:
+            self.plots.show(run.result)
+            self.plots.set_run(self._label_of(run.scenario))
+
+    def _label_of(self, scenario: str) -> str:
+        record = self.session.records.get(scenario)
+        started = record.started if record is not None else ""
+        when = started.replace("T", " ")[:16] if started else ""
+        stale = self.tr(" (out of date: the design or scenario changed)") if self.session.is_stale(
+            scenario) else ""
+        return f"{scenario}, {when}{stale}" if when else f"{scenario}{stale}"
+
+    def _on_project_replaced(self, opened: bool) -> None:
+        """Another project (File ▸ New or Open) leaves no trace of the last one's run: status,
+        progress, plots and their legends start afresh, or show the run reopened with it."""
+        if self.controller.running:
+            return
+        if self.session.last_run is not None:
+            if opened:
+                self._show_last_run()
+            return
+        self.status.setText(self.tr("Choose a scenario and press Run."))
+        self.status.setStyleSheet("")
+        self.progress.setValue(0)
+        self.progress.setFormat("")
+        self.volumes_edit.clear()
+        self.volumes_message.hide()
+        self._set_plot_volumes(typical_volumes(self.document.project.discretisation.elements))
+        self.plots.clear()
+        self.plots.set_run("")
+        self._update_loop()
 
     @property
     def last_result(self) -> SimulationResult | None:
@@ -464,7 +500,7 @@ class Stage2Page(QWidget):
         self.progress.setFormat("%p %")
         self.status.setText(self.tr("Starting {name}…").format(name=name))
         self.status.setStyleSheet("")
-        self.controller.start(self.document.project, name, None, self.playback.value())
+        self.session.start_run(name, self.playback.value())
         self.cancel_button.setEnabled(True)
         self.run_started.emit(name)
 

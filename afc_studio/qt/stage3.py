@@ -310,9 +310,14 @@ class Stage3Page(QWidget):
         ticked = self.session.compared
         self.compare_list.blockSignals(True)
         self.compare_list.clear()
-        names = list(dict.fromkeys([*self.runs, *self.document.project.compared_runs]))
+        saved = self.session.saved_summaries()
+        names = list(dict.fromkeys([*self.runs, *saved, *self.document.project.compared_runs]))
         for name in names:
-            where = self.tr("this session") if name in self.runs else self.tr("kept in the project")
+            where = (self.tr("this session") if name in self.runs
+                     else self.tr("saved with the project") if name in saved
+                     else self.tr("kept in the project"))
+            if self.session.is_stale(name):
+                where += self.tr("; out of date: the design or scenario changed since")
             item = QListWidgetItem(f"{name}  ({where})")
             item.setData(Qt.ItemDataRole.UserRole, name)
             item.setFlags(item.flags() | Qt.ItemFlag.ItemIsUserCheckable)
@@ -452,13 +457,18 @@ class Stage3Page(QWidget):
                     self._overlay_curves.append(curve)
                 if run.summary is not None:
                     summaries[name] = run.summary
-            elif name in self.document.project.compared_runs:
+            elif name in self.session.saved_summaries() or name in self.document.project.compared_runs:
+                kept = self.session.saved_summaries().get(name) or self.document.project.compared_runs[name]
                 try:
-                    summaries[name] = RunSummary.from_json(self.document.project.compared_runs[name])
+                    summaries[name] = RunSummary.from_json(kept)
                 except (KeyError, TypeError, ValueError):
                     continue  # kept by an older version without some figure
         self.compare_table.setColumnCount(1 + len(summaries))
         self.compare_table.setHorizontalHeaderLabels([self.tr("Figure"), *summaries])
+        for col, name in enumerate(summaries, start=1):
+            header_item = self.compare_table.horizontalHeaderItem(col)
+            if header_item is not None:
+                header_item.setToolTip(name)  # a narrow column elides the name
         header = self.compare_table.horizontalHeader()
         header.setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         header.setSectionResizeMode(0, QHeaderView.ResizeMode.ResizeToContents)
