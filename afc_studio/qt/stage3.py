@@ -313,12 +313,7 @@ class Stage3Page(QWidget):
         saved = self.session.saved_summaries()
         names = list(dict.fromkeys([*self.runs, *saved, *self.document.project.compared_runs]))
         for name in names:
-            where = (self.tr("this session") if name in self.runs
-                     else self.tr("saved with the project") if name in saved
-                     else self.tr("kept in the project"))
-            if self.session.is_stale(name):
-                where += self.tr("; out of date: the design or scenario changed since")
-            item = QListWidgetItem(f"{name}  ({where})")
+            item = QListWidgetItem(self._item_text(name, saved))
             item.setData(Qt.ItemDataRole.UserRole, name)
             item.setFlags(item.flags() | Qt.ItemFlag.ItemIsUserCheckable)
             checked = name in ticked or (not ticked and name in self.document.project.compared_runs)
@@ -328,6 +323,21 @@ class Stage3Page(QWidget):
         self.session.compared = self._ticked()  # runs kept in the project are ticked by default
         self.evaluate()
         self.refresh_comparison()
+
+    def _item_text(self, name: str, saved: dict[str, Any]) -> str:
+        """``name  (this session; out of date: …)``: where the run is kept, and if stale."""
+        where = (self.tr("this session") if name in self.runs
+                 else self.tr("saved with the project") if name in saved
+                 else self.tr("kept in the project"))
+        if self.session.is_stale(name):
+            where += self.tr("; out of date: the design or scenario changed since")
+        return f"{name}  ({where})"
+
+    def _mark_stale(self) -> None:
+        saved = self.session.saved_summaries()
+        for i in range(self.compare_list.count()):
+            item = self.compare_list.item(i)
+            item.setText(self._item_text(item.data(Qt.ItemDataRole.UserRole), saved))
 
     def _on_ticked(self) -> None:
         self.session.compared = self._ticked()
@@ -499,5 +509,7 @@ class Stage3Page(QWidget):
     def _on_changed(self, path: Any) -> None:
         if path is None:
             self.refresh_runs()
-        elif path[:1] in (("objectives",), ("chain",)) or path == ("design", "power_ratio_K"):
+            return
+        self._mark_stale()
+        if path[:1] in (("objectives",), ("chain",)) or path == ("design", "power_ratio_K"):
             self.evaluate()
