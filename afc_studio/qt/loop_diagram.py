@@ -23,7 +23,7 @@ class LoopDiagram(QWidget):
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setObjectName("loopDiagram")
-        self.setMinimumSize(360, 120)
+        self.setMinimumSize(360, 140)
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.elements = 20
         self.centre_m = 280.0
@@ -31,7 +31,7 @@ class LoopDiagram(QWidget):
         self.volumes: list[int] = []  # 1-based, in the plots' colour order
 
     def sizeHint(self) -> QSize:
-        return QSize(520, 130)
+        return QSize(520, 140)
 
     def set_loop(self, elements: int, centre_distance_m: float) -> None:
         self.elements, self.centre_m = elements, centre_distance_m
@@ -52,7 +52,7 @@ class LoopDiagram(QWidget):
         """x of the head and tail sprocket centres, y of the upper and return runs (px)."""
         radius = 16.0
         left, right = 28.0 + radius, self.width() - 28.0 - radius
-        top = 34.0
+        top = 42.0
         return left, right, top, top + 2 * radius
 
     def point(self, run: RunName, from_head_m: float) -> QPointF:
@@ -127,11 +127,17 @@ class LoopDiagram(QWidget):
             painter.setBrush(QBrush(colour))
             painter.drawEllipse(self.volume_point(volume), 4.5, 4.5)
         if self.jam is not None:
+            # A cross just outside the loop, with a stem to its place: a plotted volume at the
+            # same place stays visible on the run.
             p = self.point(*self.jam)
+            side = -1.0 if self.jam[0] == "upper" else 1.0
+            centre = QPointF(p.x(), p.y() + side * 12)
+            painter.setPen(QPen(JAM_COLOUR, 1.5))
+            painter.drawLine(QPointF(p.x(), p.y() + side * 5), QPointF(p.x(), p.y() + side * 6))
             painter.setPen(QPen(JAM_COLOUR, 2.5))
-            d = 6.0
-            painter.drawLine(QPointF(p.x() - d, p.y() - d), QPointF(p.x() + d, p.y() + d))
-            painter.drawLine(QPointF(p.x() - d, p.y() + d), QPointF(p.x() + d, p.y() - d))
+            d = 5.0
+            painter.drawLine(centre + QPointF(-d, -d), centre + QPointF(d, d))
+            painter.drawLine(centre + QPointF(-d, d), centre + QPointF(d, -d))
             label = self.tr("✕ jam: {run} run at {x} m from the head").format(
                 run=self.tr(self.jam[0]), x=f"{self.jam[1]:g}")
             painter.drawText(QRectF(0, self.height() - 22, self.width(), 16),

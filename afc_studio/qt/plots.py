@@ -7,7 +7,9 @@ and every plot has a legend.
 
 from __future__ import annotations
 
+import html
 import os
+import re
 from collections.abc import Sequence
 from functools import partial
 from pathlib import Path
@@ -49,9 +51,8 @@ def make_plot(
     x_unit: str = "s",
     parent: QWidget | None = None,
     legend_columns: int = 4,
-    legend_at_bottom: bool = False,
 ) -> pg.PlotWidget:
-    """A plot with a title, unit-labelled axes, a grid and a legend."""
+    """A plot with a title, unit-labelled axes, a grid and a legend below the axis."""
     widget = pg.PlotWidget(parent=parent)
     item = widget.getPlotItem()
     item.setTitle(title, size="10pt")
@@ -65,13 +66,11 @@ def make_plot(
     item.showGrid(x=True, y=True, alpha=0.25)
     item.setClipToView(True)
     item.setDownsampling(auto=True, mode="peak")
-    # One row of entries along the top, see-through: a corner box would hide the curves' ends.
-    item.addLegend(
-        offset=(-6, -4 if legend_at_bottom else 2),
-        labelTextSize="8pt",
-        colCount=legend_columns,
-        brush=pg.mkBrush(255, 255, 255, 130),
-    )
+    # The legend sits below the time axis, outside the data area: it never hides a curve.
+    # (PlotItem's grid has the title, top axis, view and bottom axis in rows 0–3.)
+    legend = pg.LegendItem(labelTextSize="8pt", colCount=legend_columns)
+    item.layout.addItem(legend, 4, 1)
+    item.legend = legend  # plot(name=…) adds its entry here
     widget.setMinimumHeight(170)
     add_export_action(widget)
     return widget
@@ -107,7 +106,7 @@ def export_plot(widget: pg.PlotWidget, path: str | os.PathLike[str]) -> None:
             generator.setFileName(str(tmp))
             generator.setSize(source.size().toSize())
             generator.setViewBox(source.translated(-source.topLeft()))
-            generator.setTitle(item.titleLabel.text)
+            generator.setTitle(plain_title(widget))
             painter = QPainter(generator)
             try:
                 widget.scene().render(painter, generator.viewBoxF(), source)
@@ -117,6 +116,12 @@ def export_plot(widget: pg.PlotWidget, path: str | os.PathLike[str]) -> None:
         raise ValueError(
             f"plot file {str(target)!r}: unknown extension {suffix or '(none)'!r}; use .png or .svg"
         )
+
+
+def plain_title(widget: pg.PlotWidget) -> str:
+    """The plot's title without its markup (the run's line joined with " — ")."""
+    text = widget.getPlotItem().titleLabel.text or ""
+    return html.unescape(re.sub(r"<[^>]+>", "", text.replace("<br>", " — "))).strip()
 
 
 def add_export_action(widget: pg.PlotWidget) -> None:
@@ -132,7 +137,7 @@ def add_export_action(widget: pg.PlotWidget) -> None:
 def ask_export_plot(widget: pg.PlotWidget) -> None:
     """Ask for a file name and write the plot there; errors go to a message box."""
     caption = QCoreApplication.translate("plots", "Export plot")
-    title = widget.getPlotItem().titleLabel.text or "plot"
+    title = plain_title(widget) or "plot"
     suggested = "".join(c if c.isalnum() else "-" for c in title).strip("-").lower() + ".png"
     path, _ = QFileDialog.getSaveFileName(
         widget, caption, suggested, QCoreApplication.translate("plots", PLOT_FILTER)
@@ -194,7 +199,7 @@ LIVE_PLOTS: tuple[tuple[str, str, str, str, dict[str, Any]], ...] = (
         QT_TRANSLATE_NOOP("plots", "Motor speed"),
         QT_TRANSLATE_NOOP("plots", "Speed"),
         "r/min",
-        {"legend_at_bottom": True},
+        {},
     ),
     ("torque", QT_TRANSLATE_NOOP("plots", "Motor torque"), QT_TRANSLATE_NOOP("plots", "Torque"), "kN·m", {}),
     ("power", QT_TRANSLATE_NOOP("plots", "Motor power"), QT_TRANSLATE_NOOP("plots", "Power"), "kW", {}),
@@ -203,21 +208,21 @@ LIVE_PLOTS: tuple[tuple[str, str, str, str, dict[str, Any]], ...] = (
         QT_TRANSLATE_NOOP("plots", "Fluid coupler speeds"),
         QT_TRANSLATE_NOOP("plots", "Speed"),
         "r/min",
-        {"legend_columns": 2, "legend_at_bottom": True},
+        {"legend_columns": 2},
     ),
     (
         "velocity",
         QT_TRANSLATE_NOOP("plots", "Chain velocity of chosen volumes"),
         QT_TRANSLATE_NOOP("plots", "Velocity"),
         "m/s",
-        {},
+        {"legend_columns": 2},
     ),
     (
         "tension",
         QT_TRANSLATE_NOOP("plots", "Chain tension of chosen volumes"),
         QT_TRANSLATE_NOOP("plots", "Tension"),
         "kN",
-        {},
+        {"legend_columns": 2},
     ),
     (
         "current",
@@ -295,7 +300,10 @@ class RunPlots:
         """Say which run the plots show (its name and time) in every plot's title; "" for none."""
         tr = partial(QCoreApplication.translate, "plots")
         for widget, (_name, title, *_rest) in zip(self.widgets, LIVE_PLOTS, strict=True):
-            widget.getPlotItem().setTitle(f"{tr(title)} — {label}" if label else tr(title), size="10pt")
+            text = tr(title)
+            if label:  # the run on a second, smaller line: a long scenario name is not cut off
+                text += f"<br><span style='font-size:8pt; color:#555555'>{html.escape(label)}</span>"
+            widget.getPlotItem().setTitle(text, size="10pt")
         self.run_label = label
 
     def set_volumes(self, volumes: Sequence[int], places: Sequence[str] = ()) -> None:
