@@ -11,6 +11,7 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
+from afc_studio.qt.preferences import current_language
 from afc_studio.qt.tasks import TaskState
 from afc_studio.report.files import safe_file_stem
 
@@ -19,12 +20,14 @@ if TYPE_CHECKING:
 
 
 def report_task(
-    state: TaskState, project: Project, results: Mapping[str, SimulationResult], path: str
+    state: TaskState, project: Project, results: Mapping[str, SimulationResult], path: str,
+    language: str = "en",
 ) -> str:
-    """Write the report of ``project`` and ``results`` to ``path`` (a task); returns the path."""
+    """Write the report of ``project`` and ``results`` to ``path`` in ``language`` (a task);
+    returns the path."""
     from afc_studio import report
 
-    report.write_report(project, results, path, state.set_progress)
+    report.write_report(project, results, path, state.set_progress, language)
     return path
 
 
@@ -104,7 +107,8 @@ class Exports(QObject):
         # A cancelled or failed run is no result to hand over: only finished runs are reported.
         results = {name: run.result for name, run in self.session.runs.items()
                    if run.result.meta.get("status", "finished") == "finished"}
-        self.session.reports.start(report_task, self.session.document.project, results, path)
+        self.session.reports.start(report_task, self.session.document.project, results, path,
+                                   current_language())  # the report speaks the interface's language
         self.window.statusBar().showMessage(self.tr("Writing the report…"))
 
     def _on_report_progress(self, fraction: float, step: str) -> None:

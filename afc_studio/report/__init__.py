@@ -39,6 +39,7 @@ def write_report(
     results: Mapping[str, SimulationResult],
     path: str | os.PathLike[str],
     progress: Callable[[float, str], None] | None = None,
+    language: str = "en",
 ) -> None:
     """Write the report of ``project`` with ``results`` (scenario name → result) to ``path``.
 
@@ -46,11 +47,12 @@ def write_report(
     project's order; a cancelled or failed run is reported as such, without figures.
     ``progress(fraction 0…1, text)`` is called while figures are drawn (the slow part) and
     runs on the calling thread, so a GUI worker may call this off the main thread and
-    forward the calls as signals. The file appears atomically: complete or not at all."""
+    forward the calls as signals. The file appears atomically: complete or not at all.
+    ``language`` is that of the text ("en" or "zh_CN", see :mod:`afc_studio.report.i18n`)."""
     from afc_studio.report.content import build_report
 
     suffix = report_format(path)
-    report = build_report(project, results)
+    report = build_report(project, results, language=language)
     if suffix == ".pdf":
         from afc_studio.report.pdf import write_pdf
 

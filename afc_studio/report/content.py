@@ -24,6 +24,7 @@ from afc_studio.evaluate.objectives import Check, evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
 from afc_studio.project.model import Chain, Project, Scenario
 from afc_studio.report import figures
+from afc_studio.report.i18n import translate_report
 
 # -- the document model ---------------------------------------------------------------------
 
@@ -87,6 +88,10 @@ class Report:
     header_left: str
     header_right: str
     footer_left: str
+    language: str = "en"
+    """The language of the text (see :mod:`afc_studio.report.i18n`)."""
+    sign_off: tuple[str, str, str] = ("", "", "")
+    """Names of who prepared, checked and approved the design (the title page's sign-off)."""
 
     @property
     def figure_count(self) -> int:
@@ -528,9 +533,21 @@ def _evaluation(result: SimulationResult, project: Project) -> Evaluation:
     return summary, evaluate(result, project, summary)
 
 
+def _title_block(project: Project, date: dt.date, scenarios: str) -> list[tuple[str, str]]:
+    """The title page's fields: the project, who it is for and by, and what it reports."""
+    info = project.info
+    block = [("Project", project.name), ("Customer", info.customer), ("Site", info.site),
+             ("Conveyor type", project.conveyor.type_name), ("Revision", info.revision),
+             ("Date", info.date or date.isoformat()), ("Engineer", info.engineer),
+             ("Checked by", info.checked_by), ("Approved by", info.approved_by),
+             ("Software", f"AFC Studio {__version__}"), ("Scenarios", scenarios)]
+    return [(label, value) for label, value in block if value]
+
+
 def build_report(project: Project, results: Mapping[str, SimulationResult],
-                 date: dt.date | None = None) -> Report:
-    """The content of the report of ``project`` with one result per scenario name.
+                 date: dt.date | None = None, language: str = "en") -> Report:
+    """The content of the report of ``project`` with one result per scenario name, in
+    ``language`` (see :mod:`afc_studio.report.i18n`).
 
     Scenarios appear in the project's order; a result whose run was cancelled or failed is
     reported as such, without figures or evaluation. Raises ``KeyError`` naming a result
@@ -557,14 +574,8 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
         sections.append(_comparison_section(finished, str(len(sections) + 1)))
     sections.append(_assumptions_section(project, str(len(sections) + 1)))
     scenario_names = ", ".join(s.name for s, _, _ in runs) or "none (no scenario was run)"
-    title_block = [
-        ("Project", project.name),
-        ("Conveyor type", project.conveyor.type_name),
-        ("Date", date.isoformat()),
-        ("Software", f"AFC Studio {__version__}"),
-        ("Scenarios", scenario_names),
-    ]
-    return Report(
+    title_block = _title_block(project, date, scenario_names)
+    return translate_report(Report(
         title=project.name,
         subtitle=f"Power-train design and dynamic analysis of the {project.conveyor.type_name} "
                  "armored face conveyor",
@@ -574,4 +585,5 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
         header_left=f"{project.name} — {project.conveyor.type_name}",
         header_right="Power-train report",
         footer_left=f"AFC Studio {__version__} · {date.isoformat()}",
-    )
+        sign_off=(project.info.engineer, project.info.checked_by, project.info.approved_by),
+    ), language)

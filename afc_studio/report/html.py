@@ -16,6 +16,9 @@ from html import escape
 from afc_studio.atomic import atomic_write_text
 from afc_studio.report import content
 from afc_studio.report.figures import save_figure_to
+from afc_studio.report.i18n import translator
+
+HTML_LANG = {"en": "en", "zh_CN": "zh-CN"}  # BCP 47 tags of the report languages
 
 CSS = """
 :root { --ink: #1a1a1a; --accent: #1f4e9c; --rule: #9aa7b8; --stripe: #f3f5f8; --group: #e3e9f2;
@@ -94,18 +97,20 @@ def _figure(block: content.FigureBlock) -> str:
 
 def _title(report: content.Report) -> str:
     rows = "".join(f"<tr><th>{escape(k)}</th><td>{escape(v)}</td></tr>" for k, v in report.title_block)
-    sign = "".join(f"<tr><th class='l'>{role}</th><td></td><td></td><td></td></tr>"
-                   for role in ("Prepared", "Checked", "Approved"))
+    tr = translator(report.language)
+    sign = "".join(f"<tr><th class='l'>{escape(tr(role))}</th><td>{escape(name)}</td><td></td><td></td></tr>"
+                   for role, name in zip(("Prepared", "Checked", "Approved"), report.sign_off, strict=True))
     parts = [
         f'<h1 class="title">{escape(report.title)}</h1>',
         f'<p class="subtitle">{escape(report.subtitle)}</p>',
         f'<table class="title-block"><tbody>{rows}</tbody></table>',
-        '<table class="sign-off"><thead><tr><th></th><th>Name</th><th>Signature</th><th>Date</th></tr>'
+        '<table class="sign-off"><thead><tr><th></th>'
+        + "".join(f"<th>{escape(tr(h))}</th>" for h in ("Name", "Signature", "Date")) + "</tr>"
         f"</thead><tbody>{sign}</tbody></table>",
     ]
     if report.with_contents:
         items = "".join(f'<li><a href="#{s.anchor}">{escape(s.heading)}</a></li>' for s in report.sections)
-        parts.append(f'<nav class="contents"><h2>Contents</h2><ol>{items}</ol></nav>')
+        parts.append(f'<nav class="contents"><h2>{escape(tr("Contents"))}</h2><ol>{items}</ol></nav>')
     return f"<header>{''.join(parts)}</header>"
 
 
@@ -133,7 +138,8 @@ def write_html(report: content.Report, path: str | os.PathLike[str],
     body.append(f"<footer>{escape(report.footer_left)}</footer>")
     # The footer text goes into a CSS string: quotes and backslashes must not end it early.
     css = CSS.replace("@FOOTER@", report.footer_left.replace("\\", "\\\\").replace('"', '\\"'))
-    document = (f'<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
+    lang = HTML_LANG.get(report.language, "en")
+    document = (f'<!DOCTYPE html>\n<html lang="{lang}">\n<head>\n<meta charset="utf-8">\n'
                 f"<title>{escape(report.title)} — {escape(report.header_right)}</title>\n"
                 f'<meta name="generator" content="{escape(report.footer_left)}">\n'
                 f"<style>{css}</style>\n</head>\n<body>\n" + "\n".join(body) + "\n</body>\n</html>\n")

@@ -44,11 +44,13 @@ from reportlab.platypus.tableofcontents import TableOfContents
 from afc_studio.atomic import atomic_output
 from afc_studio.report import content
 from afc_studio.report.figures import save_figure_to
+from afc_studio.report.i18n import page_of, translator
 
 FIGURE_DPI = 250
 MARGIN = 18 * mm
 TEXT_WIDTH = A4[0] - 2 * MARGIN
 FONT, BOLD, ITALIC = "DejaVuSans", "DejaVuSans-Bold", "DejaVuSans-Oblique"
+CJK_FONT = "STSong-Light"
 INK = colors.HexColor("#1a1a1a")
 ACCENT = colors.HexColor("#1f4e9c")
 RULE = colors.HexColor("#9aa7b8")
@@ -71,7 +73,28 @@ def _register_fonts() -> None:
                                   boldItalic="DejaVuSans-BoldOblique")
 
 
-def _styles() -> dict[str, ParagraphStyle]:
+def _cjk_font() -> str:
+    """reportlab's built-in CID font for Chinese: no file needed, embedded by name."""
+    from reportlab.pdfbase.cidfonts import UnicodeCIDFont
+
+    if CJK_FONT not in pdfmetrics.getRegisteredFontNames():
+        pdfmetrics.registerFont(UnicodeCIDFont(CJK_FONT))
+    return CJK_FONT
+
+
+def _styles(language: str = "en") -> dict[str, ParagraphStyle]:
+    """The paragraph styles; a Chinese report sets every style in the CJK font (it has no bold
+    or italic cut: headings keep their size and colour)."""
+    styles = _latin_styles()
+    if language.startswith("zh"):
+        font = _cjk_font()
+        for style in styles.values():
+            style.fontName = style.bulletFontName = font
+            style.wordWrap = "CJK"
+    return styles
+
+
+def _latin_styles() -> dict[str, ParagraphStyle]:
     base = ParagraphStyle("body", fontName=FONT, fontSize=9, leading=12.5, textColor=INK, spaceAfter=5)
     return {
         "title": ParagraphStyle("title", base, fontName=BOLD, fontSize=20, leading=25, spaceAfter=6,
@@ -120,7 +143,7 @@ class _ReportDocument(BaseDocTemplate):
         self.notify("TOCEntry", (0, text, self.page, key))
 
 
-def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
+def _numbered_canvas(report: content.Report, font: str) -> type[pdf_canvas.Canvas]:
     """A canvas that holds its pages back until the end, so each footer can say "of N"."""
 
     class NumberedCanvas(pdf_canvas.Canvas):
@@ -146,7 +169,7 @@ def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
             self.saveState()
             self.setStrokeColor(RULE)
             self.setLineWidth(0.5)
-            self.setFont(FONT, 7.5)
+            self.setFont(font, 7.5)
             self.setFillColor(colors.HexColor("#444444"))
             if page > 1:
                 self.drawString(MARGIN, height - MARGIN + 6 * mm, report.header_left)
@@ -154,7 +177,7 @@ def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
                 self.line(MARGIN, height - MARGIN + 4.5 * mm, width - MARGIN, height - MARGIN + 4.5 * mm)
             self.line(MARGIN, MARGIN - 5 * mm, width - MARGIN, MARGIN - 5 * mm)
             self.drawString(MARGIN, MARGIN - 9 * mm, report.footer_left)
-            self.drawRightString(width - MARGIN, MARGIN - 9 * mm, f"Page {page} of {total}")
+            self.drawRightString(width - MARGIN, MARGIN - 9 * mm, page_of(report.language, page, total))
             self.restoreState()
 
     return NumberedCanvas
@@ -189,7 +212,8 @@ def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flow
         verdict = table.verdicts[r - 1] if table.verdicts else None
         if verdict is not None:
             colour = PASS if verdict else FAIL
-            style = ParagraphStyle("verdict", column_styles[table.verdict_column], fontName=BOLD,
+            style = ParagraphStyle("verdict", column_styles[table.verdict_column],
+                                   fontName=styles["head"].fontName,
                                    textColor=colour)
             cells[table.verdict_column] = _p(row[table.verdict_column], style)
         data.append(cells)
@@ -232,8 +256,10 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
                                ("ROWBACKGROUNDS", (0, 0), (-1, -1), [colors.white, STRIPE]),
                                ("VALIGN", (0, 0), (-1, -1), "TOP")]))
     story += [block, Spacer(1, 5 * mm)]
-    sign = [[_p(h, styles["head"]) for h in ("", "Name", "Signature", "Date")]]
-    sign += [[_p(role, styles["group"]), "", "", ""] for role in ("Prepared", "Checked", "Approved")]
+    tr = translator(report.language)
+    sign = [[_p(tr(h), styles["head"]) for h in ("", "Name", "Signature", "Date")]]
+    sign += [[_p(tr(role), styles["group"]), _p(name, styles["cell"]), "", ""]
+             for role, name in zip(("Prepared", "Checked", "Approved"), report.sign_off, strict=True)]
     sign_off = Table(sign, colWidths=[0.16 * TEXT_WIDTH, 0.34 * TEXT_WIDTH, 0.32 * TEXT_WIDTH,
                                       0.18 * TEXT_WIDTH], rowHeights=[None, 9 * mm, 9 * mm, 9 * mm],
                      hAlign="LEFT")
@@ -244,7 +270,7 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
     if report.with_contents:
         toc = TableOfContents(dotsMinLevel=0)
         toc.levelStyles = [styles["toc1"]]
-        story += [_p("Contents", styles["toc-title"]), toc]
+        story += [_p(tr("Contents"), styles["toc-title"]), toc]
     return story
 
 
@@ -253,7 +279,7 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
     """Write ``report`` as an A4 PDF at ``path`` (atomically). ``progress(fraction, text)`` is
     called as the figures are drawn, which is most of the time taken."""
     _register_fonts()
-    styles = _styles()
+    styles = _styles(report.language)
     story = _title_page(report, styles)
     total = max(report.figure_count, 1)
     drawn = 0
@@ -286,6 +312,6 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
         frame = Frame(MARGIN, MARGIN, TEXT_WIDTH, A4[1] - 2 * MARGIN, id="text", leftPadding=0,
                       rightPadding=0, topPadding=0, bottomPadding=0)
         doc.addPageTemplates([PageTemplate("page", frames=[frame])])
-        doc.multiBuild(story, canvasmaker=_numbered_canvas(report))
+        doc.multiBuild(story, canvasmaker=_numbered_canvas(report, styles["body"].fontName))
     if progress is not None:
         progress(1.0, "report written")

@@ -1,0 +1,204 @@
+"""The report's own translations: a small gettext-like catalog, no Qt.
+
+The report is built in English (the source language); :func:`translate_report` then passes
+every heading, label, caption and cell through the catalog of the language asked for. Whole
+strings are looked up first; strings with numbers or names in them are matched by the
+patterns of :data:`PATTERNS`, whose parts are translated in turn. A string not in the catalog
+stays English (values, designations and the user's own text are never translated).
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from afc_studio.report.content import Report
+
+ENGLISH = "en"
+CHINESE = "zh_CN"
+LANGUAGES = (ENGLISH, CHINESE)
+
+ZH_CN: dict[str, str] = {
+    # title page and running heads
+    "Project": "项目", "Conveyor type": "输送机型号", "Date": "日期", "Software": "软件",
+    "Scenarios": "工况", "Customer": "客户", "Site": "地点", "Revision": "版本",
+    "Engineer": "设计", "Checked by": "校核", "Approved by": "审批",
+    "Power-train report": "动力传动系统报告", "Contents": "目录",
+    "Name": "姓名", "Signature": "签字", "Prepared": "编制", "Checked": "校核", "Approved": "批准",
+    "none (no scenario was run)": "无（未运行任何工况）",
+    # section titles
+    "Results at a glance": "结果概览", "Design inputs": "设计输入",
+    "Preliminary design and selected components": "初步设计与所选部件",
+    "Comparison of the scenarios": "工况对比", "Model assumptions": "模型假设",
+    # table heads
+    "Quantity": "物理量", "Value": "数值", "Unit": "单位", "Component": "部件",
+    "Head drive": "机头驱动", "Tail drive": "机尾驱动", "Definition": "定义", "Check": "校核项",
+    "Required": "要求", "Margin": "裕量", "Result": "结论", "Detail": "说明", "Figure": "指标",
+    "Where / how": "位置 / 方法", "Scenario": "工况", "Evaluation": "评价",
+    "Chain speed [m/s]": "链速 [m/s]", "Capacity [t/h]": "运量 [t/h]",
+    "Max tension [kN]": "最大张力 [kN]", "Min tension [kN]": "最小张力 [kN]",
+    "Head [% rated]": "机头 [% 额定]", "Tail [% rated]": "机尾 [% 额定]",
+    "Head share [%]": "机头分担 [%]", "To steady [s]": "达到稳态 [s]",
+    "PASS": "通过", "FAIL": "不通过",
+    # input groups
+    "Conveyor": "输送机", "Bulk material": "物料", "Preliminary design (stage 1)": "初步设计（阶段 1）",
+    "Chain friction in the dynamic model": "动力学模型中的链条摩擦", "Model resolution": "模型分辨率",
+    "Objectives of the evaluation (stage 3)": "评价目标（阶段 3）",
+    "Loaded run: static / sliding coefficient": "上链（重载段）：静摩擦 / 滑动摩擦系数",
+    "Return run: static / sliding coefficient": "下链（回程段）：静摩擦 / 滑动摩擦系数",
+    "Project notes: sources and choices of the inputs": "项目说明：输入的来源与取值",
+    # components
+    "Motor": "电动机", "Fluid coupler": "液力偶合器", "Gearbox": "减速器", "Sprocket": "链轮",
+    "Chain (whole loop)": "链条（整个链环）", "Designation": "型号", "Model simulated": "仿真模型",
+    "simplified (catalog curve)": "简化模型（样本特性曲线）",
+    "dq (two-axis electrical)": "dq 模型（双轴电气）",
+    "Rated power": "额定功率", "Rated speed / synchronous speed": "额定转速 / 同步转速",
+    "Rated torque": "额定转矩", "Breakdown / starting torque ratio λm / λst": "最大 / 起动转矩倍数 λm / λst",
+    "Line voltage, frequency": "线电压、频率", "Rotor inertia": "转子转动惯量",
+    "Active diameter D": "有效直径 D", "Impeller / turbine inertia": "泵轮 / 涡轮转动惯量",
+    "Stall torque at full fill, λ(0)·ρ·D⁵·ω_N²": "满充液制动转矩 λ(0)·ρ·D⁵·ω_N²",
+    "Stage ratios": "各级传动比", "Total ratio N_eq": "总传动比 N_eq", "Efficiency": "效率",
+    "Teeth / pitch radius": "齿数 / 节圆半径",
+    "Chain speed at rated motor speed (no coupler slip)": "电机额定转速下的链速（不计偶合器滑差）",
+    "Link d × p, strands": "链环 d × p，股数", "Mass with scrapers": "含刮板质量",
+    "Axial stiffness EA, all strands": "轴向刚度 EA（全部链股）",
+    "Minimum breaking force, all strands": "最小破断力（全部链股）",
+    # scenario definition
+    "Duration / output interval": "仿真时长 / 输出间隔", "Bulk loading": "装载",
+    "Chain pretension at standstill": "静止时链条预紧力",
+    "Motor switch-on, head / tail": "电机合闸时刻，机头 / 机尾",
+    "Drive coupling": "驱动连接", "Coupler filling schedule": "偶合器充液计划", "Chain jam": "卡链",
+    "Motor trips": "电机跳闸", "Supply voltage dip": "电网电压跌落",
+    "Control volumes n / integration step": "控制体数 n / 积分步长",
+    "fluid couplers": "液力偶合器", "rigid (no fluid couplers)": "刚性连接（无液力偶合器）",
+    "full working fill throughout": "全程满工作充液", "none": "无",
+    "full load on the upper run throughout": "上链全程满载", "empty conveyor": "空载输送机",
+    # key figures
+    "Steady chain speed": "稳态链速", "Steady capacity at the head": "机头稳态运量",
+    "Head motor steady power": "机头电机稳态功率", "Tail motor steady power": "机尾电机稳态功率",
+    "Head load share": "机头负荷分担", "head / (head + tail)": "机头 / （机头 + 机尾）",
+    "Maximum tension": "最大张力", "Minimum tension": "最小张力", "Time to steady state": "达到稳态时间",
+    "chain speed within ±2 % of steady": "链速在稳态值 ±2 % 以内",
+    "Lowest motor speed after run-up, head / tail": "起动后电机最低转速，机头 / 机尾",
+    "after first reaching 95 % of synchronous": "首次达到同步转速 95 % 之后",
+    "Peak motor torque, head / tail": "电机峰值转矩，机头 / 机尾", "whole run": "整个运行过程",
+    "Steady tension": "稳态张力",
+    # checks (afc_studio.evaluate.objectives), as named and lower-cased in verdicts
+    "steady chain speed": "稳态链速",
+    "Steady capacity": "稳态运量", "steady capacity": "稳态运量",
+    "Head motor utilisation": "机头电机负载率", "head motor utilisation": "机头电机负载率",
+    "Tail motor utilisation": "机尾电机负载率", "tail motor utilisation": "机尾电机负载率",
+    "head load share": "机头负荷分担",
+    "Maximum tension safety factor": "最大张力安全系数", "maximum tension safety factor": "最大张力安全系数",
+    "Minimum tension while running": "运行中最小张力", "minimum tension while running": "运行中最小张力",
+    "time to steady state": "达到稳态时间",
+    "Chain fatigue life": "链条疲劳寿命", "chain fatigue life": "链条疲劳寿命",
+    # figures
+    "Motor speed, torque and power of both drives; dashed: rated values and breakdown speed.":
+        "两套驱动的电机转速、转矩与功率；虚线：额定值与临界转速。",
+    "Impeller (solid) and turbine (dashed) speed of the fluid couplers.":
+        "液力偶合器泵轮（实线）与涡轮（虚线）转速。",
+    "Motor speeds of the rigid drives (no fluid couplers fitted).": "刚性驱动的电机转速（未装液力偶合器）。",
+    "Highest, lowest and steady tension of every spring along the loop.":
+        "沿链环各弹簧的最大、最小与稳态张力。",
+    "Fatigue damage of every volume along the loop and the critical volume's load spectrum.":
+        "沿链环各控制体的疲劳损伤及危险控制体的载荷谱。",
+}
+
+# (pattern, template): the groups of a match are translated, then put into the template.
+PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
+    CHINESE: [
+        (re.compile(r"^Table (\S+) — (.+)$", re.S), "表 {0} — {1}"),
+        (re.compile(r"^Figure (\S+) — (.+)$", re.S), "图 {0} — {1}"),
+        (re.compile(r"^Scenario “(.+)”$"), "工况“{0!r}”"),
+        (re.compile(r"^Evaluation: (.+)$"), "评价：{0}"),
+        (re.compile(r"^All (\d+) checks pass\.$"), "全部 {0!r} 项校核通过。"),
+        (re.compile(r"^(\d+) of (\d+) checks pass; fails: (.+)\.$"),
+         "{1!r} 项中 {0!r} 项通过；未通过：{2!l}。"),
+        (re.compile(r"^(\d+) of (\d+) pass(; fails: (.+))?$"), "{1!r} 项中 {0!r} 项通过{2}"),
+        (re.compile(r"^; fails: (.+)$"), "；未通过：{0!l}"),
+        (re.compile(r"^Power-train design and dynamic analysis of the (.+) armored face conveyor$"),
+         "{0!r} 刮板输送机动力传动系统设计与动力学分析"),
+        (re.compile(r"^Steady tension (F\d+) \((.+)\)$"), "稳态张力 {0!r}（{1}）"),
+        (re.compile(r"^mean over (.+)$"), "{0!r} 内的平均值"),
+        (re.compile(r"^(.+) % of rated$"), "额定值的 {0!r} %"),
+        (re.compile(r"^Tensions of the typical springs (.+)$"), "典型弹簧的张力 {0!r}"),
+        (re.compile(r"^Installed / demanded power \(required ≥ (.+)\)$"), "装机 / 需求功率（要求 ≥ {0!r}）"),
+        (re.compile(r"^(.+) — (.+)$", re.S), "{0} — {1}"),
+        (re.compile(r"^(.+) \((.+)\)$", re.S), "{0}（{1}）"),
+    ],
+}
+CATALOGS = {CHINESE: ZH_CN}
+
+
+def translator(language: str) -> Callable[[str], str]:
+    """The function that translates one report string into ``language`` (English: itself)."""
+    catalog = CATALOGS.get(language)
+    if catalog is None:
+        return lambda text: text
+    patterns = PATTERNS.get(language, [])
+
+    def translate(text: str) -> str:
+        if text in catalog:
+            return catalog[text]
+        for pattern, template in patterns:
+            match = pattern.match(text)
+            if match is None:
+                continue
+            # {k} is a part to translate, {k!r} one kept as it is (a number, a name), {k!l}
+            # a comma-separated list whose items are translated.
+            parts = [g or "" for g in match.groups()]
+            out = re.sub(r"\{(\d+)(![rl])?\}",
+                         lambda m, parts=parts: _part(parts[int(m[1])], m[2], translate), template)
+            if out != text:
+                return out
+        return text
+
+    return translate
+
+
+def page_of(language: str, page: int, total: int) -> str:
+    """The footer's page number: ``Page 3 of 12``."""
+    if language == CHINESE:
+        return f"第 {page} 页，共 {total} 页"
+    return f"Page {page} of {total}"
+
+
+def _part(text: str, how: str | None, translate: Callable[[str], str]) -> str:
+    if not text or how == "!r":
+        return text
+    if how == "!l":
+        return "、".join(translate(item.strip()) for item in text.split(","))
+    return translate(text)
+
+
+def translate_report(report: Report, language: str) -> Report:
+    """``report`` with its words in ``language`` (English: itself, unchanged)."""
+    from afc_studio.report.content import FigureBlock, Paragraph, Table
+
+    if language not in CATALOGS:
+        return report
+    tr = translator(language)
+    sections = []
+    for section in report.sections:
+        blocks = []
+        for block in section.blocks:
+            if isinstance(block, Paragraph):
+                blocks.append(replace(block, text=tr(block.text)))
+            elif isinstance(block, Table):
+                blocks.append(replace(block, columns=[tr(c) for c in block.columns],
+                                      rows=[[tr(c) for c in row] for row in block.rows],
+                                      caption=tr(block.caption)))
+            elif isinstance(block, FigureBlock):
+                blocks.append(replace(block, caption=tr(block.caption)))
+        sections.append(replace(section, title=tr(section.title), blocks=blocks))
+    return replace(
+        report, subtitle=tr(report.subtitle), sections=sections, language=language,
+        # Values are the user's names; only the fixed "none" text is looked up whole.
+        title_block=[(tr(label), CATALOGS[language].get(value, value))
+                     for label, value in report.title_block],
+        header_right=tr(report.header_right),
+    )
