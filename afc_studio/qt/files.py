@@ -185,6 +185,12 @@ class ProjectFiles(QObject):
         self._status(self.tr("Saved {path}").format(path=path))
         return True
 
+    def show_properties(self) -> None:
+        """The project's name and metadata (the report's title page), edited in a dialog."""
+        from afc_studio.qt.project_properties import ProjectPropertiesDialog
+
+        ProjectPropertiesDialog(self.session.document, self.window).exec()
+
     def fill_recent(self, menu: QMenu) -> None:
         menu.clear()
         files = recent_files()

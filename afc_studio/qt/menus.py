@@ -85,6 +85,17 @@ class MainMenuBar(QMenuBar):
         menu.addSeparator()
         add_action(menu, self.tr("&Save"), files.save, Keys.Save)
         add_action(menu, self.tr("Save &As…"), files.save_as, Keys.SaveAs)
+        keep = add_action(
+            menu, self.tr("Save the Runs' Time Series Too"),
+            lambda checked: setattr(window.session, "keep_series", bool(checked)),
+            tip=self.tr("Saving also writes every run's time series to name.runs.npz beside the "
+                        "project (summaries are always saved)"))
+        keep.setObjectName("keepSeriesAction")
+        keep.setCheckable(True)
+        keep.setChecked(window.session.keep_series)
+        menu.aboutToShow.connect(lambda: keep.setChecked(window.session.keep_series))
+        add_action(menu, self.tr("Project &Properties…"), files.show_properties,
+                   tip=self.tr("Name, customer, site, revision, engineer: the report's title page"))
         export = menu.addMenu(self.tr("&Export"))
         add_action(
             export,

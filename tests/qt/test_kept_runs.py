@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 from PySide6.QtCore import Qt
-from PySide6.QtWidgets import QFileDialog, QInputDialog, QMessageBox
+from PySide6.QtTest import QTest
+from PySide6.QtWidgets import QFileDialog, QInputDialog, QLineEdit, QMessageBox
 
 from afc_studio import paths
 from afc_studio.project import load_project
@@ -115,3 +116,19 @@ def test_the_installed_example_is_saved_as_a_new_file(qtbot, make_window, tmp_pa
     monkeypatch.setattr(QMessageBox, "warning", lambda *a, **k: QMessageBox.StandardButton.Ok)
     assert not window.files._write(example)
     assert example.read_bytes() == before
+
+
+def test_project_properties_edit_the_report_metadata(qtbot, make_window, example, type_text):
+    from afc_studio.qt.project_properties import ProjectPropertiesDialog
+
+    window = make_window(example)
+    dialog = ProjectPropertiesDialog(window.document, window)
+    qtbot.addWidget(dialog)
+    editor = dialog.info_form.editors["customer"]
+    assert editor.label.text() == "Customer"  # the description, never the field name
+    assert dialog.info_form.editors["checked_by"].label.text() == "Checked by"
+    type_text(dialog, "info.customer", "Shendong Coal")
+    QTest.keyClick(dialog.findChild(QLineEdit, "info.customer"), Qt.Key.Key_Return)
+    assert window.document.project.info.customer == "Shendong Coal"
+    window.document.undo_stack.undo()
+    assert window.document.project.info.customer == ""
