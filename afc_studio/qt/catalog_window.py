@@ -208,8 +208,9 @@ class CatalogWindow(QWidget):
                 self.records[kind] = records
                 headers = []
                 for name in columns:
-                    _description, unit = _meta(cls, name)
-                    headers.append(f"{name} ({unit})" if unit else name)
+                    description, unit = _meta(cls, name)
+                    label = field_text(description)  # the field's description, never its name
+                    headers.append(f"{label} ({unit})" if unit else label)
                 table.setColumnCount(len(columns))
                 table.setHorizontalHeaderLabels(headers)
                 table.setRowCount(len(records))

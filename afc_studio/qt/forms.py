@@ -9,6 +9,8 @@ is marked, explains itself under the field and blocks running until fixed.
 
 from __future__ import annotations
 
+import functools
+import re
 import types
 import typing
 from collections.abc import Sequence
@@ -16,7 +18,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
-from PySide6.QtCore import QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -51,6 +53,67 @@ def field_text(text: str) -> str:
     resources/translations/update_translations.py lists every description for translators
     under the context "fields"; a description without a translation shows in English."""
     return QCoreApplication.translate("fields", text)
+
+
+# What a choice of a Literal field is called in the interface (the stored value is the key).
+CHOICE_LABELS = {
+    "full": QT_TRANSLATE_NOOP("fields", "full load"),
+    "empty": QT_TRANSLATE_NOOP("fields", "empty"),
+    "to_head": QT_TRANSLATE_NOOP("fields", "toward the head"),
+    "to_tail": QT_TRANSLATE_NOOP("fields", "toward the tail"),
+    "constant": QT_TRANSLATE_NOOP("fields", "constant load"),
+    "uniform": QT_TRANSLATE_NOOP("fields", "uniform feed along the face"),
+    "shearer": QT_TRANSLATE_NOOP("fields", "shearer cutting"),
+    "simplified": QT_TRANSLATE_NOOP("fields", "simplified (catalog curve)"),
+    "dq": QT_TRANSLATE_NOOP("fields", "dq (two-axis electrical)"),
+    "upper": QT_TRANSLATE_NOOP("fields", "upper (loaded) run"),
+    "return": QT_TRANSLATE_NOOP("fields", "return run"),
+    "head": QT_TRANSLATE_NOOP("fields", "head"),
+    "tail": QT_TRANSLATE_NOOP("fields", "tail"),
+}
+
+
+def choice_text(value: Any) -> str:
+    """A choice as the interface shows it ("to_tail" → "toward the tail"), translated."""
+    text = CHOICE_LABELS.get(str(value))
+    return field_text(text) if text else str(value)
+
+
+@functools.cache
+def _descriptions() -> dict[str, str]:
+    """Every project field's name → its description (the label forms show)."""
+    from pydantic import BaseModel
+
+    from afc_studio.project.model import Project
+
+    found: dict[str, str] = {}
+    todo: list[type[BaseModel]] = [Project]
+    while todo:
+        model = todo.pop()
+        for name, info in model.model_fields.items():
+            if info.description and name not in found:
+                found[name] = info.description
+            for arg in getattr(info.annotation, "__args__", (info.annotation,)):
+                for inner in (*getattr(arg, "__args__", ()), arg):
+                    if isinstance(inner, type) and issubclass(inner, BaseModel) and inner not in todo:
+                        todo.append(inner)
+    return found
+
+
+def readable(message: str) -> str:
+    """``message`` with field names and paths (``conveyor.conveying_length_m = -10``) named
+    by their labels, so the interface never shows an internal name. A plain word is taken for
+    a field only where a value follows it (``static = 0.1``)."""
+    names = _descriptions()
+
+    def label(match: re.Match[str]) -> str:
+        path = match[0]
+        last = re.sub(r"\[\d+\]", "", path).split(".")[-1]
+        field = "_" in path or "." in path or message[match.end():].lstrip().startswith("=")
+        return field_text(names[last]) if field and last in names else path
+
+    return re.sub(r"\b[A-Za-z][A-Za-z0-9_]*(?:\[\d+\])?(?:\.[A-Za-z][A-Za-z0-9_]*(?:\[\d+\])?)*",
+                  label, message)
 
 
 def column_title(name: str, unit: str, choices: Sequence[Any] | None) -> str:
@@ -133,8 +196,9 @@ class FieldEditor(QWidget):
             self.editor.toggled.connect(self._commit_bool)
         elif self.kind == "choice":
             self.editor = QComboBox()
-            self.editor.addItems([str(c) for c in self.choices])
-            self.editor.currentTextChanged.connect(self._commit_choice)
+            for choice in self.choices:
+                self.editor.addItem(choice_text(choice), choice)
+            self.editor.currentIndexChanged.connect(self._commit_choice)
         else:
             self.editor = QLineEdit()
             self.editor.textEdited.connect(self._commit_text)
@@ -178,7 +242,7 @@ class FieldEditor(QWidget):
         if self.kind == "choice":
             assert isinstance(self.editor, QComboBox)
             self.editor.blockSignals(True)
-            self.editor.setCurrentText(str(value))
+            self.editor.setCurrentIndex(self.editor.findData(value))
             self.editor.blockSignals(False)
             return
         assert isinstance(self.editor, QLineEdit)
@@ -226,7 +290,7 @@ class FieldEditor(QWidget):
                 limits=limits, unit=self.unit.text()
             )
             self._show_problem(
-                f"{self.key} = {text!r}: {what}" + (f" ({allowed.rstrip()})" if limits else "")
+                f"{self.label.text()} = {text!r}: {what}" + (f" ({allowed.rstrip()})" if limits else "")
             )
             return
         self._show_problem(self.document.set_value(self.path, value, self.label.text().lower()))
@@ -234,8 +298,10 @@ class FieldEditor(QWidget):
     def _commit_bool(self, checked: bool) -> None:
         self._show_problem(self.document.set_value(self.path, checked, self.label.text().lower()))
 
-    def _commit_choice(self, text: str) -> None:
-        self._show_problem(self.document.set_value(self.path, text, self.label.text().lower()))
+    def _commit_choice(self, index: int) -> None:
+        assert isinstance(self.editor, QComboBox)
+        value = self.editor.itemData(index)
+        self._show_problem(self.document.set_value(self.path, value, self.label.text().lower()))
 
     def _tidy(self) -> None:
         # Leaving a valid field shows the value as stored (e.g. "2500.0" → "2500").
@@ -243,6 +309,7 @@ class FieldEditor(QWidget):
             self.refresh(tidy=True)
 
     def _show_problem(self, message: str | None) -> None:
+        message = readable(message) if message else message
         self.message.setText(message or "")
         self.message.setVisible(bool(message))
         self.editor.setStyleSheet(INVALID_STYLE if message else "")

@@ -14,8 +14,10 @@ def choose_dq(qtbot, window, drive: int = 0) -> None:
     """Pick the dq model in the drive's motor form, as a user would."""
     combo = window.findChild(QComboBox, f"drives[{drive}].motor.model")
     assert combo is not None
-    assert [combo.itemText(i) for i in range(combo.count())] == ["simplified", "dq"]
-    combo.setCurrentText("dq")
+    assert [combo.itemData(i) for i in range(combo.count())] == ["simplified", "dq"]
+    assert [combo.itemText(i) for i in range(combo.count())] == [
+        "simplified (catalog curve)", "dq (two-axis electrical)"]  # labels, not the stored values
+    combo.setCurrentIndex(combo.findData("dq"))
     assert window.document.project.drives[drive].motor.model == "dq"
 
 

@@ -41,14 +41,14 @@ def test_report_is_written_off_the_gui_thread(qtbot, make_window, short_project,
     steps: list[float] = []
     original = report.write_report
 
-    def recording(project, results, path, progress):
+    def recording(project, results, path, progress, language="en"):
         threads.append(threading.current_thread().name)
 
         def forward(fraction: float, text: str) -> None:
             steps.append(fraction)
             progress(fraction, text)
 
-        return original(project, results, path, forward)
+        return original(project, results, path, forward, language)
 
     monkeypatch.setattr(report, "write_report", recording)
     with qtbot.waitSignal(window.report_finished, timeout=120_000) as done:

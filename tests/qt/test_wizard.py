@@ -166,9 +166,10 @@ def test_invalid_input_shows_its_message_and_blocks_run(qtbot, make_window, type
     editor = type_text(window, "scenarios[0].pretension_kN", "-5")
     message = stage2.scenario_editor.editors["pretension_kN"].message
     assert message.isVisible()
-    assert "pretension_kN = -5" in message.text() and "≥ 0" in message.text()
+    assert "Chain pretension at standstill = -5" in message.text() and "≥ 0" in message.text()
+    assert "pretension_kN" not in message.text()  # the field's label, never its internal name
     assert not stage2.run_button.isEnabled()
-    assert "pretension_kN" in stage2.run_button.toolTip()
+    assert "Chain pretension at standstill" in stage2.run_button.toolTip()
     assert window.document.project.scenarios[0].pretension_kN == 0.0  # never reached the document
     type_text(window, "scenarios[0].pretension_kN", "abc")
     assert "not a number" in message.text()
