@@ -100,7 +100,9 @@ class Report:
 
 # -- number formats: one place, so tables, tests and the eye agree ---------------------------
 
-DIGITS_BY_UNIT = {"m/s": 3, "t/h": 0, "%": 1, "1": 2, "kN": 1, "s": 1, "kW": 0, "r/min": 0, "N·m": 0}
+DIGITS_BY_UNIT = {"m/s": 3, "t/h": 0, "%": 1, "1": 2, "kN": 1, "s": 1, "kW": 0, "r/min": 0, "N·m": 0,
+                  "kN·m": 2, "h": 0, "MPa": 1, "A": 0, "m": 1, "kg/m": 1, "kg": 0, "MN": 0, "V": 0}
+SIGNIFICANT = 4  # digits of a quantity whose unit has no fixed decimals
 
 
 def fmt(value: float | None, digits: int) -> str:
@@ -111,7 +113,13 @@ def fmt(value: float | None, digits: int) -> str:
 
 
 def fmt_unit(value: float | None, unit: str) -> str:
-    return fmt(value, DIGITS_BY_UNIT.get(unit, 3))
+    """``value`` in ``unit`` with that unit's decimals, the same in every table (a unit
+    without them: four significant digits)."""
+    if unit in DIGITS_BY_UNIT:
+        return fmt(value, DIGITS_BY_UNIT[unit])
+    if value is None or not math.isfinite(value) or value == 0:
+        return fmt(value, 0)
+    return fmt(value, max(0, SIGNIFICANT - 1 - math.floor(math.log10(abs(value)))))
 
 
 def _signed(value: float, unit: str) -> str:
@@ -422,6 +430,7 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
                      "Motor speeds of the rigid drives (no fluid couplers fitted)."),
         "tensions": f"Tensions of the typical springs F1, F{n // 2 + 1}, F{n}, F{n // 2} (n = {n}).",
         "envelope": "Highest, lowest and steady tension of every spring along the loop.",
+        "fatigue": "Fatigue damage of every volume along the loop and the critical volume's load spectrum.",
     }
     for k, kind in enumerate(figures.RESULT_FIGURES, start=1):
         maker = figures.RESULT_FIGURES[kind][1]

@@ -244,6 +244,46 @@ def comparison_figure(results: Mapping[str, SimulationResult]) -> Figure:
     return figure
 
 
+def fatigue_figure(result: SimulationResult, project: Project | None = None) -> Figure:
+    """Stage 3's fatigue figures: Miner's damage per hour of every volume along the loop (log
+    axis) and the rainflow histogram (range over mean, kN) of the most damaged volume."""
+    from afc_studio.evaluate.summary import summarize_with_spectrum
+
+    summary, spectrum = summarize_with_spectrum(result)
+    fatigue = summary.fatigue
+    damage = np.asarray(fatigue.damage_per_hour_by_element, dtype=float)
+    j = np.arange(1, damage.shape[0] + 1)
+    critical = fatigue.life_critical_element
+    with _style():
+        figure = Figure(figsize=(TEXT_WIDTH_IN, 3.1), layout="constrained")
+        left, right = figure.subplots(1, 2)
+        # A volume without a damaging cycle has no place on a log axis: a gap, not −∞.
+        left.plot(j, np.where(damage > 0, damage, np.nan), color="#1f4e9c", marker="o", markersize=2.5,
+                  label="each volume (rainflow)")
+        if fatigue.circulation_damage_per_hour > 0:
+            left.axhline(fatigue.circulation_damage_per_hour, color="#d55e00", linestyle="--",
+                         label="circulation (all links)")
+        left.axvline(critical, color="#8b1a1a", linestyle=(0, (4, 3)), linewidth=0.8,
+                     label=f"critical volume {critical}")
+        if np.any(damage > 0):
+            left.set_yscale("log")
+        left.set_xlim(0.5, damage.shape[0] + 0.5)
+        left.set_xlabel("control volume (1 = head sprocket)")
+        left.set_ylabel("damage per hour [1/h]")
+        left.set_title("Damage per hour along the loop")
+        left.legend(loc="best")
+        counts = np.asarray(spectrum.counts, dtype=float)
+        m, r = spectrum.mean_edges_kN, spectrum.range_edges_kN
+        image = right.pcolormesh(m, r, np.where(counts > 0, counts, np.nan), cmap="viridis")
+        bar = figure.colorbar(image, ax=right, label="cycles counted")
+        if bar.solids is not None:
+            bar.solids.set_rasterized(False)  # vector, so the HTML report embeds no image file
+        right.set_xlabel("mean tension [kN]")
+        right.set_ylabel("tension range [kN]")
+        right.set_title(f"Rainflow histogram, volume {critical}")
+    return figure
+
+
 def _cycle(count: int) -> list[str]:
     return [SERIES_COLOURS[k % len(SERIES_COLOURS)] for k in range(count)]
 
@@ -260,6 +300,7 @@ RESULT_FIGURES: dict[str, tuple[str, FigureMaker]] = {
     "couplers": ("Fluid coupler speeds", coupler_figure),
     "tensions": ("Tensions of the typical volumes", tension_figure),
     "envelope": ("Tension envelope along the loop", envelope_figure),
+    "fatigue": ("Chain fatigue: damage along the loop and rainflow histogram", fatigue_figure),
 }
 IMAGE_FORMATS = (".png", ".svg")
 

@@ -15,6 +15,7 @@ from afc_studio.evaluate.summary import summarize
 from afc_studio.project import Project
 from afc_studio.report import pdf, write_report
 from afc_studio.report.content import build_report
+from afc_studio.report.figures import RESULT_FIGURES
 
 STARTUP, JAM = "start-pretension-190", "jam-with-couplers"  # scenarios of the conftest project
 
@@ -96,7 +97,7 @@ def test_figures_are_sharp_enough_to_print(full_pdf: tuple[str, PdfReader]) -> N
             figures += 1
             # Every figure is drawn across the full text width.
             assert image["/Width"] / (pdf.TEXT_WIDTH / 72.0) >= 200, name
-    assert figures == 4 + 4 + 1  # per scenario motors, couplers, tensions, envelope; one comparison
+    assert figures == 5 + 5 + 1  # per scenario motors, couplers, tensions, envelope, fatigue; one comparison
 
 
 def test_one_scenario_has_no_contents_and_no_comparison(project: Project,
@@ -107,7 +108,7 @@ def test_one_scenario_has_no_contents_and_no_comparison(project: Project,
     text, reader = pdf_text(path)
     assert "Contents" not in text and "Comparison of the scenarios" not in text
     assert JAM not in text
-    assert image_count(reader) == 4
+    assert image_count(reader) == len(RESULT_FIGURES)  # one scenario's figures
 
 
 @pytest.mark.parametrize("kind", ["cancelled", "failed"])
@@ -124,7 +125,7 @@ def test_incomplete_run_says_so_without_figures(kind: str, request: pytest.Fixtu
     assert incomplete.meta["message"] in text
     assert f"{kind}: not evaluated" in text
     # Only the other, finished scenario has figures; no comparison with a single finished run.
-    assert image_count(reader) == 4
+    assert image_count(reader) == len(RESULT_FIGURES)  # one scenario's figures
     assert "Comparison of the scenarios" not in text
 
 
@@ -134,7 +135,7 @@ def test_html_is_self_contained(project: Project, finished: dict[str, Simulation
     write_report(project, {STARTUP: finished[STARTUP], JAM: cancelled}, path)
     html = path.read_text(encoding="utf-8")
     assert html.startswith("<!DOCTYPE html>")
-    assert html.count("<svg") == 4 and "<?xml" not in html
+    assert html.count("<svg") == len(RESULT_FIGURES) and "<?xml" not in html
     assert not re.search(r"""(src|href)=["'](?!#)""", html), "no external files or links"
     assert "@page" in html and "@media print" in html
     steady = summarize(finished[STARTUP]).to_json()["steady"]
