@@ -71,6 +71,8 @@ def table(rows: list[dict[str, float]]) -> str:
         if n is not None else
         f"The peak still changes by {100 * TOLERANCE:.0f} % or more at the finest n; refine further."
     )
+    lines.append("Wall times are of one run each on a shared machine; the first row's includes compiling the "
+                 "kernel when its cache is cold.")
     lines.append(END)
     return "\n".join(lines)
 
