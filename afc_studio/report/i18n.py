@@ -96,6 +96,21 @@ ZH_CN: dict[str, str] = {
     "Minimum tension while running": "运行中最小张力", "minimum tension while running": "运行中最小张力",
     "time to steady state": "达到稳态时间",
     "Chain fatigue life": "链条疲劳寿命", "chain fatigue life": "链条疲劳寿命",
+    # table captions
+    "Inputs of the project": "项目输入", "Objectives every scenario is checked against": "各工况的校核目标",
+    "Preliminary design": "初步设计",
+    "Components of the project (the power train simulated below)": "项目部件（下文仿真的动力传动系统）",
+    "Definition of the scenario": "工况定义",
+    "Evaluation against the objectives (a positive margin passes)": "按目标评价（裕量为正即通过）",
+    "Key figures of the run": "运行关键指标",
+    "Steady figures, tension extremes and evaluation of each scenario": "各工况的稳态指标、张力极值与评价",
+    "Steady figures (before any event) and extremes side by side": "稳态指标（任何事件之前）与极值对照",
+    "Chain speed and head-entry tension during the start-up all scenarios share, and the maximum "
+    "tension along the loop over each whole run.":
+        "各工况共同起动阶段的链速与机头入口张力，以及各次运行全程沿链环的最大张力。",
+    "entering head": "进入机头", "entering tail": "进入机尾", "leaving head": "离开机头",
+    "leaving tail": "离开机尾",
+    "upper": "上链", "return": "下链",
     # figures
     "Motor speed, torque and power of both drives; dashed: rated values and breakdown speed.":
         "两套驱动的电机转速、转矩与功率；虚线：额定值与临界转速。",
@@ -127,6 +142,8 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
         (re.compile(r"^(.+) % of rated$"), "额定值的 {0!r} %"),
         (re.compile(r"^Tensions of the typical springs (.+)$"), "典型弹簧的张力 {0!r}"),
         (re.compile(r"^Installed / demanded power \(required ≥ (.+)\)$"), "装机 / 需求功率（要求 ≥ {0!r}）"),
+        (re.compile(r"^(upper|return) run at (.+) m from the head, at (.+) s, stopping force (.+) kN$"),
+         "{0}距机头 {1!r} m 处，{2!r} s 时，阻挡力 {3!r} kN"),
         (re.compile(r"^(.+) — (.+)$", re.S), "{0} — {1}"),
         (re.compile(r"^(.+) \((.+)\)$", re.S), "{0}（{1}）"),
     ],

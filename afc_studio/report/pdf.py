@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -51,6 +52,8 @@ MARGIN = 18 * mm
 TEXT_WIDTH = A4[0] - 2 * MARGIN
 FONT, BOLD, ITALIC = "DejaVuSans", "DejaVuSans-Bold", "DejaVuSans-Oblique"
 CJK_FONT = "STSong-Light"
+# Han, kana, CJK punctuation and full-width forms: the characters DejaVu Sans lacks.
+CJK_RUN = re.compile("[\u2e80-\u9fff\u3000-\u303f\uf900-\ufaff\uff00-\uffef]+")
 INK = colors.HexColor("#1a1a1a")
 ACCENT = colors.HexColor("#1f4e9c")
 RULE = colors.HexColor("#9aa7b8")
@@ -83,15 +86,25 @@ def _cjk_font() -> str:
 
 
 def _styles(language: str = "en") -> dict[str, ParagraphStyle]:
-    """The paragraph styles; a Chinese report sets every style in the CJK font (it has no bold
-    or italic cut: headings keep their size and colour)."""
+    """The paragraph styles. Chinese text is set in the CJK font run by run (see :func:`_markup`),
+    so Latin letters, μ, ≥ and · keep DejaVu Sans; a Chinese report also wraps between any two
+    characters and sets its contents in the CJK font (the contents take plain text)."""
     styles = _latin_styles()
     if language.startswith("zh"):
-        font = _cjk_font()
         for style in styles.values():
-            style.fontName = style.bulletFontName = font
             style.wordWrap = "CJK"
+        for name in ("toc1", "toc-title"):
+            styles[name].fontName = _cjk_font()
     return styles
+
+
+def _markup(text: str) -> str:
+    """``text`` escaped for a Paragraph, each run of CJK characters in the CJK font."""
+    escaped = escape(text)
+    if not CJK_RUN.search(escaped):
+        return escaped
+    font = _cjk_font()
+    return CJK_RUN.sub(lambda m: f'<font name="{font}">{m[0]}</font>', escaped)
 
 
 def _latin_styles() -> dict[str, ParagraphStyle]:
@@ -143,7 +156,7 @@ class _ReportDocument(BaseDocTemplate):
         self.notify("TOCEntry", (0, text, self.page, key))
 
 
-def _numbered_canvas(report: content.Report, font: str) -> type[pdf_canvas.Canvas]:
+def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
     """A canvas that holds its pages back until the end, so each footer can say "of N"."""
 
     class NumberedCanvas(pdf_canvas.Canvas):
@@ -169,22 +182,27 @@ def _numbered_canvas(report: content.Report, font: str) -> type[pdf_canvas.Canva
             self.saveState()
             self.setStrokeColor(RULE)
             self.setLineWidth(0.5)
-            self.setFont(font, 7.5)
+            self.setFont(FONT, 7.5)
             self.setFillColor(colors.HexColor("#444444"))
             if page > 1:
-                self.drawString(MARGIN, height - MARGIN + 6 * mm, report.header_left)
-                self.drawRightString(width - MARGIN, height - MARGIN + 6 * mm, report.header_right)
+                self._text(MARGIN, height - MARGIN + 6 * mm, report.header_left)
+                self._text(width - MARGIN, height - MARGIN + 6 * mm, report.header_right, right=True)
                 self.line(MARGIN, height - MARGIN + 4.5 * mm, width - MARGIN, height - MARGIN + 4.5 * mm)
             self.line(MARGIN, MARGIN - 5 * mm, width - MARGIN, MARGIN - 5 * mm)
-            self.drawString(MARGIN, MARGIN - 9 * mm, report.footer_left)
-            self.drawRightString(width - MARGIN, MARGIN - 9 * mm, page_of(report.language, page, total))
+            self._text(MARGIN, MARGIN - 9 * mm, report.footer_left)
+            self._text(width - MARGIN, MARGIN - 9 * mm, page_of(report.language, page, total), right=True)
             self.restoreState()
+
+        def _text(self, x: float, y: float, text: str, right: bool = False) -> None:
+            """One line of a running head or foot, in the CJK font if it holds CJK text."""
+            self.setFont(_cjk_font() if CJK_RUN.search(text) else FONT, 7.5)
+            (self.drawRightString if right else self.drawString)(x, y, text)
 
     return NumberedCanvas
 
 
 def _p(text: str, style: ParagraphStyle) -> Paragraph:
-    return Paragraph(escape(text), style)
+    return Paragraph(_markup(text), style)
 
 
 def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flowable]:
@@ -295,7 +313,7 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
         for block in section.blocks:
             if isinstance(block, content.Paragraph):
                 bullet = "•" if block.kind == "bullet" else None
-                story.append(Paragraph(escape(block.text), styles[block.kind], bulletText=bullet))
+                story.append(Paragraph(_markup(block.text), styles[block.kind], bulletText=bullet))
             elif isinstance(block, content.Table):
                 story.extend(_table(block, styles))
             else:
@@ -312,6 +330,6 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
         frame = Frame(MARGIN, MARGIN, TEXT_WIDTH, A4[1] - 2 * MARGIN, id="text", leftPadding=0,
                       rightPadding=0, topPadding=0, bottomPadding=0)
         doc.addPageTemplates([PageTemplate("page", frames=[frame])])
-        doc.multiBuild(story, canvasmaker=_numbered_canvas(report, styles["body"].fontName))
+        doc.multiBuild(story, canvasmaker=_numbered_canvas(report))
     if progress is not None:
         progress(1.0, "report written")
