@@ -45,9 +45,9 @@ class FatiguePanel(QGroupBox):
             self.tr("Control volume (1 = head sprocket)"),
             "",
             legend_columns=1,
+            # Damage spans decades between the drives and the free runs: only a log axis shows both.
+            log_y=True,
         )
-        # Damage spans decades between the drives and the free runs: only a log axis shows both.
-        self.damage_plot.getPlotItem().setLogMode(y=True)
         self.damage_curve = add_curve(self.damage_plot, self.tr("each volume (rainflow)"), 0)
         self.damage_curve.setSymbol("o")
         self.damage_curve.setSymbolSize(4)

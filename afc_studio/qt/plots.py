@@ -51,10 +51,15 @@ def make_plot(
     x_unit: str = "s",
     parent: QWidget | None = None,
     legend_columns: int = 4,
+    log_y: bool = False,
 ) -> pg.PlotWidget:
-    """A plot with a title, unit-labelled axes, a grid and a legend below the axis."""
-    widget = pg.PlotWidget(parent=parent)
+    """A plot with a title, unit-labelled axes, a grid, a legend below the axis and a crosshair
+    cursor; ``log_y`` gives a logarithmic y axis with ticks written as powers of ten."""
+    axes = {"left": PowerOfTenAxis("left")} if log_y else None
+    widget = pg.PlotWidget(parent=parent, axisItems=axes)
     item = widget.getPlotItem()
+    if log_y:
+        item.setLogMode(y=True)
     item.setTitle(title, size="10pt")
     # Units are spelled in the label: pyqtgraph's SI prefixing would turn kN into "kkN".
     item.setLabel("left", f"{y_label} ({y_unit})" if y_unit else y_label)
@@ -73,7 +78,73 @@ def make_plot(
     item.legend = legend  # plot(name=…) adds its entry here
     widget.setMinimumHeight(170)
     add_export_action(widget)
+    widget.crosshair = Crosshair(widget)  # type: ignore[attr-defined]  # kept with its plot
     return widget
+
+
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def power_of_ten(exponent: float) -> str:
+    """``10⁻³`` for −3; a tick between whole powers keeps its plain value (``0.002``)."""
+    if abs(exponent - round(exponent)) < 1e-6:
+        return "10" + str(round(exponent)).translate(SUPERSCRIPT)
+    return f"{10 ** exponent:.2g}"
+
+
+class PowerOfTenAxis(pg.AxisItem):
+    """A log axis whose ticks read 10⁻⁴, 10⁻³ … instead of 1e-04, 0.001."""
+
+    def logTickStrings(self, values: list[float], scale: float, spacing: float) -> list[str]:
+        return [power_of_ten(v) for v in values]
+
+
+class Crosshair:
+    """A cursor over a plot: a vertical and a horizontal line under the mouse, and the values
+    there (x, y and each curve's value at x), while the mouse is over the data area."""
+
+    def __init__(self, widget: pg.PlotWidget) -> None:
+        self.widget = widget
+        item = widget.getPlotItem()
+        line = pg.mkPen("#777777", width=1, style=pg.QtCore.Qt.PenStyle.DotLine)
+        self.vline = pg.InfiniteLine(angle=90, movable=False, pen=line)
+        self.hline = pg.InfiniteLine(angle=0, movable=False, pen=line)
+        self.label = pg.TextItem(color="#222222", fill=pg.mkBrush(255, 255, 255, 215), anchor=(0, 1))
+        for part in (self.vline, self.hline, self.label):
+            part.setZValue(1000)
+            item.addItem(part, ignoreBounds=True)
+            part.hide()
+        widget.scene().sigMouseMoved.connect(self.move_to)
+
+    def move_to(self, scene_pos: Any) -> None:
+        """Follow the mouse at ``scene_pos`` (scene coordinates); hide outside the data area."""
+        item = self.widget.getPlotItem()
+        box = item.getViewBox()
+        inside = box.sceneBoundingRect().contains(scene_pos)
+        for part in (self.vline, self.hline, self.label):
+            part.setVisible(inside)
+        if not inside:
+            return
+        point = box.mapSceneToView(scene_pos)
+        self.vline.setPos(point.x())
+        self.hline.setPos(point.y())
+        self.label.setText(self.text_at(point.x(), point.y()))
+        self.label.setPos(point)
+
+    def text_at(self, x: float, y: float) -> str:
+        """``x = 12.3 · y = 450`` and, below, each curve's value at x (log axes: their values)."""
+        item = self.widget.getPlotItem()
+        log_x, log_y = item.ctrl.logXCheck.isChecked(), item.ctrl.logYCheck.isChecked()
+        shown_x, shown_y = (10**x if log_x else x), (10**y if log_y else y)
+        lines = [f"x = {shown_x:.4g} · y = {shown_y:.4g}"]
+        for curve in item.listDataItems()[:6]:
+            xs, ys = curve.getData()
+            name = curve.opts.get("name")
+            # The curve's data as displayed: in decades on a log axis, like the view's x and y.
+            if name and xs is not None and len(xs) > 1 and xs[0] <= x <= xs[-1]:
+                value = float(np.interp(x, xs, ys))
+                lines.append(f"{name}: {(10**value if log_y else value):.4g}")
+        return "\n".join(lines)
 
 
 def export_plot(widget: pg.PlotWidget, path: str | os.PathLike[str]) -> None:
