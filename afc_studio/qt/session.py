@@ -21,8 +21,10 @@ from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QObject, Signal
 
+from afc_studio.project.consistency import DESIGN_OBJECTIVES
 from afc_studio.project.model import KeptRun, Project
 from afc_studio.qt.document import ProjectDocument
+from afc_studio.qt.measured import MeasuredSeries
 from afc_studio.qt.run_store import NOT_SIMULATED, inputs_hash, load_series, save_series, sidecar_path
 from afc_studio.qt.tasks import TaskRunner
 from afc_studio.qt.worker import RunController
@@ -45,8 +47,11 @@ Basis = dict[str, Any]
 
 
 def design_basis(project: Project) -> Basis:
-    """What stage 1's selection depends on: conveyor, material and design inputs."""
-    return {part: getattr(project, part).model_dump() for part in DESIGN_INPUTS}
+    """What stage 1's selection depends on: conveyor, material and design inputs, and the
+    objectives stage 1 checks."""
+    basis = {part: getattr(project, part).model_dump() for part in DESIGN_INPUTS}
+    basis["objectives"] = {key: getattr(project.objectives, key) for key in DESIGN_OBJECTIVES}
+    return basis
 
 
 def run_basis(project: Project) -> Basis:
@@ -76,6 +81,7 @@ class Session(QObject):
         self.document = ProjectDocument(project, path, self)
         self.controller = RunController(self)
         self.reports = TaskRunner("report", self)
+        self.measured = MeasuredSeries(self)  # a measured CSV overlaid on the plots
         self.runs: dict[str, EvaluatedRun] = {}
         self.current_name: str | None = None
         self.last_run: EvaluatedRun | None = None  # the run stage 2 showed last
@@ -119,6 +125,7 @@ class Session(QObject):
             controller.cancelled,
             self.runs_changed,
             self.states_changed,
+            self.measured.changed,
         ):
             with warnings.catch_warnings():  # a signal no view listened to has nothing to drop
                 warnings.simplefilter("ignore", RuntimeWarning)

@@ -39,8 +39,13 @@ def test_the_first_layout_loads_with_its_values_and_defaults_for_what_came_later
     assert project.schema_version == SCHEMA_VERSION
     new = project.model_dump(mode="json")
     jams = [s.pop("jam") for s in old["scenarios"]]  # schema 2 moved the jam to a place, below
+    # Stage 1's targets moved into the one set of objectives (the first layout had none).
+    moved = {key: old["design"].pop(key) for key in
+             ("target_capacity_t_h", "target_chain_speed_m_s", "required_chain_safety_factor")}
     assert _subset({k: v for k, v in old.items() if k != "schema_version"}, new) == []
     assert [s.jam is None for s in project.scenarios] == [j is None for j in jams]
+    assert (project.objectives.min_capacity_t_h, project.objectives.target_chain_speed_m_s,
+            project.objectives.min_static_safety_factor) == tuple(moved.values())
     assert project.objectives == Objectives()
     assert project.compared_runs == {}
     assert [s.loading for s in project.scenarios] == [Loading()] * len(old["scenarios"])

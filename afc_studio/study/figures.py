@@ -1,0 +1,184 @@
+"""The figures a study collects from each run: a small vocabulary, or any run-summary number.
+
+Vocabulary (unit in the name; per-drive figures take the study figure's ``drive``: the mean
+of both drives, ``head``, ``tail`` or the ``max``):
+
+- ``tail_tension_kN``: steady tension of volume n/2, the chain leaving the tail sprocket
+- ``max_tension_kN`` / ``min_tension_kN``: extremes over the whole run, any volume
+- ``min_running_tension_kN``: lowest tension from the end of the run-up on (slack check)
+- ``max_tension_safety_factor``: chain breaking force / maximum tension
+- ``fatigue_life_h``: Miner's life of the most damaged volume if the duty repeats (∞ unlimited)
+- ``chain_speed_m_s``, ``capacity_t_h``, ``head_load_share_pct``: steady means
+- ``time_to_steady_s``: when the chain speed settles (NaN when it never does)
+- ``motor_power_pct_rated``, ``motor_power_kW``: steady motor power (per drive)
+- ``motor_max_torque_Nm``: peak motor torque (per drive)
+
+Anything else is a JSON key path into the run summary (``steady.motor_power_kW[1]``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.objectives import time_to_steady
+from afc_studio.evaluate.summary import DRIVES, Pair, RunSummary, steady_window, summarize
+from afc_studio.project.field_paths import FieldPathError, get_value
+from afc_studio.project.model import Project
+from afc_studio.project.study import DriveChoice, StudyFigure
+
+
+class RunFigures:
+    """What the figures read from one run, each computed once when first asked for. The
+    full summary (with its costly fatigue count) only for ``fatigue_life_h`` and summary
+    paths; the rest as :func:`afc_studio.evaluate.summary.summarize` computes it."""
+
+    def __init__(self, result: SimulationResult, project: Project) -> None:
+        self.project = project
+        self.full = result
+        # Windows of the run copy every signal; the figures need only these few.
+        kept = {k: v for k, v in result.signals.items() if k in _SIGNALS}
+        self.result: SimulationResult = dataclasses.replace(result, signals=kept)
+
+    @functools.cached_property
+    def summary(self) -> RunSummary:
+        return summarize(self.full)
+
+    @functools.cached_property
+    def document(self) -> dict[str, object]:
+        return self.summary.to_json()
+
+    @functools.cached_property
+    def window(self) -> SimulationResult:
+        return self.result.between(*steady_window(self.result))
+
+    @functools.cached_property
+    def steady_tension_kN(self) -> np.ndarray:
+        return np.asarray(self.window["tension"].mean(axis=0))
+
+    @functools.cached_property
+    def motor_power_kW(self) -> Pair:
+        power = [float(self.window[f"{d}_motor_power"].mean()) for d in DRIVES]
+        return power[0], power[1]
+
+    def motor_power_pct_rated(self) -> Pair:
+        rated = self.result.meta["rated_power_kW"]
+        return 100.0 * self.motor_power_kW[0] / rated[0], 100.0 * self.motor_power_kW[1] / rated[1]
+
+    def max_torque_Nm(self) -> Pair:
+        peak = [float(self.result[f"{d}_motor_torque"].max()) for d in DRIVES]
+        return peak[0], peak[1]
+
+    def mean(self, signal: str) -> float:
+        return float(self.window[signal].mean())
+
+    def max_tension_kN(self) -> float:
+        return float(np.max(self.result["tension"]))
+
+    def min_running_tension_kN(self) -> float:
+        # As the stage-3 check: at standstill an unpretensioned chain is slack by definition.
+        settle = time_to_steady(self.result)
+        result = self.result
+        running = result.between(settle, float(result.time[-1])) if settle is not None else result
+        return float(np.min(running["tension"]))
+
+    def safety_factor(self) -> float:
+        peak = self.max_tension_kN()
+        return self.project.chain.breaking_force_kN / peak if peak > 0 else math.inf
+
+    def head_load_share_pct(self) -> float:
+        total = sum(self.motor_power_kW)
+        return 100.0 * self.motor_power_kW[0] / total if total > 0 else math.nan
+
+    def time_to_steady_s(self) -> float:
+        settle = time_to_steady(self.result)
+        return math.nan if settle is None else settle
+
+
+_SIGNALS = frozenset({"tension", "chain_speed", "capacity", *(f"{d}_motor_{q}" for d in DRIVES
+                                                            for q in ("power", "torque"))})
+Reader = Callable[[RunFigures], float]
+PerDrive = Callable[[RunFigures], Pair]
+
+SCALARS: dict[str, tuple[str, Reader]] = {
+    "tail_tension_kN": ("kN", lambda r: float(r.steady_tension_kN[r.result.elements // 2 - 1])),
+    "max_tension_kN": ("kN", RunFigures.max_tension_kN),
+    "min_tension_kN": ("kN", lambda r: float(np.min(r.result["tension"]))),
+    "min_running_tension_kN": ("kN", RunFigures.min_running_tension_kN),
+    "max_tension_safety_factor": ("1", RunFigures.safety_factor),
+    "fatigue_life_h": ("h", lambda r: r.summary.fatigue.life_hours_min),
+    "chain_speed_m_s": ("m/s", lambda r: r.mean("chain_speed")),
+    "capacity_t_h": ("t/h", lambda r: r.mean("capacity")),
+    "head_load_share_pct": ("%", RunFigures.head_load_share_pct),
+    "time_to_steady_s": ("s", RunFigures.time_to_steady_s),
+}
+PER_DRIVE: dict[str, tuple[str, PerDrive]] = {
+    "motor_power_pct_rated": ("% of rated", RunFigures.motor_power_pct_rated),
+    "motor_power_kW": ("kW", lambda r: r.motor_power_kW),
+    "motor_max_torque_Nm": ("N·m", RunFigures.max_torque_Nm),
+}
+VOCABULARY = (*SCALARS, *PER_DRIVE)
+# Unit suffixes of the summary's key names, longest first.
+_SUFFIXES = (("_pct_rated", "% of rated"), ("_m_s", "m/s"), ("_t_h", "t/h"), ("_kN", "kN"),
+             ("_kW", "kW"), ("_Nm", "N·m"), ("_rpm", "r/min"), ("_pct", "%"), ("_hours", "h"),
+             ("_h", "h"), ("_s", "s"), ("_m", "m"))
+
+
+def _choose(pair: Pair, drive: DriveChoice) -> float:
+    if drive == "head":
+        return pair[0]
+    if drive == "tail":
+        return pair[1]
+    return max(pair) if drive == "max" else 0.5 * (pair[0] + pair[1])
+
+
+def check_figure(figure: StudyFigure) -> None:
+    """Raise :class:`FieldPathError` for a figure that is neither vocabulary nor a path."""
+    source = figure.source
+    if source not in VOCABULARY and "." not in source:
+        raise FieldPathError(
+            f"figure {figure.name}: {source!r} is not one of {', '.join(VOCABULARY)} nor a summary path"
+        )
+
+
+def read_figure(figure: StudyFigure, run: RunFigures) -> float:
+    """The figure's value for one run."""
+    source = figure.source
+    if source in SCALARS:
+        return float(SCALARS[source][1](run))
+    if source in PER_DRIVE:
+        return float(_choose(PER_DRIVE[source][1](run), figure.drive))
+    value = get_value(run.document, source)
+    if value is None:  # an unlimited life or a NaN in the JSON form
+        return math.inf if source.endswith("life_hours_min") else math.nan
+    if isinstance(value, list):
+        if len(value) != 2:
+            raise FieldPathError(f"figure {figure.name}: {source} is one value per volume; give the index")
+        return float(_choose((float(value[0]), float(value[1])), figure.drive))
+    return float(value)
+
+
+def figure_label(name: str, source: str) -> str:
+    """An axis label: ``tail_tension_kN`` → ``tail tension [kN]`` (the unit suffix as unit)."""
+    unit = figure_unit(source)
+    for suffix, known in _SUFFIXES:
+        if known == unit and name.endswith(suffix):
+            name = name[: -len(suffix)]
+            break
+    text = name.replace("_", " ")
+    return f"{text} [{unit}]" if unit else text
+
+
+def figure_unit(source: str) -> str:
+    """The unit of a vocabulary figure or of a summary key (from its name); "" if unknown."""
+    if source in SCALARS:
+        return SCALARS[source][0]
+    if source in PER_DRIVE:
+        return PER_DRIVE[source][0]
+    name = source.split(".")[-1].split("[")[0]
+    return next((unit for suffix, unit in _SUFFIXES if name.endswith(suffix)), "")
