@@ -23,7 +23,7 @@ from afc_studio.project.fields import field_unit as field_unit
 from afc_studio.project.fields import quantity
 from afc_studio.project.study import Studies
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 
 class Document(BaseModel):
@@ -312,7 +312,14 @@ DriveName = Literal["head", "tail"]
 
 
 class Jam(Document):
-    element: int = quantity(6, "1", "Control volume that jams (1-based)", ge=1, le=2000)
+    """An obstacle catching the chain at a place on the loop, whatever the n of a run."""
+
+    run: Literal["upper", "return"] = Field(
+        "upper", description="Run of the chain that jams: the upper (loaded) run or the return run"
+    )
+    position_m: float = quantity(
+        140.0, "m", "Place of the jam: distance from the head sprocket along the face", ge=0, le=1000
+    )
     time_s: float = quantity(100.0, "s", "Time the obstacle catches the chain", ge=0)
     stopping_force_kN: float = quantity(
         5000.0, "kN", "Force of the obstacle while the volume still moves", gt=0, le=1e6
@@ -390,6 +397,35 @@ class Scenario(Document):
 StageState = Literal["not started", "done", "out of date"]
 
 
+class ProjectInfo(Document):
+    """Who the design is for and who made and checked it: the report's title page."""
+
+    customer: str = Field("", description="Customer", max_length=200)
+    site: str = Field("", description="Site (mine, face)", max_length=200)
+    revision: str = Field("", description="Revision of the design", max_length=40)
+    engineer: str = Field("", description="Engineer", max_length=120)
+    checked_by: str = Field("", description="Checked by", max_length=120)
+    approved_by: str = Field("", description="Approved by", max_length=120)
+    date: str = Field("", description="Date of this revision (e.g. 2026-12-15)", max_length=40)
+
+
+class KeptRun(Document):
+    """A run saved with the project: what it ran (a hash of its inputs) and its summary."""
+
+    scenario: str = Field(description="Scenario the run belongs to (follows a rename)", min_length=1)
+    status: Literal["finished", "cancelled", "failed"] = Field(
+        "finished", description="How the run ended"
+    )
+    started: str = Field("", description="Local time the run started (ISO 8601)")
+    inputs_sha256: str = Field(
+        "", description="SHA-256 of the project inputs and the scenario the run simulated"
+    )
+    summary: dict[str, Any] | None = Field(
+        None, description="Run summary (afc_studio.evaluate.summary.summarize), units in the key names"
+    )
+    series: bool = Field(False, description="Its time series are in the sidecar file next to the project")
+
+
 class Project(Document):
     schema_version: int = Field(SCHEMA_VERSION, description="Version of this file format")
     name: str = Field("Untitled", min_length=1, max_length=200)
@@ -420,6 +456,11 @@ class Project(Document):
     studies: Studies = Field(
         default_factory=list,
         description="Design studies: parameter sweeps, samples and optimisations over a base scenario",
+    )
+
+    info: ProjectInfo = Field(default_factory=ProjectInfo, description="Project metadata for the report")
+    kept_runs: list[KeptRun] = Field(
+        default_factory=list, description="Runs saved with the project, the last one run last"
     )
 
     @model_validator(mode="before")

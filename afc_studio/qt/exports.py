@@ -11,19 +11,23 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
+from afc_studio.qt.preferences import current_language
 from afc_studio.qt.tasks import TaskState
+from afc_studio.report.files import safe_file_stem
 
 if TYPE_CHECKING:
     from afc_studio.qt.main_window import MainWindow
 
 
 def report_task(
-    state: TaskState, project: Project, results: Mapping[str, SimulationResult], path: str
+    state: TaskState, project: Project, results: Mapping[str, SimulationResult], path: str,
+    language: str = "en",
 ) -> str:
-    """Write the report of ``project`` and ``results`` to ``path`` (a task); returns the path."""
+    """Write the report of ``project`` and ``results`` to ``path`` in ``language`` (a task);
+    returns the path."""
     from afc_studio import report
 
-    report.write_report(project, results, path, state.set_progress)
+    report.write_report(project, results, path, state.set_progress, language)
     return path
 
 
@@ -58,7 +62,7 @@ class Exports(QObject):
         path, _ = QFileDialog.getSaveFileName(
             self.window,
             self.tr("Export run"),
-            f"{run.scenario}.csv",
+            f"{safe_file_stem(run.scenario, 'run')}.csv",
             self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)"),
         )
         if not path:
@@ -81,7 +85,7 @@ class Exports(QObject):
         path, _ = QFileDialog.getSaveFileName(
             self.window,
             self.tr("Write report"),
-            f"{self.session.document.project.name}.pdf",
+            f"{safe_file_stem(self.session.document.project.name)}.pdf",
             "PDF (*.pdf);;HTML (*.html)",
         )
         if path:
@@ -100,8 +104,11 @@ class Exports(QObject):
         dialog.setAutoReset(False)
         self.dialog = dialog
         dialog.show()
-        results = {name: run.result for name, run in self.session.runs.items()}
-        self.session.reports.start(report_task, self.session.document.project, results, path)
+        # A cancelled or failed run is no result to hand over: only finished runs are reported.
+        results = {name: run.result for name, run in self.session.runs.items()
+                   if run.result.meta.get("status", "finished") == "finished"}
+        self.session.reports.start(report_task, self.session.document.project, results, path,
+                                   current_language())  # the report speaks the interface's language
         self.window.statusBar().showMessage(self.tr("Writing the report…"))
 
     def _on_report_progress(self, fraction: float, step: str) -> None:

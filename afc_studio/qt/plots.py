@@ -7,7 +7,9 @@ and every plot has a legend.
 
 from __future__ import annotations
 
+import html
 import os
+import re
 from collections.abc import Sequence
 from functools import partial
 from pathlib import Path
@@ -49,11 +51,15 @@ def make_plot(
     x_unit: str = "s",
     parent: QWidget | None = None,
     legend_columns: int = 4,
-    legend_at_bottom: bool = False,
+    log_y: bool = False,
 ) -> pg.PlotWidget:
-    """A plot with a title, unit-labelled axes, a grid and a legend."""
-    widget = pg.PlotWidget(parent=parent)
+    """A plot with a title, unit-labelled axes, a grid, a legend below the axis and a crosshair
+    cursor; ``log_y`` gives a logarithmic y axis with ticks written as powers of ten."""
+    axes = {"left": PowerOfTenAxis("left")} if log_y else None
+    widget = pg.PlotWidget(parent=parent, axisItems=axes)
     item = widget.getPlotItem()
+    if log_y:
+        item.setLogMode(y=True)
     item.setTitle(title, size="10pt")
     # Units are spelled in the label: pyqtgraph's SI prefixing would turn kN into "kkN".
     item.setLabel("left", f"{y_label} ({y_unit})" if y_unit else y_label)
@@ -65,16 +71,80 @@ def make_plot(
     item.showGrid(x=True, y=True, alpha=0.25)
     item.setClipToView(True)
     item.setDownsampling(auto=True, mode="peak")
-    # One row of entries along the top, see-through: a corner box would hide the curves' ends.
-    item.addLegend(
-        offset=(-6, -4 if legend_at_bottom else 2),
-        labelTextSize="8pt",
-        colCount=legend_columns,
-        brush=pg.mkBrush(255, 255, 255, 130),
-    )
+    # The legend sits below the time axis, outside the data area: it never hides a curve.
+    # (PlotItem's grid has the title, top axis, view and bottom axis in rows 0–3.)
+    legend = pg.LegendItem(labelTextSize="8pt", colCount=legend_columns)
+    item.layout.addItem(legend, 4, 1)
+    item.legend = legend  # plot(name=…) adds its entry here
     widget.setMinimumHeight(170)
     add_export_action(widget)
+    widget.crosshair = Crosshair(widget)  # type: ignore[attr-defined]  # kept with its plot
     return widget
+
+
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def power_of_ten(exponent: float) -> str:
+    """``10⁻³`` for −3; a tick between whole powers keeps its plain value (``0.002``)."""
+    if abs(exponent - round(exponent)) < 1e-6:
+        return "10" + str(round(exponent)).translate(SUPERSCRIPT)
+    return f"{10 ** exponent:.2g}"
+
+
+class PowerOfTenAxis(pg.AxisItem):
+    """A log axis whose ticks read 10⁻⁴, 10⁻³ … instead of 1e-04, 0.001."""
+
+    def logTickStrings(self, values: list[float], scale: float, spacing: float) -> list[str]:
+        return [power_of_ten(v) for v in values]
+
+
+class Crosshair:
+    """A cursor over a plot: a vertical and a horizontal line under the mouse, and the values
+    there (x, y and each curve's value at x), while the mouse is over the data area."""
+
+    def __init__(self, widget: pg.PlotWidget) -> None:
+        self.widget = widget
+        item = widget.getPlotItem()
+        line = pg.mkPen("#777777", width=1, style=pg.QtCore.Qt.PenStyle.DotLine)
+        self.vline = pg.InfiniteLine(angle=90, movable=False, pen=line)
+        self.hline = pg.InfiniteLine(angle=0, movable=False, pen=line)
+        self.label = pg.TextItem(color="#222222", fill=pg.mkBrush(255, 255, 255, 215), anchor=(0, 1))
+        for part in (self.vline, self.hline, self.label):
+            part.setZValue(1000)
+            item.addItem(part, ignoreBounds=True)
+            part.hide()
+        widget.scene().sigMouseMoved.connect(self.move_to)
+
+    def move_to(self, scene_pos: Any) -> None:
+        """Follow the mouse at ``scene_pos`` (scene coordinates); hide outside the data area."""
+        item = self.widget.getPlotItem()
+        box = item.getViewBox()
+        inside = box.sceneBoundingRect().contains(scene_pos)
+        for part in (self.vline, self.hline, self.label):
+            part.setVisible(inside)
+        if not inside:
+            return
+        point = box.mapSceneToView(scene_pos)
+        self.vline.setPos(point.x())
+        self.hline.setPos(point.y())
+        self.label.setText(self.text_at(point.x(), point.y()))
+        self.label.setPos(point)
+
+    def text_at(self, x: float, y: float) -> str:
+        """``x = 12.3 · y = 450`` and, below, each curve's value at x (log axes: their values)."""
+        item = self.widget.getPlotItem()
+        log_x, log_y = item.ctrl.logXCheck.isChecked(), item.ctrl.logYCheck.isChecked()
+        shown_x, shown_y = (10**x if log_x else x), (10**y if log_y else y)
+        lines = [f"x = {shown_x:.4g} · y = {shown_y:.4g}"]
+        for curve in item.listDataItems()[:6]:
+            xs, ys = curve.getData()
+            name = curve.opts.get("name")
+            # The curve's data as displayed: in decades on a log axis, like the view's x and y.
+            if name and xs is not None and len(xs) > 1 and xs[0] <= x <= xs[-1]:
+                value = float(np.interp(x, xs, ys))
+                lines.append(f"{name}: {(10**value if log_y else value):.4g}")
+        return "\n".join(lines)
 
 
 def export_plot(widget: pg.PlotWidget, path: str | os.PathLike[str]) -> None:
@@ -107,7 +177,7 @@ def export_plot(widget: pg.PlotWidget, path: str | os.PathLike[str]) -> None:
             generator.setFileName(str(tmp))
             generator.setSize(source.size().toSize())
             generator.setViewBox(source.translated(-source.topLeft()))
-            generator.setTitle(item.titleLabel.text)
+            generator.setTitle(plain_title(widget))
             painter = QPainter(generator)
             try:
                 widget.scene().render(painter, generator.viewBoxF(), source)
@@ -117,6 +187,12 @@ def export_plot(widget: pg.PlotWidget, path: str | os.PathLike[str]) -> None:
         raise ValueError(
             f"plot file {str(target)!r}: unknown extension {suffix or '(none)'!r}; use .png or .svg"
         )
+
+
+def plain_title(widget: pg.PlotWidget) -> str:
+    """The plot's title without its markup (the run's line joined with " — ")."""
+    text = widget.getPlotItem().titleLabel.text or ""
+    return html.unescape(re.sub(r"<[^>]+>", "", text.replace("<br>", " — "))).strip()
 
 
 def add_export_action(widget: pg.PlotWidget) -> None:
@@ -132,7 +208,7 @@ def add_export_action(widget: pg.PlotWidget) -> None:
 def ask_export_plot(widget: pg.PlotWidget) -> None:
     """Ask for a file name and write the plot there; errors go to a message box."""
     caption = QCoreApplication.translate("plots", "Export plot")
-    title = widget.getPlotItem().titleLabel.text or "plot"
+    title = plain_title(widget) or "plot"
     suggested = "".join(c if c.isalnum() else "-" for c in title).strip("-").lower() + ".png"
     path, _ = QFileDialog.getSaveFileName(
         widget, caption, suggested, QCoreApplication.translate("plots", PLOT_FILTER)
@@ -194,7 +270,7 @@ LIVE_PLOTS: tuple[tuple[str, str, str, str, dict[str, Any]], ...] = (
         QT_TRANSLATE_NOOP("plots", "Motor speed"),
         QT_TRANSLATE_NOOP("plots", "Speed"),
         "r/min",
-        {"legend_at_bottom": True},
+        {},
     ),
     ("torque", QT_TRANSLATE_NOOP("plots", "Motor torque"), QT_TRANSLATE_NOOP("plots", "Torque"), "kN·m", {}),
     ("power", QT_TRANSLATE_NOOP("plots", "Motor power"), QT_TRANSLATE_NOOP("plots", "Power"), "kW", {}),
@@ -203,21 +279,21 @@ LIVE_PLOTS: tuple[tuple[str, str, str, str, dict[str, Any]], ...] = (
         QT_TRANSLATE_NOOP("plots", "Fluid coupler speeds"),
         QT_TRANSLATE_NOOP("plots", "Speed"),
         "r/min",
-        {"legend_columns": 2, "legend_at_bottom": True},
+        {"legend_columns": 2},
     ),
     (
         "velocity",
         QT_TRANSLATE_NOOP("plots", "Chain velocity of chosen volumes"),
         QT_TRANSLATE_NOOP("plots", "Velocity"),
         "m/s",
-        {},
+        {"legend_columns": 2},
     ),
     (
         "tension",
         QT_TRANSLATE_NOOP("plots", "Chain tension of chosen volumes"),
         QT_TRANSLATE_NOOP("plots", "Tension"),
         "kN",
-        {},
+        {"legend_columns": 2},
     ),
     (
         "current",
@@ -257,6 +333,7 @@ class RunPlots:
         self._add_curves()
         self._volumes: list[int] = []
         self._series = _Series()
+        self.run_label = ""
         self.samples_received = 0
 
     def _add_curves(self) -> None:
@@ -290,17 +367,30 @@ class RunPlots:
     def volumes(self) -> list[int]:
         return list(self._volumes)
 
-    def set_volumes(self, volumes: Sequence[int]) -> None:
-        """Which control volumes (1-based) the velocity and tension plots show."""
+    def set_run(self, label: str) -> None:
+        """Say which run the plots show (its name and time) in every plot's title; "" for none."""
+        tr = partial(QCoreApplication.translate, "plots")
+        for widget, (_name, title, *_rest) in zip(self.widgets, LIVE_PLOTS, strict=True):
+            text = tr(title)
+            if label:  # the run on a second, smaller line: a long scenario name is not cut off
+                text += f"<br><span style='font-size:8pt; color:#555555'>{html.escape(label)}</span>"
+            widget.getPlotItem().setTitle(text, size="10pt")
+        self.run_label = label
+
+    def set_volumes(self, volumes: Sequence[int], places: Sequence[str] = ()) -> None:
+        """Which control volumes (1-based) the velocity and tension plots show; ``places``
+        names where each is on the loop (legend text), in the same order."""
         for key in [k for k in self._curves if k.startswith(("velocity_", "tension_"))]:
             plot = self.velocity if key.startswith("velocity_") else self.tension
             plot.getPlotItem().removeItem(self._curves.pop(key))
         self._volumes = list(volumes)
-        for index, k in enumerate(self._volumes):
+        places = list(places) + [""] * (len(self._volumes) - len(places))
+        for index, (k, place) in enumerate(zip(self._volumes, places, strict=True)):
+            where = f" ({place})" if place else ""
             self._curves[f"velocity_{k}"] = add_curve(
-                self.velocity, QCoreApplication.translate("plots", "volume {0}").format(k), index
+                self.velocity, QCoreApplication.translate("plots", "volume {0}").format(k) + where, index
             )
-            self._curves[f"tension_{k}"] = add_curve(self.tension, f"F{k}", index)
+            self._curves[f"tension_{k}"] = add_curve(self.tension, f"F{k}{where}", index)
 
     def clear(self) -> None:
         """Empty every curve (a new run starts)."""

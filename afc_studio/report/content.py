@@ -26,6 +26,7 @@ from afc_studio.evaluate.objectives import Check, evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
 from afc_studio.project.model import Chain, Project, Scenario
 from afc_studio.report import figures
+from afc_studio.report.i18n import translate_report
 
 # -- the document model ---------------------------------------------------------------------
 
@@ -89,6 +90,10 @@ class Report:
     header_left: str
     header_right: str
     footer_left: str
+    language: str = "en"
+    """The language of the text (see :mod:`afc_studio.report.i18n`)."""
+    sign_off: tuple[str, str, str] = ("", "", "")
+    """Names of who prepared, checked and approved the design (the title page's sign-off)."""
 
     @property
     def figure_count(self) -> int:
@@ -97,7 +102,9 @@ class Report:
 
 # -- number formats: one place, so tables, tests and the eye agree ---------------------------
 
-DIGITS_BY_UNIT = {"m/s": 3, "t/h": 0, "%": 1, "1": 2, "kN": 1, "s": 1, "kW": 0, "r/min": 0, "N·m": 0}
+DIGITS_BY_UNIT = {"m/s": 3, "t/h": 0, "%": 1, "1": 2, "kN": 1, "s": 1, "kW": 0, "r/min": 0, "N·m": 0,
+                  "kN·m": 2, "h": 0, "MPa": 1, "A": 0, "m": 1, "kg/m": 1, "kg": 0, "MN": 0, "V": 0}
+SIGNIFICANT = 4  # digits of a quantity whose unit has no fixed decimals
 
 
 def fmt(value: float | None, digits: int) -> str:
@@ -108,7 +115,13 @@ def fmt(value: float | None, digits: int) -> str:
 
 
 def fmt_unit(value: float | None, unit: str) -> str:
-    return fmt(value, DIGITS_BY_UNIT.get(unit, 3))
+    """``value`` in ``unit`` with that unit's decimals, the same in every table (a unit
+    without them: four significant digits)."""
+    if unit in DIGITS_BY_UNIT:
+        return fmt(value, DIGITS_BY_UNIT[unit])
+    if value is None or not math.isfinite(value) or value == 0:
+        return fmt(value, 0)
+    return fmt(value, max(0, SIGNIFICANT - 1 - math.floor(math.log10(abs(value)))))
 
 
 def _signed(value: float, unit: str) -> str:
@@ -321,7 +334,8 @@ def _scenario_rows(scenario: Scenario, result: SimulationResult) -> list[list[st
         ["Motor switch-on, head / tail", f"{delays[0]:g} s / {delays[1]:g} s"],
         ["Drive coupling", "fluid couplers" if scenario.couplers else "rigid (no fluid couplers)"],
         ["Coupler filling schedule", filling if scenario.couplers else "—"],
-        ["Chain jam", f"volume {jam.element} at {jam.time_s:g} s, stopping force {jam.stopping_force_kN:g} kN"
+        ["Chain jam", f"{jam.run} run at {jam.position_m:g} m from the head, at {jam.time_s:g} s, "
+         f"stopping force {jam.stopping_force_kN:g} kN"
          if jam else "none"],
         ["Motor trips", trips],
         ["Supply voltage dip", "none" if dip is None else
@@ -428,6 +442,7 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
                      "Motor speeds of the rigid drives (no fluid couplers fitted)."),
         "tensions": f"Tensions of the typical springs F1, F{n // 2 + 1}, F{n}, F{n // 2} (n = {n}).",
         "envelope": "Highest, lowest and steady tension of every spring along the loop.",
+        "fatigue": "Fatigue damage of every volume along the loop and the critical volume's load spectrum.",
     }
     for k, kind in enumerate(figures.RESULT_FIGURES, start=1):
         maker = figures.RESULT_FIGURES[kind][1]
@@ -540,9 +555,21 @@ def _evaluation(result: SimulationResult, project: Project) -> Evaluation:
     return summary, evaluate(result, project, summary)
 
 
+def _title_block(project: Project, date: dt.date, scenarios: str) -> list[tuple[str, str]]:
+    """The title page's fields: the project, who it is for and by, and what it reports."""
+    info = project.info
+    block = [("Project", project.name), ("Customer", info.customer), ("Site", info.site),
+             ("Conveyor type", project.conveyor.type_name), ("Revision", info.revision),
+             ("Date", info.date or date.isoformat()), ("Engineer", info.engineer),
+             ("Checked by", info.checked_by), ("Approved by", info.approved_by),
+             ("Software", f"AFC Studio {__version__}"), ("Scenarios", scenarios)]
+    return [(label, value) for label, value in block if value]
+
+
 def build_report(project: Project, results: Mapping[str, SimulationResult],
-                 date: dt.date | None = None) -> Report:
-    """The content of the report of ``project`` with one result per scenario name.
+                 date: dt.date | None = None, language: str = "en") -> Report:
+    """The content of the report of ``project`` with one result per scenario name, in
+    ``language`` (see :mod:`afc_studio.report.i18n`).
 
     Scenarios appear in the project's order; a result whose run was cancelled or failed is
     reported as such, without figures or evaluation. Raises ``KeyError`` naming a result
@@ -569,14 +596,8 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
         sections.append(_comparison_section(finished, str(len(sections) + 1)))
     sections.append(_assumptions_section(project, str(len(sections) + 1)))
     scenario_names = ", ".join(s.name for s, _, _ in runs) or "none (no scenario was run)"
-    title_block = [
-        ("Project", project.name),
-        ("Conveyor type", project.conveyor.type_name),
-        ("Date", date.isoformat()),
-        ("Software", f"AFC Studio {__version__}"),
-        ("Scenarios", scenario_names),
-    ]
-    return Report(
+    title_block = _title_block(project, date, scenario_names)
+    return translate_report(Report(
         title=project.name,
         subtitle=f"Power-train design and dynamic analysis of the {project.conveyor.type_name} "
                  "armored face conveyor",
@@ -586,4 +607,5 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
         header_left=f"{project.name} — {project.conveyor.type_name}",
         header_right="Power-train report",
         footer_left=f"AFC Studio {__version__} · {date.isoformat()}",
-    )
+        sign_off=(project.info.engineer, project.info.checked_by, project.info.approved_by),
+    ), language)

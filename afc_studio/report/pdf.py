@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -44,11 +45,15 @@ from reportlab.platypus.tableofcontents import TableOfContents
 from afc_studio.atomic import atomic_output
 from afc_studio.report import content
 from afc_studio.report.figures import save_figure_to
+from afc_studio.report.i18n import page_of, translator
 
 FIGURE_DPI = 250
 MARGIN = 18 * mm
 TEXT_WIDTH = A4[0] - 2 * MARGIN
 FONT, BOLD, ITALIC = "DejaVuSans", "DejaVuSans-Bold", "DejaVuSans-Oblique"
+CJK_FONT = "STSong-Light"
+# Han, kana, CJK punctuation and full-width forms: the characters DejaVu Sans lacks.
+CJK_RUN = re.compile("[\u2e80-\u9fff\u3000-\u303f\uf900-\ufaff\uff00-\uffef]+")
 INK = colors.HexColor("#1a1a1a")
 ACCENT = colors.HexColor("#1f4e9c")
 RULE = colors.HexColor("#9aa7b8")
@@ -71,7 +76,38 @@ def _register_fonts() -> None:
                                   boldItalic="DejaVuSans-BoldOblique")
 
 
-def _styles() -> dict[str, ParagraphStyle]:
+def _cjk_font() -> str:
+    """reportlab's built-in CID font for Chinese: no file needed, embedded by name."""
+    from reportlab.pdfbase.cidfonts import UnicodeCIDFont
+
+    if CJK_FONT not in pdfmetrics.getRegisteredFontNames():
+        pdfmetrics.registerFont(UnicodeCIDFont(CJK_FONT))
+    return CJK_FONT
+
+
+def _styles(language: str = "en") -> dict[str, ParagraphStyle]:
+    """The paragraph styles. Chinese text is set in the CJK font run by run (see :func:`_markup`),
+    so Latin letters, μ, ≥ and · keep DejaVu Sans; a Chinese report also wraps between any two
+    characters and sets its contents in the CJK font (the contents take plain text)."""
+    styles = _latin_styles()
+    if language.startswith("zh"):
+        for style in styles.values():
+            style.wordWrap = "CJK"
+        for name in ("toc1", "toc-title"):
+            styles[name].fontName = _cjk_font()
+    return styles
+
+
+def _markup(text: str) -> str:
+    """``text`` escaped for a Paragraph, each run of CJK characters in the CJK font."""
+    escaped = escape(text)
+    if not CJK_RUN.search(escaped):
+        return escaped
+    font = _cjk_font()
+    return CJK_RUN.sub(lambda m: f'<font name="{font}">{m[0]}</font>', escaped)
+
+
+def _latin_styles() -> dict[str, ParagraphStyle]:
     base = ParagraphStyle("body", fontName=FONT, fontSize=9, leading=12.5, textColor=INK, spaceAfter=5)
     return {
         "title": ParagraphStyle("title", base, fontName=BOLD, fontSize=20, leading=25, spaceAfter=6,
@@ -149,19 +185,24 @@ def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
             self.setFont(FONT, 7.5)
             self.setFillColor(colors.HexColor("#444444"))
             if page > 1:
-                self.drawString(MARGIN, height - MARGIN + 6 * mm, report.header_left)
-                self.drawRightString(width - MARGIN, height - MARGIN + 6 * mm, report.header_right)
+                self._text(MARGIN, height - MARGIN + 6 * mm, report.header_left)
+                self._text(width - MARGIN, height - MARGIN + 6 * mm, report.header_right, right=True)
                 self.line(MARGIN, height - MARGIN + 4.5 * mm, width - MARGIN, height - MARGIN + 4.5 * mm)
             self.line(MARGIN, MARGIN - 5 * mm, width - MARGIN, MARGIN - 5 * mm)
-            self.drawString(MARGIN, MARGIN - 9 * mm, report.footer_left)
-            self.drawRightString(width - MARGIN, MARGIN - 9 * mm, f"Page {page} of {total}")
+            self._text(MARGIN, MARGIN - 9 * mm, report.footer_left)
+            self._text(width - MARGIN, MARGIN - 9 * mm, page_of(report.language, page, total), right=True)
             self.restoreState()
+
+        def _text(self, x: float, y: float, text: str, right: bool = False) -> None:
+            """One line of a running head or foot, in the CJK font if it holds CJK text."""
+            self.setFont(_cjk_font() if CJK_RUN.search(text) else FONT, 7.5)
+            (self.drawRightString if right else self.drawString)(x, y, text)
 
     return NumberedCanvas
 
 
 def _p(text: str, style: ParagraphStyle) -> Paragraph:
-    return Paragraph(escape(text), style)
+    return Paragraph(_markup(text), style)
 
 
 def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flowable]:
@@ -189,7 +230,8 @@ def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flow
         verdict = table.verdicts[r - 1] if table.verdicts else None
         if verdict is not None:
             colour = PASS if verdict else FAIL
-            style = ParagraphStyle("verdict", column_styles[table.verdict_column], fontName=BOLD,
+            style = ParagraphStyle("verdict", column_styles[table.verdict_column],
+                                   fontName=styles["head"].fontName,
                                    textColor=colour)
             cells[table.verdict_column] = _p(row[table.verdict_column], style)
         data.append(cells)
@@ -232,8 +274,10 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
                                ("ROWBACKGROUNDS", (0, 0), (-1, -1), [colors.white, STRIPE]),
                                ("VALIGN", (0, 0), (-1, -1), "TOP")]))
     story += [block, Spacer(1, 5 * mm)]
-    sign = [[_p(h, styles["head"]) for h in ("", "Name", "Signature", "Date")]]
-    sign += [[_p(role, styles["group"]), "", "", ""] for role in ("Prepared", "Checked", "Approved")]
+    tr = translator(report.language)
+    sign = [[_p(tr(h), styles["head"]) for h in ("", "Name", "Signature", "Date")]]
+    sign += [[_p(tr(role), styles["group"]), _p(name, styles["cell"]), "", ""]
+             for role, name in zip(("Prepared", "Checked", "Approved"), report.sign_off, strict=True)]
     sign_off = Table(sign, colWidths=[0.16 * TEXT_WIDTH, 0.34 * TEXT_WIDTH, 0.32 * TEXT_WIDTH,
                                       0.18 * TEXT_WIDTH], rowHeights=[None, 9 * mm, 9 * mm, 9 * mm],
                      hAlign="LEFT")
@@ -244,7 +288,7 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
     if report.with_contents:
         toc = TableOfContents(dotsMinLevel=0)
         toc.levelStyles = [styles["toc1"]]
-        story += [_p("Contents", styles["toc-title"]), toc]
+        story += [_p(tr("Contents"), styles["toc-title"]), toc]
     return story
 
 
@@ -253,7 +297,7 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
     """Write ``report`` as an A4 PDF at ``path`` (atomically). ``progress(fraction, text)`` is
     called as the figures are drawn, which is most of the time taken."""
     _register_fonts()
-    styles = _styles()
+    styles = _styles(report.language)
     story = _title_page(report, styles)
     total = max(report.figure_count, 1)
     drawn = 0
@@ -269,7 +313,7 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
         for block in section.blocks:
             if isinstance(block, content.Paragraph):
                 bullet = "•" if block.kind == "bullet" else None
-                story.append(Paragraph(escape(block.text), styles[block.kind], bulletText=bullet))
+                story.append(Paragraph(_markup(block.text), styles[block.kind], bulletText=bullet))
             elif isinstance(block, content.Table):
                 story.extend(_table(block, styles))
             else:
