@@ -7,7 +7,10 @@ of the layers: it imports the others, none imports it. Handlers import heavy mod
 themselves, so ``afc-studio --help`` stays quick.
 
 Exit codes: 0 success, 1 a failure while computing (the message says when and why),
-2 bad input (the message names the field, its value and the allowed range).
+2 bad input (the message names the field, its value and the allowed range). Outputs follow
+:mod:`afc_studio.outputs` (checked before the run, written atomically); everything printed
+goes through :class:`~afc_studio.cli.common.SafeStream`, so names from files cannot send
+terminal escape sequences.
 """
 
 from __future__ import annotations
@@ -15,10 +18,11 @@ from __future__ import annotations
 import argparse
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from afc_studio import __version__
 from afc_studio.cli import catalog, design, export, gui, report, simulate
-from afc_studio.cli.common import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, UsageError
+from afc_studio.cli.common import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, SafeStream, UsageError
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_FAILURE", "EXIT_OK", "UsageError", "build_parser", "main"]
 
@@ -42,11 +46,28 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line on ``argv`` (default ``sys.argv[1:]``); returns the exit code.
-    Without a command, or with a project file as the first argument, it opens the GUI."""
+    Without a command, or with an existing project file as the first argument, it opens the
+    GUI; any other first word that is not a command is an error (exit 2)."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    streams = sys.stdout, sys.stderr
+    sys.stdout, sys.stderr = SafeStream(sys.stdout), SafeStream(sys.stderr)
+    try:
+        return _main(argv)
+    finally:
+        sys.stdout, sys.stderr = streams
+
+
+def _main(argv: list[str]) -> int:
     parser = build_parser()
-    commands = set(parser._subparsers._group_actions[0].choices)  # type: ignore[union-attr]
-    if not argv or (argv[0] not in commands and not argv[0].startswith("-")):
+    commands = list(parser._subparsers._group_actions[0].choices)  # type: ignore[union-attr]
+    if argv and argv[0] not in commands and not argv[0].startswith("-"):
+        if not Path(argv[0]).is_file():
+            print(f"afc-studio: error: {argv[0]!r} is neither a command nor a project file; "
+                  f"the commands are {', '.join(commands)} (afc-studio COMMAND --help), "
+                  "or give an existing .afc file to open it in the GUI", file=sys.stderr)
+            return EXIT_BAD_INPUT
+        argv.insert(0, "gui")
+    elif not argv:
         argv.insert(0, "gui")
     args = parser.parse_args(argv)
     try:
@@ -57,4 +78,3 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("afc-studio: interrupted", file=sys.stderr)
         return EXIT_FAILURE
-

@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths
 
 # The kinds of afc_studio.catalog.records.KINDS, spelled out so `--help` needs no imports.
 KINDS = ("motors", "couplers", "gearboxes", "chains", "chain_grades", "sprockets", "conveyors",
@@ -89,8 +89,16 @@ def print_table(kind: str, records: list[Any]) -> None:
 def run(args: argparse.Namespace) -> int:
     from afc_studio.catalog import files
     from afc_studio.catalog.records import RecordError, record_to_dict
-    from afc_studio.catalog.repository import CatalogError, CatalogInputError, open_catalog
+    from afc_studio.catalog.repository import (
+        CatalogError,
+        CatalogInputError,
+        default_catalog_path,
+        open_catalog,
+    )
+    from afc_studio.outputs import write_error
 
+    if args.action == "export":
+        check_paths({"export": args.file}, (default_catalog_path(),))
     try:
         with open_catalog() as catalog:
             if args.action == "list":
@@ -119,5 +127,9 @@ def run(args: argparse.Namespace) -> int:
         print(f"afc-studio: {exc}", file=sys.stderr)
         return EXIT_FAILURE
     except OSError as exc:
-        raise UsageError(f"{exc.filename}: {exc.strerror}") from None
+        if args.action != "export":
+            raise UsageError(f"{exc.filename}: {exc.strerror}") from None
+        error = write_error("export", args.file, exc)  # a full disk is exit 1, a bad path 2
+        print(f"afc-studio: {error}", file=sys.stderr)
+        return error.code
     return EXIT_OK

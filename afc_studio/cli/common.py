@@ -1,19 +1,44 @@
-"""What the commands share: exit codes, the bad-input error, loading a project and running a
-scenario with a progress bar on stderr. Heavy modules are imported inside the functions, so
-``afc-studio --help`` stays quick."""
+"""What the commands share: exit codes, the bad-input error, loading a project, the output
+policy (:mod:`afc_studio.outputs`) and running a scenario with a progress bar on stderr.
+Heavy modules are imported inside the functions, so ``afc-studio --help`` stays quick."""
 
 from __future__ import annotations
 
 import sys
 import time
+from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
+
+from afc_studio.outputs import OutputError, check_outputs, write_error
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 
 
 class UsageError(Exception):
     """Bad input on the command line or in a file; exits with code 2."""
+
+
+def check_paths(outputs: Mapping[str, Path | None], inputs: tuple[Path, ...] = ()) -> None:
+    """The output policy before anything is computed: each output (option → path) writable
+    and none an input or another output; else a :class:`UsageError` naming both."""
+    try:
+        check_outputs(outputs, inputs)
+    except OutputError as exc:
+        raise UsageError(str(exc)) from None
+
+
+def write_output(label: str, path: Path, write: Callable[[], None]) -> int:
+    """Run ``write()`` for the output ``label`` at ``path``; an ``OSError`` is reported on
+    stderr as the policy says and gives its exit code (1 disk full, 2 bad path), so that
+    the caller goes on with its other outputs. Returns 0 when written."""
+    try:
+        write()
+    except OSError as exc:
+        error = write_error(label, path, exc)
+        print(f"afc-studio: {error}", file=sys.stderr)
+        return error.code
+    return EXIT_OK
 
 
 def load(path: Path) -> Any:
@@ -24,12 +49,6 @@ def load(path: Path) -> Any:
         return load_project(path)
     except ProjectError as exc:
         raise UsageError(str(exc)) from None
-
-
-def check_output(path: Path) -> None:
-    """An output file must go to an existing folder."""
-    if not path.parent.is_dir():
-        raise UsageError(f"--output {path}: the folder {path.parent} does not exist")
 
 
 class ProgressBar:
@@ -60,21 +79,58 @@ def run_with_progress(
     project: Any, scenario: str | None, elements: int | None, quiet: bool, label: str = "{name}"
 ) -> tuple[Any, bool]:
     """Run one scenario with a progress bar on stderr: (the Simulation, whether it finished
-    without a solver failure). Bad input raises :class:`UsageError`."""
+    without a solver failure or Ctrl-C; its result holds what was computed either way). Bad
+    input and a run beyond the run guard's limits raise :class:`UsageError`."""
+    from afc_studio.engine.guard import CONFIRM_WALL_TIME_S
     from afc_studio.engine.simulation import Simulation, SolverError
 
     try:
         sim = Simulation(project, scenario, elements)
     except (KeyError, ValueError) as exc:
         raise UsageError(str(exc).strip("'\"")) from None
+    if sim.estimate.wall_time_s > CONFIRM_WALL_TIME_S and not quiet:
+        print(f"afc-studio: {sim.scenario.name}: a long run: {sim.estimate.describe()}",
+              file=sys.stderr)
     bar = ProgressBar(label.format(name=sim.scenario.name), not quiet)
     try:
-        for _ in sim.run():
-            bar.update(sim.progress, sim.simulated_time)
+        for _ in sim.run(lambda: bar.update(sim.progress, sim.simulated_time)):
+            pass
         bar.update(1.0, sim.simulated_time, force=True)
     except SolverError as exc:
         bar.close()
         print(f"afc-studio: {sim.scenario.name}: {exc}", file=sys.stderr)
         return sim, False
+    except KeyboardInterrupt:
+        bar.close()
+        sim.interrupted("interrupted (Ctrl-C)")
+        print(f"afc-studio: {sim.scenario.name}: {sim.message}; writing what was computed",
+              file=sys.stderr)
+        return sim, False
     bar.close()
     return sim, True
+
+
+# Control characters (C0 but tab, newline and carriage return; DEL; C1) and the Unicode
+# bidirectional controls: a name from a file holding them could rewrite the terminal.
+_UNSAFE = {c for c in range(0x20) if c not in (9, 10, 13)} | set(range(0x7F, 0xA0)) \
+    | set(range(0x202A, 0x202F)) | set(range(0x2066, 0x206A))
+_ESCAPES = {c: f"\\u{c:04x}" for c in _UNSAFE}
+
+
+def printable(text: str) -> str:
+    """``text`` with control characters written as ``\\uXXXX`` (also valid inside JSON)."""
+    return text.translate(_ESCAPES)
+
+
+class SafeStream:
+    """A text stream that escapes control characters (:func:`printable`) on their way to
+    the terminal; everything else is the wrapped stream's."""
+
+    def __init__(self, stream: Any) -> None:
+        self._stream = stream
+
+    def write(self, text: str) -> int:
+        return int(self._stream.write(printable(text)))
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._stream, name)

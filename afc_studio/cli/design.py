@@ -8,7 +8,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths, write_output
 
 
 def register(subparsers: Any) -> None:
@@ -91,6 +91,7 @@ def run(args: argparse.Namespace) -> int:
     from afc_studio.project import ProjectError, load_project
 
     overrides = _overrides(args.choose)
+    check_paths({"--json": args.json}, (args.project,))
     try:
         design = preliminary_design(load_project(args.project))
     except (ProjectError, DesignError) as exc:
@@ -104,11 +105,10 @@ def run(args: argparse.Namespace) -> int:
         print(f"afc-studio: {exc}", file=sys.stderr)
         return EXIT_FAILURE
     if args.json:
-        data = {**design.to_json(), "selection": selection.to_json()}
-        try:
-            args.json.write_text(json.dumps(data, indent=2, ensure_ascii=False) + "\n", encoding="utf-8")
-        except OSError as exc:
-            raise UsageError(f"--json {args.json}: cannot write ({exc.strerror})") from None
-    else:
-        print_report(design, selection)
+        from afc_studio.atomic import atomic_write_text
+
+        text = json.dumps({**design.to_json(), "selection": selection.to_json()}, indent=2,
+                          ensure_ascii=False) + "\n"
+        return write_output("--json", args.json, lambda: atomic_write_text(args.json, text))
+    print_report(design, selection)
     return EXIT_OK

@@ -7,7 +7,15 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_output, load, run_with_progress
+from afc_studio.cli.common import (
+    EXIT_FAILURE,
+    EXIT_OK,
+    UsageError,
+    check_paths,
+    load,
+    run_with_progress,
+    write_output,
+)
 
 IMAGE_HELP = "one of the report's figures as an image (.png at 200 dpi, .svg vector)"
 
@@ -44,18 +52,20 @@ def run(args: argparse.Namespace) -> int:
             + f", or .png/.svg ({IMAGE_HELP})")
     if suffix in IMAGE_FORMATS and args.figure not in RESULT_FIGURES:
         raise UsageError(f"--figure = {args.figure!r}: use one of {', '.join(RESULT_FIGURES)}")
-    check_output(args.output)
+    check_paths({"--output": args.output}, (args.project,))
     project = load(args.project)
     sim, ok = run_with_progress(project, args.scenario, args.elements, args.quiet)
     result = sim.result()
-    try:
+
+    def write() -> None:
         if suffix in IMAGE_FORMATS:
             save_figure(result_figure(result, args.figure, project), args.output)
         else:
             export_result(result, args.output, project)
+
+    try:
+        written = write_output("--output", args.output, write)
     except (ExportError, ValueError) as exc:
         print(f"afc-studio: {exc}", file=sys.stderr)
         return EXIT_FAILURE
-    except OSError as exc:
-        raise UsageError(f"--output {args.output}: cannot write ({exc.strerror})") from None
-    return EXIT_OK if ok else EXIT_FAILURE
+    return max(written, EXIT_OK if ok else EXIT_FAILURE)

@@ -7,7 +7,15 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_output, load, run_with_progress
+from afc_studio.cli.common import (
+    EXIT_FAILURE,
+    EXIT_OK,
+    UsageError,
+    check_paths,
+    load,
+    run_with_progress,
+    write_output,
+)
 
 
 def register(subparsers: Any) -> None:
@@ -35,7 +43,7 @@ def run(args: argparse.Namespace) -> int:
         report_format(args.output)
     except ValueError as exc:
         raise UsageError(f"--output: {exc}") from None
-    check_output(args.output)
+    check_paths({"--output": args.output}, (args.project,))
     project = load(args.project)
     names = args.scenario or [s.name for s in project.scenarios]
     for name in names:
@@ -49,16 +57,16 @@ def run(args: argparse.Namespace) -> int:
                                           f"[{k}/{len(names)}] {{name}}")
         results[name] = sim.result()
         ok = ok and finished
+        if sim.status == "cancelled":  # Ctrl-C: report what was computed, run no more
+            break
 
     def progress(fraction: float, text: str) -> None:
         if not args.quiet:
             sys.stderr.write(f"\rwriting {args.output.name}: {100 * fraction:5.1f} %  {text:<40.40}")
             sys.stderr.flush()
 
-    try:
-        write_report(project, results, args.output, progress)
-    except OSError as exc:
-        raise UsageError(f"--output {args.output}: cannot write ({exc.strerror})") from None
-    if not args.quiet:
+    written = write_output("--output", args.output,
+                           lambda: write_report(project, results, args.output, progress))
+    if not args.quiet and written == EXIT_OK:
         sys.stderr.write(f"\nreport written to {args.output}\n")
-    return EXIT_OK if ok else EXIT_FAILURE
+    return max(written, EXIT_OK if ok else EXIT_FAILURE)

@@ -8,7 +8,14 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, load, run_with_progress
+from afc_studio.cli.common import (
+    EXIT_FAILURE,
+    EXIT_OK,
+    check_paths,
+    load,
+    run_with_progress,
+    write_output,
+)
 
 
 def register(subparsers: Any) -> None:
@@ -31,27 +38,41 @@ def run(args: argparse.Namespace) -> int:
     from afc_studio.atomic import atomic_write_text
     from afc_studio.report.exports import summary_document, write_csv
 
+    outputs = {"--summary": args.summary, "--timeseries": args.timeseries}
+    check_paths(outputs, (args.project,))
     project = load(args.project)
     sim, ok = run_with_progress(project, args.scenario, args.elements, args.quiet)
     code = EXIT_OK if ok else EXIT_FAILURE
     result = sim.result()
     if len(result) == 0:
-        return code
+        if args.summary or args.timeseries:
+            print(f"afc-studio: {sim.scenario.name}: no sample was computed "
+                  f"({sim.message or sim.status}); nothing written", file=sys.stderr)
+        return EXIT_FAILURE
     summary = summary_document(result)
     if code != EXIT_OK:
         summary["failure"] = sim.message
+    # Each output on its own: the summary is kept when the time series fails, and the reverse.
+    written = [EXIT_OK]
     if args.summary:
-        atomic_write_text(args.summary, json.dumps(summary, indent=2, allow_nan=False) + "\n")
+        text = json.dumps(summary, indent=2, allow_nan=False) + "\n"
+        written.append(write_output("--summary", args.summary,
+                                    lambda: atomic_write_text(args.summary, text)))
     if args.timeseries:
-        write_csv(result, args.timeseries)
+        written.append(write_output("--timeseries", args.timeseries,
+                                    lambda: write_csv(result, args.timeseries)))
     if not args.quiet and code == EXIT_OK:
-        steady = summary["steady"]
-        print(
-            f"{sim.scenario.name}: {result.duration:g} s simulated in "
-            f"{sim.solve_wall_time_s:.3f} s; steady chain speed "
-            f"{steady['chain_speed_m_s']:.3f} m/s, capacity {steady['capacity_t_h']:.0f} t/h, "
-            f"motors {steady['motor_power_pct_rated'][0]:.1f} % / "
-            f"{steady['motor_power_pct_rated'][1]:.1f} % of rated",
-            file=sys.stderr,
-        )
-    return code
+        print(f"{sim.scenario.name}: {result.duration:g} s simulated in "
+              f"{sim.solve_wall_time_s:.3f} s; {_steady_line(summary['steady'])}", file=sys.stderr)
+    return max(code, *written)
+
+
+def _steady_line(steady: dict[str, Any]) -> str:
+    """The steady state in one line, or why there is none (a jam or trip at the start)."""
+    speed, capacity, power, window = (steady.get(k) for k in (
+        "chain_speed_m_s", "capacity_t_h", "motor_power_pct_rated", "window_s"))
+    if not window or window[1] <= window[0] or None in (speed, capacity, *(power or [None])):
+        return (f"no steady state: the steady window is {window} s (a jam or trip at the start "
+                "leaves none before it)")
+    return (f"steady chain speed {speed:.3f} m/s, capacity {capacity:.0f} t/h, "
+            f"motors {power[0]:.1f} % / {power[1]:.1f} % of rated")

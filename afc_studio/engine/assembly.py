@@ -90,6 +90,9 @@ class AssembledModel:
     loading: np.ndarray  # kernel.LOADING_PARAMS entries
     surges: np.ndarray  # (k, 3): start s, end s, feed factor
     lay_angle: np.ndarray = field(repr=False)  # rad per volume
+    # What set dt: "chain" (its stiffest mode), "head" or "tail" (that motor's time
+    # constant) or "dq" (the dq motor's cap); the run guard names it.
+    step_limit: str = "chain"
 
     @property
     def moving_load(self) -> bool:
@@ -209,6 +212,8 @@ def assemble(
 
     dt, stride = _time_step(k, loop.chain_mass, zeta, drives, coupled, scenario.output_interval_s,
                             step_scale)
+    limits = _step_limits(k, loop.chain_mass, zeta, drives, coupled)
+    step_limit = min(limits, key=limits.__getitem__)
     events = _events(project, scenario, n, dt)
     loading, surges = _loading(scenario, project.conveyor.sprocket_centre_distance_m, n,
                                lambda t: round(t / dt), dt)
@@ -221,7 +226,7 @@ def assemble(
         stride=stride, steps=round(scenario.duration_s / dt),
         substeps=max(1, math.ceil(dt / DQ_SUBSTEP_S - 1e-9)), **events,
         bulk=loop.carry * loop.bulk, bulk_coef=_bulk_coefficients(project, loop, mass),
-        loading=loading, surges=surges, lay_angle=loop.lay,
+        loading=loading, surges=surges, lay_angle=loop.lay, step_limit=step_limit,
     )
 
 
@@ -351,6 +356,27 @@ def _drive(project: Project, name: str, element: int) -> DriveModel:
     )
 
 
+def _step_limits(
+    k: np.ndarray, chain_mass: np.ndarray, zeta: float, drives: tuple[DriveModel, ...], coupled: bool
+) -> dict[str, float]:
+    """The largest step each part of the model allows, s, by what sets it (the keys of
+    :attr:`AssembledModel.step_limit`)."""
+    # Highest mode of a chain of equal springs: ω² = 4k/m on the lightest volume. Symplectic
+    # Euler with damping ratio ζ is stable for ω·dt < 2(√(1+ζ²) − ζ).
+    omega = math.sqrt(4.0 * float(k.max()) / float(chain_mass.min()))
+    limits = {"chain": STEP_SAFETY * 2.0 / omega * (math.sqrt(1.0 + zeta**2) - zeta)}
+    # The implicit motor update is stable at any step; accuracy wants its time constant
+    # (a rigid drive also turns the coupler's and the gearbox's inertia).
+    for d in drives:
+        extra = d.coupler.impeller_inertia
+        if not coupled:
+            extra += d.coupler.turbine_inertia + d.gearbox.inertia
+        limits[d.name] = d.motor.time_constant(extra)
+    if any(isinstance(d.motor, DqMotor) for d in drives):
+        limits["dq"] = DQ_MAX_STEP_S
+    return limits
+
+
 def _time_step(
     k: np.ndarray,
     chain_mass: np.ndarray,
@@ -362,20 +388,6 @@ def _time_step(
 ) -> tuple[float, int]:
     """The step from the stiffest chain mode and the motor time constant, fitted so that
     the output interval is a whole number of steps. Returns (dt in s, steps per sample)."""
-    # Highest mode of a chain of equal springs: ω² = 4k/m on the lightest volume. Symplectic
-    # Euler with damping ratio ζ is stable for ω·dt < 2(√(1+ζ²) − ζ).
-    omega = math.sqrt(4.0 * float(k.max()) / float(chain_mass.min()))
-    limit = 2.0 / omega * (math.sqrt(1.0 + zeta**2) - zeta)
-    dt = STEP_SAFETY * limit
-    # The implicit motor update is stable at any step; accuracy wants its time constant
-    # (a rigid drive also turns the coupler's and the gearbox's inertia).
-    for d in drives:
-        extra = d.coupler.impeller_inertia
-        if not coupled:
-            extra += d.coupler.turbine_inertia + d.gearbox.inertia
-        dt = min(dt, d.motor.time_constant(extra))
-    if any(isinstance(d.motor, DqMotor) for d in drives):
-        dt = min(dt, DQ_MAX_STEP_S)
-    dt *= step_scale
+    dt = min(_step_limits(k, chain_mass, zeta, drives, coupled).values()) * step_scale
     stride = max(1, math.ceil(output_interval / dt - 1e-9))
     return output_interval / stride, stride

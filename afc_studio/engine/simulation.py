@@ -3,8 +3,12 @@
 The caller (command line, GUI worker, tests) iterates :meth:`Simulation.run`; each item
 is a :class:`SimulationResult` covering the next stretch of time. Between chunks the run
 can be cancelled; whatever was computed stays available from :meth:`Simulation.result`.
-Chunks are sized from measured wall time so that at most ~20 arrive per second; results do
-not depend on the chunking (steps are counted globally, samples fall on the same steps).
+Chunks are sized from measured wall time so that at most ~20 arrive per second, and no
+kernel call takes much longer than ``CHUNK_WALL_TIME_S`` even when one output interval holds
+millions of steps: Cancel and Ctrl-C act between kernel calls (compiled code does not look
+at signals). Results do not depend on the chunking (steps are counted globally, samples
+fall on the same steps). Before anything runs, the run guard (:mod:`afc_studio.engine.guard`)
+refuses a run beyond its limits.
 """
 
 from __future__ import annotations
@@ -16,13 +20,14 @@ from collections.abc import Callable, Iterator
 
 import numpy as np
 
-from afc_studio.engine import kernel
+from afc_studio.engine import guard, kernel
 from afc_studio.engine.assembly import AssembledModel, DriveModel, assemble
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
 
-CHUNK_WALL_TIME_S = 0.05  # aim per chunk: 20 chunks a second of wall time at most
+CHUNK_WALL_TIME_S = 0.05  # aim per kernel call: 20 a second of wall time at most
+FIRST_CHUNK_WALL_TIME_S = 0.02  # the first call, sized from the estimated step cost
 RPM = 30.0 / math.pi
 
 
@@ -36,7 +41,10 @@ class SolverError(RuntimeError):
 
 
 class Simulation:
-    """One run of one scenario. Not reusable: make a new one to run again."""
+    """One run of one scenario. Not reusable: make a new one to run again.
+
+    ``estimate`` is the run guard's estimate of its cost; a run beyond the guard's limits
+    raises :class:`~afc_studio.engine.guard.RunTooLargeError` (a ``ValueError``) here."""
 
     def __init__(
         self,
@@ -48,6 +56,7 @@ class Simulation:
         self.project = project
         self.scenario = project.scenario(scenario)
         self.model: AssembledModel = assemble(project, self.scenario, elements, step_scale)
+        self.estimate = guard.check(project, self.model)
         m = self.model
         self._state = kernel.State(
             x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(2),
@@ -66,6 +75,12 @@ class Simulation:
     def cancel(self) -> None:
         """Ask the run to stop before its next chunk (safe from another thread)."""
         self._cancel.set()
+
+    def interrupted(self, reason: str = "interrupted") -> None:
+        """Mark a run its caller stopped (Ctrl-C raised through :meth:`run`) as cancelled,
+        so that :meth:`result` says so and when."""
+        self.status = "cancelled"
+        self.message = f"{reason} at {self.simulated_time:.3f} s of {self.model.scenario.duration_s:g} s"
 
     @property
     def progress(self) -> float:
@@ -92,13 +107,19 @@ class Simulation:
         return self._step * self.model.dt
 
     # -- running -------------------------------------------------------------------------
-    def run(self) -> Iterator[SimulationResult]:
-        """Advance to the end (or until cancelled), yielding each new chunk."""
+    def run(self, between: Callable[[], object] | None = None) -> Iterator[SimulationResult]:
+        """Advance to the end (or until cancelled), yielding each new chunk that holds samples.
+
+        ``between()`` is called after every kernel call (at most ~0.05 s apart), also those
+        that stored no sample: a progress display, or a cancel check that calls
+        :meth:`cancel` or raises."""
         m = self.model
         self.status = "running"
         self._advance(0, 0, record_end=False)  # loads or compiles the kernel, outside the timing
-        chunk_steps = m.stride * max(1, min(m.steps // m.stride // 50, 200))
+        chunk_steps = _chunk_steps(m.stride, FIRST_CHUNK_WALL_TIME_S / self.estimate.step_cost_s)
         while self._step < m.steps:
+            if between is not None:
+                between()
             if self._cancel.is_set():
                 self.status = "cancelled"
                 self.message = f"cancelled at {self.simulated_time:.2f} s"
@@ -124,8 +145,7 @@ class Simulation:
             # Size the next chunk from the measured cost per step.
             per_step = elapsed / max(end - begin, 1)
             if per_step > 0:
-                wanted = int(CHUNK_WALL_TIME_S / per_step)
-                chunk_steps = m.stride * max(1, wanted // m.stride)
+                chunk_steps = _chunk_steps(m.stride, CHUNK_WALL_TIME_S / per_step)
         self.status = "finished"
         self.message = f"finished {m.scenario.duration_s:g} s in {self.solve_wall_time_s:.3f} s"
 
@@ -207,6 +227,13 @@ class Simulation:
         add("tension", out.force / 1e3, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
         add("velocity", out.v, "m/s", "velocity of each control volume")
         return SimulationResult(out.t, signals, units, desc)
+
+
+def _chunk_steps(stride: int, wanted: float) -> int:
+    """Steps of the next kernel call from the ``wanted`` number: whole output intervals
+    when it spans one or more (chunks of whole samples), else just ``wanted`` (≥ 1)."""
+    wanted = max(1, min(int(wanted), 1 << 40))
+    return stride * (wanted // stride) if wanted >= stride else wanted
 
 
 def _drive_signals(

@@ -1,0 +1,131 @@
+"""The run guard: what a run will cost, estimated before it starts, and the limits beyond
+which it is refused.
+
+The assembly fixes the time step from the chain's stiffest mode and the motors' time
+constants, so allowed but extreme values (a 1 nm chain loop, a 1 µg/m chain) ask for
+billions of steps. :func:`estimate` turns the assembled model into steps, wall time and
+the size of the stored result; :func:`check` raises :class:`RunTooLargeError` naming the fields
+that set the step, the duration and the output interval, with the estimate.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from afc_studio.engine.assembly import AssembledModel
+from afc_studio.engine.dq_motor import DqMotor
+from afc_studio.project.model import Project
+
+MAX_STEPS = 1_000_000_000
+MAX_WALL_TIME_S = 3600.0
+MAX_RESULT_BYTES = 4 * 1024**3  # the stored samples, float64, held in memory
+CONFIRM_WALL_TIME_S = 60.0  # the GUI asks before a run estimated to take longer
+# Kernel cost per step on a 2020s laptop core (measured with benchmarks/, rounded up): a
+# fixed part, a part per control volume and, for a dq motor, per electrical sub-step.
+STEP_COST_S = 1.2e-6
+VOLUME_COST_S = 6e-9
+SUBSTEP_COST_S = 0.5e-6
+# Stored signals: time, chain speed, capacity; up to 13 per drive (dq motor with couplers);
+# bulk, tension and velocity per control volume.
+FIXED_COLUMNS, DRIVE_COLUMNS, VOLUME_COLUMNS = 3, 13, 3
+
+
+class RunTooLargeError(ValueError):
+    """A run beyond the guard's limits; the message names the fields and the estimate."""
+
+
+@dataclass(frozen=True)
+class RunEstimate:
+    """What one run costs: ``steps`` of ``dt`` s, about ``wall_time_s`` s of computing,
+    ``samples`` stored rows of ``columns`` values (``result_bytes`` in memory)."""
+
+    steps: int
+    dt: float
+    samples: int
+    columns: int
+    wall_time_s: float
+    step_cost_s: float
+
+    @property
+    def result_bytes(self) -> int:
+        return 8 * self.samples * self.columns
+
+    def describe(self) -> str:
+        """One line: steps, step, wall time and memory, e.g. for a warning."""
+        return (f"{self.steps:.3g} steps of dt = {self.dt:.3g} s, about {_duration(self.wall_time_s)} "
+                f"of computing, {self.samples} samples × {self.columns} values "
+                f"({self.result_bytes / 1e6:.3g} MB)")
+
+
+def step_cost(model: AssembledModel) -> float:
+    """Estimated kernel wall time per step, s."""
+    dq = sum(isinstance(d.motor, DqMotor) for d in model.drives)
+    return STEP_COST_S + VOLUME_COST_S * model.elements + SUBSTEP_COST_S * dq * model.substeps
+
+
+def estimate(model: AssembledModel) -> RunEstimate:
+    """The cost of running ``model`` to its end."""
+    cost = step_cost(model)
+    return RunEstimate(
+        steps=model.steps, dt=model.dt, samples=model.steps // model.stride + 1,
+        columns=FIXED_COLUMNS + 2 * DRIVE_COLUMNS + VOLUME_COLUMNS * model.elements,
+        wall_time_s=model.steps * cost, step_cost_s=cost,
+    )
+
+
+def check(project: Project, model: AssembledModel) -> RunEstimate:
+    """The estimate of a run of ``model`` (assembled from ``project``); raises
+    :class:`RunTooLargeError` when it stores fewer than two samples or exceeds a limit."""
+    est = estimate(model)
+    sc = model.scenario
+    where = f"scenario {sc.name!r}"
+    duration = f"duration_s = {sc.duration_s:g} s"
+    if model.steps < model.stride:
+        raise RunTooLargeError(
+            f"{where}: {duration} is shorter than output_interval_s = {sc.output_interval_s:g} s: "
+            "the run would store no time series; make the duration at least one output interval")
+    problems = []
+    if est.steps > MAX_STEPS:
+        problems.append(f"{est.steps:.3g} steps (limit {MAX_STEPS:.0e})")
+    if est.wall_time_s > MAX_WALL_TIME_S:
+        problems.append(f"about {_duration(est.wall_time_s)} of computing "
+                        f"(limit {_duration(MAX_WALL_TIME_S)})")
+    if problems:
+        raise RunTooLargeError(
+            f"{where}: run refused: {' and '.join(problems)}: {duration} in steps of "
+            f"dt = {est.dt:.3g} s, set by {step_reason(project, model)}")
+    if est.result_bytes > MAX_RESULT_BYTES:
+        raise RunTooLargeError(
+            f"{where}: run refused: its time series would take {est.result_bytes / 1e9:.3g} GB "
+            f"(limit {MAX_RESULT_BYTES / 1e9:.3g} GB): {duration} / output_interval_s = "
+            f"{sc.output_interval_s:g} s = {est.samples} samples × {est.columns} values "
+            f"(discretisation.elements = {model.elements}); fewer elements, a longer output "
+            "interval or a shorter duration fit")
+    return est
+
+
+def step_reason(project: Project, model: AssembledModel) -> str:
+    """The fields that set the model's time step, with their values."""
+    chain, conveyor = project.chain, project.conveyor
+    if model.step_limit == "chain":
+        return (f"the chain's stiffest mode: conveyor.chain_loop_length_m = "
+                f"{conveyor.chain_loop_length_m:g} m over discretisation.elements = {model.elements} "
+                f"(volumes of {model.volume_length:.3g} m), chain.mass_per_m_kg = "
+                f"{chain.mass_per_m_kg:g} kg/m, chain.axial_stiffness_MN = {chain.axial_stiffness_MN:g} MN")
+    if model.step_limit == "dq":
+        return "the dq motor model's step of at most 1 ms (head.motor.model / tail.motor.model = 'dq')"
+    drive = project.head if model.step_limit == "head" else project.tail
+    name = model.step_limit
+    return (f"the {name} motor's mechanical time constant: {name}.motor.rotor_inertia_kgm2 = "
+            f"{drive.motor.rotor_inertia_kgm2:g} kg·m², {name}.coupler.impeller_inertia_kgm2 = "
+            f"{drive.coupler.impeller_inertia_kgm2:g} kg·m² against the torque slope of "
+            f"{name}.motor.rated_torque_Nm, breakdown_torque_ratio and rated_speed_rpm")
+
+
+def _duration(seconds: float) -> str:
+    """``seconds`` as a readable wall time: "0.4 s", "12 min", "3.2e+04 h"."""
+    if seconds < 120:
+        return f"{seconds:.2g} s"
+    if seconds < 7200:
+        return f"{seconds / 60:.0f} min"
+    return f"{seconds / 3600:.3g} h"

@@ -1,0 +1,88 @@
+"""The output policy every command and the GUI's exports follow.
+
+Before anything is computed, :func:`check_outputs` makes sure each output can be written:
+its folder exists and is writable, it is not a folder or a special file, and it is none of
+the inputs nor another output (``simulate P.afc --summary P.afc`` would overwrite the
+project). Files are then written with :mod:`afc_studio.atomic` (complete or not at all, stale
+temporary files of a crashed write removed first); an ``OSError`` while writing becomes an
+:class:`OutputError` via :func:`write_error`: exit 2 for a path that cannot be used, exit 1
+for a full disk or a failing device, after which the caller still writes its other outputs.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+import stat
+from collections.abc import Iterable, Mapping
+from pathlib import Path
+
+from afc_studio.atomic import remove_stale_temporaries
+
+EXIT_FAILURE, EXIT_BAD_INPUT = 1, 2
+# A full disk, a quota or a failing device: the path is fine, the write failed.
+DEVICE_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EIO, errno.EFBIG}
+
+
+class OutputError(Exception):
+    """An output that cannot be written; ``code`` is the exit code (1 or 2)."""
+
+    def __init__(self, message: str, code: int = EXIT_BAD_INPUT) -> None:
+        super().__init__(message)
+        self.code = code
+
+
+def _same(a: Path, b: Path) -> bool:
+    try:
+        return a.exists() and b.exists() and os.path.samefile(a, b)
+    except OSError:
+        return False
+
+
+def _key(path: Path) -> str:
+    return os.path.normcase(os.path.abspath(path))
+
+
+def check_output(label: str, path: Path) -> None:
+    """One output: raises :class:`OutputError` (exit 2) naming ``label`` (``--summary``)
+    and the path when it cannot be written; removes stale temporary files beside it."""
+    folder = path.parent
+    where = f"{label} {path}"
+    if path.name in ("", ".", ".."):
+        raise OutputError(f"{where}: give a file name, not a folder")
+    if not folder.exists():
+        raise OutputError(f"{where}: the folder {folder} does not exist")
+    if not folder.is_dir():
+        raise OutputError(f"{where}: {folder} is not a folder")
+    if path.is_dir():
+        raise OutputError(f"{where}: is a folder; give a file name inside it")
+    if path.exists() and not stat.S_ISREG(path.stat().st_mode):
+        raise OutputError(f"{where}: is not a regular file (a device, FIFO or socket)")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise OutputError(f"{where}: the folder {folder} is not writable")
+    remove_stale_temporaries(path)
+
+
+def check_outputs(outputs: Mapping[str, Path | None], inputs: Iterable[Path] = ()) -> None:
+    """Every output (label → path, None for one not asked for) writable, none an input or
+    another output. Raises :class:`OutputError` (exit 2) naming the label and the path."""
+    given = [(label, path) for label, path in outputs.items() if path is not None]
+    sources = list(inputs)
+    for index, (label, path) in enumerate(given):
+        for source in sources:
+            if _key(path) == _key(source) or _same(path, source):
+                raise OutputError(f"{label} {path}: is the input file {source}; "
+                                  "writing it would overwrite the input, choose another file")
+        for other_label, other in given[:index]:
+            if _key(path) == _key(other) or _same(path, other):
+                raise OutputError(f"{label} {path}: is also the {other_label} output; "
+                                  "each output needs a file of its own")
+        check_output(label, path)
+
+def write_error(label: str, path: Path, exc: OSError) -> OutputError:
+    """The :class:`OutputError` for an ``OSError`` raised while writing ``path``: exit 1 for
+    a full disk or a failing device, exit 2 for a path that cannot be used."""
+    reason = exc.strerror or str(exc)
+    if exc.errno in DEVICE_ERRORS:
+        return OutputError(f"{label} {path}: not written: {reason}", EXIT_FAILURE)
+    return OutputError(f"{label} {path}: cannot write: {reason}", EXIT_BAD_INPUT)
