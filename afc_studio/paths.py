@@ -38,12 +38,14 @@ def example_project() -> Path:
     return resources_dir() / "examples" / "sgz1000-2000.afc"
 
 
-def user_data_dir() -> Path:
-    """Per-user writable data (catalog database, compilation cache).
+def user_data_dir(create: bool = True) -> Path:
+    """Per-user writable data (catalog database, compilation cache), made when ``create``
+    (which raises ``OSError`` when it cannot be).
 
     ``AFC_STUDIO_DATA_DIR`` overrides it, which tests and portable installs use.
     """
     override = os.environ.get("AFC_STUDIO_DATA_DIR")
     path = Path(override) if override else Path(platformdirs.user_data_dir(APP_NAME, appauthor=False))
-    path.mkdir(parents=True, exist_ok=True)
+    if create:
+        path.mkdir(parents=True, exist_ok=True)
     return path

@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+CSV_BLOCK_CELLS = 1 << 20  # values formatted at a time: the CSV writer's memory, not the run's
 # How a unit is spelled in a column name (CSV, MAT): "head_motor_speed_rpm", "tension_1_kN".
 UNIT_SUFFIX = {"r/min": "rpm", "N·m": "Nm", "kW": "kW", "m/s": "m_s", "t/h": "t_h",
                "kN": "kN", "%": "pct", "1": "", "s": "s"}
@@ -78,13 +79,17 @@ class SimulationResult:
                     yield f"{name}_{j + 1}{tail}", data[:, j]
 
     def to_csv(self, path: str | Path) -> None:
-        """One header row of names with units, then one row per sample."""
+        """One header row of names with units, then one row per sample (9 significant digits).
+
+        Written in blocks of rows, so memory does not grow with the run's length."""
         names, cols = zip(*self.columns(), strict=True)
-        table = np.column_stack(cols)
+        line = ",".join(["%.9g"] * len(cols)) + "\r\n"  # csv's dialect: CRLF, no quoting needed
+        block = max(1, CSV_BLOCK_CELLS // len(cols))
         with open(path, "w", newline="", encoding="utf-8") as handle:
-            writer = csv.writer(handle)
-            writer.writerow(names)
-            writer.writerows(np.char.mod("%.9g", table).tolist())
+            csv.writer(handle).writerow(names)
+            for start in range(0, len(self), block):
+                rows = np.column_stack([c[start:start + block] for c in cols]).tolist()
+                handle.write("".join(line % tuple(row) for row in rows))
 
     @classmethod
     def concatenate(cls, parts: Iterable[SimulationResult], meta: dict[str, Any]) -> SimulationResult:
@@ -93,6 +98,8 @@ class SimulationResult:
         if not parts:
             raise ValueError("nothing was computed")
         first = parts[0]
+        if len(parts) == 1:  # shares the arrays: a long run is not held twice
+            return replace(first, meta=meta)
         return cls(
             time=np.concatenate([p.time for p in parts]),
             signals={k: np.concatenate([p.signals[k] for p in parts]) for k in first.signals},

@@ -116,7 +116,9 @@ class Simulation:
         m = self.model
         self.status = "running"
         self._advance(0, 0, record_end=False)  # loads or compiles the kernel, outside the timing
-        chunk_steps = _chunk_steps(m.stride, FIRST_CHUNK_WALL_TIME_S / self.estimate.step_cost_s)
+        # About 1/50 of the run first (early progress), no more than the estimate allows.
+        chunk_steps = min(m.stride * max(1, min(m.steps // m.stride // 50, 200)),
+                          _chunk_steps(m.stride, FIRST_CHUNK_WALL_TIME_S / self.estimate.step_cost_s))
         while self._step < m.steps:
             if between is not None:
                 between()
@@ -180,7 +182,9 @@ class Simulation:
         }
         if not self._chunks:
             return SimulationResult(np.zeros(0), {}, {}, meta=meta)
-        return SimulationResult.concatenate(self._chunks, meta)
+        # Joined once and kept joined: the chunks' memory is freed, later calls share it.
+        self._chunks = [SimulationResult.concatenate(self._chunks, meta)]
+        return self._chunks[0]
 
     def _advance(
         self, begin: int, end: int, record_end: bool

@@ -8,6 +8,7 @@ main window runs. Sizes are in inches for an A4 page's 17.4 cm text width.
 from __future__ import annotations
 
 import os
+import warnings
 from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import IO
@@ -44,6 +45,9 @@ STYLE = {
     "svg.fonttype": "path",  # glyphs as outlines: the HTML report needs no fonts installed
     "savefig.bbox": "tight",
     "savefig.pad_inches": 0.04,
+    # Names come from the user's files: "$x^2$" is text, never mathtext or TeX.
+    "text.parse_math": False,
+    "text.usetex": False,
 }
 COMPARISON_HEIGHT_IN = 6.4
 STARTUP_WINDOW_S = 30.0
@@ -222,11 +226,12 @@ def comparison_figure(results: Mapping[str, SimulationResult]) -> Figure:
         for colour, (name, result) in zip(_cycle(len(results)), results.items(), strict=True):
             # Start-ups differ in the first seconds; a 140 s axis would squeeze them into a line.
             startup = result.between(0.0, end)
-            _plot(speed, startup, startup["chain_speed"], color=colour, label=name)
-            _plot(tension, startup, startup.element("tension", 1), color=colour, label=name)
+            _plot(speed, startup, startup["chain_speed"], color=colour, label=plain_label(name))
+            _plot(tension, startup, startup.element("tension", 1), color=colour,
+                  label=plain_label(name))
             highest, _ = tension_envelope(result)
             envelope.plot(np.arange(1, result.elements + 1), highest, color=colour, marker="o",
-                          markersize=2.5, label=name)
+                          markersize=2.5, label=plain_label(name))
         speed.set_ylabel("chain speed [m/s]")
         speed.set_title(f"Mean chain speed during start-up (first {end:g} s)")
         tension.set_ylabel("F1 [kN]")
@@ -241,6 +246,11 @@ def comparison_figure(results: Mapping[str, SimulationResult]) -> Figure:
         for ax in (speed, tension, envelope):
             ax.legend(loc="best", ncols=2)
     return figure
+
+
+def plain_label(name: str) -> str:
+    """A user's name as a legend label: matplotlib hides labels starting with "_"."""
+    return f" {name}" if name.startswith("_") else name
 
 
 def _cycle(count: int) -> list[str]:
@@ -275,8 +285,10 @@ def result_figure(result: SimulationResult, kind: str, project: Project | None =
 def save_figure_to(figure: Figure, target: str | os.PathLike[str] | IO[bytes], image_format: str,
                    dpi: int = 200) -> None:
     """Render ``figure`` into a file name or binary stream as "png" (``dpi`` dots per inch)
-    or "svg" (vector, glyphs as outlines)."""
-    with _style():
+    or "svg" (vector, glyphs as outlines). A character DejaVu Sans lacks (an emoji in a
+    name) is drawn as a box without a warning: the figure is still right."""
+    with _style(), warnings.catch_warnings():
+        warnings.filterwarnings("ignore", r"Glyph \d+ .* missing from font", UserWarning)
         figure.savefig(target, format=image_format, dpi=dpi)
 
 

@@ -15,6 +15,7 @@ from html import escape
 
 from afc_studio.atomic import atomic_write_text
 from afc_studio.report import content
+from afc_studio.report.escaping import css_string
 from afc_studio.report.figures import save_figure_to
 
 CSS = """
@@ -104,7 +105,8 @@ def _title(report: content.Report) -> str:
         f"</thead><tbody>{sign}</tbody></table>",
     ]
     if report.with_contents:
-        items = "".join(f'<li><a href="#{s.anchor}">{escape(s.heading)}</a></li>' for s in report.sections)
+        items = "".join(f'<li><a href="#{escape(s.anchor)}">{escape(s.heading)}</a></li>'
+                        for s in report.sections)
         parts.append(f'<nav class="contents"><h2>Contents</h2><ol>{items}</ol></nav>')
     return f"<header>{''.join(parts)}</header>"
 
@@ -129,10 +131,10 @@ def write_html(report: content.Report, path: str | os.PathLike[str],
                 parts.append(_figure(block))
                 drawn += 1
         css_class = ' class="new-page"' if section.new_page else ""
-        body.append(f'<section id="{section.anchor}"{css_class}>{"".join(parts)}</section>')
+        body.append(f'<section id="{escape(section.anchor)}"{css_class}>{"".join(parts)}</section>')
     body.append(f"<footer>{escape(report.footer_left)}</footer>")
-    # The footer text goes into a CSS string: quotes and backslashes must not end it early.
-    css = CSS.replace("@FOOTER@", report.footer_left.replace("\\", "\\\\").replace('"', '\\"'))
+    # The footer text goes into a CSS string inside <style>: nothing in it may end either.
+    css = CSS.replace("@FOOTER@", css_string(report.footer_left))
     document = (f'<!DOCTYPE html>\n<html lang="en">\n<head>\n<meta charset="utf-8">\n'
                 f"<title>{escape(report.title)} — {escape(report.header_right)}</title>\n"
                 f'<meta name="generator" content="{escape(report.footer_left)}">\n'

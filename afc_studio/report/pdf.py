@@ -15,7 +15,6 @@ import os
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
-from xml.sax.saxutils import escape
 
 from reportlab.lib import colors
 from reportlab.lib.enums import TA_CENTER, TA_LEFT, TA_RIGHT
@@ -43,6 +42,7 @@ from reportlab.platypus.tableofcontents import TableOfContents
 
 from afc_studio.atomic import atomic_output
 from afc_studio.report import content
+from afc_studio.report.escaping import markup
 from afc_studio.report.figures import save_figure_to
 
 FIGURE_DPI = 250
@@ -108,7 +108,10 @@ def _styles() -> dict[str, ParagraphStyle]:
 
 
 class _ReportDocument(BaseDocTemplate):
-    """Records every level-1 heading in the contents and the PDF outline (bookmarks)."""
+    """Records every level-1 heading in the contents and the PDF outline (bookmarks).
+
+    The outline takes plain text; the contents lays its entries out as paragraphs, so the
+    heading's text is escaped again (a scenario named ``<b>bold`` is shown, not obeyed)."""
 
     def afterFlowable(self, flowable: Flowable) -> None:
         key = getattr(flowable, "outline_key", None)
@@ -117,7 +120,7 @@ class _ReportDocument(BaseDocTemplate):
         text = flowable.getPlainText()
         self.canv.bookmarkPage(key)
         self.canv.addOutlineEntry(text, key, level=0, closed=False)
-        self.notify("TOCEntry", (0, text, self.page, key))
+        self.notify("TOCEntry", (0, markup(text), self.page, key))
 
 
 def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
@@ -161,7 +164,7 @@ def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
 
 
 def _p(text: str, style: ParagraphStyle) -> Paragraph:
-    return Paragraph(escape(text), style)
+    return Paragraph(markup(text), style)
 
 
 def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flowable]:
@@ -269,7 +272,7 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
         for block in section.blocks:
             if isinstance(block, content.Paragraph):
                 bullet = "•" if block.kind == "bullet" else None
-                story.append(Paragraph(escape(block.text), styles[block.kind], bulletText=bullet))
+                story.append(Paragraph(markup(block.text), styles[block.kind], bulletText=bullet))
             elif isinstance(block, content.Table):
                 story.extend(_table(block, styles))
             else:
