@@ -4,12 +4,14 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QObject, Qt, Signal
 from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.outputs import OutputError, check_outputs, write_error
 from afc_studio.project.model import Project
 from afc_studio.qt.tasks import TaskState
 
@@ -20,10 +22,14 @@ if TYPE_CHECKING:
 def report_task(
     state: TaskState, project: Project, results: Mapping[str, SimulationResult], path: str
 ) -> str:
-    """Write the report of ``project`` and ``results`` to ``path`` (a task); returns the path."""
+    """Write the report of ``project`` and ``results`` to ``path`` (a task); returns the path.
+    An ``OSError`` becomes the output policy's message (which says whether the disk is full)."""
     from afc_studio import report
 
-    report.write_report(project, results, path, state.set_progress)
+    try:
+        report.write_report(project, results, path, state.set_progress)
+    except OSError as exc:
+        raise ValueError(str(write_error("report", Path(path), exc))) from None
     return path
 
 
@@ -61,11 +67,15 @@ class Exports(QObject):
             f"{run.scenario}.csv",
             self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)"),
         )
-        if not path:
+        if not path or not self._writable(path, self.tr("Export failed")):
             return
         try:
             export_result(run.result, path, self.session.document.project)
-        except (OSError, ValueError) as exc:
+        except OSError as exc:
+            QMessageBox.critical(self.window, self.tr("Export failed"),
+                                 str(write_error("export", Path(path), exc)))
+            return
+        except ValueError as exc:
             QMessageBox.critical(self.window, self.tr("Export failed"), str(exc))
             return
         self.window.statusBar().showMessage(self.tr("Exported {path}").format(path=path), 5000)
@@ -84,8 +94,19 @@ class Exports(QObject):
             f"{self.session.document.project.name}.pdf",
             "PDF (*.pdf);;HTML (*.html)",
         )
-        if path:
+        if path and self._writable(path, self.tr("Report failed")):
             self.write_report_in_background(path)
+
+    def _writable(self, path: str, title: str) -> bool:
+        """The output policy for a file chosen in a dialog: its folder writable, and not the
+        project's own file; else a message box and False."""
+        project_file = self.session.document.path
+        try:
+            check_outputs({"file": Path(path)}, () if project_file is None else (project_file,))
+        except OutputError as exc:
+            QMessageBox.critical(self.window, title, str(exc))
+            return False
+        return True
 
     def write_report_in_background(self, path: str) -> None:
         """Write the report of the project and this session's runs to ``path`` off the GUI

@@ -425,7 +425,7 @@ class Stage2Page(QWidget):
         if name is None:
             return
         volumes = self._volumes()
-        if volumes is None:
+        if volumes is None or not self._confirm_long_run(name):
             return
         self.plots.set_volumes(volumes)
         self.plots.clear()
@@ -441,6 +441,25 @@ class Stage2Page(QWidget):
 
     def cancel(self) -> None:
         self.controller.cancel()
+
+    def _confirm_long_run(self, name: str) -> bool:
+        """Ask before a run the run guard estimates at over a minute of computing. A run it
+        refuses goes ahead, to fail with the guard's message naming the fields."""
+        from afc_studio.engine.assembly import assemble
+        from afc_studio.engine.guard import CONFIRM_WALL_TIME_S, check
+
+        project = self.document.project
+        try:
+            estimate = check(project, assemble(project, project.scenario(name)))
+        except (KeyError, ValueError):
+            return True
+        if estimate.wall_time_s <= CONFIRM_WALL_TIME_S:
+            return True
+        answer = QMessageBox.question(
+            self, self.tr("Long run"),
+            self.tr("{name} will take a while: {estimate}. Run it?").format(
+                name=name, estimate=estimate.describe()))
+        return answer == QMessageBox.StandardButton.Yes
 
     def _on_chunk(self, chunk: SimulationResult) -> None:
         self.plots.append(chunk)

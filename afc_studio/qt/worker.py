@@ -153,7 +153,8 @@ def simulation_task(
     simulation = Simulation(project, scenario, elements)
     buffer = ResultBuffer(simulation.result().meta)  # cheap before the first chunk
     yield buffer.meta
-    chunks = simulation.run()
+    # Cancel is also looked at between kernel calls that store no sample (tiny steps).
+    chunks = simulation.run(lambda: state.cancelled and simulation.cancel())
     failure: str | None = None
     try:
         for chunk in chunks:
@@ -165,6 +166,8 @@ def simulation_task(
         simulation.cancel()
         chunks.close()
         raise
+    if state.cancelled:
+        raise TaskCancelled
     final = {
         "status": simulation.status,
         "message": simulation.message,
