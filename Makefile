@@ -7,7 +7,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 EXAMPLE := resources/examples/sgz1000-2000.afc
 
-.PHONY: run test quick lint bench setup sysdeps bundle
+.PHONY: run test quick lint bench validate setup sysdeps bundle
 
 # The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
 TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate
@@ -49,6 +49,10 @@ lint: setup
 
 bench: setup
 	$(BIN)/python benchmarks/bench_engine.py
+
+# The example against the paper's published figures: rewrites the table in docs/validation.md.
+validate: setup
+	$(BIN)/python -m afc_studio.calibrate.validation --write docs/validation.md
 
 # The frozen one-folder application in dist/afc-studio (PyInstaller's work files in build/).
 bundle: setup

@@ -83,6 +83,7 @@ def write_error(label: str, path: Path, exc: OSError) -> OutputError:
     """The :class:`OutputError` for an ``OSError`` raised while writing ``path``: exit 1 for
     a full disk or a failing device, exit 2 for a path that cannot be used."""
     reason = exc.strerror or str(exc)
-    if exc.errno in DEVICE_ERRORS:
-        return OutputError(f"{label} {path}: not written: {reason}", EXIT_FAILURE)
-    return OutputError(f"{label} {path}: cannot write: {reason}", EXIT_BAD_INPUT)
+    code = EXIT_FAILURE if exc.errno in DEVICE_ERRORS else EXIT_BAD_INPUT
+    if not reason.startswith("cannot write"):  # a writer's own message already says so
+        reason = f"{'not written' if code == EXIT_FAILURE else 'cannot write'}: {reason}"
+    return OutputError(f"{label} {path}: {reason}", code)
