@@ -97,7 +97,12 @@ def _matlab_value(value: Any) -> Any:
 def write_mat(result: SimulationResult, path: str | os.PathLike[str]) -> None:
     """MATLAB file: ``time`` (s) and one variable per signal (per-volume signals as a
     samples × elements matrix, volume 1 in column 1), plus structs ``units`` and
-    ``descriptions`` (strings, one field per variable) and ``meta`` (the run's metadata)."""
+    ``descriptions`` (strings, one field per variable) and ``meta`` (the run's metadata).
+
+    Memory: savemat takes whole arrays, and compresses one variable at a time, so on top of
+    the result it holds about one copy of the largest variable (a per-volume signal,
+    samples × elements × 8 bytes) and its compressed form; the run guard bounds the result
+    (:data:`afc_studio.engine.guard.MAX_RESULT_BYTES`). The CSV writer streams instead."""
     from scipy.io import savemat
 
     _require_samples(result)

@@ -248,8 +248,13 @@ def comparison_figure(results: Mapping[str, SimulationResult]) -> Figure:
     return figure
 
 
+LABEL_MAX = 60  # characters of a name in a legend: a longer one would squeeze the axes away
+
+
 def plain_label(name: str) -> str:
-    """A user's name as a legend label: matplotlib hides labels starting with "_"."""
+    """A user's name as a legend label: at most :data:`LABEL_MAX` characters, and not
+    starting with "_" (matplotlib hides those labels)."""
+    name = name if len(name) <= LABEL_MAX else name[: LABEL_MAX - 1] + "…"
     return f" {name}" if name.startswith("_") else name
 
 

@@ -260,7 +260,8 @@ def test_an_unknown_command_lists_the_commands(monkeypatch: pytest.MonkeyPatch, 
     assert main(["simulte", "P.afc"]) == 2
     err = capsys.readouterr().err
     assert "'simulte' is neither a command nor a project file" in err
-    assert "simulate, export, report, design, catalog, gui" in err
+    listed = err.split("the commands are ")[1].split(" (afc-studio")[0].split(", ")
+    assert {"simulate", "export", "report", "design", "catalog", "gui"} <= set(listed)
     assert opened == []
     project = tmp_path / "P.afc"
     project.write_text("{}", encoding="utf-8")

@@ -14,7 +14,7 @@ from afc_studio.engine.result import SimulationResult
 from afc_studio.project import Project
 from afc_studio.report import write_report
 from afc_studio.report.escaping import css_string, markup
-from afc_studio.report.figures import comparison_figure
+from afc_studio.report.figures import comparison_figure, save_figure_to
 
 STARTUP = "start-pretension-190"  # a scenario of the conftest project
 
@@ -90,7 +90,8 @@ def test_figures_take_names_as_plain_text(nasty: tuple[Project, dict[str, Simula
     labels = [t.get_text() for t in figure.axes[0].get_legend().get_texts()]
     assert NAMES[0] in labels and f" {NAMES[1]}" in labels
     assert all(not t._parse_math for t in figure.axes[0].get_legend().get_texts())
-    figure.savefig(io.BytesIO(), format="png")  # renders: invalid mathtext would raise here
+    assert any(label.endswith("…") and len(label) == 60 for label in labels)
+    save_figure_to(figure, io.BytesIO(), "png")  # renders: invalid mathtext would raise here
 
 
 def test_escaping_helpers() -> None:
