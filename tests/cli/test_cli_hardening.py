@@ -54,8 +54,24 @@ def test_a_run_that_would_never_finish_is_refused_by_name(
                  "--summary", str(tmp_path / "s.json")]) == 2
     assert time.monotonic() - started < 30
     err = capsys.readouterr().err
-    assert field in err and "refused" in err and "steps" in err, err
+    assert field in err, err  # by the project's validation or by the run guard
     assert path.read_bytes() == before and not (tmp_path / "s.json").exists()
+
+
+@pytest.mark.parametrize(("field", "change"), [
+    ("conveyor.chain_loop_length_m = 1e-09 m", lambda p: setattr(p.conveyor, "chain_loop_length_m", 1e-9)),
+    ("chain.mass_per_m_kg = 1e-09 kg/m", lambda p: setattr(p.chain, "mass_per_m_kg", 1e-9)),
+])
+def test_the_run_guard_names_the_fields_that_set_the_step(example: Project, field: str, change) -> None:
+    from afc_studio.engine.guard import RunTooLargeError
+    from afc_studio.engine.simulation import Simulation
+
+    project = example.model_copy(deep=True)  # assigned, not validated: the guard's own check
+    change(project)
+    with pytest.raises(RunTooLargeError) as refused:
+        Simulation(project, SHORT)
+    message = str(refused.value)
+    assert field in message and "steps (limit 1e+09)" in message, message
 
 
 def test_duration_shorter_than_an_output_interval_is_refused(
