@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_output
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths
 
 
 def register(subparsers: Any) -> None:
@@ -38,12 +38,7 @@ def run(args: argparse.Namespace) -> int:
 
     if args.max_iterations < 1:
         raise UsageError(f"--max-iterations = {args.max_iterations}: must be at least 1")
-    for option, path in (("--output", args.output), ("--json", args.json)):
-        if path is not None:
-            try:
-                check_output(path)
-            except UsageError as exc:
-                raise UsageError(str(exc).replace("--output", option)) from None
+    check_paths({"--output": args.output, "--json": args.json}, (args.project,))
 
     def progress(it: Iteration) -> None:
         if not args.quiet:
@@ -60,8 +55,12 @@ def run(args: argparse.Namespace) -> int:
     except SolverError as exc:
         print(f"afc-studio: calibrate: {exc}", file=sys.stderr)
         return EXIT_FAILURE
-    except OSError as exc:
-        raise UsageError(f"cannot write ({exc.strerror}): {exc.filename}") from None
+    except OSError as exc:  # the output policy's message and code: 1 disk full, 2 bad path
+        from afc_studio.outputs import write_error
+
+        error = write_error("output", Path(exc.filename or args.output or args.json), exc)
+        print(f"afc-studio: {error}", file=sys.stderr)
+        return error.code
     r = fit.result
     if not args.quiet:
         print(f"{fit.name}: {r.status} after {r.iterations} iterations, {r.runs} runs, "

@@ -8,7 +8,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, ProgressBar, UsageError, check_output, load
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, ProgressBar, UsageError, check_paths, load
 
 
 def register(subparsers: Any) -> None:
@@ -64,12 +64,7 @@ def _check_args(args: argparse.Namespace) -> None:
         raise UsageError(f"--workers = {args.workers}: must be at least 1")
     if args.output is not None and args.output.suffix.lower() not in (".parquet", ".csv"):
         raise UsageError(f"--output {args.output}: the results table is .parquet or .csv")
-    for option, path in (("--output", args.output), ("--summary", args.summary), ("--plot", args.plot)):
-        if path is not None:
-            try:
-                check_output(path)
-            except UsageError as exc:
-                raise UsageError(str(exc).replace("--output", option)) from None
+    check_paths({"--output": args.output, "--summary": args.summary, "--plot": args.plot}, (args.project,))
 
 
 def _cache_dir(args: argparse.Namespace) -> Path | None:

@@ -4,12 +4,14 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
+from pathlib import Path
 from typing import TYPE_CHECKING
 
 from PySide6.QtCore import QObject, Qt, Signal
 from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.outputs import OutputError, check_outputs, write_error
 from afc_studio.project.model import Project
 from afc_studio.qt.preferences import current_language
 from afc_studio.qt.tasks import TaskState
@@ -24,10 +26,14 @@ def report_task(
     language: str = "en",
 ) -> str:
     """Write the report of ``project`` and ``results`` to ``path`` in ``language`` (a task);
-    returns the path."""
+    returns the path. An ``OSError`` becomes the output policy's message (which says
+    whether the disk is full)."""
     from afc_studio import report
 
-    report.write_report(project, results, path, state.set_progress, language)
+    try:
+        report.write_report(project, results, path, state.set_progress, language)
+    except OSError as exc:
+        raise ValueError(str(write_error("report", Path(path), exc))) from None
     return path
 
 
@@ -65,11 +71,15 @@ class Exports(QObject):
             f"{safe_file_stem(run.scenario, 'run')}.csv",
             self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)"),
         )
-        if not path:
+        if not path or not self._writable(path, self.tr("Export failed")):
             return
         try:
             export_result(run.result, path, self.session.document.project)
-        except (OSError, ValueError) as exc:
+        except OSError as exc:
+            QMessageBox.critical(self.window, self.tr("Export failed"),
+                                 str(write_error("export", Path(path), exc)))
+            return
+        except ValueError as exc:
             QMessageBox.critical(self.window, self.tr("Export failed"), str(exc))
             return
         self.window.statusBar().showMessage(self.tr("Exported {path}").format(path=path), 5000)
@@ -88,8 +98,19 @@ class Exports(QObject):
             f"{safe_file_stem(self.session.document.project.name)}.pdf",
             "PDF (*.pdf);;HTML (*.html)",
         )
-        if path:
+        if path and self._writable(path, self.tr("Report failed")):
             self.write_report_in_background(path)
+
+    def _writable(self, path: str, title: str) -> bool:
+        """The output policy for a file chosen in a dialog: its folder writable, and not the
+        project's own file; else a message box and False."""
+        project_file = self.session.document.path
+        try:
+            check_outputs({"file": Path(path)}, () if project_file is None else (project_file,))
+        except OutputError as exc:
+            QMessageBox.critical(self.window, title, str(exc))
+            return False
+        return True
 
     def write_report_in_background(self, path: str) -> None:
         """Write the report of the project and this session's runs to ``path`` off the GUI

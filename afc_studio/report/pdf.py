@@ -16,7 +16,6 @@ import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
-from xml.sax.saxutils import escape
 
 from reportlab.lib import colors
 from reportlab.lib.enums import TA_CENTER, TA_LEFT, TA_RIGHT
@@ -44,6 +43,7 @@ from reportlab.platypus.tableofcontents import TableOfContents
 
 from afc_studio.atomic import atomic_output
 from afc_studio.report import content
+from afc_studio.report.escaping import markup
 from afc_studio.report.figures import save_figure_to
 from afc_studio.report.i18n import page_of, translator
 
@@ -100,7 +100,7 @@ def _styles(language: str = "en") -> dict[str, ParagraphStyle]:
 
 def _markup(text: str) -> str:
     """``text`` escaped for a Paragraph, each run of CJK characters in the CJK font."""
-    escaped = escape(text)
+    escaped = markup(text)
     if not CJK_RUN.search(escaped):
         return escaped
     font = _cjk_font()
@@ -144,7 +144,10 @@ def _latin_styles() -> dict[str, ParagraphStyle]:
 
 
 class _ReportDocument(BaseDocTemplate):
-    """Records every level-1 heading in the contents and the PDF outline (bookmarks)."""
+    """Records every level-1 heading in the contents and the PDF outline (bookmarks).
+
+    The outline takes plain text; the contents lays its entries out as paragraphs, so the
+    heading's text is escaped again (a scenario named ``<b>bold`` is shown, not obeyed)."""
 
     def afterFlowable(self, flowable: Flowable) -> None:
         key = getattr(flowable, "outline_key", None)
@@ -153,7 +156,7 @@ class _ReportDocument(BaseDocTemplate):
         text = flowable.getPlainText()
         self.canv.bookmarkPage(key)
         self.canv.addOutlineEntry(text, key, level=0, closed=False)
-        self.notify("TOCEntry", (0, text, self.page, key))
+        self.notify("TOCEntry", (0, markup(text), self.page, key))
 
 
 def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
