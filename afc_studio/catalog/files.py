@@ -56,6 +56,12 @@ def _text_fields(kind: str) -> set[str]:
             if hints[name] is str or typing.get_origin(hints[name]) is typing.Literal}
 
 
+def _whole_fields(kind: str) -> set[str]:
+    """Fields holding whole numbers: their cells become ``int`` (``2`` and ``2.0`` alike)."""
+    hints = typing.get_type_hints(record_type(kind))
+    return {name for name in csv_columns(kind) if hints[name] is int}
+
+
 def neutralise(text: str) -> str:
     """A text cell as written to CSV: a leading ``'`` if a spreadsheet would take it for a formula."""
     return _QUOTE + text if text.startswith((*FORMULA_STARTS, _QUOTE)) else text
@@ -89,8 +95,10 @@ def _has_bool(value: Any) -> bool:
     return isinstance(value, bool)
 
 
-def _cell_value(column: str, cell: str, structured: set[str], text: set[str]) -> Any:
-    """The value of one non-empty cell; ValueError says what is wrong with it."""
+def _cell_value(column: str, cell: str, structured: set[str], text: set[str],
+                whole: frozenset[str] | set[str] = frozenset()) -> Any:
+    """The value of one non-empty cell; ValueError says what is wrong with it. A CSV cell is
+    text: number columns are converted here (the records take no text for a number)."""
     if column in structured:
         try:
             value = json.loads(cell, parse_constant=_no_constant)
@@ -112,26 +120,41 @@ def _cell_value(column: str, cell: str, structured: set[str], text: set[str]) ->
         return value  # the record's validation names the field and the expected type
     if not math.isfinite(number):
         raise ValueError("must be a finite number")
-    return value
+    if column in whole and number.is_integer():
+        return int(number)
+    return number
 
 
 def _parse_row(kind: str, row: dict[str, str], source: str) -> CatalogRecord:
     structured = structured_fields(record_type(kind))
     text = _text_fields(kind)
+    whole = _whole_fields(kind)
     data: dict[str, Any] = {}
     problems = []
     for column, cell in row.items():
         if column in _ASSIGNED or cell is None or cell.strip() == "":
             continue
         try:
-            data[column] = _cell_value(column, cell, structured, text)
+            data[column] = _cell_value(column, cell, structured, text, whole)
         except ValueError as exc:
             shown = cell if len(cell) <= 60 else cell[:57] + "..."
             problems.append(f"{column} = {shown!r}: {exc}")
     if problems:
         raise RecordError(problems)
     data["source"] = source
-    return validate_record(kind, data)
+    try:
+        return validate_record(kind, data)
+    except RecordError as exc:
+        raise RecordError([_as_typed(p, row) for p in exc.problems]) from None
+
+
+def _as_typed(problem: str, row: dict[str, str]) -> str:
+    """A problem with a converted number cell shows the cell as typed (``pole_pairs = "0"``)."""
+    column, sep, rest = problem.partition(" = ")
+    cell = row.get(column)
+    if not sep or cell is None or ": " not in rest:
+        return problem
+    return f"{column} = {json.dumps(cell.strip(), ensure_ascii=False)}: {rest.partition(': ')[2]}"
 
 
 def _read_text(path: Path) -> str:

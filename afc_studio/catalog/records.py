@@ -5,6 +5,10 @@ Each record is a frozen dataclass with the units in its field names and in the f
 :func:`validate_record` turns raw data (a JSON object, a CSV row, a database row) into a
 record and reports every problem as ``field = value: what is wrong (allowed range)``.
 The ORM classes in :mod:`afc_studio.catalog.orm` never leave the repository.
+
+Validation is strict (every field type is): no true for a number or "1" for a number, no 2.5
+for a whole number, no number for a text, no NaN or ±∞, no control character in a text; a CSV
+reader converts its cells to numbers itself (:mod:`afc_studio.catalog.files`).
 """
 
 from __future__ import annotations
@@ -17,13 +21,15 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Annotated, Any, ClassVar, Literal
 
-from pydantic import Field, TypeAdapter, ValidationError
+from pydantic import ConfigDict, Field, Strict, TypeAdapter, ValidationError
 from pydantic.fields import FieldInfo
 
 from afc_studio.project import fields as f
 from afc_studio.project.fields import allowed_range, described
 
 Source = Literal["seed", "user"]
+# Finite values only, in the records and in the curves and figures they hold.
+_FINITE: Any = ConfigDict(allow_inf_nan=False)
 REPRESENTATIVE = "representative value, verify with the manufacturer"
 
 
@@ -41,10 +47,12 @@ class CatalogRecord:
 
     KIND: ClassVar[str] = ""
     ORDER: ClassVar[tuple[str, ...]] = ("name",)
+    __pydantic_config__: ClassVar[Any] = _FINITE
 
     name: f.Designation
     provenance: Annotated[
-        str, Field(max_length=500, description="Standard, catalogue or note on where values come from")
+        str, Field(max_length=500, strict=True,
+                   description="Standard, catalogue or note on where values come from")
     ] = ""
     source: Source = "user"
     id: int | None = None
@@ -81,7 +89,9 @@ class MotorRecord(CatalogRecord):
 
     def problems(self) -> list[str]:
         below = f.below_synchronous(self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs)
-        found = [below] if below else []
+        found = [below] if below else f.motor_slip_problems(
+            self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs, self.breakdown_torque_ratio,
+            self.starting_torque_ratio)
         # A typo in power, speed or torque shows as a nameplate that does not add up.
         torque = self.rated_power_kW * 1e3 / (self.rated_speed_rpm * math.pi / 30.0)
         if abs(self.rated_torque_Nm - torque) > 0.05 * torque:
@@ -96,9 +106,11 @@ class MotorRecord(CatalogRecord):
 class TorqueCurve:
     """λ(i) of a fluid coupler at one filling level (T = λ ρ D⁵ ω_in²)."""
 
+    __pydantic_config__: ClassVar[Any] = _FINITE
+
     fill: Annotated[float, described("1", "Filling level, 1 = full working fill", gt=0, le=1)]
-    speed_ratio: Annotated[list[float], described("1", "Speed ratios i = turbine/impeller, 0 to 1")]
-    torque_coefficient: Annotated[list[float], described("1", "Torque coefficient λ(i), ending at 0")]
+    speed_ratio: f.SpeedRatios
+    torque_coefficient: f.TorqueCoefficients
 
 
 def _curve_problems(index: int, curve: TorqueCurve) -> list[str]:
@@ -194,6 +206,10 @@ class ChainRecord(CatalogRecord):
         """The d×p designation, e.g. ``42x152``."""
         return f"{self.link_diameter_mm:g}x{self.link_pitch_mm:g}"
 
+    def problems(self) -> list[str]:
+        problem = f.stiffness_problem(self.axial_stiffness_MN, self.breaking_force_kN)
+        return [problem] if problem else []
+
 
 @dataclass(frozen=True, kw_only=True)
 class ChainGradeRecord(CatalogRecord):
@@ -211,7 +227,8 @@ class ChainGradeRecord(CatalogRecord):
         "fatigue_reference_range_MPa", "fatigue_reference_cycles", "fatigue_slope", "fatigue_limit_MPa")
 
     grade: Annotated[
-        str, Field(min_length=1, max_length=8, description="Steel grade (B, C, D) as the chains name it")
+        str, Field(min_length=1, max_length=8, strict=True,
+                   description="Steel grade (B, C, D) as the chains name it")
     ]
     min_tensile_stress_MPa: Annotated[
         float,
@@ -268,7 +285,7 @@ class ConveyorRecord(CatalogRecord):
     chain_speed_m_s: Annotated[float, described("m/s", "Chain speed", gt=0, le=5)]
     installed_power_kW: Annotated[float, described("kW", "Installed power, all drives", gt=0, le=20000)]
     drive_count: Annotated[int, described("1", "Number of drives", ge=1, le=4)]
-    chain: Annotated[str, Field(min_length=1, max_length=80, description="Chain designation")]
+    chain: Annotated[str, Field(min_length=1, max_length=80, strict=True, description="Chain designation")]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -278,9 +295,11 @@ class SchemeRecord(CatalogRecord):
     KIND: ClassVar[str] = "schemes"
     ORDER: ClassVar[tuple[str, ...]] = ("created_at", "name")
 
-    created_at: Annotated[str, Field(min_length=10, max_length=40, description="ISO 8601 time, UTC")]
-    project_json: Annotated[str, Field(min_length=2, description="The project file text")]
-    key_figures: Annotated[dict[str, float], Field(description="Headline figures, units in the keys")]
+    created_at: Annotated[str, Field(min_length=10, max_length=40, strict=True,
+                                     description="ISO 8601 time, UTC")]
+    project_json: Annotated[str, Field(min_length=2, strict=True, description="The project file text")]
+    key_figures: Annotated[dict[str, Annotated[float, Strict()]],
+                           Field(description="Headline figures, units in the keys")]
 
 
 RECORD_TYPES: dict[str, type[CatalogRecord]] = {
@@ -347,7 +366,13 @@ def validate_record(kind: str, data: Mapping[str, Any]) -> CatalogRecord:
         record = adapter.validate_python(dict(data))
     except ValidationError as exc:
         raise RecordError([_describe(cls, e) for e in exc.errors()]) from None
-    found = record.problems()
+    # Texts reach terminals and reports: no escape sequences. Tabs and line breaks stay allowed
+    # (spreadsheets hold them, the CSV export quotes them); a scheme's project JSON is checked
+    # when it is loaded as a project.
+    found = [problem for name in record_fields(cls) if name != "project_json"
+             and isinstance(value := getattr(record, name), str)
+             and (problem := f.control_problem(name, value, free_text=True))]
+    found += record.problems()
     if found:
         raise RecordError(found)
     return record

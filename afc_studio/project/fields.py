@@ -6,20 +6,42 @@ tables (:mod:`afc_studio.catalog.orm`) derive their columns from the records, so
 description changes in one place. A type is ``Annotated[float, Field(...)]`` whose metadata
 carries the unit (``json_schema_extra["unit"]``, ``"1"`` for dimensionless) and the allowed
 range; forms and error messages read both from there.
+
+The types are strict, as a JSON document needs: a number field takes an integer or a real but
+not ``true``, ``"1"`` or a non-finite value, a whole-number field takes no ``2.5`` nor ``true``,
+a text field takes no number.
 """
 
 from __future__ import annotations
 
 import itertools
+import json
+import math
+import re
 from typing import Annotated, Any
 
 from pydantic import Field
 from pydantic.fields import FieldInfo
 
+# Control characters (C0, DEL, C1) would reach terminals and reports raw (escape sequences).
+_CONTROL = re.compile(r"[\x00-\x1f\x7f-\x9f]")
+# Free texts (notes, descriptions) may hold line breaks and tabs, nothing else of the kind.
+_CONTROL_IN_TEXT = re.compile(r"[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f]")
+
 
 def described(unit: str, description: str, **limits: Any) -> Any:
-    """Field metadata without a default: unit, description and the allowed range."""
-    return Field(description=description, json_schema_extra={"unit": unit}, **limits)
+    """Field metadata without a default: unit, description and the allowed range (strict)."""
+    return Field(description=description, json_schema_extra={"unit": unit}, strict=True, **limits)
+
+
+def control_problem(name: str, text: str, free_text: bool = False) -> str:
+    """The problem of a text holding control characters (escape sequences and the like);
+    ``free_text`` allows line breaks and tabs. Empty when the text is clean."""
+    found = (_CONTROL_IN_TEXT if free_text else _CONTROL).search(text)
+    if found is None:
+        return ""
+    return (f"{name} = {json.dumps(text[:40], ensure_ascii=True)}: holds the control character "
+            f"{found.group()!r} at position {found.start()}; use printable characters only")
 
 
 def quantity(default: Any, unit: str, description: str, **limits: Any) -> Any:
@@ -52,7 +74,8 @@ def allowed_range(info: FieldInfo) -> str:
 
 
 # Every component
-Designation = Annotated[str, Field(min_length=1, max_length=80, description="Catalog designation")]
+Designation = Annotated[
+    str, Field(min_length=1, max_length=80, strict=True, description="Catalog designation")]
 
 # Induction motor, nameplate
 RatedPowerKW = Annotated[float, described("kW", "Rated shaft power", gt=0, le=10000)]
@@ -74,13 +97,26 @@ FluidDensityKgM3 = Annotated[float, described("kg/m³", "Working fluid density �
 ImpellerInertiaKgm2 = Annotated[float, described("kg·m²", "Impeller-shaft inertia J_Fin", ge=0, le=1e4)]
 TurbineInertiaKgm2 = Annotated[float, described("kg·m²", "Turbine-shaft inertia J_Fout", ge=0, le=1e4)]
 
+# Fluid coupler: the λ(i) table (T = λ ρ D⁵ ω_in²); λ of real couplers is of order 0.01
+SpeedRatios = Annotated[
+    list[Annotated[float, Field(ge=0, le=1, strict=True)]],
+    described("1", "Speed ratios i = turbine/impeller of the λ table, rising from 0 to 1",
+              max_length=200),
+]
+TorqueCoefficients = Annotated[
+    list[Annotated[float, Field(ge=0, le=1, strict=True)]],
+    described("1", "Torque coefficient λ(i), falling to 0 at i = 1", max_length=200),
+]
+
 # Gearbox
 StageRatios = Annotated[
-    list[Annotated[float, Field(gt=0, le=100)]], described("1", "Ratio of each stage, input to output")
+    list[Annotated[float, Field(gt=0, le=100, strict=True)]],
+    described("1", "Ratio of each stage, input to output", min_length=1, max_length=10)
 ]
 ShaftInertiasKgm2 = Annotated[
-    list[Annotated[float, Field(ge=0, le=1e6)]],
-    described("kg·m²", "Effective inertia of each shaft, input first (one more than stages)"),
+    list[Annotated[float, Field(ge=0, le=1e6, strict=True)]],
+    described("kg·m²", "Effective inertia of each shaft, input first (one more than stages)",
+              max_length=11),
 ]
 GearboxEfficiency = Annotated[float, described("1", "Gearbox efficiency η_G", gt=0, le=1)]
 
@@ -97,7 +133,7 @@ AxialStiffnessMN = Annotated[
 BreakingForceKN = Annotated[
     float, described("kN", "Minimum breaking force of all strands together", gt=0, le=1e5)
 ]
-Grade = Annotated[str, Field(min_length=1, max_length=8, description="Steel grade (B, C, D)")]
+Grade = Annotated[str, Field(min_length=1, max_length=8, strict=True, description="Steel grade (B, C, D)")]
 FatigueReferenceRangeMPa = Annotated[float, described(
     "MPa", "S-N curve: stress range that the chain survives fatigue_reference_cycles times", gt=0, le=2000)]
 FatigueReferenceCycles = Annotated[float, described(
@@ -119,6 +155,46 @@ def below_synchronous(rated_speed_rpm: float, frequency_Hz: float, pole_pairs: i
         return ""
     return (f"rated_speed_rpm = {rated_speed_rpm:g}: must be below the synchronous speed "
             f"{synchronous:g} r/min (60·frequency_Hz/pole_pairs)")
+
+
+def motor_slip_problems(rated_speed_rpm: float, frequency_Hz: float, pole_pairs: int,
+                        breakdown_torque_ratio: float, starting_torque_ratio: float) -> list[str]:
+    """What makes the simplified motor's torque curve (18)–(27) impossible, blaming the field at
+    fault: a breakdown slip s_m = s_N·(λm + √(λm² − 1)) at or beyond standstill is a rated speed
+    (or pole count) that does not fit, a starting torque above the curve's reach (2/3·λm·√(1.5/s_m)
+    times rated) is the starting-torque ratio. Call it on a rated speed below synchronous."""
+    synchronous = 60.0 * frequency_Hz / pole_pairs
+    rated_slip = (synchronous - rated_speed_rpm) / synchronous
+    lam = breakdown_torque_ratio
+    reach = lam + math.sqrt(max(lam * lam - 1.0, 0.0))
+    breakdown_slip = rated_slip * reach
+    if breakdown_slip >= 1.0:
+        lowest = synchronous * (1.0 - 1.0 / reach)
+        return [f"rated_speed_rpm = {rated_speed_rpm:g}: with pole_pairs = {pole_pairs} and "
+                f"frequency_Hz = {frequency_Hz:g} (synchronous {synchronous:g} r/min) the rated slip "
+                f"{rated_slip:.3g} puts the breakdown slip beyond standstill; must be above "
+                f"{lowest:.0f} r/min (check rated_speed_rpm and pole_pairs)"]
+    highest = 2.0 / 3.0 * lam * math.sqrt(1.5 / breakdown_slip) if breakdown_slip > 0 else math.inf
+    if starting_torque_ratio >= highest * (1.0 - 1e-9):
+        return [f"starting_torque_ratio = {starting_torque_ratio:g}: must be below {highest:.3g} "
+                f"with breakdown_torque_ratio = {lam:g} at the breakdown slip {breakdown_slip:.3g} "
+                f"(from rated_speed_rpm = {rated_speed_rpm:g})"]
+    return []
+
+
+# Steel round-link chain stretches well under 5 % before it breaks (its elastic strain at the
+# breaking force is about 1.5 %), so EA below 5 × the breaking force is not a chain.
+MAX_BREAKING_STRAIN = 0.2
+
+
+def stiffness_problem(axial_stiffness_MN: float, breaking_force_kN: float) -> str:
+    """The problem of an axial stiffness too low for a steel chain; empty when plausible."""
+    lowest = breaking_force_kN / 1000.0 / MAX_BREAKING_STRAIN
+    if axial_stiffness_MN >= lowest:
+        return ""
+    return (f"axial_stiffness_MN = {axial_stiffness_MN:g}: must be at least {lowest:g} MN, "
+            f"breaking_force_kN / {MAX_BREAKING_STRAIN:g} (the chain would stretch more than "
+            f"{100 * MAX_BREAKING_STRAIN:g} % before breaking; steel chain stretches about 1.5 %)")
 
 
 def shafts_problem(stage_ratios: list[float], shaft_inertias_kgm2: list[float]) -> str:

@@ -1,9 +1,17 @@
-"""Loading and saving ``.afc`` project files: validated on the way in, atomic on the way out."""
+"""Loading and saving ``.afc`` project files: validated on the way in, atomic on the way out.
+
+A file is read only if it is a regular file (not a folder, FIFO or device) of at most
+:data:`MAX_FILE_BYTES`, UTF-8 JSON nested at most :data:`MAX_DEPTH` deep; it is validated whole
+(strict types, required sections, ranges and cross-field checks) before anything uses it, so a
+bad file is reported and never half-loaded.
+"""
 
 from __future__ import annotations
 
 import json
 import os
+import re
+import stat
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -11,7 +19,15 @@ from typing import Any
 from pydantic import ValidationError
 
 from afc_studio.atomic import atomic_write_text
-from afc_studio.project.model import SCHEMA_VERSION, Project, allowed_range
+from afc_studio.project.model import SCHEMA_VERSION, Project, allowed_range, missing_in_document
+
+# A project is tens of kilobytes; larger files are refused before reading (/dev/zero is endless).
+MAX_FILE_BYTES = 20_000_000
+# The deepest a project nests is about 6 (drives → motor → dq); deeper is not a project.
+MAX_DEPTH = 32
+_TOO_DEEP = object()
+# A cross-field message that starts with the field it blames: ``rated_speed_rpm = 1600: …``.
+_BLAMED = re.compile(r"^([A-Za-z_][\w.\[\]]*) = ")
 
 # Migrations take the raw JSON of version k and return version k + 1; every version below
 # SCHEMA_VERSION needs one (tests/project/test_migrations.py checks the registry).
@@ -55,6 +71,20 @@ def _limits(model: type, loc: tuple[int | str, ...]) -> str:
     return "" if info is None else allowed_range(info)
 
 
+def _joined(field: str, msg: str) -> str:
+    """A cross-field message under the part it came from: ``drives[0].motor`` and
+    ``rated_speed_rpm = 1600: …`` make ``drives[0].motor.rated_speed_rpm = 1600: …``."""
+    if _BLAMED.match(msg):
+        return f"{field}.{msg}" if field else msg
+    return f"{field}: {msg}" if field else msg
+
+
+def blamed_field(line: str) -> str:
+    """The field path a formatted problem line starts with (empty if none)."""
+    match = re.match(r"^([A-Za-z_][\w.\[\]]*)(?: = |: )", line)
+    return match.group(1) if match else ""
+
+
 def format_validation_error(error: ValidationError, model: type = Project) -> str:
     """One line per problem: ``field = value: what is wrong (allowed range)``."""
     lines = []
@@ -63,11 +93,15 @@ def format_validation_error(error: ValidationError, model: type = Project) -> st
         field = field_path(loc)
         msg = item["msg"].removeprefix("Value error, ")
         if item["type"] == "value_error" or not loc:
-            lines.append(f"{field}: {msg}" if field else msg)
+            lines.append(_joined(field, msg))
+            continue
+        if item["type"] == "missing":
+            lines.append(f"{field}: is required")
             continue
         value = item.get("input")
         limits = _limits(model, loc)
-        shown = json.dumps(value) if not isinstance(value, dict | list) else "{…}"
+        shown = "{…}" if isinstance(value, dict) else "[…]" if isinstance(value, list | tuple) else (
+            json.dumps(value[:60] + "…" if isinstance(value, str) and len(value) > 60 else value))
         lines.append(f"{field} = {shown}: {msg}" + (f" ({limits})" if limits else ""))
     return "\n".join(lines)
 
@@ -77,7 +111,7 @@ def project_from_dict(data: Any, source: str = "project") -> Project:
     if not isinstance(data, dict):
         raise ProjectError(f"{source}: the file must hold a JSON object")
     version = data.get("schema_version")
-    if not isinstance(version, int) or version < 1:
+    if not isinstance(version, int) or isinstance(version, bool) or version < 1:
         raise ProjectError(
             f"{source}: schema_version = {json.dumps(version)}: must be a whole number "
             f"from 1 to {SCHEMA_VERSION}",
@@ -90,11 +124,17 @@ def project_from_dict(data: Any, source: str = "project") -> Project:
             "schema_version",
         )
     data = migrate(data, version, source)
+    if missing := missing_in_document(data):
+        raise ProjectError(
+            "\n".join(f"{source}: {path}: is required (a project file states its physics; "
+                      "nothing is filled in)" for path in missing), missing[0])
     try:
         return Project.model_validate(data)
     except ValidationError as exc:
-        first = exc.errors()[0]["loc"] if exc.errors() else ()
-        raise ProjectError(f"{source}: {format_validation_error(exc)}", field_path(tuple(first))) from None
+        text = format_validation_error(exc)
+        lines = text.splitlines() or [""]
+        raise ProjectError("\n".join(f"{source}: {line}" for line in lines),
+                           blamed_field(lines[0])) from None
 
 
 def migrate(data: dict[str, Any], version: int, source: str = "project") -> dict[str, Any]:
@@ -112,21 +152,62 @@ def migrate(data: dict[str, Any], version: int, source: str = "project") -> dict
     return data
 
 
+def _read_text(path: Path) -> str:
+    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES`; ProjectError if not."""
+    try:
+        info = path.stat()
+        if not stat.S_ISREG(info.st_mode):
+            what = "a folder" if stat.S_ISDIR(info.st_mode) else (
+                "a FIFO" if stat.S_ISFIFO(info.st_mode) else "a device or other special file")
+            raise ProjectError(f"{path}: cannot read the file: it is {what}, not a project file")
+        if info.st_size > MAX_FILE_BYTES:
+            raise ProjectError(f"{path}: the file is {info.st_size / 1e6:.0f} MB, larger than "
+                               f"{MAX_FILE_BYTES // 1_000_000} MB; a project is far smaller, is it "
+                               "the right file?")
+        with path.open("rb") as handle:
+            raw = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise ProjectError(f"{path}: cannot read the file ({exc.strerror})") from None
+    if len(raw) > MAX_FILE_BYTES:  # it grew while being read
+        raise ProjectError(f"{path}: the file is larger than {MAX_FILE_BYTES // 1_000_000} MB")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise ProjectError(f"{path}: not a text file (an .afc project is UTF-8 JSON; byte "
+                           f"{exc.start} on line {line} is not UTF-8)") from None
+
+
+def _depth(data: Any) -> int:
+    """How deep JSON data nests (a scalar is 0), without recursion."""
+    deepest, stack = 0, [(data, 1)]
+    while stack:
+        item, level = stack.pop()
+        children = item.values() if isinstance(item, dict) else item if isinstance(item, list) else None
+        if children is None:
+            continue
+        deepest = max(deepest, level)
+        if deepest > MAX_DEPTH:
+            break
+        stack.extend((child, level + 1) for child in children)
+    return deepest
+
+
 def load_project(path: str | os.PathLike[str]) -> Project:
     """Read and validate a project file; raises :class:`ProjectError` naming what is wrong."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ProjectError(f"{path}: cannot read the file ({exc.strerror})") from None
-    except UnicodeDecodeError:
-        raise ProjectError(f"{path}: not a text file (an .afc project is JSON)") from None
+    text = _read_text(path)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise ProjectError(
             f"{path}: corrupt JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
         ) from None
+    except RecursionError:
+        data = _TOO_DEEP
+    if data is _TOO_DEEP or _depth(data) > MAX_DEPTH:
+        raise ProjectError(f"{path}: the JSON nests deeper than {MAX_DEPTH} levels; "
+                           "a project nests about 6")
     return project_from_dict(data, str(path))
 
 

@@ -10,9 +10,9 @@ units of catalogs and data sheets; the engine converts to SI once, in
 from __future__ import annotations
 
 import math
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
 
 from afc_studio.project import fields as f
 from afc_studio.project.fields import allowed_range as allowed_range
@@ -23,10 +23,29 @@ from afc_studio.project.fields import quantity
 SCHEMA_VERSION = 1
 
 
-class Document(BaseModel):
-    """Base of every part of the project: unknown fields are errors, assignments validate."""
+# Free texts that may hold line breaks; every other text (names) holds no control character.
+FREE_TEXTS = ("notes", "description")
+# The stated maximum of every time in a scenario [s], also the longest duration_s.
+MAX_TIME_S = 3600.0
 
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+
+class Document(BaseModel):
+    """Base of every part of the project: unknown fields are errors, assignments validate.
+
+    Strict, as a JSON document needs: no true for a number, no "1" for a number or true, no
+    2.5 for a whole number (an integer is a valid real); NaN and ±∞ are refused by field name.
+    """
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, strict=True,
+                              allow_inf_nan=False)
+
+    @field_validator("*", mode="after")
+    @classmethod
+    def _printable(cls, value: Any, info: ValidationInfo) -> Any:
+        if isinstance(value, str) and (problem := f.control_problem(
+                str(info.field_name), value, free_text=info.field_name in FREE_TEXTS)):
+            raise ValueError(problem)
+        return value
 
 
 class Conveyor(Document):
@@ -122,11 +141,14 @@ class Motor(Document):
     def _below_synchronous(self) -> Motor:
         if problem := f.below_synchronous(self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs):
             raise ValueError(problem)
+        if problems := f.motor_slip_problems(self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs,
+                                             self.breakdown_torque_ratio, self.starting_torque_ratio):
+            raise ValueError(problems[0])
         return self
 
 
 class FillingPoint(Document):
-    time_s: float = quantity(0.0, "s", "Time of this filling level", ge=0)
+    time_s: float = quantity(0.0, "s", "Time of this filling level", ge=0, le=MAX_TIME_S)
     fill: float = quantity(1.0, "1", "Filling level, 1 = full working fill", ge=0, le=1)
 
 
@@ -136,14 +158,8 @@ class Coupler(Document):
     fluid_density_kg_m3: f.FluidDensityKgM3 = 1000.0
     impeller_inertia_kgm2: f.ImpellerInertiaKgm2 = 6.92
     turbine_inertia_kgm2: f.TurbineInertiaKgm2 = 2.2
-    speed_ratio: list[float] = Field(
-        description="Speed ratios i = turbine/impeller of the λ table, rising from 0 to 1",
-        json_schema_extra={"unit": "1"},
-    )
-    torque_coefficient: list[float] = Field(
-        description="Torque coefficient λ(i) at full fill, falling to 0 at i = 1",
-        json_schema_extra={"unit": "1"},
-    )
+    speed_ratio: f.SpeedRatios
+    torque_coefficient: f.TorqueCoefficients
 
     @model_validator(mode="after")
     def _check_table(self) -> Coupler:
@@ -199,6 +215,12 @@ class Chain(Document):
     fatigue_reference_cycles: f.FatigueReferenceCycles = 1.2e5
     fatigue_slope: f.FatigueSlope = 3.0
     fatigue_limit_MPa: f.FatigueLimitMPa = 20.0
+
+    @model_validator(mode="after")
+    def _stiff_enough(self) -> Chain:
+        if problem := f.stiffness_problem(self.axial_stiffness_MN, self.breaking_force_kN):
+            raise ValueError(problem)
+        return self
 
 
 class FrictionRun(Document):
@@ -277,7 +299,7 @@ DriveName = Literal["head", "tail"]
 
 class Jam(Document):
     element: int = quantity(6, "1", "Control volume that jams (1-based)", ge=1, le=2000)
-    time_s: float = quantity(100.0, "s", "Time the obstacle catches the chain", ge=0)
+    time_s: float = quantity(100.0, "s", "Time the obstacle catches the chain", ge=0, le=MAX_TIME_S)
     stopping_force_kN: float = quantity(
         5000.0, "kN", "Force of the obstacle while the volume still moves", gt=0, le=1e6
     )
@@ -285,12 +307,12 @@ class Jam(Document):
 
 class Trip(Document):
     drive: DriveName = Field("tail", description="Drive whose motor trips off the supply")
-    time_s: float = quantity(50.0, "s", "Time of the trip", ge=0)
+    time_s: float = quantity(50.0, "s", "Time of the trip", ge=0, le=MAX_TIME_S)
 
 
 class Surge(Document):
-    time_s: float = quantity(60.0, "s", "Start of the surge", ge=0)
-    duration_s: float = quantity(10.0, "s", "Length of the surge", gt=0)
+    time_s: float = quantity(60.0, "s", "Start of the surge", ge=0, le=MAX_TIME_S)
+    duration_s: float = quantity(10.0, "s", "Length of the surge", gt=0, le=MAX_TIME_S)
     factor: float = quantity(1.5, "1", "Feed multiplier during the surge", ge=0, le=10)
 
 
@@ -302,7 +324,7 @@ class Loading(Document):
     feed_t_h: float = quantity(
         2326.0, "t/h", "Uniform feed along the face, or the shearer's cutting rate", ge=0, le=10000
     )
-    start_s: float = quantity(0.0, "s", "Feeding begins", ge=0)
+    start_s: float = quantity(0.0, "s", "Feeding begins", ge=0, le=MAX_TIME_S)
     shearer_position_m: float = quantity(
         150.0, "m", "Shearer's distance from the head at the start", ge=0, le=1000
     )
@@ -312,11 +334,11 @@ class Loading(Document):
     shearer_direction: Literal["to_head", "to_tail"] = Field(
         "to_tail", description="Direction the shearer cuts in first (it turns at the face ends)"
     )
-    surges: list[Surge] = Field(default_factory=list, description="Times of extra feed")
+    surges: list[Surge] = Field(default_factory=list, description="Times of extra feed", max_length=100)
 
 
 class VoltageDip(Document):
-    time_s: float = quantity(60.0, "s", "Start of the dip", ge=0)
+    time_s: float = quantity(60.0, "s", "Start of the dip", ge=0, le=MAX_TIME_S)
     duration_s: float = quantity(0.5, "s", "Length of the dip", gt=0, le=60)
     remaining: float = quantity(0.7, "1", "Supply voltage during the dip, share of rated", ge=0, le=1)
 
@@ -324,18 +346,22 @@ class VoltageDip(Document):
 class Scenario(Document):
     name: str = Field(description="Unique scenario name", min_length=1, max_length=80)
     description: str = ""
-    duration_s: float = quantity(100.0, "s", "Simulated time", gt=0, le=3600)
+    duration_s: float = quantity(100.0, "s", "Simulated time (at least one output_interval_s)",
+                                 gt=0, le=MAX_TIME_S)
     output_interval_s: float = quantity(0.01, "s", "Interval of the stored time series", ge=1e-4, le=10)
     load: Literal["full", "empty"] = Field("full", description="Bulk on the loaded run")
     pretension_kN: float = quantity(190.0, "kN", "Chain pretension at standstill", ge=0, le=5000)
-    start_delay_s: tuple[float, float] = Field(
-        (0.0, 0.5), description="Motor switch-on time of head and tail", json_schema_extra={"unit": "s"}
+    start_delay_s: tuple[Annotated[float, Field(ge=0, le=MAX_TIME_S)],
+                         Annotated[float, Field(ge=0, le=MAX_TIME_S)]] = Field(
+        (0.0, 0.5), description="Motor switch-on time of head and tail", json_schema_extra={"unit": "s"},
+        strict=False,  # a JSON array; its two numbers stay strict
     )
     couplers: bool = Field(True, description="Fluid couplers fitted (else rigid motor–gearbox)")
     jam: Jam | None = None
-    trips: list[Trip] = Field(default_factory=list)
+    trips: list[Trip] = Field(default_factory=list, max_length=100)
     filling: list[FillingPoint] = Field(
-        default_factory=list, description="Coupler filling schedule (both drives); empty = full"
+        default_factory=list, description="Coupler filling schedule (both drives); empty = full",
+        max_length=1000,
     )
     loading: Loading = Field(default_factory=Loading)
     voltage_dip: VoltageDip | None = Field(None, description="Supply dip seen by dq motors")
@@ -347,7 +373,39 @@ class Scenario(Document):
         times = [p.time_s for p in self.filling]
         if times != sorted(times):
             raise ValueError(f"filling times = {times}: must not decrease")
+        if problems := self.timing_problems():
+            raise ValueError(problems[0])
         return self
+
+    def event_times(self) -> list[tuple[str, float]]:
+        """(field path within the scenario, time in s) of every timed entry."""
+        times = [(f"start_delay_s[{k}]", t) for k, t in enumerate(self.start_delay_s)]
+        times.append(("loading.start_s", self.loading.start_s))
+        times += [(f"loading.surges[{k}].time_s", s.time_s) for k, s in enumerate(self.loading.surges)]
+        times += [(f"trips[{k}].time_s", t.time_s) for k, t in enumerate(self.trips)]
+        times += [(f"filling[{k}].time_s", p.time_s) for k, p in enumerate(self.filling)]
+        if self.jam is not None:
+            times.append(("jam.time_s", self.jam.time_s))
+        if self.voltage_dip is not None:
+            times.append(("voltage_dip.time_s", self.voltage_dip.time_s))
+        return times
+
+    def timing_problems(self) -> list[str]:
+        """Times beyond the run, a run too short for one stored sample, and a jam or trip
+        before both motors are on: the steady figures are the means over the 10 s before the
+        first jam or trip, so one at switch-on leaves no steady state to report."""
+        found = [f"{name} = {t:g}: must be ≤ duration_s = {self.duration_s:g} s (the scenario's end)"
+                 for name, t in self.event_times() if t > self.duration_s]
+        if self.duration_s < self.output_interval_s:
+            found.append(f"duration_s = {self.duration_s:g}: must be at least output_interval_s = "
+                         f"{self.output_interval_s:g} s (one stored sample)")
+        running = max(self.start_delay_s)
+        stops = [(f"trips[{k}].time_s", t.time_s) for k, t in enumerate(self.trips)]
+        stops += [("jam.time_s", self.jam.time_s)] if self.jam is not None else []
+        found += [f"{name} = {t:g}: must be after both motors are switched on (start_delay_s up to "
+                  f"{running:g} s); the steady figures are the means over the 10 s before the "
+                  "first jam or trip" for name, t in stops if t <= running]
+        return found
 
 
 # How far the GUI's stages got: a stage is out of date when an input it depends on changed since.
@@ -362,11 +420,11 @@ class Project(Document):
     material: Material = Field(default_factory=Material)
     design: DesignInputs = Field(default_factory=DesignInputs)
     objectives: Objectives = Field(default_factory=Objectives)
-    drives: tuple[Drive, Drive] = Field(description="Head drive, then tail drive")
+    drives: tuple[Drive, Drive] = Field(description="Head drive, then tail drive", strict=False)
     chain: Chain = Field(default_factory=Chain)
     friction: Friction = Field(default_factory=Friction)
     discretisation: Discretisation = Field(default_factory=Discretisation)
-    scenarios: list[Scenario] = Field(default_factory=list)
+    scenarios: list[Scenario] = Field(default_factory=list, max_length=200)
     compared_runs: dict[str, dict[str, Any]] = Field(
         default_factory=dict,
         description="Runs kept for comparison in stage 3: scenario name → its run summary "
@@ -376,6 +434,7 @@ class Project(Document):
         None,
         description="The GUI's three stages (design, simulation, evaluation) when the file was "
         "saved; None in files from before they were kept",
+        strict=False,  # a JSON array
     )
 
     @model_validator(mode="after")
@@ -383,6 +442,11 @@ class Project(Document):
         names = [s.name for s in self.scenarios]
         if len(set(names)) != len(names):
             raise ValueError(f"scenarios: names {names} must be unique")
+        elements = self.discretisation.elements
+        for k, s in enumerate(self.scenarios):
+            if s.jam is not None and s.jam.element > elements:
+                raise ValueError(f"scenarios[{k}].jam.element = {s.jam.element}: must be from 1 to "
+                                 f"discretisation.elements = {elements}")
         return self
 
     @property
@@ -405,3 +469,70 @@ class Project(Document):
         raise KeyError(
             f"scenario = {name!r}: not in the project (has {', '.join(s.name for s in self.scenarios)})"
         )
+
+
+# What a project file must hold: these sections (a missing one is an error naming it, never a
+# built-in part), each with these fields, the physics the first release wrote. Every other field
+# is optional in a file and takes its documented default: the texts and names, the fields added
+# since (objectives, motor.model and dq, the chain's grade and S-N curve, a scenario's loading,
+# surges and voltage dip), and whatever a scenario leaves out (its model defaults above).
+DOCUMENT_SECTIONS: dict[str, type[Document]] = {
+    "conveyor": Conveyor, "material": Material, "design": DesignInputs, "chain": Chain,
+    "friction": Friction, "discretisation": Discretisation,
+}
+DRIVE_PARTS: dict[str, type[Document]] = {
+    "motor": Motor, "coupler": Coupler, "gearbox": Gearbox, "sprocket": Sprocket,
+}
+DOCUMENT_REQUIRED: dict[type[Document], tuple[str, ...]] = {
+    Conveyor: ("conveying_length_m", "sprocket_centre_distance_m", "chain_loop_length_m",
+               "installation_angle_deg", "lay_angle_amplitude_deg", "lay_angle_waves"),
+    Material: ("bulk_mass_per_m_kg", "bulk_density_t_m3", "loading_coefficient", "bulk_thickness_m"),
+    DesignInputs: (),
+    Motor: ("rated_power_kW", "rated_speed_rpm", "rated_torque_Nm", "line_voltage_V",
+            "frequency_Hz", "pole_pairs", "power_factor", "efficiency", "breakdown_torque_ratio",
+            "starting_torque_ratio", "rotor_inertia_kgm2", "rotor_resistance_ohm"),
+    Coupler: ("diameter_m", "fluid_density_kg_m3", "impeller_inertia_kgm2", "turbine_inertia_kgm2",
+              "speed_ratio", "torque_coefficient"),
+    Gearbox: ("stage_ratios", "shaft_inertias_kgm2", "efficiency"),
+    Sprocket: ("teeth", "pitch_radius_m", "inertia_kgm2"),
+    Chain: ("link_diameter_mm", "link_pitch_mm", "strands", "mass_per_m_kg", "axial_stiffness_MN",
+            "damping_ratio", "breaking_force_kN"),
+    Friction: ("loaded", "unloaded", "viscous_Ns_m_per_t", "stick_band_m_s"),
+    FrictionRun: ("static", "sliding"),
+    Discretisation: ("elements",),
+}
+
+
+def missing_in_document(data: dict[str, Any]) -> list[str]:
+    """The paths of required sections and fields a raw project document lacks (in order)."""
+    missing: list[str] = []
+
+    def need(part: Any, path: str, cls: type[Document]) -> None:
+        if not isinstance(part, dict):
+            return  # a section of the wrong type: the validation names it
+        for name in DOCUMENT_REQUIRED[cls]:
+            if name not in part:
+                missing.append(f"{path}.{name}")
+        if cls is Friction:
+            for run in ("loaded", "unloaded"):
+                if run in part:
+                    need(part[run], f"{path}.{run}", FrictionRun)
+
+    for name, cls in DOCUMENT_SECTIONS.items():
+        if name not in data:
+            missing.append(name)
+        else:
+            need(data[name], name, cls)
+    drives = data.get("drives")
+    if "drives" not in data:
+        missing.append("drives")
+    elif isinstance(drives, list):
+        for k, drive in enumerate(drives[:2]):
+            for name, cls in DRIVE_PARTS.items():
+                if not isinstance(drive, dict):
+                    continue
+                if name not in drive:
+                    missing.append(f"drives[{k}].{name}")
+                else:
+                    need(drive[name], f"drives[{k}].{name}", cls)
+    return missing
