@@ -74,7 +74,10 @@ def _limits(model: type, loc: tuple[int | str, ...]) -> str:
 def _joined(field: str, msg: str) -> str:
     """A cross-field message under the part it came from: ``drives[0].motor`` and
     ``rated_speed_rpm = 1600: …`` make ``drives[0].motor.rated_speed_rpm = 1600: …``."""
-    if _BLAMED.match(msg):
+    if blamed := _BLAMED.match(msg):
+        name = blamed.group(1)
+        if field == name or field.endswith(f".{name}"):  # a field's own check names it too
+            return field + msg[len(name):]
         return f"{field}.{msg}" if field else msg
     return f"{field}: {msg}" if field else msg
 

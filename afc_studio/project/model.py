@@ -394,11 +394,12 @@ class Scenario(Document):
         """Times beyond the run, a run too short for one stored sample, and a jam or trip
         before both motors are on: the steady figures are the means over the 10 s before the
         first jam or trip, so one at switch-on leaves no steady state to report."""
-        found = [f"{name} = {t:g}: must be ≤ duration_s = {self.duration_s:g} s (the scenario's end)"
-                 for name, t in self.event_times() if t > self.duration_s]
+        found = []
         if self.duration_s < self.output_interval_s:
             found.append(f"duration_s = {self.duration_s:g}: must be at least output_interval_s = "
                          f"{self.output_interval_s:g} s (one stored sample)")
+        found += [f"{name} = {t:g}: must be ≤ duration_s = {self.duration_s:g} s (the scenario's end)"
+                  for name, t in self.event_times() if t > self.duration_s]
         running = max(self.start_delay_s)
         stops = [(f"trips[{k}].time_s", t.time_s) for k, t in enumerate(self.trips)]
         stops += [("jam.time_s", self.jam.time_s)] if self.jam is not None else []
