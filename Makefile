@@ -2,12 +2,13 @@
 #   make run   set up and open the example project in AFC Studio
 #   make test  set up and run the whole test suite (Qt offscreen) and every static check
 #   make quick the tests without the wall-clock ones (pytest -m "not slow") and the checks
+#   make fuzz  the long fuzz: 10,000 mutated projects and 2,500 catalog CSVs, with the counts
 PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 EXAMPLE := resources/examples/sgz1000-2000.afc
 
-.PHONY: run test quick lint bench setup sysdeps bundle
+.PHONY: run test quick lint bench setup sysdeps bundle fuzz
 
 # The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
 TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate
@@ -46,6 +47,14 @@ lint: setup
 	$(BIN)/ruff check afc_studio tests benchmarks
 	$(BIN)/mypy $(TYPED)
 	$(BIN)/lint-imports
+
+# Projects in-process through the loader and the simulation the command line uses (60 s limit
+# per case), then the catalog CSV property under its long profile; each prints its counts.
+FUZZ_PROJECTS ?= 10000
+fuzz: setup
+	QT_QPA_PLATFORM=offscreen $(BIN)/python tests/project/fuzz_projects.py $(FUZZ_PROJECTS)
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -p no:cacheprovider --hypothesis-profile=fuzz \
+	  --hypothesis-show-statistics tests/catalog/test_catalog_csv_fuzz.py
 
 bench: setup
 	$(BIN)/python benchmarks/bench_engine.py

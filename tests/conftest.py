@@ -1,4 +1,10 @@
-"""Shared fixtures: every test gets its own user data directory (catalog, caches)."""
+"""Shared fixtures: every test gets its own user data directory (catalog, caches); the
+hypothesis profiles of the property-based tests.
+
+Profiles: ``ci`` (the default) runs each property in the suite in seconds; ``fuzz`` is the long
+run for ``make fuzz``: ``pytest --hypothesis-profile=fuzz tests/catalog/test_catalog_csv_fuzz.py``
+(or ``HYPOTHESIS_PROFILE=fuzz pytest …``). A profile chosen on the command line wins.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +12,7 @@ import os
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
 
 from afc_studio import paths
 from afc_studio.project import Project, load_project
@@ -48,3 +55,12 @@ def run(example: Project):
 os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")
 # One compilation cache for the whole run, not one per test's data folder.
 os.environ.setdefault("NUMBA_CACHE_DIR", str(Path(__file__).resolve().parents[1] / ".pytest_cache" / "numba"))
+
+
+# Examples per property: the suite's quick run and the long fuzzing run (≥ 2000 catalog CSVs).
+# No deadline: two cores shared by several jobs make single examples slow at times.
+HYPOTHESIS_PROFILES = {"ci": 100, "fuzz": 2500}
+for _name, _examples in HYPOTHESIS_PROFILES.items():
+    settings.register_profile(_name, max_examples=_examples, deadline=None, database=None, print_blob=True)
+if settings.get_current_profile_name() == "default":
+    settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))

@@ -25,7 +25,6 @@ from afc_studio.project.model import SCHEMA_VERSION, Project, allowed_range, mis
 MAX_FILE_BYTES = 20_000_000
 # The deepest a project nests is about 6 (drives → motor → dq); deeper is not a project.
 MAX_DEPTH = 32
-_TOO_DEEP = object()
 # A cross-field message that starts with the field it blames: ``rated_speed_rpm = 1600: …``.
 _BLAMED = re.compile(r"^([A-Za-z_][\w.\[\]]*) = ")
 
@@ -181,19 +180,19 @@ def _read_text(path: Path) -> str:
                            f"{exc.start} on line {line} is not UTF-8)") from None
 
 
-def _depth(data: Any) -> int:
-    """How deep JSON data nests (a scalar is 0), without recursion."""
-    deepest, stack = 0, [(data, 1)]
+def _too_deep(data: Any) -> str | None:
+    """The path of a place nested deeper than :data:`MAX_DEPTH` (``""`` for the top), or None;
+    without recursion."""
+    stack: list[tuple[Any, tuple[int | str, ...]]] = [(data, ())]
     while stack:
-        item, level = stack.pop()
-        children = item.values() if isinstance(item, dict) else item if isinstance(item, list) else None
-        if children is None:
-            continue
-        deepest = max(deepest, level)
-        if deepest > MAX_DEPTH:
-            break
-        stack.extend((child, level + 1) for child in children)
-    return deepest
+        item, loc = stack.pop()
+        if len(loc) >= MAX_DEPTH and isinstance(item, dict | list):
+            return field_path(loc[:4]) + ("…" if len(loc) > 4 else "")
+        if isinstance(item, dict):
+            stack.extend((child, (*loc, str(key))) for key, child in item.items())
+        elif isinstance(item, list):
+            stack.extend((child, (*loc, k)) for k, child in enumerate(item))
+    return None
 
 
 def load_project(path: str | os.PathLike[str]) -> Project:
@@ -207,10 +206,13 @@ def load_project(path: str | os.PathLike[str]) -> Project:
             f"{path}: corrupt JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
         ) from None
     except RecursionError:
-        data = _TOO_DEEP
-    if data is _TOO_DEEP or _depth(data) > MAX_DEPTH:
-        raise ProjectError(f"{path}: the JSON nests deeper than {MAX_DEPTH} levels; "
-                           "a project nests about 6")
+        data, where = None, ""
+    else:
+        where = _too_deep(data)
+    if where is not None:
+        field = where.rstrip("…") or "(top level)"
+        raise ProjectError(f"{path}: {where or 'the document'}: the JSON nests deeper than "
+                           f"{MAX_DEPTH} levels; a project nests about 6", field)
     return project_from_dict(data, str(path))
 
 

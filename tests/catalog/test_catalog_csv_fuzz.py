@@ -4,7 +4,7 @@ Issue 13 contract for ``catalog import``: a generated CSV (valid rows, wrong typ
 unknown columns, huge numbers, NaN, unicode, formula prefixes, broken quoting, empty files)
 either imports, and every stored value is finite and equal to what the file says, or raises
 :class:`CatalogInputError` whose every line is ``FILE line N: <field or what is wrong>``. Any
-other exception fails the test. Example counts come from the profiles in conftest.py.
+other exception fails the test. Example counts come from the profiles in tests/conftest.py.
 """
 
 from __future__ import annotations
