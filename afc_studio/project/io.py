@@ -199,6 +199,7 @@ def load_project(path: str | os.PathLike[str]) -> Project:
     """Read and validate a project file; raises :class:`ProjectError` naming what is wrong."""
     path = Path(path)
     text = _read_text(path)
+    where: str | None = ""  # too deep for the parser itself
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
@@ -206,7 +207,7 @@ def load_project(path: str | os.PathLike[str]) -> Project:
             f"{path}: corrupt JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
         ) from None
     except RecursionError:
-        data, where = None, ""
+        data = None
     else:
         where = _too_deep(data)
     if where is not None:

@@ -82,8 +82,10 @@ def _get(data: Any, path: tuple[Any, ...]) -> Any:
 
 
 LEAVES = [p for p in ALL if not isinstance(_get(BASE, p), dict | list)]
-NUMERIC = [p for p in LEAVES if isinstance(_get(BASE, p), int | float) and not isinstance(_get(BASE, p), bool)]
+NUMERIC = [p for p in LEAVES if type(_get(BASE, p)) in (int, float)]
 CONTAINERS = [p for p in ALL if isinstance(_get(BASE, p), dict | list)]
+OBJECTS = [p for p in CONTAINERS if isinstance(_get(BASE, p), dict)]
+LISTS = [p for p in CONTAINERS if isinstance(_get(BASE, p), list)]
 
 
 def _nested(depth: int) -> Any:
@@ -114,9 +116,8 @@ def mutations(draw: st.DrawFn) -> tuple[str, tuple[Any, ...], Any]:
     if kind == "container":
         return kind, draw(st.sampled_from(CONTAINERS)), draw(SPECIAL)
     if kind == "unknown":
-        return kind, draw(st.sampled_from([p for p in CONTAINERS if isinstance(_get(BASE, p), dict)])), draw(VALUES)
-    return kind, draw(st.sampled_from(ALL if kind == "drop" else [p for p in CONTAINERS
-                                                                   if isinstance(_get(BASE, p), list)])), None
+        return kind, draw(st.sampled_from(OBJECTS)), draw(VALUES)
+    return kind, draw(st.sampled_from(ALL if kind == "drop" else LISTS)), None
 
 
 def _apply(data: dict[str, Any], kind: str, path: tuple[Any, ...], value: Any) -> None:
@@ -145,12 +146,12 @@ def cases(draw: st.DrawFn) -> tuple[dict[str, Any], int]:
     return data, draw(st.integers(min_value=0, max_value=len(BASE["scenarios"]) - 1))
 
 
-class _Timeout(Exception):
+class _TimeLimitError(Exception):
     pass
 
 
 def _alarm(signum: int, frame: Any) -> None:
-    raise _Timeout
+    raise _TimeLimitError
 
 
 def check(case: tuple[dict[str, Any], int], folder: Path) -> tuple[str, str]:
@@ -159,7 +160,7 @@ def check(case: tuple[dict[str, Any], int], folder: Path) -> tuple[str, str]:
     signal.alarm(TIME_LIMIT_S)
     try:
         return _check(case, folder)
-    except _Timeout:
+    except _TimeLimitError:
         return "hang", f"more than {TIME_LIMIT_S} s"
     except Exception:
         return "traceback", traceback.format_exc()
@@ -229,7 +230,8 @@ def summary_problem(summary: dict[str, Any], sim: Any) -> str:
     limit = max(60.0 * d.motor.frequency_Hz / d.motor.pole_pairs * math.pi / 30.0
                 / d.gearbox.total_ratio * d.sprocket.pitch_radius_m for d in project.drives)
     if abs(steady["chain_speed_m_s"]) > 1.1 * limit:
-        return f"steady chain speed {steady['chain_speed_m_s']:.3f} m/s beyond the synchronous {limit:.3f} m/s"
+        return (f"steady chain speed {steady['chain_speed_m_s']:.3f} m/s beyond the synchronous "
+                f"{limit:.3f} m/s")
     if not steady["window_s"][1] > steady["window_s"][0]:
         return f"empty steady window {steady['window_s']}"
     return ""

@@ -128,7 +128,7 @@ def test_a_folder_and_a_large_file_are_refused(tmp_path: Path) -> None:
 def test_text_that_is_not_utf8_is_named_by_line(tmp_path: Path) -> None:
     path = tmp_path / "latin1.afc"
     path.write_bytes('{\n"name": "Förderer"}'.encode("latin-1"))
-    with pytest.raises(ProjectError, match="not a text file .*UTF-8.* line 2"):
+    with pytest.raises(ProjectError, match=r"not a text file .*UTF-8.* line 2"):
         load_project(path)
 
 
@@ -159,10 +159,13 @@ def test_missing_physics_is_named(data: dict[str, Any], edit, field: str) -> Non
 @pytest.mark.parametrize(
     ("edit", "expected"),
     [
-        (lambda d: d["scenarios"][0].update(duration_s=True), "scenarios[0].duration_s = true: Input should be a valid number"),
-        (lambda d: d["scenarios"][0].update(couplers="yes"), 'scenarios[0].couplers = "yes": Input should be a valid boolean'),
+        (lambda d: d["scenarios"][0].update(duration_s=True),
+         "scenarios[0].duration_s = true: Input should be a valid number"),
+        (lambda d: d["scenarios"][0].update(couplers="yes"),
+         'scenarios[0].couplers = "yes": Input should be a valid boolean'),
         (lambda d: d["scenarios"][0].update(pretension_kN="190"), 'scenarios[0].pretension_kN = "190"'),
-        (lambda d: d["discretisation"].update(elements=20.0), "discretisation.elements = 20.0: Input should be a valid integer"),
+        (lambda d: d["discretisation"].update(elements=20.0),
+         "discretisation.elements = 20.0: Input should be a valid integer"),
         (lambda d: d["drives"][0]["gearbox"]["stage_ratios"].__setitem__(0, True),
          "drives[0].gearbox.stage_ratios[0] = true"),
         (lambda d: d.update(name=7), "name = 7: Input should be a valid string"),
@@ -198,7 +201,8 @@ def test_the_shortest_allowed_run_writes_its_files(tmp_path: Path, data: dict[st
     data["scenarios"] = [dict(data["scenarios"][1], duration_s=0.01, start_delay_s=[0, 0])]
     path = _write(tmp_path, data)
     summary, series = tmp_path / "s.json", tmp_path / "t.csv"
-    assert main(["simulate", str(path), "--quiet", "--summary", str(summary), "--timeseries", str(series)]) == 0
+    assert main(["simulate", str(path), "--quiet", "--summary", str(summary),
+                 "--timeseries", str(series)]) == 0
     assert json.loads(summary.read_text())["steady"]["window_s"][1] > 0
     assert len(series.read_text().splitlines()) >= 2
 
