@@ -339,7 +339,10 @@ def _loading(
 def _drive(project: Project, name: str, element: int) -> DriveModel:
     drive = project.head if name == "head" else project.tail
     model = DqMotor if drive.motor.model == "dq" else SimplifiedMotor
-    motor = model.from_catalog(drive.motor)
+    try:
+        motor = model.from_catalog(drive.motor)
+    except ValueError as exc:  # the message opens with the motor's field: name the drive too
+        raise ValueError(f"drives[{0 if name == 'head' else 1}].motor.{exc}") from None
     return DriveModel(
         name=name,
         element=element,

@@ -96,9 +96,17 @@ def estimate_dq_parameters(motor: Motor) -> DqParameters:
             found.append(0.1 * (z[2] - math.log(motor.rotor_resistance_ohm)))
         return found
 
-    fit = least_squares(residuals, [math.log(x_sigma), math.log(x_m), math.log(r_r), math.log(5.0)],
-                        xtol=1e-12, ftol=1e-12)
-    return circuit(fit.x)
+    try:
+        fit = least_squares(residuals, [math.log(x_sigma), math.log(x_m), math.log(r_r), math.log(5.0)],
+                            xtol=1e-12, ftol=1e-12)
+        return circuit(fit.x)
+    except (ValueError, OverflowError, ZeroDivisionError) as exc:  # pydantic's range errors too
+        # An extreme nameplate wanders the fit out of every plausible circuit.
+        raise ValueError(
+            f"dq: no equivalent circuit within the allowed ranges fits the nameplate of "
+            f"{motor.name!r} (rated_power_kW = {motor.rated_power_kW:g}, line_voltage_V = "
+            f"{motor.line_voltage_V:g}, rated_torque_Nm = {motor.rated_torque_Nm:g}); check the "
+            f"nameplate or give the circuit in dq ({type(exc).__name__})") from None
 
 
 @dataclass(frozen=True)
