@@ -379,9 +379,10 @@ class Scenario(Document):
         return self
 
     def event_times(self) -> list[tuple[str, float]]:
-        """(field path within the scenario, time in s) of every timed entry."""
-        times = [(f"start_delay_s[{k}]", t) for k, t in enumerate(self.start_delay_s)]
-        times.append(("loading.start_s", self.loading.start_s))
+        """(field path within the scenario, time in s) of every event, each within the run. The
+        motors' switch-on times are not among them: a motor switched on after the end stays off
+        (a standstill run), so start_delay_s has only the stated maximum MAX_TIME_S."""
+        times = [("loading.start_s", self.loading.start_s)]
         times += [(f"loading.surges[{k}].time_s", s.time_s) for k, s in enumerate(self.loading.surges)]
         times += [(f"trips[{k}].time_s", t.time_s) for k, t in enumerate(self.trips)]
         times += [(f"filling[{k}].time_s", p.time_s) for k, p in enumerate(self.filling)]

@@ -76,6 +76,11 @@ def test_an_event_after_the_end_of_the_run_is_refused(data: dict[str, Any]) -> N
     assert error.field == "scenarios[3].jam.time_s"
 
 
+def test_motors_switched_on_after_the_end_are_a_standstill_run(data: dict[str, Any]) -> None:
+    data["scenarios"][0].update(duration_s=5.0, start_delay_s=[10.0, 10.0])
+    assert project_from_dict(data).scenarios[0].start_delay_s == (10.0, 10.0)
+
+
 # 2. NaN or 1e308 inside a coupler's λ(i) table.
 @pytest.mark.parametrize(("value", "expected"), [(math.nan, "finite"), (1e308, "less than or equal to 1")])
 def test_the_torque_table_holds_finite_values_in_range(
