@@ -379,13 +379,11 @@ class Scenario(Document):
         return self
 
     def event_times(self) -> list[tuple[str, float]]:
-        """(field path within the scenario, time in s) of every event, each within the run. The
-        motors' switch-on times are not among them: a motor switched on after the end stays off
-        (a standstill run), so start_delay_s has only the stated maximum MAX_TIME_S."""
-        times = [("loading.start_s", self.loading.start_s)]
-        times += [(f"loading.surges[{k}].time_s", s.time_s) for k, s in enumerate(self.loading.surges)]
-        times += [(f"trips[{k}].time_s", t.time_s) for k, t in enumerate(self.trips)]
-        times += [(f"filling[{k}].time_s", p.time_s) for k, p in enumerate(self.filling)]
+        """(field path within the scenario, time in s) of every event, each within the run.
+        Schedules are not events and have only the stated maximum MAX_TIME_S: a motor switched
+        on after the end stays off (a standstill run), feed or a filling level from after the
+        end changes nothing in the run (a scenario shortened for a quick look keeps them)."""
+        times = [(f"trips[{k}].time_s", t.time_s) for k, t in enumerate(self.trips)]
         if self.jam is not None:
             times.append(("jam.time_s", self.jam.time_s))
         if self.voltage_dip is not None:

@@ -76,9 +76,12 @@ def test_an_event_after_the_end_of_the_run_is_refused(data: dict[str, Any]) -> N
     assert error.field == "scenarios[3].jam.time_s"
 
 
-def test_motors_switched_on_after_the_end_are_a_standstill_run(data: dict[str, Any]) -> None:
+def test_schedules_may_reach_beyond_a_shortened_run(data: dict[str, Any]) -> None:
     data["scenarios"][0].update(duration_s=5.0, start_delay_s=[10.0, 10.0])
-    assert project_from_dict(data).scenarios[0].start_delay_s == (10.0, 10.0)
+    data["scenarios"][5]["duration_s"] = 12.0  # the feed starts at 20 s
+    project = project_from_dict(data)
+    assert project.scenarios[0].start_delay_s == (10.0, 10.0)
+    assert project.scenarios[5].loading.start_s == 20.0
 
 
 # 2. NaN or 1e308 inside a coupler's λ(i) table.
