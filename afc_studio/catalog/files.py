@@ -125,6 +125,21 @@ def _cell_value(column: str, cell: str, structured: set[str], text: set[str],
     return number
 
 
+def typed_text(kind: str, cells: dict[str, Any]) -> dict[str, Any]:
+    """Values typed as text (a form's fields) with the number fields converted as a CSV cell's
+    are (the records take no text for a number); other values pass unchanged. Text that is no
+    number stays text, for the record's validation to name; a non-finite number is a ValueError."""
+    structured, text, whole = structured_fields(record_type(kind)), _text_fields(kind), _whole_fields(kind)
+    out = dict(cells)
+    for column, cell in cells.items():
+        if isinstance(cell, str) and column not in structured | text | set(_ASSIGNED) and cell.strip():
+            try:
+                out[column] = _cell_value(column, cell, structured, text, whole)
+            except ValueError as exc:
+                raise ValueError(f"{column} = {cell.strip()!r}: {exc}") from None
+    return out
+
+
 def _parse_row(kind: str, row: dict[str, str], source: str) -> CatalogRecord:
     structured = structured_fields(record_type(kind))
     text = _text_fields(kind)

@@ -120,7 +120,9 @@ class RecordDialog(QDialog):
                     raise ValueError(f"{name} = {text[:40]!r}: not valid JSON ({exc.msg})") from None
             elif text.strip():
                 out[name] = text.strip()
-        return out
+        from afc_studio.catalog.files import typed_text
+
+        return typed_text(self.kind, out)
 
     def save(self) -> None:
         from afc_studio.catalog.repository import CatalogInputError
