@@ -6,7 +6,8 @@ deep nesting, any float), a section or field dropped, an unknown key added, a li
 :func:`check` loads the case from a file and runs its scenario at n = 8, as ``afc-studio
 simulate`` does, and names the outcome: ``ok`` (finished, finite and consistent summary),
 ``refused`` (ProjectError or bad input naming a field), or a breach of the contract
-(``traceback``, ``hang``, ``unnamed``, ``solver-failure``, ``bad-summary``).
+(``traceback``, ``hang``, ``unnamed``, ``solver-failure``, ``bad-summary``); ``too-long`` cases
+(more than MAX_STEPS steps) are counted, not run: refusing them is the run guard's.
 
 Run as a script for the long fuzz (``make fuzz``): ``python tests/project/fuzz_projects.py 10000``.
 """
@@ -35,8 +36,11 @@ EXAMPLE = ROOT / "resources" / "examples" / "sgz1000-2000.afc"
 RUN_S = 2.0  # simulated time per case
 ELEMENTS = 8
 TIME_LIMIT_S = 60  # per case
-# Outcomes that keep the contract; everything else is a breach.
-KEPT = ("ok", "refused")
+# A case needing more steps is not run (the compiled kernel cannot be interrupted mid-chunk):
+# counted as too-long, the run guard's to refuse (issue 13, item 3). The example takes 400.
+MAX_STEPS = 2_000_000
+# Outcomes that keep the contract (too-long is reported apart); everything else is a breach.
+KEPT = ("ok", "refused", "too-long")
 # A refusal names its field: the project error's field, or a message opening with a field path.
 _NAMED = re.compile(r"^(?:\S+: )?[A-Za-z_][\w.\[\]]*(?: = |: )")
 
@@ -192,6 +196,9 @@ def _check(case: tuple[dict[str, Any], int], folder: Path) -> tuple[str, str]:
     except (KeyError, ValueError) as exc:
         message = str(exc).strip("'\"")
         return ("refused", message) if _NAMED.match(message) else ("unnamed", message)
+    if sim.model.steps > MAX_STEPS:
+        # Values that take hours (issue 13, item 3): the run guard's to refuse before the run.
+        return "too-long", f"{sim.model.steps} steps of {sim.model.dt:.3g} s"
     try:
         for _ in sim.run():
             pass
@@ -257,7 +264,7 @@ def main(examples: int) -> int:
     breaches = {k: v for k, v in counts.items() if k not in KEPT}
     print(f"projects: {total} generated in {time.monotonic() - started:.0f} s: "
           f"{counts['ok']} ran (exit 0, finite and consistent), {counts['refused']} refused naming a field")
-    for name in ("traceback", "hang", "unnamed", "solver-failure", "bad-summary"):
+    for name in ("too-long", "traceback", "hang", "unnamed", "solver-failure", "bad-summary"):
         print(f"  {name}: {counts[name]}" + (f"  first: {first[name][-600:]}" if name in first else ""))
     return 1 if breaches else 0
 
