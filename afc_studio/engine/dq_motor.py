@@ -96,12 +96,17 @@ def estimate_dq_parameters(motor: Motor) -> DqParameters:
             found.append(0.1 * (z[2] - math.log(motor.rotor_resistance_ohm)))
         return found
 
+    fit = least_squares(residuals, [math.log(x_sigma), math.log(x_m), math.log(r_r), math.log(5.0)],
+                        xtol=1e-12, ftol=1e-12)
+    return circuit(fit.x)
+
+
+def estimate_or_explain(motor: Motor) -> DqParameters:
+    """:func:`estimate_dq_parameters`, with a nameplate no plausible circuit fits (the fit
+    overflows or leaves the circuit's ranges) a ValueError naming ``dq`` and the nameplate."""
     try:
-        fit = least_squares(residuals, [math.log(x_sigma), math.log(x_m), math.log(r_r), math.log(5.0)],
-                            xtol=1e-12, ftol=1e-12)
-        return circuit(fit.x)
+        return estimate_dq_parameters(motor)
     except (ValueError, OverflowError, ZeroDivisionError) as exc:  # pydantic's range errors too
-        # An extreme nameplate wanders the fit out of every plausible circuit.
         raise ValueError(
             f"dq: no equivalent circuit within the allowed ranges fits the nameplate of "
             f"{motor.name!r} (rated_power_kW = {motor.rated_power_kW:g}, line_voltage_V = "
@@ -124,7 +129,7 @@ class DqMotor:
 
     @classmethod
     def from_catalog(cls, motor: Motor) -> DqMotor:
-        circuit = motor.dq or estimate_dq_parameters(motor)
+        circuit = motor.dq or estimate_or_explain(motor)
         row = circuit_params(motor, circuit)
         speeds = np.linspace(0.5, 0.99999, 20000) * row[1]
         peak = int(np.argmax(dq_steady_torque(row, speeds)))
