@@ -280,3 +280,11 @@ def test_an_unreachable_starting_torque_blames_the_starting_torque(data: dict[st
 def test_a_jam_beyond_the_elements_is_named(data: dict[str, Any]) -> None:
     data["scenarios"][3]["jam"]["element"] = 21
     _refused(data, "scenarios[3].jam.element = 21: must be from 1 to discretisation.elements = 20")
+
+
+def test_a_dq_nameplate_no_circuit_fits_is_named_not_a_traceback(
+    tmp_path: Path, data: dict[str, Any], capsys: pytest.CaptureFixture[str]
+) -> None:
+    data["drives"][0]["motor"].update(model="dq", line_voltage_V=1e-300)  # found by make fuzz
+    message = _simulate_exit(tmp_path, data, capsys)
+    assert "drives[0].motor.dq: no equivalent circuit" in message and "Traceback" not in message
