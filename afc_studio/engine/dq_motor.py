@@ -101,6 +101,19 @@ def estimate_dq_parameters(motor: Motor) -> DqParameters:
     return circuit(fit.x)
 
 
+def estimate_or_explain(motor: Motor) -> DqParameters:
+    """:func:`estimate_dq_parameters`, with a nameplate no plausible circuit fits (the fit
+    overflows or leaves the circuit's ranges) a ValueError naming ``dq`` and the nameplate."""
+    try:
+        return estimate_dq_parameters(motor)
+    except (ValueError, OverflowError, ZeroDivisionError) as exc:  # pydantic's range errors too
+        raise ValueError(
+            f"dq: no equivalent circuit within the allowed ranges fits the nameplate of "
+            f"{motor.name!r} (rated_power_kW = {motor.rated_power_kW:g}, line_voltage_V = "
+            f"{motor.line_voltage_V:g}, rated_torque_Nm = {motor.rated_torque_Nm:g}); check the "
+            f"nameplate or give the circuit in dq ({type(exc).__name__})") from None
+
+
 @dataclass(frozen=True)
 class DqMotor:
     """Two-axis motor with the same interface as :class:`SimplifiedMotor` for the assembly."""
@@ -116,7 +129,7 @@ class DqMotor:
 
     @classmethod
     def from_catalog(cls, motor: Motor) -> DqMotor:
-        circuit = motor.dq or estimate_dq_parameters(motor)
+        circuit = motor.dq or estimate_or_explain(motor)
         row = circuit_params(motor, circuit)
         speeds = np.linspace(0.5, 0.99999, 20000) * row[1]
         peak = int(np.argmax(dq_steady_torque(row, speeds)))

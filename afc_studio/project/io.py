@@ -1,9 +1,17 @@
-"""Loading and saving ``.afc`` project files: validated on the way in, atomic on the way out."""
+"""Loading and saving ``.afc`` project files: validated on the way in, atomic on the way out.
+
+A file is read only if it is a regular file (not a folder, FIFO or device) of at most
+:data:`MAX_FILE_BYTES`, UTF-8 JSON nested at most :data:`MAX_DEPTH` deep; it is validated whole
+(strict types, required sections, ranges and cross-field checks) before anything uses it, so a
+bad file is reported and never half-loaded.
+"""
 
 from __future__ import annotations
 
 import json
 import os
+import re
+import stat
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -17,8 +25,16 @@ from afc_studio.project.model import (
     Discretisation,
     Project,
     allowed_range,
+    missing_in_document,
 )
 from afc_studio.project.positions import position_of
+
+# A project is tens of kilobytes; larger files are refused before reading (/dev/zero is endless).
+MAX_FILE_BYTES = 20_000_000
+# The deepest a project nests is about 6 (drives → motor → dq); deeper is not a project.
+MAX_DEPTH = 32
+# A cross-field message that starts with the field it blames: ``rated_speed_rpm = 1600: …``.
+_BLAMED = re.compile(r"^([A-Za-z_][\w.\[\]]*) = ")
 
 # Migrations take the raw JSON of version k and return version k + 1; every version below
 # SCHEMA_VERSION needs one (tests/project/test_migrations.py checks the registry).
@@ -84,6 +100,23 @@ def _limits(model: type, loc: tuple[int | str, ...]) -> str:
     return "" if info is None else allowed_range(info)
 
 
+def _joined(field: str, msg: str) -> str:
+    """A cross-field message under the part it came from: ``drives[0].motor`` and
+    ``rated_speed_rpm = 1600: …`` make ``drives[0].motor.rated_speed_rpm = 1600: …``."""
+    if blamed := _BLAMED.match(msg):
+        name = blamed.group(1)
+        if field == name or field.endswith(f".{name}"):  # a field's own check names it too
+            return field + msg[len(name):]
+        return f"{field}.{msg}" if field else msg
+    return f"{field}: {msg}" if field else msg
+
+
+def blamed_field(line: str) -> str:
+    """The field path a formatted problem line starts with (empty if none)."""
+    match = re.match(r"^([A-Za-z_][\w.\[\]]*)(?: = |: )", line)
+    return match.group(1) if match else ""
+
+
 def format_validation_error(error: ValidationError, model: type = Project) -> str:
     """One line per problem: ``field = value: what is wrong (allowed range)``."""
     lines = []
@@ -92,11 +125,15 @@ def format_validation_error(error: ValidationError, model: type = Project) -> st
         field = field_path(loc)
         msg = item["msg"].removeprefix("Value error, ")
         if item["type"] == "value_error" or not loc:
-            lines.append(f"{field}: {msg}" if field else msg)
+            lines.append(_joined(field, msg))
+            continue
+        if item["type"] == "missing":
+            lines.append(f"{field}: is required")
             continue
         value = item.get("input")
         limits = _limits(model, loc)
-        shown = json.dumps(value) if not isinstance(value, dict | list) else "{…}"
+        shown = "{…}" if isinstance(value, dict) else "[…]" if isinstance(value, list | tuple) else (
+            json.dumps(value[:60] + "…" if isinstance(value, str) and len(value) > 60 else value))
         lines.append(f"{field} = {shown}: {msg}" + (f" ({limits})" if limits else ""))
     return "\n".join(lines)
 
@@ -106,7 +143,7 @@ def project_from_dict(data: Any, source: str = "project") -> Project:
     if not isinstance(data, dict):
         raise ProjectError(f"{source}: the file must hold a JSON object")
     version = data.get("schema_version")
-    if not isinstance(version, int) or version < 1:
+    if not isinstance(version, int) or isinstance(version, bool) or version < 1:
         raise ProjectError(
             f"{source}: schema_version = {json.dumps(version)}: must be a whole number "
             f"from 1 to {SCHEMA_VERSION}",
@@ -119,11 +156,17 @@ def project_from_dict(data: Any, source: str = "project") -> Project:
             "schema_version",
         )
     data = migrate(data, version, source)
+    if missing := missing_in_document(data):
+        raise ProjectError(
+            "\n".join(f"{source}: {path}: is required (a project file states its physics; "
+                      "nothing is filled in)" for path in missing), missing[0])
     try:
         return Project.model_validate(data)
     except ValidationError as exc:
-        first = exc.errors()[0]["loc"] if exc.errors() else ()
-        raise ProjectError(f"{source}: {format_validation_error(exc)}", field_path(tuple(first))) from None
+        text = format_validation_error(exc)
+        lines = text.splitlines() or [""]
+        raise ProjectError("\n".join(f"{source}: {line}" for line in lines),
+                           blamed_field(lines[0])) from None
 
 
 def migrate(data: dict[str, Any], version: int, source: str = "project") -> dict[str, Any]:
@@ -141,21 +184,66 @@ def migrate(data: dict[str, Any], version: int, source: str = "project") -> dict
     return data
 
 
+def _read_text(path: Path) -> str:
+    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES`; ProjectError if not."""
+    try:
+        info = path.stat()
+        if not stat.S_ISREG(info.st_mode):
+            what = "a folder" if stat.S_ISDIR(info.st_mode) else (
+                "a FIFO" if stat.S_ISFIFO(info.st_mode) else "a device or other special file")
+            raise ProjectError(f"{path}: cannot read the file: it is {what}, not a project file")
+        if info.st_size > MAX_FILE_BYTES:
+            raise ProjectError(f"{path}: the file is {info.st_size / 1e6:.0f} MB, larger than "
+                               f"{MAX_FILE_BYTES // 1_000_000} MB; a project is far smaller, is it "
+                               "the right file?")
+        with path.open("rb") as handle:
+            raw = handle.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise ProjectError(f"{path}: cannot read the file ({exc.strerror})") from None
+    if len(raw) > MAX_FILE_BYTES:  # it grew while being read
+        raise ProjectError(f"{path}: the file is larger than {MAX_FILE_BYTES // 1_000_000} MB")
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = raw[: exc.start].count(b"\n") + 1
+        raise ProjectError(f"{path}: not a text file (an .afc project is UTF-8 JSON; byte "
+                           f"{exc.start} on line {line} is not UTF-8)") from None
+
+
+def _too_deep(data: Any) -> str | None:
+    """The path of a place nested deeper than :data:`MAX_DEPTH` (``""`` for the top), or None;
+    without recursion."""
+    stack: list[tuple[Any, tuple[int | str, ...]]] = [(data, ())]
+    while stack:
+        item, loc = stack.pop()
+        if len(loc) >= MAX_DEPTH and isinstance(item, dict | list):
+            return field_path(loc[:4]) + ("…" if len(loc) > 4 else "")
+        if isinstance(item, dict):
+            stack.extend((child, (*loc, str(key))) for key, child in item.items())
+        elif isinstance(item, list):
+            stack.extend((child, (*loc, k)) for k, child in enumerate(item))
+    return None
+
+
 def load_project(path: str | os.PathLike[str]) -> Project:
     """Read and validate a project file; raises :class:`ProjectError` naming what is wrong."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ProjectError(f"{path}: cannot read the file ({exc.strerror})") from None
-    except UnicodeDecodeError:
-        raise ProjectError(f"{path}: not a text file (an .afc project is JSON)") from None
+    text = _read_text(path)
+    where: str | None = ""  # too deep for the parser itself
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise ProjectError(
             f"{path}: corrupt JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
         ) from None
+    except RecursionError:
+        data = None
+    else:
+        where = _too_deep(data)
+    if where is not None:
+        field = where.rstrip("…") or "(top level)"
+        raise ProjectError(f"{path}: {where or 'the document'}: the JSON nests deeper than "
+                           f"{MAX_DEPTH} levels; a project nests about 6", field)
     return project_from_dict(data, str(path))
 
 

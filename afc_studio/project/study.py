@@ -4,7 +4,7 @@ A study runs one base scenario many times, each *case* setting its varied parame
 combination of values. A parameter names a numeric field by its path in the project
 document (``friction.loaded.sliding``, ``drives[*].sprocket.pitch_radius_m``; see
 :mod:`afc_studio.project.field_paths`) or in the base scenario (``scenario.pretension_kN``,
-``scenario.jam.element``; a whole-number field takes whole values, a yes/no field 0 or 1).
+``scenario.jam.position_m``; a whole-number field takes whole values, a yes/no field 0 or 1).
 
 Cases: ``sampling = "grid"`` takes every combination of the parameters' value lists (a list,
 a range ``start … stop`` by ``step``, or ``count`` points over ``lower … upper``);

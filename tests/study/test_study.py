@@ -176,9 +176,9 @@ def test_field_paths_write_in_the_fields_kind_and_copy_only_the_path(example: Pr
     assert [d["sprocket"]["pitch_radius_m"] for d in copy["drives"]] == [0.3, 0.3]
     assert get_value(data, "drives[1].sprocket.pitch_radius_m") == example.tail.sprocket.pitch_radius_m
     assert copy["chain"] is data["chain"]  # untouched parts are shared
-    set_number(copy, "scenarios[3].jam.element", 7.0)
-    assert get_value(copy, "scenarios[3].jam.element") == 7
+    set_number(copy, "discretisation.elements", 40.0)
+    assert get_value(copy, "discretisation.elements") == 40
     with pytest.raises(FieldPathError, match="whole-number"):
-        set_number(copy, "scenarios[3].jam.element", 7.5)
+        set_number(copy, "discretisation.elements", 40.5)
     set_number(copy, "scenarios[3].couplers", 0.0)
     assert get_value(copy, "scenarios[3].couplers") is False
