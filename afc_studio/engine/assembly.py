@@ -378,6 +378,10 @@ def _drive(project: Project, name: str, element: int) -> DriveModel:
     )
 
 
+# More steps per stored sample than any run could take (the guard refuses far fewer).
+MAX_STRIDE = 1e15
+
+
 def _step_limits(
     k: np.ndarray, chain_mass: np.ndarray, zeta: float, drives: tuple[DriveModel, ...], coupled: bool
 ) -> dict[str, float]:
@@ -411,5 +415,8 @@ def _time_step(
     """The step from the stiffest chain mode and the motor time constant, fitted so that
     the output interval is a whole number of steps. Returns (dt in s, steps per sample)."""
     dt = min(_step_limits(k, chain_mass, zeta, drives, coupled).values()) * step_scale
-    stride = max(1, math.ceil(output_interval / dt - 1e-9))
+    # A vanishing limit (a denormal inertia or mass) must reach the run guard as a huge step
+    # count that names its fields, not fail here dividing by zero.
+    ratio = output_interval / dt if dt > 0.0 else math.inf
+    stride = max(1, math.ceil(min(ratio, MAX_STRIDE) - 1e-9))
     return output_interval / stride, stride

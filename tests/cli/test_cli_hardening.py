@@ -58,6 +58,18 @@ def test_a_run_that_would_never_finish_is_refused_by_name(
     assert path.read_bytes() == before and not (tmp_path / "s.json").exists()
 
 
+def test_a_vanishing_inertia_is_refused_by_the_guard_not_a_division_by_zero(
+        example: Project, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Found by ``make fuzz``: a denormal inertia made the motor's step limit 0."""
+    def denormal(project: Project) -> None:
+        project.head.motor.rotor_inertia_kgm2 = 5e-324
+        project.head.coupler.impeller_inertia_kgm2 = 5e-324
+    path = _variant(example, tmp_path, denormal)
+    assert main(["simulate", str(path), "--scenario", SHORT, "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "rotor_inertia_kgm2" in err and "steps" in err and "Traceback" not in err
+
+
 @pytest.mark.parametrize(("field", "change"), [
     ("conveyor.chain_loop_length_m = 1e-09 m", lambda p: setattr(p.conveyor, "chain_loop_length_m", 1e-9)),
     ("chain.mass_per_m_kg = 1e-09 kg/m", lambda p: setattr(p.chain, "mass_per_m_kg", 1e-9)),
