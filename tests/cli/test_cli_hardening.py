@@ -39,6 +39,20 @@ def _variant(example: Project, tmp_path: Path, change) -> Path:
     return path
 
 
+def _raw_variant(example: Project, tmp_path: Path, change) -> Path:
+    """The example as JSON, changed by ``change(data)`` where the model itself would refuse
+    the assignment (what a hand-edited file can hold)."""
+    data = example.model_dump(mode="json")
+    change(data)
+    path = tmp_path / "variant.afc"
+    path.write_text(json.dumps(data), encoding="utf-8")
+    return path
+
+
+def _scenario(data: dict, name: str) -> dict:
+    return next(s for s in data["scenarios"] if s["name"] == name)
+
+
 # -- defect 3: the run guard -------------------------------------------------------------------
 
 @pytest.mark.parametrize(("field", "change"), [
@@ -88,9 +102,12 @@ def test_the_run_guard_names_the_fields_that_set_the_step(example: Project, fiel
 
 def test_duration_shorter_than_an_output_interval_is_refused(
         example: Project, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    path = _variant(example, tmp_path, lambda p: setattr(p.scenario(SHORT), "duration_s", 1e-9))
+    def tiny(data: dict) -> None:
+        _scenario(data, SHORT)["duration_s"] = 1e-9
+
+    path = _raw_variant(example, tmp_path, tiny)
     assert main(["simulate", str(path), "--scenario", SHORT, "--quiet"]) == 2
-    assert "duration_s = 1e-09 s" in capsys.readouterr().err
+    assert "duration_s = 1e-09" in capsys.readouterr().err
 
 
 def test_kernel_calls_are_short_even_when_a_sample_spans_a_second(example: Project) -> None:
@@ -309,16 +326,16 @@ def test_terminal_escapes_in_names_are_never_printed_raw(project_file: Path,
 
 def test_a_jam_at_the_start_has_no_steady_state(example: Project, tmp_path: Path,
                                                 capsys: pytest.CaptureFixture[str]) -> None:
-    def jam_at_zero(project: Project) -> None:
-        scenario = project.scenario("jam-with-couplers")
-        scenario.jam.time_s = 0.0
-        scenario.duration_s = 3.0
+    def jam_at_zero(data: dict) -> None:
+        scenario = _scenario(data, "jam-with-couplers")
+        scenario["jam"]["time_s"] = 0.0
+        scenario["duration_s"] = 3.0
 
-    path = _variant(example, tmp_path, jam_at_zero)
-    main(["simulate", str(path), "--scenario", "jam-with-couplers"])
+    path = _raw_variant(example, tmp_path, jam_at_zero)
+    assert main(["simulate", str(path), "--scenario", "jam-with-couplers"]) == 2
     err = capsys.readouterr().err
     assert "steady chain speed" not in err
-    assert "no steady state" in err or "jam" in err
+    assert "jam.time_s = 0" in err and "steady" in err
 
 
 def test_a_data_folder_that_cannot_be_made_does_not_stop_simulate(project_file: Path,
