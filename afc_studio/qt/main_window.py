@@ -24,6 +24,7 @@ from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Sessi
 from afc_studio.qt.stage1 import Stage1Page
 from afc_studio.qt.stage2 import Stage2Page
 from afc_studio.qt.stage3 import Stage3Page
+from afc_studio.qt.study_page import StudyPage
 from afc_studio.qt.tools import CatalogTools
 from afc_studio.qt.worker import RunController
 
@@ -78,8 +79,9 @@ class MainWindow(QMainWindow):
         self.stage1 = Stage1Page(self.document, self.tools.catalog)
         self.stage2 = Stage2Page(self.session)
         self.stage3 = Stage3Page(self.session)
+        self.study_page = StudyPage(self.session)
         self.pages = QStackedWidget()
-        for page in (self.stage1, self.stage2, self.stage3):
+        for page in (self.stage1, self.stage2, self.stage3, self.study_page):
             self.pages.addWidget(page)
         self.navigator = StageNavigator()
         self.navigator.currentRowChanged.connect(self.pages.setCurrentIndex)
@@ -95,6 +97,8 @@ class MainWindow(QMainWindow):
         self.stage2.run_started.connect(self._on_run_started)
         self.stage2.run_ended.connect(self._on_run_ended)
         self.stage3.scheme_requested.connect(self.tools.save_scheme)
+        self.study_page.open_stage.connect(self.navigator.setCurrentRow)
+        self.study_page.study_ended.connect(self._on_study_ended)
         self.session.states_changed.connect(self.update_states)
         self.document.dirty_changed.connect(lambda _dirty: self.update_title())
         self.document.file_changed.connect(lambda _path: self.update_title())
@@ -109,7 +113,7 @@ class MainWindow(QMainWindow):
         Every text is set when a widget is built (forms come from the model's metadata), so the
         views are built again rather than each re-labelled; the session (document, undo
         history, runs, stage baselines) stays as it is."""
-        if self.controller.running:
+        if self.controller.running or self.study_page.running:
             self._language_pending = True
             return False
         self._language_pending = False
@@ -127,7 +131,7 @@ class MainWindow(QMainWindow):
         return True
 
     def update_states(self) -> None:
-        self.navigator.show_states(self.stage_states())
+        self.navigator.show_states([*self.stage_states(), self.study_page.state()])
         self.stage_states_changed.emit()
 
     def update_title(self) -> None:
@@ -149,8 +153,13 @@ class MainWindow(QMainWindow):
     def _on_run_ended(self, _run: EvaluatedRun | None) -> None:
         self.statusBar().showMessage(self.stage2.status.text(), 8000)
         self.update_states()
-        if self._language_pending:
+        if self._language_pending and not self.study_page.running:
             # After the other handlers of this run's end: the views are rebuilt.
+            QTimer.singleShot(0, self.retranslate_ui)
+
+    def _on_study_ended(self, text: str) -> None:
+        self.statusBar().showMessage(text, 8000)
+        if self._language_pending and not self.controller.running:
             QTimer.singleShot(0, self.retranslate_ui)
 
     # -- reports (the window's signals and state of the report being written) -------------
@@ -168,6 +177,7 @@ class MainWindow(QMainWindow):
             event.ignore()
             return
         self.controller.shutdown()
+        self.study_page.shutdown()
         self.exports.close()
         self.files.close()
         self.tools.close()

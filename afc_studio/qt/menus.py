@@ -100,6 +100,13 @@ class MainMenuBar(QMenuBar):
             "Ctrl+Shift+E",
             self.tr("The project, its design and every run of this session"),
         )
+        add_action(
+            export,
+            self.tr("Study table (Parquet or CSV)…"),
+            lambda: window.study_page.ask_export_table(),
+            tip=self.tr("The cases of the last design study with their figures"),
+        )
+        add_action(export, self.tr("Study plot (PNG or SVG)…"), lambda: window.study_page.ask_export_plot())
         menu.addSeparator()
         add_action(menu, self.tr("&Quit"), window.close, Keys.Quit)
 

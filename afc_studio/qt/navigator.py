@@ -1,4 +1,5 @@
-"""The stage navigator: the three stages, each with its state (mark, colour, explanation)."""
+"""The stage navigator: the three stages and the design studies, each with its state (mark,
+colour, explanation)."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ STAGES = (
     QT_TRANSLATE_NOOP("MainWindow", "Preliminary design"),
     QT_TRANSLATE_NOOP("MainWindow", "Dynamic simulation"),
     QT_TRANSLATE_NOOP("MainWindow", "Result evaluation"),
+    QT_TRANSLATE_NOOP("MainWindow", "Design studies"),
 )
 STATE_MARK = {NOT_STARTED: "○", DONE: "✔", OUT_OF_DATE: "⚠", RUNNING: "▶"}
 STATE_COLOUR = {NOT_STARTED: "#666666", DONE: "#1b5e20", OUT_OF_DATE: "#b26a00", RUNNING: "#0d47a1"}

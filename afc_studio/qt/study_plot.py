@@ -1,0 +1,190 @@
+"""The design study's plot, redrawn as cases finish (pyqtgraph).
+
+One parameter: a plot per figure over it, one curve each, x axes linked. Two parameters: a
+heat map per figure over the grid of the two, with contour lines and a colour bar. More: a
+scatter matrix, a row per figure and a column per parameter. Axis labels are the fields'
+descriptions with their units, as in the other plots (:mod:`afc_studio.qt.plots`).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+import pyqtgraph as pg
+from PySide6.QtCore import QCoreApplication, QRectF
+from PySide6.QtWidgets import QWidget
+
+from afc_studio.atomic import atomic_output
+from afc_studio.project.study import Study
+from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, pen
+from afc_studio.qt.study_fields import figure_label, parameter_label
+from afc_studio.study import CaseResult
+
+CONTOUR_LEVELS = 6
+
+
+def _axes(item: pg.PlotItem, x: str, y: str) -> None:
+    item.setLabel("bottom", x)
+    item.setLabel("left", y)
+    for side in ("left", "bottom"):
+        item.getAxis(side).enableAutoSIPrefix(False)  # units are written in the labels
+    item.showGrid(x=True, y=True, alpha=0.25)
+
+
+def grid_of(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The distinct x and y values and z on their grid (NaN where no case is)."""
+    xs, ys = np.unique(x), np.unique(y)
+    grid = np.full((len(xs), len(ys)), np.nan)
+    grid[np.searchsorted(xs, x), np.searchsorted(ys, y)] = z
+    return xs, ys, grid
+
+
+class StudyPlot(pg.GraphicsLayoutWidget):
+    """The study's figures over its parameters; :meth:`show_results` redraws it."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setObjectName("studyPlot")
+        self.setMinimumHeight(260)
+        self.plots: list[pg.PlotItem] = []
+
+    def curves(self) -> list[pg.PlotDataItem]:
+        """The line of each figure (one parameter), in the study's order."""
+        return [
+            item for plot in self.plots for item in plot.listDataItems() if isinstance(item, pg.PlotDataItem)
+        ]
+
+    def show_results(self, study: Study, results: Sequence[CaseResult]) -> None:
+        """Redraw from the cases computed so far (failed ones are left out)."""
+        self.clear()
+        self.plots = []
+        ok = sorted((r for r in results if r.status == "ok"), key=lambda r: r.values)
+        x = np.array([r.values for r in ok], dtype=float).reshape(len(ok), len(study.parameters))
+        figures = {
+            f.name: np.array([r.figures.get(f.name, math.nan) for r in ok], dtype=float)
+            for f in study.figures
+        }
+        if len(study.parameters) == 1:
+            self._lines(study, x[:, 0], figures)
+        elif len(study.parameters) == 2:
+            self._heat_maps(study, x, figures)
+        else:
+            self._scatter_matrix(study, x, figures)
+
+    def _lines(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
+        x_label = parameter_label(study.parameters[0].path)
+        for index, figure in enumerate(study.figures):
+            item = self.addPlot(row=index, col=0)
+            _axes(item, x_label, figure_label(figure.name, figure.source))
+            y = figures[figure.name]
+            shown = np.isfinite(y)  # an infinite fatigue life has no place on the axis
+            item.plot(
+                x[shown],
+                y[shown],
+                pen=pen(index),
+                symbol="o",
+                symbolSize=5,
+                symbolBrush=PALETTE[index % len(PALETTE)],
+                name=figure.name,
+            )
+            if self.plots:
+                item.setXLink(self.plots[0])
+            self.plots.append(item)
+
+    def _heat_maps(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
+        x_label, y_label = (parameter_label(p.path) for p in study.parameters)
+        colours = pg.colormap.get("viridis")
+        for index, figure in enumerate(study.figures):
+            item = self.addPlot(row=0, col=2 * index)
+            _axes(item, x_label, y_label)
+            item.setTitle(figure_label(figure.name, figure.source), size="9pt")
+            self.plots.append(item)
+            z = figures[figure.name]
+            if not len(z) or not np.isfinite(z).any():
+                continue
+            xs, ys, grid = grid_of(x[:, 0], x[:, 1], z)
+            image = pg.ImageItem(grid)
+            # Each cell centred on its case: the grid's steps (1 where a parameter has one value).
+            dx = float(np.ptp(xs)) / max(len(xs) - 1, 1) or 1.0
+            dy = float(np.ptp(ys)) / max(len(ys) - 1, 1) or 1.0
+            image.setRect(QRectF(xs[0] - dx / 2, ys[0] - dy / 2, dx * len(xs), dy * len(ys)))
+            item.addItem(image)
+            finite = grid[np.isfinite(grid)]
+            bar = pg.ColorBarItem(
+                values=(float(finite.min()), float(finite.max())),
+                colorMap=colours,
+                label=figure_label(figure.name, figure.source),
+                interactive=False,
+            )
+            bar.setImageItem(image, insert_in=None)
+            self.addItem(bar, row=0, col=2 * index + 1)
+            self._contours(item, image, grid, finite)
+
+    @staticmethod
+    def _contours(item: pg.PlotItem, image: pg.ImageItem, grid: np.ndarray, finite: np.ndarray) -> None:
+        """Contour lines between the cases (cheap: the grid is small)."""
+        if grid.shape[0] < 2 or grid.shape[1] < 2 or np.ptp(finite) == 0:
+            return
+        filled = np.where(np.isfinite(grid), grid, np.nan)
+        for level in np.linspace(finite.min(), finite.max(), CONTOUR_LEVELS + 2)[1:-1]:
+            curve = pg.IsocurveItem(data=filled, level=float(level), pen=pg.mkPen("#222222", width=1))
+            curve.setParentItem(image)  # in the image's cell coordinates
+            curve.setZValue(10)
+        item.getViewBox().autoRange()
+
+    def _scatter_matrix(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
+        for row, figure in enumerate(study.figures):
+            for col, parameter in enumerate(study.parameters):
+                item = self.addPlot(row=row, col=col)
+                _axes(
+                    item,
+                    parameter_label(parameter.path) if row == len(study.figures) - 1 else "",
+                    figure_label(figure.name, figure.source) if col == 0 else "",
+                )
+                item.plot(
+                    x[:, col],
+                    figures[figure.name],
+                    pen=None,
+                    symbol="o",
+                    symbolSize=4,
+                    symbolBrush=PALETTE[row % len(PALETTE)],
+                )
+                self.plots.append(item)
+
+    def export(self, path: str | os.PathLike[str]) -> None:
+        """Write the whole plot as PNG or SVG by ``path``'s extension, atomically; raises
+        ValueError for another extension, OSError when the file cannot be written."""
+        from PySide6.QtGui import QImage, QPainter
+        from PySide6.QtSvg import QSvgGenerator
+
+        target = Path(path)
+        suffix = target.suffix.lower()
+        source = self.scene().itemsBoundingRect()
+        if suffix not in (".png", ".svg"):
+            raise ValueError(
+                QCoreApplication.translate("study", "{file}: use .png or .svg").format(file=target)
+            )
+        with atomic_output(target) as tmp:
+            if suffix == ".png":
+                scale = PNG_EXPORT_WIDTH_PX / max(source.width(), 1.0)
+                image = QImage(
+                    round(source.width() * scale), round(source.height() * scale), QImage.Format.Format_ARGB32
+                )
+                image.fill(0xFFFFFFFF)
+                painter = QPainter(image)
+                self.scene().render(painter, QRectF(image.rect()), source)
+                painter.end()
+                if not image.save(str(tmp), "PNG"):
+                    raise OSError(f"{target}: the PNG image could not be written")
+            else:
+                generator = QSvgGenerator()
+                generator.setFileName(str(tmp))
+                generator.setSize(source.size().toSize())
+                generator.setViewBox(source.translated(-source.topLeft()))
+                painter = QPainter(generator)
+                self.scene().render(painter, generator.viewBoxF(), source)
+                painter.end()
