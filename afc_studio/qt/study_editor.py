@@ -340,6 +340,10 @@ class StudyEditor(QWidget):
         )
         header = self.parameter_table.horizontalHeader()
         header.setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
+        for col in range(1, 1 + len(VALUE_COLUMNS)):
+            header.setSectionResizeMode(col, QHeaderView.ResizeMode.Interactive)
+            header.resizeSection(col, 100 if col == 1 else 52)
+        self.parameter_table.setWordWrap(True)
         self.parameter_table.verticalHeader().setVisible(False)
         self.parameter_table.setMaximumHeight(130)
         self.parameter_table.cellChanged.connect(self._on_parameter_cell)

@@ -11,6 +11,7 @@ cases stay in the table.
 from __future__ import annotations
 
 import math
+import textwrap
 import time
 from collections.abc import Callable, Generator
 from pathlib import Path
@@ -50,6 +51,7 @@ from afc_studio.study.cases import apply_case, scenario_index
 
 TABLE_FILTER = "Parquet table (*.parquet);;CSV table (*.csv)"
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
+HEADER_WIDTH = 16  # characters a line of a column's header
 REDRAW_INTERVAL_S = 0.3  # a study of many quick cases redraws at most this often
 FAILED_COLOUR = QColor("#fdecea")
 ExecutorFactory = Callable[[int, str], Executor]
@@ -232,6 +234,7 @@ class StudyPage(QWidget):
         self.table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
         self.table.setSelectionBehavior(QTableWidget.SelectionBehavior.SelectRows)
         self.table.verticalHeader().setVisible(False)
+        self.table.horizontalHeader().setMaximumSectionSize(280)  # a long message is in the tooltip
         self.table.setToolTip(self.tr("Double-click a case to open it as a run in stages 2 and 3"))
         self.table.cellDoubleClicked.connect(lambda row, _col: self.open_case(self._row_result(row)))
         self.summary = QLabel()
@@ -287,10 +290,15 @@ class StudyPage(QWidget):
         self.table.setRowCount(0)
         if study is not None:
             self.table.setColumnCount(len(self._columns(study)))
-            self.table.setHorizontalHeaderLabels(self._columns(study))
+            # Wrapped headers: the labels are the fields' descriptions, often long.
+            titles = self._columns(study)
+            self.table.setHorizontalHeaderLabels([textwrap.fill(t, HEADER_WIDTH) for t in titles])
+            for col, title in enumerate(titles):
+                self.table.horizontalHeaderItem(col).setToolTip(title)
             for result in self.results:
                 self._add_row(study, result)
             self.plot.show_results(study, self.results)
+            self.table.resizeColumnsToContents()
         else:
             self.plot.clear()
         self.table.setSortingEnabled(True)

@@ -22,7 +22,7 @@ from afc_studio.atomic import atomic_output
 from afc_studio.project.study import Study
 from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, pen
 from afc_studio.qt.study_fields import figure_label, parameter_label
-from afc_studio.study import CaseResult
+from afc_studio.study import CaseResult, figure_unit
 
 CONTOUR_LEVELS = 6
 
@@ -79,7 +79,11 @@ class StudyPlot(pg.GraphicsLayoutWidget):
         x_label = parameter_label(study.parameters[0].path)
         for index, figure in enumerate(study.figures):
             item = self.addPlot(row=index, col=0)
-            _axes(item, x_label, figure_label(figure.name, figure.source))
+            # The figure's name as the title, its unit on the axis: a long label would not fit
+            # beside a short plot.
+            unit = figure_unit(figure.source)
+            _axes(item, x_label if index == len(study.figures) - 1 else "", f"({unit})" if unit else "")
+            item.setTitle(figure_label(figure.name, figure.source, unit=False), size="9pt")
             y = figures[figure.name]
             shown = np.isfinite(y)  # an infinite fatigue life has no place on the axis
             item.plot(
