@@ -17,6 +17,8 @@ from PySide6.QtWidgets import QInputDialog
 
 from afc_studio.project.study import Study, StudyFigure, StudyParameter
 from afc_studio.qt.study_editor import FieldPicker
+from afc_studio.qt.app import create_application
+from afc_studio.qt.session import Session
 from afc_studio.qt.study_page import StudyPage
 from afc_studio.study import CaseResult, SerialExecutor
 from afc_studio.study.worker import run_batch
@@ -24,14 +26,31 @@ from afc_studio.study.worker import run_batch
 STUDY_STAGE = 3
 
 
+def serial(page: StudyPage) -> StudyPage:
+    page.executor_factory = lambda _workers, _scheduler: SerialExecutor()
+    page.cache_dir = None  # every run computes its cases
+    return page
+
+
 @pytest.fixture
 def window(make_window, short_project):
     window = make_window(short_project)
-    page = window.study_page
-    page.executor_factory = lambda _workers, _scheduler: SerialExecutor()
-    page.cache_dir = None  # every run computes its cases
+    serial(window.study_page)
     window.navigator.setCurrentRow(STUDY_STAGE)
     return window
+
+
+@pytest.fixture
+def page(qtbot, short_project):
+    """The page alone on a session (a main window takes seconds to build)."""
+    create_application()
+    session = Session(short_project)
+    page = serial(StudyPage(session))
+    qtbot.addWidget(page)
+    page.show()
+    yield page
+    page.shutdown()
+    session.shutdown()
 
 
 def set_values(page: StudyPage, text: str) -> None:
@@ -54,7 +73,12 @@ def column(page: StudyPage, title: str) -> int:
 
 
 def test_a_sweep_fills_the_table_and_the_plot(qtbot, window):
+    window.navigator.setCurrentRow(0)
+    stage_menu = next(a for a in window.menuBar().actions() if a.text() == "&Stage").menu()
+    stage_menu.actions()[STUDY_STAGE].trigger()  # Stage ▸ 4 Design studies
     page = window.study_page
+    assert window.pages.currentWidget() is page
+    assert window.navigator.item(STUDY_STAGE).data(Qt.ItemDataRole.UserRole) == "not started"
     assert page.study.name == "pretension-sweep"
     set_values(page, "100; 150; 200")
     finished: list[CaseResult] = []
@@ -78,8 +102,7 @@ def test_a_sweep_fills_the_table_and_the_plot(qtbot, window):
     assert "✔" in window.navigator.item(STUDY_STAGE).text()
 
 
-def test_a_failing_case_shows_its_message_and_the_others_run(qtbot, window):
-    page = window.study_page
+def test_a_failing_case_shows_its_message_and_the_others_run(qtbot, page):
     set_values(page, "100; -10")
     assert "1 failed" in run_study(qtbot, page)
     status, message = column(page, "Status"), column(page, "Message")
@@ -100,8 +123,7 @@ class OneAtATime(SerialExecutor):
             cancel.wait(30)
 
 
-def test_cancel_stops_and_keeps_the_finished_cases(qtbot, window):
-    page = window.study_page
+def test_cancel_stops_and_keeps_the_finished_cases(qtbot, page):
     page.executor_factory = lambda _workers, _scheduler: OneAtATime()
     set_values(page, "100; 125; 150; 175; 200")
     page.case_finished.connect(lambda _r: page.cancel())
@@ -130,10 +152,9 @@ def test_double_click_opens_the_case_as_a_run_in_stage_3(qtbot, window):
     assert window.document.project.scenarios[1].pretension_kN != 180
 
 
-def test_study_edits_are_undoable(window, monkeypatch):
-    page = window.study_page
-    stack = window.document.undo_stack
-    names = lambda: [s.name for s in window.document.project.studies]  # noqa: E731
+def test_study_edits_are_undoable(page, monkeypatch):
+    stack = page.document.undo_stack
+    names = lambda: [s.name for s in page.document.project.studies]  # noqa: E731
     page.studies.add()
     assert names() == ["pretension-sweep", "jam-position", "study"]
     assert page.studies.current == 2 and page.study.name == "study"
@@ -153,16 +174,15 @@ def test_study_edits_are_undoable(window, monkeypatch):
     assert names()[2] == "study"
 
 
-def test_a_value_the_project_refuses_is_not_applied(window):
-    page = window.study_page
-    before = window.document.project
+def test_a_value_the_project_refuses_is_not_applied(page):
+    before = page.document.project
     page.editor.parameter_table.item(0, 4).setText("-5")  # a negative step
-    assert window.document.project == before
+    assert page.document.project == before
     assert "step" in page.editor.message.text()
 
 
-def test_the_field_tree_names_fields_by_their_descriptions(window):
-    picker = FieldPicker(window)
+def test_the_field_tree_names_fields_by_their_descriptions(page):
+    picker = FieldPicker(page)
     assert picker.select("scenario.pretension_kN")
     item = picker.tree.currentItem()
     assert item.text(0) == "Chain pretension at standstill" and item.text(1) == "kN"
@@ -176,8 +196,8 @@ def _fake(study: Study, values: list[tuple[float, ...]]) -> list[CaseResult]:
             for k, v in enumerate(values)]
 
 
-def test_two_parameters_draw_heat_maps_and_more_a_scatter_matrix(window):
-    plot = window.study_page.plot
+def test_two_parameters_draw_heat_maps_and_more_a_scatter_matrix(page):
+    plot = page.plot
     figures = [StudyFigure(name="max_tension_kN"), StudyFigure(name="tail_tension_kN")]
     two = Study(name="two", scenario="jam-with-couplers", figures=figures, parameters=[
         StudyParameter(path="scenario.jam.element", values=[2, 4, 6]),
@@ -193,8 +213,7 @@ def test_two_parameters_draw_heat_maps_and_more_a_scatter_matrix(window):
     assert len(plot.plots) == 6  # figures × parameters
 
 
-def test_exports_write_the_table_and_the_plot(qtbot, window, tmp_path):
-    page = window.study_page
+def test_exports_write_the_table_and_the_plot(qtbot, page, tmp_path):
     set_values(page, "100; 200")
     run_study(qtbot, page)
     page.export_table(tmp_path / "sweep.csv")
@@ -208,12 +227,3 @@ def test_exports_write_the_table_and_the_plot(qtbot, window, tmp_path):
     assert "<svg" in (tmp_path / "sweep.svg").read_text()
     with pytest.raises(ValueError):
         page.plot.export(tmp_path / "sweep.gif")
-
-
-def test_the_stage_menu_reaches_the_studies(window):
-    window.navigator.setCurrentRow(0)
-    action = next(a for a in window.menuBar().actions() if a.text() == "&Stage").menu().actions()[3]
-    assert "Design studies" in action.text()
-    action.trigger()
-    assert window.pages.currentWidget() is window.study_page
-    assert window.navigator.item(STUDY_STAGE).data(Qt.ItemDataRole.UserRole) == "not started"
