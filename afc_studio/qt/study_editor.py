@@ -448,6 +448,7 @@ class StudyEditor(QWidget):
         self._loading = True
         try:
             self.description.setText(study.description)
+            self.description.setCursorPosition(0)  # its beginning, not its end
             self.scenario.clear()
             self.scenario.addItems([s.name for s in self.document.project.scenarios])
             self.scenario.setCurrentText(study.scenario)

@@ -48,6 +48,7 @@ from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 from afc_studio.study import CaseResult, Executor, StudyInputError, StudyRun, default_cache_dir, make_executor
 from afc_studio.study import results as study_results
 from afc_studio.study.cases import apply_case, scenario_index
+from afc_studio.study.results import parameter_unit
 
 TABLE_FILTER = "Parquet table (*.parquet);;CSV table (*.csv)"
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
@@ -468,7 +469,9 @@ class StudyPage(QWidget):
                 lines.append(self.tr("No case meets the constraints."))
             else:
                 values = ", ".join(
-                    f"{parameter_label(p.path)} = {format_number(best[p.path])}" for p in study.parameters
+                    f"{parameter_label(p.path, unit=False)} = "
+                    f"{format_number(best[p.path])} {parameter_unit(p.path)}".rstrip()
+                    for p in study.parameters
                 )
                 lines.append(self.tr("Best case {case}: {values}.").format(case=best["case"], values=values))
             report = document.get("optimisation") or {}

@@ -35,6 +35,15 @@ def _axes(item: pg.PlotItem, x: str, y: str) -> None:
     item.showGrid(x=True, y=True, alpha=0.25)
 
 
+def _steady_range(item: pg.PlotItem, y: np.ndarray) -> None:
+    """A figure that hardly varies is shown within ±5 % of its value: autoscaling would
+    spread the last digits of its float noise over the axis."""
+    if len(y) and np.ptp(y) <= 1e-6 * max(abs(float(np.mean(y))), 1e-12):
+        middle = float(np.mean(y))
+        half = 0.05 * abs(middle) or 1.0
+        item.setYRange(middle - half, middle + half, padding=0)
+
+
 def grid_of(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The distinct x and y values and z on their grid (NaN where no case is)."""
     xs, ys = np.unique(x), np.unique(y)
@@ -95,6 +104,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
                 symbolBrush=PALETTE[index % len(PALETTE)],
                 name=figure.name,
             )
+            _steady_range(item, y[shown])
             if self.plots:
                 item.setXLink(self.plots[0])
             self.plots.append(item)

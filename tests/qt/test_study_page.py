@@ -16,9 +16,9 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QInputDialog
 
 from afc_studio.project.study import Study, StudyFigure, StudyParameter
-from afc_studio.qt.study_editor import FieldPicker
 from afc_studio.qt.app import create_application
 from afc_studio.qt.session import Session
+from afc_studio.qt.study_editor import FieldPicker
 from afc_studio.qt.study_page import StudyPage
 from afc_studio.study import CaseResult, SerialExecutor
 from afc_studio.study.worker import run_batch
