@@ -361,6 +361,21 @@
     </message>
   </context>
   <context>
+    <name>FieldPicker</name>
+    <message>
+      <source>Vary a field</source>
+      <translation>选择要变化的字段</translation>
+    </message>
+    <message>
+      <source>Field</source>
+      <translation>字段</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+  </context>
+  <context>
     <name>GettingStartedDialog</name>
     <message>
       <source>Getting started</source>
@@ -492,6 +507,18 @@
       <translation>项目、设计及本次会话的全部运行</translation>
     </message>
     <message>
+      <source>Study table (Parquet or CSV)…</source>
+      <translation>研究结果表（Parquet 或 CSV）…</translation>
+    </message>
+    <message>
+      <source>The cases of the last design study with their figures</source>
+      <translation>最近一次设计研究的工况及其指标</translation>
+    </message>
+    <message>
+      <source>Study plot (PNG or SVG)…</source>
+      <translation>研究图表（PNG 或 SVG）…</translation>
+    </message>
+    <message>
       <source>&amp;Quit</source>
       <translation>退出(&amp;Q)</translation>
     </message>
@@ -553,6 +580,10 @@
     <message>
       <source>running…</source>
       <translation>运行中…</translation>
+    </message>
+    <message>
+      <source>Design studies</source>
+      <translation>设计研究</translation>
     </message>
     <message>
       <source>Not started yet</source>
@@ -870,6 +901,78 @@ Recover them?</source>
       <translation>机尾链轮</translation>
     </message>
     <message>
+      <source>Start from a reference conveyor…</source>
+      <translation>以参考输送机为起点…</translation>
+    </message>
+    <message>
+      <source>Catalog…</source>
+      <translation>部件库…</translation>
+    </message>
+    <message>
+      <source>Quantity</source>
+      <translation>物理量</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Eq.</source>
+      <translation>公式</translation>
+    </message>
+    <message>
+      <source>Preliminary design (recomputed as you type)</source>
+      <translation>初步设计（随输入实时计算）</translation>
+    </message>
+    <message>
+      <source>Components from the catalog</source>
+      <translation>部件库选型</translation>
+    </message>
+    <message>
+      <source>Filter by name, e.g. YBSS or 42x146</source>
+      <translation>按名称筛选，如 YBSS 或 42x146</translation>
+    </message>
+    <message>
+      <source>Only components that fit the design</source>
+      <translation>仅显示符合设计的部件</translation>
+    </message>
+    <message>
+      <source>Use these components in the project</source>
+      <translation>将这些部件用于项目</translation>
+    </message>
+    <message>
+      <source>Copy the selected components into the drives and chain for stage 2 (undoable)</source>
+      <translation>将所选部件写入驱动和链条，供阶段 2 使用（可撤销）</translation>
+    </message>
+    <message>
+      <source>The design cannot be computed: {error}</source>
+      <translation>无法计算设计：{error}</translation>
+    </message>
+    <message>
+      <source>No selection: {error}</source>
+      <translation>无选型结果：{error}</translation>
+    </message>
+    <message>
+      <source>Every component found.</source>
+      <translation>所有部件均已选定。</translation>
+    </message>
+    <message>
+      <source>Some components are missing from the catalog (see the reasons); the project keeps its own for those.</source>
+      <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
+    </message>
+    <message>
+      <source>Use the catalog selection</source>
+      <translation>采用部件库选型</translation>
+    </message>
+    <message>
+      <source>Start from {name}</source>
+      <translation>以 {name} 为起点</translation>
+    </message>
+    <message>
       <source>Capacity from the bulk mass, Q = 3.6 m_b V</source>
       <translation>按物料线质量计算的运量 Q = 3.6 m_b V</translation>
     </message>
@@ -960,78 +1063,6 @@ Recover them?</source>
     <message>
       <source>Chain safety factor (project's chain)</source>
       <translation>链条安全系数（项目所用链条）</translation>
-    </message>
-    <message>
-      <source>Start from a reference conveyor…</source>
-      <translation>以参考输送机为起点…</translation>
-    </message>
-    <message>
-      <source>Catalog…</source>
-      <translation>部件库…</translation>
-    </message>
-    <message>
-      <source>Quantity</source>
-      <translation>物理量</translation>
-    </message>
-    <message>
-      <source>Value</source>
-      <translation>数值</translation>
-    </message>
-    <message>
-      <source>Unit</source>
-      <translation>单位</translation>
-    </message>
-    <message>
-      <source>Eq.</source>
-      <translation>公式</translation>
-    </message>
-    <message>
-      <source>Preliminary design (recomputed as you type)</source>
-      <translation>初步设计（随输入实时计算）</translation>
-    </message>
-    <message>
-      <source>Components from the catalog</source>
-      <translation>部件库选型</translation>
-    </message>
-    <message>
-      <source>Filter by name, e.g. YBSS or 42x146</source>
-      <translation>按名称筛选，如 YBSS 或 42x146</translation>
-    </message>
-    <message>
-      <source>Only components that fit the design</source>
-      <translation>仅显示符合设计的部件</translation>
-    </message>
-    <message>
-      <source>Use these components in the project</source>
-      <translation>将这些部件用于项目</translation>
-    </message>
-    <message>
-      <source>Copy the selected components into the drives and chain for stage 2 (undoable)</source>
-      <translation>将所选部件写入驱动和链条，供阶段 2 使用（可撤销）</translation>
-    </message>
-    <message>
-      <source>The design cannot be computed: {error}</source>
-      <translation>无法计算设计：{error}</translation>
-    </message>
-    <message>
-      <source>No selection: {error}</source>
-      <translation>无选型结果：{error}</translation>
-    </message>
-    <message>
-      <source>Every component found.</source>
-      <translation>所有部件均已选定。</translation>
-    </message>
-    <message>
-      <source>Some components are missing from the catalog (see the reasons); the project keeps its own for those.</source>
-      <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
-    </message>
-    <message>
-      <source>Use the catalog selection</source>
-      <translation>采用部件库选型</translation>
-    </message>
-    <message>
-      <source>Start from {name}</source>
-      <translation>以 {name} 为起点</translation>
     </message>
   </context>
   <context>
@@ -1457,6 +1488,451 @@ Recover them?</source>
     </message>
   </context>
   <context>
+    <name>StudyEditor</name>
+    <message>
+      <source>Study</source>
+      <translation>研究</translation>
+    </message>
+    <message>
+      <source>Edit study description</source>
+      <translation>编辑研究说明</translation>
+    </message>
+    <message>
+      <source>Edit base scenario</source>
+      <translation>编辑基准工况</translation>
+    </message>
+    <message>
+      <source>grid: every combination of the values</source>
+      <translation>网格：取值的所有组合</translation>
+    </message>
+    <message>
+      <source>Latin hypercube sample within the bounds</source>
+      <translation>边界内的拉丁超立方抽样</translation>
+    </message>
+    <message>
+      <source>Sobol sample within the bounds</source>
+      <translation>边界内的 Sobol 抽样</translation>
+    </message>
+    <message>
+      <source>Saltelli sample (Sobol sensitivity indices)</source>
+      <translation>Saltelli 抽样（Sobol 敏感性指数）</translation>
+    </message>
+    <message>
+      <source>Edit sampling</source>
+      <translation>编辑抽样方式</translation>
+    </message>
+    <message>
+      <source>Edit samples</source>
+      <translation>编辑样本数</translation>
+    </message>
+    <message>
+      <source>Share of each figure's variance per parameter</source>
+      <translation>各参数对每个指标方差的贡献</translation>
+    </message>
+    <message>
+      <source>Edit sensitivity</source>
+      <translation>编辑敏感性分析</translation>
+    </message>
+    <message>
+      <source>Description</source>
+      <translation>说明</translation>
+    </message>
+    <message>
+      <source>Base scenario</source>
+      <translation>基准工况</translation>
+    </message>
+    <message>
+      <source>Cases</source>
+      <translation>工况</translation>
+    </message>
+    <message>
+      <source>Sample points</source>
+      <translation>样本点数</translation>
+    </message>
+    <message>
+      <source>Sensitivity</source>
+      <translation>敏感性</translation>
+    </message>
+    <message>
+      <source>Varied parameters</source>
+      <translation>变化的参数</translation>
+    </message>
+    <message>
+      <source>Parameter</source>
+      <translation>参数</translation>
+    </message>
+    <message>
+      <source>Values (list)</source>
+      <translation>取值（列表）</translation>
+    </message>
+    <message>
+      <source>From</source>
+      <translation>起</translation>
+    </message>
+    <message>
+      <source>To</source>
+      <translation>止</translation>
+    </message>
+    <message>
+      <source>Step</source>
+      <translation>步长</translation>
+    </message>
+    <message>
+      <source>Points</source>
+      <translation>点数</translation>
+    </message>
+    <message>
+      <source>A list of values (separated by ; or spaces), or a range From … To by Step, or bounds From … To (for a sample or an optimisation; Points spreads a grid over them)</source>
+      <translation>数值列表（以 ; 或空格分隔），或从“起”到“止”按“步长”的范围，或“起”…“止”的边界（用于抽样或优化；“点数”在其间均匀布点）</translation>
+    </message>
+    <message>
+      <source>Vary a field…</source>
+      <translation>变化一个字段…</translation>
+    </message>
+    <message>
+      <source>Remove</source>
+      <translation>移除</translation>
+    </message>
+    <message>
+      <source>Figures collected from each run</source>
+      <translation>每次运行采集的指标</translation>
+    </message>
+    <message>
+      <source>Figure</source>
+      <translation>指标</translation>
+    </message>
+    <message>
+      <source>Drive</source>
+      <translation>驱动</translation>
+    </message>
+    <message>
+      <source>mean of both</source>
+      <translation>两者平均</translation>
+    </message>
+    <message>
+      <source>head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
+      <source>larger</source>
+      <translation>较大者</translation>
+    </message>
+    <message>
+      <source>Optimisation</source>
+      <translation>优化</translation>
+    </message>
+    <message>
+      <source>minimise</source>
+      <translation>最小化</translation>
+    </message>
+    <message>
+      <source>maximise</source>
+      <translation>最大化</translation>
+    </message>
+    <message>
+      <source>boundary of the feasible region (one parameter)</source>
+      <translation>可行域边界（单参数）</translation>
+    </message>
+    <message>
+      <source>bounded scalar search (one parameter)</source>
+      <translation>有界标量搜索（单参数）</translation>
+    </message>
+    <message>
+      <source>differential evolution</source>
+      <translation>差分进化</translation>
+    </message>
+    <message>
+      <source>Constraint on</source>
+      <translation>约束对象</translation>
+    </message>
+    <message>
+      <source>At least</source>
+      <translation>不小于</translation>
+    </message>
+    <message>
+      <source>At most</source>
+      <translation>不大于</translation>
+    </message>
+    <message>
+      <source>Add constraint</source>
+      <translation>添加约束</translation>
+    </message>
+    <message>
+      <source>Remove constraint</source>
+      <translation>移除约束</translation>
+    </message>
+    <message>
+      <source>Objective</source>
+      <translation>目标</translation>
+    </message>
+    <message>
+      <source>Method</source>
+      <translation>方法</translation>
+    </message>
+    <message>
+      <source>Edit values of {what}</source>
+      <translation>编辑 {what} 的取值</translation>
+    </message>
+    <message>
+      <source>Vary {what}</source>
+      <translation>变化 {what}</translation>
+    </message>
+    <message>
+      <source>Stop varying {what}</source>
+      <translation>不再改变 {what}</translation>
+    </message>
+    <message>
+      <source>Edit study figures</source>
+      <translation>编辑研究指标</translation>
+    </message>
+    <message>
+      <source>Edit optimisation</source>
+      <translation>编辑优化</translation>
+    </message>
+  </context>
+  <context>
+    <name>StudyList</name>
+    <message>
+      <source>Add</source>
+      <translation>添加</translation>
+    </message>
+    <message>
+      <source>Duplicate</source>
+      <translation>复制</translation>
+    </message>
+    <message>
+      <source>Rename…</source>
+      <translation>重命名…</translation>
+    </message>
+    <message>
+      <source>Delete</source>
+      <translation>删除</translation>
+    </message>
+    <message>
+      <source>study</source>
+      <translation>研究</translation>
+    </message>
+    <message>
+      <source>Add study {name}</source>
+      <translation>添加研究 {name}</translation>
+    </message>
+    <message>
+      <source>Duplicate study {name}</source>
+      <translation>复制研究 {name}</translation>
+    </message>
+    <message>
+      <source>Rename study</source>
+      <translation>重命名研究</translation>
+    </message>
+    <message>
+      <source>New name:</source>
+      <translation>新名称：</translation>
+    </message>
+    <message>
+      <source>Rename study {name}</source>
+      <translation>重命名研究 {name}</translation>
+    </message>
+    <message>
+      <source>Delete study {name}</source>
+      <translation>删除研究 {name}</translation>
+    </message>
+  </context>
+  <context>
+    <name>StudyPage</name>
+    <message>
+      <source>&lt;b&gt;Studies of the project&lt;/b&gt;</source>
+      <translation>&lt;b&gt;项目的设计研究&lt;/b&gt;</translation>
+    </message>
+    <message>
+      <source>Processes of the local pool</source>
+      <translation>本地进程池的进程数</translation>
+    </message>
+    <message>
+      <source>tcp://host:8786 or a scheduler file (empty: local pool)</source>
+      <translation>tcp://主机:8786 或调度器文件（留空：本地进程池）</translation>
+    </message>
+    <message>
+      <source>project's</source>
+      <translation>项目设置</translation>
+    </message>
+    <message>
+      <source>Control volumes of each run (0: the project's)</source>
+      <translation>每次运行的控制体数（0：使用项目设置）</translation>
+    </message>
+    <message>
+      <source>Run study</source>
+      <translation>运行研究</translation>
+    </message>
+    <message>
+      <source>Cancel</source>
+      <translation>取消</translation>
+    </message>
+    <message>
+      <source>%v of %m cases</source>
+      <translation>%v / %m 个工况</translation>
+    </message>
+    <message>
+      <source>Pick a study and press Run study.</source>
+      <translation>选择一个研究并点击“运行研究”。</translation>
+    </message>
+    <message>
+      <source>Local workers</source>
+      <translation>本地进程数</translation>
+    </message>
+    <message>
+      <source>or Dask scheduler</source>
+      <translation>或 Dask 调度器</translation>
+    </message>
+    <message>
+      <source>Control volumes</source>
+      <translation>控制体数</translation>
+    </message>
+    <message>
+      <source>Double-click a case to open it as a run in stages 2 and 3</source>
+      <translation>双击工况，将其作为一次运行在阶段 2 和 3 中打开</translation>
+    </message>
+    <message>
+      <source>Export table…</source>
+      <translation>导出表格…</translation>
+    </message>
+    <message>
+      <source>Export plot…</source>
+      <translation>导出图表…</translation>
+    </message>
+    <message>
+      <source>Case</source>
+      <translation>工况</translation>
+    </message>
+    <message>
+      <source>Status</source>
+      <translation>状态</translation>
+    </message>
+    <message>
+      <source>Message</source>
+      <translation>信息</translation>
+    </message>
+    <message>
+      <source>Wall time (s)</source>
+      <translation>耗时 (s)</translation>
+    </message>
+    <message>
+      <source>ok</source>
+      <translation>正常</translation>
+    </message>
+    <message>
+      <source>failed</source>
+      <translation>失败</translation>
+    </message>
+    <message>
+      <source>worker lost</source>
+      <translation>工作进程丢失</translation>
+    </message>
+    <message>
+      <source>cancelled</source>
+      <translation>已取消</translation>
+    </message>
+    <message>
+      <source> (cached)</source>
+      <translation>（来自缓存）</translation>
+    </message>
+    <message>
+      <source>, optimisation</source>
+      <translation>，优化</translation>
+    </message>
+    <message>
+      <source>Fix the marked inputs first.</source>
+      <translation>请先修正标记的输入。</translation>
+    </message>
+    <message>
+      <source>The study cannot run: {message}</source>
+      <translation>研究无法运行：{message}</translation>
+    </message>
+    <message>
+      <source>Running {name} ({count} cases)…</source>
+      <translation>正在运行 {name}（{count} 个工况）…</translation>
+    </message>
+    <message>
+      <source>Cancelling: waiting for the cases under way…</source>
+      <translation>正在取消：等待进行中的工况…</translation>
+    </message>
+    <message>
+      <source>time left unknown</source>
+      <translation>剩余时间未知</translation>
+    </message>
+    <message>
+      <source>about {s} s left</source>
+      <translation>约剩 {s} 秒</translation>
+    </message>
+    <message>
+      <source>{done} of {total} cases, {failed} failed, {cached} from the cache; {left}</source>
+      <translation>{total} 个工况中 {done} 个完成，失败 {failed} 个，{cached} 个来自缓存；{left}</translation>
+    </message>
+    <message>
+      <source>Cancelled: {done} of {total} cases finished, {failed} failed.</source>
+      <translation>已取消：{total} 个工况中完成 {done} 个，失败 {failed} 个。</translation>
+    </message>
+    <message>
+      <source>Finished: {done} of {total} cases, {failed} failed, in {s} s.</source>
+      <translation>已完成：{total} 个工况中 {done} 个，失败 {failed} 个，用时 {s} 秒。</translation>
+    </message>
+    <message>
+      <source>The study stopped: {message}</source>
+      <translation>研究已中止：{message}</translation>
+    </message>
+    <message>
+      <source>No case meets the constraints.</source>
+      <translation>没有工况满足约束。</translation>
+    </message>
+    <message>
+      <source>Best case {case}: {values}.</source>
+      <translation>最佳工况 {case}：{values}。</translation>
+    </message>
+    <message>
+      <source>Optimisation: {message}.</source>
+      <translation>优化：{message}。</translation>
+    </message>
+    <message>
+      <source>{count} cases violate a constraint.</source>
+      <translation>{count} 个工况违反约束。</translation>
+    </message>
+    <message>
+      <source>Variance of {figure}: {shares}.</source>
+      <translation>{figure} 的方差构成：{shares}。</translation>
+    </message>
+    <message>
+      <source>Run the study first: there is no result to export.</source>
+      <translation>请先运行研究：没有可导出的结果。</translation>
+    </message>
+    <message>
+      <source>Export study table</source>
+      <translation>导出研究结果表</translation>
+    </message>
+    <message>
+      <source>Export study plot</source>
+      <translation>导出研究图表</translation>
+    </message>
+    <message>
+      <source>Written {file}.</source>
+      <translation>已写入 {file}。</translation>
+    </message>
+    <message>
+      <source>A simulation is running: open the case when it ends.</source>
+      <translation>仿真正在运行：请在其结束后打开该工况。</translation>
+    </message>
+    <message>
+      <source>Case {case} cannot run: {message}</source>
+      <translation>工况 {case} 无法运行：{message}</translation>
+    </message>
+    <message>
+      <source>Simulating {name}: see stages 2 and 3.</source>
+      <translation>正在仿真 {name}：见阶段 2 和 3。</translation>
+    </message>
+  </context>
+  <context>
     <name>forms</name>
     <message>
       <source> and </source>
@@ -1583,6 +2059,73 @@ Recover them?</source>
     </message>
   </context>
   <context>
+    <name>study</name>
+    <message>
+      <source>head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
+      <source>Tail tension (steady, leaving the tail)</source>
+      <translation>机尾张力（稳态，离开机尾处）</translation>
+    </message>
+    <message>
+      <source>Maximum chain tension</source>
+      <translation>最大链条张力</translation>
+    </message>
+    <message>
+      <source>Minimum chain tension</source>
+      <translation>最小链条张力</translation>
+    </message>
+    <message>
+      <source>Minimum running tension</source>
+      <translation>运行时最小张力</translation>
+    </message>
+    <message>
+      <source>Safety factor at the maximum tension</source>
+      <translation>最大张力下的安全系数</translation>
+    </message>
+    <message>
+      <source>Chain fatigue life</source>
+      <translation>链条疲劳寿命</translation>
+    </message>
+    <message>
+      <source>Steady chain speed</source>
+      <translation>稳态链速</translation>
+    </message>
+    <message>
+      <source>Steady capacity</source>
+      <translation>稳态运量</translation>
+    </message>
+    <message>
+      <source>Head drive's share of the load</source>
+      <translation>机头驱动的负载分担</translation>
+    </message>
+    <message>
+      <source>Time to steady running</source>
+      <translation>达到稳态运行的时间</translation>
+    </message>
+    <message>
+      <source>Steady motor power, share of rated</source>
+      <translation>稳态电机功率占额定功率的比例</translation>
+    </message>
+    <message>
+      <source>Steady motor power</source>
+      <translation>稳态电机功率</translation>
+    </message>
+    <message>
+      <source>Maximum motor torque</source>
+      <translation>电机最大转矩</translation>
+    </message>
+    <message>
+      <source>{file}: use .png or .svg</source>
+      <translation>{file}：请使用 .png 或 .svg</translation>
+    </message>
+  </context>
+  <context>
     <name>fields</name>
     <message>
       <source>A control volume jams (an obstacle catches the chain)</source>
@@ -1607,10 +2150,6 @@ Recover them?</source>
     <message>
       <source>Axial stiffness EA of all strands together</source>
       <translation>全部链股的轴向刚度 EA</translation>
-    </message>
-    <message>
-      <source>Axial stiffness EA, all strands</source>
-      <translation>轴向刚度 EA，全部链股</translation>
     </message>
     <message>
       <source>Bulk mass per metre of the loaded run at full load</source>
@@ -1709,6 +2248,10 @@ Recover them?</source>
       <translation>说明</translation>
     </message>
     <message>
+      <source>Design studies: parameter sweeps, samples and optimisations over a base scenario</source>
+      <translation>设计研究：在基准工况上进行参数扫描、抽样和优化</translation>
+    </message>
+    <message>
       <source>Direction the shearer cuts in first (it turns at the face ends)</source>
       <translation>采煤机起始割煤方向（在工作面端头折返）</translation>
     </message>
@@ -1733,10 +2276,6 @@ Recover them?</source>
       <translation>各轴的等效转动惯量，自输入轴起（比级数多一个）</translation>
     </message>
     <message>
-      <source>Effective inertia of each shaft, input first (stages + 1)</source>
-      <translation>各轴等效转动惯量，自输入轴起（级数 + 1）</translation>
-    </message>
-    <message>
       <source>Effective pitch radius r</source>
       <translation>有效节圆半径 r</translation>
     </message>
@@ -1757,6 +2296,10 @@ Recover them?</source>
       <translation>开始给料</translation>
     </message>
     <message>
+      <source>Figures</source>
+      <translation>指标</translation>
+    </message>
+    <message>
       <source>Fill</source>
       <translation>充液率</translation>
     </message>
@@ -1767,6 +2310,10 @@ Recover them?</source>
     <message>
       <source>Filling level, 1 = full working fill</source>
       <translation>充液率，1 = 全工作充液</translation>
+    </message>
+    <message>
+      <source>Fits of unknown parameters to published or measured figures, with their last result</source>
+      <translation>未知参数对已发表或实测数据的拟合及其最近结果</translation>
     </message>
     <message>
       <source>Fluid couplers fitted (else rigid motor–gearbox)</source>
@@ -1845,6 +2392,10 @@ Recover them?</source>
       <translation>Karnopp 零速带宽 DV</translation>
     </message>
     <message>
+      <source>Last result</source>
+      <translation>最近结果</translation>
+    </message>
+    <message>
       <source>Length l of one line pan</source>
       <translation>单节中部槽长度 l</translation>
     </message>
@@ -1921,10 +2472,6 @@ Recover them?</source>
       <translation>全部链股的最小破断载荷</translation>
     </message>
     <message>
-      <source>Minimum breaking force, all strands</source>
-      <translation>最小破断载荷，全部链股</translation>
-    </message>
-    <message>
       <source>Minimum tensile (breaking) stress σ: F_min = 2·(πd²/4)·σ per strand</source>
       <translation>最小抗拉（破断）应力 σ：每股 F_min = 2·(πd²/4)·σ</translation>
     </message>
@@ -1969,6 +2516,10 @@ Recover them?</source>
       <translation>齿数（窝数）</translation>
     </message>
     <message>
+      <source>Optimisation</source>
+      <translation>优化</translation>
+    </message>
+    <message>
       <source>Output interval</source>
       <translation>输出间隔</translation>
     </message>
@@ -1979,6 +2530,10 @@ Recover them?</source>
     <message>
       <source>Overall drive efficiency η</source>
       <translation>传动总效率 η</translation>
+    </message>
+    <message>
+      <source>Parameters</source>
+      <translation>参数</translation>
     </message>
     <message>
       <source>Power ratio K = P_head / P_tail</source>
@@ -2019,10 +2574,6 @@ Recover them?</source>
     <message>
       <source>Rated torque</source>
       <translation>额定转矩</translation>
-    </message>
-    <message>
-      <source>Ratio of each stage</source>
-      <translation>各级传动比</translation>
     </message>
     <message>
       <source>Ratio of each stage, input to output</source>
@@ -2069,10 +2620,6 @@ Recover them?</source>
       <translation>阶段 3 中保存用于对比的运行：工况名称 → 运行摘要（afc_studio.evaluate.summary.summarize，单位见键名）</translation>
     </message>
     <message>
-      <source>S-N curve: cycles to failure N_ref at the reference stress range</source>
-      <translation>S-N 曲线：参考应力幅下的失效循环次数 N_ref</translation>
-    </message>
-    <message>
       <source>S-N curve: cycles to failure at the reference stress range</source>
       <translation>S-N 曲线：参考应力幅下的失效循环次数</translation>
     </message>
@@ -2085,12 +2632,28 @@ Recover them?</source>
       <translation>S-N 曲线：链条可承受 fatigue_reference_cycles 次的应力幅</translation>
     </message>
     <message>
-      <source>S-N curve: stress range Δσ_ref lasting fatigue_reference_cycles</source>
-      <translation>S-N 曲线：可承受 fatigue_reference_cycles 次的应力幅 Δσ_ref</translation>
-    </message>
-    <message>
       <source>S-N curve: stress ranges below this cause no damage</source>
       <translation>S-N 曲线：低于此应力幅不产生损伤</translation>
+    </message>
+    <message>
+      <source>Samples</source>
+      <translation>样本数</translation>
+    </message>
+    <message>
+      <source>Sampling</source>
+      <translation>抽样</translation>
+    </message>
+    <message>
+      <source>Scenario</source>
+      <translation>工况</translation>
+    </message>
+    <message>
+      <source>Seed</source>
+      <translation>随机种子</translation>
+    </message>
+    <message>
+      <source>Sensitivity</source>
+      <translation>敏感性</translation>
     </message>
     <message>
       <source>Shearer's distance from the head at the start</source>
@@ -2167,6 +2730,10 @@ Recover them?</source>
     <message>
       <source>Supply voltage during the dip, share of rated</source>
       <translation>跌落期间电源电压占额定值的比例</translation>
+    </message>
+    <message>
+      <source>Targets</source>
+      <translation>目标值</translation>
     </message>
     <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
@@ -2246,11 +2813,11 @@ Recover them?</source>
     </message>
     <message>
       <source>id</source>
-      <translation type="unfinished" />
+      <translation>编号</translation>
     </message>
     <message>
       <source>source</source>
-      <translation type="unfinished" />
+      <translation>来源</translation>
     </message>
     <message>
       <source>torque_curves</source>
@@ -2263,6 +2830,30 @@ Recover them?</source>
     <message>
       <source>λst = T_start / T_N</source>
       <translation>λst = T_start / T_N</translation>
+    </message>
+    <message>
+      <source>Axial stiffness EA, all strands</source>
+      <translation>轴向刚度 EA，全部链股</translation>
+    </message>
+    <message>
+      <source>Effective inertia of each shaft, input first (stages + 1)</source>
+      <translation>各轴等效转动惯量，自输入轴起（级数 + 1）</translation>
+    </message>
+    <message>
+      <source>Minimum breaking force, all strands</source>
+      <translation>最小破断载荷，全部链股</translation>
+    </message>
+    <message>
+      <source>Ratio of each stage</source>
+      <translation>各级传动比</translation>
+    </message>
+    <message>
+      <source>S-N curve: cycles to failure N_ref at the reference stress range</source>
+      <translation>S-N 曲线：参考应力幅下的失效循环次数 N_ref</translation>
+    </message>
+    <message>
+      <source>S-N curve: stress range Δσ_ref lasting fatigue_reference_cycles</source>
+      <translation>S-N 曲线：可承受 fatigue_reference_cycles 次的应力幅 Δσ_ref</translation>
     </message>
   </context>
   <context>
@@ -2330,6 +2921,10 @@ Recover them?</source>
     <message>
       <source>After Nie, He, Yuan, Zhang &amp;amp; Li, &lt;i&gt;Novel approach to and implementation of design and analysis of armored face conveyor power train&lt;/i&gt;, Sci China Tech Sci 58(12):2153–2168, 2015. Equation numbers are the paper’s.</source>
       <translation>依据 Nie, He, Yuan, Zhang &amp;amp; Li, &lt;i&gt;Novel approach to and implementation of design and analysis of armored face conveyor power train&lt;/i&gt;（刮板输送机传动系统设计与分析的新方法及其实现），Sci China Tech Sci 58(12):2153–2168, 2015。公式编号与原文一致。</translation>
+    </message>
+    <message>
+      <source>The full statement of the model, its assumptions and where it departs from the paper is docs/model.md in AFC Studio’s source.</source>
+      <translation>模型的完整表述、其假设以及与论文的不同之处，见 AFC Studio 源代码中的 docs/model.md。</translation>
     </message>
     <message>
       <source>Stage 1 — preliminary design (steady state)</source>
