@@ -136,19 +136,22 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             )
             bar.setImageItem(image, insert_in=None)
             self.addItem(bar, row=0, col=2 * index + 1)
-            self._contours(item, image, grid, finite)
+            self._contours(item, xs, ys, grid, finite)
 
     @staticmethod
-    def _contours(item: pg.PlotItem, image: pg.ImageItem, grid: np.ndarray, finite: np.ndarray) -> None:
-        """Contour lines between the cases (cheap: the grid is small)."""
+    def _contours(
+        item: pg.PlotItem, xs: np.ndarray, ys: np.ndarray, grid: np.ndarray, finite: np.ndarray
+    ) -> None:
+        """Contour lines through the cases (contourpy, matplotlib's own: cheap on a small grid)."""
+        import contourpy
+
         if grid.shape[0] < 2 or grid.shape[1] < 2 or np.ptp(finite) == 0:
             return
-        filled = np.where(np.isfinite(grid), grid, np.nan)
+        # contourpy takes z[y, x]; the cells without a case are masked out.
+        lines = contourpy.contour_generator(xs, ys, np.ma.masked_invalid(grid.T))
         for level in np.linspace(finite.min(), finite.max(), CONTOUR_LEVELS + 2)[1:-1]:
-            curve = pg.IsocurveItem(data=filled, level=float(level), pen=pg.mkPen("#222222", width=1))
-            curve.setParentItem(image)  # in the image's cell coordinates
-            curve.setZValue(10)
-        item.getViewBox().autoRange()
+            for line in lines.lines(float(level)):
+                item.plot(line[:, 0], line[:, 1], pen=pg.mkPen("#222222", width=1))
 
     def _scatter_matrix(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
         for row, figure in enumerate(study.figures):
