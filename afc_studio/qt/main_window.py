@@ -119,6 +119,7 @@ class MainWindow(QMainWindow):
         self._language_pending = False
         row = self.navigator.currentRow()
         scenario, tab = self.stage2.scenarios.current, self.stage2.tabs.currentIndex()
+        study = self.study_page.kept()
         self.session.release_views()
         self.tools.close_catalog_window()
         # Out of the window at once (findChild must not meet them), deleted when idle; the new
@@ -127,6 +128,7 @@ class MainWindow(QMainWindow):
         self._build_views()
         self.stage2.scenarios.list.setCurrentRow(scenario)
         self.stage2.tabs.setCurrentIndex(tab)
+        self.study_page.restore(*study)
         self.navigator.setCurrentRow(max(row, 0))
         return True
 

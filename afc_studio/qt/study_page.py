@@ -161,6 +161,16 @@ class StudyPage(QWidget):
             return NOT_STARTED
         return DONE if run_basis(self.document.project) == self._basis else OUT_OF_DATE
 
+    def kept(self) -> tuple[int, StudyRun | None, list[CaseResult], dict[str, Any] | None]:
+        """What a rebuilt page (another language) takes over: the study shown, its last run."""
+        return self.studies.current, self.run, self.results, self._basis
+
+    def restore(self, row: int, run: StudyRun | None, results: list[CaseResult],
+                basis: dict[str, Any] | None) -> None:
+        self.run, self.results, self._basis = run, results, basis
+        self.studies.list.setCurrentRow(row)
+        self._on_study_chosen(self.studies.current)
+
     # -- building ----------------------------------------------------------------------
     def _build(self) -> None:
         left = QWidget()

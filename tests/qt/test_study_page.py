@@ -16,6 +16,7 @@ from PySide6.QtCore import Qt
 from PySide6.QtWidgets import QInputDialog
 
 from afc_studio.project.study import Study, StudyFigure, StudyParameter
+from afc_studio.qt import preferences
 from afc_studio.qt.app import create_application
 from afc_studio.qt.session import Session
 from afc_studio.qt.study_editor import FieldPicker
@@ -150,6 +151,20 @@ def test_double_click_opens_the_case_as_a_run_in_stage_3(qtbot, window):
     # The run is the case's: its scenario has the case's pretension, the document is untouched.
     assert run.result.meta["scenario"] == "pretension-sweep · case 1"
     assert window.document.project.scenarios[1].pretension_kN != 180
+
+
+def test_another_language_keeps_the_study_results(qtbot, window):
+    page = window.study_page
+    set_values(page, "120; 180")
+    run_study(qtbot, page)
+    try:
+        window.guide.change_language(preferences.CHINESE)
+        page = window.study_page  # rebuilt in Chinese, with the results
+        assert page.table.rowCount() == 2 and page.run_button.text() == "运行研究"
+        assert window.navigator.item(STUDY_STAGE).text().startswith("4  设计研究")
+        assert len(page.plot.curves()) == 4
+    finally:
+        preferences.install_language(preferences.ENGLISH)
 
 
 def test_study_edits_are_undoable(page, monkeypatch):
