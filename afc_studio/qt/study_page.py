@@ -48,6 +48,7 @@ from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 from afc_studio.study import CaseResult, Executor, StudyInputError, StudyRun, default_cache_dir, make_executor
 from afc_studio.study import results as study_results
 from afc_studio.study.cases import apply_case, scenario_index
+from afc_studio.study.optimise import best_case
 from afc_studio.study.results import parameter_unit
 
 TABLE_FILTER = "Parquet table (*.parquet);;CSV table (*.csv)"
@@ -165,8 +166,9 @@ class StudyPage(QWidget):
         """What a rebuilt page (another language) takes over: the study shown, its last run."""
         return self.studies.current, self.run, self.results, self._basis
 
-    def restore(self, row: int, run: StudyRun | None, results: list[CaseResult],
-                basis: dict[str, Any] | None) -> None:
+    def restore(
+        self, row: int, run: StudyRun | None, results: list[CaseResult], basis: dict[str, Any] | None
+    ) -> None:
         self.run, self.results, self._basis = run, results, basis
         self.studies.list.setCurrentRow(row)
         self._on_study_chosen(self.studies.current)
@@ -313,7 +315,10 @@ class StudyPage(QWidget):
         else:
             self.plot.clear()
         self.table.setSortingEnabled(True)
-        self.summary.setText(self._summary_text() if self.run is not None and not self.running else "")
+        finished = self.run is not None and not self.running
+        self.summary.setText(self._summary_text() if finished else "")
+        if finished and study is not None and study.optimisation is not None:
+            self.plot.mark_best(study, best_case(study, self.results))
 
     def _add_row(self, study: Study, result: CaseResult) -> None:
         row = self.table.rowCount()

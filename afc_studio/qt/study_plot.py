@@ -15,7 +15,7 @@ from pathlib import Path
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QCoreApplication, QRectF
+from PySide6.QtCore import QCoreApplication, QRectF, Qt
 from PySide6.QtWidgets import QWidget
 
 from afc_studio.atomic import atomic_output
@@ -83,6 +83,33 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             self._heat_maps(study, x, figures)
         else:
             self._scatter_matrix(study, x, figures)
+
+    def mark_best(self, study: Study, best: CaseResult | None) -> None:
+        """The optimisation's best case: a dashed line across the plots of one parameter, a
+        cross on each heat map."""
+        if best is None or len(study.parameters) > 2:
+            return
+        text = QCoreApplication.translate("study", "best")
+        for item in self.plots:
+            if len(study.parameters) == 1:
+                line = pg.InfiniteLine(
+                    best.values[0],
+                    angle=90,
+                    pen=pg.mkPen("#c62828", width=1.2, style=Qt.PenStyle.DashLine),
+                    label=text,
+                    labelOpts={"position": 0.9, "color": "#c62828"},
+                )
+                item.addItem(line)
+            else:
+                item.plot(
+                    [best.values[0]],
+                    [best.values[1]],
+                    pen=None,
+                    symbol="x",
+                    symbolSize=12,
+                    symbolBrush="#c62828",
+                    symbolPen="#c62828",
+                )
 
     def _lines(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
         x_label = parameter_label(study.parameters[0].path)

@@ -221,6 +221,10 @@ def test_two_parameters_draw_heat_maps_and_more_a_scatter_matrix(page):
     images = [i for p in plot.plots for i in p.items if isinstance(i, pg.ImageItem)]
     assert len(images) == 2 and images[0].image.shape == (3, 2)
     assert not math.isnan(images[0].image[2, 1])
+    results = _fake(two, [(a, b) for a in (2, 4, 6) for b in (100, 200)])
+    plot.mark_best(two, results[3])
+    marks = [i for i in plot.plots[0].listDataItems() if i.opts.get("symbol") == "x"]
+    assert len(marks) == 1 and list(marks[0].xData) == [4.0] and list(marks[0].yData) == [200.0]
     three = Study(name="three", scenario="jam-with-couplers", figures=figures, sampling="lhs", parameters=[
         StudyParameter(path=p, lower=1, upper=2) for p in
         ("scenario.pretension_kN", "friction.loaded.sliding", "scenario.start_delay_s[1]")])
