@@ -178,7 +178,7 @@ class StudyPage(QWidget):
         left = QWidget()
         column = QVBoxLayout(left)
         column.addWidget(QLabel(self.tr("<b>Studies of the project</b>")))
-        self.studies.setMaximumHeight(150)
+        self.studies.setMaximumHeight(120)
         column.addWidget(self.studies)
         scroll = QScrollArea()
         scroll.setWidgetResizable(True)
@@ -192,6 +192,7 @@ class StudyPage(QWidget):
         results.addWidget(self._results_box())
         results.setStretchFactor(0, 3)
         results.setStretchFactor(1, 2)
+        results.setSizes([560, 340])  # room for a dozen cases under the plot
         side.addWidget(results, 1)
         splitter = QSplitter(Qt.Orientation.Horizontal)
         splitter.addWidget(left)
