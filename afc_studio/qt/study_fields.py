@@ -194,4 +194,10 @@ def figure_label(name: str, source: str = "", unit: bool = True) -> str:
     """A study figure in words with its unit (the column name when it is not in the vocabulary)."""
     source = source or name
     text = _tr(FIGURE_LABELS[source]) if source in FIGURE_LABELS else name
-    return with_unit(text, figure_unit(source)) if unit else text
+    return with_unit(text, shown_unit(source)) if unit else text
+
+
+def shown_unit(source: str) -> str:
+    """A figure's unit as the labels write it: none for a ratio ("1")."""
+    unit = figure_unit(source)
+    return "" if unit == "1" else unit

@@ -21,8 +21,8 @@ from PySide6.QtWidgets import QWidget
 from afc_studio.atomic import atomic_output
 from afc_studio.project.study import Study
 from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, pen
-from afc_studio.qt.study_fields import figure_label, parameter_label
-from afc_studio.study import CaseResult, figure_unit
+from afc_studio.qt.study_fields import figure_label, parameter_label, shown_unit
+from afc_studio.study import CaseResult
 
 CONTOUR_LEVELS = 6
 
@@ -117,7 +117,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             item = self.addPlot(row=index, col=0)
             # The figure's name as the title, its unit on the axis: a long label would not fit
             # beside a short plot.
-            unit = figure_unit(figure.source)
+            unit = shown_unit(figure.source)
             _axes(item, x_label if index == len(study.figures) - 1 else "", f"({unit})" if unit else "")
             item.setTitle(figure_label(figure.name, figure.source, unit=False), size="9pt")
             y = figures[figure.name]
