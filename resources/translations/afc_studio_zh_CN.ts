@@ -2121,6 +2121,10 @@ Recover them?</source>
       <translation>电机最大转矩</translation>
     </message>
     <message>
+      <source>best</source>
+      <translation>最佳</translation>
+    </message>
+    <message>
       <source>{file}: use .png or .svg</source>
       <translation>{file}：请使用 .png 或 .svg</translation>
     </message>
