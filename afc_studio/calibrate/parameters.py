@@ -18,6 +18,7 @@ from pydantic import ValidationError
 
 from afc_studio.project import field_paths
 from afc_studio.project.calibration import COUPLER_FACTORS, Parameter
+from afc_studio.project.consistency import follow_geometry
 from afc_studio.project.field_paths import ALL, FieldPathError
 from afc_studio.project.io import format_validation_error
 from afc_studio.project.model import Project
@@ -128,7 +129,8 @@ def apply_values(project: Project, parameters: Sequence[Parameter], values: Valu
             c = drive["coupler"]
             c["torque_coefficient"] = scaled_curve(c["speed_ratio"], c["torque_coefficient"], lam, stall)
     try:
-        return Project.model_validate(data)
+        # A fitted sprocket radius keeps the chain's length: the extra chain takes the wrap.
+        return Project.model_validate(follow_geometry(data, "chain_loop_length_m"))
     except ValidationError as exc:
         shown = ", ".join(f"{p.path} = {v:g}" for p, v in zip(parameters, values, strict=True))
         raise CalibrationInputError(

@@ -2,6 +2,161 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
   <context>
+    <name>CalibratePage</name>
+    <message>
+      <source>Converged</source>
+      <translation>已收敛</translation>
+    </message>
+    <message>
+      <source>Stopped at the most iterations allowed</source>
+      <translation>已达到最大迭代次数而停止</translation>
+    </message>
+    <message>
+      <source>Cancelled: the best point found is kept</source>
+      <translation>已取消：保留找到的最佳点</translation>
+    </message>
+    <message>
+      <source>Not converged: the best point found is kept</source>
+      <translation>未收敛：保留找到的最佳点</translation>
+    </message>
+    <message>
+      <source>Calibrate — AFC Studio</source>
+      <translation>标定 — AFC Studio</translation>
+    </message>
+    <message>
+      <source>Calibrations kept in the project: choose one to open it</source>
+      <translation>项目中保存的标定：选择一个以打开</translation>
+    </message>
+    <message>
+      <source>New</source>
+      <translation>新建</translation>
+    </message>
+    <message>
+      <source>Start an empty calibration</source>
+      <translation>新建一个空标定</translation>
+    </message>
+    <message>
+      <source>What is fitted to what, and why</source>
+      <translation>拟合什么、依据什么、为什么</translation>
+    </message>
+    <message>
+      <source>Calibration</source>
+      <translation>标定</translation>
+    </message>
+    <message>
+      <source>Name</source>
+      <translation>名称</translation>
+    </message>
+    <message>
+      <source>Description</source>
+      <translation>说明</translation>
+    </message>
+    <message>
+      <source>Parameters to fit</source>
+      <translation>待拟合参数</translation>
+    </message>
+    <message>
+      <source>Add parameter…</source>
+      <translation>添加参数…</translation>
+    </message>
+    <message>
+      <source>Remove</source>
+      <translation>移除</translation>
+    </message>
+    <message>
+      <source>Targets</source>
+      <translation>目标</translation>
+    </message>
+    <message>
+      <source>Add target figure…</source>
+      <translation>添加目标指标…</translation>
+    </message>
+    <message>
+      <source>Import measured CSV…</source>
+      <translation>导入实测 CSV…</translation>
+    </message>
+    <message>
+      <source>Run</source>
+      <translation>运行</translation>
+    </message>
+    <message>
+      <source>Cancel</source>
+      <translation>取消</translation>
+    </message>
+    <message>
+      <source>The fit stops after this many iterations</source>
+      <translation>拟合在此迭代次数后停止</translation>
+    </message>
+    <message>
+      <source>Apply to project</source>
+      <translation>应用到项目</translation>
+    </message>
+    <message>
+      <source>Write the fitted values into the project (undoable)</source>
+      <translation>将拟合值写入项目（可撤销）</translation>
+    </message>
+    <message>
+      <source>Save calibration in project</source>
+      <translation>在项目中保存标定</translation>
+    </message>
+    <message>
+      <source>Keep this calibration (and its last result) in the project file</source>
+      <translation>将此标定（及其最近结果）保存在项目文件中</translation>
+    </message>
+    <message>
+      <source>Add parameters and targets, then Run.</source>
+      <translation>添加参数和目标，然后运行。</translation>
+    </message>
+    <message>
+      <source>Iterations at most</source>
+      <translation>最大迭代次数</translation>
+    </message>
+    <message>
+      <source>Iterations (cost ½ Σ (residual / tolerance)²)</source>
+      <translation>迭代（代价 ½ Σ (残差 / 容差)²）</translation>
+    </message>
+    <message>
+      <source>Cannot run: {message}</source>
+      <translation>无法运行：{message}</translation>
+    </message>
+    <message>
+      <source>Fitting: each iteration runs every scenario the targets name…</source>
+      <translation>拟合中：每次迭代运行目标涉及的所有工况…</translation>
+    </message>
+    <message>
+      <source>Iteration {i}: cost {cost:.4g} after {runs} engine runs, {t:.0f} s</source>
+      <translation>第 {i} 次迭代：代价 {cost:.4g}，已运行 {runs} 次仿真，{t:.0f} s</translation>
+    </message>
+    <message>
+      <source>{what}: cost {cost:.4g}, {runs} engine runs, {t:.0f} s.</source>
+      <translation>{what}：代价 {cost:.4g}，{runs} 次仿真，{t:.0f} s。</translation>
+    </message>
+    <message>
+      <source>The fit failed: {message}</source>
+      <translation>拟合失败：{message}</translation>
+    </message>
+    <message>
+      <source>Apply calibration {name}</source>
+      <translation>应用标定 {name}</translation>
+    </message>
+    <message>
+      <source>The fitted values are in the project (Edit ▸ Undo takes them back).</source>
+      <translation>拟合值已写入项目（编辑 ▸ 撤销可还原）。</translation>
+    </message>
+    <message>
+      <source>Cannot save: {message}</source>
+      <translation>无法保存：{message}</translation>
+    </message>
+    <message>
+      <source>Save calibration {name}</source>
+      <translation>保存标定 {name}</translation>
+    </message>
+    <message>
+      <source>Calibration {name} is kept in the project.</source>
+      <translation>标定 {name} 已保存在项目中。</translation>
+    </message>
+  </context>
+  <context>
     <name>CatalogTools</name>
     <message>
       <source>Catalog unavailable</source>
@@ -447,6 +602,26 @@
       <translation>浏览、添加、编辑和导入部件</translation>
     </message>
     <message>
+      <source>C&amp;alibrate…</source>
+      <translation>标定(&amp;A)…</translation>
+    </message>
+    <message>
+      <source>Fit unknown parameters to published or measured figures (from the stage 2 runs)</source>
+      <translation>将未知参数拟合到公布或实测的指标（基于阶段 2 的仿真）</translation>
+    </message>
+    <message>
+      <source>&amp;Overlay measured CSV…</source>
+      <translation>叠加实测 CSV(&amp;O)…</translation>
+    </message>
+    <message>
+      <source>Show a measured series as dashed curves on the stage 2 and stage 3 plots</source>
+      <translation>在阶段 2 和阶段 3 的曲线图上以虚线显示实测序列</translation>
+    </message>
+    <message>
+      <source>Clear measured overlay</source>
+      <translation>清除实测叠加曲线</translation>
+    </message>
+    <message>
       <source>Setti&amp;ngs</source>
       <translation>设置(&amp;N)</translation>
     </message>
@@ -602,6 +777,18 @@
       <translation>所依赖的输入已更改：请重新执行此阶段</translation>
     </message>
     <message>
+      <source>done with 1 warning</source>
+      <translation>已完成，1 项警告</translation>
+    </message>
+    <message>
+      <source>done with {count} warnings</source>
+      <translation>已完成，{count} 项警告</translation>
+    </message>
+    <message>
+      <source>Checks of the design that fail:</source>
+      <translation>未通过的设计校核：</translation>
+    </message>
+    <message>
       <source>AFC Studio project (*.afc);;All files (*)</source>
       <translation>AFC Studio 项目 (*.afc);;所有文件 (*)</translation>
     </message>
@@ -619,10 +806,92 @@
     </message>
   </context>
   <context>
+    <name>MeasuredDialog</name>
+    <message>
+      <source>Use</source>
+      <translation>使用</translation>
+    </message>
+    <message>
+      <source>Column</source>
+      <translation>列</translation>
+    </message>
+    <message>
+      <source>Model signal</source>
+      <translation>模型信号</translation>
+    </message>
+    <message>
+      <source>Volume</source>
+      <translation>控制体</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Tolerance (RMS)</source>
+      <translation>容差（均方根）</translation>
+    </message>
+    <message>
+      <source>Import a measured CSV</source>
+      <translation>导入实测 CSV</translation>
+    </message>
+    <message>
+      <source>File</source>
+      <translation>文件</translation>
+    </message>
+    <message>
+      <source>Compared with the run of</source>
+      <translation>与此工况的仿真比较</translation>
+    </message>
+    <message>
+      <source>Window from</source>
+      <translation>时间窗起点</translation>
+    </message>
+    <message>
+      <source>Window to</source>
+      <translation>时间窗终点</translation>
+    </message>
+    <message>
+      <source>Points in the window</source>
+      <translation>时间窗内的点数</translation>
+    </message>
+    <message>
+      <source>tick at least one column</source>
+      <translation>请至少勾选一列</translation>
+    </message>
+    <message>
+      <source>measured {file}</source>
+      <translation>实测 {file}</translation>
+    </message>
+  </context>
+  <context>
     <name>ModelReferenceDialog</name>
     <message>
       <source>Model reference</source>
       <translation>模型说明</translation>
+    </message>
+  </context>
+  <context>
+    <name>ParameterPicker</name>
+    <message>
+      <source>Add a parameter to fit</source>
+      <translation>添加待拟合参数</translation>
+    </message>
+    <message>
+      <source>Field</source>
+      <translation>字段</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Choose the field whose value is unknown (double-click):</source>
+      <translation>选择数值未知的字段（双击）：</translation>
     </message>
   </context>
   <context>
@@ -833,12 +1102,20 @@ Recover them?</source>
       <translation>物料</translation>
     </message>
     <message>
-      <source>Objectives of the design</source>
-      <translation>设计目标</translation>
+      <source>Chute</source>
+      <translation>溜槽</translation>
+    </message>
+    <message>
+      <source>Objectives of the design (shared with stage 3)</source>
+      <translation>设计目标（与第 3 阶段共用）</translation>
     </message>
     <message>
       <source>Running resistance and bend friction</source>
       <translation>运行阻力与弯曲段摩擦</translation>
+    </message>
+    <message>
+      <source>Friction of the simulation</source>
+      <translation>仿真所用摩擦</translation>
     </message>
     <message>
       <source>Bend of the snaked pan line</source>
@@ -851,6 +1128,14 @@ Recover them?</source>
     <message>
       <source>Automatic (best fit)</source>
       <translation>自动（最佳匹配）</translation>
+    </message>
+    <message>
+      <source>Checks against the objectives</source>
+      <translation>对照目标的校核</translation>
+    </message>
+    <message>
+      <source>Figures of the design</source>
+      <translation>设计结果</translation>
     </message>
     <message>
       <source>head</source>
@@ -901,6 +1186,10 @@ Recover them?</source>
       <translation>机尾链轮</translation>
     </message>
     <message>
+      <source>Eq. / required</source>
+      <translation>公式 / 要求</translation>
+    </message>
+    <message>
       <source>Start from a reference conveyor…</source>
       <translation>以参考输送机为起点…</translation>
     </message>
@@ -919,10 +1208,6 @@ Recover them?</source>
     <message>
       <source>Unit</source>
       <translation>单位</translation>
-    </message>
-    <message>
-      <source>Eq.</source>
-      <translation>公式</translation>
     </message>
     <message>
       <source>Preliminary design (recomputed as you type)</source>
@@ -953,6 +1238,10 @@ Recover them?</source>
       <translation>无法计算设计：{error}</translation>
     </message>
     <message>
+      <source>{limit}, margin {margin}</source>
+      <translation>{limit}，裕量 {margin}</translation>
+    </message>
+    <message>
       <source>No selection: {error}</source>
       <translation>无选型结果：{error}</translation>
     </message>
@@ -965,12 +1254,28 @@ Recover them?</source>
       <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
     </message>
     <message>
+      <source>Selected for the design with the {chain} chain: {demand:.0f} kW per drive.</source>
+      <translation>按采用 {chain} 链条的设计选型：每台驱动 {demand:.0f} kW。</translation>
+    </message>
+    <message>
+      <source>The picks still changed after {rounds} rounds; check them.</source>
+      <translation>经过 {rounds} 轮选型结果仍在变化，请检查。</translation>
+    </message>
+    <message>
       <source>Use the catalog selection</source>
       <translation>采用部件库选型</translation>
     </message>
     <message>
       <source>Start from {name}</source>
       <translation>以 {name} 为起点</translation>
+    </message>
+    <message>
+      <source>Objectives of the design</source>
+      <translation>设计目标</translation>
+    </message>
+    <message>
+      <source>Eq.</source>
+      <translation>公式</translation>
     </message>
     <message>
       <source>Capacity from the bulk mass, Q = 3.6 m_b V</source>
@@ -1933,6 +2238,344 @@ Recover them?</source>
     </message>
   </context>
   <context>
+    <name>TargetDialog</name>
+    <message>
+      <source>Add a target figure</source>
+      <translation>添加目标指标</translation>
+    </message>
+    <message>
+      <source>Scenario</source>
+      <translation>工况</translation>
+    </message>
+    <message>
+      <source>Figure</source>
+      <translation>指标</translation>
+    </message>
+    <message>
+      <source>Drive</source>
+      <translation>驱动</translation>
+    </message>
+    <message>
+      <source>Control volume</source>
+      <translation>控制体</translation>
+    </message>
+    <message>
+      <source>After</source>
+      <translation>起始时间</translation>
+    </message>
+    <message>
+      <source>Target value</source>
+      <translation>目标值</translation>
+    </message>
+    <message>
+      <source>Tolerance (its weight)</source>
+      <translation>容差（即其权重）</translation>
+    </message>
+  </context>
+  <context>
+    <name>calibrate</name>
+    <message>
+      <source>Both drives</source>
+      <translation>两个驱动</translation>
+    </message>
+    <message>
+      <source>Head drive</source>
+      <translation>机头驱动</translation>
+    </message>
+    <message>
+      <source>Tail drive</source>
+      <translation>机尾驱动</translation>
+    </message>
+    <message>
+      <source>Factor on the coupler's whole λ(i) curve</source>
+      <translation>耦合器整条 λ(i) 曲线的系数</translation>
+    </message>
+    <message>
+      <source>Factor on the coupler's stall end λ(0)</source>
+      <translation>耦合器失速端 λ(0) 的系数</translation>
+    </message>
+    <message>
+      <source>conveyor</source>
+      <translation>输送机</translation>
+    </message>
+    <message>
+      <source>material</source>
+      <translation>物料</translation>
+    </message>
+    <message>
+      <source>chain</source>
+      <translation>链条</translation>
+    </message>
+    <message>
+      <source>friction</source>
+      <translation>摩擦</translation>
+    </message>
+    <message>
+      <source>loaded run</source>
+      <translation>重载段</translation>
+    </message>
+    <message>
+      <source>return run</source>
+      <translation>回程段</translation>
+    </message>
+    <message>
+      <source>motor</source>
+      <translation>电动机</translation>
+    </message>
+    <message>
+      <source>fluid coupler</source>
+      <translation>液力耦合器</translation>
+    </message>
+    <message>
+      <source>gearbox</source>
+      <translation>减速器</translation>
+    </message>
+    <message>
+      <source>sprocket</source>
+      <translation>链轮</translation>
+    </message>
+    <message>
+      <source>Steady chain speed</source>
+      <translation>稳态链速</translation>
+    </message>
+    <message>
+      <source>Steady capacity</source>
+      <translation>稳态运量</translation>
+    </message>
+    <message>
+      <source>Steady motor power</source>
+      <translation>稳态电动机功率</translation>
+    </message>
+    <message>
+      <source>Steady motor power, share of rated</source>
+      <translation>稳态电动机功率占额定的比例</translation>
+    </message>
+    <message>
+      <source>Steady head load share</source>
+      <translation>稳态机头负载分配</translation>
+    </message>
+    <message>
+      <source>Steady tension of a volume</source>
+      <translation>某控制体的稳态张力</translation>
+    </message>
+    <message>
+      <source>Highest tension</source>
+      <translation>最大张力</translation>
+    </message>
+    <message>
+      <source>Lowest tension</source>
+      <translation>最小张力</translation>
+    </message>
+    <message>
+      <source>Highest tension of a volume</source>
+      <translation>某控制体的最大张力</translation>
+    </message>
+    <message>
+      <source>Highest motor torque</source>
+      <translation>电动机最大转矩</translation>
+    </message>
+    <message>
+      <source>Highest motor power</source>
+      <translation>电动机最大功率</translation>
+    </message>
+    <message>
+      <source>Lowest motor speed once run up</source>
+      <translation>起动后电动机最低转速</translation>
+    </message>
+    <message>
+      <source>Final chain speed</source>
+      <translation>最终链速</translation>
+    </message>
+    <message>
+      <source>Highest head motor torque after a time</source>
+      <translation>某时刻后机头电动机最大转矩</translation>
+    </message>
+    <message>
+      <source>Highest tail motor torque after a time</source>
+      <translation>某时刻后机尾电动机最大转矩</translation>
+    </message>
+    <message>
+      <source>Highest head motor power after a time</source>
+      <translation>某时刻后机头电动机最大功率</translation>
+    </message>
+    <message>
+      <source>Highest tail motor power after a time</source>
+      <translation>某时刻后机尾电动机最大功率</translation>
+    </message>
+    <message>
+      <source>head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
+      <source>{statistic} of {signal} from {start:g} s</source>
+      <translation>{signal} 自 {start:g} s 起的 {statistic}</translation>
+    </message>
+    <message>
+      <source>measured series {file}</source>
+      <translation>实测序列 {file}</translation>
+    </message>
+    <message>
+      <source>Parameter</source>
+      <translation>参数</translation>
+    </message>
+    <message>
+      <source>Fitted</source>
+      <translation>拟合值</translation>
+    </message>
+    <message>
+      <source>± standard error</source>
+      <translation>± 标准误差</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Start</source>
+      <translation>初值</translation>
+    </message>
+    <message>
+      <source>Bounds</source>
+      <translation>边界</translation>
+    </message>
+    <message>
+      <source>Target</source>
+      <translation>目标</translation>
+    </message>
+    <message>
+      <source>Target value</source>
+      <translation>目标值</translation>
+    </message>
+    <message>
+      <source>Model</source>
+      <translation>模型</translation>
+    </message>
+    <message>
+      <source>Residual</source>
+      <translation>残差</translation>
+    </message>
+    <message>
+      <source>Residual / tolerance</source>
+      <translation>残差 / 容差</translation>
+    </message>
+    <message>
+      <source>Lower</source>
+      <translation>下限</translation>
+    </message>
+    <message>
+      <source>Upper</source>
+      <translation>上限</translation>
+    </message>
+    <message>
+      <source>Plausible range</source>
+      <translation>合理范围</translation>
+    </message>
+    <message>
+      <source>Path</source>
+      <translation>路径</translation>
+    </message>
+    <message>
+      <source>write the range as low – high</source>
+      <translation>请按 下限 – 上限 的格式填写范围</translation>
+    </message>
+    <message>
+      <source>Scenario</source>
+      <translation>工况</translation>
+    </message>
+    <message>
+      <source>Figure</source>
+      <translation>指标</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Tolerance</source>
+      <translation>容差</translation>
+    </message>
+    <message>
+      <source>Iteration</source>
+      <translation>迭代</translation>
+    </message>
+    <message>
+      <source>Cost</source>
+      <translation>代价</translation>
+    </message>
+    <message>
+      <source>Engine runs</source>
+      <translation>仿真次数</translation>
+    </message>
+    <message>
+      <source>Time (s)</source>
+      <translation>时间 (s)</translation>
+    </message>
+    <message>
+      <source>Fitted values</source>
+      <translation>拟合值</translation>
+    </message>
+    <message>
+      <source>Residuals</source>
+      <translation>残差</translation>
+    </message>
+    <message>
+      <source>Correlation</source>
+      <translation>相关系数</translation>
+    </message>
+    <message>
+      <source>&lt;b&gt;Result&lt;/b&gt;</source>
+      <translation>&lt;b&gt;结果&lt;/b&gt;</translation>
+    </message>
+    <message>
+      <source>Targets and the model</source>
+      <translation>目标与模型</translation>
+    </message>
+    <message>
+      <source>(model − target) / tolerance</source>
+      <translation>(模型 − 目标) / 容差</translation>
+    </message>
+    <message>
+      <source>target ± tolerance (band)</source>
+      <translation>目标 ± 容差（带）</translation>
+    </message>
+    <message>
+      <source>model</source>
+      <translation>模型</translation>
+    </message>
+    <message>
+      <source>Cost per iteration</source>
+      <translation>每次迭代的代价</translation>
+    </message>
+    <message>
+      <source>Cost ½ Σ (residual / tolerance)²</source>
+      <translation>代价 ½ Σ (残差 / 容差)²</translation>
+    </message>
+    <message>
+      <source>cost</source>
+      <translation>代价</translation>
+    </message>
+    <message>
+      <source>No result yet.</source>
+      <translation>尚无结果。</translation>
+    </message>
+    <message>
+      <source>{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s</source>
+      <translation>{status}，{date}：代价 {cost:.4g}，{iterations} 次迭代，{runs} 次仿真，{t:.0f} s</translation>
+    </message>
+    <message>
+      <source>Warning: {w}</source>
+      <translation>警告：{w}</translation>
+    </message>
+    <message>
+      <source> (on a bound)</source>
+      <translation>（位于边界）</translation>
+    </message>
+  </context>
+  <context>
     <name>forms</name>
     <message>
       <source> and </source>
@@ -1953,6 +2596,61 @@ Recover them?</source>
     <message>
       <source>not a number</source>
       <translation>不是数字</translation>
+    </message>
+  </context>
+  <context>
+    <name>measured</name>
+    <message>
+      <source>Head motor power</source>
+      <translation>机头电动机功率</translation>
+    </message>
+    <message>
+      <source>Tail motor power</source>
+      <translation>机尾电动机功率</translation>
+    </message>
+    <message>
+      <source>Head motor speed</source>
+      <translation>机头电动机转速</translation>
+    </message>
+    <message>
+      <source>Tail motor speed</source>
+      <translation>机尾电动机转速</translation>
+    </message>
+    <message>
+      <source>Head motor torque</source>
+      <translation>机头电动机转矩</translation>
+    </message>
+    <message>
+      <source>Tail motor torque</source>
+      <translation>机尾电动机转矩</translation>
+    </message>
+    <message>
+      <source>Head stator current</source>
+      <translation>机头定子电流</translation>
+    </message>
+    <message>
+      <source>Tail stator current</source>
+      <translation>机尾定子电流</translation>
+    </message>
+    <message>
+      <source>Mean chain speed</source>
+      <translation>平均链速</translation>
+    </message>
+    <message>
+      <source>Capacity at the head</source>
+      <translation>机头运量</translation>
+    </message>
+    <message>
+      <source>Chain tension of a volume</source>
+      <translation>某控制体的链条张力</translation>
+    </message>
+    <message>
+      <source>Chain velocity of a volume</source>
+      <translation>某控制体的链速</translation>
+    </message>
+    <message>
+      <source>measured {column}</source>
+      <translation>实测 {column}</translation>
     </message>
   </context>
   <context>
@@ -2148,6 +2846,10 @@ Recover them?</source>
       <translation>机头功率分配相对功率比 K 的允许偏差</translation>
     </message>
     <message>
+      <source>Allowed deviation of the selected drives' chain speed from the target</source>
+      <translation>所选驱动的链速相对目标值的允许偏差</translation>
+    </message>
+    <message>
       <source>Amplitude of the pan line's undulation about the mean angle</source>
       <translation>中部槽起伏相对平均倾角的幅值</translation>
     </message>
@@ -2170,10 +2872,6 @@ Recover them?</source>
     <message>
       <source>Catalog designation</source>
       <translation>产品型号</translation>
-    </message>
-    <message>
-      <source>Chain breaking force / maximum static tension</source>
-      <translation>链条破断载荷 / 最大静张力</translation>
     </message>
     <message>
       <source>Chain designation</source>
@@ -2260,8 +2958,8 @@ Recover them?</source>
       <translation>采煤机起始割煤方向（在工作面端头折返）</translation>
     </message>
     <message>
-      <source>Distance between head and tail sprocket centres</source>
-      <translation>机头与机尾链轮中心距</translation>
+      <source>Distance between head and tail sprocket centres (follows length − overhangs)</source>
+      <translation>机头与机尾链轮中心距（= 输送长度 − 伸出长度）</translation>
     </message>
     <message>
       <source>Drive</source>
@@ -2286,6 +2984,10 @@ Recover them?</source>
     <message>
       <source>Equivalent circuit of the dq model; empty = estimated from the nameplate</source>
       <translation>dq 模型的等效电路；留空 = 按铭牌估算</translation>
+    </message>
+    <message>
+      <source>Extra chain in the loop beyond 2 × centre distance + sprocket wraps (slack at the drives)</source>
+      <translation>链环中超出 2 × 中心距 + 链轮包绕长度的附加链长（驱动处的松弛）</translation>
     </message>
     <message>
       <source>Factor</source>
@@ -2317,7 +3019,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Fits of unknown parameters to published or measured figures, with their last result</source>
-      <translation>未知参数对已发表或实测数据的拟合及其最近结果</translation>
+      <translation>未知参数对公布或实测指标的拟合，及其最近结果</translation>
     </message>
     <message>
       <source>Fluid couplers fitted (else rigid motor–gearbox)</source>
@@ -2342,6 +3044,10 @@ Recover them?</source>
     <message>
       <source>Head drive, then tail drive</source>
       <translation>先机头驱动，后机尾驱动</translation>
+    </message>
+    <message>
+      <source>Head overhang: conveying length beyond the head sprocket centre</source>
+      <translation>机头伸出长度：超出机头链轮中心的输送长度</translation>
     </message>
     <message>
       <source>Headline figures, units in the keys</source>
@@ -2404,8 +3110,8 @@ Recover them?</source>
       <translation>单节中部槽长度 l</translation>
     </message>
     <message>
-      <source>Length of the closed chain loop</source>
-      <translation>闭合链环长度</translation>
+      <source>Length of the closed chain loop (follows 2 × centres + wraps + extra)</source>
+      <translation>闭合链环长度（= 2 × 中心距 + 包绕 + 附加链长）</translation>
     </message>
     <message>
       <source>Length of the dip</source>
@@ -2448,8 +3154,8 @@ Recover them?</source>
       <translation>最低允许安全系数（破断载荷 / 最大动张力）</translation>
     </message>
     <message>
-      <source>Lowest acceptable steady capacity</source>
-      <translation>最低允许稳态运量</translation>
+      <source>Lowest acceptable safety factor, breaking force over maximum static tension (stage 1)</source>
+      <translation>最低可接受安全系数：破断力 / 最大静张力（第 1 阶段）</translation>
     </message>
     <message>
       <source>Lowest acceptable steady chain speed</source>
@@ -2584,8 +3290,8 @@ Recover them?</source>
       <translation>各级传动比，自输入至输出</translation>
     </message>
     <message>
-      <source>Required conveying capacity</source>
-      <translation>要求的输送运量</translation>
+      <source>Required capacity: the design's (stage 1) and a run's steady capacity (stage 3)</source>
+      <translation>要求运量：设计运量（第 1 阶段）与仿真稳态运量（第 3 阶段）</translation>
     </message>
     <message>
       <source>Resistance coefficient μ0 of the loaded run</source>
@@ -2736,8 +3442,12 @@ Recover them?</source>
       <translation>跌落期间电源电压占额定值的比例</translation>
     </message>
     <message>
+      <source>Tail overhang: conveying length beyond the tail sprocket centre</source>
+      <translation>机尾伸出长度：超出机尾链轮中心的输送长度</translation>
+    </message>
+    <message>
       <source>Targets</source>
-      <translation>目标值</translation>
+      <translation>目标</translation>
     </message>
     <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
@@ -2808,6 +3518,10 @@ Recover them?</source>
       <translation>电压跌落</translation>
     </message>
     <message>
+      <source>Where the sliding friction comes from: 'own' (these values), 'design' (stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else μ0 and μx); static keeps its ratio to sliding</source>
+      <translation>滑动摩擦的来源：'own'（此处数值）、'design'（第 1 阶段的系数 μ0 与 μx）或 'calibration'（项目标定的拟合值，否则为 μ0 与 μx）；静摩擦保持与滑动摩擦之比</translation>
+    </message>
+    <message>
       <source>Working fluid density ρ_F</source>
       <translation>工作液密度 ρ_F</translation>
     </message>
@@ -2817,7 +3531,7 @@ Recover them?</source>
     </message>
     <message>
       <source>id</source>
-      <translation>编号</translation>
+      <translation>标识</translation>
     </message>
     <message>
       <source>source</source>
@@ -2834,6 +3548,26 @@ Recover them?</source>
     <message>
       <source>λst = T_start / T_N</source>
       <translation>λst = T_start / T_N</translation>
+    </message>
+    <message>
+      <source>Chain breaking force / maximum static tension</source>
+      <translation>链条破断载荷 / 最大静张力</translation>
+    </message>
+    <message>
+      <source>Distance between head and tail sprocket centres</source>
+      <translation>机头与机尾链轮中心距</translation>
+    </message>
+    <message>
+      <source>Length of the closed chain loop</source>
+      <translation>闭合链环长度</translation>
+    </message>
+    <message>
+      <source>Lowest acceptable steady capacity</source>
+      <translation>最低允许稳态运量</translation>
+    </message>
+    <message>
+      <source>Required conveying capacity</source>
+      <translation>要求的输送运量</translation>
     </message>
     <message>
       <source>Axial stiffness EA, all strands</source>
@@ -2928,7 +3662,7 @@ Recover them?</source>
     </message>
     <message>
       <source>The full statement of the model, its assumptions and where it departs from the paper is docs/model.md in AFC Studio’s source.</source>
-      <translation>模型的完整表述、其假设以及与论文的不同之处，见 AFC Studio 源代码中的 docs/model.md。</translation>
+      <translation>模型的完整表述、假设及其与论文的不同之处见 AFC Studio 源代码中的 docs/model.md。</translation>
     </message>
     <message>
       <source>Stage 1 — preliminary design (steady state)</source>
@@ -3077,6 +3811,165 @@ Recover them?</source>
     <message>
       <source>The navigator on the left shows whether each stage is done or out of date after an edit. Help ▸ Model reference lists the equations and assumptions.</source>
       <translation>左侧导航栏显示各阶段是否已完成，或在修改后需要更新。“帮助 ▸ 模型说明”列出了公式和基本假设。</translation>
+    </message>
+  </context>
+  <context>
+    <name>design</name>
+    <message>
+      <source>Bulk mass on the loaded run m_b</source>
+      <translation>重载段物料质量 m_b</translation>
+    </message>
+    <message>
+      <source>Capacity from the bulk mass, Q = 3.6 m_b V</source>
+      <translation>按物料线质量计算的运量 Q = 3.6 m_b V</translation>
+    </message>
+    <message>
+      <source>Capacity from the chute, Q = 3600 A V ρ ψ</source>
+      <translation>按中部槽断面计算的运量 Q = 3600 A V ρ ψ</translation>
+    </message>
+    <message>
+      <source>Required capacity</source>
+      <translation>要求运量</translation>
+    </message>
+    <message>
+      <source>Bulk mass the target needs</source>
+      <translation>目标运量所需的物料线质量</translation>
+    </message>
+    <message>
+      <source>Chute section the target needs</source>
+      <translation>目标运量所需的装载断面</translation>
+    </message>
+    <message>
+      <source>Loaded-run resistance C0</source>
+      <translation>重载段运行阻力 C0</translation>
+    </message>
+    <message>
+      <source>Return-run resistance Cu</source>
+      <translation>回空段运行阻力 Cu</translation>
+    </message>
+    <message>
+      <source>Simulation's sliding friction, loaded run</source>
+      <translation>仿真滑动摩擦系数，重载段</translation>
+    </message>
+    <message>
+      <source>Simulation's sliding friction, return run</source>
+      <translation>仿真滑动摩擦系数，回空段</translation>
+    </message>
+    <message>
+      <source>Loaded-run resistance, design / simulation</source>
+      <translation>重载段阻力，设计 / 仿真</translation>
+    </message>
+    <message>
+      <source>Return-run resistance, design / simulation</source>
+      <translation>回空段阻力，设计 / 仿真</translation>
+    </message>
+    <message>
+      <source>Bend angle per metre α</source>
+      <translation>每米弯曲角 α</translation>
+    </message>
+    <message>
+      <source>Total bend angle αL</source>
+      <translation>总弯曲角 αL</translation>
+    </message>
+    <message>
+      <source>Critical power ratio C0/Cu</source>
+      <translation>临界功率比 C0/Cu</translation>
+    </message>
+    <message>
+      <source>Slack point (zero tension)</source>
+      <translation>最小张力点（零张力）</translation>
+    </message>
+    <message>
+      <source>Loaded-run resistance with bends F0</source>
+      <translation>含弯曲段的重载段阻力 F0</translation>
+    </message>
+    <message>
+      <source>Return-run resistance with bends Fu</source>
+      <translation>含弯曲段的回空段阻力 Fu</translation>
+    </message>
+    <message>
+      <source>Tension entering the head</source>
+      <translation>机头链轮趋入点张力</translation>
+    </message>
+    <message>
+      <source>Tension leaving the head</source>
+      <translation>机头链轮奔离点张力</translation>
+    </message>
+    <message>
+      <source>Tension entering the tail</source>
+      <translation>机尾链轮趋入点张力</translation>
+    </message>
+    <message>
+      <source>Tension leaving the tail</source>
+      <translation>机尾链轮奔离点张力</translation>
+    </message>
+    <message>
+      <source>Total power demand P</source>
+      <translation>总需用功率 P</translation>
+    </message>
+    <message>
+      <source>Head drive share</source>
+      <translation>机头驱动分担</translation>
+    </message>
+    <message>
+      <source>Tail drive share</source>
+      <translation>机尾驱动分担</translation>
+    </message>
+    <message>
+      <source>Maximum static tension (with pretension)</source>
+      <translation>最大静张力（含预紧力）</translation>
+    </message>
+    <message>
+      <source>Chain safety factor (project's chain)</source>
+      <translation>链条安全系数（项目所用链条）</translation>
+    </message>
+    <message>
+      <source>K</source>
+      <translation>K</translation>
+    </message>
+    <message>
+      <source>from the geometry</source>
+      <translation>由溜槽截面计算</translation>
+    </message>
+    <message>
+      <source>from the material</source>
+      <translation>由物料参数</translation>
+    </message>
+    <message>
+      <source>objective</source>
+      <translation>目标</translation>
+    </message>
+    <message>
+      <source>stage 2</source>
+      <translation>第 2 阶段</translation>
+    </message>
+    <message>
+      <source>Capacity</source>
+      <translation>运量</translation>
+    </message>
+    <message>
+      <source>Chain static safety factor</source>
+      <translation>链条静安全系数</translation>
+    </message>
+    <message>
+      <source>Head drive installed / demanded power</source>
+      <translation>机头驱动装机 / 需求功率</translation>
+    </message>
+    <message>
+      <source>Tail drive installed / demanded power</source>
+      <translation>机尾驱动装机 / 需求功率</translation>
+    </message>
+    <message>
+      <source>Head drive chain speed</source>
+      <translation>机头驱动链速</translation>
+    </message>
+    <message>
+      <source>Tail drive chain speed</source>
+      <translation>机尾驱动链速</translation>
+    </message>
+    <message>
+      <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance.</source>
+      <translation>设计系数 μ0 与 μx 有意取得保守：它们按磨损、脏污、弯曲的溜槽并留有启动裕量来确定驱动。仿真使用链条在溜槽上的等效滑动摩擦（第 2 阶段），因此功率较小；比值表示设计高估运行阻力的程度。</translation>
     </message>
   </context>
 </TS>
