@@ -25,6 +25,7 @@ from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Sessi
 from afc_studio.qt.stage1 import Stage1Page
 from afc_studio.qt.stage2 import Stage2Page
 from afc_studio.qt.stage3 import Stage3Page
+from afc_studio.qt.study_page import StudyPage
 from afc_studio.qt.tools import CatalogTools
 from afc_studio.qt.worker import RunController
 
@@ -80,8 +81,9 @@ class MainWindow(QMainWindow):
         self.stage1 = Stage1Page(self.document, self.tools.catalog)
         self.stage2 = Stage2Page(self.session)
         self.stage3 = Stage3Page(self.session)
+        self.study_page = StudyPage(self.session)
         self.pages = QStackedWidget()
-        for page in (self.stage1, self.stage2, self.stage3):
+        for page in (self.stage1, self.stage2, self.stage3, self.study_page):
             self.pages.addWidget(page)
         self.navigator = StageNavigator()
         self.navigator.currentRowChanged.connect(self.pages.setCurrentIndex)
@@ -98,6 +100,8 @@ class MainWindow(QMainWindow):
         self.stage2.run_started.connect(self._on_run_started)
         self.stage2.run_ended.connect(self._on_run_ended)
         self.stage3.scheme_requested.connect(self.tools.save_scheme)
+        self.study_page.open_stage.connect(self.navigator.setCurrentRow)
+        self.study_page.study_ended.connect(self._on_study_ended)
         self.session.states_changed.connect(self.update_states)
         self.document.dirty_changed.connect(lambda _dirty: self.update_title())
         self.document.file_changed.connect(lambda _path: self.update_title())
@@ -112,12 +116,13 @@ class MainWindow(QMainWindow):
         Every text is set when a widget is built (forms come from the model's metadata), so the
         views are built again rather than each re-labelled; the session (document, undo
         history, runs, stage baselines) stays as it is."""
-        if self.controller.running:
+        if self.controller.running or self.study_page.running:
             self._language_pending = True
             return False
         self._language_pending = False
         row = self.navigator.currentRow()
         scenario, tab = self.stage2.scenarios.current, self.stage2.tabs.currentIndex()
+        study = self.study_page.kept()
         self.session.release_views()
         self.tools.close_catalog_window()
         self.close_calibrate()
@@ -127,12 +132,13 @@ class MainWindow(QMainWindow):
         self._build_views()
         self.stage2.scenarios.list.setCurrentRow(scenario)
         self.stage2.tabs.setCurrentIndex(tab)
+        self.study_page.restore(*study)
         self.navigator.setCurrentRow(max(row, 0))
         return True
 
     def update_states(self) -> None:
         failed = [check.name for check in self.stage1.failed_checks]
-        self.navigator.show_states(self.stage_states(), [failed])
+        self.navigator.show_states([*self.stage_states(), self.study_page.state()], [failed])
         self.stage_states_changed.emit()
 
     def update_title(self) -> None:
@@ -154,8 +160,13 @@ class MainWindow(QMainWindow):
     def _on_run_ended(self, _run: EvaluatedRun | None) -> None:
         self.statusBar().showMessage(self.stage2.status.text(), 8000)
         self.update_states()
-        if self._language_pending:
+        if self._language_pending and not self.study_page.running:
             # After the other handlers of this run's end: the views are rebuilt.
+            QTimer.singleShot(0, self.retranslate_ui)
+
+    def _on_study_ended(self, text: str) -> None:
+        self.statusBar().showMessage(text, 8000)
+        if self._language_pending and not self.controller.running:
             QTimer.singleShot(0, self.retranslate_ui)
 
     # -- reports (the window's signals and state of the report being written) -------------
@@ -205,6 +216,7 @@ class MainWindow(QMainWindow):
             event.ignore()
             return
         self.controller.shutdown()
+        self.study_page.shutdown()
         self.close_calibrate()
         self.exports.close()
         self.files.close()
