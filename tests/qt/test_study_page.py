@@ -215,16 +215,16 @@ def test_two_parameters_draw_heat_maps_and_more_a_scatter_matrix(page):
     plot = page.plot
     figures = [StudyFigure(name="max_tension_kN"), StudyFigure(name="tail_tension_kN")]
     two = Study(name="two", scenario="jam-with-couplers", figures=figures, parameters=[
-        StudyParameter(path="scenario.jam.element", values=[2, 4, 6]),
+        StudyParameter(path="scenario.jam.position_m", values=[28, 84, 140]),
         StudyParameter(path="scenario.pretension_kN", values=[100, 200])])
-    plot.show_results(two, _fake(two, [(a, b) for a in (2, 4, 6) for b in (100, 200)]))
+    plot.show_results(two, _fake(two, [(a, b) for a in (28, 84, 140) for b in (100, 200)]))
     images = [i for p in plot.plots for i in p.items if isinstance(i, pg.ImageItem)]
     assert len(images) == 2 and images[0].image.shape == (3, 2)
     assert not math.isnan(images[0].image[2, 1])
-    results = _fake(two, [(a, b) for a in (2, 4, 6) for b in (100, 200)])
+    results = _fake(two, [(a, b) for a in (28, 84, 140) for b in (100, 200)])
     plot.mark_best(two, results[3])
     marks = [i for i in plot.plots[0].listDataItems() if i.opts.get("symbol") == "x"]
-    assert len(marks) == 1 and list(marks[0].xData) == [4.0] and list(marks[0].yData) == [200.0]
+    assert len(marks) == 1 and list(marks[0].xData) == [84.0] and list(marks[0].yData) == [200.0]
     three = Study(name="three", scenario="jam-with-couplers", figures=figures, sampling="lhs", parameters=[
         StudyParameter(path=p, lower=1, upper=2) for p in
         ("scenario.pretension_kN", "friction.loaded.sliding", "scenario.start_delay_s[1]")])
