@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
-from afc_studio.evaluate.summary import RunSummary, steady_window, summarize
+from afc_studio.evaluate.summary import Extremes, RunSummary, SteadyFigures, steady_window, summarize
 from afc_studio.project.model import Project
 
 SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its steady value
@@ -52,24 +52,32 @@ def evaluate(
 ) -> list[Check]:
     """All stage-3 checks of one run, in the order an engineer reads them. Pass the run's
     :func:`summarize` when it is at hand: its fatigue count is the costly part."""
-    obj = project.objectives
     summary = summarize(result) if summary is None else summary
-    steady, extremes = summary.steady, summary.extremes
-    checks: list[Check] = []
+    return [
+        *_steady_checks(project, summary.steady),
+        _peak_check(project, summary.extremes),
+        *_running_checks(project, result),
+        _fatigue_check(project, summary, result.duration),
+    ]
 
-    speed = steady.chain_speed_m_s
-    checks.append(Check(
-        "Steady chain speed", speed, "m/s",
-        f"{obj.min_chain_speed_m_s:g} … {obj.max_chain_speed_m_s:g} m/s",
-        obj.min_chain_speed_m_s <= speed <= obj.max_chain_speed_m_s,
-        min(speed - obj.min_chain_speed_m_s, obj.max_chain_speed_m_s - speed),
-        "mean over {:.0f}–{:.0f} s".format(*steady.window_s),
-    ))
-    capacity = steady.capacity_t_h
-    checks.append(Check(
-        "Steady capacity", capacity, "t/h", f"≥ {obj.min_capacity_t_h:g} t/h",
-        capacity >= obj.min_capacity_t_h, capacity - obj.min_capacity_t_h,
-    ))
+
+def _steady_checks(project: Project, steady: SteadyFigures) -> list[Check]:
+    """Chain speed, capacity, each motor's utilisation and the head's load share."""
+    obj = project.objectives
+    speed, capacity = steady.chain_speed_m_s, steady.capacity_t_h
+    checks = [
+        Check(
+            "Steady chain speed", speed, "m/s",
+            f"{obj.min_chain_speed_m_s:g} … {obj.max_chain_speed_m_s:g} m/s",
+            obj.min_chain_speed_m_s <= speed <= obj.max_chain_speed_m_s,
+            min(speed - obj.min_chain_speed_m_s, obj.max_chain_speed_m_s - speed),
+            "mean over {:.0f}–{:.0f} s".format(*steady.window_s),
+        ),
+        Check(
+            "Steady capacity", capacity, "t/h", f"≥ {obj.min_capacity_t_h:g} t/h",
+            capacity >= obj.min_capacity_t_h, capacity - obj.min_capacity_t_h,
+        ),
+    ]
     for drive, pct, kw in zip(("Head", "Tail"), steady.motor_power_pct_rated,
                               steady.motor_power_kW, strict=True):
         checks.append(Check(
@@ -86,15 +94,26 @@ def evaluate(
         deviation <= obj.load_share_tolerance_pct, obj.load_share_tolerance_pct - deviation,
         f"power ratio K = {k:g}",
     ))
+    return checks
+
+
+def _peak_check(project: Project, extremes: Extremes) -> Check:
+    """The safety factor of the chain's breaking force against the run's highest tension."""
+    obj = project.objectives
     peak = extremes.max_tension_kN
     breaking = project.chain.breaking_force_kN
     factor = breaking / peak if peak > 0 else float("inf")
-    checks.append(Check(
+    return Check(
         "Maximum tension safety factor", factor, "1", f"≥ {obj.min_safety_factor:g}",
         factor >= obj.min_safety_factor, factor - obj.min_safety_factor,
         f"{peak:.0f} kN at element {extremes.max_tension_element}, "
         f"t = {extremes.max_tension_time_s:.2f} s; breaking force {breaking:.0f} kN",
-    ))
+    )
+
+
+def _running_checks(project: Project, result: SimulationResult) -> list[Check]:
+    """The lowest tension once the chain runs, and the time it takes to get there."""
+    obj = project.objectives
     # Slack matters once the chain runs: at standstill a chain without pretension is slack
     # by definition. So the minimum is taken from the end of the run-up on.
     settle = time_to_steady(result)
@@ -102,25 +121,31 @@ def evaluate(
     tension = running["tension"]
     at = np.unravel_index(int(np.argmin(tension)), tension.shape)
     low = float(tension[at])
-    checks.append(Check(
-        "Minimum tension while running", low, "kN", f"> {obj.min_tension_kN:g} kN (else slack chain)",
-        low > obj.min_tension_kN, low - obj.min_tension_kN,
-        f"element {at[1] + 1}, t = {running.time[at[0]]:.2f} s"
-        + (f" (from the end of run-up at {settle:.1f} s)" if settle is not None else ""),
-    ))
-    checks.append(Check(
-        "Time to steady state", float("nan") if settle is None else settle, "s",
-        f"≤ {obj.max_time_to_steady_s:g} s",
-        settle is not None and settle <= obj.max_time_to_steady_s,
-        float("-inf") if settle is None else obj.max_time_to_steady_s - settle,
-        "chain never reached a steady speed" if settle is None
-        else f"chain speed within ±{100 * SETTLE_TOLERANCE:.0f} % of steady",
-    ))
+    return [
+        Check(
+            "Minimum tension while running", low, "kN", f"> {obj.min_tension_kN:g} kN (else slack chain)",
+            low > obj.min_tension_kN, low - obj.min_tension_kN,
+            f"element {at[1] + 1}, t = {running.time[at[0]]:.2f} s"
+            + (f" (from the end of run-up at {settle:.1f} s)" if settle is not None else ""),
+        ),
+        Check(
+            "Time to steady state", float("nan") if settle is None else settle, "s",
+            f"≤ {obj.max_time_to_steady_s:g} s",
+            settle is not None and settle <= obj.max_time_to_steady_s,
+            float("-inf") if settle is None else obj.max_time_to_steady_s - settle,
+            "chain never reached a steady speed" if settle is None
+            else f"chain speed within ±{100 * SETTLE_TOLERANCE:.0f} % of steady",
+        ),
+    ]
+
+
+def _fatigue_check(project: Project, summary: RunSummary, duration_s: float) -> Check:
+    """The chain's fatigue life (Miner's rule) if the simulated duty repeats."""
+    obj = project.objectives
     life = summary.fatigue.life_hours_min
-    checks.append(Check(
+    return Check(
         "Chain fatigue life", life, "h", f"≥ {obj.min_fatigue_life_h:g} h",
         life >= obj.min_fatigue_life_h, life - obj.min_fatigue_life_h,
         f"Miner's rule, worst at element {summary.fatigue.life_critical_element}, "
-        f"if the {result.duration:g} s duty repeats",
-    ))
-    return checks
+        f"if the {duration_s:g} s duty repeats",
+    )
