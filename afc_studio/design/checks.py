@@ -9,8 +9,7 @@ report treat both alike. Names are English; the GUI translates them (context ``d
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+from afc_studio.checks import Check
 from afc_studio.design.preliminary import DesignResult
 from afc_studio.engine.components import rated_chain_speed_m_s
 from afc_studio.project.model import Project
@@ -22,19 +21,6 @@ CHECK_NAMES = (
     "Head drive installed / demanded power", "Tail drive installed / demanded power",
     "Head drive chain speed", "Tail drive chain speed",
 )
-
-
-@dataclass(frozen=True)
-class Check:
-    """One checked figure of the design. ``margin`` is in ``unit``; positive means it passes."""
-
-    name: str
-    value: float
-    unit: str
-    limit: str
-    passed: bool
-    margin: float
-    detail: str = ""
 
 
 def _at_least(name: str, value: float, unit: str, limit: float, detail: str = "") -> Check:

@@ -2,28 +2,14 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 
+from afc_studio.checks import Check
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.summary import Extremes, RunSummary, SteadyFigures, steady_window, summarize
 from afc_studio.project.model import Project
 
 SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its steady value
-
-
-@dataclass(frozen=True)
-class Check:
-    """One evaluated figure. ``margin`` is in ``unit``; positive means the figure passes."""
-
-    name: str
-    value: float
-    unit: str
-    limit: str
-    passed: bool
-    margin: float
-    detail: str = ""
 
 
 def time_to_steady(result: SimulationResult) -> float | None:

@@ -9,9 +9,10 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Any
 
+from afc_studio.checks import Check
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.fatigue import LoadSpectrum, spectrum
-from afc_studio.evaluate.objectives import Check, evaluate
+from afc_studio.evaluate.objectives import evaluate
 from afc_studio.evaluate.summary import (
     EvaluationError,
     RunSummary,

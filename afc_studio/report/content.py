@@ -18,11 +18,11 @@ from matplotlib.figure import Figure
 from pydantic import BaseModel
 
 from afc_studio import __version__
-from afc_studio.design.checks import Check as DesignCheck
+from afc_studio.checks import Check
 from afc_studio.design.figures import FRICTION_NOTE
 from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm, synchronous_speed_rpm
 from afc_studio.engine.result import SimulationResult
-from afc_studio.evaluate.objectives import Check, evaluate, time_to_steady
+from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
 from afc_studio.project.model import Chain, Project, Scenario
 from afc_studio.report import figures
@@ -206,7 +206,7 @@ def _inputs_section(project: Project, number: str) -> Section:
     return section
 
 
-def _design_rows(project: Project) -> tuple[list[list[str]], list[float], list[DesignCheck]] | str:
+def _design_rows(project: Project) -> tuple[list[list[str]], list[float], list[Check]] | str:
     """The preliminary design's table rows, the demand per drive (kW) and the design's checks,
     or the reason it cannot be computed."""
     from afc_studio.design.checks import design_checks
@@ -403,7 +403,7 @@ def _key_figures_table(summary: RunSummary, settle: float | None, elements: int,
     return Table(["Figure", "Value", "Unit", "Where / how"], rows, "lrll", [4.3, 1.6, 1.3, 3.2], caption)
 
 
-def _evaluation_table(checks: Sequence[Check | DesignCheck], caption: str) -> Table:
+def _evaluation_table(checks: Sequence[Check], caption: str) -> Table:
     rows = [[c.name, fmt_unit(c.value, c.unit), _unit(c.unit), c.limit, _signed(c.margin, c.unit),
              "PASS" if c.passed else "FAIL", c.detail] for c in checks]
     return Table(["Check", "Value", "Unit", "Required", "Margin", "Result", "Detail"], rows, "lrllrcl",
