@@ -110,7 +110,9 @@ TorqueCoefficients = Annotated[
 
 # Gearbox
 StageRatios = Annotated[
-    list[Annotated[float, Field(gt=0, le=100, strict=True)]],
+    # At least 0.1: a stage that speeds up more than tenfold is no conveyor gearbox, and a
+    # vanishing ratio divides the reflected inertia by zero (found by make fuzz).
+    list[Annotated[float, Field(ge=0.1, le=100, strict=True)]],
     described("1", "Ratio of each stage, input to output", min_length=1, max_length=10)
 ]
 ShaftInertiasKgm2 = Annotated[

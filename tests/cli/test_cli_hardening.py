@@ -151,7 +151,9 @@ def test_ctrl_c_writes_what_was_computed(project_file: Path, tmp_path: Path,
     document = json.loads(summary.read_text(encoding="utf-8"))
     assert document["failure"].startswith("interrupted (Ctrl-C) at")
     rows = series.read_text(encoding="utf-8").splitlines()
-    assert 1.0 < float(rows[-1].split(",")[0]) < 5.0
+    # Interrupted once the run passed 1 s: the samples up to there are kept (the last one may
+    # fall on 1 s itself, depending on where the chunk ended).
+    assert 1.0 <= float(rows[-1].split(",")[0]) < 5.0
 
 
 def test_sigint_stops_a_long_run_and_keeps_it(tmp_path: Path, example_path: Path) -> None:

@@ -289,3 +289,9 @@ def test_a_dq_nameplate_no_circuit_fits_is_named_not_a_traceback(
     data["drives"][0]["motor"].update(model="dq", line_voltage_V=1e-300)  # found by make fuzz
     message = _simulate_exit(tmp_path, data, capsys)
     assert "drives[0].motor.dq: no equivalent circuit" in message and "Traceback" not in message
+
+
+def test_a_vanishing_stage_ratio_is_refused_by_name(data: dict[str, Any]) -> None:
+    """Found by ``make fuzz``: a denormal ratio divided the reflected inertia by zero."""
+    data["drives"][0]["gearbox"]["stage_ratios"][1] = 5e-324
+    _refused(data, "drives[0].gearbox.stage_ratios[1]")
