@@ -56,15 +56,21 @@ def tr(text: str) -> str:
     return QCoreApplication.translate("calibrate", text)
 
 
-def _table(columns: list[str], name: str) -> QTableWidget:
-    table = QTableWidget(0, len(columns))
+def _set_up(table: QTableWidget, columns: list[str], name: str) -> None:
+    """The page's table look: named, headed by ``columns``, whole rows selected, columns
+    sized to their contents with the last one stretched."""
     table.setObjectName(name)
     table.setHorizontalHeaderLabels(columns)
     table.verticalHeader().hide()
-    table.verticalHeader().setDefaultSectionSize(22)
     table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
     table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
     table.horizontalHeader().setStretchLastSection(True)
+
+
+def _table(columns: list[str], name: str) -> QTableWidget:
+    table = QTableWidget(0, len(columns))
+    _set_up(table, columns, name)
+    table.verticalHeader().setDefaultSectionSize(22)
     return table
 
 
@@ -103,12 +109,7 @@ class ParameterTable(QTableWidget):
 
     def __init__(self, document: ProjectDocument) -> None:
         super().__init__(0, len(self.COLUMNS))
-        self.setObjectName("parameterTable")
-        self.setHorizontalHeaderLabels([tr(c) for c in self.COLUMNS])
-        self.verticalHeader().hide()
-        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
-        self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
-        self.horizontalHeader().setStretchLastSection(True)
+        _set_up(self, [tr(c) for c in self.COLUMNS], "parameterTable")
         self.document = document
         self.parameters: list[Parameter] = []
         self.itemChanged.connect(self._edited)
@@ -187,12 +188,7 @@ class TargetTable(QTableWidget):
 
     def __init__(self) -> None:
         super().__init__(0, len(self.COLUMNS))
-        self.setObjectName("targetTable")
-        self.setHorizontalHeaderLabels([tr(c) for c in self.COLUMNS])
-        self.verticalHeader().hide()
-        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
-        self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
-        self.horizontalHeader().setStretchLastSection(True)
+        _set_up(self, [tr(c) for c in self.COLUMNS], "targetTable")
         self.targets: list[Any] = []
         self.itemChanged.connect(self._edited)
 
