@@ -73,13 +73,20 @@ def _as_dict(value: Any) -> dict[str, Any]:
 
 
 def _radii(data: dict[str, Any]) -> tuple[float, float]:
-    """Pitch radii of the head and tail sprockets in raw project data (defaults when absent)."""
+    """Pitch radii of the head and tail sprockets in raw project data (defaults when absent):
+    the first drive at each end (a drive without an end is the head's when first, else the
+    tail's, as in files before layouts), or the return sprocket of a head-only conveyor."""
     drives = data.get("drives")
+    drives = list(drives) if isinstance(drives, list | tuple) else []
+    sprockets: dict[str, Any] = {}
+    for index, drive in enumerate(drives):
+        d = _as_dict(drive)
+        end = d.get("end", "head" if index == 0 else "tail")
+        sprockets.setdefault(end, d.get("sprocket"))
+    sprockets.setdefault("tail", data.get("return_sprocket"))
     radii = []
-    for index in range(2):
-        drive = drives[index] if isinstance(drives, list | tuple) and len(drives) > index else None
-        sprocket = _as_dict(_as_dict(drive).get("sprocket"))
-        radius = sprocket.get("pitch_radius_m", DEFAULT_PITCH_RADIUS_M)
+    for end in ("head", "tail"):
+        radius = _as_dict(sprockets.get(end)).get("pitch_radius_m", DEFAULT_PITCH_RADIUS_M)
         radii.append(float(radius) if isinstance(radius, int | float) else DEFAULT_PITCH_RADIUS_M)
     return radii[0], radii[1]
 

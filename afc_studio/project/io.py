@@ -63,6 +63,20 @@ def _jam_volume_to_position(data: dict[str, Any]) -> dict[str, Any]:
 MIGRATIONS[1] = _jam_volume_to_position
 
 
+def _drive_ends(data: dict[str, Any]) -> dict[str, Any]:
+    """Schema 2 → 3: the two drives were the head's and the tail's by their place in the list;
+    each drive now names its end (any number of drives at each end)."""
+    drives = data.get("drives")
+    if isinstance(drives, list):
+        for drive, end in zip(drives, ("head", "tail"), strict=False):
+            if isinstance(drive, dict):
+                drive.setdefault("end", end)
+    return data
+
+
+MIGRATIONS[2] = _drive_ends
+
+
 class ProjectError(ValueError):
     """A project file that cannot be used; the message names the field, value and range."""
 

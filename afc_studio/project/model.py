@@ -23,13 +23,16 @@ from afc_studio.project.fields import field_unit as field_unit
 from afc_studio.project.fields import quantity
 from afc_studio.project.study import Studies
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 
 
 # Free texts that may hold line breaks; every other text (names) holds no control character.
 FREE_TEXTS = ("notes", "description")
 # The stated maximum of every time in a scenario [s], also the longest duration_s.
 MAX_TIME_S = 3600.0
+# Most drives a conveyor may have (e.g. 3 + 3 on the largest faces).
+MAX_DRIVES = 6
+DriveEnd = Literal["head", "tail"]
 
 
 class Document(BaseModel):
@@ -208,6 +211,16 @@ class Sprocket(Document):
 
 
 class Drive(Document):
+    """One drive: motor, fluid coupler (or rigid coupling), gearbox, on a sprocket shaft.
+
+    Drives at the same end turn one shaft: their torques add through their own gearboxes, and
+    their sprockets are one sprocket (same pitch radius; its inertia is counted once)."""
+
+    end: DriveEnd = Field("head", description="Sprocket shaft the drive turns: head (main gate) or tail")
+    end_share: float | None = quantity(
+        None, "1", "Share of its end's power (all drives at an end give one, summing to 1; "
+        "none = equal shares)", gt=0, le=1,
+    )
     motor: Motor = Field(default_factory=Motor)
     coupler: Coupler
     gearbox: Gearbox
@@ -330,9 +343,6 @@ class Objectives(Document):
         return self
 
 
-DriveName = Literal["head", "tail"]
-
-
 class Jam(Document):
     """An obstacle catching the chain at a place on the loop, whatever the n of a run."""
 
@@ -349,7 +359,9 @@ class Jam(Document):
 
 
 class Trip(Document):
-    drive: DriveName = Field("tail", description="Drive whose motor trips off the supply")
+    drive: str = Field("tail", description="Drive whose motor trips off the supply (its name: "
+                       "head, tail, or head1, head2 … when an end has several)",
+                       min_length=1, max_length=20)
     time_s: float = quantity(50.0, "s", "Time of the trip", ge=0, le=MAX_TIME_S)
 
 
@@ -394,16 +406,17 @@ class Scenario(Document):
     output_interval_s: float = quantity(0.01, "s", "Interval of the stored time series", ge=1e-4, le=10)
     load: Literal["full", "empty"] = Field("full", description="Bulk on the loaded run")
     pretension_kN: float = quantity(190.0, "kN", "Chain pretension at standstill", ge=0, le=5000)
-    start_delay_s: tuple[Annotated[float, Field(ge=0, le=MAX_TIME_S)],
-                         Annotated[float, Field(ge=0, le=MAX_TIME_S)]] = Field(
-        (0.0, 0.5), description="Motor switch-on time of head and tail", json_schema_extra={"unit": "s"},
-        strict=False,  # a JSON array; its two numbers stay strict
+    start_delay_s: tuple[Annotated[float, Field(ge=0, le=MAX_TIME_S)], ...] = Field(
+        (0.0, 0.5), min_length=1, max_length=MAX_DRIVES,
+        description="Motor switch-on time of each drive, in the order of the project's drives",
+        json_schema_extra={"unit": "s"},
+        strict=False,  # a JSON array; its numbers stay strict
     )
     couplers: bool = Field(True, description="Fluid couplers fitted (else rigid motor–gearbox)")
     jam: Jam | None = None
     trips: list[Trip] = Field(default_factory=list, max_length=100)
     filling: list[FillingPoint] = Field(
-        default_factory=list, description="Coupler filling schedule (both drives); empty = full",
+        default_factory=list, description="Coupler filling schedule (all drives); empty = full",
         max_length=1000,
     )
     loading: Loading = Field(default_factory=Loading)
@@ -434,7 +447,7 @@ class Scenario(Document):
 
     def timing_problems(self) -> list[str]:
         """Times beyond the run, a run too short for one stored sample, and a jam or trip
-        before both motors are on: the steady figures are the means over the 10 s before the
+        before all motors are on: the steady figures are the means over the 10 s before the
         first jam or trip, so one at switch-on leaves no steady state to report."""
         found = []
         if self.duration_s < self.output_interval_s:
@@ -445,7 +458,7 @@ class Scenario(Document):
         running = max(self.start_delay_s)
         stops = [(f"trips[{k}].time_s", t.time_s) for k, t in enumerate(self.trips)]
         stops += [("jam.time_s", self.jam.time_s)] if self.jam is not None else []
-        found += [f"{name} = {t:g}: must be after both motors are switched on (start_delay_s up to "
+        found += [f"{name} = {t:g}: must be after all motors are switched on (start_delay_s up to "
                   f"{running:g} s); the steady figures are the means over the 10 s before the "
                   "first jam or trip" for name, t in stops if t <= running]
         return found
@@ -492,7 +505,15 @@ class Project(Document):
     material: Material = Field(default_factory=Material)
     design: DesignInputs = Field(default_factory=DesignInputs)
     objectives: Objectives = Field(default_factory=Objectives)
-    drives: tuple[Drive, Drive] = Field(description="Head drive, then tail drive", strict=False)
+    drives: list[Drive] = Field(
+        min_length=1, max_length=MAX_DRIVES,
+        description="The drives: those at the head first, then those at the tail",
+        strict=False,  # a JSON array (or a tuple in code); each drive stays strict
+    )
+    return_sprocket: Sprocket | None = Field(
+        None, description="Tail sprocket of a conveyor without tail drive (an idler); "
+        "required then, unused otherwise",
+    )
     chain: Chain = Field(default_factory=Chain)
     friction: Friction = Field(default_factory=Friction)
     discretisation: Discretisation = Field(default_factory=Discretisation)
@@ -532,7 +553,9 @@ class Project(Document):
         names = [s.name for s in self.scenarios]
         if len(set(names)) != len(names):
             raise ValueError(f"scenarios: names {names} must be unique")
-        radii = (self.head.sprocket.pitch_radius_m, self.tail.sprocket.pitch_radius_m)
+        if problems := self._layout_problems():
+            raise ValueError(problems[0])
+        radii = (self.head.sprocket.pitch_radius_m, self.tail_sprocket.pitch_radius_m)
         if problems := consistency.geometry_problems(self.conveyor, *radii):
             raise ValueError("; ".join(problems))
         centres = self.conveyor.sprocket_centre_distance_m
@@ -542,13 +565,70 @@ class Project(Document):
                                  f"conveyor.sprocket_centre_distance_m = {centres:g} m")
         return self
 
+    def _layout_problems(self) -> list[str]:
+        """The drive layout's contradictions, each naming its field."""
+        ends = [d.end for d in self.drives]
+        found = []
+        if "head" not in ends:
+            found.append(f"drives: ends {ends}: at least one drive must be at the head")
+        if ends != sorted(ends):  # "head" < "tail"
+            found.append(f"drives: ends {ends}: the head drives come first, then the tail drives")
+        if "tail" not in ends and self.return_sprocket is None:
+            found.append("return_sprocket: required when no drive is at the tail (the idler's "
+                         "pitch radius sets the loop)")
+        for end in ("head", "tail"):
+            at = [(k, d) for k, d in enumerate(self.drives) if d.end == end]
+            for k, d in at[1:]:
+                r0 = at[0][1].sprocket.pitch_radius_m
+                if abs(d.sprocket.pitch_radius_m - r0) > 1e-9:
+                    found.append(f"drives[{k}].sprocket.pitch_radius_m = {d.sprocket.pitch_radius_m:g}: "
+                                 f"must equal drives[{at[0][0]}]'s {r0:g} m (one shaft at the {end})")
+            shares = [d.end_share for _, d in at]
+            given = [x for x in shares if x is not None]
+            if given and (len(given) != len(shares) or abs(sum(given) - 1.0) > 1e-6):
+                found.append(f"drives[{at[0][0]}].end_share: the {end} drives' shares {shares} must "
+                             "all be given and sum to 1, or none be given (equal shares)")
+        names = self.drive_names
+        for k, s in enumerate(self.scenarios):
+            if len(s.start_delay_s) != len(self.drives):
+                found.append(f"scenarios[{k}].start_delay_s = {list(s.start_delay_s)}: needs one time "
+                             f"per drive ({len(self.drives)}: {', '.join(names)})")
+            found += [f"scenarios[{k}].trips[{q}].drive = {t.drive!r}: must be one of "
+                      f"{', '.join(names)}" for q, t in enumerate(s.trips) if t.drive not in names]
+        return found
+
+    @property
+    def drive_names(self) -> tuple[str, ...]:
+        """Each drive's name: its end, numbered when the end has several (head1, head2, tail)."""
+        return drive_names([d.end for d in self.drives])
+
+    @property
+    def layout(self) -> tuple[int, int]:
+        """(drives at the head, drives at the tail)."""
+        heads = sum(d.end == "head" for d in self.drives)
+        return heads, len(self.drives) - heads
+
     @property
     def head(self) -> Drive:
-        return self.drives[0]
+        """The first head drive."""
+        return next(d for d in self.drives if d.end == "head")
 
     @property
     def tail(self) -> Drive:
-        return self.drives[1]
+        """The first tail drive; LookupError when there is none (see :attr:`tail_sprocket`)."""
+        for d in self.drives:
+            if d.end == "tail":
+                return d
+        raise LookupError("the conveyor has no tail drive")
+
+    @property
+    def tail_sprocket(self) -> Sprocket:
+        """The tail sprocket: the tail drives' one, or the return sprocket of a head-only layout."""
+        for d in self.drives:
+            if d.end == "tail":
+                return d.sprocket
+        assert self.return_sprocket is not None  # the validation requires it
+        return self.return_sprocket
 
     def scenario(self, name: str | None = None) -> Scenario:
         """The scenario called ``name``, or the first one."""
@@ -596,6 +676,15 @@ DOCUMENT_REQUIRED: dict[type[Document], tuple[str, ...]] = {
 }
 
 
+def drive_names(ends: list[str]) -> tuple[str, ...]:
+    """Names of drives at the given ends, in order: the end, numbered when it has several."""
+    names, seen = [], dict.fromkeys(ends, 0)
+    for end in ends:
+        seen[end] += 1
+        names.append(end if ends.count(end) == 1 else f"{end}{seen[end]}")
+    return tuple(names)
+
+
 def missing_in_document(data: dict[str, Any]) -> list[str]:
     """The paths of required sections and fields a raw project document lacks (in order)."""
     missing: list[str] = []
@@ -620,7 +709,7 @@ def missing_in_document(data: dict[str, Any]) -> list[str]:
     if "drives" not in data:
         missing.append("drives")
     elif isinstance(drives, list):
-        for k, drive in enumerate(drives[:2]):
+        for k, drive in enumerate(drives):
             for name, cls in DRIVE_PARTS.items():
                 if not isinstance(drive, dict):
                     continue

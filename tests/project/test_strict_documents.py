@@ -228,7 +228,7 @@ def test_a_jam_or_trip_at_switch_on_leaves_no_steady_window_and_is_refused(
 ) -> None:
     edit(data["scenarios"][3])
     message = _simulate_exit(tmp_path, data, capsys)
-    assert f"scenarios[3].{field}: must be after both motors are switched on" in message
+    assert f"scenarios[3].{field}: must be after all motors are switched on" in message
     assert "10 s before the first jam or trip" in message and "steady chain speed" not in message
 
 
