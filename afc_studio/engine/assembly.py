@@ -31,13 +31,13 @@ DQ_MAX_STEP_S = 1e-3  # a dq motor's torque follows the supply's electrical tran
 class DriveModel:
     """One drive in SI: motor, coupler, gearbox and sprocket."""
 
-    name: str
+    name: str  # head, tail, or head1, head2 … (Project.drive_names)
     element: int
     motor: SimplifiedMotor | DqMotor
     coupler: FluidCoupler
     gearbox: GearboxModel
     radius: float  # sprocket pitch radius, m
-    sprocket_inertia: float  # kg·m²
+    sprocket_inertia: float  # kg·m²; 0 for all but the first drive on a shaft (counted once)
 
     @property
     def chain_to_input(self) -> float:
@@ -71,7 +71,7 @@ class AssembledModel:
     f_gravity: np.ndarray  # N along the direction of motion
     normal_force: np.ndarray  # N
     stick_band: float  # m/s
-    drives: tuple[DriveModel, DriveModel]
+    drives: tuple[DriveModel, ...]  # head drives first
     coupled: bool
     dt: float  # s
     stride: int  # steps per stored sample
@@ -91,7 +91,7 @@ class AssembledModel:
     loading: np.ndarray  # kernel.LOADING_PARAMS entries
     surges: np.ndarray  # (k, 3): start s, end s, feed factor
     lay_angle: np.ndarray = field(repr=False)  # rad per volume
-    # What set dt: "chain" (its stiffest mode), "head" or "tail" (that motor's time
+    # What set dt: "chain" (its stiffest mode), a drive's name (that motor's time
     # constant) or "dq" (the dq motor's cap); the run guard names it.
     step_limit: str = "chain"
 
@@ -116,27 +116,27 @@ class AssembledModel:
         volumes[kernel.V_F_VISCOUS] = self.f_viscous
         volumes[kernel.V_F_GRAVITY] = self.f_gravity
         chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef)
-        d0, d1 = self.drives
+        ds = self.drives
 
-        def pair(a: float, b: float) -> tuple[float, float]:
-            return float(a), float(b)
+        def each(value: Callable[[DriveModel], float]) -> tuple[float, ...]:
+            return tuple(float(value(d)) for d in ds)
 
         params = kernel.DriveParams(
-            element=(d0.element, d1.element),
-            motor_inertia=pair(*(d.motor.inertia + d.coupler.impeller_inertia for d in self.drives)),
-            coupler_size=pair(d0.coupler.size_factor, d1.coupler.size_factor),
-            ratio=pair(d0.gearbox.ratio, d1.gearbox.ratio),
-            radius=pair(d0.radius, d1.radius),
-            load_loss=pair(d0.gearbox.load_loss, d1.gearbox.load_loss),
-            no_load_damping=pair(d0.gearbox.no_load_damping, d1.gearbox.no_load_damping),
-            loss_band=pair(d0.gearbox.loss_band, d1.gearbox.loss_band),
-            start_step=(int(self.start_step[0]), int(self.start_step[1])),
-            trip_step=(int(self.trip_step[0]), int(self.trip_step[1])),
+            element=tuple(d.element for d in ds),
+            motor_inertia=each(lambda d: d.motor.inertia + d.coupler.impeller_inertia),
+            coupler_size=each(lambda d: d.coupler.size_factor),
+            ratio=each(lambda d: d.gearbox.ratio),
+            radius=each(lambda d: d.radius),
+            load_loss=each(lambda d: d.gearbox.load_loss),
+            no_load_damping=each(lambda d: d.gearbox.no_load_damping),
+            loss_band=each(lambda d: d.gearbox.loss_band),
+            start_step=tuple(int(s) for s in self.start_step),
+            trip_step=tuple(int(s) for s in self.trip_step),
             coupled=bool(self.coupled),
         )
         drives = kernel.Drives(
-            motor=np.vstack([d0.motor.params(), d1.motor.params()]),
-            coupler_table=np.vstack([d0.coupler.table, d1.coupler.table]),
+            motor=np.vstack([d.motor.params() for d in ds]),
+            coupler_table=np.vstack([d.coupler.table for d in ds]),
             params=params,
         )
         jam = kernel.Jam(element=int(self.jam_element), step=int(self.jam_step),
@@ -214,7 +214,7 @@ def assemble(
     if n % 2 or not 8 <= n <= 2000:
         raise ValueError(f"elements = {n}: must be even, from 8 to 2000")
     loop = _loop(project, scenario, n)
-    drives = (_drive(project, "head", 0), _drive(project, "tail", n // 2))
+    drives = _drives(project, n)
     coupled = scenario.couplers
     mass = loop.chain_mass.copy()
     for drive in drives:
@@ -287,9 +287,10 @@ def _events(project: Project, scenario: Scenario, n: int, dt: float) -> dict[str
         return round(t / dt)
 
     start = np.array([to_step(s) for s in scenario.start_delay_s], dtype=np.int64)
-    trip = np.full(2, np.iinfo(np.int64).max // 4, dtype=np.int64)
+    names = project.drive_names
+    trip = np.full(len(names), np.iinfo(np.int64).max // 4, dtype=np.int64)
     for tr in scenario.trips:
-        which = 0 if tr.drive == "head" else 1
+        which = names.index(tr.drive)
         trip[which] = min(trip[which], to_step(tr.time_s))
     jam_elem, jam_step, jam_force = -1, 0, 0.0
     if scenario.jam is not None:
@@ -360,22 +361,27 @@ def _loading(
     return loading, surges
 
 
-def _drive(project: Project, name: str, element: int) -> DriveModel:
-    drive = project.head if name == "head" else project.tail
-    model = DqMotor if drive.motor.model == "dq" else SimplifiedMotor
-    try:
-        motor = model.from_catalog(drive.motor)
-    except ValueError as exc:  # the message opens with the motor's field: name the drive too
-        raise ValueError(f"drives[{0 if name == 'head' else 1}].motor.{exc}") from None
-    return DriveModel(
-        name=name,
-        element=element,
-        motor=motor,
-        coupler=FluidCoupler.from_catalog(drive.coupler),
-        gearbox=GearboxModel.from_catalog(drive.gearbox, motor),
-        radius=drive.sprocket.pitch_radius_m,
-        sprocket_inertia=drive.sprocket.inertia_kgm2,
-    )
+def _drives(project: Project, n: int) -> tuple[DriveModel, ...]:
+    """The project's drives in SI, on the head (volume 0) or the tail sprocket (n/2). The
+    drives at one end turn one shaft: its sprocket's inertia goes with the first of them."""
+    models, ends = [], set()
+    for index, (name, drive) in enumerate(zip(project.drive_names, project.drives, strict=True)):
+        model = DqMotor if drive.motor.model == "dq" else SimplifiedMotor
+        try:
+            motor = model.from_catalog(drive.motor)
+        except ValueError as exc:  # the message opens with the motor's field: name the drive too
+            raise ValueError(f"drives[{index}].motor.{exc}") from None
+        models.append(DriveModel(
+            name=name,
+            element=0 if drive.end == "head" else n // 2,
+            motor=motor,
+            coupler=FluidCoupler.from_catalog(drive.coupler),
+            gearbox=GearboxModel.from_catalog(drive.gearbox, motor),
+            radius=drive.sprocket.pitch_radius_m,
+            sprocket_inertia=0.0 if drive.end in ends else drive.sprocket.inertia_kgm2,
+        ))
+        ends.add(drive.end)
+    return tuple(models)
 
 
 # More steps per stored sample than any run could take (the guard refuses far fewer).

@@ -113,13 +113,14 @@ def step_reason(project: Project, model: AssembledModel) -> str:
                 f"(volumes of {model.volume_length:.3g} m), chain.mass_per_m_kg = "
                 f"{chain.mass_per_m_kg:g} kg/m, chain.axial_stiffness_MN = {chain.axial_stiffness_MN:g} MN")
     if model.step_limit == "dq":
-        return "the dq motor model's step of at most 1 ms (head.motor.model / tail.motor.model = 'dq')"
-    drive = project.head if model.step_limit == "head" else project.tail
-    name = model.step_limit
-    return (f"the {name} motor's mechanical time constant: {name}.motor.rotor_inertia_kgm2 = "
-            f"{drive.motor.rotor_inertia_kgm2:g} kg·m², {name}.coupler.impeller_inertia_kgm2 = "
+        dq = [f"drives[{k}].motor.model" for k, d in enumerate(project.drives) if d.motor.model == "dq"]
+        return f"the dq motor model's step of at most 1 ms ({', '.join(dq)} = 'dq')"
+    k = project.drive_names.index(model.step_limit)
+    drive, path = project.drives[k], f"drives[{k}]"
+    return (f"the {model.step_limit} motor's mechanical time constant: {path}.motor.rotor_inertia_kgm2 = "
+            f"{drive.motor.rotor_inertia_kgm2:g} kg·m², {path}.coupler.impeller_inertia_kgm2 = "
             f"{drive.coupler.impeller_inertia_kgm2:g} kg·m² against the torque slope of "
-            f"{name}.motor.rated_torque_Nm, breakdown_torque_ratio and rated_speed_rpm")
+            f"{path}.motor.rated_torque_Nm, breakdown_torque_ratio and rated_speed_rpm")
 
 
 def _duration(seconds: float) -> str:

@@ -16,7 +16,7 @@ and the bulk carried by each volume when the load moves.
 The arguments come grouped in named tuples: :class:`State` is advanced in place,
 :class:`Chain`, :class:`Drives` and :class:`Events` describe the model, :class:`Output`
 receives the samples, :class:`Work` holds the kernel's own per-step numbers; tables carry
-named rows and columns (V_*, OUT_*, B_*, L_*). Each step runs both drives from the state at
+named rows and columns (V_*, OUT_*, B_*, L_*). Each step runs every drive from the state at
 its start (:func:`_drive_step`, or :func:`_dq_drive` for a dq motor), then the chain
 (:func:`_chain_step`) on the drive forces.
 
@@ -36,7 +36,7 @@ floats; the helpers are inlined (``inline="always"``: leaving them to LLVM was 1
 The dq motor's helpers still take its rows: its electrical sub-steps outweigh them, and it
 runs at 28 pairs per step against 36 before the refactor. ``boundscheck`` is off by default;
 ``fastmath`` was not tried, as it would change the results.
-What remains per step are the two drives' motor and coupler rows handed to
+What remains per step are each drive's motor and coupler rows handed to
 :func:`motor_torque` and :func:`coupler_torque` (4 pairs, as before the refactor);
 :func:`coupler_torque` mirrors instead of recursing, so LLVM inlines it. Result, against
 the pre-refactor kernel, over four runs: n = 20 coupled 0.90–1.04, rigid 0.96–1.02, shearer
@@ -102,7 +102,7 @@ class State(NamedTuple):
     wm: np.ndarray  # rad/s, speed of each coupled motor (unused for rigid drives)
     locked: np.ndarray  # uint8 per volume: 1 once the obstacle holds it
     force: np.ndarray  # N per spring, from the start of the last step
-    psi: np.ndarray  # (2, 2) complex V·s: ψ_s, ψ_r (PSI_*) of each dq motor
+    psi: np.ndarray  # (drives, 2) complex V·s: ψ_s, ψ_r (PSI_*) of each dq motor
     bulk: np.ndarray  # kg carried by each volume
     totals: np.ndarray  # kg fed and discharged (T_*) since the start
 
@@ -119,29 +119,31 @@ class Chain(NamedTuple):
 
 
 class DriveParams(NamedTuple):
-    """Head (0) and tail (1) drive: a pair of numbers per field.
+    """The drives, head drives first: one number per drive in each field.
 
-    Pairs are tuples, not arrays: numba reads tuples of numbers without reference counting.
+    Fields are tuples, not arrays: numba reads tuples of numbers without reference counting,
+    and compiles the drive loops for each drive count (a tuple's length is part of its type).
+    Drives on one sprocket (the same ``element``) add their forces on its volume.
     """
 
-    element: tuple[int, int]  # the sprocket's volume
-    motor_inertia: tuple[float, float]  # kg·m², motor and impeller
-    coupler_size: tuple[float, float]  # N·m·s², the coupler's size factor
-    ratio: tuple[float, float]  # gearbox ratio
-    radius: tuple[float, float]  # m, sprocket pitch radius
-    load_loss: tuple[float, float]  # gearbox loss per N·m transmitted
-    no_load_damping: tuple[float, float]  # N·m·s, gearbox no-load loss at the input shaft
-    loss_band: tuple[float, float]  # rad/s, where the load-dependent loss fades at standstill
-    start_step: tuple[int, int]  # step the motor is switched on
-    trip_step: tuple[int, int]  # step the motor is switched off
+    element: tuple[int, ...]  # the sprocket's volume: 0 at the head, n/2 at the tail
+    motor_inertia: tuple[float, ...]  # kg·m², motor and impeller
+    coupler_size: tuple[float, ...]  # N·m·s², the coupler's size factor
+    ratio: tuple[float, ...]  # gearbox ratio
+    radius: tuple[float, ...]  # m, sprocket pitch radius
+    load_loss: tuple[float, ...]  # gearbox loss per N·m transmitted
+    no_load_damping: tuple[float, ...]  # N·m·s, gearbox no-load loss at the input shaft
+    loss_band: tuple[float, ...]  # rad/s, where the load-dependent loss fades at standstill
+    start_step: tuple[int, ...]  # step the motor is switched on
+    trip_step: tuple[int, ...]  # step the motor is switched off
     coupled: bool  # fluid couplers between motor and gearbox
 
 
 class Drives(NamedTuple):
-    """Both drives: a row per drive in each table, and the numbers."""
+    """The drives: a row per drive in each table, and the numbers."""
 
-    motor: np.ndarray  # (2, MOTOR_PARAMS): parameter rows, see drive_kernels
-    coupler_table: np.ndarray  # (2, m): λ on an even grid of speed ratio 0 … 1
+    motor: np.ndarray  # (drives, MOTOR_PARAMS): parameter rows, see drive_kernels
+    coupler_table: np.ndarray  # (drives, m): λ on an even grid of speed ratio 0 … 1
     params: DriveParams
 
 
@@ -178,7 +180,7 @@ class Output(NamedTuple):
     """One row per recorded step."""
 
     t: np.ndarray  # s
-    drive: np.ndarray  # (rows, 2, DRIVE_OUTPUTS), columns OUT_*
+    drive: np.ndarray  # (rows, drives, DRIVE_OUTPUTS), columns OUT_*
     v: np.ndarray  # (rows, n) m/s
     force: np.ndarray  # (rows, n) N
     bulk: np.ndarray  # (rows, n) kg/m
@@ -407,20 +409,27 @@ def _chain_step(
     forces at the step's start and the drive forces (N) and slopes (N·s/m), then the
     displacements x with the new velocities (symplectic Euler)."""
     n = state.v.shape[0]
-    # Volumes with a drive or an obstacle first, from the old state; then all others.
-    # A drive's torque slope enters its volume's mass: implicit in the chain speed.
+    half = n // 2
+    # The sprockets (head 0, tail n/2) and an obstacle first, from the old state; then all
+    # others. The forces of the drives on a sprocket add (one shaft), and their torque
+    # slopes enter its mass: implicit in the chain speed. A sprocket without a drive (the
+    # idler of a head-only conveyor) comes out as any other volume would.
     # Fed bulk arrives at rest, so the chain must accelerate it: a drag of feed·v.
     head_v, tail_v = 0.0, 0.0
-    for d in range(2):
-        e = params.element[d]
+    for end in range(2):
+        e = 0 if end == 0 else half
+        pushed, slope = 0.0, 0.0
+        for d in range(len(params.element)):
+            if params.element[d] == e:
+                pushed += work.drive_force[d]
+                slope += min(work.drive_slope[d], 0.0)
         external = (state.force[e - 1 if e > 0 else n - 1] - state.force[e]
-                    + chain.volumes[V_F_GRAVITY, e] + work.drive_force[d]
-                    - work.feed[e] * state.v[e])
-        dt_m = dt / (chain.volumes[V_MASS, e] - dt * min(work.drive_slope[d], 0.0))
+                    + chain.volumes[V_F_GRAVITY, e] + pushed - work.feed[e] * state.v[e])
+        dt_m = dt / (chain.volumes[V_MASS, e] - dt * slope)
         new_v, _ = _project(state.v[e], external, dt_m, chain.volumes[V_F_STATIC, e],
                             chain.volumes[V_F_SLIDING, e], chain.volumes[V_F_VISCOUS, e],
                             chain.stick_band)
-        if d == 0:
+        if end == 0:
             head_v = new_v
         else:
             tail_v = new_v
@@ -431,7 +440,7 @@ def _chain_step(
         external = (state.force[e - 1 if e > 0 else n - 1] - state.force[e]
                     + chain.volumes[V_F_GRAVITY, e] - work.feed[e] * state.v[e])
         m_eff = chain.volumes[V_MASS, e]
-        for d in range(2):
+        for d in range(len(params.element)):
             if params.element[d] == e:
                 external += work.drive_force[d]
                 m_eff -= dt * min(work.drive_slope[d], 0.0)
@@ -446,8 +455,8 @@ def _chain_step(
         state.v[i], _ = _project(state.v[i], external, work.dt_over_m[i],
                                  chain.volumes[V_F_STATIC, i], chain.volumes[V_F_SLIDING, i],
                                  chain.volumes[V_F_VISCOUS, i], chain.stick_band)
-    state.v[params.element[0]] = head_v
-    state.v[params.element[1]] = tail_v
+    state.v[0] = head_v
+    state.v[half] = tail_v
     if jam_on:
         state.v[e] = jam_v
     for i in range(n):
@@ -461,7 +470,7 @@ def _record(v: np.ndarray, force: np.ndarray, bulk: np.ndarray, coef: np.ndarray
     the row incomplete) when the state is no longer finite."""
     out_v, out_force, out_bulk, out_drive = out.v, out.force, out.bulk, out.drive
     out.t[row] = t
-    for d in range(2):
+    for d in range(sample.shape[0]):
         for q in range(DRIVE_OUTPUTS):
             out_drive[row, d, q] = sample[d, q]
     for i in range(v.shape[0]):
@@ -498,13 +507,14 @@ def advance(
     fill_t, fill_v, supply_t, supply_v = events.fill_t, events.fill_v, events.supply_t, events.supply_v
     loading, surges = events.loading, events.surges
     n = x.shape[0]
+    drives_n = len(params.element)
     moving = int(loading[L_MODE]) != LOAD_CONSTANT
     row = 0
     dt_over_m = dt / vol[V_MASS]
-    drive_force = np.zeros(2)
-    drive_slope = np.zeros(2)
-    motor_rate = np.zeros(2)
-    sample = np.zeros((2, DRIVE_OUTPUTS))
+    drive_force = np.zeros(drives_n)
+    drive_slope = np.zeros(drives_n)
+    motor_rate = np.zeros(drives_n)
+    sample = np.zeros((drives_n, DRIVE_OUTPUTS))
     feed = np.zeros(n)
     work = Work(dt_over_m, feed, drive_force, drive_slope)
     for step in range(k_begin, k_end + 1):
@@ -515,9 +525,9 @@ def advance(
         fill = _schedule(t, fill_t, fill_v)
         level = _schedule(t, supply_t, supply_v)
         record = step % stride == 0
-        # Both drives from the state at the step's start (a rigid drive's motor turns with
+        # Every drive from the state at the step's start (a rigid drive's motor turns with
         # its sprocket): force N and slope N·s/m on the sprocket, motor acceleration rad/s².
-        for d in range(2):
+        for d in range(drives_n):
             g = params.ratio[d] / params.radius[d]  # gearbox input rad/s per m/s of chain
             wt = g * v[params.element[d]]  # turbine speed
             w = wm[d] if params.coupled else wt  # motor (impeller) speed
@@ -556,7 +566,7 @@ def advance(
         if moving:
             _carry_bulk(v, bulk, totals, coef, vol, feed, dt, dt_over_m)
         if params.coupled:
-            for d in range(2):
+            for d in range(drives_n):
                 wm[d] += dt * motor_rate[d]
                 if not np.isfinite(wm[d]) or abs(wm[d]) > 4.0 * motor[d, M_SYNC_SPEED]:
                     return STATUS_RUNAWAY, step

@@ -49,7 +49,7 @@ def reference_rhs(
         force = np.roll(f, 1) - f - model.f_viscous * v + model.f_gravity
         if friction_band is not None:
             force -= model.f_sliding * np.tanh(v / friction_band)
-        dwm = np.zeros(2)
+        dwm = np.zeros(len(model.drives))
         for k, d in enumerate(model.drives):
             g = d.chain_to_input
             wt = g * v[d.element]

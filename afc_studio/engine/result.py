@@ -26,8 +26,9 @@ class SimulationResult:
     """Time in s; ``signals[name]`` in ``units[name]``; ``meta`` describes the run.
 
     ``meta`` keys: scenario, elements, dt_s, status ("finished", "cancelled", "failed"),
-    message, solve_wall_time_s, rated_power_kW [head, tail], event_times_s,
-    breakdown_speed_rpm [head, tail], synchronous_speed_rpm [head, tail], bulk_per_m_kg.
+    message, solve_wall_time_s, drives (the drives' names, e.g. [head, tail], which prefix
+    their signals: ``head_motor_speed``), rated_power_kW, breakdown_speed_rpm and
+    synchronous_speed_rpm (one per drive, in that order), event_times_s, bulk_per_m_kg.
     """
 
     time: np.ndarray

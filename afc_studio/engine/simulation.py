@@ -59,9 +59,10 @@ class Simulation:
         self.estimate = guard.check(project, self.model)
         m = self.model
         self._state = kernel.State(
-            x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(2),
+            x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(len(m.drives)),
             locked=np.zeros(m.elements, dtype=np.uint8), force=np.zeros(m.elements),
-            psi=np.zeros((2, 2), dtype=np.complex128), bulk=m.bulk.copy(), totals=np.zeros(2),
+            psi=np.zeros((len(m.drives), 2), dtype=np.complex128), bulk=m.bulk.copy(),
+            totals=np.zeros(2),
         )
         self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
@@ -168,6 +169,7 @@ class Simulation:
             "message": self.message,
             "solve_wall_time_s": self.solve_wall_time_s,
             "simulated_time_s": self._chunks[-1].time[-1] if self._chunks else 0.0,
+            "drives": [d.name for d in m.drives],
             "rated_power_kW": [d.motor.rated_power / 1e3 for d in m.drives],
             "synchronous_speed_rpm": [d.motor.synchronous_speed * RPM for d in m.drives],
             "breakdown_speed_rpm": [
@@ -195,7 +197,7 @@ class Simulation:
         last = (end // m.stride) if record_end else (end - 1) // m.stride
         rows = max(0, last - first + 1) if end > begin or record_end else 0
         out = kernel.Output(
-            t=np.zeros(rows), drive=np.zeros((rows, 2, kernel.DRIVE_OUTPUTS)),
+            t=np.zeros(rows), drive=np.zeros((rows, len(m.drives), kernel.DRIVE_OUTPUTS)),
             v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
             bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
         )

@@ -7,7 +7,7 @@ import numpy as np
 from afc_studio.checks import Check
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.summary import Extremes, RunSummary, SteadyFigures, steady_window, summarize
-from afc_studio.project.model import Project
+from afc_studio.project.model import Project, drive_label
 
 SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its steady value
 
@@ -64,23 +64,33 @@ def _steady_checks(project: Project, steady: SteadyFigures) -> list[Check]:
             capacity >= obj.min_capacity_t_h, capacity - obj.min_capacity_t_h,
         ),
     ]
-    for drive, pct, kw in zip(("Head", "Tail"), steady.motor_power_pct_rated,
-                              steady.motor_power_kW, strict=True):
+    names = project.drive_names
+    for name, pct, kw in zip(names, steady.motor_power_pct_rated, steady.motor_power_kW, strict=True):
         checks.append(Check(
-            f"{drive} motor utilisation", pct, "%", f"≤ {obj.max_motor_utilisation_pct:g} % of rated",
+            f"{drive_label(name)} motor utilisation", pct, "%",
+            f"≤ {obj.max_motor_utilisation_pct:g} % of rated",
             pct <= obj.max_motor_utilisation_pct, obj.max_motor_utilisation_pct - pct,
             f"{kw:.0f} kW",
         ))
-    k = project.design.power_ratio_K
-    expected = 100.0 * k / (1.0 + k)
-    share = steady.head_load_share_pct
-    deviation = abs(share - expected) if np.isfinite(share) else float("inf")
-    checks.append(Check(
-        "Head load share", share, "%", f"{expected:.0f} ± {obj.load_share_tolerance_pct:g} %",
-        deviation <= obj.load_share_tolerance_pct, obj.load_share_tolerance_pct - deviation,
-        f"power ratio K = {k:g}",
-    ))
+    if names == ("head", "tail"):
+        k = project.design.power_ratio_K
+        checks.append(_share_check("Head load share", steady.head_load_share_pct, 100.0 * k / (1.0 + k),
+                                   obj.load_share_tolerance_pct, f"power ratio K = {k:g}"))
+    elif len(names) > 1:
+        # Every drive against its design share: K between the ends, its share within its end.
+        total = sum(steady.motor_power_kW)
+        for name, kw, share in zip(names, steady.motor_power_kW, project.drive_shares(), strict=True):
+            pct = 100.0 * kw / total if total > 0 else float("nan")
+            checks.append(_share_check(f"{drive_label(name)} load share", pct, 100.0 * share,
+                                       obj.load_share_tolerance_pct, "of all drives' power"))
     return checks
+
+
+def _share_check(label: str, share: float, expected: float, tolerance: float, note: str) -> Check:
+    """A load share in % against its design value, within ± tolerance (percentage points)."""
+    deviation = abs(share - expected) if np.isfinite(share) else float("inf")
+    return Check(label, share, "%", f"{expected:.0f} ± {tolerance:g} %", deviation <= tolerance,
+                 tolerance - deviation, note)
 
 
 def _peak_check(project: Project, extremes: Extremes) -> Check:

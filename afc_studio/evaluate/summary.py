@@ -8,6 +8,7 @@ e.g. from the runs a project keeps for comparison.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
 from typing import Any
 
@@ -18,9 +19,11 @@ from afc_studio.evaluate.fatigue import FatigueResult, LoadSpectrum
 
 STEADY_WINDOW_S = 10.0
 RUN_UP_FRACTION = 0.95  # of synchronous speed: after this the motor counts as run up
+# The drives of a result from before layouts named none: they were these two.
 DRIVES = ("head", "tail")
 
-Pair = tuple[float, float]  # (head, tail)
+Pair = tuple[float, float]  # (start, end)
+PerDrive = tuple[float, ...]  # one per drive, in the order of result.meta["drives"]
 PerVolume = tuple[float, ...]  # volume 1 first
 
 
@@ -35,9 +38,9 @@ class SteadyFigures:
     window_s: Pair
     chain_speed_m_s: float
     capacity_t_h: float
-    motor_power_kW: Pair
-    motor_power_pct_rated: Pair
-    head_load_share_pct: float  # NaN when neither motor delivers power
+    motor_power_kW: PerDrive
+    motor_power_pct_rated: PerDrive
+    head_load_share_pct: float  # the head drives' share; NaN when no motor delivers power
     tension_kN: PerVolume
 
 
@@ -53,9 +56,9 @@ class Extremes:
     min_tension_time_s: float
     max_tension_kN_by_element: PerVolume
     min_tension_kN_by_element: PerVolume
-    motor_min_speed_rpm: Pair  # once run up, see motor_min_speed_after_run_up
-    motor_max_torque_Nm: Pair
-    motor_max_power_kW: Pair
+    motor_min_speed_rpm: PerDrive  # once run up, see motor_min_speed_after_run_up
+    motor_max_torque_Nm: PerDrive
+    motor_max_power_kW: PerDrive
 
 
 @dataclass(frozen=True)
@@ -80,9 +83,9 @@ class FinalState:
     """The last sample of the run."""
 
     chain_speed_m_s: float
-    motor_speed_rpm: Pair
-    motor_torque_Nm: Pair
-    turbine_speed_rpm: Pair
+    motor_speed_rpm: PerDrive
+    motor_torque_Nm: PerDrive
+    turbine_speed_rpm: PerDrive
     tension_kN: PerVolume
 
 
@@ -176,11 +179,24 @@ def steady_window(result: SimulationResult) -> tuple[float, float]:
     return max(float(result.time[0]), end - STEADY_WINDOW_S), end
 
 
+def drive_names(result: SimulationResult) -> tuple[str, ...]:
+    """The names of a result's drives, which prefix its per-drive signals (head, tail, or
+    head1, head2, tail …)."""
+    return tuple(result.meta.get("drives", DRIVES))
+
+
+def head_share_pct(powers: PerDrive, names: tuple[str, ...]) -> float:
+    """The head drives' share of the power of all drives, %; NaN when none delivers power."""
+    total = sum(powers)
+    head = sum(p for p, name in zip(powers, names, strict=True) if name.startswith("head"))
+    return 100.0 * head / total if total > 0 else float("nan")
+
+
 def motor_min_speed_after_run_up(result: SimulationResult, drive: str) -> float:
     """Lowest motor speed in r/min once the motor has first reached 95 % of synchronous
     speed (a start-up always begins at zero); the whole run if it never got there."""
     speed = result[f"{drive}_motor_speed"]
-    n0 = result.meta["synchronous_speed_rpm"][DRIVES.index(drive)]
+    n0 = result.meta["synchronous_speed_rpm"][drive_names(result).index(drive)]
     reached = np.flatnonzero(speed >= RUN_UP_FRACTION * n0)
     return float(speed[reached[0]:].min() if reached.size else speed.min())
 
@@ -214,21 +230,20 @@ def summarize_with_spectrum(result: SimulationResult) -> tuple[RunSummary, LoadS
     return summary, fatigue.critical_spectrum
 
 
-def _pair(values: list[float]) -> Pair:
-    return float(values[0]), float(values[1])
+def _each(result: SimulationResult, value: Callable[[str], float]) -> PerDrive:
+    return tuple(float(value(d)) for d in drive_names(result))
 
 
 def _steady(result: SimulationResult, window: SimulationResult, span: Pair) -> SteadyFigures:
-    power = [float(window[f"{d}_motor_power"].mean()) for d in DRIVES]
+    power = _each(result, lambda d: window[f"{d}_motor_power"].mean())
     rated = result.meta["rated_power_kW"]
-    total = sum(power)
     return SteadyFigures(
         window_s=(float(span[0]), float(span[1])),
         chain_speed_m_s=float(window["chain_speed"].mean()),
         capacity_t_h=float(window["capacity"].mean()),
-        motor_power_kW=_pair(power),
-        motor_power_pct_rated=_pair([100.0 * p / r for p, r in zip(power, rated, strict=True)]),
-        head_load_share_pct=100.0 * power[0] / total if total > 0 else float("nan"),
+        motor_power_kW=power,
+        motor_power_pct_rated=tuple(100.0 * p / r for p, r in zip(power, rated, strict=True)),
+        head_load_share_pct=head_share_pct(power, drive_names(result)),
         tension_kN=tuple(window["tension"].mean(axis=0).tolist()),
     )
 
@@ -247,9 +262,9 @@ def _extremes(result: SimulationResult) -> Extremes:
         min_tension_time_s=float(result.time[t_min]),
         max_tension_kN_by_element=tuple(tension.max(axis=0).tolist()),
         min_tension_kN_by_element=tuple(tension.min(axis=0).tolist()),
-        motor_min_speed_rpm=_pair([motor_min_speed_after_run_up(result, d) for d in DRIVES]),
-        motor_max_torque_Nm=_pair([float(result[f"{d}_motor_torque"].max()) for d in DRIVES]),
-        motor_max_power_kW=_pair([float(result[f"{d}_motor_power"].max()) for d in DRIVES]),
+        motor_min_speed_rpm=_each(result, lambda d: motor_min_speed_after_run_up(result, d)),
+        motor_max_torque_Nm=_each(result, lambda d: result[f"{d}_motor_torque"].max()),
+        motor_max_power_kW=_each(result, lambda d: result[f"{d}_motor_power"].max()),
     )
 
 
@@ -257,9 +272,9 @@ def _final(result: SimulationResult) -> FinalState:
     last = -1
     return FinalState(
         chain_speed_m_s=float(result["chain_speed"][last]),
-        motor_speed_rpm=_pair([float(result[f"{d}_motor_speed"][last]) for d in DRIVES]),
-        motor_torque_Nm=_pair([float(result[f"{d}_motor_torque"][last]) for d in DRIVES]),
-        turbine_speed_rpm=_pair([float(_turbine(result, d)[last]) for d in DRIVES]),
+        motor_speed_rpm=_each(result, lambda d: result[f"{d}_motor_speed"][last]),
+        motor_torque_Nm=_each(result, lambda d: result[f"{d}_motor_torque"][last]),
+        turbine_speed_rpm=_each(result, lambda d: _turbine(result, d)[last]),
         tension_kN=tuple(result["tension"][last].tolist()),
     )
 

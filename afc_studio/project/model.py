@@ -408,7 +408,7 @@ class Scenario(Document):
     pretension_kN: float = quantity(190.0, "kN", "Chain pretension at standstill", ge=0, le=5000)
     start_delay_s: tuple[Annotated[float, Field(ge=0, le=MAX_TIME_S)], ...] = Field(
         (0.0, 0.5), min_length=1, max_length=MAX_DRIVES,
-        description="Motor switch-on time of each drive, in the order of the project's drives",
+        description="Motor switch-on time of each drive (in the order of the drives)",
         json_schema_extra={"unit": "s"},
         strict=False,  # a JSON array; its numbers stay strict
     )
@@ -608,6 +608,18 @@ class Project(Document):
         heads = sum(d.end == "head" for d in self.drives)
         return heads, len(self.drives) - heads
 
+    def drive_shares(self) -> tuple[float, ...]:
+        """Each drive's design share of the total power (fractions summing to 1): the head
+        drives together K/(1 + K) and the tail drives 1/(1 + K) with the power ratio K
+        (all at the head without tail drives), split within an end by the drives'
+        ``end_share``, else equally."""
+        heads, tails = self.layout
+        k = self.design.power_ratio_K
+        end_part = {"head": k / (1.0 + k) if tails else 1.0, "tail": 1.0 / (1.0 + k)}
+        count = {"head": heads, "tail": tails}
+        return tuple(end_part[d.end] * (d.end_share if d.end_share is not None else 1.0 / count[d.end])
+                     for d in self.drives)
+
     @property
     def head(self) -> Drive:
         """The first head drive."""
@@ -674,6 +686,12 @@ DOCUMENT_REQUIRED: dict[type[Document], tuple[str, ...]] = {
     FrictionRun: ("static", "sliding"),
     Discretisation: ("elements",),
 }
+
+
+def drive_label(name: str) -> str:
+    """A drive's name as a label: "Head", "Tail", "Head 2"."""
+    end, number = name.rstrip("0123456789"), name[len(name.rstrip("0123456789")):]
+    return end.capitalize() + (f" {number}" if number else "")
 
 
 def drive_names(ends: list[str]) -> tuple[str, ...]:

@@ -178,7 +178,7 @@ def test_study_edits_are_undoable(page, monkeypatch):
     assert names()[2] == "tail delay"
     assert page.editor.add_parameter("scenario.start_delay_s[1]")
     labels = [page.editor.parameter_table.item(r, 0).text() for r in range(2)]
-    assert labels[1] == "Motor switch-on time of head and tail, tail (s)"
+    assert labels[1] == "Motor switch-on time of each drive (in the order of the drives), tail (s)"
     page.studies.duplicate()
     page.studies.delete()
     assert names() == ["pretension-sweep", "jam-position", "tail delay"]
