@@ -27,6 +27,8 @@ from afc_studio.atomic import atomic_output
 from afc_studio.catalog.records import (
     CatalogRecord,
     RecordError,
+    legacy_fields,
+    optional_type,
     record_fields,
     record_to_dict,
     record_type,
@@ -49,17 +51,25 @@ def csv_columns(kind: str) -> list[str]:
     return [f for f in record_fields(record_type(kind)) if f != "id"]
 
 
+def _hints(kind: str) -> dict[str, Any]:
+    """Each column's type, ``| None`` removed (an empty cell leaves such a field empty)."""
+    cls = record_type(kind)
+    hints = {name: optional_type(hint)[0] for name, hint in typing.get_type_hints(cls).items()}
+    # An old file's columns that the record still reads (e.g. a conveyor's drive count).
+    return {**dict.fromkeys(legacy_fields(cls), int), **hints}
+
+
 def _text_fields(kind: str) -> set[str]:
     """Fields holding text (str or a choice of words): the cells formula quoting applies to."""
-    hints = typing.get_type_hints(record_type(kind))
+    hints = _hints(kind)
     return {name for name in csv_columns(kind)
             if hints[name] is str or typing.get_origin(hints[name]) is typing.Literal}
 
 
 def _whole_fields(kind: str) -> set[str]:
     """Fields holding whole numbers: their cells become ``int`` (``2`` and ``2.0`` alike)."""
-    hints = typing.get_type_hints(record_type(kind))
-    return {name for name in csv_columns(kind) if hints[name] is int}
+    hints = _hints(kind)
+    return {name for name in [*csv_columns(kind), *legacy_fields(record_type(kind))] if hints[name] is int}
 
 
 def neutralise(text: str) -> str:
@@ -217,7 +227,7 @@ def _header_problems(kind: str, header: Sequence[str]) -> list[str]:
     columns = ", ".join(csv_columns(kind))
     if not header:
         return [f"empty file, expected a header row ({columns})"]
-    allowed = set(csv_columns(kind)) | set(_ASSIGNED)
+    allowed = set(csv_columns(kind)) | set(_ASSIGNED) | set(legacy_fields(record_type(kind)))
     unknown = [c for c in header if c not in allowed]
     if unknown:
         shown = ", ".join(c if c.isprintable() and c.strip() == c else repr(c) for c in unknown)
@@ -290,7 +300,9 @@ def _cells(record: CatalogRecord) -> Iterator[tuple[str, str]]:
     data = record_to_dict(record)
     for column in csv_columns(record.KIND):
         value = data[column]
-        if column in structured:
+        if value is None:
+            yield column, ""  # an empty field (a single-speed motor's low speed) is an empty cell
+        elif column in structured:
             yield column, json.dumps(value, ensure_ascii=False)
         elif isinstance(value, str):
             yield column, neutralise(value)

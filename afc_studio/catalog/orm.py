@@ -18,7 +18,7 @@ from sqlalchemy import JSON, Float, Integer, MetaData, String, Text
 from sqlalchemy.orm import DeclarativeBase, Mapped, MappedColumn, mapped_column
 from sqlalchemy.types import TypeEngine
 
-from afc_studio.catalog.records import RECORD_TYPES, CatalogRecord
+from afc_studio.catalog.records import RECORD_TYPES, CatalogRecord, optional_type
 
 NAMING = {
     "uq": "uq_%(table_name)s_%(column_0_name)s",
@@ -67,11 +67,16 @@ def _sql_type(hint: Any) -> TypeEngine[Any]:
 
 
 def _columns(record: type[CatalogRecord]) -> dict[str, MappedColumn[Any]]:
-    """One NOT NULL column per field of ``record`` beyond the keyed ones."""
+    """One column per field of ``record`` beyond the keyed ones: NOT NULL, but NULL allowed
+    for a field that may be empty (``| None``, e.g. a single-speed motor's low speed)."""
     hints = typing.get_type_hints(record, include_extras=True)
     keyed = {f.name for f in dataclasses.fields(CatalogRecord)}
-    return {field.name: mapped_column(_sql_type(hints[field.name]), nullable=False)
-            for field in dataclasses.fields(record) if field.name not in keyed}
+    columns = {}
+    for field in dataclasses.fields(record):
+        if field.name not in keyed:
+            hint, optional = optional_type(hints[field.name])
+            columns[field.name] = mapped_column(_sql_type(hint), nullable=optional)
+    return columns
 
 
 def _row_type(kind: str, record: type[CatalogRecord]) -> type[_Keyed]:

@@ -16,6 +16,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import math
+import types
 import typing
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -26,8 +27,13 @@ from pydantic.fields import FieldInfo
 
 from afc_studio.project import fields as f
 from afc_studio.project.fields import allowed_range, described
+from afc_studio.project.model import MAX_DRIVES
 
 Source = Literal["seed", "user"]
+# How the strands of a round-link chain run: one in the pan's centre, two at its sides (twin,
+# outboard), or two close together in the centre (double-centre).
+Arrangement = Literal["single-centre", "twin", "double-centre"]
+ARRANGEMENT_STRANDS: dict[str, int] = {"single-centre": 1, "twin": 2, "double-centre": 2}
 # Finite values only, in the records and in the curves and figures they hold.
 _FINITE: Any = ConfigDict(allow_inf_nan=False)
 REPRESENTATIVE = "representative value, verify with the manufacturer"
@@ -61,6 +67,12 @@ class CatalogRecord:
         """Cross-field checks the per-field ranges cannot express."""
         return []
 
+    @classmethod
+    def upgraded(cls, data: dict[str, Any]) -> dict[str, Any]:
+        """Raw data of an earlier form of the record (an old CSV or database row) in today's
+        fields; today's data passes unchanged."""
+        return data
+
 
 @dataclass(frozen=True, kw_only=True)
 class MotorRecord(CatalogRecord):
@@ -81,11 +93,27 @@ class MotorRecord(CatalogRecord):
     power_factor: f.PowerFactor
     rotor_inertia_kgm2: f.RotorInertiaKgm2
     rotor_resistance_ohm: f.RotorResistanceOhm
+    # A two-speed (pole-changing) motor's low-speed winding; all three or none (single speed).
+    # The fields above are the high-speed (rated) winding's, as on a single-speed motor.
+    low_speed_pole_pairs: Annotated[int, described(
+        "1", "Two-speed motor: pole pairs of the low-speed winding (empty = single speed)",
+        ge=1, le=12)] | None = None
+    low_speed_rpm: Annotated[float, described(
+        "r/min", "Two-speed motor: rated speed on the low-speed winding", gt=0, le=6000)] | None = None
+    low_speed_power_kW: Annotated[float, described(
+        "kW", "Two-speed motor: rated power on the low-speed winding", gt=0, le=10000)] | None = None
+
+    LOW_SPEED: ClassVar[tuple[str, ...]] = ("low_speed_pole_pairs", "low_speed_rpm", "low_speed_power_kW")
 
     @property
     def synchronous_speed_rpm(self) -> float:
         """n0 = 60 f / pole pairs [r/min]."""
         return 60.0 * self.frequency_Hz / self.pole_pairs
+
+    @property
+    def two_speed(self) -> bool:
+        """Whether the motor has a low-speed winding."""
+        return self.low_speed_pole_pairs is not None
 
     def problems(self) -> list[str]:
         below = f.below_synchronous(self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs)
@@ -99,6 +127,26 @@ class MotorRecord(CatalogRecord):
                 f"rated_torque_Nm = {self.rated_torque_Nm:g}: must be within 5 % of "
                 f"rated_power_kW / rated speed = {torque:.0f} N·m"
             )
+        return found + self._low_speed_problems()
+
+    def _low_speed_problems(self) -> list[str]:
+        given = [name for name in self.LOW_SPEED if getattr(self, name) is not None]
+        if not given:
+            return []
+        if len(given) < len(self.LOW_SPEED):
+            return [f"{', '.join(given)}: a two-speed motor gives all of {', '.join(self.LOW_SPEED)}, "
+                    "a single-speed motor none"]
+        poles, speed, power = self.low_speed_pole_pairs, self.low_speed_rpm, self.low_speed_power_kW
+        assert poles is not None and speed is not None and power is not None
+        found = []
+        if poles <= self.pole_pairs:
+            found.append(f"low_speed_pole_pairs = {poles}: must exceed pole_pairs = {self.pole_pairs} "
+                         "(the low speed has more poles)")
+        elif below := f.below_synchronous(speed, self.frequency_Hz, poles):
+            found.append(below.replace("rated_speed_rpm", "low_speed_rpm", 1))
+        if power >= self.rated_power_kW:
+            found.append(f"low_speed_power_kW = {power:g}: must be below rated_power_kW = "
+                         f"{self.rated_power_kW:g}")
         return found
 
 
@@ -197,6 +245,9 @@ class ChainRecord(CatalogRecord):
     link_pitch_mm: f.LinkPitchMm
     grade: f.Grade
     strands: f.Strands
+    arrangement: Annotated[Arrangement, Field(
+        description="Strands in the pan: single-centre (1), twin outboard (2), double-centre (2); "
+                    "empty for other strand counts")] | None = None
     breaking_force_kN: f.BreakingForceKN
     mass_per_m_kg: f.ChainMassKgPerM
     axial_stiffness_MN: f.AxialStiffnessMN
@@ -208,7 +259,27 @@ class ChainRecord(CatalogRecord):
 
     def problems(self) -> list[str]:
         problem = f.stiffness_problem(self.axial_stiffness_MN, self.breaking_force_kN)
-        return [problem] if problem else []
+        return ([problem] if problem else []) + _arrangement_problems(self.arrangement, self.strands)
+
+    @classmethod
+    def upgraded(cls, data: dict[str, Any]) -> dict[str, Any]:
+        return _with_arrangement(data)
+
+
+def _with_arrangement(data: dict[str, Any]) -> dict[str, Any]:
+    """Rows from before arrangements were kept: one strand runs in the centre, two are twin
+    (the only two-strand chains the catalog held); other strand counts stay unnamed."""
+    if "arrangement" in data or not isinstance(data.get("strands"), int):
+        return data
+    guessed = {1: "single-centre", 2: "twin"}.get(data["strands"])
+    return {**data, "arrangement": guessed} if guessed else data
+
+
+def _arrangement_problems(arrangement: str | None, strands: int) -> list[str]:
+    if arrangement is None or ARRANGEMENT_STRANDS[arrangement] == strands:
+        return []
+    return [f"arrangement = {arrangement!r}: has {ARRANGEMENT_STRANDS[arrangement]} strand(s), "
+            f"not strands = {strands}"]
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -263,14 +334,28 @@ class SprocketRecord(CatalogRecord):
     link_diameter_mm: Annotated[float, described("mm", "Chain wire diameter d it takes", gt=0, le=100)]
     link_pitch_mm: Annotated[float, described("mm", "Chain link pitch p it takes", gt=0, le=400)]
     strands: Annotated[int, described("1", "Chain strands it takes", ge=1, le=3)]
+    arrangement: Annotated[Arrangement, Field(
+        description="Chain arrangement it takes (single-centre, twin, double-centre); empty = any "
+                    "of its strand count")] | None = None
     teeth: f.Teeth
     pitch_radius_m: f.PitchRadiusM
     inertia_kgm2: f.SprocketInertiaKgm2
 
     def fits(self, chain: ChainRecord) -> bool:
-        """Whether this sprocket takes ``chain`` (same d×p and strand count)."""
-        return (self.link_diameter_mm, self.link_pitch_mm, self.strands) == (
+        """Whether this sprocket takes ``chain``: same d×p and strand count, and the same
+        arrangement when both name one (a twin wheel has its rings far apart, a double-centre
+        wheel close together)."""
+        same = (self.link_diameter_mm, self.link_pitch_mm, self.strands) == (
             chain.link_diameter_mm, chain.link_pitch_mm, chain.strands)
+        return same and (None in (self.arrangement, chain.arrangement)
+                         or self.arrangement == chain.arrangement)
+
+    def problems(self) -> list[str]:
+        return _arrangement_problems(self.arrangement, self.strands)
+
+    @classmethod
+    def upgraded(cls, data: dict[str, Any]) -> dict[str, Any]:
+        return _with_arrangement(data)
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -284,8 +369,55 @@ class ConveyorRecord(CatalogRecord):
     capacity_t_h: Annotated[float, described("t/h", "Rated capacity", gt=0, le=10000)]
     chain_speed_m_s: Annotated[float, described("m/s", "Chain speed", gt=0, le=5)]
     installed_power_kW: Annotated[float, described("kW", "Installed power, all drives", gt=0, le=20000)]
-    drive_count: Annotated[int, described("1", "Number of drives", ge=1, le=4)]
+    head_drives: Annotated[int, described("1", "Drives at the head (main gate)", ge=1, le=MAX_DRIVES)]
+    tail_drives: Annotated[int, described(
+        "1", "Drives at the tail; 0 = a head-only conveyor (an idler sprocket at the tail)",
+        ge=0, le=MAX_DRIVES - 1)]
     chain: Annotated[str, Field(min_length=1, max_length=80, strict=True, description="Chain designation")]
+    # The power train of every drive, by catalog name; empty = not stated (rows from before
+    # they were kept): starting a project from the conveyor keeps the project's own part.
+    motor: Annotated[str, Field(max_length=80, strict=True, description="Motor of each drive")] = ""
+    coupler: Annotated[str, Field(max_length=80, strict=True, description="Fluid coupler of each drive")] = ""
+    gearbox: Annotated[str, Field(max_length=80, strict=True, description="Gearbox of each drive")] = ""
+    sprocket: Annotated[str, Field(max_length=80, strict=True, description="Sprocket of the drives")] = ""
+
+    COMPONENTS: ClassVar[dict[str, str]] = {
+        "motor": "motors", "coupler": "couplers", "gearbox": "gearboxes", "sprocket": "sprockets"}
+    LEGACY_FIELDS: ClassVar[tuple[str, ...]] = ("drive_count",)
+
+    @property
+    def drive_count(self) -> int:
+        """Drives in all."""
+        return self.head_drives + self.tail_drives
+
+    @property
+    def layout(self) -> str:
+        """Drives at the head + drives at the tail, e.g. ``2+1``."""
+        return f"{self.head_drives}+{self.tail_drives}"
+
+    def problems(self) -> list[str]:
+        if self.drive_count <= MAX_DRIVES:
+            return []
+        return [f"head_drives = {self.head_drives}, tail_drives = {self.tail_drives}: at most "
+                f"{MAX_DRIVES} drives in all"]
+
+    @classmethod
+    def upgraded(cls, data: dict[str, Any]) -> dict[str, Any]:
+        """An old row's ``drive_count``: one drive at the head, two as 1+1, three as 2+1, four
+        as 2+2 (the tail takes the smaller half)."""
+        if "drive_count" not in data:
+            return data
+        data = dict(data)
+        count = data.pop("drive_count")
+        if isinstance(count, bool) or not isinstance(count, int | float) or count != int(count) \
+                or not 1 <= count <= MAX_DRIVES:
+            raise RecordError([f"drive_count = {json.dumps(count, default=str)}: must be a whole "
+                               f"number from 1 to {MAX_DRIVES} (it becomes head_drives and tail_drives)"])
+        if "head_drives" in data or "tail_drives" in data:
+            raise RecordError(["drive_count: give either drive_count (old form) or head_drives and "
+                               "tail_drives, not both"])
+        tail = int(count) // 2
+        return {**data, "head_drives": int(count) - tail, "tail_drives": tail}
 
 
 @dataclass(frozen=True, kw_only=True)
@@ -324,15 +456,29 @@ def record_fields(cls: type[CatalogRecord]) -> list[str]:
     return [f.name for f in dataclasses.fields(cls)]
 
 
+def legacy_fields(cls: type[CatalogRecord]) -> tuple[str, ...]:
+    """Fields of earlier forms of the record that :meth:`CatalogRecord.upgraded` still reads."""
+    return tuple(getattr(cls, "LEGACY_FIELDS", ()))
+
+
+def optional_type(hint: Any) -> tuple[Any, bool]:
+    """The type of a field's hint without ``| None``, and whether it had it (the field may be empty)."""
+    if typing.get_origin(hint) in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(hint) if a is not type(None)]
+        if len(args) == 1 and len(typing.get_args(hint)) == 2:
+            return args[0], True
+    return hint, False
+
+
 def structured_fields(cls: type[CatalogRecord]) -> set[str]:
     """Fields holding lists or mappings (JSON in a CSV cell or a database column)."""
     hints = typing.get_type_hints(cls)
     return {name for name, hint in hints.items()
-            if typing.get_origin(hint) in (list, dict) and name in record_fields(cls)}
+            if typing.get_origin(optional_type(hint)[0]) in (list, dict) and name in record_fields(cls)}
 
 
 def _limits(cls: type, field: str) -> str:
-    hint = typing.get_type_hints(cls, include_extras=True).get(field)
+    hint = optional_type(typing.get_type_hints(cls, include_extras=True).get(field))[0]
     for info in getattr(hint, "__metadata__", ()):
         if isinstance(info, FieldInfo) and (text := allowed_range(info)):
             return text
@@ -354,6 +500,7 @@ def _describe(cls: type[CatalogRecord], error: Mapping[str, Any]) -> str:
 def validate_record(kind: str, data: Mapping[str, Any]) -> CatalogRecord:
     """A record of ``kind`` from raw data; raises :class:`RecordError` listing every problem."""
     cls = record_type(kind)
+    data = cls.upgraded(dict(data))
     known = set(record_fields(cls))
     unknown = sorted(set(data) - known)
     if unknown:

@@ -25,7 +25,8 @@ _TABLE: dict[str, list[tuple[str, str, str]]] = {
                  ("turbine_inertia_kgm2", "J_out kg·m²", "g")],
     "gearboxes": [("total_ratio", "ratio", ".2f"), ("stage_ratios", "stages", "s"),
                   ("rated_output_torque_kNm", "T_out kN·m", "g"), ("efficiency", "η", "g")],
-    "chains": [("size", "d×p mm", "s"), ("strands", "strands", "d"), ("grade", "grade", "s"),
+    "chains": [("size", "d×p mm", "s"), ("strands", "strands", "d"), ("arrangement", "arrangement", "s"),
+               ("grade", "grade", "s"),
                ("breaking_force_kN", "F_B kN", "g"), ("mass_per_m_kg", "m kg/m", "g"),
                ("axial_stiffness_MN", "EA MN", "g")],
     "chain_grades": [("grade", "grade", "s"), ("min_tensile_stress_MPa", "σ_min MPa", "g"),
@@ -33,11 +34,12 @@ _TABLE: dict[str, list[tuple[str, str, str]]] = {
                      ("fatigue_reference_cycles", "N_ref", "g"), ("fatigue_slope", "m", "g"),
                      ("fatigue_limit_MPa", "Δσ_limit MPa", "g")],
     "sprockets": [("link_diameter_mm", "d mm", "g"), ("link_pitch_mm", "p mm", "g"),
-                  ("strands", "strands", "d"), ("teeth", "teeth", "d"), ("pitch_radius_m", "r m", "g"),
+                  ("strands", "strands", "d"), ("arrangement", "arrangement", "s"), ("teeth", "teeth", "d"),
+                  ("pitch_radius_m", "r m", "g"),
                   ("inertia_kgm2", "J kg·m²", "g")],
     "conveyors": [("length_m", "L m", "g"), ("capacity_t_h", "Q t/h", "g"),
                   ("chain_speed_m_s", "V m/s", "g"), ("installed_power_kW", "P kW", "g"),
-                  ("drive_count", "drives", "d"), ("chain", "chain", "s")],
+                  ("layout", "drives", "s"), ("chain", "chain", "s"), ("motor", "motor", "s")],
     "schemes": [("created_at", "saved (UTC)", "s"), ("key_figures", "key figures", "s")],
 }
 
@@ -67,6 +69,8 @@ def register(subparsers: Any) -> None:
 
 def _cell(record: Any, field: str, fmt: str) -> str:
     value = getattr(record, field)
+    if value is None:
+        return ""  # an empty field, e.g. the arrangement of a three-strand chain
     if isinstance(value, dict):
         return ", ".join(f"{k} {v:.4g}" for k, v in value.items())
     if isinstance(value, list):

@@ -161,7 +161,7 @@ class ReferenceDialog(QDialog):
         super().__init__(parent)
         self.setWindowTitle(self.tr("Start from a reference conveyor"))
         self.conveyors = conveyors
-        self.table = QTableWidget(len(conveyors), 7)
+        self.table = QTableWidget(len(conveyors), 8)
         self.table.setHorizontalHeaderLabels(
             [
                 self.tr("Type"),
@@ -169,8 +169,9 @@ class ReferenceDialog(QDialog):
                 self.tr("Capacity (t/h)"),
                 self.tr("Chain speed (m/s)"),
                 self.tr("Installed power (kW)"),
-                self.tr("Drives"),
+                self.tr("Drives (head+tail)"),
                 self.tr("Chain"),
+                self.tr("Motor"),
             ]
         )
         for row, c in enumerate(conveyors):
@@ -181,8 +182,9 @@ class ReferenceDialog(QDialog):
                     c.capacity_t_h,
                     c.chain_speed_m_s,
                     c.installed_power_kW,
-                    c.drive_count,
+                    c.layout,
                     c.chain,
+                    c.motor,
                 )
             ):
                 item = QTableWidgetItem(f"{value:g}" if isinstance(value, float) else str(value))
@@ -206,7 +208,7 @@ class ReferenceDialog(QDialog):
             QLabel(
                 self.tr(
                     "The conveyor's length, capacity and chain speed become the design's inputs "
-                    "and targets; its chain is preferred in the selection."
+                    "and targets; its drive layout, chain and drive components go into the project."
                 )
             )
         )
@@ -568,20 +570,18 @@ class Stage1Page(QWidget):
         self.apply_reference(dialog.chosen)
 
     def apply_reference(self, reference: Any) -> None:
-        """Take the reference's length (the centre distance and loop follow), capacity and
-        chain speed."""
-        from afc_studio.project.consistency import follow_geometry
+        """Make the project the reference conveyor: its length (the centre distance and loop
+        follow), capacity, chain speed, drive layout, chain and drive components (one undo step)."""
+        from afc_studio.catalog.repository import CatalogError
+        from afc_studio.design.reference import ReferenceConveyorError, project_from_reference
 
-        project = self.document.project
-        data = project.model_dump()
-        data["conveyor"]["type_name"] = reference.name
-        data["conveyor"]["conveying_length_m"] = reference.length_m
-        data["objectives"]["min_capacity_t_h"] = reference.capacity_t_h
-        data["objectives"]["target_chain_speed_m_s"] = reference.chain_speed_m_s
-        self.document.replace(
-            model.Project.model_validate(follow_geometry(data)),
-            self.tr("Start from {name}").format(name=reference.name),
-        )
+        try:
+            project = project_from_reference(self.catalog(), reference, self.document.project)
+        except (CatalogError, ReferenceConveyorError, ValueError) as exc:
+            self.message.setText(str(exc))
+            self.message.show()
+            return
+        self.document.replace(project, self.tr("Start from {name}").format(name=reference.name))
         # The reference names its chain in words; prefer it only if the catalog has it by that name.
         if any(r.name == reference.chain for r in self.catalog().list("chains")):
             chain = self.pickers["chain"]

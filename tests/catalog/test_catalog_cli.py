@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import csv
 import json
 from pathlib import Path
 
 import pytest
 
 from afc_studio.catalog.records import KINDS, record_fields, record_type
+from afc_studio.catalog.repository import read_seed
 from afc_studio.cli import main
 
 MOTOR = {
@@ -37,7 +39,7 @@ def test_list_prints_a_table_with_units(capsys: pytest.CaptureFixture[str]) -> N
     assert main(["catalog", "list", "motors"]) == 0
     out = capsys.readouterr().out
     assert "YBSS2-1000G" in out and "P kW" in out and "n r/min" in out
-    assert "(10 motors)" in out
+    assert f"({len(read_seed()['motors'])} motors)" in out
 
 
 def test_list_chain_grades_shows_the_s_n_curves(capsys: pytest.CaptureFixture[str]) -> None:
@@ -71,12 +73,15 @@ def test_add_then_duplicate_then_bad(tmp_path: Path, capsys: pytest.CaptureFixtu
 def test_export_import_and_broken_import(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "chains.csv"
     assert main(["catalog", "export", "chains", str(out)]) == 0
-    assert "exported 16 chains" in capsys.readouterr().out
+    count = len(read_seed()["chains"])
+    assert f"exported {count} chains" in capsys.readouterr().out
     assert main(["catalog", "import", "chains", str(out)]) == 0
-    assert "0 added, 0 replaced, 16 unchanged" in capsys.readouterr().out
-    lines = out.read_text(encoding="utf-8").splitlines()
-    lines[2] = lines[2].replace(",C,", ",,", 1)  # grade missing
-    out.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    assert f"0 added, 0 replaced, {count} unchanged" in capsys.readouterr().out
+    with out.open(newline="", encoding="utf-8") as handle:
+        rows = list(csv.reader(handle))
+    rows[2][rows[0].index("grade")] = ""  # grade missing
+    with out.open("w", newline="", encoding="utf-8") as handle:
+        csv.writer(handle).writerows(rows)
     assert main(["catalog", "import", "chains", str(out)]) == 2
     assert f"{out} line 3: grade: is required" in capsys.readouterr().err
     assert main(["catalog", "import", "chains", str(tmp_path / "none.csv")]) == 2

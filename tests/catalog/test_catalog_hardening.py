@@ -29,7 +29,7 @@ MOTOR = {
     "starting_torque_ratio": 1.8, "efficiency": 0.95, "power_factor": 0.88, "rotor_inertia_kgm2": 22,
     "rotor_resistance_ohm": 0.07,
 }
-SEEDED_MOTORS = 10
+SEEDED_MOTORS = len(repository.read_seed()["motors"])
 
 
 def _names(path: Path, table: str = "motors") -> list[str]:

@@ -31,6 +31,7 @@ from afc_studio.catalog.repository import (
     create_catalog_engine,
     default_catalog_path,
     open_catalog,
+    read_seed,
     schema_head,
     upgrade_schema,
 )
@@ -95,8 +96,10 @@ def test_seeded_chains_and_sprockets_obey_their_stated_formulas() -> None:
     assert {(26, 92), (30, 108), (34, 126), (38, 137), (42, 146), (42, 152), (48, 152), (52, 170)} <= sizes
     for chain in chains:
         d = chain.link_diameter_mm
-        # Grade C: F_min = 2·(π d²/4)·800 N/mm² per strand.
-        assert chain.breaking_force_kN == pytest.approx(chain.strands * 2 * math.pi * d**2 / 4 * 0.8, abs=0.1)
+        # F_min = 2·(π d²/4)·σ per strand, σ = 630, 800, 1000 N/mm² for grades B, C, D.
+        sigma = {"B": 0.63, "C": 0.8, "D": 1.0}[chain.grade]
+        force_kN = chain.strands * 2 * math.pi * d**2 / 4 * sigma
+        assert chain.breaking_force_kN == pytest.approx(force_kN, abs=0.1)
         stiffness = chain.strands * 0.854e11 * (d / 1e3) ** 2 / 1e6
         assert chain.axial_stiffness_MN == pytest.approx(stiffness, abs=0.1)
         assert any(s.fits(chain) for s in sprockets), chain.name
@@ -263,7 +266,7 @@ def test_csv_import_replaces_user_rows_and_edits_seed_rows(tmp_path: Path) -> No
     with open_catalog() as catalog:
         catalog.export_csv("gearboxes", tmp_path / "g.csv")
         rows = list(csv.DictReader((tmp_path / "g.csv").open(encoding="utf-8")))
-        rows[0]["efficiency"] = "0.95"
+        rows[0]["efficiency"] = "0.93"
         rows.append({**rows[1], "name": "MY-GEARBOX", "stage_ratios": "[3, 3, 3]"})
         with (tmp_path / "g.csv").open("w", newline="", encoding="utf-8") as handle:
             writer = csv.DictWriter(handle, fieldnames=list(rows[0]))
@@ -272,7 +275,7 @@ def test_csv_import_replaces_user_rows_and_edits_seed_rows(tmp_path: Path) -> No
         summary = catalog.import_csv("gearboxes", tmp_path / "g.csv")
         assert (summary.added, summary.updated) == (1, 1)
         changed = catalog.get("gearboxes", rows[0]["name"])
-        assert (changed.efficiency, changed.source) == (0.95, "user")
+        assert (changed.efficiency, changed.source) == (0.93, "user")
         assert catalog.get("gearboxes", "MY-GEARBOX").total_ratio == pytest.approx(27.0)
 
 
@@ -281,14 +284,16 @@ def test_broken_csv_is_reported_by_line_and_leaves_the_catalog_unchanged(tmp_pat
         out = tmp_path / "motors.csv"
         catalog.export_csv("motors", out)
         before = [catalog.list(kind) for kind in KINDS]
-        lines = out.read_text(encoding="utf-8").splitlines()
-        good = lines[1].replace("YBSS-250", "NEW-GOOD", 1)
-        broken = lines[2].replace(",2,", ",0,", 1)  # pole_pairs 0
-        header = lines[0].split(",")
-        cells = next(csv.reader([lines[3]]))
-        cells[header.index("rated_power_kW")] = "lots"
-        out.write_text("\n".join([lines[0], good, broken, ",".join(f'"{c}"' for c in cells), good]) + "\n",
-                       encoding="utf-8")
+        with out.open(newline="", encoding="utf-8") as handle:
+            header, *rows = list(csv.reader(handle))
+        good = [*rows[0]]
+        good[header.index("name")] = "NEW-GOOD"
+        broken = [*rows[1]]
+        broken[header.index("pole_pairs")] = "0"
+        lots = [*rows[2]]
+        lots[header.index("rated_power_kW")] = "lots"
+        with out.open("w", newline="", encoding="utf-8") as handle:
+            csv.writer(handle).writerows([header, good, broken, lots, good])
         with pytest.raises(CatalogInputError) as caught:
             catalog.import_csv("motors", out)
         message = str(caught.value)
@@ -317,7 +322,7 @@ def test_migrations_from_the_first_schema_keep_user_rows(tmp_path: Path) -> None
     with open_catalog(path) as catalog:
         mine = catalog.get("motors", "TEST-900")
         assert (mine.source, mine.provenance, mine.rated_torque_Nm) == ("user", "mine", 5788)
-        assert len(catalog.list("motors")) == 11
+        assert len(catalog.list("motors")) == len(read_seed()["motors"]) + 1
         assert catalog.list("schemes") == []
         assert {g.grade for g in catalog.list("chain_grades")} == {"B", "C", "D"}
     with sqlite3.connect(path) as db:
@@ -370,7 +375,9 @@ def test_migration_from_0002_adds_the_grades_and_keeps_user_rows(tmp_path: Path)
         assert catalog.grade_for(mine) == grades[2]
     reopened = _tables(path)
     for table in ("motors", "chains", "design_schemes"):
-        assert set(before[table]) <= set(reopened[table]), table
+        # Later revisions add columns after the old ones (0004: a motor's low speed, a chain's arrangement).
+        width = len(before[table][0])
+        assert set(before[table]) <= {row[:width] for row in reopened[table]}, table
     with sqlite3.connect(path) as db:
         assert db.execute("SELECT version_num FROM alembic_version").fetchall() == [(schema_head(),)]
 
@@ -402,7 +409,7 @@ def test_corrupt_file_is_reported_and_moved_aside_intact(isolated_user_data: Pat
     assert aside.read_bytes() == content and not path.exists()
     # The next open starts afresh; the moved file is left as it was.
     with open_catalog() as catalog:
-        assert len(catalog.list("motors")) == 10
+        assert len(catalog.list("motors")) == len(read_seed()["motors"])
     assert aside.read_bytes() == content
 
 
