@@ -382,6 +382,36 @@ def test_migration_from_0002_adds_the_grades_and_keeps_user_rows(tmp_path: Path)
         assert db.execute("SELECT version_num FROM alembic_version").fetchall() == [(schema_head(),)]
 
 
+
+def test_migration_0004_keeps_a_users_reference_conveyor_and_gives_it_a_layout(tmp_path: Path) -> None:
+    path = tmp_path / "old.sqlite"
+    engine = create_catalog_engine(path)
+    upgrade_schema(engine, "0003")
+    engine.dispose()
+    conveyors = [{"name": f"MY/{n}", "length_m": 250, "capacity_t_h": 1800, "chain_speed_m_s": 1.4,
+                  "installed_power_kW": 1400, "drive_count": n, "chain": "2 × 34 mm"} for n in (1, 2, 3, 4)]
+    chains = [{"name": f"34x126 x{n}", "link_diameter_mm": 34, "link_pitch_mm": 126, "grade": "C",
+               "strands": n, "breaking_force_kN": 1452.7 * n, "mass_per_m_kg": 100.0,
+               "axial_stiffness_MN": 98.7 * n} for n in (1, 2, 3)]
+    with sqlite3.connect(path) as db:
+        for table, rows in (("reference_conveyors", conveyors), ("chains", chains), ("motors", [NEW_MOTOR])):
+            for values in rows:
+                _insert(db, table, {**values, "provenance": "mine", "source": "user"})
+    with open_catalog(path) as catalog:
+        mine = {c.name: c for c in catalog.list("conveyors") if c.source == "user"}
+        assert [mine[f"MY/{n}"].layout for n in (1, 2, 3, 4)] == ["1+0", "1+1", "2+1", "2+2"]
+        three = mine["MY/3"]
+        assert (three.provenance, three.chain, three.installed_power_kW) == ("mine", "2 × 34 mm", 1400)
+        assert (three.motor, three.coupler, three.gearbox, three.sprocket) == ("", "", "", "")
+        arrangements = [catalog.get("chains", f"34x126 x{n}").arrangement for n in (1, 2, 3)]
+        assert arrangements == ["single-centre", "twin", None]
+        motor = catalog.get("motors", "TEST-900")
+        assert not motor.two_speed and motor.rated_torque_Nm == 5788
+        assert all(s.arrangement is not None for s in catalog.list("sprockets"))
+        # The seed rows arrived with their layouts and power trains beside the user's.
+        assert catalog.get("conveyors", "SGZ1400/4800").layout == "2+1"
+
+
 def test_migrated_schema_matches_the_tables() -> None:
     with open_catalog() as catalog:
         path = catalog.path
