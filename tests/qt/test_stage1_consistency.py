@@ -46,8 +46,29 @@ def test_a_reference_conveyor_fills_the_geometry(make_window, example):
     project = window.document.project
     assert project.conveyor.conveying_length_m == reference.length_m == 330.0
     assert project.conveyor.sprocket_centre_distance_m == pytest.approx(330.0 - 19.0)
-    assert simulated_loop_m(project) == pytest.approx(2 * 311 + 602 - 560)
+    # The loop wraps the reference's sprockets and keeps the example's extra chain.
+    radius = project.head.sprocket.pitch_radius_m
+    assert project.head.sprocket.name == reference.sprocket
+    extra = example.conveyor.chain_extra_length_m
+    assert simulated_loop_m(project) == pytest.approx(2 * 311 + 2 * math.pi * radius + extra)
     assert project.objectives.min_capacity_t_h == reference.capacity_t_h
+
+
+def test_a_reference_conveyor_brings_its_layout_in_one_undo_step(make_window, example):
+    from afc_studio.qt.stage1 import ReferenceDialog
+
+    window = make_window(example)
+    conveyors = window.tools.catalog().list("conveyors")
+    dialog = ReferenceDialog(conveyors, window)
+    row = next(k for k, c in enumerate(conveyors) if c.name == "SGZ1400/4800")
+    assert [dialog.table.item(row, col).text() for col in (5, 6, 7)] == [
+        "2+1", "60x181 twin D", "YBSD-1600/800-4/8"]
+    window.stage1.apply_reference(conveyors[row])
+    project = window.document.project
+    assert project.drive_names == ("head1", "head2", "tail")
+    assert {d.gearbox.name for d in project.drives} == {conveyors[row].gearbox}
+    window.undo_action.trigger()
+    assert window.document.project == example
 
 
 def test_the_selection_at_350_m_is_copied_as_shown_and_saved(make_window, type_text, example, tmp_path):
