@@ -44,7 +44,9 @@ HIDDEN = ("id", "source", "project_json")
 
 def _meta(cls: type, name: str) -> tuple[str, str]:
     """(description, unit) of a record field from its Annotated metadata."""
-    hint = typing.get_type_hints(cls, include_extras=True).get(name)
+    from afc_studio.catalog.records import optional_type
+
+    hint = optional_type(typing.get_type_hints(cls, include_extras=True).get(name))[0]
     for info in getattr(hint, "__metadata__", ()):
         if isinstance(info, FieldInfo):
             extra = info.json_schema_extra if isinstance(info.json_schema_extra, dict) else {}
@@ -54,6 +56,8 @@ def _meta(cls: type, name: str) -> tuple[str, str]:
 
 
 def _cell(value: Any) -> str:
+    if value is None:
+        return ""  # an empty optional field, e.g. a single-speed motor's low speed
     if isinstance(value, float):
         return f"{value:g}"
     if isinstance(value, list | dict):
@@ -66,11 +70,19 @@ class RecordDialog(QDialog):
 
     def __init__(self, repository: Any, kind: str, record: Any | None, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        from afc_studio.catalog.records import record_fields, record_to_dict, record_type, structured_fields
+        from afc_studio.catalog.records import (
+            optional_type,
+            record_fields,
+            record_to_dict,
+            record_type,
+            structured_fields,
+        )
 
         self.repository, self.kind, self.original = repository, kind, record
         self.cls = record_type(kind)
         self.structured = structured_fields(self.cls)
+        hints = typing.get_type_hints(self.cls)
+        self.optional = {name for name, hint in hints.items() if optional_type(hint)[1]}
         what = QCoreApplication.translate("CatalogWindow", TITLES[kind])
         self.setWindowTitle((self.tr("Edit: {kind}") if record else self.tr("Add: {kind}")).format(kind=what))
         values = record_to_dict(record) if record is not None else {}
@@ -120,6 +132,8 @@ class RecordDialog(QDialog):
                     raise ValueError(f"{name} = {text[:40]!r}: not valid JSON ({exc.msg})") from None
             elif text.strip():
                 out[name] = text.strip()
+            elif name in self.optional:
+                out[name] = None  # cleared: the field is empty again
         from afc_studio.catalog.files import typed_text
 
         return typed_text(self.kind, out)

@@ -101,6 +101,17 @@ def test_catalog_window_adds_edits_and_rejects_bad_records(qtbot, make_window, e
     edit.findChild(QLineEdit, "rotor_inertia_kgm2").setText("22")
     edit.save()
     assert window.tools.catalog().get("motors", "TEST-800").rotor_inertia_kgm2 == 22.0
+    # A single-speed motor shows empty low-speed fields; filled it becomes two-speed, cleared single again.
+    low = {"low_speed_pole_pairs": "4", "low_speed_rpm": "740", "low_speed_power_kW": "400"}
+    for texts, two_speed in ((low, True), (dict.fromkeys(low, ""), False)):
+        edit = RecordDialog(
+            window.tools.catalog(), "motors", window.tools.catalog().get("motors", "TEST-800"), catalog_window
+        )
+        for name, text in texts.items():
+            assert edit.findChild(QLineEdit, name).text() == ("" if two_speed else low[name])
+            edit.findChild(QLineEdit, name).setText(text)
+        edit.save()
+        assert window.tools.catalog().get("motors", "TEST-800").two_speed is two_speed
     catalog_window.filter_edit.setText("TEST-")
     assert catalog_window.tables["motors"].rowCount() == 1
 
