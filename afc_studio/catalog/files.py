@@ -27,7 +27,6 @@ from afc_studio.atomic import atomic_output
 from afc_studio.catalog.records import (
     CatalogRecord,
     RecordError,
-    legacy_fields,
     optional_type,
     record_fields,
     record_to_dict,
@@ -56,7 +55,7 @@ def _hints(kind: str) -> dict[str, Any]:
     cls = record_type(kind)
     hints = {name: optional_type(hint)[0] for name, hint in typing.get_type_hints(cls).items()}
     # An old file's columns that the record still reads (e.g. a conveyor's drive count).
-    return {**dict.fromkeys(legacy_fields(cls), int), **hints}
+    return {**dict.fromkeys(cls.LEGACY_FIELDS, int), **hints}
 
 
 def _text_fields(kind: str) -> set[str]:
@@ -69,7 +68,7 @@ def _text_fields(kind: str) -> set[str]:
 def _whole_fields(kind: str) -> set[str]:
     """Fields holding whole numbers: their cells become ``int`` (``2`` and ``2.0`` alike)."""
     hints = _hints(kind)
-    return {name for name in [*csv_columns(kind), *legacy_fields(record_type(kind))] if hints[name] is int}
+    return {name for name in [*csv_columns(kind), *record_type(kind).LEGACY_FIELDS] if hints[name] is int}
 
 
 def neutralise(text: str) -> str:
@@ -227,7 +226,7 @@ def _header_problems(kind: str, header: Sequence[str]) -> list[str]:
     columns = ", ".join(csv_columns(kind))
     if not header:
         return [f"empty file, expected a header row ({columns})"]
-    allowed = set(csv_columns(kind)) | set(_ASSIGNED) | set(legacy_fields(record_type(kind)))
+    allowed = set(csv_columns(kind)) | set(_ASSIGNED) | set(record_type(kind).LEGACY_FIELDS)
     unknown = [c for c in header if c not in allowed]
     if unknown:
         shown = ", ".join(c if c.isprintable() and c.strip() == c else repr(c) for c in unknown)

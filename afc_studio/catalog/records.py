@@ -53,6 +53,8 @@ class CatalogRecord:
 
     KIND: ClassVar[str] = ""
     ORDER: ClassVar[tuple[str, ...]] = ("name",)
+    LEGACY_FIELDS: ClassVar[tuple[str, ...]] = ()
+    """Fields of earlier forms of the record that :meth:`upgraded` still reads (old CSV columns)."""
     __pydantic_config__: ClassVar[Any] = _FINITE
 
     name: f.Designation
@@ -454,11 +456,6 @@ def record_type(kind: str) -> type[CatalogRecord]:
 def record_fields(cls: type[CatalogRecord]) -> list[str]:
     """Field names of a record class, in declaration order."""
     return [f.name for f in dataclasses.fields(cls)]
-
-
-def legacy_fields(cls: type[CatalogRecord]) -> tuple[str, ...]:
-    """Fields of earlier forms of the record that :meth:`CatalogRecord.upgraded` still reads."""
-    return tuple(getattr(cls, "LEGACY_FIELDS", ()))
 
 
 def optional_type(hint: Any) -> tuple[Any, bool]:
