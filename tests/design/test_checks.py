@@ -67,6 +67,10 @@ def test_each_shortfall_is_a_failed_check(example: Project) -> None:
 def test_at_350_m_the_settled_selection_meets_the_power_margin(
         example: Project, catalog: CatalogRepository, tmp_path: Path) -> None:
     project = at_length(example, 350.0)
+    # Without grade D chains the 42 mm ones fall short at 350 m, and the next size is heavier.
+    for chain in catalog.list("chains"):
+        if chain.grade == "D":
+            catalog.delete("chains", chain.name)
     once = apply_selection(project, select_components(preliminary_design(project), catalog))
     # One round is not enough: the heavier chain it picks raises the demand past its motors.
     assert failed(design_checks(once, preliminary_design(once)))

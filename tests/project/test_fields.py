@@ -9,7 +9,7 @@ import pytest
 from pydantic.fields import FieldInfo
 
 from afc_studio.catalog.orm import ROW_TYPES
-from afc_studio.catalog.records import RECORD_TYPES, record_fields
+from afc_studio.catalog.records import RECORD_TYPES, MotorRecord, optional_type, record_fields
 from afc_studio.project import model
 from afc_studio.project.fields import allowed_range, field_unit
 
@@ -38,12 +38,17 @@ def test_shared_fields_have_one_description_unit_and_range(component: type, kind
 
 def test_every_motor_nameplate_field_is_shared() -> None:
     own = {"name", "model", "dq"}
-    assert set(model.Motor.model_fields) - own == set(record_fields(RECORD_TYPES["motors"])) - {
-        "name", "provenance", "source", "id"}
+    # A two-speed motor's low-speed winding is the catalog's: the project's motor runs on its rated one.
+    catalog_only = {"name", "provenance", "source", "id", *MotorRecord.LOW_SPEED}
+    assert set(model.Motor.model_fields) - own == set(record_fields(RECORD_TYPES["motors"])) - catalog_only
 
 
 @pytest.mark.parametrize("kind", RECORD_TYPES)
 def test_each_table_has_a_column_per_record_field(kind: str) -> None:
     columns = {c.name: c for c in ROW_TYPES[kind].__table__.columns}
     assert set(columns) == {f.name for f in dataclasses.fields(RECORD_TYPES[kind])}
-    assert not any(c.nullable for c in columns.values())
+    # NULL only where the record's field may be empty (``| None``, e.g. a motor's low speed);
+    # the id is the key, assigned by the database.
+    hints = typing.get_type_hints(RECORD_TYPES[kind])
+    assert {name for name, c in columns.items() if c.nullable} == {
+        name for name, c in columns.items() if optional_type(hints[name])[1] and not c.primary_key}
