@@ -2,7 +2,8 @@
 
 The design's figures and the project's own components (what stage 2 simulates) are checked:
 capacity, the chain's static safety factor, installed over demanded power per drive and the
-drives' chain speed against the target. Each check has the shape of stage 3's (name, value,
+drives' chain speed against the target, and the motors and chain oversized for the job
+(more than :data:`OVERSIZE_FACTOR` × their need). Each check has the shape of stage 3's (name, value,
 unit, limit, passed, margin in the unit; positive passes), so the table, the navigator and the
 report treat both alike. Names are English; the GUI translates them (context ``design``).
 """
@@ -14,12 +15,19 @@ from afc_studio.design.preliminary import DesignResult
 from afc_studio.engine.components import rated_chain_speed_m_s
 from afc_studio.project.model import Project
 
-DRIVE_NAMES = ("Head", "Tail")
-# The check names, in the order of design_checks (translation sources of context "design").
+OVERSIZE_FACTOR = 2.0
+"""A component offering more than this × its need (motor power, coupler power, gearbox torque,
+chain breaking force) is oversized: twice the need is more than any margin asks, so the design
+pays for a component the catalog has nothing smaller in place of (or the user forced). The
+selection flags such picks; the checks flag such project components."""
+# The check names of a head-and-tail conveyor, in the order of design_checks (translation
+# sources of context "design"); other layouts name their drives head1, head2, … the same way.
 CHECK_NAMES = (
     "Capacity", "Chain static safety factor",
     "Head drive installed / demanded power", "Tail drive installed / demanded power",
     "Head drive chain speed", "Tail drive chain speed",
+    "Chain breaking force / needed", "Head drive motor rated / needed power",
+    "Tail drive motor rated / needed power",
 )
 
 
@@ -28,8 +36,12 @@ def _at_least(name: str, value: float, unit: str, limit: float, detail: str = ""
     return Check(name, value, unit, shown, value >= limit, value - limit, detail)
 
 
+def _at_most(name: str, value: float, limit: float, detail: str) -> Check:
+    return Check(name, value, "", f"≤ {limit:g}", value <= limit, limit - value, detail)
+
+
 def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Check]:
-    drive, name = project.drives[index], DRIVE_NAMES[index]
+    drive, name = project.drives[index], project.drive_names[index].capitalize()
     demand_kW = design.drive_power_W[index] / 1e3
     installed = drive.motor.rated_power_kW
     power = _at_least(f"{name} drive installed / demanded power", installed / demand_kW, "",
@@ -45,7 +57,11 @@ def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Ch
         f"{target:g} m/s ± {100 * tolerance:g} % ({low:.3f} … {high:.3f})", margin >= 0, margin,
         f"{drive.motor.rated_speed_rpm:g} r/min, ratio {drive.gearbox.total_ratio:.2f}, "
         f"pitch radius {drive.sprocket.pitch_radius_m:g} m")
-    return [power, chain_speed]
+    need_kW = design.drive_need_W(index) / 1e3
+    oversize = _at_most(f"{name} drive motor rated / needed power", installed / need_kW, OVERSIZE_FACTOR,
+                        f"{drive.motor.name}: {installed:g} kW for {need_kW:.0f} kW needed "
+                        f"({design.power_margin:g} × {demand_kW:.0f} kW demanded)")
+    return [power, chain_speed, oversize]
 
 
 def design_checks(project: Project, design: DesignResult) -> list[Check]:
@@ -60,8 +76,12 @@ def design_checks(project: Project, design: DesignResult) -> list[Check]:
                   f"{design.max_static_tension_N / 1e3:.0f} kN maximum static tension"),
     ]
     per_drive = [c for index in range(design.drives) for c in _drive_checks(project, design, index)]
-    # Power checks first, then chain speeds: the order of CHECK_NAMES.
-    return checks + per_drive[0::2] + per_drive[1::2]
+    need_kN = design.required_chain_safety_factor * design.max_static_tension_N / 1e3
+    breaking = design.chain_breaking_force_N / 1e3
+    chain = _at_most("Chain breaking force / needed", breaking / need_kN, OVERSIZE_FACTOR,
+                     f"{project.chain.name}: {breaking:.0f} kN breaking for {need_kN:.0f} kN needed")
+    # Power checks first, then chain speeds, then the sizes: the order of CHECK_NAMES.
+    return checks + per_drive[0::3] + per_drive[1::3] + [chain] + per_drive[2::3]
 
 
 def failed(checks: list[Check]) -> list[Check]:

@@ -89,13 +89,34 @@ def design_figures(design: DesignResult) -> list[DesignFigure]:
         figure("entering_tail_kN", "Tension entering the tail", "kN", split.entering_tail_N / 1e3),
         figure("leaving_tail_kN", "Tension leaving the tail", "kN", split.leaving_tail_N / 1e3),
         figure("power_demand_kW", "Total power demand P", "kW", d.power_demand_W / 1e3, source="(13)"),
-        figure("head_drive_power_kW", "Head drive share", "kW", d.drive_power_W[0] / 1e3, source="K"),
-        figure("tail_drive_power_kW", "Tail drive share", "kW", d.drive_power_W[1] / 1e3, source="K"),
+        *power_share_figures(design),
         figure("max_static_tension_kN", "Maximum static tension (with pretension)", "kN",
                d.max_static_tension_N / 1e3),
         figure("chain_safety_factor", "Chain safety factor (project's chain)", "", d.chain_safety_factor,
                digits=3, source=f"≥ {d.required_chain_safety_factor:g}"),
     ]
+
+
+def power_share_figures(design: DesignResult) -> list[DesignFigure]:
+    """The head and the tail end's shares of the demand by K (``head_drive_power_kW``,
+    ``tail_drive_power_kW``: one drive's share when it is alone at its end), then the share of
+    each drive at an end with several (``head1_drive_power_kW``, …)."""
+    heads, tails = design.layout
+    head, tail = design.end_power_W
+    source = "K" if tails else "one end"
+    out = [
+        DesignFigure("head_drive_power_kW",
+                     "Head drive share" if heads == 1 else "Head drives' share, together",
+                     "kW", head / 1e3, source=source),
+        DesignFigure("tail_drive_power_kW",
+                     "Tail drive share" if tails <= 1 else "Tail drives' share, together",
+                     "kW", tail / 1e3, source=source),
+    ]
+    shared = [(name, power) for name, power in zip(design.drive_names, design.drive_power_W, strict=True)
+              if name not in ("head", "tail")]
+    out += [DesignFigure(f"{name}_drive_power_kW", f"Drive {name} share", "kW", power / 1e3,
+                         source="end share") for name, power in shared]
+    return out
 
 
 # Why stage 1's coefficients exceed the simulation's; shown under the design table and in the report.

@@ -14,6 +14,7 @@ down to a straight face (α → 0, where it becomes C·L) without dividing by μ
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
 
@@ -197,7 +198,21 @@ def power_demand_W(split: RunSplit, chain_speed_m_s: float, drive_efficiency: fl
 
 
 def drive_powers_W(total_W: float, power_ratio_K: float | None) -> tuple[float, float]:
-    """Head and tail shares of the demand by K = P_head/P_tail [W]; one drive takes it all."""
+    """Head and tail ends' shares of the demand by K = P_head/P_tail [W]; without a tail drive
+    (K None) the head takes it all."""
     if power_ratio_K is None:
         return total_W, 0.0
     return total_W * power_ratio_K / (1.0 + power_ratio_K), total_W / (1.0 + power_ratio_K)
+
+
+def drive_fractions(ends: Sequence[str], end_shares: Sequence[float | None],
+                    power_ratio_K: float | None) -> tuple[float, ...]:
+    """Each drive's fraction of the total demand [1], in the order of ``ends``.
+
+    The ends share by K (:func:`drive_powers_W`; K None: all at the head); the drives at one
+    end share its power by their ``end_shares``, equally when those are None.
+    """
+    end_fraction = dict(zip(("head", "tail"), drive_powers_W(1.0, power_ratio_K), strict=True))
+    count = {end: list(ends).count(end) for end in ("head", "tail")}
+    return tuple(end_fraction[end] * (1.0 / count[end] if share is None else share)
+                 for end, share in zip(ends, end_shares, strict=True))

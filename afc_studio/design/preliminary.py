@@ -9,7 +9,7 @@ from typing import Any, Literal
 from afc_studio.design import physics
 from afc_studio.design.figures import KEY_FIGURES, design_figures
 from afc_studio.design.physics import RunSplit, SlackPoint
-from afc_studio.project.model import Project
+from afc_studio.project.model import DriveEnd, Project
 
 # The four sprocket points of the split, in the order of RunSplit.
 TENSION_POINTS = ("leaving_head", "entering_tail", "leaving_tail", "entering_head")
@@ -54,9 +54,9 @@ class DesignResult:
     friction_bend_mu: float
     """μ between chain/bulk and chute in bends [1]."""
     drives: int
-    """1 (head only) or 2 (head and tail)."""
+    """Number of drives (1 … 6): the project's layout."""
     power_ratio_K: float | None
-    """K = P_head/P_tail [1], None with one drive."""
+    """K = P_head/P_tail [1] between the head and the tail end, None without tail drives."""
     critical_power_ratio: float
     """C0/Cu: the K at which both sprockets leave the chain slack [1]."""
     split: RunSplit
@@ -65,8 +65,9 @@ class DesignResult:
     """η [1]."""
     power_demand_W: float
     """(13) P = (F0 + Fu)·V/η [W]."""
-    drive_power_W: tuple[float, float]
-    """Head and tail shares of P by K [W]."""
+    drive_power_W: tuple[float, ...]
+    """Each drive's share of P [W], in the order of ``drive_names`` (the project's drives):
+    the ends by K, the drives at one end by their end shares (equal when not given)."""
     pretension_N: float
     """Pretension of the project's first scenario (0 without scenarios) [N]."""
     chain_breaking_force_N: float
@@ -85,6 +86,30 @@ class DesignResult:
     """Sliding friction the simulation uses on the loaded and the return run [1]."""
     simulation_resistance_N_per_m: tuple[float, float] = (0.0, 0.0)
     """(2), (3) with the simulation's friction: C0 and Cu as the simulation sees them [N/m]."""
+    drive_names: tuple[str, ...] = ("head", "tail")
+    """Names of the drives (``Project.drive_names``): head1, head2, tail, …"""
+    drive_ends: tuple[DriveEnd, ...] = ("head", "tail")
+    """End of each drive: head or tail."""
+
+    @property
+    def layout(self) -> tuple[int, int]:
+        """(drives at the head, drives at the tail)."""
+        heads = self.drive_ends.count("head")
+        return heads, len(self.drive_ends) - heads
+
+    @property
+    def layout_name(self) -> str:
+        """The layout as engineers write it: 1+0, 1+1, 2+1, …"""
+        return "{}+{}".format(*self.layout)
+
+    @property
+    def end_power_W(self) -> tuple[float, float]:
+        """The head and the tail end's shares of P by K [W] (the tail's is 0 without tail drives)."""
+        return physics.drive_powers_W(self.power_demand_W, self.power_ratio_K)
+
+    def drive_need_W(self, index: int) -> float:
+        """Power the motor of drive ``index`` must be rated for: its share × the power margin [W]."""
+        return self.power_margin * self.drive_power_W[index]
 
     @property
     def F0_N(self) -> float:
@@ -137,6 +162,8 @@ class DesignResult:
                 "bend_angle_rad_per_m", "total_bend_angle_rad")},
             "friction_bend_mu": self.friction_bend_mu,
             "drives": self.drives,
+            "layout": self.layout_name,
+            "drive_names": list(self.drive_names),
             "power_ratio_K": self.power_ratio_K,
             "critical_power_ratio": f["critical_power_ratio"],
             "slack_point": f["slack_point"],
@@ -146,7 +173,8 @@ class DesignResult:
             "drive_force_kN": [self.split.head_drive_force_N / 1e3, self.split.tail_drive_force_N / 1e3],
             "drive_efficiency": self.drive_efficiency,
             "power_demand_kW": f["power_demand_kW"],
-            "drive_power_kW": [f["head_drive_power_kW"], f["tail_drive_power_kW"]],
+            "drive_power_kW": [p / 1e3 for p in self.drive_power_W],
+            "end_power_kW": [f["head_drive_power_kW"], f["tail_drive_power_kW"]],
             "pretension_kN": self.pretension_N / 1e3,
             "max_static_tension_kN": f["max_static_tension_kN"],
             "chain_breaking_force_kN": self.chain_breaking_force_N / 1e3,
@@ -159,11 +187,13 @@ class DesignResult:
         }
 
 
-def preliminary_design(project: Project, drives: Literal[1, 2] = 2) -> DesignResult:
+def preliminary_design(project: Project) -> DesignResult:
     """Section 1 of the model for ``project``: capacity, resistances, bend, split and power.
 
-    ``drives`` = 2 uses the head and tail drives with the project's K; 1 puts all power on the
-    head. Raises :class:`afc_studio.design.physics.DesignError` for inputs outside the laws.
+    The project's drives are the layout: K splits the power between the head and the tail
+    end (all at the head without tail drives), the drives at one end share it by their
+    ``end_share`` (equally when not given). Raises
+    :class:`afc_studio.design.physics.DesignError` for inputs outside the laws.
     """
     conveyor, material, design = project.conveyor, project.material, project.design
     objectives = project.objectives
@@ -181,7 +211,8 @@ def preliminary_design(project: Project, drives: Literal[1, 2] = 2) -> DesignRes
     Cu = physics.unloaded_run_resistance_N_m(design.mu_unloaded, m_L, beta)
     alpha = physics.bend_angle_rad_per_m(L, design.advance_step_m,
                                          math.radians(design.max_pan_angle_deg), design.pan_length_m)
-    K = design.power_ratio_K if drives == 2 else None
+    ends = tuple(d.end for d in project.drives)
+    K = design.power_ratio_K if "tail" in ends else None
     split = physics.drive_split(C0, Cu, design.mu_bend, alpha, L, K)
     demand = physics.power_demand_W(split, V, design.drive_efficiency)
     pretension = project.scenarios[0].pretension_kN * 1e3 if project.scenarios else 0.0
@@ -202,13 +233,14 @@ def preliminary_design(project: Project, drives: Literal[1, 2] = 2) -> DesignRes
         resistance_unloaded_N_per_m=Cu,
         bend_angle_rad_per_m=alpha,
         friction_bend_mu=design.mu_bend,
-        drives=drives,
+        drives=len(ends),
         power_ratio_K=K,
         critical_power_ratio=C0 / Cu,
         split=split,
         drive_efficiency=design.drive_efficiency,
         power_demand_W=demand,
-        drive_power_W=physics.drive_powers_W(demand, K),
+        drive_power_W=tuple(demand * share for share in physics.drive_fractions(
+            ends, [d.end_share for d in project.drives], K)),
         pretension_N=pretension,
         chain_breaking_force_N=project.chain.breaking_force_kN * 1e3,
         power_margin=design.power_margin,
@@ -218,6 +250,8 @@ def preliminary_design(project: Project, drives: Literal[1, 2] = 2) -> DesignRes
         chain_speed_tolerance=objectives.chain_speed_tolerance_pct / 100.0,
         simulation_mu=(project.friction.loaded.sliding, project.friction.unloaded.sliding),
         simulation_resistance_N_per_m=_as_simulated(project, m_L, m_b, beta),
+        drive_names=project.drive_names,
+        drive_ends=ends,
     )
 
 

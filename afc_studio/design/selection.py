@@ -1,12 +1,17 @@
 """Drawing the power train from the catalog for a preliminary design.
 
-Per drive: a motor covering its share of the demand with the user's margin, a coupler rated
-for that motor, and the sprocket + gearbox pair whose ratio gives the target chain speed. For
-the loop: a chain whose breaking force gives the required safety factor, with the fatigue S-N
-curve of its steel grade from the catalog's ``chain_grades``. Every pick carries its
-reason; the user may force any pick by catalog name (or id), which is then checked and the
-check reported, never refused. When nothing in the catalog fits, the pick is empty and the
-reason says what was needed and what the catalog offers.
+Per drive (any layout: head1, head2, tail, …): the smallest motor at the supply voltage and
+frequency covering its share of the demand with the user's margin, the smallest coupler rated
+for that motor, and the smallest gearbox strong enough for the motor that, with a sprocket,
+gives the target chain speed within the tolerance (drives at one end share their end's
+sprocket). For the loop: the lightest chain whose breaking force gives the required safety
+factor and that a catalog sprocket takes, with the fatigue S-N curve of its steel grade from
+the catalog's ``chain_grades``. Every pick carries its reason and what it had to meet (its
+:class:`Need`); a pick offering more than :data:`OVERSIZE_FACTOR` × its need carries a warning.
+The user may force any pick by catalog name (or id), which is then checked and the check
+reported, never refused. When nothing in the catalog fits, the pick is empty and the reason
+says what was needed and what the catalog offers; :meth:`Selection.require_complete` turns
+that into a :class:`SelectionError`.
 """
 
 from __future__ import annotations
@@ -26,6 +31,8 @@ from afc_studio.catalog.records import (
     record_to_dict,
 )
 from afc_studio.catalog.repository import CatalogRepository
+from afc_studio.design.checks import OVERSIZE_FACTOR
+from afc_studio.design.layout import layout_name, project_for_layout
 from afc_studio.design.preliminary import DesignResult
 from afc_studio.engine.components import rated_chain_speed_m_s
 from afc_studio.project import model
@@ -34,11 +41,27 @@ from afc_studio.project.consistency import follow_geometry
 DRIVE_PARTS = ("motor", "coupler", "gearbox", "sprocket")
 _KIND_OF = {"motor": "motors", "coupler": "couplers", "gearbox": "gearboxes",
             "sprocket": "sprockets", "chain": "chains"}
-OVERRIDE_KEYS = ("chain", *DRIVE_PARTS, *(f"{d}.{p}" for d in ("head", "tail") for p in DRIVE_PARTS))
 
 
 class SelectionError(ValueError):
-    """An override that names no catalog item or no component; names the key and value."""
+    """An override that names no catalog item or no component, a supply the catalog has no
+    motor for, or (:meth:`Selection.require_complete`) a requirement nothing meets."""
+
+
+@dataclass(frozen=True)
+class Need:
+    """What a pick had to meet: the catalog record's ``field`` ≥ ``value`` [``unit``], and ``also``."""
+
+    field: str
+    value: float
+    unit: str
+    also: str = ""
+
+    def text(self) -> str:
+        return f"{self.field} ≥ {self.value:.4g} {self.unit}" + (f" ({self.also})" if self.also else "")
+
+    def to_json(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
 
 
 @dataclass(frozen=True)
@@ -46,11 +69,15 @@ class Pick:
     """One chosen component, or none, and why."""
 
     part: str
-    """``chain`` or ``head.motor``, ``tail.gearbox``, …"""
+    """``chain`` or ``head.motor``, ``head2.gearbox``, ``tail.sprocket``, …"""
     record: Any
     """The catalog record, or None when nothing fits."""
     reason: str
     overridden: bool = False
+    need: Need | None = None
+    """What the pick had to meet (None when it needs another pick first)."""
+    warning: str = ""
+    """Why the pick is flagged (it exceeds its need by more than :data:`OVERSIZE_FACTOR`), or ""."""
 
     @property
     def name(self) -> str | None:
@@ -58,7 +85,8 @@ class Pick:
 
     def to_json(self) -> dict[str, Any]:
         return {"item": self.name, "id": getattr(self.record, "id", None), "reason": self.reason,
-                "overridden": self.overridden,
+                "overridden": self.overridden, "need": self.need.to_json() if self.need else None,
+                "warning": self.warning,
                 "record": record_to_dict(self.record) if self.record is not None else None}
 
 
@@ -67,7 +95,7 @@ class DriveSelection:
     """The picks of one drive and the chain speed they give."""
 
     drive: str
-    """``head`` or ``tail``."""
+    """The drive's name: ``head``, ``tail``, ``head1``, …"""
     demand_W: float
     """This drive's share of the power demand [W]."""
     motor: Pick
@@ -78,6 +106,8 @@ class DriveSelection:
     """Chain speed at the motor's rated speed (coupler slip neglected) [m/s]."""
     speed_error: float | None
     """(chain speed − target)/target [1]; None without motor, gearbox and sprocket."""
+    end: model.DriveEnd = "head"
+    """The sprocket shaft it turns."""
 
     def picks(self) -> list[Pick]:
         return [self.motor, self.coupler, self.gearbox, self.sprocket]
@@ -89,24 +119,46 @@ class Selection:
 
     chain: Pick
     drives: tuple[DriveSelection, ...]
-    """Head first, then the tail when the design has two drives."""
+    """One per drive of the design, in its order (head drives first)."""
     chain_grade: ChainGradeRecord | None = None
     """The catalog's grade row of the chosen chain (its S-N curve), or None when none matches."""
 
     @property
     def complete(self) -> bool:
         """Whether every component was found."""
-        return self.chain.record is not None and all(
-            p.record is not None for d in self.drives for p in d.picks())
+        return all(p.record is not None for p in self.picks())
+
+    @property
+    def layout(self) -> tuple[int, int]:
+        """(drives at the head, drives at the tail)."""
+        heads = sum(d.end == "head" for d in self.drives)
+        return heads, len(self.drives) - heads
+
+    def picks(self) -> list[Pick]:
+        """The chain's pick, then every drive's."""
+        return [self.chain, *(p for d in self.drives for p in d.picks())]
+
+    def warnings(self) -> list[str]:
+        """``part: warning`` of every flagged pick."""
+        return [f"{p.part}: {p.warning}" for p in self.picks() if p.warning]
+
+    def require_complete(self) -> None:
+        """Raise :class:`SelectionError` naming the first requirement nothing in the catalog meets."""
+        for pick in self.picks():
+            if pick.record is None:
+                need = f"needs {pick.need.text()}: " if pick.need else ""
+                raise SelectionError(f"{pick.part}: {need}{pick.reason}")
 
     def to_json(self) -> dict[str, Any]:
         out: dict[str, Any] = {
-            "complete": self.complete, "chain": self.chain.to_json(),
+            "complete": self.complete, "layout": layout_name(self.layout), "warnings": self.warnings(),
+            "chain": self.chain.to_json(),
             "chain_grade": record_to_dict(self.chain_grade) if self.chain_grade is not None else None,
         }
         for drive in self.drives:
             out[drive.drive] = {
                 **{part: getattr(drive, part).to_json() for part in DRIVE_PARTS},
+                "end": drive.end,
                 "demand_kW": drive.demand_W / 1e3,
                 "chain_speed_m_s": drive.chain_speed_m_s,
                 "speed_error_percent": None if drive.speed_error is None else 100 * drive.speed_error,
@@ -114,9 +166,28 @@ class Selection:
         return out
 
 
-def _override(overrides: Mapping[str, str | int], drive: str | None, part: str) -> str | int | None:
-    key = f"{drive}.{part}" if drive else part
-    return overrides.get(key, overrides.get(part) if drive else None)
+def override_keys(design: DesignResult) -> tuple[str, ...]:
+    """What ``overrides`` may name for ``design``: ``chain``, a part for every drive (``motor``),
+    for every drive at an end (``head.motor``) or for one drive (``head2.motor``)."""
+    groups = dict.fromkeys((*design.drive_ends, *design.drive_names))
+    return ("chain", *DRIVE_PARTS, *(f"{g}.{p}" for g in groups for p in DRIVE_PARTS))
+
+
+def _override(overrides: Mapping[str, str | int], name: str, end: str, part: str) -> str | int | None:
+    for key in (f"{name}.{part}", f"{end}.{part}", part):
+        if key in overrides:
+            return overrides[key]
+    return None
+
+
+def _sprocket_override(overrides: Mapping[str, str | int], design: DesignResult,
+                       end: str) -> str | int | None:
+    """The sprocket forced for ``end``'s shaft: named for any of its drives, the end or all."""
+    names = [n for n, e in zip(design.drive_names, design.drive_ends, strict=True) if e == end]
+    for key in (*(f"{n}.sprocket" for n in names), f"{end}.sprocket", "sprocket"):
+        if key in overrides:
+            return overrides[key]
+    return None
 
 
 def _forced(catalog: CatalogRepository, key: str, value: str | int) -> Any:
@@ -128,14 +199,31 @@ def _forced(catalog: CatalogRepository, key: str, value: str | int) -> Any:
     return record
 
 
-def _check_overrides(overrides: Mapping[str, str | int], drives: int) -> None:
-    allowed = [k for k in OVERRIDE_KEYS if drives == 2 or not k.startswith("tail.")]
+def _check_overrides(overrides: Mapping[str, str | int], design: DesignResult) -> None:
+    allowed = override_keys(design)
     for key in overrides:
         if key not in allowed:
             raise SelectionError(f"override {key!r}: not a component (allowed: {', '.join(allowed)})")
 
 
+def _flag(pick: Pick, offered: float, needed: float, unit: str, what: str) -> Pick:
+    """``pick`` with a warning when ``offered`` exceeds ``needed`` by more than OVERSIZE_FACTOR."""
+    if pick.record is None or needed <= 0.0 or offered / needed <= OVERSIZE_FACTOR:
+        return pick
+    why = "chosen by the user" if pick.overridden else "nothing smaller in the catalog meets the rules"
+    warning = (f"oversized: {what} {offered:.4g} {unit} is {offered / needed:.1f} × the {needed:.4g} {unit} "
+               f"needed (more than {OVERSIZE_FACTOR:g} ×); {why}")
+    return dataclasses.replace(pick, reason=f"{pick.reason} — {warning}", warning=warning)
+
+
 # -- the chain ------------------------------------------------------------------------------
+
+def _chain_need(design: DesignResult) -> Need:
+    tension = design.max_static_tension_N / 1e3
+    factor = design.required_chain_safety_factor
+    return Need("breaking_force_kN", factor * tension, "kN",
+                f"safety factor {factor:g} on the maximum static tension {tension:.0f} kN")
+
 
 def _chain_check(chain: ChainRecord, design: DesignResult) -> tuple[bool, str]:
     tension = design.max_static_tension_N
@@ -150,24 +238,38 @@ def _chain_check(chain: ChainRecord, design: DesignResult) -> tuple[bool, str]:
     return factor >= need, text
 
 
-def _pick_chain(catalog: CatalogRepository, design: DesignResult, forced: str | int | None) -> Pick:
+def _flag_chain(pick: Pick) -> Pick:
+    assert pick.need is not None
+    offered = pick.record.breaking_force_kN if pick.record is not None else 0.0
+    return _flag(pick, offered, pick.need.value, "kN", "breaking force")
+
+
+def _pick_chain(catalog: CatalogRepository, design: DesignResult, forced: str | int | None,
+                sprockets: Sequence[SprocketRecord]) -> Pick:
+    need = _chain_need(design)
     if forced is not None:
         chain = _forced(catalog, "chain", forced)
         ok, text = _chain_check(chain, design)
-        return Pick("chain", chain, f"chosen by the user; {text}" + ("" if ok else " — too weak"), True)
+        return _flag_chain(Pick("chain", chain, f"chosen by the user; {text}" + ("" if ok else " — too weak"),
+                                True, need))
     chains: list[ChainRecord] = catalog.list("chains")  # type: ignore[assignment]
-    fit = [c for c in chains if _chain_check(c, design)[0]]
+    strong = [c for c in chains if _chain_check(c, design)[0]]
+    # A chain no sprocket of the catalog takes could not be driven: passed over.
+    fit = [c for c in strong if any(s.fits(c) for s in sprockets)]
+    if strong and not fit:
+        return Pick("chain", None, f"no sprocket in the catalog takes the chains that break above "
+                                   f"{need.value:.0f} kN ({', '.join(c.name for c in strong)})", need=need)
     if not fit:
         strongest = max(chains, key=lambda c: c.breaking_force_kN, default=None)
-        need = design.required_chain_safety_factor * design.max_static_tension_N / 1e3
         offer = (f"the strongest is {strongest.name}, {strongest.breaking_force_kN:.0f} kN"
                  if strongest else "it has none")
-        return Pick("chain", None, f"no chain in the catalog breaks above {need:.0f} kN; {offer}")
+        return Pick("chain", None, f"no chain in the catalog breaks above {need.value:.0f} kN; {offer}",
+                    need=need)
     # The lightest adequate chain: mass per metre costs power on every metre of the loop.
     chain = min(fit, key=lambda c: (c.mass_per_m_kg, c.breaking_force_kN))
     reason = (f"lightest chain ({chain.mass_per_m_kg:g} kg/m) that is strong enough: "
               f"{_chain_check(chain, design)[1]}")
-    return Pick("chain", chain, reason)
+    return _flag_chain(Pick("chain", chain, reason, need=need))
 
 
 def _with_grade(catalog: CatalogRepository, pick: Pick) -> tuple[Pick, ChainGradeRecord | None]:
@@ -188,35 +290,67 @@ def _with_grade(catalog: CatalogRepository, pick: Pick) -> tuple[Pick, ChainGrad
 
 # -- motor and coupler ----------------------------------------------------------------------
 
+def _motor_need(design: DesignResult, demand_W: float) -> Need:
+    return Need("rated_power_kW", design.power_margin * demand_W / 1e3, "kW",
+                f"{design.power_margin:g} × the {demand_W / 1e3:.0f} kW demand; line_voltage_V = "
+                f"{design.supply_voltage_V:g} V, frequency_Hz = {design.supply_frequency_Hz:g} Hz")
+
+
 def _motor_check(motor: MotorRecord, design: DesignResult, demand_W: float) -> tuple[bool, str]:
     need = design.power_margin * demand_W / 1e3
     ok_power = motor.rated_power_kW >= need
-    ok_supply = motor.frequency_Hz == design.supply_frequency_Hz
+    ok_supply = (motor.frequency_Hz, motor.line_voltage_V) == (design.supply_frequency_Hz,
+                                                                design.supply_voltage_V)
     text = (f"rated {motor.rated_power_kW:g} kW {'≥' if ok_power else '<'} {design.power_margin:g} × "
             f"{demand_W / 1e3:.0f} kW = {need:.0f} kW, {motor.line_voltage_V:g} V {motor.frequency_Hz:g} Hz")
     if not ok_supply:
-        text += f" (the supply is {design.supply_frequency_Hz:g} Hz)"
+        text += f" (the supply is {design.supply_voltage_V:g} V {design.supply_frequency_Hz:g} Hz)"
     return ok_power and ok_supply, text
+
+
+def supply_motors(catalog: CatalogRepository, design: DesignResult) -> list[MotorRecord]:
+    """The catalog's motors for the design's supply: its line voltage and frequency."""
+    motors: list[MotorRecord] = catalog.list("motors")  # type: ignore[assignment]
+    return [m for m in motors if (m.line_voltage_V, m.frequency_Hz) == (design.supply_voltage_V,
+                                                                          design.supply_frequency_Hz)]
+
+
+def largest_motor_kW(catalog: CatalogRepository, design: DesignResult) -> float | None:
+    """The largest rated power the catalog offers at the design's supply [kW]; None: no motor."""
+    return max((m.rated_power_kW for m in supply_motors(catalog, design)), default=None)
+
+
+def _check_supply(catalog: CatalogRepository, design: DesignResult) -> None:
+    if supply_motors(catalog, design):
+        return
+    motors: list[MotorRecord] = catalog.list("motors")  # type: ignore[assignment]
+    classes = sorted({m.line_voltage_V for m in motors if m.frequency_Hz == design.supply_frequency_Hz})
+    raise SelectionError(
+        f"supply_voltage_V = {design.supply_voltage_V:g} V: the catalog has no "
+        f"{design.supply_frequency_Hz:g} Hz motor at that line voltage (it has "
+        f"{', '.join(f'{v:g}' for v in classes) or 'none'} V)")
 
 
 def _pick_motor(catalog: CatalogRepository, design: DesignResult, part: str, demand_W: float,
                 forced: str | int | None) -> Pick:
+    need = _motor_need(design, demand_W)
     if forced is not None:
         motor = _forced(catalog, part, forced)
         ok, text = _motor_check(motor, design, demand_W)
-        return Pick(part, motor, f"chosen by the user; {text}" + ("" if ok else " — does not fit"), True)
-    motors: list[MotorRecord] = catalog.list("motors")  # type: ignore[assignment]
-    fit = [m for m in motors if _motor_check(m, design, demand_W)[0]]
+        pick = Pick(part, motor, f"chosen by the user; {text}" + ("" if ok else " — does not fit"),
+                    True, need)
+        return _flag(pick, motor.rated_power_kW, need.value, "kW", "rated power")
+    fit = [m for m in supply_motors(catalog, design) if _motor_check(m, design, demand_W)[0]]
     if not fit:
-        need = design.power_margin * demand_W / 1e3
-        largest = max((m.rated_power_kW for m in motors), default=0.0)
+        largest = largest_motor_kW(catalog, design) or 0.0
         return Pick(part, None, f"no {design.supply_frequency_Hz:g} Hz motor in the catalog is rated "
-                                f"≥ {need:.0f} kW (largest: {largest:g} kW); consider a third drive")
-    same_voltage = [m for m in fit if m.line_voltage_V == design.supply_voltage_V]
-    motor = min(same_voltage or fit, key=lambda m: (m.rated_power_kW, m.name))
-    note = (f"smallest at the supply's {design.supply_voltage_V:g} V" if same_voltage else
-            f"smallest; none at the supply's {design.supply_voltage_V:g} V fits")
-    return Pick(part, motor, f"{note}: {_motor_check(motor, design, demand_W)[1]}")
+                                f"≥ {need.value:.0f} kW at the supply's {design.supply_voltage_V:g} V "
+                                f"(largest there: {largest:g} kW); a layout with more drives shares the "
+                                "power (afc-studio design --layout)", need=need)
+    motor = min(fit, key=lambda m: (m.rated_power_kW, m.name))
+    pick = Pick(part, motor, f"smallest at the supply's {design.supply_voltage_V:g} V: "
+                             f"{_motor_check(motor, design, demand_W)[1]}", need=need)
+    return _flag(pick, motor.rated_power_kW, need.value, "kW", "rated power")
 
 
 def _coupler_check(coupler: CouplerRecord, motor: MotorRecord) -> tuple[bool, str]:
@@ -227,24 +361,36 @@ def _coupler_check(coupler: CouplerRecord, motor: MotorRecord) -> tuple[bool, st
     return ok, text
 
 
+def _flag_coupler(pick: Pick, motor: MotorRecord) -> Pick:
+    # A coupler's size is the top of its power range: what it could transmit at this speed.
+    high = pick.record.power_range_kW(motor.rated_speed_rpm)[1] if pick.record is not None else 0.0
+    return _flag(pick, high, motor.rated_power_kW, "kW", "top of the rated power range")
+
+
 def _pick_coupler(catalog: CatalogRepository, motor: MotorRecord | None, part: str,
                   forced: str | int | None) -> Pick:
+    need = None if motor is None else Need(
+        "max_power_kW", motor.rated_power_kW, "kW",
+        f"and min_power_kW ≤ {motor.rated_power_kW:g} kW at {motor.rated_speed_rpm:g} r/min (power ∝ speed³)")
     if forced is not None:
         coupler = _forced(catalog, part, forced)
         if motor is None:
             return Pick(part, coupler, "chosen by the user; not checked (no motor)", True)
-        return Pick(part, coupler, f"chosen by the user; {_coupler_check(coupler, motor)[1]}", True)
+        pick = Pick(part, coupler, f"chosen by the user; {_coupler_check(coupler, motor)[1]}", True, need)
+        return _flag_coupler(pick, motor)
     if motor is None:
         return Pick(part, None, "needs a motor first")
     couplers: list[CouplerRecord] = catalog.list("couplers")  # type: ignore[assignment]
     fit = [c for c in couplers if _coupler_check(c, motor)[0]]
     if not fit:
         return Pick(part, None, f"no coupler in the catalog is rated for {motor.rated_power_kW:g} kW at "
-                                f"{motor.rated_speed_rpm:g} r/min")
+                                f"{motor.rated_speed_rpm:g} r/min", need=need)
     # Prefer valve-regulated couplers (soft start, load sharing), then the smallest that fits.
     coupler = min(fit, key=lambda c: (c.fill_control != "valve", c.diameter_m, c.name))
     control = "valve-regulated" if coupler.fill_control == "valve" else "constant fill"
-    return Pick(part, coupler, f"{control}, smallest that fits: {_coupler_check(coupler, motor)[1]}")
+    pick = Pick(part, coupler, f"{control}, smallest that fits: {_coupler_check(coupler, motor)[1]}",
+                need=need)
+    return _flag_coupler(pick, motor)
 
 
 # -- sprocket and gearbox -------------------------------------------------------------------
@@ -253,8 +399,13 @@ def _chain_speed(motor: MotorRecord, gearbox: GearboxRecord, sprocket: SprocketR
     return rated_chain_speed_m_s(motor.rated_speed_rpm, gearbox.total_ratio, sprocket.pitch_radius_m)
 
 
+def _gearbox_need_kNm(motor: MotorRecord, gearbox: GearboxRecord) -> float:
+    """The output torque the motor can drive through ``gearbox``: T_N × ratio × η [kN·m]."""
+    return motor.rated_torque_Nm * gearbox.total_ratio * gearbox.efficiency / 1e3
+
+
 def _gearbox_torque(motor: MotorRecord, gearbox: GearboxRecord) -> tuple[bool, str]:
-    torque = motor.rated_torque_Nm * gearbox.total_ratio * gearbox.efficiency / 1e3
+    torque = _gearbox_need_kNm(motor, gearbox)
     ok = gearbox.rated_output_torque_kNm >= torque
     return ok, (f"rated output {gearbox.rated_output_torque_kNm:g} kN·m {'≥' if ok else '<'} motor "
                 f"torque × ratio × η = {torque:.0f} kN·m")
@@ -267,15 +418,57 @@ def _speed_text(motor: MotorRecord, gearbox: GearboxRecord, sprocket: SprocketRe
             f"from the target {target:g} m/s")
 
 
-def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, drive: str,
+def _best_pair(design: DesignResult, motor: MotorRecord, gearboxes: Sequence[GearboxRecord],
+               sprockets: Sequence[SprocketRecord]) -> tuple[GearboxRecord, SprocketRecord, str]:
+    """The smallest gearbox (rated torque) that gives the target speed within the tolerance with
+    one of ``sprockets``, the closest to the target among those; the closest pair when none is
+    within. Ties go to fewer teeth: the smaller sprocket needs less torque for the same pull."""
+    target, tolerance = design.chain_speed_m_s, design.chain_speed_tolerance
+
+    def error(pair: tuple[GearboxRecord, SprocketRecord]) -> float:
+        return abs(_chain_speed(motor, *pair) / target - 1.0)
+
+    pairs = [(g, s) for g in gearboxes for s in sprockets]
+    within = [pair for pair in pairs if error(pair) <= tolerance]
+    if within:
+        g, s = min(within, key=lambda p: (p[0].rated_output_torque_kNm, error(p), p[1].teeth, p[0].name))
+        return g, s, f"smallest that gives the target chain speed ± {100 * tolerance:g} %"
+    g, s = min(pairs, key=lambda p: (error(p), p[1].teeth, p[0].name))
+    return g, s, f"closest to the target chain speed (none within ± {100 * tolerance:g} %)"
+
+
+def _sprockets_for(catalog: CatalogRepository, part: str, chain: ChainRecord | None,
+                   forced: str | int | None, shaft: SprocketRecord | None) -> list[SprocketRecord]:
+    if shaft is not None:
+        return [shaft]
+    if forced is not None:
+        return [_forced(catalog, part, forced)]
+    sprockets: list[SprocketRecord] = catalog.list("sprockets")  # type: ignore[assignment]
+    return [s for s in sprockets if chain is not None and s.fits(chain)]
+
+
+def _sprocket_reason(sprocket: SprocketRecord, chain: ChainRecord | None, forced: bool,
+                     shaft: bool, end: str, target: float) -> str:
+    chain_name = chain.name if chain else "chain"
+    if shaft:
+        return f"the {end} shaft's sprocket, shared with the {end}'s first drive; {sprocket.teeth} teeth"
+    if forced:
+        takes = chain is None or sprocket.fits(chain)
+        return (f"chosen by the user; {'takes' if takes else 'does not take'} the {chain_name}; pitch "
+                f"radius {sprocket.pitch_radius_m:g} m")
+    return (f"takes the {chain_name}, {sprocket.teeth} teeth; pitch radius {sprocket.pitch_radius_m:g} m "
+            f"gives the chain speed closest to {target:g} m/s")
+
+
+def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, drive: str, end: str,
                             motor: MotorRecord | None, chain: ChainRecord | None,
-                            forced_gearbox: str | int | None,
-                            forced_sprocket: str | int | None) -> tuple[Pick, Pick]:
+                            forced: tuple[str | int | None, str | int | None],
+                            shaft: SprocketRecord | None) -> tuple[Pick, Pick]:
+    """Gearbox and sprocket of ``drive``: ``forced`` (gearbox, sprocket) by the user; ``shaft``
+    is the sprocket its end already has (a later drive at the end turns the same shaft)."""
+    forced_gearbox, forced_sprocket = forced
     g_part, s_part = f"{drive}.gearbox", f"{drive}.sprocket"
-    target = design.chain_speed_m_s
-    sprockets: Sequence[SprocketRecord] = (
-        [_forced(catalog, s_part, forced_sprocket)] if forced_sprocket is not None
-        else [s for s in catalog.list("sprockets") if chain is not None and s.fits(chain)])  # type: ignore[union-attr]
+    sprockets = _sprockets_for(catalog, s_part, chain, forced_sprocket, shaft)
     gearboxes: Sequence[GearboxRecord] = (
         [_forced(catalog, g_part, forced_gearbox)] if forced_gearbox is not None
         else catalog.list("gearboxes"))  # type: ignore[assignment]
@@ -286,41 +479,46 @@ def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, dr
         return Pick(g_part, None, "needs a sprocket first"), Pick(s_part, None, why)
     strong = [g for g in gearboxes if forced_gearbox is not None or _gearbox_torque(motor, g)[0]]
     if not strong:
+        least = min(_gearbox_need_kNm(motor, g) for g in gearboxes)
         largest = max(g.rated_output_torque_kNm for g in gearboxes)
+        need = Need("rated_output_torque_kNm", least, "kN·m", "motor torque × ratio × η, at the least ratio")
         return (Pick(g_part, None, f"no gearbox in the catalog carries the {motor.rated_power_kW:g} kW "
-                                   f"motor's torque (largest rated output {largest:g} kN·m)"),
+                                   f"motor's torque (largest rated output {largest:g} kN·m)", need=need),
                 Pick(s_part, None, "needs a gearbox first"))
-    # The pair whose chain speed is closest to the target. Ties go to fewer teeth: the smaller
-    # sprocket needs less gearbox torque for the same chain force.
-    gearbox, sprocket = min(((g, s) for g in strong for s in sprockets),
-                            key=lambda gs: (abs(_chain_speed(motor, *gs) - target), gs[1].teeth, gs[0].name))
-    speed = _speed_text(motor, gearbox, sprocket, target)
+    gearbox, sprocket, rule = _best_pair(design, motor, strong, sprockets)
     torque_ok, torque = _gearbox_torque(motor, gearbox)
+    speed = _speed_text(motor, gearbox, sprocket, design.chain_speed_m_s)
     g_reason = (f"chosen by the user; {speed}; {torque}" + ("" if torque_ok else " — overloaded")
-                if forced_gearbox is not None else f"closest to the target chain speed: {speed}; {torque}")
-    takes = chain is None or sprocket.fits(chain)
-    s_reason = (f"chosen by the user; {'takes' if takes else 'does not take'} the "
-                f"{chain.name if chain else 'chain'}; pitch radius {sprocket.pitch_radius_m:g} m"
-                if forced_sprocket is not None else
-                f"takes the {chain.name if chain else 'chain'}, {sprocket.teeth} teeth; pitch radius "
-                f"{sprocket.pitch_radius_m:g} m gives the chain speed closest to {target:g} m/s")
-    return (Pick(g_part, gearbox, g_reason, forced_gearbox is not None),
-            Pick(s_part, sprocket, s_reason, forced_sprocket is not None))
+                if forced_gearbox is not None else f"{rule}: {speed}; {torque}")
+    need = _gearbox_need_kNm(motor, gearbox)
+    g_pick = _flag(Pick(g_part, gearbox, g_reason, forced_gearbox is not None,
+                        Need("rated_output_torque_kNm", need, "kN·m", "motor torque × ratio × η")),
+                   gearbox.rated_output_torque_kNm, need, "kN·m", "rated output torque")
+    s_reason = _sprocket_reason(sprocket, chain, forced_sprocket is not None and shaft is None,
+                                shaft is not None, end, design.chain_speed_m_s)
+    return g_pick, Pick(s_part, sprocket, s_reason, forced_sprocket is not None and shaft is None)
+
+
+def _drive_index(design: DesignResult, group: str) -> int:
+    """The drive a part's prefix names: a drive name, or an end (its first drive)."""
+    if group in design.drive_names:
+        return design.drive_names.index(group)
+    return design.drive_ends.index(group)  # type: ignore[arg-type]
 
 
 def fits(part: str, record: Any, design: DesignResult, chosen: Mapping[str, Any]) -> bool:
-    """Whether catalog ``record`` can serve as ``part`` ("chain", "head.motor", "tail.coupler"
+    """Whether catalog ``record`` can serve as ``part`` ("chain", "head.motor", "head2.coupler"
     …) of ``design``, by the checks of the automatic selection; ``chosen`` maps parts to the
     records picked so far (a coupler is checked against its drive's motor, a sprocket against
     the chain; without them it fits). Gearboxes always fit: their check needs the sprocket."""
-    drive = part.split(".")[0]
+    group = part.split(".")[0]
     kind = record.KIND
     if kind == "motors":
-        return _motor_check(record, design, design.drive_power_W[0 if drive == "head" else 1])[0]
+        return _motor_check(record, design, design.drive_power_W[_drive_index(design, group)])[0]
     if kind == "chains":
         return _chain_check(record, design)[0]
     if kind == "couplers":
-        motor = chosen.get(f"{drive}.motor")
+        motor = chosen.get(f"{group}.motor")
         return motor is None or _coupler_check(record, motor)[0]
     if kind == "sprockets":
         chain = chosen.get("chain")
@@ -328,82 +526,112 @@ def fits(part: str, record: Any, design: DesignResult, chosen: Mapping[str, Any]
     return True
 
 
+def _select_drive(catalog: CatalogRepository, design: DesignResult, index: int, chain: ChainRecord | None,
+                  overrides: Mapping[str, str | int], shaft: SprocketRecord | None) -> DriveSelection:
+    name, end = design.drive_names[index], design.drive_ends[index]
+    demand = design.drive_power_W[index]
+    motor = _pick_motor(catalog, design, f"{name}.motor", demand, _override(overrides, name, end, "motor"))
+    coupler = _pick_coupler(catalog, motor.record, f"{name}.coupler",
+                            _override(overrides, name, end, "coupler"))
+    gearbox, sprocket = _pick_gear_and_sprocket(
+        catalog, design, name, end, motor.record, chain,
+        (_override(overrides, name, end, "gearbox"), _sprocket_override(overrides, design, end)), shaft)
+    speed = (_chain_speed(motor.record, gearbox.record, sprocket.record)
+             if None not in (motor.record, gearbox.record, sprocket.record) else None)
+    return DriveSelection(name, demand, motor, coupler, gearbox, sprocket, speed,
+                          None if speed is None else speed / design.chain_speed_m_s - 1.0, end)
+
+
 def select_components(design: DesignResult, catalog: CatalogRepository,
                       overrides: Mapping[str, str | int] | None = None) -> Selection:
-    """Pick the power train from ``catalog`` for ``design``.
+    """Pick the power train from ``catalog`` for ``design`` (its layout, supply and chain).
 
-    ``overrides`` maps a component to a catalog name or id: ``chain``, ``head.motor``,
-    ``tail.gearbox``, …, or ``motor`` (etc.) for both drives. Unknown keys or names raise
-    :class:`SelectionError`; a forced item is used even when it does not fit, and its reason
-    says so.
+    ``overrides`` maps a component to a catalog name or id: ``chain``, ``head.motor`` (every
+    head drive), ``head2.gearbox`` (one drive), …, or ``motor`` (etc.) for every drive. Unknown
+    keys or names, and a supply the catalog has no motor for, raise :class:`SelectionError`; a
+    forced item is used even when it does not fit, and its reason says so.
     """
     overrides = dict(overrides or {})
-    _check_overrides(overrides, design.drives)
-    chain, grade = _with_grade(catalog, _pick_chain(catalog, design, overrides.get("chain")))
-    drives = []
-    for index, drive in enumerate(("head", "tail")[: design.drives]):
-        demand = design.drive_power_W[index]
-        motor = _pick_motor(catalog, design, f"{drive}.motor", demand, _override(overrides, drive, "motor"))
-        coupler = _pick_coupler(catalog, motor.record, f"{drive}.coupler",
-                                _override(overrides, drive, "coupler"))
-        gearbox, sprocket = _pick_gear_and_sprocket(
-            catalog, design, drive, motor.record, chain.record,
-            _override(overrides, drive, "gearbox"), _override(overrides, drive, "sprocket"))
-        speed = (_chain_speed(motor.record, gearbox.record, sprocket.record)
-                 if None not in (motor.record, gearbox.record, sprocket.record) else None)
-        drives.append(DriveSelection(
-            drive, demand, motor, coupler, gearbox, sprocket, speed,
-            None if speed is None else speed / design.chain_speed_m_s - 1.0))
+    _check_overrides(overrides, design)
+    _check_supply(catalog, design)
+    sprockets: list[SprocketRecord] = catalog.list("sprockets")  # type: ignore[assignment]
+    chain, grade = _with_grade(catalog, _pick_chain(catalog, design, overrides.get("chain"), sprockets))
+    drives: list[DriveSelection] = []
+    shafts: dict[str, SprocketRecord] = {}
+    for index in range(design.drives):
+        drive = _select_drive(catalog, design, index, chain.record, overrides,
+                              shafts.get(design.drive_ends[index]))
+        if drive.sprocket.record is not None:
+            shafts.setdefault(drive.end, drive.sprocket.record)
+        drives.append(drive)
     return Selection(chain, tuple(drives), grade)
 
 
-def apply_selection(project: model.Project, selection: Selection) -> model.Project:
-    """A copy of ``project`` with the selected components in place of its own.
+def _drive_updates(chosen: DriveSelection, sprocket: SprocketRecord | None) -> dict[str, Any]:
+    """The project-model components of one drive's picks (the parts left empty are omitted)."""
+    motor, coupler, gearbox = chosen.motor.record, chosen.coupler.record, chosen.gearbox.record
+    updates: dict[str, Any] = {}
+    if motor is not None:
+        updates["motor"] = model.Motor(**{f: getattr(motor, f) for f in model.Motor.model_fields
+                                          if f != "model" and hasattr(motor, f)})
+    if coupler is not None:
+        curve = coupler.full_fill_curve()
+        updates["coupler"] = model.Coupler(
+            name=coupler.name, diameter_m=coupler.diameter_m,
+            fluid_density_kg_m3=coupler.fluid_density_kg_m3,
+            impeller_inertia_kgm2=coupler.impeller_inertia_kgm2,
+            turbine_inertia_kgm2=coupler.turbine_inertia_kgm2,
+            speed_ratio=curve.speed_ratio, torque_coefficient=curve.torque_coefficient)
+    if gearbox is not None:
+        updates["gearbox"] = model.Gearbox(name=gearbox.name, stage_ratios=gearbox.stage_ratios,
+                                           shaft_inertias_kgm2=gearbox.shaft_inertias_kgm2,
+                                           efficiency=gearbox.efficiency)
+    if sprocket is not None:
+        updates["sprocket"] = _sprocket(sprocket)
+    return updates
 
-    Parts the selection left empty keep the project's component. Couplers take their
-    full-fill λ(i) curve; the chain keeps the project's damping ratio and takes its grade and
-    the S-N curve of the selection's ``chain_grade`` (the project's S-N curve stays when the
-    catalog has no row for the grade). The centre distance and loop follow the new sprockets.
-    """
-    drives = list(project.drives)
-    for index, chosen in enumerate(selection.drives):
-        drive = drives[index]
-        motor, coupler = chosen.motor.record, chosen.coupler.record
-        gearbox, sprocket = chosen.gearbox.record, chosen.sprocket.record
-        updates: dict[str, Any] = {}
-        if motor is not None:
-            updates["motor"] = model.Motor(**{f: getattr(motor, f) for f in model.Motor.model_fields
-                                              if f != "model" and hasattr(motor, f)})
-        if coupler is not None:
-            curve = coupler.full_fill_curve()
-            updates["coupler"] = model.Coupler(
-                name=coupler.name, diameter_m=coupler.diameter_m,
-                fluid_density_kg_m3=coupler.fluid_density_kg_m3,
-                impeller_inertia_kgm2=coupler.impeller_inertia_kgm2,
-                turbine_inertia_kgm2=coupler.turbine_inertia_kgm2,
-                speed_ratio=curve.speed_ratio, torque_coefficient=curve.torque_coefficient)
-        if gearbox is not None:
-            updates["gearbox"] = model.Gearbox(name=gearbox.name, stage_ratios=gearbox.stage_ratios,
-                                               shaft_inertias_kgm2=gearbox.shaft_inertias_kgm2,
-                                               efficiency=gearbox.efficiency)
-        if sprocket is not None:
-            updates["sprocket"] = model.Sprocket(name=sprocket.name, teeth=sprocket.teeth,
-                                                 pitch_radius_m=sprocket.pitch_radius_m,
-                                                 inertia_kgm2=sprocket.inertia_kgm2)
-        drives[index] = drive.model_copy(update=updates)
+
+def _sprocket(record: SprocketRecord) -> model.Sprocket:
+    return model.Sprocket(name=record.name, teeth=record.teeth, pitch_radius_m=record.pitch_radius_m,
+                          inertia_kgm2=record.inertia_kgm2)
+
+
+def _chain(project: model.Project, selection: Selection) -> model.Chain:
     chain = selection.chain.record
     curve_from = project.chain if selection.chain_grade is None else selection.chain_grade
-    new_chain = project.chain if chain is None else model.Chain(
+    return project.chain if chain is None else model.Chain(
         name=chain.name, link_diameter_mm=chain.link_diameter_mm, link_pitch_mm=chain.link_pitch_mm,
         strands=chain.strands, mass_per_m_kg=chain.mass_per_m_kg,
         axial_stiffness_MN=chain.axial_stiffness_MN, damping_ratio=project.chain.damping_ratio,
         breaking_force_kN=chain.breaking_force_kN, grade=chain.grade,
         **{f: getattr(curve_from, f) for f in ChainGradeRecord.SN_FIELDS})
+
+
+def apply_selection(project: model.Project, selection: Selection) -> model.Project:
+    """A copy of ``project`` with the selection's layout and the selected components.
+
+    The drives are rebuilt for the selection's layout when the project has another one
+    (:func:`afc_studio.design.layout.project_for_layout`: ends, start delays per drive in every
+    scenario, a return sprocket for 1+0). Parts the selection left empty keep the project's
+    component. The drives at one end take one sprocket (the first picked at that end); a
+    head-only conveyor's return sprocket becomes the head's, which takes the chain. Couplers take
+    their full-fill λ(i) curve; the chain keeps the project's damping ratio and takes its grade
+    and the S-N curve of the selection's ``chain_grade`` (the project's S-N curve stays when the
+    catalog has no row for the grade). The centre distance and loop follow the new sprockets.
+    """
+    project = project_for_layout(project, selection.layout)
+    shafts: dict[str, SprocketRecord] = {}
+    for chosen in selection.drives:
+        if chosen.sprocket.record is not None:
+            shafts.setdefault(chosen.end, chosen.sprocket.record)
     data = project.model_dump()
-    data["drives"] = [d.model_dump() for d in drives]
-    data["chain"] = new_chain.model_dump()
+    data["drives"] = [drive.model_copy(update=_drive_updates(chosen, shafts.get(chosen.end))).model_dump()
+                      for drive, chosen in zip(project.drives, selection.drives, strict=True)]
+    if selection.layout[1] == 0 and "head" in shafts:
+        data["return_sprocket"] = _sprocket(shafts["head"]).model_dump()
+    data["chain"] = _chain(project, selection).model_dump()
     return model.Project.model_validate(follow_geometry(data))  # the loop follows the sprockets
 
 
-__all__ = ["OVERRIDE_KEYS", "DriveSelection", "Pick", "Selection", "SelectionError",
-           "apply_selection", "select_components"]
+__all__ = ["OVERSIZE_FACTOR", "DriveSelection", "Need", "Pick", "Selection", "SelectionError",
+           "apply_selection", "largest_motor_kW", "override_keys", "select_components"]

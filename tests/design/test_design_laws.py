@@ -9,6 +9,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from afc_studio.design import physics
+from afc_studio.design.layout import project_for_layout
 from afc_studio.design.physics import DesignError, drive_split
 from afc_studio.design.preliminary import preliminary_design
 from afc_studio.project import load_project
@@ -188,10 +189,11 @@ def test_example_project_figures(example_path) -> None:
     assert result.split.entering_tail_N == pytest.approx(
         run_end(result.resistance_unloaded_N_per_m, mu_alpha, result.split.leaving_head_N, L), rel=1e-8)
     # A head drive alone must pull the whole loaded run plus the return run's tension.
-    one = preliminary_design(project, drives=1)
+    one = preliminary_design(project_for_layout(project, (1, 0)))
     assert one.slack_point == "head"
     assert one.max_static_tension_N > result.max_static_tension_N
-    assert one.drive_power_W == (one.power_demand_W, 0.0)
+    assert one.drive_power_W == (one.power_demand_W,)
+    assert one.end_power_W == (one.power_demand_W, 0.0)
 
 
 def test_bulk_from_geometry_and_slope_limits(example_path) -> None:
@@ -204,3 +206,76 @@ def test_bulk_from_geometry_and_slope_limits(example_path) -> None:
     project.conveyor.installation_angle_deg = 20.0
     with pytest.raises(DesignError, match="installation_angle_deg"):
         preliminary_design(project)
+
+
+def test_a_head_only_conveyor_has_the_one_drive_slack_point_and_tensions(example_path) -> None:
+    project = project_for_layout(load_project(example_path), (1, 0))
+    assert project.layout == (1, 0) and project.return_sprocket is not None
+    design = preliminary_design(project)
+    assert (design.drives, design.drive_names, design.power_ratio_K) == (1, ("head",), None)
+    # Integrated with the one drive imposed: the chain leaves the head slack, the return run
+    # rises from zero, and the tail (an idler) passes on what it receives.
+    mu_alpha, L = design.friction_bend_mu * design.bend_angle_rad_per_m, design.length_m
+    C0, Cu = design.resistance_loaded_N_per_m, design.resistance_unloaded_N_per_m
+    split = design.split
+    assert design.slack_point == "head" and split.leaving_head_N == 0.0
+    assert split.entering_tail_N == pytest.approx(run_end(Cu, mu_alpha, 0.0, L), rel=1e-8)
+    assert split.leaving_tail_N == pytest.approx(split.entering_tail_N, rel=1e-12)
+    assert split.tail_drive_force_N == pytest.approx(0.0, abs=1e-6 * split.entering_head_N)
+    assert split.entering_head_N == pytest.approx(run_end(C0, mu_alpha, split.leaving_tail_N, L), rel=1e-8)
+    # The one drive takes the whole demand, (F0 + Fu)·V/η.
+    total = split.entering_head_N - split.leaving_head_N
+    assert design.drive_power_W == (pytest.approx(total * design.chain_speed_m_s / design.drive_efficiency),)
+    figures = design.figures()
+    assert figures["head_drive_power_kW"] == pytest.approx(design.power_demand_W / 1e3)
+    assert figures["tail_drive_power_kW"] == 0.0
+    assert design.to_json()["layout"] == "1+0"
+
+
+def _with_shares(project, shares):
+    drives = [d.model_copy(update={"end_share": share}) for d, share in zip(project.drives, shares, strict=True)]
+    return project.model_copy(update={"drives": drives})
+
+
+@pytest.mark.parametrize("K", [0.5, 2.0, 7.0])
+def test_a_2_plus_1_split_is_K_between_the_ends_and_equal_at_the_head(example_path, K: float) -> None:
+    project = project_for_layout(load_project(example_path), (2, 1))
+    project.design.power_ratio_K = K
+    design = preliminary_design(project)
+    assert design.drive_names == ("head1", "head2", "tail") and design.layout == (2, 1)
+    # The tensions are the integrated ODE's with the ends' forces in the ratio K.
+    mu_alpha = design.friction_bend_mu * design.bend_angle_rad_per_m
+    C0, Cu, L = design.resistance_loaded_N_per_m, design.resistance_unloaded_N_per_m, design.length_m
+    split = design.split
+    assert split.entering_head_N == pytest.approx(run_end(C0, mu_alpha, split.leaving_tail_N, L), rel=1e-8)
+    assert split.entering_tail_N == pytest.approx(run_end(Cu, mu_alpha, split.leaving_head_N, L), rel=1e-8)
+    assert min(split.leaving_head_N, split.leaving_tail_N) == pytest.approx(0.0, abs=1e-6 * split.entering_head_N)
+    assert split.head_drive_force_N == pytest.approx(K * split.tail_drive_force_N, rel=1e-9)
+    head1, head2, tail = design.drive_power_W
+    to_power = design.chain_speed_m_s / design.drive_efficiency
+    assert head1 == pytest.approx(head2, rel=1e-12)
+    assert head1 + head2 == pytest.approx(split.head_drive_force_N * to_power, rel=1e-9)
+    assert tail == pytest.approx(split.tail_drive_force_N * to_power, rel=1e-9)
+    # The same ends as a 1+1 conveyor with this K: the head drives only share the head's power.
+    pair = load_project(example_path)
+    pair.design.power_ratio_K = K
+    assert preliminary_design(pair).split == split
+    # Given shares split the head end by them; the tail end is untouched.
+    shared = preliminary_design(_with_shares(project, (0.7, 0.3, None)))
+    assert shared.drive_power_W[0] == pytest.approx(0.7 * (head1 + head2), rel=1e-12)
+    assert shared.drive_power_W[1] == pytest.approx(0.3 * (head1 + head2), rel=1e-12)
+    assert shared.drive_power_W[2] == pytest.approx(tail, rel=1e-12)
+    figures = shared.figures()
+    assert figures["head1_drive_power_kW"] == pytest.approx(shared.drive_power_W[0] / 1e3)
+    assert figures["head_drive_power_kW"] == pytest.approx((head1 + head2) / 1e3)
+    assert shared.to_json()["drive_names"] == ["head1", "head2", "tail"]
+
+
+def test_drive_fractions_sum_to_one_in_every_layout() -> None:
+    for ends, shares in ((["head"], [None]), (["head", "tail"], [None, None]),
+                         (["head", "head", "tail"], [0.6, 0.4, None]),
+                         (["head", "head", "tail", "tail"], [None, None, 0.25, 0.75])):
+        fractions = physics.drive_fractions(ends, shares, 3.0 if "tail" in ends else None)
+        assert sum(fractions) == pytest.approx(1.0, rel=1e-12)
+        head = sum(f for f, end in zip(fractions, ends, strict=True) if end == "head")
+        assert head == pytest.approx(0.75 if "tail" in ends else 1.0, rel=1e-12)

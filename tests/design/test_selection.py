@@ -62,13 +62,20 @@ def test_each_pick_meets_its_rule_and_is_the_best_that_does(project: Project,
         gearbox, sprocket = drive.gearbox.record, drive.sprocket.record
         assert sprocket.fits(chain)
         assert strong_enough(gearbox, motor)
-        # No other pair of a strong enough gearbox and a fitting sprocket comes closer to V.
-        error = abs(chain_speed(motor, gearbox, sprocket) - design.chain_speed_m_s)
+        # Within the speed tolerance; no strong enough gearbox of a lower rating gets there with
+        # a fitting sprocket, and none of the same rating comes closer to V.
+        tolerance = design.chain_speed_tolerance
+        error = abs(chain_speed(motor, gearbox, sprocket) / design.chain_speed_m_s - 1)
+        assert error <= tolerance
         for g in catalog.list("gearboxes"):
-            if not strong_enough(g, motor):
+            if not strong_enough(g, motor) or g.rated_output_torque_kNm > gearbox.rated_output_torque_kNm:
                 continue
             for s in (s for s in catalog.list("sprockets") if s.fits(chain)):
-                assert abs(chain_speed(motor, g, s) - design.chain_speed_m_s) >= error - 1e-12
+                other = abs(chain_speed(motor, g, s) / design.chain_speed_m_s - 1)
+                if g.rated_output_torque_kNm < gearbox.rated_output_torque_kNm:
+                    assert other > tolerance
+                else:
+                    assert other >= error - 1e-12
         speed = chain_speed(motor, gearbox, sprocket)
         assert drive.speed_error == pytest.approx(speed / design.chain_speed_m_s - 1)
         for pick in drive.picks():
