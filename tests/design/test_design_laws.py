@@ -233,7 +233,8 @@ def test_a_head_only_conveyor_has_the_one_drive_slack_point_and_tensions(example
 
 
 def _with_shares(project, shares):
-    drives = [d.model_copy(update={"end_share": share}) for d, share in zip(project.drives, shares, strict=True)]
+    drives = [d.model_copy(update={"end_share": share})
+              for d, share in zip(project.drives, shares, strict=True)]
     return project.model_copy(update={"drives": drives})
 
 
@@ -249,7 +250,8 @@ def test_a_2_plus_1_split_is_K_between_the_ends_and_equal_at_the_head(example_pa
     split = design.split
     assert split.entering_head_N == pytest.approx(run_end(C0, mu_alpha, split.leaving_tail_N, L), rel=1e-8)
     assert split.entering_tail_N == pytest.approx(run_end(Cu, mu_alpha, split.leaving_head_N, L), rel=1e-8)
-    assert min(split.leaving_head_N, split.leaving_tail_N) == pytest.approx(0.0, abs=1e-6 * split.entering_head_N)
+    slack = min(split.leaving_head_N, split.leaving_tail_N)
+    assert slack == pytest.approx(0.0, abs=1e-6 * split.entering_head_N)
     assert split.head_drive_force_N == pytest.approx(K * split.tail_drive_force_N, rel=1e-9)
     head1, head2, tail = design.drive_power_W
     to_power = design.chain_speed_m_s / design.drive_efficiency
