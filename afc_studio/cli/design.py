@@ -12,6 +12,10 @@ from typing import Any
 
 from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths, write_output
 
+# The layouts --layout takes (afc_studio.design.layout.LAYOUT_CHOICES, written out so that
+# ``--help`` does not import the design package).
+LAYOUT_CHOICES = ("auto", "1+0", "1+1", "2+1", "2+2")
+
 
 def register(subparsers: Any) -> None:
     parser = subparsers.add_parser(
@@ -24,8 +28,17 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--json", type=Path, metavar="FILE", help="write the figures and selection as JSON")
     parser.add_argument(
         "--choose", action="append", default=[], metavar="PART=NAME",
-        help="force a catalog item: chain, motor, coupler, gearbox, sprocket (both drives) or "
-        "head.motor, tail.gearbox, … (repeatable)",
+        help="force a catalog item: chain, motor, coupler, gearbox, sprocket (every drive), "
+        "head.motor, tail.gearbox (every drive at that end) or head2.motor, … (one drive; repeatable)",
+    )
+    parser.add_argument(
+        "--layout", choices=LAYOUT_CHOICES, metavar="LAYOUT",
+        help="select for this drive layout instead of the project's: " + ", ".join(LAYOUT_CHOICES)
+        + " (auto: the one the power calls for, as proposed)",
+    )
+    parser.add_argument(
+        "--voltage", type=float, metavar="V",
+        help="the motors' line voltage class, e.g. 660, 1140, 3300 (default: the project's head motor's)",
     )
     parser.set_defaults(handler=run)
 
@@ -44,8 +57,16 @@ def _fmt(value: float | None, spec: str) -> str:
     return "—" if value is None else format(value, spec)
 
 
-def print_report(design: Any, selection: Any, checks: list[Any]) -> None:
-    """The design figures, its checks and the picks as a readable table with units."""
+def _print_checks(checks: list[Any]) -> None:
+    for check in checks:
+        verdict = "PASS" if check.passed else "FAIL"
+        value = f"{check.value:.4g} {check.unit}".rstrip()
+        print(f"{verdict}  {check.name}: {value} ({check.limit}, margin {check.margin:+.3g})")
+
+
+def print_report(design: Any, settled: Any, checks: list[Any]) -> None:
+    """The design figures, its checks, the picks with their warnings, the design of the
+    selected power train and the layout proposed, as a readable table with units."""
     f = design.to_json()
     rows = [
         ("conveying length L", f"{f['length_m']:.1f}", "m"),
@@ -65,7 +86,8 @@ def print_report(design: Any, selection: Any, checks: list[Any]) -> None:
         ("slack point", f["slack_point"], ""),
         ("F0 / Fu", f"{f['F0_kN']:.1f} / {f['Fu_kN']:.1f}", "kN"),
         ("power demand P", f"{f['power_demand_kW']:.0f}", "kW"),
-        ("per drive head / tail", " / ".join(f"{p:.0f}" for p in f["drive_power_kW"]), "kW"),
+        (f"per drive {' / '.join(f['drive_names'])} ({f['layout']})",
+         " / ".join(f"{p:.0f}" for p in f["drive_power_kW"]), "kW"),
         ("max static tension (pretension "
          f"{f['pretension_kN']:g} kN)", f"{f['max_static_tension_kN']:.1f}", "kN"),
         ("project chain safety factor", f"{f['chain_safety_factor']:.2f}", "1"),
@@ -74,30 +96,65 @@ def print_report(design: Any, selection: Any, checks: list[Any]) -> None:
     for label, value, unit in rows:
         print(f"{label.ljust(width)}  {value:>18}  {unit}")
     print()
-    for check in checks:
-        verdict = "PASS" if check.passed else "FAIL"
-        value = f"{check.value:.4g} {check.unit}".rstrip()
-        print(f"{verdict}  {check.name}: {value} ({check.limit}, margin {check.margin:+.3g})")
+    _print_checks(checks)
     print()
-    picks = [selection.chain] + [p for d in selection.drives for p in d.picks()]
-    for pick in picks:
+    print_selection(settled)
+
+
+def print_selection(settled: Any) -> None:
+    """The picks, each drive's chain speed, the selected train's design and its oversize
+    warnings, and the proposed layout."""
+    selection, chosen = settled.selection, settled.design
+    for pick in selection.picks():
         flag = " (override)" if pick.overridden else ""
         print(f"{pick.part:<14} {pick.name or '— none —'}{flag}\n{'':<14} {pick.reason}")
     for drive in selection.drives:
         if drive.chain_speed_m_s is not None:
             print(f"{drive.drive} drive chain speed {drive.chain_speed_m_s:.3f} m/s "
                   f"({100 * drive.speed_error:+.1f} % from the target)")
-    if not selection.complete:
-        print("the catalog does not hold a complete power train for this design", file=sys.stderr)
+    shares = " / ".join(f"{p / 1e3:.0f}" for p in chosen.drive_power_W)
+    print(f"\nselected power train ({chosen.layout_name}, {chosen.supply_voltage_V:g} V), designed with "
+          f"its chain of {chosen.chain_mass_per_m_kg:g} kg/m: demand {chosen.power_demand_W / 1e3:.0f} kW, "
+          f"per drive {shares} kW, maximum static tension {chosen.max_static_tension_N / 1e3:.1f} kN")
+    for warning in selection.warnings():
+        print(f"WARNING {warning}")
+    if settled.proposal is not None:
+        print(f"proposed layout {settled.proposal.layout}: {settled.proposal.reason}")
+
+
+def _settled(args: argparse.Namespace, project: Any, overrides: dict[str, str]) -> Any:
+    """The selection at its fixed point for the chosen layout and supply, with the proposal."""
+    from afc_studio.catalog.repository import open_catalog
+    from afc_studio.design.settle import propose, settle_selection
+
+    with open_catalog() as catalog:
+        # Redone with the chain it picks until the picks repeat (the GUI's selection).
+        settled = settle_selection(project, catalog, overrides, layout=args.layout,
+                                   voltage_V=args.voltage)
+        if settled.proposal is None:
+            settled = dataclasses.replace(settled, proposal=propose(project, catalog, args.voltage))
+    return settled
+
+
+def _document(design: Any, checks: list[Any], settled: Any) -> dict[str, Any]:
+    """What --json writes: the project's design and checks, the selection, the layout proposed,
+    and the design and checks of the selected power train."""
+    from afc_studio.design.checks import design_checks
+
+    selected = design_checks(settled.project, settled.design)
+    return {**design.to_json(), "selection": settled.selection.to_json(),
+            "checks": [dataclasses.asdict(check) for check in checks],
+            "proposed_layout": settled.proposal.to_json(),
+            "selected_design": settled.design.to_json(),
+            "selected_checks": [dataclasses.asdict(check) for check in selected]}
 
 
 def run(args: argparse.Namespace) -> int:
-    from afc_studio.catalog.repository import CatalogError, open_catalog
+    from afc_studio.catalog.repository import CatalogError
     from afc_studio.design.checks import design_checks
     from afc_studio.design.physics import DesignError
     from afc_studio.design.preliminary import preliminary_design
     from afc_studio.design.selection import SelectionError
-    from afc_studio.design.settle import settle_selection
     from afc_studio.project import ProjectError, load_project
 
     overrides = _overrides(args.choose)
@@ -109,10 +166,8 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(str(exc)) from None
     checks = design_checks(project, design)
     try:
-        with open_catalog() as catalog:
-            # Redone with the chain it picks until the picks repeat (the GUI's selection).
-            selection = settle_selection(project, catalog, overrides).selection
-    except SelectionError as exc:
+        settled = _settled(args, project, overrides)
+    except (SelectionError, DesignError) as exc:
         raise UsageError(str(exc)) from None
     except CatalogError as exc:
         print(f"afc-studio: {exc}", file=sys.stderr)
@@ -120,9 +175,18 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         from afc_studio.atomic import atomic_write_text
 
-        data = {**design.to_json(), "selection": selection.to_json(),
-                "checks": [dataclasses.asdict(check) for check in checks]}
-        text = json.dumps(data, indent=2, ensure_ascii=False) + "\n"
+        text = json.dumps(_document(design, checks, settled), indent=2, ensure_ascii=False) + "\n"
         return write_output("--json", args.json, lambda: atomic_write_text(args.json, text))
-    print_report(design, selection, checks)
+    print_report(design, settled, checks)
+    _incomplete(settled.selection)
     return EXIT_OK
+
+
+def _incomplete(selection: Any) -> None:
+    """Say on stderr which requirement the catalog cannot meet, if any."""
+    from afc_studio.design.selection import SelectionError
+
+    try:
+        selection.require_complete()
+    except SelectionError as exc:
+        print(f"the catalog does not hold a complete power train for this design: {exc}", file=sys.stderr)

@@ -182,6 +182,6 @@ def propose_layout(project: model.Project, largest_motor_kW: float | None,
     why = "; ".join(f"{o.layout} would need {max(o.need_kW):.0f} kW per drive > "
                     f"{_limit_text(o, largest_motor_kW, supply_voltage_V)}"
                     for o in options[: options.index(chosen)])
-    reason = (f"{chosen.layout}: at most {max(chosen.need_kW):.0f} kW per drive (demand × margin), within "
+    reason = (f"at most {max(chosen.need_kW):.0f} kW per drive (demand × margin), within "
               f"{_limit_text(chosen, largest_motor_kW, supply_voltage_V)}" + (f"; {why}" if why else ""))
     return LayoutProposal(chosen.layout, reason, options, largest_motor_kW, supply_voltage_V)

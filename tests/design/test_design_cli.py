@@ -79,3 +79,50 @@ def test_corrupt_catalog_exits_1(example_path: Path, isolated_user_data: Path,
     (isolated_user_data / "catalog.sqlite").write_bytes(b"\x00" * 10 + b"junk" * 50)
     assert main(["design", str(example_path)]) == 1
     assert "catalog.sqlite: not an SQLite database" in capsys.readouterr().err
+
+
+def test_design_for_another_layout_keys_the_selection_by_drive(example_path: Path, tmp_path: Path) -> None:
+    out = tmp_path / "2+1.json"
+    assert main(["design", str(example_path), "--layout", "2+1", "--json", str(out)]) == 0
+    data = json.loads(out.read_text(encoding="utf-8"))
+    selection = data["selection"]
+    assert selection["layout"] == "2+1" and "head" not in selection
+    for drive in ("head1", "head2", "tail"):
+        assert selection[drive]["motor"]["item"] and selection[drive]["motor"]["need"]["unit"] == "kW"
+    # The project's own design (1+1) beside the design of the selected 2+1 train.
+    assert data["layout"] == "1+1" and data["drive_names"] == ["head", "tail"]
+    chosen = data["selected_design"]
+    assert chosen["layout"] == "2+1" and chosen["drive_names"] == ["head1", "head2", "tail"]
+    assert chosen["chain_mass_per_m_kg"] == selection["chain"]["record"]["mass_per_m_kg"]
+    assert sum(chosen["drive_power_kW"]) == pytest.approx(chosen["power_demand_kW"])
+    assert "Head2 drive installed / demanded power" in {c["name"] for c in data["selected_checks"]}
+    proposal = data["proposed_layout"]
+    assert proposal["layout"] == "1+1" and [o["layout"] for o in proposal["options"]] == [
+        "1+0", "1+1", "2+1", "2+2"]
+
+
+def test_design_prints_the_proposal_and_the_oversize_warnings(example_path: Path, tmp_path: Path,
+                                                             capsys: pytest.CaptureFixture[str]) -> None:
+    from catalog_ladder import small_face
+
+    small = tmp_path / "small.afc"
+    save_project(small_face(example_path), small)
+    assert main(["design", str(small), "--choose", "motor=YBSS2-1000G", "--voltage", "1140"]) == 0
+    out = capsys.readouterr().out
+    assert "per drive head / tail (1+1)" in out
+    assert "WARNING head.motor: oversized: rated power 1000 kW is" in out and "chosen by the user" in out
+    assert "proposed layout 1+0: at most" in out
+    assert "selected power train (1+1, 1140 V), designed with its chain of" in out
+    assert main(["design", str(small), "--layout", "1+0", "--json", str(tmp_path / "one.json")]) == 0
+    data = json.loads((tmp_path / "one.json").read_text(encoding="utf-8"))
+    assert list(data["selection"]) == ["complete", "layout", "warnings", "chain", "chain_grade", "head"]
+    assert data["selected_design"]["power_ratio_K"] is None
+
+
+def test_bad_layouts_and_voltages_exit_2(example_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as parsing:
+        main(["design", str(example_path), "--layout", "3+1"])
+    assert parsing.value.code == 2 and "argument --layout: invalid choice: '3+1'" in capsys.readouterr().err
+    assert main(["design", str(example_path), "--voltage", "999"]) == 2
+    assert ("supply_voltage_V = 999 V: the catalog has no 50 Hz motor at that line voltage"
+            in capsys.readouterr().err)
