@@ -53,8 +53,6 @@ class DesignResult:
     """(4) α [rad/m]; α·L is the total bend angle."""
     friction_bend_mu: float
     """μ between chain/bulk and chute in bends [1]."""
-    drives: int
-    """Number of drives (1 … 6): the project's layout."""
     power_ratio_K: float | None
     """K = P_head/P_tail [1] between the head and the tail end, None without tail drives."""
     critical_power_ratio: float
@@ -90,6 +88,11 @@ class DesignResult:
     """Names of the drives (``Project.drive_names``): head1, head2, tail, …"""
     drive_ends: tuple[DriveEnd, ...] = ("head", "tail")
     """End of each drive: head or tail."""
+
+    @property
+    def drives(self) -> int:
+        """Number of drives (1 … 6)."""
+        return len(self.drive_names)
 
     @property
     def layout(self) -> tuple[int, int]:
@@ -188,13 +191,9 @@ class DesignResult:
 
 
 def preliminary_design(project: Project) -> DesignResult:
-    """Section 1 of the model for ``project``: capacity, resistances, bend, split and power.
-
-    The project's drives are the layout: K splits the power between the head and the tail
-    end (all at the head without tail drives), the drives at one end share it by their
-    ``end_share`` (equally when not given). Raises
-    :class:`afc_studio.design.physics.DesignError` for inputs outside the laws.
-    """
+    """Section 1 of the model for ``project``: capacity, resistances, bend, split and power,
+    for the project's drives (:func:`_drive_powers_W`). Raises
+    :class:`afc_studio.design.physics.DesignError` for inputs outside the laws."""
     conveyor, material, design = project.conveyor, project.material, project.design
     objectives = project.objectives
     L = conveyor.conveying_length_m
@@ -211,8 +210,7 @@ def preliminary_design(project: Project) -> DesignResult:
     Cu = physics.unloaded_run_resistance_N_m(design.mu_unloaded, m_L, beta)
     alpha = physics.bend_angle_rad_per_m(L, design.advance_step_m,
                                          math.radians(design.max_pan_angle_deg), design.pan_length_m)
-    ends = tuple(d.end for d in project.drives)
-    K = design.power_ratio_K if "tail" in ends else None
+    K = design.power_ratio_K if project.layout[1] else None
     split = physics.drive_split(C0, Cu, design.mu_bend, alpha, L, K)
     demand = physics.power_demand_W(split, V, design.drive_efficiency)
     pretension = project.scenarios[0].pretension_kN * 1e3 if project.scenarios else 0.0
@@ -233,14 +231,12 @@ def preliminary_design(project: Project) -> DesignResult:
         resistance_unloaded_N_per_m=Cu,
         bend_angle_rad_per_m=alpha,
         friction_bend_mu=design.mu_bend,
-        drives=len(ends),
         power_ratio_K=K,
         critical_power_ratio=C0 / Cu,
         split=split,
         drive_efficiency=design.drive_efficiency,
         power_demand_W=demand,
-        drive_power_W=tuple(demand * share for share in physics.drive_fractions(
-            ends, [d.end_share for d in project.drives], K)),
+        drive_power_W=_drive_powers_W(project, demand, K),
         pretension_N=pretension,
         chain_breaking_force_N=project.chain.breaking_force_kN * 1e3,
         power_margin=design.power_margin,
@@ -251,8 +247,17 @@ def preliminary_design(project: Project) -> DesignResult:
         simulation_mu=(project.friction.loaded.sliding, project.friction.unloaded.sliding),
         simulation_resistance_N_per_m=_as_simulated(project, m_L, m_b, beta),
         drive_names=project.drive_names,
-        drive_ends=ends,
+        drive_ends=tuple(d.end for d in project.drives),
     )
+
+
+def _drive_powers_W(project: Project, demand_W: float, K: float | None) -> tuple[float, ...]:
+    """Each drive's share of ``demand_W`` [W]: K splits it between the head and the tail end
+    (all at the head without tail drives), the drives at one end share it by their
+    ``end_share`` (equally when not given)."""
+    fractions = physics.drive_fractions([d.end for d in project.drives],
+                                        [d.end_share for d in project.drives], K)
+    return tuple(demand_W * fraction for fraction in fractions)
 
 
 def _as_simulated(project: Project, m_L: float, m_b: float, beta: float) -> tuple[float, float]:

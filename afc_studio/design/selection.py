@@ -490,10 +490,10 @@ def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, dr
     speed = _speed_text(motor, gearbox, sprocket, design.chain_speed_m_s)
     g_reason = (f"chosen by the user; {speed}; {torque}" + ("" if torque_ok else " — overloaded")
                 if forced_gearbox is not None else f"{rule}: {speed}; {torque}")
-    need = _gearbox_need_kNm(motor, gearbox)
+    required = _gearbox_need_kNm(motor, gearbox)
     g_pick = _flag(Pick(g_part, gearbox, g_reason, forced_gearbox is not None,
-                        Need("rated_output_torque_kNm", need, "kN·m", "motor torque × ratio × η")),
-                   gearbox.rated_output_torque_kNm, need, "kN·m", "rated output torque")
+                        Need("rated_output_torque_kNm", required, "kN·m", "motor torque × ratio × η")),
+                   gearbox.rated_output_torque_kNm, required, "kN·m", "rated output torque")
     s_reason = _sprocket_reason(sprocket, chain, forced_sprocket is not None and shaft is None,
                                 shaft is not None, end, design.chain_speed_m_s)
     return g_pick, Pick(s_part, sprocket, s_reason, forced_sprocket is not None and shaft is None)
@@ -503,7 +503,7 @@ def _drive_index(design: DesignResult, group: str) -> int:
     """The drive a part's prefix names: a drive name, or an end (its first drive)."""
     if group in design.drive_names:
         return design.drive_names.index(group)
-    return design.drive_ends.index(group)  # type: ignore[arg-type]
+    return design.drive_ends.index(group)
 
 
 def fits(part: str, record: Any, design: DesignResult, chosen: Mapping[str, Any]) -> bool:

@@ -117,6 +117,11 @@ PART_NAMES = {
 }
 
 
+def _end_part(drive: Any, pick: Any) -> str:
+    """A pick's picker: ``head.motor`` for the motor of head, head1 or head2."""
+    return f"{drive.end}.{pick.part.rsplit('.', 1)[-1]}"
+
+
 def _design_tr(text: str) -> str:
     """A text of afc_studio.design (figure labels, check names, notes) in the interface's language."""
     return QCoreApplication.translate("design", text)
@@ -475,11 +480,13 @@ class Stage1Page(QWidget):
         return f"{found} {basis}"
 
     def overrides(self) -> dict[str, str]:
-        """The parts the user chose by hand (catalog names)."""
+        """The parts the user chose by hand (catalog names); a head.* or tail.* choice holds
+        for every drive at that end, and is left out when the project has no drive there."""
+        ends = {d.end for d in self.document.project.drives}
         chosen = {}
         for part, combo in self.pickers.items():
             name = combo.currentData()
-            if name:
+            if name and (part == "chain" or part.split(".")[0] in ends):
                 chosen[part] = name
         return chosen
 
@@ -490,7 +497,8 @@ class Stage1Page(QWidget):
         out = {"chain": self.selection.chain.record}
         for drive in self.selection.drives:
             for pick in drive.picks():
-                out[pick.part] = pick.record
+                # The pickers are per end: the first drive at an end shows (head1 of a 2+1).
+                out.setdefault(_end_part(drive, pick), pick.record)
         return out
 
     def reload_catalog(self) -> None:
@@ -510,7 +518,7 @@ class Stage1Page(QWidget):
         reasons = {"chain": self.selection.chain.reason}
         for drive in self.selection.drives:
             for pick in drive.picks():
-                reasons[pick.part] = pick.reason
+                reasons.setdefault(_end_part(drive, pick), pick.reason)
         for part, combo in self.pickers.items():
             kind = KIND_OF[part.split(".")[-1]]
             records = self._records.get(kind, [])
