@@ -499,24 +499,29 @@ def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, dr
     return g_pick, Pick(s_part, sprocket, s_reason, forced_sprocket is not None and shaft is None)
 
 
-def _drive_index(design: DesignResult, group: str) -> int:
-    """The drive a part's prefix names: a drive name, or an end (its first drive)."""
+def _drive_index(design: DesignResult, group: str) -> int | None:
+    """The drive a part's prefix names: a drive name, or an end (its first drive); None when
+    the design has no such drive."""
     if group in design.drive_names:
         return design.drive_names.index(group)
-    return design.drive_ends.index(group)
+    return design.drive_ends.index(group) if group in design.drive_ends else None
 
 
 def fits(part: str, record: Any, design: DesignResult, chosen: Mapping[str, Any]) -> bool:
     """Whether catalog ``record`` can serve as ``part`` ("chain", "head.motor", "head2.coupler"
     …) of ``design``, by the checks of the automatic selection; ``chosen`` maps parts to the
     records picked so far (a coupler is checked against its drive's motor, a sprocket against
-    the chain; without them it fits). Gearboxes always fit: their check needs the sprocket."""
+    the chain; without them it fits). Gearboxes always fit: their check needs the sprocket.
+    Nothing fits a drive the design does not have (a tail part of a head-only conveyor)."""
     group = part.split(".")[0]
     kind = record.KIND
-    if kind == "motors":
-        return _motor_check(record, design, design.drive_power_W[_drive_index(design, group)])[0]
     if kind == "chains":
         return _chain_check(record, design)[0]
+    index = _drive_index(design, group)
+    if index is None:
+        return False
+    if kind == "motors":
+        return _motor_check(record, design, design.drive_power_W[index])[0]
     if kind == "couplers":
         motor = chosen.get(f"{group}.motor")
         return motor is None or _coupler_check(record, motor)[0]

@@ -128,4 +128,8 @@ def test_the_example_keeps_its_picks(example_path: Path) -> None:
         assert (drive.motor.name, drive.coupler.name, drive.gearbox.name) == (
             "YBSS2-1000G", "562DTPKWL2-800", "PKPL-65Z")
     assert settled.selection.warnings() == []
-    assert settled.project.drive_names == ("head", "tail")
+    # Applied to its own layout: the drives keep their ends, the scenarios their start delays.
+    applied = settled.project
+    assert applied.drive_names == ("head", "tail") and applied.return_sprocket is None
+    assert applied.scenarios == project.scenarios and applied.design == project.design
+    assert applied.drives[0].sprocket == applied.drives[1].sprocket
