@@ -222,7 +222,9 @@ def _design_rows(project: Project) -> tuple[list[list[str]], list[float], list[C
     for f in design_figures(design):
         where = f.source if f.source.startswith("(") else f"({f.source})" if f.source else ""
         rows.append([f"{f.label} {where}".strip(), f.text(), _unit(f.shown_unit or "1")])
-    return rows, [p / 1e3 for p in design.drive_power_W], design_checks(project, design)
+    # The components table has a column per end: the demand of each end's first drive.
+    firsts = [k for k, end in enumerate(design.drive_ends) if end not in design.drive_ends[:k]]
+    return rows, [design.drive_power_W[k] / 1e3 for k in firsts], design_checks(project, design)
 
 
 def _chain_rows(chain: Chain) -> list[tuple[str, Any, str]]:
