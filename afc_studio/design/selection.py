@@ -106,8 +106,11 @@ class DriveSelection:
     """Chain speed at the motor's rated speed (coupler slip neglected) [m/s]."""
     speed_error: float | None
     """(chain speed − target)/target [1]; None without motor, gearbox and sprocket."""
-    end: model.DriveEnd = "head"
-    """The sprocket shaft it turns."""
+
+    @property
+    def end(self) -> model.DriveEnd:
+        """The sprocket shaft it turns: a drive's name is its end, numbered when it has several."""
+        return "tail" if self.drive.startswith("tail") else "head"
 
     def picks(self) -> list[Pick]:
         return [self.motor, self.coupler, self.gearbox, self.sprocket]
@@ -544,7 +547,7 @@ def _select_drive(catalog: CatalogRepository, design: DesignResult, index: int, 
     speed = (_chain_speed(motor.record, gearbox.record, sprocket.record)
              if None not in (motor.record, gearbox.record, sprocket.record) else None)
     return DriveSelection(name, demand, motor, coupler, gearbox, sprocket, speed,
-                          None if speed is None else speed / design.chain_speed_m_s - 1.0, end)
+                          None if speed is None else speed / design.chain_speed_m_s - 1.0)
 
 
 def select_components(design: DesignResult, catalog: CatalogRepository,
