@@ -13,6 +13,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 from afc_studio.catalog.records import record_to_dict
 from afc_studio.catalog.repository import CatalogRepository
@@ -71,15 +72,16 @@ def _sprocket(template: dict, d: float, p: float, teeth: int, strands: int) -> d
 
 
 def ladder_records(templates: dict[str, dict]) -> dict[str, list[dict]]:
-    """The ladder of every kind, each derived from ``templates[kind]`` (a shipped record)."""
+    """The ladder of every kind, each derived from ``templates[kind]`` (a shipped record; chains
+    and sprockets from ``templates["chains", strands]``, one per strand count)."""
     motors = [_motor(templates["motors"], kW, volts) for volts in (660, 1140) for kW in MOTOR_KW]
     motors += [_motor(templates["motors"], kW, 3300) for kW in MOTOR_KW_3300]
     return {
         "motors": motors,
         "couplers": [_coupler(templates["couplers"], low, high) for low, high in COUPLER_KW],
         "gearboxes": [_gearbox(templates["gearboxes"], kNm, st) for kNm in GEARBOX_KNM for st in STAGES],
-        "chains": [_chain(templates["chains"], d, p, m, n) for d, p, m in CHAIN_SIZES for n in STRANDS],
-        "sprockets": [_sprocket(templates["sprockets"], d, p, z, n)
+        "chains": [_chain(templates["chains", n], d, p, m, n) for d, p, m in CHAIN_SIZES for n in STRANDS],
+        "sprockets": [_sprocket(templates["sprockets", n], d, p, z, n)
                       for d, p, _ in CHAIN_SIZES for z in (6, 7, 8) for n in STRANDS],
     }
 
@@ -87,7 +89,11 @@ def ladder_records(templates: dict[str, dict]) -> dict[str, list[dict]]:
 def fill_catalog(catalog: CatalogRepository,
                  keep: Callable[[str, dict], bool] = lambda kind, record: True) -> None:
     """Replace ``catalog``'s components by the ladder (the records ``keep`` accepts)."""
-    templates = {kind: record_to_dict(catalog.list(kind)[0]) for kind in KINDS}
+    templates: dict[Any, dict] = {kind: record_to_dict(catalog.list(kind)[0]) for kind in KINDS}
+    # A single and a twin record of the shipped ones: whatever else a strand count implies
+    # (an arrangement, say) comes with it.
+    templates |= {(kind, n): record_to_dict(next(r for r in catalog.list(kind) if r.strands == n))
+                  for kind in ("chains", "sprockets") for n in STRANDS}
     for template in templates.values():
         template.pop("id", None)
         template["source"] = "user"

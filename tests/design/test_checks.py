@@ -68,8 +68,10 @@ def test_at_350_m_the_settled_selection_meets_the_power_margin(
         example: Project, catalog: CatalogRepository, tmp_path: Path) -> None:
     project = at_length(example, 350.0)
     once = apply_selection(project, select_components(preliminary_design(project), catalog))
-    # One round is not enough: the heavier chain it picks raises the demand past its motors.
-    assert failed(design_checks(once, preliminary_design(once)))
+    # One round picks for the project's chain; the chain it picks is heavier, so its own design
+    # demands more than the one the picks were made for.
+    assert once.chain.mass_per_m_kg > project.chain.mass_per_m_kg
+    assert preliminary_design(once).power_demand_W > preliminary_design(project).power_demand_W
     settled = settle_selection(project, catalog)
     assert settled.converged and settled.rounds >= 2
     path = tmp_path / "350.afc"

@@ -72,7 +72,8 @@ def test_fits_applies_the_selections_checks(project: Project, catalog: CatalogRe
     for index, drive in enumerate(("head", "tail")):
         for motor in motors:
             expected = (motor.rated_power_kW >= need_kW[index]
-                        and motor.frequency_Hz == design.supply_frequency_Hz)
+                        and motor.frequency_Hz == design.supply_frequency_Hz
+                        and motor.line_voltage_V == design.supply_voltage_V)
             assert fits(f"{drive}.motor", motor, design, {}) is expected
     assert {fits("head.motor", m, design, {}) for m in motors} == {True, False}, "the catalog has both"
     need_chain_kN = design.required_chain_safety_factor * design.max_static_tension_N / 1e3
@@ -88,6 +89,8 @@ def test_fits_applies_the_selections_checks(project: Project, catalog: CatalogRe
     for sprocket in catalog.list("sprockets"):
         assert fits("tail.sprocket", sprocket, design, {"chain": chain}) is sprocket.fits(chain)
     assert all(fits("head.gearbox", g, design, {}) for g in catalog.list("gearboxes"))
+    # Nothing fits a drive the design does not have.
+    assert not any(fits("head2.motor", m, design, {}) for m in motors)
 
 
 def test_nameplate_figures_by_hand(project: Project) -> None:

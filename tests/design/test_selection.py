@@ -109,7 +109,7 @@ def test_overrides_are_used_and_checked(project: Project, catalog: CatalogReposi
 
 
 @pytest.mark.parametrize("overrides, message", [
-    ({"head.motor": "NO-SUCH"}, r"head.motor = 'NO-SUCH': not in the catalog's motors \(it has YBSS"),
+    ({"head.motor": "NO-SUCH"}, r"head.motor = 'NO-SUCH': not in the catalog's motors \(it has YBS"),
     ({"left.motor": "YBSS2-1000G"}, r"override 'left.motor': not a component \(allowed: chain, motor"),
 ])
 def test_bad_overrides_name_the_key(project: Project, catalog: CatalogRepository, overrides: dict,
