@@ -65,7 +65,9 @@ def test_each_shortfall_is_a_failed_check(example: Project) -> None:
 
 
 def test_at_350_m_the_settled_selection_meets_the_power_margin(
-        example: Project, catalog: CatalogRepository, tmp_path: Path) -> None:
+        example: Project, ladder_catalog: CatalogRepository, tmp_path: Path) -> None:
+    # The ladder's chains are all of grade C: the stronger chain 350 m need is a heavier one.
+    catalog = ladder_catalog
     project = at_length(example, 350.0)
     once = apply_selection(project, select_components(preliminary_design(project), catalog))
     # One round picks for the project's chain; the chain it picks is heavier, so its own design
