@@ -8,7 +8,7 @@ from typing import Any, Literal
 
 from afc_studio.design import physics
 from afc_studio.design.figures import KEY_FIGURES, design_figures
-from afc_studio.design.physics import RunSplit, SlackPoint
+from afc_studio.design.physics import DesignError, RunSplit, SlackPoint
 from afc_studio.project.model import DriveEnd, Project
 
 # The four sprocket points of the split, in the order of RunSplit.
@@ -190,10 +190,12 @@ class DesignResult:
         }
 
 
-def preliminary_design(project: Project) -> DesignResult:
+def preliminary_design(project: Project, drives: int | None = None) -> DesignResult:
     """Section 1 of the model for ``project``: capacity, resistances, bend, split and power,
-    for the project's drives (:func:`_drive_powers_W`). Raises
+    for the project's drives (:func:`_drive_powers_W`). ``drives``, when given, must be their
+    number (callers of the two-drive API said 1 or 2). Raises
     :class:`afc_studio.design.physics.DesignError` for inputs outside the laws."""
+    _check_drives(project, drives)
     conveyor, material, design = project.conveyor, project.material, project.design
     objectives = project.objectives
     L = conveyor.conveying_length_m
@@ -202,9 +204,7 @@ def preliminary_design(project: Project) -> DesignResult:
     density = material.bulk_density_t_m3 * 1000.0
     psi = material.loading_coefficient
     m_L = project.chain.mass_per_m_kg
-    from_geometry = material.bulk_mass_per_m_kg == 0.0
-    # A bulk mass of 0 means "not known": fill the chute section instead.
-    m_b = design.chute_area_m2 * density * psi if from_geometry else material.bulk_mass_per_m_kg
+    m_b, from_geometry = _bulk_mass_kg_m(project)
 
     C0 = physics.loaded_run_resistance_N_m(design.mu_loaded, m_L, m_b, beta)
     Cu = physics.unloaded_run_resistance_N_m(design.mu_unloaded, m_L, beta)
@@ -249,6 +249,23 @@ def preliminary_design(project: Project) -> DesignResult:
         drive_names=project.drive_names,
         drive_ends=tuple(d.end for d in project.drives),
     )
+
+
+def _check_drives(project: Project, drives: int | None) -> None:
+    if drives is not None and drives != len(project.drives):
+        raise DesignError(f"drives = {drives}: the project has {len(project.drives)} "
+                          f"({', '.join(project.drive_names)}); the project's drives are the layout "
+                          "(afc_studio.design.layout.project_for_layout builds another)")
+
+
+def _bulk_mass_kg_m(project: Project) -> tuple[float, bool]:
+    """m_b [kg/m] and whether it comes from the chute: a bulk mass of 0 means "not known", so
+    the chute section A·ρ·ψ is filled instead."""
+    material = project.material
+    if material.bulk_mass_per_m_kg != 0.0:
+        return material.bulk_mass_per_m_kg, False
+    density = material.bulk_density_t_m3 * 1000.0
+    return project.design.chute_area_m2 * density * material.loading_coefficient, True
 
 
 def _drive_powers_W(project: Project, demand_W: float, K: float | None) -> tuple[float, ...]:

@@ -281,3 +281,11 @@ def test_drive_fractions_sum_to_one_in_every_layout() -> None:
         assert sum(fractions) == pytest.approx(1.0, rel=1e-12)
         head = sum(f for f, end in zip(fractions, ends, strict=True) if end == "head")
         assert head == pytest.approx(0.75 if "tail" in ends else 1.0, rel=1e-12)
+
+
+def test_the_number_of_drives_asked_for_must_be_the_projects(example_path) -> None:
+    project = load_project(example_path)
+    assert preliminary_design(project, drives=2) == preliminary_design(project)
+    with pytest.raises(DesignError,
+                       match=r"drives = 1: the project has 2 \(head, tail\); the project's drives"):
+        preliminary_design(project, drives=1)
