@@ -33,9 +33,19 @@ def database_dir() -> Path:
     return _shipped("database")
 
 
+# The example projects that ship with the application, in the order a list shows them: the
+# paper's case study first, then a small single-drive face and a large face with two head drives.
+EXAMPLES = ("sgz1000-2000.afc", "sgb620-40t-single-drive.afc", "sgz1000-3x1000-2+1.afc")
+
+
 def example_project() -> Path:
     """The SGZ1000/2000 case study that ships with the application."""
-    return resources_dir() / "examples" / "sgz1000-2000.afc"
+    return resources_dir() / "examples" / EXAMPLES[0]
+
+
+def examples() -> list[Path]:
+    """Every example project that ships with the application (see :data:`EXAMPLES`)."""
+    return [resources_dir() / "examples" / name for name in EXAMPLES]
 
 
 def user_data_dir(create: bool = True) -> Path:

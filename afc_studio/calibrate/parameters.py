@@ -4,8 +4,9 @@ The path handling is :mod:`afc_studio.project.field_paths` (shared with design s
 Values are written into the project's JSON form and the whole document is validated once,
 so that coupled constraints (static ≥ sliding friction) are checked on the final set and
 not on each assignment. Paths: ``friction.loaded.sliding``, ``chain.damping_ratio``,
-``drives[*].sprocket.pitch_radius_m`` (both drives), ``drives[0]…`` (head), ``drives[1]…``
-(tail), and the coupler factors ``drives[*].coupler.lambda_scale`` / ``stall_scale``.
+``drives[*].sprocket.pitch_radius_m`` (every drive), ``drives[k]…`` (drive k of the
+project's drives; a sprocket field also for the other drives on its shaft), and the coupler
+factors ``drives[*].coupler.lambda_scale`` / ``stall_scale`` (or ``drives[k]…``).
 """
 
 from __future__ import annotations
@@ -139,8 +140,10 @@ def apply_values(project: Project, parameters: Sequence[Parameter], values: Valu
 
 
 def _set(data: Any, path: str, value: float) -> None:
-    for node, key in _targets(data, parse_path(path), path):
-        node[key] = value
+    try:
+        field_paths.set_value(data, path, value)
+    except FieldPathError as exc:
+        raise CalibrationInputError(str(exc)) from None
 
 
 def rebase(parameters: Sequence[Parameter], values: Values) -> list[Parameter]:

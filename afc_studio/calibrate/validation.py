@@ -18,7 +18,7 @@ from typing import Any
 from afc_studio import paths
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.simulation import simulate
-from afc_studio.evaluate.summary import summarize
+from afc_studio.evaluate.summary import drive_names, summarize
 from afc_studio.project.io import load_project
 from afc_studio.project.model import Project
 
@@ -69,17 +69,25 @@ def _jam_torque(drive: str) -> Callable[[dict[str, Any], SimulationResult], floa
     return get
 
 
-FIGURES = [
-    *(Figure(f"F_10, pretension {p} kN", f"start-pretension-{p}", v, v, "kN", 3.0, False,
-             _steady("tension_kN", 9)) for p, v in ((0, 0.0), (190, 1.0), (200, 10.0))),
-    Figure("steady chain speed", "start-pretension-190", 1.40, 1.40, "m/s", 0.03, True,
-           _steady("chain_speed_m_s")),
-    Figure("capacity", "start-pretension-190", 2326.0, 2326.0, "t/h", 0.03, True, _steady("capacity_t_h")),
-    *(Figure(f"{d} motor power, share of rated", "start-pretension-190", 30.0, 35.0, "%", 0.03, True,
-             _steady("motor_power_pct_rated", k)) for k, d in enumerate(("head", "tail"))),
-    *(Figure(f"{d} motor torque under the jam, couplers", "jam-with-couplers", 8.2, 8.2, "kN·m", 0.05,
-             True, _jam_torque(d)) for d in ("head", "tail")),
-]
+def figures(drives: tuple[str, ...]) -> list[Figure]:
+    """The published figures, the per-motor ones for each of the ``drives`` (by name): the
+    paper's figures hold for every motor of its equal drives."""
+    return [
+        *(Figure(f"F_10, pretension {p} kN", f"start-pretension-{p}", v, v, "kN", 3.0, False,
+                 _steady("tension_kN", 9)) for p, v in ((0, 0.0), (190, 1.0), (200, 10.0))),
+        Figure("steady chain speed", "start-pretension-190", 1.40, 1.40, "m/s", 0.03, True,
+               _steady("chain_speed_m_s")),
+        Figure("capacity", "start-pretension-190", 2326.0, 2326.0, "t/h", 0.03, True,
+               _steady("capacity_t_h")),
+        *(Figure(f"{d} motor power, share of rated", "start-pretension-190", 30.0, 35.0, "%", 0.03, True,
+                 _steady("motor_power_pct_rated", k)) for k, d in enumerate(drives)),
+        *(Figure(f"{d} motor torque under the jam, couplers", "jam-with-couplers", 8.2, 8.2, "kN·m", 0.05,
+                 True, _jam_torque(d)) for d in drives),
+    ]
+
+
+# The paper's layout: one drive at each end.
+FIGURES = figures(("head", "tail"))
 
 
 @dataclass(frozen=True)
@@ -95,10 +103,11 @@ class Row:
 def evaluate(project: Project) -> tuple[list[Row], dict[str, bool]]:
     """Every figure's model value, and the qualitative results (name → holds)."""
     runs: dict[str, tuple[dict[str, Any], SimulationResult]] = {}
-    for name in dict.fromkeys([f.scenario for f in FIGURES] + ["jam-without-couplers"]):
+    published = figures(project.drive_names)
+    for name in dict.fromkeys([f.scenario for f in published] + ["jam-without-couplers"]):
         result = simulate(project, name)
         runs[name] = (summarize(result).to_json(), result)
-    rows = [Row(f, f.model(*runs[f.scenario])) for f in FIGURES]
+    rows = [Row(f, f.model(*runs[f.scenario])) for f in published]
     checks = {}
     for p in (190, 200):
         t = runs[f"start-pretension-{p}"][0]["steady"]["tension_kN"]
@@ -107,12 +116,12 @@ def evaluate(project: Project) -> tuple[list[Row], dict[str, bool]]:
     jammed = rigid.between(JAM_TIME_S, rigid.duration)
     checks["without couplers the jam pulls the motors below breakdown speed"] = all(
         float(jammed[f"{d}_motor_speed"].min()) < rigid.meta["breakdown_speed_rpm"][k]
-        for k, d in enumerate(("head", "tail"))
+        for k, d in enumerate(drive_names(rigid))
     )
     coupled = runs["jam-with-couplers"][1].between(JAM_TIME_S, rigid.duration)
     checks["with couplers the motors stay above breakdown speed under the jam"] = all(
         float(coupled[f"{d}_motor_speed"].min()) > coupled.meta["breakdown_speed_rpm"][k]
-        for k, d in enumerate(("head", "tail"))
+        for k, d in enumerate(drive_names(coupled))
     )
     return rows, checks
 

@@ -74,5 +74,6 @@ def _steady_line(steady: dict[str, Any]) -> str:
     if not window or window[1] <= window[0] or None in (speed, capacity, *(power or [None])):
         return (f"no steady state: the steady window is {window} s (a jam or trip at the start "
                 "leaves none before it)")
+    motors = " / ".join(f"{p:.1f} %" for p in power)
     return (f"steady chain speed {speed:.3f} m/s, capacity {capacity:.0f} t/h, "
-            f"motors {power[0]:.1f} % / {power[1]:.1f} % of rated")
+            f"{'motor' if len(power) == 1 else 'motors'} {motors} of rated")

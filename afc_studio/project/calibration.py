@@ -1,8 +1,9 @@
 """Calibrations kept in the project file: which unknowns to fit, to what, and the last result.
 
 A calibration names parameters by their path in the project document
-(``friction.loaded.sliding``; ``drives[*]`` for both drives, ``drives[0]`` the head,
-``drives[1]`` the tail) and targets by the scenario they come from. Two paths are not fields
+(``friction.loaded.sliding``; ``drives[*]`` for every drive, ``drives[k]`` the drive k in
+the order of ``Project.drive_names``, see :mod:`afc_studio.project.field_paths`) and targets
+by the scenario they come from. Two paths are not fields
 but factors on a coupler's λ(i) table, relative to the table when the fit starts:
 ``drives[*].coupler.lambda_scale`` multiplies the whole curve, and
 ``drives[*].coupler.stall_scale`` multiplies λ(0) and moves the curve below i = 0.96 toward

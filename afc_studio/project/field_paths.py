@@ -1,10 +1,13 @@
 """Numeric fields of the project document named by a path, read and written in its JSON form.
 
 A path is dotted field names with list indices: ``friction.loaded.sliding``,
-``drives[0].sprocket.pitch_radius_m`` (head), ``drives[1]…`` (tail), and ``drives[*]…`` for
-every drive at once (reading gives the first). Values are set in the JSON form
-(``project.model_dump(mode="json")``) so that the caller validates the whole document once,
-after every value is in. Shared by calibrations and design studies.
+``drives[k].motor.rated_power_kW`` for the drive k (in the order of the project's drives:
+the head drives, then the tail drives, as ``Project.drive_names`` names them), and
+``drives[*]…`` for every drive at once (reading gives the first). The drives at one end turn
+one sprocket shaft, so a sprocket field written for drive k is written for every drive at its
+end (``drives[0].sprocket.pitch_radius_m`` of a 2+1 layout sets both head drives'). Values
+are set in the JSON form (``project.model_dump(mode="json")``) so that the caller validates
+the whole document once, after every value is in. Shared by calibrations and design studies.
 """
 
 from __future__ import annotations
@@ -65,9 +68,29 @@ def get_value(data: Any, path: str) -> Any:
     return node[key]
 
 
+def write_targets(data: Any, path: str) -> list[tuple[Any, str | int]]:
+    """Every (container, key) that writing at ``path`` sets: :func:`targets`, and for a
+    sprocket field of drive k the same field of every other drive at its end (one shaft)."""
+    tokens = parse_path(path)
+    found = targets(data, tokens, path)
+    k = tokens[1] if len(tokens) > 3 and tokens[0] == "drives" and tokens[2] == "sprocket" else ALL
+    if k != ALL:
+        drives = data["drives"]
+        end = _end(drives[k])
+        for j, drive in enumerate(drives):
+            if j != k and _end(drive) == end:
+                found += targets(data, ["drives", j, *tokens[2:]], path)
+    return found
+
+
+def _end(drive: Any) -> Any:
+    """A JSON drive's end (a drive without one is a head drive, as the model's default)."""
+    return drive.get("end", "head") if isinstance(drive, dict) else None
+
+
 def set_value(data: Any, path: str, value: Any) -> None:
-    """Write ``value`` at every place ``path`` reaches in the JSON data."""
-    for node, key in targets(data, parse_path(path), path):
+    """Write ``value`` at every place ``path`` reaches in the JSON data (see :func:`write_targets`)."""
+    for node, key in write_targets(data, path):
         node[key] = value
 
 
@@ -76,6 +99,8 @@ def copy_along(data: Any, path: str) -> Any:
     rest is shared: writing at ``path`` in it leaves ``data`` as it was (cheaper than a deep
     copy of the whole document)."""
     tokens = parse_path(path)
+    if len(tokens) > 3 and tokens[0] == "drives" and tokens[2] == "sprocket":
+        tokens[1] = ALL  # the drives on its shaft are written too (write_targets)
     top = _shallow(data)
     current = [top]
     for token in tokens[:-1]:

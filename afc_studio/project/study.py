@@ -22,7 +22,10 @@ from typing import Annotated, Literal
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
 Sampling = Literal["grid", "lhs", "sobol", "saltelli"]
-DriveChoice = Literal["mean", "head", "tail", "max"]
+# "mean" or "max" over the drives, or one drive by its name (head, tail, head1, head2 …): a
+# name the project has (see drive_problems; the study's own validation cannot see the project).
+DRIVE_AGGREGATES = ("mean", "max")
+DriveChoice = Annotated[str, Field(pattern=r"^(mean|max|head\d*|tail\d*)$", max_length=20)]
 
 
 class _Data(BaseModel):
@@ -88,7 +91,8 @@ class StudyFigure(_Data):
         "", description="A vocabulary figure (afc_studio.study.figures) or a run-summary path "
         "such as steady.chain_speed_m_s or extremes.motor_max_power_kW[0]; empty = the name",
     )
-    drive: DriveChoice = Field("mean", description="For per-drive figures: mean, head, tail or max")
+    drive: DriveChoice = Field("mean", description="For per-drive figures: mean or max over the "
+                               "drives, or a drive's name (head, tail, head1, head2 …)")
 
     @property
     def source(self) -> str:
@@ -177,6 +181,13 @@ class Study(_Data):
             if self.optimisation.method == "boundary" and not self.optimisation.constraints:
                 raise ValueError(f"study {self.name}: the boundary search needs a constraint")
         return self
+
+
+def drive_problems(study: Study, drive_names: tuple[str, ...]) -> list[str]:
+    """Each figure whose ``drive`` is neither an aggregate nor one of the project's drives."""
+    allowed = (*DRIVE_AGGREGATES, *drive_names)
+    return [f"study {study.name}: figures[{k}].drive = {f.drive!r}: must be one of {', '.join(allowed)}"
+            for k, f in enumerate(study.figures) if f.drive not in allowed]
 
 
 def _unique_names(studies: list[Study]) -> list[Study]:

@@ -24,7 +24,7 @@ from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm,
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
-from afc_studio.project.model import Chain, Project, Scenario
+from afc_studio.project.model import Chain, Project, Scenario, Sprocket, drive_label
 from afc_studio.report import figures
 from afc_studio.report.i18n import translate_report
 
@@ -53,7 +53,8 @@ class Table:
     group_rows: frozenset[int] = frozenset()
     """Rows that are sub-headings spanning the table (their first cell is the heading)."""
     merged_rows: frozenset[int] = frozenset()
-    """Rows whose second and third cells merge into one (a value shared by both drives)."""
+    """Rows whose cells from the second to the one before the last merge into one (a value
+    shared by all drives)."""
 
 
 @dataclass
@@ -222,7 +223,10 @@ def _design_rows(project: Project) -> tuple[list[list[str]], list[float], list[C
     for f in design_figures(design):
         where = f.source if f.source.startswith("(") else f"({f.source})" if f.source else ""
         rows.append([f"{f.label} {where}".strip(), f.text(), _unit(f.shown_unit or "1")])
-    return rows, [p / 1e3 for p in design.drive_power_W], design_checks(project, design)
+    # Each drive's share of the demand by the layout's split (K between the ends, the end
+    # shares within one).
+    demand = [design.power_demand_W * share / 1e3 for share in project.drive_shares()]
+    return rows, demand, design_checks(project, design)
 
 
 def _chain_rows(chain: Chain) -> list[tuple[str, Any, str]]:
@@ -237,18 +241,32 @@ def _chain_rows(chain: Chain) -> list[tuple[str, Any, str]]:
     ]
 
 
+def _sprocket_rows(sprocket: Sprocket) -> list[tuple[str, Any, str]]:
+    """(label, value, unit) of the return sprocket of a conveyor without tail drive."""
+    return [
+        ("Return sprocket (tail, no drive): designation", sprocket.name or "—", ""),
+        ("Return sprocket: teeth / pitch radius", f"{sprocket.teeth} / {sprocket.pitch_radius_m:g}", "– / m"),
+        ("Return sprocket: inertia", sprocket.inertia_kgm2, "kg·m²"),
+    ]
+
+
 def _components_table(project: Project, number: str, demand_kW: list[float] | None) -> Table:
-    head, tail = project.head, project.tail
+    drives = project.drives
+    blank = [""] * len(drives)
     rows: list[list[str]] = []
     groups: set[int] = set()
     merged: set[int] = set()
 
     def group(title: str) -> None:
         groups.add(len(rows))
-        rows.append([title, "", "", ""])
+        rows.append([title, *blank, ""])
 
     def row(label: str, unit: str, get: Callable[[Any], Any]) -> None:
-        rows.append([label, _plain(get(head)), _plain(get(tail)), unit])
+        rows.append([label, *(_plain(get(d)) for d in drives), unit])
+
+    def whole(label: str, value: Any, unit: str) -> None:
+        merged.add(len(rows))
+        rows.append([label, _plain(value), *blank[1:], unit])
 
     group("Motor")
     row("Designation", "", lambda d: d.motor.name)
@@ -259,7 +277,7 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
         rows.append(["Installed / demanded power (required "
                      f"≥ {project.design.power_margin:g})",
                      *(fmt(d.motor.rated_power_kW / p, 2) if p > 0 else "—"
-                       for d, p in zip((head, tail), demand_kW, strict=True)), "–"])
+                       for d, p in zip(drives, demand_kW, strict=True)), "–"])
     row("Rated speed / synchronous speed", "r/min",
         lambda d: f"{d.motor.rated_speed_rpm:g} / "
         f"{synchronous_speed_rpm(d.motor.frequency_Hz, d.motor.pole_pairs):g}")
@@ -285,11 +303,15 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
     row("Teeth / pitch radius", "– / m", lambda d: f"{d.sprocket.teeth} / {d.sprocket.pitch_radius_m:g}")
     row("Chain speed at rated motor speed (no coupler slip)", "m/s", lambda d: fmt(rated_chain_speed_m_s(
         d.motor.rated_speed_rpm, d.gearbox.total_ratio, d.sprocket.pitch_radius_m), 3))
+    if project.layout[1] == 0 and project.return_sprocket is not None:
+        for label, value, unit in _sprocket_rows(project.return_sprocket):
+            whole(label, value, unit)
     group("Chain (whole loop)")
     for label, value, unit in _chain_rows(project.chain):
-        merged.add(len(rows))
-        rows.append([label, _plain(value), "", unit])
-    return Table(["Component", "Head drive", "Tail drive", "Unit"], rows, "lccl", [4.6, 2.2, 2.2, 1.0],
+        whole(label, value, unit)
+    columns = [f"{drive_label(name)} drive" for name in project.drive_names]
+    return Table(["Component", *columns, "Unit"], rows, "l" + "c" * len(drives) + "l",
+                 [4.6, *[4.4 / len(drives)] * len(drives), 1.0],
                  f"Table {number}.2 — Components of the project (the power train simulated below)",
                  group_rows=frozenset(groups), merged_rows=frozenset(merged))
 
@@ -321,7 +343,12 @@ def _design_section(project: Project, number: str) -> Section:
     return section
 
 
-def _scenario_rows(scenario: Scenario, result: SimulationResult) -> list[list[str]]:
+def _per_drive(what: str, names: tuple[str, ...]) -> str:
+    """A row label naming the drives its values are for: "Motor switch-on, head / tail"."""
+    return f"{what}, {' / '.join(names)}"
+
+
+def _scenario_rows(scenario: Scenario, result: SimulationResult, names: tuple[str, ...]) -> list[list[str]]:
     delays = scenario.start_delay_s
     jam, dip = scenario.jam, scenario.voltage_dip
     trips = ", ".join(f"{t.drive} motor at {t.time_s:g} s" for t in scenario.trips) or "none"
@@ -331,7 +358,7 @@ def _scenario_rows(scenario: Scenario, result: SimulationResult) -> list[list[st
         ["Duration / output interval", f"{scenario.duration_s:g} s / {scenario.output_interval_s:g} s"],
         ["Bulk loading", _loading_text(scenario)],
         ["Chain pretension at standstill", f"{scenario.pretension_kN:g} kN"],
-        ["Motor switch-on, head / tail", f"{delays[0]:g} s / {delays[1]:g} s"],
+        [_per_drive("Motor switch-on", names), " / ".join(f"{d:g} s" for d in delays)],
         ["Drive coupling", "fluid couplers" if scenario.couplers else "rigid (no fluid couplers)"],
         ["Coupler filling schedule", filling if scenario.couplers else "—"],
         ["Chain jam", f"{jam.run} run at {jam.position_m:g} m from the head, at {jam.time_s:g} s, "
@@ -373,17 +400,20 @@ def _status_text(result: SimulationResult, scenario: Scenario) -> str | None:
             "run the scenario to its end for a report of it.")
 
 
-def _key_figures_table(summary: RunSummary, settle: float | None, elements: int, caption: str) -> Table:
+def _key_figures_table(summary: RunSummary, settle: float | None, elements: int, caption: str,
+                       names: tuple[str, ...]) -> Table:
     steady, ext = summary.steady, summary.extremes
     window = "mean over {:.0f}–{:.0f} s".format(*steady.window_s)
     rows = [
         ["Steady chain speed", fmt(steady.chain_speed_m_s, 3), "m/s", window],
         ["Steady capacity at the head", fmt(steady.capacity_t_h, 0), "t/h", window],
     ]
-    for k, drive in enumerate(("Head", "Tail")):
-        rows.append([f"{drive} motor steady power", fmt(steady.motor_power_kW[k], 0), "kW",
+    for k, drive in enumerate(names):
+        rows.append([f"{drive_label(drive)} motor steady power", fmt(steady.motor_power_kW[k], 0), "kW",
                      f"{fmt(steady.motor_power_pct_rated[k], 1)} % of rated"])
-    rows.append(["Head load share", fmt(steady.head_load_share_pct, 1), "%", "head / (head + tail)"])
+    if any(name.startswith("tail") for name in names):  # a head-only conveyor has no split
+        how = "head / (head + tail)" if names == ("head", "tail") else "head drives / all drives"
+        rows.append(["Head load share", fmt(steady.head_load_share_pct, 1), "%", how])
     for j, where in figures.typical_volumes(elements):
         rows.append([f"Steady tension F{j} ({where})", fmt(steady.tension_kN[j - 1], 1), "kN", window])
     rows += [
@@ -394,11 +424,11 @@ def _key_figures_table(summary: RunSummary, settle: float | None, elements: int,
         ["Time to steady state", fmt(settle, 1), "s", "chain speed within ±2 % of steady"],
     ]
     rows += [
-        ["Lowest motor speed after run-up, head / tail",
+        [_per_drive("Lowest motor speed after run-up", names),
          " / ".join(fmt(v, 0) for v in ext.motor_min_speed_rpm), "r/min",
          "after first reaching 95 % of synchronous"],
-        ["Peak motor torque, head / tail", " / ".join(fmt(v, 0) for v in ext.motor_max_torque_Nm), "N·m",
-         "whole run"],
+        [_per_drive("Peak motor torque", names), " / ".join(fmt(v, 0) for v in ext.motor_max_torque_Nm),
+         "N·m", "whole run"],
     ]
     return Table(["Figure", "Value", "Unit", "Where / how"], rows, "lrll", [4.3, 1.6, 1.3, 3.2], caption)
 
@@ -417,7 +447,8 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
     blocks = section.blocks
     if scenario.description:
         blocks.append(Paragraph(scenario.description))
-    blocks.append(Table(["Definition", "Value"], _scenario_rows(scenario, result), "ll", [3.5, 6.5],
+    names = project.drive_names
+    blocks.append(Table(["Definition", "Value"], _scenario_rows(scenario, result, names), "ll", [3.5, 6.5],
                         f"Table {number}.1 — Definition of the scenario"))
     status = _status_text(result, scenario)
     if status is not None:
@@ -433,10 +464,11 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
     blocks.append(_evaluation_table(checks, f"Table {number}.2 — Evaluation against the objectives "
                                     "(a positive margin passes)"))
     blocks.append(_key_figures_table(summary, time_to_steady(result), result.elements,
-                                     f"Table {number}.3 — Key figures of the run"))
+                                     f"Table {number}.3 — Key figures of the run", names))
     n = result.elements
+    which = {1: "the drive", 2: "both drives"}.get(len(names), f"all {len(names)} drives")
     captions = {
-        "motors": "Motor speed, torque and power of both drives; dashed: rated values and breakdown speed.",
+        "motors": f"Motor speed, torque and power of {which}; dashed: rated values and breakdown speed.",
         "couplers": ("Impeller (solid) and turbine (dashed) speed of the fluid couplers."
                      if result.meta.get("couplers", True) else
                      "Motor speeds of the rigid drives (no fluid couplers fitted)."),
@@ -477,14 +509,19 @@ def _overview_section(runs: list[tuple[Scenario, SimulationResult, Evaluation | 
     return section
 
 
-def _comparison_section(finished: dict[str, tuple[SimulationResult, RunSummary]], number: str) -> Section:
+def _comparison_section(finished: dict[str, tuple[SimulationResult, RunSummary]], number: str,
+                        names: tuple[str, ...]) -> Section:
     section = Section(number, "Comparison of the scenarios", "comparison", 1, new_page=True)
-    columns = [
+    Column = tuple[str, Callable[[RunSummary], float], int]
+    columns: list[Column] = [
         ("Chain speed [m/s]", lambda s: s.steady.chain_speed_m_s, 3),
         ("Capacity [t/h]", lambda s: s.steady.capacity_t_h, 0),
-        ("Head [% rated]", lambda s: s.steady.motor_power_pct_rated[0], 1),
-        ("Tail [% rated]", lambda s: s.steady.motor_power_pct_rated[1], 1),
-        ("Head share [%]", lambda s: s.steady.head_load_share_pct, 1),
+        *((f"{drive_label(name)} [% rated]", lambda s, k=k: s.steady.motor_power_pct_rated[k], 1)
+          for k, name in enumerate(names)),
+    ]
+    if any(name.startswith("tail") for name in names):
+        columns.append(("Head share [%]", lambda s: s.steady.head_load_share_pct, 1))
+    columns += [
         ("Max tension [kN]", lambda s: s.extremes.max_tension_kN, 1),
         ("Min tension [kN]", lambda s: s.extremes.min_tension_kN, 1),
     ]
@@ -593,7 +630,7 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
         sections.append(_scenario_section(project, scenario, result, str(len(sections) + 1), evaluation))
     finished = {s.name: (r, evaluation[0]) for s, r, evaluation in runs if evaluation is not None}
     if len(finished) >= 2:
-        sections.append(_comparison_section(finished, str(len(sections) + 1)))
+        sections.append(_comparison_section(finished, str(len(sections) + 1), project.drive_names))
     sections.append(_assumptions_section(project, str(len(sections) + 1)))
     scenario_names = ", ".join(s.name for s, _, _ in runs) or "none (no scenario was run)"
     title_block = _title_block(project, date, scenario_names)

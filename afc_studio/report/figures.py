@@ -19,12 +19,12 @@ from matplotlib.figure import Figure
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import tension_envelope
-from afc_studio.evaluate.summary import steady_window
+from afc_studio.evaluate.summary import drive_names, steady_window
 from afc_studio.project.model import Project
 
 TEXT_WIDTH_IN = 6.85  # A4 less 2 × 18 mm margins
-DRIVES = ("head", "tail")
-DRIVE_COLOURS = {"head": "#1f4e9c", "tail": "#d2691e"}
+# Head drives in blues, tail drives in oranges (the first of each as in a two-drive report).
+DRIVE_COLOURS = {"head": ("#1f4e9c", "#4f8fd6", "#0b2a5e"), "tail": ("#d2691e", "#e8a35a", "#8b4513")}
 SERIES_COLOURS = ("#1f4e9c", "#d2691e", "#2e8b57", "#8b1a1a", "#6a3d9a", "#b8860b", "#008b8b", "#555555")
 STYLE = {
     "font.family": "DejaVu Sans",
@@ -108,13 +108,24 @@ def _finish_time_axis(axes: list[Axes], result: SimulationResult, project: Proje
         ax.legend(loc="best", ncols=2)
 
 
+def drive_colours(names: tuple[str, ...]) -> dict[str, str]:
+    """A colour per drive name: blues for the head drives, oranges for the tail drives."""
+    colours, count = {}, dict.fromkeys(("head", "tail"), 0)
+    for name in names:
+        end = "tail" if name.startswith("tail") else "head"
+        shades = DRIVE_COLOURS[end]
+        colours[name] = shades[count[end] % len(shades)]
+        count[end] += 1
+    return colours
+
+
 def motor_figure(result: SimulationResult, project: Project | None = None) -> Figure:
-    """Motor speed [r/min], torque [kN·m] and power [kW] of both drives over time; with the
+    """Motor speed [r/min], torque [kN·m] and power [kW] of every drive over time; with the
     project, the rated torque and rated power as reference lines."""
     with _style():
         figure, (speed, torque, power) = _figure(6.2, rows=3)
-        for k, d in enumerate(DRIVES):
-            colour = DRIVE_COLOURS[d]
+        colours = drive_colours(drive_names(result))
+        for k, (d, colour) in enumerate(colours.items()):
             _plot(speed, result, result[f"{d}_motor_speed"], color=colour, label=f"{d} motor")
             _plot(torque, result, result[f"{d}_motor_torque"] / 1e3, color=colour, label=f"{d} motor")
             _plot(power, result, result[f"{d}_motor_power"], color=colour, label=f"{d} motor")
@@ -137,13 +148,13 @@ def motor_figure(result: SimulationResult, project: Project | None = None) -> Fi
 
 
 def coupler_figure(result: SimulationResult, project: Project | None = None) -> Figure:
-    """Coupler impeller and turbine speeds [r/min] of both drives; without couplers, the
+    """Coupler impeller and turbine speeds [r/min] of every drive; without couplers, the
     motor and sprocket speeds (the rigid drive has nothing in between)."""
     with _style():
         figure, (ax,) = _figure(2.9)
-        coupled = "head_turbine_speed" in result.signals
-        for d in DRIVES:
-            colour = DRIVE_COLOURS[d]
+        colours = drive_colours(drive_names(result))
+        coupled = f"{next(iter(colours))}_turbine_speed" in result.signals
+        for d, colour in colours.items():
             if coupled:
                 _plot(ax, result, result[f"{d}_impeller_speed"], color=colour, label=f"{d} impeller")
                 _plot(ax, result, result[f"{d}_turbine_speed"], color=colour, linestyle="--",

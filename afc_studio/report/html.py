@@ -76,10 +76,11 @@ def _table(table: content.Table) -> str:
             body.append(f'<tr class="group"><td colspan="{len(row)}">{escape(row[0])}</td></tr>')
             continue
         cells = []
+        merged = len(row) - 2  # the cells from the second to the one before the last
         for k, (cell, a) in enumerate(zip(row, table.align, strict=True)):
-            if r in table.merged_rows and k == 2:
-                continue  # merged into the cell before it
-            span = ' colspan="2"' if r in table.merged_rows and k == 1 else ""
+            if r in table.merged_rows and 1 < k <= merged:
+                continue  # merged into the second cell
+            span = f' colspan="{merged}"' if r in table.merged_rows and k == 1 and merged > 1 else ""
             verdict = table.verdicts[r] if table.verdicts and k == table.verdict_column else None
             mark = "" if verdict is None else (" pass" if verdict else " fail")
             cells.append(f'<td class="{a}{mark}"{span}>{escape(cell)}</td>')

@@ -121,12 +121,27 @@ ZH_CN: dict[str, str] = {
         "沿链环各弹簧的最大、最小与稳态张力。",
     "Fatigue damage of every volume along the loop and the critical volume's load spectrum.":
         "沿链环各控制体的疲劳损伤及危险控制体的载荷谱。",
+    "Motor speed, torque and power of the drive; dashed: rated values and breakdown speed.":
+        "驱动的电机转速、转矩与功率；虚线：额定值与临界转速。",
+    # the parts of a numbered drive's labels ("Head 2 motor steady power") and other layouts
+    "Head": "机头", "Tail": "机尾", "head": "机头", "tail": "机尾", "drive": "驱动",
+    "motor steady power": "电机稳态功率", "load share": "负荷分担", "motor utilisation": "电机负载率",
+    "[% rated]": "[% 额定]", "head drives / all drives": "机头驱动 / 全部驱动",
+    "Return sprocket (tail, no drive): designation": "回程链轮（机尾，无驱动）：型号",
+    "Return sprocket: teeth / pitch radius": "回程链轮：齿数 / 节圆半径",
+    "Return sprocket: inertia": "回程链轮：转动惯量",
 }
 
 # (pattern, template): the groups of a match are translated, then put into the template.
 PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
     CHINESE: [
         (re.compile(r"^Table (\S+) — (.+)$", re.S), "表 {0} — {1}"),
+        (re.compile(r"^(Head|Tail|head|tail) (\d+) (.+)$"), "{0} {1!r} {2}"),
+        (re.compile(r"^Motor switch-on, (.+)$"), "电机合闸时刻，{0!r}"),
+        (re.compile(r"^Lowest motor speed after run-up, (.+)$"), "起动后电机最低转速，{0!r}"),
+        (re.compile(r"^Peak motor torque, (.+)$"), "电机峰值转矩，{0!r}"),
+        (re.compile(r"^Motor speed, torque and power of all (\d+) drives; dashed: rated values and "
+                    r"breakdown speed\.$"), "{0!r} 套驱动的电机转速、转矩与功率；虚线：额定值与临界转速。"),
         (re.compile(r"^Figure (\S+) — (.+)$", re.S), "图 {0} — {1}"),
         (re.compile(r"^Scenario “(.+)”$"), "工况“{0!r}”"),
         (re.compile(r"^Evaluation: (.+)$"), "评价：{0}"),

@@ -238,8 +238,8 @@ def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flow
                                    textColor=colour)
             cells[table.verdict_column] = _p(row[table.verdict_column], style)
         data.append(cells)
-        if r - 1 in table.merged_rows:
-            commands.append(("SPAN", (1, r), (2, r)))
+        if r - 1 in table.merged_rows and len(row) > 3:
+            commands.append(("SPAN", (1, r), (len(row) - 2, r)))
         if stripe % 2:
             commands.append(("BACKGROUND", (0, r), (-1, r), STRIPE))
         stripe += 1

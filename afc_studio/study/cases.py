@@ -121,9 +121,12 @@ def find_study(project: Project, name: str | None) -> tuple[int, Study]:
 def check_study(project: Project, study: Study) -> None:
     """Raise :class:`StudyInputError` for a study its project cannot run: an unknown scenario,
     path or figure, or a parameter whose bounds make an invalid project."""
+    from afc_studio.project.study import drive_problems
     from afc_studio.study.figures import check_figure
 
     index = scenario_index(project, study.scenario)
+    if problems := drive_problems(study, project.drive_names):
+        raise StudyInputError(problems[0], "figures")
     for figure in study.figures:
         try:
             check_figure(figure)

@@ -1,19 +1,22 @@
 """The figures a study collects from each run: a small vocabulary, or any run-summary number.
 
-Vocabulary (unit in the name; per-drive figures take the study figure's ``drive``: the mean
-of both drives, ``head``, ``tail`` or the ``max``):
+Vocabulary (unit in the name; per-drive figures take the study figure's ``drive``: the
+``mean`` or the ``max`` over the drives, or one drive by its name, ``head``, ``tail``,
+``head1`` … as :attr:`afc_studio.project.model.Project.drive_names` names them):
 
 - ``tail_tension_kN``: steady tension of volume n/2, the chain leaving the tail sprocket
 - ``max_tension_kN`` / ``min_tension_kN``: extremes over the whole run, any volume
 - ``min_running_tension_kN``: lowest tension from the end of the run-up on (slack check)
 - ``max_tension_safety_factor``: chain breaking force / maximum tension
 - ``fatigue_life_h``: Miner's life of the most damaged volume if the duty repeats (∞ unlimited)
-- ``chain_speed_m_s``, ``capacity_t_h``, ``head_load_share_pct``: steady means
+- ``chain_speed_m_s``, ``capacity_t_h``: steady means
+- ``head_load_share_pct``: the head drives' share of the steady power of all drives
 - ``time_to_steady_s``: when the chain speed settles (NaN when it never does)
 - ``motor_power_pct_rated``, ``motor_power_kW``: steady motor power (per drive)
 - ``motor_max_torque_Nm``: peak motor torque (per drive)
 
-Anything else is a JSON key path into the run summary (``steady.motor_power_kW[1]``).
+Anything else is a JSON key path into the run summary (``steady.motor_power_kW[1]``); a
+path to a per-drive list takes the figure's ``drive`` too.
 """
 
 from __future__ import annotations
@@ -27,7 +30,14 @@ import numpy as np
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import time_to_steady
-from afc_studio.evaluate.summary import DRIVES, Pair, RunSummary, steady_window, summarize
+from afc_studio.evaluate.summary import (
+    PerDrive,
+    RunSummary,
+    drive_names,
+    head_share_pct,
+    steady_window,
+    summarize,
+)
 from afc_studio.project.field_paths import FieldPathError, get_value
 from afc_studio.project.model import Project
 from afc_studio.project.study import DriveChoice, StudyFigure
@@ -41,8 +51,10 @@ class RunFigures:
     def __init__(self, result: SimulationResult, project: Project) -> None:
         self.project = project
         self.full = result
+        self.drives = drive_names(result)
         # Windows of the run copy every signal; the figures need only these few.
-        kept = {k: v for k, v in result.signals.items() if k in _SIGNALS}
+        wanted = {*_SIGNALS, *(f"{d}_motor_{q}" for d in self.drives for q in ("power", "torque"))}
+        kept = {k: v for k, v in result.signals.items() if k in wanted}
         self.result: SimulationResult = dataclasses.replace(result, signals=kept)
 
     @functools.cached_property
@@ -62,17 +74,15 @@ class RunFigures:
         return np.asarray(self.window["tension"].mean(axis=0))
 
     @functools.cached_property
-    def motor_power_kW(self) -> Pair:
-        power = [float(self.window[f"{d}_motor_power"].mean()) for d in DRIVES]
-        return power[0], power[1]
+    def motor_power_kW(self) -> PerDrive:
+        return tuple(float(self.window[f"{d}_motor_power"].mean()) for d in self.drives)
 
-    def motor_power_pct_rated(self) -> Pair:
+    def motor_power_pct_rated(self) -> PerDrive:
         rated = self.result.meta["rated_power_kW"]
-        return 100.0 * self.motor_power_kW[0] / rated[0], 100.0 * self.motor_power_kW[1] / rated[1]
+        return tuple(100.0 * p / r for p, r in zip(self.motor_power_kW, rated, strict=True))
 
-    def max_torque_Nm(self) -> Pair:
-        peak = [float(self.result[f"{d}_motor_torque"].max()) for d in DRIVES]
-        return peak[0], peak[1]
+    def max_torque_Nm(self) -> PerDrive:
+        return tuple(float(self.result[f"{d}_motor_torque"].max()) for d in self.drives)
 
     def mean(self, signal: str) -> float:
         return float(self.window[signal].mean())
@@ -92,18 +102,16 @@ class RunFigures:
         return self.project.chain.breaking_force_kN / peak if peak > 0 else math.inf
 
     def head_load_share_pct(self) -> float:
-        total = sum(self.motor_power_kW)
-        return 100.0 * self.motor_power_kW[0] / total if total > 0 else math.nan
+        return head_share_pct(self.motor_power_kW, self.drives)
 
     def time_to_steady_s(self) -> float:
         settle = time_to_steady(self.result)
         return math.nan if settle is None else settle
 
 
-_SIGNALS = frozenset({"tension", "chain_speed", "capacity", *(f"{d}_motor_{q}" for d in DRIVES
-                                                            for q in ("power", "torque"))})
+_SIGNALS = frozenset({"tension", "chain_speed", "capacity"})
 Reader = Callable[[RunFigures], float]
-PerDrive = Callable[[RunFigures], Pair]
+PerDriveReader = Callable[[RunFigures], PerDrive]
 
 SCALARS: dict[str, tuple[str, Reader]] = {
     "tail_tension_kN": ("kN", lambda r: float(r.steady_tension_kN[r.result.elements // 2 - 1])),
@@ -117,7 +125,7 @@ SCALARS: dict[str, tuple[str, Reader]] = {
     "head_load_share_pct": ("%", RunFigures.head_load_share_pct),
     "time_to_steady_s": ("s", RunFigures.time_to_steady_s),
 }
-PER_DRIVE: dict[str, tuple[str, PerDrive]] = {
+PER_DRIVE: dict[str, tuple[str, PerDriveReader]] = {
     "motor_power_pct_rated": ("% of rated", RunFigures.motor_power_pct_rated),
     "motor_power_kW": ("kW", lambda r: r.motor_power_kW),
     "motor_max_torque_Nm": ("N·m", RunFigures.max_torque_Nm),
@@ -129,12 +137,15 @@ _SUFFIXES = (("_pct_rated", "% of rated"), ("_m_s", "m/s"), ("_t_h", "t/h"), ("_
              ("_h", "h"), ("_s", "s"), ("_m", "m"))
 
 
-def _choose(pair: Pair, drive: DriveChoice) -> float:
-    if drive == "head":
-        return pair[0]
-    if drive == "tail":
-        return pair[1]
-    return max(pair) if drive == "max" else 0.5 * (pair[0] + pair[1])
+def _choose(values: PerDrive, drive: DriveChoice, names: tuple[str, ...]) -> float:
+    """One number of a per-drive figure: the mean or max over the drives, or the named drive's."""
+    if drive == "max":
+        return max(values)
+    if drive == "mean":
+        return sum(values) / len(values)
+    if drive not in names:
+        raise FieldPathError(f"drive = {drive!r}: not a drive of the run (has {', '.join(names)})")
+    return values[names.index(drive)]
 
 
 def check_figure(figure: StudyFigure) -> None:
@@ -152,14 +163,14 @@ def read_figure(figure: StudyFigure, run: RunFigures) -> float:
     if source in SCALARS:
         return float(SCALARS[source][1](run))
     if source in PER_DRIVE:
-        return float(_choose(PER_DRIVE[source][1](run), figure.drive))
+        return float(_choose(PER_DRIVE[source][1](run), figure.drive, run.drives))
     value = get_value(run.document, source)
     if value is None:  # an unlimited life or a NaN in the JSON form
         return math.inf if source.endswith("life_hours_min") else math.nan
     if isinstance(value, list):
-        if len(value) != 2:
+        if len(value) != len(run.drives):
             raise FieldPathError(f"figure {figure.name}: {source} is one value per volume; give the index")
-        return float(_choose((float(value[0]), float(value[1])), figure.drive))
+        return float(_choose(tuple(float(v) for v in value), figure.drive, run.drives))
     return float(value)
 
 
