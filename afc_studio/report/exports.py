@@ -82,14 +82,11 @@ def matlab_name(name: str, taken: set[str] | None = None) -> str:
 
 
 def _matlab_value(value: Any) -> Any:
-    """Meta data as savemat stores it: None as an empty matrix, bools as logicals, a list of
-    names (the drives) as a cell array of strings."""
+    """Meta data as savemat stores it: None as an empty matrix, bools as logicals."""
     if value is None:
         return np.zeros((0, 0))
     if isinstance(value, bool | np.bool_):
         return np.bool_(value)
-    if isinstance(value, list | tuple) and value and all(isinstance(v, str) for v in value):
-        return np.asarray(value, dtype=object)
     if isinstance(value, list | tuple):
         return np.asarray(value, dtype=float) if value else np.zeros((0, 0))
     if isinstance(value, np.generic):

@@ -124,7 +124,7 @@ ZH_CN: dict[str, str] = {
     "Motor speed, torque and power of the drive; dashed: rated values and breakdown speed.":
         "驱动的电机转速、转矩与功率；虚线：额定值与临界转速。",
     # the parts of a numbered drive's labels ("Head 2 motor steady power") and other layouts
-    "Head": "机头", "Tail": "机尾", "head": "机头", "tail": "机尾", "drive": "驱动",
+    "drive": "驱动",
     "motor steady power": "电机稳态功率", "load share": "负荷分担", "motor utilisation": "电机负载率",
     "[% rated]": "[% 额定]", "head drives / all drives": "机头驱动 / 全部驱动",
     "Return sprocket (tail, no drive): designation": "回程链轮（机尾，无驱动）：型号",
@@ -136,7 +136,8 @@ ZH_CN: dict[str, str] = {
 PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
     CHINESE: [
         (re.compile(r"^Table (\S+) — (.+)$", re.S), "表 {0} — {1}"),
-        (re.compile(r"^(Head|Tail|head|tail) (\d+) (.+)$"), "{0} {1!r} {2}"),
+        (re.compile(r"^[Hh]ead (\d+) (.+)$"), "机头 {0!r} {1}"),
+        (re.compile(r"^[Tt]ail (\d+) (.+)$"), "机尾 {0!r} {1}"),
         (re.compile(r"^Motor switch-on, (.+)$"), "电机合闸时刻，{0!r}"),
         (re.compile(r"^Lowest motor speed after run-up, (.+)$"), "起动后电机最低转速，{0!r}"),
         (re.compile(r"^Peak motor torque, (.+)$"), "电机峰值转矩，{0!r}"),
