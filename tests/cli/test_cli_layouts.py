@@ -57,9 +57,6 @@ def test_the_two_drive_progress_line_reads_as_before(example_path: Path, tmp_pat
     project.scenarios = [project.scenario("start-pretension-190").model_copy(update={"duration_s": 12.0})]
     file = tmp_path / "p.afc"
     save_project(project, file)
-    assert main(["simulate", str(file)]) == 0
-    assert capsys.readouterr().err.splitlines()[-1].endswith("capacity 0 t/h, motors 0.0 % / 0.0 % of rated") \
-        is False  # a real figure, in the old form:
     assert main(["simulate", str(file), "--summary", str(tmp_path / "s.json")]) == 0
     powers = json.loads((tmp_path / "s.json").read_text())["steady"]["motor_power_pct_rated"]
     assert capsys.readouterr().err.splitlines()[-1].endswith(
