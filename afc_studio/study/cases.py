@@ -17,6 +17,7 @@ import numpy as np
 from pydantic import ValidationError
 from scipy.stats import qmc
 
+from afc_studio.project.consistency import follow_geometry
 from afc_studio.project.field_paths import FieldPathError, copy_along, set_number
 from afc_studio.project.io import format_validation_error
 from afc_studio.project.model import Project
@@ -98,6 +99,10 @@ def apply_case(data: dict[str, Any], scenario: int, paths: Sequence[str],
             full = document_path(path, scenario)
             data = copy_along(data, full)
             set_number(data, full, value)
+        if any(".sprocket.pitch_radius_m" in path for path in paths):
+            # As a calibration's: another sprocket keeps the chain's length, the extra chain
+            # takes the wrap (a new conveyor section, so that ``data`` stays as it was).
+            data = follow_geometry(dict(data), "chain_loop_length_m")
         return Project.model_validate(data)
     except FieldPathError as exc:
         raise StudyInputError(str(exc), "parameters") from None
