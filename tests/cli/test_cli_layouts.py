@@ -95,3 +95,10 @@ def test_report_of_the_two_plus_one_face_has_a_column_per_drive(tmp_path: Path) 
     pdf = tmp_path / "r.pdf"
     assert main(["report", str(file), "--scenario", "start", "-o", str(pdf), "--quiet"]) == 0
     assert pdf.read_bytes()[:5] == b"%PDF-"
+
+
+def test_examples_lists_every_shipped_project_with_its_layout(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["examples"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split("  ")[:2] for line in lines] == [
+        [str(paths.example_project()), "1+1"], [str(SMALL), "1+0"], [str(LARGE), "2+1"]]
