@@ -250,23 +250,19 @@ def _sprocket_rows(sprocket: Sprocket) -> list[tuple[str, Any, str]]:
     ]
 
 
-def _components_table(project: Project, number: str, demand_kW: list[float] | None) -> Table:
+def _drive_rows(project: Project, demand_kW: list[float] | None) -> tuple[list[list[str]], set[int]]:
+    """The components table's rows of the drives' parts, one column per drive, and the rows
+    that are group headings."""
     drives = project.drives
-    blank = [""] * len(drives)
     rows: list[list[str]] = []
     groups: set[int] = set()
-    merged: set[int] = set()
 
     def group(title: str) -> None:
         groups.add(len(rows))
-        rows.append([title, *blank, ""])
+        rows.append([title, *[""] * len(drives), ""])
 
     def row(label: str, unit: str, get: Callable[[Any], Any]) -> None:
         rows.append([label, *(_plain(get(d)) for d in drives), unit])
-
-    def whole(label: str, value: Any, unit: str) -> None:
-        merged.add(len(rows))
-        rows.append([label, _plain(value), *blank[1:], unit])
 
     group("Motor")
     row("Designation", "", lambda d: d.motor.name)
@@ -303,15 +299,28 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
     row("Teeth / pitch radius", "– / m", lambda d: f"{d.sprocket.teeth} / {d.sprocket.pitch_radius_m:g}")
     row("Chain speed at rated motor speed (no coupler slip)", "m/s", lambda d: fmt(rated_chain_speed_m_s(
         d.motor.rated_speed_rpm, d.gearbox.total_ratio, d.sprocket.pitch_radius_m), 3))
+    return rows, groups
+
+
+def _components_table(project: Project, number: str, demand_kW: list[float] | None) -> Table:
+    rows, groups = _drive_rows(project, demand_kW)
+    count = len(project.drives)
+    merged: set[int] = set()
+
+    def whole(label: str, value: Any, unit: str) -> None:
+        merged.add(len(rows))
+        rows.append([label, _plain(value), *[""] * (count - 1), unit])
+
     if project.layout[1] == 0 and project.return_sprocket is not None:
         for label, value, unit in _sprocket_rows(project.return_sprocket):
             whole(label, value, unit)
-    group("Chain (whole loop)")
+    groups.add(len(rows))
+    rows.append(["Chain (whole loop)", *[""] * count, ""])
     for label, value, unit in _chain_rows(project.chain):
         whole(label, value, unit)
     columns = [f"{drive_label(name)} drive" for name in project.drive_names]
-    return Table(["Component", *columns, "Unit"], rows, "l" + "c" * len(drives) + "l",
-                 [4.6, *[4.4 / len(drives)] * len(drives), 1.0],
+    return Table(["Component", *columns, "Unit"], rows, "l" + "c" * count + "l",
+                 [4.6, *[4.4 / count] * count, 1.0],
                  f"Table {number}.2 — Components of the project (the power train simulated below)",
                  group_rows=frozenset(groups), merged_rows=frozenset(merged))
 
