@@ -84,3 +84,18 @@ def test_calibrate_converges_on_the_layout(path: Path, figure: str, tmp_path: Pa
     assert fitted.friction.loaded.sliding == pytest.approx(original.friction.loaded.sliding, rel=0.01)
     assert fitted.drive_names == original.drive_names
     assert json.loads(report.read_text(encoding="utf-8"))["targets"][0]["name"] == figure
+
+
+def test_a_signal_of_a_drive_the_layout_lacks_is_named(tmp_path: Path, capsys) -> None:
+    file = _calibrated(LARGE, tmp_path, "steady.motor_power_kW[2]", "friction")
+    project = load_project(file)
+    project.calibrations[0].targets.append(Calibration.model_validate({
+        "name": "x", "parameters": [{"path": "friction.loaded.sliding", "lower": 0.15, "upper": 0.4,
+                                     "plausible": [0.15, 0.45]}],
+        "targets": [{"kind": "signal", "name": "head torque", "scenario": "start",
+                     "signal": "head_motor_torque", "value": 8000.0, "tolerance": 100.0}],
+    }).targets[0])
+    save_project(project, file)
+    assert main(["calibrate", str(file), "--quiet"]) == 2
+    err = capsys.readouterr().err
+    assert "no signal 'head_motor_torque'" in err and "head1_motor_torque" in err
