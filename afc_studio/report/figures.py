@@ -126,9 +126,12 @@ def motor_figure(result: SimulationResult, project: Project | None = None) -> Fi
         figure, (speed, torque, power) = _figure(6.2, rows=3)
         colours = drive_colours(drive_names(result))
         for k, (d, colour) in enumerate(colours.items()):
-            _plot(speed, result, result[f"{d}_motor_speed"], color=colour, label=f"{d} motor")
-            _plot(torque, result, result[f"{d}_motor_torque"] / 1e3, color=colour, label=f"{d} motor")
-            _plot(power, result, result[f"{d}_motor_power"], color=colour, label=f"{d} motor")
+            # Equal drives on one shaft run on one curve: the later ones dashed over the first.
+            style = {"color": colour, "label": f"{d} motor",
+                     "linestyle": "-" if d in ("head", "tail", "head1", "tail1") else (0, (4, 2))}
+            _plot(speed, result, result[f"{d}_motor_speed"], **style)
+            _plot(torque, result, result[f"{d}_motor_torque"] / 1e3, **style)
+            _plot(power, result, result[f"{d}_motor_power"], **style)
             if k == 0:
                 speed.axhline(result.meta["synchronous_speed_rpm"][0], color="#777777", linewidth=0.6,
                               linestyle=":", label="synchronous")
