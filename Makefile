@@ -8,7 +8,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 EXAMPLE := resources/examples/sgz1000-2000.afc
 
-.PHONY: run test quick lint bench validate setup sysdeps bundle fuzz
+.PHONY: run test quick lint bench validate setup sysdeps bundle fuzz warm
 
 # The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
 TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate afc_studio/study
@@ -30,7 +30,13 @@ $(VENV)/.stamp-installed: pyproject.toml
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e ".[test,bundle]"
+	$(MAKE) warm
 	touch $@
+
+# The engine compiled ahead for this machine, stored with the installation (afc_studio/_compiled):
+# a new data folder's first run loads it instead of compiling (afc_studio/engine/cache.py).
+warm:
+	$(BIN)/afc-studio warm --install
 
 run: setup
 	$(BIN)/afc-studio $(EXAMPLE)

@@ -4,7 +4,9 @@ Runs PyInstaller with this interpreter on ``packaging/afc-studio.spec``, into
 ``dist/afc-studio`` (work files under ``build/``). ``--if-stale`` keeps an existing bundle
 that was built from the same inputs: the package, its data, the packaging files and the
 versions of Python and of every installed distribution. The packaging test uses it so that a
-test run rebuilds only after a change.
+test run rebuilds only after a change. The built application then compiles its engine for a
+generic x86-64 CPU into its own compiled cache (``afc-studio warm --install --target generic``),
+so that its first run on any machine loads machine code instead of compiling it.
 """
 
 from __future__ import annotations
@@ -13,8 +15,10 @@ import argparse
 import hashlib
 import importlib.metadata
 import importlib.util
+import os
 import subprocess
 import sys
+import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -37,7 +41,8 @@ def inputs_digest() -> str:
     for name in _INPUTS:
         top = ROOT / name
         for path in sorted([top] if top.is_file() else top.rglob("*")):
-            if path.is_file() and "__pycache__" not in path.parts:
+            # afc_studio/_compiled is this machine's compiled cache (make setup), not shipped.
+            if path.is_file() and not {"__pycache__", "_compiled"} & set(path.parts):
                 digest.update(path.relative_to(ROOT).as_posix().encode() + b"\0" + path.read_bytes())
     return digest.hexdigest()
 
@@ -59,8 +64,22 @@ def build() -> None:
                "--distpath", str(DIST), "--workpath", str(WORK), str(SPEC)]
     if subprocess.run(command, cwd=ROOT, check=False).returncode != 0:
         raise SystemExit("PyInstaller failed (its messages are above)")
+    warm()
     WORK.mkdir(exist_ok=True)
     STAMP.write_text(inputs_digest() + "\n")
+
+
+def warm() -> None:
+    """Compile the bundle's engine with the bundle itself (numba stamps a frozen build's cache
+    with its executable) for any x86-64 CPU, into the bundle; a throw-away data folder."""
+    env = {key: value for key, value in os.environ.items()
+           if not key.startswith(("NUMBA_", "AFC_STUDIO_", "PYTHON"))}
+    with tempfile.TemporaryDirectory() as data:
+        env["AFC_STUDIO_DATA_DIR"] = data
+        done = subprocess.run([str(EXECUTABLE), "warm", "--install", "--target", "generic"],
+                              env=env, check=False)
+    if done.returncode != 0:
+        raise SystemExit("the bundle could not compile its engine (its messages are above)")
 
 
 def main(argv: Sequence[str] | None = None) -> int:

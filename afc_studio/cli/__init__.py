@@ -1,10 +1,11 @@
 """The ``afc-studio`` command line: the GUI and every headless command.
 
 One module per command in this package (``simulate``, ``export``, ``report``, ``design``,
-``calibrate``, ``study``, ``catalog``, ``gui``); each exposes ``register(subparsers)``, which adds its
-parser and sets ``handler`` to a function ``(args) -> int`` returning the exit code. This
-package sits on top of the layers: it imports the others, none imports it. Handlers import
-heavy modules themselves, so ``afc-studio --help`` stays quick.
+``calibrate``, ``study``, ``catalog``, ``gui``, ``warm``); each exposes
+``register(subparsers)``, which adds its parser and sets ``handler`` to a function
+``(args) -> int`` returning the exit code. This package sits on top of the layers: it imports
+the others, none imports it. Handlers import heavy modules themselves, so ``afc-studio --help``
+stays quick.
 
 Exit codes: 0 success, 1 a failure while computing (the message says when and why),
 2 bad input (the message names the field, its value and the allowed range). Outputs follow
@@ -21,13 +22,13 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from afc_studio import __version__
-from afc_studio.cli import calibrate, catalog, design, export, gui, report, simulate, study
+from afc_studio.cli import calibrate, catalog, design, export, gui, report, simulate, study, warm
 from afc_studio.cli.common import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, SafeStream, UsageError
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_FAILURE", "EXIT_OK", "UsageError", "build_parser", "main"]
 
 # In the order `afc-studio --help` lists them.
-COMMANDS = (simulate, export, report, design, calibrate, study, catalog, gui)
+COMMANDS = (simulate, export, report, design, calibrate, study, catalog, gui, warm)
 
 
 def build_parser() -> argparse.ArgumentParser:

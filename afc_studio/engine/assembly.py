@@ -15,7 +15,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from afc_studio.engine import kernel
+from afc_studio.engine import duty, kernel
 from afc_studio.engine.components import FluidCoupler, GearboxModel, SimplifiedMotor
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.drive_kernels import DQ_SUBSTEP_S
@@ -88,7 +88,7 @@ class AssembledModel:
     substeps: int  # electrical sub-steps of a dq motor per step
     bulk: np.ndarray  # kg carried by each volume at the start
     bulk_coef: np.ndarray  # (kernel.BULK_ROWS, n): how mass and friction follow the bulk
-    loading: np.ndarray  # kernel.LOADING_PARAMS entries
+    loading: np.ndarray  # kernel.LOADING_PARAMS entries, then a duty cycle's cuts (kernel.D_*)
     surges: np.ndarray  # (k, 3): start s, end s, feed factor
     lay_angle: np.ndarray = field(repr=False)  # rad per volume
     # What set dt: "chain" (its stiffest mode), "head" or "tail" (that motor's time
@@ -340,7 +340,8 @@ def _bulk_coefficients(project: Project, loop: _Loop, mass: np.ndarray) -> np.nd
 def _loading(
     scenario: Scenario, face: float, n: int, to_step: Callable[[float], int], dt: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The kernel's loading parameters (SI) and surge table; times placed on the step grid."""
+    """The kernel's loading parameters (SI), followed by a duty cycle's cuts, and the surge
+    table; times placed on the step grid."""
     spec = scenario.loading
     mode = {"constant": kernel.LOAD_CONSTANT, "uniform": kernel.LOAD_UNIFORM,
             "shearer": kernel.LOAD_SHEARER}[spec.mode]
@@ -357,6 +358,9 @@ def _loading(
         [[to_step(s.time_s) * dt, to_step(s.time_s + s.duration_s) * dt, s.factor] for s in spec.surges],
         dtype=float,
     ).reshape(-1, 3)
+    if scenario.duty_cycle is not None:  # its cuts follow the parameters (kernel.D_*)
+        cut_table = duty.cuts(spec, scenario.duty_cycle, face, lambda t: to_step(t) * dt)
+        loading = np.concatenate([loading, cut_table.ravel()])
     return loading, surges
 
 

@@ -17,7 +17,9 @@ from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.project.model import Project
 
 MAX_STEPS = 1_000_000_000
-MAX_WALL_TIME_S = 3600.0
+# A day of computing: a scenario may last a day (project.model.MAX_TIME_S), and a 24 h run
+# at n = 2000 takes about 3 h; MAX_STEPS still refuses runs of absurd step counts.
+MAX_WALL_TIME_S = 24 * 3600.0
 MAX_RESULT_BYTES = 4 * 1024**3  # the stored samples, float64, held in memory
 CONFIRM_WALL_TIME_S = 60.0  # the GUI asks before a run estimated to take longer
 # Kernel cost per step on a 2020s laptop core (measured with benchmarks/, rounded up): a

@@ -78,6 +78,11 @@ BULK_ROWS = 11
 (L_MODE, L_RATE, L_START, L_POSITION, L_SPEED, L_DIRECTION, L_FACE, L_PITCH) = range(8)
 LOADING_PARAMS = 8
 LOAD_CONSTANT, LOAD_UNIFORM, LOAD_SHEARER = 0, 1, 2
+# A duty cycle's cuts follow the loading parameters, DUTY_COLUMNS entries each, in time order:
+# from start to end s, feed kg/s, the shearer's position m and direction ±1 at the start,
+# its speed m/s. Between cuts (idle) and after the last nothing is fed.
+(D_START, D_END, D_RATE, D_POSITION, D_DIRECTION, D_SPEED) = range(6)
+DUTY_COLUMNS = 6
 # Columns of the surge table.
 S_START, S_END, S_FACTOR = range(3)
 SURGE_COLUMNS = 3
@@ -245,12 +250,29 @@ def _project(
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray, half: int,
           out: np.ndarray) -> None:
-    """Bulk fed onto each volume at time t, kg/s (uniform feed or the shearer's cut)."""
+    """Bulk fed onto each volume at time t, kg/s (uniform feed or the shearer's cut, which
+    a duty cycle's cuts replace: ``loading`` then holds them after its LOADING_PARAMS)."""
     out[:] = 0.0
     mode = int(loading[L_MODE])
     if mode == LOAD_CONSTANT or t < loading[L_START]:
         return
-    rate = loading[L_RATE]
+    rate, begin, position, direction, speed = (loading[L_RATE], loading[L_START], loading[L_POSITION],
+                                               loading[L_DIRECTION], loading[L_SPEED])
+    cuts = (loading.shape[0] - LOADING_PARAMS) // DUTY_COLUMNS
+    if cuts > 0:  # the first cut ending after t, by bisection; none, or t before it: idle
+        lo, hi = 0, cuts
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if loading[LOADING_PARAMS + mid * DUTY_COLUMNS + D_END] <= t:
+                lo = mid + 1
+            else:
+                hi = mid
+        row = LOADING_PARAMS + lo * DUTY_COLUMNS
+        if lo == cuts or t < loading[row + D_START]:
+            return
+        rate, begin, position, direction, speed = (loading[row + D_RATE], loading[row + D_START],
+                                                   loading[row + D_POSITION],
+                                                   loading[row + D_DIRECTION], loading[row + D_SPEED])
     for q in range(surges.shape[0]):
         if surges[q, S_START] <= t < surges[q, S_END]:
             rate *= surges[q, S_FACTOR]
@@ -260,8 +282,8 @@ def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray, h
         return
     # The shearer runs to and fro along the face: unfold its path onto [0, 2L).
     face = loading[L_FACE]
-    travel = loading[L_SPEED] * (t - loading[L_START])
-    start = loading[L_POSITION] if loading[L_DIRECTION] > 0 else 2.0 * face - loading[L_POSITION]
+    travel = speed * (t - begin)
+    start = position if direction > 0 else 2.0 * face - position
     w = (start + travel) % (2.0 * face)
     position = w if w <= face else 2.0 * face - w
     out[min(int(position / loading[L_PITCH] + 0.5), half)] = rate

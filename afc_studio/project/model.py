@@ -28,8 +28,12 @@ SCHEMA_VERSION = 3
 
 # Free texts that may hold line breaks; every other text (names) holds no control character.
 FREE_TEXTS = ("notes", "description")
-# The stated maximum of every time in a scenario [s], also the longest duration_s.
-MAX_TIME_S = 3600.0
+# The stated maximum of every time in a scenario [s], also the longest duration_s: a day, so
+# that a day of shifts is one scenario (the run guard decides what a long run costs).
+MAX_TIME_S = 24 * 3600.0
+# A duty cycle's segments per cycle and most repeats of it.
+MAX_DUTY_SEGMENTS = 20
+MAX_DUTY_REPEATS = 10_000
 # Most drives a conveyor may have (e.g. 3 + 3 on the largest faces).
 MAX_DRIVES = 6
 DriveEnd = Literal["head", "tail"]
@@ -392,6 +396,51 @@ class Loading(Document):
     surges: list[Surge] = Field(default_factory=list, description="Times of extra feed", max_length=100)
 
 
+class DutySegment(Document):
+    """One part of a duty cycle: the shearer cutting toward an end of the face, or idle (no feed,
+    the chain running empty)."""
+
+    kind: Literal["cut_to_head", "cut_to_tail", "idle"] = Field(
+        "cut_to_head", description="What the shearer does: cut toward the head, toward the tail, or idle"
+    )
+    duration_s: float = quantity(
+        0.0, "s", "Length of the segment; 0 = a cut until the shearer reaches the face end "
+        "(its distance over the haulage speed)", ge=0, le=MAX_TIME_S,
+    )
+    haulage_m_min: float = quantity(6.0, "m/min", "Shearer's haulage speed while it cuts", gt=0, le=60)
+
+
+def _standard_cycle() -> list[DutySegment]:
+    return [DutySegment(kind="cut_to_head"), DutySegment(kind="cut_to_tail"),
+            DutySegment(kind="idle", duration_s=600.0)]
+
+
+class DutyCycle(Document):
+    """A pattern of the shearer's work, repeated from loading.start_s: a given number of times,
+    or for a given number of hours (the last cycle cut short); then nothing is fed. The shearer
+    starts at loading.shearer_position_m and cuts at loading.feed_t_h; it turns at the face ends."""
+
+    segments: list[DutySegment] = Field(
+        default_factory=_standard_cycle, min_length=1, max_length=MAX_DUTY_SEGMENTS,
+        description="The pattern: cuts toward the head or tail and idle times, in order",
+    )
+    repeats: int = quantity(1, "1", "Times the pattern runs (0 = for the given hours)", ge=0,
+                            le=MAX_DUTY_REPEATS)
+    hours: float = quantity(0.0, "h", "Hours the pattern repeats for (0 = the given repeats)",
+                            ge=0, le=MAX_TIME_S / 3600.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> DutyCycle:
+        if (self.repeats == 0) == (self.hours == 0):
+            raise ValueError(f"repeats = {self.repeats}, hours = {self.hours:g}: give one of them "
+                             "(the other 0): a number of cycles or the hours to repeat for")
+        for k, segment in enumerate(self.segments):
+            if segment.kind == "idle" and segment.duration_s == 0:
+                raise ValueError(f"segments[{k}].duration_s = 0: an idle segment needs a duration "
+                                 f"(> 0 to {MAX_TIME_S:g} s)")
+        return self
+
+
 class VoltageDip(Document):
     time_s: float = quantity(60.0, "s", "Start of the dip", ge=0, le=MAX_TIME_S)
     duration_s: float = quantity(0.5, "s", "Length of the dip", gt=0, le=60)
@@ -421,6 +470,10 @@ class Scenario(Document):
     )
     loading: Loading = Field(default_factory=Loading)
     voltage_dip: VoltageDip | None = Field(None, description="Supply dip seen by dq motors")
+    duty_cycle: DutyCycle | None = Field(
+        None, description="A shift as one scenario: the shearer's pattern (cut to the head, cut "
+        "back, idle) repeated (needs loading.mode 'shearer')",
+    )
 
     @model_validator(mode="after")
     def _check(self) -> Scenario:
@@ -431,6 +484,9 @@ class Scenario(Document):
             raise ValueError(f"filling times = {times}: must not decrease")
         if problems := self.timing_problems():
             raise ValueError(problems[0])
+        if self.duty_cycle is not None and self.loading.mode != "shearer":
+            raise ValueError(f"duty_cycle: drives the shearer, so loading.mode must be 'shearer' "
+                             f"(is {self.loading.mode!r})")
         return self
 
     def event_times(self) -> list[tuple[str, float]]:

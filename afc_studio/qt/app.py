@@ -45,6 +45,7 @@ def run_gui(project_path: Path | None) -> int:
     from PySide6.QtWidgets import QMessageBox
 
     from afc_studio.project.io import ProjectError, load_project
+    from afc_studio.qt.engine_warm import EngineWarmer
     from afc_studio.qt.main_window import MainWindow
 
     app = create_application()
@@ -62,6 +63,9 @@ def run_gui(project_path: Path | None) -> int:
     # The shipped example is read-only data: editing it starts a new, unsaved file.
     window = MainWindow(project, None if path == paths.example_project() else Path(path).resolve())
     window.show()
+    # The engine compiled while the window waits for the user, if its cache lacks it.
+    window.engine_warmer = EngineWarmer(window.statusBar(), window)
+    window.engine_warmer.start_when_idle()
     if not window.files.offer_recovery():
         window.guide.offer_getting_started()
     return int(app.exec())

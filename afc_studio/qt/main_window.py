@@ -16,6 +16,7 @@ from afc_studio.project.io import load_project
 from afc_studio.project.model import Project
 from afc_studio.qt.calibrate_page import CalibratePage
 from afc_studio.qt.document import ProjectDocument
+from afc_studio.qt.engine_warm import EngineWarmer
 from afc_studio.qt.exports import Exports
 from afc_studio.qt.files import ProjectFiles
 from afc_studio.qt.guide import LanguageAndHelp
@@ -59,6 +60,7 @@ class MainWindow(QMainWindow):
         self.guide = LanguageAndHelp(self)
         self._language_pending = False
         self.calibrate_page: CalibratePage | None = None
+        self.engine_warmer: EngineWarmer | None = None  # the application's first window has one
         self.setWindowIcon(QIcon(str(paths.resources_dir() / "icons" / "afc-studio.svg")))
         self._build_views()
         self.resize(1600, 1000)
@@ -218,6 +220,8 @@ class MainWindow(QMainWindow):
         self.controller.shutdown()
         self.study_page.shutdown()
         self.close_calibrate()
+        if self.engine_warmer is not None:
+            self.engine_warmer.shutdown()
         self.exports.close()
         self.files.close()
         self.tools.close()

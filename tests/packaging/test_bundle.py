@@ -24,6 +24,7 @@ EXECUTABLE = BUNDLE / ("afc-studio.exe" if sys.platform == "win32" else "afc-stu
 # PyInstaller 6 puts everything but the executable into _internal; the hook maps resources/
 # there as afc_studio/_data/resources, as in the wheel.
 BUNDLED_EXAMPLE = BUNDLE / "_internal/afc_studio/_data/resources/examples/sgz1000-2000.afc"
+SHIPPED_CACHE = BUNDLE / "_internal/afc_studio/_compiled"  # packaging/build.py's warm step
 SUMMARY_KEYS = {"scenario", "elements", "simulated_time_s", "solve_wall_time_s", "status",
                 "steady", "extremes", "fatigue", "final"}
 GUI_SETTLE_S = 8.0
@@ -105,6 +106,12 @@ def test_simulate_writes_its_cache_and_catalog_only_to_the_user_data_folder(
     cache = compilation_cache(user["data"])
     assert any(path.name.startswith("kernel.advance") and path.suffix == ".nbi" for path in cache), \
         "the compiled kernel was not cached in the user data folder"
+    # The first run loaded the code the bundle ships (compiled for any x86-64 CPU): the user's
+    # cache holds the shipped files, none rewritten and none added by a compilation.
+    shipped = {path.name: path.read_bytes() for path in SHIPPED_CACHE.glob("engine-*/*.nb?")}
+    assert shipped, "the bundle ships no compiled engine"
+    assert {path.name: path.read_bytes() for path in cache if path.suffix in (".nbi", ".nbc")} == shipped, \
+        "the first run compiled instead of loading the bundle's compiled engine"
     assert not list(user["home"].rglob("*.nbi")), "numba cached into the home folder instead"
 
     warm, warm_s = run_bundle(bundle, user, *simulate)

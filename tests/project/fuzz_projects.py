@@ -101,8 +101,8 @@ def _nested(depth: int) -> Any:
 
 SPECIAL = st.sampled_from([
     0, 0.0, -1, -1.0, 1e308, -1e308, 1e20, 10**30, math.nan, math.inf, -math.inf, True, False, None,
-    "1", "", "yes", "NaN", [], {}, [1.0], 2.5, 1e-9, -1e-9, 3600.0, 3600.1, _nested(40), _nested(3),
-    "\x1b[31m", 2**63, -(2**63), 5e-324,
+    "1", "", "yes", "NaN", [], {}, [1.0], 2.5, 1e-9, -1e-9, 3600.0, 3600.1, 86400.0, 86400.1,
+    _nested(40), _nested(3), "\x1b[31m", 2**63, -(2**63), 5e-324,
 ])
 VALUES = st.one_of(SPECIAL, st.floats(), st.integers(min_value=-10**6, max_value=10**6),
                    st.text(max_size=8))

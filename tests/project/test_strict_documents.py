@@ -67,7 +67,7 @@ def test_event_times_are_bounded_and_finite(
     where(data, value)
     message = _simulate_exit(tmp_path, data, capsys)
     assert field in message and "Traceback" not in message
-    assert ("finite" in message) if not math.isfinite(value) else ("3600" in message)
+    assert ("finite" in message) if not math.isfinite(value) else ("86400" in message)
 
 
 def test_an_event_after_the_end_of_the_run_is_refused(data: dict[str, Any]) -> None:
