@@ -178,7 +178,7 @@ def compile_kernels() -> int:
     runs = [(project, s.name) for s in project.scenarios] + [(dq, dq.scenarios[0].name)]
     for variant, name in runs:
         # The scenario cut short, unvalidated: its events need not fall inside the run.
-        cut = variant.scenario(name).model_copy(update={"duration_s": 0.05})
+        cut = variant.scenario(name).model_copy(update={"duration_s": 0.05, "output_interval_s": 0.01})
         short = variant.model_copy(update={"scenarios": [cut]})
         Simulation(short, name, elements=8).run_to_end()
     return len(runs)

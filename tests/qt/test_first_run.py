@@ -3,6 +3,8 @@ from the Help menu), the model reference page and the window icon."""
 
 from __future__ import annotations
 
+import sys
+
 import pytest
 from PySide6.QtWidgets import QApplication
 
@@ -94,3 +96,38 @@ def test_model_reference_shows_equations_units_and_assumptions(make_window, lang
         dialog.reject()
     finally:
         preferences.install_language(preferences.ENGLISH)
+
+
+def test_the_engine_compiles_in_the_background_with_a_status_message(qtbot, make_window,
+                                                                       monkeypatch) -> None:
+    from afc_studio.engine import cache
+    from afc_studio.qt import engine_warm
+
+    window = make_window()
+    warmer = engine_warm.EngineWarmer(window.statusBar(), window)
+    window.engine_warmer = warmer
+    monkeypatch.setattr(cache, "needs_warm", lambda: False)
+    assert not warmer.start()  # a compiled cache: nothing to do, nothing shown
+    monkeypatch.setattr(cache, "needs_warm", lambda: True)
+    # A stand-in for `afc-studio warm` that takes a while: the window does not wait for it.
+    monkeypatch.setattr(engine_warm, "warm_command",
+                        lambda: [sys.executable, "-c", "import time; time.sleep(1.0)"])
+    with qtbot.waitSignal(warmer.runner.finished, timeout=60_000):
+        assert warmer.start()
+        assert warmer.runner.running
+        assert "Preparing the simulation engine" in window.statusBar().currentMessage()
+    assert window.statusBar().currentMessage() == "The simulation engine is ready."
+
+
+def test_the_background_compilation_stops_with_the_window(qtbot, make_window, monkeypatch) -> None:
+    from afc_studio.engine import cache
+    from afc_studio.qt import engine_warm
+
+    window = make_window()
+    window.engine_warmer = engine_warm.EngineWarmer(window.statusBar(), window)
+    monkeypatch.setattr(cache, "needs_warm", lambda: True)
+    monkeypatch.setattr(engine_warm, "warm_command",
+                        lambda: [sys.executable, "-c", "import time; time.sleep(60)"])
+    assert window.engine_warmer.start()
+    window.engine_warmer.shutdown()  # what closing the window does: the process is ended
+    assert not window.engine_warmer.runner.running
