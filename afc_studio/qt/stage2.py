@@ -52,6 +52,8 @@ SCENARIO_LABELS = {
     "jam": QT_TRANSLATE_NOOP("fields", "A jam (an obstacle catches the chain at a place on the loop)"),
     "trips": QT_TRANSLATE_NOOP("fields", "Motor trips (a motor cut from the supply)"),
     "filling": QT_TRANSLATE_NOOP("fields", "Coupler filling schedule, both drives (no rows: always full)"),
+    "duty_cycle": QT_TRANSLATE_NOOP(
+        "fields", "A duty cycle: the shearer's pattern repeated, e.g. a shift (needs shearer loading)"),
 }
 
 # Titles of the forms and the tab of each drive, head then tail.
