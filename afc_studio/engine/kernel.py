@@ -168,7 +168,7 @@ class Events(NamedTuple):
     supply_t: np.ndarray  # s, supply level schedule of dq motors (empty: rated)
     supply_v: np.ndarray  # 1
     jam: Jam
-    loading: np.ndarray  # LOADING_PARAMS entries, SI
+    loading: np.ndarray  # LOADING_PARAMS entries, SI, then a duty cycle's cuts (D_*)
     surges: np.ndarray  # (k, SURGE_COLUMNS): start s, end s, feed factor
 
 
