@@ -360,7 +360,8 @@ def _loading(
         dtype=float,
     ).reshape(-1, 3)
     if scenario.duty_cycle is not None:  # its cuts follow the parameters (kernel.D_*)
-        cut_table = duty.cuts(spec, scenario.duty_cycle, face, lambda t: to_step(t) * dt)
+        cut_table = duty.cuts(spec, scenario.duty_cycle, face, scenario.duration_s,
+                              lambda t: to_step(t) * dt)
         loading = np.concatenate([loading, cut_table.ravel()])
     return loading, surges
 

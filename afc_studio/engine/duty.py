@@ -28,14 +28,18 @@ def moved(position: float, direction: float, distance: float, face: float) -> fl
     return w if w <= face else 2.0 * face - w
 
 
-def cuts(spec: Loading, cycle: DutyCycle, face: float, on_grid: Callable[[float], float]) -> np.ndarray:
-    """(cuts, kernel.DUTY_COLUMNS): every cut of the pattern in time order, SI; ``face`` is the
-    face length (m), ``on_grid`` places a time (s) on the step grid. ValueError (naming
-    ``duty_cycle``) for a pattern that takes no time or unrolls into more than MAX_CUTS cuts."""
+def cuts(spec: Loading, cycle: DutyCycle, face: float, until: float,
+         on_grid: Callable[[float], float]) -> np.ndarray:
+    """(cuts, kernel.DUTY_COLUMNS): every cut of the pattern in time order, SI, up to the run's
+    end ``until`` (s); ``face`` is the face length (m), ``on_grid`` places a time (s) on the step
+    grid. ValueError (naming ``duty_cycle``) for a pattern that takes no time or unrolls into
+    more than MAX_CUTS cuts or MAX_DUTY_REPEATS cycles."""
     rate = spec.feed_t_h / 3.6  # t/h → kg/s
     position = min(spec.shearer_position_m, face)
     t = on_grid(spec.start_s)
-    end = on_grid(spec.start_s + cycle.hours * 3600.0) if cycle.hours else math.inf
+    end = on_grid(until)
+    if cycle.hours:
+        end = min(end, on_grid(spec.start_s + cycle.hours * 3600.0))
     rows: list[tuple[float, ...]] = []
     for _ in range(cycle.repeats or MAX_DUTY_REPEATS):
         began = t
@@ -44,13 +48,14 @@ def cuts(spec: Loading, cycle: DutyCycle, face: float, on_grid: Callable[[float]
             direction = -1.0 if segment.kind == "cut_to_head" else 1.0
             length = segment.duration_s
             if segment.kind != "idle" and length == 0:  # until the face end
-                length = (position if direction < 0 else face - position) / speed
-            stop = min(on_grid(t + length), end)
+                distance = position if direction < 0 else face - position
+                length = distance / speed if speed > 0 else math.inf  # a denormal speed
+            stop = on_grid(min(t + length, end))
             if segment.kind != "idle" and stop > t:
                 rows.append((t, stop, rate, position, direction, speed))
                 position = moved(position, direction, speed * (stop - t), face)
             t = stop
-            if t >= end:
+            if t >= end:  # the pattern's hours or the run are over
                 return _table(rows)
         if t == began:
             raise ValueError(f"duty_cycle: the pattern takes no time from the shearer's position "
@@ -58,7 +63,7 @@ def cuts(spec: Loading, cycle: DutyCycle, face: float, on_grid: Callable[[float]
         if len(rows) > MAX_CUTS:
             raise ValueError(f"duty_cycle: unrolls into more than {MAX_CUTS} cuts; make the "
                              "segments longer or the repeats or hours fewer")
-    if end < math.inf:
+    if not cycle.repeats:
         raise ValueError(f"duty_cycle.hours = {cycle.hours:g}: holds more than {MAX_DUTY_REPEATS} "
                          f"cycles of {t - began:g} s; make the segments longer or the hours fewer")
     return _table(rows)

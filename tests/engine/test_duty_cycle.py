@@ -44,7 +44,7 @@ def test_the_shift_scenario_unrolls_into_cuts_from_face_end_to_face_end(example:
     scenario = example.scenario("shift")
     cycle, spec = scenario.duty_cycle, scenario.loading
     assert cycle is not None and cycle.hours == 8.0
-    table = duty.cuts(spec, cycle, FACE_M, lambda t: t)
+    table = duty.cuts(spec, cycle, FACE_M, 2 * scenario.duration_s, lambda t: t)
     speed = cycle.segments[0].haulage_m_min / 60.0
     period = 2 * FACE_M / speed + cycle.segments[2].duration_s
     start, end = spec.start_s, spec.start_s + cycle.hours * 3600.0
@@ -191,3 +191,14 @@ def test_a_pattern_that_takes_no_time_is_refused(example: Project) -> None:
     project.scenarios[0].loading.shearer_position_m = 0.0
     with pytest.raises(ValueError, match="duty_cycle: the pattern takes no time"):
         assemble(project, project.scenarios[0], elements=8)
+
+
+def test_the_pattern_is_unrolled_up_to_the_end_of_the_run(example: Project) -> None:
+    cycle = DutyCycle(segments=_pattern(), repeats=5)
+    spec = example.scenario("shift").loading
+    table = duty.cuts(spec, cycle, FACE_M, 700.0, lambda t: t)
+    # 280 s to the head from 20 s, back until the run's end at 700 s (of 580 s): no more.
+    assert table[:, kernel.D_END].tolist() == [300.0, 580.0, 700.0]
+    # A haulage speed too small to reach the face end within the run cuts until the end.
+    creeping = DutyCycle(segments=[DutySegment(kind="cut_to_head", haulage_m_min=5e-324)], repeats=1)
+    assert duty.cuts(spec, creeping, FACE_M, 700.0, lambda t: t)[:, kernel.D_END].tolist() == [700.0]
