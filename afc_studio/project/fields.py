@@ -78,7 +78,8 @@ Designation = Annotated[
     str, Field(min_length=1, max_length=80, strict=True, description="Catalog designation")]
 
 # Induction motor, nameplate
-RatedPowerKW = Annotated[float, described("kW", "Rated shaft power", gt=0, le=10000)]
+# At least 1 kW: a vanishing rating makes the utilisation (power over rated) infinite.
+RatedPowerKW = Annotated[float, described("kW", "Rated shaft power", ge=1, le=10000)]
 RatedSpeedRpm = Annotated[float, described("r/min", "Rated speed", gt=0, le=6000)]
 RatedTorqueNm = Annotated[float, described("N·m", "Rated torque", gt=0, le=1e6)]
 LineVoltageV = Annotated[float, described("V", "Rated line voltage", gt=0, le=20000)]

@@ -199,7 +199,7 @@ def test_add_edit_delete_and_validation_messages() -> None:
         assert added.source == "user" and added.id is not None
         with pytest.raises(CatalogInputError, match="already in the catalog"):
             catalog.add("motors", NEW_MOTOR)
-        with pytest.raises(CatalogInputError, match=r"rated_power_kW = -5: .*allowed > 0 and ≤ 10000 kW"):
+        with pytest.raises(CatalogInputError, match=r"rated_power_kW = -5: .*allowed ≥ 1 and ≤ 10000 kW"):
             catalog.add("motors", {**NEW_MOTOR, "name": "BAD", "rated_power_kW": -5})
         with pytest.raises(CatalogInputError, match="rated_speed_rpm = 1600: must be below the synchronous"):
             catalog.add("motors", {**NEW_MOTOR, "name": "BAD", "rated_speed_rpm": 1600})
