@@ -219,6 +219,9 @@ def assemble(
     mass = loop.chain_mass.copy()
     for drive in drives:
         mass[drive.element] += drive.reflected_mass(coupled)
+    if project.layout[1] == 0:  # the tail idler of a head-only conveyor turns with the chain
+        idler = project.tail_sprocket
+        mass[n // 2] += idler.inertia_kgm2 / idler.pitch_radius_m**2
 
     k = np.full(n, project.chain.axial_stiffness_MN * 1e6 / loop.ell)
     # Damping from a damping ratio of each spring on the reduced mass of the pair it joins.

@@ -106,6 +106,15 @@ def test_drives_on_one_shaft_count_its_sprocket_once(example: Project) -> None:
     assert two.drives[0].sprocket_inertia == head.sprocket.inertia_kgm2
 
 
+def test_the_return_sprocket_of_a_head_only_conveyor_turns_with_the_chain(example: Project) -> None:
+    project = layout(example, 1, 0)
+    model = Simulation(project, SCENARIO).model
+    idler = project.tail_sprocket
+    half = model.elements // 2
+    assert model.mass[half] - model.chain_mass[half] == pytest.approx(
+        idler.inertia_kgm2 / idler.pitch_radius_m**2, rel=1e-12)
+
+
 def test_a_tripped_head_drive_leaves_the_others_carrying_the_load(example: Project) -> None:
     project = layout(example, 2, 2, K=1.0, duration_s=80.0,
                      trips=[{"drive": "head2", "time_s": 60.0}])
