@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validat
 from afc_studio.project import consistency
 from afc_studio.project import fields as f
 from afc_studio.project.calibration import Calibration
+from afc_studio.project.drive_types import CstSettings, DriveType, VfdSettings
 from afc_studio.project.fields import allowed_range as allowed_range
 from afc_studio.project.fields import field_bounds as field_bounds
 from afc_studio.project.fields import field_unit as field_unit
@@ -208,6 +209,10 @@ class Sprocket(Document):
     teeth: f.Teeth = 6
     pitch_radius_m: f.PitchRadiusM = 0.257
     inertia_kgm2: f.SprocketInertiaKgm2 = 60.0
+    polygon_effect: bool = Field(
+        False, description="Chordal action: the chain speed pulses with the sprocket's angle "
+        "over each tooth pitch (pitch radius between r·cos(π/z) and r)",
+    )
 
 
 class Drive(Document):
@@ -225,6 +230,35 @@ class Drive(Document):
     coupler: Coupler
     gearbox: Gearbox
     sprocket: Sprocket = Field(default_factory=Sprocket)
+    drive_type: DriveType = Field(
+        "dol", description="'dol' (motor on the supply, with or without coupler as the scenario "
+        "says), 'vfd' (frequency converter) or 'cst' (controlled-start transmission)",
+    )
+    vfd: VfdSettings | None = Field(None, description="Converter settings; none = the defaults")
+    cst: CstSettings | None = Field(None, description="CST clutch settings; none = the defaults")
+
+    @model_validator(mode="after")
+    def _simplified_motor(self) -> Drive:
+        if self.drive_type == "cst" and self.motor.model == "dq":
+            raise ValueError("motor.model = 'dq': a CST drive takes the simplified motor model")
+        return self
+
+    @property
+    def vfd_settings(self) -> VfdSettings:
+        """The converter's settings (the defaults when none are given)."""
+        return self.vfd if self.vfd is not None else VfdSettings()
+
+    @property
+    def cst_settings(self) -> CstSettings:
+        """The CST's settings (the defaults when none are given)."""
+        return self.cst if self.cst is not None else CstSettings()
+
+    @property
+    def follows(self) -> str | None:
+        """Name of the drive this one follows (a VFD or CST follower), else None."""
+        if self.drive_type == "vfd":
+            return self.vfd_settings.follow
+        return self.cst_settings.follow if self.drive_type == "cst" else None
 
 
 class Chain(Document):
@@ -589,6 +623,7 @@ class Project(Document):
                 found.append(f"drives[{at[0][0]}].end_share: the {end} drives' shares {shares} must "
                              "all be given and sum to 1, or none be given (equal shares)")
         names = self.drive_names
+        found += _follow_problems(self.drives, names)
         for k, s in enumerate(self.scenarios):
             if len(s.start_delay_s) != len(self.drives):
                 found.append(f"scenarios[{k}].start_delay_s = {list(s.start_delay_s)}: needs one time "
@@ -674,6 +709,22 @@ DOCUMENT_REQUIRED: dict[type[Document], tuple[str, ...]] = {
     FrictionRun: ("static", "sliding"),
     Discretisation: ("elements",),
 }
+
+
+def _follow_problems(drives: list[Drive], names: tuple[str, ...]) -> list[str]:
+    """A follower must follow a master of its own drive type that follows nobody."""
+    found = []
+    for k, d in enumerate(drives):
+        if (master := d.follows) is None:
+            continue
+        field = f"drives[{k}].{d.drive_type}.follow = {master!r}"
+        if master not in names or master == names[k]:
+            found.append(f"{field}: must name another drive ({', '.join(names)})")
+            continue
+        m = drives[names.index(master)]
+        if m.drive_type != d.drive_type or m.follows is not None:
+            found.append(f"{field}: the master must be a {d.drive_type} drive that follows none")
+    return found
 
 
 def drive_names(ends: list[str]) -> tuple[str, ...]:
