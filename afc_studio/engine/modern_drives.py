@@ -21,6 +21,8 @@ import math
 
 import numba
 
+from afc_studio.engine.drive_kernels import M_SYNC_SPEED, motor_torque
+
 # Locked clutch: its slip band, a share of synchronous speed (0.1 %: at half its capacity a
 # locked clutch slips 0.05 % of the motor's speed).
 CLUTCH_BAND = 1e-3
@@ -112,3 +114,117 @@ def polygon_force(rotating_mass: float, radius: float, rho: float, slope: float,
     at constant ω that is dv/dt = ω²·dρ/dθ, the chain following v = ω·ρ(θ)."""
     m = rotating_mass * (radius / rho) ** 2
     return m, m * v * v * slope / (rho * rho)
+
+
+# Entries of a drive's row of the kernel's control table (Drives.control), SI.
+(K_KIND, K_MASTER, K_MODE, K_SHARE, K_LIMIT, K_SPEED_SET, K_RAMP, K_S_CURVE, K_LAG, K_GAIN,
+ K_INTEGRAL_TIME, K_DROOP, K_RATED_TORQUE, K_CAPACITY, K_ENGAGE, K_RATED_CHAIN_SPEED,
+ K_BAND) = range(17)
+CONTROL_PARAMS = 17
+DRIVE_DOL, DRIVE_VFD, DRIVE_CST = 0, 1, 2
+DRIVE_KINDS = {"dol": DRIVE_DOL, "vfd": DRIVE_VFD, "cst": DRIVE_CST}
+MODE_TORQUE, MODE_DROOP = 0, 1  # a converter follower's control
+MODE_RAMP, MODE_SPEED = 0, 1  # a CST's pressure control
+# Entries of a drive's row of the kernel's control state (State.control).
+C_TORQUE, C_INTEGRAL, C_PRESSURE = range(3)
+CONTROL_STATES = 3
+# Entries of an end's row of the sprocket table (Chain.sprockets).
+SP_TEETH, SP_RADIUS, SP_ROTATING_MASS = range(3)
+SPROCKET_PARAMS = 3
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _master_on(drives, d: int, step: int) -> int:  # type: ignore[no-untyped-def]
+    """Drive d's master when it runs (switched on, not tripped), else −1: a follower whose
+    master is off controls its own speed."""
+    master = int(drives.control[d, K_MASTER])
+    if master < 0:
+        return master
+    params = drives.params
+    return master if params.start_step[master] <= step < params.trip_step[master] else -1
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def vfd_step(drives, state, work, d: int, w: float, step: int,  # type: ignore[no-untyped-def]
+             dt: float) -> tuple[float, float]:
+    """Converter drive d over one step from motor speed w (rad/s) at its start; ``drives``,
+    ``state`` and ``work`` are the kernel's tuples (rows d of their control tables).
+
+    Returns (motor torque N·m at the step's start, speed set rad/s); the next torque and the
+    controller's integral go to ``work.control_next``."""
+    params = drives.params
+    powered = params.start_step[d] <= step < params.trip_step[d]
+    torque = state.control[d, C_TORQUE]
+    integral = state.control[d, C_INTEGRAL]
+    limit = drives.control[d, K_LIMIT]
+    master = _master_on(drives, d, step)
+    reference = drives.control[d, K_SPEED_SET] * ramp_fraction(
+        (step - params.start_step[d]) * dt, drives.control[d, K_RAMP], drives.control[d, K_S_CURVE] > 0.0
+    )
+    if not powered:
+        command, integral, reference = 0.0, 0.0, 0.0
+    elif master >= 0 and int(drives.control[d, K_MODE]) == MODE_TORQUE:
+        # The master's torque at the step's start: its new value is only in control_next.
+        command = min(max(drives.control[d, K_SHARE] * state.control[master, C_TORQUE], -limit), limit)
+    else:
+        droop = drives.control[d, K_DROOP] if master >= 0 else 0.0
+        command, integral = vfd_command(w, reference, integral, drives.control[d, K_GAIN],
+                                        drives.control[d, K_INTEGRAL_TIME], limit, droop,
+                                        drives.control[d, K_RATED_TORQUE], torque, dt)
+    work.control_next[d, C_TORQUE] = first_order(torque, command, dt, drives.control[d, K_LAG])
+    work.control_next[d, C_INTEGRAL] = integral
+    return torque, reference
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _cst_pressure_command(drives, state, d: int, step: int, clutch: float, v: float,  # type: ignore[no-untyped-def]
+                          dt: float) -> tuple[float, float]:
+    """CST drive d's pressure command (0 … 1) and its loop's new integral, for clutch torque
+    ``clutch`` (N·m) and chain speed v (m/s) at its sprocket."""
+    params = drives.params
+    engaged = (step - params.start_step[d]) * dt - drives.control[d, K_ENGAGE]
+    integral = state.control[d, C_INTEGRAL]
+    if not params.start_step[d] <= step < params.trip_step[d] or engaged < 0.0:
+        return 0.0, 0.0
+    master = _master_on(drives, d, step)
+    if master >= 0:
+        error = (drives.control[d, K_SHARE] * state.control[master, C_TORQUE] - clutch) \
+            / drives.control[d, K_CAPACITY]
+    elif int(drives.control[d, K_MODE]) == MODE_SPEED:
+        rated = drives.control[d, K_RATED_CHAIN_SPEED]
+        error = (rated * ramp_fraction(engaged, drives.control[d, K_RAMP], True) - v) / rated
+    else:
+        return min(engaged / drives.control[d, K_RAMP], 1.0), integral
+    command, integral = pi_control(error, integral, drives.control[d, K_GAIN],
+                                   drives.control[d, K_INTEGRAL_TIME], 1.0, dt)
+    return max(command, 0.0), integral
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def cst_step(drives, state, work, d: int, w: float, wt: float, v: float,  # type: ignore[no-untyped-def]
+             step: int, dt: float) -> tuple[float, float, float, float]:
+    """CST drive d over one step from motor speed w, gearbox speed wt (rad/s, the clutch's
+    output referred to the motor shaft) and chain speed v (m/s) at its start.
+
+    Returns (motor torque N·m, clutch torque N·m, its slope in wt N·m·s, motor acceleration
+    rad/s², implicit in the motor's and the clutch's slopes); the clutch torque, the next
+    pressure and the loop's integral go to ``work.control_next``."""
+    params = drives.params
+    powered = params.start_step[d] <= step < params.trip_step[d]
+    h = 1e-4 * drives.motor[d, M_SYNC_SPEED]
+    tm, motor_slope = 0.0, 0.0
+    if powered:
+        tm = motor_torque(drives.motor[d], w)
+        motor_slope = (motor_torque(drives.motor[d], w + h)
+                       - motor_torque(drives.motor[d], w - h)) / (2.0 * h)
+    pressure = state.control[d, C_PRESSURE]
+    clutch, slope = clutch_torque(drives.control[d, K_CAPACITY], pressure, w, wt,
+                                  drives.control[d, K_BAND])
+    inertia = params.motor_inertia[d]
+    rate = (tm - clutch) / inertia
+    rate_slope = (motor_slope + slope) / inertia  # the clutch's slope in w is −slope
+    command, integral = _cst_pressure_command(drives, state, d, step, clutch, v, dt)
+    work.control_next[d, C_PRESSURE] = first_order(pressure, command, dt, drives.control[d, K_LAG])
+    work.control_next[d, C_INTEGRAL] = integral
+    work.control_next[d, C_TORQUE] = clutch
+    return tm, clutch, slope, rate / (1.0 - dt * min(rate_slope, 0.0))
