@@ -19,12 +19,22 @@ from afc_studio.engine import kernel
 from afc_studio.engine.components import FluidCoupler, GearboxModel, SimplifiedMotor
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.drive_kernels import DQ_SUBSTEP_S
+from afc_studio.engine.drive_setup import control_row
+from afc_studio.engine.modern_drives import (
+    CONTROL_PARAMS,
+    K_LAG,
+    SP_RADIUS,
+    SP_ROTATING_MASS,
+    SP_TEETH,
+    SPROCKET_PARAMS,
+)
 from afc_studio.project.model import Project, Scenario
 from afc_studio.project.positions import volume_at
 
 GRAVITY = 9.81  # m/s²
 STEP_SAFETY = 0.5  # fraction of the explicit stability limit used as the time step
 DQ_MAX_STEP_S = 1e-3  # a dq motor's torque follows the supply's electrical transients
+POLYGON_STEPS = 200  # steps per tooth pitch at the most: the chordal action is resolved
 
 
 @dataclass
@@ -38,17 +48,35 @@ class DriveModel:
     gearbox: GearboxModel
     radius: float  # sprocket pitch radius, m
     sprocket_inertia: float  # kg·m²; 0 for all but the first drive on a shaft (counted once)
+    drive_type: str = "dol"  # dol, vfd or cst (Drive.drive_type)
+    control: np.ndarray = field(default_factory=lambda: np.zeros(CONTROL_PARAMS), repr=False)
+    teeth: int = 0  # the sprocket's teeth when it has the polygon effect, else 0
 
     @property
     def chain_to_input(self) -> float:
         """Gearbox input speed per chain speed, (rad/s)/(m/s)."""
         return self.gearbox.ratio / self.radius
 
+    @property
+    def motor_side_inertia(self) -> float:
+        """What the motor turns before the coupler or the CST's clutch, kg·m²: a converter
+        or CST drive has no coupler."""
+        if self.drive_type == "dol":
+            return self.motor.inertia + self.coupler.impeller_inertia
+        return self.motor.inertia
+
+    def rigid(self, coupled: bool) -> bool:
+        """The motor turns with the sprocket: a dol drive without coupler, or a converter's."""
+        return self.drive_type == "vfd" or (self.drive_type == "dol" and not coupled)
+
     def reflected_mass(self, coupled: bool) -> float:
         """Rotating inertia seen by the chain at the sprocket, kg, (41), (42)."""
-        inertia = self.coupler.turbine_inertia + self.gearbox.inertia
-        if not coupled:
-            inertia += self.motor.inertia + self.coupler.impeller_inertia
+        if self.drive_type == "dol":  # summed in this order: results stay bit for bit
+            inertia = self.coupler.turbine_inertia + self.gearbox.inertia
+            if not coupled:
+                inertia += self.motor.inertia + self.coupler.impeller_inertia
+        else:
+            inertia = self.gearbox.inertia + (self.motor.inertia if self.rigid(coupled) else 0.0)
         return (self.sprocket_inertia + inertia * self.gearbox.ratio**2) / self.radius**2
 
 
@@ -115,7 +143,8 @@ class AssembledModel:
         volumes[kernel.V_F_SLIDING] = self.f_sliding
         volumes[kernel.V_F_VISCOUS] = self.f_viscous
         volumes[kernel.V_F_GRAVITY] = self.f_gravity
-        chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef)
+        chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef,
+                             sprockets=self.sprocket_table())
         ds = self.drives
 
         def each(value: Callable[[DriveModel], float]) -> tuple[float, ...]:
@@ -123,7 +152,7 @@ class AssembledModel:
 
         params = kernel.DriveParams(
             element=tuple(d.element for d in ds),
-            motor_inertia=each(lambda d: d.motor.inertia + d.coupler.impeller_inertia),
+            motor_inertia=each(lambda d: d.motor_side_inertia),
             coupler_size=each(lambda d: d.coupler.size_factor),
             ratio=each(lambda d: d.gearbox.ratio),
             radius=each(lambda d: d.radius),
@@ -133,11 +162,13 @@ class AssembledModel:
             start_step=tuple(int(s) for s in self.start_step),
             trip_step=tuple(int(s) for s in self.trip_step),
             coupled=bool(self.coupled),
+            modern=self.modern,
         )
         drives = kernel.Drives(
             motor=np.vstack([d.motor.params() for d in ds]),
             coupler_table=np.vstack([d.coupler.table for d in ds]),
             params=params,
+            control=np.vstack([d.control for d in ds]),
         )
         jam = kernel.Jam(element=int(self.jam_element), step=int(self.jam_step),
                          force=float(self.jam_force))
@@ -146,6 +177,23 @@ class AssembledModel:
             supply_v=self.supply_v, jam=jam, loading=self.loading, surges=self.surges,
         )
         return chain, drives, events
+
+    @property
+    def modern(self) -> bool:
+        """A converter or CST drive or a polygon effect: the kernel runs their code."""
+        return any(d.drive_type != "dol" or d.teeth > 0 for d in self.drives)
+
+    def sprocket_table(self) -> np.ndarray:
+        """(2, SPROCKET_PARAMS): the head's and the tail's sprocket for the polygon effect,
+        teeth 0 when round; the rotating mass is all the mass the drives reflect there."""
+        table = np.zeros((2, SPROCKET_PARAMS))
+        for end, e in enumerate((0, self.elements // 2)):
+            on = [d for d in self.drives if d.element == e]
+            if on and on[0].teeth > 0:
+                table[end, SP_TEETH] = on[0].teeth
+                table[end, SP_RADIUS] = on[0].radius
+                table[end, SP_ROTATING_MASS] = sum(d.reflected_mass(self.coupled) for d in on)
+        return table
 
     def event_times(self) -> list[float]:
         """Times of disturbances (jam, trips) in s, as placed on the step grid."""
@@ -379,6 +427,11 @@ def _drives(project: Project, n: int) -> tuple[DriveModel, ...]:
             gearbox=GearboxModel.from_catalog(drive.gearbox, motor),
             radius=drive.sprocket.pitch_radius_m,
             sprocket_inertia=0.0 if drive.end in ends else drive.sprocket.inertia_kgm2,
+            drive_type=drive.drive_type,
+            control=control_row(drive, project.drive_names, motor.synchronous_speed,
+                                motor.rated_torque, drive.gearbox.total_ratio,
+                                drive.sprocket.pitch_radius_m),
+            teeth=drive.sprocket.teeth if drive.sprocket.polygon_effect else 0,
         ))
         ends.add(drive.end)
     return tuple(models)
@@ -400,12 +453,19 @@ def _step_limits(
     # The implicit motor update is stable at any step; accuracy wants its time constant
     # (a rigid drive also turns the coupler's and the gearbox's inertia).
     for d in drives:
-        extra = d.coupler.impeller_inertia
-        if not coupled:
+        if d.drive_type == "vfd":  # its torque follows the current loop, not the curve
+            limits[d.name] = float(d.control[K_LAG])
+            continue
+        extra = d.coupler.impeller_inertia if d.drive_type == "dol" else 0.0
+        if d.rigid(coupled):
             extra += d.coupler.turbine_inertia + d.gearbox.inertia
         limits[d.name] = d.motor.time_constant(extra)
     if any(isinstance(d.motor, DqMotor) for d in drives):
         limits["dq"] = DQ_MAX_STEP_S
+    if polygon := [d for d in drives if d.teeth]:
+        # A tooth pitch at the sprocket's speed with the motor at synchronous speed, in steps.
+        limits["polygon"] = min(2.0 * math.pi * d.gearbox.ratio / (d.teeth * d.motor.synchronous_speed)
+                                for d in polygon) / POLYGON_STEPS
     return limits
 
 

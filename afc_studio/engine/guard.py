@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from afc_studio.engine.assembly import AssembledModel
+from afc_studio.engine.assembly import POLYGON_STEPS, AssembledModel
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.project.model import Project
 
@@ -115,8 +115,14 @@ def step_reason(project: Project, model: AssembledModel) -> str:
     if model.step_limit == "dq":
         dq = [f"drives[{k}].motor.model" for k, d in enumerate(project.drives) if d.motor.model == "dq"]
         return f"the dq motor model's step of at most 1 ms ({', '.join(dq)} = 'dq')"
+    if model.step_limit == "polygon":
+        return (f"the polygon effect's {POLYGON_STEPS} steps per tooth pitch (sprocket.polygon_effect, "
+                "teeth, gearbox ratio and motor speed)")
     k = project.drive_names.index(model.step_limit)
     drive, path = project.drives[k], f"drives[{k}]"
+    if drive.drive_type == "vfd":
+        return (f"the {model.step_limit} converter's current loop: {path}.vfd.current_time_constant_ms = "
+                f"{drive.vfd_settings.current_time_constant_ms:g} ms")
     return (f"the {model.step_limit} motor's mechanical time constant: {path}.motor.rotor_inertia_kgm2 = "
             f"{drive.motor.rotor_inertia_kgm2:g} kg·m², {path}.coupler.impeller_inertia_kgm2 = "
             f"{drive.coupler.impeller_inertia_kgm2:g} kg·m² against the torque slope of "

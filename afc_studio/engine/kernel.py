@@ -64,6 +64,20 @@ from afc_studio.engine.drive_kernels import (
     motor_torque,
     supply_voltage,
 )
+from afc_studio.engine.modern_drives import (
+    C_PRESSURE,
+    DRIVE_CST,
+    DRIVE_DOL,
+    DRIVE_VFD,
+    K_KIND,
+    SP_RADIUS,
+    SP_ROTATING_MASS,
+    SP_TEETH,
+    cst_step,
+    polygon_force,
+    polygon_radius,
+    vfd_step,
+)
 
 # Columns of the per-drive output block.
 (OUT_MOTOR_SPEED, OUT_MOTOR_TORQUE, OUT_TURBINE_SPEED, OUT_COUPLER_TORQUE, OUT_FILL,
@@ -88,6 +102,11 @@ T_FED, T_DISCHARGED = 0, 1
 PSI_S, PSI_R = 0, 1
 
 
+# Columns of Work.polygon: the chordal radius m (0: round), the rotating parts' extra mass
+# at it kg, their force on the chain N.
+P_RHO, P_MASS, P_FORCE = range(3)
+POLYGON_TERMS = 3
+
 # Rows of the per-volume chain properties (Chain.volumes).
 (V_MASS, V_STIFFNESS, V_DAMPING, V_REST, V_F_STATIC, V_F_SLIDING, V_F_VISCOUS,
  V_F_GRAVITY) = range(8)
@@ -105,6 +124,8 @@ class State(NamedTuple):
     psi: np.ndarray  # (drives, 2) complex V·s: ψ_s, ψ_r (PSI_*) of each dq motor
     bulk: np.ndarray  # kg carried by each volume
     totals: np.ndarray  # kg fed and discharged (T_*) since the start
+    control: np.ndarray  # (drives, CONTROL_STATES): a converter's or CST's state (C_*)
+    angle: np.ndarray  # rad, the head and the tail sprocket's angle (polygon effect)
 
 
 class Chain(NamedTuple):
@@ -116,6 +137,9 @@ class Chain(NamedTuple):
     volumes: np.ndarray
     stick_band: float  # m/s
     bulk_coef: np.ndarray  # (BULK_ROWS, n): how mass and friction follow the bulk
+    # (2, SPROCKET_PARAMS): head and tail sprocket, columns SP_*: teeth (0: round, no polygon
+    # effect), pitch radius m, the rotating parts' mass reflected at that radius kg.
+    sprockets: np.ndarray
 
 
 class DriveParams(NamedTuple):
@@ -136,7 +160,8 @@ class DriveParams(NamedTuple):
     loss_band: tuple[float, ...]  # rad/s, where the load-dependent loss fades at standstill
     start_step: tuple[int, ...]  # step the motor is switched on
     trip_step: tuple[int, ...]  # step the motor is switched off
-    coupled: bool  # fluid couplers between motor and gearbox
+    coupled: bool  # fluid couplers between motor and gearbox (the dol drives)
+    modern: bool  # a converter or CST drive, or a polygon effect: run their code at all
 
 
 class Drives(NamedTuple):
@@ -145,6 +170,7 @@ class Drives(NamedTuple):
     motor: np.ndarray  # (drives, MOTOR_PARAMS): parameter rows, see drive_kernels
     coupler_table: np.ndarray  # (drives, m): λ on an even grid of speed ratio 0 … 1
     params: DriveParams
+    control: np.ndarray  # (drives, CONTROL_PARAMS): kind and settings, see modern_drives
 
 
 class Jam(NamedTuple):
@@ -174,6 +200,8 @@ class Work(NamedTuple):
     feed: np.ndarray  # kg/s per volume
     drive_force: np.ndarray  # N per drive
     drive_slope: np.ndarray  # N·s/m per drive
+    control_next: np.ndarray  # a step's new State.control, committed after the chain step
+    polygon: np.ndarray  # (2, POLYGON_TERMS) per sprocket, columns P_*
 
 
 class Output(NamedTuple):
@@ -423,9 +451,13 @@ def _chain_step(
             if params.element[d] == e:
                 pushed += work.drive_force[d]
                 slope += min(work.drive_slope[d], 0.0)
+        extra = 0.0
+        if params.modern and work.polygon[end, P_RHO] > 0.0:
+            pushed += work.polygon[end, P_FORCE]
+            extra = work.polygon[end, P_MASS]
         external = (state.force[e - 1 if e > 0 else n - 1] - state.force[e]
                     + chain.volumes[V_F_GRAVITY, e] + pushed - work.feed[e] * state.v[e])
-        dt_m = dt / (chain.volumes[V_MASS, e] - dt * slope)
+        dt_m = dt / (chain.volumes[V_MASS, e] + extra - dt * slope)
         new_v, _ = _project(state.v[e], external, dt_m, chain.volumes[V_F_STATIC, e],
                             chain.volumes[V_F_SLIDING, e], chain.volumes[V_F_VISCOUS, e],
                             chain.stick_band)
@@ -461,6 +493,37 @@ def _chain_step(
         state.v[e] = jam_v
     for i in range(n):
         state.x[i] += dt * state.v[i]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _polygon(state: State, chain: Chain, work: Work) -> None:
+    """Each sprocket's chordal radius at its angle, and the extra mass and the force of its
+    rotating parts there (Work.polygon); a round sprocket gets radius 0."""
+    half = state.v.shape[0] // 2
+    for end in range(2):
+        teeth = int(chain.sprockets[end, SP_TEETH])
+        if teeth == 0:
+            work.polygon[end, P_RHO] = 0.0
+            continue
+        radius, rotating = chain.sprockets[end, SP_RADIUS], chain.sprockets[end, SP_ROTATING_MASS]
+        rho, slope = polygon_radius(state.angle[end], radius, teeth)
+        mass, force = polygon_force(rotating, radius, rho, slope, state.v[0 if end == 0 else half])
+        work.polygon[end, P_RHO] = rho
+        work.polygon[end, P_MASS] = mass - rotating
+        work.polygon[end, P_FORCE] = force
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _commit(state: State, chain: Chain, work: Work, drives: Drives, dt: float) -> None:
+    """After the chain step: the drives' new control states; the sprockets turn on."""
+    half = state.v.shape[0] // 2
+    for d in range(state.control.shape[0]):
+        if int(drives.control[d, K_KIND]) != DRIVE_DOL:
+            for q in range(state.control.shape[1]):
+                state.control[d, q] = work.control_next[d, q]
+    for end in range(2):
+        if work.polygon[end, P_RHO] > 0.0:
+            state.angle[end] += dt * state.v[0 if end == 0 else half] / work.polygon[end, P_RHO]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -516,7 +579,8 @@ def advance(
     motor_rate = np.zeros(drives_n)
     sample = np.zeros((drives_n, DRIVE_OUTPUTS))
     feed = np.zeros(n)
-    work = Work(dt_over_m, feed, drive_force, drive_slope)
+    work = Work(dt_over_m, feed, drive_force, drive_slope, state.control.copy(),
+                np.zeros((2, POLYGON_TERMS)))
     for step in range(k_begin, k_end + 1):
         if step == k_end and not record_end:
             break
@@ -527,11 +591,27 @@ def advance(
         record = step % stride == 0
         # Every drive from the state at the step's start (a rigid drive's motor turns with
         # its sprocket): force N and slope N·s/m on the sprocket, motor acceleration rad/s².
+        if params.modern:
+            _polygon(state, chain, work)
         for d in range(drives_n):
             g = params.ratio[d] / params.radius[d]  # gearbox input rad/s per m/s of chain
+            kind = DRIVE_DOL
+            control = fill
+            if params.modern:
+                kind = int(drives.control[d, K_KIND])
+                rho = work.polygon[0 if params.element[d] == 0 else 1, P_RHO]
+                if rho > 0.0:
+                    g = params.ratio[d] / rho
             wt = g * v[params.element[d]]  # turbine speed
-            w = wm[d] if params.coupled else wt  # motor (impeller) speed
-            if int(motor[d, M_MODEL]) == MOTOR_DQ:
+            w = wm[d] if (params.coupled and kind == DRIVE_DOL) or kind == DRIVE_CST else wt
+            if kind == DRIVE_VFD:
+                tm, control = vfd_step(drives, state, work, d, w, step, dt)
+                tf, transmitted, slope, motor_rate[d] = tm, tm, 0.0, 0.0
+            elif kind == DRIVE_CST:
+                tm, tf, slope, motor_rate[d] = cst_step(drives, state, work, d, w, wt,
+                                                        v[params.element[d]], step, dt)
+                transmitted, control = tf, state.control[d, C_PRESSURE]
+            elif int(motor[d, M_MODEL]) == MOTOR_DQ:
                 powered = params.start_step[d] <= step < params.trip_step[d]
                 tm, tf, transmitted, slope, motor_rate[d] = _dq_drive(
                     motor[d], psi[d], tables[d], params.coupler_size[d], fill, w, wt,
@@ -553,7 +633,7 @@ def advance(
                 sample[d, OUT_MOTOR_TORQUE] = tm
                 sample[d, OUT_TURBINE_SPEED] = wt
                 sample[d, OUT_COUPLER_TORQUE] = tf
-                sample[d, OUT_FILL] = fill
+                sample[d, OUT_FILL] = control
         if record:
             if not _record(v, force, bulk, coef, t, sample, out, row):
                 return STATUS_NONFINITE, step
@@ -565,7 +645,9 @@ def advance(
         _chain_step(state, chain, work, params, events.jam, step, dt)
         if moving:
             _carry_bulk(v, bulk, totals, coef, vol, feed, dt, dt_over_m)
-        if params.coupled:
+        if params.modern:
+            _commit(state, chain, work, drives, dt)
+        if params.coupled or params.modern:
             for d in range(drives_n):
                 wm[d] += dt * motor_rate[d]
                 if not np.isfinite(wm[d]) or abs(wm[d]) > 4.0 * motor[d, M_SYNC_SPEED]:

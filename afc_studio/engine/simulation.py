@@ -23,6 +23,7 @@ import numpy as np
 from afc_studio.engine import guard, kernel
 from afc_studio.engine.assembly import AssembledModel, DriveModel, assemble
 from afc_studio.engine.dq_motor import DqMotor
+from afc_studio.engine.modern_drives import CONTROL_STATES
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
 
@@ -62,7 +63,8 @@ class Simulation:
             x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(len(m.drives)),
             locked=np.zeros(m.elements, dtype=np.uint8), force=np.zeros(m.elements),
             psi=np.zeros((len(m.drives), 2), dtype=np.complex128), bulk=m.bulk.copy(),
-            totals=np.zeros(2),
+            totals=np.zeros(2), control=np.zeros((len(m.drives), CONTROL_STATES)),
+            angle=np.zeros(2),
         )
         self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
@@ -253,7 +255,9 @@ def _drive_signals(
     add(f"{p}_motor_speed", w * RPM, "r/min", f"{p} motor speed")
     add(f"{p}_motor_torque", torque, "N·m", f"{p} motor torque")
     add(f"{p}_motor_power", torque * w / 1e3, "kW", f"{p} motor power")
-    if coupled:
+    if dm.drive_type != "dol":
+        _modern_signals(add, dm, drive)
+    elif coupled:
         wt = drive[:, kernel.OUT_TURBINE_SPEED]
         add(f"{p}_impeller_speed", w * RPM, "r/min", f"{p} coupler impeller speed")
         add(f"{p}_turbine_speed", wt * RPM, "r/min", f"{p} coupler turbine speed")
@@ -262,7 +266,10 @@ def _drive_signals(
             slip = np.where(np.abs(w) > 1e-9, 100.0 * (1.0 - wt / w), 100.0)
         add(f"{p}_coupler_slip", slip, "%", f"{p} coupler slip")
         add(f"{p}_coupler_fill", drive[:, kernel.OUT_FILL], "1", f"{p} coupler filling level")
-    add(f"{p}_sprocket_speed", sprocket_v / dm.radius * RPM, "r/min", f"{p} sprocket speed")
+    # With the polygon effect the chain leaves at the chordal radius: the gearbox tells.
+    sprocket = (drive[:, kernel.OUT_TURBINE_SPEED] / dm.gearbox.ratio if dm.teeth
+                else sprocket_v / dm.radius)
+    add(f"{p}_sprocket_speed", sprocket * RPM, "r/min", f"{p} sprocket speed")
     if isinstance(dm.motor, DqMotor):
         add(f"{p}_stator_current", drive[:, kernel.OUT_CURRENT_RMS], "A",
             f"{p} stator current, RMS envelope")
@@ -271,6 +278,25 @@ def _drive_signals(
         add(f"{p}_electric_power", drive[:, kernel.OUT_ELECTRIC_POWER] / 1e3, "kW",
             f"{p} electrical input power")
         add(f"{p}_power_factor", drive[:, kernel.OUT_POWER_FACTOR], "1", f"{p} power factor")
+
+
+def _modern_signals(
+    add: Callable[[str, np.ndarray, str, str], None], dm: DriveModel, drive: np.ndarray
+) -> None:
+    """A converter's speed set, or a CST's clutch signals, from the kernel columns ``drive``."""
+    p = dm.name
+    if dm.drive_type == "vfd":
+        add(f"{p}_speed_reference", drive[:, kernel.OUT_FILL] * RPM, "r/min",
+            f"{p} converter's speed set (ramp)")
+        return
+    w, wt = drive[:, kernel.OUT_MOTOR_SPEED], drive[:, kernel.OUT_TURBINE_SPEED]
+    add(f"{p}_gearbox_speed", wt * RPM, "r/min", f"{p} gearbox input speed (the clutch's output)")
+    add(f"{p}_clutch_torque", drive[:, kernel.OUT_COUPLER_TORQUE], "N·m",
+        f"{p} CST clutch torque, at the motor shaft")
+    add(f"{p}_clutch_pressure", drive[:, kernel.OUT_FILL], "1", f"{p} CST clutch pressure, share of full")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slip = np.where(np.abs(w) > 1e-9, 100.0 * (1.0 - wt / w), 100.0)
+    add(f"{p}_clutch_slip", slip, "%", f"{p} CST clutch slip")
 
 
 def simulate(
