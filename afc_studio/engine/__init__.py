@@ -17,7 +17,7 @@ from pathlib import Path
 
 from afc_studio import __version__, paths
 
-_COMPILED_SOURCES = ("kernel.py", "drive_kernels.py")
+_COMPILED_SOURCES = ("kernel.py", "drive_kernels.py", "modern_drives.py")
 
 
 def _cache_dir() -> str:

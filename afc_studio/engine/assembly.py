@@ -34,7 +34,7 @@ from afc_studio.project.positions import volume_at
 GRAVITY = 9.81  # m/s²
 STEP_SAFETY = 0.5  # fraction of the explicit stability limit used as the time step
 DQ_MAX_STEP_S = 1e-3  # a dq motor's torque follows the supply's electrical transients
-POLYGON_STEPS = 200  # steps per tooth pitch at the most: the chordal action is resolved
+POLYGON_STEPS = 1000  # steps per tooth pitch at the most: the chordal action is resolved
 
 
 @dataclass

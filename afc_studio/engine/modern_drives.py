@@ -167,9 +167,9 @@ def vfd_step(drives, state, work, d: int, w: float, step: int,  # type: ignore[n
         # The master's torque at the step's start: its new value is only in control_next.
         command = min(max(drives.control[d, K_SHARE] * state.control[master, C_TORQUE], -limit), limit)
     else:
-        droop = drives.control[d, K_DROOP] if master >= 0 else 0.0
         command, integral = vfd_command(w, reference, integral, drives.control[d, K_GAIN],
-                                        drives.control[d, K_INTEGRAL_TIME], limit, droop,
+                                        drives.control[d, K_INTEGRAL_TIME], limit,
+                                        drives.control[d, K_DROOP],
                                         drives.control[d, K_RATED_TORQUE], torque, dt)
     work.control_next[d, C_TORQUE] = first_order(torque, command, dt, drives.control[d, K_LAG])
     work.control_next[d, C_INTEGRAL] = integral

@@ -53,7 +53,8 @@ class VfdSettings(_Settings):
         1.0, "1", "A torque follower's torque set as a share of its master's motor torque", gt=0, le=5
     )
     droop_pct: float = quantity(
-        3.0, "%", "Speed set's fall at rated torque (droop followers)", ge=0, le=20
+        0.0, "%", "Speed set's fall at rated torque in speed control (give a droop follower and "
+        "its master the same: they share alike)", ge=0, le=20
     )
     torque_limit_pct: float = quantity(
         150.0, "%", "Converter's torque limit, share of the motor's rated torque", gt=0, le=400

@@ -1,0 +1,131 @@
+"""Converter and CST drives and the polygon effect in whole runs: the laws they must keep."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from afc_studio.engine.simulation import Simulation
+from afc_studio.evaluate.summary import steady_window
+from afc_studio.project import Project
+from afc_studio.project.drive_types import CstSettings, VfdSettings
+from afc_studio.project.model import Friction, FrictionRun
+
+
+def typed(example: Project, kind: str, scenario: str = "start-pretension-190", **changes) -> Project:
+    """The example with both drives of ``kind`` (the tail following the head) and one
+    scenario, changed by ``changes``."""
+    project = example.model_copy(deep=True)
+    for k, drive in enumerate(project.drives):
+        drive.drive_type = kind
+        if kind == "vfd":
+            drive.vfd = VfdSettings(follow="head" if k else None)
+        elif kind == "cst":
+            drive.cst = CstSettings(follow="head" if k else None)
+    project.scenarios = [project.scenario(scenario).model_copy(update=changes)]
+    return Project.model_validate(project.model_dump())
+
+
+def test_converter_holds_its_ramp_within_its_torque_limit(example: Project) -> None:
+    project = typed(example, "vfd", duration_s=30.0)
+    sim = Simulation(project)
+    result = sim.run_to_end()
+    limit = 1.5 * project.head.motor.rated_torque_Nm
+    rated = project.head.motor.rated_speed_rpm
+    for name in ("head", "tail"):
+        assert np.abs(result[f"{name}_motor_torque"]).max() <= limit * (1 + 1e-12)
+    ramp = (result.time > 1.0) & (result.time < 15.0)
+    error = result["head_motor_speed"][ramp] - result["head_speed_reference"][ramp]
+    assert np.abs(error).max() < 0.05 * rated, "the master follows its ramp"
+    assert result["head_speed_reference"][result.time > 11.0] == pytest.approx(rated)
+
+
+def test_converter_drives_balance_friction_and_gravity_at_steady_state(example: Project) -> None:
+    sim = Simulation(typed(example, "vfd", duration_s=40.0))
+    result = sim.run_to_end()
+    m = sim.model
+    window = result.between(*steady_window(result))
+    drive = 0.0
+    for d in m.drives:
+        speed = window[f"{d.name}_motor_speed"] * math.pi / 30
+        drive += float(np.mean(d.chain_to_input * d.gearbox.output(window[f"{d.name}_motor_torque"], speed)))
+    v = window["velocity"].mean(axis=0)
+    resistance = float(np.sum(m.f_sliding + m.f_viscous * v) - np.sum(m.f_gravity))
+    assert drive == pytest.approx(resistance, rel=0.005)
+
+
+@pytest.mark.parametrize("mode", ["torque", "droop"])
+def test_master_and_follower_share_within_two_percent_with_unequal_friction(
+        example: Project, mode: str) -> None:
+    project = typed(example, "vfd", duration_s=40.0)
+    # A droop follower and its master share alike with the same droop.
+    project.drives[1].vfd = VfdSettings(follow="head", follower_mode=mode, droop_pct=5.0)
+    project.drives[0].vfd = VfdSettings(droop_pct=5.0 if mode == "droop" else 0.0)
+    # The loaded run (toward the head) drags far more than the return run (toward the tail).
+    project.friction = Friction(basis="own", loaded=FrictionRun(static=0.4, sliding=0.35),
+                                unloaded=FrictionRun(static=0.12, sliding=0.1))
+    result = Simulation(project).run_to_end()
+    window = result.between(*steady_window(result))
+    head, tail = (float(window[f"{d}_motor_power"].mean()) for d in ("head", "tail"))
+    assert head / (head + tail) == pytest.approx(0.5, abs=0.01)
+
+
+def test_torque_limit_caps_the_jam_torque(example: Project) -> None:
+    project = typed(example, "vfd", "jam-with-couplers", duration_s=103.0)
+    result = Simulation(project).run_to_end()
+    limit = 1.5 * project.head.motor.rated_torque_Nm
+    jam = result.time >= 100.0
+    for name in ("head", "tail"):
+        torque = result[f"{name}_motor_torque"][jam]
+        assert torque.max() <= limit * (1 + 1e-12)
+        assert torque.max() >= 0.99 * limit, "the speed controller drives into the limit"
+
+
+def test_cst_passes_nothing_open_and_the_full_motor_torque_locked(example: Project) -> None:
+    project = typed(example, "cst", duration_s=40.0)
+    sim = Simulation(project)
+    result = sim.run_to_end()
+    engage = project.head.cst_settings.engage_delay_s
+    open_ = result.time < engage
+    assert np.all(result["head_clutch_torque"][open_] == 0.0)
+    assert np.all(result["velocity"][open_] == 0.0), "the chain stays at rest"
+    run_up = open_ & (result.time > 2.0)
+    n0 = sim.model.drives[0].motor.synchronous_speed * 30 / math.pi
+    assert result["head_motor_speed"][run_up].min() > 0.99 * n0, "the motor runs up unloaded"
+    window = result.between(*steady_window(result))
+    for name in ("head", "tail"):
+        assert np.abs(window[f"{name}_clutch_slip"]).max() < 0.1, "locked: slip below 0.1 %"
+        clutch, motor = window[f"{name}_clutch_torque"].mean(), window[f"{name}_motor_torque"].mean()
+        assert clutch == pytest.approx(motor, rel=1e-3)
+
+
+def test_cst_motor_energy_goes_into_the_clutch(example: Project) -> None:
+    # Motor energy = clutch input energy + the rotor's kinetic energy gained.
+    project = typed(example, "cst", duration_s=30.0, output_interval_s=0.002)
+    sim = Simulation(project)
+    result = sim.run_to_end()
+    w = result["head_motor_speed"] * math.pi / 30
+    t = result.time
+    motor = np.trapezoid(result["head_motor_torque"] * w, t)
+    clutch = np.trapezoid(result["head_clutch_torque"] * w, t)
+    kinetic = 0.5 * sim.model.drives[0].motor.inertia * (w[-1] ** 2 - w[0] ** 2)
+    assert motor == pytest.approx(clutch + kinetic, rel=0.01)
+    assert clutch > 10 * kinetic, "the clutch carried the run"
+
+
+@pytest.mark.parametrize("teeth", [6, 7])
+def test_polygon_ripple_matches_the_closed_form(example: Project, teeth: int) -> None:
+    project = typed(example, "vfd", duration_s=25.0, output_interval_s=5e-4, load="empty")
+    for drive in project.drives:
+        drive.sprocket.polygon_effect = True
+        drive.sprocket.teeth = teeth
+        drive.sprocket.inertia_kgm2 = 1e5  # the sprocket turns at a steady speed
+    result = Simulation(project).run_to_end()
+    window = result.between(20.0, 25.0)
+    v = window.element("velocity", 1)
+    omega = window["head_sprocket_speed"]
+    ripple = (v.max() - v.min()) / v.max()
+    assert ripple == pytest.approx(1.0 - math.cos(math.pi / teeth), rel=0.02)
+    assert (omega.max() - omega.min()) / omega.max() < 0.1 * ripple, "at constant sprocket speed"
