@@ -172,6 +172,11 @@ class Simulation:
             "solve_wall_time_s": self.solve_wall_time_s,
             "simulated_time_s": self._chunks[-1].time[-1] if self._chunks else 0.0,
             "drives": [d.name for d in m.drives],
+            "drive_types": [d.drive_type for d in m.drives],
+            "rated_speed_rpm": [d.motor.rated_speed_rpm for d in self.project.drives],
+            "motor_efficiency": [d.motor.efficiency for d in self.project.drives],
+            "converter_efficiency": [d.vfd_settings.efficiency if d.drive_type == "vfd" else 1.0
+                                     for d in self.project.drives],
             "rated_power_kW": [d.motor.rated_power / 1e3 for d in m.drives],
             "synchronous_speed_rpm": [d.motor.synchronous_speed * RPM for d in m.drives],
             "breakdown_speed_rpm": [
