@@ -39,10 +39,10 @@ def electric_power(result: SimulationResult, k: int) -> np.ndarray:
     torque = result[f"{name}_motor_torque"]
     eta = meta["motor_efficiency"][k]
     if meta["drive_types"][k] != "vfd":
-        return torque * meta["rated_speed_rpm"][k] * math.pi / 30.0 / eta / 1e3
+        return np.asarray(torque * (meta["rated_speed_rpm"][k] * math.pi / 30.0 / eta / 1e3))
     power = result[f"{name}_motor_power"]
     eta *= meta["converter_efficiency"][k]
-    return np.where(power >= 0.0, power / eta, power * eta)
+    return np.asarray(np.where(power >= 0.0, power / eta, power * eta))
 
 
 def load_share(result: SimulationResult) -> np.ndarray:
