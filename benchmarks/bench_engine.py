@@ -57,8 +57,25 @@ def scenarios(project: Project, repeat: int) -> dict[str, float]:
     sim = Simulation(dq, "jam-with-couplers")
     wall = best_solve_time(dq, "jam-with-couplers", repeat=max(1, repeat // 2))
     print(f"jam-with-couplers, both motors dq (step {sim.model.dt * 1e3:g} ms, {sim.model.substeps} "
-          f"electrical sub-steps): {wall:.3f} s (target ≤ 2 s: {'met' if wall <= 2.0 else 'MISSED'})\n")
+          f"electrical sub-steps): {wall:.3f} s (target ≤ 2 s: {'met' if wall <= 2.0 else 'MISSED'})")
+    drive_types(project, jam, repeat)
     return walls
+
+
+def drive_types(project: Project, coupler_jam: float, repeat: int) -> None:
+    """The jam with converter and with CST drives (the tail following the head), against
+    today's coupler jam (issue 15: within 3×)."""
+    from drive_types import variant  # the comparison's variants, beside this file
+
+    for kind in ("vfd", "cst"):
+        p = variant(project, kind)
+        p.scenarios = [project.scenario("jam-with-couplers")]
+        wall = best_solve_time(p, "jam-with-couplers", repeat=repeat)
+        ratio = wall / coupler_jam
+        print(f"jam-with-couplers, {kind} drives (step {Simulation(p).model.dt * 1e3:.3g} ms): "
+              f"{wall:.4f} s, {ratio:.2f}× the coupler jam (target ≤ 3×: "
+              f"{'met' if ratio <= 3.0 else 'MISSED'})")
+    print()
 
 
 def scaling(project: Project, repeat: int) -> None:

@@ -91,8 +91,8 @@ def page(rows: dict[str, dict[str, float]]) -> str:
         "a loaded start (time to 95 % of the steady chain speed, the peak tension before any event, "
         "the energy drawn over its 60 s); jam: the peak tension of a jam on the loaded run at "
         "100 s; trip: the mean chain speed 20–30 s after the head drive trips at 60 s; load share "
-        "error: the mean over the steady window of the largest deviation of a drive's share from its rated share, "
-        "under the shearer's moving load.",
+        "error: the mean over the steady window of the largest deviation of a drive's share from "
+        "its rated share, under the shearer's moving load.",
         "",
         "| Drive type | Start time s | Peak start tension kN | Jam peak tension kN "
         "| Chain speed after head trip m/s | Load share error % | Start energy kWh |",
