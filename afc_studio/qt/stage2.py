@@ -373,6 +373,9 @@ class Stage2Page(QWidget):
                             exclude=("dq",),  # the circuit has its own panel: estimate or override
                         ),
                         DqCircuitPanel(document, d, drive.capitalize()),
+                        # Converter or CST settings: empty takes the defaults.
+                        ModelForm(self.tr("Drive type"), document, base, model.Drive,
+                                  fields=("drive_type", "vfd", "cst")),
                         ModelForm(coupler, document, (*base, "coupler"), model.Coupler),
                         ModelForm(gearbox, document, (*base, "gearbox"), model.Gearbox),
                         ModelForm(sprocket, document, (*base, "sprocket"), model.Sprocket),
