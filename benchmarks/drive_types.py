@@ -20,12 +20,14 @@ from afc_studio import paths
 from afc_studio.engine.simulation import simulate
 from afc_studio.evaluate.drive_figures import drive_figures
 from afc_studio.project import Project, load_project
-from afc_studio.project.drive_types import CstSettings, VfdSettings
+from afc_studio.catalog.records import ConverterRecord, CstRecord
+from afc_studio.catalog.repository import read_seed
 from afc_studio.project.io import save_project
-from afc_studio.project.model import Scenario, Trip
+from afc_studio.project.model import Gearbox, Scenario, Trip
 
 ROOT = Path(__file__).resolve().parents[1]
 KINDS = ("dol", "vfd", "cst")
+CONVERTER, CST = "MV-VFD-1250/3300", "CST-65K"  # the catalog's records for the 1000 kW drives
 TITLES = {"dol": "DOL + fluid coupler", "vfd": "Frequency converter", "cst": "CST"}
 
 
@@ -46,16 +48,23 @@ def scenarios(example: Project) -> list[Scenario]:
 
 
 def variant(example: Project, kind: str) -> Project:
-    """The example with both drives of ``kind`` and the comparison's scenarios."""
+    """The example with both drives of ``kind`` (the catalog's converter MV-VFD-1250/3300 or
+    CST gearbox CST-65K) and the comparison's scenarios."""
+    seed = read_seed()
+    converter = next(r for r in seed["converters"] if r.name == CONVERTER)
+    cst = next(r for r in seed["cst_gearboxes"] if r.name == CST)
+    assert isinstance(converter, ConverterRecord) and isinstance(cst, CstRecord)
     project = example.model_copy(deep=True)
     master = project.drive_names[0]
     for k, drive in enumerate(project.drives):
         drive.drive_type = kind
         follow = master if k else None
         if kind == "vfd":
-            drive.vfd = VfdSettings(name="representative 1.1 MW 3.3 kV converter", follow=follow)
+            drive.vfd = converter.settings(follow=follow)
         elif kind == "cst":
-            drive.cst = CstSettings(name="representative CST 1000 kW", follow=follow)
+            drive.cst = cst.settings(follow=follow)
+            drive.gearbox = Gearbox(name=cst.name, stage_ratios=cst.stage_ratios,
+                                    shaft_inertias_kgm2=cst.shaft_inertias_kgm2, efficiency=cst.efficiency)
     if kind != "dol":
         project.name = f"{example.name} ({TITLES[kind]})"
     project.scenarios = scenarios(example)

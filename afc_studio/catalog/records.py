@@ -25,6 +25,7 @@ from pydantic import ConfigDict, Field, Strict, TypeAdapter, ValidationError
 from pydantic.fields import FieldInfo
 
 from afc_studio.project import fields as f
+from afc_studio.project.drive_types import CstSettings, VfdSettings
 from afc_studio.project.fields import allowed_range, described
 
 Source = Literal["seed", "user"]
@@ -274,6 +275,79 @@ class SprocketRecord(CatalogRecord):
 
 
 @dataclass(frozen=True, kw_only=True)
+class ConverterRecord(CatalogRecord):
+    """Frequency converter for one drive motor (drive_type "vfd")."""
+
+    KIND: ClassVar[str] = "converters"
+    ORDER: ClassVar[tuple[str, ...]] = ("rated_power_kW", "line_voltage_V", "name")
+
+    rated_power_kW: f.RatedPowerKW
+    line_voltage_V: f.LineVoltageV
+    rated_current_A: Annotated[float, described("A", "Rated output current", gt=0, le=10000)]
+    torque_limit_pct: Annotated[
+        float, described("%", "Overload: torque limit, share of the motor's rated torque", gt=0, le=400)
+    ]
+    current_time_constant_ms: Annotated[
+        float, described("ms", "Current loop's time constant", gt=0, le=1000)
+    ]
+    efficiency: Annotated[float, described("1", "Converter efficiency", gt=0, le=1)]
+
+    def settings(self, **control: Any) -> VfdSettings:
+        """The project's converter settings from this record; ``control`` sets the rest
+        (follow, ramp, gains …)."""
+        return VfdSettings(name=self.name, torque_limit_pct=self.torque_limit_pct,
+                           current_time_constant_ms=self.current_time_constant_ms,
+                           efficiency=self.efficiency, **control)
+
+
+@dataclass(frozen=True, kw_only=True)
+class CstRecord(CatalogRecord):
+    """Controlled-start transmission: a gearbox with a wet multi-disc output clutch
+    (drive_type "cst")."""
+
+    KIND: ClassVar[str] = "cst_gearboxes"
+    ORDER: ClassVar[tuple[str, ...]] = ("rated_output_torque_kNm", "name")
+
+    stage_ratios: f.StageRatios
+    shaft_inertias_kgm2: f.ShaftInertiasKgm2
+    efficiency: f.GearboxEfficiency
+    rated_output_torque_kNm: Annotated[float, described("kN·m", "Rated output torque", gt=0, le=1e4)]
+    friction_coefficient: Annotated[float, described("1", "Friction coefficient μ of the wet discs",
+                                                     gt=0, le=1)]
+    friction_faces: Annotated[int, described("1", "Friction faces of the disc pack", ge=1, le=200)]
+    mean_radius_m: Annotated[float, described("m", "Mean friction radius of the discs", gt=0, le=3)]
+    face_area_m2: Annotated[float, described("m²", "Friction area of one face", gt=0, le=10)]
+    max_pressure_bar: Annotated[float, described("bar", "Highest clutch pressure", gt=0, le=500)]
+
+    @property
+    def total_ratio(self) -> float:
+        """N_eq, the product of the stage ratios."""
+        return math.prod(self.stage_ratios)
+
+    @property
+    def clutch_capacity_kNm(self) -> float:
+        """The clutch's torque at full pressure, μ·faces·r_mean·p·A, kN·m at the output."""
+        return (self.friction_coefficient * self.friction_faces * self.mean_radius_m
+                * self.max_pressure_bar * 1e5 * self.face_area_m2 / 1e3)
+
+    def settings(self, **control: Any) -> CstSettings:
+        """The project's CST settings from this record; ``control`` sets the rest."""
+        return CstSettings(name=self.name, friction_coefficient=self.friction_coefficient,
+                           friction_faces=self.friction_faces, mean_radius_m=self.mean_radius_m,
+                           face_area_m2=self.face_area_m2, max_pressure_bar=self.max_pressure_bar,
+                           **control)
+
+    def problems(self) -> list[str]:
+        problem = f.shafts_problem(self.stage_ratios, self.shaft_inertias_kgm2)
+        found = [problem] if problem else []
+        if self.clutch_capacity_kNm < self.rated_output_torque_kNm:
+            found.append(f"max_pressure_bar = {self.max_pressure_bar:g}: the clutch's capacity "
+                         f"{self.clutch_capacity_kNm:.0f} kN·m must reach rated_output_torque_kNm = "
+                         f"{self.rated_output_torque_kNm:g}")
+        return found
+
+
+@dataclass(frozen=True, kw_only=True)
 class ConveyorRecord(CatalogRecord):
     """An existing conveyor product, for reference and comparison."""
 
@@ -305,7 +379,7 @@ class SchemeRecord(CatalogRecord):
 RECORD_TYPES: dict[str, type[CatalogRecord]] = {
     cls.KIND: cls
     for cls in (MotorRecord, CouplerRecord, GearboxRecord, ChainRecord, ChainGradeRecord,
-                SprocketRecord, ConveyorRecord, SchemeRecord)
+                SprocketRecord, ConveyorRecord, SchemeRecord, ConverterRecord, CstRecord)
 }
 KINDS = tuple(RECORD_TYPES)
 _ADAPTERS: dict[type, TypeAdapter[Any]] = {}

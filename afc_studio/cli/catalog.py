@@ -12,7 +12,7 @@ from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths
 
 # The kinds of afc_studio.catalog.records.KINDS, spelled out so `--help` needs no imports.
 KINDS = ("motors", "couplers", "gearboxes", "chains", "chain_grades", "sprockets", "conveyors",
-         "schemes")
+         "schemes", "converters", "cst_gearboxes")
 # Columns of the readable table per kind: (field, header with unit, format).
 _TABLE: dict[str, list[tuple[str, str, str]]] = {
     "motors": [("rated_power_kW", "P kW", "g"), ("line_voltage_V", "U V", "g"), ("frequency_Hz", "f Hz", "g"),
@@ -39,6 +39,11 @@ _TABLE: dict[str, list[tuple[str, str, str]]] = {
                   ("chain_speed_m_s", "V m/s", "g"), ("installed_power_kW", "P kW", "g"),
                   ("drive_count", "drives", "d"), ("chain", "chain", "s")],
     "schemes": [("created_at", "saved (UTC)", "s"), ("key_figures", "key figures", "s")],
+    "converters": [("rated_power_kW", "P kW", "g"), ("line_voltage_V", "U V", "g"),
+                   ("rated_current_A", "I A", "g"), ("torque_limit_pct", "T_lim %", "g"),
+                   ("efficiency", "η", "g")],
+    "cst_gearboxes": [("total_ratio", "ratio", ".2f"), ("rated_output_torque_kNm", "T_out kN·m", "g"),
+                      ("clutch_capacity_kNm", "clutch kN·m", ".0f"), ("efficiency", "η", "g")],
 }
 
 

@@ -96,7 +96,7 @@ class CstSettings(_Settings):
     friction_faces: int = quantity(24, "1", "Friction faces of the disc pack", ge=1, le=200)
     mean_radius_m: float = quantity(0.42, "m", "Mean friction radius of the discs", gt=0, le=3)
     face_area_m2: float = quantity(0.2, "m²", "Friction area of one face", gt=0, le=10)
-    max_pressure_bar: float = quantity(20.0, "bar", "Highest clutch pressure", gt=0, le=500)
+    max_pressure_bar: float = quantity(14.0, "bar", "Highest clutch pressure", gt=0, le=500)
     engage_delay_s: float = quantity(
         4.0, "s", "The motor runs up unloaded; the clutch starts to close this long after switch-on",
         ge=0, le=600,
