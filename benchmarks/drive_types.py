@@ -17,11 +17,11 @@ import sys
 from pathlib import Path
 
 from afc_studio import paths
+from afc_studio.catalog.records import ConverterRecord, CstRecord
+from afc_studio.catalog.repository import read_seed
 from afc_studio.engine.simulation import simulate
 from afc_studio.evaluate.drive_figures import drive_figures
 from afc_studio.project import Project, load_project
-from afc_studio.catalog.records import ConverterRecord, CstRecord
-from afc_studio.catalog.repository import read_seed
 from afc_studio.project.io import save_project
 from afc_studio.project.model import Gearbox, Scenario, Trip
 
