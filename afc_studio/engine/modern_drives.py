@@ -158,14 +158,21 @@ def vfd_step(drives, state, work, d: int, w: float, step: int,  # type: ignore[n
     integral = state.control[d, C_INTEGRAL]
     limit = drives.control[d, K_LIMIT]
     master = _master_on(drives, d, step)
+    # The speed set ramps from the drive's switch-on; a torque follower's from its master's.
+    follows = master >= 0 and int(drives.control[d, K_MODE]) == MODE_TORQUE
+    started = params.start_step[master] if follows else params.start_step[d]
     reference = drives.control[d, K_SPEED_SET] * ramp_fraction(
-        (step - params.start_step[d]) * dt, drives.control[d, K_RAMP], drives.control[d, K_S_CURVE] > 0.0
+        (step - started) * dt, drives.control[d, K_RAMP], drives.control[d, K_S_CURVE] > 0.0
     )
     if not powered:
         command, integral, reference = 0.0, 0.0, 0.0
-    elif master >= 0 and int(drives.control[d, K_MODE]) == MODE_TORQUE:
-        # The master's torque at the step's start: its new value is only in control_next.
-        command = min(max(drives.control[d, K_SHARE] * state.control[master, C_TORQUE], -limit), limit)
+    elif follows:
+        # The master's torque at the step's start (its new value is only in control_next),
+        # and a proportional speed term: it damps the follower's sprocket, which the chain
+        # alone leaves to swing, and adds nothing on average (the master holds the set speed).
+        command = (drives.control[d, K_SHARE] * state.control[master, C_TORQUE]
+                   + drives.control[d, K_GAIN] * (reference - w))
+        command = min(max(command, -limit), limit)
     else:
         command, integral = vfd_command(w, reference, integral, drives.control[d, K_GAIN],
                                         drives.control[d, K_INTEGRAL_TIME], limit,
