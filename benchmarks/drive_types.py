@@ -58,7 +58,7 @@ def variant(example: Project, kind: str) -> Project:
     master = project.drive_names[0]
     for k, drive in enumerate(project.drives):
         drive.drive_type = kind
-        follow = master if k else None
+        follow = master if k else ""
         if kind == "vfd":
             drive.vfd = converter.settings(follow=follow)
         elif kind == "cst":

@@ -280,9 +280,12 @@ def _final(result: SimulationResult) -> FinalState:
 
 
 def _turbine(result: SimulationResult, drive: str) -> np.ndarray:
-    """Turbine speed; a drive without coupler turns its gearbox input with the motor."""
-    name = f"{drive}_turbine_speed"
-    return result[name] if name in result.signals else result[f"{drive}_motor_speed"]
+    """Turbine speed; a drive without coupler turns its gearbox input with the motor, a CST's
+    clutch turns it (its gearbox speed)."""
+    for name in (f"{drive}_turbine_speed", f"{drive}_gearbox_speed"):
+        if name in result.signals:
+            return result[name]
+    return result[f"{drive}_motor_speed"]
 
 
 def _fatigue(result: SimulationResult, window: SimulationResult) -> FatigueResult:

@@ -41,9 +41,9 @@ class VfdSettings(_Settings):
     """A frequency converter with field-oriented control of its motor."""
 
     name: str = Field("", description="Catalog designation of the converter", max_length=80)
-    follow: str | None = Field(
-        None, description="Drive whose torque or speed this one follows (a follower); "
-        "none = speed-controlled master", max_length=20,
+    follow: str = Field(
+        "", description="Drive whose torque or speed this one follows (a follower); "
+        "empty = speed-controlled master", max_length=20,
     )
     follower_mode: Literal["torque", "droop"] = Field(
         "torque", description="A follower's control: 'torque' (the master's torque × share) or "
@@ -81,9 +81,9 @@ class CstSettings(_Settings):
     """A controlled-start transmission: the gearbox's wet multi-disc output clutch."""
 
     name: str = Field("", description="Catalog designation of the CST gearbox", max_length=80)
-    follow: str | None = Field(
-        None, description="Drive whose torque this one shares (closed loop on load share); "
-        "none = its own control", max_length=20,
+    follow: str = Field(
+        "", description="Drive whose torque this one shares (closed loop on load share); "
+        "empty = its own control", max_length=20,
     )
     control: Literal["ramp", "speed"] = Field(
         "ramp", description="Clutch pressure: 'ramp' (rises over the ramp time) or 'speed' "

@@ -257,8 +257,8 @@ class Drive(Document):
     def follows(self) -> str | None:
         """Name of the drive this one follows (a VFD or CST follower), else None."""
         if self.drive_type == "vfd":
-            return self.vfd_settings.follow
-        return self.cst_settings.follow if self.drive_type == "cst" else None
+            return self.vfd_settings.follow or None
+        return (self.cst_settings.follow or None) if self.drive_type == "cst" else None
 
 
 class Chain(Document):

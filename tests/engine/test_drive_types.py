@@ -21,9 +21,9 @@ def typed(example: Project, kind: str, scenario: str = "start-pretension-190", *
     for k, drive in enumerate(project.drives):
         drive.drive_type = kind
         if kind == "vfd":
-            drive.vfd = VfdSettings(follow="head" if k else None)
+            drive.vfd = VfdSettings(follow="head" if k else "")
         elif kind == "cst":
-            drive.cst = CstSettings(follow="head" if k else None)
+            drive.cst = CstSettings(follow="head" if k else "")
     project.scenarios = [project.scenario(scenario).model_copy(update=changes)]
     return Project.model_validate(project.model_dump())
 

@@ -1,0 +1,21 @@
+"""Stage 2's drive tab: the drive type and its converter settings, as a user sets them."""
+
+from __future__ import annotations
+
+from PySide6.QtWidgets import QComboBox
+
+
+def test_a_converter_drive_is_chosen_and_runs(qtbot, make_window, short_project):
+    window = make_window(short_project)
+    for drive in (0, 1):  # each with the converter's defaults: speed control of its own
+        combo = window.findChild(QComboBox, f"drives[{drive}].drive_type")
+        assert combo is not None
+        assert [combo.itemData(i) for i in range(combo.count())] == ["dol", "vfd", "cst"]
+        combo.setCurrentIndex(combo.findData("vfd"))
+    assert [d.drive_type for d in window.document.project.drives] == ["vfd", "vfd"]
+    stage2 = window.stage2
+    stage2.scenarios.select("start-pretension-190")
+    with qtbot.waitSignal(stage2.run_ended, timeout=90_000) as ended:
+        stage2.run()
+    result = ended.args[0].result
+    assert "head_speed_reference" in result.signals and "head_coupler_torque" not in result.signals
