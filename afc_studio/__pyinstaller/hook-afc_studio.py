@@ -57,4 +57,5 @@ datas = [
 module_collection_mode = {
     "afc_studio.engine.kernel": "py",
     "afc_studio.engine.drive_kernels": "py",
+    "afc_studio.engine.modern_drives": "py",
 }
