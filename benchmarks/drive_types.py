@@ -88,8 +88,21 @@ def row(project: Project) -> dict[str, float]:
     }
 
 
-def page(rows: dict[str, dict[str, float]]) -> str:
-    """docs/drive-types.md from the figures of each type."""
+def settings_note(example: Project) -> str:
+    """What the converter and the CST variants are set to (from the catalog records)."""
+    vfd, cst = variant(example, "vfd").head.vfd_settings, variant(example, "cst").head.cst_settings
+    shape = "S-curve" if vfd.s_curve else "linear"
+    return (f"Converter {vfd.name}: speed ramp {vfd.ramp_time_s:g} s ({shape}), "
+            f"torque limit {vfd.torque_limit_pct:g} % of rated, the tail a torque follower. CST {cst.name}: "
+            f"motors run up unloaded, the clutch closes {cst.engage_delay_s:g} s after switch-on with a "
+            f"{cst.ramp_time_s:g} s pressure ramp, capacity {cst.capacity_Nm / 1e3:.0f} kN·m at the output, "
+            "the tail on a load-share loop. The converter's limit caps the motor torque, not the rotor's "
+            "kinetic energy: its motors turn rigidly with the chain and stop with it in a jam, where the "
+            "couplers let the motors run on and the CST's clutch slips above its capacity.")
+
+
+def page(rows: dict[str, dict[str, float]], note: str) -> str:
+    """docs/drive-types.md from the figures of each type and the settings' ``note``."""
     lines = [
         "# Drive types side by side",
         "",
@@ -102,6 +115,8 @@ def page(rows: dict[str, dict[str, float]]) -> str:
         "100 s; trip: the mean chain speed 20–30 s after the head drive trips at 60 s; load share "
         "error: the mean over the steady window of the largest deviation of a drive's share from "
         "its rated share, under the shearer's moving load.",
+        "",
+        note,
         "",
         "| Drive type | Start time s | Peak start tension kN | Jam peak tension kN "
         "| Chain speed after head trip m/s | Load share error % | Start energy kWh |",
@@ -128,7 +143,7 @@ def main() -> None:
         rows[kind] = row(project)
         print(kind, {k: round(v, 3) if math.isfinite(v) else v for k, v in rows[kind].items()},
               file=sys.stderr)
-    (ROOT / "docs" / "drive-types.md").write_text(page(rows), encoding="utf-8")
+    (ROOT / "docs" / "drive-types.md").write_text(page(rows, settings_note(example)), encoding="utf-8")
 
 
 if __name__ == "__main__":
