@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+import importlib.util
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from afc_studio import paths
 from afc_studio.engine.simulation import Simulation
 from afc_studio.evaluate.summary import steady_window
-from afc_studio.project import Project
+from afc_studio.project import Project, load_project
 from afc_studio.project.drive_types import CstSettings, VfdSettings
+from afc_studio.project.io import project_to_json
 from afc_studio.project.model import Friction, FrictionRun
 
 
@@ -129,3 +133,37 @@ def test_polygon_ripple_matches_the_closed_form(example: Project, teeth: int) ->
     ripple = (v.max() - v.min()) / v.max()
     assert ripple == pytest.approx(1.0 - math.cos(math.pi / teeth), rel=0.02)
     assert (omega.max() - omega.min()) / omega.max() < 0.1 * ripple, "at constant sprocket speed"
+
+
+@pytest.mark.parametrize("kind", ["vfd", "cst"])
+def test_example_variants_are_the_scripts_and_run_their_scenarios(example: Project, kind: str) -> None:
+    script = Path(__file__).resolve().parents[2] / "benchmarks" / "drive_types.py"
+    spec = importlib.util.spec_from_file_location("drive_types_script", script)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    path = paths.example_project().with_name(f"sgz1000-2000-{kind}.afc")
+    stored = load_project(path)
+    assert project_to_json(stored) == project_to_json(module.variant(example, kind))
+    assert [d.drive_type for d in stored.drives] == [kind, kind]
+    assert [d.follows for d in stored.drives] == [None, "head"]
+    assert [s.name for s in stored.scenarios] == ["start-loaded", "jam", "head-trip", "shearer-sharing"]
+    trip = Simulation(stored, "head-trip").run_to_end()
+    carried = trip.between(80.0, 90.0)
+    assert carried["chain_speed"].mean() > 0.9 * trip.between(50.0, 60.0)["chain_speed"].mean(), \
+        "the tail carries on"
+
+
+def test_cst_clutch_slips_at_its_capacity_in_a_jam(example: Project) -> None:
+    project = typed(example, "cst", "jam-with-couplers", duration_s=106.0)
+    sim = Simulation(project)
+    result = sim.run_to_end()
+    capacity = project.head.cst_settings.capacity_Nm / project.head.gearbox.total_ratio
+    held = result.time >= 103.0
+    for name in ("head", "tail"):
+        clutch = result[f"{name}_clutch_torque"]
+        assert clutch.max() <= capacity * (1 + 1e-12)
+        assert clutch[held].min() > 0.99 * capacity, "held by the jam, the clutch slips at capacity"
+        assert result[f"{name}_clutch_slip"][held].min() > 90.0
+        assert result[f"{name}_motor_speed"][held].min() > 0.9 * project.head.motor.rated_speed_rpm, \
+            "the motors run on"
