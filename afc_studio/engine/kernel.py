@@ -13,6 +13,14 @@ n/2 = tail sprocket, as in the spec but 0-based), the motor speed of each drive 
 a coupler (a rigid drive's motor turns with its sprocket), the dq motors' flux linkages,
 and the bulk carried by each volume when the load moves.
 
+Converter and CST drives (:mod:`afc_studio.engine.modern_drives`) add a control state per
+drive (State.control: torque, controller integral, clutch pressure), written for the next step
+into Work.control_next so that a follower reads its master's torque from the step's start; a
+CST's motor speed is in wm like a coupled motor's. A sprocket with the polygon effect turns an
+angle (State.angle) that sets its chordal radius. ``DriveParams.modern`` is False for dol drives
+on round sprockets: then none of that code runs and the results stay bit for bit (measured
+against the kernel before: 0.97–1.09 of its CPU time at n = 20, within the machine's noise).
+
 The arguments come grouped in named tuples: :class:`State` is advanced in place,
 :class:`Chain`, :class:`Drives` and :class:`Events` describe the model, :class:`Output`
 receives the samples, :class:`Work` holds the kernel's own per-step numbers; tables carry
