@@ -197,11 +197,13 @@ def _cst_pressure_command(drives, state, d: int, step: int, clutch: float, v: fl
     if master >= 0:
         error = (drives.control[d, K_SHARE] * state.control[master, C_TORQUE] - clutch) \
             / drives.control[d, K_CAPACITY]
+    elif engaged >= drives.control[d, K_RAMP]:
+        return 1.0, integral  # the start is over: full pressure, the clutch locks
     elif int(drives.control[d, K_MODE]) == MODE_SPEED:
         rated = drives.control[d, K_RATED_CHAIN_SPEED]
         error = (rated * ramp_fraction(engaged, drives.control[d, K_RAMP], True) - v) / rated
     else:
-        return min(engaged / drives.control[d, K_RAMP], 1.0), integral
+        return engaged / drives.control[d, K_RAMP], integral
     command, integral = pi_control(error, integral, drives.control[d, K_GAIN],
                                    drives.control[d, K_INTEGRAL_TIME], 1.0, dt)
     return max(command, 0.0), integral

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from afc_studio import paths
+from afc_studio.engine import modern_drives as md
 from afc_studio.engine.simulation import Simulation
 from afc_studio.evaluate.summary import steady_window
 from afc_studio.project import Project, load_project
@@ -87,11 +88,18 @@ def test_torque_limit_caps_the_jam_torque(example: Project) -> None:
         assert torque.max() >= 0.99 * limit, "the speed controller drives into the limit"
 
 
-def test_cst_passes_nothing_open_and_the_full_motor_torque_locked(example: Project) -> None:
+@pytest.mark.parametrize("control", ["ramp", "speed"])
+def test_cst_passes_nothing_open_and_the_full_motor_torque_locked(example: Project, control: str) -> None:
     project = typed(example, "cst", duration_s=40.0)
+    project.drives[0].cst = CstSettings(control=control)
     sim = Simulation(project)
     result = sim.run_to_end()
-    engage = project.head.cst_settings.engage_delay_s
+    settings = project.head.cst_settings
+    engage = settings.engage_delay_s
+    if control == "speed":  # the chain follows the S-curve reference: half way at half time
+        rated = sim.model.drives[0].control[md.K_RATED_CHAIN_SPEED]
+        half = np.searchsorted(result.time, engage + 0.5 * settings.ramp_time_s)
+        assert result["chain_speed"][half] == pytest.approx(0.5 * rated, abs=0.05 * rated)
     open_ = result.time < engage
     assert np.all(result["head_clutch_torque"][open_] == 0.0)
     assert np.all(result["velocity"][open_] == 0.0), "the chain stays at rest"
