@@ -4,8 +4,8 @@ Only adds the ``converters`` and ``cst_gearboxes`` tables; no other table is alt
 user row stays as it was. Their rows arrive with the next reseed (the seed fingerprint covers
 the new files).
 
-Revision ID: 0004
-Revises: 0003
+Revision ID: 0005
+Revises: 0004
 """
 
 from __future__ import annotations
@@ -13,8 +13,8 @@ from __future__ import annotations
 import sqlalchemy as sa
 from alembic import op
 
-revision = "0004"
-down_revision = "0003"
+revision = "0005"
+down_revision = "0004"
 branch_labels = None
 depends_on = None
 
