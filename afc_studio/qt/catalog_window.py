@@ -38,6 +38,8 @@ TITLES = {
     "sprockets": QT_TRANSLATE_NOOP("CatalogWindow", "Sprockets"),
     "conveyors": QT_TRANSLATE_NOOP("CatalogWindow", "Reference conveyors"),
     "schemes": QT_TRANSLATE_NOOP("CatalogWindow", "Design schemes"),
+    "converters": QT_TRANSLATE_NOOP("CatalogWindow", "Frequency converters"),
+    "cst_gearboxes": QT_TRANSLATE_NOOP("CatalogWindow", "CST gearboxes"),
 }
 HIDDEN = ("id", "source", "project_json")
 
