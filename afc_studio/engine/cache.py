@@ -37,7 +37,7 @@ from pathlib import Path
 from afc_studio import __version__, paths
 
 ENGINE_DIR = Path(os.path.abspath(os.path.dirname(__file__)))  # as numba sees the sources
-COMPILED_SOURCES = ("kernel.py", "drive_kernels.py")
+COMPILED_SOURCES = ("kernel.py", "drive_kernels.py", "modern_drives.py")
 # AFC_STUDIO_COMPILED_DIR relocates the installation's cache (packagers, tests).
 INSTALL_DIR = Path(os.environ.get("AFC_STUDIO_COMPILED_DIR")
                    or Path(os.path.abspath(os.path.dirname(paths.__file__))) / "_compiled")
