@@ -96,7 +96,7 @@ def _broken(example: Project, tmp_path: Path) -> Path:
 @pytest.mark.parametrize(
     ("setup", "expected"),
     [
-        ("field", ["drives[0].motor.rated_power_kW", "-5", "> 0"]),
+        ("field", ["drives[0].motor.rated_power_kW", "-5", "≥ 1"]),
         ("json", ["corrupt JSON", "line 1"]),
         ("scenario", ["scenario", "nope", "start-pretension-0"]),
         ("elements", ["elements = 9", "even"]),
