@@ -15,7 +15,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from afc_studio.engine import kernel
+from afc_studio.engine import kernel, tensioning
 from afc_studio.engine.components import FluidCoupler, GearboxModel, SimplifiedMotor
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.drive_kernels import DQ_SUBSTEP_S
@@ -90,6 +90,8 @@ class AssembledModel:
     bulk_coef: np.ndarray  # (kernel.BULK_ROWS, n): how mass and friction follow the bulk
     loading: np.ndarray  # kernel.LOADING_PARAMS entries
     surges: np.ndarray  # (k, 3): start s, end s, feed factor
+    tail: kernel.Tail  # the tail tensioner (locked: a fixed loop); kernel_inputs copies its state
+    twin: kernel.Twin  # the twin strands (off: one equivalent strand)
     lay_angle: np.ndarray = field(repr=False)  # rad per volume
     # What set dt: "chain" (its stiffest mode), "head" or "tail" (that motor's time
     # constant) or "dq" (the dq motor's cap); the run guard names it.
@@ -115,7 +117,9 @@ class AssembledModel:
         volumes[kernel.V_F_SLIDING] = self.f_sliding
         volumes[kernel.V_F_VISCOUS] = self.f_viscous
         volumes[kernel.V_F_GRAVITY] = self.f_gravity
-        chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef)
+        tail, twin = tensioning.fresh(self.tail, self.twin)
+        chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef,
+                             tail=tail, twin=twin)
         d0, d1 = self.drives
 
         def pair(a: float, b: float) -> tuple[float, float]:
@@ -228,11 +232,16 @@ def assemble(
     c = 2.0 * zeta * np.sqrt(k * reduced)
     rest = np.full(n, scenario.pretension_kN * 1e3) / k
 
-    dt, stride = _time_step(k, loop.chain_mass, zeta, drives, coupled, scenario.output_interval_s,
-                            step_scale)
-    limits = _step_limits(k, loop.chain_mass, zeta, drives, coupled)
+    twin = tensioning.twin_inputs(project, scenario.pretension_kN * 1e3, k, c, loop.ell, loop.chain_mass)
+    # A stiffer strand on half the mass sets the chain's limit (equal halves: k itself).
+    k_step = np.maximum(k, twin.stiffness.max(axis=0) * 2.0) if twin.on else k
+    tail_limit = tensioning.tail_step_limit(project, scenario, k)
+    dt, stride = _time_step(k_step, loop.chain_mass, zeta, drives, coupled, scenario.output_interval_s,
+                            step_scale, tail_limit)
+    limits = _step_limits(k_step, loop.chain_mass, zeta, drives, coupled, tail_limit)
     step_limit = min(limits, key=limits.__getitem__)
     events = _events(project, scenario, n, dt)
+    tail = tensioning.tail_inputs(project, scenario, rest, twin, events["jam_step"], dt)
     loading, surges = _loading(scenario, project.conveyor.sprocket_centre_distance_m, n,
                                lambda t: round(t / dt), dt)
     return AssembledModel(
@@ -244,7 +253,8 @@ def assemble(
         stride=stride, steps=round(scenario.duration_s / dt),
         substeps=max(1, math.ceil(dt / DQ_SUBSTEP_S - 1e-9)), **events,
         bulk=loop.carry * loop.bulk, bulk_coef=_bulk_coefficients(project, loop, mass),
-        loading=loading, surges=surges, lay_angle=loop.lay, step_limit=step_limit,
+        loading=loading, surges=surges, tail=tail, twin=twin, lay_angle=loop.lay,
+        step_limit=step_limit,
     )
 
 
@@ -383,7 +393,8 @@ MAX_STRIDE = 1e15
 
 
 def _step_limits(
-    k: np.ndarray, chain_mass: np.ndarray, zeta: float, drives: tuple[DriveModel, ...], coupled: bool
+    k: np.ndarray, chain_mass: np.ndarray, zeta: float, drives: tuple[DriveModel, ...], coupled: bool,
+    tail_limit: float | None = None,
 ) -> dict[str, float]:
     """The largest step each part of the model allows, s, by what sets it (the keys of
     :attr:`AssembledModel.step_limit`)."""
@@ -400,6 +411,8 @@ def _step_limits(
         limits[d.name] = d.motor.time_constant(extra)
     if any(isinstance(d.motor, DqMotor) for d in drives):
         limits["dq"] = DQ_MAX_STEP_S
+    if tail_limit is not None:  # a moving tail frame (tensioning.tail_step_limit)
+        limits["tensioner"] = tail_limit
     return limits
 
 
@@ -411,10 +424,12 @@ def _time_step(
     coupled: bool,
     output_interval: float,
     step_scale: float,
+    tail_limit: float | None = None,
 ) -> tuple[float, int]:
-    """The step from the stiffest chain mode and the motor time constant, fitted so that
-    the output interval is a whole number of steps. Returns (dt in s, steps per sample)."""
-    dt = min(_step_limits(k, chain_mass, zeta, drives, coupled).values()) * step_scale
+    """The step from the stiffest chain mode and the motor time constant (and a moving tail
+    frame), fitted so that the output interval is a whole number of steps. Returns (dt in s,
+    steps per sample)."""
+    dt = min(_step_limits(k, chain_mass, zeta, drives, coupled, tail_limit).values()) * step_scale
     # A vanishing limit (a denormal inertia or mass) must reach the run guard as a huge step
     # count that names its fields, not fail here dividing by zero.
     ratio = output_interval / dt if dt > 0.0 else math.inf

@@ -112,6 +112,9 @@ def step_reason(project: Project, model: AssembledModel) -> str:
                 f"{conveyor.chain_loop_length_m:g} m over discretisation.elements = {model.elements} "
                 f"(volumes of {model.volume_length:.3g} m), chain.mass_per_m_kg = "
                 f"{chain.mass_per_m_kg:g} kg/m, chain.axial_stiffness_MN = {chain.axial_stiffness_MN:g} MN")
+    if model.step_limit == "tensioner":
+        return ("the moving tail frame: tensioner.frame_mass_kg on the chain, its end stops "
+                "(tensioner.stop_stiffness_MN_m) and the cylinder's gas or oil")
     if model.step_limit == "dq":
         return "the dq motor model's step of at most 1 ms (head.motor.model / tail.motor.model = 'dq')"
     drive = project.head if model.step_limit == "head" else project.tail

@@ -93,6 +93,14 @@ PSI_S, PSI_R = 0, 1
  V_F_GRAVITY) = range(8)
 VOLUME_ROWS = 8
 
+# The tail tensioner's modes, entries of Tail.state and columns of Output.tail.
+TAIL_LOCKED, TAIL_PRESSURE, TAIL_AUTOMATIC = 0, 1, 2
+SIGNAL_SLACK, SIGNAL_PRESSURE = 0, 1
+TS_X, TS_V, TS_GAS, TS_P, TS_FLOW, TS_STOP = range(6)
+TAIL_STATE = 6
+TO_EXTENSION, TO_SPEED, TO_PRESSURE, TO_FLOW, TO_STOP_FORCE = range(5)
+TAIL_OUTPUTS = 5
+
 
 class State(NamedTuple):
     """What the kernel advances, in place."""
@@ -107,6 +115,54 @@ class State(NamedTuple):
     totals: np.ndarray  # kg fed and discharged (T_*) since the start
 
 
+class Tail(NamedTuple):
+    """The tail tensioner: the tail sprocket's frame slides along the face on a cylinder.
+
+    Its extension beyond the set position lengthens both runs' springs at the tail sprocket
+    (n/2 − 1 and n/2) by the same amount. ``mode`` TAIL_LOCKED leaves the kernel as without a
+    tensioner. Pressures Pa, forces N, lengths m, volumes m³.
+    """
+
+    mode: int
+    mass: float  # kg, the sliding frame
+    area: float  # m², the cylinders' piston area
+    stroke: float  # m
+    start: float  # m, extension at the set pretension (TS_X is measured from it)
+    stop_k: float  # N/m, end stops
+    stop_c: float  # N·s/m
+    f_static: float  # N, frame friction
+    f_sliding: float  # N
+    gas_constant: float  # p·V^κ of the accumulator's gas, Pa·m^(3κ)
+    kappa: float
+    relief: float  # Pa
+    oil_modulus: float  # Pa
+    dead_volume: float  # m³
+    signal: int  # SIGNAL_*: what the controller measures
+    set_point: float  # N or Pa
+    deadband: float  # N or Pa
+    gain: float  # m/s per N or per Pa
+    max_speed: float  # m/s
+    lock_step: int  # the controller holds from this step on (a jam)
+    rest: np.ndarray  # (3, 2): rest stretch of springs n/2 − 1, n/2 at the set position, m;
+    # row 0 the loop's (Chain.volumes), rows 1, 2 the twin strands'
+    state: np.ndarray  # TAIL_STATE entries TS_*, advanced in place
+
+
+class Twin(NamedTuple):
+    """Two strands coupled at every flight; State.x and State.force are then the pair's mean
+    displacement and summed tension, ``d`` the strands' relative displacement x_a − x_b."""
+
+    on: bool
+    stiffness: np.ndarray  # (2, n) N/m per strand and spring
+    damping: np.ndarray  # (2, n) N·s/m
+    rest: np.ndarray  # (2, n) m, each strand's rest stretch
+    flight_k: float  # N/m, the flights of one volume together
+    flight_c: float  # N·s/m
+    d: np.ndarray  # (n,) m, x_a − x_b, advanced in place
+    dv: np.ndarray  # (n,) m/s
+    force: np.ndarray  # (2, n) N, each strand's tension from the start of the last step
+
+
 class Chain(NamedTuple):
     """The control volumes and springs."""
 
@@ -116,6 +172,8 @@ class Chain(NamedTuple):
     volumes: np.ndarray
     stick_band: float  # m/s
     bulk_coef: np.ndarray  # (BULK_ROWS, n): how mass and friction follow the bulk
+    tail: Tail  # the tail tensioner (its own copy per run: it holds state)
+    twin: Twin  # the twin strands (twin.on False: one equivalent strand)
 
 
 class DriveParams(NamedTuple):
@@ -183,6 +241,8 @@ class Output(NamedTuple):
     force: np.ndarray  # (rows, n) N
     bulk: np.ndarray  # (rows, n) kg/m
     discharge: np.ndarray  # kg/s at the head
+    tail: np.ndarray  # (rows, TAIL_OUTPUTS), columns TO_*
+    strand: np.ndarray  # (rows, 2, n) N, each strand's tension ((rows, 2, 0) with one strand)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -200,6 +260,30 @@ def spring_forces(
             if force < 0.0:
                 force = 0.0
         out[j] = force
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def twin_forces(x: np.ndarray, v: np.ndarray, twin: Twin, out: np.ndarray) -> None:
+    """Both strands' tension-only Kelvin springs (into twin.force) and their sum (into out), N.
+
+    Strand a sits at x + d/2, strand b at x − d/2; with equal halves and d = 0 each strand
+    carries exactly half of what :func:`spring_forces` gives the equivalent strand."""
+    n = x.shape[0]
+    for j in range(n):
+        b = j + 1 if j + 1 < n else 0
+        total = 0.0
+        for s in range(2):
+            half = 0.5 if s == 0 else -0.5
+            stretch = x[j] - x[b] + half * (twin.d[j] - twin.d[b]) + twin.rest[s, j]
+            force = 0.0
+            if stretch > 0.0:
+                force = (twin.stiffness[s, j] * stretch
+                         + twin.damping[s, j] * (v[j] - v[b] + half * (twin.dv[j] - twin.dv[b])))
+                if force < 0.0:
+                    force = 0.0
+            twin.force[s, j] = force
+            total += force
+        out[j] = total
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -454,6 +538,112 @@ def _chain_step(
         state.x[i] += dt * state.v[i]
 
 
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _twin_step(chain: Chain, dt: float) -> None:
+    """The strands' relative motion d over one step, from their tensions at its start.
+
+    Friction, gravity and the fed bulk act on the flights, so on the pair's common motion
+    (the chain step); the relative motion meets the flights' stiffness and damping, taken
+    implicitly (the flights are far stiffer than a volume's chain). Both sprockets hold the
+    strands together (d = 0 at volumes 0 and n/2): a shared shaft."""
+    twin = chain.twin
+    n = twin.d.shape[0]
+    half = n // 2
+    for i in range(n):
+        if i == 0 or i == half:
+            continue
+        behind = i - 1 if i > 0 else n - 1
+        pull = ((twin.force[0, behind] - twin.force[0, i])
+                - (twin.force[1, behind] - twin.force[1, i]))
+        # Each strand has half the volume's mass: d'' = (2/m)·(pull − 2·f_flight).
+        g = 2.0 * dt / chain.volumes[V_MASS, i]
+        twin.dv[i] = ((twin.dv[i] + g * (pull - 2.0 * twin.flight_k * twin.d[i]))
+                      / (1.0 + 2.0 * g * (twin.flight_k * dt + twin.flight_c)))
+        twin.d[i] += dt * twin.dv[i]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _tail_command(tail: Tail, force: np.ndarray, half: int, step: int) -> float:
+    """The automatic controller's cylinder speed, m/s (0 inside its deadband, while it holds
+    after a jam, and at either end of the stroke)."""
+    if step >= tail.lock_step:
+        return 0.0
+    if tail.signal == SIGNAL_SLACK:
+        measured = min(force[half - 1], force[half])
+    else:
+        measured = tail.state[TS_P]
+    error = tail.set_point - measured
+    if abs(error) <= tail.deadband:
+        return 0.0
+    speed = max(-tail.max_speed, min(tail.max_speed, tail.gain * error))
+    extension = tail.start + tail.state[TS_X]
+    if (speed > 0.0 and extension >= tail.stroke) or (speed < 0.0 and extension <= 0.0):
+        return 0.0
+    return speed
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _tail_step(state: State, chain: Chain, step: int, dt: float) -> None:
+    """The tail frame over one step (symplectic Euler, like the chain, from the tensions at
+    the step's start), then its cylinder's pressure; the springs at the tail sprocket then
+    follow the frame's extension."""
+    tail = chain.tail
+    half = state.x.shape[0] // 2
+    extension = tail.start + tail.state[TS_X]
+    speed = tail.state[TS_V]
+    stop = 0.0  # the end stops push back (their damping only while they are compressed)
+    if extension < 0.0:
+        stop = -tail.stop_k * extension - tail.stop_c * min(speed, 0.0)
+    elif extension > tail.stroke:
+        stop = -tail.stop_k * (extension - tail.stroke) - tail.stop_c * max(speed, 0.0)
+    external = tail.state[TS_P] * tail.area - state.force[half - 1] - state.force[half] + stop
+    new_v, _ = _project(speed, external, dt / tail.mass, tail.f_static, tail.f_sliding, 0.0,
+                        chain.stick_band)
+    tail.state[TS_V] = new_v
+    tail.state[TS_X] += dt * new_v
+    tail.state[TS_STOP] = stop
+    swept = tail.area * new_v  # m³/s drawn into the cylinder by its extension
+    if tail.mode == TAIL_PRESSURE:
+        # The accumulator gives up the oil: its gas expands, p·V^κ = const; oil pushed back
+        # beyond the relief pressure goes to tank instead (the gas stays at that volume).
+        gas = tail.state[TS_GAS] + dt * swept
+        gas = max(gas, (tail.gas_constant / tail.relief) ** (1.0 / tail.kappa))
+        tail.state[TS_GAS] = gas
+        tail.state[TS_P] = tail.gas_constant / gas**tail.kappa
+        tail.state[TS_FLOW] = swept
+    else:
+        # The closed cylinder's oil column; the controller's pump adds or takes oil.
+        pumped = tail.area * _tail_command(tail, state.force, half, step)
+        oil = tail.dead_volume + tail.area * (tail.start + tail.state[TS_X])
+        pressure = tail.state[TS_P] + dt * tail.oil_modulus / oil * (pumped - swept)
+        tail.state[TS_P] = min(max(pressure, 0.0), tail.relief)
+        tail.state[TS_FLOW] = pumped
+    shift = tail.state[TS_X]
+    chain.volumes[V_REST, half - 1] = tail.rest[0, 0] + shift
+    chain.volumes[V_REST, half] = tail.rest[0, 1] + shift
+    if chain.twin.on:
+        for s in range(2):
+            chain.twin.rest[s, half - 1] = tail.rest[1 + s, 0] + shift
+            chain.twin.rest[s, half] = tail.rest[1 + s, 1] + shift
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def _record_tension(chain: Chain, force: np.ndarray, out: Output, row: int) -> None:
+    """The tensioner's and the strands' outputs into row ``row``."""
+    tail, half = chain.tail, force.shape[0] // 2
+    if tail.mode == TAIL_LOCKED:  # the locked cylinder carries both tensions at the tail
+        out.tail[row, TO_PRESSURE] = (force[half - 1] + force[half]) / tail.area
+    else:
+        out.tail[row, TO_PRESSURE] = tail.state[TS_P]
+    out.tail[row, TO_EXTENSION] = tail.start + tail.state[TS_X]
+    out.tail[row, TO_SPEED] = tail.state[TS_V]
+    out.tail[row, TO_FLOW] = tail.state[TS_FLOW]
+    out.tail[row, TO_STOP_FORCE] = tail.state[TS_STOP]
+    for s in range(2):
+        for j in range(out.strand.shape[2]):
+            out.strand[row, s, j] = chain.twin.force[s, j]
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def _record(v: np.ndarray, force: np.ndarray, bulk: np.ndarray, coef: np.ndarray, t: float,
             sample: np.ndarray, out: Output, row: int) -> bool:
@@ -499,6 +689,7 @@ def advance(
     loading, surges = events.loading, events.surges
     n = x.shape[0]
     moving = int(loading[L_MODE]) != LOAD_CONSTANT
+    twin, tail_moves = chain.twin, chain.tail.mode != TAIL_LOCKED
     row = 0
     dt_over_m = dt / vol[V_MASS]
     drive_force = np.zeros(2)
@@ -511,7 +702,10 @@ def advance(
         if step == k_end and not record_end:
             break
         t = step * dt
-        spring_forces(x, v, stiffness, damping, rest, force)
+        if twin.on:
+            twin_forces(x, v, twin, force)
+        else:
+            spring_forces(x, v, stiffness, damping, rest, force)
         fill = _schedule(t, fill_t, fill_v)
         level = _schedule(t, supply_t, supply_v)
         record = step % stride == 0
@@ -547,12 +741,17 @@ def advance(
         if record:
             if not _record(v, force, bulk, coef, t, sample, out, row):
                 return STATUS_NONFINITE, step
+            _record_tension(chain, force, out, row)
             row += 1
         if step == k_end:
             break
         if moving:
             _feed(t, loading, surges, coef, n // 2, feed)
         _chain_step(state, chain, work, params, events.jam, step, dt)
+        if twin.on:
+            _twin_step(chain, dt)
+        if tail_moves:
+            _tail_step(state, chain, step, dt)
         if moving:
             _carry_bulk(v, bulk, totals, coef, vol, feed, dt, dt_over_m)
         if params.coupled:

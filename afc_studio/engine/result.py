@@ -18,7 +18,7 @@ import numpy as np
 CSV_BLOCK_CELLS = 1 << 20  # values formatted at a time: the CSV writer's memory, not the run's
 # How a unit is spelled in a column name (CSV, MAT): "head_motor_speed_rpm", "tension_1_kN".
 UNIT_SUFFIX = {"r/min": "rpm", "N·m": "Nm", "kW": "kW", "m/s": "m_s", "t/h": "t_h",
-               "kN": "kN", "%": "pct", "1": "", "s": "s"}
+               "kN": "kN", "%": "pct", "1": "", "s": "s", "mm/s": "mm_s", "l/min": "l_min"}
 
 
 @dataclass

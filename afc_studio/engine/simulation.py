@@ -29,6 +29,7 @@ from afc_studio.project.model import Project
 CHUNK_WALL_TIME_S = 0.05  # aim per kernel call: 20 a second of wall time at most
 FIRST_CHUNK_WALL_TIME_S = 0.02  # the first call, sized from the estimated step cost
 RPM = 30.0 / math.pi
+STRANDS = ("a", "b")  # the twin chain's strands, as the signals name them
 
 
 class SolverError(RuntimeError):
@@ -198,6 +199,8 @@ class Simulation:
             t=np.zeros(rows), drive=np.zeros((rows, 2, kernel.DRIVE_OUTPUTS)),
             v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
             bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
+            tail=np.zeros((rows, kernel.TAIL_OUTPUTS)),
+            strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
         )
         status, at = kernel.advance(
             self._state, self._chain, self._drives, self._events,
@@ -230,6 +233,12 @@ class Simulation:
         add("bulk", out.bulk, "kg/m", "bulk carried per metre of each volume's loaded run")
         add("tension", out.force / 1e3, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
         add("velocity", out.v, "m/s", "velocity of each control volume")
+        if self.project.tensioner is not None:
+            _tail_signals(add, out.tail)
+        if m.twin.on:
+            for s, name in enumerate(STRANDS):
+                add(f"strand_{name}_tension", out.strand[:, s] / 1e3, "kN",
+                    f"tension of strand {name} in each spring (twin chain)")
         return SimulationResult(out.t, signals, units, desc)
 
 
@@ -238,6 +247,19 @@ def _chunk_steps(stride: int, wanted: float) -> int:
     when it spans one or more (chunks of whole samples), else just ``wanted`` (≥ 1)."""
     wanted = max(1, min(int(wanted), 1 << 40))
     return stride * (wanted // stride) if wanted >= stride else wanted
+
+
+def _tail_signals(add: Callable[[str, np.ndarray, str, str], None], tail: np.ndarray) -> None:
+    """The tail tensioner's signals from its kernel columns ``tail`` (samples, TAIL_OUTPUTS)."""
+    add("tail_frame_extension", tail[:, kernel.TO_EXTENSION], "m",
+        "tail tensioner: cylinder extension (0 … stroke)")
+    add("tail_frame_speed", tail[:, kernel.TO_SPEED] * 1e3, "mm/s", "tail tensioner: frame speed")
+    add("tail_cylinder_pressure", tail[:, kernel.TO_PRESSURE] / 1e5, "bar",
+        "tail tensioner: cylinder pressure")
+    add("tail_cylinder_flow", tail[:, kernel.TO_FLOW] * 6e4, "l/min",
+        "tail tensioner: oil flow into the cylinder (accumulator or pump)")
+    add("tail_stop_force", tail[:, kernel.TO_STOP_FORCE] / 1e3, "kN",
+        "tail tensioner: end stops' force on the frame (+ the retracted stop, − the extended one)")
 
 
 def _drive_signals(

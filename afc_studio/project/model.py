@@ -227,6 +227,23 @@ class Drive(Document):
     sprocket: Sprocket = Field(default_factory=Sprocket)
 
 
+class Strand(Document):
+    """One strand of a twin chain: its share of the chain's stiffness and how much longer it is."""
+
+    stiffness_share: float = quantity(
+        0.5, "1", "Share of the chain's axial stiffness EA this strand has", gt=0, le=1
+    )
+    length_offset_pct: float = quantity(
+        0.0, "%", "Length beyond the nominal loop (a replaced section, a mismatched pair)", ge=-2, le=2
+    )
+    wear_elongation_pct: float = quantity(0.0, "%", "Wear elongation of the strand", ge=0, le=5)
+
+    @property
+    def extra_length_fraction(self) -> float:
+        """How much longer than nominal the strand is, per metre of loop (offset and wear)."""
+        return (self.length_offset_pct + self.wear_elongation_pct) / 100.0
+
+
 class Chain(Document):
     name: str = Field("42x152 twin", description="Chain designation")
     link_diameter_mm: f.LinkDiameterMm = 42.0
@@ -243,6 +260,22 @@ class Chain(Document):
     fatigue_reference_cycles: f.FatigueReferenceCycles = 1.2e5
     fatigue_slope: f.FatigueSlope = 3.0
     fatigue_limit_MPa: f.FatigueLimitMPa = 20.0
+    strand_model: Literal["equivalent", "twin"] = Field(
+        "equivalent", description="Chain model: one equivalent strand, or two strands coupled "
+        "at every flight (each with its own stiffness and length)",
+    )
+    twin_strands: tuple[Strand, Strand] = Field(
+        default_factory=lambda: (Strand(), Strand()),
+        description="The two strands of the twin model (used when strand_model is twin)",
+        strict=False,  # a JSON array
+    )
+    flight_spacing_m: float = quantity(
+        0.912, "m", "Distance between flights along the chain (twin model)", gt=0, le=20
+    )
+    flight_stiffness_MN_m: float = quantity(
+        20.0, "MN/m", "Stiffness of one flight against the two strands' relative displacement "
+        "(twin model)", gt=0, le=1e5,
+    )
 
     @model_validator(mode="after")
     def _stiff_enough(self) -> Chain:
@@ -398,6 +431,92 @@ class VoltageDip(Document):
     remaining: float = quantity(0.7, "1", "Supply voltage during the dip, share of rated", ge=0, le=1)
 
 
+TensionerMode = Literal["locked", "pressure", "automatic"]
+
+
+class Tensioner(Document):
+    """The hydraulic tail tensioner: the tail frame slides along the face on a cylinder.
+
+    *locked*: set to the scenario's pretension and held (a fixed loop); *pressure*: held by an
+    accumulator (gas spring p·V^κ = const) behind a relief valve; *automatic*: a controller
+    pumps oil into or out of the closed cylinder from a measured signal.
+    """
+
+    name: str = Field("", description="Catalog designation")
+    mode: TensionerMode = Field("locked", description="Control mode")
+    frame_mass_kg: float = quantity(
+        8000.0, "kg", "Mass of the sliding tail frame with its sprocket (and drive)", gt=0, le=1e6
+    )
+    cylinder_area_cm2: float = quantity(
+        402.0, "cm²", "Piston area of the cylinders together (two of 160 mm bore: 402 cm²)", gt=0, le=1e5
+    )
+    stroke_m: float = quantity(0.8, "m", "Stroke of the cylinder", gt=0, le=5)
+    start_extension_m: float = quantity(
+        0.4, "m", "Extension of the cylinder when the pretension is set", ge=0, le=5
+    )
+    stop_stiffness_MN_m: float = quantity(
+        200.0, "MN/m", "Stiffness of the end stops at either end of the stroke", gt=0, le=1e5
+    )
+    friction_static_kN: float = quantity(
+        20.0, "kN", "Static friction of the frame on its base", ge=0, le=1e4
+    )
+    friction_sliding_kN: float = quantity(
+        15.0, "kN", "Sliding friction of the frame on its base", ge=0, le=1e4
+    )
+    gas_volume_l: float = quantity(
+        20.0, "l", "Accumulator gas volume at the set pretension (pressure mode)", gt=0, le=1e4
+    )
+    polytropic_exponent: float = quantity(
+        1.4, "1", "Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)", ge=1, le=1.7
+    )
+    relief_pressure_bar: float = quantity(
+        300.0, "bar", "Opening pressure of the relief valve on the cylinder", gt=0, le=1000
+    )
+    oil_bulk_modulus_MPa: float = quantity(
+        1400.0, "MPa", "Bulk modulus of the oil closed in the cylinder (automatic mode)", gt=0, le=1e4
+    )
+    dead_volume_l: float = quantity(
+        5.0, "l", "Oil in hoses and cylinder ends beside the swept volume (automatic mode)", gt=0, le=1e4
+    )
+    signal: Literal["slack_tension", "pressure"] = Field(
+        "slack_tension", description="What the automatic controller measures: the lower of the "
+        "two tensions at the tail sprocket, or the cylinder pressure",
+    )
+    set_point_kN: float = quantity(
+        60.0, "kN", "Slack tension the controller holds (signal slack_tension)", ge=0, le=1e4
+    )
+    deadband_kN: float = quantity(
+        10.0, "kN", "Half width of the band round the set point where it does nothing", ge=0, le=1e4
+    )
+    gain_mm_s_per_kN: float = quantity(
+        0.5, "mm/s per kN", "Cylinder speed commanded per kN of tension error", ge=0, le=1e4
+    )
+    set_point_bar: float = quantity(
+        100.0, "bar", "Cylinder pressure the controller holds (signal pressure)", ge=0, le=1000
+    )
+    deadband_bar: float = quantity(5.0, "bar", "Half width of the pressure deadband", ge=0, le=1000)
+    gain_mm_s_per_bar: float = quantity(
+        1.0, "mm/s per bar", "Cylinder speed commanded per bar of pressure error", ge=0, le=1e4
+    )
+    max_speed_mm_s: float = quantity(
+        20.0, "mm/s", "Fastest the controller extends or retracts (its pump's rate limit)", gt=0, le=1e4
+    )
+    jam_lock_delay_s: float | None = quantity(
+        0.5, "s", "The controller holds this long after a jam is caught, for the rest of the run "
+        "(None: it keeps regulating)", ge=0, le=MAX_TIME_S,
+    )
+
+    @model_validator(mode="after")
+    def _within_stroke(self) -> Tensioner:
+        if self.start_extension_m > self.stroke_m:
+            raise ValueError(f"start_extension_m = {self.start_extension_m:g}: must be ≤ stroke_m = "
+                             f"{self.stroke_m:g} m")
+        if self.friction_sliding_kN > self.friction_static_kN:
+            raise ValueError(f"friction_sliding_kN = {self.friction_sliding_kN:g}: must be ≤ "
+                             f"friction_static_kN = {self.friction_static_kN:g} kN")
+        return self
+
+
 class Scenario(Document):
     name: str = Field(description="Unique scenario name", min_length=1, max_length=80)
     description: str = ""
@@ -421,6 +540,9 @@ class Scenario(Document):
     )
     loading: Loading = Field(default_factory=Loading)
     voltage_dip: VoltageDip | None = Field(None, description="Supply dip seen by dq motors")
+    tensioner_mode: TensionerMode | None = Field(
+        None, description="Mode of the project's tail tensioner in this scenario (None: its own mode)"
+    )
 
     @model_validator(mode="after")
     def _check(self) -> Scenario:
@@ -515,6 +637,9 @@ class Project(Document):
         "required then, unused otherwise",
     )
     chain: Chain = Field(default_factory=Chain)
+    tensioner: Tensioner | None = Field(
+        None, description="Hydraulic tail tensioner (None: a fixed tail, the loop length set once)"
+    )
     friction: Friction = Field(default_factory=Friction)
     discretisation: Discretisation = Field(default_factory=Discretisation)
     scenarios: list[Scenario] = Field(default_factory=list, max_length=200)
@@ -560,6 +685,9 @@ class Project(Document):
             raise ValueError("; ".join(problems))
         centres = self.conveyor.sprocket_centre_distance_m
         for k, s in enumerate(self.scenarios):
+            if s.tensioner_mode is not None and self.tensioner is None:
+                raise ValueError(f"scenarios[{k}].tensioner_mode = {s.tensioner_mode!r}: the project "
+                                 "has no tensioner (set one, or leave the mode None)")
             if s.jam is not None and s.jam.position_m > centres:
                 raise ValueError(f"scenarios[{k}].jam.position_m = {s.jam.position_m:g}: must be from 0 to "
                                  f"conveyor.sprocket_centre_distance_m = {centres:g} m")
@@ -629,6 +757,12 @@ class Project(Document):
                 return d.sprocket
         assert self.return_sprocket is not None  # the validation requires it
         return self.return_sprocket
+
+    def tensioner_mode(self, scenario: Scenario) -> TensionerMode | None:
+        """The tail tensioner's mode in a scenario; None when the project has no tensioner."""
+        if self.tensioner is None:
+            return None
+        return scenario.tensioner_mode or self.tensioner.mode
 
     def scenario(self, name: str | None = None) -> Scenario:
         """The scenario called ``name``, or the first one."""
