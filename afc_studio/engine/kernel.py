@@ -568,14 +568,11 @@ def _tail_command(tail: Tail, force: np.ndarray, half: int, step: int) -> float:
     after a jam, and at either end of the stroke)."""
     if step >= tail.lock_step:
         return 0.0
-    if tail.signal == SIGNAL_SLACK:
-        measured = min(force[half - 1], force[half])
-    else:
-        measured = tail.state[TS_P]
+    measured = min(force[half - 1], force[half]) if tail.signal == SIGNAL_SLACK else tail.state[TS_P]
     error = tail.set_point - measured
     if abs(error) <= tail.deadband:
         return 0.0
-    speed = max(-tail.max_speed, min(tail.max_speed, tail.gain * error))
+    speed: float = max(-tail.max_speed, min(tail.max_speed, tail.gain * error))
     extension = tail.start + tail.state[TS_X]
     if (speed > 0.0 and extension >= tail.stroke) or (speed < 0.0 and extension <= 0.0):
         return 0.0

@@ -22,7 +22,9 @@ MODES = {"locked": kernel.TAIL_LOCKED, "pressure": kernel.TAIL_PRESSURE,
          "automatic": kernel.TAIL_AUTOMATIC}
 
 
-def strand_rest(pretension: float, stiffness: tuple[float, float], extra: tuple[float, float]) -> tuple[float, float]:
+def strand_rest(
+    pretension: float, stiffness: tuple[float, float], extra: tuple[float, float]
+) -> tuple[float, float]:
     """Rest stretch (m) of each strand's spring when the tensioner sets the pair's tension to
     ``pretension`` (N): both strands span the same sprockets, so each stretches by the common
     δ less its own extra length ``extra`` (m per spring); a strand with δ below it is slack.
