@@ -182,6 +182,12 @@ class Simulation:
             "breaking_force_kN": self.project.chain.breaking_force_kN,
             "chain": self.project.chain.model_dump(mode="json"),
             "loop_length_m": self.project.conveyor.chain_loop_length_m,
+            # Where and when the jam caught the chain (place along the loop from the head
+            # sprocket, m), and the tail tensioner's mode (None: a fixed tail).
+            "jam_time_s": m.jam_step * m.dt if m.jam_element >= 0 else None,
+            "jam_place_m": m.jam_element * m.volume_length if m.jam_element >= 0 else None,
+            "tensioner_mode": self.project.tensioner_mode(self.scenario),
+            "strand_model": self.project.chain.strand_model,
         }
         if not self._chunks:
             return SimulationResult(np.zeros(0), {}, {}, meta=meta)

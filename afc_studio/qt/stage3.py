@@ -33,6 +33,7 @@ from afc_studio.qt.measured import overlay_choice_plot
 from afc_studio.qt.plots import add_curve, make_plot
 from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
+from afc_studio.qt.tension_surface import TensionSurfacePanel
 
 if TYPE_CHECKING:
     from afc_studio.evaluate.run import EvaluatedRun
@@ -183,11 +184,14 @@ class Stage3Page(QWidget):
         left_layout.addWidget(left_split, 1)
 
         self.fatigue = FatiguePanel()
+        self.surface = TensionSurfacePanel()
         right = QSplitter(Qt.Orientation.Vertical)
         right.addWidget(self.envelope)
         right.addWidget(self.overlay)
         right.addWidget(self.fatigue)
-        right.setSizes([280, 280, 420])  # the fatigue panel holds two plots and their text
+        right.addWidget(self.surface)
+        # The fatigue panel holds two plots and their text, the surface its map and a strip.
+        right.setSizes([240, 240, 400, 460])
 
         splitter = QSplitter(Qt.Orientation.Horizontal)
         splitter.addWidget(left)
@@ -372,6 +376,7 @@ class Stage3Page(QWidget):
             self.env_max.setData([], [])
             self.env_min.setData([], [])
             self.fatigue.show_result(None, self.document.project.objectives.min_fatigue_life_h)
+            self.surface.show_result(None)
             return
         # The worker checked the run off this thread; changed objectives reuse its fatigue count.
         run = self.session.reevaluate(run)
@@ -404,6 +409,7 @@ class Stage3Page(QWidget):
         self._fill_checks()
         self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
         self._show_envelope(result)
+        self.surface.show_result(result)
 
     def _fill_checks(self) -> None:
         """One row a check: figure, value, unit, objective, pass or fail, margin, detail."""
