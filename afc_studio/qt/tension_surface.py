@@ -31,9 +31,9 @@ from afc_studio.qt.plots import add_curve, export_plot, make_plot
 # The surfaces offered: (label, signal, what the colour bar says).
 CHOICES = (
     (QT_TRANSLATE_NOOP("TensionSurface", "Tension"), "tension",
-     QT_TRANSLATE_NOOP("TensionSurface", "Tension (kN), peak in each time bin")),
+     QT_TRANSLATE_NOOP("TensionSurface", "Tension (kN), bin peak")),
     (QT_TRANSLATE_NOOP("TensionSurface", "Speed"), "velocity",
-     QT_TRANSLATE_NOOP("TensionSurface", "Speed (m/s), mean in each time bin")),
+     QT_TRANSLATE_NOOP("TensionSurface", "Speed (m/s), bin mean")),
 )
 COLOURS = {"tension": pg.colormap.get("viridis"), "velocity": pg.colormap.get("CET-D1")}
 MARK = "#c62828"
@@ -68,8 +68,7 @@ class TensionSurfacePanel(QGroupBox):
         self.image = pg.ImageItem(axisOrder="col-major")  # image[x = time bin, y = place]
         self.map_plot.addItem(self.image)
         self.colour_bar = pg.ColorBarItem(values=(0.0, 1.0), width=14, colorMap=COLOURS["tension"],
-                                          label=self.tr("Tension (kN)"), interactive=False,
-                                          colorMapMenu=False)
+                                          interactive=False, colorMapMenu=False)
         self.colour_bar.setImageItem(self.image, insert_in=self.map_plot.getPlotItem())
         self.tail_line = pg.InfiniteLine(
             angle=0, pen=pg.mkPen("#ffffff", width=1.0, style=Qt.PenStyle.DashLine),
@@ -158,6 +157,7 @@ class TensionSurfacePanel(QGroupBox):
         self.colour_bar.setColorMap(COLOURS[found.signal])
         self.colour_bar.setLevels((low, high if high > low else low + 1.0))
         self.colour_bar.axis.setLabel(bar)
+        self.colour_bar.axis.enableAutoSIPrefix(False)
         self.tail_line.setPos(found.tail_position_m)
         self.tail_line.show()
         if found.jam is None:

@@ -45,12 +45,14 @@ def test_the_surface_thins_a_long_run_into_its_time_bins(jammed) -> None:
     assert found.position[-1] < found.loop_length_m == 602.0
     assert found.jam is not None and found.jam[0] == pytest.approx(100.0)
     assert 0.0 < found.jam[1] < found.tail_position_m, "a jam on the loaded run"
-    speed = surface(jammed, "velocity", rows=50)
-    assert speed.values.shape == (50, jammed.elements) and speed.unit == "m/s"
-    assert abs(speed.values.mean() - jammed["velocity"].mean()) < 1e-9 * 1e3
+    speed = surface(jammed, "velocity", rows=7)  # 11 501 samples: 7 bins of 1643
+    assert speed.values.shape == (7, jammed.elements) and speed.unit == "m/s"
+    assert speed.values.mean() == pytest.approx(jammed["velocity"].mean(), rel=1e-12)
 
 
-def test_the_panel_draws_the_map_with_its_axes_and_marks_and_exports(qtbot, jammed, tmp_path: Path) -> None:
+def test_the_panel_draws_the_map_with_its_axes_and_marks_and_exports(
+    qtbot, jammed, tmp_path: Path
+) -> None:
     create_application()
     panel = TensionSurfacePanel()
     qtbot.addWidget(panel)
@@ -60,12 +62,12 @@ def test_the_panel_draws_the_map_with_its_axes_and_marks_and_exports(qtbot, jamm
     image = panel.image.image
     assert image is not None and image.shape == (SURFACE_ROWS, jammed.elements)
     item = panel.map_plot.getPlotItem()
-    assert item.getAxis("bottom").labelText == "Time" and item.getAxis("bottom").labelUnits == ""
-    assert "(s)" in item.getAxis("bottom").label.toPlainText()
-    assert "(m)" in item.getAxis("left").label.toPlainText()
+    assert item.getAxis("bottom").labelText == "Time (s)"
+    assert item.getAxis("left").labelText == "Place along the loop from the head (m)"
     assert "kN" in panel.colour_bar.axis.label.toPlainText()
     low, high = panel.colour_bar.levels()
-    assert low == pytest.approx(jammed["tension"].min(), abs=1.0) and high == pytest.approx(jammed["tension"].max())
+    assert low == pytest.approx(jammed["tension"].min(), abs=1.0)
+    assert high == pytest.approx(jammed["tension"].max())
     rect = panel.image.mapRectToParent(panel.image.boundingRect())
     assert rect.left() <= jammed.time[0] and rect.right() >= jammed.time[-1] - 1.0
     assert rect.bottom() == pytest.approx(602.0, rel=1e-6)
