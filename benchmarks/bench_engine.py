@@ -2,6 +2,7 @@
 
     python benchmarks/bench_engine.py            # everything (the SciPy baseline takes ~1 min)
     python benchmarks/bench_engine.py --no-scipy # skip the SciPy LSODA baseline
+    python benchmarks/bench_engine.py --tension  # only twin strands and the tail tensioner
     python benchmarks/bench_engine.py --against /tmp/old   # CPU time against another tree
         (e.g. `git worktree add /tmp/old cd48174`, the kernel before its refactor)
 
@@ -80,6 +81,29 @@ def scaling(project: Project, repeat: int) -> None:
     slope = np.polyfit(ns, walls, 1)[0]
     print(f"cost per simulated second grows as n^{slope:.2f} for n ≥ 100 (the stable step falls as 1/n,"
           f" the work per step rises as n: n² expected)\n")
+
+
+def tension_management(project: Project, repeat: int) -> None:
+    """Twin strands and a moving tail frame against the equivalent strand and fixed tail."""
+    from afc_studio.project.model import Strand, Tensioner
+
+    print(f"== Tension management, n = 20, jam-with-couplers (best of {repeat})")
+    twin = project.model_copy(deep=True)
+    twin.chain.strand_model = "twin"
+    mismatched = twin.model_copy(deep=True)
+    mismatched.chain.twin_strands = (Strand(), Strand(length_offset_pct=0.3))
+    cases = {"equivalent strand, fixed tail": project, "twin strands, equal": twin,
+             "twin strands, b 0.3 % longer": mismatched}
+    for mode in ("pressure", "automatic"):
+        cases[f"tensioner {mode}"] = project.model_copy(update={"tensioner": Tensioner(mode=mode)})
+    base = None
+    print(f"{'case':32} {'dt ms':>6} {'CPU s':>8} {'ratio':>6}")
+    for name, p in cases.items():
+        wall = best_solve_time(p, "jam-with-couplers", repeat=repeat)
+        base = base or wall
+        dt = Simulation(p, "jam-with-couplers").model.dt
+        print(f"{name:32} {dt * 1e3:6.2f} {wall:8.4f} {wall / base:6.2f}")
+    print("target: twin strands within 3× of the equivalent strand\n")
 
 
 def scipy_baseline(project: Project, fast_wall: float) -> None:
@@ -192,6 +216,7 @@ def main() -> None:
     parser.add_argument("--no-scipy", action="store_true", help="skip the SciPy LSODA baseline")
     parser.add_argument("--repeat", type=int, default=5)
     parser.add_argument("--against", metavar="TREE", help="only compare CPU time with the source tree TREE")
+    parser.add_argument("--tension", action="store_true", help="only the tension-management cases")
     parser.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker:
@@ -201,9 +226,14 @@ def main() -> None:
         against(args.against, max(args.repeat, 15))
         return
     project = load_project(paths.example_project())
+    if args.tension:
+        Simulation(project).run_to_end()
+        tension_management(project, args.repeat)
+        return
     Simulation(project).run_to_end()  # load or compile the kernel once
     walls = scenarios(project, args.repeat)
     scaling(project, args.repeat)
+    tension_management(project, args.repeat)
     command_line()
     if not args.no_scipy:
         scipy_baseline(project, walls["start-pretension-190"])

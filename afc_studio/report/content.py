@@ -443,6 +443,8 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
         "tensions": f"Tensions of the typical springs F1, F{n // 2 + 1}, F{n}, F{n // 2} (n = {n}).",
         "envelope": "Highest, lowest and steady tension of every spring along the loop.",
         "fatigue": "Fatigue damage of every volume along the loop and the critical volume's load spectrum.",
+        "surface": ("Tension over time and place along the loop (peak per time bin); the tail "
+                    "tensioner's extension below it when one is fitted."),
     }
     for k, kind in enumerate(figures.RESULT_FIGURES, start=1):
         maker = figures.RESULT_FIGURES[kind][1]

@@ -20,6 +20,7 @@ from matplotlib.figure import Figure
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import tension_envelope
 from afc_studio.evaluate.summary import steady_window
+from afc_studio.evaluate.surface import surface
 from afc_studio.project.model import Project
 
 TEXT_WIDTH_IN = 6.85  # A4 less 2 × 18 mm margins
@@ -207,6 +208,44 @@ def envelope_figure(result: SimulationResult, project: Project | None = None) ->
     return figure
 
 
+def surface_figure(result: SimulationResult, project: Project | None = None) -> Figure:
+    """The tension surface: peak tension [kN] over time and place along the loop (thinned in
+    time), the jam and the tail sprocket marked; below, the tail tensioner's extension."""
+    found = surface(result)
+    tensioner = found.tail_extension_m is not None
+    with _style():
+        figure = Figure(figsize=(TEXT_WIDTH_IN, 3.9 if tensioner else 3.1), layout="constrained")
+        grid = figure.add_gridspec(2 if tensioner else 1, 1, height_ratios=[3, 1] if tensioner else [1])
+        ax = figure.add_subplot(grid[0])
+        step = found.position[1] - found.position[0]
+        edges_t = np.concatenate([found.time[:1], 0.5 * (found.time[1:] + found.time[:-1]), found.time[-1:]])
+        edges_p = np.concatenate([found.position - step / 2, found.position[-1:] + step / 2])
+        mesh = ax.pcolormesh(edges_t, edges_p, found.values.T, cmap="viridis", shading="flat",
+                             rasterized=True)
+        figure.colorbar(mesh, ax=ax, label="tension [kN], peak per time bin", pad=0.01)
+        ax.axhline(found.tail_position_m, color="white", linestyle="--", linewidth=0.7)
+        ax.text(found.time[-1], found.tail_position_m, "tail sprocket ", color="white", ha="right",
+                va="bottom", fontsize=7)
+        if found.jam is not None:
+            ax.axhline(found.jam[1], color="#c62828", linestyle=":", linewidth=0.8)
+            ax.plot([found.jam[0]], [found.jam[1]], marker="x", color="#c62828", markersize=7,
+                    markeredgewidth=1.8, label="jam caught")
+            ax.legend(loc="upper left", frameon=True, facecolor="white", framealpha=0.85)
+        ax.set_ylabel("place along the loop [m]")
+        ax.set_title("Chain tension over time and place (0 = head sprocket, loaded run first)")
+        ax.grid(False)
+        if tensioner:
+            assert found.tail_extension_m is not None
+            strip = figure.add_subplot(grid[1], sharex=ax)
+            strip.plot(found.time, found.tail_extension_m * 1e3, color=DRIVE_COLOURS["tail"])
+            strip.set_ylabel("extension [mm]")
+            strip.set_title("Tail tensioner: cylinder extension", fontsize=7.5)
+            strip.set_xlabel("time [s]")
+        else:
+            ax.set_xlabel("time [s]")
+    return figure
+
+
 def comparison_window(results: Mapping[str, SimulationResult]) -> float:
     """End [s] of the start-up all runs share: before any run's first event, at most 30 s."""
     ends = []
@@ -316,6 +355,7 @@ RESULT_FIGURES: dict[str, tuple[str, FigureMaker]] = {
     "tensions": ("Tensions of the typical volumes", tension_figure),
     "envelope": ("Tension envelope along the loop", envelope_figure),
     "fatigue": ("Chain fatigue: damage along the loop and rainflow histogram", fatigue_figure),
+    "surface": ("Tension surface over time and place", surface_figure),
 }
 IMAGE_FORMATS = (".png", ".svg")
 
