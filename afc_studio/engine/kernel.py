@@ -13,6 +13,13 @@ n/2 = tail sprocket, as in the spec but 0-based), the motor speed of each drive 
 a coupler (a rigid drive's motor turns with its sprocket), the dq motors' flux linkages,
 and the bulk carried by each volume when the load moves.
 
+Tension management rides on the chain (docs/model.md): :class:`Tail`, a tail frame on a
+hydraulic cylinder whose extension lengthens the two springs at the tail sprocket
+(:func:`_tail_step`, skipped when it is locked: then nothing changes), and :class:`Twin`, two
+strands coupled at the flights (:func:`twin_forces` sums their tensions into the springs'
+forces, :func:`_twin_step` moves their relative displacement; off for one strand). Both sit in
+:class:`Chain` and keep their own state there.
+
 The arguments come grouped in named tuples: :class:`State` is advanced in place,
 :class:`Chain`, :class:`Drives` and :class:`Events` describe the model, :class:`Output`
 receives the samples, :class:`Work` holds the kernel's own per-step numbers; tables carry
