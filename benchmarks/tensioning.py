@@ -98,22 +98,26 @@ Tail slack: the lower of the two tensions at the tail sprocket, its mean and its
 steady window (the 10 s before the jam, or the run's last 10 s). Peak: the highest tension of the
 loop. Stroke: the travel of the tensioner over the run (highest less lowest extension), and the
 extensions it spans; the peak cylinder pressure (a locked cylinder's is what it would have to
-hold: the locked model is the fixed loop, its relief valve does not act). Strands: the steady share of strand a / b in the pair's tension, and the
-highest tension of either strand against one strand's breaking force ({single:g} kN).
+hold: the locked model is the fixed loop, its relief valve does not act). Strands: the steady
+share of strand a / b in the pair's tension, and the highest tension of either strand against
+one strand's breaking force ({single:g} kN).
 
-| run | tail slack, steady (kN) | tail slack, lowest (kN) | peak tension (kN) | stroke used (mm) | extension (mm) | peak pressure (bar) | strand share a / b (%) | max strand tension (kN) |
-|---|---:|---:|---:|---:|---:|---:|---:|---:|
 """
+COLUMNS = ("run", "tail slack, steady (kN)", "tail slack, lowest (kN)", "peak tension (kN)",
+           "stroke used (mm)", "extension (mm)", "peak pressure (bar)", "strand share a / b (%)",
+           "max strand tension (kN)")
 
 
 def write_doc(rows: list[str], notes: list[str], single: float) -> None:
-    text = HEADER.format(offset=OFFSET_PCT, single=single) + "\n".join(rows) + "\n\n" + "\n\n".join(notes) + "\n"
-    DOC.write_text(text, encoding="utf-8")
+    table = ["| " + " | ".join(COLUMNS) + " |", "|---" + "|---:" * (len(COLUMNS) - 1) + "|", *rows]
+    text = HEADER.format(offset=OFFSET_PCT, single=single) + "\n".join(table) + "\n\n"
+    DOC.write_text(text + "\n".join(notes) + "\n", encoding="utf-8")
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--write-examples", action="store_true", help="(re)write the two example files first")
+    parser.add_argument("--write-examples", action="store_true",
+                        help="(re)write the two example files first")
     args = parser.parse_args()
     if args.write_examples:
         case = load_project(paths.example_project())

@@ -10,6 +10,7 @@ or the mean (speed).
 from __future__ import annotations
 
 import csv
+import itertools
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -59,7 +60,7 @@ def _bins(samples: int, rows: int) -> np.ndarray:
 def _thin(data: np.ndarray, edges: np.ndarray, how: str) -> np.ndarray:
     """Each bin of ``data``'s rows as one row: the value of largest magnitude, or the mean."""
     out = np.empty((edges.size - 1, *data.shape[1:]))
-    for r, (a, b) in enumerate(zip(edges[:-1], edges[1:], strict=True)):
+    for r, (a, b) in enumerate(itertools.pairwise(edges)):
         block = np.asarray(data[a:b], dtype=float)
         if how == "mean":
             out[r] = block.mean(axis=0)
@@ -79,11 +80,12 @@ def surface(result: SimulationResult, signal: str = "tension", rows: int = SURFA
     edges = _bins(len(result), rows)
     time = np.asarray(result.time, dtype=float)
     middle = 0.5 * (time[edges[:-1]] + time[edges[1:] - 1])
-    loop = float(result.meta.get("loop_length_m", data.shape[1]))
+    loop_m = result.meta.get("loop_length_m")  # a result from before it was kept: 1 m a volume
+    loop = float(loop_m) if loop_m is not None else float(data.shape[1])
     jam = None
-    place = result.meta.get("jam_place_m")
-    if place is not None and result.meta.get("jam_time_s") is not None:
-        jam = (float(result.meta["jam_time_s"]), float(place))
+    place, when = result.meta.get("jam_place_m"), result.meta.get("jam_time_s")
+    if place is not None and when is not None:
+        jam = (float(when), float(place))
     extension = None
     if "tail_frame_extension" in result.signals:
         extension = _thin(result["tail_frame_extension"], edges, "mean")

@@ -34,8 +34,9 @@ class TensionFigures:
 def tail_slack(result: SimulationResult) -> np.ndarray:
     """The lower of the two tensions at the tail sprocket (F(n/2), F(n/2+1)) over time, kN."""
     half = result.elements // 2
-    tension = result["tension"]
-    return np.minimum(tension[:, half - 1], tension[:, half])
+    tension = np.asarray(result["tension"])
+    slack: np.ndarray = np.minimum(tension[:, half - 1], tension[:, half])
+    return slack
 
 
 def tension_figures(result: SimulationResult) -> TensionFigures:
