@@ -90,7 +90,7 @@ def tail_inputs(project: Project, scenario: Scenario, rest: np.ndarray, twin: ke
     state[kernel.TS_P], state[kernel.TS_GAS] = p0, gas
     pressure_signal = tensioner.signal == "pressure"
     lock = NEVER
-    if scenario.jam is not None and tensioner.jam_lock_delay_s is not None and jam_step >= 0:
+    if scenario.jam is not None and tensioner.lock_in_jam and jam_step >= 0:
         lock = jam_step + round(tensioner.jam_lock_delay_s / dt)
     stop_k = tensioner.stop_stiffness_MN_m * 1e6
     return kernel.Tail(

@@ -264,10 +264,10 @@ class Chain(Document):
         "equivalent", description="Chain model: one equivalent strand, or two strands coupled "
         "at every flight (each with its own stiffness and length)",
     )
-    twin_strands: tuple[Strand, Strand] = Field(
-        default_factory=lambda: (Strand(), Strand()),
-        description="The two strands of the twin model (used when strand_model is twin)",
-        strict=False,  # a JSON array
+    twin_strands: list[Strand] = Field(
+        default_factory=lambda: [Strand(), Strand()], min_length=2, max_length=2,
+        description="The two strands a and b of the twin model (used when strand_model is twin)",
+        strict=False,  # a JSON array (or a tuple in code); each strand stays strict
     )
     flight_spacing_m: float = quantity(
         0.912, "m", "Distance between flights along the chain (twin model)", gt=0, le=20
@@ -501,9 +501,10 @@ class Tensioner(Document):
     max_speed_mm_s: float = quantity(
         20.0, "mm/s", "Fastest the controller extends or retracts (its pump's rate limit)", gt=0, le=1e4
     )
-    jam_lock_delay_s: float | None = quantity(
-        0.5, "s", "The controller holds this long after a jam is caught, for the rest of the run "
-        "(None: it keeps regulating)", ge=0, le=MAX_TIME_S,
+    lock_in_jam: bool = Field(True, description="The controller holds once a jam is caught (signalled "
+                              "by the face's control), for the rest of the run")
+    jam_lock_delay_s: float = quantity(
+        0.5, "s", "Time from catching the jam until the controller holds", ge=0, le=MAX_TIME_S,
     )
 
     @model_validator(mode="after")
@@ -540,8 +541,9 @@ class Scenario(Document):
     )
     loading: Loading = Field(default_factory=Loading)
     voltage_dip: VoltageDip | None = Field(None, description="Supply dip seen by dq motors")
-    tensioner_mode: TensionerMode | None = Field(
-        None, description="Mode of the project's tail tensioner in this scenario (None: its own mode)"
+    tensioner_mode: Literal["project", "locked", "pressure", "automatic"] = Field(
+        "project", description="Mode of the tail tensioner in this scenario (project: the "
+        "tensioner's own mode)",
     )
 
     @model_validator(mode="after")
@@ -685,9 +687,9 @@ class Project(Document):
             raise ValueError("; ".join(problems))
         centres = self.conveyor.sprocket_centre_distance_m
         for k, s in enumerate(self.scenarios):
-            if s.tensioner_mode is not None and self.tensioner is None:
+            if s.tensioner_mode != "project" and self.tensioner is None:
                 raise ValueError(f"scenarios[{k}].tensioner_mode = {s.tensioner_mode!r}: the project "
-                                 "has no tensioner (set one, or leave the mode None)")
+                                 "has no tensioner (fit one, or leave the mode 'project')")
             if s.jam is not None and s.jam.position_m > centres:
                 raise ValueError(f"scenarios[{k}].jam.position_m = {s.jam.position_m:g}: must be from 0 to "
                                  f"conveyor.sprocket_centre_distance_m = {centres:g} m")
@@ -774,7 +776,7 @@ class Project(Document):
         """The tail tensioner's mode in a scenario; None when the project has no tensioner."""
         if self.tensioner is None:
             return None
-        return scenario.tensioner_mode or self.tensioner.mode
+        return self.tensioner.mode if scenario.tensioner_mode == "project" else scenario.tensioner_mode
 
     def scenario(self, name: str | None = None) -> Scenario:
         """The scenario called ``name``, or the first one."""

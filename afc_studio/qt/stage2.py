@@ -31,7 +31,7 @@ from afc_studio.project import model
 from afc_studio.project.positions import RunName, position_of, volume_at
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.dq_panel import DqCircuitPanel
-from afc_studio.qt.forms import INVALID_STYLE, ModelForm
+from afc_studio.qt.forms import INVALID_STYLE, ModelForm, OptionalForm
 from afc_studio.qt.loop_diagram import LoopDiagram
 from afc_studio.qt.measured import overlay_run_plots
 from afc_studio.qt.plots import RunPlots, typical_volumes
@@ -399,6 +399,8 @@ class Stage2Page(QWidget):
                     },
                 ),
                 ModelForm(self.tr("Chain"), document, ("chain",), model.Chain),
+                OptionalForm(self.tr("Hydraulic tail tensioner (none: a fixed tail)"), document,
+                             ("tensioner",), model.Tensioner),
                 ModelForm(
                     self.tr("Friction on the loaded run"),
                     document,

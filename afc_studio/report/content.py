@@ -24,6 +24,7 @@ from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm,
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
+from afc_studio.evaluate.tensioning import tension_figures
 from afc_studio.project.model import Chain, Project, Scenario
 from afc_studio.report import figures
 from afc_studio.report.i18n import translate_report
@@ -403,6 +404,24 @@ def _key_figures_table(summary: RunSummary, settle: float | None, elements: int,
     return Table(["Figure", "Value", "Unit", "Where / how"], rows, "lrll", [4.3, 1.6, 1.3, 3.2], caption)
 
 
+def _tension_rows(result: SimulationResult) -> list[list[str]]:
+    """The tensioner's and the strands' figures of a run (none for a fixed tail, one strand)."""
+    found = tension_figures(result)
+    rows = [["Tail slack tension, steady mean", fmt(found.tail_slack_kN, 1), "kN",
+             "lower of F(n/2), F(n/2+1)"]]
+    if found.extension_range_m is not None and found.stroke_used_m is not None:
+        low, high = found.extension_range_m
+        rows += [["Tensioner stroke used", fmt(found.stroke_used_m * 1e3, 0), "mm",
+                  f"extension {low * 1e3:.0f}–{high * 1e3:.0f} mm"],
+                 ["Peak cylinder pressure", fmt(found.peak_pressure_bar, 0), "bar", "whole run"]]
+    if found.strand_share_pct is not None:
+        rows += [["Strand load share a / b", " / ".join(fmt(v, 1) for v in found.strand_share_pct), "%",
+                  "steady window"],
+                 ["Maximum strand tension", fmt(found.max_strand_tension_kN, 0), "kN",
+                  f"safety factor {fmt(found.strand_safety_factor, 2)} on one strand's breaking force"]]
+    return rows if len(rows) > 1 else []
+
+
 def _evaluation_table(checks: Sequence[Check], caption: str) -> Table:
     rows = [[c.name, fmt_unit(c.value, c.unit), _unit(c.unit), c.limit, _signed(c.margin, c.unit),
              "PASS" if c.passed else "FAIL", c.detail] for c in checks]
@@ -434,6 +453,9 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
                                     "(a positive margin passes)"))
     blocks.append(_key_figures_table(summary, time_to_steady(result), result.elements,
                                      f"Table {number}.3 — Key figures of the run"))
+    if tension := _tension_rows(result):
+        blocks.append(Table(["Figure", "Value", "Unit", "Where / how"], tension, "lrll",
+                            [4.3, 1.6, 1.3, 3.2], f"Table {number}.4 — Tail tensioner and strands"))
     n = result.elements
     captions = {
         "motors": "Motor speed, torque and power of both drives; dashed: rated values and breakdown speed.",
