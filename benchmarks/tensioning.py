@@ -152,11 +152,13 @@ def notes(found: dict[str, TensionFigures]) -> list[str]:
         f"- **Jam.** The peak tension is {jam_locked.peak_tension_kN:.0f} kN locked, "
         f"{jam_pressure.peak_tension_kN:.0f} kN at constant pressure and {jam_auto.peak_tension_kN:.0f} kN "
         f"automatic: the peak is set by the drives pulling against the obstacle, not by the tail. "
-        f"At constant pressure the slack behind the jam lets the tensions at the tail fall and "
-        f"the rising tension entering the tail pushes the frame back: it travels "
-        f"{_mm(jam_pressure.stroke_used_m)} mm, so a pressure tensioner needs stroke for a jam, not "
-        f"only for the start; the locked automatic tensioner travels "
-        f"{_mm(jam_auto.stroke_used_m)} mm.",
+        f"The chain between the jam and the tail goes slack, but the tail drive keeps pulling the "
+        f"return run: the tension entering the tail rises and pushes the frame in. At constant "
+        f"pressure it compresses the accumulator to {jam_pressure.peak_pressure_bar:.0f} bar and "
+        f"travels {_mm(jam_pressure.stroke_used_m)} mm in all, so a pressure tensioner needs its "
+        f"stroke for a jam more than for the start; the automatic tensioner's closed cylinder "
+        f"(holding once the jam is signalled) moves {_mm(jam_auto.stroke_used_m)} mm over the whole "
+        f"run, nearly all of it while regulating after the start.",
         f"- **Strands.** Strand b, {OFFSET_PCT:g} % longer, is slack at rest (0.3 % of the strand's "
         f"EA is {0.5 * 301e3 * OFFSET_PCT / 100:.0f} kN, more than the 190 kN pretension), so strand "
         f"a carries {strand.strand_share_pct[0]:.0f} % of the running tension; in the jam its peak is "

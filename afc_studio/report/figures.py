@@ -53,6 +53,7 @@ STYLE = {
 COMPARISON_HEIGHT_IN = 6.4
 STARTUP_WINDOW_S = 30.0
 PLOT_POINTS = 1500  # min/max pairs per curve: finer than the printed line resolves
+SURFACE_FIGURE_ROWS = 200  # time bins of the printed tension surface (under 1 mm each)
 
 
 def decimate(time: np.ndarray, values: np.ndarray,
@@ -211,7 +212,7 @@ def envelope_figure(result: SimulationResult, project: Project | None = None) ->
 def surface_figure(result: SimulationResult, project: Project | None = None) -> Figure:
     """The tension surface: peak tension [kN] over time and place along the loop (thinned in
     time), the jam and the tail sprocket marked; below, the tail tensioner's extension."""
-    found = surface(result)
+    found = surface(result, rows=SURFACE_FIGURE_ROWS)
     tensioner = found.tail_extension_m is not None
     with _style():
         figure = Figure(figsize=(TEXT_WIDTH_IN, 3.9 if tensioner else 3.1), layout="constrained")
@@ -220,9 +221,12 @@ def surface_figure(result: SimulationResult, project: Project | None = None) -> 
         step = found.position[1] - found.position[0]
         edges_t = np.concatenate([found.time[:1], 0.5 * (found.time[1:] + found.time[:-1]), found.time[-1:]])
         edges_p = np.concatenate([found.position - step / 2, found.position[-1:] + step / 2])
+        # Vector cells, not an embedded bitmap: the HTML report holds no linked or encoded image.
         mesh = ax.pcolormesh(edges_t, edges_p, found.values.T, cmap="viridis", shading="flat",
-                             rasterized=True)
-        figure.colorbar(mesh, ax=ax, label="tension [kN], peak per time bin", pad=0.01)
+                             edgecolors="none", antialiased=False)
+        bar = figure.colorbar(mesh, ax=ax, label="tension [kN], peak per time bin", pad=0.01)
+        if bar.solids is not None:
+            bar.solids.set_rasterized(False)
         ax.axhline(found.tail_position_m, color="white", linestyle="--", linewidth=0.7)
         ax.text(found.time[-1], found.tail_position_m, "tail sprocket ", color="white", ha="right",
                 va="bottom", fontsize=7)

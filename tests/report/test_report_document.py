@@ -99,7 +99,8 @@ def test_figures_are_sharp_enough_to_print(full_pdf: tuple[str, PdfReader]) -> N
             figures += 1
             # Every figure is drawn across the full text width.
             assert image["/Width"] / (pdf.TEXT_WIDTH / 72.0) >= 200, name
-    assert figures == 5 + 5 + 1  # per scenario motors, couplers, tensions, envelope, fatigue; one comparison
+    # Per scenario motors, couplers, tensions, envelope, fatigue, tension surface; one comparison.
+    assert figures == 6 + 6 + 1
 
 
 def test_one_scenario_has_no_contents_and_no_comparison(project: Project,
