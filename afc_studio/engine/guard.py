@@ -28,6 +28,8 @@ SUBSTEP_COST_S = 0.5e-6
 # Stored signals: time, chain speed, capacity; up to 13 per drive (dq motor with couplers);
 # bulk, tension and velocity per control volume.
 FIXED_COLUMNS, DRIVE_COLUMNS, VOLUME_COLUMNS = 3, 13, 3
+# The tail tensioner's five signals (counted always: a bound), each twin strand's tension.
+TAIL_COLUMNS, STRAND_COLUMNS = 5, 2
 
 
 class RunTooLargeError(ValueError):
@@ -60,7 +62,9 @@ class RunEstimate:
 def step_cost(model: AssembledModel) -> float:
     """Estimated kernel wall time per step, s."""
     dq = sum(isinstance(d.motor, DqMotor) for d in model.drives)
-    return STEP_COST_S + VOLUME_COST_S * model.elements + SUBSTEP_COST_S * dq * model.substeps
+    strands = 2 if model.twin.on else 1  # twin strands: two springs and a relative motion a volume
+    return (STEP_COST_S + VOLUME_COST_S * strands * model.elements
+            + SUBSTEP_COST_S * dq * model.substeps)
 
 
 def estimate(model: AssembledModel) -> RunEstimate:
@@ -68,7 +72,8 @@ def estimate(model: AssembledModel) -> RunEstimate:
     cost = step_cost(model)
     return RunEstimate(
         steps=model.steps, dt=model.dt, samples=model.steps // model.stride + 1,
-        columns=FIXED_COLUMNS + 2 * DRIVE_COLUMNS + VOLUME_COLUMNS * model.elements,
+        columns=(FIXED_COLUMNS + 2 * DRIVE_COLUMNS + TAIL_COLUMNS
+                 + (VOLUME_COLUMNS + STRAND_COLUMNS * model.twin.on) * model.elements),
         wall_time_s=model.steps * cost, step_cost_s=cost,
     )
 

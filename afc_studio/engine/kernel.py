@@ -250,7 +250,7 @@ class Output(NamedTuple):
     force: np.ndarray  # (rows, n) N
     bulk: np.ndarray  # (rows, n) kg/m
     discharge: np.ndarray  # kg/s at the head
-    tail: np.ndarray  # (rows, TAIL_OUTPUTS), columns TO_*
+    tail: np.ndarray  # (rows, TAIL_OUTPUTS), columns TO_* ((rows, 0) without a tensioner)
     strand: np.ndarray  # (rows, 2, n) N, each strand's tension ((rows, 2, 0) with one strand)
 
 
@@ -640,18 +640,19 @@ def _tail_step(state: State, chain: Chain, step: int, dt: float) -> None:
             chain.twin.rest[s, half] = tail.rest[1 + s, 1] + shift
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _record_tension(chain: Chain, force: np.ndarray, out: Output, row: int) -> None:
-    """The tensioner's and the strands' outputs into row ``row``."""
+    """The tensioner's and the strands' outputs into row ``row`` (those ``out`` has room for)."""
     tail, half = chain.tail, force.shape[0] // 2
-    if tail.mode == TAIL_LOCKED:  # the locked cylinder carries both tensions at the tail
-        out.tail[row, TO_PRESSURE] = (force[half - 1] + force[half]) / tail.area
-    else:
-        out.tail[row, TO_PRESSURE] = tail.state[TS_P]
-    out.tail[row, TO_EXTENSION] = tail.start + tail.state[TS_X]
-    out.tail[row, TO_SPEED] = tail.state[TS_V]
-    out.tail[row, TO_FLOW] = tail.state[TS_FLOW]
-    out.tail[row, TO_STOP_FORCE] = tail.state[TS_STOP]
+    if out.tail.shape[1] > 0:
+        if tail.mode == TAIL_LOCKED:  # the locked cylinder carries both tensions at the tail
+            out.tail[row, TO_PRESSURE] = (force[half - 1] + force[half]) / tail.area
+        else:
+            out.tail[row, TO_PRESSURE] = tail.state[TS_P]
+        out.tail[row, TO_EXTENSION] = tail.start + tail.state[TS_X]
+        out.tail[row, TO_SPEED] = tail.state[TS_V]
+        out.tail[row, TO_FLOW] = tail.state[TS_FLOW]
+        out.tail[row, TO_STOP_FORCE] = tail.state[TS_STOP]
     for s in range(2):
         for j in range(out.strand.shape[2]):
             out.strand[row, s, j] = chain.twin.force[s, j]
@@ -704,6 +705,8 @@ def advance(
     drives_n = len(params.element)
     moving = int(loading[L_MODE]) != LOAD_CONSTANT
     twin, tail_moves = chain.twin, chain.tail.mode != TAIL_LOCKED
+    # Only a run with a tensioner or twin strands records them (each record costs ~0.3 µs).
+    record_tension = out.tail.shape[1] > 0 or out.strand.shape[2] > 0
     row = 0
     dt_over_m = dt / vol[V_MASS]
     drive_force = np.zeros(drives_n)
@@ -755,7 +758,8 @@ def advance(
         if record:
             if not _record(v, force, bulk, coef, t, sample, out, row):
                 return STATUS_NONFINITE, step
-            _record_tension(chain, force, out, row)
+            if record_tension:
+                _record_tension(chain, force, out, row)
             row += 1
         if step == k_end:
             break

@@ -207,7 +207,7 @@ class Simulation:
             t=np.zeros(rows), drive=np.zeros((rows, len(m.drives), kernel.DRIVE_OUTPUTS)),
             v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
             bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
-            tail=np.zeros((rows, kernel.TAIL_OUTPUTS)),
+            tail=np.zeros((rows, kernel.TAIL_OUTPUTS if self.project.tensioner is not None else 0)),
             strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
         )
         status, at = kernel.advance(
