@@ -81,9 +81,13 @@ def tail_inputs(project: Project, scenario: Scenario, rest: np.ndarray, twin: ke
     base[1:] = twin.rest[:, half - 1:half + 1]
     state = np.zeros(kernel.TAIL_STATE)
     mode = project.tensioner_mode(scenario)
-    if tensioner is None or mode is None:
-        return kernel.Tail(kernel.TAIL_LOCKED, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0,
-                           0.0, 1.0, 1.0, kernel.SIGNAL_SLACK, 0.0, 0.0, 0.0, 0.0, NEVER, base, state)
+    if tensioner is None or mode is None:  # a fixed tail: the kernel never moves it
+        return kernel.Tail(
+            mode=kernel.TAIL_LOCKED, mass=1.0, area=1.0, stroke=0.0, start=0.0, stop_k=0.0,
+            stop_c=0.0, f_static=0.0, f_sliding=0.0, gas_constant=0.0, kappa=1.0, relief=0.0,
+            oil_modulus=0.0, dead_volume=1.0, signal=kernel.SIGNAL_SLACK, set_point=0.0,
+            deadband=0.0, gain=0.0, max_speed=0.0, lock_step=int(NEVER), rest=base, state=state,
+        )
     area = tensioner.cylinder_area_cm2 * 1e-4
     p0 = 2.0 * scenario.pretension_kN * 1e3 / area
     gas = tensioner.gas_volume_l * 1e-3
@@ -94,11 +98,13 @@ def tail_inputs(project: Project, scenario: Scenario, rest: np.ndarray, twin: ke
         lock = jam_step + round(tensioner.jam_lock_delay_s / dt)
     stop_k = tensioner.stop_stiffness_MN_m * 1e6
     return kernel.Tail(
-        mode=MODES[mode], mass=tensioner.frame_mass_kg, area=area, stroke=tensioner.stroke_m,
-        start=tensioner.start_extension_m, stop_k=stop_k,
+        # Floats throughout (a whole number in the file stays an int): one compiled kernel.
+        mode=MODES[mode], mass=float(tensioner.frame_mass_kg), area=area,
+        stroke=float(tensioner.stroke_m), start=float(tensioner.start_extension_m), stop_k=stop_k,
         stop_c=2.0 * STOP_DAMPING_RATIO * math.sqrt(stop_k * tensioner.frame_mass_kg),
         f_static=tensioner.friction_static_kN * 1e3, f_sliding=tensioner.friction_sliding_kN * 1e3,
-        gas_constant=p0 * gas**tensioner.polytropic_exponent, kappa=tensioner.polytropic_exponent,
+        gas_constant=p0 * gas**tensioner.polytropic_exponent,
+        kappa=float(tensioner.polytropic_exponent),
         relief=tensioner.relief_pressure_bar * 1e5, oil_modulus=tensioner.oil_bulk_modulus_MPa * 1e6,
         dead_volume=tensioner.dead_volume_l * 1e-3,
         signal=kernel.SIGNAL_PRESSURE if pressure_signal else kernel.SIGNAL_SLACK,

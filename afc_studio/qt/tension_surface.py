@@ -26,6 +26,7 @@ from PySide6.QtWidgets import (
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.surface import Surface, surface, write_surface_csv
+from afc_studio.evaluate.tensioning import tension_figures
 from afc_studio.qt.plots import add_curve, export_plot, make_plot
 
 # The surfaces offered: (label, signal, what the colour bar says).
@@ -139,7 +140,23 @@ class TensionSurfacePanel(QGroupBox):
             "{samples} samples drawn in {rows} time bins of {bin:.3g} s; {places} places along "
             "the {loop:g} m loop (the tail sprocket at {tail:g} m)."
         ).format(samples=samples, rows=found.time.size, bin=self.result.duration / found.time.size,
-                 places=found.position.size, loop=found.loop_length_m, tail=found.tail_position_m))
+                 places=found.position.size, loop=found.loop_length_m, tail=found.tail_position_m)
+            + self._figures_text())
+
+    def _figures_text(self) -> str:
+        """The run's tension figures: tail slack, the tensioner's travel, the strands' shares."""
+        assert self.result is not None
+        found = tension_figures(self.result)
+        text = self.tr(" Steady tail slack tension {0:.1f} kN.").format(found.tail_slack_kN)
+        if found.stroke_used_m is not None and found.peak_pressure_bar is not None:
+            text += self.tr(" Tensioner stroke used {0:.0f} mm, peak pressure {1:.0f} bar.").format(
+                found.stroke_used_m * 1e3, found.peak_pressure_bar)
+        if found.strand_share_pct is not None and found.max_strand_tension_kN is not None:
+            text += self.tr(
+                " Strands a / b carry {0:.0f} / {1:.0f} %; the highest strand tension is {2:.0f} kN, "
+                "a safety factor of {3:.2f} on one strand's breaking force."
+            ).format(*found.strand_share_pct, found.max_strand_tension_kN, found.strand_safety_factor)
+        return text
 
     def _draw_map(self, found: Surface, bar: str) -> None:
         """The image, its colour bar and the markers."""

@@ -74,6 +74,7 @@ def test_the_panel_draws_the_map_with_its_axes_and_marks_and_exports(
     assert panel.jam_line.isVisible() and panel.jam_line.value() == pytest.approx(panel.shown.jam[1])
     assert panel.tail_line.value() == pytest.approx(301.0)
     assert panel.strip.isVisible()
+    assert "Tensioner stroke used" in panel.note.text() and "Strands" not in panel.note.text()
     _times, ys = panel.strip_curve.getData()
     assert ys[0] == pytest.approx(400.0, abs=1.0), "the extension in mm, from the set position"
 
