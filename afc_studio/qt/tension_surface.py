@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QRectF, Qt
+from PySide6.QtGui import QShowEvent
 from PySide6.QtWidgets import (
     QComboBox,
     QFileDialog,
@@ -48,6 +49,7 @@ class TensionSurfacePanel(QGroupBox):
         self.setObjectName("tensionSurface")
         self.result: SimulationResult | None = None
         self.shown: Surface | None = None
+        self._stale = False  # a result arrived while the panel was hidden
         self.choice = QComboBox()
         self.choice.setObjectName("surfaceSignal")
         for label, _signal, _bar in CHOICES:
@@ -101,18 +103,28 @@ class TensionSurfacePanel(QGroupBox):
         layout.addWidget(self.note)
         layout.addWidget(self.map_plot, 3)
         layout.addWidget(self.strip, 1)
-        self.show_result(None)
+        self._draw()
 
     @property
     def signal(self) -> str:
         return CHOICES[self.choice.currentIndex()][1]
 
     def show_result(self, result: SimulationResult | None) -> None:
-        """Draw the surface of ``result`` (None, or a run without samples: clear)."""
+        """Draw the surface of ``result`` (None, or a run without samples: clear); while the
+        panel is hidden, when it is next shown (a long run's map takes some tens of ms, which
+        the GUI thread must not spend on a page nobody looks at)."""
         self.result = result if result is not None and len(result) else None
-        self._draw()
+        self._stale = True
+        if self.isVisible():
+            self._draw()
+
+    def showEvent(self, event: QShowEvent) -> None:
+        super().showEvent(event)
+        if self._stale:
+            self._draw()
 
     def _draw(self) -> None:
+        self._stale = False
         for widget in (self.png_button, self.csv_button):
             widget.setEnabled(self.result is not None)
         if self.result is None:
@@ -192,6 +204,8 @@ class TensionSurfacePanel(QGroupBox):
 
     def export(self, path: str | Path) -> None:
         """The heat map as PNG or SVG, or the surface's numbers as CSV, by the extension."""
+        if self._stale:
+            self._draw()
         if self.shown is None:
             raise ValueError("no surface to export: evaluate a run first")
         if Path(path).suffix.lower() == ".csv":

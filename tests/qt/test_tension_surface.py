@@ -96,6 +96,16 @@ def test_the_panel_draws_the_map_with_its_axes_and_marks_and_exports(
     assert panel.grab().save(str(DOCS / "tension-surface.png"))
 
 
+def test_a_hidden_panel_draws_when_it_is_shown(qtbot, jammed) -> None:
+    create_application()
+    panel = TensionSurfacePanel()
+    qtbot.addWidget(panel)
+    panel.show_result(jammed)
+    assert panel.shown is None, "nothing computed while hidden"
+    panel.show()
+    assert panel.shown is not None and panel.image.image.shape == (SURFACE_ROWS, jammed.elements)
+
+
 def test_without_a_run_the_panel_is_empty_and_exports_nothing(qtbot) -> None:
     create_application()
     panel = TensionSurfacePanel()
