@@ -102,6 +102,10 @@ hold: the locked model is the fixed loop, its relief valve does not act). Strand
 share of strand a / b in the pair's tension, and the highest tension of either strand against
 one strand's breaking force ({single:g} kN).
 
+![Stage 3's tension surface of the jam at constant pressure (the first 115 s): the slack chain
+between the jam and the tail, the return run pulled by the tail drive, and the frame pushed in
+(tests/qt/test_tension_surface.py takes it)](screenshots/tension-surface.png)
+
 """
 COLUMNS = ("run", "tail slack, steady (kN)", "tail slack, lowest (kN)", "peak tension (kN)",
            "stroke used (mm)", "extension (mm)", "peak pressure (bar)", "strand share a / b (%)",
