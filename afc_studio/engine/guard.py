@@ -30,6 +30,8 @@ SUBSTEP_COST_S = 0.5e-6
 # Stored signals: time, chain speed, capacity; up to 13 per drive (dq motor with couplers);
 # bulk, tension and velocity per control volume.
 FIXED_COLUMNS, DRIVE_COLUMNS, VOLUME_COLUMNS = 3, 13, 3
+# The tail tensioner's five signals (counted always: a bound), each twin strand's tension.
+TAIL_COLUMNS, STRAND_COLUMNS = 5, 2
 
 
 class RunTooLargeError(ValueError):
@@ -62,7 +64,9 @@ class RunEstimate:
 def step_cost(model: AssembledModel) -> float:
     """Estimated kernel wall time per step, s."""
     dq = sum(isinstance(d.motor, DqMotor) for d in model.drives)
-    return STEP_COST_S + VOLUME_COST_S * model.elements + SUBSTEP_COST_S * dq * model.substeps
+    strands = 2 if model.twin.on else 1  # twin strands: two springs and a relative motion a volume
+    return (STEP_COST_S + VOLUME_COST_S * strands * model.elements
+            + SUBSTEP_COST_S * dq * model.substeps)
 
 
 def estimate(model: AssembledModel) -> RunEstimate:
@@ -70,7 +74,8 @@ def estimate(model: AssembledModel) -> RunEstimate:
     cost = step_cost(model)
     return RunEstimate(
         steps=model.steps, dt=model.dt, samples=model.steps // model.stride + 1,
-        columns=FIXED_COLUMNS + 2 * DRIVE_COLUMNS + VOLUME_COLUMNS * model.elements,
+        columns=(FIXED_COLUMNS + 2 * DRIVE_COLUMNS + TAIL_COLUMNS
+                 + (VOLUME_COLUMNS + STRAND_COLUMNS * model.twin.on) * model.elements),
         wall_time_s=model.steps * cost, step_cost_s=cost,
     )
 
@@ -114,6 +119,9 @@ def step_reason(project: Project, model: AssembledModel) -> str:
                 f"{conveyor.chain_loop_length_m:g} m over discretisation.elements = {model.elements} "
                 f"(volumes of {model.volume_length:.3g} m), chain.mass_per_m_kg = "
                 f"{chain.mass_per_m_kg:g} kg/m, chain.axial_stiffness_MN = {chain.axial_stiffness_MN:g} MN")
+    if model.step_limit == "tensioner":
+        return ("the moving tail frame: tensioner.frame_mass_kg on the chain, its end stops "
+                "(tensioner.stop_stiffness_MN_m) and the cylinder's gas or oil")
     if model.step_limit == "dq":
         dq = [f"drives[{k}].motor.model" for k, d in enumerate(project.drives) if d.motor.model == "dq"]
         return f"the dq motor model's step of at most 1 ms ({', '.join(dq)} = 'dq')"
