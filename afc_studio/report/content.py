@@ -25,7 +25,7 @@ from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
 from afc_studio.evaluate.tensioning import tension_figures
-from afc_studio.project.model import Chain, Project, Scenario, Sprocket, drive_label
+from afc_studio.project.model import Chain, Drive, Project, Scenario, Sprocket, drive_label
 from afc_studio.report import figures
 from afc_studio.report.i18n import translate_report
 
@@ -250,6 +250,59 @@ def _sprocket_rows(sprocket: Sprocket) -> list[tuple[str, Any, str]]:
     ]
 
 
+def _vfd_control(drive: Drive) -> str:
+    """A converter's control: the speed-controlled master or how it follows its master."""
+    vfd = drive.vfd_settings
+    if not vfd.follow:
+        return f"speed master, droop {vfd.droop_pct:g} %" if vfd.droop_pct else "speed master"
+    if vfd.follower_mode == "droop":
+        return f"droop follower of {vfd.follow}, droop {vfd.droop_pct:g} %"
+    return f"torque follower of {vfd.follow}, share {vfd.torque_share:g}"
+
+
+def _cst_control(drive: Drive) -> str:
+    """A CST's clutch control: its own ramp or speed loop, or load sharing with its master."""
+    cst = drive.cst_settings
+    if cst.follow:
+        return f"load-share follower of {cst.follow}, share {cst.torque_share:g}"
+    return "pressure ramp" if cst.control == "ramp" else "chain speed loop"
+
+
+def _coupling_rows(types: set[str], group: Callable[[str], None],
+                   row: Callable[[str, str, Callable[[Any], Any]], None]) -> None:
+    """The rows of what sits between motor and gearbox: the fluid coupler of the
+    direct-on-line drives, the converter of the VFD drives, the clutch of the CST drives;
+    a drive of another type shows a dash in a part's rows."""
+
+    def only(kind: str, get: Callable[[Any], Any]) -> Callable[[Any], Any]:
+        """``get`` for the drives of ``kind``; the others have no such part (a dash)."""
+        return lambda d: get(d) if d.drive_type == kind else "—"
+
+    if "dol" in types:
+        group("Fluid coupler")
+        row("Designation", "", only("dol", lambda d: d.coupler.name))
+        row("Active diameter D", "m", only("dol", lambda d: d.coupler.diameter_m))
+        row("Impeller / turbine inertia", "kg·m²", only("dol", lambda d: (
+            f"{d.coupler.impeller_inertia_kgm2:g} / {d.coupler.turbine_inertia_kgm2:g}")))
+        row("Stall torque at full fill, λ(0)·ρ·D⁵·ω_N²", "N·m",
+            only("dol", lambda d: fmt(stall_torque_Nm(d.coupler, d.motor.rated_speed_rpm), 0)))
+    if "vfd" in types:
+        group("Frequency converter (no fluid coupler)")
+        row("Designation", "", only("vfd", lambda d: d.vfd_settings.name or "—"))
+        row("Control mode", "", only("vfd", _vfd_control))
+        row("Torque limit", "% rated", only("vfd", lambda d: d.vfd_settings.torque_limit_pct))
+        row("Speed ramp time", "s", only("vfd", lambda d: d.vfd_settings.ramp_time_s))
+    if "cst" in types:
+        group("CST clutch (no fluid coupler)")
+        row("Designation", "", only("cst", lambda d: d.cst_settings.name or "—"))
+        row("Control mode", "", only("cst", _cst_control))
+        row("Clutch capacity at full pressure", "N·m",
+            only("cst", lambda d: fmt(d.cst_settings.capacity_Nm, 0)))
+        row("Friction faces / mean radius", "– / m", only("cst", lambda d: (
+            f"{d.cst_settings.friction_faces} / {d.cst_settings.mean_radius_m:g}")))
+        row("Pressure ramp time", "s", only("cst", lambda d: d.cst_settings.ramp_time_s))
+
+
 def _drive_rows(project: Project, demand_kW: list[float] | None) -> tuple[list[list[str]], set[int]]:
     """The components table's rows of the drives' parts, one column per drive, and the rows
     that are group headings."""
@@ -282,13 +335,7 @@ def _drive_rows(project: Project, demand_kW: list[float] | None) -> tuple[list[l
         lambda d: f"{d.motor.breakdown_torque_ratio:g} / {d.motor.starting_torque_ratio:g}")
     row("Line voltage, frequency", "V, Hz", lambda d: f"{d.motor.line_voltage_V:g}, {d.motor.frequency_Hz:g}")
     row("Rotor inertia", "kg·m²", lambda d: d.motor.rotor_inertia_kgm2)
-    group("Fluid coupler")
-    row("Designation", "", lambda d: d.coupler.name)
-    row("Active diameter D", "m", lambda d: d.coupler.diameter_m)
-    row("Impeller / turbine inertia", "kg·m²",
-        lambda d: f"{d.coupler.impeller_inertia_kgm2:g} / {d.coupler.turbine_inertia_kgm2:g}")
-    row("Stall torque at full fill, λ(0)·ρ·D⁵·ω_N²", "N·m",
-        lambda d: fmt(stall_torque_Nm(d.coupler, d.motor.rated_speed_rpm), 0))
+    _coupling_rows({d.drive_type for d in drives}, group, row)
     group("Gearbox")
     row("Designation", "", lambda d: d.gearbox.name)
     row("Stage ratios", "–", lambda d: " × ".join(f"{r:g}" for r in d.gearbox.stage_ratios))
