@@ -42,6 +42,7 @@ def evaluate(
     return [
         *_steady_checks(project, summary.steady),
         _peak_check(project, summary.extremes),
+        *_strand_checks(project, result),
         *_running_checks(project, result),
         _fatigue_check(project, summary, result.duration),
     ]
@@ -105,6 +106,29 @@ def _peak_check(project: Project, extremes: Extremes) -> Check:
         f"{peak:.0f} kN at element {extremes.max_tension_element}, "
         f"t = {extremes.max_tension_time_s:.2f} s; breaking force {breaking:.0f} kN",
     )
+
+
+def _strand_checks(project: Project, result: SimulationResult) -> list[Check]:
+    """A twin chain's safety factor: one strand's breaking force (the chain's over its
+    strands) against the highest tension of either strand, since a mismatched pair can load
+    one strand beyond its half of the peak. None for an equivalent strand."""
+    names = ("a", "b")
+    if result.meta.get("strand_model") != "twin" or any(
+            f"strand_{n}_tension" not in result.signals for n in names):
+        return []
+    obj = project.objectives
+    tensions = [np.asarray(result[f"strand_{n}_tension"]) for n in names]
+    peaks = [float(t.max()) for t in tensions]
+    k = int(np.argmax(peaks))
+    at = np.unravel_index(int(np.argmax(tensions[k])), tensions[k].shape)
+    single = project.chain.breaking_force_kN / project.chain.strands
+    factor = single / peaks[k] if peaks[k] > 0 else float("inf")
+    return [Check(
+        "Strand safety factor", factor, "1", f"≥ {obj.min_safety_factor:g}",
+        factor >= obj.min_safety_factor, factor - obj.min_safety_factor,
+        f"strand {names[k]} {peaks[k]:.0f} kN at element {at[1] + 1}, t = {result.time[at[0]]:.2f} s; "
+        f"one strand's breaking force {single:.0f} kN",
+    )]
 
 
 def _running_checks(project: Project, result: SimulationResult) -> list[Check]:
