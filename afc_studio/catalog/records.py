@@ -28,7 +28,7 @@ from pydantic.fields import FieldInfo
 from afc_studio.project import fields as f
 from afc_studio.project.drive_types import CstSettings, VfdSettings
 from afc_studio.project.fields import allowed_range, described
-from afc_studio.project.model import MAX_DRIVES
+from afc_studio.project.model import MAX_DRIVES, Tensioner
 
 Source = Literal["seed", "user"]
 # How the strands of a round-link chain run: one in the pan's centre, two at its sides (twin,
@@ -435,6 +435,46 @@ class CstRecord(CatalogRecord):
 
 
 @dataclass(frozen=True, kw_only=True)
+class TensionerRecord(CatalogRecord):
+    """Hydraulic tail tensioner: the sliding tail frame, its cylinders and accumulator (the
+    project's :class:`~afc_studio.project.model.Tensioner` without its control settings)."""
+
+    KIND: ClassVar[str] = "tensioners"
+    ORDER: ClassVar[tuple[str, ...]] = ("stroke_m", "cylinder_area_cm2", "name")
+
+    frame_mass_kg: f.FrameMassKg
+    cylinder_area_cm2: f.CylinderAreaCm2
+    stroke_m: f.StrokeM
+    stop_stiffness_MN_m: f.StopStiffnessMNm
+    friction_static_kN: f.FrameFrictionStaticKN
+    friction_sliding_kN: f.FrameFrictionSlidingKN
+    gas_volume_l: f.GasVolumeL
+    polytropic_exponent: f.PolytropicExponent
+    relief_pressure_bar: f.ReliefPressureBar
+    oil_bulk_modulus_MPa: f.OilBulkModulusMPa
+    dead_volume_l: f.DeadVolumeL
+    max_speed_mm_s: f.PumpSpeedMmS
+
+    @property
+    def max_force_kN(self) -> float:
+        """The cylinders' force at the relief pressure, kN: p · A."""
+        return self.relief_pressure_bar * 1e5 * self.cylinder_area_cm2 * 1e-4 / 1e3
+
+    def settings(self, **control: Any) -> Tensioner:
+        """The project's tensioner from this record; ``control`` sets the rest (mode, start
+        extension, controller …)."""
+        hardware = {k.name: getattr(self, k.name) for k in dataclasses.fields(self)
+                    if k.name in Tensioner.model_fields}
+        return Tensioner(**{**hardware, "name": self.name, **control})
+
+    def problems(self) -> list[str]:
+        if self.friction_sliding_kN > self.friction_static_kN:
+            return [f"friction_sliding_kN = {self.friction_sliding_kN:g}: must be ≤ "
+                    f"friction_static_kN = {self.friction_static_kN:g} kN"]
+        return []
+
+
+@dataclass(frozen=True, kw_only=True)
 class ConveyorRecord(CatalogRecord):
     """An existing conveyor product, for reference and comparison."""
 
@@ -513,7 +553,8 @@ class SchemeRecord(CatalogRecord):
 RECORD_TYPES: dict[str, type[CatalogRecord]] = {
     cls.KIND: cls
     for cls in (MotorRecord, CouplerRecord, GearboxRecord, ChainRecord, ChainGradeRecord,
-                SprocketRecord, ConveyorRecord, SchemeRecord, ConverterRecord, CstRecord)
+                SprocketRecord, ConveyorRecord, SchemeRecord, ConverterRecord, CstRecord,
+                TensionerRecord)
 }
 KINDS = tuple(RECORD_TYPES)
 _ADAPTERS: dict[type, TypeAdapter[Any]] = {}

@@ -59,7 +59,7 @@ _SEED_KEY = "seed_fingerprint"
 _SQLITE_HEADER = b"SQLite format 3\x00"
 # Seed files per kind, looked for in database/ (schemes have no seed data).
 SEED_KINDS = ("motors", "couplers", "gearboxes", "chains", "chain_grades", "sprockets", "conveyors",
-              "converters", "cst_gearboxes")
+              "converters", "cst_gearboxes", "tensioners")
 # How long a call waits for another process's write to the catalog to end [s].
 BUSY_TIMEOUT_S = 10.0
 # How long open_catalog waits for another process creating, migrating or seeding it [s].

@@ -12,7 +12,7 @@ from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths
 
 # The kinds of afc_studio.catalog.records.KINDS, spelled out so `--help` needs no imports.
 KINDS = ("motors", "couplers", "gearboxes", "chains", "chain_grades", "sprockets", "conveyors",
-         "schemes", "converters", "cst_gearboxes")
+         "schemes", "converters", "cst_gearboxes", "tensioners")
 # Columns of the readable table per kind: (field, header with unit, format).
 _TABLE: dict[str, list[tuple[str, str, str]]] = {
     "motors": [("rated_power_kW", "P kW", "g"), ("line_voltage_V", "U V", "g"), ("frequency_Hz", "f Hz", "g"),
@@ -46,6 +46,9 @@ _TABLE: dict[str, list[tuple[str, str, str]]] = {
                    ("efficiency", "η", "g")],
     "cst_gearboxes": [("total_ratio", "ratio", ".2f"), ("rated_output_torque_kNm", "T_out kN·m", "g"),
                       ("clutch_capacity_kNm", "clutch kN·m", ".0f"), ("efficiency", "η", "g")],
+    "tensioners": [("stroke_m", "stroke m", "g"), ("cylinder_area_cm2", "A cm²", "g"),
+                   ("relief_pressure_bar", "p_relief bar", "g"), ("max_force_kN", "F_max kN", ".0f"),
+                   ("frame_mass_kg", "frame kg", "g")],
 }
 
 

@@ -123,6 +123,31 @@ ShaftInertiasKgm2 = Annotated[
 ]
 GearboxEfficiency = Annotated[float, described("1", "Gearbox efficiency η_G", gt=0, le=1)]
 
+# Hydraulic tail tensioner (the hardware; its control mode and controller are the project's)
+FrameMassKg = Annotated[float, described(
+    "kg", "Mass of the sliding tail frame with its sprocket (and drive)", gt=0, le=1e6)]
+CylinderAreaCm2 = Annotated[float, described(
+    "cm²", "Piston area of the cylinders together (two of 160 mm bore: 402 cm²)", gt=0, le=1e5)]
+StrokeM = Annotated[float, described("m", "Stroke of the cylinder", gt=0, le=5)]
+StopStiffnessMNm = Annotated[float, described(
+    "MN/m", "Stiffness of the end stops at either end of the stroke", gt=0, le=1e5)]
+FrameFrictionStaticKN = Annotated[float, described(
+    "kN", "Static friction of the frame on its base", ge=0, le=1e4)]
+FrameFrictionSlidingKN = Annotated[float, described(
+    "kN", "Sliding friction of the frame on its base", ge=0, le=1e4)]
+GasVolumeL = Annotated[float, described(
+    "l", "Accumulator gas volume at the set pretension (pressure mode)", gt=0, le=1e4)]
+PolytropicExponent = Annotated[float, described(
+    "1", "Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)", ge=1, le=1.7)]
+ReliefPressureBar = Annotated[float, described(
+    "bar", "Opening pressure of the relief valve on the cylinder", gt=0, le=1000)]
+OilBulkModulusMPa = Annotated[float, described(
+    "MPa", "Bulk modulus of the oil closed in the cylinder (automatic mode)", gt=0, le=1e4)]
+DeadVolumeL = Annotated[float, described(
+    "l", "Oil in hoses and cylinder ends beside the swept volume (automatic mode)", gt=0, le=1e4)]
+PumpSpeedMmS = Annotated[float, described(
+    "mm/s", "Fastest the controller extends or retracts (its pump's rate limit)", gt=0, le=1e4)]
+
 # Round-link chain (all strands together) and its steel's S-N curve
 LinkDiameterMm = Annotated[float, described("mm", "Round-link wire diameter d", gt=0, le=100)]
 LinkPitchMm = Annotated[float, described("mm", "Link pitch p", gt=0, le=400)]

@@ -527,40 +527,20 @@ class Tensioner(Document):
 
     name: str = Field("", description="Catalog designation")
     mode: TensionerMode = Field("locked", description="Control mode")
-    frame_mass_kg: float = quantity(
-        8000.0, "kg", "Mass of the sliding tail frame with its sprocket (and drive)", gt=0, le=1e6
-    )
-    cylinder_area_cm2: float = quantity(
-        402.0, "cm²", "Piston area of the cylinders together (two of 160 mm bore: 402 cm²)", gt=0, le=1e5
-    )
-    stroke_m: float = quantity(0.8, "m", "Stroke of the cylinder", gt=0, le=5)
+    frame_mass_kg: f.FrameMassKg = 8000.0
+    cylinder_area_cm2: f.CylinderAreaCm2 = 402.0
+    stroke_m: f.StrokeM = 0.8
     start_extension_m: float = quantity(
         0.4, "m", "Extension of the cylinder when the pretension is set", ge=0, le=5
     )
-    stop_stiffness_MN_m: float = quantity(
-        200.0, "MN/m", "Stiffness of the end stops at either end of the stroke", gt=0, le=1e5
-    )
-    friction_static_kN: float = quantity(
-        20.0, "kN", "Static friction of the frame on its base", ge=0, le=1e4
-    )
-    friction_sliding_kN: float = quantity(
-        15.0, "kN", "Sliding friction of the frame on its base", ge=0, le=1e4
-    )
-    gas_volume_l: float = quantity(
-        20.0, "l", "Accumulator gas volume at the set pretension (pressure mode)", gt=0, le=1e4
-    )
-    polytropic_exponent: float = quantity(
-        1.4, "1", "Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)", ge=1, le=1.7
-    )
-    relief_pressure_bar: float = quantity(
-        300.0, "bar", "Opening pressure of the relief valve on the cylinder", gt=0, le=1000
-    )
-    oil_bulk_modulus_MPa: float = quantity(
-        1400.0, "MPa", "Bulk modulus of the oil closed in the cylinder (automatic mode)", gt=0, le=1e4
-    )
-    dead_volume_l: float = quantity(
-        5.0, "l", "Oil in hoses and cylinder ends beside the swept volume (automatic mode)", gt=0, le=1e4
-    )
+    stop_stiffness_MN_m: f.StopStiffnessMNm = 200.0
+    friction_static_kN: f.FrameFrictionStaticKN = 20.0
+    friction_sliding_kN: f.FrameFrictionSlidingKN = 15.0
+    gas_volume_l: f.GasVolumeL = 20.0
+    polytropic_exponent: f.PolytropicExponent = 1.4
+    relief_pressure_bar: f.ReliefPressureBar = 300.0
+    oil_bulk_modulus_MPa: f.OilBulkModulusMPa = 1400.0
+    dead_volume_l: f.DeadVolumeL = 5.0
     signal: Literal["slack_tension", "pressure"] = Field(
         "slack_tension", description="What the automatic controller measures: the lower of the "
         "two tensions at the tail sprocket, or the cylinder pressure",
@@ -581,9 +561,7 @@ class Tensioner(Document):
     gain_mm_s_per_bar: float = quantity(
         1.0, "mm/s per bar", "Cylinder speed commanded per bar of pressure error", ge=0, le=1e4
     )
-    max_speed_mm_s: float = quantity(
-        20.0, "mm/s", "Fastest the controller extends or retracts (its pump's rate limit)", gt=0, le=1e4
-    )
+    max_speed_mm_s: f.PumpSpeedMmS = 20.0
     lock_in_jam: bool = Field(True, description="The controller holds once a jam is caught (signalled "
                               "by the face's control), for the rest of the run")
     jam_lock_delay_s: float = quantity(
