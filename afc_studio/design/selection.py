@@ -214,7 +214,7 @@ def _flag(pick: Pick, offered: float, needed: float, unit: str, what: str) -> Pi
     if pick.record is None or needed <= 0.0 or offered / needed <= OVERSIZE_FACTOR:
         return pick
     why = "chosen by the user" if pick.overridden else "nothing smaller in the catalog meets the rules"
-    warning = (f"oversized: {what} {offered:.4g} {unit} is {offered / needed:.1f} × the {needed:.4g} {unit} "
+    warning = (f"oversized: {what} {offered:.4g} {unit} is {offered / needed:.2f} × the {needed:.4g} {unit} "
                f"needed (more than {OVERSIZE_FACTOR:g} ×); {why}")
     return dataclasses.replace(pick, reason=f"{pick.reason} — {warning}", warning=warning)
 
