@@ -29,6 +29,7 @@ from afc_studio.design.figures import FRICTION_NOTE
 from afc_studio.project import model
 from afc_studio.project.consistency import DESIGN_OBJECTIVES
 from afc_studio.qt.document import FieldPath, ProjectDocument
+from afc_studio.qt.drive_layout import DriveLayoutEditor
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.stage2 import column, scroll
 
@@ -256,12 +257,14 @@ class Stage1Page(QWidget):
         top.addStretch(1)
 
         design_box = self._design_box()
+        self.layout_editor = DriveLayoutEditor(document, self.catalog)
         picks = self._pickers()
 
         right = QSplitter(Qt.Orientation.Vertical)
         right.addWidget(design_box)
+        right.addWidget(scroll(self.layout_editor))
         right.addWidget(scroll(picks))
-        right.setSizes([480, 420])
+        right.setSizes([400, 260, 340])
         holder = QWidget()
         holder_layout = QVBoxLayout(holder)
         holder_layout.setContentsMargins(0, 0, 0, 0)
@@ -371,9 +374,11 @@ class Stage1Page(QWidget):
             self.message.setText(self.tr("The design cannot be computed: {error}").format(error=exc))
             self.message.show()
             self.table.setRowCount(0)
+            self.layout_editor.set_design(None)
             self.checks_changed.emit()
             return
         self.message.hide()
+        self.layout_editor.set_design(self.design)
         self.checks = design_checks(self.document.project, self.design)
         rows = design_figures(self.design)
         # The checks first: a shortfall is what the user must see without scrolling.
@@ -496,6 +501,7 @@ class Stage1Page(QWidget):
     def reload_catalog(self) -> None:
         """The catalog changed (the catalog window): read it again."""
         self._records = {}
+        self.layout_editor.reload_catalog()
         self._schedule_selection()
 
     def _fill_pickers(self) -> None:
