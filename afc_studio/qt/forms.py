@@ -13,7 +13,7 @@ import functools
 import re
 import types
 import typing
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, Literal
 
 from pydantic import BaseModel
@@ -29,6 +29,7 @@ from PySide6.QtWidgets import (
     QLabel,
     QLineEdit,
     QPushButton,
+    QStyledItemDelegate,
     QTableWidget,
     QTableWidgetItem,
     QVBoxLayout,
@@ -352,12 +353,16 @@ class ModelForm(QGroupBox):
         labels: dict[str, str] | None = None,
         exclude: Sequence[str] = (),
         parent: QWidget | None = None,
+        custom: dict[str, Callable[[str, FieldPath], Any]] | None = None,
     ) -> None:
+        """``custom`` maps a field to the factory of its own part, called with the label and
+        the field's path (a widget with ``retarget(path)``, laid out across the form)."""
         super().__init__(title, parent)
         self.document = document
         self.base_path = base_path
         self.editors: dict[str, FieldEditor] = {}
-        self.parts: dict[str, ModelForm | OptionalForm | ListTable] = {}
+        self.parts: dict[str, Any] = {}
+        custom = custom or {}
         grid = QGridLayout(self)
         grid.setColumnStretch(0, 3)
         grid.setColumnStretch(1, 2)
@@ -371,8 +376,10 @@ class ModelForm(QGroupBox):
             label = field_text(labels.get(name) or info.description or name.replace("_", " ").capitalize())
             path = (*base_path, name)
             shape, sub = _model_of(hints[name])
-            if shape == "model":
-                part: ModelForm | OptionalForm | ListTable = ModelForm(label, document, path, sub)
+            if name in custom:
+                part = custom[name](label, path)
+            elif shape == "model":
+                part = ModelForm(label, document, path, sub)
             elif shape == "optional":
                 part = OptionalForm(label, document, path, sub)
             elif shape == "table":
@@ -459,8 +466,34 @@ class OptionalForm(QWidget):
         self.refresh()
 
 
+class ChoiceDelegate(QStyledItemDelegate):
+    """Edits a table cell with a combo box of the values ``choices()`` gives at that moment."""
+
+    def __init__(self, choices: Callable[[], Sequence[str]], parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.choices = choices
+
+    def createEditor(self, parent: QWidget, _option: Any, _index: Any) -> QWidget:
+        combo = QComboBox(parent)
+        combo.addItems(list(self.choices()))
+        combo.activated.connect(lambda _i: self.commitData.emit(combo))
+        return combo
+
+    def setEditorData(self, editor: QWidget, index: Any) -> None:
+        assert isinstance(editor, QComboBox)
+        editor.setCurrentIndex(max(editor.findText(str(index.data())), 0))
+
+    def setModelData(self, editor: QWidget, model: Any, index: Any) -> None:
+        assert isinstance(editor, QComboBox)
+        model.setData(index, editor.currentText())
+
+
 class ListTable(QGroupBox):
-    """A list of small records (trips, filling points, surges) as an editable table."""
+    """A list of small records (trips, filling points, surges) as an editable table.
+
+    ``choices`` maps a text column to the values it may take now (e.g. the project's drive
+    names): its cells are edited with a combo box of them, and a new row takes the last one
+    when the row it copies has none of them."""
 
     def __init__(
         self,
@@ -469,9 +502,11 @@ class ListTable(QGroupBox):
         path: FieldPath,
         model: type[BaseModel],
         parent: QWidget | None = None,
+        choices: dict[str, Callable[[], Sequence[str]]] | None = None,
     ) -> None:
         super().__init__(label, parent)
         self.document, self.path, self.model = document, path, model
+        self.choices = choices or {}
         hints = typing.get_type_hints(model)
         self.columns = [name for name in model.model_fields if _model_of(hints[name])[0] == "field"]
         self.kinds = {name: _kind(hints[name])[0] for name in self.columns}
@@ -493,6 +528,9 @@ class ListTable(QGroupBox):
             header = self.table.horizontalHeaderItem(c)
             if header is not None:
                 header.setToolTip(field_text(model.model_fields[name].description or name))
+        for name in self.choices:
+            self.table.setItemDelegateForColumn(
+                self.columns.index(name), ChoiceDelegate(self.choices[name], self.table))
         self.table.itemChanged.connect(self._commit)
         add, remove = QPushButton(self.tr("Add row")), QPushButton(self.tr("Remove row"))
         add.clicked.connect(self.add_row)
@@ -555,6 +593,9 @@ class ListTable(QGroupBox):
         new = dict(items[-1]) if items else self.model().model_dump()
         if items and "time_s" in new:
             new["time_s"] += 5.0  # schedules are ordered in time: the new row comes after the last
+        for name, allowed in self.choices.items():
+            if new[name] not in allowed():
+                new[name] = list(allowed())[-1]
         self._set([*items, new])
 
     def remove_row(self) -> None:

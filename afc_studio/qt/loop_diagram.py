@@ -1,5 +1,6 @@
-"""A small drawing of the chain loop: head and tail sprockets, the control volumes of the n in
-use, the jam's place and the volumes plotted in stage 2, in the plots' colours."""
+"""A small drawing of the chain loop: head and tail sprockets with a motor symbol per drive
+at each end, the control volumes of the n in use, the jam's place and the volumes plotted in
+stage 2, in the plots' colours."""
 
 from __future__ import annotations
 
@@ -29,12 +30,18 @@ class LoopDiagram(QWidget):
         self.centre_m = 280.0
         self.jam: tuple[RunName, float] | None = None
         self.volumes: list[int] = []  # 1-based, in the plots' colour order
+        self.drives = (1, 1)  # drives at the head, at the tail
 
     def sizeHint(self) -> QSize:
         return QSize(520, 140)
 
     def set_loop(self, elements: int, centre_distance_m: float) -> None:
         self.elements, self.centre_m = elements, centre_distance_m
+        self.update()
+
+    def set_drives(self, heads: int, tails: int) -> None:
+        """The layout: drives at the head and at the tail (0: a return sprocket)."""
+        self.drives = (heads, tails)
         self.update()
 
     def set_jam(self, jam: tuple[RunName, float] | None) -> None:
@@ -74,6 +81,7 @@ class LoopDiagram(QWidget):
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
         painter.fillRect(self.rect(), self.palette().base())
         self._draw_loop(painter)
+        self._draw_motors(painter)
         self._draw_ticks(painter)
         self._draw_marks(painter)
         painter.end()
@@ -96,9 +104,8 @@ class LoopDiagram(QWidget):
         small.setPointSizeF(max(7.0, small.pointSizeF() - 1))
         painter.setFont(small)
         painter.drawText(QRectF(0, lower + 6, 2 * left, 16), Qt.AlignmentFlag.AlignCenter, self.tr("head"))
-        painter.drawText(
-            QRectF(right - left, lower + 6, 2 * left, 16), Qt.AlignmentFlag.AlignCenter, self.tr("tail")
-        )
+        tail = self.tr("tail") if self.drives[1] else self.tr("tail (idler)")
+        painter.drawText(QRectF(right - left, lower + 6, 2 * left, 16), Qt.AlignmentFlag.AlignCenter, tail)
         span = QRectF(left, 4, right - left, 16)
         painter.drawText(
             span, Qt.AlignmentFlag.AlignCenter,
@@ -107,6 +114,30 @@ class LoopDiagram(QWidget):
         )
         painter.drawText(QRectF(left, lower + 6, right - left, 16), Qt.AlignmentFlag.AlignCenter,
                          self.tr("return run →"))
+
+    def motor_boxes(self) -> list[QRectF]:
+        """Where each drive's motor symbol is drawn: side by side above its sprocket, the head
+        drives from the head inward, the tail drives from the tail inward."""
+        left, right, upper, _lower = self._frame()
+        size, gap = 14.0, 3.0
+        heads, tails = self.drives
+        boxes = [QRectF(left - 16 + k * (size + gap), upper - size - 6, size, size) for k in range(heads)]
+        boxes += [QRectF(right + 16 - size - k * (size + gap), upper - size - 6, size, size)
+                  for k in reversed(range(tails))]
+        return boxes
+
+    def _draw_motors(self, painter: QPainter) -> None:
+        """An "M" box per drive: how many drives turn each sprocket shaft."""
+        small = QFont(self.font())
+        small.setPointSizeF(max(6.5, small.pointSizeF() - 2))
+        small.setBold(True)
+        painter.setFont(small)
+        painter.setPen(QPen(self.palette().text().color(), 1))
+        painter.setBrush(QBrush(QColor("#f2f2f2")))
+        for box in self.motor_boxes():
+            painter.drawRect(box)
+            painter.drawText(box, Qt.AlignmentFlag.AlignCenter, "M")
+        painter.setFont(self.font())
 
     def _draw_ticks(self, painter: QPainter) -> None:
         if self.elements > MAX_TICKS:

@@ -22,15 +22,34 @@ from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
 
 from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.summary import drive_names
+from afc_studio.project.model import drive_label
 
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
 PNG_EXPORT_WIDTH_PX = 1600  # wide enough for a report page at print resolution
 
-DRIVES = ("head", "tail")
-# Legend names of the drives (shown translated).
-DRIVE_NAMES = {"head": QT_TRANSLATE_NOOP("plots", "head"), "tail": QT_TRANSLATE_NOOP("plots", "tail")}
+# The ends' words in drive labels ("Head", "Tail 2"), shown translated.
+END_WORDS = {"Head": QT_TRANSLATE_NOOP("plots", "Head"), "Tail": QT_TRANSLATE_NOOP("plots", "Tail")}
+# The drive curves of each plot: (plot, signal suffix, legend text, dashed).
+DRIVE_CURVES = (
+    ("speed", "motor_speed", "{0}", False),
+    ("torque", "motor_torque", "{0}", False),
+    ("power", "motor_power", "{0}", False),
+    ("coupler", "impeller_speed", QT_TRANSLATE_NOOP("plots", "{0} impeller"), False),
+    ("coupler", "turbine_speed", QT_TRANSLATE_NOOP("plots", "{0} turbine"), True),
+    ("current", "stator_current", "{0}", False),
+    ("electric_power", "electric_power", "{0}", False),
+)
 # Colour-blind-safe palette (Okabe–Ito), in the order curves are added.
 PALETTE = ("#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#F0E442")
+
+
+def drive_text(name: str) -> str:
+    """A drive's label (:func:`afc_studio.project.model.drive_label`) in the interface
+    language: "Head", "Tail", "Head 2"."""
+    end, _, number = drive_label(name).partition(" ")
+    word = QCoreApplication.translate("plots", END_WORDS.get(end, end))
+    return f"{word} {number}" if number else word
 
 
 def configure_pyqtgraph() -> None:
@@ -221,8 +240,9 @@ def ask_export_plot(widget: pg.PlotWidget) -> None:
         QMessageBox.critical(widget, caption, str(exc))
 
 
-def add_curve(widget: pg.PlotWidget, name: str, index: int, dashed: bool = False) -> pg.PlotDataItem:
-    curve = widget.getPlotItem().plot(name=name, pen=pen(index, dashed=dashed))
+def add_curve(widget: pg.PlotWidget, name: str, index: int, dashed: bool = False,
+              width: float = 1.6) -> pg.PlotDataItem:
+    curve = widget.getPlotItem().plot(name=name, pen=pen(index, width=width, dashed=dashed))
     curve.setClipToView(True)
     curve.setDownsampling(auto=True, method="peak")
     return curve
@@ -330,28 +350,36 @@ class RunPlots:
         for widget in self.widgets[1:]:
             widget.setXLink(self.speed)
         self._curves: dict[str, pg.PlotDataItem] = {}
-        self._add_curves()
+        self.drives: tuple[str, ...] = ()
+        self.set_drives(("head", "tail"))
+        self._curves["capacity"] = add_curve(
+            self.capacity, QCoreApplication.translate("plots", "at the head discharge"), 2
+        )
         self._volumes: list[int] = []
         self._series = _Series()
         self.run_label = ""
         self.samples_received = 0
 
-    def _add_curves(self) -> None:
-        """A curve per drive in each drive plot, and the capacity's."""
-        for d, drive in enumerate(DRIVES):
-            drive_name = QCoreApplication.translate("plots", DRIVE_NAMES[drive])
-            impeller = QCoreApplication.translate("plots", "{0} impeller").format(drive_name)
-            turbine = QCoreApplication.translate("plots", "{0} turbine").format(drive_name)
-            self._curves[f"{drive}_motor_speed"] = add_curve(self.speed, drive_name, d)
-            self._curves[f"{drive}_motor_torque"] = add_curve(self.torque, drive_name, d)
-            self._curves[f"{drive}_motor_power"] = add_curve(self.power, drive_name, d)
-            self._curves[f"{drive}_impeller_speed"] = add_curve(self.coupler, impeller, d)
-            self._curves[f"{drive}_turbine_speed"] = add_curve(self.coupler, turbine, d, dashed=True)
-            self._curves[f"{drive}_stator_current"] = add_curve(self.current, drive_name, d)
-            self._curves[f"{drive}_electric_power"] = add_curve(self.electric_power, drive_name, d)
-        self._curves["capacity"] = add_curve(
-            self.capacity, QCoreApplication.translate("plots", "at the head discharge"), 2
-        )
+    def set_drives(self, names: Sequence[str]) -> None:
+        """A curve per drive in each drive plot, named by the drive's label, each drive in its
+        own colour (in the order of ``names``, the project's drive names). Drives at one end
+        often run alike: the earlier ones are drawn wider, so a curve hidden under the next
+        one still shows as its border."""
+        names = tuple(names)
+        if names == self.drives:
+            return
+        for drive in self.drives:
+            for plot, signal, _text, _dashed in DRIVE_CURVES:
+                getattr(self, plot).getPlotItem().removeItem(self._curves.pop(f"{drive}_{signal}"))
+        self.drives = names
+        ends = [drive.rstrip("0123456789") for drive in names]
+        for d, drive in enumerate(names):
+            label = drive_text(drive)
+            later = ends[d + 1:].count(ends[d])  # drives after this one at its end
+            for plot, signal, text, dashed in DRIVE_CURVES:
+                legend = QCoreApplication.translate("plots", text).format(label)
+                self._curves[f"{drive}_{signal}"] = add_curve(
+                    getattr(self, plot), legend, d, dashed, width=1.6 + 1.4 * later)
 
     def visible_widgets(self, dq_drives: bool, varying_load: bool) -> list[pg.PlotWidget]:
         """The plots worth showing: stator current and electrical power only with a dq drive,
@@ -406,7 +434,7 @@ class RunPlots:
         item.setXRange(0.0, duration_s, padding=0.02)
 
     def append(self, chunk: SimulationResult) -> None:
-        """Add a chunk's samples and redraw."""
+        """Add a chunk's samples and redraw (its drives' curves: see :meth:`set_drives`)."""
         self._series.append(chunk.time, self._columns(chunk))
         self.samples_received += len(chunk)
         for key, curve in self._curves.items():
@@ -416,6 +444,7 @@ class RunPlots:
     def show(self, result: SimulationResult) -> None:
         """Draw a whole result (after a run, or when the chosen volumes change)."""
         self.speed.getPlotItem().enableAutoRange(x=True)
+        self.set_drives(drive_names(result))
         self._series.clear()
         if len(result):
             self._series.append(result.time, self._columns(result))

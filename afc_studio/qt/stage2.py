@@ -6,7 +6,7 @@ import math
 from datetime import datetime
 from typing import TYPE_CHECKING
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtWidgets import (
     QDoubleSpinBox,
     QGridLayout,
@@ -34,42 +34,21 @@ from afc_studio.qt.dq_panel import DqCircuitPanel
 from afc_studio.qt.forms import INVALID_STYLE, ModelForm
 from afc_studio.qt.loop_diagram import LoopDiagram
 from afc_studio.qt.measured import overlay_run_plots
-from afc_studio.qt.plots import RunPlots, typical_volumes
+from afc_studio.qt.plots import RunPlots, drive_text, typical_volumes
+from afc_studio.qt.scenario_editor import ScenarioEditor
 from afc_studio.qt.session import Session
 from afc_studio.qt.worker import DEFAULT_PLAYBACK_S
 
 if TYPE_CHECKING:
     from afc_studio.evaluate.run import EvaluatedRun
 
-SCENARIO_LABELS = {
-    "description": QT_TRANSLATE_NOOP("fields", "Description"),
-    "duration_s": QT_TRANSLATE_NOOP("fields", "Simulated time"),
-    "output_interval_s": QT_TRANSLATE_NOOP("fields", "Output interval of the stored time series"),
-    "load": QT_TRANSLATE_NOOP("fields", "Bulk on the loaded run at the start"),
-    "pretension_kN": QT_TRANSLATE_NOOP("fields", "Chain pretension at standstill"),
-    "start_delay_s": QT_TRANSLATE_NOOP("fields", "Motor switch-on times, head and tail"),
-    "couplers": QT_TRANSLATE_NOOP("fields", "Fluid couplers fitted (off: rigid motor–gearbox)"),
-    "jam": QT_TRANSLATE_NOOP("fields", "A jam (an obstacle catches the chain at a place on the loop)"),
-    "trips": QT_TRANSLATE_NOOP("fields", "Motor trips (a motor cut from the supply)"),
-    "filling": QT_TRANSLATE_NOOP("fields", "Coupler filling schedule, both drives (no rows: always full)"),
-}
-
-# Titles of the forms and the tab of each drive, head then tail.
+# Titles of a drive's forms and its tab, for its label ("Head", "Head 2", "Tail").
 DRIVE_TITLES = (
-    (
-        QT_TRANSLATE_NOOP("Stage2Page", "Head motor"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Head fluid coupler"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Head gearbox"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Head sprocket"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Head drive"),
-    ),
-    (
-        QT_TRANSLATE_NOOP("Stage2Page", "Tail motor"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Tail fluid coupler"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Tail gearbox"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Tail sprocket"),
-        QT_TRANSLATE_NOOP("Stage2Page", "Tail drive"),
-    ),
+    QT_TRANSLATE_NOOP("Stage2Page", "{drive} motor"),
+    QT_TRANSLATE_NOOP("Stage2Page", "{drive} fluid coupler"),
+    QT_TRANSLATE_NOOP("Stage2Page", "{drive} gearbox"),
+    QT_TRANSLATE_NOOP("Stage2Page", "{drive} sprocket"),
+    QT_TRANSLATE_NOOP("Stage2Page", "{drive} drive"),
 )
 
 
@@ -107,25 +86,6 @@ def column(*widgets: QWidget) -> QWidget:
         layout.addWidget(widget)
     layout.addStretch(1)
     return holder
-
-
-class ScenarioEditor(ModelForm):
-    """Every setting of the selected scenario (its name is changed in the list above)."""
-
-    def __init__(self, document: ProjectDocument, parent: QWidget | None = None) -> None:
-        super().__init__(
-            QCoreApplication.translate("ScenarioEditor", "Selected scenario"),
-            document,
-            ("scenarios", 0),
-            model.Scenario,
-            labels=SCENARIO_LABELS,
-            exclude=("name",),
-            parent=parent,
-        )
-
-    def show_scenario(self, index: int) -> None:
-        if index != self.base_path[1]:
-            self.retarget(("scenarios", index))
 
 
 class ScenarioList(QGroupBox):
@@ -300,6 +260,7 @@ class Stage2Page(QWidget):
         document.changed.connect(lambda _path: self._update_run_button())
         document.changed.connect(lambda _path: self._arrange_plots())
         self.scenarios.selected.connect(lambda _row: self._arrange_plots())
+        document.changed.connect(self._on_layout)
         document.changed.connect(lambda _path: self._update_loop())
         self.scenarios.selected.connect(lambda _row: self._update_loop())
         self._set_plot_volumes(typical_volumes(document.project.discretisation.elements))
@@ -310,6 +271,15 @@ class Stage2Page(QWidget):
         session.runs_changed.connect(lambda _name: self._on_project_replaced(False))
         document.file_changed.connect(lambda *_args: self._on_project_replaced(True))
         self._show_last_run()
+
+    def _on_layout(self, path: FieldPath | None) -> None:
+        """A new layout (a whole-document change): a tab per drive; the plots' curves follow
+        unless they show a run of another layout."""
+        if path is not None:
+            return
+        self._drive_tabs()
+        if self.last_result is None and not self.controller.running:
+            self.plots.set_drives(self.document.project.drive_names)
 
     def _show_last_run(self) -> None:
         """The plots of the session's last run (one reopened with its time series too)."""
@@ -354,34 +324,61 @@ class Stage2Page(QWidget):
 
     def _parameter_tabs(self) -> QTabWidget:
         """The inputs of a run: the scenario, each drive, the chain and friction."""
-        document = self.document
         tabs = QTabWidget()
         tabs.setObjectName("parameterTabs")
         tabs.addTab(scroll(column(self.scenarios, self.scenario_editor)), self.tr("Scenario"))
-        for d, (drive, titles) in enumerate(zip(("Head", "Tail"), DRIVE_TITLES, strict=True)):
-            base: FieldPath = ("drives", d)
-            motor, coupler, gearbox, sprocket, tab = (self.tr(t) for t in titles)
-            tabs.addTab(
-                scroll(
-                    column(
-                        ModelForm(
-                            motor,
-                            document,
-                            (*base, "motor"),
-                            model.Motor,
-                            labels={"model": self.tr("Motor model (dq: two-axis electrical circuit)")},
-                            exclude=("dq",),  # the circuit has its own panel: estimate or override
-                        ),
-                        DqCircuitPanel(document, d, drive.capitalize()),
-                        ModelForm(coupler, document, (*base, "coupler"), model.Coupler),
-                        ModelForm(gearbox, document, (*base, "gearbox"), model.Gearbox),
-                        ModelForm(sprocket, document, (*base, "sprocket"), model.Sprocket),
-                    )
-                ),
-                tab,
-            )
+        self._tab_drives: tuple[str, ...] = ()
         tabs.addTab(self._chain_and_friction(), self.tr("Chain and friction"))
+        self.tabs = tabs
+        self._drive_tabs()
         return tabs
+
+    def _drive_tabs(self) -> None:
+        """A tab per drive of the project, after the scenario's; rebuilt when the layout
+        changes (the forms of the drives removed let go of the document first)."""
+        names = self.document.project.drive_names
+        if names == self._tab_drives:
+            return
+        for _ in self._tab_drives:
+            page = self.tabs.widget(1)
+            self.tabs.removeTab(1)
+            self._release(page)
+        for d, name in enumerate(names):
+            self.tabs.insertTab(1 + d, self._drive_tab(d, name),
+                                self.tr(DRIVE_TITLES[-1]).format(drive=drive_text(name)))
+        self._tab_drives = names
+
+    def _release(self, page: QWidget) -> None:
+        """Disconnect a removed tab's forms from the document and forget their invalid
+        inputs (a drive that is gone cannot block a run), then delete the tab."""
+        for form in [*page.findChildren(ModelForm), *page.findChildren(DqCircuitPanel)]:
+            slot = form._on_changed
+            self.document.changed.disconnect(slot)
+        for key in [k for k in self.document.invalid_inputs if k.startswith("drives[")]:
+            self.document.report_invalid(key, None)
+        page.deleteLater()
+
+    def _drive_tab(self, d: int, name: str) -> QWidget:
+        """The motor, its dq circuit, coupler, gearbox and sprocket of drive ``d``."""
+        base: FieldPath = ("drives", d)
+        label = drive_text(name)
+        motor, coupler, gearbox, sprocket = (self.tr(t).format(drive=label) for t in DRIVE_TITLES[:4])
+        return scroll(
+            column(
+                ModelForm(
+                    motor,
+                    self.document,
+                    (*base, "motor"),
+                    model.Motor,
+                    labels={"model": self.tr("Motor model (dq: two-axis electrical circuit)")},
+                    exclude=("dq",),  # the circuit has its own panel: estimate or override
+                ),
+                DqCircuitPanel(self.document, d, label),
+                ModelForm(coupler, self.document, (*base, "coupler"), model.Coupler),
+                ModelForm(gearbox, self.document, (*base, "gearbox"), model.Gearbox),
+                ModelForm(sprocket, self.document, (*base, "sprocket"), model.Sprocket),
+            )
+        )
 
     def _chain_and_friction(self) -> QScrollArea:
         document = self.document
@@ -494,6 +491,7 @@ class Stage2Page(QWidget):
         if volumes is None or not self._confirm_long_run(name):
             return
         self._set_plot_volumes(volumes)
+        self.plots.set_drives(self.document.project.drive_names)
         self.plots.clear()
         self.plots.set_run(run_label(name, datetime.now()))
         self.plots.expect(self.document.project.scenario(name).duration_s)
@@ -632,6 +630,7 @@ class Stage2Page(QWidget):
         volumes (as they will be plotted: the typed places when they are valid)."""
         project = self.document.project
         self.loop.set_loop(project.discretisation.elements, project.conveyor.sprocket_centre_distance_m)
+        self.loop.set_drives(*project.layout)
         scenarios = project.scenarios
         jam = scenarios[self.scenarios.current].jam if scenarios else None
         self.loop.set_jam(None if jam is None else (jam.run, jam.position_m))
