@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import types
 import typing
+from collections.abc import Sequence
 from typing import Any
 
 from pydantic import BaseModel
@@ -34,6 +35,7 @@ from afc_studio.calibrate.parameters import current_value
 from afc_studio.project.calibration import Parameter, SignalTarget, SummaryTarget
 from afc_studio.project.model import Project, field_unit
 from afc_studio.qt.forms import field_text
+from afc_studio.qt.plots import drive_text
 
 # Parts of the project a calibration does not fit (scenarios are what the targets come from).
 NOT_FITTED = {
@@ -46,11 +48,9 @@ NOT_FITTED = {
     "objectives",
     "design",
 }
-DRIVE_CHOICES = (
-    ("drives[*]", QT_TRANSLATE_NOOP("calibrate", "Both drives")),
-    ("drives[0]", QT_TRANSLATE_NOOP("calibrate", "Head drive")),
-    ("drives[1]", QT_TRANSLATE_NOOP("calibrate", "Tail drive")),
-)
+ALL_DRIVES = QT_TRANSLATE_NOOP("calibrate", "All drives")
+BOTH_DRIVES = QT_TRANSLATE_NOOP("calibrate", "Both drives")
+ONE_DRIVE = QT_TRANSLATE_NOOP("calibrate", "{drive} drive")
 COUPLER_FACTORS = (
     ("lambda_scale", QT_TRANSLATE_NOOP("calibrate", "Factor on the coupler's whole λ(i) curve"), ""),
     ("stall_scale", QT_TRANSLATE_NOOP("calibrate", "Factor on the coupler's stall end λ(0)"), ""),
@@ -96,14 +96,13 @@ FIGURES: tuple[tuple[str, str, str], ...] = (
     ),
     (QT_TRANSLATE_NOOP("calibrate", "Final chain speed"), "final.chain_speed_m_s", "m/s"),
 )
-# Extremes of a signal after a given time (SignalTarget): (label, signal, unit).
+# Extremes of a drive's signal after a given time (SignalTarget): (label, signal of drive
+# {name}, unit).
 SIGNAL_FIGURES: tuple[tuple[str, str, str], ...] = (
-    (QT_TRANSLATE_NOOP("calibrate", "Highest head motor torque after a time"), "head_motor_torque", "N·m"),
-    (QT_TRANSLATE_NOOP("calibrate", "Highest tail motor torque after a time"), "tail_motor_torque", "N·m"),
-    (QT_TRANSLATE_NOOP("calibrate", "Highest head motor power after a time"), "head_motor_power", "kW"),
-    (QT_TRANSLATE_NOOP("calibrate", "Highest tail motor power after a time"), "tail_motor_power", "kW"),
+    (QT_TRANSLATE_NOOP("calibrate", "Highest motor torque after a time"), "{name}_motor_torque", "N·m"),
+    (QT_TRANSLATE_NOOP("calibrate", "Highest motor power after a time"), "{name}_motor_power", "kW"),
 )
-DRIVE_NAMES = (QT_TRANSLATE_NOOP("calibrate", "head"), QT_TRANSLATE_NOOP("calibrate", "tail"))
+TWO_DRIVES = ("head", "tail")  # the drives of files from before layouts
 
 _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
 
@@ -111,6 +110,13 @@ _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButto
 def tr(text: str) -> str:
     """A label marked with QT_TRANSLATE_NOOP("calibrate", …), in the interface language."""
     return QCoreApplication.translate("calibrate", text)
+
+
+def drive_choices(names: Sequence[str]) -> list[tuple[str, str]]:
+    """(path prefix, label) of "every drive" and of each drive: ``drives[*]``, ``drives[0]`` …"""
+    every = tr(BOTH_DRIVES if len(names) == 2 else ALL_DRIVES)
+    each = [(f"drives[{k}]", tr(ONE_DRIVE).format(drive=drive_text(n))) for k, n in enumerate(names)]
+    return ([("drives[*]", every)] if len(names) > 1 else []) + each
 
 
 def _float_field(annotation: Any) -> bool:
@@ -147,13 +153,15 @@ def numeric_fields(model: type[BaseModel], prefix: str) -> list[tuple[str, str, 
     return out
 
 
-def parameter_label(path: str) -> tuple[str, str]:
+def parameter_label(path: str, names: Sequence[str] = TWO_DRIVES) -> tuple[str, str]:
     """(label, unit) of a parameter path: the field's description, with the part (and the
-    drive) it belongs to: ``Sliding friction coefficient μ_c (friction, loaded run)``."""
+    drive, of the drives ``names``) it belongs to: ``Sliding friction coefficient μ_c
+    (friction, loaded run)``."""
     parts = path.split(".")
     where = [tr(PARTS[p]) for p in parts[:-1] if p in PARTS]
     if parts[0].startswith("drives["):
-        where.append(next(tr(label) for key, label in DRIVE_CHOICES if key == parts[0]).lower())
+        drive = dict(drive_choices(names)).get(parts[0], parts[0])
+        where.append(drive[:1].lower() + drive[1:])
         for name, label, unit in COUPLER_FACTORS:
             if parts[-1] == name:
                 return f"{tr(label)} ({where[-1]})", unit
@@ -226,8 +234,8 @@ class ParameterPicker(QDialog):
                 continue
             self._add(self.tree.invisibleRootItem(), path, label, unit, children, taken)
         drive_model = typing.get_args(Project.model_fields["drives"].annotation)[0]
-        for key, label in DRIVE_CHOICES:
-            node = QTreeWidgetItem(self.tree, [tr(label)])
+        for key, label in drive_choices(project.drive_names):
+            node = QTreeWidgetItem(self.tree, [label])
             for path, sub_label, unit, children in numeric_fields(drive_model, key):
                 self._add(node, path, sub_label, unit, children, taken)
             for name, factor_label, unit in COUPLER_FACTORS:
@@ -284,8 +292,9 @@ def figure_key(template: str, drive: int, volume: int) -> str:
     return template.format(d=drive, k=volume - 1)
 
 
-def target_label(target: Any) -> str:
-    """What a target compares, in words: its figure's label with drive or volume."""
+def target_label(target: Any, names: Sequence[str] = TWO_DRIVES) -> str:
+    """What a target compares, in words: its figure's label with drive (of the drives
+    ``names``) or volume."""
     if isinstance(target, SummaryTarget):
         for label, template, _unit in FIGURES:
             if target.figure == template:
@@ -293,7 +302,8 @@ def target_label(target: Any) -> str:
             head, bracket, _rest = template.partition("[")
             if bracket and target.figure.startswith(head + "["):
                 index = int(target.figure[len(head) + 1 : -1])
-                which = tr(DRIVE_NAMES[index]) if "{d}" in template else f"F{index + 1}"
+                which = (drive_text(names[index]) if index < len(names) else str(index + 1)) \
+                    if "{d}" in template else f"F{index + 1}"
                 return f"{tr(label)}, {which}"
         return target.figure
     if isinstance(target, SignalTarget):
@@ -324,7 +334,9 @@ class TargetDialog(QDialog):
             self.figure.addItem(item)
         self.figure.setCurrentRow(0)
         self.drive = QComboBox()
-        self.drive.addItems([tr(d) for d in DRIVE_NAMES])
+        self.drive.setObjectName("targetDrive")
+        self.names = project.drive_names
+        self.drive.addItems([drive_text(n) for n in self.names])
         self.volume = QSpinBox()
         self.volume.setRange(1, project.discretisation.elements)
         self.after = QDoubleSpinBox()
@@ -358,7 +370,7 @@ class TargetDialog(QDialog):
         kind, template, unit = self.figure.currentItem().data(Qt.ItemDataRole.UserRole)
         for box in (self.value, self.tolerance):
             box.setSuffix(f" {unit}")
-        self.drive.setEnabled(kind == "summary" and "{d}" in template)
+        self.drive.setEnabled("{d}" in template or "{name}" in template)
         self.volume.setEnabled(kind == "summary" and "{k}" in template)
         self.after.setEnabled(kind == "signal")
 
@@ -366,7 +378,7 @@ class TargetDialog(QDialog):
         """The target entered, named uniquely among ``taken``."""
         kind, template, unit = self.figure.currentItem().data(Qt.ItemDataRole.UserRole)
         label = self.figure.currentItem().text().rsplit(" (", 1)[0]
-        if kind == "summary" and "{d}" in template:
+        if "{d}" in template or "{name}" in template:
             label += f", {self.drive.currentText()}"
         if kind == "summary" and "{k}" in template:
             label += f", F{self.volume.value()}"
@@ -382,6 +394,7 @@ class TargetDialog(QDialog):
             "unit": unit,
         }
         if kind == "signal":
-            return SignalTarget(signal=template, statistic="max", start_s=self.after.value(), **common)
+            signal = template.format(name=self.names[self.drive.currentIndex()])
+            return SignalTarget(signal=signal, statistic="max", start_s=self.after.value(), **common)
         figure = figure_key(template, self.drive.currentIndex(), self.volume.value())
         return SummaryTarget(figure=figure, **common)

@@ -111,8 +111,8 @@ class CalibratePage(QWidget):
         self.fit: Fit | None = None
         self._ran: Calibration | None = None  # the calibration of self.fit
         self.parameters = ParameterTable(self.document)
-        self.targets = TargetTable()
-        self.result = ResultView()
+        self.targets = TargetTable(lambda: self.document.project.drive_names)
+        self.result = ResultView(lambda: self.document.project.drive_names)
         self.iterations = make_iterations_table()
         splitter = QSplitter(Qt.Orientation.Horizontal)
         splitter.addWidget(self._definition())

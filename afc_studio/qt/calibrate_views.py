@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import numpy as np
@@ -137,7 +138,7 @@ class ParameterTable(QTableWidget):
     def _append_row(self, p: Parameter) -> None:
         row = self.rowCount()
         self.insertRow(row)
-        label, unit = parameter_label(p.path)
+        label, unit = parameter_label(p.path, self.document.project.drive_names)
         start = p.initial if p.initial is not None else current_value(self.document.project, p.path)
         cells = [
             _item(label, tip=p.reason or p.path),
@@ -186,9 +187,11 @@ class TargetTable(QTableWidget):
         QT_TRANSLATE_NOOP("calibrate", "Unit"),
     )
 
-    def __init__(self) -> None:
+    def __init__(self, drive_names: Callable[[], Sequence[str]]) -> None:
+        """``drive_names()`` names the project's drives (a target's drive is shown by them)."""
         super().__init__(0, len(self.COLUMNS))
         _set_up(self, [tr(c) for c in self.COLUMNS], "targetTable")
+        self.drive_names = drive_names
         self.targets: list[Any] = []
         self.itemChanged.connect(self._edited)
 
@@ -214,7 +217,7 @@ class TargetTable(QTableWidget):
         cells = [
             _item(target.name),
             _item(target.scenario),
-            _item(target_label(target)),
+            _item(target_label(target, self.drive_names())),
             _item(value, not series),
             _item(tolerance, not series),
             _item(unit),
@@ -264,7 +267,9 @@ class ResultView:
     """The result's tables (``tables``: fitted values, targets, correlation, warnings) and
     plots (``plots``: targets against the model, cost per iteration)."""
 
-    def __init__(self) -> None:
+    def __init__(self, drive_names: Callable[[], Sequence[str]]) -> None:
+        """``drive_names()`` names the project's drives (a parameter's drive is shown by them)."""
+        self.drive_names = drive_names
         self.fitted = _table(
             [tr(c) for c in FITTED_COLUMNS],
             "fittedTable",
@@ -368,7 +373,7 @@ class ResultView:
             QCoreApplication.translate("calibrate", "Time (s)"),
         ]
         for path in it.values:
-            label, unit = parameter_label(path)
+            label, unit = parameter_label(path, self.drive_names())
             headers.append(f"{label} ({unit})" if unit else label)
         table.setHorizontalHeaderLabels(headers)
         row = table.rowCount()
@@ -422,7 +427,7 @@ class ResultView:
 
     def _fill_fitted(self, result: CalibrationResult) -> None:
         for p in result.parameters:
-            label, unit = parameter_label(p.path)
+            label, unit = parameter_label(p.path, self.drive_names())
             row = self.fitted.rowCount()
             self.fitted.insertRow(row)
             bound = QCoreApplication.translate("calibrate", " (on a bound)") if p.on_bound else ""
@@ -457,7 +462,7 @@ class ResultView:
         item.setYRange(-1.6, max(len(names) - 0.3, 0.5), padding=0)  # a free row for the legend
 
     def _fill_correlation(self, result: CalibrationResult) -> None:
-        labels = [parameter_label(p.path)[0] for p in result.parameters]
+        labels = [parameter_label(p.path, self.drive_names())[0] for p in result.parameters]
         short = [s if len(s) <= 24 else s[:23] + "…" for s in labels]
         self.correlation.setColumnCount(1 + len(labels))
         self.correlation.setHorizontalHeaderLabels(["", *short])

@@ -30,7 +30,7 @@ from afc_studio.project import model
 from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.measured import overlay_choice_plot
-from afc_studio.qt.plots import add_curve, make_plot
+from afc_studio.qt.plots import add_curve, drive_text, make_plot
 from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
 
@@ -48,65 +48,89 @@ CHECK_COLUMNS = (
     QT_TRANSLATE_NOOP("Stage3Page", "Margin"),
     QT_TRANSLATE_NOOP("Stage3Page", "Detail"),
 )
-# The names evaluate() gives its checks, so the table can show them translated.
+# The names evaluate() gives its checks, so the table can show them translated; a drive's
+# checks are named by its label ("Head 2 motor utilisation"), see :func:`check_text`.
 CHECK_NAMES = (
     QT_TRANSLATE_NOOP("Stage3Page", "Steady chain speed"),
     QT_TRANSLATE_NOOP("Stage3Page", "Steady capacity"),
-    QT_TRANSLATE_NOOP("Stage3Page", "Head motor utilisation"),
-    QT_TRANSLATE_NOOP("Stage3Page", "Tail motor utilisation"),
-    QT_TRANSLATE_NOOP("Stage3Page", "Head load share"),
     QT_TRANSLATE_NOOP("Stage3Page", "Maximum tension safety factor"),
     QT_TRANSLATE_NOOP("Stage3Page", "Minimum tension while running"),
     QT_TRANSLATE_NOOP("Stage3Page", "Time to steady state"),
     QT_TRANSLATE_NOOP("Stage3Page", "Chain fatigue life"),
 )
-# Signals offered for overlaying runs: (label, signal name, unit, volume or None).
-OVERLAYS = (
+DRIVE_CHECKS = (
+    QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor utilisation"),
+    QT_TRANSLATE_NOOP("Stage3Page", "{drive} load share"),
+)
+# Signals offered for overlaying runs: (label, signal name, unit); a drive's signals are
+# offered for each drive of the runs (``{name}`` its name, ``{drive}`` its label).
+OVERLAYS_BEFORE = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Mean chain speed"), "chain_speed", "m/s"),
     (QT_TRANSLATE_NOOP("Stage3Page", "Capacity at the head"), "capacity", "t/h"),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Head motor power"), "head_motor_power", "kW"),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Tail motor power"), "tail_motor_power", "kW"),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Head motor speed"), "head_motor_speed", "r/min"),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Tail motor speed"), "tail_motor_speed", "r/min"),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Head motor torque"), "head_motor_torque", "N·m"),
-    (QT_TRANSLATE_NOOP("Stage3Page", "Tail motor torque"), "tail_motor_torque", "N·m"),
+)
+DRIVE_OVERLAYS = (
+    (QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor power"), "{name}_motor_power", "kW"),
+    (QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor speed"), "{name}_motor_speed", "r/min"),
+    (QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor torque"), "{name}_motor_torque", "N·m"),
+)
+OVERLAYS_AFTER = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension F1 (entering the head)"), "tension:1", "kN"),
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension F(n/2) (leaving the tail)"), "tension:half", "kN"),
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension F(n/2+1) (entering the tail)"), "tension:half+1", "kN"),
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension Fn (leaving the head)"), "tension:n", "kN"),
 )
-# Rows of the comparison table: (label, unit, how to read it from a RunSummary).
-COMPARED_FIGURES: tuple[tuple[str, str, Any], ...] = (
+# Rows of the comparison table: (label, unit, how to read it from a RunSummary); the rows of
+# a drive read from the summary and the index of the drive in its run (None: not in the run).
+FIGURES_BEFORE: tuple[tuple[str, str, Any], ...] = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Status"), "", lambda s: s.status),
     (QT_TRANSLATE_NOOP("Stage3Page", "Simulated time"), "s", lambda s: s.simulated_time_s),
     (QT_TRANSLATE_NOOP("Stage3Page", "Steady chain speed"), "m/s", lambda s: s.steady.chain_speed_m_s),
     (QT_TRANSLATE_NOOP("Stage3Page", "Steady capacity"), "t/h", lambda s: s.steady.capacity_t_h),
-    (
-        QT_TRANSLATE_NOOP("Stage3Page", "Head motor, % of rated"),
-        "%",
-        lambda s: s.steady.motor_power_pct_rated[0],
-    ),
-    (
-        QT_TRANSLATE_NOOP("Stage3Page", "Tail motor, % of rated"),
-        "%",
-        lambda s: s.steady.motor_power_pct_rated[1],
-    ),
+)
+DRIVE_FIGURES: tuple[tuple[str, str, Any], ...] = (
+    (QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor, % of rated"), "%",
+     lambda s, d: s.steady.motor_power_pct_rated[d]),
+)
+SHARE_FIGURES: tuple[tuple[str, str, Any], ...] = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Head load share"), "%", lambda s: s.steady.head_load_share_pct),
+)
+DRIVE_SHARE_FIGURES: tuple[tuple[str, str, Any], ...] = (
+    (QT_TRANSLATE_NOOP("Stage3Page", "{drive} load share"), "%",
+     lambda s, d: 100.0 * s.steady.motor_power_kW[d] / sum(s.steady.motor_power_kW)),
+)
+FIGURES_AFTER: tuple[tuple[str, str, Any], ...] = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Maximum tension"), "kN", lambda s: s.extremes.max_tension_kN),
     (QT_TRANSLATE_NOOP("Stage3Page", "  at element"), "", lambda s: s.extremes.max_tension_element),
     (QT_TRANSLATE_NOOP("Stage3Page", "  at time"), "s", lambda s: s.extremes.max_tension_time_s),
     (QT_TRANSLATE_NOOP("Stage3Page", "Minimum tension"), "kN", lambda s: s.extremes.min_tension_kN),
-    (
-        QT_TRANSLATE_NOOP("Stage3Page", "Lowest motor speed after run-up, head"),
-        "r/min",
-        lambda s: s.extremes.motor_min_speed_rpm[0],
-    ),
-    (
-        QT_TRANSLATE_NOOP("Stage3Page", "Lowest motor speed after run-up, tail"),
-        "r/min",
-        lambda s: s.extremes.motor_min_speed_rpm[1],
-    ),
 )
+DRIVE_FIGURES_AFTER: tuple[tuple[str, str, Any], ...] = (
+    (QT_TRANSLATE_NOOP("Stage3Page", "Lowest motor speed after run-up, {drive}"), "r/min",
+     lambda s, d: s.extremes.motor_min_speed_rpm[d]),
+)
+TWO_DRIVES = ("head", "tail")  # a layout whose share is the head's alone (as before layouts)
+
+
+def drive_order(names: Any) -> list[str]:
+    """Drive names without repeats, head drives first, each end in its number's order."""
+    def key(name: str) -> tuple[str, int]:
+        end = name.rstrip("0123456789")
+        return end, int(name[len(end):] or 0)
+
+    return sorted(dict.fromkeys(names), key=key)
+
+
+def summary_drives(document: dict[str, Any] | None, summary: Any, project: model.Project) -> tuple[str, ...]:
+    """The drive names of a kept summary: those it was kept with, else the two drives of the
+    files from before layouts, else the project's when the count matches (else drive1, …)."""
+    if document is not None and isinstance(document.get("drives"), list):
+        return tuple(str(n) for n in document["drives"])
+    count = len(summary.steady.motor_power_kW)
+    if count == 2:
+        return TWO_DRIVES
+    if count == len(project.drives):
+        return project.drive_names
+    return tuple(f"drive{k + 1}" for k in range(count))
 
 
 def _text(value: Any, digits: int = 4) -> str:
@@ -145,6 +169,7 @@ class Stage3Page(QWidget):
         self.document = document = session.document
         self.checks: list[Any] = []
         self._summaries: dict[str, RunSummary] = {}
+        self._summary_drives: dict[str, tuple[str, ...]] = {}
 
         self.run_choice = QComboBox()
         self.run_choice.setObjectName("evaluatedRun")
@@ -246,8 +271,8 @@ class Stage3Page(QWidget):
         self.compare_list.setMaximumHeight(80)
         self.compare_list.itemChanged.connect(lambda _i: self._on_ticked())
         self.overlay_choice = QComboBox()
-        for label, _key, _unit in OVERLAYS:
-            self.overlay_choice.addItem(self.tr(label))
+        self.overlays: list[tuple[str, str, str]] = []  # (label shown, signal key, unit)
+        self._fill_overlays()
         self.overlay_choice.currentIndexChanged.connect(lambda _i: self.refresh_comparison())
         self.keep_button = QPushButton(self.tr("Keep comparison in project"))
         self.keep_button.setObjectName("keepComparison")
@@ -259,19 +284,16 @@ class Stage3Page(QWidget):
         self._overlay_curves: list[pg.PlotDataItem] = []
         self.measured_overlay = overlay_choice_plot(  # a measured series of the chosen signal
             self.session.measured, self.overlay,
-            lambda: (*OVERLAYS[self.overlay_choice.currentIndex()][1:],
+            lambda: (*self.overlays[max(self.overlay_choice.currentIndex(), 0)][1:],
                      self.document.project.discretisation.elements),
         )
         self.overlay_choice.currentIndexChanged.connect(lambda _i: self.measured_overlay.refresh())
-        self.compare_table = QTableWidget(len(COMPARED_FIGURES), 1)
+        self.compare_table = QTableWidget(0, 1)
         self.compare_table.setObjectName("compareTable")
         self.compare_table.verticalHeader().hide()
         self.compare_table.verticalHeader().setDefaultSectionSize(22)
         self.compare_table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
-        for row, (label, unit, _read) in enumerate(COMPARED_FIGURES):
-            self.compare_table.setItem(
-                row, 0, QTableWidgetItem(f"{self.tr(label)} ({unit})" if unit else self.tr(label))
-            )
+        self._set_figure_rows(self.document.project.drive_names)
         controls = QHBoxLayout()
         controls.addWidget(QLabel(self.tr("Overlay")))
         controls.addWidget(self.overlay_choice, 1)
@@ -382,7 +404,7 @@ class Stage3Page(QWidget):
             self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
             return
         self.checks = run.checks
-        failed = [self.tr(c.name) for c in self.checks if not c.passed]
+        failed = [self.check_text(c.name) for c in self.checks if not c.passed]
         status = result.meta.get("status", "")
         partial = (
             ""
@@ -411,7 +433,7 @@ class Stage3Page(QWidget):
         for row, check in enumerate(self.checks):
             unit = "" if check.unit == "1" else check.unit
             cells = (
-                self.tr(check.name),
+                self.check_text(check.name),
                 _text(float(check.value)),
                 unit,
                 check.limit,
@@ -444,26 +466,72 @@ class Stage3Page(QWidget):
         )
 
     # -- comparison ----------------------------------------------------------------------
-    def refresh_comparison(self) -> None:
-        from afc_studio.evaluate.summary import RunSummary
+    def check_text(self, name: str) -> str:
+        """A check's name in the interface language; a drive's ("Head 2 load share") with
+        its drive's label translated."""
+        for template in DRIVE_CHECKS:
+            suffix = template.removeprefix("{drive}")
+            label = name.removesuffix(suffix)
+            if label != name and label:
+                return self.tr(template).format(drive=drive_text(label.lower().replace(" ", "")))
+        return self.tr(name)
 
-        names = [
-            n
-            for n in (
-                self.compare_list.item(i).data(Qt.ItemDataRole.UserRole)
-                for i in range(self.compare_list.count())
-            )
-            if n in self._ticked()
-        ]
-        english, key, unit = OVERLAYS[self.overlay_choice.currentIndex()]
-        label = self.tr(english)
-        item = self.overlay.getPlotItem()
-        item.setTitle(self.tr("Compared runs: {signal}").format(signal=label), size="10pt")
-        item.setLabel("left", f"{label.split(' (')[0]} ({unit})")
-        for curve in self._overlay_curves:
-            item.removeItem(curve)
-        self._overlay_curves = []
-        summaries: dict[str, RunSummary] = {}
+    def _drives_shown(self) -> list[str]:
+        """The drives of the project and of the session's runs, head drives first."""
+        from afc_studio.evaluate.summary import drive_names
+
+        runs = [drive_names(r.result) for r in self.runs.values()]
+        return drive_order([*self.document.project.drive_names, *(n for names in runs for n in names)])
+
+    def _fill_overlays(self) -> None:
+        """The signals to overlay: the chain's, each drive's, the tensions; the choice kept."""
+        drives = self._drives_shown()
+        overlays = [(self.tr(label), key, unit) for label, key, unit in OVERLAYS_BEFORE]
+        overlays += [(self.tr(label).format(drive=drive_text(name)), key.format(name=name), unit)
+                     for label, key, unit in DRIVE_OVERLAYS for name in drives]
+        overlays += [(self.tr(label), key, unit) for label, key, unit in OVERLAYS_AFTER]
+        if [o[1] for o in overlays] == [o[1] for o in self.overlays]:
+            return
+        chosen = self.overlays[self.overlay_choice.currentIndex()][1] if self.overlays else None
+        self.overlays = overlays
+        self.overlay_choice.blockSignals(True)
+        self.overlay_choice.clear()
+        self.overlay_choice.addItems([label for label, _key, _unit in overlays])
+        keys = [key for _label, key, _unit in overlays]
+        self.overlay_choice.setCurrentIndex(keys.index(chosen) if chosen in keys else 0)
+        self.overlay_choice.blockSignals(False)
+
+    def _figure_rows(self, drives: list[str]) -> list[tuple[str, str, Any]]:
+        """The comparison's rows for runs of these drives: (label, unit, read(summary, names))."""
+        def general(read: Any) -> Any:
+            return lambda summary, _names: read(summary)
+
+        def per_drive(read: Any, name: str) -> Any:
+            return lambda summary, names: read(summary, names.index(name)) if name in names else None
+
+        def rows(figures: Any, each: bool, lower: bool = False) -> list[tuple[str, str, Any]]:
+            if not each:
+                return [(self.tr(label), unit, general(read)) for label, unit, read in figures]
+            return [(self.tr(label).format(drive=drive_text(n).lower() if lower else drive_text(n)),
+                     unit, per_drive(read, n)) for label, unit, read in figures for n in drives]
+
+        several = any(n not in TWO_DRIVES for n in drives)  # an end with more than one drive
+        return [*rows(FIGURES_BEFORE, False), *rows(DRIVE_FIGURES, True), *rows(SHARE_FIGURES, False),
+                *(rows(DRIVE_SHARE_FIGURES, True) if several else []), *rows(FIGURES_AFTER, False),
+                *rows(DRIVE_FIGURES_AFTER, True, lower=True)]
+
+    def _set_figure_rows(self, drives: Any) -> None:
+        self.figure_rows = self._figure_rows(drive_order(drives))
+        self.compare_table.setRowCount(len(self.figure_rows))
+        for row, (label, unit, _read) in enumerate(self.figure_rows):
+            self.compare_table.setItem(row, 0, QTableWidgetItem(f"{label} ({unit})" if unit else label))
+
+    def _compared_summaries(self, names: list[str]) -> dict[str, tuple[RunSummary, tuple[str, ...]]]:
+        """The ticked runs' summaries with their drive names, and their overlaid curves drawn."""
+        from afc_studio.evaluate.summary import RunSummary, drive_names
+
+        _label, key, _unit = self.overlays[max(self.overlay_choice.currentIndex(), 0)]
+        summaries: dict[str, tuple[RunSummary, tuple[str, ...]]] = {}
         for index, name in enumerate(names):
             run = self.runs.get(name)
             if run is not None and len(run.result):
@@ -473,13 +541,36 @@ class Stage3Page(QWidget):
                     curve.setData(run.result.time, data)
                     self._overlay_curves.append(curve)
                 if run.summary is not None:
-                    summaries[name] = run.summary
+                    summaries[name] = (run.summary, drive_names(run.result))
             elif name in self.session.saved_summaries() or name in self.document.project.compared_runs:
                 kept = self.session.saved_summaries().get(name) or self.document.project.compared_runs[name]
                 try:
-                    summaries[name] = RunSummary.from_json(kept)
+                    summary = RunSummary.from_json(kept)
                 except (KeyError, TypeError, ValueError):
                     continue  # kept by an older version without some figure
+                summaries[name] = (summary, summary_drives(kept, summary, self.document.project))
+        return summaries
+
+    def refresh_comparison(self) -> None:
+        names = [
+            n
+            for n in (
+                self.compare_list.item(i).data(Qt.ItemDataRole.UserRole)
+                for i in range(self.compare_list.count())
+            )
+            if n in self._ticked()
+        ]
+        self._fill_overlays()
+        label, _key, unit = self.overlays[max(self.overlay_choice.currentIndex(), 0)]
+        item = self.overlay.getPlotItem()
+        item.setTitle(self.tr("Compared runs: {signal}").format(signal=label), size="10pt")
+        item.setLabel("left", f"{label.split(' (')[0]} ({unit})")
+        for curve in self._overlay_curves:
+            item.removeItem(curve)
+        self._overlay_curves = []
+        summaries = self._compared_summaries(names)
+        self._set_figure_rows([*self.document.project.drive_names,
+                               *(n for _s, drives in summaries.values() for n in drives)])
         self.compare_table.setColumnCount(1 + len(summaries))
         self.compare_table.setHorizontalHeaderLabels([self.tr("Figure"), *summaries])
         for col, name in enumerate(summaries, start=1):
@@ -489,23 +580,26 @@ class Stage3Page(QWidget):
         header = self.compare_table.horizontalHeader()
         header.setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         header.setSectionResizeMode(0, QHeaderView.ResizeMode.ResizeToContents)
-        for col, summary in enumerate(summaries.values(), start=1):
-            for row, (_label, _unit, read) in enumerate(COMPARED_FIGURES):
+        for col, (summary, drives) in enumerate(summaries.values(), start=1):
+            for row, (_label, _unit, read) in enumerate(self.figure_rows):
                 try:
-                    text = _text(read(summary))
-                except (KeyError, IndexError, TypeError):
+                    text = _text(read(summary, drives))
+                except (KeyError, IndexError, TypeError, ZeroDivisionError):
                     text = "—"
                 cell = QTableWidgetItem(text)
                 cell.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
                 self.compare_table.setItem(row, col, cell)
-        self._summaries = summaries
+        self._summaries = {name: summary for name, (summary, _drives) in summaries.items()}
+        self._summary_drives = {name: drives for name, (_summary, drives) in summaries.items()}
 
     def keep_comparison(self) -> None:
         """Store the ticked runs' summaries in the project (one undo step)."""
         self.refresh_comparison()
         from afc_studio.evaluate.summary import finite_or_none
 
-        kept = {name: finite_or_none(summary.to_json()) for name, summary in self._summaries.items()}
+        # Each with its drives' names: a run of another layout reads right when reopened.
+        kept = {name: {**finite_or_none(summary.to_json()), "drives": list(self._summary_drives[name])}
+                for name, summary in self._summaries.items()}
         if kept == self.document.project.compared_runs:
             return
         project = self.document.project.model_copy(update={"compared_runs": kept})
@@ -518,5 +612,6 @@ class Stage3Page(QWidget):
             self.refresh_runs()
             return
         self._mark_stale()
-        if path[:1] in (("objectives",), ("chain",)) or path == ("design", "power_ratio_K"):
+        if (path[:1] in (("objectives",), ("chain",)) or path == ("design", "power_ratio_K")
+                or path[-1:] == ("end_share",)):
             self.evaluate()

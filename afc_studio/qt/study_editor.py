@@ -9,7 +9,7 @@ its message shows under the editor.
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 from pydantic import ValidationError
@@ -46,6 +46,7 @@ from afc_studio.qt.forms import format_number
 from afc_studio.qt.study_fields import (
     SCENARIO_PREFIX,
     FieldNode,
+    drive_word,
     figure_label,
     parameter_label,
     study_field_tree,
@@ -55,7 +56,6 @@ from afc_studio.study.figures import PER_DRIVE
 
 SAMPLINGS = ("grid", "lhs", "sobol", "saltelli")
 METHODS = ("boundary", "bounded_scalar", "differential_evolution")
-DRIVES = ("mean", "head", "tail", "max")
 VALUE_COLUMNS = ("values", "from", "to", "step", "count")
 
 
@@ -104,14 +104,15 @@ def parameter_cells(parameter: StudyParameter) -> dict[str, str]:
 class FieldPicker(QDialog):
     """The project's and the base scenario's numeric fields as a tree; picks one path."""
 
-    def __init__(self, parent: QWidget | None = None) -> None:
+    def __init__(self, parent: QWidget | None = None, drives: Sequence[str] = ("head", "tail")) -> None:
+        """``drives``: the project's drive names (a drive's fields are offered for each)."""
         super().__init__(parent)
         self.setWindowTitle(self.tr("Vary a field"))
         self.tree = QTreeWidget()
         self.tree.setObjectName("fieldTree")
         self.tree.setHeaderLabels([self.tr("Field"), self.tr("Unit")])
         self.tree.header().setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
-        for node in study_field_tree():
+        for node in study_field_tree(drives):
             self.tree.addTopLevelItem(self._item(node))
         self.tree.expandToDepth(0)
         self.tree.itemDoubleClicked.connect(
@@ -376,12 +377,6 @@ class StudyEditor(QWidget):
             self.figure_table.setItem(row, 0, item)
             if name in PER_DRIVE:
                 drive = QComboBox()
-                for key, text in zip(
-                    DRIVES,
-                    (self.tr("mean of both"), self.tr("head"), self.tr("tail"), self.tr("larger")),
-                    strict=True,
-                ):
-                    drive.addItem(text, key)
                 drive.activated.connect(lambda _i: self._commit_figures())
                 self.figure_table.setCellWidget(row, 1, drive)
                 self.drive_boxes[name] = drive
@@ -466,7 +461,7 @@ class StudyEditor(QWidget):
         table = self.parameter_table
         table.setRowCount(len(study.parameters))
         for row, parameter in enumerate(study.parameters):
-            label = QTableWidgetItem(parameter_label(parameter.path))
+            label = QTableWidgetItem(self._label(parameter.path))
             label.setToolTip(parameter.path)
             label.setData(Qt.ItemDataRole.UserRole, parameter.path)
             label.setFlags(Qt.ItemFlag.ItemIsEnabled | Qt.ItemFlag.ItemIsSelectable)
@@ -481,14 +476,33 @@ class StudyEditor(QWidget):
             name = item.data(Qt.ItemDataRole.UserRole)
             item.setCheckState(Qt.CheckState.Checked if name in chosen else Qt.CheckState.Unchecked)
             if name in self.drive_boxes:
-                self.drive_boxes[name].setCurrentIndex(
-                    DRIVES.index(chosen[name].drive if name in chosen else "mean")
-                )
+                box = self.drive_boxes[name]
+                self._fill_drives(box)
+                box.setCurrentIndex(max(box.findData(chosen[name].drive if name in chosen else "mean"), 0))
+
+    def _label(self, path: str, unit: bool = True) -> str:
+        """A parameter in words, its drive named as the project names it."""
+        return parameter_label(path, unit, self.document.project.drive_names)
+
+    def _fill_drives(self, box: QComboBox) -> None:
+        """A per-drive figure's choices: the mean, each of the project's drives, the largest."""
+        names = self.document.project.drive_names
+        two = len(names) == 2
+        choices = [("mean", self.tr("mean of both") if two else self.tr("mean of all")),
+                   *((n, drive_word(n)) for n in names),
+                   ("max", self.tr("larger") if two else self.tr("largest"))]
+        if [box.itemData(i) for i in range(box.count())] == [key for key, _text in choices]:
+            return
+        box.blockSignals(True)
+        box.clear()
+        for key, text in choices:
+            box.addItem(text, key)
+        box.blockSignals(False)
 
     def _names(self, study: Study) -> list[tuple[str, str]]:
         """(name, label) of what an objective or a constraint may name: figures, then parameters."""
         return [(f.name, figure_label(f.name, f.source)) for f in study.figures] + [
-            (p.path, parameter_label(p.path)) for p in study.parameters
+            (p.path, self._label(p.path)) for p in study.parameters
         ]
 
     def _name_box(self, study: Study, current: str) -> QComboBox:
@@ -556,12 +570,12 @@ class StudyEditor(QWidget):
             )
 
         if not self._commit(
-            make, self.tr("Edit values of {what}").format(what=parameter_label(path, unit=False))
+            make, self.tr("Edit values of {what}").format(what=self._label(path, unit=False))
         ):
             self.parameter_table.item(row, 0).setToolTip(self.message.text())
 
     def pick_parameter(self) -> None:
-        picker = FieldPicker(self)
+        picker = FieldPicker(self, self.document.project.drive_names)
         if picker.exec() == QDialog.DialogCode.Accepted and picker.path():
             self.add_parameter(str(picker.path()))
 
@@ -577,7 +591,7 @@ class StudyEditor(QWidget):
             data["parameters"] = [*data["parameters"], added.model_dump()]
             return Study.model_validate(data)
 
-        return self._commit(make, self.tr("Vary {what}").format(what=parameter_label(path, unit=False)))
+        return self._commit(make, self.tr("Vary {what}").format(what=self._label(path, unit=False)))
 
     def _current_value(self, study: Study, path: str) -> float:
         project = self.document.project
@@ -602,7 +616,7 @@ class StudyEditor(QWidget):
             data["parameters"] = [p for p in data["parameters"] if p["path"] != path]
             return Study.model_validate(data)
 
-        self._commit(make, self.tr("Stop varying {what}").format(what=parameter_label(path, unit=False)))
+        self._commit(make, self.tr("Stop varying {what}").format(what=self._label(path, unit=False)))
 
     def _commit_figures(self) -> None:
         if self._loading or self.study is None:

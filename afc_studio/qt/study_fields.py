@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import types
 import typing
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -20,6 +21,7 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 from afc_studio.project.field_paths import parse_path
 from afc_studio.project.model import Project, Scenario, field_unit
 from afc_studio.qt.forms import field_text
+from afc_studio.qt.plots import drive_text
 from afc_studio.study import figure_unit
 
 SCENARIO_PREFIX = "scenario."
@@ -36,10 +38,8 @@ SKIPPED = {
     "objectives",
     "description",
 }
-DRIVE_NAMES = (
-    QT_TRANSLATE_NOOP("study", "head"),
-    QT_TRANSLATE_NOOP("study", "tail"),
-)
+TWO_DRIVES = ("head", "tail")  # the drives of files from before layouts
+EVERY_DRIVE = (QT_TRANSLATE_NOOP("study", "both drives"), QT_TRANSLATE_NOOP("study", "all drives"))
 # The study vocabulary (afc_studio.study.VOCABULARY) in words; units come from figure_unit.
 FIGURE_LABELS = {
     "tail_tension_kN": QT_TRANSLATE_NOOP("study", "Tail tension (steady, leaving the tail)"),
@@ -89,58 +89,60 @@ def _model_in(annotation: Any) -> type[BaseModel] | None:
 
 
 def _numeric(annotation: Any) -> bool:
-    """A float, int or bool field (also when optional)."""
+    """A float, int or bool field (also when optional or annotated with its bounds)."""
     if annotation in (float, int, bool):
         return True
     origin = typing.get_origin(annotation)
+    if origin is typing.Annotated:
+        return _numeric(typing.get_args(annotation)[0])
     if origin in (typing.Union, types.UnionType):
         args = [a for a in typing.get_args(annotation) if a is not type(None)]
         return len(args) == 1 and _numeric(args[0])
     return False
 
 
-def _pair(annotation: Any) -> Any:
-    """The item type of a ``tuple[X, X]`` (head, tail), else None."""
+def _per_drive(annotation: Any) -> Any:
+    """The item type of a tuple of one value per drive (``tuple[X, ...]``), else None."""
     if typing.get_origin(annotation) is tuple:
         args = typing.get_args(annotation)
-        if len(args) == 2 and args[0] == args[1]:
+        if len(args) == 2 and args[1] is Ellipsis:
             return args[0]
     return None
+
+
+def drive_word(name: str) -> str:
+    """A drive in running text: "head", "tail", "head 2" (translated)."""
+    text = drive_text(name)
+    return text[:1].lower() + text[1:]
 
 
 def _label(name: str, info: FieldInfo) -> str:
     return field_text(info.description) if info.description else name.replace("_", " ")
 
 
-def field_tree(model: type[BaseModel], prefix: str, depth: int = 0) -> list[FieldNode]:
-    """The numeric fields of ``model`` under ``prefix`` (a path ending in "." or empty)."""
+def field_tree(model: type[BaseModel], prefix: str, depth: int = 0,
+               drives: Sequence[str] = TWO_DRIVES) -> list[FieldNode]:
+    """The numeric fields of ``model`` under ``prefix`` (a path ending in "." or empty), for
+    a project with the drives ``drives`` (their names)."""
     nodes = []
     for name, info in model.model_fields.items():
         if name in SKIPPED or depth > 4:
             continue
         path, annotation = f"{prefix}{name}", info.annotation
-        inner, item = _model_in(annotation), _pair(annotation)
+        inner, item = _model_in(annotation), _per_drive(annotation)
         if _numeric(annotation):
             nodes.append(FieldNode(_label(name, info), path, field_unit(info)))
-        elif item is not None and _numeric(item):  # e.g. start delays of head and tail
-            nodes.append(
-                FieldNode(
-                    _label(name, info),
-                    children=[
-                        FieldNode(_tr(drive), f"{path}[{k}]", field_unit(info))
-                        for k, drive in enumerate(DRIVE_NAMES)
-                    ],
-                )
-            )
-        elif inner is not None and item is not None:  # the drives: both, head, tail
-            groups = [FieldNode(_tr("both drives"), children=field_tree(inner, f"{path}[*].", depth + 1))]
-            groups += [
-                FieldNode(_tr(drive), children=field_tree(inner, f"{path}[{k}].", depth + 1))
-                for k, drive in enumerate(DRIVE_NAMES)
-            ]
+        elif item is not None and _numeric(item):  # e.g. the start delays, one per drive
+            nodes.append(FieldNode(_label(name, info), children=[
+                FieldNode(drive_word(drive), f"{path}[{k}]", field_unit(info))
+                for k, drive in enumerate(drives)]))
+        elif inner is not None and name == "drives":  # all drives at once, or one of them
+            every = _tr(EVERY_DRIVE[0] if len(drives) == 2 else EVERY_DRIVE[1])
+            groups = [FieldNode(label, children=field_tree(inner, f"{path}[{key}].", depth + 1, drives))
+                      for key, label in (("*", every), *((k, drive_word(d)) for k, d in enumerate(drives)))]
             nodes.append(FieldNode(_label(name, info), children=groups))
         elif inner is not None and typing.get_origin(annotation) is not list:
-            children = field_tree(inner, f"{path}.", depth + 1)
+            children = field_tree(inner, f"{path}.", depth + 1, drives)
             if children:
                 nodes.append(
                     FieldNode(_label(name, info) if info.description else _part(name), children=children)
@@ -152,24 +154,25 @@ def _part(name: str) -> str:
     return name.replace("_", " ").capitalize()
 
 
-def study_field_tree() -> list[FieldNode]:
-    """Two roots: the project's numeric fields, and the base scenario's."""
+def study_field_tree(drives: Sequence[str] = TWO_DRIVES) -> list[FieldNode]:
+    """Two roots: the project's numeric fields, and the base scenario's (``drives``: the
+    project's drive names)."""
     return [
-        FieldNode(_tr("Project"), children=field_tree(Project, "")),
-        FieldNode(_tr("Base scenario"), children=field_tree(Scenario, SCENARIO_PREFIX)),
+        FieldNode(_tr("Project"), children=field_tree(Project, "", drives=drives)),
+        FieldNode(_tr("Base scenario"), children=field_tree(Scenario, SCENARIO_PREFIX, drives=drives)),
     ]
 
 
-def _field_info(path: str) -> tuple[FieldInfo | None, list[str]]:
-    """The field a path names and the drive words met on the way ("head", "tail")."""
+def _field_info(path: str, names: Sequence[str]) -> tuple[FieldInfo | None, list[str]]:
+    """The field a path names and the drives (of ``names``) met on the way ("head", "tail")."""
     scenario = path.startswith(SCENARIO_PREFIX)
     model: Any = Scenario if scenario else Project
     tokens = parse_path(path[len(SCENARIO_PREFIX) :] if scenario else path)
     info, drives = None, []
     for token in tokens:
         if isinstance(token, int):
-            if 0 <= token < len(DRIVE_NAMES):
-                drives.append(_tr(DRIVE_NAMES[token]))
+            if 0 <= token < len(names):
+                drives.append(drive_word(names[token]))
             continue
         if not (isinstance(model, type) and issubclass(model, BaseModel)) or token not in model.model_fields:
             return None, drives
@@ -178,10 +181,11 @@ def _field_info(path: str) -> tuple[FieldInfo | None, list[str]]:
     return info, drives
 
 
-def parameter_label(path: str, unit: bool = True) -> str:
+def parameter_label(path: str, unit: bool = True, names: Sequence[str] = TWO_DRIVES) -> str:
     """A parameter in words with its unit: ``Chain pretension at standstill (kN)``,
-    ``Motor switch-on time of head and tail, tail (s)``; the path if the model has no such field."""
-    info, drives = _field_info(path)
+    ``Motor switch-on time of each drive …, tail (s)`` (the drives named by ``names``); the
+    path if the model has no such field."""
+    info, drives = _field_info(path, names)
     if info is None:
         return path
     text = _label(path, info)

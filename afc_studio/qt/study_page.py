@@ -134,7 +134,7 @@ class StudyPage(QWidget):
         self._last_redraw = 0.0
         self.studies = StudyList(self.document)
         self.editor = StudyEditor(self.document)
-        self.plot = StudyPlot()
+        self.plot = StudyPlot(lambda: self.document.project.drive_names)
         self._build()
         self.studies.current_changed.connect(self._on_study_chosen)
         self.document.changed.connect(self._on_document_changed)
@@ -290,7 +290,7 @@ class StudyPage(QWidget):
     def _columns(self, study: Study) -> list[str]:
         return [
             self.tr("Case"),
-            *(parameter_label(p.path) for p in study.parameters),
+            *(parameter_label(p.path, names=self.document.project.drive_names) for p in study.parameters),
             *(figure_label(f.name, f.source) for f in study.figures),
             self.tr("Status"),
             self.tr("Message"),
@@ -478,6 +478,7 @@ class StudyPage(QWidget):
         assert self.run is not None
         study = self.run.study
         document = study_results.summary(self.run)
+        names = self.document.project.drive_names
         lines = []
         best = document.get("best_case")
         if study.optimisation is not None:
@@ -485,7 +486,7 @@ class StudyPage(QWidget):
                 lines.append(self.tr("No case meets the constraints."))
             else:
                 values = ", ".join(
-                    f"{parameter_label(p.path, unit=False)} = "
+                    f"{parameter_label(p.path, False, names)} = "
                     f"{format_number(best[p.path])} {parameter_unit(p.path)}".rstrip()
                     for p in study.parameters
                 )
@@ -497,7 +498,7 @@ class StudyPage(QWidget):
             lines.append(self.tr("{count} cases violate a constraint.").format(count=len(violated)))
         for name, indices in (document.get("sensitivity") or {}).get("figures", {}).items():
             shares = [
-                f"{parameter_label(p.path, unit=False)} {100 * _share(indices[p.path]):.0f} %"
+                f"{parameter_label(p.path, False, names)} {100 * _share(indices[p.path]):.0f} %"
                 for p in study.parameters
                 if isinstance(indices.get(p.path), dict)
             ]

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -21,7 +21,7 @@ from PySide6.QtWidgets import QWidget
 from afc_studio.atomic import atomic_output
 from afc_studio.project.study import Study
 from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, pen
-from afc_studio.qt.study_fields import figure_label, parameter_label, shown_unit
+from afc_studio.qt.study_fields import TWO_DRIVES, figure_label, parameter_label, shown_unit
 from afc_studio.study import CaseResult
 
 CONTOUR_LEVELS = 6
@@ -55,8 +55,11 @@ def grid_of(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, np
 class StudyPlot(pg.GraphicsLayoutWidget):
     """The study's figures over its parameters; :meth:`show_results` redraws it."""
 
-    def __init__(self, parent: QWidget | None = None) -> None:
+    def __init__(self, drive_names: Callable[[], Sequence[str]] = lambda: TWO_DRIVES,
+                 parent: QWidget | None = None) -> None:
+        """``drive_names()``: the project's drives, naming a varied drive field's drive."""
         super().__init__(parent)
+        self.drive_names = drive_names
         self.setObjectName("studyPlot")
         self.setMinimumHeight(260)
         self.plots: list[pg.PlotItem] = []
@@ -112,7 +115,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
                 )
 
     def _lines(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
-        x_label = parameter_label(study.parameters[0].path)
+        x_label = parameter_label(study.parameters[0].path, names=self.drive_names())
         for index, figure in enumerate(study.figures):
             item = self.addPlot(row=index, col=0)
             # The figure's name as the title, its unit on the axis: a long label would not fit
@@ -137,7 +140,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             self.plots.append(item)
 
     def _heat_maps(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
-        x_label, y_label = (parameter_label(p.path) for p in study.parameters)
+        x_label, y_label = (parameter_label(p.path, names=self.drive_names()) for p in study.parameters)
         colours = pg.colormap.get("viridis")
         for index, figure in enumerate(study.figures):
             item = self.addPlot(row=0, col=2 * index)
@@ -181,12 +184,13 @@ class StudyPlot(pg.GraphicsLayoutWidget):
                 item.plot(line[:, 0], line[:, 1], pen=pg.mkPen("#222222", width=1))
 
     def _scatter_matrix(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
+        names = self.drive_names()
         for row, figure in enumerate(study.figures):
             for col, parameter in enumerate(study.parameters):
                 item = self.addPlot(row=row, col=col)
                 _axes(
                     item,
-                    parameter_label(parameter.path) if row == len(study.figures) - 1 else "",
+                    parameter_label(parameter.path, names=names) if row == len(study.figures) - 1 else "",
                     figure_label(figure.name, figure.source) if col == 0 else "",
                 )
                 item.plot(
