@@ -141,7 +141,7 @@ class DriveLayoutEditor(QGroupBox):
         self.choice = QComboBox()
         self.choice.setObjectName("driveLayout")
         for heads, tails in LAYOUTS:
-            self.choice.addItem(self._choice_text(heads, tails), (heads, tails))
+            self.choice.addItem(self._choice_text(heads, tails), layout_text(heads, tails))
         self.choice.activated.connect(self._on_chosen)
         self.names = QLabel()
         self.names.setObjectName("driveNames")
@@ -192,7 +192,7 @@ class DriveLayoutEditor(QGroupBox):
 
     # -- the layout ------------------------------------------------------------------------
     def _on_chosen(self, index: int) -> None:
-        heads, tails = self.choice.itemData(index)
+        heads, tails = map(int, self.choice.itemData(index).split("+"))
         self.set_layout(heads, tails)
 
     def set_layout(self, heads: int, tails: int) -> None:
@@ -219,9 +219,9 @@ class DriveLayoutEditor(QGroupBox):
     def refresh(self) -> None:
         project = self.document.project
         self.choice.blockSignals(True)
-        index = self.choice.findData(project.layout)
+        index = self.choice.findData(layout_text(*project.layout))
         if index < 0:  # a file's layout beyond the offered ones: offered while it is chosen
-            self.choice.addItem(self._choice_text(*project.layout), project.layout)
+            self.choice.addItem(self._choice_text(*project.layout), layout_text(*project.layout))
             index = self.choice.count() - 1
         self.choice.setCurrentIndex(index)
         self.choice.blockSignals(False)

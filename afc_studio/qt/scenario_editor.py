@@ -78,7 +78,7 @@ class StartDelayTable(QGroupBox):
             delays = self.document.value(self.path)
         except (AttributeError, IndexError):
             return
-        if self.message.isVisible():
+        if not self.message.isHidden():
             return  # keep what the user typed until it validates
         names = self.document.project.drive_names
         self.table.blockSignals(True)
@@ -106,7 +106,7 @@ class StartDelayTable(QGroupBox):
                     drive=drive.text() if drive is not None else row + 1, text=repr(text)))
                 return
         self._show(self.document.set_value(self.path, values, self.title().lower()))
-        if not self.message.isVisible():
+        if self.message.isHidden():
             self.refresh()
 
     def _show(self, message: str | None) -> None:
