@@ -390,6 +390,113 @@
     </message>
   </context>
   <context>
+    <name>DriveLayoutEditor</name>
+    <message>
+      <source>The head drives together take K/(1 + K) of the power and the tail drives 1/(1 + K) (all of it without tail drives). Within an end the drives share equally, unless every drive at that end gives its share of the end (the shares summing to 1).</source>
+      <translation>机头各驱动合计承担总功率的 K/(1 + K)，机尾各驱动承担 1/(1 + K)（无机尾驱动时全部由机头承担）。同一端的驱动平均分担，除非该端每个驱动都给出其在本端的份额（各份额之和为 1）。</translation>
+    </message>
+    <message>
+      <source>Drive</source>
+      <translation>驱动</translation>
+    </message>
+    <message>
+      <source>Design share (%)</source>
+      <translation>设计分担 (%)</translation>
+    </message>
+    <message>
+      <source>Power (kW)</source>
+      <translation>功率 (kW)</translation>
+    </message>
+    <message>
+      <source>End share</source>
+      <translation>本端份额</translation>
+    </message>
+    <message>
+      <source>Motor</source>
+      <translation>电动机</translation>
+    </message>
+    <message>
+      <source>Coupler</source>
+      <translation>液力偶合器</translation>
+    </message>
+    <message>
+      <source>Gearbox</source>
+      <translation>减速器</translation>
+    </message>
+    <message>
+      <source>Sprocket (one per end)</source>
+      <translation>链轮（每端一个）</translation>
+    </message>
+    <message>
+      <source>motor</source>
+      <translation>电动机</translation>
+    </message>
+    <message>
+      <source>coupler</source>
+      <translation>液力偶合器</translation>
+    </message>
+    <message>
+      <source>gearbox</source>
+      <translation>减速器</translation>
+    </message>
+    <message>
+      <source>sprocket</source>
+      <translation>链轮</translation>
+    </message>
+    <message>
+      <source>Drive layout</source>
+      <translation>驱动布置</translation>
+    </message>
+    <message>
+      <source>Drives at the head + at the tail</source>
+      <translation>机头驱动数 + 机尾驱动数</translation>
+    </message>
+    <message>
+      <source>This drive's share of its end's power, 0 to 1; empty = equal shares</source>
+      <translation>该驱动在本端功率中的份额，0 至 1；空 = 平均分担</translation>
+    </message>
+    <message>
+      <source>This drive's part of the design's power demand</source>
+      <translation>该驱动承担的设计需求功率</translation>
+    </message>
+    <message>
+      <source>Return sprocket at the tail (an idler: no tail drive)</source>
+      <translation>机尾改向链轮（从动轮：无机尾驱动）</translation>
+    </message>
+    <message>
+      <source>{n} at the head, none at the tail</source>
+      <translation>机头 {n} 台，机尾无</translation>
+    </message>
+    <message>
+      <source>{h} at the head, {t} at the tail</source>
+      <translation>机头 {h} 台，机尾 {t} 台</translation>
+    </message>
+    <message>
+      <source>Drive layout {layout}</source>
+      <translation>驱动布置 {layout}</translation>
+    </message>
+    <message>
+      <source>{name} (same shaft)</source>
+      <translation>{name}（同轴）</translation>
+    </message>
+    <message>
+      <source>{name}: this drive's {part} in the project; choose another from the catalog to use it (undoable)</source>
+      <translation>{name}：项目中该驱动的{part}；从部件库选择另一个即可替换（可撤销）</translation>
+    </message>
+    <message>
+      <source>{drive} {part}: {name}</source>
+      <translation>{drive}{part}：{name}</translation>
+    </message>
+    <message>
+      <source>Share of its end = {text}: {problem}</source>
+      <translation>本端份额 = {text}：{problem}</translation>
+    </message>
+    <message>
+      <source>Share of {drive}</source>
+      <translation>{drive}的份额</translation>
+    </message>
+  </context>
+  <context>
     <name>Exports</name>
     <message>
       <source>Export run</source>
@@ -576,6 +683,33 @@
     </message>
   </context>
   <context>
+    <name>LoopDiagram</name>
+    <message>
+      <source>head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
+      <source>tail (idler)</source>
+      <translation>机尾（从动）</translation>
+    </message>
+    <message>
+      <source>← upper (loaded) run · {length} m between sprockets · n = {n}</source>
+      <translation>← 上链（重载段）· 链轮中心距 {length} m · n = {n}</translation>
+    </message>
+    <message>
+      <source>return run →</source>
+      <translation>回空段 →</translation>
+    </message>
+    <message>
+      <source>✕ jam: {run} run at {x} m from the head</source>
+      <translation>✕ 卡链：{run}，距机头 {x} m</translation>
+    </message>
+  </context>
+  <context>
     <name>MainMenuBar</name>
     <message>
       <source>&amp;File</source>
@@ -660,6 +794,22 @@
     <message>
       <source>Save &amp;As…</source>
       <translation>另存为(&amp;A)…</translation>
+    </message>
+    <message>
+      <source>Save the Runs' Time Series Too</source>
+      <translation>同时保存运行的时间序列</translation>
+    </message>
+    <message>
+      <source>Saving also writes every run's time series to name.runs.npz beside the project (summaries are always saved)</source>
+      <translation>保存时同时把每次运行的时间序列写入项目旁的 name.runs.npz（摘要总会保存）</translation>
+    </message>
+    <message>
+      <source>Project &amp;Properties…</source>
+      <translation>项目属性(&amp;P)…</translation>
+    </message>
+    <message>
+      <source>Name, customer, site, revision, engineer: the report's title page</source>
+      <translation>名称、客户、现场、版本、工程师：报告的封面</translation>
     </message>
     <message>
       <source>&amp;Export</source>
@@ -939,12 +1089,20 @@
       <translation>无法打开项目</translation>
     </message>
     <message>
+      <source>The runs' time series were not restored: {problem}</source>
+      <translation>未能恢复运行的时间序列：{problem}</translation>
+    </message>
+    <message>
       <source>Save project as</source>
       <translation>项目另存为</translation>
     </message>
     <message>
       <source>Cannot save the project</source>
       <translation>无法保存项目</translation>
+    </message>
+    <message>
+      <source>{path} is one of the installed examples, which stay as shipped; save the project to a file of your own.</source>
+      <translation>{path} 是随软件安装的示例，保持原样；请把项目另存为您自己的文件。</translation>
     </message>
     <message>
       <source>Saved {path}</source>
@@ -981,6 +1139,25 @@ Recover them?</source>
     <message>
       <source>a new project</source>
       <translation>新项目</translation>
+    </message>
+  </context>
+  <context>
+    <name>ProjectPropertiesDialog</name>
+    <message>
+      <source>Project properties</source>
+      <translation>项目属性</translation>
+    </message>
+    <message>
+      <source>Project</source>
+      <translation>项目</translation>
+    </message>
+    <message>
+      <source>Project name</source>
+      <translation>项目名称</translation>
+    </message>
+    <message>
+      <source>For the report's title page</source>
+      <translation>用于报告封面</translation>
     </message>
   </context>
   <context>
@@ -1269,149 +1446,9 @@ Recover them?</source>
       <source>Start from {name}</source>
       <translation>以 {name} 为起点</translation>
     </message>
-    <message>
-      <source>Objectives of the design</source>
-      <translation>设计目标</translation>
-    </message>
-    <message>
-      <source>Eq.</source>
-      <translation>公式</translation>
-    </message>
-    <message>
-      <source>Capacity from the bulk mass, Q = 3.6 m_b V</source>
-      <translation>按物料线质量计算的运量 Q = 3.6 m_b V</translation>
-    </message>
-    <message>
-      <source>Capacity from the chute, Q = 3600 A V ρ ψ</source>
-      <translation>按中部槽断面计算的运量 Q = 3600 A V ρ ψ</translation>
-    </message>
-    <message>
-      <source>Target capacity</source>
-      <translation>目标运量</translation>
-    </message>
-    <message>
-      <source>input</source>
-      <translation>输入</translation>
-    </message>
-    <message>
-      <source>Bulk mass the target needs</source>
-      <translation>目标运量所需的物料线质量</translation>
-    </message>
-    <message>
-      <source>Chute section the target needs</source>
-      <translation>目标运量所需的装载断面</translation>
-    </message>
-    <message>
-      <source>Loaded-run resistance C0</source>
-      <translation>重载段运行阻力 C0</translation>
-    </message>
-    <message>
-      <source>Return-run resistance Cu</source>
-      <translation>回空段运行阻力 Cu</translation>
-    </message>
-    <message>
-      <source>Bend angle per metre α</source>
-      <translation>每米弯曲角 α</translation>
-    </message>
-    <message>
-      <source>Total bend angle αL</source>
-      <translation>总弯曲角 αL</translation>
-    </message>
-    <message>
-      <source>Critical power ratio C0/Cu</source>
-      <translation>临界功率比 C0/Cu</translation>
-    </message>
-    <message>
-      <source>Slack point (zero tension)</source>
-      <translation>最小张力点（零张力）</translation>
-    </message>
-    <message>
-      <source>Loaded-run resistance with bends F0</source>
-      <translation>含弯曲段的重载段阻力 F0</translation>
-    </message>
-    <message>
-      <source>Return-run resistance with bends Fu</source>
-      <translation>含弯曲段的回空段阻力 Fu</translation>
-    </message>
-    <message>
-      <source>Tension entering the head</source>
-      <translation>机头链轮趋入点张力</translation>
-    </message>
-    <message>
-      <source>Tension leaving the head</source>
-      <translation>机头链轮奔离点张力</translation>
-    </message>
-    <message>
-      <source>Tension entering the tail</source>
-      <translation>机尾链轮趋入点张力</translation>
-    </message>
-    <message>
-      <source>Tension leaving the tail</source>
-      <translation>机尾链轮奔离点张力</translation>
-    </message>
-    <message>
-      <source>Total power demand P</source>
-      <translation>总需用功率 P</translation>
-    </message>
-    <message>
-      <source>Head drive share</source>
-      <translation>机头驱动分担</translation>
-    </message>
-    <message>
-      <source>Tail drive share</source>
-      <translation>机尾驱动分担</translation>
-    </message>
-    <message>
-      <source>Maximum static tension (with pretension)</source>
-      <translation>最大静张力（含预紧力）</translation>
-    </message>
-    <message>
-      <source>Chain safety factor (project's chain)</source>
-      <translation>链条安全系数（项目所用链条）</translation>
-    </message>
   </context>
   <context>
     <name>Stage2Page</name>
-    <message>
-      <source>Head motor</source>
-      <translation>机头电动机</translation>
-    </message>
-    <message>
-      <source>Head fluid coupler</source>
-      <translation>机头液力偶合器</translation>
-    </message>
-    <message>
-      <source>Head gearbox</source>
-      <translation>机头减速器</translation>
-    </message>
-    <message>
-      <source>Head sprocket</source>
-      <translation>机头链轮</translation>
-    </message>
-    <message>
-      <source>Head drive</source>
-      <translation>机头驱动</translation>
-    </message>
-    <message>
-      <source>Tail motor</source>
-      <translation>机尾电动机</translation>
-    </message>
-    <message>
-      <source>Tail fluid coupler</source>
-      <translation>机尾液力偶合器</translation>
-    </message>
-    <message>
-      <source>Tail gearbox</source>
-      <translation>机尾减速器</translation>
-    </message>
-    <message>
-      <source>Tail sprocket</source>
-      <translation>机尾链轮</translation>
-    </message>
-    <message>
-      <source>Tail drive</source>
-      <translation>机尾驱动</translation>
-    </message>
     <message>
       <source>Scenario</source>
       <translation>工况</translation>
@@ -1445,6 +1482,30 @@ Recover them?</source>
       <translation>链条与摩擦</translation>
     </message>
     <message>
+      <source>{drive} motor</source>
+      <translation>{drive}电动机</translation>
+    </message>
+    <message>
+      <source>{drive} fluid coupler</source>
+      <translation>{drive}液力偶合器</translation>
+    </message>
+    <message>
+      <source>{drive} gearbox</source>
+      <translation>{drive}减速器</translation>
+    </message>
+    <message>
+      <source>{drive} sprocket</source>
+      <translation>{drive}链轮</translation>
+    </message>
+    <message>
+      <source>{drive} drive</source>
+      <translation>{drive}驱动</translation>
+    </message>
+    <message>
+      <source> (out of date: the design or scenario changed)</source>
+      <translation>（已过期：设计或工况已更改）</translation>
+    </message>
+    <message>
       <source>Run</source>
       <translation>运行</translation>
     </message>
@@ -1461,6 +1522,30 @@ Recover them?</source>
       <translation>停止运行；保留已计算的结果 (Esc)</translation>
     </message>
     <message>
+      <source>Places whose velocity and tension are plotted, each the control volume nearest to it: metres from the head along the face on the upper run, r… on the return run, comma separated (e.g. 0, 140, r28); empty = head, either side of the tail and the last volume</source>
+      <translation>绘制速度和张力的位置，各取最近的控制体：上链为沿工作面距机头的米数，回空段写 r…，逗号分隔（如 0, 140, r28）；空 = 机头、机尾两侧及最后一个控制体</translation>
+    </message>
+    <message>
+      <source>e.g. 0, 140, r28 (m)</source>
+      <translation>如 0, 140, r28 (m)</translation>
+    </message>
+    <message>
+      <source>Places plotted</source>
+      <translation>绘制位置</translation>
+    </message>
+    <message>
+      <source>places plotted = {text}: {problem}; give metres from the head, r… for the return run, comma separated (e.g. 0, 140, r28)</source>
+      <translation>绘制位置 = {text}：{problem}；请给出距机头的米数，回空段写 r…，逗号分隔（如 0, 140, r28）</translation>
+    </message>
+    <message>
+      <source>places plotted = {text}: none given</source>
+      <translation>绘制位置 = {text}：未给出</translation>
+    </message>
+    <message>
+      <source>{run} {x} m</source>
+      <translation>{run} {x} m</translation>
+    </message>
+    <message>
       <source>Choose a scenario and press Run.</source>
       <translation>选择工况并点击“运行”。</translation>
     </message>
@@ -1469,20 +1554,20 @@ Recover them?</source>
       <translation>计算很快时至少用这么长时间显示，以便观察曲线；0 = 按计算速度显示</translation>
     </message>
     <message>
-      <source>Control volumes (1-based, comma separated) whose velocity and tension are plotted; empty = the typical four 1, n/2, n/2+1, n</source>
-      <translation>绘制速度和张力的控制体编号（从 1 起，逗号分隔）；留空 = 典型的四个 1, n/2, n/2+1, n</translation>
-    </message>
-    <message>
       <source>Show over at least</source>
       <translation>显示时长至少</translation>
     </message>
     <message>
-      <source>Volumes plotted</source>
-      <translation>绘制的控制体</translation>
-    </message>
-    <message>
       <source>Starting {name}…</source>
       <translation>正在启动 {name}…</translation>
+    </message>
+    <message>
+      <source>Long run</source>
+      <translation>长时间运行</translation>
+    </message>
+    <message>
+      <source>{name} will take a while: {estimate}. Run it?</source>
+      <translation>{name} 需要较长时间：{estimate}。是否运行？</translation>
     </message>
     <message>
       <source> · about {left} s left</source>
@@ -1511,18 +1596,6 @@ Recover them?</source>
     <message>
       <source>{message}; the {count} samples computed are kept (stage 3 can evaluate them).</source>
       <translation>{message}；已计算的 {count} 个采样点已保留（阶段 3 可对其评价）。</translation>
-    </message>
-    <message>
-      <source>volumes plotted = {text}: give whole numbers from 1 to {n}, comma separated</source>
-      <translation>绘制的控制体 = {text}：请输入 1 到 {n} 之间的整数，以逗号分隔</translation>
-    </message>
-    <message>
-      <source>volumes plotted = {text}: {bad} not from 1 to n = {n}</source>
-      <translation>绘制的控制体 = {text}：{bad} 不在 1 到 n = {n} 之间</translation>
-    </message>
-    <message>
-      <source>none</source>
-      <translation>无</translation>
     </message>
     <message>
       <source>Fix the invalid input first: {problem}</source>
@@ -1568,14 +1641,6 @@ Recover them?</source>
       <translation>稳态运量</translation>
     </message>
     <message>
-      <source>Head motor utilisation</source>
-      <translation>机头电动机负载率</translation>
-    </message>
-    <message>
-      <source>Tail motor utilisation</source>
-      <translation>机尾电动机负载率</translation>
-    </message>
-    <message>
       <source>Head load share</source>
       <translation>机头功率分配</translation>
     </message>
@@ -1596,36 +1661,20 @@ Recover them?</source>
       <translation>链条疲劳寿命</translation>
     </message>
     <message>
+      <source>{drive} motor utilisation</source>
+      <translation>{drive}电动机负载率</translation>
+    </message>
+    <message>
+      <source>{drive} load share</source>
+      <translation>{drive}功率分配</translation>
+    </message>
+    <message>
       <source>Mean chain speed</source>
       <translation>平均链速</translation>
     </message>
     <message>
       <source>Capacity at the head</source>
       <translation>机头运量</translation>
-    </message>
-    <message>
-      <source>Head motor power</source>
-      <translation>机头电动机功率</translation>
-    </message>
-    <message>
-      <source>Tail motor power</source>
-      <translation>机尾电动机功率</translation>
-    </message>
-    <message>
-      <source>Head motor speed</source>
-      <translation>机头电动机转速</translation>
-    </message>
-    <message>
-      <source>Tail motor speed</source>
-      <translation>机尾电动机转速</translation>
-    </message>
-    <message>
-      <source>Head motor torque</source>
-      <translation>机头电动机转矩</translation>
-    </message>
-    <message>
-      <source>Tail motor torque</source>
-      <translation>机尾电动机转矩</translation>
     </message>
     <message>
       <source>Tension F1 (entering the head)</source>
@@ -1652,14 +1701,6 @@ Recover them?</source>
       <translation>仿真时长</translation>
     </message>
     <message>
-      <source>Head motor, % of rated</source>
-      <translation>机头电动机，占额定功率</translation>
-    </message>
-    <message>
-      <source>Tail motor, % of rated</source>
-      <translation>机尾电动机，占额定功率</translation>
-    </message>
-    <message>
       <source>Maximum tension</source>
       <translation>最大张力</translation>
     </message>
@@ -1676,12 +1717,24 @@ Recover them?</source>
       <translation>最小张力</translation>
     </message>
     <message>
-      <source>Lowest motor speed after run-up, head</source>
-      <translation>起动后电动机最低转速，机头</translation>
+      <source>{drive} motor power</source>
+      <translation>{drive}电动机功率</translation>
     </message>
     <message>
-      <source>Lowest motor speed after run-up, tail</source>
-      <translation>起动后电动机最低转速，机尾</translation>
+      <source>{drive} motor speed</source>
+      <translation>{drive}电动机转速</translation>
+    </message>
+    <message>
+      <source>{drive} motor torque</source>
+      <translation>{drive}电动机转矩</translation>
+    </message>
+    <message>
+      <source>{drive} motor, % of rated</source>
+      <translation>{drive}电动机，占额定功率</translation>
+    </message>
+    <message>
+      <source>Lowest motor speed after run-up, {drive}</source>
+      <translation>起动后电动机最低转速，{drive}</translation>
     </message>
     <message>
       <source>No run yet: run a scenario in stage 2.</source>
@@ -1752,8 +1805,16 @@ Recover them?</source>
       <translation>本次会话</translation>
     </message>
     <message>
+      <source>saved with the project</source>
+      <translation>随项目保存</translation>
+    </message>
+    <message>
       <source>kept in the project</source>
       <translation>已存于项目</translation>
+    </message>
+    <message>
+      <source>; out of date: the design or scenario changed since</source>
+      <translation>；已过期：此后设计或工况已更改</translation>
     </message>
     <message>
       <source>Choose a run.</source>
@@ -1790,6 +1851,25 @@ Recover them?</source>
     <message>
       <source>Compared runs: {signal}</source>
       <translation>运行对比：{signal}</translation>
+    </message>
+  </context>
+  <context>
+    <name>StartDelayTable</name>
+    <message>
+      <source>Drive</source>
+      <translation>驱动</translation>
+    </message>
+    <message>
+      <source>Switch-on time (s)</source>
+      <translation>合闸时间 (s)</translation>
+    </message>
+    <message>
+      <source>When each drive's motor is switched on, s from the start (≥ 0); a jam or trip must come after the last</source>
+      <translation>各驱动电动机的合闸时刻，自开始起的秒数（≥ 0）；卡链或跳闸须在最后一台合闸之后</translation>
+    </message>
+    <message>
+      <source>{drive} switch-on time = {text}: not a number (s)</source>
+      <translation>{drive}合闸时间 = {text}：不是数字 (s)</translation>
     </message>
   </context>
   <context>
@@ -1915,14 +1995,6 @@ Recover them?</source>
       <translation>两者平均</translation>
     </message>
     <message>
-      <source>head</source>
-      <translation>机头</translation>
-    </message>
-    <message>
-      <source>tail</source>
-      <translation>机尾</translation>
-    </message>
-    <message>
       <source>larger</source>
       <translation>较大者</translation>
     </message>
@@ -1977,6 +2049,14 @@ Recover them?</source>
     <message>
       <source>Method</source>
       <translation>方法</translation>
+    </message>
+    <message>
+      <source>mean of all</source>
+      <translation>全部平均</translation>
+    </message>
+    <message>
+      <source>largest</source>
+      <translation>最大者</translation>
     </message>
     <message>
       <source>Edit values of {what}</source>
@@ -2279,12 +2359,12 @@ Recover them?</source>
       <translation>两个驱动</translation>
     </message>
     <message>
-      <source>Head drive</source>
-      <translation>机头驱动</translation>
+      <source>All drives</source>
+      <translation>全部驱动</translation>
     </message>
     <message>
-      <source>Tail drive</source>
-      <translation>机尾驱动</translation>
+      <source>{drive} drive</source>
+      <translation>{drive}驱动</translation>
     </message>
     <message>
       <source>Factor on the coupler's whole λ(i) curve</source>
@@ -2387,28 +2467,12 @@ Recover them?</source>
       <translation>最终链速</translation>
     </message>
     <message>
-      <source>Highest head motor torque after a time</source>
-      <translation>某时刻后机头电动机最大转矩</translation>
+      <source>Highest motor torque after a time</source>
+      <translation>某时刻后电动机最大转矩</translation>
     </message>
     <message>
-      <source>Highest tail motor torque after a time</source>
-      <translation>某时刻后机尾电动机最大转矩</translation>
-    </message>
-    <message>
-      <source>Highest head motor power after a time</source>
-      <translation>某时刻后机头电动机最大功率</translation>
-    </message>
-    <message>
-      <source>Highest tail motor power after a time</source>
-      <translation>某时刻后机尾电动机最大功率</translation>
-    </message>
-    <message>
-      <source>head</source>
-      <translation>机头</translation>
-    </message>
-    <message>
-      <source>tail</source>
-      <translation>机尾</translation>
+      <source>Highest motor power after a time</source>
+      <translation>某时刻后电动机最大功率</translation>
     </message>
     <message>
       <source>{statistic} of {signal} from {start:g} s</source>
@@ -2656,14 +2720,6 @@ Recover them?</source>
   <context>
     <name>plots</name>
     <message>
-      <source>head</source>
-      <translation>机头</translation>
-    </message>
-    <message>
-      <source>tail</source>
-      <translation>机尾</translation>
-    </message>
-    <message>
       <source>Time</source>
       <translation>时间</translation>
     </message>
@@ -2744,6 +2800,14 @@ Recover them?</source>
       <translation>{0}泵轮</translation>
     </message>
     <message>
+      <source>Head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>Tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
       <source>{0} turbine</source>
       <translation>{0}涡轮</translation>
     </message>
@@ -2759,12 +2823,12 @@ Recover them?</source>
   <context>
     <name>study</name>
     <message>
-      <source>head</source>
-      <translation>机头</translation>
+      <source>both drives</source>
+      <translation>两个驱动</translation>
     </message>
     <message>
-      <source>tail</source>
-      <translation>机尾</translation>
+      <source>all drives</source>
+      <translation>全部驱动</translation>
     </message>
     <message>
       <source>Tail tension (steady, leaving the tail)</source>
@@ -2830,8 +2894,8 @@ Recover them?</source>
   <context>
     <name>fields</name>
     <message>
-      <source>A control volume jams (an obstacle catches the chain)</source>
-      <translation>某控制体卡链（障碍物卡住链条）</translation>
+      <source>A jam (an obstacle catches the chain at a place on the loop)</source>
+      <translation>卡链（障碍物在链环某处卡住链条）</translation>
     </message>
     <message>
       <source>Active (turbine) diameter D</source>
@@ -2852,6 +2916,10 @@ Recover them?</source>
     <message>
       <source>Amplitude of the pan line's undulation about the mean angle</source>
       <translation>中部槽起伏相对平均倾角的幅值</translation>
+    </message>
+    <message>
+      <source>Approved by</source>
+      <translation>批准</translation>
     </message>
     <message>
       <source>Axial stiffness EA of all strands together</source>
@@ -2906,8 +2974,8 @@ Recover them?</source>
       <translation>链条及刮板每米质量</translation>
     </message>
     <message>
-      <source>Control volume that jams (1-based)</source>
-      <translation>发生卡链的控制体（从 1 起）</translation>
+      <source>Checked by</source>
+      <translation>校核</translation>
     </message>
     <message>
       <source>Control volumes in the chain loop (even)</source>
@@ -2930,20 +2998,32 @@ Recover them?</source>
       <translation>输送机型号</translation>
     </message>
     <message>
-      <source>Coupler filling schedule (both drives); empty = full</source>
-      <translation>液力偶合器充液规律（两驱动）；留空 = 全充液</translation>
+      <source>Coupler</source>
+      <translation>液力偶合器</translation>
     </message>
     <message>
-      <source>Coupler filling schedule, both drives (no rows: always full)</source>
-      <translation>液力偶合器充液规律，两驱动（无行：始终全充液）</translation>
+      <source>Coupler filling schedule (all drives); empty = full</source>
+      <translation>液力偶合器充液规律（全部驱动）；空 = 全充液</translation>
+    </message>
+    <message>
+      <source>Coupler filling schedule, all drives (no rows: always full)</source>
+      <translation>液力偶合器充液规律，全部驱动（无行：始终全充液）</translation>
     </message>
     <message>
       <source>Couplers</source>
       <translation>液力偶合器</translation>
     </message>
     <message>
+      <source>Customer</source>
+      <translation>客户</translation>
+    </message>
+    <message>
       <source>Damping ratio of one control volume's spring–damper</source>
       <translation>单个控制体弹簧–阻尼的阻尼比</translation>
+    </message>
+    <message>
+      <source>Date of this revision (e.g. 2026-12-15)</source>
+      <translation>本版本日期（如 2026-12-15）</translation>
     </message>
     <message>
       <source>Description</source>
@@ -2966,8 +3046,8 @@ Recover them?</source>
       <translation>驱动</translation>
     </message>
     <message>
-      <source>Drive whose motor trips off the supply</source>
-      <translation>电动机断电跳闸的驱动</translation>
+      <source>Drive whose motor trips off the supply (its name: head, tail, or head1, head2 … when an end has several)</source>
+      <translation>电动机断电跳闸的驱动（其名称：head、tail，一端有多台时为 head1、head2 …）</translation>
     </message>
     <message>
       <source>Duration</source>
@@ -2980,6 +3060,18 @@ Recover them?</source>
     <message>
       <source>Effective pitch radius r</source>
       <translation>有效节圆半径 r</translation>
+    </message>
+    <message>
+      <source>End</source>
+      <translation>所在端</translation>
+    </message>
+    <message>
+      <source>End share</source>
+      <translation>本端份额</translation>
+    </message>
+    <message>
+      <source>Engineer</source>
+      <translation>工程师</translation>
     </message>
     <message>
       <source>Equivalent circuit of the dq model; empty = estimated from the nameplate</source>
@@ -3038,12 +3130,12 @@ Recover them?</source>
       <translation>弯曲段链条/物料与溜槽间的摩擦系数 μ</translation>
     </message>
     <message>
-      <source>Gearbox efficiency η_G</source>
-      <translation>减速器效率 η_G</translation>
+      <source>Gearbox</source>
+      <translation>减速器</translation>
     </message>
     <message>
-      <source>Head drive, then tail drive</source>
-      <translation>先机头驱动，后机尾驱动</translation>
+      <source>Gearbox efficiency η_G</source>
+      <translation>减速器效率 η_G</translation>
     </message>
     <message>
       <source>Head overhang: conveying length beyond the head sprocket centre</source>
@@ -3070,6 +3162,10 @@ Recover them?</source>
       <translation>稳态电动机功率占额定功率的最高比例</translation>
     </message>
     <message>
+      <source>How the run ended</source>
+      <translation>运行的结束方式</translation>
+    </message>
+    <message>
       <source>ISO 8601 time, UTC</source>
       <translation>ISO 8601 时间，UTC</translation>
     </message>
@@ -3082,6 +3178,10 @@ Recover them?</source>
       <translation>功率范围对应的输入转速（功率 ∝ 转速³）</translation>
     </message>
     <message>
+      <source>Inputs sha256</source>
+      <translation>输入 sha256</translation>
+    </message>
+    <message>
       <source>Installed / demanded power per drive</source>
       <translation>每驱动装机功率 / 需用功率</translation>
     </message>
@@ -3092,6 +3192,10 @@ Recover them?</source>
     <message>
       <source>Interval of the stored time series</source>
       <translation>存储时间序列的间隔</translation>
+    </message>
+    <message>
+      <source>Its time series are in the sidecar file next to the project</source>
+      <translation>其时间序列在项目旁的附属文件中</translation>
     </message>
     <message>
       <source>Jam</source>
@@ -3142,6 +3246,10 @@ Recover them?</source>
       <translation>装载模型</translation>
     </message>
     <message>
+      <source>Local time the run started (ISO 8601)</source>
+      <translation>运行开始的本地时间（ISO 8601）</translation>
+    </message>
+    <message>
       <source>Longest acceptable time until the chain speed settles</source>
       <translation>链速达到稳定的最长允许时间</translation>
     </message>
@@ -3186,16 +3294,20 @@ Recover them?</source>
       <translation>最小抗拉（破断）应力 σ：每股 F_min = 2·(πd²/4)·σ</translation>
     </message>
     <message>
+      <source>Motor</source>
+      <translation>电动机</translation>
+    </message>
+    <message>
       <source>Motor model: 'simplified' (catalog torque curve) or 'dq' (two-axis electrical)</source>
       <translation>电动机模型：'simplified'（产品样本转矩曲线）或 'dq'（两相轴系电气模型）</translation>
     </message>
     <message>
-      <source>Motor switch-on time of head and tail</source>
-      <translation>机头与机尾电动机的合闸时间</translation>
+      <source>Motor switch-on time of each drive</source>
+      <translation>各驱动电动机合闸时间</translation>
     </message>
     <message>
-      <source>Motor switch-on times, head and tail</source>
-      <translation>电动机合闸时间，机头与机尾</translation>
+      <source>Motor switch-on time of each drive (in the order of the drives)</source>
+      <translation>各驱动电动机合闸时间（按驱动顺序）</translation>
     </message>
     <message>
       <source>Motor trips (a motor cut from the supply)</source>
@@ -3246,12 +3358,20 @@ Recover them?</source>
       <translation>参数</translation>
     </message>
     <message>
+      <source>Place of the jam: distance from the head sprocket along the face</source>
+      <translation>卡链位置：沿工作面距机头链轮的距离</translation>
+    </message>
+    <message>
       <source>Power ratio K = P_head / P_tail</source>
       <translation>功率比 K = P_机头 / P_机尾</translation>
     </message>
     <message>
       <source>Pretension</source>
       <translation>预紧力</translation>
+    </message>
+    <message>
+      <source>Project metadata for the report</source>
+      <translation>报告用的项目信息</translation>
     </message>
     <message>
       <source>Rated capacity</source>
@@ -3302,6 +3422,10 @@ Recover them?</source>
       <translation>回空段阻力系数 μx</translation>
     </message>
     <message>
+      <source>Revision of the design</source>
+      <translation>设计版本</translation>
+    </message>
+    <message>
       <source>Rotor inertia</source>
       <translation>转子转动惯量</translation>
     </message>
@@ -3326,8 +3450,20 @@ Recover them?</source>
       <translation>圆环链棒料直径 d</translation>
     </message>
     <message>
+      <source>Run of the chain that jams: the upper (loaded) run or the return run</source>
+      <translation>卡链的链段：上链（重载段）或回空段</translation>
+    </message>
+    <message>
+      <source>Run summary (afc_studio.evaluate.summary.summarize), units in the key names</source>
+      <translation>运行摘要（afc_studio.evaluate.summary.summarize），单位在键名中</translation>
+    </message>
+    <message>
       <source>Runs kept for comparison in stage 3: scenario name → its run summary (afc_studio.evaluate.summary.summarize, units in the key names)</source>
       <translation>阶段 3 中保存用于对比的运行：工况名称 → 运行摘要（afc_studio.evaluate.summary.summarize，单位见键名）</translation>
+    </message>
+    <message>
+      <source>Runs saved with the project, the last one run last</source>
+      <translation>随项目保存的运行，最后一次运行排在最后</translation>
     </message>
     <message>
       <source>S-N curve: cycles to failure at the reference stress range</source>
@@ -3346,6 +3482,10 @@ Recover them?</source>
       <translation>S-N 曲线：低于此应力幅不产生损伤</translation>
     </message>
     <message>
+      <source>SHA-256 of the project inputs and the scenario the run simulated</source>
+      <translation>项目输入及所仿真工况的 SHA-256</translation>
+    </message>
+    <message>
       <source>Samples</source>
       <translation>样本数</translation>
     </message>
@@ -3358,12 +3498,24 @@ Recover them?</source>
       <translation>工况</translation>
     </message>
     <message>
+      <source>Scenario the run belongs to (follows a rename)</source>
+      <translation>运行所属的工况（随重命名更新）</translation>
+    </message>
+    <message>
       <source>Seed</source>
       <translation>随机种子</translation>
     </message>
     <message>
       <source>Sensitivity</source>
       <translation>敏感性</translation>
+    </message>
+    <message>
+      <source>Series</source>
+      <translation>时间序列</translation>
+    </message>
+    <message>
+      <source>Share of its end's power (all drives at an end give one, summing to 1; none = equal shares)</source>
+      <translation>在本端功率中的份额（一端的所有驱动都给出，合计为 1；都不给 = 平均分担）</translation>
     </message>
     <message>
       <source>Shearer's distance from the head at the start</source>
@@ -3382,6 +3534,14 @@ Recover them?</source>
       <translation>仿真时长</translation>
     </message>
     <message>
+      <source>Simulated time (at least one output_interval_s)</source>
+      <translation>仿真时长（至少一个输出间隔）</translation>
+    </message>
+    <message>
+      <source>Site (mine, face)</source>
+      <translation>现场（矿井、工作面）</translation>
+    </message>
+    <message>
       <source>Sliding friction coefficient μ_c</source>
       <translation>滑动摩擦系数 μ_c</translation>
     </message>
@@ -3390,8 +3550,16 @@ Recover them?</source>
       <translation>λ 表的转速比 i = 涡轮/泵轮，由 0 增至 1</translation>
     </message>
     <message>
+      <source>Sprocket</source>
+      <translation>链轮</translation>
+    </message>
+    <message>
       <source>Sprocket and shaft inertia</source>
       <translation>链轮及轴的转动惯量</translation>
+    </message>
+    <message>
+      <source>Sprocket shaft the drive turns: head (main gate) or tail</source>
+      <translation>驱动所带的链轮轴：机头（主巷）或机尾</translation>
     </message>
     <message>
       <source>Standard, catalogue or note on where values come from</source>
@@ -3410,6 +3578,10 @@ Recover them?</source>
       <translation>冲击给料开始时刻</translation>
     </message>
     <message>
+      <source>Started</source>
+      <translation>开始时间</translation>
+    </message>
+    <message>
       <source>Static friction coefficient μ_s</source>
       <translation>静摩擦系数 μ_s</translation>
     </message>
@@ -3422,12 +3594,20 @@ Recover them?</source>
       <translation>定子电阻 R_s</translation>
     </message>
     <message>
+      <source>Status</source>
+      <translation>状态</translation>
+    </message>
+    <message>
       <source>Steel grade (B, C, D)</source>
       <translation>钢级（B、C、D）</translation>
     </message>
     <message>
       <source>Steel grade (B, C, D) as the chains name it</source>
       <translation>链条所标的钢级（B、C、D）</translation>
+    </message>
+    <message>
+      <source>Summary</source>
+      <translation>摘要</translation>
     </message>
     <message>
       <source>Supply dip seen by dq motors</source>
@@ -3446,12 +3626,20 @@ Recover them?</source>
       <translation>机尾伸出长度：超出机尾链轮中心的输送长度</translation>
     </message>
     <message>
+      <source>Tail sprocket of a conveyor without tail drive (an idler); required then, unused otherwise</source>
+      <translation>无机尾驱动时的机尾链轮（从动轮）；此时必需，否则不用</translation>
+    </message>
+    <message>
       <source>Targets</source>
       <translation>目标</translation>
     </message>
     <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
       <translation>保存文件时图形界面三个阶段（设计、仿真、评价）的状态；早于此功能的文件中为 None</translation>
+    </message>
+    <message>
+      <source>The drives: those at the head first, then those at the tail</source>
+      <translation>驱动：先机头各驱动，后机尾各驱动</translation>
     </message>
     <message>
       <source>The minimum tension must stay above this (≤ 0 is slack chain)</source>
@@ -3482,8 +3670,8 @@ Recover them?</source>
       <translation>额外给料时段</translation>
     </message>
     <message>
-      <source>Torque coefficient λ(i) at full fill, falling to 0 at i = 1</source>
-      <translation>全充液时的力矩系数 λ(i)，在 i = 1 时降为 0</translation>
+      <source>Torque coefficient λ(i), falling to 0 at i = 1</source>
+      <translation>力矩系数 λ(i)，在 i = 1 时降为 0</translation>
     </message>
     <message>
       <source>Trips</source>
@@ -3526,20 +3714,72 @@ Recover them?</source>
       <translation>工作液密度 ρ_F</translation>
     </message>
     <message>
+      <source>constant load</source>
+      <translation>恒定负载</translation>
+    </message>
+    <message>
+      <source>dq (two-axis electrical)</source>
+      <translation>dq（双轴电气模型）</translation>
+    </message>
+    <message>
+      <source>empty</source>
+      <translation>空载</translation>
+    </message>
+    <message>
       <source>fill_control</source>
       <translation>充液控制方式</translation>
+    </message>
+    <message>
+      <source>full load</source>
+      <translation>满载</translation>
+    </message>
+    <message>
+      <source>head</source>
+      <translation>机头</translation>
     </message>
     <message>
       <source>id</source>
       <translation>标识</translation>
     </message>
     <message>
+      <source>return run</source>
+      <translation>回空段</translation>
+    </message>
+    <message>
+      <source>shearer cutting</source>
+      <translation>采煤机割煤</translation>
+    </message>
+    <message>
+      <source>simplified (catalog curve)</source>
+      <translation>简化（样本特性曲线）</translation>
+    </message>
+    <message>
       <source>source</source>
       <translation>来源</translation>
     </message>
     <message>
+      <source>tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
       <source>torque_curves</source>
       <translation>转矩曲线</translation>
+    </message>
+    <message>
+      <source>toward the head</source>
+      <translation>向机头</translation>
+    </message>
+    <message>
+      <source>toward the tail</source>
+      <translation>向机尾</translation>
+    </message>
+    <message>
+      <source>uniform feed along the face</source>
+      <translation>沿工作面均匀给料</translation>
+    </message>
+    <message>
+      <source>upper (loaded) run</source>
+      <translation>上链（重载段）</translation>
     </message>
     <message>
       <source>λm = T_max / T_N</source>
@@ -3548,50 +3788,6 @@ Recover them?</source>
     <message>
       <source>λst = T_start / T_N</source>
       <translation>λst = T_start / T_N</translation>
-    </message>
-    <message>
-      <source>Chain breaking force / maximum static tension</source>
-      <translation>链条破断载荷 / 最大静张力</translation>
-    </message>
-    <message>
-      <source>Distance between head and tail sprocket centres</source>
-      <translation>机头与机尾链轮中心距</translation>
-    </message>
-    <message>
-      <source>Length of the closed chain loop</source>
-      <translation>闭合链环长度</translation>
-    </message>
-    <message>
-      <source>Lowest acceptable steady capacity</source>
-      <translation>最低允许稳态运量</translation>
-    </message>
-    <message>
-      <source>Required conveying capacity</source>
-      <translation>要求的输送运量</translation>
-    </message>
-    <message>
-      <source>Axial stiffness EA, all strands</source>
-      <translation>轴向刚度 EA，全部链股</translation>
-    </message>
-    <message>
-      <source>Effective inertia of each shaft, input first (stages + 1)</source>
-      <translation>各轴等效转动惯量，自输入轴起（级数 + 1）</translation>
-    </message>
-    <message>
-      <source>Minimum breaking force, all strands</source>
-      <translation>最小破断载荷，全部链股</translation>
-    </message>
-    <message>
-      <source>Ratio of each stage</source>
-      <translation>各级传动比</translation>
-    </message>
-    <message>
-      <source>S-N curve: cycles to failure N_ref at the reference stress range</source>
-      <translation>S-N 曲线：参考应力幅下的失效循环次数 N_ref</translation>
-    </message>
-    <message>
-      <source>S-N curve: stress range Δσ_ref lasting fatigue_reference_cycles</source>
-      <translation>S-N 曲线：可承受 fatigue_reference_cycles 次的应力幅 Δσ_ref</translation>
     </message>
   </context>
   <context>
