@@ -18,6 +18,7 @@ from PySide6.QtWidgets import (
     QHBoxLayout,
     QHeaderView,
     QLabel,
+    QPushButton,
     QTableWidget,
     QTableWidgetItem,
     QVBoxLayout,
@@ -145,10 +146,17 @@ class DriveLayoutEditor(QGroupBox):
         self.choice.activated.connect(self._on_chosen)
         self.names = QLabel()
         self.names.setObjectName("driveNames")
+        self.equal_button = QPushButton()
+        self.equal_button.setObjectName("equalDrives")
+        self.equal_button.setToolTip(self.tr(
+            "Set the power ratio K to the drives at the head / the drives at the tail and share "
+            "each end equally, so every drive takes the same power (one motor type on the face)"))
+        self.equal_button.clicked.connect(self.equal_drives)
         top = QHBoxLayout()
         top.addWidget(QLabel(self.tr("Drives at the head + at the tail")))
         top.addWidget(self.choice)
         top.addWidget(self.names, 1)
+        top.addWidget(self.equal_button)
         self.table = QTableWidget(0, len(COLUMNS))
         self.table.setObjectName("driveTable")
         self.table.setHorizontalHeaderLabels([self.tr(c) for c in COLUMNS])
@@ -210,6 +218,16 @@ class DriveLayoutEditor(QGroupBox):
             layout=layout_text(heads, tails)))
         self.layout_changed.emit()
 
+    def equal_drives(self) -> None:
+        """Every drive the same power: K = heads/tails, equal shares at each end (one undo step)."""
+        project = self.document.project
+        heads, tails = project.layout
+        data = project.model_dump()
+        data["design"]["power_ratio_K"] = heads / tails
+        for drive in data["drives"]:
+            drive["end_share"] = None
+        self.document.replace(model.Project.model_validate(data), self.tr("Equal power per drive"))
+
     def set_design(self, design: Any) -> None:
         """The preliminary design whose power the rows split (None: not computable)."""
         self.design = design
@@ -227,6 +245,11 @@ class DriveLayoutEditor(QGroupBox):
         self.choice.blockSignals(False)
         self.names.setText(", ".join(model.drive_label(n) for n in project.drive_names))
         self.return_sprocket.setVisible(project.layout[1] == 0)
+        heads, tails = project.layout
+        self.equal_button.setText(self.tr("Equal power per drive (K = {k})").format(
+            k=format_number(heads / tails) if tails else "—"))
+        shares = project.drive_shares()
+        self.equal_button.setEnabled(bool(tails) and max(shares) - min(shares) > 1e-9)
         self.table.blockSignals(True)
         self.table.setRowCount(len(project.drives))
         for row, (name, drive) in enumerate(zip(project.drive_names, project.drives, strict=True)):

@@ -11,34 +11,43 @@ from __future__ import annotations
 
 import csv
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, Signal
 
 from afc_studio.calibrate.targets import UNITS
-from afc_studio.qt.plots import add_curve
+from afc_studio.qt.plots import add_curve, drive_text
 
-# Model signals a measured column can stand for: (signal, label, unit of the model, per volume).
-SIGNALS: tuple[tuple[str, str, str, bool], ...] = (
-    ("head_motor_power", QT_TRANSLATE_NOOP("measured", "Head motor power"), "kW", False),
-    ("tail_motor_power", QT_TRANSLATE_NOOP("measured", "Tail motor power"), "kW", False),
-    ("head_motor_speed", QT_TRANSLATE_NOOP("measured", "Head motor speed"), "r/min", False),
-    ("tail_motor_speed", QT_TRANSLATE_NOOP("measured", "Tail motor speed"), "r/min", False),
-    ("head_motor_torque", QT_TRANSLATE_NOOP("measured", "Head motor torque"), "N·m", False),
-    ("tail_motor_torque", QT_TRANSLATE_NOOP("measured", "Tail motor torque"), "N·m", False),
-    ("head_stator_current", QT_TRANSLATE_NOOP("measured", "Head stator current"), "A", False),
-    ("tail_stator_current", QT_TRANSLATE_NOOP("measured", "Tail stator current"), "A", False),
+# Model signals a measured column can stand for: each drive's (label for its label ``{drive}``,
+# signal suffix, unit of the model), then the chain's (signal, label, unit, per volume).
+DRIVE_SIGNALS: tuple[tuple[str, str, str], ...] = (
+    (QT_TRANSLATE_NOOP("measured", "{drive} motor power"), "motor_power", "kW"),
+    (QT_TRANSLATE_NOOP("measured", "{drive} motor speed"), "motor_speed", "r/min"),
+    (QT_TRANSLATE_NOOP("measured", "{drive} motor torque"), "motor_torque", "N·m"),
+    (QT_TRANSLATE_NOOP("measured", "{drive} stator current"), "stator_current", "A"),
+)
+CHAIN_SIGNALS: tuple[tuple[str, str, str, bool], ...] = (
     ("chain_speed", QT_TRANSLATE_NOOP("measured", "Mean chain speed"), "m/s", False),
     ("capacity", QT_TRANSLATE_NOOP("measured", "Capacity at the head"), "t/h", False),
     ("tension", QT_TRANSLATE_NOOP("measured", "Chain tension of a volume"), "kN", True),
     ("velocity", QT_TRANSLATE_NOOP("measured", "Chain velocity of a volume"), "m/s", True),
 )
-SIGNAL_UNITS = {name: unit for name, _label, unit, _per in SIGNALS}
-PER_VOLUME = {name for name, _label, _unit, per in SIGNALS if per}
+
+
+def model_signals(drives: Sequence[str]) -> list[tuple[str, str, str, bool]]:
+    """(signal, label shown, unit of the model, per volume) of every signal a measured column
+    can stand for in a project with the drives ``drives`` (their names)."""
+    each = [(f"{name}_{suffix}", QCoreApplication.translate("measured", label).format(drive=drive_text(name)),
+             unit, False) for label, suffix, unit in DRIVE_SIGNALS for name in drives]
+    return each + [(signal, QCoreApplication.translate("measured", label), unit, per)
+                   for signal, label, unit, per in CHAIN_SIGNALS]
+
+
 _BRACKETED = re.compile(r"^(.*?)\s*[\(\[]([^\)\]]+)[\)\]]\s*$")
 # Unit spellings of column names (``power_kW``, ``speed_rpm``): the last word of the name.
 _SUFFIXES = {"kW": "kW", "W": "W", "MW": "MW", "kN": "kN", "N": "N", "Nm": "N·m", "kNm": "kN·m",
@@ -183,24 +192,29 @@ class PlotOverlay(QObject):
                 index += 1
 
 
-# Stage 2's live plots (attribute of RunPlots) and the signals they show, in their units.
+# Stage 2's live plots (attribute of RunPlots): their unit, each drive's signal suffix shown
+# there (one per drive of the plots) and the chain's signals.
 _STAGE2 = {
-    "speed": ("r/min", ("head_motor_speed", "tail_motor_speed")),
-    "torque": ("kN·m", ("head_motor_torque", "tail_motor_torque")),
-    "power": ("kW", ("head_motor_power", "tail_motor_power")),
-    "current": ("A", ("head_stator_current", "tail_stator_current")),
-    "velocity": ("m/s", ("velocity", "chain_speed")),
-    "tension": ("kN", ("tension",)),
-    "capacity": ("t/h", ("capacity",)),
+    "speed": ("r/min", "motor_speed", ()),
+    "torque": ("kN·m", "motor_torque", ()),
+    "power": ("kW", "motor_power", ()),
+    "current": ("A", "stator_current", ()),
+    "velocity": ("m/s", "", ("velocity", "chain_speed")),
+    "tension": ("kN", "", ("tension",)),
+    "capacity": ("t/h", "", ("capacity",)),
 }
 
 
-def overlay_run_plots(measured: MeasuredSeries, plots: object) -> list[PlotOverlay]:
-    """Measured curves on stage 2's live plots (a ``RunPlots``), each on the plot of its signal."""
+def overlay_run_plots(measured: MeasuredSeries, plots: Any) -> list[PlotOverlay]:
+    """Measured curves on stage 2's live plots (a ``RunPlots``), each on the plot of its
+    signal (a drive's on its plot while the plots show that drive)."""
     overlays = []
-    for name, (unit, signals) in _STAGE2.items():
-        wanted = [(s, None, unit) for s in signals]
-        overlays.append(PlotOverlay(measured, getattr(plots, name), lambda w=wanted: w))
+    for name, (unit, suffix, signals) in _STAGE2.items():
+        def wanted(unit: str = unit, suffix: str = suffix, signals: tuple[str, ...] = signals) -> Any:
+            drives = [f"{d}_{suffix}" for d in plots.drives] if suffix else []
+            return [(s, None, unit) for s in (*drives, *signals)]
+
+        overlays.append(PlotOverlay(measured, getattr(plots, name), wanted))
     return overlays
 
 

@@ -5,9 +5,10 @@ calibration and the session's measured overlay."""
 from __future__ import annotations
 
 import os
+from collections.abc import Sequence
 from pathlib import Path
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -27,22 +28,22 @@ from PySide6.QtWidgets import (
 from afc_studio.calibrate.targets import UNITS
 from afc_studio.project.calibration import SeriesColumn, SeriesTarget
 from afc_studio.project.model import Project
-from afc_studio.qt.measured import SIGNALS, Mapping, MeasuredFile, MeasuredSet, read_measured
+from afc_studio.qt.measured import Mapping, MeasuredFile, MeasuredSet, model_signals, read_measured
 
 CSV_FILTER = "CSV (*.csv);;All files (*)"
 
 _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
 
 
-def _guess_signal(name: str, unit: str) -> int:
-    """The index in SIGNALS a column's name suggests (power, speed, tension…), else 0."""
+def _guess_signal(name: str, unit: str, signals: Sequence[tuple[str, str, str, bool]]) -> int:
+    """The index in ``signals`` a column's name suggests (power, speed, tension…), else 0."""
     lowered = name.lower()
-    for k, (signal, _label, _model_unit, _per) in enumerate(SIGNALS):
+    for k, (signal, _label, _model_unit, _per) in enumerate(signals):
         words = signal.split("_")
         if all(w in lowered for w in words) or (signal in ("tension", "capacity") and signal in lowered):
             return k
     dimension = UNITS.get(unit, ("", 1.0))[0]
-    for k, (_signal, _label, model_unit, _per) in enumerate(SIGNALS):
+    for k, (_signal, _label, model_unit, _per) in enumerate(signals):
         if UNITS.get(model_unit, ("?", 1.0))[0] == dimension:
             return k
     return 0
@@ -65,6 +66,7 @@ class MeasuredDialog(QDialog):
         super().__init__(parent)
         self.setWindowTitle(self.tr("Import a measured CSV"))
         self._project, self._project_path = project, project_path
+        self.signals = model_signals(project.drive_names)  # what a column may stand for
         self.file: MeasuredFile | None = None
         self.where = QLabel()
         self.table = QTableWidget(0, len(self.COLUMNS))
@@ -124,14 +126,14 @@ class MeasuredDialog(QDialog):
         use = QCheckBox()
         use.setChecked(True)
         signal = QComboBox()
-        for _signal, label, model_unit, _per in SIGNALS:
-            signal.addItem(f"{QCoreApplication.translate('measured', label)} ({model_unit})")
-        signal.setCurrentIndex(_guess_signal(name, unit))
+        for _signal, label, model_unit, _per in self.signals:
+            signal.addItem(f"{label} ({model_unit})")
+        signal.setCurrentIndex(_guess_signal(name, unit, self.signals))
         volume = QSpinBox()
         volume.setRange(1, self._project.discretisation.elements)
         units = QComboBox()
         units.addItems(list(UNITS))
-        units.setCurrentText(unit if unit in UNITS else SIGNALS[signal.currentIndex()][2])
+        units.setCurrentText(unit if unit in UNITS else self.signals[signal.currentIndex()][2])
         tolerance = QDoubleSpinBox()
         tolerance.setRange(1e-6, 1e9)
         tolerance.setDecimals(3)
@@ -147,7 +149,7 @@ class MeasuredDialog(QDialog):
             use = self.table.cellWidget(row, 0)
             if not isinstance(use, QCheckBox) or not use.isChecked():
                 continue
-            signal, _label, _unit, per_volume = SIGNALS[self.table.cellWidget(row, 2).currentIndex()]
+            signal, _label, _unit, per_volume = self.signals[self.table.cellWidget(row, 2).currentIndex()]
             element = self.table.cellWidget(row, 3).value() if per_volume else None
             unit = self.table.cellWidget(row, 4).currentText()
             mapping = Mapping(self.table.item(row, 1).text(), signal, unit, element)

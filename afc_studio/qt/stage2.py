@@ -280,6 +280,8 @@ class Stage2Page(QWidget):
         self._drive_tabs()
         if self.last_result is None and not self.controller.running:
             self.plots.set_drives(self.document.project.drive_names)
+            for overlay in self.measured_overlays:  # a measured drive's curve on its drive's plot
+                overlay.refresh()
 
     def _show_last_run(self) -> None:
         """The plots of the session's last run (one reopened with its time series too)."""

@@ -448,6 +448,10 @@
       <translation>驱动布置</translation>
     </message>
     <message>
+      <source>Set the power ratio K to the drives at the head / the drives at the tail and share each end equally, so every drive takes the same power (one motor type on the face)</source>
+      <translation>把功率比 K 设为机头驱动数 / 机尾驱动数，并在每端平均分担，使每个驱动承担相同功率（工作面使用同一种电动机）</translation>
+    </message>
+    <message>
       <source>Drives at the head + at the tail</source>
       <translation>机头驱动数 + 机尾驱动数</translation>
     </message>
@@ -474,6 +478,14 @@
     <message>
       <source>Drive layout {layout}</source>
       <translation>驱动布置 {layout}</translation>
+    </message>
+    <message>
+      <source>Equal power per drive</source>
+      <translation>各驱动功率相同</translation>
+    </message>
+    <message>
+      <source>Equal power per drive (K = {k})</source>
+      <translation>各驱动功率相同（K = {k}）</translation>
     </message>
     <message>
       <source>{name} (same shaft)</source>
@@ -2665,36 +2677,20 @@ Recover them?</source>
   <context>
     <name>measured</name>
     <message>
-      <source>Head motor power</source>
-      <translation>机头电动机功率</translation>
+      <source>{drive} motor power</source>
+      <translation>{drive}电动机功率</translation>
     </message>
     <message>
-      <source>Tail motor power</source>
-      <translation>机尾电动机功率</translation>
+      <source>{drive} motor speed</source>
+      <translation>{drive}电动机转速</translation>
     </message>
     <message>
-      <source>Head motor speed</source>
-      <translation>机头电动机转速</translation>
+      <source>{drive} motor torque</source>
+      <translation>{drive}电动机转矩</translation>
     </message>
     <message>
-      <source>Tail motor speed</source>
-      <translation>机尾电动机转速</translation>
-    </message>
-    <message>
-      <source>Head motor torque</source>
-      <translation>机头电动机转矩</translation>
-    </message>
-    <message>
-      <source>Tail motor torque</source>
-      <translation>机尾电动机转矩</translation>
-    </message>
-    <message>
-      <source>Head stator current</source>
-      <translation>机头定子电流</translation>
-    </message>
-    <message>
-      <source>Tail stator current</source>
-      <translation>机尾定子电流</translation>
+      <source>{drive} stator current</source>
+      <translation>{drive}定子电流</translation>
     </message>
     <message>
       <source>Mean chain speed</source>

@@ -10,6 +10,7 @@ from PySide6.QtCore import Qt
 from afc_studio.project import model
 from afc_studio.qt.calibrate_inputs import ParameterPicker, TargetDialog
 from afc_studio.qt.drive_layout import LAYOUTS, with_end_share, with_layout
+from afc_studio.qt.measured_dialog import MeasuredDialog
 from afc_studio.qt.study_editor import FieldPicker
 
 SCENARIO = "start-pretension-190"
@@ -216,5 +217,22 @@ def test_calibrate_and_study_choose_any_drive(qtbot, make_window, example):
     assert fields.select("drives[2].sprocket.pitch_radius_m")
     assert fields.select("scenario.start_delay_s[1]")
     assert fields.tree.currentItem().text(0) == "head 2"
-    for dialog_ in (dialog, picker, fields):
+    measured = MeasuredDialog(project, None, window)
+    signals = [signal for signal, *_rest in measured.signals]
+    assert signals[:3] == ["head1_motor_power", "head2_motor_power", "tail_motor_power"]
+    assert measured.signals[1][1] == "Head 2 motor power"
+    for dialog_ in (dialog, picker, fields, measured):
         dialog_.deleteLater()
+
+
+def test_equal_power_per_drive_sets_k_from_the_layout(qtbot, make_window, example):
+    window = make_window(with_layout(example, 2, 1))
+    editor = window.stage1.layout_editor
+    assert editor.equal_button.isEnabled()  # K = 1: the tail drive takes twice a head drive's power
+    editor.equal_button.click()
+    project = window.document.project
+    assert project.design.power_ratio_K == 2.0
+    assert project.drive_shares() == pytest.approx((1 / 3, 1 / 3, 1 / 3))
+    assert not editor.equal_button.isEnabled()
+    window.undo_action.trigger()
+    assert window.document.project.design.power_ratio_K == example.design.power_ratio_K
