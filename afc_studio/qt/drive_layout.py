@@ -28,7 +28,7 @@ from PySide6.QtWidgets import (
 from afc_studio.project import model
 from afc_studio.project.consistency import follow_geometry
 from afc_studio.qt.document import ProjectDocument
-from afc_studio.qt.forms import ModelForm, format_number, parse_number
+from afc_studio.qt.forms import ModelForm, fit_rows, format_number, parse_number
 
 # (drives at the head, drives at the tail) offered, the common ones first.
 LAYOUTS: tuple[tuple[int, int], ...] = (
@@ -246,10 +246,12 @@ class DriveLayoutEditor(QGroupBox):
         self.names.setText(", ".join(model.drive_label(n) for n in project.drive_names))
         self.return_sprocket.setVisible(project.layout[1] == 0)
         heads, tails = project.layout
-        self.equal_button.setText(self.tr("Equal power per drive (K = {k})").format(
-            k=format_number(heads / tails) if tails else "—"))
+        self.equal_button.setVisible(tails > 0)  # without tail drives K is not used
+        if tails:
+            self.equal_button.setText(self.tr("Equal power per drive (K = {k})").format(
+                k=format_number(heads / tails)))
         shares = project.drive_shares()
-        self.equal_button.setEnabled(bool(tails) and max(shares) - min(shares) > 1e-9)
+        self.equal_button.setEnabled(max(shares) - min(shares) > 1e-9)
         self.table.blockSignals(True)
         self.table.setRowCount(len(project.drives))
         for row, (name, drive) in enumerate(zip(project.drive_names, project.drives, strict=True)):
@@ -261,6 +263,7 @@ class DriveLayoutEditor(QGroupBox):
         self.table.blockSignals(False)
         self._fill_split()
         self.table.resizeColumnsToContents()
+        fit_rows(self.table, scroll_bar=True)
 
     def _fill_split(self) -> None:
         project = self.document.project

@@ -141,6 +141,14 @@ def parse_number(text: str, integer: bool) -> float | int:
     return int(cleaned) if integer else float(cleaned)
 
 
+def fit_rows(table: QTableWidget, scroll_bar: bool = False) -> None:
+    """Make ``table`` as tall as its header and rows (and a horizontal scroll bar when it may
+    need one): a few rows leave no empty space below."""
+    rows = sum(table.rowHeight(r) for r in range(table.rowCount()))
+    bar = table.horizontalScrollBar().sizeHint().height() if scroll_bar else 0
+    table.setFixedHeight(table.horizontalHeader().sizeHint().height() + rows + bar + 2 * table.frameWidth())
+
+
 def _kind(annotation: Any) -> tuple[str, Any]:
     """('float' | 'int' | 'str' | 'bool' | 'choice' | 'list', detail) of a field annotation."""
     origin = typing.get_origin(annotation)

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
-    QAbstractScrollArea,
     QGroupBox,
     QHeaderView,
     QLabel,
@@ -18,7 +17,7 @@ from PySide6.QtWidgets import (
 from afc_studio.project import model
 from afc_studio.project.io import field_path as dotted
 from afc_studio.qt.document import FieldPath, ProjectDocument
-from afc_studio.qt.forms import INVALID_STYLE, ListTable, ModelForm, format_number, parse_number
+from afc_studio.qt.forms import INVALID_STYLE, ListTable, ModelForm, fit_rows, format_number, parse_number
 from afc_studio.qt.plots import drive_text
 
 SCENARIO_LABELS = {
@@ -49,7 +48,6 @@ class StartDelayTable(QGroupBox):
             QCoreApplication.translate("StartDelayTable", "Switch-on time (s)")])
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.table.verticalHeader().hide()
-        self.table.setSizeAdjustPolicy(QAbstractScrollArea.SizeAdjustPolicy.AdjustToContents)
         self.table.itemChanged.connect(self._commit)
         self.table.setToolTip(QCoreApplication.translate(
             "StartDelayTable", "When each drive's motor is switched on, s from the start (≥ 0); "
@@ -91,6 +89,7 @@ class StartDelayTable(QGroupBox):
             value.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
             self.table.setItem(row, 1, value)
         self.table.blockSignals(False)
+        fit_rows(self.table)
 
     def _commit(self) -> None:
         values = []
