@@ -164,7 +164,10 @@ class ScenarioList(QGroupBox):
 
     def add(self) -> None:
         name = self._unique("new scenario")
-        scenario = model.Scenario(name=name, description=self.tr("Direct start at full load"))
+        # The default start: the head drives at once, the tail drives half a second later.
+        delays = tuple(0.5 if d.end == "tail" else 0.0 for d in self.document.project.drives)
+        scenario = model.Scenario(name=name, description=self.tr("Direct start at full load"),
+                                  start_delay_s=delays)
         self._replace_scenarios(
             [*self.document.project.scenarios, scenario],
             self.tr("Add scenario {name}").format(name=name),

@@ -149,6 +149,8 @@ def test_scenario_editor_has_a_start_delay_per_drive_and_trips_by_drive_name(
     assert list(delegate.choices()) == ["head1", "head2", "tail"]
     window.undo_action.trigger()
     assert window.document.project.scenarios[0].trips == []
+    window.stage2.scenarios.add()  # a new scenario starts each drive
+    assert window.document.project.scenarios[-1].start_delay_s == (0.0, 0.0, 0.5)
 
 
 def test_stage3_checks_each_drive_and_compares_runs_of_two_layouts(qtbot, make_window, short_project):
