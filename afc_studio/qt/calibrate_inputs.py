@@ -35,7 +35,7 @@ from afc_studio.calibrate.parameters import current_value
 from afc_studio.project.calibration import Parameter, SignalTarget, SummaryTarget
 from afc_studio.project.model import Project, field_unit
 from afc_studio.qt.forms import field_text
-from afc_studio.qt.plots import drive_text
+from afc_studio.qt.plots import TWO_DRIVES, drive_text
 
 # Parts of the project a calibration does not fit (scenarios are what the targets come from).
 NOT_FITTED = {
@@ -102,7 +102,6 @@ SIGNAL_FIGURES: tuple[tuple[str, str, str], ...] = (
     (QT_TRANSLATE_NOOP("calibrate", "Highest motor torque after a time"), "{name}_motor_torque", "N·m"),
     (QT_TRANSLATE_NOOP("calibrate", "Highest motor power after a time"), "{name}_motor_power", "kW"),
 )
-TWO_DRIVES = ("head", "tail")  # the drives of files from before layouts
 
 _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
 

@@ -28,6 +28,7 @@ from afc_studio.project.model import drive_label
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
 PNG_EXPORT_WIDTH_PX = 1600  # wide enough for a report page at print resolution
 
+TWO_DRIVES = ("head", "tail")  # the drives of a 1+1 conveyor, and of every file from before layouts
 # The ends' words in drive labels ("Head", "Tail 2"), shown translated.
 END_WORDS = {"Head": QT_TRANSLATE_NOOP("plots", "Head"), "Tail": QT_TRANSLATE_NOOP("plots", "Tail")}
 # The drive curves of each plot: (plot, signal suffix, legend text, dashed).
@@ -351,7 +352,7 @@ class RunPlots:
             widget.setXLink(self.speed)
         self._curves: dict[str, pg.PlotDataItem] = {}
         self.drives: tuple[str, ...] = ()
-        self.set_drives(("head", "tail"))
+        self.set_drives(TWO_DRIVES)
         self._curves["capacity"] = add_curve(
             self.capacity, QCoreApplication.translate("plots", "at the head discharge"), 2
         )

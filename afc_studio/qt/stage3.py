@@ -30,7 +30,7 @@ from afc_studio.project import model
 from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.measured import overlay_choice_plot
-from afc_studio.qt.plots import add_curve, drive_text, make_plot
+from afc_studio.qt.plots import TWO_DRIVES, add_curve, drive_text, make_plot
 from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
 
@@ -108,7 +108,6 @@ DRIVE_FIGURES_AFTER: tuple[tuple[str, str, Any], ...] = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Lowest motor speed after run-up, {drive}"), "r/min",
      lambda s, d: s.extremes.motor_min_speed_rpm[d]),
 )
-TWO_DRIVES = ("head", "tail")  # a layout whose share is the head's alone (as before layouts)
 
 
 def drive_order(names: Any) -> list[str]:

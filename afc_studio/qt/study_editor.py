@@ -43,6 +43,7 @@ from afc_studio.project.model import Project
 from afc_studio.project.study import Constraint, Optimisation, Study, StudyFigure, StudyParameter
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.forms import format_number
+from afc_studio.qt.plots import TWO_DRIVES
 from afc_studio.qt.study_fields import (
     SCENARIO_PREFIX,
     FieldNode,
@@ -104,7 +105,7 @@ def parameter_cells(parameter: StudyParameter) -> dict[str, str]:
 class FieldPicker(QDialog):
     """The project's and the base scenario's numeric fields as a tree; picks one path."""
 
-    def __init__(self, parent: QWidget | None = None, drives: Sequence[str] = ("head", "tail")) -> None:
+    def __init__(self, parent: QWidget | None = None, drives: Sequence[str] = TWO_DRIVES) -> None:
         """``drives``: the project's drive names (a drive's fields are offered for each)."""
         super().__init__(parent)
         self.setWindowTitle(self.tr("Vary a field"))

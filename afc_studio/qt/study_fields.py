@@ -21,7 +21,7 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
 from afc_studio.project.field_paths import parse_path
 from afc_studio.project.model import Project, Scenario, field_unit
 from afc_studio.qt.forms import field_text
-from afc_studio.qt.plots import drive_text
+from afc_studio.qt.plots import TWO_DRIVES, drive_text
 from afc_studio.study import figure_unit
 
 SCENARIO_PREFIX = "scenario."
@@ -38,7 +38,6 @@ SKIPPED = {
     "objectives",
     "description",
 }
-TWO_DRIVES = ("head", "tail")  # the drives of files from before layouts
 EVERY_DRIVE = (QT_TRANSLATE_NOOP("study", "both drives"), QT_TRANSLATE_NOOP("study", "all drives"))
 # The study vocabulary (afc_studio.study.VOCABULARY) in words; units come from figure_unit.
 FIGURE_LABELS = {

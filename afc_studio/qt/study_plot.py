@@ -20,8 +20,8 @@ from PySide6.QtWidgets import QWidget
 
 from afc_studio.atomic import atomic_output
 from afc_studio.project.study import Study
-from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, pen
-from afc_studio.qt.study_fields import TWO_DRIVES, figure_label, parameter_label, shown_unit
+from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, TWO_DRIVES, pen
+from afc_studio.qt.study_fields import figure_label, parameter_label, shown_unit
 from afc_studio.study import CaseResult
 
 CONTOUR_LEVELS = 6
