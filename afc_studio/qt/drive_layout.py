@@ -376,8 +376,8 @@ def with_part(project: model.Project, rows: list[int], part: str, record: Any) -
     from afc_studio.design.selection import DriveSelection, Pick, Selection, apply_selection
 
     empty = {p: Pick(p, None, "") for p in PART_COLUMNS}
-    drives = []
-    for k, name in enumerate(project.drive_names[: max(rows) + 1]):
+    drives = []  # one per drive of the project (its layout), empty but for the drives in rows
+    for k, name in enumerate(project.drive_names):
         picks = dict(empty, **({part: Pick(part, record, "")} if k in rows else {}))
         drives.append(DriveSelection(name, 0.0, chain_speed_m_s=None, speed_error=None, **picks))
     return apply_selection(project, Selection(Pick("chain", None, ""), tuple(drives)))

@@ -238,3 +238,20 @@ def test_equal_power_per_drive_sets_k_from_the_layout(qtbot, make_window, exampl
     assert not editor.equal_button.isEnabled()
     window.undo_action.trigger()
     assert window.document.project.design.power_ratio_K == example.design.power_ratio_K
+
+
+def test_a_part_picked_for_one_drive_goes_into_that_drive_only(qtbot, make_window, example):
+    window = make_window(with_layout(example, 2, 1))
+    editor = window.stage1.layout_editor
+    motors = window.tools.catalog().list("motors")
+    other = next(m for m in motors if m.name != example.head.motor.name)
+    combo = editor.table.cellWidget(1, 4)  # Head 2's motor
+    index = combo.findData(other.name)
+    combo.setCurrentIndex(index)
+    combo.activated.emit(index)
+    drives = window.document.project.drives
+    assert drives[1].motor.name == other.name
+    assert drives[0].motor == example.head.motor and drives[2].motor == example.tail.motor
+    assert window.document.project.layout == (2, 1)
+    window.undo_action.trigger()
+    assert window.document.project.drives[1].motor == example.head.motor
