@@ -6,13 +6,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from PySide6.QtCore import QPointF, QRectF, QSize, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QPointF, QRectF, QSize, Qt
 from PySide6.QtGui import QBrush, QColor, QFont, QPainter, QPaintEvent, QPen
 from PySide6.QtWidgets import QSizePolicy, QWidget
 
 from afc_studio.project.positions import RunName, position_of
 from afc_studio.qt.plots import PALETTE
 
+# The loop's runs as the jam's label names them.
+RUN_WORDS = (QT_TRANSLATE_NOOP("LoopDiagram", "upper"), QT_TRANSLATE_NOOP("LoopDiagram", "return"))
 MAX_TICKS = 200  # above this many volumes the ticks would merge into a line
 JAM_COLOUR = QColor("#c62828")
 

@@ -42,6 +42,8 @@ from afc_studio.qt.worker import DEFAULT_PLAYBACK_S
 if TYPE_CHECKING:
     from afc_studio.evaluate.run import EvaluatedRun
 
+# The loop's runs as the legends name them ("upper 140 m").
+RUN_WORDS = (QT_TRANSLATE_NOOP("Stage2Page", "upper"), QT_TRANSLATE_NOOP("Stage2Page", "return"))
 # Titles of a drive's forms and its tab, for its label ("Head", "Head 2", "Tail").
 DRIVE_TITLES = (
     QT_TRANSLATE_NOOP("Stage2Page", "{drive} motor"),
@@ -233,6 +235,7 @@ class Stage2Page(QWidget):
         bar = self._run_bar()
 
         self.plots = RunPlots()
+        self.plots.set_drives(document.project.drive_names)
         self.measured_overlays = overlay_run_plots(session.measured, self.plots)
         grid = QGridLayout()
         grid.setSpacing(4)

@@ -697,6 +697,14 @@
   <context>
     <name>LoopDiagram</name>
     <message>
+      <source>upper</source>
+      <translation>上链</translation>
+    </message>
+    <message>
+      <source>return</source>
+      <translation>回空段</translation>
+    </message>
+    <message>
       <source>head</source>
       <translation>机头</translation>
     </message>
@@ -1492,6 +1500,14 @@ Recover them?</source>
     <message>
       <source>Chain and friction</source>
       <translation>链条与摩擦</translation>
+    </message>
+    <message>
+      <source>upper</source>
+      <translation>上链</translation>
+    </message>
+    <message>
+      <source>return</source>
+      <translation>回空段</translation>
     </message>
     <message>
       <source>{drive} motor</source>

@@ -113,6 +113,7 @@ def test_stage2_runs_a_2_plus_1_scenario_with_a_curve_per_drive(qtbot, make_wind
     window = make_window(with_layout(short_project, 2, 1))
     window.navigator.setCurrentRow(1)
     stage2 = window.stage2
+    assert legend(stage2.plots.power) == ["Head 1", "Head 2", "Tail"]  # before any run too
     evaluated = run(qtbot, window, SCENARIO)
     assert evaluated.result.meta["drives"] == ["head1", "head2", "tail"]
     for plot in (stage2.plots.speed, stage2.plots.torque, stage2.plots.power):
