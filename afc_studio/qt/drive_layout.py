@@ -29,6 +29,7 @@ from afc_studio.project import model
 from afc_studio.project.consistency import follow_geometry
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.forms import ModelForm, fit_rows, format_number, parse_number
+from afc_studio.qt.plots import drive_text
 
 # (drives at the head, drives at the tail) offered, the common ones first.
 LAYOUTS: tuple[tuple[int, int], ...] = (
@@ -243,7 +244,7 @@ class DriveLayoutEditor(QGroupBox):
             index = self.choice.count() - 1
         self.choice.setCurrentIndex(index)
         self.choice.blockSignals(False)
-        self.names.setText(", ".join(model.drive_label(n) for n in project.drive_names))
+        self.names.setText(", ".join(drive_text(n) for n in project.drive_names))
         self.return_sprocket.setVisible(project.layout[1] == 0)
         heads, tails = project.layout
         self.equal_button.setVisible(tails > 0)  # without tail drives K is not used
@@ -255,7 +256,7 @@ class DriveLayoutEditor(QGroupBox):
         self.table.blockSignals(True)
         self.table.setRowCount(len(project.drives))
         for row, (name, drive) in enumerate(zip(project.drive_names, project.drives, strict=True)):
-            self._cell(row, 0, model.drive_label(name), editable=False)
+            self._cell(row, 0, drive_text(name), editable=False)
             for part, col in PART_COLUMNS.items():
                 self._picker(row, part, col, getattr(drive, part).name)
             share = "" if drive.end_share is None else format_number(drive.end_share)
@@ -337,7 +338,7 @@ class DriveLayoutEditor(QGroupBox):
         project = self.document.project
         end = project.drives[row].end
         rows = [k for k, d in enumerate(project.drives) if d.end == end] if part == "sprocket" else [row]
-        label = model.drive_label(project.drive_names[row])
+        label = drive_text(project.drive_names[row])
         try:
             changed = with_part(project, rows, part, record)
         except ValueError as exc:
@@ -362,7 +363,7 @@ class DriveLayoutEditor(QGroupBox):
                 text=repr(text), problem=str(exc)))
             return
         self._show(None)
-        label = model.drive_label(self.document.project.drive_names[row])
+        label = drive_text(self.document.project.drive_names[row])
         self.document.replace(changed, self.tr("Share of {drive}").format(drive=label))
 
     def _show(self, message: str | None) -> None:
