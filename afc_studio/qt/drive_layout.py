@@ -140,6 +140,50 @@ class DriveLayoutEditor(QGroupBox):
         self._catalog = catalog
         self._records: dict[str, list[Any]] = {}
         self.design: Any = None
+        top = self._top_row()
+        self._drive_table()
+        rule = QLabel(self.tr(END_RULE))
+        rule.setObjectName("endShareRule")
+        rule.setWordWrap(True)
+        rule.setStyleSheet("color: #444444;")
+        self.message = QLabel()
+        self.message.setWordWrap(True)
+        self.message.setStyleSheet("color: #c62828;")
+        self.message.hide()
+        self.return_sprocket = ModelForm(
+            self.tr("Return sprocket at the tail (an idler: no tail drive)"), document,
+            ("return_sprocket",), model.Sprocket)
+        layout = QVBoxLayout(self)
+        layout.addLayout(top)
+        layout.addWidget(self.table)
+        layout.addWidget(rule)
+        layout.addWidget(self.message)
+        layout.addWidget(self.return_sprocket)
+        document.changed.connect(self._on_changed)
+        self.refresh()
+
+    def _on_changed(self, _path: Any) -> None:
+        self.refresh()
+
+    def _drive_table(self) -> None:
+        """A row per drive: its label, design share and power, end share and parts."""
+        self.table = QTableWidget(0, len(COLUMNS))
+        self.table.setObjectName("driveTable")
+        self.table.setHorizontalHeaderLabels([self.tr(c) for c in COLUMNS])
+        self.table.verticalHeader().hide()
+        self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
+        self.table.horizontalHeader().setStretchLastSection(True)
+        tips = {SHARE_COLUMN: self.tr("This drive's share of its end's power, 0 to 1; empty = equal shares"),
+                DESIGN_POWER_COLUMN: self.tr("This drive's part of the design's power demand")}
+        for col, tip in tips.items():
+            header = self.table.horizontalHeaderItem(col)
+            if header is not None:
+                header.setToolTip(tip)
+        self.table.setSizeAdjustPolicy(QAbstractScrollArea.SizeAdjustPolicy.AdjustToContents)
+        self.table.itemChanged.connect(self._on_share_edited)
+
+    def _top_row(self) -> QHBoxLayout:
+        """The layout choice, the drives' names and the equal-power button."""
         self.choice = QComboBox()
         self.choice.setObjectName("driveLayout")
         for heads, tails in LAYOUTS:
@@ -158,39 +202,7 @@ class DriveLayoutEditor(QGroupBox):
         top.addWidget(self.choice)
         top.addWidget(self.names, 1)
         top.addWidget(self.equal_button)
-        self.table = QTableWidget(0, len(COLUMNS))
-        self.table.setObjectName("driveTable")
-        self.table.setHorizontalHeaderLabels([self.tr(c) for c in COLUMNS])
-        self.table.verticalHeader().hide()
-        self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.ResizeToContents)
-        self.table.horizontalHeader().setStretchLastSection(True)
-        tips = {SHARE_COLUMN: self.tr("This drive's share of its end's power, 0 to 1; empty = equal shares"),
-                DESIGN_POWER_COLUMN: self.tr("This drive's part of the design's power demand")}
-        for col, tip in tips.items():
-            header = self.table.horizontalHeaderItem(col)
-            if header is not None:
-                header.setToolTip(tip)
-        self.table.setSizeAdjustPolicy(QAbstractScrollArea.SizeAdjustPolicy.AdjustToContents)
-        self.table.itemChanged.connect(self._on_share_edited)
-        rule = QLabel(self.tr(END_RULE))
-        rule.setObjectName("endShareRule")
-        rule.setWordWrap(True)
-        rule.setStyleSheet("color: #444444;")
-        self.message = QLabel()
-        self.message.setWordWrap(True)
-        self.message.setStyleSheet("color: #c62828;")
-        self.message.hide()
-        self.return_sprocket = ModelForm(
-            self.tr("Return sprocket at the tail (an idler: no tail drive)"), document,
-            ("return_sprocket",), model.Sprocket)
-        layout = QVBoxLayout(self)
-        layout.addLayout(top)
-        layout.addWidget(self.table)
-        layout.addWidget(rule)
-        layout.addWidget(self.message)
-        layout.addWidget(self.return_sprocket)
-        document.changed.connect(lambda _path: self.refresh())
-        self.refresh()
+        return top
 
     def _choice_text(self, heads: int, tails: int) -> str:
         if tails == 0:

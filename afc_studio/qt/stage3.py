@@ -168,7 +168,6 @@ class Stage3Page(QWidget):
         self.document = document = session.document
         self.checks: list[Any] = []
         self._summaries: dict[str, RunSummary] = {}
-        self._summary_drives: dict[str, tuple[str, ...]] = {}
 
         self.run_choice = QComboBox()
         self.run_choice.setObjectName("evaluatedRun")
@@ -265,6 +264,7 @@ class Stage3Page(QWidget):
     def _build_comparison(self) -> QGroupBox:
         """Runs to compare, the overlaid signal and the table of figures."""
         compare_box = QGroupBox(self.tr("Compare runs"))
+        self._summary_drives: dict[str, tuple[str, ...]] = {}  # the compared runs' drive names
         self.compare_list = QListWidget()
         self.compare_list.setObjectName("compareList")
         self.compare_list.setMaximumHeight(80)
