@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable
 from typing import Any
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, QTimer, Signal
 from PySide6.QtWidgets import (
     QAbstractScrollArea,
     QComboBox,
@@ -120,10 +120,11 @@ def with_layout(project: model.Project, heads: int, tails: int) -> model.Project
 
 
 def drive_powers_kW(project: model.Project, design: Any) -> tuple[float, ...]:
-    """Each drive's share of the design's power demand, kW (``design`` None: NaN each)."""
-    if design is None:
+    """Each drive's part of the design's power demand, kW (NaN each without a design, or a
+    design of another layout than the project's)."""
+    if design is None or len(design.drive_power_W) != len(project.drives):
         return tuple(float("nan") for _ in project.drives)
-    return tuple(share * design.power_demand_W / 1e3 for share in project.drive_shares())
+    return tuple(p / 1e3 for p in design.drive_power_W)
 
 
 class DriveLayoutEditor(QGroupBox):
@@ -155,6 +156,7 @@ class DriveLayoutEditor(QGroupBox):
             ("return_sprocket",), model.Sprocket)
         layout = QVBoxLayout(self)
         layout.addLayout(top)
+        layout.addLayout(self._proposal_row())
         layout.addWidget(self.table)
         layout.addWidget(rule)
         layout.addWidget(self.message)
@@ -181,6 +183,28 @@ class DriveLayoutEditor(QGroupBox):
                 header.setToolTip(tip)
         self.table.setSizeAdjustPolicy(QAbstractScrollArea.SizeAdjustPolicy.AdjustToContents)
         self.table.itemChanged.connect(self._on_share_edited)
+
+    def _proposal_row(self) -> QHBoxLayout:
+        """The layout the design's power calls for, and the button applying it."""
+        self.proposal: Any = None
+        self.proposal_text = QLabel()
+        self.proposal_text.setObjectName("layoutProposal")
+        self.proposal_text.setWordWrap(True)
+        self.apply_proposal_button = QPushButton(self.tr("Apply proposed layout"))
+        self.apply_proposal_button.setObjectName("applyProposedLayout")
+        self.apply_proposal_button.setToolTip(self.tr(
+            "Give the project the layout the design's power calls for, with equal drives "
+            "(K = drives at the head / at the tail), keeping each drive's parts (undoable)"))
+        self.apply_proposal_button.setEnabled(False)
+        self.apply_proposal_button.clicked.connect(self.apply_proposal)
+        self._proposal_timer = QTimer(self)  # the proposal designs every layout: not per keystroke
+        self._proposal_timer.setSingleShot(True)
+        self._proposal_timer.setInterval(300)
+        self._proposal_timer.timeout.connect(self.update_proposal)
+        row = QHBoxLayout()
+        row.addWidget(self.proposal_text, 1)
+        row.addWidget(self.apply_proposal_button)
+        return row
 
     def _top_row(self) -> QHBoxLayout:
         """The layout choice, the drives' names and the equal-power button."""
@@ -245,6 +269,38 @@ class DriveLayoutEditor(QGroupBox):
         """The preliminary design whose power the rows split (None: not computable)."""
         self.design = design
         self._fill_split()
+        self._proposal_timer.start()
+
+    def update_proposal(self) -> None:
+        """The layout the design's power calls for at the supply, from the catalog's motors."""
+        from afc_studio.catalog.repository import CatalogError
+        from afc_studio.design.physics import DesignError
+        from afc_studio.design.settle import propose
+
+        try:
+            self.proposal = None if self.design is None else propose(self.document.project, self._catalog())
+        except (CatalogError, DesignError, ValueError) as exc:
+            self.proposal = None
+            self.proposal_text.setText(self.tr("No layout proposed: {error}").format(error=exc))
+        else:
+            if self.proposal is not None:
+                self.proposal_text.setText(self.tr("Proposed for the power: {layout} ({reason})").format(
+                    layout=self.proposal.layout, reason=self.proposal.reason))
+        own = layout_text(*self.document.project.layout)
+        self.apply_proposal_button.setEnabled(self.proposal is not None and self.proposal.layout != own)
+
+    def apply_proposal(self) -> None:
+        """The proposed layout, its drives equal (K from the layout), as one undo step."""
+        from afc_studio.design.layout import equal_drives_K, parse_layout
+
+        if self.proposal is None:
+            return
+        heads, tails = parse_layout(self.proposal.layout)
+        data = with_layout(self.document.project, heads, tails).model_dump()
+        data["design"]["power_ratio_K"] = equal_drives_K((heads, tails))
+        self.document.replace(model.Project.model_validate(data), self.tr(
+            "Apply the proposed layout {layout}").format(layout=self.proposal.layout))
+        self.layout_changed.emit()
 
     # -- showing -------------------------------------------------------------------------
     def refresh(self) -> None:

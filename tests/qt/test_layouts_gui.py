@@ -256,3 +256,23 @@ def test_a_part_picked_for_one_drive_goes_into_that_drive_only(qtbot, make_windo
     assert window.document.project.layout == (2, 1)
     window.undo_action.trigger()
     assert window.document.project.drives[1].motor == example.head.motor
+
+
+def test_the_proposed_layout_is_applied_as_one_step(qtbot, make_window):
+    from afc_studio import paths
+    from afc_studio.project import load_project
+
+    small = load_project(next(p for p in paths.examples() if "single" in p.name))
+    window = make_window(with_layout(small, 1, 1))  # a small face given two drives
+    editor = window.stage1.layout_editor
+    editor.update_proposal()
+    assert editor.proposal is not None and editor.proposal.layout == "1+0"
+    assert "1+0" in editor.proposal_text.text() and editor.apply_proposal_button.isEnabled()
+    editor.apply_proposal_button.click()
+    project = window.document.project
+    assert project.layout == (1, 0) and project.return_sprocket is not None
+    assert editor.choice.currentData() == "1+0" and drive_tabs(window) == ["Head drive"]
+    editor.update_proposal()
+    assert not editor.apply_proposal_button.isEnabled()  # the project has the proposed layout
+    window.undo_action.trigger()
+    assert window.document.project.layout == (1, 1)
