@@ -475,33 +475,39 @@ class OptionalForm(QWidget):
 
 
 class ChoiceDelegate(QStyledItemDelegate):
-    """Edits a table cell with a combo box of the values ``choices()`` gives at that moment."""
+    """Edits a table cell with a combo box of the values ``choices()`` gives at that moment;
+    the cell stores the value and shows ``label(value)``."""
 
-    def __init__(self, choices: Callable[[], Sequence[str]], parent: QWidget | None = None) -> None:
+    def __init__(self, choices: Callable[[], Sequence[str]], label: Callable[[str], str] = str,
+                 parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.choices = choices
+        self.choices, self.label = choices, label
+
+    def displayText(self, value: Any, _locale: Any) -> str:
+        return self.label(str(value))
 
     def createEditor(self, parent: QWidget, _option: Any, _index: Any) -> QWidget:
         combo = QComboBox(parent)
-        combo.addItems(list(self.choices()))
+        for choice in self.choices():
+            combo.addItem(self.label(choice), choice)
         combo.activated.connect(lambda _i: self.commitData.emit(combo))
         return combo
 
     def setEditorData(self, editor: QWidget, index: Any) -> None:
         assert isinstance(editor, QComboBox)
-        editor.setCurrentIndex(max(editor.findText(str(index.data())), 0))
+        editor.setCurrentIndex(max(editor.findData(str(index.data())), 0))
 
     def setModelData(self, editor: QWidget, model: Any, index: Any) -> None:
         assert isinstance(editor, QComboBox)
-        model.setData(index, editor.currentText())
+        model.setData(index, editor.currentData())
 
 
 class ListTable(QGroupBox):
     """A list of small records (trips, filling points, surges) as an editable table.
 
     ``choices`` maps a text column to the values it may take now (e.g. the project's drive
-    names): its cells are edited with a combo box of them, and a new row takes the last one
-    when the row it copies has none of them."""
+    names): its cells are edited with a combo box of them, shown as ``choice_label`` says,
+    and a new row takes the last one when the row it copies has none of them."""
 
     def __init__(
         self,
@@ -511,6 +517,7 @@ class ListTable(QGroupBox):
         model: type[BaseModel],
         parent: QWidget | None = None,
         choices: dict[str, Callable[[], Sequence[str]]] | None = None,
+        choice_label: Callable[[str], str] = str,
     ) -> None:
         super().__init__(label, parent)
         self.document, self.path, self.model = document, path, model
@@ -538,7 +545,7 @@ class ListTable(QGroupBox):
                 header.setToolTip(field_text(model.model_fields[name].description or name))
         for name in self.choices:
             self.table.setItemDelegateForColumn(
-                self.columns.index(name), ChoiceDelegate(self.choices[name], self.table))
+                self.columns.index(name), ChoiceDelegate(self.choices[name], choice_label, self.table))
         self.table.itemChanged.connect(self._commit)
         add, remove = QPushButton(self.tr("Add row")), QPushButton(self.tr("Remove row"))
         add.clicked.connect(self.add_row)

@@ -121,7 +121,7 @@ class ScenarioEditor(ModelForm):
     def __init__(self, document: ProjectDocument, parent: QWidget | None = None) -> None:
         def trips(label: str, path: FieldPath) -> ListTable:
             return ListTable(label, document, path, model.Trip,
-                             choices={"drive": lambda: document.project.drive_names})
+                             choices={"drive": lambda: document.project.drive_names}, choice_label=drive_text)
 
         super().__init__(
             QCoreApplication.translate("ScenarioEditor", "Selected scenario"),

@@ -271,7 +271,7 @@ class Stage1Page(QWidget):
         right.addWidget(design_box)
         right.addWidget(scroll(self.layout_editor))
         right.addWidget(scroll(picks))
-        right.setSizes([400, 260, 340])
+        right.setSizes([340, 340, 320])
         holder = QWidget()
         holder_layout = QVBoxLayout(holder)
         holder_layout.setContentsMargins(0, 0, 0, 0)

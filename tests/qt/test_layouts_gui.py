@@ -148,6 +148,7 @@ def test_scenario_editor_has_a_start_delay_per_drive_and_trips_by_drive_name(
     assert window.document.project.scenarios[0].trips[0].drive == "tail"
     delegate = trips.table.itemDelegateForColumn(trips.columns.index("drive"))
     assert list(delegate.choices()) == ["head1", "head2", "tail"]
+    assert delegate.displayText("head2", None) == "Head 2"  # the cell shows the drive's label
     window.undo_action.trigger()
     assert window.document.project.scenarios[0].trips == []
     window.stage2.scenarios.add()  # a new scenario starts each drive
