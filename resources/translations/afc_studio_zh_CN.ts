@@ -448,6 +448,14 @@
       <translation>驱动布置</translation>
     </message>
     <message>
+      <source>Apply proposed layout</source>
+      <translation>采用建议的布置</translation>
+    </message>
+    <message>
+      <source>Give the project the layout the design's power calls for, with equal drives (K = drives at the head / at the tail), keeping each drive's parts (undoable)</source>
+      <translation>按设计功率所需的布置修改项目，各驱动功率相同（K = 机头驱动数 / 机尾驱动数），保留各驱动的部件（可撤销）</translation>
+    </message>
+    <message>
       <source>Set the power ratio K to the drives at the head / the drives at the tail and share each end equally, so every drive takes the same power (one motor type on the face)</source>
       <translation>把功率比 K 设为机头驱动数 / 机尾驱动数，并在每端平均分担，使每个驱动承担相同功率（工作面使用同一种电动机）</translation>
     </message>
@@ -482,6 +490,18 @@
     <message>
       <source>Equal power per drive</source>
       <translation>各驱动功率相同</translation>
+    </message>
+    <message>
+      <source>No layout proposed: {error}</source>
+      <translation>无建议布置：{error}</translation>
+    </message>
+    <message>
+      <source>Proposed for the power: {layout} ({reason})</source>
+      <translation>按功率建议：{layout}（{reason}）</translation>
+    </message>
+    <message>
+      <source>Apply the proposed layout {layout}</source>
+      <translation>采用建议的布置 {layout}</translation>
     </message>
     <message>
       <source>Equal power per drive (K = {k})</source>
@@ -1218,16 +1238,20 @@ Recover them?</source>
       <translation>装机功率 (kW)</translation>
     </message>
     <message>
-      <source>Drives</source>
-      <translation>驱动数</translation>
+      <source>Drives (head+tail)</source>
+      <translation>驱动（机头+机尾）</translation>
+    </message>
+    <message>
+      <source>Motor</source>
+      <translation>电动机</translation>
+    </message>
+    <message>
+      <source>The conveyor's length, capacity and chain speed become the design's inputs and targets; its drive layout, chain and drive components go into the project.</source>
+      <translation>该输送机的长度、运量和链速成为设计的输入与目标；其驱动布置、链条和驱动部件写入项目。</translation>
     </message>
     <message>
       <source>Chain</source>
       <translation>链条</translation>
-    </message>
-    <message>
-      <source>The conveyor's length, capacity and chain speed become the design's inputs and targets; its chain is preferred in the selection.</source>
-      <translation>该输送机的长度、运量和链速将作为设计输入和目标；选型时优先采用其链条。</translation>
     </message>
   </context>
   <context>
@@ -2954,6 +2978,10 @@ Recover them?</source>
       <translation>产品型号</translation>
     </message>
     <message>
+      <source>Chain arrangement it takes (single-centre, twin, double-centre); empty = any of its strand count</source>
+      <translation>适用的链条布置（中单链、边双链、中双链）；空 = 该股数的任意布置</translation>
+    </message>
+    <message>
       <source>Chain designation</source>
       <translation>链条规格</translation>
     </message>
@@ -3062,6 +3090,14 @@ Recover them?</source>
       <translation>电动机断电跳闸的驱动（其名称：head、tail，一端有多台时为 head1、head2 …）</translation>
     </message>
     <message>
+      <source>Drives at the head (main gate)</source>
+      <translation>机头（主巷）驱动数</translation>
+    </message>
+    <message>
+      <source>Drives at the tail; 0 = a head-only conveyor (an idler sprocket at the tail)</source>
+      <translation>机尾驱动数；0 = 仅机头驱动的输送机（机尾为从动链轮）</translation>
+    </message>
+    <message>
       <source>Duration</source>
       <translation>持续时间</translation>
     </message>
@@ -3126,6 +3162,10 @@ Recover them?</source>
       <translation>未知参数对公布或实测指标的拟合，及其最近结果</translation>
     </message>
     <message>
+      <source>Fluid coupler of each drive</source>
+      <translation>各驱动的液力偶合器</translation>
+    </message>
+    <message>
       <source>Fluid couplers fitted (else rigid motor–gearbox)</source>
       <translation>装有液力偶合器（否则电动机与减速器刚性连接）</translation>
     </message>
@@ -3148,6 +3188,10 @@ Recover them?</source>
     <message>
       <source>Gearbox efficiency η_G</source>
       <translation>减速器效率 η_G</translation>
+    </message>
+    <message>
+      <source>Gearbox of each drive</source>
+      <translation>各驱动的减速器</translation>
     </message>
     <message>
       <source>Head overhang: conveying length beyond the head sprocket centre</source>
@@ -3314,6 +3358,10 @@ Recover them?</source>
       <translation>电动机模型：'simplified'（产品样本转矩曲线）或 'dq'（两相轴系电气模型）</translation>
     </message>
     <message>
+      <source>Motor of each drive</source>
+      <translation>各驱动的电动机</translation>
+    </message>
+    <message>
       <source>Motor switch-on time of each drive</source>
       <translation>各驱动电动机合闸时间</translation>
     </message>
@@ -3332,10 +3380,6 @@ Recover them?</source>
     <message>
       <source>Number of chain strands</source>
       <translation>链条股数</translation>
-    </message>
-    <message>
-      <source>Number of drives</source>
-      <translation>驱动数</translation>
     </message>
     <message>
       <source>Number of full undulation waves along the face</source>
@@ -3570,6 +3614,10 @@ Recover them?</source>
       <translation>链轮及轴的转动惯量</translation>
     </message>
     <message>
+      <source>Sprocket of the drives</source>
+      <translation>驱动链轮</translation>
+    </message>
+    <message>
       <source>Sprocket shaft the drive turns: head (main gate) or tail</source>
       <translation>驱动所带的链轮轴：机头（主巷）或机尾</translation>
     </message>
@@ -3616,6 +3664,10 @@ Recover them?</source>
     <message>
       <source>Steel grade (B, C, D) as the chains name it</source>
       <translation>链条所标的钢级（B、C、D）</translation>
+    </message>
+    <message>
+      <source>Strands in the pan: single-centre (1), twin outboard (2), double-centre (2); empty for other strand counts</source>
+      <translation>中部槽内的链条布置：中单链（1）、边双链（2）、中双链（2）；其他股数为空</translation>
     </message>
     <message>
       <source>Summary</source>
@@ -3692,6 +3744,18 @@ Recover them?</source>
     <message>
       <source>Turbine-shaft inertia J_Fout</source>
       <translation>涡轮轴转动惯量 J_Fout</translation>
+    </message>
+    <message>
+      <source>Two-speed motor: pole pairs of the low-speed winding (empty = single speed)</source>
+      <translation>双速电动机：低速绕组的极对数（空 = 单速）</translation>
+    </message>
+    <message>
+      <source>Two-speed motor: rated power on the low-speed winding</source>
+      <translation>双速电动机：低速绕组的额定功率</translation>
+    </message>
+    <message>
+      <source>Two-speed motor: rated speed on the low-speed winding</source>
+      <translation>双速电动机：低速绕组的额定转速</translation>
     </message>
     <message>
       <source>Uniform feed along the face, or the shearer's cutting rate</source>
@@ -4174,6 +4238,18 @@ Recover them?</source>
     <message>
       <source>Tail drive chain speed</source>
       <translation>机尾驱动链速</translation>
+    </message>
+    <message>
+      <source>Chain breaking force / needed</source>
+      <translation>链条破断力 / 所需</translation>
+    </message>
+    <message>
+      <source>Head drive motor rated / needed power</source>
+      <translation>机头驱动电动机额定 / 所需功率</translation>
+    </message>
+    <message>
+      <source>Tail drive motor rated / needed power</source>
+      <translation>机尾驱动电动机额定 / 所需功率</translation>
     </message>
     <message>
       <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance.</source>
