@@ -1,7 +1,7 @@
 """The ``afc-studio`` command line: the GUI and every headless command.
 
 One module per command in this package (``simulate``, ``export``, ``report``, ``design``,
-``calibrate``, ``study``, ``catalog``, ``examples``, ``gui``); each exposes
+``calibrate``, ``study``, ``catalog``, ``examples``, ``gui``, ``warm``); each exposes
 ``register(subparsers)``, which adds its parser and sets ``handler`` to a function
 ``(args) -> int`` returning the exit code. This package sits on top of the layers: it
 imports the others, none imports it. Handlers import heavy modules themselves, so
@@ -22,13 +22,24 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from afc_studio import __version__
-from afc_studio.cli import calibrate, catalog, design, examples, export, gui, report, simulate, study
+from afc_studio.cli import (
+    calibrate,
+    catalog,
+    design,
+    examples,
+    export,
+    gui,
+    report,
+    simulate,
+    study,
+    warm,
+)
 from afc_studio.cli.common import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, SafeStream, UsageError
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_FAILURE", "EXIT_OK", "UsageError", "build_parser", "main"]
 
 # In the order `afc-studio --help` lists them.
-COMMANDS = (simulate, export, report, design, calibrate, study, catalog, examples, gui)
+COMMANDS = (simulate, export, report, design, calibrate, study, catalog, examples, gui, warm)
 
 
 def build_parser() -> argparse.ArgumentParser:

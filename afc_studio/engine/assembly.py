@@ -15,16 +15,26 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from afc_studio.engine import kernel
+from afc_studio.engine import duty, kernel, tensioning
 from afc_studio.engine.components import FluidCoupler, GearboxModel, SimplifiedMotor
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.drive_kernels import DQ_SUBSTEP_S
+from afc_studio.engine.drive_setup import control_row
+from afc_studio.engine.modern_drives import (
+    CONTROL_PARAMS,
+    K_LAG,
+    SP_RADIUS,
+    SP_ROTATING_MASS,
+    SP_TEETH,
+    SPROCKET_PARAMS,
+)
 from afc_studio.project.model import Project, Scenario
 from afc_studio.project.positions import volume_at
 
 GRAVITY = 9.81  # m/s²
 STEP_SAFETY = 0.5  # fraction of the explicit stability limit used as the time step
 DQ_MAX_STEP_S = 1e-3  # a dq motor's torque follows the supply's electrical transients
+POLYGON_STEPS = 1000  # steps per tooth pitch at the most: the chordal action is resolved
 
 
 @dataclass
@@ -38,17 +48,35 @@ class DriveModel:
     gearbox: GearboxModel
     radius: float  # sprocket pitch radius, m
     sprocket_inertia: float  # kg·m²; 0 for all but the first drive on a shaft (counted once)
+    drive_type: str = "dol"  # dol, vfd or cst (Drive.drive_type)
+    control: np.ndarray = field(default_factory=lambda: np.zeros(CONTROL_PARAMS), repr=False)
+    teeth: int = 0  # the sprocket's teeth when it has the polygon effect, else 0
 
     @property
     def chain_to_input(self) -> float:
         """Gearbox input speed per chain speed, (rad/s)/(m/s)."""
         return self.gearbox.ratio / self.radius
 
+    @property
+    def motor_side_inertia(self) -> float:
+        """What the motor turns before the coupler or the CST's clutch, kg·m²: a converter
+        or CST drive has no coupler."""
+        if self.drive_type == "dol":
+            return self.motor.inertia + self.coupler.impeller_inertia
+        return self.motor.inertia
+
+    def rigid(self, coupled: bool) -> bool:
+        """The motor turns with the sprocket: a dol drive without coupler, or a converter's."""
+        return self.drive_type == "vfd" or (self.drive_type == "dol" and not coupled)
+
     def reflected_mass(self, coupled: bool) -> float:
         """Rotating inertia seen by the chain at the sprocket, kg, (41), (42)."""
-        inertia = self.coupler.turbine_inertia + self.gearbox.inertia
-        if not coupled:
-            inertia += self.motor.inertia + self.coupler.impeller_inertia
+        if self.drive_type == "dol":  # summed in this order: results stay bit for bit
+            inertia = self.coupler.turbine_inertia + self.gearbox.inertia
+            if not coupled:
+                inertia += self.motor.inertia + self.coupler.impeller_inertia
+        else:
+            inertia = self.gearbox.inertia + (self.motor.inertia if self.rigid(coupled) else 0.0)
         return (self.sprocket_inertia + inertia * self.gearbox.ratio**2) / self.radius**2
 
 
@@ -88,8 +116,10 @@ class AssembledModel:
     substeps: int  # electrical sub-steps of a dq motor per step
     bulk: np.ndarray  # kg carried by each volume at the start
     bulk_coef: np.ndarray  # (kernel.BULK_ROWS, n): how mass and friction follow the bulk
-    loading: np.ndarray  # kernel.LOADING_PARAMS entries
+    loading: np.ndarray  # kernel.LOADING_PARAMS entries, then a duty cycle's cuts (kernel.D_*)
     surges: np.ndarray  # (k, 3): start s, end s, feed factor
+    tail: kernel.Tail  # the tail tensioner (locked: a fixed loop); kernel_inputs copies its state
+    twin: kernel.Twin  # the twin strands (off: one equivalent strand)
     lay_angle: np.ndarray = field(repr=False)  # rad per volume
     # What set dt: "chain" (its stiffest mode), a drive's name (that motor's time
     # constant) or "dq" (the dq motor's cap); the run guard names it.
@@ -115,7 +145,9 @@ class AssembledModel:
         volumes[kernel.V_F_SLIDING] = self.f_sliding
         volumes[kernel.V_F_VISCOUS] = self.f_viscous
         volumes[kernel.V_F_GRAVITY] = self.f_gravity
-        chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef)
+        tail, twin = tensioning.fresh(self.tail, self.twin)
+        chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef,
+                             sprockets=self.sprocket_table(), tail=tail, twin=twin)
         ds = self.drives
 
         def each(value: Callable[[DriveModel], float]) -> tuple[float, ...]:
@@ -123,7 +155,7 @@ class AssembledModel:
 
         params = kernel.DriveParams(
             element=tuple(d.element for d in ds),
-            motor_inertia=each(lambda d: d.motor.inertia + d.coupler.impeller_inertia),
+            motor_inertia=each(lambda d: d.motor_side_inertia),
             coupler_size=each(lambda d: d.coupler.size_factor),
             ratio=each(lambda d: d.gearbox.ratio),
             radius=each(lambda d: d.radius),
@@ -133,11 +165,13 @@ class AssembledModel:
             start_step=tuple(int(s) for s in self.start_step),
             trip_step=tuple(int(s) for s in self.trip_step),
             coupled=bool(self.coupled),
+            modern=self.modern,
         )
         drives = kernel.Drives(
             motor=np.vstack([d.motor.params() for d in ds]),
             coupler_table=np.vstack([d.coupler.table for d in ds]),
             params=params,
+            control=np.vstack([d.control for d in ds]),
         )
         jam = kernel.Jam(element=int(self.jam_element), step=int(self.jam_step),
                          force=float(self.jam_force))
@@ -146,6 +180,23 @@ class AssembledModel:
             supply_v=self.supply_v, jam=jam, loading=self.loading, surges=self.surges,
         )
         return chain, drives, events
+
+    @property
+    def modern(self) -> bool:
+        """A converter or CST drive or a polygon effect: the kernel runs their code."""
+        return any(d.drive_type != "dol" or d.teeth > 0 for d in self.drives)
+
+    def sprocket_table(self) -> np.ndarray:
+        """(2, SPROCKET_PARAMS): the head's and the tail's sprocket for the polygon effect,
+        teeth 0 when round; the rotating mass is all the mass the drives reflect there."""
+        table = np.zeros((2, SPROCKET_PARAMS))
+        for end, e in enumerate((0, self.elements // 2)):
+            on = [d for d in self.drives if d.element == e]
+            if on and on[0].teeth > 0:
+                table[end, SP_TEETH] = on[0].teeth
+                table[end, SP_RADIUS] = on[0].radius
+                table[end, SP_ROTATING_MASS] = sum(d.reflected_mass(self.coupled) for d in on)
+        return table
 
     def event_times(self) -> list[float]:
         """Times of disturbances (jam, trips) in s, as placed on the step grid."""
@@ -219,6 +270,9 @@ def assemble(
     mass = loop.chain_mass.copy()
     for drive in drives:
         mass[drive.element] += drive.reflected_mass(coupled)
+    if project.layout[1] == 0:  # the tail idler of a head-only conveyor turns with the chain
+        idler = project.tail_sprocket
+        mass[n // 2] += idler.inertia_kgm2 / idler.pitch_radius_m**2
 
     k = np.full(n, project.chain.axial_stiffness_MN * 1e6 / loop.ell)
     # Damping from a damping ratio of each spring on the reduced mass of the pair it joins.
@@ -228,11 +282,16 @@ def assemble(
     c = 2.0 * zeta * np.sqrt(k * reduced)
     rest = np.full(n, scenario.pretension_kN * 1e3) / k
 
-    dt, stride = _time_step(k, loop.chain_mass, zeta, drives, coupled, scenario.output_interval_s,
-                            step_scale)
-    limits = _step_limits(k, loop.chain_mass, zeta, drives, coupled)
+    twin = tensioning.twin_inputs(project, scenario.pretension_kN * 1e3, k, c, loop.ell, loop.chain_mass)
+    # A stiffer strand on half the mass sets the chain's limit (equal halves: k itself).
+    k_step = np.maximum(k, twin.stiffness.max(axis=0) * 2.0) if twin.on else k
+    tail_limit = tensioning.tail_step_limit(project, scenario, k)
+    dt, stride = _time_step(k_step, loop.chain_mass, zeta, drives, coupled, scenario.output_interval_s,
+                            step_scale, tail_limit)
+    limits = _step_limits(k_step, loop.chain_mass, zeta, drives, coupled, tail_limit)
     step_limit = min(limits, key=limits.__getitem__)
     events = _events(project, scenario, n, dt)
+    tail = tensioning.tail_inputs(project, scenario, rest, twin, events["jam_step"], dt)
     loading, surges = _loading(scenario, project.conveyor.sprocket_centre_distance_m, n,
                                lambda t: round(t / dt), dt)
     return AssembledModel(
@@ -244,7 +303,8 @@ def assemble(
         stride=stride, steps=round(scenario.duration_s / dt),
         substeps=max(1, math.ceil(dt / DQ_SUBSTEP_S - 1e-9)), **events,
         bulk=loop.carry * loop.bulk, bulk_coef=_bulk_coefficients(project, loop, mass),
-        loading=loading, surges=surges, lay_angle=loop.lay, step_limit=step_limit,
+        loading=loading, surges=surges, tail=tail, twin=twin, lay_angle=loop.lay,
+        step_limit=step_limit,
     )
 
 
@@ -341,7 +401,8 @@ def _bulk_coefficients(project: Project, loop: _Loop, mass: np.ndarray) -> np.nd
 def _loading(
     scenario: Scenario, face: float, n: int, to_step: Callable[[float], int], dt: float
 ) -> tuple[np.ndarray, np.ndarray]:
-    """The kernel's loading parameters (SI) and surge table; times placed on the step grid."""
+    """The kernel's loading parameters (SI), followed by a duty cycle's cuts, and the surge
+    table; times placed on the step grid."""
     spec = scenario.loading
     mode = {"constant": kernel.LOAD_CONSTANT, "uniform": kernel.LOAD_UNIFORM,
             "shearer": kernel.LOAD_SHEARER}[spec.mode]
@@ -358,6 +419,10 @@ def _loading(
         [[to_step(s.time_s) * dt, to_step(s.time_s + s.duration_s) * dt, s.factor] for s in spec.surges],
         dtype=float,
     ).reshape(-1, 3)
+    if scenario.duty_cycle is not None:  # its cuts follow the parameters (kernel.D_*)
+        cut_table = duty.cuts(spec, scenario.duty_cycle, face, scenario.duration_s,
+                              lambda t: to_step(t) * dt)
+        loading = np.concatenate([loading, cut_table.ravel()])
     return loading, surges
 
 
@@ -379,6 +444,11 @@ def _drives(project: Project, n: int) -> tuple[DriveModel, ...]:
             gearbox=GearboxModel.from_catalog(drive.gearbox, motor),
             radius=drive.sprocket.pitch_radius_m,
             sprocket_inertia=0.0 if drive.end in ends else drive.sprocket.inertia_kgm2,
+            drive_type=drive.drive_type,
+            control=control_row(drive, project.drive_names, motor.synchronous_speed,
+                                motor.rated_torque, drive.gearbox.total_ratio,
+                                drive.sprocket.pitch_radius_m),
+            teeth=drive.sprocket.teeth if drive.sprocket.polygon_effect else 0,
         ))
         ends.add(drive.end)
     return tuple(models)
@@ -389,7 +459,8 @@ MAX_STRIDE = 1e15
 
 
 def _step_limits(
-    k: np.ndarray, chain_mass: np.ndarray, zeta: float, drives: tuple[DriveModel, ...], coupled: bool
+    k: np.ndarray, chain_mass: np.ndarray, zeta: float, drives: tuple[DriveModel, ...], coupled: bool,
+    tail_limit: float | None = None,
 ) -> dict[str, float]:
     """The largest step each part of the model allows, s, by what sets it (the keys of
     :attr:`AssembledModel.step_limit`)."""
@@ -400,12 +471,21 @@ def _step_limits(
     # The implicit motor update is stable at any step; accuracy wants its time constant
     # (a rigid drive also turns the coupler's and the gearbox's inertia).
     for d in drives:
-        extra = d.coupler.impeller_inertia
-        if not coupled:
+        if d.drive_type == "vfd":  # its torque follows the current loop, not the curve
+            limits[d.name] = float(d.control[K_LAG])
+            continue
+        extra = d.coupler.impeller_inertia if d.drive_type == "dol" else 0.0
+        if d.rigid(coupled):
             extra += d.coupler.turbine_inertia + d.gearbox.inertia
         limits[d.name] = d.motor.time_constant(extra)
     if any(isinstance(d.motor, DqMotor) for d in drives):
         limits["dq"] = DQ_MAX_STEP_S
+    if polygon := [d for d in drives if d.teeth]:
+        # A tooth pitch at the sprocket's speed with the motor at synchronous speed, in steps.
+        limits["polygon"] = min(2.0 * math.pi * d.gearbox.ratio / (d.teeth * d.motor.synchronous_speed)
+                                for d in polygon) / POLYGON_STEPS
+    if tail_limit is not None:  # a moving tail frame (tensioning.tail_step_limit)
+        limits["tensioner"] = tail_limit
     return limits
 
 
@@ -417,10 +497,12 @@ def _time_step(
     coupled: bool,
     output_interval: float,
     step_scale: float,
+    tail_limit: float | None = None,
 ) -> tuple[float, int]:
-    """The step from the stiffest chain mode and the motor time constant, fitted so that
-    the output interval is a whole number of steps. Returns (dt in s, steps per sample)."""
-    dt = min(_step_limits(k, chain_mass, zeta, drives, coupled).values()) * step_scale
+    """The step from the stiffest chain mode and the motor time constant (and a moving tail
+    frame), fitted so that the output interval is a whole number of steps. Returns (dt in s,
+    steps per sample)."""
+    dt = min(_step_limits(k, chain_mass, zeta, drives, coupled, tail_limit).values()) * step_scale
     # A vanishing limit (a denormal inertia or mass) must reach the run guard as a huge step
     # count that names its fields, not fail here dividing by zero.
     ratio = output_interval / dt if dt > 0.0 else math.inf

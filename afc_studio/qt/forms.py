@@ -446,7 +446,10 @@ class OptionalForm(QWidget):
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.check)
         layout.addWidget(self.form)
-        document.changed.connect(lambda _path: self.refresh())
+        document.changed.connect(self._on_changed)
+        self.refresh()
+
+    def _on_changed(self, _path: FieldPath | None) -> None:
         self.refresh()
 
     def retarget(self, path: FieldPath) -> None:
@@ -562,7 +565,10 @@ class ListTable(QGroupBox):
         layout.addWidget(self.table)
         layout.addLayout(buttons)
         layout.addWidget(self.message)
-        document.changed.connect(lambda _path: self.refresh())
+        document.changed.connect(self._on_changed)
+        self.refresh()
+
+    def _on_changed(self, _path: FieldPath | None) -> None:
         self.refresh()
 
     def retarget(self, path: FieldPath) -> None:

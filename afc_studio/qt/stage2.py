@@ -31,7 +31,7 @@ from afc_studio.project import model
 from afc_studio.project.positions import RunName, position_of, volume_at
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.dq_panel import DqCircuitPanel
-from afc_studio.qt.forms import INVALID_STYLE, ModelForm
+from afc_studio.qt.forms import INVALID_STYLE, ListTable, ModelForm, OptionalForm
 from afc_studio.qt.loop_diagram import LoopDiagram
 from afc_studio.qt.measured import overlay_run_plots
 from afc_studio.qt.plots import RunPlots, drive_text, typical_volumes
@@ -359,15 +359,15 @@ class Stage2Page(QWidget):
     def _release(self, page: QWidget) -> None:
         """Disconnect a removed tab's forms from the document and forget their invalid
         inputs (a drive that is gone cannot block a run), then delete the tab."""
-        for form in [*page.findChildren(ModelForm), *page.findChildren(DqCircuitPanel)]:
-            slot = form._on_changed
-            self.document.changed.disconnect(slot)
+        for kind in (ModelForm, OptionalForm, ListTable, DqCircuitPanel):
+            for form in page.findChildren(kind):
+                self.document.changed.disconnect(form._on_changed)
         for key in [k for k in self.document.invalid_inputs if k.startswith("drives[")]:
             self.document.report_invalid(key, None)
         page.deleteLater()
 
     def _drive_tab(self, d: int, name: str) -> QWidget:
-        """The motor, its dq circuit, coupler, gearbox and sprocket of drive ``d``."""
+        """The motor, its dq circuit, drive type, coupler, gearbox and sprocket of drive ``d``."""
         base: FieldPath = ("drives", d)
         label = drive_text(name)
         motor, coupler, gearbox, sprocket = (self.tr(t).format(drive=label) for t in DRIVE_TITLES[:4])
@@ -382,6 +382,9 @@ class Stage2Page(QWidget):
                     exclude=("dq",),  # the circuit has its own panel: estimate or override
                 ),
                 DqCircuitPanel(self.document, d, label),
+                # Converter or CST settings: empty takes the defaults.
+                ModelForm(self.tr("Drive type"), self.document, base, model.Drive,
+                          fields=("drive_type", "vfd", "cst")),
                 ModelForm(coupler, self.document, (*base, "coupler"), model.Coupler),
                 ModelForm(gearbox, self.document, (*base, "gearbox"), model.Gearbox),
                 ModelForm(sprocket, self.document, (*base, "sprocket"), model.Sprocket),
@@ -404,6 +407,8 @@ class Stage2Page(QWidget):
                     },
                 ),
                 ModelForm(self.tr("Chain"), document, ("chain",), model.Chain),
+                OptionalForm(self.tr("Hydraulic tail tensioner (none: a fixed tail)"), document,
+                             ("tensioner",), model.Tensioner),
                 ModelForm(
                     self.tr("Friction on the loaded run"),
                     document,
