@@ -214,6 +214,14 @@
       <translation>设计方案</translation>
     </message>
     <message>
+      <source>Frequency converters</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>CST gearboxes</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>AFC Studio — Component catalog</source>
       <translation>AFC Studio — 部件库</translation>
     </message>
@@ -526,6 +534,17 @@
     <message>
       <source>Share of {drive}</source>
       <translation>{drive}的份额</translation>
+    </message>
+  </context>
+  <context>
+    <name>EngineWarmer</name>
+    <message>
+      <source>Preparing the simulation engine (compiled once, in the background)…</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>The simulation engine is ready.</source>
+      <translation type="unfinished" />
     </message>
   </context>
   <context>
@@ -1558,6 +1577,14 @@ Recover them?</source>
       <translation>（已过期：设计或工况已更改）</translation>
     </message>
     <message>
+      <source>Drive type</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Hydraulic tail tensioner (none: a fixed tail)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Run</source>
       <translation>运行</translation>
     </message>
@@ -2405,6 +2432,116 @@ Recover them?</source>
     </message>
   </context>
   <context>
+    <name>TensionSurface</name>
+    <message>
+      <source>Tension</source>
+      <translation type="unfinished">张力</translation>
+    </message>
+    <message>
+      <source>Tension (kN), bin peak</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Speed</source>
+      <translation type="unfinished">转速</translation>
+    </message>
+    <message>
+      <source>Speed (m/s), bin mean</source>
+      <translation type="unfinished" />
+    </message>
+  </context>
+  <context>
+    <name>TensionSurfacePanel</name>
+    <message>
+      <source>Tension surface (time × place along the loop)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Export PNG…</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Export CSV…</source>
+      <translation type="unfinished">导出 CSV…</translation>
+    </message>
+    <message>
+      <source>No run evaluated yet.</source>
+      <translation type="unfinished">尚未评价任何运行。</translation>
+    </message>
+    <message>
+      <source>Chain tension over time and place</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Place along the loop from the head</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Time</source>
+      <translation type="unfinished">时间</translation>
+    </message>
+    <message>
+      <source>tail sprocket (tensioner)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>jam</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>jam caught</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Tail tensioner</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Extension</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>cylinder extension</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Show</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Chain {signal} over time and place: {scenario}</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>{samples} samples drawn in {rows} time bins of {bin:.3g} s; {places} places along the {loop:g} m loop (the tail sprocket at {tail:g} m).</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source> Steady tail slack tension {0:.1f} kN.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source> Tensioner stroke used {0:.0f} mm, peak pressure {1:.0f} bar.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source> Strands a / b carry {0:.0f} / {1:.0f} %; the highest strand tension is {2:.0f} kN, a safety factor of {3:.2f} on one strand's breaking force.</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Export tension surface</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>PNG image (*.png)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>CSV table (*.csv)</source>
+      <translation type="unfinished" />
+    </message>
+  </context>
+  <context>
     <name>calibrate</name>
     <message>
       <source>Both drives</source>
@@ -2930,8 +3067,24 @@ Recover them?</source>
   <context>
     <name>fields</name>
     <message>
+      <source>'dol' (motor on the supply, with or without coupler as the scenario says), 'vfd' (frequency converter) or 'cst' (controlled-start transmission)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>A duty cycle: the shearer's pattern repeated, e.g. a shift (needs shearer loading)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>A jam (an obstacle catches the chain at a place on the loop)</source>
       <translation>卡链（障碍物在链环某处卡住链条）</translation>
+    </message>
+    <message>
+      <source>A shift as one scenario: the shearer's pattern (cut to the head, cut back, idle) repeated (needs loading.mode 'shearer')</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Accumulator gas volume at the set pretension (pressure mode)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Active (turbine) diameter D</source>
@@ -2966,12 +3119,20 @@ Recover them?</source>
       <translation>满载时重载段每米物料质量</translation>
     </message>
     <message>
+      <source>Bulk modulus of the oil closed in the cylinder (automatic mode)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Bulk on the loaded run</source>
       <translation>重载段物料</translation>
     </message>
     <message>
       <source>Bulk on the loaded run at the start</source>
       <translation>起始时重载段上的物料</translation>
+    </message>
+    <message>
+      <source>CST clutch settings; none = the defaults</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Catalog designation</source>
@@ -2988,6 +3149,10 @@ Recover them?</source>
     <message>
       <source>Chain link pitch p it takes</source>
       <translation>适配的链环节距 p</translation>
+    </message>
+    <message>
+      <source>Chain model: one equivalent strand, or two strands coupled at every flight (each with its own stiffness and length)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Chain pretension at standstill</source>
@@ -3018,12 +3183,28 @@ Recover them?</source>
       <translation>校核</translation>
     </message>
     <message>
+      <source>Chordal action: the chain speed pulses with the sprocket's angle over each tooth pitch (pitch radius between r·cos(π/z) and r)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Control mode</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Control volumes in the chain loop (even)</source>
       <translation>链环的控制体数（偶数）</translation>
     </message>
     <message>
       <source>Control volumes n in the chain loop (even, 8–2000)</source>
       <translation>链环的控制体数 n（偶数，8–2000）</translation>
+    </message>
+    <message>
+      <source>Converter efficiency</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Converter settings; none = the defaults</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Conveying length</source>
@@ -3054,8 +3235,28 @@ Recover them?</source>
       <translation>液力偶合器</translation>
     </message>
     <message>
+      <source>Cst</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Current loop's time constant</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Customer</source>
       <translation>客户</translation>
+    </message>
+    <message>
+      <source>Cylinder pressure the controller holds (signal pressure)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Cylinder speed commanded per bar of pressure error</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Cylinder speed commanded per kN of tension error</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Damping ratio of one control volume's spring–damper</source>
@@ -3078,12 +3279,20 @@ Recover them?</source>
       <translation>采煤机起始割煤方向（在工作面端头折返）</translation>
     </message>
     <message>
+      <source>Distance between flights along the chain (twin model)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Distance between head and tail sprocket centres (follows length − overhangs)</source>
       <translation>机头与机尾链轮中心距（= 输送长度 − 伸出长度）</translation>
     </message>
     <message>
       <source>Drive</source>
       <translation>驱动</translation>
+    </message>
+    <message>
+      <source>Drive type</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Drive whose motor trips off the supply (its name: head, tail, or head1, head2 … when an end has several)</source>
@@ -3100,6 +3309,10 @@ Recover them?</source>
     <message>
       <source>Duration</source>
       <translation>持续时间</translation>
+    </message>
+    <message>
+      <source>Duty cycle</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Effective inertia of each shaft, input first (one more than stages)</source>
@@ -3126,12 +3339,24 @@ Recover them?</source>
       <translation>dq 模型的等效电路；留空 = 按铭牌估算</translation>
     </message>
     <message>
+      <source>Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Extension of the cylinder when the pretension is set</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Extra chain in the loop beyond 2 × centre distance + sprocket wraps (slack at the drives)</source>
       <translation>链环中超出 2 × 中心距 + 链轮包绕长度的附加链长（驱动处的松弛）</translation>
     </message>
     <message>
       <source>Factor</source>
       <translation>系数</translation>
+    </message>
+    <message>
+      <source>Fastest the controller extends or retracts (its pump's rate limit)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Feed multiplier during the surge</source>
@@ -3178,6 +3403,18 @@ Recover them?</source>
       <translation>控制体仍在运动时障碍物的阻挡力</translation>
     </message>
     <message>
+      <source>Friction area of one face</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Friction coefficient μ of the wet discs</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Friction faces of the disc pack</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Friction μ between chain/bulk and chute in bends</source>
       <translation>弯曲段链条/物料与溜槽间的摩擦系数 μ</translation>
     </message>
@@ -3192,6 +3429,18 @@ Recover them?</source>
     <message>
       <source>Gearbox of each drive</source>
       <translation>各驱动的减速器</translation>
+    </message>
+    <message>
+      <source>Half width of the band round the set point where it does nothing</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Half width of the pressure deadband</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Haulage m</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Head overhang: conveying length beyond the head sprocket centre</source>
@@ -3210,6 +3459,10 @@ Recover them?</source>
       <translation>允许的最高稳态链速</translation>
     </message>
     <message>
+      <source>Highest clutch pressure</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Highest rated power at the reference speed</source>
       <translation>参考转速下的最大额定功率</translation>
     </message>
@@ -3218,8 +3471,16 @@ Recover them?</source>
       <translation>稳态电动机功率占额定功率的最高比例</translation>
     </message>
     <message>
+      <source>Hours the pattern repeats for (0 = the given repeats)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>How the run ended</source>
       <translation>运行的结束方式</translation>
+    </message>
+    <message>
+      <source>Hydraulic tail tensioner (None: a fixed tail, the loop length set once)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>ISO 8601 time, UTC</source>
@@ -3262,8 +3523,16 @@ Recover them?</source>
       <translation>Karnopp 零速带宽 DV</translation>
     </message>
     <message>
+      <source>Kind</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Last result</source>
       <translation>最近结果</translation>
+    </message>
+    <message>
+      <source>Length beyond the nominal loop (a replaced section, a mismatched pair)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Length l of one line pan</source>
@@ -3278,8 +3547,16 @@ Recover them?</source>
       <translation>电压跌落持续时间</translation>
     </message>
     <message>
+      <source>Length of the segment; 0 = a cut until the shearer reaches the face end (its distance over the haulage speed)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Length of the surge</source>
       <translation>冲击给料持续时间</translation>
+    </message>
+    <message>
+      <source>Length offset</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Link pitch p</source>
@@ -3334,8 +3611,16 @@ Recover them?</source>
       <translation>励磁电抗 X_m</translation>
     </message>
     <message>
+      <source>Mass of the sliding tail frame with its sprocket (and drive)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Maximum angle α′ between adjacent pans</source>
       <translation>相邻中部槽最大夹角 α′</translation>
+    </message>
+    <message>
+      <source>Mean friction radius of the discs</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Mean inclination of the face; &gt; 0 climbs toward the head</source>
@@ -3348,6 +3633,10 @@ Recover them?</source>
     <message>
       <source>Minimum tensile (breaking) stress σ: F_min = 2·(πd²/4)·σ per strand</source>
       <translation>最小抗拉（破断）应力 σ：每股 F_min = 2·(πd²/4)·σ</translation>
+    </message>
+    <message>
+      <source>Mode of the tail tensioner in this scenario (project: the tensioner's own mode)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Motor</source>
@@ -3394,6 +3683,14 @@ Recover them?</source>
       <translation>齿数（窝数）</translation>
     </message>
     <message>
+      <source>Oil in hoses and cylinder ends beside the swept volume (automatic mode)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Opening pressure of the relief valve on the cylinder</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Optimisation</source>
       <translation>优化</translation>
     </message>
@@ -3410,8 +3707,16 @@ Recover them?</source>
       <translation>传动总效率 η</translation>
     </message>
     <message>
+      <source>Overload: torque limit, share of the motor's rated torque</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Parameters</source>
       <translation>参数</translation>
+    </message>
+    <message>
+      <source>Piston area of the cylinders together (two of 160 mm bore: 402 cm²)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Place of the jam: distance from the head sprocket along the face</source>
@@ -3440,6 +3745,10 @@ Recover them?</source>
     <message>
       <source>Rated line voltage</source>
       <translation>额定线电压</translation>
+    </message>
+    <message>
+      <source>Rated output current</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Rated output torque</source>
@@ -3574,12 +3883,20 @@ Recover them?</source>
       <translation>在本端功率中的份额（一端的所有驱动都给出，合计为 1；都不给 = 平均分担）</translation>
     </message>
     <message>
+      <source>Share of the chain's axial stiffness EA this strand has</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Shearer's distance from the head at the start</source>
       <translation>初始时采煤机距机头的距离</translation>
     </message>
     <message>
       <source>Shearer's haulage speed along the face</source>
       <translation>采煤机沿工作面的牵引速度</translation>
+    </message>
+    <message>
+      <source>Shearer's haulage speed while it cuts</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Shortest acceptable chain fatigue life when the scenario's duty repeats</source>
@@ -3598,8 +3915,16 @@ Recover them?</source>
       <translation>现场（矿井、工作面）</translation>
     </message>
     <message>
+      <source>Slack tension the controller holds (signal slack_tension)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Sliding friction coefficient μ_c</source>
       <translation>滑动摩擦系数 μ_c</translation>
+    </message>
+    <message>
+      <source>Sliding friction of the frame on its base</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Speed ratios i = turbine/impeller of the λ table, rising from 0 to 1</source>
@@ -3646,6 +3971,10 @@ Recover them?</source>
       <translation>静摩擦系数 μ_s</translation>
     </message>
     <message>
+      <source>Static friction of the frame on its base</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Stator leakage reactance X_σs</source>
       <translation>定子漏抗 X_σs</translation>
     </message>
@@ -3666,8 +3995,24 @@ Recover them?</source>
       <translation>链条所标的钢级（B、C、D）</translation>
     </message>
     <message>
+      <source>Stiffness of one flight against the two strands' relative displacement (twin model)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Stiffness of the end stops at either end of the stroke</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Stiffness share</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Strands in the pan: single-centre (1), twin outboard (2), double-centre (2); empty for other strand counts</source>
       <translation>中部槽内的链条布置：中单链（1）、边双链（2）、中双链（2）；其他股数为空</translation>
+    </message>
+    <message>
+      <source>Stroke of the cylinder</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Summary</source>
@@ -3698,8 +4043,16 @@ Recover them?</source>
       <translation>目标</translation>
     </message>
     <message>
+      <source>Tensioner mode</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
       <translation>保存文件时图形界面三个阶段（设计、仿真、评价）的状态；早于此功能的文件中为 None</translation>
+    </message>
+    <message>
+      <source>The controller holds once a jam is caught (signalled by the face's control), for the rest of the run</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>The drives: those at the head first, then those at the tail</source>
@@ -3710,12 +4063,24 @@ Recover them?</source>
       <translation>最小张力须高于此值（≤ 0 即为松链）</translation>
     </message>
     <message>
+      <source>The pattern: cuts toward the head or tail and idle times, in order</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>The project file text</source>
       <translation>项目文件文本</translation>
     </message>
     <message>
+      <source>The two strands a and b of the twin model (used when strand_model is twin)</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Time</source>
       <translation>时间</translation>
+    </message>
+    <message>
+      <source>Time from catching the jam until the controller holds</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Time of the trip</source>
@@ -3732,6 +4097,10 @@ Recover them?</source>
     <message>
       <source>Times of extra feed</source>
       <translation>额外给料时段</translation>
+    </message>
+    <message>
+      <source>Times the pattern runs (0 = for the given hours)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Torque coefficient λ(i), falling to 0 at i = 1</source>
@@ -3774,12 +4143,32 @@ Recover them?</source>
       <translation>文件格式版本</translation>
     </message>
     <message>
+      <source>Vfd</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
       <source>Viscous friction per tonne of volume mass</source>
       <translation>每吨控制体质量的黏性摩擦</translation>
     </message>
     <message>
       <source>Voltage dip</source>
       <translation>电压跌落</translation>
+    </message>
+    <message>
+      <source>Wear elongation</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>Wear elongation of the strand</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>What the automatic controller measures: the lower of the two tensions at the tail sprocket, or the cylinder pressure</source>
+      <translation type="unfinished" />
+    </message>
+    <message>
+      <source>What the shearer does: cut toward the head, toward the tail, or idle</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Where the sliding friction comes from: 'own' (these values), 'design' (stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else μ0 and μx); static keeps its ratio to sliding</source>
