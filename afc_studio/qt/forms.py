@@ -13,7 +13,7 @@ import functools
 import re
 import types
 import typing
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from typing import Any, Literal
 
 from pydantic import BaseModel
@@ -29,6 +29,7 @@ from PySide6.QtWidgets import (
     QLabel,
     QLineEdit,
     QPushButton,
+    QStyledItemDelegate,
     QTableWidget,
     QTableWidgetItem,
     QVBoxLayout,
@@ -138,6 +139,14 @@ def parse_number(text: str, integer: bool) -> float | int:
     if not cleaned:
         raise ValueError("empty")
     return int(cleaned) if integer else float(cleaned)
+
+
+def fit_rows(table: QTableWidget, scroll_bar: bool = False) -> None:
+    """Make ``table`` as tall as its header and rows (and a horizontal scroll bar when it may
+    need one): a few rows leave no empty space below."""
+    rows = sum(table.rowHeight(r) for r in range(table.rowCount()))
+    bar = table.horizontalScrollBar().sizeHint().height() if scroll_bar else 0
+    table.setFixedHeight(table.horizontalHeader().sizeHint().height() + rows + bar + 2 * table.frameWidth())
 
 
 def _kind(annotation: Any) -> tuple[str, Any]:
@@ -352,12 +361,16 @@ class ModelForm(QGroupBox):
         labels: dict[str, str] | None = None,
         exclude: Sequence[str] = (),
         parent: QWidget | None = None,
+        custom: dict[str, Callable[[str, FieldPath], Any]] | None = None,
     ) -> None:
+        """``custom`` maps a field to the factory of its own part, called with the label and
+        the field's path (a widget with ``retarget(path)``, laid out across the form)."""
         super().__init__(title, parent)
         self.document = document
         self.base_path = base_path
         self.editors: dict[str, FieldEditor] = {}
-        self.parts: dict[str, ModelForm | OptionalForm | ListTable] = {}
+        self.parts: dict[str, Any] = {}
+        custom = custom or {}
         grid = QGridLayout(self)
         grid.setColumnStretch(0, 3)
         grid.setColumnStretch(1, 2)
@@ -371,8 +384,10 @@ class ModelForm(QGroupBox):
             label = field_text(labels.get(name) or info.description or name.replace("_", " ").capitalize())
             path = (*base_path, name)
             shape, sub = _model_of(hints[name])
-            if shape == "model":
-                part: ModelForm | OptionalForm | ListTable = ModelForm(label, document, path, sub)
+            if name in custom:
+                part = custom[name](label, path)
+            elif shape == "model":
+                part = ModelForm(label, document, path, sub)
             elif shape == "optional":
                 part = OptionalForm(label, document, path, sub)
             elif shape == "table":
@@ -431,7 +446,10 @@ class OptionalForm(QWidget):
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(self.check)
         layout.addWidget(self.form)
-        document.changed.connect(lambda _path: self.refresh())
+        document.changed.connect(self._on_changed)
+        self.refresh()
+
+    def _on_changed(self, _path: FieldPath | None) -> None:
         self.refresh()
 
     def retarget(self, path: FieldPath) -> None:
@@ -459,8 +477,40 @@ class OptionalForm(QWidget):
         self.refresh()
 
 
+class ChoiceDelegate(QStyledItemDelegate):
+    """Edits a table cell with a combo box of the values ``choices()`` gives at that moment;
+    the cell stores the value and shows ``label(value)``."""
+
+    def __init__(self, choices: Callable[[], Sequence[str]], label: Callable[[str], str] = str,
+                 parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.choices, self.label = choices, label
+
+    def displayText(self, value: Any, _locale: Any) -> str:
+        return self.label(str(value))
+
+    def createEditor(self, parent: QWidget, _option: Any, _index: Any) -> QWidget:
+        combo = QComboBox(parent)
+        for choice in self.choices():
+            combo.addItem(self.label(choice), choice)
+        combo.activated.connect(lambda _i: self.commitData.emit(combo))
+        return combo
+
+    def setEditorData(self, editor: QWidget, index: Any) -> None:
+        assert isinstance(editor, QComboBox)
+        editor.setCurrentIndex(max(editor.findData(str(index.data())), 0))
+
+    def setModelData(self, editor: QWidget, model: Any, index: Any) -> None:
+        assert isinstance(editor, QComboBox)
+        model.setData(index, editor.currentData())
+
+
 class ListTable(QGroupBox):
-    """A list of small records (trips, filling points, surges) as an editable table."""
+    """A list of small records (trips, filling points, surges) as an editable table.
+
+    ``choices`` maps a text column to the values it may take now (e.g. the project's drive
+    names): its cells are edited with a combo box of them, shown as ``choice_label`` says,
+    and a new row takes the last one when the row it copies has none of them."""
 
     def __init__(
         self,
@@ -469,9 +519,12 @@ class ListTable(QGroupBox):
         path: FieldPath,
         model: type[BaseModel],
         parent: QWidget | None = None,
+        choices: dict[str, Callable[[], Sequence[str]]] | None = None,
+        choice_label: Callable[[str], str] = str,
     ) -> None:
         super().__init__(label, parent)
         self.document, self.path, self.model = document, path, model
+        self.choices = choices or {}
         hints = typing.get_type_hints(model)
         self.columns = [name for name in model.model_fields if _model_of(hints[name])[0] == "field"]
         self.kinds = {name: _kind(hints[name])[0] for name in self.columns}
@@ -493,6 +546,9 @@ class ListTable(QGroupBox):
             header = self.table.horizontalHeaderItem(c)
             if header is not None:
                 header.setToolTip(field_text(model.model_fields[name].description or name))
+        for name in self.choices:
+            self.table.setItemDelegateForColumn(
+                self.columns.index(name), ChoiceDelegate(self.choices[name], choice_label, self.table))
         self.table.itemChanged.connect(self._commit)
         add, remove = QPushButton(self.tr("Add row")), QPushButton(self.tr("Remove row"))
         add.clicked.connect(self.add_row)
@@ -509,7 +565,10 @@ class ListTable(QGroupBox):
         layout.addWidget(self.table)
         layout.addLayout(buttons)
         layout.addWidget(self.message)
-        document.changed.connect(lambda _path: self.refresh())
+        document.changed.connect(self._on_changed)
+        self.refresh()
+
+    def _on_changed(self, _path: FieldPath | None) -> None:
         self.refresh()
 
     def retarget(self, path: FieldPath) -> None:
@@ -555,6 +614,9 @@ class ListTable(QGroupBox):
         new = dict(items[-1]) if items else self.model().model_dump()
         if items and "time_s" in new:
             new["time_s"] += 5.0  # schedules are ordered in time: the new row comes after the last
+        for name, allowed in self.choices.items():
+            if new[name] not in allowed():
+                new[name] = list(allowed())[-1]
         self._set([*items, new])
 
     def remove_row(self) -> None:
