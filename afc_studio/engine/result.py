@@ -82,14 +82,15 @@ class SimulationResult:
         """One header row of names with units, then one row per sample (9 significant digits).
 
         Written in blocks of rows, so memory does not grow with the run's length."""
-        names, cols = zip(*self.columns(), strict=True)
-        line = ",".join(["%.9g"] * len(cols)) + "\r\n"  # csv's dialect: CRLF, no quoting needed
-        block = max(1, CSV_BLOCK_CELLS // len(cols))
-        with open(path, "w", newline="", encoding="utf-8") as handle:
-            csv.writer(handle).writerow(names)
-            for start in range(0, len(self), block):
-                rows = np.column_stack([c[start:start + block] for c in cols]).tolist()
-                handle.write("".join(line % tuple(row) for row in rows))
+        write_csv(path, self, [self])
+
+    def blocks(self, names: Iterable[str] | None = None) -> Iterator[SimulationResult]:
+        """The samples in pieces (here: itself, or its ``names`` signals), as a stored
+        result gives them: code that reduces over a run works on either."""
+        if names is None:
+            yield self
+        else:
+            yield replace(self, signals={n: self.signals[n] for n in names})
 
     @classmethod
     def concatenate(cls, parts: Iterable[SimulationResult], meta: dict[str, Any]) -> SimulationResult:
@@ -107,3 +108,18 @@ class SimulationResult:
             descriptions=dict(first.descriptions),
             meta=meta,
         )
+
+
+def write_csv(path: str | Path, header: SimulationResult, parts: Iterable[SimulationResult]) -> None:
+    """The CSV of consecutive ``parts`` of one run under the column names of ``header`` (a
+    result with the same signals): rows formatted a block at a time (9 significant digits)."""
+    names = [name for name, _ in header.columns()]
+    line = ",".join(["%.9g"] * len(names)) + "\r\n"  # csv's dialect: CRLF, no quoting needed
+    block = max(1, CSV_BLOCK_CELLS // len(names))
+    with open(path, "w", newline="", encoding="utf-8") as handle:
+        csv.writer(handle).writerow(names)
+        for part in parts:
+            cols = [column for _, column in part.columns()]
+            for start in range(0, len(part), block):
+                rows = np.column_stack([c[start:start + block] for c in cols]).tolist()
+                handle.write("".join(line % tuple(row) for row in rows))

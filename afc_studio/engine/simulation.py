@@ -2,7 +2,10 @@
 
 The caller (command line, GUI worker, tests) iterates :meth:`Simulation.run`; each item
 is a :class:`SimulationResult` covering the next stretch of time. Between chunks the run
-can be cancelled; whatever was computed stays available from :meth:`Simulation.result`.
+can be cancelled; whatever was computed stays available from :meth:`Simulation.result`:
+in memory, or, given a ``store`` path, streamed to an on-disk store
+(:mod:`afc_studio.engine.store`) as it is computed and read back lazily, so a long run's
+memory does not grow with its simulated time.
 Chunks are sized from measured wall time so that at most ~20 arrive per second, and no
 kernel call takes much longer than ``CHUNK_WALL_TIME_S`` even when one output interval holds
 millions of steps: Cancel and Ctrl-C act between kernel calls (compiled code does not look
@@ -17,6 +20,7 @@ import math
 import threading
 import time
 from collections.abc import Callable, Iterator
+from pathlib import Path
 
 import numpy as np
 
@@ -24,6 +28,7 @@ from afc_studio.engine import guard, kernel
 from afc_studio.engine.assembly import AssembledModel, DriveModel, assemble
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import StoredResult, StoreWriter, open_store
 from afc_studio.project.model import Project
 
 CHUNK_WALL_TIME_S = 0.05  # aim per kernel call: 20 a second of wall time at most
@@ -34,7 +39,7 @@ RPM = 30.0 / math.pi
 class SolverError(RuntimeError):
     """The integration broke down; ``time_s`` says when and ``result`` holds what was computed."""
 
-    def __init__(self, message: str, time_s: float, result: SimulationResult | None) -> None:
+    def __init__(self, message: str, time_s: float, result: SimulationResult | StoredResult | None) -> None:
         super().__init__(message)
         self.time_s = time_s
         self.result = result
@@ -44,7 +49,10 @@ class Simulation:
     """One run of one scenario. Not reusable: make a new one to run again.
 
     ``estimate`` is the run guard's estimate of its cost; a run beyond the guard's limits
-    raises :class:`~afc_studio.engine.guard.RunTooLargeError` (a ``ValueError``) here."""
+    raises :class:`~afc_studio.engine.guard.RunTooLargeError` (a ``ValueError``) here.
+    With ``store`` (a file path) the chunks are written there as they come and not kept;
+    :meth:`result` is then a :class:`~afc_studio.engine.store.StoredResult` once the run
+    has ended."""
 
     def __init__(
         self,
@@ -52,6 +60,7 @@ class Simulation:
         scenario: str | None = None,
         elements: int | None = None,
         step_scale: float = 1.0,
+        store: str | Path | None = None,
     ) -> None:
         self.project = project
         self.scenario = project.scenario(scenario)
@@ -66,6 +75,10 @@ class Simulation:
         self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
         self._chunks: list[SimulationResult] = []
+        self.store_path = None if store is None else Path(store)
+        self._writer: StoreWriter | None = None
+        self._stored: StoredResult | None = None
+        self._last_time = 0.0
         self._cancel = threading.Event()
         self.status = "not started"
         self.message = ""
@@ -115,6 +128,8 @@ class Simulation:
         :meth:`cancel` or raises."""
         m = self.model
         self.status = "running"
+        if self.store_path is not None:
+            self._writer = StoreWriter(self.store_path, self._meta())
         self._advance(0, 0, record_end=False)  # loads or compiles the kernel, outside the timing
         # About 1/50 of the run first (early progress), no more than the estimate allows.
         chunk_steps = min(m.stride * max(1, min(m.steps // m.stride // 50, 200)),
@@ -133,7 +148,7 @@ class Simulation:
             elapsed = time.perf_counter() - started
             self.solve_wall_time_s += elapsed
             if chunk is not None:
-                self._chunks.append(chunk)
+                self._keep(chunk)
             if status != kernel.STATUS_OK:
                 self.status = "failed"
                 reason = ("the state became infinite or NaN" if status == kernel.STATUS_NONFINITE
@@ -151,23 +166,50 @@ class Simulation:
         self.status = "finished"
         self.message = f"finished {m.scenario.duration_s:g} s in {self.solve_wall_time_s:.3f} s"
 
-    def run_to_end(self) -> SimulationResult:
+    def run_to_end(self) -> SimulationResult | StoredResult:
         """Run without looking at the chunks; returns the whole result."""
         for _ in self.run():
             pass
         return self.result()
 
-    def result(self) -> SimulationResult:
-        """Everything computed so far, with the run's status in ``meta``."""
+    def _keep(self, chunk: SimulationResult) -> None:
+        self._last_time = float(chunk.time[-1])
+        if self._writer is not None:
+            self._writer.append(chunk)
+        else:
+            self._chunks.append(chunk)
+
+    def result(self) -> SimulationResult | StoredResult:
+        """Everything computed so far, with the run's status in ``meta``. A stored run's
+        result is its store once the run has ended (the store is then complete); before the
+        run starts it is an empty result with the meta."""
+        meta = self._meta()
+        if self._writer is not None and self.status in ("finished", "cancelled", "failed"):
+            self._writer.close(meta)
+            self._writer = None
+            assert self.store_path is not None
+            self._stored = open_store(self.store_path)
+        if self._stored is not None:
+            return self._stored
+        if self._writer is not None:
+            raise RuntimeError("a stored run's result is read once the run has ended")
+        if not self._chunks:
+            return SimulationResult(np.zeros(0), {}, {}, meta=meta)
+        # Joined once and kept joined: the chunks' memory is freed, later calls share it.
+        self._chunks = [SimulationResult.concatenate(self._chunks, meta)]
+        return self._chunks[0]
+
+    def _meta(self) -> dict[str, object]:
+        """The run's ``meta``: what it is, how it went so far."""
         m = self.model
-        meta = {
+        return {
             "scenario": self.scenario.name,
             "elements": m.elements,
             "dt_s": m.dt,
             "status": self.status,
             "message": self.message,
             "solve_wall_time_s": self.solve_wall_time_s,
-            "simulated_time_s": self._chunks[-1].time[-1] if self._chunks else 0.0,
+            "simulated_time_s": self._last_time,
             "rated_power_kW": [d.motor.rated_power / 1e3 for d in m.drives],
             "synchronous_speed_rpm": [d.motor.synchronous_speed * RPM for d in m.drives],
             "breakdown_speed_rpm": [
@@ -180,11 +222,6 @@ class Simulation:
             "chain": self.project.chain.model_dump(mode="json"),
             "loop_length_m": self.project.conveyor.chain_loop_length_m,
         }
-        if not self._chunks:
-            return SimulationResult(np.zeros(0), {}, {}, meta=meta)
-        # Joined once and kept joined: the chunks' memory is freed, later calls share it.
-        self._chunks = [SimulationResult.concatenate(self._chunks, meta)]
-        return self._chunks[0]
 
     def _advance(
         self, begin: int, end: int, record_end: bool
@@ -277,5 +314,8 @@ def simulate(
     elements: int | None = None,
     step_scale: float = 1.0,
 ) -> SimulationResult:
-    """Run one scenario to its end and return the whole result (raises :class:`SolverError`)."""
-    return Simulation(project, scenario, elements, step_scale).run_to_end()
+    """Run one scenario to its end and return the whole result, in memory (raises
+    :class:`SolverError`)."""
+    result = Simulation(project, scenario, elements, step_scale).run_to_end()
+    assert isinstance(result, SimulationResult)  # no store was given
+    return result

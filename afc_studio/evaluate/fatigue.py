@@ -17,6 +17,7 @@ Damage is scaled from the simulated duty to one hour of operation of that duty.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -93,19 +94,40 @@ def spectrum(history_kN: np.ndarray, bins: int = HISTOGRAM_BINS) -> LoadSpectrum
     return LoadSpectrum(r_edges, m_edges, counts)
 
 
+def rounding_step_kN(chain: Chain) -> float:
+    """The tension is rounded to this (kN) before counting: a hundredth of the force at the
+    fatigue limit, which removes the solver's tiny ripples (several times faster to count);
+    such cycles do no damage anyway."""
+    limit_kN = chain.fatigue_limit_MPa * link_section_mm2(chain) / 1e3
+    return 0.01 * (limit_kN if limit_kN > 0 else 0.1 * chain.breaking_force_kN)
+
+
+def cycle_damage(chain: Chain, cycles: np.ndarray) -> np.ndarray:
+    """Miner's damage of each cycle, rows (range kN, mean kN, count, …)."""
+    to_mpa = 1e3 / link_section_mm2(chain)
+    return cycles[:, 2] / cycles_to_failure(chain, cycles[:, 0] * to_mpa, cycles[:, 1] * to_mpa)
+
+
 def fatigue(result: SimulationResult, chain: Chain, loop_length_m: float,
             steady_tension_kN: np.ndarray, chain_speed_m_s: float) -> FatigueResult:
     """Miner's damage per hour of the simulated duty, per volume and for the circulation."""
     duration_h = max(result.duration, 1e-9) / 3600.0
     tension = result["tension"]
-    # Rounding to a hundredth of the force at the fatigue limit removes the solver's tiny
-    # ripples before counting (several times faster); such cycles do no damage anyway.
-    limit_kN = chain.fatigue_limit_MPa * link_section_mm2(chain) / 1e3
-    step = 0.01 * (limit_kN if limit_kN > 0 else 0.1 * chain.breaking_force_kN)
+    step = rounding_step_kN(chain)
     damage = np.array([
         _damage(chain, _turning_points(np.round(tension[:, j] / step) * step))
         for j in range(tension.shape[1])
     ]) / duration_h
+    return fatigue_of(chain, loop_length_m, damage, steady_tension_kN, chain_speed_m_s,
+                      lambda worst: tension[:, worst])
+
+
+def fatigue_of(chain: Chain, loop_length_m: float, damage_per_hour: np.ndarray,
+               steady_tension_kN: np.ndarray, chain_speed_m_s: float,
+               history_kN: Callable[[int], np.ndarray]) -> FatigueResult:
+    """The fatigue result from the dynamic damage per hour of each volume, the steady
+    tensions and chain speed (circulation cycle) and ``history_kN(j)``, the tension history
+    of volume j (0-based), read for the most damaged volume's spectrum only."""
     circulation = 0.0
     if chain_speed_m_s > 0:
         to_mpa = 1e3 / link_section_mm2(chain)
@@ -114,12 +136,12 @@ def fatigue(result: SimulationResult, chain: Chain, loop_length_m: float,
             chain, np.array([(high - low) * to_mpa]), np.array([(high + low) / 2 * to_mpa])
         )[0]
         circulation = per_cycle * 3600.0 * chain_speed_m_s / loop_length_m
-    worst = int(np.argmax(damage))
-    total = damage[worst] + circulation
+    worst = int(np.argmax(damage_per_hour))
+    total = damage_per_hour[worst] + circulation
     return FatigueResult(
-        damage_per_hour_by_element=damage,
+        damage_per_hour_by_element=damage_per_hour,
         circulation_damage_per_hour=circulation,
         life_hours_min=1.0 / total if total > 0 else math.inf,
         life_critical_element=worst + 1,
-        critical_spectrum=spectrum(tension[:, worst]),
+        critical_spectrum=spectrum(history_kN(worst)),
     )

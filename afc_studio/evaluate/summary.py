@@ -14,6 +14,7 @@ from typing import Any
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import AnyResult, StoredResult
 from afc_studio.evaluate.fatigue import FatigueResult, LoadSpectrum
 
 STEADY_WINDOW_S = 10.0
@@ -185,16 +186,23 @@ def motor_min_speed_after_run_up(result: SimulationResult, drive: str) -> float:
     return float(speed[reached[0]:].min() if reached.size else speed.min())
 
 
-def summarize(result: SimulationResult) -> RunSummary:
+def summarize(result: AnyResult) -> RunSummary:
     """Steady figures, extremes, fatigue and final values of one run. Raises
     :class:`EvaluationError` for a run without samples."""
     return summarize_with_spectrum(result)[0]
 
 
-def summarize_with_spectrum(result: SimulationResult) -> tuple[RunSummary, LoadSpectrum]:
-    """:func:`summarize` and the load spectrum of the most damaged volume, counted together."""
+def summarize_with_spectrum(result: AnyResult) -> tuple[RunSummary, LoadSpectrum]:
+    """:func:`summarize` and the load spectrum of the most damaged volume, counted together.
+    A stored run is summarized online over its blocks (its history is never in memory)."""
     if len(result) == 0:
         raise EvaluationError("the run computed no samples")
+    if isinstance(result, StoredResult):
+        from afc_studio.evaluate.online import summarize_blocks
+
+        names = [n for n in result.signals if n not in ("velocity", "bulk")]
+        return summarize_blocks(result.meta, result.blocks(names),
+                                lambda j: result.element("tension", j + 1))
     start, end = steady_window(result)
     # A sample holds the state at the start of its step, so the event's own sample is
     # still undisturbed and belongs to the window.

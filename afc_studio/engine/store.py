@@ -1,0 +1,323 @@
+"""The on-disk result store: a run streamed to an HDF5 file while it is computed, read lazily.
+
+Layout of a store (one run per file):
+
+- file attributes: ``format`` (:data:`FORMAT`), ``version``, ``meta`` (the run's ``meta``
+  as JSON), ``signals`` (the signal names in the engine's order, JSON), ``samples`` (rows
+  written) and, written last of all, ``complete`` = True;
+- ``time`` (samples,) in s, and ``signals/NAME`` (samples,) or (samples, elements) with the
+  attributes ``unit`` and ``description``.
+
+Datasets are chunked by rows (and by columns for wide per-volume signals, so one volume is
+read without the others) and compressed with LZF (fast: the store must not slow a run down).
+Rows are buffered and written a whole chunk at a time, so a chunk is compressed once.
+
+A store whose ``complete`` flag is missing was written by a run that was killed (or by a
+machine that crashed): :func:`open_store` refuses it with :class:`IncompleteStoreError`,
+naming the file, so it is never read as a finished run.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Iterator, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+
+from afc_studio.engine.result import SimulationResult, write_csv
+
+FORMAT = "afc-studio-run"
+VERSION = 1
+SUFFIX = ".afcrun.h5"
+BUFFER_VALUES = 1 << 21  # values buffered before a write: ~16 MB, whatever n is
+MAX_CHUNK_ROWS = 4096
+CHUNK_COLUMNS = 64  # volumes per chunk of a per-volume signal: one volume reads 1/(n/64)
+READ_BLOCK_VALUES = 1 << 21  # values read at a time by :meth:`StoredResult.blocks`
+
+
+class StoreError(ValueError):
+    """A file that is not a result store of AFC Studio, or cannot be read."""
+
+
+class IncompleteStoreError(StoreError):
+    """A store whose run never finished writing it (killed, or the machine stopped)."""
+
+
+def chunk_rows(row_values: int) -> int:
+    """Rows per chunk (a power of two) for ``row_values`` values per sample: ~2 M values
+    buffered at most, at least 64 rows."""
+    rows = BUFFER_VALUES // max(row_values, 1)
+    return int(min(MAX_CHUNK_ROWS, max(64, 1 << max(0, int(math.log2(max(rows, 1)))))))
+
+
+def _plain(value: Any) -> Any:
+    """``value`` with NumPy scalars and arrays as JSON's numbers and lists."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return value.tolist()
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def _meta_text(meta: Mapping[str, Any]) -> str:
+    return json.dumps(_plain(dict(meta)), allow_nan=True)
+
+
+class StoreWriter:
+    """Appends the chunks of one run to a new store at ``path`` (replaced if it exists).
+
+    :meth:`close` writes the final ``meta`` and then the completion flag; a writer that is
+    never closed leaves a store :func:`open_store` reports as incomplete."""
+
+    def __init__(self, path: str | Path, meta: Mapping[str, Any]) -> None:
+        self.path = Path(path)
+        self._file = h5py.File(self.path, "w", libver="latest")
+        attrs = self._file.attrs
+        attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
+        attrs["meta"], attrs["samples"] = _meta_text(meta), 0
+        self._pending: list[SimulationResult] = []
+        self._pending_rows = 0
+        self._rows = 0
+        self._chunk = 0
+        self._datasets: dict[str, h5py.Dataset] = {}
+        self._file.flush()
+
+    @property
+    def samples(self) -> int:
+        """Rows appended so far (buffered or written)."""
+        return self._rows + self._pending_rows
+
+    def append(self, chunk: SimulationResult) -> None:
+        """Add a chunk's samples; whole chunks of rows are compressed and written."""
+        if len(chunk) == 0:
+            return
+        if not self._datasets:
+            self._create(chunk)
+        self._pending.append(chunk)
+        self._pending_rows += len(chunk)
+        if self._pending_rows >= self._chunk:
+            self._write(whole_chunks=True)
+
+    def _create(self, first: SimulationResult) -> None:
+        width = 1 + sum(int(np.prod(v.shape[1:])) for v in first.signals.values())
+        self._chunk = chunk_rows(width)
+        group = self._file.create_group("signals")
+        self._datasets["time"] = self._dataset(self._file, "time", first.time)
+        self._file["time"].attrs["unit"] = "s"
+        for name, data in first.signals.items():
+            dataset = self._dataset(group, name, data)
+            dataset.attrs["unit"] = first.units.get(name, "")
+            dataset.attrs["description"] = first.descriptions.get(name, "")
+            self._datasets[name] = dataset
+        self._file.attrs["signals"] = json.dumps(list(first.signals))
+
+    def _dataset(self, group: h5py.Group, name: str, like: np.ndarray) -> h5py.Dataset:
+        columns = tuple(like.shape[1:])
+        chunks = (self._chunk, *(min(c, CHUNK_COLUMNS) for c in columns))
+        return group.create_dataset(name, shape=(0, *columns), maxshape=(None, *columns),
+                                    dtype=like.dtype, chunks=chunks, compression="lzf", shuffle=True)
+
+    def _write(self, whole_chunks: bool) -> None:
+        """Write the buffered rows: only whole chunks (the rest stays buffered) unless at the end."""
+        rows = self._pending_rows - (self._pending_rows % self._chunk if whole_chunks else 0)
+        if rows == 0:
+            return
+        joined = SimulationResult.concatenate(self._pending, {})
+        start, end = self._rows, self._rows + rows
+        for name, dataset in self._datasets.items():
+            data = joined.time if name == "time" else joined.signals[name]
+            dataset.resize(end, axis=0)
+            dataset[start:end] = data[:rows]
+        rest = self._pending_rows - rows
+        self._pending = [_rows(joined, slice(rows, None))] if rest else []
+        self._pending_rows, self._rows = rest, end
+        self._file.attrs["samples"] = end
+
+    def close(self, meta: Mapping[str, Any]) -> None:
+        """Write what is buffered and the final ``meta``, then mark the store complete."""
+        if not self._file:
+            return
+        self._write(whole_chunks=False)
+        self._file.attrs["meta"] = _meta_text(meta)
+        self._file.flush()
+        self._file.attrs["complete"] = True  # last: a store without it was never finished
+        self._file.close()
+
+    def abandon(self) -> None:
+        """Close without the completion flag (the run did not end normally)."""
+        if self._file:
+            self._file.close()
+
+
+def _rows(result: SimulationResult, rows: slice) -> SimulationResult:
+    return SimulationResult(result.time[rows], {k: v[rows] for k, v in result.signals.items()},
+                            result.units, result.descriptions)
+
+
+def store_info(path: str | Path) -> dict[str, Any]:
+    """``{"complete", "samples", "meta"}`` of a store without opening it as a result; raises
+    :class:`StoreError` for a file that is not one."""
+    try:
+        with h5py.File(path, "r") as handle:
+            attrs = handle.attrs
+            if attrs.get("format") != FORMAT:
+                raise StoreError(f"{path}: not a result store of AFC Studio")
+            return {"complete": bool(attrs.get("complete", False)), "samples": int(attrs["samples"]),
+                    "meta": json.loads(attrs["meta"])}
+    except (OSError, KeyError, ValueError) as exc:
+        if isinstance(exc, StoreError):
+            raise
+        raise StoreError(f"{path}: not a readable result store ({exc})") from None
+
+
+def open_store(path: str | Path) -> StoredResult:
+    """The finished run stored at ``path``. Raises :class:`IncompleteStoreError` for a store
+    its run never finished writing, :class:`StoreError` for a file that is not a store."""
+    info = store_info(path)
+    if not info["complete"]:
+        raise IncompleteStoreError(
+            f"{path}: incomplete result store: the run that wrote it was stopped before it "
+            f"finished (killed or crashed) after {info['samples']} samples were written; "
+            "it is not a finished run — run the scenario again (and delete this file)")
+    return StoredResult(Path(path))
+
+
+class _LazySignals(Mapping[str, np.ndarray]):
+    """``result.signals`` of a store: names and shapes without reading; a value is read
+    (whole, in the rows of the view) when asked for."""
+
+    def __init__(self, owner: StoredResult) -> None:
+        self._owner = owner
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        return self._owner._read(name, slice(None))
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._owner._names)
+
+    def __len__(self) -> int:
+        return len(self._owner._names)
+
+
+class StoredResult:
+    """A finished run read lazily from its store: the access API of
+    :class:`~afc_studio.engine.result.SimulationResult` (``result[name]``, ``time``,
+    ``signals``, ``units``, ``meta``, ``between``, ``element``, ``to_csv``) reading only the
+    rows, signals and volumes asked for. :meth:`between` gives a view of a time window (no
+    data read); :meth:`blocks` iterates the samples in bounded pieces. ``path`` is the file."""
+
+    def __init__(self, path: Path, rows: slice = slice(None), handle: h5py.File | None = None) -> None:
+        self.path = path
+        self._file = handle if handle is not None else h5py.File(path, "r")
+        attrs = self._file.attrs
+        total = int(attrs["samples"])
+        self._start, self._stop, _ = rows.indices(total)
+        self._stop = max(self._stop, self._start)
+        self.meta: dict[str, Any] = json.loads(attrs["meta"])
+        self._names: list[str] = json.loads(attrs["signals"]) if "signals" in attrs else []
+        group = self._file["signals"] if "signals" in self._file else {}
+        self.units = {n: str(group[n].attrs["unit"]) for n in self._names}
+        self.descriptions = {n: str(group[n].attrs["description"]) for n in self._names}
+        self.signals: Mapping[str, np.ndarray] = _LazySignals(self)
+        self._time: np.ndarray | None = None
+
+    # -- the SimulationResult API ---------------------------------------------------------
+    @property
+    def time(self) -> np.ndarray:
+        """Time of the samples in the view, s (read once; one value per sample)."""
+        if self._time is None:
+            self._time = self._read("time", slice(None))
+        return self._time
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name not in self._names:
+            raise KeyError(f"no signal {name!r}; the result has {', '.join(self._names)}")
+        return self._read(name, slice(None))
+
+    def __len__(self) -> int:
+        return self._stop - self._start
+
+    @property
+    def elements(self) -> int:
+        return int(self._dataset("tension").shape[1])
+
+    @property
+    def duration(self) -> float:
+        return float(self._time_at(-1) - self._time_at(0)) if len(self) else 0.0
+
+    def between(self, start: float, end: float) -> StoredResult:
+        """A view of the samples with start ≤ t ≤ end (s); nothing is read but the time."""
+        time = self.time
+        first = int(np.searchsorted(time, start - 1e-9, side="left"))
+        last = int(np.searchsorted(time, end + 1e-9, side="right"))
+        view = StoredResult(self.path, slice(self._start + first, self._start + max(first, last)),
+                            self._file)
+        view._time = time[first:max(first, last)]
+        return view
+
+    def element(self, name: str, number: int) -> np.ndarray:
+        """The series of volume ``number`` (1-based) of a per-volume signal (one column read)."""
+        dataset = self._dataset(name)
+        if dataset.ndim != 2 or not 1 <= number <= dataset.shape[1]:
+            raise IndexError(f"{name}: element {number} is not from 1 to {self.elements}")
+        return np.asarray(dataset[self._start:self._stop, number - 1])
+
+    def to_csv(self, path: str | Path) -> None:
+        """The CSV of :meth:`SimulationResult.to_csv`, written block by block from the store."""
+        write_csv(path, self._empty(), self.blocks())
+
+    # -- lazy reading ---------------------------------------------------------------------
+    def blocks(self, names: Sequence[str] | None = None,
+               values: int = READ_BLOCK_VALUES) -> Iterator[SimulationResult]:
+        """The view's samples as in-memory results of about ``values`` values each (all
+        signals, or ``names``)."""
+        chosen = list(self._names if names is None else names)
+        width = 1 + sum(int(np.prod(self._dataset(n).shape[1:])) for n in chosen)
+        rows = max(1, values // width)
+        for begin in range(0, len(self), rows):
+            part = slice(begin, min(len(self), begin + rows))
+            yield SimulationResult(self.time[part], {n: self._read(n, part) for n in chosen},
+                                   {n: self.units[n] for n in chosen},
+                                   {n: self.descriptions[n] for n in chosen}, self.meta)
+
+    def load(self) -> SimulationResult:
+        """Every sample of the view in memory."""
+        return SimulationResult(self.time.copy(), {n: self._read(n, slice(None)) for n in self._names},
+                                dict(self.units), dict(self.descriptions), dict(self.meta))
+
+    def close(self) -> None:
+        """Close the file (views of it too)."""
+        self._file.close()
+
+    @property
+    def closed(self) -> bool:
+        return not self._file
+
+    def _dataset(self, name: str) -> h5py.Dataset:
+        return self._file["time"] if name == "time" else self._file["signals"][name]
+
+    def _read(self, name: str, rows: slice) -> np.ndarray:
+        begin, end, _ = rows.indices(len(self))
+        return np.asarray(self._dataset(name)[self._start + begin:self._start + max(begin, end)])
+
+    def _time_at(self, index: int) -> float:
+        if self._time is not None:
+            return float(self._time[index])
+        position = self._start + index if index >= 0 else self._stop + index
+        return float(self._file["time"][position])
+
+    def _empty(self) -> SimulationResult:
+        """No samples, the signals' shapes: what :meth:`SimulationResult.columns` names."""
+        signals = {n: np.zeros((0, *self._dataset(n).shape[1:])) for n in self._names}
+        return SimulationResult(np.zeros(0), signals, dict(self.units), dict(self.descriptions), self.meta)
+
+
+AnyResult = SimulationResult | StoredResult  # a run in memory or in its store
