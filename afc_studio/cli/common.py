@@ -76,16 +76,18 @@ class ProgressBar:
 
 
 def run_with_progress(
-    project: Any, scenario: str | None, elements: int | None, quiet: bool, label: str = "{name}"
+    project: Any, scenario: str | None, elements: int | None, quiet: bool, label: str = "{name}",
+    store: Path | None = None, on_chunk: Callable[[Any, Any], object] | None = None,
 ) -> tuple[Any, bool]:
     """Run one scenario with a progress bar on stderr: (the Simulation, whether it finished
     without a solver failure or Ctrl-C; its result holds what was computed either way). Bad
-    input and a run beyond the run guard's limits raise :class:`UsageError`."""
+    input and a run beyond the run guard's limits raise :class:`UsageError`. With ``store``
+    the run streams to that result store; ``on_chunk(sim, chunk)`` sees each chunk as it comes."""
     from afc_studio.engine.guard import CONFIRM_WALL_TIME_S
     from afc_studio.engine.simulation import Simulation, SolverError
 
     try:
-        sim = Simulation(project, scenario, elements)
+        sim = Simulation(project, scenario, elements, store=store)
     except (KeyError, ValueError) as exc:
         raise UsageError(str(exc).strip("'\"")) from None
     if sim.estimate.wall_time_s > CONFIRM_WALL_TIME_S and not quiet:
@@ -93,8 +95,9 @@ def run_with_progress(
               file=sys.stderr)
     bar = ProgressBar(label.format(name=sim.scenario.name), not quiet)
     try:
-        for _ in sim.run(lambda: bar.update(sim.progress, sim.simulated_time)):
-            pass
+        for chunk in sim.run(lambda: bar.update(sim.progress, sim.simulated_time)):
+            if on_chunk is not None:
+                on_chunk(sim, chunk)
         bar.update(1.0, sim.simulated_time, force=True)
     except SolverError as exc:
         bar.close()

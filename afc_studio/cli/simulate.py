@@ -30,6 +30,9 @@ def register(subparsers: Any) -> None:
     parser.add_argument("--elements", type=int, help="number of control volumes n (even, 8–2000)")
     parser.add_argument("--summary", type=Path, metavar="FILE.json", help="write the summary JSON")
     parser.add_argument("--timeseries", type=Path, metavar="FILE.csv", help="write the time series")
+    parser.add_argument("--store", type=Path, metavar="FILE.h5",
+                        help="stream the results to this result store (HDF5) as they are computed, "
+                        "so a long run's memory stays bounded; the summary is computed online")
     parser.add_argument("--quiet", action="store_true", help="no progress bar")
     parser.set_defaults(handler=run)
 
@@ -38,10 +41,20 @@ def run(args: argparse.Namespace) -> int:
     from afc_studio.atomic import atomic_write_text
     from afc_studio.report.exports import summary_document, write_csv
 
-    outputs = {"--summary": args.summary, "--timeseries": args.timeseries}
+    outputs = {"--summary": args.summary, "--timeseries": args.timeseries, "--store": args.store}
     check_paths(outputs, (args.project,))
     project = load(args.project)
-    sim, ok = run_with_progress(project, args.scenario, args.elements, args.quiet)
+    online: list[Any] = []  # a stored run's summary, computed while it streams
+
+    def feed(running: Any, chunk: Any) -> None:
+        if not online:
+            from afc_studio.evaluate.online import OnlineSummary
+
+            online.append(OnlineSummary(running.meta))
+        online[0].add(chunk)
+
+    sim, ok = run_with_progress(project, args.scenario, args.elements, args.quiet,
+                                store=args.store, on_chunk=feed if args.store else None)
     code = EXIT_OK if ok else EXIT_FAILURE
     result = sim.result()
     if len(result) == 0:
@@ -49,7 +62,10 @@ def run(args: argparse.Namespace) -> int:
             print(f"afc-studio: {sim.scenario.name}: no sample was computed "
                   f"({sim.message or sim.status}); nothing written", file=sys.stderr)
         return EXIT_FAILURE
-    summary = summary_document(result)
+    computed = None
+    if online:
+        computed = online[0].summary(result.meta, lambda j: result.element("tension", j + 1))[0]
+    summary = summary_document(result, summary=computed)
     if code != EXIT_OK:
         summary["failure"] = sim.message
     # Each output on its own: the summary is kept when the time series fails, and the reverse.

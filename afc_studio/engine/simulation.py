@@ -129,7 +129,7 @@ class Simulation:
         m = self.model
         self.status = "running"
         if self.store_path is not None:
-            self._writer = StoreWriter(self.store_path, self._meta())
+            self._writer = StoreWriter(self.store_path, self.meta)
         self._advance(0, 0, record_end=False)  # loads or compiles the kernel, outside the timing
         # About 1/50 of the run first (early progress), no more than the estimate allows.
         chunk_steps = min(m.stride * max(1, min(m.steps // m.stride // 50, 200)),
@@ -183,7 +183,7 @@ class Simulation:
         """Everything computed so far, with the run's status in ``meta``. A stored run's
         result is its store once the run has ended (the store is then complete); before the
         run starts it is an empty result with the meta."""
-        meta = self._meta()
+        meta = self.meta
         if self._writer is not None and self.status in ("finished", "cancelled", "failed"):
             self._writer.close(meta)
             self._writer = None
@@ -199,8 +199,9 @@ class Simulation:
         self._chunks = [SimulationResult.concatenate(self._chunks, meta)]
         return self._chunks[0]
 
-    def _meta(self) -> dict[str, object]:
-        """The run's ``meta``: what it is, how it went so far."""
+    @property
+    def meta(self) -> dict[str, object]:
+        """The run's ``meta``: what it is, how it went so far (see :class:`SimulationResult`)."""
         m = self.model
         return {
             "scenario": self.scenario.name,

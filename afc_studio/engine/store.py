@@ -79,7 +79,7 @@ class StoreWriter:
 
     def __init__(self, path: str | Path, meta: Mapping[str, Any]) -> None:
         self.path = Path(path)
-        self._file = h5py.File(self.path, "w", libver="latest")
+        self._file = h5py.File(self.path, "w")
         attrs = self._file.attrs
         attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
         attrs["meta"], attrs["samples"] = _meta_text(meta), 0
@@ -140,6 +140,7 @@ class StoreWriter:
         self._pending = [_rows(joined, slice(rows, None))] if rest else []
         self._pending_rows, self._rows = rest, end
         self._file.attrs["samples"] = end
+        self._file.flush()  # the file stays readable (and says how far it got) if the run is killed
 
     def close(self, meta: Mapping[str, Any]) -> None:
         """Write what is buffered and the final ``meta``, then mark the store complete."""
@@ -164,7 +165,8 @@ def _rows(result: SimulationResult, rows: slice) -> SimulationResult:
 
 def store_info(path: str | Path) -> dict[str, Any]:
     """``{"complete", "samples", "meta"}`` of a store without opening it as a result; raises
-    :class:`StoreError` for a file that is not one."""
+    :class:`StoreError` for a file that is not one, :class:`IncompleteStoreError` for an
+    HDF5 file left unreadable (its writer was killed in the middle of a write)."""
     try:
         with h5py.File(path, "r") as handle:
             attrs = handle.attrs
@@ -175,7 +177,19 @@ def store_info(path: str | Path) -> dict[str, Any]:
     except (OSError, KeyError, ValueError) as exc:
         if isinstance(exc, StoreError):
             raise
+        if _hdf5_signature(path):
+            raise IncompleteStoreError(
+                f"{path}: incomplete result store: the file is damaged, its run was stopped "
+                f"(killed or crashed) while writing it ({exc}); run the scenario again") from None
         raise StoreError(f"{path}: not a readable result store ({exc})") from None
+
+
+def _hdf5_signature(path: str | Path) -> bool:
+    try:
+        with open(path, "rb") as handle:
+            return handle.read(8) == b"\x89HDF\r\n\x1a\n"
+    except OSError:
+        return False
 
 
 def open_store(path: str | Path) -> StoredResult:

@@ -15,8 +15,8 @@ from typing import Any
 import numpy as np
 
 from afc_studio.atomic import atomic_output, atomic_write_text
-from afc_studio.engine.result import SimulationResult
-from afc_studio.evaluate.summary import finite_or_none
+from afc_studio.engine.store import AnyResult
+from afc_studio.evaluate.summary import RunSummary, finite_or_none
 from afc_studio.project.model import Project
 
 DATA_FORMATS = {".csv": "time series, CSV", ".mat": "time series, MATLAB", ".json": "summary, JSON"}
@@ -37,7 +37,7 @@ def data_format(path: str | os.PathLike[str]) -> str:
     return suffix
 
 
-def export_result(result: SimulationResult, path: str | os.PathLike[str],
+def export_result(result: AnyResult, path: str | os.PathLike[str],
                   project: Project | None = None) -> None:
     """Write ``result`` in the format named by the extension of ``path`` (see :data:`DATA_FORMATS`).
 
@@ -51,13 +51,13 @@ def export_result(result: SimulationResult, path: str | os.PathLike[str],
         write_summary_json(result, path, project)
 
 
-def _require_samples(result: SimulationResult) -> None:
+def _require_samples(result: AnyResult) -> None:
     if len(result) == 0:
         raise ExportError(f"scenario {result.meta.get('scenario', '?')!r}: the run computed no samples "
                           f"({result.meta.get('status', 'not run')}), nothing to export")
 
 
-def write_csv(result: SimulationResult, path: str | os.PathLike[str]) -> None:
+def write_csv(result: AnyResult, path: str | os.PathLike[str]) -> None:
     """One header row ``name_unit`` (``time_s``, ``tension_1_kN`` …), then one row per sample."""
     _require_samples(result)
     with atomic_output(path) as tmp:
@@ -94,7 +94,7 @@ def _matlab_value(value: Any) -> Any:
     return value
 
 
-def write_mat(result: SimulationResult, path: str | os.PathLike[str]) -> None:
+def write_mat(result: AnyResult, path: str | os.PathLike[str]) -> None:
     """MATLAB file: ``time`` (s) and one variable per signal (per-volume signals as a
     samples × elements matrix, volume 1 in column 1), plus structs ``units`` and
     ``descriptions`` (strings, one field per variable) and ``meta`` (the run's metadata).
@@ -127,16 +127,18 @@ def write_mat(result: SimulationResult, path: str | os.PathLike[str]) -> None:
         savemat(tmp, variables, oned_as="column", do_compression=True, long_field_names=True)
 
 
-def summary_document(result: SimulationResult, project: Project | None = None) -> dict[str, Any]:
-    """The JSON summary: :meth:`~afc_studio.evaluate.summary.RunSummary.to_json` of the run, its
-    status message and, with a project, the evaluation checks (value, limit, margin, pass)."""
+def summary_document(result: AnyResult, project: Project | None = None,
+                     summary: RunSummary | None = None) -> dict[str, Any]:
+    """The JSON summary: :meth:`~afc_studio.evaluate.summary.RunSummary.to_json` of the run (or
+    the given ``summary`` of it, e.g. computed online), its status message and, with a
+    project, the evaluation checks (value, limit, margin, pass)."""
     from dataclasses import asdict
 
     from afc_studio.evaluate.objectives import evaluate
     from afc_studio.evaluate.summary import summarize
 
     _require_samples(result)
-    summary = summarize(result)
+    summary = summarize(result) if summary is None else summary
     document = summary.to_json()
     document["message"] = result.meta.get("message", "")
     if project is not None:
@@ -144,7 +146,7 @@ def summary_document(result: SimulationResult, project: Project | None = None) -
     return finite_or_none(document)
 
 
-def write_summary_json(result: SimulationResult, path: str | os.PathLike[str],
+def write_summary_json(result: AnyResult, path: str | os.PathLike[str],
                        project: Project | None = None) -> None:
     """The run summary as JSON (units in the key names; NaN and infinity as null)."""
     text = json.dumps(summary_document(result, project), indent=2, ensure_ascii=False, allow_nan=False)

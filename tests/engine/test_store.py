@@ -1,0 +1,120 @@
+"""The streamed result store: what a stored run reads back, lazily, and a killed run's store."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from afc_studio.engine.simulation import Simulation
+from afc_studio.engine.store import IncompleteStoreError, StoredResult, StoreError, open_store, store_info
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def stored(example, tmp_path_factory):
+    """(in-memory result, stored result) of the same run of jam-with-couplers."""
+    path = tmp_path_factory.mktemp("store") / "jam.afcrun.h5"
+    memory = Simulation(example, "jam-with-couplers").run_to_end()
+    result = Simulation(example, "jam-with-couplers", store=path).run_to_end()
+    assert isinstance(result, StoredResult)
+    yield memory, result
+    result.close()
+
+
+def test_a_stored_run_reads_back_what_was_computed(stored):
+    memory, result = stored
+    assert len(result) == len(memory) > 0
+    np.testing.assert_array_equal(result.time, memory.time)
+    assert list(result.signals) == list(memory.signals)
+    for name, data in memory.signals.items():
+        np.testing.assert_array_equal(result[name], data)
+    assert result.units == memory.units and result.descriptions == memory.descriptions
+    assert result.meta["status"] == "finished" and result.meta["scenario"] == "jam-with-couplers"
+    assert result.meta["event_times_s"] == memory.meta["event_times_s"]
+    assert result.elements == memory.elements and result.duration == memory.duration
+
+
+def test_a_window_a_volume_and_a_signal_are_read_alone(stored):
+    memory, result = stored
+    view = result.between(99.0, 101.0)
+    expected = memory.between(99.0, 101.0)
+    assert 0 < len(view) == len(expected) < len(result) / 50
+    np.testing.assert_array_equal(view.time, expected.time)
+    np.testing.assert_array_equal(view["tension"], expected["tension"])
+    assert view["tension"].shape == (len(expected), memory.elements)
+    np.testing.assert_array_equal(view.element("tension", 7), expected.element("tension", 7))
+    np.testing.assert_array_equal(result.element("velocity", 3), memory.element("velocity", 3))
+    with pytest.raises(IndexError):
+        result.element("tension", memory.elements + 1)
+    with pytest.raises(KeyError, match="no signal"):
+        result["nothing"]
+    pieces = list(result.blocks(["chain_speed"], values=5000))
+    assert len(pieces) > 1 and all(list(p.signals) == ["chain_speed"] for p in pieces)
+    np.testing.assert_array_equal(np.concatenate([p["chain_speed"] for p in pieces]), memory["chain_speed"])
+
+
+def test_the_csv_of_a_stored_run_is_the_same_file(stored, tmp_path):
+    memory, result = stored
+    memory.to_csv(tmp_path / "memory.csv")
+    result.to_csv(tmp_path / "stored.csv")
+    assert (tmp_path / "memory.csv").read_bytes() == (tmp_path / "stored.csv").read_bytes()
+
+
+def test_a_cancelled_run_leaves_a_complete_store_saying_so(example, tmp_path):
+    path = tmp_path / "cancelled.h5"
+    sim = Simulation(example, "shearer-cutting", store=path)
+    for _chunk in sim.run():
+        sim.cancel()
+    result = sim.result()
+    assert result.meta["status"] == "cancelled" and 0 < len(result)
+    assert store_info(path)["complete"] is True
+
+
+def test_a_file_that_is_no_store_is_refused(tmp_path):
+    path = tmp_path / "other.h5"
+    path.write_bytes(b"not hdf5")
+    with pytest.raises(StoreError, match="other.h5"):
+        open_store(path)
+
+
+KILLED_RUN = """
+import sys
+from afc_studio.engine.simulation import Simulation
+from afc_studio.paths import example_project
+from afc_studio.project import load_project
+sim = Simulation(load_project(example_project()), "shearer-cutting", 200, store=sys.argv[1])
+for chunk in sim.run():
+    print(sim.simulated_time, flush=True)
+"""
+
+
+def test_a_killed_run_s_store_is_reported_incomplete_never_read(tmp_path):
+    path = tmp_path / "killed.afcrun.h5"
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    child = subprocess.Popen([sys.executable, "-c", KILLED_RUN, str(path)], stdout=subprocess.PIPE,
+                             env=env, text=True)
+    try:
+        deadline = time.monotonic() + 120
+        assert child.stdout is not None
+        while time.monotonic() < deadline:  # killed once rows have reached the file
+            line = child.stdout.readline()
+            assert line, "the run ended before it could be killed"
+            if float(line) > 60.0:  # 6000 samples: whole chunks of rows are written
+                break
+        child.send_signal(signal.SIGKILL)
+    finally:
+        child.wait(30)
+    info = store_info(path)
+    assert info["complete"] is False and info["samples"] > 0
+    assert info["meta"]["scenario"] == "shearer-cutting"
+    with pytest.raises(IncompleteStoreError, match=r"incomplete result store") as caught:
+        open_store(path)
+    assert str(path) in str(caught.value) and "killed" in str(caught.value)
