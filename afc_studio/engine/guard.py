@@ -10,7 +10,9 @@ that set the step, the duration and the output interval, with the estimate.
 
 from __future__ import annotations
 
+import shutil
 from dataclasses import dataclass
+from pathlib import Path
 
 from afc_studio.engine.assembly import AssembledModel
 from afc_studio.engine.dq_motor import DqMotor
@@ -73,9 +75,11 @@ def estimate(model: AssembledModel) -> RunEstimate:
     )
 
 
-def check(project: Project, model: AssembledModel) -> RunEstimate:
+def check(project: Project, model: AssembledModel, store_folder: Path | None = None) -> RunEstimate:
     """The estimate of a run of ``model`` (assembled from ``project``); raises
-    :class:`RunTooLargeError` when it stores fewer than two samples or exceeds a limit."""
+    :class:`RunTooLargeError` when it stores fewer than two samples or exceeds a limit. A run
+    streamed to a store in ``store_folder`` is bounded by that disk's free space (its
+    uncompressed size), not by memory."""
     est = estimate(model)
     sc = model.scenario
     where = f"scenario {sc.name!r}"
@@ -94,7 +98,15 @@ def check(project: Project, model: AssembledModel) -> RunEstimate:
         raise RunTooLargeError(
             f"{where}: run refused: {' and '.join(problems)}: {duration} in steps of "
             f"dt = {est.dt:.3g} s, set by {step_reason(project, model)}")
-    if est.result_bytes > MAX_RESULT_BYTES:
+    if store_folder is not None:
+        free = shutil.disk_usage(store_folder).free
+        if est.result_bytes > free:
+            raise RunTooLargeError(
+                f"{where}: run refused: its time series may take up to {est.result_bytes / 1e9:.3g} GB "
+                f"and {store_folder} has {free / 1e9:.3g} GB free: {est.samples} samples × "
+                f"{est.columns} values; free some space, or use fewer elements, a longer output "
+                "interval or a shorter duration")
+    elif est.result_bytes > MAX_RESULT_BYTES:
         raise RunTooLargeError(
             f"{where}: run refused: its time series would take {est.result_bytes / 1e9:.3g} GB "
             f"(limit {MAX_RESULT_BYTES / 1e9:.3g} GB): {duration} / output_interval_s = "

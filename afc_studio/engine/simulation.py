@@ -65,7 +65,9 @@ class Simulation:
         self.project = project
         self.scenario = project.scenario(scenario)
         self.model: AssembledModel = assemble(project, self.scenario, elements, step_scale)
-        self.estimate = guard.check(project, self.model)
+        self.store_path = None if store is None else Path(store)
+        self.estimate = guard.check(project, self.model,
+                                    None if self.store_path is None else self.store_path.parent)
         m = self.model
         self._state = kernel.State(
             x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(2),
@@ -75,7 +77,6 @@ class Simulation:
         self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
         self._chunks: list[SimulationResult] = []
-        self.store_path = None if store is None else Path(store)
         self._writer: StoreWriter | None = None
         self._stored: StoredResult | None = None
         self._last_time = 0.0

@@ -9,8 +9,9 @@ Layout of a store (one run per file):
   attributes ``unit`` and ``description``.
 
 Datasets are chunked by rows (and by columns for wide per-volume signals, so one volume is
-read without the others) and compressed with LZF (fast: the store must not slow a run down).
-Rows are buffered and written a whole chunk at a time, so a chunk is compressed once.
+read without the others) and compressed with Blosc-LZ4 (fast: the store must not slow a run
+down; ``hdf5plugin`` provides the filter). Rows are buffered and written a whole chunk at a
+time, so a chunk is compressed once, on a writer thread.
 
 A store whose ``complete`` flag is missing was written by a run that was killed (or by a
 machine that crashed): :func:`open_store` refuses it with :class:`IncompleteStoreError`,
@@ -21,11 +22,14 @@ from __future__ import annotations
 
 import json
 import math
+import queue
+import threading
 from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 import h5py
+import hdf5plugin
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult, write_csv
@@ -37,6 +41,9 @@ BUFFER_VALUES = 1 << 21  # values buffered before a write: ~16 MB, whatever n is
 MAX_CHUNK_ROWS = 4096
 CHUNK_COLUMNS = 64  # volumes per chunk of a per-volume signal: one volume reads 1/(n/64)
 READ_BLOCK_VALUES = 1 << 21  # values read at a time by :meth:`StoredResult.blocks`
+QUEUED_CHUNKS = 8  # chunks waiting for the writer thread, at most (each ~0.05 s of computing)
+# Blosc's LZ4 with byte shuffling: GB/s, where zlib or LZF would take longer than the run.
+COMPRESSION = dict(hdf5plugin.Blosc(cname="lz4", clevel=1, shuffle=hdf5plugin.Blosc.SHUFFLE))
 
 
 class StoreError(ValueError):
@@ -74,8 +81,11 @@ def _meta_text(meta: Mapping[str, Any]) -> str:
 class StoreWriter:
     """Appends the chunks of one run to a new store at ``path`` (replaced if it exists).
 
-    :meth:`close` writes the final ``meta`` and then the completion flag; a writer that is
-    never closed leaves a store :func:`open_store` reports as incomplete."""
+    A writer thread gathers the chunks into whole chunks of rows, compresses and writes
+    them while the (GIL-free) kernel computes the next ones; at most :data:`QUEUED_CHUNKS`
+    chunks wait, so memory stays bounded. :meth:`close` writes the final ``meta`` and then
+    the completion flag; a writer that is never closed leaves a store :func:`open_store`
+    reports as incomplete. An error of the writer thread is raised by the next call."""
 
     def __init__(self, path: str | Path, meta: Mapping[str, Any]) -> None:
         self.path = Path(path)
@@ -83,28 +93,44 @@ class StoreWriter:
         attrs = self._file.attrs
         attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
         attrs["meta"], attrs["samples"] = _meta_text(meta), 0
+        self._file.flush()
         self._pending: list[SimulationResult] = []
         self._pending_rows = 0
         self._rows = 0
         self._chunk = 0
         self._datasets: dict[str, h5py.Dataset] = {}
-        self._file.flush()
-
-    @property
-    def samples(self) -> int:
-        """Rows appended so far (buffered or written)."""
-        return self._rows + self._pending_rows
+        self._queue: queue.Queue[SimulationResult | None] = queue.Queue(QUEUED_CHUNKS)
+        self._failure: BaseException | None = None
+        self._thread = threading.Thread(target=self._writer, name=f"store {self.path.name}", daemon=True)
+        self._thread.start()
 
     def append(self, chunk: SimulationResult) -> None:
-        """Add a chunk's samples; whole chunks of rows are compressed and written."""
-        if len(chunk) == 0:
-            return
+        """Add a chunk's samples (written by the writer thread)."""
+        self._raise_failure()
+        if len(chunk):
+            self._queue.put(chunk)
+
+    def _writer(self) -> None:
+        """The writer thread: chunks from the queue to the file until None, then the rest."""
+        while (chunk := self._queue.get()) is not None:
+            if self._failure is None:  # after a failure: drained, the caller is told
+                self._guarded(self._add, chunk)
+        if self._failure is None and self._datasets:
+            self._guarded(self._write, False)
+
+    def _guarded(self, action: Any, argument: Any) -> None:
+        try:
+            action(argument)
+        except BaseException as exc:  # noqa: BLE001  (raised again in the caller's thread)
+            self._failure = exc
+
+    def _add(self, chunk: SimulationResult) -> None:
         if not self._datasets:
             self._create(chunk)
         self._pending.append(chunk)
         self._pending_rows += len(chunk)
         if self._pending_rows >= self._chunk:
-            self._write(whole_chunks=True)
+            self._write(True)
 
     def _create(self, first: SimulationResult) -> None:
         width = 1 + sum(int(np.prod(v.shape[1:])) for v in first.signals.values())
@@ -123,7 +149,7 @@ class StoreWriter:
         columns = tuple(like.shape[1:])
         chunks = (self._chunk, *(min(c, CHUNK_COLUMNS) for c in columns))
         return group.create_dataset(name, shape=(0, *columns), maxshape=(None, *columns),
-                                    dtype=like.dtype, chunks=chunks, compression="lzf", shuffle=True)
+                                    dtype=like.dtype, chunks=chunks, **COMPRESSION)
 
     def _write(self, whole_chunks: bool) -> None:
         """Write the buffered rows: only whole chunks (the rest stays buffered) unless at the end."""
@@ -142,11 +168,22 @@ class StoreWriter:
         self._file.attrs["samples"] = end
         self._file.flush()  # the file stays readable (and says how far it got) if the run is killed
 
+    def _stop_writer(self) -> None:
+        if self._thread.is_alive():
+            self._queue.put(None)
+            self._thread.join()
+
+    def _raise_failure(self) -> None:
+        if self._failure is not None:
+            failure, self._failure = self._failure, None
+            raise failure
+
     def close(self, meta: Mapping[str, Any]) -> None:
-        """Write what is buffered and the final ``meta``, then mark the store complete."""
+        """Write what is queued and the final ``meta``, then mark the store complete."""
         if not self._file:
             return
-        self._write(whole_chunks=False)
+        self._stop_writer()
+        self._raise_failure()
         self._file.attrs["meta"] = _meta_text(meta)
         self._file.flush()
         self._file.attrs["complete"] = True  # last: a store without it was never finished
@@ -154,6 +191,7 @@ class StoreWriter:
 
     def abandon(self) -> None:
         """Close without the completion flag (the run did not end normally)."""
+        self._stop_writer()
         if self._file:
             self._file.close()
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
+import numba
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
@@ -36,24 +37,50 @@ from afc_studio.project.model import Chain
 MARGIN_S = 1e-6  # kept beyond the window's edge: the window's own test allows 1e-9
 
 
-class _Extreme:
-    """The largest (``sign`` +1) or smallest (−1) value of a per-volume signal with the
-    time and volume (1-based) of its first occurrence, and each volume's extreme."""
+@numba.njit(cache=True, nogil=True)
+def _column_extremes(values: np.ndarray, offset: int, high: np.ndarray, high_row: np.ndarray,
+                     low: np.ndarray, low_row: np.ndarray) -> None:
+    """Each column's running maximum and minimum with the (global) row of their first
+    occurrence; rows of ``values`` are rows ``offset`` … of the run. One pass over the chunk."""
+    rows, n = values.shape
+    for i in range(rows):
+        for j in range(n):
+            v = values[i, j]
+            if v > high[j]:
+                high[j], high_row[j] = v, offset + i
+            if v < low[j]:
+                low[j], low_row[j] = v, offset + i
 
-    def __init__(self, sign: float) -> None:
-        self.sign = sign
-        self.value, self.time, self.element = -np.inf * sign, np.nan, 0
-        self.by_element: np.ndarray | None = None
+
+class _Extremes:
+    """Each volume's largest and smallest tension, and the run's with the time and volume
+    (1-based) of their first occurrence (as ``np.argmax`` of the whole history finds it)."""
+
+    def __init__(self, n: int) -> None:
+        self.high, self.low = np.full(n, -np.inf), np.full(n, np.inf)
+        self.high_row, self.low_row = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        self.rows = 0
+        self._times: dict[int, float] = {}  # the time of each row an extreme is at
 
     def add(self, time: np.ndarray, values: np.ndarray) -> None:
-        flat = int(np.argmax(values) if self.sign > 0 else np.argmin(values))
-        row, column = np.unravel_index(flat, values.shape)
-        value = float(values.flat[flat])
-        if value * self.sign > self.value * self.sign:  # strictly: the first occurrence stays
-            self.value, self.time, self.element = value, float(time[row]), int(column) + 1
-        reduce = np.maximum if self.sign > 0 else np.minimum
-        chunk = values.max(axis=0) if self.sign > 0 else values.min(axis=0)
-        self.by_element = chunk if self.by_element is None else reduce(self.by_element, chunk)
+        _column_extremes(np.ascontiguousarray(values), self.rows, self.high, self.high_row,
+                         self.low, self.low_row)
+        for row in {*self.high_row.tolist(), *self.low_row.tolist()} - self._times.keys():
+            if row >= self.rows:
+                self._times[row] = float(time[row - self.rows])
+        self.rows += values.shape[0]
+        if len(self._times) > 4 * self.high.shape[0]:  # forget rows no extreme is at any more
+            kept = {*self.high_row.tolist(), *self.low_row.tolist()}
+            self._times = {r: t for r, t in self._times.items() if r in kept}
+
+    def first(self, sign: float) -> tuple[float, float, int]:
+        """(value, time s, volume 1-based) of the largest (``sign`` +1) or smallest (−1)."""
+        values, rows = (self.high, self.high_row) if sign > 0 else (self.low, self.low_row)
+        best = values.max() if sign > 0 else values.min()
+        # Row-major first occurrence: the earliest row, then the lowest volume.
+        candidates = np.flatnonzero(values == best)
+        j = int(candidates[np.argmin(rows[candidates])])
+        return float(best), self._times[int(rows[j])], j + 1
 
 
 class _Drive:
@@ -99,7 +126,7 @@ class OnlineSummary:
         self._frozen = False
         self._first_time: float | None = None
         self._last: SimulationResult | None = None
-        self._max, self._min = _Extreme(+1.0), _Extreme(-1.0)
+        self._extremes: _Extremes | None = None
         sync = meta["synchronous_speed_rpm"]
         self._drives = [_Drive(d, RUN_UP_FRACTION * sync[i]) for i, d in enumerate(self.drives)]
         self._rainflow: StreamingRainflow | None = None
@@ -113,8 +140,9 @@ class OnlineSummary:
             self._first_time = float(chunk.time[0])
         self._keep_window(chunk)
         tension = chunk["tension"]
-        self._max.add(chunk.time, tension)
-        self._min.add(chunk.time, tension)
+        if self._extremes is None:
+            self._extremes = _Extremes(tension.shape[1])
+        self._extremes.add(chunk.time, tension)
         for drive in self._drives:
             drive.add(chunk)
         if self._rainflow is None:
@@ -171,20 +199,21 @@ class OnlineSummary:
             solve_wall_time_s=float(info["solve_wall_time_s"]),
             status=str(info["status"]),
             steady=steady,
-            extremes=self._extremes(),
+            extremes=self._extremes_figures(),
             fatigue=FatigueFigures.of(fatigue),
             final=_final(self._last),
         )
         return summary, fatigue.critical_spectrum
 
-    def _extremes(self) -> Extremes:
-        high, low = self._max, self._min
-        assert high.by_element is not None and low.by_element is not None
+    def _extremes_figures(self) -> Extremes:
+        extremes = self._extremes
+        assert extremes is not None
+        (high, high_t, high_e), (low, low_t, low_e) = extremes.first(+1.0), extremes.first(-1.0)
         return Extremes(
-            max_tension_kN=high.value, max_tension_element=high.element, max_tension_time_s=high.time,
-            min_tension_kN=low.value, min_tension_element=low.element, min_tension_time_s=low.time,
-            max_tension_kN_by_element=tuple(high.by_element.tolist()),
-            min_tension_kN_by_element=tuple(low.by_element.tolist()),
+            max_tension_kN=high, max_tension_element=high_e, max_tension_time_s=high_t,
+            min_tension_kN=low, min_tension_element=low_e, min_tension_time_s=low_t,
+            max_tension_kN_by_element=tuple(extremes.high.tolist()),
+            min_tension_kN_by_element=tuple(extremes.low.tolist()),
             motor_min_speed_rpm=_per_drive([d.min_speed for d in self._drives]),
             motor_max_torque_Nm=_per_drive([d.max_torque for d in self._drives]),
             motor_max_power_kW=_per_drive([d.max_power for d in self._drives]),
