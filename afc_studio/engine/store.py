@@ -121,7 +121,7 @@ class StoreWriter:
     def _guarded(self, action: Any, argument: Any) -> None:
         try:
             action(argument)
-        except BaseException as exc:  # noqa: BLE001  (raised again in the caller's thread)
+        except BaseException as exc:
             self._failure = exc
 
     def _add(self, chunk: SimulationResult) -> None:
@@ -275,7 +275,7 @@ class StoredResult:
         self._stop = max(self._stop, self._start)
         self.meta: dict[str, Any] = json.loads(attrs["meta"])
         self._names: list[str] = json.loads(attrs["signals"]) if "signals" in attrs else []
-        group = self._file["signals"] if "signals" in self._file else {}
+        group = self._file.get("signals", {})
         self.units = {n: str(group[n].attrs["unit"]) for n in self._names}
         self.descriptions = {n: str(group[n].attrs["description"]) for n in self._names}
         self.signals: Mapping[str, np.ndarray] = _LazySignals(self)

@@ -105,7 +105,8 @@ def rounding_step_kN(chain: Chain) -> float:
 def cycle_damage(chain: Chain, cycles: np.ndarray) -> np.ndarray:
     """Miner's damage of each cycle, rows (range kN, mean kN, count, …)."""
     to_mpa = 1e3 / link_section_mm2(chain)
-    return cycles[:, 2] / cycles_to_failure(chain, cycles[:, 0] * to_mpa, cycles[:, 1] * to_mpa)
+    damage: np.ndarray = cycles[:, 2] / cycles_to_failure(chain, cycles[:, 0] * to_mpa, cycles[:, 1] * to_mpa)
+    return damage
 
 
 def fatigue(result: SimulationResult, chain: Chain, loop_length_m: float,

@@ -12,7 +12,7 @@ with the Miner's damage of the cycles closed so far. Memory is flat in simulated
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
 import numba
@@ -225,8 +225,10 @@ def _per_drive(values: Sequence[float]) -> Any:
     return tuple(float(v) for v in values)
 
 
-def summarize_blocks(meta: Mapping[str, Any], blocks: Any,
-                     history_kN: Callable[[int], np.ndarray] | None = None) -> tuple[RunSummary, LoadSpectrum]:
+def summarize_blocks(
+    meta: Mapping[str, Any], blocks: Iterable[SimulationResult],
+    history_kN: Callable[[int], np.ndarray] | None = None,
+) -> tuple[RunSummary, LoadSpectrum]:
     """The summary of a run given as consecutive pieces ``blocks`` (e.g. read from its store)."""
     online = OnlineSummary(meta)
     for block in blocks:

@@ -74,14 +74,14 @@ def test_a_cancelled_run_leaves_a_complete_store_saying_so(example, tmp_path):
     for _chunk in sim.run():
         sim.cancel()
     result = sim.result()
-    assert result.meta["status"] == "cancelled" and 0 < len(result)
+    assert result.meta["status"] == "cancelled" and len(result) > 0
     assert store_info(path)["complete"] is True
 
 
 def test_a_file_that_is_no_store_is_refused(tmp_path):
     path = tmp_path / "other.h5"
     path.write_bytes(b"not hdf5")
-    with pytest.raises(StoreError, match="other.h5"):
+    with pytest.raises(StoreError, match=r"other\.h5"):
         open_store(path)
 
 
