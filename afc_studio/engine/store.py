@@ -266,18 +266,22 @@ class StoredResult:
     rows, signals and volumes asked for. :meth:`between` gives a view of a time window (no
     data read); :meth:`blocks` iterates the samples in bounded pieces. ``path`` is the file."""
 
-    def __init__(self, path: Path, rows: slice = slice(None), handle: h5py.File | None = None) -> None:
+    def __init__(self, path: Path, rows: slice = slice(None), handle: h5py.File | None = None,
+                 group: str = "/") -> None:
         self.path = path
         self._file = handle if handle is not None else h5py.File(path, "r")
-        attrs = self._file.attrs
+        self.group = group
+        self._root = self._file[group]
+        attrs = self._root.attrs
         total = int(attrs["samples"])
         self._start, self._stop, _ = rows.indices(total)
         self._stop = max(self._stop, self._start)
         self.meta: dict[str, Any] = json.loads(attrs["meta"])
         self._names: list[str] = json.loads(attrs["signals"]) if "signals" in attrs else []
-        group = self._file.get("signals", {})
-        self.units = {n: str(group[n].attrs["unit"]) for n in self._names}
-        self.descriptions = {n: str(group[n].attrs["description"]) for n in self._names}
+        signals = self._root.get("signals", {})
+        self.units = {n: str(signals[n].attrs["unit"]) for n in self._names}
+        self.descriptions = {n: str(signals[n].attrs["description"]) for n in self._names}
+        self._total = total
         self.signals: Mapping[str, np.ndarray] = _LazySignals(self)
         self._time: np.ndarray | None = None
 
@@ -311,7 +315,7 @@ class StoredResult:
         first = int(np.searchsorted(time, start - 1e-9, side="left"))
         last = int(np.searchsorted(time, end + 1e-9, side="right"))
         view = StoredResult(self.path, slice(self._start + first, self._start + max(first, last)),
-                            self._file)
+                            self._file, self.group)
         view._time = time[first:max(first, last)]
         return view
 
@@ -353,10 +357,25 @@ class StoredResult:
     def closed(self) -> bool:
         return not self._file
 
+    @property
+    def whole(self) -> bool:
+        """Whether the view holds every sample of its store (not a window of it)."""
+        return self._start == 0 and self._stop == self._total
+
+    def copy_to(self, group: h5py.Group, name: str) -> None:
+        """The whole stored run into ``group[name]`` (another file's), its chunks copied as
+        they are compressed; a window is written afresh, a block at a time."""
+        if self.whole:
+            group.copy(self._root, name)
+        else:
+            write_result(group.create_group(name), self)
+
     def _dataset(self, name: str) -> h5py.Dataset:
-        return self._file["time"] if name == "time" else self._file["signals"][name]
+        return self._root["time"] if name == "time" else self._root["signals"][name]
 
     def _read(self, name: str, rows: slice) -> np.ndarray:
+        if name == "time" and "time" not in self._root:
+            return np.zeros(0)  # a run that stored no sample
         begin, end, _ = rows.indices(len(self))
         return np.asarray(self._dataset(name)[self._start + begin:self._start + max(begin, end)])
 
@@ -364,7 +383,7 @@ class StoredResult:
         if self._time is not None:
             return float(self._time[index])
         position = self._start + index if index >= 0 else self._stop + index
-        return float(self._file["time"][position])
+        return float(self._root["time"][position])
 
     def _empty(self) -> SimulationResult:
         """No samples, the signals' shapes: what :meth:`SimulationResult.columns` names."""
@@ -373,3 +392,41 @@ class StoredResult:
 
 
 AnyResult = SimulationResult | StoredResult  # a run in memory or in its store
+
+
+def write_result(group: h5py.Group, result: AnyResult) -> None:
+    """A complete store of ``result`` in ``group`` (a file's root or a group of it), written
+    a block at a time (a stored run is not loaded whole)."""
+    attrs = group.attrs
+    attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
+    attrs["meta"], attrs["samples"] = _meta_text(result.meta), len(result)
+    attrs["signals"] = json.dumps(list(result.signals))
+    if len(result) == 0:
+        attrs["complete"] = True
+        return
+    names = list(result.signals)
+    first = next(iter(result.blocks(names)))
+    width = 1 + sum(int(np.prod(v.shape[1:])) for v in first.signals.values())
+    rows = chunk_rows(width)
+    datasets = {"time": _fixed_dataset(group, "time", first.time, len(result), rows)}
+    datasets["time"].attrs["unit"] = "s"
+    signals = group.create_group("signals")
+    for name in names:
+        dataset = _fixed_dataset(signals, name, first.signals[name], len(result), rows)
+        dataset.attrs["unit"] = result.units.get(name, "")
+        dataset.attrs["description"] = result.descriptions.get(name, "")
+        datasets[name] = dataset
+    at = 0
+    for block in result.blocks(names):
+        end = at + len(block)
+        for name, dataset in datasets.items():
+            dataset[at:end] = block.time if name == "time" else block.signals[name]
+        at = end
+    attrs["complete"] = True
+
+
+def _fixed_dataset(group: h5py.Group, name: str, like: np.ndarray, samples: int, rows: int) -> h5py.Dataset:
+    columns = tuple(like.shape[1:])
+    chunks = (min(rows, samples), *(min(c, CHUNK_COLUMNS) for c in columns))
+    return group.create_dataset(name, shape=(samples, *columns), dtype=like.dtype, chunks=chunks,
+                                **COMPRESSION)

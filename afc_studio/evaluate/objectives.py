@@ -5,14 +5,14 @@ from __future__ import annotations
 import numpy as np
 
 from afc_studio.checks import Check
-from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import AnyResult
 from afc_studio.evaluate.summary import Extremes, RunSummary, SteadyFigures, steady_window, summarize
 from afc_studio.project.model import Project
 
 SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its steady value
 
 
-def time_to_steady(result: SimulationResult) -> float | None:
+def time_to_steady(result: AnyResult) -> float | None:
     """Time in s after which the chain speed stays within ±2 % of its steady value, up to
     the first event; None when the chain has no steady motion (e.g. it never ran)."""
     start, end = steady_window(result)
@@ -27,14 +27,30 @@ def time_to_steady(result: SimulationResult) -> float | None:
     return float(before.time[min(last + 1, len(before) - 1)])
 
 
-def tension_envelope(result: SimulationResult) -> tuple[np.ndarray, np.ndarray]:
-    """(maximum, minimum) tension of each spring over the run, kN; index 0 is F_1."""
-    tension = result["tension"]
-    return tension.max(axis=0), tension.min(axis=0)
+def tension_envelope(result: AnyResult) -> tuple[np.ndarray, np.ndarray]:
+    """(maximum, minimum) tension of each spring over the run, kN; index 0 is F_1 (a stored
+    run is read a block at a time)."""
+    parts = [(b["tension"].max(axis=0), b["tension"].min(axis=0)) for b in result.blocks(["tension"])]
+    return np.max([p[0] for p in parts], axis=0), np.min([p[1] for p in parts], axis=0)
+
+
+def lowest(result: AnyResult, name: str = "tension") -> tuple[float, float, int]:
+    """(value, time s, volume 1-based) of the first lowest value of a per-volume signal, as
+    ``np.argmin`` of the whole history finds it (a stored run is read a block at a time)."""
+    best = (np.inf, np.nan, 0)
+    for block in result.blocks([name]):
+        values = block[name]
+        row, column = np.unravel_index(int(np.argmin(values)), values.shape)
+        value = float(values[row, column])
+        if value < best[0] or np.isnan(value):
+            best = (value, float(block.time[row]), int(column) + 1)
+            if np.isnan(value):
+                break  # argmin's answer: the first NaN
+    return best
 
 
 def evaluate(
-    result: SimulationResult, project: Project, summary: RunSummary | None = None
+    result: AnyResult, project: Project, summary: RunSummary | None = None
 ) -> list[Check]:
     """All stage-3 checks of one run, in the order an engineer reads them. Pass the run's
     :func:`summarize` when it is at hand: its fatigue count is the costly part."""
@@ -97,21 +113,19 @@ def _peak_check(project: Project, extremes: Extremes) -> Check:
     )
 
 
-def _running_checks(project: Project, result: SimulationResult) -> list[Check]:
+def _running_checks(project: Project, result: AnyResult) -> list[Check]:
     """The lowest tension once the chain runs, and the time it takes to get there."""
     obj = project.objectives
     # Slack matters once the chain runs: at standstill a chain without pretension is slack
     # by definition. So the minimum is taken from the end of the run-up on.
     settle = time_to_steady(result)
     running = result.between(settle, float(result.time[-1])) if settle is not None else result
-    tension = running["tension"]
-    at = np.unravel_index(int(np.argmin(tension)), tension.shape)
-    low = float(tension[at])
+    low, low_time, low_element = lowest(running)
     return [
         Check(
             "Minimum tension while running", low, "kN", f"> {obj.min_tension_kN:g} kN (else slack chain)",
             low > obj.min_tension_kN, low - obj.min_tension_kN,
-            f"element {at[1] + 1}, t = {running.time[at[0]]:.2f} s"
+            f"element {low_element}, t = {low_time:.2f} s"
             + (f" (from the end of run-up at {settle:.1f} s)" if settle is not None else ""),
         ),
         Check(

@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from afc_studio.checks import Check
-from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import AnyResult
 from afc_studio.evaluate.fatigue import LoadSpectrum, spectrum
 from afc_studio.evaluate.objectives import evaluate
 from afc_studio.evaluate.summary import (
@@ -35,7 +35,7 @@ def evaluation_basis(project: Project) -> dict[str, Any]:
     }
 
 
-def critical_spectrum(result: SimulationResult, summary: RunSummary) -> LoadSpectrum:
+def critical_spectrum(result: AnyResult, summary: RunSummary) -> LoadSpectrum:
     """Rainflow range/mean histogram (kN) of the volume the summary found most damaged."""
     return spectrum(result.element("tension", summary.fatigue.life_critical_element))
 
@@ -46,7 +46,7 @@ class EvaluatedRun:
     :func:`evaluation_basis`). ``error`` says why the run could not be evaluated; then
     ``summary`` and ``spectrum`` may be None and ``checks`` is empty."""
 
-    result: SimulationResult
+    result: AnyResult
     summary: RunSummary | None
     checks: list[Check]
     spectrum: LoadSpectrum | None
@@ -72,12 +72,14 @@ class EvaluatedRun:
         return replace(self, checks=checks, basis=basis, error=None)
 
 
-def evaluate_run(result: SimulationResult, project: Project) -> EvaluatedRun:
-    """Summary, checks and critical load spectrum of ``result`` against ``project``; a run
-    that cannot be evaluated is returned with the reason in ``error``, not raised."""
+def evaluate_run(result: AnyResult, project: Project,
+                 computed: tuple[RunSummary, LoadSpectrum] | None = None) -> EvaluatedRun:
+    """Summary, checks and critical load spectrum of ``result`` against ``project`` (the
+    summary and spectrum given as ``computed`` when they are at hand, e.g. computed online);
+    a run that cannot be evaluated is returned with the reason in ``error``, not raised."""
     basis = evaluation_basis(project)
     try:
-        summary, load = summarize_with_spectrum(result)
+        summary, load = summarize_with_spectrum(result) if computed is None else computed
     except FAILURES as exc:
         return EvaluatedRun(result, None, [], None, basis, str(exc))
     try:

@@ -168,7 +168,7 @@ def _read(cls: Any, entry: dict[str, Any]) -> Any:
     return cls(**values)
 
 
-def steady_window(result: SimulationResult) -> tuple[float, float]:
+def steady_window(result: AnyResult) -> tuple[float, float]:
     """(start, end) in s: the 10 s before the first event (jam, trip), else the last 10 s."""
     end = float(result.time[-1])
     events = [t for t in result.meta.get("event_times_s", []) if t <= end]

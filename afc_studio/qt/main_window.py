@@ -216,6 +216,7 @@ class MainWindow(QMainWindow):
             event.ignore()
             return
         self.controller.shutdown()
+        self.session.close_runs()
         self.study_page.shutdown()
         self.close_calibrate()
         self.exports.close()

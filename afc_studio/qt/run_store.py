@@ -1,24 +1,36 @@
-"""Runs kept with their project: the hash of what a run simulated, and the sidecar file that
-holds the time series of the runs saved with a project (``name.afc`` → ``name.runs.npz``).
+"""Runs kept with their project: the hash of what a run simulated, the stores of the
+session's runs, and the sidecar file that holds the time series of the runs saved with a
+project (``name.afc`` → ``name.runs.h5``).
 
-The sidecar is a compressed NumPy archive (numpy is already a dependency; no pickles: every
-entry is a plain array, the metadata JSON text). It is written atomically next to the project.
+A GUI run streams to a result store of its own in the user's data folder (``runs/``); the
+session holds the stores open, not arrays, and deletes the ones it owns when a run is
+discarded. The sidecar is a store of stores: one group per run (``r0``, ``r1`` …, in the
+layout of :mod:`afc_studio.engine.store`, their chunks copied as they are), written
+atomically next to the project; its runs are read lazily when the project is opened. The
+sidecar of earlier versions, a compressed NumPy archive ``name.runs.npz``, is still read.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import uuid
 from pathlib import Path
-from typing import Any
 
+import h5py
 import numpy as np
 
 from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
+from afc_studio.engine.store import AnyResult, StoredResult, write_result
+from afc_studio.paths import user_data_dir
 from afc_studio.project.model import Project
 
-SIDECAR_SUFFIX = ".runs.npz"
+SIDECAR_SUFFIX = ".runs.h5"
+OLD_SIDECAR_SUFFIX = ".runs.npz"  # before the store format: a NumPy archive, read only
+SIDECAR_FORMAT = "afc-studio-runs"
+RUNS_FOLDER = "runs"  # in the user's data folder: the stores of the session's runs
 # Project parts a run does not depend on (bookkeeping, metadata and the evaluation's objectives).
 NOT_SIMULATED = {"objectives", "compared_runs", "name", "notes", "stage_states", "info", "kept_runs"}
 
@@ -35,29 +47,73 @@ def inputs_hash(project: Project, scenario: str) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode("utf-8")).hexdigest()
 
 
+def runs_folder() -> Path:
+    """Where GUI runs stream their stores: ``runs/`` in the user's data folder (made)."""
+    folder = user_data_dir() / RUNS_FOLDER
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+def new_store_path() -> Path:
+    """A new store file name for a GUI run."""
+    return runs_folder() / f"{uuid.uuid4().hex}{STORE_SUFFIX}"
+
+
+def discard(result: AnyResult) -> None:
+    """Free a run: close its store, and delete the file when it is one of the session's own
+    (in :func:`runs_folder`, not a project's sidecar)."""
+    if isinstance(result, StoredResult):
+        result.close()
+        if result.path.parent == runs_folder():
+            result.path.unlink(missing_ok=True)
+
+
 def sidecar_path(project_path: Path) -> Path:
-    """Where the time series of a project's runs are kept: beside it, ``name.runs.npz``."""
+    """Where the time series of a project's runs are kept: beside it, ``name.runs.h5``."""
     return project_path.with_name(project_path.stem + SIDECAR_SUFFIX)
 
 
-def save_series(path: Path, results: dict[str, SimulationResult]) -> None:
-    """Write the results (scenario name → result) to the sidecar ``path`` atomically."""
-    arrays: dict[str, np.ndarray] = {}
-    index: list[dict[str, Any]] = []
-    for k, (name, result) in enumerate(results.items()):
-        arrays[f"r{k}_time"] = result.time
-        for s, values in enumerate(result.signals.values()):
-            arrays[f"r{k}_s{s}"] = values
-        index.append({"scenario": name, "signals": list(result.signals), "units": result.units,
-                      "descriptions": result.descriptions, "meta": _plain(result.meta)})
-    arrays["index"] = np.array(json.dumps(index, ensure_ascii=False))
-    with atomic_output(path) as tmp, open(tmp, "wb") as out:
-        np.savez_compressed(out, **arrays)  # type: ignore[arg-type]
+def old_sidecar_path(project_path: Path) -> Path:
+    """The sidecar of earlier versions, ``name.runs.npz``."""
+    return project_path.with_name(project_path.stem + OLD_SIDECAR_SUFFIX)
 
 
-def load_series(path: Path) -> dict[str, SimulationResult]:
-    """The results kept in the sidecar ``path`` (scenario name → result); {} when there is
-    none. Raises ValueError for a file that is not one."""
+def save_series(path: Path, results: dict[str, AnyResult]) -> None:
+    """Write the results (scenario name → result) to the sidecar store ``path`` atomically
+    (a stored run's compressed chunks are copied, not read)."""
+    with atomic_output(path) as tmp, h5py.File(tmp, "w") as out:
+        out.attrs["format"] = SIDECAR_FORMAT
+        out.attrs["runs"] = json.dumps(list(results), ensure_ascii=False)
+        for k, result in enumerate(results.values()):
+            if isinstance(result, StoredResult):
+                result.copy_to(out, f"r{k}")
+            else:
+                write_result(out.create_group(f"r{k}"), result)
+
+
+def load_runs(project_path: Path) -> dict[str, AnyResult]:
+    """The runs kept beside the project ``project_path`` (scenario name → result): read
+    lazily from its sidecar store, or whole from an older NumPy sidecar; {} when there is
+    none. Raises ValueError for a file that is not one, or holds an incomplete run."""
+    path = sidecar_path(project_path)
+    if not path.is_file():
+        return load_old_series(old_sidecar_path(project_path))
+    try:
+        with h5py.File(path, "r") as handle:
+            if handle.attrs.get("format") != SIDECAR_FORMAT:
+                raise ValueError("no runs index")
+            names = json.loads(handle.attrs["runs"])
+            for k, name in enumerate(names):
+                if not bool(handle[f"r{k}"].attrs.get("complete", False)):
+                    raise ValueError(f"the run of {name!r} is incomplete")
+        return {name: StoredResult(path, group=f"r{k}") for k, name in enumerate(names)}
+    except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError) as exc:
+        raise ValueError(f"{path}: not a runs file of AFC Studio ({exc})") from None
+
+
+def load_old_series(path: Path) -> dict[str, AnyResult]:
+    """The results kept in the older NumPy sidecar ``path`` (scenario name → result, in
+    memory); {} when there is none. Raises ValueError for a file that is not one."""
     if not path.is_file():
         return {}
     try:
@@ -72,16 +128,3 @@ def load_series(path: Path) -> dict[str, SimulationResult]:
     except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError) as exc:
         raise ValueError(f"{path}: not a runs file of AFC Studio ({exc})") from None
     return results
-
-
-def _plain(value: Any) -> Any:
-    """``value`` with NumPy scalars and arrays turned into JSON's numbers and lists."""
-    if isinstance(value, dict):
-        return {str(k): _plain(v) for k, v in value.items()}
-    if isinstance(value, list | tuple):
-        return [_plain(v) for v in value]
-    if isinstance(value, np.ndarray):
-        return value.tolist()
-    if isinstance(value, np.generic):
-        return value.item()
-    return value

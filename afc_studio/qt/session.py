@@ -25,7 +25,15 @@ from afc_studio.project.consistency import DESIGN_OBJECTIVES
 from afc_studio.project.model import KeptRun, Project
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.measured import MeasuredSeries
-from afc_studio.qt.run_store import NOT_SIMULATED, inputs_hash, load_series, save_series, sidecar_path
+from afc_studio.qt.run_store import (
+    NOT_SIMULATED,
+    discard,
+    inputs_hash,
+    load_runs,
+    old_sidecar_path,
+    save_series,
+    sidecar_path,
+)
 from afc_studio.qt.tasks import TaskRunner
 from afc_studio.qt.worker import RunController
 
@@ -94,6 +102,7 @@ class Session(QObject):
         self._starting: KeptRun | None = None
         self._scenario_names = [sc.name for sc in project.scenarios]
         self.keep_series = False  # save the runs' time series in the sidecar file
+        self._held: list[Any] = []  # every result the session received, until freed
         self.load_problem: str | None = None  # why the sidecar of the file opened was not read
         self._restore_stages(project)
         self._restore_runs(project, path)
@@ -174,8 +183,10 @@ class Session(QObject):
 
     def add_run(self, run: EvaluatedRun | None) -> None:
         """A run ended (finished, cancelled or failed): the last one shown, and, with samples,
-        the session's run of its scenario and the current run."""
+        the session's run of its scenario and the current run. The run it replaces is freed
+        (its store closed, and deleted when the session's own)."""
         if run is not None:
+            self._held.append(run.result)
             self.last_run = run
         if run is not None and len(run.result):
             if run.result.meta.get("status") == "finished":
@@ -186,8 +197,17 @@ class Session(QObject):
             self.records[run.scenario] = self._record(run)
             self.current_name = run.scenario
             self.compared.add(run.scenario)  # a new run is compared with those before
+            self._release_unused()
             self.runs_changed.emit(run.scenario)
         self.states_changed.emit()
+
+    def _release_unused(self, keep_none: bool = False) -> None:
+        """Free the results no run of the session (nor stage 2's last run) holds any more."""
+        held = [] if keep_none else [r.result for r in (*self.runs.values(), self.last_run) if r is not None]
+        for result in list(self._held):
+            if not any(result is h for h in held):
+                self._held.remove(result)
+                discard(result)
 
     def start_run(self, scenario: str, playback_s: float) -> None:
         """Run ``scenario`` of the document's project, noting what it simulates."""
@@ -240,6 +260,8 @@ class Session(QObject):
             self.states_changed.emit()
 
     def clear_runs(self) -> None:
+        """Forget every run, freeing their stores (a project closed, another opened)."""
+        self._release_unused(keep_none=True)
         self.runs.clear()
         self.records.clear()
         self.compared.clear()
@@ -302,12 +324,14 @@ class Session(QObject):
 
     def save_series(self, project_path: Path) -> None:
         """Write the runs' time series beside ``project_path`` when asked to (else remove a
-        sidecar left from before, which would no longer match). Raises OSError."""
+        sidecar left from before, which would no longer match; an older NumPy sidecar goes
+        either way). Raises OSError."""
         target = sidecar_path(project_path)
         if self.keep_series and self.runs:
             save_series(target, {name: run.result for name, run in self.runs.items()})
         else:
             target.unlink(missing_ok=True)
+        old_sidecar_path(project_path).unlink(missing_ok=True)
 
     def load(self, project: Project, path: Path | None) -> None:
         """Start over on ``project`` (opened, new or recovered): the stages as the file saved
@@ -330,17 +354,20 @@ class Session(QObject):
         if path is None or not any(r.series for r in project.kept_runs):
             return
         try:
-            series = load_series(sidecar_path(path))
+            series = load_runs(path)
         except ValueError as exc:
             self.load_problem = str(exc)
             return
         for name, record in self.records.items():
             if record.series and name in series:
-                run = evaluate_run(series[name], project)
+                run = evaluate_run(series.pop(name), project)
+                self._held.append(run.result)
                 self.runs[name] = run
                 self.last_run = run
                 self.current_name = name
                 self.compared.add(name)
+        for unused in series.values():
+            discard(unused)
         self.keep_series = bool(self.runs)
 
     def _restore_stages(self, project: Project) -> None:
@@ -349,6 +376,11 @@ class Session(QObject):
         self.run_basis = _restored(saved[1], run_basis(project))
 
     def shutdown(self) -> None:
-        """Stop every task and wait for its thread (at window close)."""
+        """Stop every task and wait for its thread (at window close); free every run's store."""
         self.controller.shutdown()
         self.reports.shutdown()
+        self.close_runs()
+
+    def close_runs(self) -> None:
+        """Free every run's store (the window closes): closed, and deleted when the session's own."""
+        self._release_unused(keep_none=True)

@@ -13,8 +13,10 @@ curves and can cancel; a cancelled run keeps the samples shown.
 from __future__ import annotations
 
 import math
+import threading
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -22,76 +24,17 @@ from PySide6.QtCore import QObject, QTimer, Signal
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.project.model import Project
+from afc_studio.qt.run_store import new_store_path
 from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 
 if TYPE_CHECKING:
-    from collections.abc import Iterator
+    from collections.abc import Generator, Iterator
 
     from afc_studio.evaluate.run import EvaluatedRun
 
 EMIT_INTERVAL_S = 0.1  # 10 updates a second: smooth enough, and leaves the GUI thread idle
 DEFAULT_PLAYBACK_S = 3.0
 CATCH_UP = 1.5  # a tick reveals at most this many intervals' worth of the playback
-
-
-class ResultBuffer:
-    """Chunks of one run joined into growing arrays (amortised O(1) appends)."""
-
-    def __init__(self, meta: dict[str, Any]) -> None:
-        self.meta = dict(meta)
-        self._time = np.zeros(0)
-        self._signals: dict[str, np.ndarray] = {}
-        self._units: dict[str, str] = {}
-        self._descriptions: dict[str, str] = {}
-        self._length = 0
-
-    def __len__(self) -> int:
-        return self._length
-
-    @property
-    def end_time(self) -> float:
-        """Simulated time of the last sample, s (0 when empty)."""
-        return float(self._time[self._length - 1]) if self._length else 0.0
-
-    def append(self, chunk: SimulationResult) -> None:
-        rows = len(chunk)
-        if rows == 0:
-            return
-        if not self._signals:
-            self._units, self._descriptions = dict(chunk.units), dict(chunk.descriptions)
-        needed = self._length + rows
-        if needed > self._time.shape[0]:
-            capacity = max(needed, 2 * self._time.shape[0], 1024)
-            self._time = _grow(self._time, capacity, self._length)
-            for name, data in chunk.signals.items():
-                old = self._signals.get(name)
-                self._signals[name] = (
-                    np.zeros((capacity, *data.shape[1:]))
-                    if old is None
-                    else _grow(old, capacity, self._length)
-                )
-        self._time[self._length : needed] = chunk.time
-        for name, data in chunk.signals.items():
-            self._signals[name][self._length : needed] = data
-        self._length = needed
-
-    def result(self, **meta: Any) -> SimulationResult:
-        """A copy of the samples so far, ``meta`` updated with the given keys."""
-        n = self._length
-        info = {**self.meta, **meta, "simulated_time_s": self.end_time}
-        return SimulationResult(
-            self._time[:n].copy(),
-            {k: v[:n].copy() for k, v in self._signals.items()},
-            dict(self._units),
-            dict(self._descriptions),
-            info,
-        )
-
-
-def _grow(array: np.ndarray, capacity: int, used: int) -> np.ndarray:
-    bigger = np.zeros((capacity, *array.shape[1:]))
-    bigger[:used] = array[:used]
-    return bigger
 
 
 def _split(chunk: SimulationResult, until_s: float) -> tuple[SimulationResult, SimulationResult]:
@@ -136,57 +79,102 @@ def _release(
     return (_join(out) if out else None), rest
 
 
-def simulation_task(
-    state: TaskState, project: Project, scenario: str, elements: int | None
-) -> Iterator[dict[str, Any] | SimulationResult]:
-    """Run ``scenario`` of ``project``: yields the run's meta (a dict) first, then each chunk
-    the engine computes; returns ``(evaluated run, failure message or None)``, evaluated here
-    and not on the GUI thread (a 2000-volume run takes a second or two: the fatigue count
-    covers every volume).
+@dataclass(frozen=True)
+class StoreHandoff:
+    """A GUI run's store: its file, ``closed`` once complete (set however the run ends),
+    ``keep``, set by a cancel that keeps the samples shown (else a cancelled run's store is
+    deleted), and ``superseded`` by a newer run: whichever of the task and the controller
+    sees the other's flag deletes the store (a superseded run leaves no file)."""
 
-    On :class:`TaskCancelled` the engine stops and the task ends with nothing: the controller
-    keeps the samples it has shown."""
+    path: Path
+    closed: threading.Event = field(default_factory=threading.Event)
+    keep: threading.Event = field(default_factory=threading.Event)
+    superseded: threading.Event = field(default_factory=threading.Event)
+
+    def supersede(self, result: EvaluatedRun | None = None) -> None:
+        """A newer run replaces this one: its store goes, now if the run has ended."""
+        self.superseded.set()
+        if self.closed.is_set():
+            if result is not None:
+                result.result.close()
+            self.path.unlink(missing_ok=True)
+
+
+def simulation_task(
+    state: TaskState, project: Project, scenario: str, elements: int | None, store: StoreHandoff
+) -> Iterator[dict[str, Any] | SimulationResult]:
+    """Run ``scenario`` of ``project`` streamed to the result store ``store``: yields the
+    run's meta (a dict) first, then each chunk the engine computes; returns ``(evaluated
+    run, failure message or None)``. The summary is computed online while the run streams
+    (a 2000-volume run's fatigue count covers every volume), so nothing but the store holds
+    the history.
+
+    On :class:`TaskCancelled` the engine stops, the store is closed as a cancelled run (or
+    deleted) and the task ends with nothing: the controller keeps the samples it has shown."""
+    try:
+        outcome = yield from _stream(state, project, scenario, elements, store.path)
+    except TaskCancelled:
+        if not store.keep.is_set():
+            store.path.unlink(missing_ok=True)
+        raise
+    finally:
+        store.closed.set()
+    if store.superseded.is_set():  # nobody will show this run
+        if outcome[0] is not None:
+            outcome[0].result.close()
+        store.path.unlink(missing_ok=True)
+    return outcome
+
+
+def _stream(
+    state: TaskState, project: Project, scenario: str, elements: int | None, store: Path
+) -> Generator[dict[str, Any] | SimulationResult, None, tuple[EvaluatedRun | None, str | None]]:
     # Imported here: NumPy's and Numba's start-up cost is paid by the first run, not at launch.
     from afc_studio.engine.simulation import Simulation, SolverError
+    from afc_studio.evaluate.online import OnlineSummary
     from afc_studio.evaluate.run import evaluate_run
 
-    simulation = Simulation(project, scenario, elements)
-    buffer = ResultBuffer(simulation.result().meta)  # cheap before the first chunk
-    yield buffer.meta
+    simulation = Simulation(project, scenario, elements, store=store)
+    yield simulation.meta
+    online = OnlineSummary(simulation.meta)
     # Cancel is also looked at between kernel calls that store no sample (tiny steps).
     chunks = simulation.run(lambda: state.cancelled and simulation.cancel())
     failure: str | None = None
     try:
         for chunk in chunks:
-            buffer.append(chunk)
+            online.add(chunk)
             yield chunk
+        if state.cancelled:
+            raise TaskCancelled
     except SolverError as exc:
         failure = str(exc)
     except TaskCancelled:
         simulation.cancel()
         chunks.close()
+        simulation.interrupted("cancelled")
+        simulation.result()  # the store is complete, as a cancelled run
         raise
-    if state.cancelled:
-        raise TaskCancelled
-    final = {
-        "status": simulation.status,
-        "message": simulation.message,
-        "solve_wall_time_s": simulation.solve_wall_time_s,
-    }
-    kept = evaluate_run(buffer.result(**final), project) if len(buffer) or failure is None else None
-    return kept, failure
+    result = simulation.result()
+    if not len(result):
+        return (evaluate_run(result, project) if failure is None else None), failure
+    computed = online.summary(result.meta, lambda j: result.element("tension", j + 1))
+    return evaluate_run(result, project, computed), failure
 
 
 def kept_task(
-    state: TaskState, meta: dict[str, Any], chunks: list[SimulationResult], project: Project, message: str
+    state: TaskState, store: StoreHandoff, until_s: float, project: Project, message: str
 ) -> EvaluatedRun:
-    """The samples shown of a cancelled run joined and evaluated, off the GUI thread."""
+    """The samples shown of a cancelled run (up to ``until_s``) read from its store, once the
+    cancelled run has closed it, and evaluated, off the GUI thread."""
+    from afc_studio.engine.store import open_store
     from afc_studio.evaluate.run import evaluate_run
 
-    buffer = ResultBuffer(meta)
-    for chunk in chunks:
-        buffer.append(chunk)
-    return evaluate_run(buffer.result(status="cancelled", message=message), project)
+    while not store.closed.is_set():
+        state.wait(0.02)
+    stored = open_store(store.path)
+    shown = stored.between(-math.inf, until_s)
+    shown.meta = {**stored.meta, "status": "cancelled", "message": message, "simulated_time_s": until_s}
+    return evaluate_run(shown, project)
 
 
 @dataclass
@@ -197,17 +185,14 @@ class _Playback:
     project: Project
     duration_s: float
     rate: float  # simulated seconds revealed per wall second (inf: as received)
+    store: StoreHandoff
     meta: dict[str, Any] = field(default_factory=dict)
     pending: list[SimulationResult] = field(default_factory=list)
-    shown: list[SimulationResult] = field(default_factory=list)
+    shown_until: float = 0.0  # simulated time of the last sample revealed, s
+    shown: bool = False  # some samples were revealed
     started: float | None = None  # wall clock of the first samples, s
     computed: tuple[EvaluatedRun | None, str | None] | None = None
     keeping: bool = False  # cancelled: the shown samples are being evaluated
-
-    @property
-    def shown_until(self) -> float:
-        """Simulated time of the last sample revealed, s."""
-        return float(self.shown[-1].time[-1]) if self.shown else 0.0
 
 
 class RunController(QObject):
@@ -252,11 +237,14 @@ class RunController(QObject):
     ) -> int:
         """Run ``scenario`` of ``project``, shown over at least ``playback_s`` s; the run's id."""
         self._timer.stop()
+        if self._run is not None and not self._run.keeping:
+            self._run.store.supersede(self._run.computed[0] if self._run.computed else None)
         # An unknown scenario is reported by ``failed`` from the task, like any other bad input.
         duration = next((s.duration_s for s in project.scenarios if s.name == scenario), 0.0)
         rate = duration / playback_s if playback_s > 0 else math.inf
-        run_id = self.runner.start(simulation_task, project, scenario, elements)
-        self._run = _Playback(run_id, project, duration, rate)
+        store = StoreHandoff(new_store_path())
+        run_id = self.runner.start(simulation_task, project, scenario, elements, store)
+        self._run = _Playback(run_id, project, duration, rate, store)
         self.started.emit(run_id)
         return run_id
 
@@ -272,14 +260,18 @@ class RunController(QObject):
             self.cancelled.emit(None)
             return
         run.keeping = True
+        run.store.keep.set()
         message = f"cancelled at {run.shown_until:.2f} s of {run.duration_s:g} s"
-        self.runner.start(kept_task, run.meta, list(run.shown), run.project, message)
+        self.runner.start(kept_task, run.store, run.shown_until, run.project, message)
 
     def shutdown(self, timeout_ms: int = 5000) -> None:
-        """Cancel everything and wait for the task threads (at window close)."""
+        """Cancel everything and wait for the task threads (at window close); the store of
+        a run not yet handed out is deleted."""
         self._timer.stop()
-        self._run = None
+        run, self._run = self._run, None
         self.runner.shutdown(timeout_ms)
+        if run is not None:
+            run.store.supersede(run.computed[0] if run.computed else None)
 
     def _on_yielded(self, item: dict[str, Any] | SimulationResult) -> None:
         run = self._run
@@ -325,7 +317,7 @@ class RunController(QObject):
             until = min(elapsed, (run.shown_until / run.rate) + CATCH_UP * EMIT_INTERVAL_S) * run.rate
         released, run.pending = _release(run.pending, until)
         if released is not None:
-            run.shown.append(released)
+            run.shown, run.shown_until = True, float(released.time[-1])
             self.chunk.emit(released)
             fraction = min(1.0, run.shown_until / run.duration_s) if run.duration_s else 1.0
             left = elapsed * (1.0 - fraction) / fraction if fraction > 0.02 else math.nan

@@ -41,13 +41,15 @@ def test_runs_survive_save_and_reopen_with_their_time_series(qtbot, make_window,
     assert [r.scenario for r in saved.kept_runs] == [SCENARIO]
     assert saved.kept_runs[0].summary["steady"]["chain_speed_m_s"] > 1.0
     assert saved.stage_states is not None and saved.stage_states[1] == "done"
+    time, tension, store = first.result.time.copy(), first.result["tension"], first.result.path
     window.close()
+    assert not store.exists()  # the session's own store is freed with the window
 
     again = make_window(saved, target)
     assert again.session.stage_states()[1] == "done" and again.session.stage_states()[2] == "done"
     restored = again.session.runs[SCENARIO]
-    np.testing.assert_array_equal(restored.result.time, first.result.time)
-    np.testing.assert_array_equal(restored.result["tension"], first.result["tension"])
+    np.testing.assert_array_equal(restored.result.time, time)
+    np.testing.assert_array_equal(restored.result["tension"], tension)
     assert SCENARIO in _compared_names(again)
     assert again.stage2.plots.run_label.startswith(SCENARIO)  # stage 2 shows the last run
     assert again.stage3.current_run is restored

@@ -8,7 +8,9 @@ import numpy as np
 import pytest
 
 from afc_studio.engine.simulation import simulate
-from afc_studio.qt.worker import ResultBuffer, RunController
+from afc_studio.engine.store import StoredResult
+from afc_studio.qt.run_store import runs_folder
+from afc_studio.qt.worker import RunController
 
 
 @pytest.mark.slow
@@ -42,6 +44,8 @@ def test_starting_a_run_cancels_the_one_before(qtbot, short_project):
         controller.start(short_project, "start-pretension-200", playback_s=0.0)
     assert [r.result.meta["scenario"] for r in finished] == ["start-pretension-200"]
     assert cancelled == []  # the superseded run's end is not news
+    qtbot.waitUntil(lambda: len(list(runs_folder().iterdir())) == 1, timeout=10_000)
+    assert list(runs_folder().iterdir()) == [finished[0].result.path]  # the superseded run's store went
     controller.shutdown()
 
 
@@ -54,16 +58,17 @@ def test_failure_names_the_problem(qtbot, short_project):
     controller.shutdown()
 
 
-def test_result_buffer_grows_and_copies():
-    from afc_studio.engine.result import SimulationResult
-
-    buffer = ResultBuffer({"scenario": "x"})
-    for k in range(5):
-        t = np.arange(k * 700, (k + 1) * 700) * 0.01
-        buffer.append(SimulationResult(t, {"tension": np.ones((700, 4)) * k}, {"tension": "kN"}))
-    result = buffer.result(status="finished")
-    assert len(result) == 3500 and result["tension"][-1, 0] == 4
-    assert result.meta == {"scenario": "x", "status": "finished", "simulated_time_s": 34.99}
+def test_a_gui_run_streams_to_a_store_of_its_own(qtbot, short_project):
+    controller = RunController()
+    with qtbot.waitSignal(controller.finished, timeout=60_000) as finished:
+        controller.start(short_project, "start-pretension-190", playback_s=0.0)
+    result = finished.args[0].result
+    assert isinstance(result, StoredResult) and result.path.parent == runs_folder()
+    scenario = short_project.scenario("start-pretension-190")
+    assert result.meta["status"] == "finished"
+    assert len(result) == round(scenario.duration_s / scenario.output_interval_s) + 1
+    assert finished.args[0].summary is not None  # computed online while it streamed
+    controller.shutdown()
 
 
 def test_cancel_during_playback_keeps_the_samples_shown(qtbot, short_project):
