@@ -8,6 +8,7 @@ and every plot has a legend.
 from __future__ import annotations
 
 import html
+import math
 import os
 import re
 from collections.abc import Sequence
@@ -17,14 +18,18 @@ from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QTimer
 from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
 
 from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import AnyResult
+from afc_studio.qt.lod import envelope, window_curves
 
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
 PNG_EXPORT_WIDTH_PX = 1600  # wide enough for a report page at print resolution
+LIVE_POINTS = 200_000  # per live curve at most (then its envelope): bounded memory
+REDRAW_DELAY_MS = 150  # after the last zoom or pan, the visible window is read again
 
 DRIVES = ("head", "tail")
 # Legend names of the drives (shown translated).
@@ -234,31 +239,37 @@ def typical_volumes(elements: int) -> list[int]:
 
 
 class _Series:
-    """Growing 1-D arrays per curve key, appended chunk by chunk."""
+    """Growing (x, y) arrays per curve key, appended chunk by chunk; a curve longer than
+    ``limit`` points is reduced to its min/max envelope (:mod:`afc_studio.qt.lod`), so a
+    long run's live plots hold a bounded number of points."""
 
-    def __init__(self) -> None:
-        self.time = np.zeros(0)
-        self.values: dict[str, np.ndarray] = {}
-        self.length = 0
+    def __init__(self, limit: int = LIVE_POINTS) -> None:
+        self.limit = limit
+        self.values: dict[str, list[np.ndarray | int]] = {}  # key → [x, y, length]
 
     def clear(self) -> None:
-        self.__init__()
+        self.values.clear()
 
     def append(self, time: np.ndarray, columns: dict[str, np.ndarray]) -> None:
-        needed = self.length + time.shape[0]
-        if needed > self.time.shape[0]:
-            capacity = max(needed, 2 * self.time.shape[0], 1024)
-            self.time = np.resize(self.time, capacity)
-            self.values = {k: np.resize(v, capacity) for k, v in self.values.items()}
         for key, data in columns.items():
-            if key not in self.values:
-                self.values[key] = np.zeros(self.time.shape[0])
-            self.values[key][self.length : needed] = data
-        self.time[self.length : needed] = time
-        self.length = needed
+            entry = self.values.setdefault(key, [np.zeros(1024), np.zeros(1024), 0])
+            x, y, length = entry
+            assert isinstance(x, np.ndarray) and isinstance(y, np.ndarray) and isinstance(length, int)
+            needed = length + time.shape[0]
+            if needed > x.shape[0]:
+                capacity = max(needed, 2 * x.shape[0])
+                x, y = np.resize(x, capacity), np.resize(y, capacity)
+            x[length:needed], y[length:needed] = time, data
+            if needed > self.limit:  # the envelope, in half the room: halved again later
+                small_x, small_y = envelope(x[:needed], y[:needed], self.limit // 4)
+                needed = small_x.shape[0]
+                x[:needed], y[:needed] = small_x, small_y
+            entry[:] = [x, y, needed]
 
     def get(self, key: str) -> tuple[np.ndarray, np.ndarray]:
-        return self.time[: self.length], self.values[key][: self.length]
+        x, y, length = self.values[key]
+        assert isinstance(x, np.ndarray) and isinstance(y, np.ndarray) and isinstance(length, int)
+        return x[:length], y[:length]
 
 
 # The live plots of stage 2, in their order: (attribute, title, axis, unit, make_plot options).
@@ -335,6 +346,12 @@ class RunPlots:
         self._series = _Series()
         self.run_label = ""
         self.samples_received = 0
+        self._source: AnyResult | None = None  # the run shown whole, read again on zoom
+        self._redraw = QTimer(self.speed)
+        self._redraw.setSingleShot(True)
+        self._redraw.setInterval(REDRAW_DELAY_MS)
+        self._redraw.timeout.connect(self._show_window)
+        self.speed.getPlotItem().getViewBox().sigXRangeChanged.connect(lambda *_: self._redraw.start())
 
     def _add_curves(self) -> None:
         """A curve per drive in each drive plot, and the capacity's."""
@@ -394,6 +411,7 @@ class RunPlots:
 
     def clear(self) -> None:
         """Empty every curve (a new run starts)."""
+        self._source = None
         self._series.clear()
         self.samples_received = 0
         for curve in self._curves.values():
@@ -413,17 +431,28 @@ class RunPlots:
             if key in self._series.values:
                 curve.setData(*self._series.get(key))
 
-    def show(self, result: SimulationResult) -> None:
-        """Draw a whole result (after a run, or when the chosen volumes change)."""
+    def show(self, result: AnyResult) -> None:
+        """Draw a whole result (after a run, or when the chosen volumes change): a long one
+        as its envelope (min/max per pixel bucket), read again at full detail over the
+        visible window after a zoom; a stored run is read one curve at a time."""
         self.speed.getPlotItem().enableAutoRange(x=True)
         self._series.clear()
-        if len(result):
-            self._series.append(result.time, self._columns(result))
+        self._source = result if len(result) else None
+        self._draw(-math.inf, math.inf)
+
+    def _show_window(self) -> None:
+        """The visible window of the run shown, read again (after a zoom or pan)."""
+        if self._source is None:
+            return
+        low, high = self.speed.getPlotItem().getViewBox().viewRange()[0]
+        margin = 0.05 * (high - low)
+        self._draw(low - margin, high + margin)
+
+    def _draw(self, start: float, end: float) -> None:
+        source = self._source
+        curves = window_curves(source, self._curves, start, end) if source is not None else {}
         for key, curve in self._curves.items():
-            if key in self._series.values:
-                curve.setData(*self._series.get(key))
-            else:
-                curve.setData([], [])
+            curve.setData(*curves.get(key, ([], [])))
 
     def _columns(self, chunk: SimulationResult) -> dict[str, np.ndarray]:
         columns: dict[str, np.ndarray] = {}
