@@ -88,3 +88,30 @@ def test_a_file_from_before_stage_states_loads_with_its_design_done(qtbot, examp
     assert session.stage_states() == [NOT_STARTED, NOT_STARTED, NOT_STARTED] and not session.runs
     session.load(example, None)
     assert session.stage_states() == [DONE, NOT_STARTED, NOT_STARTED]
+
+
+def stored_run_of(example, scenario: str) -> EvaluatedRun:
+    """A run streamed to a store of the session's own, as the controller hands it over."""
+    from afc_studio.engine.simulation import Simulation
+    from afc_studio.qt.run_store import new_store_path
+
+    short = example.model_copy(deep=True)
+    short.scenario(scenario).duration_s = 2.0
+    result = Simulation(short, scenario, store=new_store_path()).run_to_end()
+    return EvaluatedRun(result, None, [], None, {}, "not evaluated")
+
+
+def test_a_replaced_run_and_a_closed_project_free_their_stores(qtbot, example):
+    session = Session(example)
+    first = stored_run_of(example, "start-pretension-0")
+    session.add_run(first)
+    assert first.result.path.is_file()
+    second = stored_run_of(example, "start-pretension-0")
+    session.add_run(second)  # replaces the first: its store goes
+    assert not first.result.path.exists() and first.result.closed
+    assert session.runs["start-pretension-0"] is second and second.result.path.is_file()
+    other = stored_run_of(example, "start-pretension-190")
+    session.add_run(other)
+    session.load(example, None)  # another project: every run of this one is freed
+    assert not second.result.path.exists() and not other.result.path.exists()
+    assert session.runs == {}

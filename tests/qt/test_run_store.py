@@ -1,0 +1,63 @@
+"""The runs' stores and the project's sidecar: save, read back lazily, older sidecars, freeing."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+from afc_studio.engine.simulation import Simulation, simulate
+from afc_studio.engine.store import StoredResult
+from afc_studio.qt.run_store import (
+    discard,
+    load_runs,
+    new_store_path,
+    old_sidecar_path,
+    save_series,
+    sidecar_path,
+)
+
+
+def same(a, b) -> None:
+    np.testing.assert_array_equal(a.time, b.time)
+    assert list(a.signals) == list(b.signals)
+    for name in a.signals:
+        np.testing.assert_array_equal(a[name], b[name])
+    assert a.units == b.units and a.meta["scenario"] == b.meta["scenario"]
+
+
+def test_the_sidecar_keeps_stored_and_in_memory_runs_and_reads_them_lazily(short_project, tmp_path):
+    stored = Simulation(short_project, "start-pretension-190", store=new_store_path()).run_to_end()
+    memory = simulate(short_project, "jam-with-couplers")
+    window = stored.between(2.0, 3.0)  # a cancelled run's shown samples: a window of its store
+    project = tmp_path / "kept.afc"
+    save_series(sidecar_path(project), {"a": stored, "b": memory, "c": window})
+    runs = load_runs(project)
+    assert list(runs) == ["a", "b", "c"]
+    assert all(isinstance(r, StoredResult) for r in runs.values())
+    same(runs["a"], stored)
+    same(runs["b"], memory)
+    same(runs["c"], window.load())
+    assert runs["a"].meta["status"] == "finished"
+    for result in runs.values():
+        discard(result)  # closed, and not deleted: the sidecar is the project's
+    assert sidecar_path(project).is_file()
+    discard(stored)  # the session's own store goes
+    assert not stored.path.exists()
+
+
+def test_an_older_numpy_sidecar_is_still_read(short_project, tmp_path):
+    result = simulate(short_project, "start-pretension-190")
+    project = tmp_path / "old.afc"
+    index = [{"scenario": "start", "signals": list(result.signals), "units": result.units,
+              "descriptions": result.descriptions, "meta": {"scenario": "start-pretension-190"}}]
+    arrays = {"r0_time": result.time, "index": np.array(json.dumps(index))}
+    arrays.update({f"r0_s{s}": values for s, values in enumerate(result.signals.values())})
+    with open(old_sidecar_path(project), "wb") as out:
+        np.savez_compressed(out, **arrays)
+    runs = load_runs(project)
+    same(runs["start"], result)
+
+
+def test_no_sidecar_no_runs(tmp_path):
+    assert load_runs(tmp_path / "none.afc") == {}
