@@ -326,6 +326,18 @@ class StoredResult:
             raise IndexError(f"{name}: element {number} is not from 1 to {self.elements}")
         return np.asarray(dataset[self._start:self._stop, number - 1])
 
+    def columns(self) -> Iterator[tuple[str, np.ndarray]]:
+        """Flat named columns, as :meth:`SimulationResult.columns` (each read when reached)."""
+        names = (name for name, _empty in self._empty().columns())
+        yield next(names), self.time
+        for signal in self._names:
+            dataset = self._dataset(signal)
+            if dataset.ndim == 1:
+                yield next(names), self._read(signal, slice(None))
+            else:
+                for j in range(dataset.shape[1]):
+                    yield next(names), self.element(signal, j + 1)
+
     def to_csv(self, path: str | Path) -> None:
         """The CSV of :meth:`SimulationResult.to_csv`, written block by block from the store."""
         write_csv(path, self._empty(), self.blocks())

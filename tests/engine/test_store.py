@@ -63,6 +63,10 @@ def test_a_window_a_volume_and_a_signal_are_read_alone(stored):
 
 def test_the_csv_of_a_stored_run_is_the_same_file(stored, tmp_path):
     memory, result = stored
+    stored_columns = list(result.columns())
+    assert [n for n, _ in stored_columns] == [n for n, _ in memory.columns()]
+    for (_name, a), (_same, b) in zip(stored_columns, memory.columns(), strict=True):
+        np.testing.assert_array_equal(a, b)
     memory.to_csv(tmp_path / "memory.csv")
     result.to_csv(tmp_path / "stored.csv")
     assert (tmp_path / "memory.csv").read_bytes() == (tmp_path / "stored.csv").read_bytes()
