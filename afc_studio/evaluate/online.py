@@ -150,7 +150,7 @@ class OnlineSummary:
             self._damage = np.zeros(tension.shape[1])
         self._count(self._rainflow.add(np.round(tension / self._step) * self._step))
         self._last = SimulationResult(chunk.time[-1:], {k: v[-1:] for k, v in chunk.signals.items()},
-                                      chunk.units, chunk.descriptions)
+                                      chunk.units, chunk.descriptions, self.meta)
 
     def _keep_window(self, chunk: SimulationResult) -> None:
         """Keep the samples that may fall into the steady window: those after the first
