@@ -201,12 +201,13 @@ def _rows(result: SimulationResult, rows: slice) -> SimulationResult:
                             result.units, result.descriptions)
 
 
-def store_info(path: str | Path) -> dict[str, Any]:
+def store_info(path: str | Path, locking: bool = True) -> dict[str, Any]:
     """``{"complete", "samples", "meta"}`` of a store without opening it as a result; raises
     :class:`StoreError` for a file that is not one, :class:`IncompleteStoreError` for an
-    HDF5 file left unreadable (its writer was killed in the middle of a write)."""
+    HDF5 file left unreadable (its writer was killed in the middle of a write). Without
+    ``locking`` a store still being written can be looked at (what it says may be stale)."""
     try:
-        with h5py.File(path, "r") as handle:
+        with h5py.File(path, "r", locking=None if locking else False) as handle:
             attrs = handle.attrs
             if attrs.get("format") != FORMAT:
                 raise StoreError(f"{path}: not a result store of AFC Studio")

@@ -111,7 +111,7 @@ def test_a_killed_run_s_store_is_reported_incomplete_never_read(tmp_path):
         while time.monotonic() < deadline:  # killed once rows have reached the file
             line = child.stdout.readline()
             assert line, "the run ended before it could be killed"
-            if float(line) > 60.0:  # 6000 samples: whole chunks of rows are written
+            if float(line) > 60.0 and written(path):  # whole chunks of rows reached the file
                 break
         child.send_signal(signal.SIGKILL)
     finally:
@@ -122,3 +122,11 @@ def test_a_killed_run_s_store_is_reported_incomplete_never_read(tmp_path):
     with pytest.raises(IncompleteStoreError, match=r"incomplete result store") as caught:
         open_store(path)
     assert str(path) in str(caught.value) and "killed" in str(caught.value)
+
+
+def written(path: Path) -> bool:
+    """Whether the store being written at ``path`` holds samples (read without its lock)."""
+    try:
+        return store_info(path, locking=False)["samples"] > 0
+    except StoreError:  # between two writes
+        return False
