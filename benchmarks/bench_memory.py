@@ -49,7 +49,7 @@ if store:
     for chunk in sim.run():
         online.add(chunk)
     result = sim.result()
-    summary = online.summary(result.meta, lambda j: result.element("tension", j + 1))[0]
+    summary = online.summary(result.meta, lambda j: result.element_blocks("tension", j + 1))[0]
 else:
     summary = summarize(sim.run_to_end())
 wall = time.perf_counter() - started

@@ -64,7 +64,7 @@ def run(args: argparse.Namespace) -> int:
         return EXIT_FAILURE
     computed = None
     if online:
-        computed = online[0].summary(result.meta, lambda j: result.element("tension", j + 1))[0]
+        computed = online[0].summary(result.meta, lambda j: result.element_blocks("tension", j + 1))[0]
     summary = summary_document(result, summary=computed)
     if code != EXIT_OK:
         summary["failure"] = sim.message

@@ -327,6 +327,14 @@ class StoredResult:
             raise IndexError(f"{name}: element {number} is not from 1 to {self.elements}")
         return np.asarray(dataset[self._start:self._stop, number - 1])
 
+    def element_blocks(self, name: str, number: int, rows: int = READ_BLOCK_VALUES) -> Iterator[np.ndarray]:
+        """The series of volume ``number`` (1-based) in consecutive pieces of ``rows`` samples."""
+        dataset = self._dataset(name)
+        if dataset.ndim != 2 or not 1 <= number <= dataset.shape[1]:
+            raise IndexError(f"{name}: element {number} is not from 1 to {self.elements}")
+        for begin in range(self._start, self._stop, rows):
+            yield np.asarray(dataset[begin:min(self._stop, begin + rows), number - 1])
+
     def columns(self) -> Iterator[tuple[str, np.ndarray]]:
         """Flat named columns, as :meth:`SimulationResult.columns` (each read when reached)."""
         names = (name for name, _empty in self._empty().columns())

@@ -17,7 +17,7 @@ Damage is scaled from the simulated duty to one hour of operation of that duty.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -109,6 +109,33 @@ def cycle_damage(chain: Chain, cycles: np.ndarray) -> np.ndarray:
     return damage
 
 
+def streamed_spectrum(pieces: Callable[[], Iterable[np.ndarray]], bins: int = HISTOGRAM_BINS) -> LoadSpectrum:
+    """:func:`spectrum` of a tension history (kN) read in consecutive ``pieces()`` (called
+    twice: the bins' extent, then the counts), so the history is never whole in memory.
+    The same histogram as :func:`spectrum` of the joined history."""
+    from afc_studio.evaluate.streaming_rainflow import StreamingRainflow
+
+    def cycles() -> Iterator[np.ndarray]:
+        counter = StreamingRainflow(1)
+        for piece in pieces():
+            yield counter.add(piece.reshape(-1, 1))
+        yield counter.finish()
+
+    low, high = np.full(2, np.inf), np.full(2, -np.inf)
+    for found in cycles():
+        if found.shape[0]:
+            low, high = np.minimum(low, found[:, :2].min(axis=0)), np.maximum(high, found[:, :2].max(axis=0))
+    if not np.isfinite(low[0]):
+        edges = np.array([0.0, 1.0])
+        return LoadSpectrum(edges, edges, np.zeros((1, 1)))
+    # The edges np.histogram2d chooses for these extremes (a single value: ±0.5 around it).
+    r_edges, m_edges = (np.histogram_bin_edges(np.array([low[k], high[k]]), bins) for k in (0, 1))
+    counts = np.zeros((bins, bins))
+    for found in cycles():
+        counts += np.histogram2d(found[:, 0], found[:, 1], bins=[r_edges, m_edges], weights=found[:, 2])[0]
+    return LoadSpectrum(r_edges, m_edges, counts)
+
+
 def fatigue(result: SimulationResult, chain: Chain, loop_length_m: float,
             steady_tension_kN: np.ndarray, chain_speed_m_s: float) -> FatigueResult:
     """Miner's damage per hour of the simulated duty, per volume and for the circulation."""
@@ -120,15 +147,15 @@ def fatigue(result: SimulationResult, chain: Chain, loop_length_m: float,
         for j in range(tension.shape[1])
     ]) / duration_h
     return fatigue_of(chain, loop_length_m, damage, steady_tension_kN, chain_speed_m_s,
-                      lambda worst: tension[:, worst])
+                      lambda worst: spectrum(tension[:, worst]))
 
 
 def fatigue_of(chain: Chain, loop_length_m: float, damage_per_hour: np.ndarray,
                steady_tension_kN: np.ndarray, chain_speed_m_s: float,
-               history_kN: Callable[[int], np.ndarray]) -> FatigueResult:
+               critical: Callable[[int], LoadSpectrum]) -> FatigueResult:
     """The fatigue result from the dynamic damage per hour of each volume, the steady
-    tensions and chain speed (circulation cycle) and ``history_kN(j)``, the tension history
-    of volume j (0-based), read for the most damaged volume's spectrum only."""
+    tensions and chain speed (circulation cycle) and ``critical(j)``, the load spectrum of
+    volume j (0-based), asked for the most damaged volume only."""
     circulation = 0.0
     if chain_speed_m_s > 0:
         to_mpa = 1e3 / link_section_mm2(chain)
@@ -144,5 +171,5 @@ def fatigue_of(chain: Chain, loop_length_m: float, damage_per_hour: np.ndarray,
         circulation_damage_per_hour=circulation,
         life_hours_min=1.0 / total if total > 0 else math.inf,
         life_critical_element=worst + 1,
-        critical_spectrum=spectrum(history_kN(worst)),
+        critical_spectrum=critical(worst),
     )

@@ -19,7 +19,13 @@ import numba
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
-from afc_studio.evaluate.fatigue import LoadSpectrum, cycle_damage, fatigue_of, rounding_step_kN
+from afc_studio.evaluate.fatigue import (
+    LoadSpectrum,
+    cycle_damage,
+    fatigue_of,
+    rounding_step_kN,
+    streamed_spectrum,
+)
 from afc_studio.evaluate.streaming_rainflow import StreamingRainflow
 from afc_studio.evaluate.summary import (
     DRIVES,
@@ -171,12 +177,13 @@ class OnlineSummary:
                                         minlength=self._damage.shape[0])
 
     def summary(self, meta: Mapping[str, Any] | None = None,
-                history_kN: Callable[[int], np.ndarray] | None = None) -> tuple[RunSummary, LoadSpectrum]:
+                history_kN: Callable[[int], Iterable[np.ndarray]] | None = None,
+                ) -> tuple[RunSummary, LoadSpectrum]:
         """The summary, with the run's final ``meta`` (status, wall time; default the meta
         given at the start), and the load spectrum of the most damaged volume, from
-        ``history_kN(j)``: volume j's (0-based) tension history (e.g. read from the store;
-        without it the spectrum is empty). Raises :class:`EvaluationError` for no samples.
-        Ends the counting: call it once."""
+        ``history_kN(j)``: volume j's (0-based) tension history in consecutive pieces (e.g.
+        read from the store, a block at a time; without it the spectrum is empty). Raises
+        :class:`EvaluationError` for no samples. Ends the counting: call it once."""
         if self._last is None or self._rainflow is None or self._first_time is None:
             raise EvaluationError("the run computed no samples")
         info = {**self.meta, **(meta or {})}
@@ -188,10 +195,10 @@ class OnlineSummary:
         window = SimulationResult.concatenate(self._window, info).between(start, end)
         steady = _steady(window, window, (start, end))
         duration_h = max(end_time - self._first_time, 1e-9) / 3600.0
-        empty: Callable[[int], np.ndarray] = lambda _j: np.zeros(0)  # noqa: E731
+        history = history_kN or (lambda _j: [np.zeros(0)])
         fatigue = fatigue_of(self.chain, float(info["loop_length_m"]), self._damage / duration_h,
                              window["tension"].mean(axis=0), float(window["chain_speed"].mean()),
-                             history_kN or empty)
+                             lambda worst: streamed_spectrum(lambda: history(worst)))
         summary = RunSummary(
             scenario=str(info["scenario"]),
             elements=int(self._damage.shape[0]),
@@ -227,7 +234,7 @@ def _per_drive(values: Sequence[float]) -> Any:
 
 def summarize_blocks(
     meta: Mapping[str, Any], blocks: Iterable[SimulationResult],
-    history_kN: Callable[[int], np.ndarray] | None = None,
+    history_kN: Callable[[int], Iterable[np.ndarray]] | None = None,
 ) -> tuple[RunSummary, LoadSpectrum]:
     """The summary of a run given as consecutive pieces ``blocks`` (e.g. read from its store)."""
     online = OnlineSummary(meta)

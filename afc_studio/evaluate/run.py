@@ -10,8 +10,8 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from afc_studio.checks import Check
-from afc_studio.engine.store import AnyResult
-from afc_studio.evaluate.fatigue import LoadSpectrum, spectrum
+from afc_studio.engine.store import AnyResult, StoredResult
+from afc_studio.evaluate.fatigue import LoadSpectrum, spectrum, streamed_spectrum
 from afc_studio.evaluate.objectives import evaluate
 from afc_studio.evaluate.summary import (
     EvaluationError,
@@ -37,7 +37,10 @@ def evaluation_basis(project: Project) -> dict[str, Any]:
 
 def critical_spectrum(result: AnyResult, summary: RunSummary) -> LoadSpectrum:
     """Rainflow range/mean histogram (kN) of the volume the summary found most damaged."""
-    return spectrum(result.element("tension", summary.fatigue.life_critical_element))
+    k = summary.fatigue.life_critical_element
+    if isinstance(result, StoredResult):  # one column, a block at a time
+        return streamed_spectrum(lambda: result.element_blocks("tension", k))
+    return spectrum(result.element("tension", k))
 
 
 @dataclass(frozen=True)

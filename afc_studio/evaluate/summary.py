@@ -218,7 +218,7 @@ def summarize_with_spectrum(result: AnyResult) -> tuple[RunSummary, LoadSpectrum
 
         names = [n for n in result.signals if n not in ("velocity", "bulk")]
         return summarize_blocks(result.meta, result.blocks(names),
-                                lambda j: result.element("tension", j + 1))
+                                lambda j: result.element_blocks("tension", j + 1))
     start, end = steady_window(result)
     # A sample holds the state at the start of its step, so the event's own sample is
     # still undisturbed and belongs to the window.

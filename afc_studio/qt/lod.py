@@ -41,8 +41,9 @@ def envelope(x: np.ndarray, y: np.ndarray, buckets: int = BUCKETS) -> tuple[np.n
 def window_curves(result: AnyResult, keys: Iterable[str], start: float, end: float,
                   buckets: int = BUCKETS) -> dict[str, tuple[np.ndarray, np.ndarray]]:
     """The curves ``keys`` of ``result`` between ``start`` and ``end`` (s), each as its
-    envelope when the window holds more than :data:`DIRECT_POINTS` samples: a signal name, or ``velocity_k`` / ``tension_k`` for volume k; torques in kN·m.
-    A stored run reads the window's time and one column per curve, nothing else."""
+    envelope when the window holds more than :data:`DIRECT_POINTS` samples: a signal name,
+    or ``velocity_k`` / ``tension_k`` for volume k; torques in kN·m. A stored run reads the
+    window's time and one column per curve, nothing else."""
     window = result.between(start, end)
     time = window.time
     reduce = len(window) > DIRECT_POINTS

@@ -157,7 +157,7 @@ def _stream(
     result = simulation.result()
     if not len(result):
         return (evaluate_run(result, project) if failure is None else None), failure
-    computed = online.summary(result.meta, lambda j: result.element("tension", j + 1))
+    computed = online.summary(result.meta, lambda j: result.element_blocks("tension", j + 1))
     return evaluate_run(result, project, computed), failure
 
 

@@ -68,7 +68,8 @@ def test_the_online_summary_is_the_summary_of_the_history(example, scenario):
         chunks += 1
     result = sim.result()
     expected, spectrum = summarize_with_spectrum(result)
-    summary, online_spectrum = online.summary(result.meta, lambda j: result["tension"][:, j])
+    summary, online_spectrum = online.summary(result.meta,
+                                              lambda j: np.array_split(result["tension"][:, j], 7))
     assert chunks > 1
     assert_same(expected, summary)
     assert summary.fatigue.damage_per_hour_by_element == pytest.approx(
