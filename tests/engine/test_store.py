@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -130,3 +131,44 @@ def written(path: Path) -> bool:
         return store_info(path, locking=False)["samples"] > 0
     except StoreError:  # between two writes
         return False
+
+
+def test_simulate_store_writes_the_same_summary_and_series(example_path, tmp_path, capsys):
+    from afc_studio.cli import main
+
+    def simulate(name: str, *extra: str) -> dict:
+        code = main(["simulate", str(example_path), "--scenario", "jam-with-couplers", "--quiet",
+                     "--summary", str(tmp_path / f"{name}.json"), "--timeseries", str(tmp_path / f"{name}.csv"),
+                     *extra])
+        assert code == 0
+        return json.loads((tmp_path / f"{name}.json").read_text(encoding="utf-8"))
+
+    memory = simulate("memory")
+    stored = simulate("stored", "--store", str(tmp_path / "run.h5"))
+    for document in (memory, stored):
+        document.pop("solve_wall_time_s"), document.pop("message")
+    assert flat(stored) == pytest.approx(flat(memory), rel=1e-9)
+    assert (tmp_path / "memory.csv").read_bytes() == (tmp_path / "stored.csv").read_bytes()
+    result = open_store(tmp_path / "run.h5")
+    assert result.meta["status"] == "finished" and len(result) == 14_001
+    result.close()
+
+
+def test_simulate_refuses_a_store_that_is_its_input(example_path, capsys):
+    from afc_studio.cli import main
+
+    assert main(["simulate", str(example_path), "--store", str(example_path), "--quiet"]) == 2
+    assert "--store" in capsys.readouterr().err
+
+
+def flat(document: dict, prefix: str = "") -> dict:
+    """Every number of a JSON document by its path."""
+    out = {}
+    for key, value in document.items():
+        if isinstance(value, dict):
+            out.update(flat(value, f"{prefix}{key}."))
+        elif isinstance(value, list):
+            out.update({f"{prefix}{key}[{i}]": v for i, v in enumerate(value)})
+        elif not isinstance(value, str):
+            out[f"{prefix}{key}"] = value
+    return out
