@@ -41,7 +41,7 @@ BUFFER_VALUES = 1 << 21  # values buffered before a write: ~16 MB, whatever n is
 MAX_CHUNK_ROWS = 4096
 CHUNK_COLUMNS = 64  # volumes per chunk of a per-volume signal: one volume reads 1/(n/64)
 READ_BLOCK_VALUES = 1 << 21  # values read at a time by :meth:`StoredResult.blocks`
-QUEUED_CHUNKS = 8  # chunks waiting for the writer thread, at most (each ~0.05 s of computing)
+QUEUED_CHUNKS = 2  # chunks waiting for the writer thread, at most (each ~0.05 s of computing)
 # Blosc's LZ4 with byte shuffling: GB/s, where zlib or LZF would take longer than the run.
 COMPRESSION = dict(hdf5plugin.Blosc(cname="lz4", clevel=1, shuffle=hdf5plugin.Blosc.SHUFFLE))
 
