@@ -365,11 +365,6 @@ class StoredResult:
                                    {n: self.units[n] for n in chosen},
                                    {n: self.descriptions[n] for n in chosen}, self.meta)
 
-    def load(self) -> SimulationResult:
-        """Every sample of the view in memory."""
-        return SimulationResult(self.time.copy(), {n: self._read(n, slice(None)) for n in self._names},
-                                dict(self.units), dict(self.descriptions), dict(self.meta))
-
     def close(self) -> None:
         """Close the file (views of it too)."""
         self._file.close()

@@ -137,9 +137,9 @@ def test_simulate_store_writes_the_same_summary_and_series(example_path, tmp_pat
     from afc_studio.cli import main
 
     def simulate(name: str, *extra: str) -> dict:
+        outputs = ["--summary", str(tmp_path / f"{name}.json"), "--timeseries", str(tmp_path / f"{name}.csv")]
         code = main(["simulate", str(example_path), "--scenario", "jam-with-couplers", "--quiet",
-                     "--summary", str(tmp_path / f"{name}.json"), "--timeseries", str(tmp_path / f"{name}.csv"),
-                     *extra])
+                     *outputs, *extra])
         assert code == 0
         return json.loads((tmp_path / f"{name}.json").read_text(encoding="utf-8"))
 

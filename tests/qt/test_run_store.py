@@ -37,7 +37,7 @@ def test_the_sidecar_keeps_stored_and_in_memory_runs_and_reads_them_lazily(short
     assert all(isinstance(r, StoredResult) for r in runs.values())
     same(runs["a"], stored)
     same(runs["b"], memory)
-    same(runs["c"], window.load())
+    same(runs["c"], window)
     assert runs["a"].meta["status"] == "finished"
     for result in runs.values():
         discard(result)  # closed, and not deleted: the sidecar is the project's
