@@ -29,6 +29,7 @@ from afc_studio.engine.result import SimulationResult
 from afc_studio.project import model
 from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
+from afc_studio.qt.lod import DIRECT_POINTS, envelope
 from afc_studio.qt.measured import overlay_choice_plot
 from afc_studio.qt.plots import add_curve, make_plot
 from afc_studio.qt.session import Session
@@ -470,7 +471,9 @@ class Stage3Page(QWidget):
                 data = _series(run.result, key)
                 if data is not None:
                     curve = add_curve(self.overlay, name, index)
-                    curve.setData(run.result.time, data)
+                    time = run.result.time
+                    # A long run: its envelope, not millions of points per compared run.
+                    curve.setData(*(envelope(time, data) if len(time) > DIRECT_POINTS else (time, data)))
                     self._overlay_curves.append(curve)
                 if run.summary is not None:
                     summaries[name] = run.summary
