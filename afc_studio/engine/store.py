@@ -20,9 +20,13 @@ naming the file, so it is never read as a finished run.
 
 from __future__ import annotations
 
+import contextlib
+import ctypes
+import functools
 import json
 import math
 import queue
+import sys
 import threading
 from collections.abc import Iterator, Mapping, Sequence
 from pathlib import Path
@@ -41,6 +45,8 @@ BUFFER_VALUES = 1 << 21  # values buffered before a write: ~16 MB, whatever n is
 MAX_CHUNK_ROWS = 4096
 CHUNK_COLUMNS = 64  # volumes per chunk of a per-volume signal: one volume reads 1/(n/64)
 READ_BLOCK_VALUES = 1 << 21  # values read at a time by :meth:`StoredResult.blocks`
+M_MMAP_THRESHOLD = -3  # mallopt's parameter number, from glibc's malloc.h
+MMAP_THRESHOLD_BYTES = 1 << 20
 QUEUED_CHUNKS = 2  # chunks waiting for the writer thread, at most (each ~0.05 s of computing)
 # Blosc's LZ4 with byte shuffling: GB/s, where zlib or LZF would take longer than the run.
 COMPRESSION = dict(hdf5plugin.Blosc(cname="lz4", clevel=1, shuffle=hdf5plugin.Blosc.SHUFFLE))
@@ -52,6 +58,19 @@ class StoreError(ValueError):
 
 class IncompleteStoreError(StoreError):
     """A store whose run never finished writing it (killed, or the machine stopped)."""
+
+
+@functools.cache
+def bound_heap() -> None:
+    """Fix glibc's mmap threshold at :data:`MMAP_THRESHOLD_BYTES` (once per process).
+
+    glibc raises the threshold whenever a big block is freed, after which blocks of that size
+    come from the heap; a long run's chunks of varying size then fragment it and its resident
+    memory creeps up with simulated time. Fixed, every chunk-sized array is mapped and given
+    back when freed, so a streamed run's memory stays flat. Elsewhere: nothing to do."""
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(OSError, AttributeError):
+            ctypes.CDLL("libc.so.6").mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES)
 
 
 def chunk_rows(row_values: int) -> int:
@@ -88,6 +107,7 @@ class StoreWriter:
     reports as incomplete. An error of the writer thread is raised by the next call."""
 
     def __init__(self, path: str | Path, meta: Mapping[str, Any]) -> None:
+        bound_heap()
         self.path = Path(path)
         self._file = h5py.File(self.path, "w")
         attrs = self._file.attrs
