@@ -41,10 +41,10 @@ from afc_studio.engine.result import SimulationResult, write_csv
 FORMAT = "afc-studio-run"
 VERSION = 1
 SUFFIX = ".afcrun.h5"
-BUFFER_VALUES = 1 << 21  # values buffered before a write: ~16 MB, whatever n is
+BUFFER_VALUES = 1 << 18  # values per block written: 2 MB (h5py holds the GIL while it writes one)
 MAX_CHUNK_ROWS = 4096
 CHUNK_COLUMNS = 64  # volumes per chunk of a per-volume signal: one volume reads 1/(n/64)
-READ_BLOCK_VALUES = 1 << 21  # values read at a time by :meth:`StoredResult.blocks`
+READ_BLOCK_VALUES = 1 << 18  # values read at a time by :meth:`StoredResult.blocks` (2 MB)
 M_MMAP_THRESHOLD = -3  # mallopt's parameter number, from glibc's malloc.h
 MMAP_THRESHOLD_BYTES = 1 << 20
 QUEUED_CHUNKS = 2  # chunks waiting for the writer thread, at most (each ~0.05 s of computing)
@@ -74,7 +74,7 @@ def bound_heap() -> None:
 
 
 def chunk_rows(row_values: int) -> int:
-    """Rows per chunk (a power of two) for ``row_values`` values per sample: ~2 M values
+    """Rows per chunk (a power of two) for ``row_values`` values per sample: ~256 k values
     buffered at most, at least 64 rows."""
     rows = BUFFER_VALUES // max(row_values, 1)
     return int(min(MAX_CHUNK_ROWS, max(64, 1 << max(0, int(math.log2(max(rows, 1)))))))
