@@ -14,12 +14,14 @@ import shutil
 from dataclasses import dataclass
 from pathlib import Path
 
-from afc_studio.engine.assembly import AssembledModel
+from afc_studio.engine.assembly import POLYGON_STEPS, AssembledModel
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.project.model import Project
 
 MAX_STEPS = 1_000_000_000
-MAX_WALL_TIME_S = 3600.0
+# A day of computing: a scenario may last a day (project.model.MAX_TIME_S), and a 24 h run
+# at n = 2000 takes about 3 h; MAX_STEPS still refuses runs of absurd step counts.
+MAX_WALL_TIME_S = 24 * 3600.0
 MAX_RESULT_BYTES = 4 * 1024**3  # the stored samples, float64, held in memory
 CONFIRM_WALL_TIME_S = 60.0  # the GUI asks before a run estimated to take longer
 # Kernel cost per step on a 2020s laptop core (measured with benchmarks/, rounded up): a
@@ -30,6 +32,8 @@ SUBSTEP_COST_S = 0.5e-6
 # Stored signals: time, chain speed, capacity; up to 13 per drive (dq motor with couplers);
 # bulk, tension and velocity per control volume.
 FIXED_COLUMNS, DRIVE_COLUMNS, VOLUME_COLUMNS = 3, 13, 3
+# The tail tensioner's five signals (counted always: a bound), each twin strand's tension.
+TAIL_COLUMNS, STRAND_COLUMNS = 5, 2
 
 
 class RunTooLargeError(ValueError):
@@ -62,7 +66,9 @@ class RunEstimate:
 def step_cost(model: AssembledModel) -> float:
     """Estimated kernel wall time per step, s."""
     dq = sum(isinstance(d.motor, DqMotor) for d in model.drives)
-    return STEP_COST_S + VOLUME_COST_S * model.elements + SUBSTEP_COST_S * dq * model.substeps
+    strands = 2 if model.twin.on else 1  # twin strands: two springs and a relative motion a volume
+    return (STEP_COST_S + VOLUME_COST_S * strands * model.elements
+            + SUBSTEP_COST_S * dq * model.substeps)
 
 
 def estimate(model: AssembledModel) -> RunEstimate:
@@ -70,7 +76,8 @@ def estimate(model: AssembledModel) -> RunEstimate:
     cost = step_cost(model)
     return RunEstimate(
         steps=model.steps, dt=model.dt, samples=model.steps // model.stride + 1,
-        columns=FIXED_COLUMNS + 2 * DRIVE_COLUMNS + VOLUME_COLUMNS * model.elements,
+        columns=(FIXED_COLUMNS + 2 * DRIVE_COLUMNS + TAIL_COLUMNS
+                 + (VOLUME_COLUMNS + STRAND_COLUMNS * model.twin.on) * model.elements),
         wall_time_s=model.steps * cost, step_cost_s=cost,
     )
 
@@ -124,11 +131,20 @@ def step_reason(project: Project, model: AssembledModel) -> str:
                 f"{conveyor.chain_loop_length_m:g} m over discretisation.elements = {model.elements} "
                 f"(volumes of {model.volume_length:.3g} m), chain.mass_per_m_kg = "
                 f"{chain.mass_per_m_kg:g} kg/m, chain.axial_stiffness_MN = {chain.axial_stiffness_MN:g} MN")
+    if model.step_limit == "tensioner":
+        return ("the moving tail frame: tensioner.frame_mass_kg on the chain, its end stops "
+                "(tensioner.stop_stiffness_MN_m) and the cylinder's gas or oil")
     if model.step_limit == "dq":
         dq = [f"drives[{k}].motor.model" for k, d in enumerate(project.drives) if d.motor.model == "dq"]
         return f"the dq motor model's step of at most 1 ms ({', '.join(dq)} = 'dq')"
+    if model.step_limit == "polygon":
+        return (f"the polygon effect's {POLYGON_STEPS} steps per tooth pitch (sprocket.polygon_effect, "
+                "teeth, gearbox ratio and motor speed)")
     k = project.drive_names.index(model.step_limit)
     drive, path = project.drives[k], f"drives[{k}]"
+    if drive.drive_type == "vfd":
+        return (f"the {model.step_limit} converter's current loop: {path}.vfd.current_time_constant_ms = "
+                f"{drive.vfd_settings.current_time_constant_ms:g} ms")
     return (f"the {model.step_limit} motor's mechanical time constant: {path}.motor.rotor_inertia_kgm2 = "
             f"{drive.motor.rotor_inertia_kgm2:g} kg·m², {path}.coupler.impeller_inertia_kgm2 = "
             f"{drive.coupler.impeller_inertia_kgm2:g} kg·m² against the torque slope of "

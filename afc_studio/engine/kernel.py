@@ -13,6 +13,20 @@ n/2 = tail sprocket, as in the spec but 0-based), the motor speed of each drive 
 a coupler (a rigid drive's motor turns with its sprocket), the dq motors' flux linkages,
 and the bulk carried by each volume when the load moves.
 
+Converter and CST drives (:mod:`afc_studio.engine.modern_drives`) add a control state per
+drive (State.control: torque, controller integral, clutch pressure), written for the next step
+into Work.control_next so that a follower reads its master's torque from the step's start; a
+CST's motor speed is in wm like a coupled motor's. A sprocket with the polygon effect turns an
+angle (State.angle) that sets its chordal radius. ``DriveParams.modern`` is False for dol drives
+on round sprockets: then none of that code runs and the results stay bit for bit (measured
+against the kernel before: 0.97–1.09 of its CPU time at n = 20, within the machine's noise).
+Tension management rides on the chain (docs/model.md): :class:`Tail`, a tail frame on a
+hydraulic cylinder whose extension lengthens the two springs at the tail sprocket
+(:func:`_tail_step`, skipped when it is locked: then nothing changes), and :class:`Twin`, two
+strands coupled at the flights (:func:`twin_forces` sums their tensions into the springs'
+forces, :func:`_twin_step` moves their relative displacement; off for one strand). Both sit in
+:class:`Chain` and keep their own state there.
+
 The arguments come grouped in named tuples: :class:`State` is advanced in place,
 :class:`Chain`, :class:`Drives` and :class:`Events` describe the model, :class:`Output`
 receives the samples, :class:`Work` holds the kernel's own per-step numbers; tables carry
@@ -64,6 +78,20 @@ from afc_studio.engine.drive_kernels import (
     motor_torque,
     supply_voltage,
 )
+from afc_studio.engine.modern_drives import (
+    C_PRESSURE,
+    DRIVE_CST,
+    DRIVE_DOL,
+    DRIVE_VFD,
+    K_KIND,
+    SP_RADIUS,
+    SP_ROTATING_MASS,
+    SP_TEETH,
+    cst_step,
+    polygon_force,
+    polygon_radius,
+    vfd_step,
+)
 
 # Columns of the per-drive output block.
 (OUT_MOTOR_SPEED, OUT_MOTOR_TORQUE, OUT_TURBINE_SPEED, OUT_COUPLER_TORQUE, OUT_FILL,
@@ -78,6 +106,11 @@ BULK_ROWS = 11
 (L_MODE, L_RATE, L_START, L_POSITION, L_SPEED, L_DIRECTION, L_FACE, L_PITCH) = range(8)
 LOADING_PARAMS = 8
 LOAD_CONSTANT, LOAD_UNIFORM, LOAD_SHEARER = 0, 1, 2
+# A duty cycle's cuts follow the loading parameters, DUTY_COLUMNS entries each, in time order:
+# from start to end s, feed kg/s, the shearer's position m and direction ±1 at the start,
+# its speed m/s. Between cuts (idle) and after the last nothing is fed.
+(D_START, D_END, D_RATE, D_POSITION, D_DIRECTION, D_SPEED) = range(6)
+DUTY_COLUMNS = 6
 # Columns of the surge table.
 S_START, S_END, S_FACTOR = range(3)
 SURGE_COLUMNS = 3
@@ -88,10 +121,23 @@ T_FED, T_DISCHARGED = 0, 1
 PSI_S, PSI_R = 0, 1
 
 
+# Columns of Work.polygon: the chordal radius m (0: round), the rotating parts' extra mass
+# at it kg, their force on the chain N.
+P_RHO, P_MASS, P_FORCE = range(3)
+POLYGON_TERMS = 3
+
 # Rows of the per-volume chain properties (Chain.volumes).
 (V_MASS, V_STIFFNESS, V_DAMPING, V_REST, V_F_STATIC, V_F_SLIDING, V_F_VISCOUS,
  V_F_GRAVITY) = range(8)
 VOLUME_ROWS = 8
+
+# The tail tensioner's modes, entries of Tail.state and columns of Output.tail.
+TAIL_LOCKED, TAIL_PRESSURE, TAIL_AUTOMATIC = 0, 1, 2
+SIGNAL_SLACK, SIGNAL_PRESSURE = 0, 1
+TS_X, TS_V, TS_GAS, TS_P, TS_FLOW, TS_STOP = range(6)
+TAIL_STATE = 6
+TO_EXTENSION, TO_SPEED, TO_PRESSURE, TO_FLOW, TO_STOP_FORCE = range(5)
+TAIL_OUTPUTS = 5
 
 
 class State(NamedTuple):
@@ -105,6 +151,56 @@ class State(NamedTuple):
     psi: np.ndarray  # (drives, 2) complex V·s: ψ_s, ψ_r (PSI_*) of each dq motor
     bulk: np.ndarray  # kg carried by each volume
     totals: np.ndarray  # kg fed and discharged (T_*) since the start
+    control: np.ndarray  # (drives, CONTROL_STATES): a converter's or CST's state (C_*)
+    angle: np.ndarray  # rad, the head and the tail sprocket's angle (polygon effect)
+
+
+class Tail(NamedTuple):
+    """The tail tensioner: the tail sprocket's frame slides along the face on a cylinder.
+
+    Its extension beyond the set position lengthens both runs' springs at the tail sprocket
+    (n/2 − 1 and n/2) by the same amount. ``mode`` TAIL_LOCKED leaves the kernel as without a
+    tensioner. Pressures Pa, forces N, lengths m, volumes m³.
+    """
+
+    mode: int
+    mass: float  # kg, the sliding frame
+    area: float  # m², the cylinders' piston area
+    stroke: float  # m
+    start: float  # m, extension at the set pretension (TS_X is measured from it)
+    stop_k: float  # N/m, end stops
+    stop_c: float  # N·s/m
+    f_static: float  # N, frame friction
+    f_sliding: float  # N
+    gas_constant: float  # p·V^κ of the accumulator's gas, Pa·m^(3κ)
+    kappa: float
+    relief: float  # Pa
+    oil_modulus: float  # Pa
+    dead_volume: float  # m³
+    signal: int  # SIGNAL_*: what the controller measures
+    set_point: float  # N or Pa
+    deadband: float  # N or Pa
+    gain: float  # m/s per N or per Pa
+    max_speed: float  # m/s
+    lock_step: int  # the controller holds from this step on (a jam)
+    rest: np.ndarray  # (3, 2): rest stretch of springs n/2 − 1, n/2 at the set position, m;
+    # row 0 the loop's (Chain.volumes), rows 1, 2 the twin strands'
+    state: np.ndarray  # TAIL_STATE entries TS_*, advanced in place
+
+
+class Twin(NamedTuple):
+    """Two strands coupled at every flight; State.x and State.force are then the pair's mean
+    displacement and summed tension, ``d`` the strands' relative displacement x_a − x_b."""
+
+    on: bool
+    stiffness: np.ndarray  # (2, n) N/m per strand and spring
+    damping: np.ndarray  # (2, n) N·s/m
+    rest: np.ndarray  # (2, n) m, each strand's rest stretch
+    flight_k: float  # N/m, the flights of one volume together
+    flight_c: float  # N·s/m
+    d: np.ndarray  # (n,) m, x_a − x_b, advanced in place
+    dv: np.ndarray  # (n,) m/s
+    force: np.ndarray  # (2, n) N, each strand's tension from the start of the last step
 
 
 class Chain(NamedTuple):
@@ -116,6 +212,11 @@ class Chain(NamedTuple):
     volumes: np.ndarray
     stick_band: float  # m/s
     bulk_coef: np.ndarray  # (BULK_ROWS, n): how mass and friction follow the bulk
+    # (2, SPROCKET_PARAMS): head and tail sprocket, columns SP_*: teeth (0: round, no polygon
+    # effect), pitch radius m, the rotating parts' mass reflected at that radius kg.
+    sprockets: np.ndarray
+    tail: Tail  # the tail tensioner (its own copy per run: it holds state)
+    twin: Twin  # the twin strands (twin.on False: one equivalent strand)
 
 
 class DriveParams(NamedTuple):
@@ -136,7 +237,8 @@ class DriveParams(NamedTuple):
     loss_band: tuple[float, ...]  # rad/s, where the load-dependent loss fades at standstill
     start_step: tuple[int, ...]  # step the motor is switched on
     trip_step: tuple[int, ...]  # step the motor is switched off
-    coupled: bool  # fluid couplers between motor and gearbox
+    coupled: bool  # fluid couplers between motor and gearbox (the dol drives)
+    modern: bool  # a converter or CST drive, or a polygon effect: run their code at all
 
 
 class Drives(NamedTuple):
@@ -145,6 +247,7 @@ class Drives(NamedTuple):
     motor: np.ndarray  # (drives, MOTOR_PARAMS): parameter rows, see drive_kernels
     coupler_table: np.ndarray  # (drives, m): λ on an even grid of speed ratio 0 … 1
     params: DriveParams
+    control: np.ndarray  # (drives, CONTROL_PARAMS): kind and settings, see modern_drives
 
 
 class Jam(NamedTuple):
@@ -163,7 +266,7 @@ class Events(NamedTuple):
     supply_t: np.ndarray  # s, supply level schedule of dq motors (empty: rated)
     supply_v: np.ndarray  # 1
     jam: Jam
-    loading: np.ndarray  # LOADING_PARAMS entries, SI
+    loading: np.ndarray  # LOADING_PARAMS entries, SI, then a duty cycle's cuts (D_*)
     surges: np.ndarray  # (k, SURGE_COLUMNS): start s, end s, feed factor
 
 
@@ -174,6 +277,8 @@ class Work(NamedTuple):
     feed: np.ndarray  # kg/s per volume
     drive_force: np.ndarray  # N per drive
     drive_slope: np.ndarray  # N·s/m per drive
+    control_next: np.ndarray  # a step's new State.control, committed after the chain step
+    polygon: np.ndarray  # (2, POLYGON_TERMS) per sprocket, columns P_*
 
 
 class Output(NamedTuple):
@@ -185,6 +290,8 @@ class Output(NamedTuple):
     force: np.ndarray  # (rows, n) N
     bulk: np.ndarray  # (rows, n) kg/m
     discharge: np.ndarray  # kg/s at the head
+    tail: np.ndarray  # (rows, TAIL_OUTPUTS), columns TO_* ((rows, 0) without a tensioner)
+    strand: np.ndarray  # (rows, 2, n) N, each strand's tension ((rows, 2, 0) with one strand)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -202,6 +309,30 @@ def spring_forces(
             if force < 0.0:
                 force = 0.0
         out[j] = force
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def twin_forces(x: np.ndarray, v: np.ndarray, twin: Twin, out: np.ndarray) -> None:
+    """Both strands' tension-only Kelvin springs (into twin.force) and their sum (into out), N.
+
+    Strand a sits at x + d/2, strand b at x − d/2; with equal halves and d = 0 each strand
+    carries exactly half of what :func:`spring_forces` gives the equivalent strand."""
+    n = x.shape[0]
+    for j in range(n):
+        b = j + 1 if j + 1 < n else 0
+        total = 0.0
+        for s in range(2):
+            half = 0.5 if s == 0 else -0.5
+            stretch = x[j] - x[b] + half * (twin.d[j] - twin.d[b]) + twin.rest[s, j]
+            force = 0.0
+            if stretch > 0.0:
+                force = (twin.stiffness[s, j] * stretch
+                         + twin.damping[s, j] * (v[j] - v[b] + half * (twin.dv[j] - twin.dv[b])))
+                if force < 0.0:
+                    force = 0.0
+            twin.force[s, j] = force
+            total += force
+        out[j] = total
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -247,12 +378,29 @@ def _project(
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray, half: int,
           out: np.ndarray) -> None:
-    """Bulk fed onto each volume at time t, kg/s (uniform feed or the shearer's cut)."""
+    """Bulk fed onto each volume at time t, kg/s (uniform feed or the shearer's cut, which
+    a duty cycle's cuts replace: ``loading`` then holds them after its LOADING_PARAMS)."""
     out[:] = 0.0
     mode = int(loading[L_MODE])
     if mode == LOAD_CONSTANT or t < loading[L_START]:
         return
-    rate = loading[L_RATE]
+    rate, begin, position, direction, speed = (loading[L_RATE], loading[L_START], loading[L_POSITION],
+                                               loading[L_DIRECTION], loading[L_SPEED])
+    cuts = (loading.shape[0] - LOADING_PARAMS) // DUTY_COLUMNS
+    if cuts > 0:  # the first cut ending after t, by bisection; none, or t before it: idle
+        lo, hi = 0, cuts
+        while lo < hi:
+            mid = (lo + hi) // 2
+            if loading[LOADING_PARAMS + mid * DUTY_COLUMNS + D_END] <= t:
+                lo = mid + 1
+            else:
+                hi = mid
+        row = LOADING_PARAMS + lo * DUTY_COLUMNS
+        if lo == cuts or t < loading[row + D_START]:
+            return
+        rate, begin, position, direction, speed = (loading[row + D_RATE], loading[row + D_START],
+                                                   loading[row + D_POSITION],
+                                                   loading[row + D_DIRECTION], loading[row + D_SPEED])
     for q in range(surges.shape[0]):
         if surges[q, S_START] <= t < surges[q, S_END]:
             rate *= surges[q, S_FACTOR]
@@ -262,8 +410,8 @@ def _feed(t: float, loading: np.ndarray, surges: np.ndarray, coef: np.ndarray, h
         return
     # The shearer runs to and fro along the face: unfold its path onto [0, 2L).
     face = loading[L_FACE]
-    travel = loading[L_SPEED] * (t - loading[L_START])
-    start = loading[L_POSITION] if loading[L_DIRECTION] > 0 else 2.0 * face - loading[L_POSITION]
+    travel = speed * (t - begin)
+    start = position if direction > 0 else 2.0 * face - position
     w = (start + travel) % (2.0 * face)
     position = w if w <= face else 2.0 * face - w
     out[min(int(position / loading[L_PITCH] + 0.5), half)] = rate
@@ -423,9 +571,13 @@ def _chain_step(
             if params.element[d] == e:
                 pushed += work.drive_force[d]
                 slope += min(work.drive_slope[d], 0.0)
+        extra = 0.0
+        if params.modern and work.polygon[end, P_RHO] > 0.0:
+            pushed += work.polygon[end, P_FORCE]
+            extra = work.polygon[end, P_MASS]
         external = (state.force[e - 1 if e > 0 else n - 1] - state.force[e]
                     + chain.volumes[V_F_GRAVITY, e] + pushed - work.feed[e] * state.v[e])
-        dt_m = dt / (chain.volumes[V_MASS, e] - dt * slope)
+        dt_m = dt / (chain.volumes[V_MASS, e] + extra - dt * slope)
         new_v, _ = _project(state.v[e], external, dt_m, chain.volumes[V_F_STATIC, e],
                             chain.volumes[V_F_SLIDING, e], chain.volumes[V_F_VISCOUS, e],
                             chain.stick_band)
@@ -461,6 +613,141 @@ def _chain_step(
         state.v[e] = jam_v
     for i in range(n):
         state.x[i] += dt * state.v[i]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _polygon(state: State, chain: Chain, work: Work) -> None:
+    """Each sprocket's chordal radius at its angle, and the extra mass and the force of its
+    rotating parts there (Work.polygon); a round sprocket gets radius 0."""
+    half = state.v.shape[0] // 2
+    for end in range(2):
+        teeth = int(chain.sprockets[end, SP_TEETH])
+        if teeth == 0:
+            work.polygon[end, P_RHO] = 0.0
+            continue
+        radius, rotating = chain.sprockets[end, SP_RADIUS], chain.sprockets[end, SP_ROTATING_MASS]
+        rho, slope = polygon_radius(state.angle[end], radius, teeth)
+        mass, force = polygon_force(rotating, radius, rho, slope, state.v[0 if end == 0 else half])
+        work.polygon[end, P_RHO] = rho
+        work.polygon[end, P_MASS] = mass - rotating
+        work.polygon[end, P_FORCE] = force
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _commit(state: State, chain: Chain, work: Work, drives: Drives, dt: float) -> None:
+    """After the chain step: the drives' new control states; the sprockets turn on."""
+    half = state.v.shape[0] // 2
+    for d in range(state.control.shape[0]):
+        if int(drives.control[d, K_KIND]) != DRIVE_DOL:
+            for q in range(state.control.shape[1]):
+                state.control[d, q] = work.control_next[d, q]
+    for end in range(2):
+        if work.polygon[end, P_RHO] > 0.0:
+            state.angle[end] += dt * state.v[0 if end == 0 else half] / work.polygon[end, P_RHO]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _twin_step(chain: Chain, dt: float) -> None:
+    """The strands' relative motion d over one step, from their tensions at its start.
+
+    Friction, gravity and the fed bulk act on the flights, so on the pair's common motion
+    (the chain step); the relative motion meets the flights' stiffness and damping, taken
+    implicitly (the flights are far stiffer than a volume's chain). Both sprockets hold the
+    strands together (d = 0 at volumes 0 and n/2): a shared shaft."""
+    twin = chain.twin
+    n = twin.d.shape[0]
+    half = n // 2
+    for i in range(n):
+        if i == 0 or i == half:
+            continue
+        behind = i - 1 if i > 0 else n - 1
+        pull = ((twin.force[0, behind] - twin.force[0, i])
+                - (twin.force[1, behind] - twin.force[1, i]))
+        # Each strand has half the volume's mass: d'' = (2/m)·(pull − 2·f_flight).
+        g = 2.0 * dt / chain.volumes[V_MASS, i]
+        twin.dv[i] = ((twin.dv[i] + g * (pull - 2.0 * twin.flight_k * twin.d[i]))
+                      / (1.0 + 2.0 * g * (twin.flight_k * dt + twin.flight_c)))
+        twin.d[i] += dt * twin.dv[i]
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _tail_command(tail: Tail, force: np.ndarray, half: int, step: int) -> float:
+    """The automatic controller's cylinder speed, m/s (0 inside its deadband, while it holds
+    after a jam, and at either end of the stroke)."""
+    if step >= tail.lock_step:
+        return 0.0
+    measured = min(force[half - 1], force[half]) if tail.signal == SIGNAL_SLACK else tail.state[TS_P]
+    error = tail.set_point - measured
+    if abs(error) <= tail.deadband:
+        return 0.0
+    speed: float = max(-tail.max_speed, min(tail.max_speed, tail.gain * error))
+    extension = tail.start + tail.state[TS_X]
+    if (speed > 0.0 and extension >= tail.stroke) or (speed < 0.0 and extension <= 0.0):
+        return 0.0
+    return speed
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _tail_step(state: State, chain: Chain, step: int, dt: float) -> None:
+    """The tail frame over one step (symplectic Euler, like the chain, from the tensions at
+    the step's start), then its cylinder's pressure; the springs at the tail sprocket then
+    follow the frame's extension."""
+    tail = chain.tail
+    half = state.x.shape[0] // 2
+    extension = tail.start + tail.state[TS_X]
+    speed = tail.state[TS_V]
+    stop = 0.0  # the end stops push back (their damping only while they are compressed)
+    if extension < 0.0:
+        stop = -tail.stop_k * extension - tail.stop_c * min(speed, 0.0)
+    elif extension > tail.stroke:
+        stop = -tail.stop_k * (extension - tail.stroke) - tail.stop_c * max(speed, 0.0)
+    external = tail.state[TS_P] * tail.area - state.force[half - 1] - state.force[half] + stop
+    new_v, _ = _project(speed, external, dt / tail.mass, tail.f_static, tail.f_sliding, 0.0,
+                        chain.stick_band)
+    tail.state[TS_V] = new_v
+    tail.state[TS_X] += dt * new_v
+    tail.state[TS_STOP] = stop
+    swept = tail.area * new_v  # m³/s drawn into the cylinder by its extension
+    if tail.mode == TAIL_PRESSURE:
+        # The accumulator gives up the oil: its gas expands, p·V^κ = const; oil pushed back
+        # beyond the relief pressure goes to tank instead (the gas stays at that volume).
+        gas = tail.state[TS_GAS] + dt * swept
+        gas = max(gas, (tail.gas_constant / tail.relief) ** (1.0 / tail.kappa))
+        tail.state[TS_GAS] = gas
+        tail.state[TS_P] = tail.gas_constant / gas**tail.kappa
+        tail.state[TS_FLOW] = swept
+    else:
+        # The closed cylinder's oil column; the controller's pump adds or takes oil.
+        pumped = tail.area * _tail_command(tail, state.force, half, step)
+        oil = tail.dead_volume + tail.area * (tail.start + tail.state[TS_X])
+        pressure = tail.state[TS_P] + dt * tail.oil_modulus / oil * (pumped - swept)
+        tail.state[TS_P] = min(max(pressure, 0.0), tail.relief)
+        tail.state[TS_FLOW] = pumped
+    shift = tail.state[TS_X]
+    chain.volumes[V_REST, half - 1] = tail.rest[0, 0] + shift
+    chain.volumes[V_REST, half] = tail.rest[0, 1] + shift
+    if chain.twin.on:
+        for s in range(2):
+            chain.twin.rest[s, half - 1] = tail.rest[1 + s, 0] + shift
+            chain.twin.rest[s, half] = tail.rest[1 + s, 1] + shift
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _record_tension(chain: Chain, force: np.ndarray, out: Output, row: int) -> None:
+    """The tensioner's and the strands' outputs into row ``row`` (those ``out`` has room for)."""
+    tail, half = chain.tail, force.shape[0] // 2
+    if out.tail.shape[1] > 0:
+        if tail.mode == TAIL_LOCKED:  # the locked cylinder carries both tensions at the tail
+            out.tail[row, TO_PRESSURE] = (force[half - 1] + force[half]) / tail.area
+        else:
+            out.tail[row, TO_PRESSURE] = tail.state[TS_P]
+        out.tail[row, TO_EXTENSION] = tail.start + tail.state[TS_X]
+        out.tail[row, TO_SPEED] = tail.state[TS_V]
+        out.tail[row, TO_FLOW] = tail.state[TS_FLOW]
+        out.tail[row, TO_STOP_FORCE] = tail.state[TS_STOP]
+    for s in range(2):
+        for j in range(out.strand.shape[2]):
+            out.strand[row, s, j] = chain.twin.force[s, j]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -509,6 +796,9 @@ def advance(
     n = x.shape[0]
     drives_n = len(params.element)
     moving = int(loading[L_MODE]) != LOAD_CONSTANT
+    twin, tail_moves = chain.twin, chain.tail.mode != TAIL_LOCKED
+    # Only a run with a tensioner or twin strands records them (each record costs ~0.3 µs).
+    record_tension = out.tail.shape[1] > 0 or out.strand.shape[2] > 0
     row = 0
     dt_over_m = dt / vol[V_MASS]
     drive_force = np.zeros(drives_n)
@@ -516,22 +806,42 @@ def advance(
     motor_rate = np.zeros(drives_n)
     sample = np.zeros((drives_n, DRIVE_OUTPUTS))
     feed = np.zeros(n)
-    work = Work(dt_over_m, feed, drive_force, drive_slope)
+    work = Work(dt_over_m, feed, drive_force, drive_slope, state.control.copy(),
+                np.zeros((2, POLYGON_TERMS)))
     for step in range(k_begin, k_end + 1):
         if step == k_end and not record_end:
             break
         t = step * dt
-        spring_forces(x, v, stiffness, damping, rest, force)
+        if twin.on:
+            twin_forces(x, v, twin, force)
+        else:
+            spring_forces(x, v, stiffness, damping, rest, force)
         fill = _schedule(t, fill_t, fill_v)
         level = _schedule(t, supply_t, supply_v)
         record = step % stride == 0
         # Every drive from the state at the step's start (a rigid drive's motor turns with
         # its sprocket): force N and slope N·s/m on the sprocket, motor acceleration rad/s².
+        if params.modern:
+            _polygon(state, chain, work)
         for d in range(drives_n):
             g = params.ratio[d] / params.radius[d]  # gearbox input rad/s per m/s of chain
+            kind = DRIVE_DOL
+            control = fill
+            if params.modern:
+                kind = int(drives.control[d, K_KIND])
+                rho = work.polygon[0 if params.element[d] == 0 else 1, P_RHO]
+                if rho > 0.0:
+                    g = params.ratio[d] / rho
             wt = g * v[params.element[d]]  # turbine speed
-            w = wm[d] if params.coupled else wt  # motor (impeller) speed
-            if int(motor[d, M_MODEL]) == MOTOR_DQ:
+            w = wm[d] if (params.coupled and kind == DRIVE_DOL) or kind == DRIVE_CST else wt
+            if kind == DRIVE_VFD:
+                tm, control = vfd_step(drives, state, work, d, w, step, dt)
+                tf, transmitted, slope, motor_rate[d] = tm, tm, 0.0, 0.0
+            elif kind == DRIVE_CST:
+                tm, tf, slope, motor_rate[d] = cst_step(drives, state, work, d, w, wt,
+                                                        v[params.element[d]], step, dt)
+                transmitted, control = tf, state.control[d, C_PRESSURE]
+            elif int(motor[d, M_MODEL]) == MOTOR_DQ:
                 powered = params.start_step[d] <= step < params.trip_step[d]
                 tm, tf, transmitted, slope, motor_rate[d] = _dq_drive(
                     motor[d], psi[d], tables[d], params.coupler_size[d], fill, w, wt,
@@ -553,19 +863,27 @@ def advance(
                 sample[d, OUT_MOTOR_TORQUE] = tm
                 sample[d, OUT_TURBINE_SPEED] = wt
                 sample[d, OUT_COUPLER_TORQUE] = tf
-                sample[d, OUT_FILL] = fill
+                sample[d, OUT_FILL] = control
         if record:
             if not _record(v, force, bulk, coef, t, sample, out, row):
                 return STATUS_NONFINITE, step
+            if record_tension:
+                _record_tension(chain, force, out, row)
             row += 1
         if step == k_end:
             break
         if moving:
             _feed(t, loading, surges, coef, n // 2, feed)
         _chain_step(state, chain, work, params, events.jam, step, dt)
+        if twin.on:
+            _twin_step(chain, dt)
+        if tail_moves:
+            _tail_step(state, chain, step, dt)
         if moving:
             _carry_bulk(v, bulk, totals, coef, vol, feed, dt, dt_over_m)
-        if params.coupled:
+        if params.modern:
+            _commit(state, chain, work, drives, dt)
+        if params.coupled or params.modern:
             for d in range(drives_n):
                 wm[d] += dt * motor_rate[d]
                 if not np.isfinite(wm[d]) or abs(wm[d]) > 4.0 * motor[d, M_SYNC_SPEED]:

@@ -27,6 +27,7 @@ import numpy as np
 from afc_studio.engine import guard, kernel
 from afc_studio.engine.assembly import AssembledModel, DriveModel, assemble
 from afc_studio.engine.dq_motor import DqMotor
+from afc_studio.engine.modern_drives import CONTROL_STATES
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.store import StoredResult, StoreWriter, open_store
 from afc_studio.project.model import Project
@@ -34,6 +35,7 @@ from afc_studio.project.model import Project
 CHUNK_WALL_TIME_S = 0.05  # aim per kernel call: 20 a second of wall time at most
 FIRST_CHUNK_WALL_TIME_S = 0.02  # the first call, sized from the estimated step cost
 RPM = 30.0 / math.pi
+STRANDS = ("a", "b")  # the twin chain's strands, as the signals name them
 
 
 class SolverError(RuntimeError):
@@ -73,7 +75,8 @@ class Simulation:
             x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(len(m.drives)),
             locked=np.zeros(m.elements, dtype=np.uint8), force=np.zeros(m.elements),
             psi=np.zeros((len(m.drives), 2), dtype=np.complex128), bulk=m.bulk.copy(),
-            totals=np.zeros(2),
+            totals=np.zeros(2), control=np.zeros((len(m.drives), CONTROL_STATES)),
+            angle=np.zeros(2),
         )
         self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
@@ -214,6 +217,11 @@ class Simulation:
             "solve_wall_time_s": self.solve_wall_time_s,
             "simulated_time_s": self._last_time,
             "drives": [d.name for d in m.drives],
+            "drive_types": [d.drive_type for d in m.drives],
+            "rated_speed_rpm": [d.motor.rated_speed_rpm for d in self.project.drives],
+            "motor_efficiency": [d.motor.efficiency for d in self.project.drives],
+            "converter_efficiency": [d.vfd_settings.efficiency if d.drive_type == "vfd" else 1.0
+                                     for d in self.project.drives],
             "rated_power_kW": [d.motor.rated_power / 1e3 for d in m.drives],
             "synchronous_speed_rpm": [d.motor.synchronous_speed * RPM for d in m.drives],
             "breakdown_speed_rpm": [
@@ -225,6 +233,12 @@ class Simulation:
             "breaking_force_kN": self.project.chain.breaking_force_kN,
             "chain": self.project.chain.model_dump(mode="json"),
             "loop_length_m": self.project.conveyor.chain_loop_length_m,
+            # Where and when the jam caught the chain (place along the loop from the head
+            # sprocket, m), and the tail tensioner's mode (None: a fixed tail).
+            "jam_time_s": m.jam_step * m.dt if m.jam_element >= 0 else None,
+            "jam_place_m": m.jam_element * m.volume_length if m.jam_element >= 0 else None,
+            "tensioner_mode": self.project.tensioner_mode(self.scenario),
+            "strand_model": self.project.chain.strand_model,
         }
 
     def _advance(
@@ -239,6 +253,8 @@ class Simulation:
             t=np.zeros(rows), drive=np.zeros((rows, len(m.drives), kernel.DRIVE_OUTPUTS)),
             v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
             bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
+            tail=np.zeros((rows, kernel.TAIL_OUTPUTS if self.project.tensioner is not None else 0)),
+            strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
         )
         status, at = kernel.advance(
             self._state, self._chain, self._drives, self._events,
@@ -271,6 +287,12 @@ class Simulation:
         add("bulk", out.bulk, "kg/m", "bulk carried per metre of each volume's loaded run")
         add("tension", out.force / 1e3, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
         add("velocity", out.v, "m/s", "velocity of each control volume")
+        if self.project.tensioner is not None:
+            _tail_signals(add, out.tail)
+        if m.twin.on:
+            for s, name in enumerate(STRANDS):
+                add(f"strand_{name}_tension", out.strand[:, s] / 1e3, "kN",
+                    f"tension of strand {name} in each spring (twin chain)")
         return SimulationResult(out.t, signals, units, desc)
 
 
@@ -279,6 +301,19 @@ def _chunk_steps(stride: int, wanted: float) -> int:
     when it spans one or more (chunks of whole samples), else just ``wanted`` (≥ 1)."""
     wanted = max(1, min(int(wanted), 1 << 40))
     return stride * (wanted // stride) if wanted >= stride else wanted
+
+
+def _tail_signals(add: Callable[[str, np.ndarray, str, str], None], tail: np.ndarray) -> None:
+    """The tail tensioner's signals from its kernel columns ``tail`` (samples, TAIL_OUTPUTS)."""
+    add("tail_frame_extension", tail[:, kernel.TO_EXTENSION], "m",
+        "tail tensioner: cylinder extension (0 … stroke)")
+    add("tail_frame_speed", tail[:, kernel.TO_SPEED] * 1e3, "mm/s", "tail tensioner: frame speed")
+    add("tail_cylinder_pressure", tail[:, kernel.TO_PRESSURE] / 1e5, "bar",
+        "tail tensioner: cylinder pressure")
+    add("tail_cylinder_flow", tail[:, kernel.TO_FLOW] * 6e4, "l/min",
+        "tail tensioner: oil flow into the cylinder (accumulator or pump)")
+    add("tail_stop_force", tail[:, kernel.TO_STOP_FORCE] / 1e3, "kN",
+        "tail tensioner: end stops' force on the frame (+ the retracted stop, − the extended one)")
 
 
 def _drive_signals(
@@ -292,7 +327,9 @@ def _drive_signals(
     add(f"{p}_motor_speed", w * RPM, "r/min", f"{p} motor speed")
     add(f"{p}_motor_torque", torque, "N·m", f"{p} motor torque")
     add(f"{p}_motor_power", torque * w / 1e3, "kW", f"{p} motor power")
-    if coupled:
+    if dm.drive_type != "dol":
+        _modern_signals(add, dm, drive)
+    elif coupled:
         wt = drive[:, kernel.OUT_TURBINE_SPEED]
         add(f"{p}_impeller_speed", w * RPM, "r/min", f"{p} coupler impeller speed")
         add(f"{p}_turbine_speed", wt * RPM, "r/min", f"{p} coupler turbine speed")
@@ -301,7 +338,10 @@ def _drive_signals(
             slip = np.where(np.abs(w) > 1e-9, 100.0 * (1.0 - wt / w), 100.0)
         add(f"{p}_coupler_slip", slip, "%", f"{p} coupler slip")
         add(f"{p}_coupler_fill", drive[:, kernel.OUT_FILL], "1", f"{p} coupler filling level")
-    add(f"{p}_sprocket_speed", sprocket_v / dm.radius * RPM, "r/min", f"{p} sprocket speed")
+    # With the polygon effect the chain leaves at the chordal radius: the gearbox tells.
+    sprocket = (drive[:, kernel.OUT_TURBINE_SPEED] / dm.gearbox.ratio if dm.teeth
+                else sprocket_v / dm.radius)
+    add(f"{p}_sprocket_speed", sprocket * RPM, "r/min", f"{p} sprocket speed")
     if isinstance(dm.motor, DqMotor):
         add(f"{p}_stator_current", drive[:, kernel.OUT_CURRENT_RMS], "A",
             f"{p} stator current, RMS envelope")
@@ -310,6 +350,25 @@ def _drive_signals(
         add(f"{p}_electric_power", drive[:, kernel.OUT_ELECTRIC_POWER] / 1e3, "kW",
             f"{p} electrical input power")
         add(f"{p}_power_factor", drive[:, kernel.OUT_POWER_FACTOR], "1", f"{p} power factor")
+
+
+def _modern_signals(
+    add: Callable[[str, np.ndarray, str, str], None], dm: DriveModel, drive: np.ndarray
+) -> None:
+    """A converter's speed set, or a CST's clutch signals, from the kernel columns ``drive``."""
+    p = dm.name
+    if dm.drive_type == "vfd":
+        add(f"{p}_speed_reference", drive[:, kernel.OUT_FILL] * RPM, "r/min",
+            f"{p} converter's speed set (ramp)")
+        return
+    w, wt = drive[:, kernel.OUT_MOTOR_SPEED], drive[:, kernel.OUT_TURBINE_SPEED]
+    add(f"{p}_gearbox_speed", wt * RPM, "r/min", f"{p} gearbox input speed (the clutch's output)")
+    add(f"{p}_clutch_torque", drive[:, kernel.OUT_COUPLER_TORQUE], "N·m",
+        f"{p} CST clutch torque, at the motor shaft")
+    add(f"{p}_clutch_pressure", drive[:, kernel.OUT_FILL], "1", f"{p} CST clutch pressure, share of full")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slip = np.where(np.abs(w) > 1e-9, 100.0 * (1.0 - wt / w), 100.0)
+    add(f"{p}_clutch_slip", slip, "%", f"{p} CST clutch slip")
 
 
 def simulate(

@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validat
 from afc_studio.project import consistency
 from afc_studio.project import fields as f
 from afc_studio.project.calibration import Calibration
+from afc_studio.project.drive_types import CstSettings, DriveType, VfdSettings
 from afc_studio.project.fields import allowed_range as allowed_range
 from afc_studio.project.fields import field_bounds as field_bounds
 from afc_studio.project.fields import field_unit as field_unit
@@ -28,8 +29,12 @@ SCHEMA_VERSION = 3
 
 # Free texts that may hold line breaks; every other text (names) holds no control character.
 FREE_TEXTS = ("notes", "description")
-# The stated maximum of every time in a scenario [s], also the longest duration_s.
-MAX_TIME_S = 3600.0
+# The stated maximum of every time in a scenario [s], also the longest duration_s: a day, so
+# that a day of shifts is one scenario (the run guard decides what a long run costs).
+MAX_TIME_S = 24 * 3600.0
+# A duty cycle's segments per cycle and most repeats of it.
+MAX_DUTY_SEGMENTS = 20
+MAX_DUTY_REPEATS = 10_000
 # Most drives a conveyor may have (e.g. 3 + 3 on the largest faces).
 MAX_DRIVES = 6
 DriveEnd = Literal["head", "tail"]
@@ -208,6 +213,10 @@ class Sprocket(Document):
     teeth: f.Teeth = 6
     pitch_radius_m: f.PitchRadiusM = 0.257
     inertia_kgm2: f.SprocketInertiaKgm2 = 60.0
+    polygon_effect: bool = Field(
+        False, description="Chordal action: the chain speed pulses with the sprocket's angle "
+        "over each tooth pitch (pitch radius between r·cos(π/z) and r)",
+    )
 
 
 class Drive(Document):
@@ -225,6 +234,52 @@ class Drive(Document):
     coupler: Coupler
     gearbox: Gearbox
     sprocket: Sprocket = Field(default_factory=Sprocket)
+    drive_type: DriveType = Field(
+        "dol", description="'dol' (motor on the supply, with or without coupler as the scenario "
+        "says), 'vfd' (frequency converter) or 'cst' (controlled-start transmission)",
+    )
+    vfd: VfdSettings | None = Field(None, description="Converter settings; none = the defaults")
+    cst: CstSettings | None = Field(None, description="CST clutch settings; none = the defaults")
+
+    @model_validator(mode="after")
+    def _simplified_motor(self) -> Drive:
+        if self.drive_type == "cst" and self.motor.model == "dq":
+            raise ValueError("motor.model = 'dq': a CST drive takes the simplified motor model")
+        return self
+
+    @property
+    def vfd_settings(self) -> VfdSettings:
+        """The converter's settings (the defaults when none are given)."""
+        return self.vfd if self.vfd is not None else VfdSettings()
+
+    @property
+    def cst_settings(self) -> CstSettings:
+        """The CST's settings (the defaults when none are given)."""
+        return self.cst if self.cst is not None else CstSettings()
+
+    @property
+    def follows(self) -> str | None:
+        """Name of the drive this one follows (a VFD or CST follower), else None."""
+        if self.drive_type == "vfd":
+            return self.vfd_settings.follow or None
+        return (self.cst_settings.follow or None) if self.drive_type == "cst" else None
+
+
+class Strand(Document):
+    """One strand of a twin chain: its share of the chain's stiffness and how much longer it is."""
+
+    stiffness_share: float = quantity(
+        0.5, "1", "Share of the chain's axial stiffness EA this strand has", gt=0, le=1
+    )
+    length_offset_pct: float = quantity(
+        0.0, "%", "Length beyond the nominal loop (a replaced section, a mismatched pair)", ge=-2, le=2
+    )
+    wear_elongation_pct: float = quantity(0.0, "%", "Wear elongation of the strand", ge=0, le=5)
+
+    @property
+    def extra_length_fraction(self) -> float:
+        """How much longer than nominal the strand is, per metre of loop (offset and wear)."""
+        return (self.length_offset_pct + self.wear_elongation_pct) / 100.0
 
 
 class Chain(Document):
@@ -243,6 +298,22 @@ class Chain(Document):
     fatigue_reference_cycles: f.FatigueReferenceCycles = 1.2e5
     fatigue_slope: f.FatigueSlope = 3.0
     fatigue_limit_MPa: f.FatigueLimitMPa = 20.0
+    strand_model: Literal["equivalent", "twin"] = Field(
+        "equivalent", description="Chain model: one equivalent strand, or two strands coupled "
+        "at every flight (each with its own stiffness and length)",
+    )
+    twin_strands: list[Strand] = Field(
+        default_factory=lambda: [Strand(), Strand()], min_length=2, max_length=2,
+        description="The two strands a and b of the twin model (used when strand_model is twin)",
+        strict=False,  # a JSON array (or a tuple in code); each strand stays strict
+    )
+    flight_spacing_m: float = quantity(
+        0.912, "m", "Distance between flights along the chain (twin model)", gt=0, le=20
+    )
+    flight_stiffness_MN_m: float = quantity(
+        20.0, "MN/m", "Stiffness of one flight against the two strands' relative displacement "
+        "(twin model)", gt=0, le=1e5,
+    )
 
     @model_validator(mode="after")
     def _stiff_enough(self) -> Chain:
@@ -392,10 +463,142 @@ class Loading(Document):
     surges: list[Surge] = Field(default_factory=list, description="Times of extra feed", max_length=100)
 
 
+class DutySegment(Document):
+    """One part of a duty cycle: the shearer cutting toward an end of the face, or idle (no feed,
+    the chain running empty)."""
+
+    kind: Literal["cut_to_head", "cut_to_tail", "idle"] = Field(
+        "cut_to_head", description="What the shearer does: cut toward the head, toward the tail, or idle"
+    )
+    duration_s: float = quantity(
+        0.0, "s", "Length of the segment; 0 = a cut until the shearer reaches the face end "
+        "(its distance over the haulage speed)", ge=0, le=MAX_TIME_S,
+    )
+    haulage_m_min: float = quantity(6.0, "m/min", "Shearer's haulage speed while it cuts", gt=0, le=60)
+
+
+def _standard_cycle() -> list[DutySegment]:
+    return [DutySegment(kind="cut_to_head"), DutySegment(kind="cut_to_tail"),
+            DutySegment(kind="idle", duration_s=600.0)]
+
+
+class DutyCycle(Document):
+    """A pattern of the shearer's work, repeated from loading.start_s: a given number of times,
+    or for a given number of hours (the last cycle cut short); then nothing is fed. The shearer
+    starts at loading.shearer_position_m and cuts at loading.feed_t_h; it turns at the face ends."""
+
+    segments: list[DutySegment] = Field(
+        default_factory=_standard_cycle, min_length=1, max_length=MAX_DUTY_SEGMENTS,
+        description="The pattern: cuts toward the head or tail and idle times, in order",
+    )
+    repeats: int = quantity(1, "1", "Times the pattern runs (0 = for the given hours)", ge=0,
+                            le=MAX_DUTY_REPEATS)
+    hours: float = quantity(0.0, "h", "Hours the pattern repeats for (0 = the given repeats)",
+                            ge=0, le=MAX_TIME_S / 3600.0)
+
+    @model_validator(mode="after")
+    def _check(self) -> DutyCycle:
+        if (self.repeats == 0) == (self.hours == 0):
+            raise ValueError(f"repeats = {self.repeats}, hours = {self.hours:g}: give one of them "
+                             "(the other 0): a number of cycles or the hours to repeat for")
+        for k, segment in enumerate(self.segments):
+            if segment.kind == "idle" and segment.duration_s == 0:
+                raise ValueError(f"segments[{k}].duration_s = 0: an idle segment needs a duration "
+                                 f"(> 0 to {MAX_TIME_S:g} s)")
+        return self
+
+
 class VoltageDip(Document):
     time_s: float = quantity(60.0, "s", "Start of the dip", ge=0, le=MAX_TIME_S)
     duration_s: float = quantity(0.5, "s", "Length of the dip", gt=0, le=60)
     remaining: float = quantity(0.7, "1", "Supply voltage during the dip, share of rated", ge=0, le=1)
+
+
+TensionerMode = Literal["locked", "pressure", "automatic"]
+
+
+class Tensioner(Document):
+    """The hydraulic tail tensioner: the tail frame slides along the face on a cylinder.
+
+    *locked*: set to the scenario's pretension and held (a fixed loop); *pressure*: held by an
+    accumulator (gas spring p·V^κ = const) behind a relief valve; *automatic*: a controller
+    pumps oil into or out of the closed cylinder from a measured signal.
+    """
+
+    name: str = Field("", description="Catalog designation")
+    mode: TensionerMode = Field("locked", description="Control mode")
+    frame_mass_kg: float = quantity(
+        8000.0, "kg", "Mass of the sliding tail frame with its sprocket (and drive)", gt=0, le=1e6
+    )
+    cylinder_area_cm2: float = quantity(
+        402.0, "cm²", "Piston area of the cylinders together (two of 160 mm bore: 402 cm²)", gt=0, le=1e5
+    )
+    stroke_m: float = quantity(0.8, "m", "Stroke of the cylinder", gt=0, le=5)
+    start_extension_m: float = quantity(
+        0.4, "m", "Extension of the cylinder when the pretension is set", ge=0, le=5
+    )
+    stop_stiffness_MN_m: float = quantity(
+        200.0, "MN/m", "Stiffness of the end stops at either end of the stroke", gt=0, le=1e5
+    )
+    friction_static_kN: float = quantity(
+        20.0, "kN", "Static friction of the frame on its base", ge=0, le=1e4
+    )
+    friction_sliding_kN: float = quantity(
+        15.0, "kN", "Sliding friction of the frame on its base", ge=0, le=1e4
+    )
+    gas_volume_l: float = quantity(
+        20.0, "l", "Accumulator gas volume at the set pretension (pressure mode)", gt=0, le=1e4
+    )
+    polytropic_exponent: float = quantity(
+        1.4, "1", "Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)", ge=1, le=1.7
+    )
+    relief_pressure_bar: float = quantity(
+        300.0, "bar", "Opening pressure of the relief valve on the cylinder", gt=0, le=1000
+    )
+    oil_bulk_modulus_MPa: float = quantity(
+        1400.0, "MPa", "Bulk modulus of the oil closed in the cylinder (automatic mode)", gt=0, le=1e4
+    )
+    dead_volume_l: float = quantity(
+        5.0, "l", "Oil in hoses and cylinder ends beside the swept volume (automatic mode)", gt=0, le=1e4
+    )
+    signal: Literal["slack_tension", "pressure"] = Field(
+        "slack_tension", description="What the automatic controller measures: the lower of the "
+        "two tensions at the tail sprocket, or the cylinder pressure",
+    )
+    set_point_kN: float = quantity(
+        60.0, "kN", "Slack tension the controller holds (signal slack_tension)", ge=0, le=1e4
+    )
+    deadband_kN: float = quantity(
+        10.0, "kN", "Half width of the band round the set point where it does nothing", ge=0, le=1e4
+    )
+    gain_mm_s_per_kN: float = quantity(
+        0.5, "mm/s per kN", "Cylinder speed commanded per kN of tension error", ge=0, le=1e4
+    )
+    set_point_bar: float = quantity(
+        100.0, "bar", "Cylinder pressure the controller holds (signal pressure)", ge=0, le=1000
+    )
+    deadband_bar: float = quantity(5.0, "bar", "Half width of the pressure deadband", ge=0, le=1000)
+    gain_mm_s_per_bar: float = quantity(
+        1.0, "mm/s per bar", "Cylinder speed commanded per bar of pressure error", ge=0, le=1e4
+    )
+    max_speed_mm_s: float = quantity(
+        20.0, "mm/s", "Fastest the controller extends or retracts (its pump's rate limit)", gt=0, le=1e4
+    )
+    lock_in_jam: bool = Field(True, description="The controller holds once a jam is caught (signalled "
+                              "by the face's control), for the rest of the run")
+    jam_lock_delay_s: float = quantity(
+        0.5, "s", "Time from catching the jam until the controller holds", ge=0, le=MAX_TIME_S,
+    )
+
+    @model_validator(mode="after")
+    def _within_stroke(self) -> Tensioner:
+        if self.start_extension_m > self.stroke_m:
+            raise ValueError(f"start_extension_m = {self.start_extension_m:g}: must be ≤ stroke_m = "
+                             f"{self.stroke_m:g} m")
+        if self.friction_sliding_kN > self.friction_static_kN:
+            raise ValueError(f"friction_sliding_kN = {self.friction_sliding_kN:g}: must be ≤ "
+                             f"friction_static_kN = {self.friction_static_kN:g} kN")
+        return self
 
 
 class Scenario(Document):
@@ -421,6 +624,14 @@ class Scenario(Document):
     )
     loading: Loading = Field(default_factory=Loading)
     voltage_dip: VoltageDip | None = Field(None, description="Supply dip seen by dq motors")
+    duty_cycle: DutyCycle | None = Field(
+        None, description="A shift as one scenario: the shearer's pattern (cut to the head, cut "
+        "back, idle) repeated (needs loading.mode 'shearer')",
+    )
+    tensioner_mode: Literal["project", "locked", "pressure", "automatic"] = Field(
+        "project", description="Mode of the tail tensioner in this scenario (project: the "
+        "tensioner's own mode)",
+    )
 
     @model_validator(mode="after")
     def _check(self) -> Scenario:
@@ -431,6 +642,9 @@ class Scenario(Document):
             raise ValueError(f"filling times = {times}: must not decrease")
         if problems := self.timing_problems():
             raise ValueError(problems[0])
+        if self.duty_cycle is not None and self.loading.mode != "shearer":
+            raise ValueError(f"duty_cycle: drives the shearer, so loading.mode must be 'shearer' "
+                             f"(is {self.loading.mode!r})")
         return self
 
     def event_times(self) -> list[tuple[str, float]]:
@@ -515,6 +729,9 @@ class Project(Document):
         "required then, unused otherwise",
     )
     chain: Chain = Field(default_factory=Chain)
+    tensioner: Tensioner | None = Field(
+        None, description="Hydraulic tail tensioner (None: a fixed tail, the loop length set once)"
+    )
     friction: Friction = Field(default_factory=Friction)
     discretisation: Discretisation = Field(default_factory=Discretisation)
     scenarios: list[Scenario] = Field(default_factory=list, max_length=200)
@@ -560,6 +777,9 @@ class Project(Document):
             raise ValueError("; ".join(problems))
         centres = self.conveyor.sprocket_centre_distance_m
         for k, s in enumerate(self.scenarios):
+            if s.tensioner_mode != "project" and self.tensioner is None:
+                raise ValueError(f"scenarios[{k}].tensioner_mode = {s.tensioner_mode!r}: the project "
+                                 "has no tensioner (fit one, or leave the mode 'project')")
             if s.jam is not None and s.jam.position_m > centres:
                 raise ValueError(f"scenarios[{k}].jam.position_m = {s.jam.position_m:g}: must be from 0 to "
                                  f"conveyor.sprocket_centre_distance_m = {centres:g} m")
@@ -589,6 +809,7 @@ class Project(Document):
                 found.append(f"drives[{at[0][0]}].end_share: the {end} drives' shares {shares} must "
                              "all be given and sum to 1, or none be given (equal shares)")
         names = self.drive_names
+        found += _follow_problems(self.drives, names)
         for k, s in enumerate(self.scenarios):
             if len(s.start_delay_s) != len(self.drives):
                 found.append(f"scenarios[{k}].start_delay_s = {list(s.start_delay_s)}: needs one time "
@@ -642,6 +863,12 @@ class Project(Document):
         assert self.return_sprocket is not None  # the validation requires it
         return self.return_sprocket
 
+    def tensioner_mode(self, scenario: Scenario) -> TensionerMode | None:
+        """The tail tensioner's mode in a scenario; None when the project has no tensioner."""
+        if self.tensioner is None:
+            return None
+        return self.tensioner.mode if scenario.tensioner_mode == "project" else scenario.tensioner_mode
+
     def scenario(self, name: str | None = None) -> Scenario:
         """The scenario called ``name``, or the first one."""
         if not self.scenarios:
@@ -686,6 +913,22 @@ DOCUMENT_REQUIRED: dict[type[Document], tuple[str, ...]] = {
     FrictionRun: ("static", "sliding"),
     Discretisation: ("elements",),
 }
+
+
+def _follow_problems(drives: list[Drive], names: tuple[str, ...]) -> list[str]:
+    """A follower must follow a master of its own drive type that follows nobody."""
+    found = []
+    for k, d in enumerate(drives):
+        if (master := d.follows) is None:
+            continue
+        field = f"drives[{k}].{d.drive_type}.follow = {master!r}"
+        if master not in names or master == names[k]:
+            found.append(f"{field}: must name another drive ({', '.join(names)})")
+            continue
+        m = drives[names.index(master)]
+        if m.drive_type != d.drive_type or m.follows is not None:
+            found.append(f"{field}: the master must be a {d.drive_type} drive that follows none")
+    return found
 
 
 def drive_label(name: str) -> str:

@@ -117,6 +117,11 @@ PART_NAMES = {
 }
 
 
+def _end_part(drive: Any, pick: Any) -> str:
+    """A pick's picker: ``head.motor`` for the motor of head, head1 or head2."""
+    return f"{drive.end}.{pick.part.rsplit('.', 1)[-1]}"
+
+
 def _design_tr(text: str) -> str:
     """A text of afc_studio.design (figure labels, check names, notes) in the interface's language."""
     return QCoreApplication.translate("design", text)
@@ -161,7 +166,7 @@ class ReferenceDialog(QDialog):
         super().__init__(parent)
         self.setWindowTitle(self.tr("Start from a reference conveyor"))
         self.conveyors = conveyors
-        self.table = QTableWidget(len(conveyors), 7)
+        self.table = QTableWidget(len(conveyors), 8)
         self.table.setHorizontalHeaderLabels(
             [
                 self.tr("Type"),
@@ -169,8 +174,9 @@ class ReferenceDialog(QDialog):
                 self.tr("Capacity (t/h)"),
                 self.tr("Chain speed (m/s)"),
                 self.tr("Installed power (kW)"),
-                self.tr("Drives"),
+                self.tr("Drives (head+tail)"),
                 self.tr("Chain"),
+                self.tr("Motor"),
             ]
         )
         for row, c in enumerate(conveyors):
@@ -181,8 +187,9 @@ class ReferenceDialog(QDialog):
                     c.capacity_t_h,
                     c.chain_speed_m_s,
                     c.installed_power_kW,
-                    c.drive_count,
+                    c.layout,
                     c.chain,
+                    c.motor,
                 )
             ):
                 item = QTableWidgetItem(f"{value:g}" if isinstance(value, float) else str(value))
@@ -206,7 +213,7 @@ class ReferenceDialog(QDialog):
             QLabel(
                 self.tr(
                     "The conveyor's length, capacity and chain speed become the design's inputs "
-                    "and targets; its chain is preferred in the selection."
+                    "and targets; its drive layout, chain and drive components go into the project."
                 )
             )
         )
@@ -475,11 +482,13 @@ class Stage1Page(QWidget):
         return f"{found} {basis}"
 
     def overrides(self) -> dict[str, str]:
-        """The parts the user chose by hand (catalog names)."""
+        """The parts the user chose by hand (catalog names); a head.* or tail.* choice holds
+        for every drive at that end, and is left out when the project has no drive there."""
+        ends = {d.end for d in self.document.project.drives}
         chosen = {}
         for part, combo in self.pickers.items():
             name = combo.currentData()
-            if name:
+            if name and (part == "chain" or part.split(".")[0] in ends):
                 chosen[part] = name
         return chosen
 
@@ -490,7 +499,8 @@ class Stage1Page(QWidget):
         out = {"chain": self.selection.chain.record}
         for drive in self.selection.drives:
             for pick in drive.picks():
-                out[pick.part] = pick.record
+                # The pickers are per end: the first drive at an end shows (head1 of a 2+1).
+                out.setdefault(_end_part(drive, pick), pick.record)
         return out
 
     def reload_catalog(self) -> None:
@@ -510,7 +520,7 @@ class Stage1Page(QWidget):
         reasons = {"chain": self.selection.chain.reason}
         for drive in self.selection.drives:
             for pick in drive.picks():
-                reasons[pick.part] = pick.reason
+                reasons.setdefault(_end_part(drive, pick), pick.reason)
         for part, combo in self.pickers.items():
             kind = KIND_OF[part.split(".")[-1]]
             records = self._records.get(kind, [])
@@ -568,20 +578,18 @@ class Stage1Page(QWidget):
         self.apply_reference(dialog.chosen)
 
     def apply_reference(self, reference: Any) -> None:
-        """Take the reference's length (the centre distance and loop follow), capacity and
-        chain speed."""
-        from afc_studio.project.consistency import follow_geometry
+        """Make the project the reference conveyor: its length (the centre distance and loop
+        follow), capacity, chain speed, drive layout, chain and drive components (one undo step)."""
+        from afc_studio.catalog.repository import CatalogError
+        from afc_studio.design.reference import ReferenceConveyorError, project_from_reference
 
-        project = self.document.project
-        data = project.model_dump()
-        data["conveyor"]["type_name"] = reference.name
-        data["conveyor"]["conveying_length_m"] = reference.length_m
-        data["objectives"]["min_capacity_t_h"] = reference.capacity_t_h
-        data["objectives"]["target_chain_speed_m_s"] = reference.chain_speed_m_s
-        self.document.replace(
-            model.Project.model_validate(follow_geometry(data)),
-            self.tr("Start from {name}").format(name=reference.name),
-        )
+        try:
+            project = project_from_reference(self.catalog(), reference, self.document.project)
+        except (CatalogError, ReferenceConveyorError, ValueError) as exc:
+            self.message.setText(str(exc))
+            self.message.show()
+            return
+        self.document.replace(project, self.tr("Start from {name}").format(name=reference.name))
         # The reference names its chain in words; prefer it only if the catalog has it by that name.
         if any(r.name == reference.chain for r in self.catalog().list("chains")):
             chain = self.pickers["chain"]

@@ -31,7 +31,7 @@ from afc_studio.project import model
 from afc_studio.project.positions import RunName, position_of, volume_at
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.dq_panel import DqCircuitPanel
-from afc_studio.qt.forms import INVALID_STYLE, ModelForm
+from afc_studio.qt.forms import INVALID_STYLE, ModelForm, OptionalForm
 from afc_studio.qt.loop_diagram import LoopDiagram
 from afc_studio.qt.measured import overlay_run_plots
 from afc_studio.qt.plots import RunPlots, typical_volumes
@@ -52,6 +52,8 @@ SCENARIO_LABELS = {
     "jam": QT_TRANSLATE_NOOP("fields", "A jam (an obstacle catches the chain at a place on the loop)"),
     "trips": QT_TRANSLATE_NOOP("fields", "Motor trips (a motor cut from the supply)"),
     "filling": QT_TRANSLATE_NOOP("fields", "Coupler filling schedule, both drives (no rows: always full)"),
+    "duty_cycle": QT_TRANSLATE_NOOP(
+        "fields", "A duty cycle: the shearer's pattern repeated, e.g. a shift (needs shearer loading)"),
 }
 
 # Titles of the forms and the tab of each drive, head then tail.
@@ -373,6 +375,9 @@ class Stage2Page(QWidget):
                             exclude=("dq",),  # the circuit has its own panel: estimate or override
                         ),
                         DqCircuitPanel(document, d, drive.capitalize()),
+                        # Converter or CST settings: empty takes the defaults.
+                        ModelForm(self.tr("Drive type"), document, base, model.Drive,
+                                  fields=("drive_type", "vfd", "cst")),
                         ModelForm(coupler, document, (*base, "coupler"), model.Coupler),
                         ModelForm(gearbox, document, (*base, "gearbox"), model.Gearbox),
                         ModelForm(sprocket, document, (*base, "sprocket"), model.Sprocket),
@@ -399,6 +404,8 @@ class Stage2Page(QWidget):
                     },
                 ),
                 ModelForm(self.tr("Chain"), document, ("chain",), model.Chain),
+                OptionalForm(self.tr("Hydraulic tail tensioner (none: a fixed tail)"), document,
+                             ("tensioner",), model.Tensioner),
                 ModelForm(
                     self.tr("Friction on the loaded run"),
                     document,

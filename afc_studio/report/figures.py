@@ -19,12 +19,13 @@ from matplotlib.figure import Figure
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import tension_envelope
-from afc_studio.evaluate.summary import steady_window
+from afc_studio.evaluate.summary import drive_names, steady_window
+from afc_studio.evaluate.surface import surface
 from afc_studio.project.model import Project
 
 TEXT_WIDTH_IN = 6.85  # A4 less 2 × 18 mm margins
-DRIVES = ("head", "tail")
-DRIVE_COLOURS = {"head": "#1f4e9c", "tail": "#d2691e"}
+# Head drives in blues, tail drives in oranges (the first of each as in a two-drive report).
+DRIVE_COLOURS = {"head": ("#1f4e9c", "#4f8fd6", "#0b2a5e"), "tail": ("#d2691e", "#e8a35a", "#8b4513")}
 SERIES_COLOURS = ("#1f4e9c", "#d2691e", "#2e8b57", "#8b1a1a", "#6a3d9a", "#b8860b", "#008b8b", "#555555")
 STYLE = {
     "font.family": "DejaVu Sans",
@@ -52,6 +53,7 @@ STYLE = {
 COMPARISON_HEIGHT_IN = 6.4
 STARTUP_WINDOW_S = 30.0
 PLOT_POINTS = 1500  # min/max pairs per curve: finer than the printed line resolves
+SURFACE_FIGURE_ROWS = 200  # time bins of the printed tension surface (under 1 mm each)
 
 
 def decimate(time: np.ndarray, values: np.ndarray,
@@ -108,16 +110,30 @@ def _finish_time_axis(axes: list[Axes], result: SimulationResult, project: Proje
         ax.legend(loc="best", ncols=2)
 
 
+def drive_colours(names: tuple[str, ...]) -> dict[str, str]:
+    """A colour per drive name: blues for the head drives, oranges for the tail drives."""
+    colours, count = {}, dict.fromkeys(("head", "tail"), 0)
+    for name in names:
+        end = "tail" if name.startswith("tail") else "head"
+        shades = DRIVE_COLOURS[end]
+        colours[name] = shades[count[end] % len(shades)]
+        count[end] += 1
+    return colours
+
+
 def motor_figure(result: SimulationResult, project: Project | None = None) -> Figure:
-    """Motor speed [r/min], torque [kN·m] and power [kW] of both drives over time; with the
+    """Motor speed [r/min], torque [kN·m] and power [kW] of every drive over time; with the
     project, the rated torque and rated power as reference lines."""
     with _style():
         figure, (speed, torque, power) = _figure(6.2, rows=3)
-        for k, d in enumerate(DRIVES):
-            colour = DRIVE_COLOURS[d]
-            _plot(speed, result, result[f"{d}_motor_speed"], color=colour, label=f"{d} motor")
-            _plot(torque, result, result[f"{d}_motor_torque"] / 1e3, color=colour, label=f"{d} motor")
-            _plot(power, result, result[f"{d}_motor_power"], color=colour, label=f"{d} motor")
+        colours = drive_colours(drive_names(result))
+        for k, (d, colour) in enumerate(colours.items()):
+            # Equal drives on one shaft run on one curve: the later ones dashed over the first.
+            style = {"color": colour, "label": f"{d} motor",
+                     "linestyle": "-" if d in ("head", "tail", "head1", "tail1") else (0, (4, 2))}
+            _plot(speed, result, result[f"{d}_motor_speed"], **style)
+            _plot(torque, result, result[f"{d}_motor_torque"] / 1e3, **style)
+            _plot(power, result, result[f"{d}_motor_power"], **style)
             if k == 0:
                 speed.axhline(result.meta["synchronous_speed_rpm"][0], color="#777777", linewidth=0.6,
                               linestyle=":", label="synchronous")
@@ -137,13 +153,13 @@ def motor_figure(result: SimulationResult, project: Project | None = None) -> Fi
 
 
 def coupler_figure(result: SimulationResult, project: Project | None = None) -> Figure:
-    """Coupler impeller and turbine speeds [r/min] of both drives; without couplers, the
+    """Coupler impeller and turbine speeds [r/min] of every drive; without couplers, the
     motor and sprocket speeds (the rigid drive has nothing in between)."""
     with _style():
         figure, (ax,) = _figure(2.9)
-        coupled = "head_turbine_speed" in result.signals
-        for d in DRIVES:
-            colour = DRIVE_COLOURS[d]
+        colours = drive_colours(drive_names(result))
+        coupled = f"{next(iter(colours))}_turbine_speed" in result.signals
+        for d, colour in colours.items():
             if coupled:
                 _plot(ax, result, result[f"{d}_impeller_speed"], color=colour, label=f"{d} impeller")
                 _plot(ax, result, result[f"{d}_turbine_speed"], color=colour, linestyle="--",
@@ -204,6 +220,47 @@ def envelope_figure(result: SimulationResult, project: Project | None = None) ->
         ax.set_ylabel("tension [kN]")
         ax.set_title("Tension envelope along the chain loop")
         ax.legend(loc="best", ncols=2)
+    return figure
+
+
+def surface_figure(result: SimulationResult, project: Project | None = None) -> Figure:
+    """The tension surface: peak tension [kN] over time and place along the loop (thinned in
+    time), the jam and the tail sprocket marked; below, the tail tensioner's extension."""
+    found = surface(result, rows=SURFACE_FIGURE_ROWS)
+    tensioner = found.tail_extension_m is not None
+    with _style():
+        figure = Figure(figsize=(TEXT_WIDTH_IN, 3.9 if tensioner else 3.1), layout="constrained")
+        grid = figure.add_gridspec(2 if tensioner else 1, 1, height_ratios=[3, 1] if tensioner else [1])
+        ax = figure.add_subplot(grid[0])
+        step = found.position[1] - found.position[0]
+        edges_t = np.concatenate([found.time[:1], 0.5 * (found.time[1:] + found.time[:-1]), found.time[-1:]])
+        edges_p = np.concatenate([found.position - step / 2, found.position[-1:] + step / 2])
+        # Vector cells, not an embedded bitmap: the HTML report holds no linked or encoded image.
+        mesh = ax.pcolormesh(edges_t, edges_p, found.values.T, cmap="viridis", shading="flat",
+                             edgecolors="none", antialiased=False)
+        bar = figure.colorbar(mesh, ax=ax, label="tension [kN], peak per time bin", pad=0.01)
+        if bar.solids is not None:
+            bar.solids.set_rasterized(False)
+        ax.axhline(found.tail_position_m, color="white", linestyle="--", linewidth=0.7)
+        ax.text(found.time[-1], found.tail_position_m, "tail sprocket ", color="white", ha="right",
+                va="bottom", fontsize=7)
+        if found.jam is not None:
+            ax.axhline(found.jam[1], color="#c62828", linestyle=":", linewidth=0.8)
+            ax.plot([found.jam[0]], [found.jam[1]], marker="x", color="#c62828", markersize=7,
+                    markeredgewidth=1.8, label="jam caught")
+            ax.legend(loc="upper left", frameon=True, facecolor="white", framealpha=0.85)
+        ax.set_ylabel("place along the loop [m]")
+        ax.set_title("Chain tension over time and place (0 = head sprocket, loaded run first)")
+        ax.grid(False)
+        if tensioner:
+            assert found.tail_extension_m is not None
+            strip = figure.add_subplot(grid[1], sharex=ax)
+            strip.plot(found.time, found.tail_extension_m * 1e3, color=DRIVE_COLOURS["tail"][0])
+            strip.set_ylabel("extension [mm]")
+            strip.set_title("Tail tensioner: cylinder extension", fontsize=7.5)
+            strip.set_xlabel("time [s]")
+        else:
+            ax.set_xlabel("time [s]")
     return figure
 
 
@@ -316,6 +373,7 @@ RESULT_FIGURES: dict[str, tuple[str, FigureMaker]] = {
     "tensions": ("Tensions of the typical volumes", tension_figure),
     "envelope": ("Tension envelope along the loop", envelope_figure),
     "fatigue": ("Chain fatigue: damage along the loop and rainflow histogram", fatigue_figure),
+    "surface": ("Tension surface over time and place", surface_figure),
 }
 IMAGE_FORMATS = (".png", ".svg")
 
