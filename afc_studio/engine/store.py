@@ -45,8 +45,7 @@ BUFFER_VALUES = 1 << 18  # values per block written: 2 MB (h5py holds the GIL wh
 MAX_CHUNK_ROWS = 4096
 CHUNK_COLUMNS = 64  # volumes per chunk of a per-volume signal: one volume reads 1/(n/64)
 READ_BLOCK_VALUES = 1 << 18  # values read at a time by :meth:`StoredResult.blocks` (2 MB)
-M_MMAP_THRESHOLD, M_ARENA_MAX = -3, -8  # mallopt's parameter numbers, from glibc's malloc.h
-MAX_ARENAS = 2
+M_MMAP_THRESHOLD = -3  # mallopt's parameter number, from glibc's malloc.h
 MMAP_THRESHOLD_BYTES = 1 << 20
 QUEUED_CHUNKS = 2  # chunks waiting for the writer thread, at most (each ~0.05 s of computing)
 # Blosc's LZ4 with byte shuffling: GB/s, where zlib or LZF would take longer than the run.
@@ -68,14 +67,10 @@ def bound_heap() -> None:
     glibc raises the threshold whenever a big block is freed, after which blocks of that size
     come from the heap; a long run's chunks of varying size then fragment it and its resident
     memory creeps up with simulated time. Fixed, every chunk-sized array is mapped and given
-    back when freed, so a streamed run's memory stays flat. The writer's and the compressor's
-    threads share :data:`MAX_ARENAS` heaps instead of one of 64 MB each (an 8-hour run filled
-    four). Elsewhere: nothing to do."""
+    back when freed, so a streamed run's memory stays flat. Elsewhere: nothing to do."""
     if sys.platform.startswith("linux"):
         with contextlib.suppress(OSError, AttributeError):
-            libc = ctypes.CDLL("libc.so.6")
-            libc.mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES)
-            libc.mallopt(M_ARENA_MAX, MAX_ARENAS)
+            ctypes.CDLL("libc.so.6").mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES)
 
 
 def chunk_rows(row_values: int) -> int:
