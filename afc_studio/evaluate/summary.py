@@ -15,6 +15,7 @@ from typing import Any
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import AnyResult, StoredResult
 from afc_studio.evaluate.fatigue import FatigueResult, LoadSpectrum
 
 STEADY_WINDOW_S = 10.0
@@ -170,7 +171,7 @@ def _read(cls: Any, entry: dict[str, Any]) -> Any:
     return cls(**values)
 
 
-def steady_window(result: SimulationResult) -> tuple[float, float]:
+def steady_window(result: AnyResult) -> tuple[float, float]:
     """(start, end) in s: the 10 s before the first event (jam, trip), else the last 10 s."""
     end = float(result.time[-1])
     events = [t for t in result.meta.get("event_times_s", []) if t <= end]
@@ -201,16 +202,23 @@ def motor_min_speed_after_run_up(result: SimulationResult, drive: str) -> float:
     return float(speed[reached[0]:].min() if reached.size else speed.min())
 
 
-def summarize(result: SimulationResult) -> RunSummary:
+def summarize(result: AnyResult) -> RunSummary:
     """Steady figures, extremes, fatigue and final values of one run. Raises
     :class:`EvaluationError` for a run without samples."""
     return summarize_with_spectrum(result)[0]
 
 
-def summarize_with_spectrum(result: SimulationResult) -> tuple[RunSummary, LoadSpectrum]:
-    """:func:`summarize` and the load spectrum of the most damaged volume, counted together."""
+def summarize_with_spectrum(result: AnyResult) -> tuple[RunSummary, LoadSpectrum]:
+    """:func:`summarize` and the load spectrum of the most damaged volume, counted together.
+    A stored run is summarized online over its blocks (its history is never in memory)."""
     if len(result) == 0:
         raise EvaluationError("the run computed no samples")
+    if isinstance(result, StoredResult):
+        from afc_studio.evaluate.online import summarize_blocks
+
+        names = [n for n in result.signals if n not in ("velocity", "bulk")]
+        return summarize_blocks(result.meta, result.blocks(names),
+                                lambda j: result.element_blocks("tension", j + 1))
     start, end = steady_window(result)
     # A sample holds the state at the start of its step, so the event's own sample is
     # still undisturbed and belongs to the window.

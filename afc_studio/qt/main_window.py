@@ -218,6 +218,7 @@ class MainWindow(QMainWindow):
             event.ignore()
             return
         self.controller.shutdown()
+        self.session.close_runs()
         self.study_page.shutdown()
         self.close_calibrate()
         if self.engine_warmer is not None:
