@@ -91,6 +91,7 @@ def run_batch(document: str | None, job: CaseJob, cases: Sequence[Case]) -> list
 
 def run_case(data: dict[str, Any], job: CaseJob, case: Case) -> CaseResult:
     """One case: set its values on a copy of the project's JSON form, run, read the figures."""
+    from afc_studio.engine.result import SimulationResult
     from afc_studio.engine.simulation import Simulation, SolverError
     from afc_studio.study.figures import RunFigures, read_figure
 
@@ -106,6 +107,7 @@ def run_case(data: dict[str, Any], job: CaseJob, case: Case) -> CaseResult:
         sim = Simulation(project, job.scenario, job.elements)
         _RUNS[0] += 1
         result = sim.run_to_end()
+        assert isinstance(result, SimulationResult)  # a study's runs stay in memory (no store)
         run = RunFigures(result, project)
         figures = {f.name: read_figure(f, run) for f in job.figures}
     except StudyInputError as exc:
