@@ -35,7 +35,9 @@ def database_dir() -> Path:
 
 # The example projects that ship with the application, in the order a list shows them: the
 # paper's case study first, then a small single-drive face and a large face with two head drives.
-EXAMPLES = ("sgz1000-2000.afc", "sgb620-40t-single-drive.afc", "sgz1000-3x1000-2+1.afc")
+EXAMPLES = ("sgz1000-2000.afc", "sgb620-40t-single-drive.afc", "sgz1000-3x1000-2+1.afc",
+            "sgz1000-2000-vfd.afc", "sgz1000-2000-cst.afc", "sgz1000-2000-tensioning.afc",
+            "sgz1000-2000-twin.afc")
 
 
 def example_project() -> Path:

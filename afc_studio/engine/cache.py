@@ -165,17 +165,18 @@ def needs_warm() -> bool:
 
 
 def compile_kernels() -> int:
-    """Run every compiled variant once, briefly (each example scenario for 0.05 s at n = 8,
-    and the first with dq motors): compiles what the cache lacks, loads the rest. Returns the
-    number of runs."""
+    """Run every compiled variant once, briefly (each scenario of every example project for
+    0.05 s at n = 8, so every drive count, drive type and tensioning variant, and the case
+    study with dq motors): compiles what the cache lacks, loads the rest. Returns the number
+    of runs."""
     from afc_studio.engine.simulation import Simulation
     from afc_studio.project.io import load_project
 
-    project = load_project(paths.example_project())
-    dq = project.model_copy(deep=True)
+    projects = [load_project(path) for path in paths.examples()]
+    dq = projects[0].model_copy(deep=True)
     for drive in dq.drives:
         drive.motor.model = "dq"
-    runs = [(project, s.name) for s in project.scenarios] + [(dq, dq.scenarios[0].name)]
+    runs = [(p, s.name) for p in projects for s in p.scenarios] + [(dq, dq.scenarios[0].name)]
     for variant, name in runs:
         # The scenario cut short, unvalidated: its events need not fall inside the run.
         cut = variant.scenario(name).model_copy(update={"duration_s": 0.05, "output_interval_s": 0.01})

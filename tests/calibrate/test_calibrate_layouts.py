@@ -18,7 +18,7 @@ from afc_studio.evaluate.summary import summarize
 from afc_studio.project import Project, load_project, save_project
 from afc_studio.project.calibration import Calibration, Parameter
 
-SMALL, LARGE = paths.examples()[1:]
+SMALL, LARGE = paths.examples()[1:3]
 
 
 def _parameter(path: str, lower: float, upper: float) -> Parameter:

@@ -15,7 +15,7 @@ from afc_studio import paths
 from afc_studio.cli import main
 from afc_studio.project import Project, load_project, save_project
 
-SMALL, LARGE = paths.examples()[1:]
+SMALL, LARGE = paths.examples()[1:3]
 SIGNALS = ("motor_speed_rpm", "motor_torque_Nm", "motor_power_kW", "turbine_speed_rpm")
 
 
@@ -100,5 +100,7 @@ def test_report_of_the_two_plus_one_face_has_a_column_per_drive(tmp_path: Path) 
 def test_examples_lists_every_shipped_project_with_its_layout(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["examples"]) == 0
     lines = capsys.readouterr().out.splitlines()
+    layouts = {SMALL: "1+0", LARGE: "2+1"}  # the case study and its variants are 1+1
     assert [line.split("  ")[:2] for line in lines] == [
-        [str(paths.example_project()), "1+1"], [str(SMALL), "1+0"], [str(LARGE), "2+1"]]
+        [str(path), layouts.get(path, "1+1")] for path in paths.examples()]
+    assert len(lines) == len(list(paths.example_project().parent.glob("*.afc"))), "every file listed"

@@ -16,8 +16,9 @@ from afc_studio.evaluate.objectives import evaluate
 from afc_studio.evaluate.summary import summarize
 from afc_studio.project import Project, load_project
 
-SMALL, LARGE = paths.examples()[1:]
-LAYOUTS = {paths.example_project(): (1, 1), SMALL: (1, 0), LARGE: (2, 1)}
+SMALL, LARGE = paths.examples()[1:3]
+# The case study and its variants (drive types, tensioning, twin strands) are head + tail.
+LAYOUTS = {**dict.fromkeys(paths.examples(), (1, 1)), SMALL: (1, 0), LARGE: (2, 1)}
 
 
 @cache

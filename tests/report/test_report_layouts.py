@@ -19,7 +19,7 @@ from afc_studio.report import write_report
 from afc_studio.report.content import Report, Table, build_report
 from afc_studio.report.figures import drive_colours, motor_figure
 
-SMALL, LARGE = paths.examples()[1:]
+SMALL, LARGE = paths.examples()[1:3]
 DATE = dt.date(2026, 12, 15)
 
 

@@ -20,7 +20,7 @@ from afc_studio.project.study import Study, StudyFigure
 from afc_studio.study import SerialExecutor, StudyInputError, run_study
 from afc_studio.study.cases import apply_case
 
-SMALL, LARGE = paths.examples()[1:]
+SMALL, LARGE = paths.examples()[1:3]
 FIGURES = [
     {"name": "head2_kW", "figure": "motor_power_kW", "drive": "head2"},
     {"name": "tail_kW", "figure": "motor_power_kW", "drive": "tail"},
