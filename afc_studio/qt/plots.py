@@ -465,10 +465,21 @@ class RunPlots:
         as its envelope (min/max per pixel bucket), read again at full detail over the
         visible window after a zoom; a stored run is read one curve at a time."""
         self.speed.getPlotItem().enableAutoRange(x=True)
+        same_drives = tuple(drive_names(result)) == self.drives
         self.set_drives(drive_names(result))
-        self._series.clear()
         self._source = result if len(result) else None
+        if same_drives and self._holds_whole(len(result)):
+            # The run just streamed: its live curves hold every sample already. Reading the
+            # store again would hold the GIL (h5py does) on the GUI thread for nothing.
+            return
+        self._series.clear()
         self._draw(-math.inf, math.inf)
+
+    def _holds_whole(self, samples: int) -> bool:
+        """Whether the live curves hold all ``samples`` of the run, none reduced."""
+        values = self._series.values
+        return (samples > 0 and self.samples_received == samples and bool(values)
+                and all(entry[2] == samples for entry in values.values()))
 
     def _show_window(self) -> None:
         """The visible window of the run shown, read again (after a zoom or pan)."""

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import gc
 import math
 from datetime import datetime
 from typing import TYPE_CHECKING
@@ -513,6 +514,11 @@ class Stage2Page(QWidget):
         self.progress.setFormat("%p %")
         self.status.setText(self.tr("Starting {name}…").format(name=name))
         self.status.setStyleSheet("")
+        # The GUI thread's garbage collections (app.create_application) would traverse every
+        # object of the session in each full collection, ~30 ms that stall the live plots:
+        # what lives now is set aside until the run ends (_end unfreezes it).
+        gc.collect()
+        gc.freeze()
         self.session.start_run(name, self.playback.value())
         self.cancel_button.setEnabled(True)
         self.run_started.emit(name)
@@ -593,6 +599,7 @@ class Stage2Page(QWidget):
             )
 
     def _end(self, run: EvaluatedRun | None, text: str, error: bool) -> None:
+        gc.unfreeze()
         self.cancel_button.setEnabled(self.controller.running)
         self.status.setText(text)
         self.status.setStyleSheet("color: #c62828;" if error else "")
