@@ -909,9 +909,15 @@ def _follow_problems(drives: list[Drive], names: tuple[str, ...]) -> list[str]:
     return found
 
 
+def drive_end(name: str) -> tuple[str, str]:
+    """A drive's name split into its end and its number: ("head", "2"), ("tail", "")."""
+    end = name.rstrip("0123456789")
+    return end, name[len(end):]
+
+
 def drive_label(name: str) -> str:
     """A drive's name as a label: "Head", "Tail", "Head 2"."""
-    end, number = name.rstrip("0123456789"), name[len(name.rstrip("0123456789")):]
+    end, number = drive_end(name)
     return end.capitalize() + (f" {number}" if number else "")
 
 

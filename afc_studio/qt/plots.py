@@ -25,7 +25,7 @@ from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.store import AnyResult
 from afc_studio.evaluate.summary import drive_names
-from afc_studio.project.model import drive_label
+from afc_studio.project.model import drive_end, drive_label
 from afc_studio.qt.lod import envelope, window_curves
 
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
@@ -390,7 +390,7 @@ class RunPlots:
             for plot, signal, _text, _dashed in DRIVE_CURVES:
                 getattr(self, plot).getPlotItem().removeItem(self._curves.pop(f"{drive}_{signal}"))
         self.drives = names
-        ends = [drive.rstrip("0123456789") for drive in names]
+        ends = [drive_end(drive)[0] for drive in names]
         for d, drive in enumerate(names):
             label = drive_text(drive)
             later = ends[d + 1:].count(ends[d])  # drives after this one at its end

@@ -115,8 +115,8 @@ DRIVE_FIGURES_AFTER: tuple[tuple[str, str, Any], ...] = (
 def drive_order(names: Any) -> list[str]:
     """Drive names without repeats, head drives first, each end in its number's order."""
     def key(name: str) -> tuple[str, int]:
-        end = name.rstrip("0123456789")
-        return end, int(name[len(end):] or 0)
+        end, number = model.drive_end(name)
+        return end, int(number or 0)
 
     return sorted(dict.fromkeys(names), key=key)
 
