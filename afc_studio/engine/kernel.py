@@ -287,11 +287,11 @@ class Output(NamedTuple):
     t: np.ndarray  # s
     drive: np.ndarray  # (rows, drives, DRIVE_OUTPUTS), columns OUT_*
     v: np.ndarray  # (rows, n) m/s
-    force: np.ndarray  # (rows, n) N
+    force: np.ndarray  # (rows, n) kN (the result's unit: no copy to convert)
     bulk: np.ndarray  # (rows, n) kg/m
     discharge: np.ndarray  # kg/s at the head
     tail: np.ndarray  # (rows, TAIL_OUTPUTS), columns TO_* ((rows, 0) without a tensioner)
-    strand: np.ndarray  # (rows, 2, n) N, each strand's tension ((rows, 2, 0) with one strand)
+    strand: np.ndarray  # (rows, 2, n) kN, each strand's tension ((rows, 2, 0) with one strand)
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -747,7 +747,7 @@ def _record_tension(chain: Chain, force: np.ndarray, out: Output, row: int) -> N
         out.tail[row, TO_STOP_FORCE] = tail.state[TS_STOP]
     for s in range(2):
         for j in range(out.strand.shape[2]):
-            out.strand[row, s, j] = chain.twin.force[s, j]
+            out.strand[row, s, j] = chain.twin.force[s, j] / 1e3  # kN
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
@@ -762,7 +762,7 @@ def _record(v: np.ndarray, force: np.ndarray, bulk: np.ndarray, coef: np.ndarray
             out_drive[row, d, q] = sample[d, q]
     for i in range(v.shape[0]):
         out_v[row, i] = v[i]
-        out_force[row, i] = force[i]
+        out_force[row, i] = force[i] / 1e3  # kN, as the result gives it
         carry = coef[B_CARRY, i]
         out_bulk[row, i] = bulk[i] / carry if carry > 0.0 else 0.0
         if not (np.isfinite(v[i]) and np.isfinite(force[i])):

@@ -34,6 +34,7 @@ from afc_studio.project.model import Project
 
 CHUNK_WALL_TIME_S = 0.05  # aim per kernel call: 20 a second of wall time at most
 FIRST_CHUNK_WALL_TIME_S = 0.02  # the first call, sized from the estimated step cost
+STORED_CHUNK_VALUES = 1 << 19  # a streamed run's chunk at most: 4 MB of kernel output
 RPM = 30.0 / math.pi
 STRANDS = ("a", "b")  # the twin chain's strands, as the signals name them
 
@@ -80,7 +81,9 @@ class Simulation:
         )
         self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
-        self._chunks: list[SimulationResult] = []
+        self._out: kernel.Output | None = None  # the kernel's output arrays (see _advance)
+        self._rows = 0  # of the run so far
+        self._result: SimulationResult | None = None
         self._writer: StoreWriter | None = None
         self._stored: StoredResult | None = None
         self._last_time = 0.0
@@ -131,6 +134,19 @@ class Simulation:
         ``between()`` is called after every kernel call (at most ~0.05 s apart), also those
         that stored no sample: a progress display, or a cancel check that calls
         :meth:`cancel` or raises."""
+        for chunk in self._run(between, chunks=True):
+            assert chunk is not None
+            yield chunk
+
+    def run_to_end(self) -> SimulationResult | StoredResult:
+        """Run without looking at the chunks; returns the whole result."""
+        for _ in self._run(None, chunks=self.store_path is not None):
+            pass
+        return self.result()
+
+    def _run(self, between: Callable[[], object] | None, chunks: bool) -> Iterator[SimulationResult | None]:
+        """:meth:`run`'s loop; without ``chunks`` (an in-memory run nobody watches) the
+        named signals are made once, by :meth:`result`, not for every chunk."""
         m = self.model
         self.status = "running"
         if self.store_path is not None:
@@ -139,6 +155,10 @@ class Simulation:
         # About 1/50 of the run first (early progress), no more than the estimate allows.
         chunk_steps = min(m.stride * max(1, min(m.steps // m.stride // 50, 200)),
                           _chunk_steps(m.stride, FIRST_CHUNK_WALL_TIME_S / self.estimate.step_cost_s))
+        # A streamed run's chunks pass through the writer's queue: bounded in size, so that
+        # its memory does not depend on the machine's speed.
+        most = (m.stride * max(1, STORED_CHUNK_VALUES // self._row_values())
+                if self._writer is not None else 1 << 62)
         while self._step < m.steps:
             if between is not None:
                 between()
@@ -147,13 +167,12 @@ class Simulation:
                 self.message = f"cancelled at {self.simulated_time:.2f} s"
                 return
             begin = self._step
-            end = min(m.steps, begin + chunk_steps)
+            end = min(m.steps, begin + min(chunk_steps, most))
             started = time.perf_counter()
-            status, at, chunk = self._advance(begin, end, record_end=end == m.steps)
+            status, at, rows = self._advance(begin, end, record_end=end == m.steps)
             elapsed = time.perf_counter() - started
             self.solve_wall_time_s += elapsed
-            if chunk is not None:
-                self._keep(chunk)
+            chunk = self._kept(rows, chunks)
             if status != kernel.STATUS_OK:
                 self.status = "failed"
                 reason = ("the state became infinite or NaN" if status == kernel.STATUS_NONFINITE
@@ -162,7 +181,7 @@ class Simulation:
                 self._step = at
                 raise SolverError(self.message, at * m.dt, self.result())
             self._step = end
-            if chunk is not None:
+            if chunk is not None or (rows and not chunks):
                 yield chunk
             # Size the next chunk from the measured cost per step.
             per_step = elapsed / max(end - begin, 1)
@@ -171,18 +190,21 @@ class Simulation:
         self.status = "finished"
         self.message = f"finished {m.scenario.duration_s:g} s in {self.solve_wall_time_s:.3f} s"
 
-    def run_to_end(self) -> SimulationResult | StoredResult:
-        """Run without looking at the chunks; returns the whole result."""
-        for _ in self.run():
-            pass
-        return self.result()
-
-    def _keep(self, chunk: SimulationResult) -> None:
-        self._last_time = float(chunk.time[-1])
+    def _kept(self, rows: slice, chunks: bool) -> SimulationResult | None:
+        """Rows the kernel just wrote: to the store, or kept in memory (where they already
+        are, in the whole run's arrays); their signals when they are wanted."""
+        if rows.stop <= rows.start:
+            return None
+        self._rows = rows.stop
+        assert self._out is not None
+        self._last_time = float(self._out.t[rows.stop - 1 - (rows.start if self._writer else 0)])
+        if not chunks:
+            return None
         if self._writer is not None:
+            chunk = self._signals(kernel.Output(*(c[: rows.stop - rows.start] for c in self._out)))
             self._writer.append(chunk)
-        else:
-            self._chunks.append(chunk)
+            return chunk
+        return self._signals(kernel.Output(*(c[rows] for c in self._out)))
 
     def result(self) -> SimulationResult | StoredResult:
         """Everything computed so far, with the run's status in ``meta``. A stored run's
@@ -198,11 +220,13 @@ class Simulation:
             return self._stored
         if self._writer is not None:
             raise RuntimeError("a stored run's result is read once the run has ended")
-        if not self._chunks:
+        if self._out is None or self._rows == 0:
             return SimulationResult(np.zeros(0), {}, {}, meta=meta)
-        # Joined once and kept joined: the chunks' memory is freed, later calls share it.
-        self._chunks = [SimulationResult.concatenate(self._chunks, meta)]
-        return self._chunks[0]
+        # The signals of the rows so far, made once (views of the run's arrays where they can).
+        if self._result is None or len(self._result) != self._rows:
+            self._result = self._signals(kernel.Output(*(c[: self._rows] for c in self._out)))
+        self._result.meta = meta
+        return self._result
 
     @property
     def meta(self) -> dict[str, object]:
@@ -241,34 +265,48 @@ class Simulation:
             "strand_model": self.project.chain.strand_model,
         }
 
-    def _advance(
-        self, begin: int, end: int, record_end: bool
-    ) -> tuple[int, int, SimulationResult | None]:
-        """Steps begin … end through the kernel: (status, step reached, chunk or None)."""
+    def _advance(self, begin: int, end: int, record_end: bool) -> tuple[int, int, slice]:
+        """Steps begin … end through the kernel: (status, step reached, the run's rows it
+        wrote whole). In memory the kernel writes into the whole run's arrays (made at the
+        first call: nothing is copied or joined later); streamed, into a chunk's arrays."""
         m = self.model
         first = -(-begin // m.stride)  # first sample index at or after begin
         last = (end // m.stride) if record_end else (end - 1) // m.stride
         rows = max(0, last - first + 1) if end > begin or record_end else 0
-        out = kernel.Output(
+        if self._writer is not None:  # new arrays: the writer's queue holds the last ones
+            out = self._out = self._output(rows)
+        else:
+            if self._out is None:
+                self._out = self._output(m.steps // m.stride + 1)
+            out = kernel.Output(*(c[first: first + rows] for c in self._out))
+        status, at = kernel.advance(
+            self._state, self._chain, self._drives, self._events,
+            m.dt, m.substeps, m.stride, begin, end, record_end, out,
+        )
+        written = rows
+        if status != kernel.STATUS_OK:
+            # Rows up to the failing step are whole; a NaN row at that step is not.
+            whole_until = at if status == kernel.STATUS_NONFINITE else at + 1
+            written = max(0, min(rows, -(-whole_until // m.stride) - first))
+        return status, at, slice(first, first + written)
+
+    def _output(self, rows: int) -> kernel.Output:
+        """Arrays for ``rows`` samples of the kernel's output (zero pages: untouched rows
+        of a run cancelled early cost no memory)."""
+        m = self.model
+        return kernel.Output(
             t=np.zeros(rows), drive=np.zeros((rows, len(m.drives), kernel.DRIVE_OUTPUTS)),
             v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
             bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
             tail=np.zeros((rows, kernel.TAIL_OUTPUTS if self.project.tensioner is not None else 0)),
             strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
         )
-        status, at = kernel.advance(
-            self._state, self._chain, self._drives, self._events,
-            m.dt, m.substeps, m.stride, begin, end, record_end, out,
-        )
-        if end == begin and not record_end:
-            return status, at, None
-        written = rows
-        if status != kernel.STATUS_OK:
-            # Rows up to the failing step are whole; a NaN row at that step is not.
-            whole_until = at if status == kernel.STATUS_NONFINITE else at + 1
-            written = max(0, min(rows, -(-whole_until // m.stride) - first))
-        chunk = self._signals(kernel.Output(*(column[:written] for column in out)))
-        return status, at, chunk if written else None
+
+    def _row_values(self) -> int:
+        """Numbers the kernel writes per sample."""
+        m = self.model
+        return (2 + len(m.drives) * kernel.DRIVE_OUTPUTS + (3 + 2 * m.twin.on) * m.elements
+                + kernel.TAIL_OUTPUTS)
 
     def _signals(self, out: kernel.Output) -> SimulationResult:
         """The named signals of a stretch of kernel output."""
@@ -285,13 +323,13 @@ class Simulation:
         add("chain_speed", out.v.mean(axis=1), "m/s", "mean chain speed over the loop")
         add("capacity", 3.6 * out.discharge, "t/h", "conveyed capacity at the head discharge")
         add("bulk", out.bulk, "kg/m", "bulk carried per metre of each volume's loaded run")
-        add("tension", out.force / 1e3, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
+        add("tension", out.force, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
         add("velocity", out.v, "m/s", "velocity of each control volume")
         if self.project.tensioner is not None:
             _tail_signals(add, out.tail)
         if m.twin.on:
             for s, name in enumerate(STRANDS):
-                add(f"strand_{name}_tension", out.strand[:, s] / 1e3, "kN",
+                add(f"strand_{name}_tension", out.strand[:, s], "kN",
                     f"tension of strand {name} in each spring (twin chain)")
         return SimulationResult(out.t, signals, units, desc)
 

@@ -45,9 +45,11 @@ BUFFER_VALUES = 1 << 18  # values per block written: 2 MB (h5py holds the GIL wh
 MAX_CHUNK_ROWS = 4096
 CHUNK_COLUMNS = 64  # volumes per chunk of a per-volume signal: one volume reads 1/(n/64)
 READ_BLOCK_VALUES = 1 << 18  # values read at a time by :meth:`StoredResult.blocks` (2 MB)
+# Samples of one volume's series per piece: its rainflow count takes ~4 times its size.
+ELEMENT_BLOCK_ROWS = 1 << 16
 M_MMAP_THRESHOLD = -3  # mallopt's parameter number, from glibc's malloc.h
 MMAP_THRESHOLD_BYTES = 1 << 20
-QUEUED_CHUNKS = 2  # chunks waiting for the writer thread, at most (each ~0.05 s of computing)
+QUEUED_CHUNKS = 2  # chunks waiting for the writer thread, at most (each ≤ 4 MB, see Simulation)
 # Blosc's LZ4 with byte shuffling: GB/s, where zlib or LZF would take longer than the run.
 COMPRESSION = dict(hdf5plugin.Blosc(cname="lz4", clevel=1, shuffle=hdf5plugin.Blosc.SHUFFLE))
 
@@ -109,7 +111,10 @@ class StoreWriter:
     def __init__(self, path: str | Path, meta: Mapping[str, Any]) -> None:
         bound_heap()
         self.path = Path(path)
-        self._file = h5py.File(self.path, "w")
+        # No chunk cache: whole chunks are written, each once. HDF5's default cache (1 MB
+        # per dataset) made a long run's resident memory grow by ~200 MB over its first
+        # hours (measured), and cost time.
+        self._file = h5py.File(self.path, "w", rdcc_nbytes=0)
         attrs = self._file.attrs
         attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
         attrs["meta"], attrs["samples"] = _meta_text(meta), 0
@@ -347,7 +352,7 @@ class StoredResult:
             raise IndexError(f"{name}: element {number} is not from 1 to {self.elements}")
         return np.asarray(dataset[self._start:self._stop, number - 1])
 
-    def element_blocks(self, name: str, number: int, rows: int = READ_BLOCK_VALUES) -> Iterator[np.ndarray]:
+    def element_blocks(self, name: str, number: int, rows: int = ELEMENT_BLOCK_ROWS) -> Iterator[np.ndarray]:
         """The series of volume ``number`` (1-based) in consecutive pieces of ``rows`` samples."""
         dataset = self._dataset(name)
         if dataset.ndim != 2 or not 1 <= number <= dataset.shape[1]:
