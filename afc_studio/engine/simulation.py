@@ -29,12 +29,12 @@ from afc_studio.engine.assembly import AssembledModel, DriveModel, assemble
 from afc_studio.engine.dq_motor import DqMotor
 from afc_studio.engine.modern_drives import CONTROL_STATES
 from afc_studio.engine.result import SimulationResult
-from afc_studio.engine.store import StoredResult, StoreWriter, open_store
+from afc_studio.engine.store import StoredResult, StoreWriter, open_store, row_width
 from afc_studio.project.model import Project
 
 CHUNK_WALL_TIME_S = 0.05  # aim per kernel call: 20 a second of wall time at most
 FIRST_CHUNK_WALL_TIME_S = 0.02  # the first call, sized from the estimated step cost
-STORED_CHUNK_VALUES = 1 << 19  # a streamed run's chunk at most: 4 MB of kernel output
+STORED_CHUNK_VALUES = 1 << 19  # a streamed run's chunk at most: 4 MB of signals
 RPM = 30.0 / math.pi
 STRANDS = ("a", "b")  # the twin chain's strands, as the signals name them
 
@@ -134,9 +134,7 @@ class Simulation:
         ``between()`` is called after every kernel call (at most ~0.05 s apart), also those
         that stored no sample: a progress display, or a cancel check that calls
         :meth:`cancel` or raises."""
-        for chunk in self._run(between, chunks=True):
-            assert chunk is not None
-            yield chunk
+        yield from self._run(between, chunks=True)
 
     def run_to_end(self) -> SimulationResult | StoredResult:
         """Run without looking at the chunks; returns the whole result."""
@@ -144,7 +142,7 @@ class Simulation:
             pass
         return self.result()
 
-    def _run(self, between: Callable[[], object] | None, chunks: bool) -> Iterator[SimulationResult | None]:
+    def _run(self, between: Callable[[], object] | None, chunks: bool) -> Iterator[SimulationResult]:
         """:meth:`run`'s loop; without ``chunks`` (an in-memory run nobody watches) the
         named signals are made once, by :meth:`result`, not for every chunk."""
         m = self.model
@@ -155,10 +153,14 @@ class Simulation:
         # About 1/50 of the run first (early progress), no more than the estimate allows.
         chunk_steps = min(m.stride * max(1, min(m.steps // m.stride // 50, 200)),
                           _chunk_steps(m.stride, FIRST_CHUNK_WALL_TIME_S / self.estimate.step_cost_s))
-        # A streamed run's chunks pass through the writer's queue: bounded in size, so that
-        # its memory does not depend on the machine's speed.
-        most = (m.stride * max(1, STORED_CHUNK_VALUES // self._row_values())
-                if self._writer is not None else 1 << 62)
+        # A streamed run's chunks pass through the writer's queue: bounded in size (so that
+        # its memory does not depend on the machine's speed), and ending where the store's
+        # chunks do (so that they are written as they come, not joined first).
+        align, most = 1, 1 << 62
+        if self._writer is not None:
+            width, chunk_rows = row_width(self._signals(self._output(0)))
+            align = m.stride * chunk_rows
+            most = align * max(1, STORED_CHUNK_VALUES // width // chunk_rows)
         while self._step < m.steps:
             if between is not None:
                 between()
@@ -167,12 +169,12 @@ class Simulation:
                 self.message = f"cancelled at {self.simulated_time:.2f} s"
                 return
             begin = self._step
-            end = min(m.steps, begin + min(chunk_steps, most))
+            end = min(m.steps, _aligned(begin, begin + min(chunk_steps, most), align))
             started = time.perf_counter()
-            status, at, rows = self._advance(begin, end, record_end=end == m.steps)
+            status, at, written = self._advance(begin, end, record_end=end == m.steps)
             elapsed = time.perf_counter() - started
             self.solve_wall_time_s += elapsed
-            chunk = self._kept(rows, chunks)
+            chunk = self._kept(written, chunks)
             if status != kernel.STATUS_OK:
                 self.status = "failed"
                 reason = ("the state became infinite or NaN" if status == kernel.STATUS_NONFINITE
@@ -181,7 +183,7 @@ class Simulation:
                 self._step = at
                 raise SolverError(self.message, at * m.dt, self.result())
             self._step = end
-            if chunk is not None or (rows and not chunks):
+            if chunk is not None:
                 yield chunk
             # Size the next chunk from the measured cost per step.
             per_step = elapsed / max(end - begin, 1)
@@ -302,12 +304,6 @@ class Simulation:
             strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
         )
 
-    def _row_values(self) -> int:
-        """Numbers the kernel writes per sample."""
-        m = self.model
-        return (2 + len(m.drives) * kernel.DRIVE_OUTPUTS + (3 + 2 * m.twin.on) * m.elements
-                + kernel.TAIL_OUTPUTS)
-
     def _signals(self, out: kernel.Output) -> SimulationResult:
         """The named signals of a stretch of kernel output."""
         m = self.model
@@ -332,6 +328,12 @@ class Simulation:
                 add(f"strand_{name}_tension", out.strand[:, s], "kN",
                     f"tension of strand {name} in each spring (twin chain)")
         return SimulationResult(out.t, signals, units, desc)
+
+
+def _aligned(begin: int, end: int, align: int) -> int:
+    """``end`` (a step) moved back to a multiple of ``align`` steps when that leaves steps to do."""
+    down = end - end % align
+    return down if down > begin else end
 
 
 def _chunk_steps(stride: int, wanted: float) -> int:

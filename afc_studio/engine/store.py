@@ -82,6 +82,12 @@ def chunk_rows(row_values: int) -> int:
     return int(min(MAX_CHUNK_ROWS, max(64, 1 << max(0, int(math.log2(max(rows, 1)))))))
 
 
+def row_width(result: SimulationResult) -> tuple[int, int]:
+    """(values per sample, rows per chunk) of a store of ``result``'s signals."""
+    width = 1 + sum(int(np.prod(v.shape[1:])) for v in result.signals.values())
+    return width, chunk_rows(width)
+
+
 def _plain(value: Any) -> Any:
     """``value`` with NumPy scalars and arrays as JSON's numbers and lists."""
     if isinstance(value, dict):
@@ -158,8 +164,7 @@ class StoreWriter:
             self._write(True)
 
     def _create(self, first: SimulationResult) -> None:
-        width = 1 + sum(int(np.prod(v.shape[1:])) for v in first.signals.values())
-        self._chunk = chunk_rows(width)
+        self._chunk = row_width(first)[1]
         group = self._file.create_group("signals")
         self._datasets["time"] = self._dataset(self._file, "time", first.time)
         self._file["time"].attrs["unit"] = "s"
@@ -181,7 +186,9 @@ class StoreWriter:
         rows = self._pending_rows - (self._pending_rows % self._chunk if whole_chunks else 0)
         if rows == 0:
             return
-        joined = SimulationResult.concatenate(self._pending, {})
+        # One chunk pending (the simulation's chunks end on the store's): written as it is.
+        joined = (self._pending[0] if len(self._pending) == 1
+                  else SimulationResult.concatenate(self._pending, {}))
         start, end = self._rows, self._rows + rows
         for name, dataset in self._datasets.items():
             data = joined.time if name == "time" else joined.signals[name]
@@ -447,8 +454,7 @@ def write_result(group: h5py.Group, result: AnyResult) -> None:
         return
     names = list(result.signals)
     first = next(iter(result.blocks(names)))
-    width = 1 + sum(int(np.prod(v.shape[1:])) for v in first.signals.values())
-    rows = chunk_rows(width)
+    rows = row_width(first)[1]
     datasets = {"time": _fixed_dataset(group, "time", first.time, len(result), rows)}
     datasets["time"].attrs["unit"] = "s"
     signals = group.create_group("signals")

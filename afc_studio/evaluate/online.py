@@ -154,7 +154,7 @@ class OnlineSummary:
         if self._rainflow is None:
             self._rainflow = StreamingRainflow(tension.shape[1])
             self._damage = np.zeros(tension.shape[1])
-        self._count(self._rainflow.add(np.round(tension / self._step) * self._step))
+        self._count(self._rainflow.add(tension, self._step))
         self._last = SimulationResult(chunk.time[-1:], {k: v[-1:] for k, v in chunk.signals.items()},
                                       chunk.units, chunk.descriptions, self.meta)
 

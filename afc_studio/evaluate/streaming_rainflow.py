@@ -41,13 +41,14 @@ def _push(j: int, value: float, stack: np.ndarray, size: np.ndarray, out: np.nda
 
 
 @numba.njit(cache=True, nogil=True)
-def _count(values: np.ndarray, phase: np.ndarray, x: np.ndarray, d_last: np.ndarray,
+def _count(values: np.ndarray, step: float, phase: np.ndarray, x: np.ndarray, d_last: np.ndarray,
            stack: np.ndarray, size: np.ndarray, out: np.ndarray) -> int:
     rows, n = values.shape
     k = 0
     for j in range(n):
         for i in range(rows):
-            v = values[i, j]
+            # Rounded as np.round(values / step) * step would (rint: half to even).
+            v = np.rint(values[i, j] / step) * step if step > 0.0 else values[i, j]
             if phase[j] == PHASE_RUNNING:
                 if v == x[j]:
                     continue
@@ -102,13 +103,14 @@ class StreamingRainflow:
             bigger[:, :self.stack.shape[1]] = self.stack
             self.stack = bigger
 
-    def add(self, values: np.ndarray) -> np.ndarray:
-        """Count the next rows (samples, series) of every series; the cycles they closed."""
+    def add(self, values: np.ndarray, step: float = 0.0) -> np.ndarray:
+        """Count the next rows (samples, series) of every series, each value rounded to a
+        multiple of ``step`` first (0: as they are); the cycles they closed."""
         rows = values.shape[0]
         self._room(rows)
         # Each cycle takes a point off a stack: no more than the points pushed and held.
         out = np.empty(((rows + 1) * values.shape[1] + int(self.size.sum()), 4))
-        k = _count(np.ascontiguousarray(values, dtype=np.float64), self.phase, self.x, self.d_last,
+        k = _count(np.ascontiguousarray(values, dtype=np.float64), step, self.phase, self.x, self.d_last,
                    self.stack, self.size, out)
         return out[:k]
 

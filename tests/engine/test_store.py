@@ -43,6 +43,29 @@ def test_a_stored_run_reads_back_what_was_computed(stored):
     assert result.elements == memory.elements and result.duration == memory.duration
 
 
+def test_a_streamed_run_s_chunks_are_bounded_and_end_on_the_store_s_chunks(example, tmp_path):
+    """Memory flat in simulated time: every chunk in the writer's queue holds at most
+    STORED_CHUNK_VALUES values, and each (but the first and the last) ends where a chunk of
+    the store does, so it is written as it comes; the store still holds every sample."""
+    from afc_studio.engine.simulation import STORED_CHUNK_VALUES
+    from afc_studio.engine.store import row_width
+
+    long = example.model_copy(deep=True)
+    long.scenario("shearer-cutting").duration_s = 300.0
+    sim = Simulation(long, "shearer-cutting", store=tmp_path / "long.afcrun.h5")
+    chunks = [(len(c), row_width(c)) for c in sim.run()]
+    result = sim.result()
+    assert len(chunks) > 3
+    done = 0
+    for rows, (width, chunk_rows) in chunks[:-1]:
+        done += rows
+        assert rows * width <= STORED_CHUNK_VALUES
+        assert done % chunk_rows == 0 or done < chunk_rows  # the first may be short (progress)
+    assert len(result) == sum(rows for rows, _w in chunks)
+    assert np.all(np.diff(result.time) > 0)
+    result.close()
+
+
 def test_a_window_a_volume_and_a_signal_are_read_alone(stored):
     memory, result = stored
     view = result.between(99.0, 101.0)
