@@ -44,6 +44,7 @@ def run(args: argparse.Namespace) -> int:
 
     started = time.perf_counter()
     runs = cache.compile_kernels()
+    _compile_online_summary()
     folder = cache.user_cache_dir()
     try:
         cache.add_targets(folder, {cache.target()})
@@ -57,3 +58,21 @@ def run(args: argparse.Namespace) -> int:
         print(f"compiled the engine for {cache.target()} ({runs} variants, "
               f"{time.perf_counter() - started:.1f} s) into {where}")
     return EXIT_OK
+
+
+def _compile_online_summary() -> None:
+    """Run the online summary (compiled too; every streamed run uses it) on a short run."""
+    from afc_studio.engine.simulation import Simulation
+    from afc_studio.evaluate.online import OnlineSummary
+    from afc_studio.paths import example_project
+    from afc_studio.project.io import load_project
+
+    project = load_project(example_project())
+    name = project.scenarios[0].name
+    cut = project.scenario(name).model_copy(update={"duration_s": 0.05, "output_interval_s": 0.01})
+    simulation = Simulation(project.model_copy(update={"scenarios": [cut]}), name, elements=8)
+    online = OnlineSummary(simulation.meta)
+    for chunk in simulation.run():
+        online.add(chunk)
+    result = simulation.result()
+    online.summary(result.meta, lambda j: [result["tension"][:, j]])

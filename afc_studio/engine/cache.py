@@ -36,8 +36,12 @@ from pathlib import Path
 
 from afc_studio import __version__, paths
 
-ENGINE_DIR = Path(os.path.abspath(os.path.dirname(__file__)))  # as numba sees the sources
-COMPILED_SOURCES = ("kernel.py", "drive_kernels.py", "modern_drives.py")
+PACKAGE_DIR = Path(os.path.abspath(os.path.dirname(__file__))).parent  # as numba sees the sources
+# Every source of compiled (cache=True) functions, by package folder: numba keeps each
+# folder's entries in a subfolder of its own. The evaluation's are the online summary's,
+# which every streamed run calls.
+COMPILED_SOURCES = {"engine": ("kernel.py", "drive_kernels.py", "modern_drives.py"),
+                    "evaluate": ("online.py", "streaming_rainflow.py")}
 # AFC_STUDIO_COMPILED_DIR relocates the installation's cache (packagers, tests).
 INSTALL_DIR = Path(os.environ.get("AFC_STUDIO_COMPILED_DIR")
                    or Path(os.path.abspath(os.path.dirname(paths.__file__))) / "_compiled")
@@ -51,9 +55,10 @@ chosen_generic = [False]
 def cache_tag() -> str:
     """``engine-<hash>`` of the version and the compiled sources."""
     digest = hashlib.sha1(__version__.encode())
-    for name in COMPILED_SOURCES:
-        with contextlib.suppress(OSError):  # frozen without sources: the version must do
-            digest.update((ENGINE_DIR / name).read_bytes())
+    for folder, names in COMPILED_SOURCES.items():
+        for name in names:
+            with contextlib.suppress(OSError):  # frozen without sources: the version must do
+                digest.update((PACKAGE_DIR / folder / name).read_bytes())
     return f"engine-{digest.hexdigest()[:12]}"
 
 
@@ -80,10 +85,16 @@ def _writable(data: Path) -> Path:
     return Path(tempfile.gettempdir()) / f"afc-studio-numba-cache-{user}"
 
 
-def numba_subfolder(cache: Path) -> Path:
-    """Where numba keeps the engine's entries inside ``cache`` (numba's
+def numba_subfolder(cache: Path, folder: str = "engine") -> Path:
+    """Where numba keeps the entries of a package ``folder`` inside ``cache`` (numba's
     ``_CacheLocator.get_suitable_cache_subpath``: folder name and a hash of its path)."""
-    return cache / f"{ENGINE_DIR.name}_{hashlib.sha1(str(ENGINE_DIR).encode()).hexdigest()}"
+    return cache / f"{folder}_{hashlib.sha1(str(PACKAGE_DIR / folder).encode()).hexdigest()}"
+
+
+def _folder_of(entry: Path) -> str:
+    """The package folder of a cache entry (named ``<module>.<function>-<line>…``)."""
+    module = entry.name.split(".")[0] + ".py"
+    return next((f for f, names in COMPILED_SOURCES.items() if module in names), "engine")
 
 
 def target() -> str:
@@ -116,8 +127,8 @@ def add_targets(cache: Path, new: set[str]) -> None:
 
 
 def compiled(cache: Path) -> bool:
-    """Whether the cache folder holds the kernel's entries (its index files)."""
-    return any(numba_subfolder(cache).glob(f"*{_INDEX}"))
+    """Whether the cache folder holds the entries (index files) of every compiled folder."""
+    return all(any(numba_subfolder(cache, f).glob(f"*{_INDEX}")) for f in COMPILED_SOURCES)
 
 
 def seed(cache: Path, source: Path) -> bool:
@@ -126,10 +137,10 @@ def seed(cache: Path, source: Path) -> bool:
     meanwhile finds whole files and no index before its data."""
     if compiled(cache) or not (source / MANIFEST).is_file():
         return False
-    into = numba_subfolder(cache)
-    into.mkdir(parents=True, exist_ok=True)
     files = sorted(source.glob(f"*{_DATA}")) + sorted(source.glob(f"*{_INDEX}"))
     for path in files:
+        into = numba_subfolder(cache, _folder_of(path))
+        into.mkdir(parents=True, exist_ok=True)
         temporary = into / f".{path.name}.{os.getpid()}"
         shutil.copyfile(path, temporary)
         os.replace(temporary, into / path.name)
@@ -140,9 +151,10 @@ def seed(cache: Path, source: Path) -> bool:
 def publish(cache: Path, into: Path) -> None:
     """Copy a cache's entries and manifest flat into ``into`` (the installation's cache)."""
     into.mkdir(parents=True, exist_ok=True)
-    subfolder = numba_subfolder(cache)
-    for path in sorted(subfolder.glob(f"*{_DATA}")) + sorted(subfolder.glob(f"*{_INDEX}")):
-        shutil.copyfile(path, into / path.name)
+    for folder in COMPILED_SOURCES:
+        subfolder = numba_subfolder(cache, folder)
+        for path in sorted(subfolder.glob(f"*{_DATA}")) + sorted(subfolder.glob(f"*{_INDEX}")):
+            shutil.copyfile(path, into / path.name)
     add_targets(into, targets(cache))
 
 

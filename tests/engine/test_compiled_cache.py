@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -19,16 +20,22 @@ from afc_studio.engine import cache
 ROOT = Path(__file__).resolve().parents[2]
 
 # Runs simulate as the command line does, then reports every compiled function's cache use.
+# The last scenario streams to a store (its summary computed online, compiled too).
 PROBE = """
-import json, sys
+import json, sys, tempfile
 from afc_studio.cli import main
 import afc_studio.engine.cache as cache
 for scenario in sys.argv[2:]:
     assert main(["simulate", sys.argv[1], "--scenario", scenario, "--quiet", "--elements", "8"]) == 0
+with tempfile.TemporaryDirectory() as folder:
+    assert main(["simulate", sys.argv[1], "--scenario", scenario, "--quiet", "--elements", "8",
+                 "--store", folder + "/run.afcrun.h5"]) == 0
 import numba
-from afc_studio.engine import drive_kernels, kernel
+from afc_studio.engine import drive_kernels, kernel, modern_drives
+from afc_studio.evaluate import online, streaming_rainflow
 stats = {f"{module.__name__}.{name}": (len(f.stats.cache_hits), len(f.stats.cache_misses))
-         for module in (kernel, drive_kernels) for name, f in vars(module).items()
+         for module in (kernel, drive_kernels, modern_drives, online, streaming_rainflow)
+         for name, f in vars(module).items()
          if isinstance(f, numba.core.registry.CPUDispatcher) and f.signatures}
 print(json.dumps({"stats": stats, "cache": str(cache.user_cache_dir())}))
 """
@@ -65,8 +72,20 @@ def test_a_fresh_data_folder_starts_from_the_warm_steps_cache(tmp_path: Path, ex
     compiled = {name: misses for name, (_hits, misses) in report["stats"].items() if misses}
     assert not compiled, f"the first run compiled {compiled}"
     assert report["stats"]["afc_studio.engine.kernel.advance"][0] >= 1  # loaded from the cache
-    seeded = cache.numba_subfolder(Path(report["cache"]))
-    assert {p.name for p in seeded.glob("*.nb?")} == {p.name for p in shipped.glob("*.nb?")}
+    assert report["stats"]["afc_studio.evaluate.streaming_rainflow._count"][0] >= 1
+    seeded = {p.name for folder in cache.COMPILED_SOURCES
+              for p in cache.numba_subfolder(Path(report["cache"]), folder).glob("*.nb?")}
+    assert seeded == {p.name for p in shipped.glob("*.nb?")}
+
+
+def test_every_cached_compiled_function_is_in_a_listed_source() -> None:
+    """A source with cache=True functions left out of COMPILED_SOURCES would be neither
+    warmed nor shipped, nor would its changes change the cache's tag."""
+    listed = {cache.PACKAGE_DIR / folder / name for folder, names in cache.COMPILED_SOURCES.items()
+              for name in names}
+    compiled = {path for path in cache.PACKAGE_DIR.rglob("*.py")
+                if re.search(r"@numba\.njit\([^)]*cache=True", path.read_text("utf-8"))}
+    assert compiled == listed
 
 
 @pytest.fixture
@@ -80,7 +99,8 @@ def caches(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> tuple[Path, Path]
     monkeypatch.setattr(cache, "chosen_generic", [False])
     shipped = cache.install_cache_dir()
     shipped.mkdir(parents=True)
-    for name in ("kernel.advance-500.py311.nbi", "kernel.advance-500.py311.1.nbc"):
+    for name in ("kernel.advance-500.py311.nbi", "kernel.advance-500.py311.1.nbc",
+                 "streaming_rainflow._count-43.py311.nbi", "streaming_rainflow._count-43.py311.1.nbc"):
         (shipped / name).write_bytes(name.encode())
     return shipped, user
 
@@ -89,9 +109,10 @@ def test_only_generic_code_is_run_as_generic_code(caches: tuple[Path, Path]) -> 
     shipped, user = caches
     cache.add_targets(shipped, {cache.GENERIC})
     cache.configure()
-    into = cache.numba_subfolder(user)
-    copied = sorted(p.read_bytes() for p in into.iterdir())
-    assert copied == sorted(p.read_bytes() for p in shipped.glob("*.nb?"))
+    for folder, module in (("engine", b"kernel."), ("evaluate", b"streaming_rainflow.")):
+        copied = sorted(p.read_bytes() for p in cache.numba_subfolder(user, folder).iterdir())
+        assert copied == sorted(p.read_bytes() for p in shipped.glob("*.nb?")
+                                if p.name.encode().startswith(module))
     assert os.environ["NUMBA_CPU_NAME"] == cache.GENERIC
     assert cache.needs_warm()  # this CPU's code would be faster: the GUI compiles it
 
