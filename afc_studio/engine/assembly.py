@@ -124,6 +124,9 @@ class AssembledModel:
     # What set dt: "chain" (its stiffest mode), a drive's name (that motor's time
     # constant) or "dq" (the dq motor's cap); the run guard names it.
     step_limit: str = "chain"
+    # The tail idler of a head-only conveyor with the polygon effect: (teeth, pitch radius m,
+    # its inertia reflected at that radius kg); teeth 0 when it is round or absent.
+    idler: tuple[int, float, float] = (0, 0.0, 0.0)
 
     @property
     def moving_load(self) -> bool:
@@ -184,7 +187,7 @@ class AssembledModel:
     @property
     def modern(self) -> bool:
         """A converter or CST drive or a polygon effect: the kernel runs their code."""
-        return any(d.drive_type != "dol" or d.teeth > 0 for d in self.drives)
+        return any(d.drive_type != "dol" or d.teeth > 0 for d in self.drives) or self.idler[0] > 0
 
     def sprocket_table(self) -> np.ndarray:
         """(2, SPROCKET_PARAMS): the head's and the tail's sprocket for the polygon effect,
@@ -196,6 +199,8 @@ class AssembledModel:
                 table[end, SP_TEETH] = on[0].teeth
                 table[end, SP_RADIUS] = on[0].radius
                 table[end, SP_ROTATING_MASS] = sum(d.reflected_mass(self.coupled) for d in on)
+            elif not on and end == 1 and self.idler[0] > 0:  # an idler: only its own inertia
+                table[end, SP_TEETH], table[end, SP_RADIUS], table[end, SP_ROTATING_MASS] = self.idler
         return table
 
     def event_times(self) -> list[float]:
@@ -270,9 +275,12 @@ def assemble(
     mass = loop.chain_mass.copy()
     for drive in drives:
         mass[drive.element] += drive.reflected_mass(coupled)
+    idler_polygon = (0, 0.0, 0.0)
     if project.layout[1] == 0:  # the tail idler of a head-only conveyor turns with the chain
         idler = project.tail_sprocket
         mass[n // 2] += idler.inertia_kgm2 / idler.pitch_radius_m**2
+        if idler.polygon_effect:
+            idler_polygon = (idler.teeth, idler.pitch_radius_m, idler.inertia_kgm2 / idler.pitch_radius_m**2)
 
     k = np.full(n, project.chain.axial_stiffness_MN * 1e6 / loop.ell)
     # Damping from a damping ratio of each spring on the reduced mass of the pair it joins.
@@ -285,10 +293,14 @@ def assemble(
     twin = tensioning.twin_inputs(project, scenario.pretension_kN * 1e3, k, c, loop.ell, loop.chain_mass)
     # A stiffer strand on half the mass sets the chain's limit (equal halves: k itself).
     k_step = np.maximum(k, twin.stiffness.max(axis=0) * 2.0) if twin.on else k
-    tail_limit = tensioning.tail_step_limit(project, scenario, k)
-    dt, stride = _time_step(k_step, loop.chain_mass, zeta, drives, coupled, scenario.output_interval_s,
-                            step_scale, tail_limit)
-    limits = _step_limits(k_step, loop.chain_mass, zeta, drives, coupled, tail_limit)
+    more = {"tensioner": tensioning.tail_step_limit(project, scenario, k), "polygon": None}
+    if idler_polygon[0] and drives:
+        # A tooth pitch of the idler at the chain speed of the head motor's synchronous speed.
+        head = drives[0]
+        speed = head.motor.synchronous_speed / head.gearbox.ratio * head.radius
+        more["polygon"] = 2.0 * math.pi * idler_polygon[1] / (idler_polygon[0] * speed) / POLYGON_STEPS
+    limits = _step_limits(k_step, loop.chain_mass, zeta, drives, coupled, more)
+    dt, stride = _time_step(limits, scenario.output_interval_s, step_scale)
     step_limit = min(limits, key=limits.__getitem__)
     events = _events(project, scenario, n, dt)
     tail = tensioning.tail_inputs(project, scenario, rest, twin, events["jam_step"], dt)
@@ -304,7 +316,7 @@ def assemble(
         substeps=max(1, math.ceil(dt / DQ_SUBSTEP_S - 1e-9)), **events,
         bulk=loop.carry * loop.bulk, bulk_coef=_bulk_coefficients(project, loop, mass),
         loading=loading, surges=surges, tail=tail, twin=twin, lay_angle=loop.lay,
-        step_limit=step_limit,
+        step_limit=step_limit, idler=idler_polygon,
     )
 
 
@@ -460,10 +472,10 @@ MAX_STRIDE = 1e15
 
 def _step_limits(
     k: np.ndarray, chain_mass: np.ndarray, zeta: float, drives: tuple[DriveModel, ...], coupled: bool,
-    tail_limit: float | None = None,
+    more: dict[str, float | None],
 ) -> dict[str, float]:
     """The largest step each part of the model allows, s, by what sets it (the keys of
-    :attr:`AssembledModel.step_limit`)."""
+    :attr:`AssembledModel.step_limit`); ``more`` adds limits of other parts (None: none)."""
     # Highest mode of a chain of equal springs: ω² = 4k/m on the lightest volume. Symplectic
     # Euler with damping ratio ζ is stable for ω·dt < 2(√(1+ζ²) − ζ).
     omega = math.sqrt(4.0 * float(k.max()) / float(chain_mass.min()))
@@ -484,25 +496,16 @@ def _step_limits(
         # A tooth pitch at the sprocket's speed with the motor at synchronous speed, in steps.
         limits["polygon"] = min(2.0 * math.pi * d.gearbox.ratio / (d.teeth * d.motor.synchronous_speed)
                                 for d in polygon) / POLYGON_STEPS
-    if tail_limit is not None:  # a moving tail frame (tensioning.tail_step_limit)
-        limits["tensioner"] = tail_limit
+    for name, limit in more.items():  # a moving tail frame, a polygonal idler
+        if limit is not None:
+            limits[name] = min(limit, limits.get(name, math.inf))
     return limits
 
 
-def _time_step(
-    k: np.ndarray,
-    chain_mass: np.ndarray,
-    zeta: float,
-    drives: tuple[DriveModel, ...],
-    coupled: bool,
-    output_interval: float,
-    step_scale: float,
-    tail_limit: float | None = None,
-) -> tuple[float, int]:
-    """The step from the stiffest chain mode and the motor time constant (and a moving tail
-    frame), fitted so that the output interval is a whole number of steps. Returns (dt in s,
-    steps per sample)."""
-    dt = min(_step_limits(k, chain_mass, zeta, drives, coupled, tail_limit).values()) * step_scale
+def _time_step(limits: dict[str, float], output_interval: float, step_scale: float) -> tuple[float, int]:
+    """The step from the parts' ``limits`` (:func:`_step_limits`), fitted so that the output
+    interval is a whole number of steps. Returns (dt in s, steps per sample)."""
+    dt = min(limits.values()) * step_scale
     # A vanishing limit (a denormal inertia or mass) must reach the run guard as a huge step
     # count that names its fields, not fail here dividing by zero.
     ratio = output_interval / dt if dt > 0.0 else math.inf

@@ -143,6 +143,28 @@ def test_polygon_ripple_matches_the_closed_form(example: Project, teeth: int) ->
     assert (omega.max() - omega.min()) / omega.max() < 0.1 * ripple, "at constant sprocket speed"
 
 
+@pytest.mark.parametrize("polygon", [True, False])
+def test_a_polygonal_idler_gives_the_closed_form_ripple(polygon: bool) -> None:
+    """The tail idler of a head-only face (no drive there) with the polygon effect: heavy,
+    it turns at a steady speed, and the chain leaving it pulses by 1 − cos(π/z); round, not."""
+    project = load_project(paths.examples()[1])
+    assert project.layout == (1, 0)
+    project.return_sprocket.polygon_effect = polygon
+    project.return_sprocket.inertia_kgm2 = 3e4  # ~1.4 Mt at its pitch radius: a steady speed
+    project.scenarios = [project.scenario("start").model_copy(
+        update={"duration_s": 40.0, "output_interval_s": 5e-4, "load": "empty"})]
+    project = Project.model_validate(project.model_dump())
+    result = Simulation(project).run_to_end()
+    window = result.between(35.0, 40.0)
+    v = window.element("velocity", result.elements // 2 + 1)  # the idler's volume
+    ripple = (v.max() - v.min()) / v.max()
+    closed = 1.0 - math.cos(math.pi / project.return_sprocket.teeth)
+    if polygon:
+        assert ripple == pytest.approx(closed, rel=0.02)
+    else:
+        assert ripple < 1e-3 * closed
+
+
 @pytest.mark.parametrize("kind", ["vfd", "cst"])
 def test_example_variants_are_the_scripts_and_run_their_scenarios(example: Project, kind: str) -> None:
     script = Path(__file__).resolve().parents[2] / "benchmarks" / "drive_types.py"
