@@ -596,6 +596,11 @@ def _chain_step(
             if params.element[d] == e:
                 external += work.drive_force[d]
                 m_eff -= dt * min(work.drive_slope[d], 0.0)
+        if params.modern and (e == 0 or e == half):  # a jam at a polygonal sprocket
+            end = 0 if e == 0 else 1
+            if work.polygon[end, P_RHO] > 0.0:
+                external += work.polygon[end, P_FORCE]
+                m_eff += work.polygon[end, P_MASS]
         # The obstacle brakes with a large force, then holds without limit.
         jam_v, stuck = _project(state.v[e], external, dt / m_eff, jam.force, jam.force,
                                 chain.volumes[V_F_VISCOUS, e], chain.stick_band)

@@ -42,3 +42,26 @@ def test_a_jam_off_the_face_is_named(example: Project) -> None:
     project = example.model_copy(update={"scenarios": [moved]})
     with pytest.raises(ValueError, match=r"jam\.position = 900 m: must be from 0 to 280 m"):
         assemble(project, moved)
+
+
+def test_a_jam_at_a_polygonal_head_sprocket_stops_and_holds_it(example: Project) -> None:
+    """The jammed volume is the head sprocket's, which has the polygon effect: its extra mass
+    and force enter the obstacle's braking as they enter the free sprocket's step, and the
+    sprocket is held still from the moment it stops, with the tensions finite."""
+    import numpy as np
+
+    from afc_studio.engine.simulation import Simulation
+
+    scenario = example.scenario(JAM)
+    moved = scenario.model_copy(update={"jam": scenario.jam.model_copy(update={"position_m": 0.0}),
+                                        "duration_s": scenario.jam.time_s + 2.0})
+    project = example.model_copy(deep=True, update={"scenarios": [moved]})
+    for drive in project.drives:
+        drive.sprocket.polygon_effect = True
+    project = Project.model_validate(project.model_dump())
+    sim = Simulation(project, JAM)
+    assert sim.model.jam_element == 0
+    result = sim.run_to_end()
+    after = result.between(moved.jam.time_s + 0.5, moved.duration_s)
+    assert np.all(after.element("velocity", 1) == 0.0)
+    assert np.all(np.isfinite(result["tension"])) and result["tension"].min() >= 0.0
