@@ -624,31 +624,36 @@ def _chain_step(
 def _polygon(state: State, chain: Chain, work: Work) -> None:
     """Each sprocket's chordal radius at its angle, and the extra mass and the force of its
     rotating parts there (Work.polygon); a round sprocket gets radius 0."""
+    sprockets, polygon = chain.sprockets, work.polygon  # taken out once (see _commit)
     half = state.v.shape[0] // 2
     for end in range(2):
-        teeth = int(chain.sprockets[end, SP_TEETH])
+        teeth = int(sprockets[end, SP_TEETH])
         if teeth == 0:
-            work.polygon[end, P_RHO] = 0.0
+            polygon[end, P_RHO] = 0.0
             continue
-        radius, rotating = chain.sprockets[end, SP_RADIUS], chain.sprockets[end, SP_ROTATING_MASS]
+        radius, rotating = sprockets[end, SP_RADIUS], sprockets[end, SP_ROTATING_MASS]
         rho, slope = polygon_radius(state.angle[end], radius, teeth)
         mass, force = polygon_force(rotating, radius, rho, slope, state.v[0 if end == 0 else half])
-        work.polygon[end, P_RHO] = rho
-        work.polygon[end, P_MASS] = mass - rotating
-        work.polygon[end, P_FORCE] = force
+        polygon[end, P_RHO] = rho
+        polygon[end, P_MASS] = mass - rotating
+        polygon[end, P_FORCE] = force
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def _commit(state: State, chain: Chain, work: Work, drives: Drives, dt: float) -> None:
     """After the chain step: the drives' new control states; the sprockets turn on."""
-    half = state.v.shape[0] // 2
-    for d in range(state.control.shape[0]):
-        if int(drives.control[d, K_KIND]) != DRIVE_DOL:
-            for q in range(state.control.shape[1]):
-                state.control[d, q] = work.control_next[d, q]
+    # Each array taken out of its tuple once: inside the loops every access would cost a
+    # reference count update (measured: a converter's step took twice as long).
+    now, following, kinds, polygon = state.control, work.control_next, drives.control, work.polygon
+    v = state.v
+    half = v.shape[0] // 2
+    for d in range(now.shape[0]):
+        if int(kinds[d, K_KIND]) != DRIVE_DOL:
+            for q in range(now.shape[1]):
+                now[d, q] = following[d, q]
     for end in range(2):
-        if work.polygon[end, P_RHO] > 0.0:
-            state.angle[end] += dt * state.v[0 if end == 0 else half] / work.polygon[end, P_RHO]
+        if polygon[end, P_RHO] > 0.0:
+            state.angle[end] += dt * v[0 if end == 0 else half] / polygon[end, P_RHO]
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")

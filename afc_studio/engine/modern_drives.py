@@ -152,17 +152,18 @@ def vfd_step(drives, state, work, d: int, w: float, step: int,  # type: ignore[n
 
     Returns (motor torque N·m at the step's start, speed set rad/s); the next torque and the
     controller's integral go to ``work.control_next``."""
-    params = drives.params
-    powered = params.start_step[d] <= step < params.trip_step[d]
-    torque = state.control[d, C_TORQUE]
-    integral = state.control[d, C_INTEGRAL]
-    limit = drives.control[d, K_LIMIT]
+    params, control, now = drives.params, drives.control, state.control
+    start_step = params.start_step
+    powered = start_step[d] <= step < params.trip_step[d]
+    torque = now[d, C_TORQUE]
+    integral = now[d, C_INTEGRAL]
+    limit = control[d, K_LIMIT]
     master = _master_on(drives, d, step)
     # The speed set ramps from the drive's switch-on; a torque follower's from its master's.
-    follows = master >= 0 and int(drives.control[d, K_MODE]) == MODE_TORQUE
-    started = params.start_step[master] if follows else params.start_step[d]
-    reference = drives.control[d, K_SPEED_SET] * ramp_fraction(
-        (step - started) * dt, drives.control[d, K_RAMP], drives.control[d, K_S_CURVE] > 0.0
+    follows = master >= 0 and int(control[d, K_MODE]) == MODE_TORQUE
+    started = start_step[master] if follows else start_step[d]
+    reference = control[d, K_SPEED_SET] * ramp_fraction(
+        (step - started) * dt, control[d, K_RAMP], control[d, K_S_CURVE] > 0.0
     )
     if not powered:
         command, integral, reference = 0.0, 0.0, 0.0
@@ -170,16 +171,17 @@ def vfd_step(drives, state, work, d: int, w: float, step: int,  # type: ignore[n
         # The master's torque at the step's start (its new value is only in control_next),
         # and a proportional speed term: it damps the follower's sprocket, which the chain
         # alone leaves to swing, and adds nothing on average (the master holds the set speed).
-        command = (drives.control[d, K_SHARE] * state.control[master, C_TORQUE]
-                   + drives.control[d, K_GAIN] * (reference - w))
+        command = (control[d, K_SHARE] * now[master, C_TORQUE]
+                   + control[d, K_GAIN] * (reference - w))
         command = min(max(command, -limit), limit)
     else:
-        command, integral = vfd_command(w, reference, integral, drives.control[d, K_GAIN],
-                                        drives.control[d, K_INTEGRAL_TIME], limit,
-                                        drives.control[d, K_DROOP],
-                                        drives.control[d, K_RATED_TORQUE], torque, dt)
-    work.control_next[d, C_TORQUE] = first_order(torque, command, dt, drives.control[d, K_LAG])
-    work.control_next[d, C_INTEGRAL] = integral
+        command, integral = vfd_command(w, reference, integral, control[d, K_GAIN],
+                                        control[d, K_INTEGRAL_TIME], limit,
+                                        control[d, K_DROOP],
+                                        control[d, K_RATED_TORQUE], torque, dt)
+    following = work.control_next
+    following[d, C_TORQUE] = first_order(torque, command, dt, control[d, K_LAG])
+    following[d, C_INTEGRAL] = integral
     return torque, reference
 
 
@@ -188,24 +190,25 @@ def _cst_pressure_command(drives, state, d: int, step: int, clutch: float, v: fl
                           dt: float) -> tuple[float, float]:
     """CST drive d's pressure command (0 … 1) and its loop's new integral, for clutch torque
     ``clutch`` (N·m) and chain speed v (m/s) at its sprocket."""
-    params = drives.params
-    engaged = (step - params.start_step[d]) * dt - drives.control[d, K_ENGAGE]
-    integral = state.control[d, C_INTEGRAL]
-    if not params.start_step[d] <= step < params.trip_step[d] or engaged < 0.0:
+    params, control, now = drives.params, drives.control, state.control
+    start = params.start_step[d]
+    engaged = (step - start) * dt - control[d, K_ENGAGE]
+    integral = now[d, C_INTEGRAL]
+    if not start <= step < params.trip_step[d] or engaged < 0.0:
         return 0.0, 0.0
     master = _master_on(drives, d, step)
     if master >= 0:
-        error = (drives.control[d, K_SHARE] * state.control[master, C_TORQUE] - clutch) \
-            / drives.control[d, K_CAPACITY]
-    elif engaged >= drives.control[d, K_RAMP]:
+        error = (control[d, K_SHARE] * now[master, C_TORQUE] - clutch) \
+            / control[d, K_CAPACITY]
+    elif engaged >= control[d, K_RAMP]:
         return 1.0, integral  # the start is over: full pressure, the clutch locks
-    elif int(drives.control[d, K_MODE]) == MODE_SPEED:
-        rated = drives.control[d, K_RATED_CHAIN_SPEED]
-        error = (rated * ramp_fraction(engaged, drives.control[d, K_RAMP], True) - v) / rated
+    elif int(control[d, K_MODE]) == MODE_SPEED:
+        rated = control[d, K_RATED_CHAIN_SPEED]
+        error = (rated * ramp_fraction(engaged, control[d, K_RAMP], True) - v) / rated
     else:
-        return engaged / drives.control[d, K_RAMP], integral
-    command, integral = pi_control(error, integral, drives.control[d, K_GAIN],
-                                   drives.control[d, K_INTEGRAL_TIME], 1.0, dt)
+        return engaged / control[d, K_RAMP], integral
+    command, integral = pi_control(error, integral, control[d, K_GAIN],
+                                   control[d, K_INTEGRAL_TIME], 1.0, dt)
     return max(command, 0.0), integral
 
 
@@ -218,22 +221,22 @@ def cst_step(drives, state, work, d: int, w: float, wt: float, v: float,  # type
     Returns (motor torque N·m, clutch torque N·m, its slope in wt N·m·s, motor acceleration
     rad/s², implicit in the motor's and the clutch's slopes); the clutch torque, the next
     pressure and the loop's integral go to ``work.control_next``."""
-    params = drives.params
+    params, control, motor = drives.params, drives.control, drives.motor[d]
     powered = params.start_step[d] <= step < params.trip_step[d]
-    h = 1e-4 * drives.motor[d, M_SYNC_SPEED]
+    h = 1e-4 * motor[M_SYNC_SPEED]
     tm, motor_slope = 0.0, 0.0
     if powered:
-        tm = motor_torque(drives.motor[d], w)
-        motor_slope = (motor_torque(drives.motor[d], w + h)
-                       - motor_torque(drives.motor[d], w - h)) / (2.0 * h)
+        tm = motor_torque(motor, w)
+        motor_slope = (motor_torque(motor, w + h) - motor_torque(motor, w - h)) / (2.0 * h)
     pressure = state.control[d, C_PRESSURE]
-    clutch, slope = clutch_torque(drives.control[d, K_CAPACITY], pressure, w, wt,
-                                  drives.control[d, K_BAND])
+    clutch, slope = clutch_torque(control[d, K_CAPACITY], pressure, w, wt,
+                                  control[d, K_BAND])
     inertia = params.motor_inertia[d]
     rate = (tm - clutch) / inertia
     rate_slope = (motor_slope + slope) / inertia  # the clutch's slope in w is −slope
     command, integral = _cst_pressure_command(drives, state, d, step, clutch, v, dt)
-    work.control_next[d, C_PRESSURE] = first_order(pressure, command, dt, drives.control[d, K_LAG])
-    work.control_next[d, C_INTEGRAL] = integral
-    work.control_next[d, C_TORQUE] = clutch
+    following = work.control_next
+    following[d, C_PRESSURE] = first_order(pressure, command, dt, control[d, K_LAG])
+    following[d, C_INTEGRAL] = integral
+    following[d, C_TORQUE] = clutch
     return tm, clutch, slope, rate / (1.0 - dt * min(rate_slope, 0.0))

@@ -275,7 +275,9 @@ class Simulation:
         first = -(-begin // m.stride)  # first sample index at or after begin
         last = (end // m.stride) if record_end else (end - 1) // m.stride
         rows = max(0, last - first + 1) if end > begin or record_end else 0
-        if self._writer is not None:  # new arrays: the writer's queue holds the last ones
+        if rows == 0:
+            out = self._output(0)
+        elif self._writer is not None:  # new arrays: the writer's queue holds the last ones
             out = self._out = self._output(rows)
         else:
             if self._out is None:
