@@ -111,7 +111,7 @@ class MotorRecord(CatalogRecord):
     @property
     def synchronous_speed_rpm(self) -> float:
         """n0 = 60 f / pole pairs [r/min]."""
-        return 60.0 * self.frequency_Hz / self.pole_pairs
+        return f.synchronous_speed_rpm(self.frequency_Hz, self.pole_pairs)
 
     @property
     def two_speed(self) -> bool:

@@ -39,7 +39,7 @@ class SimplifiedMotor:
 
     @classmethod
     def from_catalog(cls, motor: Motor) -> SimplifiedMotor:
-        n0 = 60.0 * motor.frequency_Hz / motor.pole_pairs
+        n0 = motor.synchronous_speed_rpm
         s_n = (n0 - motor.rated_speed_rpm) / n0
         lam_m = motor.breakdown_torque_ratio
         s_m = s_n * (lam_m + math.sqrt(lam_m**2 - 1.0))  # (21)
@@ -251,11 +251,6 @@ def _pchip_end(h0: float, h1: float, m0: float, m1: float) -> float:
 
 
 # -- nameplate figures the design and the report state --------------------------------------
-
-def synchronous_speed_rpm(frequency_Hz: float, pole_pairs: int) -> float:
-    """n0 = 60·f/p [r/min] of a motor on a supply of ``frequency_Hz``."""
-    return 60.0 * frequency_Hz / pole_pairs
-
 
 def stall_torque_Nm(coupler: Coupler, impeller_speed_rpm: float) -> float:
     """λ(0)·ρ·D⁵·ω² [N·m]: the torque a full coupler passes with its turbine held."""

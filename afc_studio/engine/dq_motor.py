@@ -62,7 +62,7 @@ def estimate_dq_parameters(motor: Motor) -> DqParameters:
     """
     from scipy.optimize import least_squares
 
-    n0 = 60.0 * motor.frequency_Hz / motor.pole_pairs
+    n0 = motor.synchronous_speed_rpm
     s_n = (n0 - motor.rated_speed_rpm) / n0
     i_n = rated_current(motor)
     rotor_loss = s_n / (1.0 - s_n) * motor.rated_power_kW * 1e3
@@ -133,7 +133,7 @@ class DqMotor:
         row = circuit_params(motor, circuit)
         speeds = np.linspace(0.5, 0.99999, 20000) * row[1]
         peak = int(np.argmax(dq_steady_torque(row, speeds)))
-        n0 = 60.0 * motor.frequency_Hz / motor.pole_pairs
+        n0 = motor.synchronous_speed_rpm
         return cls(
             circuit=circuit,
             row=row,

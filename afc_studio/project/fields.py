@@ -176,9 +176,15 @@ PitchRadiusM = Annotated[float, described("m", "Effective pitch radius r", gt=0,
 SprocketInertiaKgm2 = Annotated[float, described("kg·m²", "Sprocket and shaft inertia", ge=0, le=1e5)]
 
 
+def synchronous_speed_rpm(frequency_Hz: float, pole_pairs: int) -> float:
+    """n0 = 60·f/p [r/min] of a motor of ``pole_pairs`` on a supply of ``frequency_Hz``: the one
+    place it is computed (model, catalog, engine, report)."""
+    return 60.0 * frequency_Hz / pole_pairs
+
+
 def below_synchronous(rated_speed_rpm: float, frequency_Hz: float, pole_pairs: int) -> str:
     """The problem of a rated speed at or above n0 = 60 f / p [r/min]; empty when below."""
-    synchronous = 60.0 * frequency_Hz / pole_pairs
+    synchronous = synchronous_speed_rpm(frequency_Hz, pole_pairs)
     if rated_speed_rpm < synchronous:
         return ""
     return (f"rated_speed_rpm = {rated_speed_rpm:g}: must be below the synchronous speed "
@@ -191,7 +197,7 @@ def motor_slip_problems(rated_speed_rpm: float, frequency_Hz: float, pole_pairs:
     fault: a breakdown slip s_m = s_N·(λm + √(λm² − 1)) at or beyond standstill is a rated speed
     (or pole count) that does not fit, a starting torque above the curve's reach (2/3·λm·√(1.5/s_m)
     times rated) is the starting-torque ratio. Call it on a rated speed below synchronous."""
-    synchronous = 60.0 * frequency_Hz / pole_pairs
+    synchronous = synchronous_speed_rpm(frequency_Hz, pole_pairs)
     rated_slip = (synchronous - rated_speed_rpm) / synchronous
     lam = breakdown_torque_ratio
     reach = lam + math.sqrt(max(lam * lam - 1.0, 0.0))

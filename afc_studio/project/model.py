@@ -160,6 +160,11 @@ class Motor(Document):
     rotor_inertia_kgm2: f.RotorInertiaKgm2 = 26.0
     rotor_resistance_ohm: f.RotorResistanceOhm = 0.0638
 
+    @property
+    def synchronous_speed_rpm(self) -> float:
+        """n0 = 60 f / p [r/min]."""
+        return f.synchronous_speed_rpm(self.frequency_Hz, self.pole_pairs)
+
     @model_validator(mode="after")
     def _below_synchronous(self) -> Motor:
         if problem := f.below_synchronous(self.rated_speed_rpm, self.frequency_Hz, self.pole_pairs):

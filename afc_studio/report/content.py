@@ -20,7 +20,7 @@ from pydantic import BaseModel
 from afc_studio import __version__
 from afc_studio.checks import Check
 from afc_studio.design.figures import FRICTION_NOTE
-from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm, synchronous_speed_rpm
+from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
@@ -329,7 +329,7 @@ def _drive_rows(project: Project, demand_kW: list[float] | None) -> tuple[list[l
                        for d, p in zip(drives, demand_kW, strict=True)), "–"])
     row("Rated speed / synchronous speed", "r/min",
         lambda d: f"{d.motor.rated_speed_rpm:g} / "
-        f"{synchronous_speed_rpm(d.motor.frequency_Hz, d.motor.pole_pairs):g}")
+        f"{d.motor.synchronous_speed_rpm:g}")
     row("Rated torque", "N·m", lambda d: d.motor.rated_torque_Nm)
     row("Breakdown / starting torque ratio λm / λst", "–",
         lambda d: f"{d.motor.breakdown_torque_ratio:g} / {d.motor.starting_torque_ratio:g}")
