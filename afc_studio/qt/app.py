@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import sys
 from pathlib import Path
 
@@ -47,8 +48,11 @@ def run_gui(project_path: Path | None) -> int:
     from afc_studio.project.io import ProjectError, load_project
     from afc_studio.qt.engine_warm import EngineWarmer
     from afc_studio.qt.main_window import MainWindow
+    from afc_studio.qt.run_store import runs_folder
 
     app = create_application()
+    with contextlib.suppress(OSError):  # no data folder: the first run says so
+        runs_folder()  # this session's folder for its runs; crashed sessions' stores go
     path = project_path or paths.example_project()
     try:
         project = load_project(path)

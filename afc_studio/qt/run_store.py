@@ -8,14 +8,28 @@ discarded. The sidecar is a store of stores: one group per run (``r0``, ``r1`` â
 layout of :mod:`afc_studio.engine.store`, their chunks copied as they are), written
 atomically next to the project; its runs are read lazily when the project is opened. The
 sidecar of earlier versions, a compressed NumPy archive ``name.runs.npz``, is still read.
+
+Each GUI process keeps its stores in a folder of its own, ``runs/session-PID-XXXX/``, and
+holds an exclusive lock on the folder's ``lock`` file while it runs; the operating system
+drops the lock when the process ends, crashed or not. A new session removes the folders whose
+lock it can take: the stores of sessions that no longer run. A live session's folder is
+locked, and a project's sidecar lies beside the project, never in ``runs/``, so neither is
+touched. Stores of versions before session folders lie flat in ``runs/``; they go once
+older than :data:`FLAT_STORE_AGE_S` (an older version still running writes or reads its own).
 """
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
+import os
+import re
+import shutil
+import time
 import uuid
 from pathlib import Path
+from typing import IO
 
 import h5py
 import numpy as np
@@ -31,6 +45,12 @@ SIDECAR_SUFFIX = ".runs.h5"
 OLD_SIDECAR_SUFFIX = ".runs.npz"  # before the store format: a NumPy archive, read only
 SIDECAR_FORMAT = "afc-studio-runs"
 RUNS_FOLDER = "runs"  # in the user's data folder: the stores of the session's runs
+SESSION_PREFIX = "session-"
+LOCK_FILE = "lock"
+FLAT_STORE_AGE_S = 7 * 24 * 3600.0
+_FLAT_STORE = re.compile(r"[0-9a-f]{32}" + re.escape(STORE_SUFFIX) + r"\Z")
+# This process's session folder and its open, locked lock file (kept open while it is used).
+_session: list[tuple[Path, IO[bytes]]] = []
 # Project parts a run does not depend on (bookkeeping, metadata and the evaluation's objectives).
 NOT_SIMULATED = {"objectives", "compared_runs", "name", "notes", "stage_states", "info", "kept_runs"}
 
@@ -47,11 +67,73 @@ def inputs_hash(project: Project, scenario: str) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode("utf-8")).hexdigest()
 
 
+def _try_lock(handle: IO[bytes]) -> bool:
+    """Take an exclusive lock on an open file without waiting; whether it was free. A
+    process's locks end with it, so a crashed session leaves its folder unlocked."""
+    try:
+        if os.name == "nt":
+            import msvcrt
+
+            msvcrt.locking(handle.fileno(), msvcrt.LK_NBLCK, 1)
+        else:
+            import fcntl
+
+            fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        return False
+    return True
+
+
 def runs_folder() -> Path:
-    """Where GUI runs stream their stores: ``runs/`` in the user's data folder (made)."""
-    folder = user_data_dir() / RUNS_FOLDER
-    folder.mkdir(parents=True, exist_ok=True)
+    """Where this process's GUI runs stream their stores: its session folder in ``runs/`` of
+    the user's data folder, made (and locked) on first use, when the stale ones are removed.
+    Another data folder (``AFC_STUDIO_DATA_DIR`` changed: tests) starts a new session folder
+    there and lets the previous one go."""
+    base = user_data_dir() / RUNS_FOLDER
+    if _session and _session[0][0].parent == base and _session[0][0].is_dir():
+        return _session[0][0]
+    base.mkdir(parents=True, exist_ok=True)
+    folder = base / f"{SESSION_PREFIX}{os.getpid()}-{uuid.uuid4().hex[:8]}"
+    folder.mkdir()
+    handle = open(folder / LOCK_FILE, "wb")  # noqa: SIM115 -- held open (locked) for the session
+    _try_lock(handle)
+    if _session:
+        _session.pop()[1].close()
+    _session.append((folder, handle))
+    remove_stale_stores(base)
     return folder
+
+
+def remove_stale_stores(base: Path) -> list[Path]:
+    """Remove the session folders in ``base`` (``runs/``) whose session no longer runs, and
+    flat stores of earlier versions older than :data:`FLAT_STORE_AGE_S`; returns them."""
+    removed = []
+    with contextlib.suppress(OSError):
+        for entry in base.iterdir():
+            if entry.name.startswith(SESSION_PREFIX) and entry.is_dir() and not entry.is_symlink():
+                if _session_ended(entry):
+                    shutil.rmtree(entry, ignore_errors=True)
+                    removed.append(entry)
+            elif _FLAT_STORE.match(entry.name) and entry.is_file():
+                with contextlib.suppress(OSError):
+                    if time.time() - entry.stat().st_mtime > FLAT_STORE_AGE_S:
+                        entry.unlink()
+                        removed.append(entry)
+    return removed
+
+
+def _session_ended(folder: Path) -> bool:
+    """Whether no process holds the lock of a session folder (ours is always held)."""
+    if _session and folder == _session[0][0]:
+        return False
+    try:
+        with open(folder / LOCK_FILE, "rb") as handle:
+            return _try_lock(handle)  # the lock ends when the file closes
+    except FileNotFoundError:
+        # A folder being made has no lock file for a moment: leave a young one alone.
+        return time.time() - folder.stat().st_mtime > 60.0
+    except OSError:
+        return False
 
 
 def new_store_path() -> Path:

@@ -61,3 +61,51 @@ def test_an_older_numpy_sidecar_is_still_read(short_project, tmp_path):
 
 def test_no_sidecar_no_runs(tmp_path):
     assert load_runs(tmp_path / "none.afc") == {}
+
+
+def test_a_new_session_removes_the_stores_of_ended_sessions_only(isolated_user_data, tmp_path):
+    import os
+    import subprocess
+    import sys
+    import time
+
+    from afc_studio.qt import run_store
+
+    base = isolated_user_data / run_store.RUNS_FOLDER
+    ended = base / "session-999999-dead"  # a crashed session: its lock file is free
+    ended.mkdir(parents=True)
+    (ended / run_store.LOCK_FILE).write_bytes(b"")
+    (ended / f"{'a' * 32}.afcrun.h5").write_bytes(b"run")
+    old_flat, new_flat = base / f"{'b' * 32}.afcrun.h5", base / f"{'c' * 32}.afcrun.h5"
+    sidecar = base / "kept.runs.h5"  # a project saved in this folder: its sidecar stays
+    for path in (old_flat, new_flat, sidecar):
+        path.write_bytes(b"run")
+    week = time.time() - run_store.FLAT_STORE_AGE_S - 60
+    os.utime(old_flat, (week, week))
+    os.utime(sidecar, (week, week))
+    # A live session of another process holds its folder's lock.
+    live = base / "session-1-live"
+    live.mkdir()
+    (live / "run.afcrun.h5").write_bytes(b"run")
+    holder = subprocess.Popen(
+        [sys.executable, "-c", "import fcntl, sys; f = open(sys.argv[1], 'wb'); "
+         "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); sys.stdin.read()",
+         str(live / run_store.LOCK_FILE)], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "locked"
+        mine = run_store.new_store_path().parent
+        assert mine.parent == base and mine.name.startswith(f"session-{os.getpid()}-")
+        assert not ended.exists() and not old_flat.exists()
+        assert new_flat.exists() and sidecar.exists() and (live / "run.afcrun.h5").exists()
+        # Another session starting now sees ours locked, and leaves it.
+        assert run_store.remove_stale_stores(base) == [] and mine.is_dir()
+    finally:
+        holder.communicate("")
+    assert run_store.remove_stale_stores(base) == [live]  # its process has ended
+
+
+def test_a_discarded_run_deletes_its_store_in_the_session_folder(short_project):
+    stored = Simulation(short_project, "start-pretension-190", store=new_store_path()).run_to_end()
+    assert stored.path.is_file() and stored.path.parent.name.startswith("session-")
+    discard(stored)
+    assert not stored.path.exists()
