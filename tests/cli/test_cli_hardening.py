@@ -351,3 +351,34 @@ def test_a_data_folder_that_cannot_be_made_does_not_stop_simulate(project_file: 
                           capture_output=True, text=True, env=env, timeout=120)
     assert done.returncode == 0, done.stderr
     assert not done.stdout.startswith(str(blocker))
+
+
+@pytest.mark.parametrize("code", [errno.ENOSPC, errno.EDQUOT, errno.EIO])
+def test_a_catalog_export_to_a_failing_device_exits_1_with_a_message(
+        code: int, tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
+        capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "motors.csv"
+
+    def failing(_fd: int) -> None:
+        raise OSError(code, os.strerror(code))
+
+    assert main(["catalog", "list", "motors"]) == 0
+    monkeypatch.setattr(os, "fsync", failing)
+    assert main(["catalog", "export", "motors", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("afc-studio: export ") and os.strerror(code) in err
+    assert "Traceback" not in err and not out.exists()
+
+
+def test_a_data_folder_that_cannot_be_made_costs_no_command(tmp_path: Path) -> None:
+    """Importing the engine makes no data folder: one that cannot be made (its path runs
+    through a file) moves the compiled code's cache to the temporary folder."""
+    (tmp_path / "file").write_text("", encoding="utf-8")
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    env["AFC_STUDIO_DATA_DIR"] = str(tmp_path / "file" / "data")
+    code = ("import os, tempfile, afc_studio.engine; "
+            "assert os.environ['NUMBA_CACHE_DIR'].startswith(tempfile.gettempdir()); "
+            "from afc_studio.cli import main; raise SystemExit(main(['examples']))")
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "sgz1000-2000.afc" in done.stdout and "Traceback" not in done.stderr

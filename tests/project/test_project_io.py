@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import time
 from pathlib import Path
 
 import pytest
@@ -100,3 +101,18 @@ def test_failed_save_leaves_the_old_file_and_no_temporary(
         save_project(changed, target)
     assert target.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["p.afc"]
+
+
+def test_the_next_save_removes_what_an_interrupted_save_left(example_path: Path, tmp_path: Path) -> None:
+    target = tmp_path / "p.afc"
+    old = time.time() - 7200
+    crashed = tmp_path / ".p.afc.afc-999999999-x1y2.tmp"  # its process is gone
+    writing = tmp_path / ".p.afc.afc-1-x1y2.tmp"  # process 1 runs: a live writer's, kept
+    other = tmp_path / ".q.afc.afc-999999999-x1y2.tmp"  # another file's: its own save cleans it
+    for path in (crashed, writing, other):
+        path.write_text("{partial", encoding="utf-8")
+        os.utime(path, (old, old))
+    os.utime(writing, None)
+    save_project(load_project(example_path), target)
+    assert not crashed.exists() and writing.exists() and other.exists()
+    assert load_project(target).name
