@@ -29,6 +29,22 @@ CHECK_NAMES = (
     "Chain breaking force / needed", "Head drive motor rated / needed power",
     "Tail drive motor rated / needed power",
 )
+# The per-drive checks' names: {drive} is the drive's name capitalised ("Head", "Head2"). The GUI
+# translates the template and the drive's label apart (any layout's names have a translation).
+DRIVE_CHECKS = (
+    "{drive} drive installed / demanded power", "{drive} drive chain speed",
+    "{drive} drive motor rated / needed power",
+)
+
+
+def drive_check(name: str) -> tuple[str, str] | None:
+    """A per-drive check's name split into its template of :data:`DRIVE_CHECKS` and the drive's
+    name ("head2"); None for a check of the whole conveyor."""
+    for template in DRIVE_CHECKS:
+        suffix = template.removeprefix("{drive}")
+        if name.endswith(suffix) and (drive := name.removesuffix(suffix)).isalnum():
+            return template, drive.lower()
+    return None
 
 
 def _at_least(name: str, value: float, unit: str, limit: float, detail: str = "") -> Check:
@@ -44,7 +60,8 @@ def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Ch
     drive, name = project.drives[index], project.drive_names[index].capitalize()
     demand_kW = design.drive_power_W[index] / 1e3
     installed = drive.motor.rated_power_kW
-    power = _at_least(f"{name} drive installed / demanded power", installed / demand_kW, "",
+    installed_name, speed_name, oversize_name = (template.format(drive=name) for template in DRIVE_CHECKS)
+    power = _at_least(installed_name, installed / demand_kW, "",
                       design.power_margin,
                       f"{drive.motor.name}: {installed:g} kW installed for {demand_kW:.0f} kW demanded")
     target, tolerance = design.chain_speed_m_s, design.chain_speed_tolerance
@@ -53,12 +70,12 @@ def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Ch
     low, high = target * (1.0 - tolerance), target * (1.0 + tolerance)
     margin = min(speed - low, high - speed)
     chain_speed = Check(
-        f"{name} drive chain speed", speed, "m/s",
+        speed_name, speed, "m/s",
         f"{target:g} m/s ± {100 * tolerance:g} % ({low:.3f} … {high:.3f})", margin >= 0, margin,
         f"{drive.motor.rated_speed_rpm:g} r/min, ratio {drive.gearbox.total_ratio:.2f}, "
         f"pitch radius {drive.sprocket.pitch_radius_m:g} m")
     need_kW = design.drive_need_W(index) / 1e3
-    oversize = _at_most(f"{name} drive motor rated / needed power", installed / need_kW, OVERSIZE_FACTOR,
+    oversize = _at_most(oversize_name, installed / need_kW, OVERSIZE_FACTOR,
                         f"{drive.motor.name}: {installed:g} kW for {need_kW:.0f} kW needed "
                         f"({design.power_margin:g} × {demand_kW:.0f} kW demanded)")
     return [power, chain_speed, oversize]

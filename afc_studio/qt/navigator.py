@@ -10,6 +10,7 @@ from PySide6.QtGui import QColor
 from PySide6.QtWidgets import QListWidget, QListWidgetItem, QWidget
 
 from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING
+from afc_studio.qt.stage1 import design_text
 
 # English names are the keys; the navigator and menus show them translated (context MainWindow).
 STAGES = (
@@ -56,7 +57,7 @@ class StageNavigator(QListWidget):
                 translate = QCoreApplication.translate
                 text = (translate("MainWindow", "done with 1 warning") if len(failed) == 1 else
                         translate("MainWindow", "done with {count} warnings").format(count=len(failed)))
-                names = [translate("design", name) for name in failed]
+                names = [design_text(name) for name in failed]
                 tip = "\n".join([translate("MainWindow", "Checks of the design that fail:"), *names])
                 colour = WARNING_COLOUR
             item.setText(f"{index + 1}  {_tr(name)}\n     {STATE_MARK[state]} {text}")

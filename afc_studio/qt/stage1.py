@@ -25,12 +25,14 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from afc_studio.design.checks import drive_check
 from afc_studio.design.figures import FRICTION_NOTE
 from afc_studio.project import model
 from afc_studio.project.consistency import DESIGN_OBJECTIVES
 from afc_studio.qt.document import FieldPath, ProjectDocument
 from afc_studio.qt.drive_layout import DriveLayoutEditor
 from afc_studio.qt.forms import ModelForm
+from afc_studio.qt.plots import drive_text
 from afc_studio.qt.stage2 import column, scroll
 
 DESIGN_GROUPS: tuple[tuple[str, FieldPath, type, tuple[str, ...] | None], ...] = (
@@ -123,8 +125,12 @@ def _end_part(drive: Any, pick: Any) -> str:
     return f"{drive.end}.{pick.part.rsplit('.', 1)[-1]}"
 
 
-def _design_tr(text: str) -> str:
-    """A text of afc_studio.design (figure labels, check names, notes) in the interface's language."""
+def design_text(text: str) -> str:
+    """A text of afc_studio.design (figure labels, check names, notes) in the interface's
+    language; a per-drive check's name is its translated template with the drive's label."""
+    if (split := drive_check(text)) is not None:
+        template, drive = split
+        return QCoreApplication.translate("design", template).format(drive=drive_text(drive))
     return QCoreApplication.translate("design", text)
 
 
@@ -312,7 +318,7 @@ class Stage1Page(QWidget):
         self.message.setWordWrap(True)
         self.message.setStyleSheet("color: #c62828;")
         self.message.hide()
-        self.friction_note = QLabel(_design_tr(FRICTION_NOTE))
+        self.friction_note = QLabel(design_text(FRICTION_NOTE))
         self.friction_note.setObjectName("frictionNote")
         self.friction_note.setWordWrap(True)
         self.friction_note.setStyleSheet("color: #444444;")
@@ -397,8 +403,8 @@ class Stage1Page(QWidget):
         self._set_heading(first - 1, self.tr(FIGURES_HEADING))
         for row, figure in enumerate(rows, start=first):
             # Labels and sources are English from afc_studio.design.figures; slack points are ours.
-            self._set_row(row, (_design_tr(figure.label), self.tr(figure.text()), figure.shown_unit,
-                                _design_tr(figure.source)))
+            self._set_row(row, (design_text(figure.label), self.tr(figure.text()), figure.shown_unit,
+                                design_text(figure.source)))
         self.checks_changed.emit()
         self._schedule_selection()
 
@@ -424,8 +430,8 @@ class Stage1Page(QWidget):
         decimals = CHECK_DECIMALS.get(check.unit, 2)
         mark = "✔" if check.passed else "✘"
         limit = self.tr("{limit}, margin {margin}").format(
-            limit=_design_tr(check.limit), margin=f"{check.margin:+.{decimals}f}")
-        items = self._set_row(row, (f"{mark} {_design_tr(check.name)}", f"{check.value:.{decimals}f}",
+            limit=design_text(check.limit), margin=f"{check.margin:+.{decimals}f}")
+        items = self._set_row(row, (f"{mark} {design_text(check.name)}", f"{check.value:.{decimals}f}",
                                     check.unit, limit))
         colour = QColor(PASSED_COLOUR if check.passed else FAILED_COLOUR)
         for item in items:
