@@ -36,6 +36,7 @@ REDRAW_DELAY_MS = 150  # after the last zoom or pan, the visible window is read 
 TWO_DRIVES = ("head", "tail")  # the drives of a 1+1 conveyor, and of every file from before layouts
 # The ends' words in drive labels ("Head", "Tail 2"), shown translated.
 END_WORDS = {"Head": QT_TRANSLATE_NOOP("plots", "Head"), "Tail": QT_TRANSLATE_NOOP("plots", "Tail")}
+NUMBERED_DRIVE = QT_TRANSLATE_NOOP("plots", "{end} {number}")  # "Head 2"; Chinese writes 机头2
 # The drive curves of each plot: (plot, signal suffix, legend text, dashed).
 DRIVE_CURVES = (
     ("speed", "motor_speed", "{0}", False),
@@ -55,7 +56,9 @@ def drive_text(name: str) -> str:
     language: "Head", "Tail", "Head 2"."""
     end, _, number = drive_label(name).partition(" ")
     word = QCoreApplication.translate("plots", END_WORDS.get(end, end))
-    return f"{word} {number}" if number else word
+    if not number:
+        return word
+    return QCoreApplication.translate("plots", NUMBERED_DRIVE).format(end=word, number=number)
 
 
 def configure_pyqtgraph() -> None:

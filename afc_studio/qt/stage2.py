@@ -53,6 +53,9 @@ DRIVE_TITLES = (
     QT_TRANSLATE_NOOP("Stage2Page", "{drive} sprocket"),
     QT_TRANSLATE_NOOP("Stage2Page", "{drive} drive"),
 )
+# From this many drives on, their tabs ("Head 1 drive" …) would not fit beside the scenario's
+# and the chain's: one "Drives" tab holds a tab per drive, labelled with the drive alone.
+MANY_DRIVES = 4
 
 
 def run_label(scenario: str, when: datetime) -> str:
@@ -348,13 +351,22 @@ class Stage2Page(QWidget):
         names = self.document.project.drive_names
         if names == self._tab_drives:
             return
-        for _ in self._tab_drives:
+        for _ in range(self.tabs.count() - 2):  # the drives' tabs, or the one holding them
             page = self.tabs.widget(1)
             self.tabs.removeTab(1)
             self._release(page)
-        for d, name in enumerate(names):
-            self.tabs.insertTab(1 + d, self._drive_tab(d, name),
-                                self.tr(DRIVE_TITLES[-1]).format(drive=drive_text(name)))
+        if len(names) < MANY_DRIVES:
+            for d, name in enumerate(names):
+                self.tabs.insertTab(1 + d, self._drive_tab(d, name),
+                                    self.tr(DRIVE_TITLES[-1]).format(drive=drive_text(name)))
+        else:
+            drives = QTabWidget()
+            drives.setObjectName("driveTabs")
+            drives.setDocumentMode(True)
+            drives.setUsesScrollButtons(False)  # short labels: every drive in sight
+            for d, name in enumerate(names):
+                drives.addTab(self._drive_tab(d, name), drive_text(name))
+            self.tabs.insertTab(1, drives, self.tr("Drives"))
         self._tab_drives = names
 
     def _release(self, page: QWidget) -> None:
