@@ -35,11 +35,13 @@ TITLES = {
     "couplers": QT_TRANSLATE_NOOP("CatalogWindow", "Fluid couplers"),
     "gearboxes": QT_TRANSLATE_NOOP("CatalogWindow", "Gearboxes"),
     "chains": QT_TRANSLATE_NOOP("CatalogWindow", "Chains"),
+    "chain_grades": QT_TRANSLATE_NOOP("CatalogWindow", "Chain steel grades"),
     "sprockets": QT_TRANSLATE_NOOP("CatalogWindow", "Sprockets"),
     "conveyors": QT_TRANSLATE_NOOP("CatalogWindow", "Reference conveyors"),
     "schemes": QT_TRANSLATE_NOOP("CatalogWindow", "Design schemes"),
     "converters": QT_TRANSLATE_NOOP("CatalogWindow", "Frequency converters"),
     "cst_gearboxes": QT_TRANSLATE_NOOP("CatalogWindow", "CST gearboxes"),
+    "tensioners": QT_TRANSLATE_NOOP("CatalogWindow", "Tensioners"),
 }
 HIDDEN = ("id", "source", "project_json")
 
@@ -179,7 +181,7 @@ class CatalogWindow(QWidget):
             table.verticalHeader().hide()
             table.doubleClicked.connect(self.edit)
             self.tables[kind] = table
-            self.tabs.addTab(table, self.tr(TITLES.get(kind, kind)))
+            self.tabs.addTab(table, self.tr(TITLES[kind]))
         self.filter_edit = QLineEdit()
         self.filter_edit.setPlaceholderText(self.tr("Filter rows by name"))
         self.filter_edit.textChanged.connect(lambda _t: self.refresh())
@@ -286,7 +288,7 @@ class CatalogWindow(QWidget):
             self._changed()
 
     def import_csv(self) -> None:
-        from afc_studio.catalog.repository import CatalogInputError
+        from afc_studio.catalog.repository import CatalogError
 
         path, _ = QFileDialog.getOpenFileName(
             self, self.tr("Import: {kind}").format(kind=self.tr(TITLES[self.kind])), "", "CSV (*.csv)"
@@ -295,7 +297,8 @@ class CatalogWindow(QWidget):
             return
         try:
             summary = self._catalog_provider().import_csv(self.kind, Path(path))
-        except CatalogInputError as exc:
+        except (CatalogError, OSError) as exc:
+            # A bad row, a busy or damaged catalog, an unreadable file: the import commits nothing.
             QMessageBox.warning(self, self.tr("Import failed: nothing was changed"), str(exc))
             return
         self.status.setText(
@@ -315,9 +318,17 @@ class CatalogWindow(QWidget):
             f"{self.kind}.csv",
             "CSV (*.csv)",
         )
-        if path:
+        if not path:
+            return
+        from afc_studio.catalog.repository import CatalogError
+
+        try:
             count = self._catalog_provider().export_csv(self.kind, Path(path))
-            self.status.setText(self.tr("Exported {count} rows to {path}.").format(count=count, path=path))
+        except (CatalogError, OSError) as exc:
+            # A full disk, a read-only folder, a busy catalog: any old file is left as it was.
+            QMessageBox.warning(self, self.tr("Export failed"), str(exc))
+            return
+        self.status.setText(self.tr("Exported {count} rows to {path}.").format(count=count, path=path))
 
     def _changed(self, keep_status: bool = False) -> None:
         status = self.status.text()

@@ -133,3 +133,60 @@ def test_gui_command_is_registered():
 
     args = build_parser().parse_args(["gui", "x.afc"])
     assert str(args.project) == "x.afc" and args.handler.__module__ == "afc_studio.cli.gui"
+
+
+def test_every_catalog_kind_has_a_translated_title(qtbot, make_window):
+    from afc_studio.catalog.records import KINDS
+    from afc_studio.qt import preferences
+    from afc_studio.qt.catalog_window import TITLES
+
+    assert set(TITLES) == set(KINDS)
+    window = make_window()
+    try:
+        preferences.install_language(preferences.CHINESE)
+        catalog_window = CatalogWindow(window.tools.catalog, window)
+        qtbot.addWidget(catalog_window)
+        titles = [catalog_window.tabs.tabText(i) for i in range(catalog_window.tabs.count())]
+        assert len(titles) == len(KINDS)
+        assert titles[list(catalog_window.tables).index("tensioners")] == "张紧装置"
+        assert not any(title.isascii() for title in titles), titles
+        editor = RecordDialog(window.tools.catalog(), "tensioners", None, catalog_window)
+        assert editor.windowTitle() == "添加：张紧装置"
+        editor.deleteLater()
+    finally:
+        preferences.install_language(preferences.ENGLISH)
+
+
+def test_catalog_csv_export_and_import_failures_show_a_message(qtbot, make_window, tmp_path, monkeypatch):
+    import errno
+
+    from PySide6.QtWidgets import QFileDialog
+
+    from afc_studio.catalog import repository
+
+    window = make_window()
+    catalog_window = CatalogWindow(window.tools.catalog, window)
+    qtbot.addWidget(catalog_window)
+    warnings = []
+    monkeypatch.setattr(QMessageBox, "warning", lambda _parent, title, text: warnings.append((title, text)))
+    target = tmp_path / "motors.csv"
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", lambda *_a, **_k: (str(target), ""))
+    monkeypatch.setattr(QFileDialog, "getOpenFileName", lambda *_a, **_k: (str(target), ""))
+
+    def full(*_args, **_kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device", str(target))
+
+    monkeypatch.setattr(repository.files, "write_csv", full)
+    catalog_window.export_csv()
+    assert warnings[-1][0] == "Export failed" and "No space left on device" in warnings[-1][1]
+    assert not target.exists()
+
+    def busy(*_args, **_kwargs):
+        raise repository.CatalogBusyError("the catalog is busy: another program writes to it")
+
+    monkeypatch.setattr(repository.files, "read_csv", busy)
+    catalog_window.import_csv()
+    assert warnings[-1][0] == "Import failed: nothing was changed" and "busy" in warnings[-1][1]
+    monkeypatch.setattr(repository.files, "read_csv", lambda *_a, **_k: full())
+    catalog_window.import_csv()
+    assert "No space left on device" in warnings[-1][1] and len(warnings) == 3
