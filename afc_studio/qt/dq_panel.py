@@ -27,7 +27,7 @@ from PySide6.QtWidgets import (
 
 from afc_studio.project.model import DqParameters, Motor
 from afc_studio.qt.document import FieldPath, ProjectDocument
-from afc_studio.qt.forms import ModelForm, field_unit, format_number
+from afc_studio.qt.forms import ModelForm, field_text, field_unit, format_number
 from afc_studio.qt.plots import add_curve, make_plot
 
 CURVE_POINTS = 400
@@ -80,8 +80,9 @@ class DqCircuitPanel(QGroupBox):
         )
         self.estimate_table.setObjectName("dqEstimate")
         for row, (name, info) in enumerate(DqParameters.model_fields.items()):
-            label = _cell(info.description or name)
-            label.setToolTip(info.description or name)  # the longest is cut in the column
+            text = field_text(info.description) if info.description else name
+            label = _cell(text)
+            label.setToolTip(text)  # the longest is cut in the column
             self.estimate_table.setItem(row, 0, label)
             self.estimate_table.setItem(row, 2, _cell(field_unit(info) or "–"))
         self.circuit_form = ModelForm(

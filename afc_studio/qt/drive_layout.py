@@ -127,6 +127,44 @@ def drive_powers_kW(project: model.Project, design: Any) -> tuple[float, ...]:
     return tuple(p / 1e3 for p in design.drive_power_W)
 
 
+# The parts of a layout proposal's reason (design.layout.propose_layout words them in English).
+NO_MOTOR = QT_TRANSLATE_NOOP("DriveLayoutEditor", "the catalog has no motor at {voltage:g} V; the project's "
+                             "{layout} is kept")
+NONE_FITS = QT_TRANSLATE_NOOP("DriveLayoutEditor", "even {layout} needs {need:.0f} kW per drive, more than "
+                              "the largest {largest:g} kW motor at {voltage:g} V")
+LARGEST_LIMIT = QT_TRANSLATE_NOOP("DriveLayoutEditor", "{limit:g} kW (the largest {voltage:g} V motor in the "
+                                  "catalog)")
+ONE_DRIVE_LIMIT = QT_TRANSLATE_NOOP("DriveLayoutEditor", "{limit:g} kW (the most proposed on one drive)")
+CHOSEN = QT_TRANSLATE_NOOP("DriveLayoutEditor", "at most {need:.0f} kW per drive (demand × margin), within "
+                           "{limit}")
+SMALLER = QT_TRANSLATE_NOOP("DriveLayoutEditor", "; {layout} would need {need:.0f} kW per drive > {limit}")
+
+
+def proposal_reason(proposal: Any) -> str:
+    """The reason of a layout proposal (:func:`afc_studio.design.layout.propose_layout`'s,
+    which is English) in the interface language, from the options it tried."""
+    def tr(text: object) -> str:  # QT_TRANSLATE_NOOP's constants are typed object
+        return QCoreApplication.translate("DriveLayoutEditor", str(text))
+
+    largest, voltage, options = proposal.largest_motor_kW, proposal.supply_voltage_V, proposal.options
+    if largest is None:
+        return tr(NO_MOTOR).format(voltage=voltage, layout=proposal.layout)
+    chosen = next((o for o in options if o.fits), None)
+    if chosen is None:
+        return tr(NONE_FITS).format(layout=options[-1].layout, need=max(options[-1].need_kW),
+                                    largest=largest, voltage=voltage)
+
+    def limit(option: Any) -> str:
+        if option.limit_kW == largest:
+            return tr(LARGEST_LIMIT).format(limit=largest, voltage=voltage)
+        return tr(ONE_DRIVE_LIMIT).format(limit=option.limit_kW)
+
+    text = tr(CHOSEN).format(need=max(chosen.need_kW), limit=limit(chosen))
+    for option in options[: options.index(chosen)]:
+        text += tr(SMALLER).format(layout=option.layout, need=max(option.need_kW), limit=limit(option))
+    return text
+
+
 class DriveLayoutEditor(QGroupBox):
     """The layout choice, a row per drive (parts, end share, design split) and, for a
     head-only layout, the return sprocket. ``catalog`` gives the catalog repository; a part
@@ -285,7 +323,7 @@ class DriveLayoutEditor(QGroupBox):
         else:
             if self.proposal is not None:
                 self.proposal_text.setText(self.tr("Proposed for the power: {layout} ({reason})").format(
-                    layout=self.proposal.layout, reason=self.proposal.reason))
+                    layout=self.proposal.layout, reason=proposal_reason(self.proposal)))
         own = layout_text(*self.document.project.layout)
         self.apply_proposal_button.setEnabled(self.proposal is not None and self.proposal.layout != own)
 

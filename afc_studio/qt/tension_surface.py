@@ -11,7 +11,7 @@ from pathlib import Path
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QRectF, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QRectF, Qt
 from PySide6.QtGui import QShowEvent
 from PySide6.QtWidgets import (
     QComboBox,
@@ -41,6 +41,11 @@ COLOURS = {"tension": pg.colormap.get("viridis"), "velocity": pg.colormap.get("C
 MARK = "#c62828"
 
 
+def _choice_tr(text: str) -> str:
+    """A text of :data:`CHOICES` (context ``TensionSurface``, not the panel's) translated."""
+    return QCoreApplication.translate("TensionSurface", text)
+
+
 class TensionSurfacePanel(QGroupBox):
     """The heat map of one run, its markers, the tensioner strip and the export buttons."""
 
@@ -53,7 +58,7 @@ class TensionSurfacePanel(QGroupBox):
         self.choice = QComboBox()
         self.choice.setObjectName("surfaceSignal")
         for label, _signal, _bar in CHOICES:
-            self.choice.addItem(self.tr(label))
+            self.choice.addItem(_choice_tr(label))
         self.choice.currentIndexChanged.connect(lambda _i: self._draw())
         self.png_button = QPushButton(self.tr("Export PNG…"))
         self.csv_button = QPushButton(self.tr("Export CSV…"))
@@ -138,10 +143,10 @@ class TensionSurfacePanel(QGroupBox):
             return
         label, signal, bar = CHOICES[self.choice.currentIndex()]
         found = self.shown = surface(self.result, signal)
-        self._draw_map(found, self.tr(bar))
+        self._draw_map(found, _choice_tr(bar))
         self.map_plot.getPlotItem().setTitle(
             self.tr("Chain {signal} over time and place: {scenario}").format(
-                signal=self.tr(label).lower(), scenario=self.result.meta.get("scenario", "")),
+                signal=_choice_tr(label).lower(), scenario=self.result.meta.get("scenario", "")),
             size="10pt",
         )
         self.strip.setVisible(found.tail_extension_m is not None)
