@@ -202,6 +202,10 @@
       <translation>链条</translation>
     </message>
     <message>
+      <source>Chain steel grades</source>
+      <translation>链条钢材等级</translation>
+    </message>
+    <message>
       <source>Sprockets</source>
       <translation>链轮</translation>
     </message>
@@ -215,11 +219,15 @@
     </message>
     <message>
       <source>Frequency converters</source>
-      <translation type="unfinished" />
+      <translation>变频器</translation>
     </message>
     <message>
       <source>CST gearboxes</source>
-      <translation type="unfinished" />
+      <translation>CST 可控启动传动装置</translation>
+    </message>
+    <message>
+      <source>Tensioners</source>
+      <translation>张紧装置</translation>
     </message>
     <message>
       <source>AFC Studio — Component catalog</source>
@@ -276,6 +284,10 @@
     <message>
       <source>Export: {kind}</source>
       <translation>导出：{kind}</translation>
+    </message>
+    <message>
+      <source>Export failed</source>
+      <translation>导出失败</translation>
     </message>
     <message>
       <source>Exported {count} rows to {path}.</source>
@@ -452,6 +464,30 @@
       <translation>链轮</translation>
     </message>
     <message>
+      <source>the catalog has no motor at {voltage:g} V; the project's {layout} is kept</source>
+      <translation>部件库中没有 {voltage:g} V 的电动机；保留项目的 {layout}</translation>
+    </message>
+    <message>
+      <source>even {layout} needs {need:.0f} kW per drive, more than the largest {largest:g} kW motor at {voltage:g} V</source>
+      <translation>即使 {layout} 每台驱动也需 {need:.0f} kW，超过 {voltage:g} V 最大电动机的 {largest:g} kW</translation>
+    </message>
+    <message>
+      <source>{limit:g} kW (the largest {voltage:g} V motor in the catalog)</source>
+      <translation>{limit:g} kW（部件库中最大的 {voltage:g} V 电动机）</translation>
+    </message>
+    <message>
+      <source>{limit:g} kW (the most proposed on one drive)</source>
+      <translation>{limit:g} kW（单驱动建议的上限）</translation>
+    </message>
+    <message>
+      <source>at most {need:.0f} kW per drive (demand × margin), within {limit}</source>
+      <translation>每台驱动至多 {need:.0f} kW（需用功率 × 裕量），不超过 {limit}</translation>
+    </message>
+    <message>
+      <source>; {layout} would need {need:.0f} kW per drive &gt; {limit}</source>
+      <translation>；{layout} 每台驱动需 {need:.0f} kW &gt; {limit}</translation>
+    </message>
+    <message>
       <source>Drive layout</source>
       <translation>驱动布置</translation>
     </message>
@@ -540,11 +576,11 @@
     <name>EngineWarmer</name>
     <message>
       <source>Preparing the simulation engine (compiled once, in the background)…</source>
-      <translation type="unfinished" />
+      <translation>正在准备仿真引擎（仅编译一次，在后台进行）…</translation>
     </message>
     <message>
       <source>The simulation engine is ready.</source>
-      <translation type="unfinished" />
+      <translation>仿真引擎已就绪。</translation>
     </message>
   </context>
   <context>
@@ -1577,12 +1613,16 @@ Recover them?</source>
       <translation>（已过期：设计或工况已更改）</translation>
     </message>
     <message>
+      <source>Drives</source>
+      <translation>驱动</translation>
+    </message>
+    <message>
       <source>Drive type</source>
-      <translation type="unfinished" />
+      <translation>驱动类型</translation>
     </message>
     <message>
       <source>Hydraulic tail tensioner (none: a fixed tail)</source>
-      <translation type="unfinished" />
+      <translation>机尾液压张紧装置（无：机尾固定）</translation>
     </message>
     <message>
       <source>Run</source>
@@ -2435,110 +2475,110 @@ Recover them?</source>
     <name>TensionSurface</name>
     <message>
       <source>Tension</source>
-      <translation type="unfinished">张力</translation>
+      <translation>张力</translation>
     </message>
     <message>
       <source>Tension (kN), bin peak</source>
-      <translation type="unfinished" />
+      <translation>张力 (kN)，时间段峰值</translation>
     </message>
     <message>
       <source>Speed</source>
-      <translation type="unfinished">转速</translation>
+      <translation>速度</translation>
     </message>
     <message>
       <source>Speed (m/s), bin mean</source>
-      <translation type="unfinished" />
+      <translation>速度 (m/s)，时间段均值</translation>
     </message>
   </context>
   <context>
     <name>TensionSurfacePanel</name>
     <message>
       <source>Tension surface (time × place along the loop)</source>
-      <translation type="unfinished" />
+      <translation>张力分布图（时间 × 沿链环位置）</translation>
     </message>
     <message>
       <source>Export PNG…</source>
-      <translation type="unfinished" />
+      <translation>导出 PNG…</translation>
     </message>
     <message>
       <source>Export CSV…</source>
-      <translation type="unfinished">导出 CSV…</translation>
+      <translation>导出 CSV…</translation>
     </message>
     <message>
       <source>No run evaluated yet.</source>
-      <translation type="unfinished">尚未评价任何运行。</translation>
+      <translation>尚未评价任何运行。</translation>
     </message>
     <message>
       <source>Chain tension over time and place</source>
-      <translation type="unfinished" />
+      <translation>链条张力随时间与位置的分布</translation>
     </message>
     <message>
       <source>Place along the loop from the head</source>
-      <translation type="unfinished" />
+      <translation>自机头起沿链环的位置</translation>
     </message>
     <message>
       <source>Time</source>
-      <translation type="unfinished">时间</translation>
+      <translation>时间</translation>
     </message>
     <message>
       <source>tail sprocket (tensioner)</source>
-      <translation type="unfinished" />
+      <translation>机尾链轮（张紧装置）</translation>
     </message>
     <message>
       <source>jam</source>
-      <translation type="unfinished" />
+      <translation>卡链</translation>
     </message>
     <message>
       <source>jam caught</source>
-      <translation type="unfinished" />
+      <translation>卡链发生</translation>
     </message>
     <message>
       <source>Tail tensioner</source>
-      <translation type="unfinished" />
+      <translation>机尾张紧装置</translation>
     </message>
     <message>
       <source>Extension</source>
-      <translation type="unfinished" />
+      <translation>伸出量</translation>
     </message>
     <message>
       <source>cylinder extension</source>
-      <translation type="unfinished" />
+      <translation>油缸伸出量</translation>
     </message>
     <message>
       <source>Show</source>
-      <translation type="unfinished" />
+      <translation>显示</translation>
     </message>
     <message>
       <source>Chain {signal} over time and place: {scenario}</source>
-      <translation type="unfinished" />
+      <translation>链条{signal}随时间与位置的分布：{scenario}</translation>
     </message>
     <message>
       <source>{samples} samples drawn in {rows} time bins of {bin:.3g} s; {places} places along the {loop:g} m loop (the tail sprocket at {tail:g} m).</source>
-      <translation type="unfinished" />
+      <translation>{samples} 个采样点，绘于 {rows} 个时间段（每段 {bin:.3g} s）；沿 {loop:g} m 链环共 {places} 个位置（机尾链轮位于 {tail:g} m）。</translation>
     </message>
     <message>
       <source> Steady tail slack tension {0:.1f} kN.</source>
-      <translation type="unfinished" />
+      <translation> 稳态机尾松边张力 {0:.1f} kN。</translation>
     </message>
     <message>
       <source> Tensioner stroke used {0:.0f} mm, peak pressure {1:.0f} bar.</source>
-      <translation type="unfinished" />
+      <translation> 张紧装置已用行程 {0:.0f} mm，峰值压力 {1:.0f} bar。</translation>
     </message>
     <message>
       <source> Strands a / b carry {0:.0f} / {1:.0f} %; the highest strand tension is {2:.0f} kN, a safety factor of {3:.2f} on one strand's breaking force.</source>
-      <translation type="unfinished" />
+      <translation> 链股 a / b 分别承担 {0:.0f} / {1:.0f} %；最大单股张力 {2:.0f} kN，相对单股破断载荷的安全系数为 {3:.2f}。</translation>
     </message>
     <message>
       <source>Export tension surface</source>
-      <translation type="unfinished" />
+      <translation>导出张力分布图</translation>
     </message>
     <message>
       <source>PNG image (*.png)</source>
-      <translation type="unfinished" />
+      <translation>PNG 图像 (*.png)</translation>
     </message>
     <message>
       <source>CSV table (*.csv)</source>
-      <translation type="unfinished" />
+      <translation>CSV 表格 (*.csv)</translation>
     </message>
   </context>
   <context>
@@ -2981,6 +3021,10 @@ Recover them?</source>
       <translation>机尾</translation>
     </message>
     <message>
+      <source>{end} {number}</source>
+      <translation>{end}{number}</translation>
+    </message>
+    <message>
       <source>{0} turbine</source>
       <translation>{0}涡轮</translation>
     </message>
@@ -3068,11 +3112,11 @@ Recover them?</source>
     <name>fields</name>
     <message>
       <source>'dol' (motor on the supply, with or without coupler as the scenario says), 'vfd' (frequency converter) or 'cst' (controlled-start transmission)</source>
-      <translation type="unfinished" />
+      <translation>'dol'（电动机直接接电网，是否带液力偶合器按工况设定）、'vfd'（变频器）或 'cst'（可控启动传动装置）</translation>
     </message>
     <message>
       <source>A duty cycle: the shearer's pattern repeated, e.g. a shift (needs shearer loading)</source>
-      <translation type="unfinished" />
+      <translation>工作循环：重复采煤机的作业模式，例如一个班次（需采用采煤机装载）</translation>
     </message>
     <message>
       <source>A jam (an obstacle catches the chain at a place on the loop)</source>
@@ -3080,11 +3124,11 @@ Recover them?</source>
     </message>
     <message>
       <source>A shift as one scenario: the shearer's pattern (cut to the head, cut back, idle) repeated (needs loading.mode 'shearer')</source>
-      <translation type="unfinished" />
+      <translation>以一个工况模拟一个班次：重复采煤机的作业模式（向机头割煤、返回割煤、停机等待）（需 loading.mode 为 'shearer'）</translation>
     </message>
     <message>
       <source>Accumulator gas volume at the set pretension (pressure mode)</source>
-      <translation type="unfinished" />
+      <translation>设定预紧力下蓄能器的气体容积（压力模式）</translation>
     </message>
     <message>
       <source>Active (turbine) diameter D</source>
@@ -3120,7 +3164,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Bulk modulus of the oil closed in the cylinder (automatic mode)</source>
-      <translation type="unfinished" />
+      <translation>封闭在油缸内油液的体积弹性模量（自动模式）</translation>
     </message>
     <message>
       <source>Bulk on the loaded run</source>
@@ -3132,7 +3176,7 @@ Recover them?</source>
     </message>
     <message>
       <source>CST clutch settings; none = the defaults</source>
-      <translation type="unfinished" />
+      <translation>CST 离合器设置；无 = 默认值</translation>
     </message>
     <message>
       <source>Catalog designation</source>
@@ -3152,7 +3196,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Chain model: one equivalent strand, or two strands coupled at every flight (each with its own stiffness and length)</source>
-      <translation type="unfinished" />
+      <translation>链条模型：一根等效链股，或在每块刮板处耦合的两根链股（各有其刚度和长度）</translation>
     </message>
     <message>
       <source>Chain pretension at standstill</source>
@@ -3184,11 +3228,11 @@ Recover them?</source>
     </message>
     <message>
       <source>Chordal action: the chain speed pulses with the sprocket's angle over each tooth pitch (pitch radius between r·cos(π/z) and r)</source>
-      <translation type="unfinished" />
+      <translation>多边形效应：链速随链轮转角在每个齿距内脉动（节圆半径在 r·cos(π/z) 与 r 之间变化）</translation>
     </message>
     <message>
       <source>Control mode</source>
-      <translation type="unfinished" />
+      <translation>控制模式</translation>
     </message>
     <message>
       <source>Control volumes in the chain loop (even)</source>
@@ -3200,11 +3244,11 @@ Recover them?</source>
     </message>
     <message>
       <source>Converter efficiency</source>
-      <translation type="unfinished" />
+      <translation>变频器效率</translation>
     </message>
     <message>
       <source>Converter settings; none = the defaults</source>
-      <translation type="unfinished" />
+      <translation>变频器设置；无 = 默认值</translation>
     </message>
     <message>
       <source>Conveying length</source>
@@ -3236,11 +3280,11 @@ Recover them?</source>
     </message>
     <message>
       <source>Cst</source>
-      <translation type="unfinished" />
+      <translation>CST</translation>
     </message>
     <message>
       <source>Current loop's time constant</source>
-      <translation type="unfinished" />
+      <translation>电流环时间常数</translation>
     </message>
     <message>
       <source>Customer</source>
@@ -3248,15 +3292,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Cylinder pressure the controller holds (signal pressure)</source>
-      <translation type="unfinished" />
+      <translation>控制器保持的油缸压力（信号 pressure）</translation>
     </message>
     <message>
       <source>Cylinder speed commanded per bar of pressure error</source>
-      <translation type="unfinished" />
+      <translation>每 bar 压力偏差指令的油缸速度</translation>
     </message>
     <message>
       <source>Cylinder speed commanded per kN of tension error</source>
-      <translation type="unfinished" />
+      <translation>每 kN 张力偏差指令的油缸速度</translation>
     </message>
     <message>
       <source>Damping ratio of one control volume's spring–damper</source>
@@ -3280,7 +3324,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Distance between flights along the chain (twin model)</source>
-      <translation type="unfinished" />
+      <translation>沿链条的刮板间距（双股模型）</translation>
     </message>
     <message>
       <source>Distance between head and tail sprocket centres (follows length − overhangs)</source>
@@ -3292,7 +3336,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Drive type</source>
-      <translation type="unfinished" />
+      <translation>驱动类型</translation>
     </message>
     <message>
       <source>Drive whose motor trips off the supply (its name: head, tail, or head1, head2 … when an end has several)</source>
@@ -3312,7 +3356,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Duty cycle</source>
-      <translation type="unfinished" />
+      <translation>工作循环</translation>
     </message>
     <message>
       <source>Effective inertia of each shaft, input first (one more than stages)</source>
@@ -3340,11 +3384,11 @@ Recover them?</source>
     </message>
     <message>
       <source>Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)</source>
-      <translation type="unfinished" />
+      <translation>气体状态方程 p·V^κ = 常数 的指数 κ（1 为等温，1.4 为绝热）</translation>
     </message>
     <message>
       <source>Extension of the cylinder when the pretension is set</source>
-      <translation type="unfinished" />
+      <translation>设定预紧力时的油缸伸出量</translation>
     </message>
     <message>
       <source>Extra chain in the loop beyond 2 × centre distance + sprocket wraps (slack at the drives)</source>
@@ -3356,7 +3400,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Fastest the controller extends or retracts (its pump's rate limit)</source>
-      <translation type="unfinished" />
+      <translation>控制器伸出或缩回的最大速度（其油泵的流量限制）</translation>
     </message>
     <message>
       <source>Feed multiplier during the surge</source>
@@ -3404,15 +3448,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Friction area of one face</source>
-      <translation type="unfinished" />
+      <translation>单个摩擦面的面积</translation>
     </message>
     <message>
       <source>Friction coefficient μ of the wet discs</source>
-      <translation type="unfinished" />
+      <translation>湿式摩擦片的摩擦系数 μ</translation>
     </message>
     <message>
       <source>Friction faces of the disc pack</source>
-      <translation type="unfinished" />
+      <translation>摩擦片组的摩擦面数</translation>
     </message>
     <message>
       <source>Friction μ between chain/bulk and chute in bends</source>
@@ -3432,15 +3476,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Half width of the band round the set point where it does nothing</source>
-      <translation type="unfinished" />
+      <translation>设定点附近不动作区间的半宽</translation>
     </message>
     <message>
       <source>Half width of the pressure deadband</source>
-      <translation type="unfinished" />
+      <translation>压力死区的半宽</translation>
     </message>
     <message>
       <source>Haulage m</source>
-      <translation type="unfinished" />
+      <translation>牵引速度</translation>
     </message>
     <message>
       <source>Head overhang: conveying length beyond the head sprocket centre</source>
@@ -3460,7 +3504,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Highest clutch pressure</source>
-      <translation type="unfinished" />
+      <translation>离合器最高压力</translation>
     </message>
     <message>
       <source>Highest rated power at the reference speed</source>
@@ -3472,7 +3516,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Hours the pattern repeats for (0 = the given repeats)</source>
-      <translation type="unfinished" />
+      <translation>作业模式重复的小时数（0 = 按给定次数）</translation>
     </message>
     <message>
       <source>How the run ended</source>
@@ -3480,7 +3524,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Hydraulic tail tensioner (None: a fixed tail, the loop length set once)</source>
-      <translation type="unfinished" />
+      <translation>机尾液压张紧装置（无：机尾固定，链环长度一次设定）</translation>
     </message>
     <message>
       <source>ISO 8601 time, UTC</source>
@@ -3524,7 +3568,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Kind</source>
-      <translation type="unfinished" />
+      <translation>类型</translation>
     </message>
     <message>
       <source>Last result</source>
@@ -3532,7 +3576,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Length beyond the nominal loop (a replaced section, a mismatched pair)</source>
-      <translation type="unfinished" />
+      <translation>超出名义链环的长度（更换过的链段、不匹配的链对）</translation>
     </message>
     <message>
       <source>Length l of one line pan</source>
@@ -3548,7 +3592,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Length of the segment; 0 = a cut until the shearer reaches the face end (its distance over the haulage speed)</source>
-      <translation type="unfinished" />
+      <translation>该段时长；0 = 割煤直至采煤机到达工作面端头（其距离除以牵引速度）</translation>
     </message>
     <message>
       <source>Length of the surge</source>
@@ -3556,7 +3600,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Length offset</source>
-      <translation type="unfinished" />
+      <translation>长度偏差</translation>
     </message>
     <message>
       <source>Link pitch p</source>
@@ -3612,7 +3656,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Mass of the sliding tail frame with its sprocket (and drive)</source>
-      <translation type="unfinished" />
+      <translation>可滑动机尾架连同链轮（及驱动）的质量</translation>
     </message>
     <message>
       <source>Maximum angle α′ between adjacent pans</source>
@@ -3620,7 +3664,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Mean friction radius of the discs</source>
-      <translation type="unfinished" />
+      <translation>摩擦片的平均摩擦半径</translation>
     </message>
     <message>
       <source>Mean inclination of the face; &gt; 0 climbs toward the head</source>
@@ -3636,7 +3680,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Mode of the tail tensioner in this scenario (project: the tensioner's own mode)</source>
-      <translation type="unfinished" />
+      <translation>本工况中机尾张紧装置的模式（project：张紧装置自身的模式）</translation>
     </message>
     <message>
       <source>Motor</source>
@@ -3684,11 +3728,11 @@ Recover them?</source>
     </message>
     <message>
       <source>Oil in hoses and cylinder ends beside the swept volume (automatic mode)</source>
-      <translation type="unfinished" />
+      <translation>工作容积以外软管和油缸端部中的油液（自动模式）</translation>
     </message>
     <message>
       <source>Opening pressure of the relief valve on the cylinder</source>
-      <translation type="unfinished" />
+      <translation>油缸安全阀的开启压力</translation>
     </message>
     <message>
       <source>Optimisation</source>
@@ -3708,7 +3752,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Overload: torque limit, share of the motor's rated torque</source>
-      <translation type="unfinished" />
+      <translation>过载：转矩限值，占电动机额定转矩的比例</translation>
     </message>
     <message>
       <source>Parameters</source>
@@ -3716,7 +3760,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Piston area of the cylinders together (two of 160 mm bore: 402 cm²)</source>
-      <translation type="unfinished" />
+      <translation>全部油缸的活塞总面积（两个 160 mm 缸径：402 cm²）</translation>
     </message>
     <message>
       <source>Place of the jam: distance from the head sprocket along the face</source>
@@ -3748,7 +3792,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Rated output current</source>
-      <translation type="unfinished" />
+      <translation>额定输出电流</translation>
     </message>
     <message>
       <source>Rated output torque</source>
@@ -3884,7 +3928,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Share of the chain's axial stiffness EA this strand has</source>
-      <translation type="unfinished" />
+      <translation>该链股所占链条轴向刚度 EA 的份额</translation>
     </message>
     <message>
       <source>Shearer's distance from the head at the start</source>
@@ -3896,7 +3940,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Shearer's haulage speed while it cuts</source>
-      <translation type="unfinished" />
+      <translation>采煤机割煤时的牵引速度</translation>
     </message>
     <message>
       <source>Shortest acceptable chain fatigue life when the scenario's duty repeats</source>
@@ -3916,7 +3960,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Slack tension the controller holds (signal slack_tension)</source>
-      <translation type="unfinished" />
+      <translation>控制器保持的松边张力（信号 slack_tension）</translation>
     </message>
     <message>
       <source>Sliding friction coefficient μ_c</source>
@@ -3924,7 +3968,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Sliding friction of the frame on its base</source>
-      <translation type="unfinished" />
+      <translation>机尾架在底座上的滑动摩擦</translation>
     </message>
     <message>
       <source>Speed ratios i = turbine/impeller of the λ table, rising from 0 to 1</source>
@@ -3972,7 +4016,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Static friction of the frame on its base</source>
-      <translation type="unfinished" />
+      <translation>机尾架在底座上的静摩擦</translation>
     </message>
     <message>
       <source>Stator leakage reactance X_σs</source>
@@ -3996,15 +4040,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Stiffness of one flight against the two strands' relative displacement (twin model)</source>
-      <translation type="unfinished" />
+      <translation>单块刮板抵抗两链股相对位移的刚度（双股模型）</translation>
     </message>
     <message>
       <source>Stiffness of the end stops at either end of the stroke</source>
-      <translation type="unfinished" />
+      <translation>行程两端限位挡块的刚度</translation>
     </message>
     <message>
       <source>Stiffness share</source>
-      <translation type="unfinished" />
+      <translation>刚度份额</translation>
     </message>
     <message>
       <source>Strands in the pan: single-centre (1), twin outboard (2), double-centre (2); empty for other strand counts</source>
@@ -4012,7 +4056,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Stroke of the cylinder</source>
-      <translation type="unfinished" />
+      <translation>油缸行程</translation>
     </message>
     <message>
       <source>Summary</source>
@@ -4044,7 +4088,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Tensioner mode</source>
-      <translation type="unfinished" />
+      <translation>张紧模式</translation>
     </message>
     <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
@@ -4052,7 +4096,7 @@ Recover them?</source>
     </message>
     <message>
       <source>The controller holds once a jam is caught (signalled by the face's control), for the rest of the run</source>
-      <translation type="unfinished" />
+      <translation>一旦检测到卡链（由工作面控制系统发出信号），控制器在剩余运行中保持不动</translation>
     </message>
     <message>
       <source>The drives: those at the head first, then those at the tail</source>
@@ -4064,7 +4108,7 @@ Recover them?</source>
     </message>
     <message>
       <source>The pattern: cuts toward the head or tail and idle times, in order</source>
-      <translation type="unfinished" />
+      <translation>作业模式：依次为向机头或机尾割煤及停机时间</translation>
     </message>
     <message>
       <source>The project file text</source>
@@ -4072,7 +4116,7 @@ Recover them?</source>
     </message>
     <message>
       <source>The two strands a and b of the twin model (used when strand_model is twin)</source>
-      <translation type="unfinished" />
+      <translation>双股模型的两根链股 a 和 b（strand_model 为 twin 时使用）</translation>
     </message>
     <message>
       <source>Time</source>
@@ -4080,7 +4124,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Time from catching the jam until the controller holds</source>
-      <translation type="unfinished" />
+      <translation>自检测到卡链至控制器保持的时间</translation>
     </message>
     <message>
       <source>Time of the trip</source>
@@ -4100,7 +4144,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Times the pattern runs (0 = for the given hours)</source>
-      <translation type="unfinished" />
+      <translation>作业模式运行次数（0 = 按给定小时数）</translation>
     </message>
     <message>
       <source>Torque coefficient λ(i), falling to 0 at i = 1</source>
@@ -4144,7 +4188,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Vfd</source>
-      <translation type="unfinished" />
+      <translation>变频器</translation>
     </message>
     <message>
       <source>Viscous friction per tonne of volume mass</source>
@@ -4156,19 +4200,19 @@ Recover them?</source>
     </message>
     <message>
       <source>Wear elongation</source>
-      <translation type="unfinished" />
+      <translation>磨损伸长</translation>
     </message>
     <message>
       <source>Wear elongation of the strand</source>
-      <translation type="unfinished" />
+      <translation>该链股的磨损伸长</translation>
     </message>
     <message>
       <source>What the automatic controller measures: the lower of the two tensions at the tail sprocket, or the cylinder pressure</source>
-      <translation type="unfinished" />
+      <translation>自动控制器的测量量：机尾链轮处两侧张力中的较小者，或油缸压力</translation>
     </message>
     <message>
       <source>What the shearer does: cut toward the head, toward the tail, or idle</source>
-      <translation type="unfinished" />
+      <translation>采煤机的动作：向机头割煤、向机尾割煤或停机等待</translation>
     </message>
     <message>
       <source>Where the sliding friction comes from: 'own' (these values), 'design' (stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else μ0 and μx); static keeps its ratio to sliding</source>
@@ -4639,6 +4683,18 @@ Recover them?</source>
     <message>
       <source>Tail drive motor rated / needed power</source>
       <translation>机尾驱动电动机额定 / 所需功率</translation>
+    </message>
+    <message>
+      <source>{drive} drive installed / demanded power</source>
+      <translation>{drive}驱动装机 / 需求功率</translation>
+    </message>
+    <message>
+      <source>{drive} drive chain speed</source>
+      <translation>{drive}驱动链速</translation>
+    </message>
+    <message>
+      <source>{drive} drive motor rated / needed power</source>
+      <translation>{drive}驱动电动机额定 / 所需功率</translation>
     </message>
     <message>
       <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance.</source>

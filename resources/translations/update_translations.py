@@ -100,8 +100,9 @@ def help_strings() -> list[str]:
 
 def design_strings() -> list[str]:
     """The texts of afc_studio.design that stage 1 shows (context ``design``): the figure
-    labels and word sources of the example's design, the check names and the friction note."""
-    from afc_studio.design.checks import CHECK_NAMES
+    labels and word sources of the example's design, the check names (and the templates of
+    any layout's per-drive checks) and the friction note."""
+    from afc_studio.design.checks import CHECK_NAMES, DRIVE_CHECKS
     from afc_studio.design.figures import FRICTION_NOTE, design_figures
     from afc_studio.design.preliminary import preliminary_design
     from afc_studio.project import load_project
@@ -110,7 +111,7 @@ def design_strings() -> list[str]:
     figures = design_figures(design)
     sources = {f.source for f in figures if any(c.isalpha() for c in f.source) and "≥" not in f.source}
     sources |= {"from the material", "from the geometry"}
-    return [*(f.label for f in figures), *sorted(sources), *CHECK_NAMES, FRICTION_NOTE]
+    return [*(f.label for f in figures), *sorted(sources), *CHECK_NAMES, *DRIVE_CHECKS, FRICTION_NOTE]
 
 
 def _translations(ts: Path) -> dict[tuple[str, str], str]:
