@@ -3,14 +3,30 @@ choice, and the system-locale default."""
 
 from __future__ import annotations
 
+import re
+import xml.etree.ElementTree as ET
 from collections.abc import Iterator
+from pathlib import Path
 
 import pytest
 from PySide6.QtCore import QLocale, QTranslator
-from PySide6.QtWidgets import QDialog, QGroupBox
+from PySide6.QtWidgets import (
+    QAbstractButton,
+    QComboBox,
+    QDialog,
+    QGroupBox,
+    QLabel,
+    QTableWidget,
+    QTabWidget,
+    QWidget,
+)
 
+from afc_studio import paths
+from afc_studio.project import load_project
 from afc_studio.qt import preferences
 from afc_studio.qt.preferences import PreferencesDialog
+
+TS_FILE = Path(preferences.translations_dir()) / "afc_studio_zh_CN.ts"
 
 
 @pytest.fixture(autouse=True)
@@ -167,3 +183,94 @@ def test_the_runs_compared_stay_ticked_after_a_switch(make_window, short_project
     window.guide.change_language(preferences.CHINESE)
     assert window.stage3._ticked() == {window.stage2.scenarios.current_name}
     assert window.stage3._overlay_curves  # the overlay shows the run again
+
+
+def ts_messages() -> list[tuple[str, str, ET.Element]]:
+    """(context, source, translation element) of every message of the Chinese .ts file."""
+    root = ET.parse(TS_FILE).getroot()
+    return [(context.findtext("name", ""), message.findtext("source", ""), message.find("translation"))
+            for context in root.iter("context") for message in context.iter("message")]
+
+
+def texts_of(widget: QWidget) -> set[str]:
+    """Every text a user can read in ``widget`` and its children (hidden tabs too): labels,
+    buttons, group titles, tab titles, table cells and headers, combo box entries."""
+    texts: set[str] = set()
+    for label in widget.findChildren(QLabel):
+        texts.add(label.text())
+    for button in widget.findChildren(QAbstractButton):
+        texts.add(button.text())
+    for box in widget.findChildren(QGroupBox):
+        texts.add(box.title())
+    for tabs in widget.findChildren(QTabWidget):
+        texts.update(tabs.tabText(i) for i in range(tabs.count()))
+    for table in widget.findChildren(QTableWidget):
+        for row in range(table.rowCount()):
+            texts.update(table.item(row, c).text() for c in range(table.columnCount()) if table.item(row, c))
+        for c in range(table.columnCount()):
+            if (header := table.horizontalHeaderItem(c)) is not None:
+                texts.add(header.text())
+    for combo in widget.findChildren(QComboBox):
+        texts.update(combo.itemText(i) for i in range(combo.count()))
+    return {text.strip() for text in texts if text.strip()}
+
+
+def test_every_entry_of_the_translation_is_finished() -> None:
+    messages = ts_messages()
+    assert len(messages) > 1000
+    unfinished = [(c, s) for c, s, t in messages if t is None or t.get("type") == "unfinished" or not t.text]
+    assert unfinished == []
+    for context, source, translation in messages:  # placeholders kept exactly
+        placeholders = sorted(re.findall(r"\{[^}]*\}|%\d", source))
+        assert sorted(re.findall(r"\{[^}]*\}|%\d", translation.text)) == placeholders, (context, source)
+
+
+@pytest.mark.parametrize("example", ["sgz1000-2000.afc", "sgz1000-3x1000-2+1.afc", "sgz1000-2000-vfd.afc"])
+def test_no_text_of_the_stages_stays_english_where_a_translation_exists(make_window, example) -> None:
+    # The English texts the translation changes (a unit or a designation reads the same).
+    english = {s for _c, s, t in ts_messages() if t is not None and t.text and t.text != s}
+    window = make_window(load_project(paths.resources_dir() / "examples" / example))
+    window.guide.change_language(preferences.CHINESE)
+    for page in (window.stage1, window.stage2, window.stage3):
+        left = sorted(texts_of(page) & english)
+        assert left == [], (type(page).__name__, left)
+
+
+def test_the_design_checks_name_the_drives_in_chinese(make_window) -> None:
+    window = make_window(load_project(paths.resources_dir() / "examples" / "sgz1000-3x1000-2+1.afc"))
+    window.guide.change_language(preferences.CHINESE)
+    table, checks = window.stage1.table, window.stage1.checks
+    names = [table.item(row, 0).text() for row in range(1, len(checks) + 1)]
+    assert "✔ 机头1驱动装机 / 需求功率" in names or "✘ 机头1驱动装机 / 需求功率" in names
+    assert any("机尾驱动链速" in name for name in names)
+    assert not [name for name in names if re.search(r"Head|Tail|drive", name)]
+    # The navigator's list of failed checks too.
+    if window.stage1.failed_checks:
+        assert not re.search(r"Head|Tail", window.navigator.item(0).toolTip())
+    # The layout proposal's reason.
+    assert "kW per drive" not in window.stage1.layout_editor.proposal_text.text()
+
+
+def test_many_drives_share_one_tab_with_a_short_tab_each(make_window, qtbot) -> None:
+    """3+3: a "Drives" tab holds a tab per drive; every tab title in sight, none scrolled away."""
+    from afc_studio.qt.drive_layout import with_layout
+
+    example = load_project(paths.resources_dir() / "examples" / "sgz1000-3x1000-2+1.afc")
+    window = make_window(with_layout(example, 3, 3))
+    window.resize(1500, 900)
+    window.navigator.setCurrentRow(1)
+    window.guide.change_language(preferences.CHINESE)
+    tabs = window.stage2.tabs
+    assert [tabs.tabText(i) for i in range(tabs.count())] == ["工况", "驱动", "链条与摩擦"]
+    drives = tabs.widget(1)
+    assert isinstance(drives, QTabWidget) and drives.objectName() == "driveTabs"
+    assert [drives.tabText(i) for i in range(drives.count())] == [
+        "机头1", "机头2", "机头3", "机尾1", "机尾2", "机尾3"]
+    tabs.setCurrentIndex(1)
+    drives.setCurrentIndex(5)
+    qtbot.waitUntil(lambda: drives.isVisible())
+    for bar in (tabs.tabBar(), drives.tabBar()):
+        assert bar.tabRect(bar.count() - 1).right() <= bar.width()  # the last tab is in sight
+    # Each drive's own forms: the sixth tab edits the sixth drive.
+    assert drives.widget(5).findChild(QWidget, "drives[5].motor.rated_power_kW") is not None
+    assert {"机尾3电动机", "机尾3减速器"} <= group_titles(drives.widget(5))
