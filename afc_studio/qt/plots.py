@@ -31,6 +31,7 @@ from afc_studio.qt.lod import envelope, window_curves
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
 PNG_EXPORT_WIDTH_PX = 1600  # wide enough for a report page at print resolution
 LIVE_POINTS = 200_000  # per live curve at most (then its envelope): bounded memory
+LEGEND_COLUMNS = 4  # a plot legend's entries per row, unless the plot asks otherwise
 REDRAW_DELAY_MS = 150  # after the last zoom or pan, the visible window is read again
 
 TWO_DRIVES = ("head", "tail")  # the drives of a 1+1 conveyor, and of every file from before layouts
@@ -78,7 +79,7 @@ def make_plot(
     x_label: str = QT_TRANSLATE_NOOP("plots", "Time"),
     x_unit: str = "s",
     parent: QWidget | None = None,
-    legend_columns: int = 4,
+    legend_columns: int = LEGEND_COLUMNS,
     log_y: bool = False,
 ) -> pg.PlotWidget:
     """A plot with a title, unit-labelled axes, a grid, a legend below the axis and a crosshair
@@ -394,6 +395,10 @@ class RunPlots:
                 getattr(self, plot).getPlotItem().removeItem(self._curves.pop(f"{drive}_{signal}"))
         self.drives = names
         ends = [drive_end(drive)[0] for drive in names]
+        # More drives than a legend row holds: a row per end (heads over tails), not wrapped mid-end.
+        columns = LEGEND_COLUMNS if len(names) <= LEGEND_COLUMNS else max(map(ends.count, ends))
+        for plot in {plot for plot, signal, _text, _dashed in DRIVE_CURVES if plot != "coupler"}:
+            getattr(self, plot).getPlotItem().legend.setColumnCount(columns)
         for d, drive in enumerate(names):
             label = drive_text(drive)
             later = ends[d + 1:].count(ends[d])  # drives after this one at its end
