@@ -71,6 +71,22 @@ CHOICE_LABELS = {
     "return": QT_TRANSLATE_NOOP("fields", "return run"),
     "head": QT_TRANSLATE_NOOP("fields", "head"),
     "tail": QT_TRANSLATE_NOOP("fields", "tail"),
+    # The descriptions name these by their key: the label keeps it.
+    "dol": QT_TRANSLATE_NOOP("fields", "dol (direct on line)"),
+    "vfd": QT_TRANSLATE_NOOP("fields", "vfd (frequency converter)"),
+    "cst": QT_TRANSLATE_NOOP("fields", "cst (controlled-start transmission)"),
+    "torque": QT_TRANSLATE_NOOP("fields", "torque (the master's torque × share)"),
+    "droop": QT_TRANSLATE_NOOP("fields", "droop (own speed control with droop)"),
+    "equivalent": QT_TRANSLATE_NOOP("fields", "equivalent (one strand)"),
+    "twin": QT_TRANSLATE_NOOP("fields", "twin (two coupled strands)"),
+    "own": QT_TRANSLATE_NOOP("fields", "own (these values)"),
+    "design": QT_TRANSLATE_NOOP("fields", "design (stage 1's coefficients)"),
+    "calibration": QT_TRANSLATE_NOOP("fields", "calibration (the fitted values)"),
+    "project": QT_TRANSLATE_NOOP("fields", "project (the tensioner's own mode)"),
+    "locked": QT_TRANSLATE_NOOP("fields", "locked (cylinder held)"),
+    "pressure": QT_TRANSLATE_NOOP("fields", "pressure"),
+    "automatic": QT_TRANSLATE_NOOP("fields", "automatic (controller)"),
+    "slack_tension": QT_TRANSLATE_NOOP("fields", "slack_tension (tail slack tension)"),
 }
 
 
