@@ -4223,16 +4223,44 @@ Recover them?</source>
       <translation>工作液密度 ρ_F</translation>
     </message>
     <message>
+      <source>automatic (controller)</source>
+      <translation>automatic（自动控制）</translation>
+    </message>
+    <message>
+      <source>calibration (the fitted values)</source>
+      <translation>calibration（拟合值）</translation>
+    </message>
+    <message>
       <source>constant load</source>
       <translation>恒定负载</translation>
+    </message>
+    <message>
+      <source>cst (controlled-start transmission)</source>
+      <translation>cst（可控启动传动）</translation>
+    </message>
+    <message>
+      <source>design (stage 1's coefficients)</source>
+      <translation>design（第 1 阶段系数）</translation>
+    </message>
+    <message>
+      <source>dol (direct on line)</source>
+      <translation>dol（直接启动）</translation>
     </message>
     <message>
       <source>dq (two-axis electrical)</source>
       <translation>dq（双轴电气模型）</translation>
     </message>
     <message>
+      <source>droop (own speed control with droop)</source>
+      <translation>droop（自身带下垂的速度控制）</translation>
+    </message>
+    <message>
       <source>empty</source>
       <translation>空载</translation>
+    </message>
+    <message>
+      <source>equivalent (one strand)</source>
+      <translation>equivalent（等效单股）</translation>
     </message>
     <message>
       <source>fill_control</source>
@@ -4251,6 +4279,22 @@ Recover them?</source>
       <translation>标识</translation>
     </message>
     <message>
+      <source>locked (cylinder held)</source>
+      <translation>locked（油缸锁定）</translation>
+    </message>
+    <message>
+      <source>own (these values)</source>
+      <translation>own（本处数值）</translation>
+    </message>
+    <message>
+      <source>pressure</source>
+      <translation>pressure（压力）</translation>
+    </message>
+    <message>
+      <source>project (the tensioner's own mode)</source>
+      <translation>project（张紧装置自身的模式）</translation>
+    </message>
+    <message>
       <source>return run</source>
       <translation>回空段</translation>
     </message>
@@ -4263,12 +4307,20 @@ Recover them?</source>
       <translation>简化（样本特性曲线）</translation>
     </message>
     <message>
+      <source>slack_tension (tail slack tension)</source>
+      <translation>slack_tension（机尾松边张力）</translation>
+    </message>
+    <message>
       <source>source</source>
       <translation>来源</translation>
     </message>
     <message>
       <source>tail</source>
       <translation>机尾</translation>
+    </message>
+    <message>
+      <source>torque (the master's torque × share)</source>
+      <translation>torque（主机转矩 × 份额）</translation>
     </message>
     <message>
       <source>torque_curves</source>
@@ -4283,12 +4335,20 @@ Recover them?</source>
       <translation>向机尾</translation>
     </message>
     <message>
+      <source>twin (two coupled strands)</source>
+      <translation>twin（两股耦合）</translation>
+    </message>
+    <message>
       <source>uniform feed along the face</source>
       <translation>沿工作面均匀给料</translation>
     </message>
     <message>
       <source>upper (loaded) run</source>
       <translation>上链（重载段）</translation>
+    </message>
+    <message>
+      <source>vfd (frequency converter)</source>
+      <translation>vfd（变频器）</translation>
     </message>
     <message>
       <source>λm = T_max / T_N</source>
