@@ -274,3 +274,12 @@ def test_many_drives_share_one_tab_with_a_short_tab_each(make_window, qtbot) -> 
     # Each drive's own forms: the sixth tab edits the sixth drive.
     assert drives.widget(5).findChild(QWidget, "drives[5].motor.rated_power_kW") is not None
     assert {"机尾3电动机", "机尾3减速器"} <= group_titles(drives.widget(5))
+
+
+def test_the_proposal_reason_reads_as_the_designs_in_english(make_window, qtbot) -> None:
+    """The GUI words the layout proposal itself (to translate it): in English, as the design does."""
+    window = make_window(load_project(paths.resources_dir() / "examples" / "sgz1000-3x1000-2+1.afc"))
+    editor = window.stage1.layout_editor
+    editor.update_proposal()
+    assert editor.proposal is not None and "kW per drive" in editor.proposal.reason
+    assert f"({editor.proposal.reason})" in editor.proposal_text.text()
