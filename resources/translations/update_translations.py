@@ -32,16 +32,18 @@ GENERATED = ("fields", "Help", "design")
 
 
 def model_strings() -> list[str]:
-    """Every field description of the project model and every list-table column title."""
+    """Every field description of the project model's documents (the project, its drive types,
+    calibrations and studies) and every list-table column title."""
     from pydantic import BaseModel
 
-    from afc_studio.project import model
+    from afc_studio.project import calibration, drive_types, model, study
     from afc_studio.qt.forms import _model_of
 
     texts: list[str] = []
-    for name in dir(model):
-        cls = getattr(model, name)
-        if not (isinstance(cls, type) and issubclass(cls, BaseModel) and cls.__module__ == model.__name__):
+    modules = (model, drive_types, calibration, study)
+    for cls in [getattr(m, name) for m in modules for name in dir(m)]:
+        if not (isinstance(cls, type) and issubclass(cls, BaseModel)
+                and cls.__module__ in {m.__name__ for m in modules}):
             continue
         hints = typing.get_type_hints(cls)
         for field, info in cls.model_fields.items():
@@ -148,6 +150,10 @@ def _add_context(root: ET.Element, name: str, sources: list[str], done: dict[tup
 def update(language: str) -> Path:
     ts = HERE / f"afc_studio_{language}.ts"
     done = _translations(ts)
+    # Collected before lupdate rewrites the file without these contexts: a failure here must
+    # not leave a .ts whose generated contexts (and their translations) are gone.
+    fields = set(model_strings()) | set(catalog_strings())
+    help_texts, design_texts = help_strings(), design_strings()
     sources = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "afc_studio" / "qt").glob("*.py"))
     subprocess.run(
         ["pyside6-lupdate", *sources, "-no-obsolete", "-locations", "none", "-ts", str(ts)],
@@ -164,10 +170,9 @@ def update(language: str) -> Path:
         if name in GENERATED:
             found[name] = [m.findtext("source", "") for m in context.iter("message")]
             root.remove(context)
-    fields = set(found["fields"]) | set(model_strings()) | set(catalog_strings())
-    _add_context(root, "fields", sorted(fields), done)
-    _add_context(root, "Help", list(dict.fromkeys([*found["Help"], *help_strings()])), done)
-    _add_context(root, "design", list(dict.fromkeys([*found["design"], *design_strings()])), done,
+    _add_context(root, "fields", sorted(fields | set(found["fields"])), done)
+    _add_context(root, "Help", list(dict.fromkeys([*found["Help"], *help_texts])), done)
+    _add_context(root, "design", list(dict.fromkeys([*found["design"], *design_texts])), done,
                  fallback="Stage1Page")
     ET.indent(tree)
     ts.write_text(
