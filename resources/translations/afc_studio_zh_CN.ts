@@ -3119,12 +3119,40 @@ Recover them?</source>
       <translation>工作循环：重复采煤机的作业模式，例如一个班次（需采用采煤机装载）</translation>
     </message>
     <message>
+      <source>A follower's clutch torque set as a share of its master's</source>
+      <translation>从机离合器转矩设定值占其主机转矩的比例</translation>
+    </message>
+    <message>
+      <source>A follower's control: 'torque' (the master's torque × share) or 'droop' (own speed control, the speed set falling with torque)</source>
+      <translation>从机的控制方式：'torque'（主机转矩 × 份额）或 'droop'（自身速度控制，速度设定值随转矩下降）</translation>
+    </message>
+    <message>
       <source>A jam (an obstacle catches the chain at a place on the loop)</source>
       <translation>卡链（障碍物在链环某处卡住链条）</translation>
     </message>
     <message>
       <source>A shift as one scenario: the shearer's pattern (cut to the head, cut back, idle) repeated (needs loading.mode 'shearer')</source>
       <translation>以一个工况模拟一个班次：重复采煤机的作业模式（向机头割煤、返回割煤、停机等待）（需 loading.mode 为 'shearer'）</translation>
+    </message>
+    <message>
+      <source>A study figure's name or a parameter's path</source>
+      <translation>研究指标的名称或参数的路径</translation>
+    </message>
+    <message>
+      <source>A torque follower's torque set as a share of its master's motor torque</source>
+      <translation>转矩从机的转矩设定值占其主机电动机转矩的比例</translation>
+    </message>
+    <message>
+      <source>A vocabulary figure (afc_studio.study.figures) or a run-summary path such as steady.chain_speed_m_s or extremes.motor_max_power_kW[0]; empty = the name</source>
+      <translation>词汇表中的指标（afc_studio.study.figures）或运行摘要路径，如 steady.chain_speed_m_s 或 extremes.motor_max_power_kW[0]；空 = 取名称</translation>
+    </message>
+    <message>
+      <source>Accepted RMS deviation, in the column's unit</source>
+      <translation>允许的均方根偏差，单位同该列</translation>
+    </message>
+    <message>
+      <source>Accepted deviation; residuals are divided by it</source>
+      <translation>允许偏差；残差除以该值</translation>
     </message>
     <message>
       <source>Accumulator gas volume at the set pretension (pressure mode)</source>
@@ -3179,8 +3207,20 @@ Recover them?</source>
       <translation>CST 离合器设置；无 = 默认值</translation>
     </message>
     <message>
+      <source>CSV file, relative to the project file</source>
+      <translation>CSV 文件，相对于项目文件的路径</translation>
+    </message>
+    <message>
       <source>Catalog designation</source>
       <translation>产品型号</translation>
+    </message>
+    <message>
+      <source>Catalog designation of the CST gearbox</source>
+      <translation>CST 传动装置的产品型号</translation>
+    </message>
+    <message>
+      <source>Catalog designation of the converter</source>
+      <translation>变频器的产品型号</translation>
     </message>
     <message>
       <source>Chain arrangement it takes (single-centre, twin, double-centre); empty = any of its strand count</source>
@@ -3231,8 +3271,40 @@ Recover them?</source>
       <translation>多边形效应：链速随链轮转角在每个齿距内脉动（节圆半径在 r·cos(π/z) 与 r 之间变化）</translation>
     </message>
     <message>
+      <source>Closed loop's gain: full pressures per rated chain speed (or rated torque) of error</source>
+      <translation>闭环增益：每单位额定链速（或额定转矩）偏差对应的满压力倍数</translation>
+    </message>
+    <message>
+      <source>Closed loop's integral time</source>
+      <translation>闭环积分时间</translation>
+    </message>
+    <message>
+      <source>Clutch pressure: 'ramp' (rises over the ramp time) or 'speed' (closed loop on the chain speed following a ramp); a follower closes its loop on load share</source>
+      <translation>离合器压力：'ramp'（在斜坡时间内升高）或 'speed'（按斜坡链速参考闭环控制）；从机按负载分配闭环控制</translation>
+    </message>
+    <message>
+      <source>Column</source>
+      <translation>列</translation>
+    </message>
+    <message>
+      <source>Column name in the CSV file</source>
+      <translation>CSV 文件中的列名</translation>
+    </message>
+    <message>
+      <source>Column name, e.g. tail_tension_kN</source>
+      <translation>列名，如 tail_tension_kN</translation>
+    </message>
+    <message>
+      <source>Column of time in s</source>
+      <translation>时间列（s）</translation>
+    </message>
+    <message>
       <source>Control mode</source>
       <translation>控制模式</translation>
+    </message>
+    <message>
+      <source>Control volume of a per-volume signal</source>
+      <translation>逐控制体信号的控制体编号</translation>
     </message>
     <message>
       <source>Control volumes in the chain loop (even)</source>
@@ -3251,6 +3323,10 @@ Recover them?</source>
       <translation>变频器设置；无 = 默认值</translation>
     </message>
     <message>
+      <source>Converter's torque limit, share of the motor's rated torque</source>
+      <translation>变频器转矩限值，占电动机额定转矩的比例</translation>
+    </message>
+    <message>
       <source>Conveying length</source>
       <translation>输送长度</translation>
     </message>
@@ -3261,6 +3337,10 @@ Recover them?</source>
     <message>
       <source>Conveyor type designation</source>
       <translation>输送机型号</translation>
+    </message>
+    <message>
+      <source>Count</source>
+      <translation>点数</translation>
     </message>
     <message>
       <source>Coupler</source>
@@ -3281,6 +3361,10 @@ Recover them?</source>
     <message>
       <source>Cst</source>
       <translation>CST</translation>
+    </message>
+    <message>
+      <source>Current loop's lag: the torque follows its command with this time constant</source>
+      <translation>电流环滞后：转矩以此时间常数跟随其指令</translation>
     </message>
     <message>
       <source>Current loop's time constant</source>
@@ -3319,6 +3403,10 @@ Recover them?</source>
       <translation>设计研究：在基准工况上进行参数扫描、抽样和优化</translation>
     </message>
     <message>
+      <source>Differential evolution: population per parameter</source>
+      <translation>差分进化：每个参数的种群规模</translation>
+    </message>
+    <message>
       <source>Direction the shearer cuts in first (it turns at the face ends)</source>
       <translation>采煤机起始割煤方向（在工作面端头折返）</translation>
     </message>
@@ -3341,6 +3429,14 @@ Recover them?</source>
     <message>
       <source>Drive whose motor trips off the supply (its name: head, tail, or head1, head2 … when an end has several)</source>
       <translation>电动机断电跳闸的驱动（其名称：head、tail，一端有多台时为 head1、head2 …）</translation>
+    </message>
+    <message>
+      <source>Drive whose torque or speed this one follows (a follower); empty = speed-controlled master</source>
+      <translation>本驱动跟随其转矩或转速的驱动（从机）；空 = 速度控制的主机</translation>
+    </message>
+    <message>
+      <source>Drive whose torque this one shares (closed loop on load share); empty = its own control</source>
+      <translation>本驱动分担其转矩的驱动（按负载分配闭环控制）；空 = 自身控制</translation>
     </message>
     <message>
       <source>Drives at the head (main gate)</source>
@@ -3367,6 +3463,10 @@ Recover them?</source>
       <translation>有效节圆半径 r</translation>
     </message>
     <message>
+      <source>Element</source>
+      <translation>控制体</translation>
+    </message>
+    <message>
       <source>End</source>
       <translation>所在端</translation>
     </message>
@@ -3375,12 +3475,20 @@ Recover them?</source>
       <translation>本端份额</translation>
     </message>
     <message>
+      <source>Engine runs (one scenario each)</source>
+      <translation>仿真运行次数（每次一个工况）</translation>
+    </message>
+    <message>
       <source>Engineer</source>
       <translation>工程师</translation>
     </message>
     <message>
       <source>Equivalent circuit of the dq model; empty = estimated from the nameplate</source>
       <translation>dq 模型的等效电路；留空 = 按铭牌估算</translation>
+    </message>
+    <message>
+      <source>Explicit values (the field's unit)</source>
+      <translation>给定取值（该字段的单位）</translation>
     </message>
     <message>
       <source>Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)</source>
@@ -3411,6 +3519,22 @@ Recover them?</source>
       <translation>开始给料</translation>
     </message>
     <message>
+      <source>Field path, e.g. friction.loaded.sliding</source>
+      <translation>字段路径，如 friction.loaded.sliding</translation>
+    </message>
+    <message>
+      <source>Field path, e.g. scenario.pretension_kN</source>
+      <translation>字段路径，如 scenario.pretension_kN</translation>
+    </message>
+    <message>
+      <source>Fields that follow this parameter</source>
+      <translation>随此参数变化的字段</translation>
+    </message>
+    <message>
+      <source>Figure</source>
+      <translation>指标</translation>
+    </message>
+    <message>
       <source>Figures</source>
       <translation>指标</translation>
     </message>
@@ -3427,6 +3551,10 @@ Recover them?</source>
       <translation>充液率，1 = 全工作充液</translation>
     </message>
     <message>
+      <source>First value of a range</source>
+      <translation>范围的起始值</translation>
+    </message>
+    <message>
       <source>Fits of unknown parameters to published or measured figures, with their last result</source>
       <translation>未知参数对公布或实测指标的拟合，及其最近结果</translation>
     </message>
@@ -3441,6 +3569,10 @@ Recover them?</source>
     <message>
       <source>Fluid couplers fitted (off: rigid motor–gearbox)</source>
       <translation>装有液力偶合器（关闭：电动机与减速器刚性连接）</translation>
+    </message>
+    <message>
+      <source>For per-drive figures: mean or max over the drives, or a drive's name (head, tail, head1, head2 …)</source>
+      <translation>对逐驱动指标：各驱动的平均值或最大值，或某驱动的名称（head、tail、head1、head2 …）</translation>
     </message>
     <message>
       <source>Force of the obstacle while the volume still moves</source>
@@ -3463,6 +3595,10 @@ Recover them?</source>
       <translation>弯曲段链条/物料与溜槽间的摩擦系数 μ</translation>
     </message>
     <message>
+      <source>From the Jacobian, with the tolerances as σ</source>
+      <translation>由雅可比矩阵求得，以容差作为 σ</translation>
+    </message>
+    <message>
       <source>Gearbox</source>
       <translation>减速器</translation>
     </message>
@@ -3473,6 +3609,14 @@ Recover them?</source>
     <message>
       <source>Gearbox of each drive</source>
       <translation>各驱动的减速器</translation>
+    </message>
+    <message>
+      <source>Generations or iterations at most</source>
+      <translation>最大代数或迭代次数</translation>
+    </message>
+    <message>
+      <source>Grid points over lower … upper</source>
+      <translation>下限 … 上限之间的网格点数</translation>
     </message>
     <message>
       <source>Half width of the band round the set point where it does nothing</source>
@@ -3515,12 +3659,24 @@ Recover them?</source>
       <translation>稳态电动机功率占额定功率的最高比例</translation>
     </message>
     <message>
+      <source>Highest value of a sample or an optimisation</source>
+      <translation>抽样或优化的最大值</translation>
+    </message>
+    <message>
+      <source>Highest value the fit may try (the field's unit)</source>
+      <translation>拟合可尝试的最大值（该字段的单位）</translation>
+    </message>
+    <message>
       <source>Hours the pattern repeats for (0 = the given repeats)</source>
       <translation>作业模式重复的小时数（0 = 按给定次数）</translation>
     </message>
     <message>
       <source>How the run ended</source>
       <translation>运行的结束方式</translation>
+    </message>
+    <message>
+      <source>Hydraulic lag: the pressure follows its command with this time constant</source>
+      <translation>液压滞后：压力以此时间常数跟随其指令</translation>
     </message>
     <message>
       <source>Hydraulic tail tensioner (None: a fixed tail, the loop length set once)</source>
@@ -3533,6 +3689,10 @@ Recover them?</source>
     <message>
       <source>Impeller-shaft inertia J_Fin</source>
       <translation>泵轮轴转动惯量 J_Fin</translation>
+    </message>
+    <message>
+      <source>Initial</source>
+      <translation>初值</translation>
     </message>
     <message>
       <source>Input speed the power range applies at (power ∝ speed³)</source>
@@ -3567,12 +3727,28 @@ Recover them?</source>
       <translation>Karnopp 零速带宽 DV</translation>
     </message>
     <message>
+      <source>Key path in the run summary</source>
+      <translation>运行摘要中的键路径</translation>
+    </message>
+    <message>
       <source>Kind</source>
       <translation>类型</translation>
     </message>
     <message>
+      <source>Label of the target in reports</source>
+      <translation>报告中该目标的标签</translation>
+    </message>
+    <message>
+      <source>Largest allowed value</source>
+      <translation>允许的最大值</translation>
+    </message>
+    <message>
       <source>Last result</source>
       <translation>最近结果</translation>
+    </message>
+    <message>
+      <source>Last value of a range (included when on a step)</source>
+      <translation>范围的终止值（落在步长上时包含在内）</translation>
     </message>
     <message>
       <source>Length beyond the nominal loop (a replaced section, a mismatched pair)</source>
@@ -3635,6 +3811,10 @@ Recover them?</source>
       <translation>煤的松散密度</translation>
     </message>
     <message>
+      <source>Lower</source>
+      <translation>下限</translation>
+    </message>
+    <message>
       <source>Lowest acceptable safety factor, breaking force over maximum dynamic tension</source>
       <translation>最低允许安全系数（破断载荷 / 最大动张力）</translation>
     </message>
@@ -3649,6 +3829,14 @@ Recover them?</source>
     <message>
       <source>Lowest rated power at the reference speed</source>
       <translation>参考转速下的最小额定功率</translation>
+    </message>
+    <message>
+      <source>Lowest value of a sample or an optimisation</source>
+      <translation>抽样或优化的最小值</translation>
+    </message>
+    <message>
+      <source>Lowest value the fit may try (the field's unit)</source>
+      <translation>拟合可尝试的最小值（该字段的单位）</translation>
     </message>
     <message>
       <source>Magnetizing reactance X_m</source>
@@ -3683,6 +3871,10 @@ Recover them?</source>
       <translation>本工况中机尾张紧装置的模式（project：张紧装置自身的模式）</translation>
     </message>
     <message>
+      <source>Model</source>
+      <translation>模型值</translation>
+    </message>
+    <message>
       <source>Motor</source>
       <translation>电动机</translation>
     </message>
@@ -3693,6 +3885,10 @@ Recover them?</source>
     <message>
       <source>Motor of each drive</source>
       <translation>各驱动的电动机</translation>
+    </message>
+    <message>
+      <source>Motor speed set, share of its rated speed</source>
+      <translation>电动机转速设定值，占其额定转速的比例</translation>
     </message>
     <message>
       <source>Motor switch-on time of each drive</source>
@@ -3709,6 +3905,14 @@ Recover them?</source>
     <message>
       <source>Name</source>
       <translation>名称</translation>
+    </message>
+    <message>
+      <source>Name of the base scenario</source>
+      <translation>基准工况的名称</translation>
+    </message>
+    <message>
+      <source>Normalized</source>
+      <translation>归一化</translation>
     </message>
     <message>
       <source>Number of chain strands</source>
@@ -3729,6 +3933,10 @@ Recover them?</source>
     <message>
       <source>Oil in hoses and cylinder ends beside the swept volume (automatic mode)</source>
       <translation>工作容积以外软管和油缸端部中的油液（自动模式）</translation>
+    </message>
+    <message>
+      <source>On bound</source>
+      <translation>位于边界</translation>
     </message>
     <message>
       <source>Opening pressure of the relief valve on the cylinder</source>
@@ -3759,6 +3967,14 @@ Recover them?</source>
       <translation>参数</translation>
     </message>
     <message>
+      <source>Path</source>
+      <translation>路径</translation>
+    </message>
+    <message>
+      <source>Path of the field that follows</source>
+      <translation>跟随字段的路径</translation>
+    </message>
+    <message>
       <source>Piston area of the cylinders together (two of 160 mm bore: 402 cm²)</source>
       <translation>全部油缸的活塞总面积（两个 160 mm 缸径：402 cm²）</translation>
     </message>
@@ -3767,8 +3983,24 @@ Recover them?</source>
       <translation>卡链位置：沿工作面距机头链轮的距离</translation>
     </message>
     <message>
+      <source>Plausible</source>
+      <translation>合理范围</translation>
+    </message>
+    <message>
+      <source>Points of a sample (lhs, sobol; base N of saltelli)</source>
+      <translation>抽样点数（lhs、sobol；saltelli 为基数 N）</translation>
+    </message>
+    <message>
+      <source>Points the window is resampled to</source>
+      <translation>时间窗重采样的点数</translation>
+    </message>
+    <message>
       <source>Power ratio K = P_head / P_tail</source>
       <translation>功率比 K = P_机头 / P_机尾</translation>
+    </message>
+    <message>
+      <source>Pressure ramp to full, or the chain speed reference's ramp</source>
+      <translation>压力升至满压的斜坡时间，或链速参考的斜坡时间</translation>
     </message>
     <message>
       <source>Pretension</source>
@@ -3777,6 +4009,18 @@ Recover them?</source>
     <message>
       <source>Project metadata for the report</source>
       <translation>报告用的项目信息</translation>
+    </message>
+    <message>
+      <source>Random seed of a sample</source>
+      <translation>抽样的随机种子</translation>
+    </message>
+    <message>
+      <source>Random seed of differential evolution</source>
+      <translation>差分进化的随机种子</translation>
+    </message>
+    <message>
+      <source>Range of physically plausible values; the bounds must lie inside it</source>
+      <translation>物理上合理的取值范围；上下限须位于其内</translation>
     </message>
     <message>
       <source>Rated capacity</source>
@@ -3819,8 +4063,20 @@ Recover them?</source>
       <translation>各级传动比，自输入至输出</translation>
     </message>
     <message>
+      <source>Ratio of the tied field to the parameter</source>
+      <translation>关联字段与该参数之比</translation>
+    </message>
+    <message>
+      <source>Reason</source>
+      <translation>依据</translation>
+    </message>
+    <message>
       <source>Required capacity: the design's (stage 1) and a run's steady capacity (stage 3)</source>
       <translation>要求运量：设计运量（第 1 阶段）与仿真稳态运量（第 3 阶段）</translation>
+    </message>
+    <message>
+      <source>Residual</source>
+      <translation>残差</translation>
     </message>
     <message>
       <source>Resistance coefficient μ0 of the loaded run</source>
@@ -3853,6 +4109,10 @@ Recover them?</source>
     <message>
       <source>Rotor resistance per phase</source>
       <translation>每相转子电阻</translation>
+    </message>
+    <message>
+      <source>Round the ramp's ends (S-curve: no jerk at start and end)</source>
+      <translation>斜坡两端圆滑过渡（S 曲线：起止无冲击）</translation>
     </message>
     <message>
       <source>Round-link wire diameter d</source>
@@ -3911,6 +4171,10 @@ Recover them?</source>
       <translation>运行所属的工况（随重命名更新）</translation>
     </message>
     <message>
+      <source>Scenario whose run gives the model's value</source>
+      <translation>提供模型值的运行所属工况</translation>
+    </message>
+    <message>
       <source>Seed</source>
       <translation>随机种子</translation>
     </message>
@@ -3921,6 +4185,10 @@ Recover them?</source>
     <message>
       <source>Series</source>
       <translation>时间序列</translation>
+    </message>
+    <message>
+      <source>Share of each figure's variance per parameter</source>
+      <translation>各参数对每个指标方差的贡献份额</translation>
     </message>
     <message>
       <source>Share of its end's power (all drives at an end give one, summing to 1; none = equal shares)</source>
@@ -3947,6 +4215,14 @@ Recover them?</source>
       <translation>工况重复运行时链条的最短允许疲劳寿命</translation>
     </message>
     <message>
+      <source>Signal</source>
+      <translation>信号</translation>
+    </message>
+    <message>
+      <source>Signal name of the simulation result</source>
+      <translation>仿真结果的信号名</translation>
+    </message>
+    <message>
       <source>Simulated time</source>
       <translation>仿真时长</translation>
     </message>
@@ -3971,8 +4247,28 @@ Recover them?</source>
       <translation>机尾架在底座上的滑动摩擦</translation>
     </message>
     <message>
+      <source>Smallest allowed value</source>
+      <translation>允许的最小值</translation>
+    </message>
+    <message>
+      <source>Speed controller's gain: rated torques per rated speed of error</source>
+      <translation>速度控制器增益：每单位额定转速偏差对应的额定转矩倍数</translation>
+    </message>
+    <message>
+      <source>Speed controller's integral time</source>
+      <translation>速度控制器积分时间</translation>
+    </message>
+    <message>
+      <source>Speed ramp from standstill to the speed set</source>
+      <translation>自静止升至转速设定值的斜坡时间</translation>
+    </message>
+    <message>
       <source>Speed ratios i = turbine/impeller of the λ table, rising from 0 to 1</source>
       <translation>λ 表的转速比 i = 涡轮/泵轮，由 0 增至 1</translation>
+    </message>
+    <message>
+      <source>Speed set's fall at rated torque in speed control (give a droop follower and its master the same: they share alike)</source>
+      <translation>速度控制中额定转矩下速度设定值的下降量（下垂从机与其主机取相同值时负载均分）</translation>
     </message>
     <message>
       <source>Sprocket</source>
@@ -3995,6 +4291,10 @@ Recover them?</source>
       <translation>数值来源的标准、样本或说明</translation>
     </message>
     <message>
+      <source>Start</source>
+      <translation>起始值</translation>
+    </message>
+    <message>
       <source>Start delay</source>
       <translation>起动延时</translation>
     </message>
@@ -4005,6 +4305,10 @@ Recover them?</source>
     <message>
       <source>Start of the surge</source>
       <translation>冲击给料开始时刻</translation>
+    </message>
+    <message>
+      <source>Start value; empty = the project's value (1 for a coupler factor)</source>
+      <translation>初值；空 = 项目中的值（偶合器系数为 1）</translation>
     </message>
     <message>
       <source>Started</source>
@@ -4031,12 +4335,24 @@ Recover them?</source>
       <translation>状态</translation>
     </message>
     <message>
+      <source>Std error</source>
+      <translation>标准误差</translation>
+    </message>
+    <message>
       <source>Steel grade (B, C, D)</source>
       <translation>钢级（B、C、D）</translation>
     </message>
     <message>
       <source>Steel grade (B, C, D) as the chains name it</source>
       <translation>链条所标的钢级（B、C、D）</translation>
+    </message>
+    <message>
+      <source>Step</source>
+      <translation>步长</translation>
+    </message>
+    <message>
+      <source>Step of a range</source>
+      <translation>范围的步长</translation>
     </message>
     <message>
       <source>Stiffness of one flight against the two strands' relative displacement (twin model)</source>
@@ -4049,6 +4365,10 @@ Recover them?</source>
     <message>
       <source>Stiffness share</source>
       <translation>刚度份额</translation>
+    </message>
+    <message>
+      <source>Stop</source>
+      <translation>终止值</translation>
     </message>
     <message>
       <source>Strands in the pan: single-centre (1), twin outboard (2), double-centre (2); empty for other strand counts</source>
@@ -4083,6 +4403,22 @@ Recover them?</source>
       <translation>无机尾驱动时的机尾链轮（从动轮）；此时必需，否则不用</translation>
     </message>
     <message>
+      <source>Target</source>
+      <translation>目标值</translation>
+    </message>
+    <message>
+      <source>Target value (empty for a series: RMS of residuals)</source>
+      <translation>目标值（时间序列为空：残差均方根）</translation>
+    </message>
+    <message>
+      <source>Target value, in the figure's unit</source>
+      <translation>目标值，单位同该指标</translation>
+    </message>
+    <message>
+      <source>Target value, in the signal's unit</source>
+      <translation>目标值，单位同该信号</translation>
+    </message>
+    <message>
       <source>Targets</source>
       <translation>目标</translation>
     </message>
@@ -4107,6 +4443,14 @@ Recover them?</source>
       <translation>最小张力须高于此值（≤ 0 即为松链）</translation>
     </message>
     <message>
+      <source>The model's value at the fitted parameters</source>
+      <translation>拟合参数下的模型值</translation>
+    </message>
+    <message>
+      <source>The motor runs up unloaded; the clutch starts to close this long after switch-on</source>
+      <translation>电动机空载起动；合闸后经过此时间离合器开始闭合</translation>
+    </message>
+    <message>
       <source>The pattern: cuts toward the head or tail and idle times, in order</source>
       <translation>作业模式：依次为向机头或机尾割煤及停机时间</translation>
     </message>
@@ -4117,6 +4461,10 @@ Recover them?</source>
     <message>
       <source>The two strands a and b of the twin model (used when strand_model is twin)</source>
       <translation>双股模型的两根链股 a 和 b（strand_model 为 twin 时使用）</translation>
+    </message>
+    <message>
+      <source>Tied</source>
+      <translation>关联字段</translation>
     </message>
     <message>
       <source>Time</source>
@@ -4145,6 +4493,14 @@ Recover them?</source>
     <message>
       <source>Times the pattern runs (0 = for the given hours)</source>
       <translation>作业模式运行次数（0 = 按给定小时数）</translation>
+    </message>
+    <message>
+      <source>Tolerance</source>
+      <translation>容差</translation>
+    </message>
+    <message>
+      <source>Tolerance on the parameter (boundary, bounded scalar; its unit) or relative on the objective (differential evolution)</source>
+      <translation>参数的容差（boundary、bounded scalar；参数的单位）或目标函数的相对容差（差分进化）</translation>
     </message>
     <message>
       <source>Torque coefficient λ(i), falling to 0 at i = 1</source>
@@ -4179,8 +4535,36 @@ Recover them?</source>
       <translation>唯一的工况名称</translation>
     </message>
     <message>
+      <source>Unique study name</source>
+      <translation>唯一的研究名称</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Unit of the measured column (kW, kN, r/min, …)</source>
+      <translation>实测列的单位（kW、kN、r/min、…）</translation>
+    </message>
+    <message>
+      <source>Unit of value and tolerance (for reports)</source>
+      <translation>目标值和容差的单位（用于报告）</translation>
+    </message>
+    <message>
+      <source>Upper</source>
+      <translation>上限</translation>
+    </message>
+    <message>
       <source>Usable chute cross-section for the bulk</source>
       <translation>中部槽可用装载断面</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Values</source>
+      <translation>取值</translation>
     </message>
     <message>
       <source>Version of this file format</source>
@@ -4215,8 +4599,28 @@ Recover them?</source>
       <translation>采煤机的动作：向机头割煤、向机尾割煤或停机等待</translation>
     </message>
     <message>
+      <source>When the fit finished, ISO 8601 UTC</source>
+      <translation>拟合完成时间，ISO 8601 UTC</translation>
+    </message>
+    <message>
       <source>Where the sliding friction comes from: 'own' (these values), 'design' (stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else μ0 and μx); static keeps its ratio to sliding</source>
       <translation>滑动摩擦的来源：'own'（此处数值）、'design'（第 1 阶段的系数 μ0 与 μx）或 'calibration'（项目标定的拟合值，否则为 μ0 与 μx）；静摩擦保持与滑动摩擦之比</translation>
+    </message>
+    <message>
+      <source>Why the value is unknown and where the range comes from</source>
+      <translation>该值未知的原因及范围的来源</translation>
+    </message>
+    <message>
+      <source>Window end, s; empty = the end of the run</source>
+      <translation>时间窗终点，s；空 = 运行结束</translation>
+    </message>
+    <message>
+      <source>Window end, s; empty = the last common time</source>
+      <translation>时间窗终点，s；空 = 最后的公共时刻</translation>
+    </message>
+    <message>
+      <source>Window start, s</source>
+      <translation>时间窗起点，s</translation>
     </message>
     <message>
       <source>Working fluid density ρ_F</source>
@@ -4271,6 +4675,10 @@ Recover them?</source>
       <translation>满载</translation>
     </message>
     <message>
+      <source>grid, lhs, sobol or saltelli</source>
+      <translation>grid、lhs、sobol 或 saltelli</translation>
+    </message>
+    <message>
       <source>head</source>
       <translation>机头</translation>
     </message>
@@ -4283,6 +4691,10 @@ Recover them?</source>
       <translation>locked（油缸锁定）</translation>
     </message>
     <message>
+      <source>model − target (RMS deviation for a series), target's unit</source>
+      <translation>模型值 − 目标值（时间序列为均方根偏差），单位同目标</translation>
+    </message>
+    <message>
       <source>own (these values)</source>
       <translation>own（本处数值）</translation>
     </message>
@@ -4293,6 +4705,10 @@ Recover them?</source>
     <message>
       <source>project (the tensioner's own mode)</source>
       <translation>project（张紧装置自身的模式）</translation>
+    </message>
+    <message>
+      <source>residual / tolerance</source>
+      <translation>残差 / 容差</translation>
     </message>
     <message>
       <source>return run</source>
@@ -4349,6 +4765,10 @@ Recover them?</source>
     <message>
       <source>vfd (frequency converter)</source>
       <translation>vfd（变频器）</translation>
+    </message>
+    <message>
+      <source>½ Σ (residual / tolerance)²</source>
+      <translation>½ Σ (残差 / 容差)²</translation>
     </message>
     <message>
       <source>λm = T_max / T_N</source>
