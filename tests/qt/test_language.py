@@ -283,3 +283,20 @@ def test_the_proposal_reason_reads_as_the_designs_in_english(make_window, qtbot)
     editor.update_proposal()
     assert editor.proposal is not None and "kW per drive" in editor.proposal.reason
     assert f"({editor.proposal.reason})" in editor.proposal_text.text()
+
+
+def test_every_form_label_of_the_model_is_in_the_translation() -> None:
+    """The .ts is up to date with the documents' field descriptions (the project's, the drive
+    types', the calibrations' and the studies') and the catalog's: run
+    resources/translations/update_translations.py after adding a field."""
+    import importlib.util
+
+    path = paths.resources_dir() / "translations" / "update_translations.py"
+    spec = importlib.util.spec_from_file_location("update_translations", path)
+    assert spec is not None and spec.loader is not None
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    fields = {source for context, source, _t in ts_messages() if context == "fields"}
+    missing = sorted((set(script.model_strings()) | set(script.catalog_strings())) - fields)
+    assert missing == []
+    assert "Catalog designation of the converter" in fields  # a drive type's field
