@@ -10,12 +10,13 @@ atomically next to the project; its runs are read lazily when the project is ope
 sidecar of earlier versions, a compressed NumPy archive ``name.runs.npz``, is still read.
 
 Each GUI process keeps its stores in a folder of its own, ``runs/session-PID-XXXX/``, and
-holds an exclusive lock on the folder's ``lock`` file while it runs; the operating system
-drops the lock when the process ends, crashed or not. A new session removes the folders whose
-lock it can take: the stores of sessions that no longer run. A live session's folder is
-locked, and a project's sidecar lies beside the project, never in ``runs/``, so neither is
-touched. Stores of versions before session folders lie flat in ``runs/``; they go once
-older than :data:`FLAT_STORE_AGE_S` (an older version still running writes or reads its own).
+holds an exclusive lock on the lock file beside it, ``runs/session-PID-XXXX.lock``, while it
+runs; the operating system drops the lock when the process ends, crashed or not. A new
+session removes the folders whose lock it can take: the stores of sessions that no longer
+run. A live session's folder is locked, and a project's sidecar lies beside the project,
+never in ``runs/``, so neither is touched. Stores of versions before session folders lie
+flat in ``runs/``; they go once older than :data:`FLAT_STORE_AGE_S` (an older version still
+running writes or reads its own).
 """
 
 from __future__ import annotations
@@ -46,7 +47,7 @@ OLD_SIDECAR_SUFFIX = ".runs.npz"  # before the store format: a NumPy archive, re
 SIDECAR_FORMAT = "afc-studio-runs"
 RUNS_FOLDER = "runs"  # in the user's data folder: the stores of the session's runs
 SESSION_PREFIX = "session-"
-LOCK_FILE = "lock"
+LOCK_SUFFIX = ".lock"  # a session folder's lock file lies beside it, so the folder holds stores only
 FLAT_STORE_AGE_S = 7 * 24 * 3600.0
 _FLAT_STORE = re.compile(r"[0-9a-f]{32}" + re.escape(STORE_SUFFIX) + r"\Z")
 # This process's session folder and its open, locked lock file (kept open while it is used).
@@ -95,7 +96,7 @@ def runs_folder() -> Path:
     base.mkdir(parents=True, exist_ok=True)
     folder = base / f"{SESSION_PREFIX}{os.getpid()}-{uuid.uuid4().hex[:8]}"
     folder.mkdir()
-    handle = open(folder / LOCK_FILE, "wb")  # noqa: SIM115 -- held open (locked) for the session
+    handle = open(_lock_path(folder), "wb")  # noqa: SIM115 -- held open (locked) for the session
     _try_lock(handle)
     if _session:
         _session.pop()[1].close()
@@ -113,6 +114,7 @@ def remove_stale_stores(base: Path) -> list[Path]:
             if entry.name.startswith(SESSION_PREFIX) and entry.is_dir() and not entry.is_symlink():
                 if _session_ended(entry):
                     shutil.rmtree(entry, ignore_errors=True)
+                    _lock_path(entry).unlink(missing_ok=True)
                     removed.append(entry)
             elif _FLAT_STORE.match(entry.name) and entry.is_file():
                 with contextlib.suppress(OSError):
@@ -122,12 +124,16 @@ def remove_stale_stores(base: Path) -> list[Path]:
     return removed
 
 
+def _lock_path(folder: Path) -> Path:
+    return folder.with_name(folder.name + LOCK_SUFFIX)
+
+
 def _session_ended(folder: Path) -> bool:
     """Whether no process holds the lock of a session folder (ours is always held)."""
     if _session and folder == _session[0][0]:
         return False
     try:
-        with open(folder / LOCK_FILE, "rb") as handle:
+        with open(_lock_path(folder), "rb") as handle:
             return _try_lock(handle)  # the lock ends when the file closes
     except FileNotFoundError:
         # A folder being made has no lock file for a moment: leave a young one alone.

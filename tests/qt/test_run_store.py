@@ -74,7 +74,7 @@ def test_a_new_session_removes_the_stores_of_ended_sessions_only(isolated_user_d
     base = isolated_user_data / run_store.RUNS_FOLDER
     ended = base / "session-999999-dead"  # a crashed session: its lock file is free
     ended.mkdir(parents=True)
-    (ended / run_store.LOCK_FILE).write_bytes(b"")
+    (base / f"session-999999-dead{run_store.LOCK_SUFFIX}").write_bytes(b"")
     (ended / f"{'a' * 32}.afcrun.h5").write_bytes(b"run")
     old_flat, new_flat = base / f"{'b' * 32}.afcrun.h5", base / f"{'c' * 32}.afcrun.h5"
     sidecar = base / "kept.runs.h5"  # a project saved in this folder: its sidecar stays
@@ -90,12 +90,15 @@ def test_a_new_session_removes_the_stores_of_ended_sessions_only(isolated_user_d
     holder = subprocess.Popen(
         [sys.executable, "-c", "import fcntl, sys; f = open(sys.argv[1], 'wb'); "
          "fcntl.flock(f, fcntl.LOCK_EX); print('locked', flush=True); sys.stdin.read()",
-         str(live / run_store.LOCK_FILE)], stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+         str(base / f"session-1-live{run_store.LOCK_SUFFIX}")],
+        stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
     try:
         assert holder.stdout.readline().strip() == "locked"
         mine = run_store.new_store_path().parent
         assert mine.parent == base and mine.name.startswith(f"session-{os.getpid()}-")
         assert not ended.exists() and not old_flat.exists()
+        assert not (base / f"session-999999-dead{run_store.LOCK_SUFFIX}").exists()
+        assert list(mine.iterdir()) == []  # the session's folder holds its stores only
         assert new_flat.exists() and sidecar.exists() and (live / "run.afcrun.h5").exists()
         # Another session starting now sees ours locked, and leaves it.
         assert run_store.remove_stale_stores(base) == [] and mine.is_dir()
