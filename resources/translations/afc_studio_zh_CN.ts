@@ -202,6 +202,10 @@
       <translation>链条</translation>
     </message>
     <message>
+      <source>Chain steel grades</source>
+      <translation>链条钢材等级</translation>
+    </message>
+    <message>
       <source>Sprockets</source>
       <translation>链轮</translation>
     </message>
@@ -215,11 +219,15 @@
     </message>
     <message>
       <source>Frequency converters</source>
-      <translation type="unfinished" />
+      <translation>变频器</translation>
     </message>
     <message>
       <source>CST gearboxes</source>
-      <translation type="unfinished" />
+      <translation>CST 可控启动传动装置</translation>
+    </message>
+    <message>
+      <source>Tensioners</source>
+      <translation>张紧装置</translation>
     </message>
     <message>
       <source>AFC Studio — Component catalog</source>
@@ -276,6 +284,10 @@
     <message>
       <source>Export: {kind}</source>
       <translation>导出：{kind}</translation>
+    </message>
+    <message>
+      <source>Export failed</source>
+      <translation>导出失败</translation>
     </message>
     <message>
       <source>Exported {count} rows to {path}.</source>
@@ -452,6 +464,30 @@
       <translation>链轮</translation>
     </message>
     <message>
+      <source>the catalog has no motor at {voltage:g} V; the project's {layout} is kept</source>
+      <translation>部件库中没有 {voltage:g} V 的电动机；保留项目的 {layout}</translation>
+    </message>
+    <message>
+      <source>even {layout} needs {need:.0f} kW per drive, more than the largest {largest:g} kW motor at {voltage:g} V</source>
+      <translation>即使 {layout} 每台驱动也需 {need:.0f} kW，超过 {voltage:g} V 最大电动机的 {largest:g} kW</translation>
+    </message>
+    <message>
+      <source>{limit:g} kW (the largest {voltage:g} V motor in the catalog)</source>
+      <translation>{limit:g} kW（部件库中最大的 {voltage:g} V 电动机）</translation>
+    </message>
+    <message>
+      <source>{limit:g} kW (the most proposed on one drive)</source>
+      <translation>{limit:g} kW（单驱动建议的上限）</translation>
+    </message>
+    <message>
+      <source>at most {need:.0f} kW per drive (demand × margin), within {limit}</source>
+      <translation>每台驱动至多 {need:.0f} kW（需用功率 × 裕量），不超过 {limit}</translation>
+    </message>
+    <message>
+      <source>; {layout} would need {need:.0f} kW per drive &gt; {limit}</source>
+      <translation>；{layout} 每台驱动需 {need:.0f} kW &gt; {limit}</translation>
+    </message>
+    <message>
       <source>Drive layout</source>
       <translation>驱动布置</translation>
     </message>
@@ -540,11 +576,11 @@
     <name>EngineWarmer</name>
     <message>
       <source>Preparing the simulation engine (compiled once, in the background)…</source>
-      <translation type="unfinished" />
+      <translation>正在准备仿真引擎（仅编译一次，在后台进行）…</translation>
     </message>
     <message>
       <source>The simulation engine is ready.</source>
-      <translation type="unfinished" />
+      <translation>仿真引擎已就绪。</translation>
     </message>
   </context>
   <context>
@@ -1577,12 +1613,16 @@ Recover them?</source>
       <translation>（已过期：设计或工况已更改）</translation>
     </message>
     <message>
+      <source>Drives</source>
+      <translation>驱动</translation>
+    </message>
+    <message>
       <source>Drive type</source>
-      <translation type="unfinished" />
+      <translation>驱动类型</translation>
     </message>
     <message>
       <source>Hydraulic tail tensioner (none: a fixed tail)</source>
-      <translation type="unfinished" />
+      <translation>机尾液压张紧装置（无：机尾固定）</translation>
     </message>
     <message>
       <source>Run</source>
@@ -2435,110 +2475,110 @@ Recover them?</source>
     <name>TensionSurface</name>
     <message>
       <source>Tension</source>
-      <translation type="unfinished">张力</translation>
+      <translation>张力</translation>
     </message>
     <message>
       <source>Tension (kN), bin peak</source>
-      <translation type="unfinished" />
+      <translation>张力 (kN)，时间段峰值</translation>
     </message>
     <message>
       <source>Speed</source>
-      <translation type="unfinished">转速</translation>
+      <translation>速度</translation>
     </message>
     <message>
       <source>Speed (m/s), bin mean</source>
-      <translation type="unfinished" />
+      <translation>速度 (m/s)，时间段均值</translation>
     </message>
   </context>
   <context>
     <name>TensionSurfacePanel</name>
     <message>
       <source>Tension surface (time × place along the loop)</source>
-      <translation type="unfinished" />
+      <translation>张力分布图（时间 × 沿链环位置）</translation>
     </message>
     <message>
       <source>Export PNG…</source>
-      <translation type="unfinished" />
+      <translation>导出 PNG…</translation>
     </message>
     <message>
       <source>Export CSV…</source>
-      <translation type="unfinished">导出 CSV…</translation>
+      <translation>导出 CSV…</translation>
     </message>
     <message>
       <source>No run evaluated yet.</source>
-      <translation type="unfinished">尚未评价任何运行。</translation>
+      <translation>尚未评价任何运行。</translation>
     </message>
     <message>
       <source>Chain tension over time and place</source>
-      <translation type="unfinished" />
+      <translation>链条张力随时间与位置的分布</translation>
     </message>
     <message>
       <source>Place along the loop from the head</source>
-      <translation type="unfinished" />
+      <translation>自机头起沿链环的位置</translation>
     </message>
     <message>
       <source>Time</source>
-      <translation type="unfinished">时间</translation>
+      <translation>时间</translation>
     </message>
     <message>
       <source>tail sprocket (tensioner)</source>
-      <translation type="unfinished" />
+      <translation>机尾链轮（张紧装置）</translation>
     </message>
     <message>
       <source>jam</source>
-      <translation type="unfinished" />
+      <translation>卡链</translation>
     </message>
     <message>
       <source>jam caught</source>
-      <translation type="unfinished" />
+      <translation>卡链发生</translation>
     </message>
     <message>
       <source>Tail tensioner</source>
-      <translation type="unfinished" />
+      <translation>机尾张紧装置</translation>
     </message>
     <message>
       <source>Extension</source>
-      <translation type="unfinished" />
+      <translation>伸出量</translation>
     </message>
     <message>
       <source>cylinder extension</source>
-      <translation type="unfinished" />
+      <translation>油缸伸出量</translation>
     </message>
     <message>
       <source>Show</source>
-      <translation type="unfinished" />
+      <translation>显示</translation>
     </message>
     <message>
       <source>Chain {signal} over time and place: {scenario}</source>
-      <translation type="unfinished" />
+      <translation>链条{signal}随时间与位置的分布：{scenario}</translation>
     </message>
     <message>
       <source>{samples} samples drawn in {rows} time bins of {bin:.3g} s; {places} places along the {loop:g} m loop (the tail sprocket at {tail:g} m).</source>
-      <translation type="unfinished" />
+      <translation>{samples} 个采样点，绘于 {rows} 个时间段（每段 {bin:.3g} s）；沿 {loop:g} m 链环共 {places} 个位置（机尾链轮位于 {tail:g} m）。</translation>
     </message>
     <message>
       <source> Steady tail slack tension {0:.1f} kN.</source>
-      <translation type="unfinished" />
+      <translation> 稳态机尾松边张力 {0:.1f} kN。</translation>
     </message>
     <message>
       <source> Tensioner stroke used {0:.0f} mm, peak pressure {1:.0f} bar.</source>
-      <translation type="unfinished" />
+      <translation> 张紧装置已用行程 {0:.0f} mm，峰值压力 {1:.0f} bar。</translation>
     </message>
     <message>
       <source> Strands a / b carry {0:.0f} / {1:.0f} %; the highest strand tension is {2:.0f} kN, a safety factor of {3:.2f} on one strand's breaking force.</source>
-      <translation type="unfinished" />
+      <translation> 链股 a / b 分别承担 {0:.0f} / {1:.0f} %；最大单股张力 {2:.0f} kN，相对单股破断载荷的安全系数为 {3:.2f}。</translation>
     </message>
     <message>
       <source>Export tension surface</source>
-      <translation type="unfinished" />
+      <translation>导出张力分布图</translation>
     </message>
     <message>
       <source>PNG image (*.png)</source>
-      <translation type="unfinished" />
+      <translation>PNG 图像 (*.png)</translation>
     </message>
     <message>
       <source>CSV table (*.csv)</source>
-      <translation type="unfinished" />
+      <translation>CSV 表格 (*.csv)</translation>
     </message>
   </context>
   <context>
@@ -2981,6 +3021,10 @@ Recover them?</source>
       <translation>机尾</translation>
     </message>
     <message>
+      <source>{end} {number}</source>
+      <translation>{end}{number}</translation>
+    </message>
+    <message>
       <source>{0} turbine</source>
       <translation>{0}涡轮</translation>
     </message>
@@ -3068,11 +3112,19 @@ Recover them?</source>
     <name>fields</name>
     <message>
       <source>'dol' (motor on the supply, with or without coupler as the scenario says), 'vfd' (frequency converter) or 'cst' (controlled-start transmission)</source>
-      <translation type="unfinished" />
+      <translation>'dol'（电动机直接接电网，是否带液力偶合器按工况设定）、'vfd'（变频器）或 'cst'（可控启动传动装置）</translation>
     </message>
     <message>
       <source>A duty cycle: the shearer's pattern repeated, e.g. a shift (needs shearer loading)</source>
-      <translation type="unfinished" />
+      <translation>工作循环：重复采煤机的作业模式，例如一个班次（需采用采煤机装载）</translation>
+    </message>
+    <message>
+      <source>A follower's clutch torque set as a share of its master's</source>
+      <translation>从机离合器转矩设定值占其主机转矩的比例</translation>
+    </message>
+    <message>
+      <source>A follower's control: 'torque' (the master's torque × share) or 'droop' (own speed control, the speed set falling with torque)</source>
+      <translation>从机的控制方式：'torque'（主机转矩 × 份额）或 'droop'（自身速度控制，速度设定值随转矩下降）</translation>
     </message>
     <message>
       <source>A jam (an obstacle catches the chain at a place on the loop)</source>
@@ -3080,11 +3132,31 @@ Recover them?</source>
     </message>
     <message>
       <source>A shift as one scenario: the shearer's pattern (cut to the head, cut back, idle) repeated (needs loading.mode 'shearer')</source>
-      <translation type="unfinished" />
+      <translation>以一个工况模拟一个班次：重复采煤机的作业模式（向机头割煤、返回割煤、停机等待）（需 loading.mode 为 'shearer'）</translation>
+    </message>
+    <message>
+      <source>A study figure's name or a parameter's path</source>
+      <translation>研究指标的名称或参数的路径</translation>
+    </message>
+    <message>
+      <source>A torque follower's torque set as a share of its master's motor torque</source>
+      <translation>转矩从机的转矩设定值占其主机电动机转矩的比例</translation>
+    </message>
+    <message>
+      <source>A vocabulary figure (afc_studio.study.figures) or a run-summary path such as steady.chain_speed_m_s or extremes.motor_max_power_kW[0]; empty = the name</source>
+      <translation>词汇表中的指标（afc_studio.study.figures）或运行摘要路径，如 steady.chain_speed_m_s 或 extremes.motor_max_power_kW[0]；空 = 取名称</translation>
+    </message>
+    <message>
+      <source>Accepted RMS deviation, in the column's unit</source>
+      <translation>允许的均方根偏差，单位同该列</translation>
+    </message>
+    <message>
+      <source>Accepted deviation; residuals are divided by it</source>
+      <translation>允许偏差；残差除以该值</translation>
     </message>
     <message>
       <source>Accumulator gas volume at the set pretension (pressure mode)</source>
-      <translation type="unfinished" />
+      <translation>设定预紧力下蓄能器的气体容积（压力模式）</translation>
     </message>
     <message>
       <source>Active (turbine) diameter D</source>
@@ -3120,7 +3192,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Bulk modulus of the oil closed in the cylinder (automatic mode)</source>
-      <translation type="unfinished" />
+      <translation>封闭在油缸内油液的体积弹性模量（自动模式）</translation>
     </message>
     <message>
       <source>Bulk on the loaded run</source>
@@ -3132,11 +3204,23 @@ Recover them?</source>
     </message>
     <message>
       <source>CST clutch settings; none = the defaults</source>
-      <translation type="unfinished" />
+      <translation>CST 离合器设置；无 = 默认值</translation>
+    </message>
+    <message>
+      <source>CSV file, relative to the project file</source>
+      <translation>CSV 文件，相对于项目文件的路径</translation>
     </message>
     <message>
       <source>Catalog designation</source>
       <translation>产品型号</translation>
+    </message>
+    <message>
+      <source>Catalog designation of the CST gearbox</source>
+      <translation>CST 传动装置的产品型号</translation>
+    </message>
+    <message>
+      <source>Catalog designation of the converter</source>
+      <translation>变频器的产品型号</translation>
     </message>
     <message>
       <source>Chain arrangement it takes (single-centre, twin, double-centre); empty = any of its strand count</source>
@@ -3152,7 +3236,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Chain model: one equivalent strand, or two strands coupled at every flight (each with its own stiffness and length)</source>
-      <translation type="unfinished" />
+      <translation>链条模型：一根等效链股，或在每块刮板处耦合的两根链股（各有其刚度和长度）</translation>
     </message>
     <message>
       <source>Chain pretension at standstill</source>
@@ -3184,11 +3268,43 @@ Recover them?</source>
     </message>
     <message>
       <source>Chordal action: the chain speed pulses with the sprocket's angle over each tooth pitch (pitch radius between r·cos(π/z) and r)</source>
-      <translation type="unfinished" />
+      <translation>多边形效应：链速随链轮转角在每个齿距内脉动（节圆半径在 r·cos(π/z) 与 r 之间变化）</translation>
+    </message>
+    <message>
+      <source>Closed loop's gain: full pressures per rated chain speed (or rated torque) of error</source>
+      <translation>闭环增益：每单位额定链速（或额定转矩）偏差对应的满压力倍数</translation>
+    </message>
+    <message>
+      <source>Closed loop's integral time</source>
+      <translation>闭环积分时间</translation>
+    </message>
+    <message>
+      <source>Clutch pressure: 'ramp' (rises over the ramp time) or 'speed' (closed loop on the chain speed following a ramp); a follower closes its loop on load share</source>
+      <translation>离合器压力：'ramp'（在斜坡时间内升高）或 'speed'（按斜坡链速参考闭环控制）；从机按负载分配闭环控制</translation>
+    </message>
+    <message>
+      <source>Column</source>
+      <translation>列</translation>
+    </message>
+    <message>
+      <source>Column name in the CSV file</source>
+      <translation>CSV 文件中的列名</translation>
+    </message>
+    <message>
+      <source>Column name, e.g. tail_tension_kN</source>
+      <translation>列名，如 tail_tension_kN</translation>
+    </message>
+    <message>
+      <source>Column of time in s</source>
+      <translation>时间列（s）</translation>
     </message>
     <message>
       <source>Control mode</source>
-      <translation type="unfinished" />
+      <translation>控制模式</translation>
+    </message>
+    <message>
+      <source>Control volume of a per-volume signal</source>
+      <translation>逐控制体信号的控制体编号</translation>
     </message>
     <message>
       <source>Control volumes in the chain loop (even)</source>
@@ -3200,11 +3316,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Converter efficiency</source>
-      <translation type="unfinished" />
+      <translation>变频器效率</translation>
     </message>
     <message>
       <source>Converter settings; none = the defaults</source>
-      <translation type="unfinished" />
+      <translation>变频器设置；无 = 默认值</translation>
+    </message>
+    <message>
+      <source>Converter's torque limit, share of the motor's rated torque</source>
+      <translation>变频器转矩限值，占电动机额定转矩的比例</translation>
     </message>
     <message>
       <source>Conveying length</source>
@@ -3217,6 +3337,10 @@ Recover them?</source>
     <message>
       <source>Conveyor type designation</source>
       <translation>输送机型号</translation>
+    </message>
+    <message>
+      <source>Count</source>
+      <translation>点数</translation>
     </message>
     <message>
       <source>Coupler</source>
@@ -3236,11 +3360,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Cst</source>
-      <translation type="unfinished" />
+      <translation>CST</translation>
+    </message>
+    <message>
+      <source>Current loop's lag: the torque follows its command with this time constant</source>
+      <translation>电流环滞后：转矩以此时间常数跟随其指令</translation>
     </message>
     <message>
       <source>Current loop's time constant</source>
-      <translation type="unfinished" />
+      <translation>电流环时间常数</translation>
     </message>
     <message>
       <source>Customer</source>
@@ -3248,15 +3376,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Cylinder pressure the controller holds (signal pressure)</source>
-      <translation type="unfinished" />
+      <translation>控制器保持的油缸压力（信号 pressure）</translation>
     </message>
     <message>
       <source>Cylinder speed commanded per bar of pressure error</source>
-      <translation type="unfinished" />
+      <translation>每 bar 压力偏差指令的油缸速度</translation>
     </message>
     <message>
       <source>Cylinder speed commanded per kN of tension error</source>
-      <translation type="unfinished" />
+      <translation>每 kN 张力偏差指令的油缸速度</translation>
     </message>
     <message>
       <source>Damping ratio of one control volume's spring–damper</source>
@@ -3275,12 +3403,16 @@ Recover them?</source>
       <translation>设计研究：在基准工况上进行参数扫描、抽样和优化</translation>
     </message>
     <message>
+      <source>Differential evolution: population per parameter</source>
+      <translation>差分进化：每个参数的种群规模</translation>
+    </message>
+    <message>
       <source>Direction the shearer cuts in first (it turns at the face ends)</source>
       <translation>采煤机起始割煤方向（在工作面端头折返）</translation>
     </message>
     <message>
       <source>Distance between flights along the chain (twin model)</source>
-      <translation type="unfinished" />
+      <translation>沿链条的刮板间距（双股模型）</translation>
     </message>
     <message>
       <source>Distance between head and tail sprocket centres (follows length − overhangs)</source>
@@ -3292,11 +3424,19 @@ Recover them?</source>
     </message>
     <message>
       <source>Drive type</source>
-      <translation type="unfinished" />
+      <translation>驱动类型</translation>
     </message>
     <message>
       <source>Drive whose motor trips off the supply (its name: head, tail, or head1, head2 … when an end has several)</source>
       <translation>电动机断电跳闸的驱动（其名称：head、tail，一端有多台时为 head1、head2 …）</translation>
+    </message>
+    <message>
+      <source>Drive whose torque or speed this one follows (a follower); empty = speed-controlled master</source>
+      <translation>本驱动跟随其转矩或转速的驱动（从机）；空 = 速度控制的主机</translation>
+    </message>
+    <message>
+      <source>Drive whose torque this one shares (closed loop on load share); empty = its own control</source>
+      <translation>本驱动分担其转矩的驱动（按负载分配闭环控制）；空 = 自身控制</translation>
     </message>
     <message>
       <source>Drives at the head (main gate)</source>
@@ -3312,7 +3452,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Duty cycle</source>
-      <translation type="unfinished" />
+      <translation>工作循环</translation>
     </message>
     <message>
       <source>Effective inertia of each shaft, input first (one more than stages)</source>
@@ -3323,12 +3463,20 @@ Recover them?</source>
       <translation>有效节圆半径 r</translation>
     </message>
     <message>
+      <source>Element</source>
+      <translation>控制体</translation>
+    </message>
+    <message>
       <source>End</source>
       <translation>所在端</translation>
     </message>
     <message>
       <source>End share</source>
       <translation>本端份额</translation>
+    </message>
+    <message>
+      <source>Engine runs (one scenario each)</source>
+      <translation>仿真运行次数（每次一个工况）</translation>
     </message>
     <message>
       <source>Engineer</source>
@@ -3339,12 +3487,16 @@ Recover them?</source>
       <translation>dq 模型的等效电路；留空 = 按铭牌估算</translation>
     </message>
     <message>
+      <source>Explicit values (the field's unit)</source>
+      <translation>给定取值（该字段的单位）</translation>
+    </message>
+    <message>
       <source>Exponent κ of the gas law p·V^κ = const (1 isothermal, 1.4 adiabatic)</source>
-      <translation type="unfinished" />
+      <translation>气体状态方程 p·V^κ = 常数 的指数 κ（1 为等温，1.4 为绝热）</translation>
     </message>
     <message>
       <source>Extension of the cylinder when the pretension is set</source>
-      <translation type="unfinished" />
+      <translation>设定预紧力时的油缸伸出量</translation>
     </message>
     <message>
       <source>Extra chain in the loop beyond 2 × centre distance + sprocket wraps (slack at the drives)</source>
@@ -3356,7 +3508,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Fastest the controller extends or retracts (its pump's rate limit)</source>
-      <translation type="unfinished" />
+      <translation>控制器伸出或缩回的最大速度（其油泵的流量限制）</translation>
     </message>
     <message>
       <source>Feed multiplier during the surge</source>
@@ -3365,6 +3517,22 @@ Recover them?</source>
     <message>
       <source>Feeding begins</source>
       <translation>开始给料</translation>
+    </message>
+    <message>
+      <source>Field path, e.g. friction.loaded.sliding</source>
+      <translation>字段路径，如 friction.loaded.sliding</translation>
+    </message>
+    <message>
+      <source>Field path, e.g. scenario.pretension_kN</source>
+      <translation>字段路径，如 scenario.pretension_kN</translation>
+    </message>
+    <message>
+      <source>Fields that follow this parameter</source>
+      <translation>随此参数变化的字段</translation>
+    </message>
+    <message>
+      <source>Figure</source>
+      <translation>指标</translation>
     </message>
     <message>
       <source>Figures</source>
@@ -3383,6 +3551,10 @@ Recover them?</source>
       <translation>充液率，1 = 全工作充液</translation>
     </message>
     <message>
+      <source>First value of a range</source>
+      <translation>范围的起始值</translation>
+    </message>
+    <message>
       <source>Fits of unknown parameters to published or measured figures, with their last result</source>
       <translation>未知参数对公布或实测指标的拟合，及其最近结果</translation>
     </message>
@@ -3399,24 +3571,32 @@ Recover them?</source>
       <translation>装有液力偶合器（关闭：电动机与减速器刚性连接）</translation>
     </message>
     <message>
+      <source>For per-drive figures: mean or max over the drives, or a drive's name (head, tail, head1, head2 …)</source>
+      <translation>对逐驱动指标：各驱动的平均值或最大值，或某驱动的名称（head、tail、head1、head2 …）</translation>
+    </message>
+    <message>
       <source>Force of the obstacle while the volume still moves</source>
       <translation>控制体仍在运动时障碍物的阻挡力</translation>
     </message>
     <message>
       <source>Friction area of one face</source>
-      <translation type="unfinished" />
+      <translation>单个摩擦面的面积</translation>
     </message>
     <message>
       <source>Friction coefficient μ of the wet discs</source>
-      <translation type="unfinished" />
+      <translation>湿式摩擦片的摩擦系数 μ</translation>
     </message>
     <message>
       <source>Friction faces of the disc pack</source>
-      <translation type="unfinished" />
+      <translation>摩擦片组的摩擦面数</translation>
     </message>
     <message>
       <source>Friction μ between chain/bulk and chute in bends</source>
       <translation>弯曲段链条/物料与溜槽间的摩擦系数 μ</translation>
+    </message>
+    <message>
+      <source>From the Jacobian, with the tolerances as σ</source>
+      <translation>由雅可比矩阵求得，以容差作为 σ</translation>
     </message>
     <message>
       <source>Gearbox</source>
@@ -3431,16 +3611,24 @@ Recover them?</source>
       <translation>各驱动的减速器</translation>
     </message>
     <message>
+      <source>Generations or iterations at most</source>
+      <translation>最大代数或迭代次数</translation>
+    </message>
+    <message>
+      <source>Grid points over lower … upper</source>
+      <translation>下限 … 上限之间的网格点数</translation>
+    </message>
+    <message>
       <source>Half width of the band round the set point where it does nothing</source>
-      <translation type="unfinished" />
+      <translation>设定点附近不动作区间的半宽</translation>
     </message>
     <message>
       <source>Half width of the pressure deadband</source>
-      <translation type="unfinished" />
+      <translation>压力死区的半宽</translation>
     </message>
     <message>
       <source>Haulage m</source>
-      <translation type="unfinished" />
+      <translation>牵引速度</translation>
     </message>
     <message>
       <source>Head overhang: conveying length beyond the head sprocket centre</source>
@@ -3460,7 +3648,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Highest clutch pressure</source>
-      <translation type="unfinished" />
+      <translation>离合器最高压力</translation>
     </message>
     <message>
       <source>Highest rated power at the reference speed</source>
@@ -3471,16 +3659,28 @@ Recover them?</source>
       <translation>稳态电动机功率占额定功率的最高比例</translation>
     </message>
     <message>
+      <source>Highest value of a sample or an optimisation</source>
+      <translation>抽样或优化的最大值</translation>
+    </message>
+    <message>
+      <source>Highest value the fit may try (the field's unit)</source>
+      <translation>拟合可尝试的最大值（该字段的单位）</translation>
+    </message>
+    <message>
       <source>Hours the pattern repeats for (0 = the given repeats)</source>
-      <translation type="unfinished" />
+      <translation>作业模式重复的小时数（0 = 按给定次数）</translation>
     </message>
     <message>
       <source>How the run ended</source>
       <translation>运行的结束方式</translation>
     </message>
     <message>
+      <source>Hydraulic lag: the pressure follows its command with this time constant</source>
+      <translation>液压滞后：压力以此时间常数跟随其指令</translation>
+    </message>
+    <message>
       <source>Hydraulic tail tensioner (None: a fixed tail, the loop length set once)</source>
-      <translation type="unfinished" />
+      <translation>机尾液压张紧装置（无：机尾固定，链环长度一次设定）</translation>
     </message>
     <message>
       <source>ISO 8601 time, UTC</source>
@@ -3489,6 +3689,10 @@ Recover them?</source>
     <message>
       <source>Impeller-shaft inertia J_Fin</source>
       <translation>泵轮轴转动惯量 J_Fin</translation>
+    </message>
+    <message>
+      <source>Initial</source>
+      <translation>初值</translation>
     </message>
     <message>
       <source>Input speed the power range applies at (power ∝ speed³)</source>
@@ -3523,16 +3727,32 @@ Recover them?</source>
       <translation>Karnopp 零速带宽 DV</translation>
     </message>
     <message>
+      <source>Key path in the run summary</source>
+      <translation>运行摘要中的键路径</translation>
+    </message>
+    <message>
       <source>Kind</source>
-      <translation type="unfinished" />
+      <translation>类型</translation>
+    </message>
+    <message>
+      <source>Label of the target in reports</source>
+      <translation>报告中该目标的标签</translation>
+    </message>
+    <message>
+      <source>Largest allowed value</source>
+      <translation>允许的最大值</translation>
     </message>
     <message>
       <source>Last result</source>
       <translation>最近结果</translation>
     </message>
     <message>
+      <source>Last value of a range (included when on a step)</source>
+      <translation>范围的终止值（落在步长上时包含在内）</translation>
+    </message>
+    <message>
       <source>Length beyond the nominal loop (a replaced section, a mismatched pair)</source>
-      <translation type="unfinished" />
+      <translation>超出名义链环的长度（更换过的链段、不匹配的链对）</translation>
     </message>
     <message>
       <source>Length l of one line pan</source>
@@ -3548,7 +3768,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Length of the segment; 0 = a cut until the shearer reaches the face end (its distance over the haulage speed)</source>
-      <translation type="unfinished" />
+      <translation>该段时长；0 = 割煤直至采煤机到达工作面端头（其距离除以牵引速度）</translation>
     </message>
     <message>
       <source>Length of the surge</source>
@@ -3556,7 +3776,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Length offset</source>
-      <translation type="unfinished" />
+      <translation>长度偏差</translation>
     </message>
     <message>
       <source>Link pitch p</source>
@@ -3591,6 +3811,10 @@ Recover them?</source>
       <translation>煤的松散密度</translation>
     </message>
     <message>
+      <source>Lower</source>
+      <translation>下限</translation>
+    </message>
+    <message>
       <source>Lowest acceptable safety factor, breaking force over maximum dynamic tension</source>
       <translation>最低允许安全系数（破断载荷 / 最大动张力）</translation>
     </message>
@@ -3607,12 +3831,20 @@ Recover them?</source>
       <translation>参考转速下的最小额定功率</translation>
     </message>
     <message>
+      <source>Lowest value of a sample or an optimisation</source>
+      <translation>抽样或优化的最小值</translation>
+    </message>
+    <message>
+      <source>Lowest value the fit may try (the field's unit)</source>
+      <translation>拟合可尝试的最小值（该字段的单位）</translation>
+    </message>
+    <message>
       <source>Magnetizing reactance X_m</source>
       <translation>励磁电抗 X_m</translation>
     </message>
     <message>
       <source>Mass of the sliding tail frame with its sprocket (and drive)</source>
-      <translation type="unfinished" />
+      <translation>可滑动机尾架连同链轮（及驱动）的质量</translation>
     </message>
     <message>
       <source>Maximum angle α′ between adjacent pans</source>
@@ -3620,7 +3852,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Mean friction radius of the discs</source>
-      <translation type="unfinished" />
+      <translation>摩擦片的平均摩擦半径</translation>
     </message>
     <message>
       <source>Mean inclination of the face; &gt; 0 climbs toward the head</source>
@@ -3636,7 +3868,11 @@ Recover them?</source>
     </message>
     <message>
       <source>Mode of the tail tensioner in this scenario (project: the tensioner's own mode)</source>
-      <translation type="unfinished" />
+      <translation>本工况中机尾张紧装置的模式（project：张紧装置自身的模式）</translation>
+    </message>
+    <message>
+      <source>Model</source>
+      <translation>模型值</translation>
     </message>
     <message>
       <source>Motor</source>
@@ -3649,6 +3885,10 @@ Recover them?</source>
     <message>
       <source>Motor of each drive</source>
       <translation>各驱动的电动机</translation>
+    </message>
+    <message>
+      <source>Motor speed set, share of its rated speed</source>
+      <translation>电动机转速设定值，占其额定转速的比例</translation>
     </message>
     <message>
       <source>Motor switch-on time of each drive</source>
@@ -3665,6 +3905,14 @@ Recover them?</source>
     <message>
       <source>Name</source>
       <translation>名称</translation>
+    </message>
+    <message>
+      <source>Name of the base scenario</source>
+      <translation>基准工况的名称</translation>
+    </message>
+    <message>
+      <source>Normalized</source>
+      <translation>归一化</translation>
     </message>
     <message>
       <source>Number of chain strands</source>
@@ -3684,11 +3932,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Oil in hoses and cylinder ends beside the swept volume (automatic mode)</source>
-      <translation type="unfinished" />
+      <translation>工作容积以外软管和油缸端部中的油液（自动模式）</translation>
+    </message>
+    <message>
+      <source>On bound</source>
+      <translation>位于边界</translation>
     </message>
     <message>
       <source>Opening pressure of the relief valve on the cylinder</source>
-      <translation type="unfinished" />
+      <translation>油缸安全阀的开启压力</translation>
     </message>
     <message>
       <source>Optimisation</source>
@@ -3708,23 +3960,47 @@ Recover them?</source>
     </message>
     <message>
       <source>Overload: torque limit, share of the motor's rated torque</source>
-      <translation type="unfinished" />
+      <translation>过载：转矩限值，占电动机额定转矩的比例</translation>
     </message>
     <message>
       <source>Parameters</source>
       <translation>参数</translation>
     </message>
     <message>
+      <source>Path</source>
+      <translation>路径</translation>
+    </message>
+    <message>
+      <source>Path of the field that follows</source>
+      <translation>跟随字段的路径</translation>
+    </message>
+    <message>
       <source>Piston area of the cylinders together (two of 160 mm bore: 402 cm²)</source>
-      <translation type="unfinished" />
+      <translation>全部油缸的活塞总面积（两个 160 mm 缸径：402 cm²）</translation>
     </message>
     <message>
       <source>Place of the jam: distance from the head sprocket along the face</source>
       <translation>卡链位置：沿工作面距机头链轮的距离</translation>
     </message>
     <message>
+      <source>Plausible</source>
+      <translation>合理范围</translation>
+    </message>
+    <message>
+      <source>Points of a sample (lhs, sobol; base N of saltelli)</source>
+      <translation>抽样点数（lhs、sobol；saltelli 为基数 N）</translation>
+    </message>
+    <message>
+      <source>Points the window is resampled to</source>
+      <translation>时间窗重采样的点数</translation>
+    </message>
+    <message>
       <source>Power ratio K = P_head / P_tail</source>
       <translation>功率比 K = P_机头 / P_机尾</translation>
+    </message>
+    <message>
+      <source>Pressure ramp to full, or the chain speed reference's ramp</source>
+      <translation>压力升至满压的斜坡时间，或链速参考的斜坡时间</translation>
     </message>
     <message>
       <source>Pretension</source>
@@ -3733,6 +4009,18 @@ Recover them?</source>
     <message>
       <source>Project metadata for the report</source>
       <translation>报告用的项目信息</translation>
+    </message>
+    <message>
+      <source>Random seed of a sample</source>
+      <translation>抽样的随机种子</translation>
+    </message>
+    <message>
+      <source>Random seed of differential evolution</source>
+      <translation>差分进化的随机种子</translation>
+    </message>
+    <message>
+      <source>Range of physically plausible values; the bounds must lie inside it</source>
+      <translation>物理上合理的取值范围；上下限须位于其内</translation>
     </message>
     <message>
       <source>Rated capacity</source>
@@ -3748,7 +4036,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Rated output current</source>
-      <translation type="unfinished" />
+      <translation>额定输出电流</translation>
     </message>
     <message>
       <source>Rated output torque</source>
@@ -3775,8 +4063,20 @@ Recover them?</source>
       <translation>各级传动比，自输入至输出</translation>
     </message>
     <message>
+      <source>Ratio of the tied field to the parameter</source>
+      <translation>关联字段与该参数之比</translation>
+    </message>
+    <message>
+      <source>Reason</source>
+      <translation>依据</translation>
+    </message>
+    <message>
       <source>Required capacity: the design's (stage 1) and a run's steady capacity (stage 3)</source>
       <translation>要求运量：设计运量（第 1 阶段）与仿真稳态运量（第 3 阶段）</translation>
+    </message>
+    <message>
+      <source>Residual</source>
+      <translation>残差</translation>
     </message>
     <message>
       <source>Resistance coefficient μ0 of the loaded run</source>
@@ -3809,6 +4109,10 @@ Recover them?</source>
     <message>
       <source>Rotor resistance per phase</source>
       <translation>每相转子电阻</translation>
+    </message>
+    <message>
+      <source>Round the ramp's ends (S-curve: no jerk at start and end)</source>
+      <translation>斜坡两端圆滑过渡（S 曲线：起止无冲击）</translation>
     </message>
     <message>
       <source>Round-link wire diameter d</source>
@@ -3867,6 +4171,10 @@ Recover them?</source>
       <translation>运行所属的工况（随重命名更新）</translation>
     </message>
     <message>
+      <source>Scenario whose run gives the model's value</source>
+      <translation>提供模型值的运行所属工况</translation>
+    </message>
+    <message>
       <source>Seed</source>
       <translation>随机种子</translation>
     </message>
@@ -3879,12 +4187,16 @@ Recover them?</source>
       <translation>时间序列</translation>
     </message>
     <message>
+      <source>Share of each figure's variance per parameter</source>
+      <translation>各参数对每个指标方差的贡献份额</translation>
+    </message>
+    <message>
       <source>Share of its end's power (all drives at an end give one, summing to 1; none = equal shares)</source>
       <translation>在本端功率中的份额（一端的所有驱动都给出，合计为 1；都不给 = 平均分担）</translation>
     </message>
     <message>
       <source>Share of the chain's axial stiffness EA this strand has</source>
-      <translation type="unfinished" />
+      <translation>该链股所占链条轴向刚度 EA 的份额</translation>
     </message>
     <message>
       <source>Shearer's distance from the head at the start</source>
@@ -3896,11 +4208,19 @@ Recover them?</source>
     </message>
     <message>
       <source>Shearer's haulage speed while it cuts</source>
-      <translation type="unfinished" />
+      <translation>采煤机割煤时的牵引速度</translation>
     </message>
     <message>
       <source>Shortest acceptable chain fatigue life when the scenario's duty repeats</source>
       <translation>工况重复运行时链条的最短允许疲劳寿命</translation>
+    </message>
+    <message>
+      <source>Signal</source>
+      <translation>信号</translation>
+    </message>
+    <message>
+      <source>Signal name of the simulation result</source>
+      <translation>仿真结果的信号名</translation>
     </message>
     <message>
       <source>Simulated time</source>
@@ -3916,7 +4236,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Slack tension the controller holds (signal slack_tension)</source>
-      <translation type="unfinished" />
+      <translation>控制器保持的松边张力（信号 slack_tension）</translation>
     </message>
     <message>
       <source>Sliding friction coefficient μ_c</source>
@@ -3924,11 +4244,31 @@ Recover them?</source>
     </message>
     <message>
       <source>Sliding friction of the frame on its base</source>
-      <translation type="unfinished" />
+      <translation>机尾架在底座上的滑动摩擦</translation>
+    </message>
+    <message>
+      <source>Smallest allowed value</source>
+      <translation>允许的最小值</translation>
+    </message>
+    <message>
+      <source>Speed controller's gain: rated torques per rated speed of error</source>
+      <translation>速度控制器增益：每单位额定转速偏差对应的额定转矩倍数</translation>
+    </message>
+    <message>
+      <source>Speed controller's integral time</source>
+      <translation>速度控制器积分时间</translation>
+    </message>
+    <message>
+      <source>Speed ramp from standstill to the speed set</source>
+      <translation>自静止升至转速设定值的斜坡时间</translation>
     </message>
     <message>
       <source>Speed ratios i = turbine/impeller of the λ table, rising from 0 to 1</source>
       <translation>λ 表的转速比 i = 涡轮/泵轮，由 0 增至 1</translation>
+    </message>
+    <message>
+      <source>Speed set's fall at rated torque in speed control (give a droop follower and its master the same: they share alike)</source>
+      <translation>速度控制中额定转矩下速度设定值的下降量（下垂从机与其主机取相同值时负载均分）</translation>
     </message>
     <message>
       <source>Sprocket</source>
@@ -3951,6 +4291,10 @@ Recover them?</source>
       <translation>数值来源的标准、样本或说明</translation>
     </message>
     <message>
+      <source>Start</source>
+      <translation>起始值</translation>
+    </message>
+    <message>
       <source>Start delay</source>
       <translation>起动延时</translation>
     </message>
@@ -3963,6 +4307,10 @@ Recover them?</source>
       <translation>冲击给料开始时刻</translation>
     </message>
     <message>
+      <source>Start value; empty = the project's value (1 for a coupler factor)</source>
+      <translation>初值；空 = 项目中的值（偶合器系数为 1）</translation>
+    </message>
+    <message>
       <source>Started</source>
       <translation>开始时间</translation>
     </message>
@@ -3972,7 +4320,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Static friction of the frame on its base</source>
-      <translation type="unfinished" />
+      <translation>机尾架在底座上的静摩擦</translation>
     </message>
     <message>
       <source>Stator leakage reactance X_σs</source>
@@ -3987,6 +4335,10 @@ Recover them?</source>
       <translation>状态</translation>
     </message>
     <message>
+      <source>Std error</source>
+      <translation>标准误差</translation>
+    </message>
+    <message>
       <source>Steel grade (B, C, D)</source>
       <translation>钢级（B、C、D）</translation>
     </message>
@@ -3995,16 +4347,28 @@ Recover them?</source>
       <translation>链条所标的钢级（B、C、D）</translation>
     </message>
     <message>
+      <source>Step</source>
+      <translation>步长</translation>
+    </message>
+    <message>
+      <source>Step of a range</source>
+      <translation>范围的步长</translation>
+    </message>
+    <message>
       <source>Stiffness of one flight against the two strands' relative displacement (twin model)</source>
-      <translation type="unfinished" />
+      <translation>单块刮板抵抗两链股相对位移的刚度（双股模型）</translation>
     </message>
     <message>
       <source>Stiffness of the end stops at either end of the stroke</source>
-      <translation type="unfinished" />
+      <translation>行程两端限位挡块的刚度</translation>
     </message>
     <message>
       <source>Stiffness share</source>
-      <translation type="unfinished" />
+      <translation>刚度份额</translation>
+    </message>
+    <message>
+      <source>Stop</source>
+      <translation>终止值</translation>
     </message>
     <message>
       <source>Strands in the pan: single-centre (1), twin outboard (2), double-centre (2); empty for other strand counts</source>
@@ -4012,7 +4376,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Stroke of the cylinder</source>
-      <translation type="unfinished" />
+      <translation>油缸行程</translation>
     </message>
     <message>
       <source>Summary</source>
@@ -4039,12 +4403,28 @@ Recover them?</source>
       <translation>无机尾驱动时的机尾链轮（从动轮）；此时必需，否则不用</translation>
     </message>
     <message>
+      <source>Target</source>
+      <translation>目标值</translation>
+    </message>
+    <message>
+      <source>Target value (empty for a series: RMS of residuals)</source>
+      <translation>目标值（时间序列为空：残差均方根）</translation>
+    </message>
+    <message>
+      <source>Target value, in the figure's unit</source>
+      <translation>目标值，单位同该指标</translation>
+    </message>
+    <message>
+      <source>Target value, in the signal's unit</source>
+      <translation>目标值，单位同该信号</translation>
+    </message>
+    <message>
       <source>Targets</source>
       <translation>目标</translation>
     </message>
     <message>
       <source>Tensioner mode</source>
-      <translation type="unfinished" />
+      <translation>张紧模式</translation>
     </message>
     <message>
       <source>The GUI's three stages (design, simulation, evaluation) when the file was saved; None in files from before they were kept</source>
@@ -4052,7 +4432,7 @@ Recover them?</source>
     </message>
     <message>
       <source>The controller holds once a jam is caught (signalled by the face's control), for the rest of the run</source>
-      <translation type="unfinished" />
+      <translation>一旦检测到卡链（由工作面控制系统发出信号），控制器在剩余运行中保持不动</translation>
     </message>
     <message>
       <source>The drives: those at the head first, then those at the tail</source>
@@ -4063,8 +4443,16 @@ Recover them?</source>
       <translation>最小张力须高于此值（≤ 0 即为松链）</translation>
     </message>
     <message>
+      <source>The model's value at the fitted parameters</source>
+      <translation>拟合参数下的模型值</translation>
+    </message>
+    <message>
+      <source>The motor runs up unloaded; the clutch starts to close this long after switch-on</source>
+      <translation>电动机空载起动；合闸后经过此时间离合器开始闭合</translation>
+    </message>
+    <message>
       <source>The pattern: cuts toward the head or tail and idle times, in order</source>
-      <translation type="unfinished" />
+      <translation>作业模式：依次为向机头或机尾割煤及停机时间</translation>
     </message>
     <message>
       <source>The project file text</source>
@@ -4072,7 +4460,11 @@ Recover them?</source>
     </message>
     <message>
       <source>The two strands a and b of the twin model (used when strand_model is twin)</source>
-      <translation type="unfinished" />
+      <translation>双股模型的两根链股 a 和 b（strand_model 为 twin 时使用）</translation>
+    </message>
+    <message>
+      <source>Tied</source>
+      <translation>关联字段</translation>
     </message>
     <message>
       <source>Time</source>
@@ -4080,7 +4472,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Time from catching the jam until the controller holds</source>
-      <translation type="unfinished" />
+      <translation>自检测到卡链至控制器保持的时间</translation>
     </message>
     <message>
       <source>Time of the trip</source>
@@ -4100,7 +4492,15 @@ Recover them?</source>
     </message>
     <message>
       <source>Times the pattern runs (0 = for the given hours)</source>
-      <translation type="unfinished" />
+      <translation>作业模式运行次数（0 = 按给定小时数）</translation>
+    </message>
+    <message>
+      <source>Tolerance</source>
+      <translation>容差</translation>
+    </message>
+    <message>
+      <source>Tolerance on the parameter (boundary, bounded scalar; its unit) or relative on the objective (differential evolution)</source>
+      <translation>参数的容差（boundary、bounded scalar；参数的单位）或目标函数的相对容差（差分进化）</translation>
     </message>
     <message>
       <source>Torque coefficient λ(i), falling to 0 at i = 1</source>
@@ -4135,8 +4535,36 @@ Recover them?</source>
       <translation>唯一的工况名称</translation>
     </message>
     <message>
+      <source>Unique study name</source>
+      <translation>唯一的研究名称</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Unit of the measured column (kW, kN, r/min, …)</source>
+      <translation>实测列的单位（kW、kN、r/min、…）</translation>
+    </message>
+    <message>
+      <source>Unit of value and tolerance (for reports)</source>
+      <translation>目标值和容差的单位（用于报告）</translation>
+    </message>
+    <message>
+      <source>Upper</source>
+      <translation>上限</translation>
+    </message>
+    <message>
       <source>Usable chute cross-section for the bulk</source>
       <translation>中部槽可用装载断面</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Values</source>
+      <translation>取值</translation>
     </message>
     <message>
       <source>Version of this file format</source>
@@ -4144,7 +4572,7 @@ Recover them?</source>
     </message>
     <message>
       <source>Vfd</source>
-      <translation type="unfinished" />
+      <translation>变频器</translation>
     </message>
     <message>
       <source>Viscous friction per tonne of volume mass</source>
@@ -4156,39 +4584,87 @@ Recover them?</source>
     </message>
     <message>
       <source>Wear elongation</source>
-      <translation type="unfinished" />
+      <translation>磨损伸长</translation>
     </message>
     <message>
       <source>Wear elongation of the strand</source>
-      <translation type="unfinished" />
+      <translation>该链股的磨损伸长</translation>
     </message>
     <message>
       <source>What the automatic controller measures: the lower of the two tensions at the tail sprocket, or the cylinder pressure</source>
-      <translation type="unfinished" />
+      <translation>自动控制器的测量量：机尾链轮处两侧张力中的较小者，或油缸压力</translation>
     </message>
     <message>
       <source>What the shearer does: cut toward the head, toward the tail, or idle</source>
-      <translation type="unfinished" />
+      <translation>采煤机的动作：向机头割煤、向机尾割煤或停机等待</translation>
+    </message>
+    <message>
+      <source>When the fit finished, ISO 8601 UTC</source>
+      <translation>拟合完成时间，ISO 8601 UTC</translation>
     </message>
     <message>
       <source>Where the sliding friction comes from: 'own' (these values), 'design' (stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else μ0 and μx); static keeps its ratio to sliding</source>
       <translation>滑动摩擦的来源：'own'（此处数值）、'design'（第 1 阶段的系数 μ0 与 μx）或 'calibration'（项目标定的拟合值，否则为 μ0 与 μx）；静摩擦保持与滑动摩擦之比</translation>
     </message>
     <message>
+      <source>Why the value is unknown and where the range comes from</source>
+      <translation>该值未知的原因及范围的来源</translation>
+    </message>
+    <message>
+      <source>Window end, s; empty = the end of the run</source>
+      <translation>时间窗终点，s；空 = 运行结束</translation>
+    </message>
+    <message>
+      <source>Window end, s; empty = the last common time</source>
+      <translation>时间窗终点，s；空 = 最后的公共时刻</translation>
+    </message>
+    <message>
+      <source>Window start, s</source>
+      <translation>时间窗起点，s</translation>
+    </message>
+    <message>
       <source>Working fluid density ρ_F</source>
       <translation>工作液密度 ρ_F</translation>
+    </message>
+    <message>
+      <source>automatic (controller)</source>
+      <translation>automatic（自动控制）</translation>
+    </message>
+    <message>
+      <source>calibration (the fitted values)</source>
+      <translation>calibration（拟合值）</translation>
     </message>
     <message>
       <source>constant load</source>
       <translation>恒定负载</translation>
     </message>
     <message>
+      <source>cst (controlled-start transmission)</source>
+      <translation>cst（可控启动传动）</translation>
+    </message>
+    <message>
+      <source>design (stage 1's coefficients)</source>
+      <translation>design（第 1 阶段系数）</translation>
+    </message>
+    <message>
+      <source>dol (direct on line)</source>
+      <translation>dol（直接启动）</translation>
+    </message>
+    <message>
       <source>dq (two-axis electrical)</source>
       <translation>dq（双轴电气模型）</translation>
     </message>
     <message>
+      <source>droop (own speed control with droop)</source>
+      <translation>droop（自身带下垂的速度控制）</translation>
+    </message>
+    <message>
       <source>empty</source>
       <translation>空载</translation>
+    </message>
+    <message>
+      <source>equivalent (one strand)</source>
+      <translation>equivalent（等效单股）</translation>
     </message>
     <message>
       <source>fill_control</source>
@@ -4199,12 +4675,40 @@ Recover them?</source>
       <translation>满载</translation>
     </message>
     <message>
+      <source>grid, lhs, sobol or saltelli</source>
+      <translation>grid、lhs、sobol 或 saltelli</translation>
+    </message>
+    <message>
       <source>head</source>
       <translation>机头</translation>
     </message>
     <message>
       <source>id</source>
       <translation>标识</translation>
+    </message>
+    <message>
+      <source>locked (cylinder held)</source>
+      <translation>locked（油缸锁定）</translation>
+    </message>
+    <message>
+      <source>model − target (RMS deviation for a series), target's unit</source>
+      <translation>模型值 − 目标值（时间序列为均方根偏差），单位同目标</translation>
+    </message>
+    <message>
+      <source>own (these values)</source>
+      <translation>own（本处数值）</translation>
+    </message>
+    <message>
+      <source>pressure</source>
+      <translation>pressure（压力）</translation>
+    </message>
+    <message>
+      <source>project (the tensioner's own mode)</source>
+      <translation>project（张紧装置自身的模式）</translation>
+    </message>
+    <message>
+      <source>residual / tolerance</source>
+      <translation>残差 / 容差</translation>
     </message>
     <message>
       <source>return run</source>
@@ -4219,12 +4723,20 @@ Recover them?</source>
       <translation>简化（样本特性曲线）</translation>
     </message>
     <message>
+      <source>slack_tension (tail slack tension)</source>
+      <translation>slack_tension（机尾松边张力）</translation>
+    </message>
+    <message>
       <source>source</source>
       <translation>来源</translation>
     </message>
     <message>
       <source>tail</source>
       <translation>机尾</translation>
+    </message>
+    <message>
+      <source>torque (the master's torque × share)</source>
+      <translation>torque（主机转矩 × 份额）</translation>
     </message>
     <message>
       <source>torque_curves</source>
@@ -4239,12 +4751,24 @@ Recover them?</source>
       <translation>向机尾</translation>
     </message>
     <message>
+      <source>twin (two coupled strands)</source>
+      <translation>twin（两股耦合）</translation>
+    </message>
+    <message>
       <source>uniform feed along the face</source>
       <translation>沿工作面均匀给料</translation>
     </message>
     <message>
       <source>upper (loaded) run</source>
       <translation>上链（重载段）</translation>
+    </message>
+    <message>
+      <source>vfd (frequency converter)</source>
+      <translation>vfd（变频器）</translation>
+    </message>
+    <message>
+      <source>½ Σ (residual / tolerance)²</source>
+      <translation>½ Σ (残差 / 容差)²</translation>
     </message>
     <message>
       <source>λm = T_max / T_N</source>
@@ -4639,6 +5163,18 @@ Recover them?</source>
     <message>
       <source>Tail drive motor rated / needed power</source>
       <translation>机尾驱动电动机额定 / 所需功率</translation>
+    </message>
+    <message>
+      <source>{drive} drive installed / demanded power</source>
+      <translation>{drive}驱动装机 / 需求功率</translation>
+    </message>
+    <message>
+      <source>{drive} drive chain speed</source>
+      <translation>{drive}驱动链速</translation>
+    </message>
+    <message>
+      <source>{drive} drive motor rated / needed power</source>
+      <translation>{drive}驱动电动机额定 / 所需功率</translation>
     </message>
     <message>
       <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance.</source>
