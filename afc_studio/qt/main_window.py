@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QCloseEvent, QGuiApplication, QIcon
-from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget
+from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget, QTabWidget
 
 from afc_studio import paths
 from afc_studio.project.io import load_project
@@ -111,6 +111,11 @@ class MainWindow(QMainWindow):
         self.update_states()
         self.update_title()
 
+    def _drive_tab_index(self) -> int | None:
+        """The drive shown inside stage 2's Drives tab (a layout of many drives), else None."""
+        inner = self.stage2.findChild(QTabWidget, "driveTabs")
+        return None if inner is None else inner.currentIndex()
+
     def retranslate_ui(self) -> bool:
         """Show the window in the newly installed language; False if that waits for the run
         in progress to end (it is not interrupted).
@@ -124,6 +129,7 @@ class MainWindow(QMainWindow):
         self._language_pending = False
         row = self.navigator.currentRow()
         scenario, tab = self.stage2.scenarios.current, self.stage2.tabs.currentIndex()
+        drive = self._drive_tab_index()
         study = self.study_page.kept()
         self.session.release_views()
         self.tools.close_catalog_window()
@@ -134,6 +140,8 @@ class MainWindow(QMainWindow):
         self._build_views()
         self.stage2.scenarios.list.setCurrentRow(scenario)
         self.stage2.tabs.setCurrentIndex(tab)
+        if drive is not None and (inner := self.stage2.findChild(QTabWidget, "driveTabs")) is not None:
+            inner.setCurrentIndex(drive)
         self.study_page.restore(*study)
         self.navigator.setCurrentRow(max(row, 0))
         return True

@@ -274,6 +274,10 @@ def test_many_drives_share_one_tab_with_a_short_tab_each(make_window, qtbot) -> 
     # Each drive's own forms: the sixth tab edits the sixth drive.
     assert drives.widget(5).findChild(QWidget, "drives[5].motor.rated_power_kW") is not None
     assert {"机尾3电动机", "机尾3减速器"} <= group_titles(drives.widget(5))
+    # Switching the language again keeps the drive shown.
+    window.guide.change_language(preferences.ENGLISH)
+    again = window.stage2.findChild(QTabWidget, "driveTabs")
+    assert again is not drives and again.currentIndex() == 5 and window.stage2.tabs.currentIndex() == 1
 
 
 def test_the_proposal_reason_reads_as_the_designs_in_english(make_window, qtbot) -> None:
