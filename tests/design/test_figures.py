@@ -12,8 +12,9 @@ from afc_studio.catalog.repository import CatalogRepository, open_catalog
 from afc_studio.design.figures import KEY_FIGURES, DesignFigure, design_figures
 from afc_studio.design.preliminary import preliminary_design
 from afc_studio.design.selection import fits
-from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm, synchronous_speed_rpm
+from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm
 from afc_studio.project import Project, load_project
+from afc_studio.project.fields import synchronous_speed_rpm
 
 
 @pytest.fixture
