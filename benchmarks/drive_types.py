@@ -20,7 +20,7 @@ from afc_studio import paths
 from afc_studio.catalog.records import ConverterRecord, CstRecord
 from afc_studio.catalog.repository import read_seed
 from afc_studio.engine.simulation import simulate
-from afc_studio.evaluate.drive_figures import drive_figures
+from afc_studio.evaluate.summary import summarize
 from afc_studio.project import Project, load_project
 from afc_studio.project.io import save_project
 from afc_studio.project.model import Gearbox, Scenario, Trip
@@ -74,17 +74,17 @@ def variant(example: Project, kind: str) -> Project:
 
 def row(project: Project) -> dict[str, float]:
     """The table's figures of one drive type."""
-    start = drive_figures(simulate(project, "start-loaded"))
-    jam = drive_figures(simulate(project, "jam"))
+    start = summarize(simulate(project, "start-loaded")).drive
+    jam = summarize(simulate(project, "jam"))
     trip = simulate(project, "head-trip")
-    shearer = drive_figures(simulate(project, "shearer-sharing"))
+    shearer = summarize(simulate(project, "shearer-sharing")).drive
     return {
         "start_s": start.start_time_s,
         "start_peak_kN": start.peak_start_tension_kN,
-        "jam_peak_kN": jam.peak_tension_kN,
+        "jam_peak_kN": jam.extremes.max_tension_kN,
         "trip_speed_m_s": float(trip.between(80.0, 90.0)["chain_speed"].mean()),
         "share_error_pct": shearer.load_share_error_pct,
-        "energy_kWh": sum(start.energy_kWh),
+        "energy_kWh": start.total_energy_kWh,
     }
 
 

@@ -6,8 +6,11 @@ without keeping that history.
 What it keeps: the samples of the steady window only (10 s, known ahead: the 10 s before the
 first event, else the last 10 s, see :func:`~afc_studio.evaluate.summary.steady_window`),
 running extremes with their time and volume, each motor's lowest speed once run up, the
-last sample, and per volume a rainflow residue (:mod:`afc_studio.evaluate.streaming_rainflow`)
-with the Miner's damage of the cycles closed so far. Memory is flat in simulated time.
+last sample, per volume a rainflow residue (:mod:`afc_studio.evaluate.streaming_rainflow`)
+with the Miner's damage of the cycles closed so far, and the drive figures' counter
+(:class:`~afc_studio.evaluate.drive_figures.DriveCounter`: energy so far, peak tension before
+the first event, the chain speed's new highs for the start time). Memory is flat in
+simulated time.
 """
 
 from __future__ import annotations
@@ -19,6 +22,7 @@ import numba
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.drive_figures import DRIVES, DriveCounter
 from afc_studio.evaluate.fatigue import (
     LoadSpectrum,
     cycle_damage,
@@ -28,7 +32,6 @@ from afc_studio.evaluate.fatigue import (
 )
 from afc_studio.evaluate.streaming_rainflow import StreamingRainflow
 from afc_studio.evaluate.summary import (
-    DRIVES,
     RUN_UP_FRACTION,
     STEADY_WINDOW_S,
     EvaluationError,
@@ -137,6 +140,7 @@ class OnlineSummary:
         self._drives = [_Drive(d, RUN_UP_FRACTION * sync[i]) for i, d in enumerate(self.drives)]
         self._rainflow: StreamingRainflow | None = None
         self._damage: np.ndarray | None = None
+        self._drive_counter = DriveCounter(self.meta)
 
     def add(self, chunk: SimulationResult) -> None:
         """The next samples of the run."""
@@ -151,6 +155,7 @@ class OnlineSummary:
         self._extremes.add(chunk.time, tension)
         for drive in self._drives:
             drive.add(chunk)
+        self._drive_counter.add(chunk)
         if self._rainflow is None:
             self._rainflow = StreamingRainflow(tension.shape[1])
             self._damage = np.zeros(tension.shape[1])
@@ -209,6 +214,7 @@ class OnlineSummary:
             extremes=self._extremes_figures(),
             fatigue=FatigueFigures.of(fatigue),
             final=_final(self._last),
+            drive=self._drive_counter.figures(window),
         )
         return summary, fatigue.critical_spectrum
 

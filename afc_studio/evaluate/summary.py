@@ -16,12 +16,11 @@ import numpy as np
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.store import AnyResult, StoredResult
+from afc_studio.evaluate.drive_figures import DRIVES, DriveFigures, drive_figures
 from afc_studio.evaluate.fatigue import FatigueResult, LoadSpectrum
 
 STEADY_WINDOW_S = 10.0
 RUN_UP_FRACTION = 0.95  # of synchronous speed: after this the motor counts as run up
-# The drives of a result from before layouts named none: they were these two.
-DRIVES = ("head", "tail")
 
 Pair = tuple[float, float]  # (start, end)
 PerDrive = tuple[float, ...]  # one per drive, in the order of result.meta["drives"]
@@ -92,7 +91,7 @@ class FinalState:
 
 @dataclass(frozen=True)
 class RunSummary:
-    """Steady figures, extremes, fatigue and final state of one run."""
+    """Steady figures, extremes, fatigue, final state and drive-type figures of one run."""
 
     scenario: str
     elements: int
@@ -103,6 +102,7 @@ class RunSummary:
     extremes: Extremes
     fatigue: FatigueFigures
     final: FinalState
+    drive: DriveFigures
 
     def to_json(self) -> dict[str, Any]:
         """The ``simulate --summary`` document (lists for tuples; an unlimited life is null).
@@ -114,8 +114,9 @@ class RunSummary:
 
     @classmethod
     def from_json(cls, document: dict[str, Any]) -> RunSummary:
-        """The summary of a :meth:`to_json` document (null read as NaN, a null life as ∞).
-        Raises ``KeyError`` or ``TypeError`` for a document that is not one."""
+        """The summary of a :meth:`to_json` document (null read as NaN, a null life as ∞; a
+        document kept before the ``drive`` figures has them NaN). Raises ``KeyError`` or
+        ``TypeError`` for a document that is not one."""
         fatigue = dict(document["fatigue"])
         if fatigue["life_hours_min"] is None:
             fatigue["life_hours_min"] = math.inf
@@ -129,6 +130,8 @@ class RunSummary:
             extremes=_read(Extremes, document["extremes"]),
             fatigue=_read(FatigueFigures, fatigue),
             final=_read(FinalState, document["final"]),
+            drive=(_read(DriveFigures, document["drive"]) if "drive" in document
+                   else DriveFigures.unknown(len(document["steady"]["motor_power_kW"]))),
         )
 
 
@@ -164,6 +167,8 @@ def _read(cls: Any, entry: dict[str, Any]) -> Any:
         raw = entry[item.name]
         if item.type == "int":  # annotations are strings here (postponed evaluation)
             values[item.name] = int(raw)
+        elif item.type == "tuple[str, ...]":
+            values[item.name] = tuple(str(v) for v in raw)
         elif isinstance(raw, list):
             values[item.name] = tuple(_number(v) for v in raw)
         else:
@@ -234,6 +239,7 @@ def summarize_with_spectrum(result: AnyResult) -> tuple[RunSummary, LoadSpectrum
         extremes=_extremes(result),
         fatigue=FatigueFigures.of(fatigue),
         final=_final(result),
+        drive=drive_figures(result, window),
     )
     return summary, fatigue.critical_spectrum
 

@@ -1,5 +1,6 @@
 """The online summary (fed chunk by chunk, no history kept) equals the summary of the whole
-history on every scenario of the example, and the streaming rainflow the library's count."""
+history on every scenario of every example (drive figures included: dol, vfd and cst drives),
+and the streaming rainflow the library's count."""
 
 from __future__ import annotations
 
@@ -17,10 +18,11 @@ from afc_studio.evaluate.fatigue import _turning_points
 from afc_studio.evaluate.online import OnlineSummary, summarize_blocks
 from afc_studio.evaluate.streaming_rainflow import StreamingRainflow
 from afc_studio.evaluate.summary import EvaluationError, summarize_with_spectrum
-from afc_studio.paths import example_project
+from afc_studio.paths import examples
 from afc_studio.project import load_project
 
-SCENARIOS = [s.name for s in load_project(example_project()).scenarios]
+PROJECTS = {path.stem: load_project(path) for path in examples()}
+SCENARIOS = [(stem, s.name) for stem, project in PROJECTS.items() for s in project.scenarios]
 
 
 def flat(value: Any, prefix: str = "") -> dict[str, Any]:
@@ -58,9 +60,9 @@ def pieces(result: SimulationResult, rows: int):
                                result.units, result.descriptions)
 
 
-@pytest.mark.parametrize("scenario", SCENARIOS)
-def test_the_online_summary_is_the_summary_of_the_history(example, scenario):
-    sim = Simulation(example, scenario)
+@pytest.mark.parametrize(("example_name", "scenario"), SCENARIOS)
+def test_the_online_summary_is_the_summary_of_the_history(example_name, scenario):
+    sim = Simulation(PROJECTS[example_name], scenario)
     online = OnlineSummary(sim.meta)
     chunks = 0
     for chunk in sim.run():
@@ -71,6 +73,7 @@ def test_the_online_summary_is_the_summary_of_the_history(example, scenario):
     summary, online_spectrum = online.summary(result.meta,
                                               lambda j: np.array_split(result["tension"][:, j], 7))
     assert chunks > 1
+    assert expected.drive.types == tuple(result.meta["drive_types"])
     assert_same(expected, summary)
     assert summary.fatigue.damage_per_hour_by_element == pytest.approx(
         expected.fatigue.damage_per_hour_by_element, rel=1e-9)

@@ -4,7 +4,7 @@ The run: 4 volumes, 0…20 s every 0.5 s, an event at 18 s (so the steady window
 The chain stands until 4 s, then runs at 1.5 m/s; the tensions are 100, 50, 20, 80 kN, and
 volume 4 steps to 90 kN at 15 s. Head motor: 0 r/min before 2 s, then 1490 r/min with one
 sample at 1400 r/min (t = 10 s); tail motor 1480 r/min throughout. Head power 300 kW (350 kW at
-t = 2 s), tail 200 kW, both rated 400 kW.
+t = 2 s), tail 200 kW, both rated 400 kW at 1480 r/min with 95 % efficiency.
 """
 
 from __future__ import annotations
@@ -47,6 +47,7 @@ def hand_run(speed_m_s: float = 1.5, status: str = "finished") -> SimulationResu
     units = dict.fromkeys(signals, "1")
     meta = {"scenario": "hand", "status": status, "solve_wall_time_s": 0.25, "event_times_s": [18.0],
             "rated_power_kW": [400.0, 400.0], "synchronous_speed_rpm": [1500.0, 1500.0],
+            "rated_speed_rpm": [1480.0, 1480.0], "motor_efficiency": [0.95, 0.95],
             "chain": CHAIN.model_dump(), "loop_length_m": LOOP_M}
     return SimulationResult(TIME.copy(), signals, units, {}, meta)
 
@@ -111,7 +112,7 @@ def test_a_chain_that_stands_has_no_steady_state_and_unlimited_life() -> None:
 def test_to_json_is_the_summary_contract() -> None:
     document = summarize(hand_run()).to_json()
     assert list(document) == ["scenario", "elements", "simulated_time_s", "solve_wall_time_s", "status",
-                              "steady", "extremes", "fatigue", "final"]
+                              "steady", "extremes", "fatigue", "final", "drive"]
     assert document["steady"]["window_s"] == [8.0, 18.0]
     assert document["steady"]["motor_power_kW"] == [300.0, 200.0]
     assert set(document["extremes"]) == {
@@ -123,6 +124,9 @@ def test_to_json_is_the_summary_contract() -> None:
     assert set(document["final"]) == {"chain_speed_m_s", "motor_speed_rpm", "motor_torque_Nm",
                                       "turbine_speed_rpm", "tension_kN"}
     assert document["final"]["tension_kN"] == [100.0, 50.0, 20.0, 90.0]
+    assert set(document["drive"]) == {"types", "start_time_s", "peak_start_tension_kN", "energy_kWh",
+                                      "load_share_pct", "load_share_error_pct"}
+    assert document["drive"]["types"] == ["dol", "dol"] and document["drive"]["start_time_s"] == 4.0
 
 
 def test_json_round_trip() -> None:
