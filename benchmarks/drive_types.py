@@ -126,6 +126,17 @@ def page(rows: dict[str, dict[str, float]], note: str) -> str:
         lines.append(f"| {TITLES[kind]} | {r['start_s']:.1f} | {r['start_peak_kN']:.0f} | "
                      f"{r['jam_peak_kN']:.0f} | {r['trip_speed_m_s']:.2f} | "
                      f"{r['share_error_pct']:.2f} | {r['energy_kWh']:.1f} |")
+    lines += [
+        "",
+        "Every run's summary carries these figures (`simulate --summary`: its `drive` group; the peak "
+        "tension and its time are `extremes.max_tension_kN` and `max_tension_time_s`), and stage 3 sets "
+        "them side by side for the runs ticked, with each drive's load share over time as an overlay. "
+        "Below: the jams of the three drive types compared in one session (the drives set to each type "
+        "before its run; `python benchmarks/drive_types_screenshot.py`).",
+        "",
+        "![Stage 3 comparing the jams of a DOL, a converter and a CST drive]"
+        "(screenshots/stage3-drive-types.png)",
+    ]
     return "\n".join(lines) + "\n"
 
 

@@ -17,8 +17,10 @@ from typing import Any
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.store import AnyResult
 
 START_FRACTION = 0.95  # of the steady chain speed: the chain counts as started
+DRIVING_FRACTION = 0.05  # of the drives' rated power: below it their load share is not defined
 DRIVES = ("head", "tail")  # the drives of a result from before layouts named none
 
 
@@ -65,20 +67,23 @@ def electric_power(result: SimulationResult, k: int) -> np.ndarray:
     return np.asarray(np.where(power >= 0.0, power / eta, power * eta))
 
 
-def load_share(result: SimulationResult, drives: Sequence[str] | None = None) -> np.ndarray:
-    """(samples, drives): each drive's share of the motor power, %; NaN while none drives.
-    ``drives`` default ``result.meta["drives"]``."""
+def load_share(result: AnyResult, drives: Sequence[str] | None = None) -> np.ndarray:
+    """(samples, drives): each drive's share of the motor power, %; NaN while the drives
+    together deliver less than 5 % of their rated power (standstill, a jam's stop: a share
+    of next to nothing says nothing). ``drives`` default ``result.meta["drives"]``."""
     names = drives if drives is not None else result.meta.get("drives", DRIVES)
     power = np.column_stack([result[f"{n}_motor_power"] for n in names])
     total = power.sum(axis=1, keepdims=True)
+    driving = DRIVING_FRACTION * float(sum(result.meta.get("rated_power_kW", [0.0])))
     with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(total > 0.0, 100.0 * power / total, np.nan)
+        return np.where(total > driving, 100.0 * power / total, np.nan)
 
 
 def steady_share(window: SimulationResult, drives: Sequence[str],
                  rated_kW: Sequence[float]) -> tuple[tuple[float, ...], float]:
     """Each drive's mean share over the steady ``window`` (%) and the mean of the largest
-    deviation of a drive's share from its rated share (%); NaN while no motor delivers power."""
+    deviation of a drive's share from its rated share (%), over the samples where the share
+    is defined (see :func:`load_share`; none: NaN)."""
     share = load_share(window, drives)
     driving = np.isfinite(share).all(axis=1)
     if not driving.any():

@@ -75,6 +75,9 @@ DRIVE_OVERLAYS = (
     (QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor speed"), "{name}_motor_speed", "r/min"),
     (QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor torque"), "{name}_motor_torque", "N·m"),
 )
+# A derived series per drive, not a signal of the result: its share of the motor power of all
+# drives (a gap while they deliver next to nothing, see evaluate.drive_figures.load_share).
+SHARE_OVERLAY = (QT_TRANSLATE_NOOP("Stage3Page", "Load share of {drive}"), "{name}_load_share", "%")
 OVERLAYS_AFTER = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension F1 (entering the head)"), "tension:1", "kN"),
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension F(n/2) (leaving the tail)"), "tension:half", "kN"),
@@ -85,6 +88,8 @@ OVERLAYS_AFTER = (
 # a drive read from the summary and the index of the drive in its run (None: not in the run).
 FIGURES_BEFORE: tuple[tuple[str, str, Any], ...] = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Status"), "", lambda s: s.status),
+    # RunSummary.drive; its figures are NaN ("—") in a summary kept by an older version.
+    (QT_TRANSLATE_NOOP("Stage3Page", "Drive types"), "", lambda s: " + ".join(s.drive.types) or None),
     (QT_TRANSLATE_NOOP("Stage3Page", "Simulated time"), "s", lambda s: s.simulated_time_s),
     (QT_TRANSLATE_NOOP("Stage3Page", "Steady chain speed"), "m/s", lambda s: s.steady.chain_speed_m_s),
     (QT_TRANSLATE_NOOP("Stage3Page", "Steady capacity"), "t/h", lambda s: s.steady.capacity_t_h),
@@ -110,6 +115,30 @@ DRIVE_FIGURES_AFTER: tuple[tuple[str, str, Any], ...] = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Lowest motor speed after run-up, {drive}"), "r/min",
      lambda s, d: s.extremes.motor_min_speed_rpm[d]),
 )
+# The figures that set drive types side by side (RunSummary.drive).
+START_FIGURES: tuple[tuple[str, str, Any], ...] = (
+    (QT_TRANSLATE_NOOP("Stage3Page", "Start time to 95 % of steady chain speed"), "s",
+     lambda s: s.drive.start_time_s),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Peak tension before the first event"), "kN",
+     lambda s: s.drive.peak_start_tension_kN),
+)
+# Fixed decimals: runs side by side read down a column ("25.0", not "25" beside "25.89"), and
+# a share error of 5e-10 % is 0.00 %.
+ENERGY_FIGURES: tuple[tuple[str, str, Any], ...] = (
+    (QT_TRANSLATE_NOOP("Stage3Page", "Energy drawn, {drive}"), "kWh",
+     lambda s, d: fixed(s.drive.energy_kWh[d], 1)),
+)
+TOTAL_FIGURES: tuple[tuple[str, str, Any], ...] = (
+    (QT_TRANSLATE_NOOP("Stage3Page", "Energy drawn, all drives"), "kWh",
+     lambda s: fixed(s.drive.total_energy_kWh, 1)),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Load share error (steady, largest drive)"), "%",
+     lambda s: fixed(s.drive.load_share_error_pct, 2)),
+)
+
+
+def fixed(value: float, decimals: int) -> str | None:
+    """``value`` with ``decimals`` decimals; None (a dash) when it is not finite."""
+    return f"{value:.{decimals}f}" if math.isfinite(value) else None
 
 
 def drive_order(names: Any) -> list[str]:
@@ -151,6 +180,12 @@ def _text(value: Any, digits: int = 4) -> str:
 
 
 def _series(result: SimulationResult, key: str) -> np.ndarray | None:
+    if key.endswith("_load_share"):
+        from afc_studio.evaluate.drive_figures import load_share
+        from afc_studio.evaluate.summary import drive_names
+
+        names, drive = drive_names(result), key.removesuffix("_load_share")
+        return load_share(result, names)[:, names.index(drive)] if drive in names else None
     if key.startswith("tension:"):
         n = result.elements
         which = key.split(":")[1]
@@ -495,6 +530,9 @@ class Stage3Page(QWidget):
         overlays = [(self.tr(label), key, unit) for label, key, unit in OVERLAYS_BEFORE]
         overlays += [(self.tr(label).format(drive=drive_text(name)), key.format(name=name), unit)
                      for label, key, unit in DRIVE_OVERLAYS for name in drives]
+        label, key, unit = SHARE_OVERLAY
+        overlays += [(self.tr(label).format(drive=drive_text(name).lower()), key.format(name=name), unit)
+                     for name in drives]
         overlays += [(self.tr(label), key, unit) for label, key, unit in OVERLAYS_AFTER]
         if [o[1] for o in overlays] == [o[1] for o in self.overlays]:
             return
@@ -523,8 +561,9 @@ class Stage3Page(QWidget):
 
         several = any(n not in TWO_DRIVES for n in drives)  # an end with more than one drive
         return [*rows(FIGURES_BEFORE, False), *rows(DRIVE_FIGURES, True), *rows(SHARE_FIGURES, False),
-                *(rows(DRIVE_SHARE_FIGURES, True) if several else []), *rows(FIGURES_AFTER, False),
-                *rows(DRIVE_FIGURES_AFTER, True, lower=True)]
+                *(rows(DRIVE_SHARE_FIGURES, True) if several else []), *rows(START_FIGURES, False),
+                *rows(FIGURES_AFTER, False), *rows(DRIVE_FIGURES_AFTER, True, lower=True),
+                *rows(ENERGY_FIGURES, True, lower=True), *rows(TOTAL_FIGURES, False)]
 
     def _set_figure_rows(self, drives: Any) -> None:
         self.figure_rows = self._figure_rows(drive_order(drives))
