@@ -404,7 +404,28 @@ def _per_drive(what: str, names: tuple[str, ...]) -> str:
     return f"{what}, {' / '.join(names)}"
 
 
+# What sits between a drive's motor and its gearbox, by drive type (a dol drive's coupler
+# only when the scenario fits couplers): (all drives alike, one drive of a mixed conveyor).
+COUPLINGS = {
+    "coupler": ("fluid couplers", "fluid coupler"),
+    "rigid": ("rigid (no fluid couplers)", "rigid"),
+    "vfd": ("frequency converters (no fluid couplers)", "frequency converter"),
+    "cst": ("CST clutches (no fluid couplers)", "CST clutch"),
+}
+
+
+def coupling_text(types: Sequence[str], names: Sequence[str], couplers: bool) -> str:
+    """The drives' coupling: one text when all drives are alike, else one per drive
+    ("Head: frequency converter; Tail: fluid coupler")."""
+    kinds = [("coupler" if couplers else "rigid") if t == "dol" else t for t in types]
+    if len(set(kinds)) == 1:
+        return COUPLINGS[kinds[0]][0]
+    return "; ".join(f"{drive_label(name)}: {COUPLINGS[kind][1]}"
+                     for name, kind in zip(names, kinds, strict=True))
+
+
 def _scenario_rows(scenario: Scenario, result: SimulationResult, names: tuple[str, ...]) -> list[list[str]]:
+    types = result.meta.get("drive_types", ["dol"] * len(names))
     delays = scenario.start_delay_s
     jam, dip = scenario.jam, scenario.voltage_dip
     trips = ", ".join(f"{t.drive} motor at {t.time_s:g} s" for t in scenario.trips) or "none"
@@ -415,8 +436,8 @@ def _scenario_rows(scenario: Scenario, result: SimulationResult, names: tuple[st
         ["Bulk loading", _loading_text(scenario)],
         ["Chain pretension at standstill", f"{scenario.pretension_kN:g} kN"],
         [_per_drive("Motor switch-on", names), " / ".join(f"{d:g} s" for d in delays)],
-        ["Drive coupling", "fluid couplers" if scenario.couplers else "rigid (no fluid couplers)"],
-        ["Coupler filling schedule", filling if scenario.couplers else "—"],
+        ["Drive coupling", coupling_text(types, names, scenario.couplers)],
+        ["Coupler filling schedule", filling if scenario.couplers and "dol" in types else "—"],
         ["Chain jam", f"{jam.run} run at {jam.position_m:g} m from the head, at {jam.time_s:g} s, "
          f"stopping force {jam.stopping_force_kN:g} kN"
          if jam else "none"],
@@ -507,6 +528,30 @@ def _tension_rows(result: SimulationResult) -> list[list[str]]:
     return rows if len(rows) > 1 else []
 
 
+def _drive_figures_table(summary: RunSummary, names: tuple[str, ...], caption: str) -> Table:
+    """The figures that set drive types side by side: start, peak tensions, energy, load share."""
+    drive, ext = summary.drive, summary.extremes
+    end = summary.steady.window_s[1]
+    before = "whole run" if end >= summary.simulated_time_s else f"up to the first event at t = {end:.2f} s"
+    each = " / ".join
+    rows = [
+        ["Start time to 95 % of steady chain speed", fmt(drive.start_time_s, 1), "s",
+         "first sample at 95 % of the steady mean"],
+        ["Peak tension before the first event", fmt(drive.peak_start_tension_kN, 1), "kN", before],
+        ["Peak tension", fmt(ext.max_tension_kN, 1), "kN", f"at t = {ext.max_tension_time_s:.2f} s"],
+        [_per_drive("Energy drawn", names), each(fmt(e, 1) for e in drive.energy_kWh), "kWh",
+         f"from the supply over the run; total {fmt(drive.total_energy_kWh, 1)} kWh"],
+    ]
+    if len(names) > 1:
+        rows += [
+            [_per_drive("Load share", names), each(fmt(v, 1) for v in drive.load_share_pct), "%",
+             "share of the motor power, steady window"],
+            ["Load share error", fmt(drive.load_share_error_pct, 2), "%",
+             "steady mean of the largest deviation from the rated share"],
+        ]
+    return Table(["Figure", "Value", "Unit", "Where / how"], rows, "lrll", [4.3, 1.6, 1.3, 3.2], caption)
+
+
 def _evaluation_table(checks: Sequence[Check], caption: str) -> Table:
     rows = [[c.name, fmt_unit(c.value, c.unit), _unit(c.unit), c.limit, _signed(c.margin, c.unit),
              "PASS" if c.passed else "FAIL", c.detail] for c in checks]
@@ -542,13 +587,17 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
     if tension := _tension_rows(result):
         blocks.append(Table(["Figure", "Value", "Unit", "Where / how"], tension, "lrll",
                             [4.3, 1.6, 1.3, 3.2], f"Table {number}.4 — Tail tensioner and strands"))
+    blocks.append(_drive_figures_table(summary, names, f"Table {number}.{5 if tension else 4} — Drive "
+                                       "figures of the run (start, energy, peak tension, load share)"))
     n = result.elements
     which = {1: "the drive", 2: "both drives"}.get(len(names), f"all {len(names)} drives")
     captions = {
         "motors": f"Motor speed, torque and power of {which}; dashed: rated values and breakdown speed.",
         "couplers": ("Impeller (solid) and turbine (dashed) speed of the fluid couplers."
-                     if result.meta.get("couplers", True) else
-                     "Motor speeds of the rigid drives (no fluid couplers fitted)."),
+                     if f"{names[0]}_turbine_speed" in result.signals else
+                     "Motor speeds of the rigid drives (no fluid couplers fitted)."
+                     if set(result.meta.get("drive_types", ["dol"])) == {"dol"} else
+                     "Motor speeds of the drives (no fluid couplers fitted)."),
         "tensions": f"Tensions of the typical springs F1, F{n // 2 + 1}, F{n}, F{n // 2} (n = {n}).",
         "envelope": "Highest, lowest and steady tension of every spring along the loop.",
         "fatigue": "Fatigue damage of every volume along the loop and the critical volume's load spectrum.",

@@ -159,13 +159,17 @@ def coupler_figure(result: SimulationResult, project: Project | None = None) -> 
         figure, (ax,) = _figure(2.9)
         colours = drive_colours(drive_names(result))
         coupled = f"{next(iter(colours))}_turbine_speed" in result.signals
+        # A CST's motor runs up unloaded behind its clutch: only dol and converter drives are rigid.
+        types = dict(zip(drive_names(result), result.meta.get("drive_types", ["dol"] * len(colours)),
+                         strict=True))
         for d, colour in colours.items():
             if coupled:
                 _plot(ax, result, result[f"{d}_impeller_speed"], color=colour, label=f"{d} impeller")
                 _plot(ax, result, result[f"{d}_turbine_speed"], color=colour, linestyle="--",
                       label=f"{d} turbine")
             else:
-                _plot(ax, result, result[f"{d}_motor_speed"], color=colour, label=f"{d} motor (rigid)")
+                rigid = " (rigid)" if types[d] != "cst" else ""
+                _plot(ax, result, result[f"{d}_motor_speed"], color=colour, label=f"{d} motor{rigid}")
         ax.set_ylabel("speed [r/min]")
         ax.set_title("Fluid coupler speeds" if coupled else "Drive speeds (no fluid couplers)")
         _finish_time_axis([ax], result, project)

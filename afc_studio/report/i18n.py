@@ -123,6 +123,7 @@ ZH_CN: dict[str, str] = {
     "Impeller (solid) and turbine (dashed) speed of the fluid couplers.":
         "液力偶合器泵轮（实线）与涡轮（虚线）转速。",
     "Motor speeds of the rigid drives (no fluid couplers fitted).": "刚性驱动的电机转速（未装液力偶合器）。",
+    "Motor speeds of the drives (no fluid couplers fitted).": "各驱动的电机转速（未装液力偶合器）。",
     "Highest, lowest and steady tension of every spring along the loop.":
         "沿链环各弹簧的最大、最小与稳态张力。",
     "Fatigue damage of every volume along the loop and the critical volume's load spectrum.":
@@ -136,6 +137,20 @@ ZH_CN: dict[str, str] = {
     "Return sprocket (tail, no drive): designation": "回程链轮（机尾，无驱动）：型号",
     "Return sprocket: teeth / pitch radius": "回程链轮：齿数 / 节圆半径",
     "Return sprocket: inertia": "回程链轮：转动惯量",
+    # drive types: the scenario's coupling row and the drive figures of a run
+    "frequency converters (no fluid couplers)": "变频器（无液力偶合器）",
+    "CST clutches (no fluid couplers)": "CST 离合器（无液力偶合器）",
+    "fluid coupler": "液力偶合器", "rigid": "刚性连接", "frequency converter": "变频器",
+    "CST clutch": "CST 离合器", "Head": "机头", "Tail": "机尾",
+    "Drive figures of the run (start, energy, peak tension, load share)":
+        "运行的驱动指标（起动、能耗、峰值张力、负荷分担）",
+    "Start time to 95 % of steady chain speed": "链速达到稳态值 95 % 的起动时间",
+    "first sample at 95 % of the steady mean": "首次达到稳态均值 95 % 的时刻",
+    "Peak tension before the first event": "首个事件前的峰值张力", "Peak tension": "峰值张力",
+    "Energy drawn, head / tail": "耗电量，机头 / 机尾", "Load share, head / tail": "负荷分担，机头 / 机尾",
+    "share of the motor power, steady window": "占全部电机功率的份额，稳态窗口",
+    "Load share error": "负荷分担偏差",
+    "steady mean of the largest deviation from the rated share": "稳态窗口内与额定份额最大偏差的均值",
 }
 
 # (pattern, template): the groups of a match are translated, then put into the template.
@@ -149,6 +164,16 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
         (re.compile(r"^Peak motor torque, (.+)$"), "电机峰值转矩，{0!r}"),
         (re.compile(r"^Motor speed, torque and power of all (\d+) drives; dashed: rated values and "
                     r"breakdown speed\.$"), "{0!r} 套驱动的电机转速、转矩与功率；虚线：额定值与临界转速。"),
+        (re.compile(r"^Energy drawn, (.+)$"), "耗电量，{0!r}"),
+        (re.compile(r"^Load share, (.+)$"), "负荷分担，{0!r}"),
+        (re.compile(r"^up to the first event at t = (.+) s$"), "至首个事件（t = {0!r} s）"),
+        (re.compile(r"^at t = (.+) s$"), "t = {0!r} s 时"),
+        (re.compile(r"^from the supply over the run; total (.+) kWh$"), "运行全程取自电网；合计 {0!r} kWh"),
+        (re.compile(r"^Head (\d+)$"), "机头 {0!r}"),
+        (re.compile(r"^Tail (\d+)$"), "机尾 {0!r}"),
+        # a conveyor of mixed drive types: "Head: frequency converter; Tail: fluid coupler"
+        (re.compile(r"^(.+?): (fluid coupler|rigid|frequency converter|CST clutch)(; .+)?$"), "{0}：{1}{2}"),
+        (re.compile(r"^; (.+)$"), "；{0}"),
         (re.compile(r"^Figure (\S+) — (.+)$", re.S), "图 {0} — {1}"),
         (re.compile(r"^Scenario “(.+)”$"), "工况“{0!r}”"),
         (re.compile(r"^Evaluation: (.+)$"), "评价：{0}"),
