@@ -101,3 +101,15 @@ def test_a_summary_kept_before_the_drive_figures_reads_with_nan() -> None:
                                        *figures.load_share_pct))
     assert old.steady == summarize(hand_run()).steady
     assert math.isnan(DriveFigures.unknown(3).total_energy_kWh)
+
+
+def test_the_load_share_is_undefined_while_the_drives_deliver_next_to_nothing() -> None:
+    """Below 5 % of the rated 800 kW together a share says nothing (a jam's stop: one motor
+    feeding back against the other gave shares of thousands of %)."""
+    result = hand_run()
+    result.signals["head_motor_power"] = np.array([50.0, -10.0, 30.0] + [300.0] * (len(result) - 3))
+    result.signals["tail_motor_power"] = np.array([-11.0, 50.0, 11.0] + [200.0] * (len(result) - 3))
+    share = load_share(result)
+    assert np.isnan(share[:2]).all()  # 39 and 40 kW together: not above 40 kW
+    assert share[2] == pytest.approx([100 * 30 / 41, 100 * 11 / 41])
+    assert share[3] == pytest.approx([60.0, 40.0])
