@@ -136,9 +136,11 @@ def test_a_file_of_the_old_two_drive_format_runs_as_before_layouts(tmp_path: Pat
     project = load_project(DATA / "sgz1000-2000-schema2.afc")
     assert project.drive_names == ("head", "tail")
     for name, document in before.items():
-        now = summarize(Simulation(project, name).run_to_end()).to_json()
+        now = finite_or_none(summarize(Simulation(project, name).run_to_end()).to_json())
         now.pop("solve_wall_time_s")
-        assert finite_or_none(now) == document, name
+        # The figures the summary had then, unchanged (it has gained the drive figures since).
+        assert {key: now[key] for key in document} == document, name
+        assert set(now) - set(document) == {"drive"}
 
 
 def test_layout_mistakes_name_their_field(example: Project) -> None:
