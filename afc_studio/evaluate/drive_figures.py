@@ -123,9 +123,10 @@ class DriveCounter:
         if len(chunk) == 0:
             return
         time = chunk.time
-        before = time <= self._event
-        if before.any():
-            self._peak_start = max(self._peak_start, float(chunk["tension"][before].max()))
+        # The rows up to the first event, as a slice: no copy of a (rows × volumes) chunk.
+        before = int(np.searchsorted(time, self._event, side="right"))
+        if before:
+            self._peak_start = max(self._peak_start, float(chunk["tension"][:before].max()))
         speed = chunk["chain_speed"]
         highest = np.fmax.accumulate(np.concatenate(([self._high], speed)))
         new = speed > highest[:-1]

@@ -147,6 +147,7 @@ def test_simulate_store_writes_the_same_summary_and_series(example_path, tmp_pat
     stored = simulate("stored", "--store", str(tmp_path / "run.h5"))
     for document in (memory, stored):
         document.pop("solve_wall_time_s"), document.pop("message")
+    assert stored["drive"].pop("types") == memory["drive"].pop("types") == ["dol", "dol"]
     assert flat(stored) == pytest.approx(flat(memory), rel=1e-9)
     assert (tmp_path / "memory.csv").read_bytes() == (tmp_path / "stored.csv").read_bytes()
     result = open_store(tmp_path / "run.h5")

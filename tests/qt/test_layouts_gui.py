@@ -194,10 +194,13 @@ def test_a_two_drive_project_looks_as_before(qtbot, make_window, short_project):
     run(qtbot, window, SCENARIO)
     table = window.stage3.compare_table
     assert [table.item(r, 0).text() for r in range(table.rowCount())] == [
-        "Status", "Simulated time (s)", "Steady chain speed (m/s)", "Steady capacity (t/h)",
+        "Status", "Drive types", "Simulated time (s)", "Steady chain speed (m/s)", "Steady capacity (t/h)",
         "Head motor, % of rated (%)", "Tail motor, % of rated (%)", "Head load share (%)",
+        "Start time to 95 % of steady chain speed (s)", "Peak tension before the first event (kN)",
         "Maximum tension (kN)", "  at element", "  at time (s)", "Minimum tension (kN)",
         "Lowest motor speed after run-up, head (r/min)", "Lowest motor speed after run-up, tail (r/min)",
+        "Energy drawn, head (kWh)", "Energy drawn, tail (kWh)", "Energy drawn, all drives (kWh)",
+        "Load share error (steady, largest drive) (%)",
     ]
     overlays = [window.stage3.overlay_choice.itemText(i) for i in range(4)]
     assert overlays == ["Mean chain speed", "Capacity at the head", "Head motor power", "Tail motor power"]
