@@ -20,7 +20,7 @@ from afc_studio import paths
 from afc_studio.catalog.records import ConverterRecord, CstRecord
 from afc_studio.catalog.repository import read_seed
 from afc_studio.engine.simulation import simulate
-from afc_studio.evaluate.drive_figures import drive_figures
+from afc_studio.evaluate.summary import summarize
 from afc_studio.project import Project, load_project
 from afc_studio.project.io import save_project
 from afc_studio.project.model import Gearbox, Scenario, Trip
@@ -74,17 +74,17 @@ def variant(example: Project, kind: str) -> Project:
 
 def row(project: Project) -> dict[str, float]:
     """The table's figures of one drive type."""
-    start = drive_figures(simulate(project, "start-loaded"))
-    jam = drive_figures(simulate(project, "jam"))
+    start = summarize(simulate(project, "start-loaded")).drive
+    jam = summarize(simulate(project, "jam"))
     trip = simulate(project, "head-trip")
-    shearer = drive_figures(simulate(project, "shearer-sharing"))
+    shearer = summarize(simulate(project, "shearer-sharing")).drive
     return {
         "start_s": start.start_time_s,
         "start_peak_kN": start.peak_start_tension_kN,
-        "jam_peak_kN": jam.peak_tension_kN,
+        "jam_peak_kN": jam.extremes.max_tension_kN,
         "trip_speed_m_s": float(trip.between(80.0, 90.0)["chain_speed"].mean()),
         "share_error_pct": shearer.load_share_error_pct,
-        "energy_kWh": sum(start.energy_kWh),
+        "energy_kWh": start.total_energy_kWh,
     }
 
 
@@ -126,6 +126,17 @@ def page(rows: dict[str, dict[str, float]], note: str) -> str:
         lines.append(f"| {TITLES[kind]} | {r['start_s']:.1f} | {r['start_peak_kN']:.0f} | "
                      f"{r['jam_peak_kN']:.0f} | {r['trip_speed_m_s']:.2f} | "
                      f"{r['share_error_pct']:.2f} | {r['energy_kWh']:.1f} |")
+    lines += [
+        "",
+        "Every run's summary carries these figures (`simulate --summary`: its `drive` group; the peak "
+        "tension and its time are `extremes.max_tension_kN` and `max_tension_time_s`), and stage 3 sets "
+        "them side by side for the runs ticked, with each drive's load share over time as an overlay. "
+        "Below: the jams of the three drive types compared in one session (the drives set to each type "
+        "before its run; `python benchmarks/drive_types_screenshot.py`).",
+        "",
+        "![Stage 3 comparing the jams of a DOL, a converter and a CST drive]"
+        "(screenshots/stage3-drive-types.png)",
+    ]
     return "\n".join(lines) + "\n"
 
 
