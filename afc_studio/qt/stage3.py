@@ -41,6 +41,9 @@ if TYPE_CHECKING:
     from afc_studio.evaluate.summary import RunSummary
 
 PASS_COLOUR, FAIL_COLOUR = QColor("#d7f0dd"), QColor("#f9d6d5")
+# The list key of a kept run that a newer run of its scenario shadows (another drive type or
+# design): listed apart, so the two compare. The separator cannot be typed into a name.
+EARLIER = "earlier\x1f"
 CHECK_COLUMNS = (
     QT_TRANSLATE_NOOP("Stage3Page", "Figure"),
     QT_TRANSLATE_NOOP("Stage3Page", "Value"),
@@ -379,12 +382,14 @@ class Stage3Page(QWidget):
         self.compare_list.blockSignals(True)
         self.compare_list.clear()
         saved = self.session.saved_summaries()
-        names = list(dict.fromkeys([*self.runs, *saved, *self.document.project.compared_runs]))
+        kept = self.document.project.compared_runs
+        names = list(dict.fromkeys([*self.runs, *saved, *kept]))
+        names += [EARLIER + n for n in kept if n in self.runs and self._shadowed(n)]
         for name in names:
             item = QListWidgetItem(self._item_text(name, saved))
             item.setData(Qt.ItemDataRole.UserRole, name)
             item.setFlags(item.flags() | Qt.ItemFlag.ItemIsUserCheckable)
-            checked = name in ticked or (not ticked and name in self.document.project.compared_runs)
+            checked = name in ticked or (not ticked and (name in kept or name.startswith(EARLIER)))
             item.setCheckState(Qt.CheckState.Checked if checked else Qt.CheckState.Unchecked)
             self.compare_list.addItem(item)
         self.compare_list.blockSignals(False)
@@ -392,8 +397,24 @@ class Stage3Page(QWidget):
         self.evaluate()
         self.refresh_comparison()
 
+    def _shadowed(self, name: str) -> bool:
+        """Whether the run kept as ``name`` is not this session's run of that name."""
+        from afc_studio.evaluate.summary import finite_or_none
+
+        run, kept = self.runs[name], dict(self.document.project.compared_runs[name])
+        kept.pop("drives", None)
+        return run.summary is None or finite_or_none(run.summary.to_json()) != kept
+
+    def _earlier_name(self, name: str) -> str:
+        """The column (and kept) name of the shadowed kept run ``name``: with its drive types."""
+        types = self.document.project.compared_runs[name].get("drive", {}).get("types") or []
+        return f"{name} ({' + '.join(types) if types else self.tr('earlier')})"
+
     def _item_text(self, name: str, saved: dict[str, Any]) -> str:
         """``name  (this session; out of date: …)``: where the run is kept, and if stale."""
+        if name.startswith(EARLIER):
+            return self.tr("{name}  (kept in the project; an earlier run)").format(
+                name=self._earlier_name(name[len(EARLIER):]))
         where = (self.tr("this session") if name in self.runs
                  else self.tr("saved with the project") if name in saved
                  else self.tr("kept in the project"))
@@ -577,6 +598,7 @@ class Stage3Page(QWidget):
 
         _label, key, _unit = self.overlays[max(self.overlay_choice.currentIndex(), 0)]
         summaries: dict[str, tuple[RunSummary, tuple[str, ...]]] = {}
+        saved, compared = self.session.saved_summaries(), self.document.project.compared_runs
         for index, name in enumerate(names):
             run = self.runs.get(name)
             if run is not None and len(run.result):
@@ -589,13 +611,15 @@ class Stage3Page(QWidget):
                     self._overlay_curves.append(curve)
                 if run.summary is not None:
                     summaries[name] = (run.summary, drive_names(run.result))
-            elif name in self.session.saved_summaries() or name in self.document.project.compared_runs:
-                kept = self.session.saved_summaries().get(name) or self.document.project.compared_runs[name]
+            elif name in saved or name in compared or name.startswith(EARLIER):
+                base = name.removeprefix(EARLIER)
+                kept = compared[base] if name != base else saved.get(name) or compared[name]
                 try:
                     summary = RunSummary.from_json(kept)
                 except (KeyError, TypeError, ValueError):
                     continue  # kept by an older version without some figure
-                summaries[name] = (summary, summary_drives(kept, summary, self.document.project))
+                shown = self._earlier_name(base) if name != base else name
+                summaries[shown] = (summary, summary_drives(kept, summary, self.document.project))
         return summaries
 
     def refresh_comparison(self) -> None:

@@ -60,6 +60,12 @@ def table(stage3) -> dict[str, dict[str, str]]:
             for r in range(t.rowCount())}
 
 
+def listed(stage3) -> list[str]:
+    """The keys of the runs the comparison list offers, in its order."""
+    items = stage3.compare_list
+    return [items.item(i).data(Qt.ItemDataRole.UserRole) for i in range(items.count())]
+
+
 def drive_rows(summary: RunSummary) -> dict[str, str]:
     """The drive figures' rows as stage 3 should show them."""
     d = summary.drive
@@ -118,3 +124,34 @@ def test_a_coupler_jam_and_a_converter_jam_side_by_side(qtbot, make_window, jams
         if label not in ("Maximum tension (kN)", "  at time (s)"):
             assert reopened[label]["older"] == "—", label
     assert reopened["Maximum tension (kN)"]["older"] == shown["Maximum tension (kN)"][DOL_JAM]
+
+
+def test_a_kept_run_stays_beside_a_rerun_of_its_scenario_with_other_drives(qtbot, make_window, jams):
+    """Keep the coupler jam, put converters in, run the same scenario again: the kept run is
+    listed apart (not hidden by the new run of its name), compares beside it, and keeping the
+    comparison stores both, the earlier under a name with its drive types."""
+    from afc_studio.qt.stage3 import EARLIER
+
+    window = make_window(jams)
+    dol = run(qtbot, window, DOL_JAM)
+    stage3 = window.stage3
+    tick(stage3, {DOL_JAM})
+    stage3.keep_comparison()
+    keys = listed(stage3)
+    assert keys == [DOL_JAM], "the kept run is this session's run: listed once"
+
+    window.document.replace(with_drives_of(window.document.project, "sgz1000-2000-vfd.afc"), "converters")
+    vfd = run(qtbot, window, DOL_JAM)
+    keys = listed(stage3)
+    assert keys == [DOL_JAM, EARLIER + DOL_JAM]
+    tick(stage3, set(keys))
+    shown = table(stage3)
+    earlier = f"{DOL_JAM} (dol + dol)"
+    assert shown["Drive types"] == {DOL_JAM: "vfd + vfd", earlier: "dol + dol"}
+    assert shown["Maximum tension (kN)"][earlier] == _text(dol.summary.extremes.max_tension_kN)
+    assert shown["Maximum tension (kN)"][DOL_JAM] == _text(vfd.summary.extremes.max_tension_kN)
+    stage3.keep_comparison()
+    kept = window.document.project.compared_runs
+    assert set(kept) == {DOL_JAM, earlier}
+    assert kept[earlier]["drive"]["types"] == ["dol", "dol"]
+    assert kept[DOL_JAM]["drive"]["types"] == ["vfd", "vfd"]
