@@ -14,6 +14,12 @@ import platformdirs
 
 _PACKAGE_DIR = Path(__file__).resolve().parent
 APP_NAME = "afc-studio"
+# Every source of compiled (numba, cache=True) functions, by package folder: numba keeps each
+# folder's cache entries apart (afc_studio.engine.cache), and a frozen build must ship these as
+# source files for numba to find their cache at all (afc_studio/__pyinstaller). The
+# evaluation's are the online summary's, which every streamed run calls.
+COMPILED_SOURCES = {"engine": ("kernel.py", "drive_kernels.py", "modern_drives.py"),
+                    "evaluate": ("online.py", "streaming_rainflow.py")}
 
 
 def _shipped(name: str) -> Path:

@@ -54,8 +54,5 @@ datas = [
 # relative name there, which makes numba fall back to a cache under ~/.cache/numba; collected
 # as plain source, they are imported from disk with their real path, and afc_studio.engine can
 # hash them to name its cache folder.
-module_collection_mode = {
-    "afc_studio.engine.kernel": "py",
-    "afc_studio.engine.drive_kernels": "py",
-    "afc_studio.engine.modern_drives": "py",
-}
+module_collection_mode = {f"afc_studio.{folder}.{name.removesuffix('.py')}": "py"
+                          for folder, names in paths.COMPILED_SOURCES.items() for name in names}

@@ -35,13 +35,9 @@ import tempfile
 from pathlib import Path
 
 from afc_studio import __version__, paths
+from afc_studio.paths import COMPILED_SOURCES
 
 PACKAGE_DIR = Path(os.path.abspath(os.path.dirname(__file__))).parent  # as numba sees the sources
-# Every source of compiled (cache=True) functions, by package folder: numba keeps each
-# folder's entries in a subfolder of its own. The evaluation's are the online summary's,
-# which every streamed run calls.
-COMPILED_SOURCES = {"engine": ("kernel.py", "drive_kernels.py", "modern_drives.py"),
-                    "evaluate": ("online.py", "streaming_rainflow.py")}
 # AFC_STUDIO_COMPILED_DIR relocates the installation's cache (packagers, tests).
 INSTALL_DIR = Path(os.environ.get("AFC_STUDIO_COMPILED_DIR")
                    or Path(os.path.abspath(os.path.dirname(paths.__file__))) / "_compiled")
@@ -132,20 +128,26 @@ def compiled(cache: Path) -> bool:
 
 
 def seed(cache: Path, source: Path) -> bool:
-    """Copy the installation's entries (``source``, flat) into a cache that has none; whether
-    it did. Data files go first and each file lands by rename, so a process reading the cache
+    """Copy the installation's entries (``source``, flat) that the cache lacks; whether it
+    copied any. An entry the cache holds is never replaced (numba may have added to its index
+    since). Data files go first and each file lands by rename, so a process reading the cache
     meanwhile finds whole files and no index before its data."""
-    if compiled(cache) or not (source / MANIFEST).is_file():
+    if not (source / MANIFEST).is_file():
         return False
     files = sorted(source.glob(f"*{_DATA}")) + sorted(source.glob(f"*{_INDEX}"))
+    copied = False
     for path in files:
         into = numba_subfolder(cache, _folder_of(path))
+        if (into / path.name).exists():
+            continue
         into.mkdir(parents=True, exist_ok=True)
         temporary = into / f".{path.name}.{os.getpid()}"
         shutil.copyfile(path, temporary)
         os.replace(temporary, into / path.name)
-    add_targets(cache, targets(source))
-    return True
+        copied = True
+    if copied:
+        add_targets(cache, targets(source))
+    return copied
 
 
 def publish(cache: Path, into: Path) -> None:

@@ -128,6 +128,23 @@ def test_this_cpus_code_wins_and_a_seeded_cache_is_not_seeded_again(caches: tupl
     assert index.read_bytes() == b"written by numba since"
 
 
+def test_a_cache_lacking_some_entries_gets_those_and_keeps_its_own(caches: tuple[Path, Path]) -> None:
+    """A cache that holds the engine but not the online summary (made before the installation's
+    cache held it) gets what it lacks; what numba wrote into it stays."""
+    shipped, user = caches
+    cache.add_targets(shipped, {cache.target()})
+    own = cache.numba_subfolder(user, "engine")
+    own.mkdir(parents=True)
+    for name in ("kernel.advance-500.py311.nbi", "kernel.advance-500.py311.1.nbc"):
+        (own / name).write_bytes(b"written by numba")
+    assert cache.seed(user, shipped)
+    assert {p.read_bytes() for p in own.iterdir()} == {b"written by numba"}
+    seeded = cache.numba_subfolder(user, "evaluate")
+    assert sorted(p.name for p in seeded.iterdir()) == sorted(
+        p.name for p in shipped.glob("streaming_rainflow.*"))
+    assert cache.compiled(user) and not cache.seed(user, shipped)
+
+
 def test_without_an_installation_cache_nothing_is_seeded(caches: tuple[Path, Path]) -> None:
     _shipped, user = caches  # no manifest: not a finished warm step
     cache.configure()

@@ -110,6 +110,8 @@ def test_simulate_writes_its_cache_and_catalog_only_to_the_user_data_folder(
     # cache holds the shipped files, none rewritten and none added by a compilation.
     shipped = {path.name: path.read_bytes() for path in SHIPPED_CACHE.glob("engine-*/*.nb?")}
     assert shipped, "the bundle ships no compiled engine"
+    assert any(name.startswith("streaming_rainflow.") for name in shipped), \
+        "the bundle ships no compiled online summary (a streamed run would compile it)"
     assert {path.name: path.read_bytes() for path in cache if path.suffix in (".nbi", ".nbc")} == shipped, \
         "the first run compiled instead of loading the bundle's compiled engine"
     assert not list(user["home"].rglob("*.nbi")), "numba cached into the home folder instead"
