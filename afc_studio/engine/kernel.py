@@ -47,6 +47,10 @@ their fields in place (``state.v[i]``, ``chain.volumes[V_MASS, i]``) costs none:
 pruning removes every pair. So the chain and drive step helpers take the tuples (State, Chain,
 Work, Drives) and never bind an array to a local; per-drive numbers travel as tuples of
 floats; the helpers are inlined (``inline="always"``: leaving them to LLVM was 1–13 % slower).
+The converter's and the CST's step laws are the other way round: there, each field of a tuple
+indexed in place cost ~0.1 µs (a CST jam's step took 0.63 µs, a converter's 0.79 µs), so
+:func:`advance` takes their control arrays out of the tuples once per call and hands them in
+(0.27 and 0.26 µs, measured).
 The dq motor's helpers still take its rows: its electrical sub-steps outweigh them, and it
 runs at 28 pairs per step against 36 before the refactor. ``boundscheck`` is off by default;
 ``fastmath`` was not tried, as it would change the results.
@@ -818,6 +822,8 @@ def advance(
     feed = np.zeros(n)
     work = Work(dt_over_m, feed, drive_force, drive_slope, state.control.copy(),
                 np.zeros((2, POLYGON_TERMS)))
+    # The converter's and the CST's arrays, out of their tuples once (see vfd_step).
+    control_table, control_now, control_next = drives.control, state.control, work.control_next
     for step in range(k_begin, k_end + 1):
         if step == k_end and not record_end:
             break
@@ -838,19 +844,20 @@ def advance(
             kind = DRIVE_DOL
             control = fill
             if params.modern:
-                kind = int(drives.control[d, K_KIND])
+                kind = int(control_table[d, K_KIND])
                 rho = work.polygon[0 if params.element[d] == 0 else 1, P_RHO]
                 if rho > 0.0:
                     g = params.ratio[d] / rho
             wt = g * v[params.element[d]]  # turbine speed
             w = wm[d] if (params.coupled and kind == DRIVE_DOL) or kind == DRIVE_CST else wt
             if kind == DRIVE_VFD:
-                tm, control = vfd_step(drives, state, work, d, w, step, dt)
+                tm, control = vfd_step(params, control_table, control_now, control_next, d, w, step, dt)
                 tf, transmitted, slope, motor_rate[d] = tm, tm, 0.0, 0.0
             elif kind == DRIVE_CST:
-                tm, tf, slope, motor_rate[d] = cst_step(drives, state, work, d, w, wt,
-                                                        v[params.element[d]], step, dt)
-                transmitted, control = tf, state.control[d, C_PRESSURE]
+                tm, tf, slope, motor_rate[d] = cst_step(params, control_table, motor, control_now,
+                                                        control_next, d, w, wt, v[params.element[d]],
+                                                        step, dt)
+                transmitted, control = tf, control_now[d, C_PRESSURE]
             elif int(motor[d, M_MODEL]) == MOTOR_DQ:
                 powered = params.start_step[d] <= step < params.trip_step[d]
                 tm, tf, transmitted, slope, motor_rate[d] = _dq_drive(

@@ -134,31 +134,31 @@ SPROCKET_PARAMS = 3
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _master_on(drives, d: int, step: int) -> int:  # type: ignore[no-untyped-def]
+def _master_on(params, control, d: int, step: int) -> int:  # type: ignore[no-untyped-def]
     """Drive d's master when it runs (switched on, not tripped), else −1: a follower whose
     master is off controls its own speed."""
-    master = int(drives.control[d, K_MASTER])
+    master = int(control[d, K_MASTER])
     if master < 0:
         return master
-    params = drives.params
     return master if params.start_step[master] <= step < params.trip_step[master] else -1
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def vfd_step(drives, state, work, d: int, w: float, step: int,  # type: ignore[no-untyped-def]
-             dt: float) -> tuple[float, float]:
-    """Converter drive d over one step from motor speed w (rad/s) at its start; ``drives``,
-    ``state`` and ``work`` are the kernel's tuples (rows d of their control tables).
+def vfd_step(params, control, now, following, d: int, w: float,  # type: ignore[no-untyped-def]
+             step: int, dt: float) -> tuple[float, float]:
+    """Converter drive d over one step from motor speed w (rad/s) at its start. ``params``
+    are the kernel's drive parameters; ``control``, ``now`` and ``following`` its control
+    table and control states now and after the step (arrays, not the tuples that hold them:
+    taken out of a tuple inside the step, each would cost ~0.1 µs, measured).
 
     Returns (motor torque N·m at the step's start, speed set rad/s); the next torque and the
-    controller's integral go to ``work.control_next``."""
-    params, control, now = drives.params, drives.control, state.control
+    controller's integral go to ``following``."""
     start_step = params.start_step
     powered = start_step[d] <= step < params.trip_step[d]
     torque = now[d, C_TORQUE]
     integral = now[d, C_INTEGRAL]
     limit = control[d, K_LIMIT]
-    master = _master_on(drives, d, step)
+    master = _master_on(params, control, d, step)
     # The speed set ramps from the drive's switch-on; a torque follower's from its master's.
     follows = master >= 0 and int(control[d, K_MODE]) == MODE_TORQUE
     started = start_step[master] if follows else start_step[d]
@@ -179,24 +179,22 @@ def vfd_step(drives, state, work, d: int, w: float, step: int,  # type: ignore[n
                                         control[d, K_INTEGRAL_TIME], limit,
                                         control[d, K_DROOP],
                                         control[d, K_RATED_TORQUE], torque, dt)
-    following = work.control_next
     following[d, C_TORQUE] = first_order(torque, command, dt, control[d, K_LAG])
     following[d, C_INTEGRAL] = integral
     return torque, reference
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _cst_pressure_command(drives, state, d: int, step: int, clutch: float, v: float,  # type: ignore[no-untyped-def]
-                          dt: float) -> tuple[float, float]:
+def _cst_pressure_command(params, control, now, d: int, step: int,  # type: ignore[no-untyped-def]
+                          clutch: float, v: float, dt: float) -> tuple[float, float]:
     """CST drive d's pressure command (0 … 1) and its loop's new integral, for clutch torque
-    ``clutch`` (N·m) and chain speed v (m/s) at its sprocket."""
-    params, control, now = drives.params, drives.control, state.control
+    ``clutch`` (N·m) and chain speed v (m/s) at its sprocket (arrays as :func:`vfd_step`'s)."""
     start = params.start_step[d]
     engaged = (step - start) * dt - control[d, K_ENGAGE]
     integral = now[d, C_INTEGRAL]
     if not start <= step < params.trip_step[d] or engaged < 0.0:
         return 0.0, 0.0
-    master = _master_on(drives, d, step)
+    master = _master_on(params, control, d, step)
     if master >= 0:
         error = (control[d, K_SHARE] * now[master, C_TORQUE] - clutch) \
             / control[d, K_CAPACITY]
@@ -213,29 +211,29 @@ def _cst_pressure_command(drives, state, d: int, step: int, clutch: float, v: fl
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def cst_step(drives, state, work, d: int, w: float, wt: float, v: float,  # type: ignore[no-untyped-def]
-             step: int, dt: float) -> tuple[float, float, float, float]:
+def cst_step(params, control, motors, now, following, d: int,  # type: ignore[no-untyped-def]
+             w: float, wt: float, v: float, step: int, dt: float) -> tuple[float, float, float, float]:
     """CST drive d over one step from motor speed w, gearbox speed wt (rad/s, the clutch's
-    output referred to the motor shaft) and chain speed v (m/s) at its start.
+    output referred to the motor shaft) and chain speed v (m/s) at its start; ``motors`` is
+    the kernel's motor table, the other arrays as :func:`vfd_step`'s.
 
     Returns (motor torque N·m, clutch torque N·m, its slope in wt N·m·s, motor acceleration
     rad/s², implicit in the motor's and the clutch's slopes); the clutch torque, the next
-    pressure and the loop's integral go to ``work.control_next``."""
-    params, control, motor = drives.params, drives.control, drives.motor[d]
+    pressure and the loop's integral go to ``following``."""
+    motor = motors[d]
     powered = params.start_step[d] <= step < params.trip_step[d]
     h = 1e-4 * motor[M_SYNC_SPEED]
     tm, motor_slope = 0.0, 0.0
     if powered:
         tm = motor_torque(motor, w)
         motor_slope = (motor_torque(motor, w + h) - motor_torque(motor, w - h)) / (2.0 * h)
-    pressure = state.control[d, C_PRESSURE]
+    pressure = now[d, C_PRESSURE]
     clutch, slope = clutch_torque(control[d, K_CAPACITY], pressure, w, wt,
                                   control[d, K_BAND])
     inertia = params.motor_inertia[d]
     rate = (tm - clutch) / inertia
     rate_slope = (motor_slope + slope) / inertia  # the clutch's slope in w is −slope
-    command, integral = _cst_pressure_command(drives, state, d, step, clutch, v, dt)
-    following = work.control_next
+    command, integral = _cst_pressure_command(params, control, now, d, step, clutch, v, dt)
     following[d, C_PRESSURE] = first_order(pressure, command, dt, control[d, K_LAG])
     following[d, C_INTEGRAL] = integral
     following[d, C_TORQUE] = clutch
