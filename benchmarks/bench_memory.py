@@ -8,7 +8,7 @@ Each run is a fresh process (``resource.getrusage`` gives its peak resident memo
 the scenario of the SGZ1000/2000 example and summarizes it, as ``afc-studio simulate
 --summary`` does: in memory the whole history is kept and summarized, streamed the chunks go
 to an HDF5 store and the summary is computed online. Wall time is that of the run and its
-summary (the kernel is loaded before). Durations beyond the project model's limit are set
+summary (the kernel and the online summary's compiled code are loaded before). Durations beyond the project model's limit are set
 with ``model_copy`` (no validation). Targets from issue 14: ≤ 400 MB each, 1 h and 8 h at
 n = 200 within 10 % of each other, wall time no more than 10 % above the old one.
 """
@@ -40,6 +40,16 @@ project = load_project(example_project())
 chosen = project.scenario(scenario).model_copy(update={"duration_s": duration})
 project = project.model_copy(update={"scenarios": [chosen]})
 options = {"store": store} if store else {}
+if store:  # the online summary's compiled functions loaded (or compiled) outside the timing too
+    from afc_studio.evaluate.online import OnlineSummary
+    short = project.model_copy(update={"scenarios": [chosen.model_copy(update={"duration_s": 1.0})]})
+    warm = Simulation(short, scenario, n, store=store)
+    online = OnlineSummary(warm.meta)
+    for chunk in warm.run():
+        online.add(chunk)
+    stored = warm.result()
+    online.summary(stored.meta, lambda j: stored.element_blocks("tension", j + 1))
+    stored.close()
 sim = Simulation(project, scenario, n, **options)
 sim._advance(0, 0, record_end=False)  # load (or compile) the kernel outside the timing
 started = time.perf_counter()
