@@ -8,9 +8,10 @@ Each run is a fresh process (``resource.getrusage`` gives its peak resident memo
 the scenario of the SGZ1000/2000 example and summarizes it, as ``afc-studio simulate
 --summary`` does: in memory the whole history is kept and summarized, streamed the chunks go
 to an HDF5 store and the summary is computed online. Wall time is that of the run and its
-summary (the kernel and the online summary's compiled code are loaded before). Durations beyond the project model's limit are set
-with ``model_copy`` (no validation). Targets from issue 14: ≤ 400 MB each, 1 h and 8 h at
-n = 200 within 10 % of each other, wall time no more than 10 % above the old one.
+summary (the kernel and the online summary's compiled code are loaded before). Durations
+beyond the project model's limit are set with ``model_copy`` (no validation). Targets from
+issue 14: ≤ 400 MB each, 1 h and 8 h at n = 200 within 10 % of each other, wall time no more
+than 10 % above the old one.
 """
 
 from __future__ import annotations
