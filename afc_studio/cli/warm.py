@@ -50,6 +50,7 @@ def run(args: argparse.Namespace) -> int:
         cache.add_targets(folder, {cache.target()})
         if args.install:
             cache.publish(folder, cache.install_cache_dir())
+            cache.prune_installed()
     except OSError as exc:
         print(f"afc-studio: warm: cannot store the compiled code: {exc}", file=sys.stderr)
         return EXIT_FAILURE

@@ -160,6 +160,16 @@ def publish(cache: Path, into: Path) -> None:
     add_targets(into, targets(cache))
 
 
+def prune_installed() -> list[Path]:
+    """Remove the installation's caches of other versions (``engine-<tag>`` folders beside
+    this version's): a warm step after an update leaves them unused. Returns those removed."""
+    current = install_cache_dir()
+    stale = [p for p in INSTALL_DIR.glob("engine-*") if p.is_dir() and p != current]
+    for folder in stale:
+        shutil.rmtree(folder, ignore_errors=True)
+    return stale
+
+
 def configure() -> None:
     """Point numba at the user's cache, seed it from the installation's, choose the target."""
     cache = user_cache_dir()

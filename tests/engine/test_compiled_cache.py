@@ -149,3 +149,12 @@ def test_without_an_installation_cache_nothing_is_seeded(caches: tuple[Path, Pat
     _shipped, user = caches  # no manifest: not a finished warm step
     cache.configure()
     assert not user.exists() and cache.needs_warm() and "NUMBA_CPU_NAME" not in os.environ
+
+
+def test_the_installation_keeps_only_this_version_s_cache(caches: tuple[Path, Path]) -> None:
+    shipped, _user = caches
+    old = shipped.parent / "engine-0123456789ab"
+    old.mkdir()
+    (old / "kernel.advance-500.py311.nbi").write_bytes(b"an earlier version's")
+    assert cache.prune_installed() == [old]
+    assert not old.exists() and shipped.is_dir() and any(shipped.iterdir())
