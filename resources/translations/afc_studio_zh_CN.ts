@@ -1848,12 +1848,40 @@ Recover them?</source>
       <translation>{drive}电动机转矩</translation>
     </message>
     <message>
+      <source>Load share of {drive}</source>
+      <translation>{drive}功率分配</translation>
+    </message>
+    <message>
+      <source>Drive types</source>
+      <translation>驱动类型</translation>
+    </message>
+    <message>
       <source>{drive} motor, % of rated</source>
       <translation>{drive}电动机，占额定功率</translation>
     </message>
     <message>
       <source>Lowest motor speed after run-up, {drive}</source>
       <translation>起动后电动机最低转速，{drive}</translation>
+    </message>
+    <message>
+      <source>Start time to 95 % of steady chain speed</source>
+      <translation>达到稳态链速 95 % 的启动时间</translation>
+    </message>
+    <message>
+      <source>Peak tension before the first event</source>
+      <translation>第一个事件前的峰值张力</translation>
+    </message>
+    <message>
+      <source>Energy drawn, {drive}</source>
+      <translation>耗电量，{drive}</translation>
+    </message>
+    <message>
+      <source>Energy drawn, all drives</source>
+      <translation>耗电量，全部驱动</translation>
+    </message>
+    <message>
+      <source>Load share error (steady, largest drive)</source>
+      <translation>功率分配误差（稳态，偏差最大的驱动）</translation>
     </message>
     <message>
       <source>No run yet: run a scenario in stage 2.</source>
@@ -4643,6 +4671,14 @@ Recover them?</source>
       <translation>cst（可控启动传动）</translation>
     </message>
     <message>
+      <source>cut_to_head (cutting toward the head)</source>
+      <translation>cut_to_head（向机头方向割煤）</translation>
+    </message>
+    <message>
+      <source>cut_to_tail (cutting toward the tail)</source>
+      <translation>cut_to_tail（向机尾方向割煤）</translation>
+    </message>
+    <message>
       <source>design (stage 1's coefficients)</source>
       <translation>design（第 1 阶段系数）</translation>
     </message>
@@ -4687,6 +4723,10 @@ Recover them?</source>
       <translation>标识</translation>
     </message>
     <message>
+      <source>idle (chain empty)</source>
+      <translation>idle（空载运行）</translation>
+    </message>
+    <message>
       <source>locked (cylinder held)</source>
       <translation>locked（油缸锁定）</translation>
     </message>
@@ -4699,12 +4739,16 @@ Recover them?</source>
       <translation>own（本处数值）</translation>
     </message>
     <message>
-      <source>pressure</source>
-      <translation>pressure（压力）</translation>
+      <source>pressure (cylinder pressure)</source>
+      <translation>pressure（油缸压力）</translation>
     </message>
     <message>
       <source>project (the tensioner's own mode)</source>
       <translation>project（张紧装置自身的模式）</translation>
+    </message>
+    <message>
+      <source>ramp (pressure ramp)</source>
+      <translation>ramp（压力斜坡）</translation>
     </message>
     <message>
       <source>residual / tolerance</source>
@@ -4729,6 +4773,10 @@ Recover them?</source>
     <message>
       <source>source</source>
       <translation>来源</translation>
+    </message>
+    <message>
+      <source>speed (closed loop on chain speed)</source>
+      <translation>speed（链速闭环控制）</translation>
     </message>
     <message>
       <source>tail</source>
