@@ -34,11 +34,80 @@ from afc_studio.catalog.repository import CatalogRepository
 from afc_studio.design.checks import OVERSIZE_FACTOR
 from afc_studio.design.layout import layout_name, project_for_layout
 from afc_studio.design.preliminary import DesignResult
+from afc_studio.design.wording import Phrase, phrase, template
 from afc_studio.engine.components import rated_chain_speed_m_s
 from afc_studio.project import model
 from afc_studio.project.consistency import follow_geometry
 
 DRIVE_PARTS = ("motor", "coupler", "gearbox", "sprocket")
+
+# The reasons' wording (translation sources of context "design", see afc_studio.design.wording).
+THEN = template("{first}; {then}")
+FLAGGED = template("{reason} — {warning}")
+BY_USER = template("chosen by the user; {check}")
+BY_USER_TOO_WEAK = template("chosen by the user; {check} — too weak")
+BY_USER_NO_FIT = template("chosen by the user; {check} — does not fit")
+BY_USER_OVERLOADED = template("chosen by the user; {speed}; {torque} — overloaded")
+BY_USER_GEARBOX = template("chosen by the user; {speed}; {torque}")
+BY_USER_UNCHECKED = template("chosen by the user; not checked (no motor)")
+OVERSIZED = template("oversized: {what} {offered:.4g} {unit} is {ratio:.2f} × the {needed:.4g} {unit} "
+                     "needed (more than {factor:g} ×); {why}")
+WHY_USER = template("chosen by the user")
+WHY_NOTHING_SMALLER = template("nothing smaller in the catalog meets the rules")
+WHAT_BREAKING = template("breaking force")
+WHAT_POWER = template("rated power")
+WHAT_COUPLER = template("top of the rated power range")
+WHAT_TORQUE = template("rated output torque")
+CHAIN_CHECK = template("breaking force {breaking:.0f} kN / maximum static tension {tension:.0f} kN = "
+                       "safety factor {factor:.2f} {compare} required {need:g} ({sharing})")
+STRANDS_SHARE = template("{strands} strands share it equally, {each:.0f} kN each against "
+                         "{per_strand:.0f} kN per strand")
+SINGLE_STRAND = template("single strand")
+NO_SPROCKET_FOR_CHAINS = template("no sprocket in the catalog takes the chains that break above "
+                                  "{need:.0f} kN ({chains})")
+NO_CHAIN = template("no chain in the catalog breaks above {need:.0f} kN; {offer}")
+STRONGEST = template("the strongest is {name}, {force:.0f} kN")
+HAS_NONE = template("it has none")
+LIGHTEST_CHAIN = template("lightest chain ({mass:g} kg/m) that is strong enough: {check}")
+NO_GRADE = template("no chain_grades row for grade {grade!r}: the project's fatigue S-N curve is kept; "
+                    "add the grade to the catalog to use its curve")
+GRADE_CURVE = template("fatigue S-N curve of {grade!r}: Δσ_ref {range:g} MPa at {cycles:g} cycles, "
+                       "m = {slope:g}, limit {limit:g} MPa")
+MOTOR_CHECK = template("rated {rated:g} kW {compare} {margin:g} × {demand:.0f} kW = {need:.0f} kW, "
+                       "{voltage:g} V {frequency:g} Hz")
+MOTOR_OFF_SUPPLY = template("{check} (the supply is {voltage:g} V {frequency:g} Hz)")
+NO_MOTOR = template("no {frequency:g} Hz motor in the catalog is rated ≥ {need:.0f} kW at the supply's "
+                    "{voltage:g} V (largest there: {largest:g} kW); a layout with more drives shares the "
+                    "power (afc-studio design --layout)")
+SMALLEST_MOTOR = template("smallest at the supply's {voltage:g} V: {check}")
+COUPLER_COVERS = template("rated {low:.0f}–{high:.0f} kW at {speed:g} r/min covers the {power:g} kW motor")
+COUPLER_MISSES = template("rated {low:.0f}–{high:.0f} kW at {speed:g} r/min does not cover the "
+                          "{power:g} kW motor")
+NEEDS_MOTOR = template("needs a motor first")
+NEEDS_SPROCKET = template("needs a sprocket first")
+NEEDS_CHAIN = template("needs a chain first")
+NEEDS_GEARBOX = template("needs a gearbox first")
+NO_COUPLER = template("no coupler in the catalog is rated for {power:g} kW at {speed:g} r/min")
+VALVE = template("valve-regulated")
+CONSTANT_FILL = template("constant fill")
+SMALLEST_COUPLER = template("{control}, smallest that fits: {check}")
+GEARBOX_TORQUE = template("rated output {rated:g} kN·m {compare} motor torque × ratio × η = "
+                          "{torque:.0f} kN·m")
+GEARBOX_SPEED = template("ratio {ratio:.2f} with pitch radius {radius:g} m gives {speed:.3f} m/s at "
+                         "{rpm:g} r/min, {error:+.1f} % from the target {target:g} m/s")
+WITHIN_TOLERANCE = template("smallest that gives the target chain speed ± {tolerance:g} %")
+CLOSEST = template("closest to the target chain speed (none within ± {tolerance:g} %)")
+GEARBOX_RULE = template("{rule}: {speed}; {torque}")
+NO_GEARBOX = template("no gearbox in the catalog carries the {power:g} kW motor's torque (largest rated "
+                      "output {largest:g} kN·m)")
+NO_SPROCKET = template("no sprocket in the catalog takes the {chain}")
+SHARED_SPROCKET = template("the {end} shaft's sprocket, shared with the {end}'s first drive; {teeth} teeth")
+FORCED_TAKES = template("chosen by the user; takes the {chain}; pitch radius {radius:g} m")
+FORCED_MISSES = template("chosen by the user; does not take the {chain}; pitch radius {radius:g} m")
+TAKES_CHAIN = template("takes the {chain}, {teeth} teeth; pitch radius {radius:g} m gives the chain "
+                       "speed closest to {target:g} m/s")
+A_CHAIN = template("chain")
+ENDS = {"head": template("head"), "tail": template("tail")}
 _KIND_OF = {"motor": "motors", "coupler": "couplers", "gearbox": "gearboxes",
             "sprocket": "sprockets", "chain": "chains"}
 
@@ -72,16 +141,27 @@ class Pick:
     """``chain`` or ``head.motor``, ``head2.gearbox``, ``tail.sprocket``, …"""
     record: Any
     """The catalog record, or None when nothing fits."""
-    reason: str
+    why: Phrase | str
+    """Why it was picked (or what it lacks): a phrase the GUI translates, or a plain text."""
     overridden: bool = False
     need: Need | None = None
     """What the pick had to meet (None when it needs another pick first)."""
-    warning: str = ""
-    """Why the pick is flagged (it exceeds its need by more than :data:`OVERSIZE_FACTOR`), or ""."""
+    flag: Phrase | None = None
+    """Why the pick is flagged (it exceeds its need by more than :data:`OVERSIZE_FACTOR`), or None."""
 
     @property
     def name(self) -> str | None:
         return self.record.name if self.record is not None else None
+
+    @property
+    def reason(self) -> str:
+        """:attr:`why` in English."""
+        return str(self.why)
+
+    @property
+    def warning(self) -> str:
+        """:attr:`flag` in English, or ""."""
+        return "" if self.flag is None else str(self.flag)
 
     def to_json(self) -> dict[str, Any]:
         return {"item": self.name, "id": getattr(self.record, "id", None), "reason": self.reason,
@@ -210,13 +290,14 @@ def _check_overrides(overrides: Mapping[str, str | int], design: DesignResult) -
 
 
 def _flag(pick: Pick, offered: float, needed: float, unit: str, what: str) -> Pick:
-    """``pick`` with a warning when ``offered`` exceeds ``needed`` by more than OVERSIZE_FACTOR."""
+    """``pick`` with a warning when ``offered`` exceeds ``needed`` by more than OVERSIZE_FACTOR;
+    ``what`` is the template naming the figure (:data:`WHAT_POWER`, …)."""
     if pick.record is None or needed <= 0.0 or offered / needed <= OVERSIZE_FACTOR:
         return pick
-    why = "chosen by the user" if pick.overridden else "nothing smaller in the catalog meets the rules"
-    warning = (f"oversized: {what} {offered:.4g} {unit} is {offered / needed:.2f} × the {needed:.4g} {unit} "
-               f"needed (more than {OVERSIZE_FACTOR:g} ×); {why}")
-    return dataclasses.replace(pick, reason=f"{pick.reason} — {warning}", warning=warning)
+    why = phrase(WHY_USER if pick.overridden else WHY_NOTHING_SMALLER)
+    warning = phrase(OVERSIZED, what=phrase(what), offered=offered, unit=unit, ratio=offered / needed,
+                     needed=needed, factor=OVERSIZE_FACTOR, why=why)
+    return dataclasses.replace(pick, why=phrase(FLAGGED, reason=pick.why, warning=warning), flag=warning)
 
 
 # -- the chain ------------------------------------------------------------------------------
@@ -228,23 +309,22 @@ def _chain_need(design: DesignResult) -> Need:
                 f"safety factor {factor:g} on the maximum static tension {tension:.0f} kN")
 
 
-def _chain_check(chain: ChainRecord, design: DesignResult) -> tuple[bool, str]:
+def _chain_check(chain: ChainRecord, design: DesignResult) -> tuple[bool, Phrase]:
     tension = design.max_static_tension_N
     factor = chain.breaking_force_kN * 1e3 / tension
     need = design.required_chain_safety_factor
-    sharing = (f"{chain.strands} strands share it equally, {tension / chain.strands / 1e3:.0f} kN each "
-               f"against {chain.breaking_force_kN / chain.strands:.0f} kN per strand"
-               if chain.strands > 1 else "single strand")
-    text = (f"breaking force {chain.breaking_force_kN:.0f} kN / maximum static tension "
-            f"{tension / 1e3:.0f} kN = safety factor {factor:.2f} "
-            f"{'≥' if factor >= need else '<'} required {need:g} ({sharing})")
+    sharing = (phrase(STRANDS_SHARE, strands=chain.strands, each=tension / chain.strands / 1e3,
+                      per_strand=chain.breaking_force_kN / chain.strands)
+               if chain.strands > 1 else phrase(SINGLE_STRAND))
+    text = phrase(CHAIN_CHECK, breaking=chain.breaking_force_kN, tension=tension / 1e3, factor=factor,
+                  compare="≥" if factor >= need else "<", need=need, sharing=sharing)
     return factor >= need, text
 
 
 def _flag_chain(pick: Pick) -> Pick:
     assert pick.need is not None
     offered = pick.record.breaking_force_kN if pick.record is not None else 0.0
-    return _flag(pick, offered, pick.need.value, "kN", "breaking force")
+    return _flag(pick, offered, pick.need.value, "kN", WHAT_BREAKING)
 
 
 def _pick_chain(catalog: CatalogRepository, design: DesignResult, forced: str | int | None,
@@ -253,25 +333,23 @@ def _pick_chain(catalog: CatalogRepository, design: DesignResult, forced: str | 
     if forced is not None:
         chain = _forced(catalog, "chain", forced)
         ok, text = _chain_check(chain, design)
-        return _flag_chain(Pick("chain", chain, f"chosen by the user; {text}" + ("" if ok else " — too weak"),
+        return _flag_chain(Pick("chain", chain, phrase(BY_USER if ok else BY_USER_TOO_WEAK, check=text),
                                 True, need))
     chains: list[ChainRecord] = catalog.list("chains")  # type: ignore[assignment]
     strong = [c for c in chains if _chain_check(c, design)[0]]
     # A chain no sprocket of the catalog takes could not be driven: passed over.
     fit = [c for c in strong if any(s.fits(c) for s in sprockets)]
     if strong and not fit:
-        return Pick("chain", None, f"no sprocket in the catalog takes the chains that break above "
-                                   f"{need.value:.0f} kN ({', '.join(c.name for c in strong)})", need=need)
+        return Pick("chain", None, phrase(NO_SPROCKET_FOR_CHAINS, need=need.value,
+                                          chains=", ".join(c.name for c in strong)), need=need)
     if not fit:
         strongest = max(chains, key=lambda c: c.breaking_force_kN, default=None)
-        offer = (f"the strongest is {strongest.name}, {strongest.breaking_force_kN:.0f} kN"
-                 if strongest else "it has none")
-        return Pick("chain", None, f"no chain in the catalog breaks above {need.value:.0f} kN; {offer}",
-                    need=need)
+        offer = (phrase(STRONGEST, name=strongest.name, force=strongest.breaking_force_kN)
+                 if strongest else phrase(HAS_NONE))
+        return Pick("chain", None, phrase(NO_CHAIN, need=need.value, offer=offer), need=need)
     # The lightest adequate chain: mass per metre costs power on every metre of the loop.
     chain = min(fit, key=lambda c: (c.mass_per_m_kg, c.breaking_force_kN))
-    reason = (f"lightest chain ({chain.mass_per_m_kg:g} kg/m) that is strong enough: "
-              f"{_chain_check(chain, design)[1]}")
+    reason = phrase(LIGHTEST_CHAIN, mass=chain.mass_per_m_kg, check=_chain_check(chain, design)[1])
     return _flag_chain(Pick("chain", chain, reason, need=need))
 
 
@@ -282,13 +360,12 @@ def _with_grade(catalog: CatalogRepository, pick: Pick) -> tuple[Pick, ChainGrad
         return pick, None
     grade = catalog.grade_for(chain)
     if grade is None:
-        note = (f"no chain_grades row for grade {chain.grade!r}: the project's fatigue S-N curve is "
-                "kept; add the grade to the catalog to use its curve")
+        note = phrase(NO_GRADE, grade=chain.grade)
     else:
-        note = (f"fatigue S-N curve of {grade.name!r}: Δσ_ref {grade.fatigue_reference_range_MPa:g} MPa "
-                f"at {grade.fatigue_reference_cycles:g} cycles, m = {grade.fatigue_slope:g}, "
-                f"limit {grade.fatigue_limit_MPa:g} MPa")
-    return dataclasses.replace(pick, reason=f"{pick.reason}; {note}"), grade
+        note = phrase(GRADE_CURVE, grade=grade.name, range=grade.fatigue_reference_range_MPa,
+                      cycles=grade.fatigue_reference_cycles, slope=grade.fatigue_slope,
+                      limit=grade.fatigue_limit_MPa)
+    return dataclasses.replace(pick, why=phrase(THEN, first=pick.why, then=note)), grade
 
 
 # -- motor and coupler ----------------------------------------------------------------------
@@ -299,15 +376,17 @@ def _motor_need(design: DesignResult, demand_W: float) -> Need:
                 f"{design.supply_voltage_V:g} V, frequency_Hz = {design.supply_frequency_Hz:g} Hz")
 
 
-def _motor_check(motor: MotorRecord, design: DesignResult, demand_W: float) -> tuple[bool, str]:
+def _motor_check(motor: MotorRecord, design: DesignResult, demand_W: float) -> tuple[bool, Phrase]:
     need = design.power_margin * demand_W / 1e3
     ok_power = motor.rated_power_kW >= need
     ok_supply = (motor.frequency_Hz, motor.line_voltage_V) == (design.supply_frequency_Hz,
                                                                 design.supply_voltage_V)
-    text = (f"rated {motor.rated_power_kW:g} kW {'≥' if ok_power else '<'} {design.power_margin:g} × "
-            f"{demand_W / 1e3:.0f} kW = {need:.0f} kW, {motor.line_voltage_V:g} V {motor.frequency_Hz:g} Hz")
+    text = phrase(MOTOR_CHECK, rated=motor.rated_power_kW, compare="≥" if ok_power else "<",
+                  margin=design.power_margin, demand=demand_W / 1e3, need=need,
+                  voltage=motor.line_voltage_V, frequency=motor.frequency_Hz)
     if not ok_supply:
-        text += f" (the supply is {design.supply_voltage_V:g} V {design.supply_frequency_Hz:g} Hz)"
+        text = phrase(MOTOR_OFF_SUPPLY, check=text, voltage=design.supply_voltage_V,
+                      frequency=design.supply_frequency_Hz)
     return ok_power and ok_supply, text
 
 
@@ -340,34 +419,30 @@ def _pick_motor(catalog: CatalogRepository, design: DesignResult, part: str, dem
     if forced is not None:
         motor = _forced(catalog, part, forced)
         ok, text = _motor_check(motor, design, demand_W)
-        pick = Pick(part, motor, f"chosen by the user; {text}" + ("" if ok else " — does not fit"),
-                    True, need)
-        return _flag(pick, motor.rated_power_kW, need.value, "kW", "rated power")
+        pick = Pick(part, motor, phrase(BY_USER if ok else BY_USER_NO_FIT, check=text), True, need)
+        return _flag(pick, motor.rated_power_kW, need.value, "kW", WHAT_POWER)
     fit = [m for m in supply_motors(catalog, design) if _motor_check(m, design, demand_W)[0]]
     if not fit:
         largest = largest_motor_kW(catalog, design) or 0.0
-        return Pick(part, None, f"no {design.supply_frequency_Hz:g} Hz motor in the catalog is rated "
-                                f"≥ {need.value:.0f} kW at the supply's {design.supply_voltage_V:g} V "
-                                f"(largest there: {largest:g} kW); a layout with more drives shares the "
-                                "power (afc-studio design --layout)", need=need)
+        return Pick(part, None, phrase(NO_MOTOR, frequency=design.supply_frequency_Hz, need=need.value,
+                                       voltage=design.supply_voltage_V, largest=largest), need=need)
     motor = min(fit, key=lambda m: (m.rated_power_kW, m.name))
-    pick = Pick(part, motor, f"smallest at the supply's {design.supply_voltage_V:g} V: "
-                             f"{_motor_check(motor, design, demand_W)[1]}", need=need)
-    return _flag(pick, motor.rated_power_kW, need.value, "kW", "rated power")
+    pick = Pick(part, motor, phrase(SMALLEST_MOTOR, voltage=design.supply_voltage_V,
+                                    check=_motor_check(motor, design, demand_W)[1]), need=need)
+    return _flag(pick, motor.rated_power_kW, need.value, "kW", WHAT_POWER)
 
 
-def _coupler_check(coupler: CouplerRecord, motor: MotorRecord) -> tuple[bool, str]:
+def _coupler_check(coupler: CouplerRecord, motor: MotorRecord) -> tuple[bool, Phrase]:
     low, high = coupler.power_range_kW(motor.rated_speed_rpm)
     ok = low <= motor.rated_power_kW <= high
-    text = (f"rated {low:.0f}–{high:.0f} kW at {motor.rated_speed_rpm:g} r/min "
-            f"{'covers' if ok else 'does not cover'} the {motor.rated_power_kW:g} kW motor")
-    return ok, text
+    return ok, phrase(COUPLER_COVERS if ok else COUPLER_MISSES, low=low, high=high,
+                      speed=motor.rated_speed_rpm, power=motor.rated_power_kW)
 
 
 def _flag_coupler(pick: Pick, motor: MotorRecord) -> Pick:
     # A coupler's size is the top of its power range: what it could transmit at this speed.
     high = pick.record.power_range_kW(motor.rated_speed_rpm)[1] if pick.record is not None else 0.0
-    return _flag(pick, high, motor.rated_power_kW, "kW", "top of the rated power range")
+    return _flag(pick, high, motor.rated_power_kW, "kW", WHAT_COUPLER)
 
 
 def _pick_coupler(catalog: CatalogRepository, motor: MotorRecord | None, part: str,
@@ -378,21 +453,21 @@ def _pick_coupler(catalog: CatalogRepository, motor: MotorRecord | None, part: s
     if forced is not None:
         coupler = _forced(catalog, part, forced)
         if motor is None:
-            return Pick(part, coupler, "chosen by the user; not checked (no motor)", True)
-        pick = Pick(part, coupler, f"chosen by the user; {_coupler_check(coupler, motor)[1]}", True, need)
+            return Pick(part, coupler, phrase(BY_USER_UNCHECKED), True)
+        pick = Pick(part, coupler, phrase(BY_USER, check=_coupler_check(coupler, motor)[1]), True, need)
         return _flag_coupler(pick, motor)
     if motor is None:
-        return Pick(part, None, "needs a motor first")
+        return Pick(part, None, phrase(NEEDS_MOTOR))
     couplers: list[CouplerRecord] = catalog.list("couplers")  # type: ignore[assignment]
     fit = [c for c in couplers if _coupler_check(c, motor)[0]]
     if not fit:
-        return Pick(part, None, f"no coupler in the catalog is rated for {motor.rated_power_kW:g} kW at "
-                                f"{motor.rated_speed_rpm:g} r/min", need=need)
+        return Pick(part, None, phrase(NO_COUPLER, power=motor.rated_power_kW, speed=motor.rated_speed_rpm),
+                    need=need)
     # Prefer valve-regulated couplers (soft start, load sharing), then the smallest that fits.
     coupler = min(fit, key=lambda c: (c.fill_control != "valve", c.diameter_m, c.name))
-    control = "valve-regulated" if coupler.fill_control == "valve" else "constant fill"
-    pick = Pick(part, coupler, f"{control}, smallest that fits: {_coupler_check(coupler, motor)[1]}",
-                need=need)
+    control = phrase(VALVE if coupler.fill_control == "valve" else CONSTANT_FILL)
+    pick = Pick(part, coupler, phrase(SMALLEST_COUPLER, control=control,
+                                      check=_coupler_check(coupler, motor)[1]), need=need)
     return _flag_coupler(pick, motor)
 
 
@@ -407,22 +482,22 @@ def _gearbox_need_kNm(motor: MotorRecord, gearbox: GearboxRecord) -> float:
     return motor.rated_torque_Nm * gearbox.total_ratio * gearbox.efficiency / 1e3
 
 
-def _gearbox_torque(motor: MotorRecord, gearbox: GearboxRecord) -> tuple[bool, str]:
+def _gearbox_torque(motor: MotorRecord, gearbox: GearboxRecord) -> tuple[bool, Phrase]:
     torque = _gearbox_need_kNm(motor, gearbox)
     ok = gearbox.rated_output_torque_kNm >= torque
-    return ok, (f"rated output {gearbox.rated_output_torque_kNm:g} kN·m {'≥' if ok else '<'} motor "
-                f"torque × ratio × η = {torque:.0f} kN·m")
+    return ok, phrase(GEARBOX_TORQUE, rated=gearbox.rated_output_torque_kNm, compare="≥" if ok else "<",
+                      torque=torque)
 
 
-def _speed_text(motor: MotorRecord, gearbox: GearboxRecord, sprocket: SprocketRecord, target: float) -> str:
+def _speed_text(motor: MotorRecord, gearbox: GearboxRecord, sprocket: SprocketRecord,
+                target: float) -> Phrase:
     speed = _chain_speed(motor, gearbox, sprocket)
-    return (f"ratio {gearbox.total_ratio:.2f} with pitch radius {sprocket.pitch_radius_m:g} m gives "
-            f"{speed:.3f} m/s at {motor.rated_speed_rpm:g} r/min, {100 * (speed / target - 1):+.1f} % "
-            f"from the target {target:g} m/s")
+    return phrase(GEARBOX_SPEED, ratio=gearbox.total_ratio, radius=sprocket.pitch_radius_m, speed=speed,
+                  rpm=motor.rated_speed_rpm, error=100 * (speed / target - 1), target=target)
 
 
 def _best_pair(design: DesignResult, motor: MotorRecord, gearboxes: Sequence[GearboxRecord],
-               sprockets: Sequence[SprocketRecord]) -> tuple[GearboxRecord, SprocketRecord, str]:
+               sprockets: Sequence[SprocketRecord]) -> tuple[GearboxRecord, SprocketRecord, Phrase]:
     """The smallest gearbox (rated torque) that gives the target speed within the tolerance with
     one of ``sprockets``, the closest to the target among those; the closest pair when none is
     within. Ties go to fewer teeth: the smaller sprocket needs less torque for the same pull."""
@@ -435,9 +510,9 @@ def _best_pair(design: DesignResult, motor: MotorRecord, gearboxes: Sequence[Gea
     within = [pair for pair in pairs if error(pair) <= tolerance]
     if within:
         g, s = min(within, key=lambda p: (p[0].rated_output_torque_kNm, error(p), p[1].teeth, p[0].name))
-        return g, s, f"smallest that gives the target chain speed ± {100 * tolerance:g} %"
+        return g, s, phrase(WITHIN_TOLERANCE, tolerance=100 * tolerance)
     g, s = min(pairs, key=lambda p: (error(p), p[1].teeth, p[0].name))
-    return g, s, f"closest to the target chain speed (none within ± {100 * tolerance:g} %)"
+    return g, s, phrase(CLOSEST, tolerance=100 * tolerance)
 
 
 def _sprockets_for(catalog: CatalogRepository, part: str, chain: ChainRecord | None,
@@ -451,16 +526,16 @@ def _sprockets_for(catalog: CatalogRepository, part: str, chain: ChainRecord | N
 
 
 def _sprocket_reason(sprocket: SprocketRecord, chain: ChainRecord | None, forced: bool,
-                     shaft: bool, end: str, target: float) -> str:
-    chain_name = chain.name if chain else "chain"
+                     shaft: bool, end: str, target: float) -> Phrase:
+    chain_name = chain.name if chain else phrase(A_CHAIN)
     if shaft:
-        return f"the {end} shaft's sprocket, shared with the {end}'s first drive; {sprocket.teeth} teeth"
+        return phrase(SHARED_SPROCKET, end=phrase(ENDS[end]), teeth=sprocket.teeth)
     if forced:
         takes = chain is None or sprocket.fits(chain)
-        return (f"chosen by the user; {'takes' if takes else 'does not take'} the {chain_name}; pitch "
-                f"radius {sprocket.pitch_radius_m:g} m")
-    return (f"takes the {chain_name}, {sprocket.teeth} teeth; pitch radius {sprocket.pitch_radius_m:g} m "
-            f"gives the chain speed closest to {target:g} m/s")
+        return phrase(FORCED_TAKES if takes else FORCED_MISSES, chain=chain_name,
+                      radius=sprocket.pitch_radius_m)
+    return phrase(TAKES_CHAIN, chain=chain_name, teeth=sprocket.teeth, radius=sprocket.pitch_radius_m,
+                  target=target)
 
 
 def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, drive: str, end: str,
@@ -476,27 +551,28 @@ def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, dr
         [_forced(catalog, g_part, forced_gearbox)] if forced_gearbox is not None
         else catalog.list("gearboxes"))  # type: ignore[assignment]
     if motor is None:
-        return Pick(g_part, None, "needs a motor first"), Pick(s_part, None, "needs a motor first")
+        return Pick(g_part, None, phrase(NEEDS_MOTOR)), Pick(s_part, None, phrase(NEEDS_MOTOR))
     if not sprockets:
-        why = "needs a chain first" if chain is None else f"no sprocket in the catalog takes the {chain.name}"
-        return Pick(g_part, None, "needs a sprocket first"), Pick(s_part, None, why)
+        why = phrase(NEEDS_CHAIN) if chain is None else phrase(NO_SPROCKET, chain=chain.name)
+        return Pick(g_part, None, phrase(NEEDS_SPROCKET)), Pick(s_part, None, why)
     strong = [g for g in gearboxes if forced_gearbox is not None or _gearbox_torque(motor, g)[0]]
     if not strong:
         least = min(_gearbox_need_kNm(motor, g) for g in gearboxes)
         largest = max(g.rated_output_torque_kNm for g in gearboxes)
         need = Need("rated_output_torque_kNm", least, "kN·m", "motor torque × ratio × η, at the least ratio")
-        return (Pick(g_part, None, f"no gearbox in the catalog carries the {motor.rated_power_kW:g} kW "
-                                   f"motor's torque (largest rated output {largest:g} kN·m)", need=need),
-                Pick(s_part, None, "needs a gearbox first"))
+        return (Pick(g_part, None, phrase(NO_GEARBOX, power=motor.rated_power_kW, largest=largest),
+                     need=need),
+                Pick(s_part, None, phrase(NEEDS_GEARBOX)))
     gearbox, sprocket, rule = _best_pair(design, motor, strong, sprockets)
     torque_ok, torque = _gearbox_torque(motor, gearbox)
     speed = _speed_text(motor, gearbox, sprocket, design.chain_speed_m_s)
-    g_reason = (f"chosen by the user; {speed}; {torque}" + ("" if torque_ok else " — overloaded")
-                if forced_gearbox is not None else f"{rule}: {speed}; {torque}")
+    by_user = BY_USER_GEARBOX if torque_ok else BY_USER_OVERLOADED
+    g_reason = (phrase(by_user, speed=speed, torque=torque) if forced_gearbox is not None
+                else phrase(GEARBOX_RULE, rule=rule, speed=speed, torque=torque))
     required = _gearbox_need_kNm(motor, gearbox)
     g_pick = _flag(Pick(g_part, gearbox, g_reason, forced_gearbox is not None,
                         Need("rated_output_torque_kNm", required, "kN·m", "motor torque × ratio × η")),
-                   gearbox.rated_output_torque_kNm, required, "kN·m", "rated output torque")
+                   gearbox.rated_output_torque_kNm, required, "kN·m", WHAT_TORQUE)
     s_reason = _sprocket_reason(sprocket, chain, forced_sprocket is not None and shaft is None,
                                 shaft is not None, end, design.chain_speed_m_s)
     return g_pick, Pick(s_part, sprocket, s_reason, forced_sprocket is not None and shaft is None)

@@ -126,3 +126,35 @@ def test_bad_layouts_and_voltages_exit_2(example_path: Path, capsys: pytest.Capt
     assert main(["design", str(example_path), "--voltage", "999"]) == 2
     assert ("supply_voltage_V = 999 V: the catalog has no 50 Hz motor at that line voltage"
             in capsys.readouterr().err)
+
+
+def test_design_prints_the_reasons_worded_in_english(example_path: Path,
+                                                     capsys: pytest.CaptureFixture[str]) -> None:
+    """The reasons are phrases (templates and values) now; the table prints them word for word
+    as the sentences it printed before."""
+    chain = ("lightest chain (172.9 kg/m) that is strong enough: breaking force 4433 kN / maximum "
+             "static tension 772 kN = safety factor 5.75 ≥ required 5 (2 strands share it equally, "
+             "386 kN each against 2217 kN per strand); fatigue S-N curve of 'grade C': Δσ_ref 100 MPa "
+             "at 120000 cycles, m = 3, limit 20 MPa")
+    gearbox = ("smallest that gives the target chain speed ± 10 %: ratio 28.39 with pitch radius 0.2829 m "
+               "gives 1.554 m/s at 1489 r/min, +1.1 % from the target 1.537 m/s; rated output 200 kN·m ≥ "
+               "motor torque × ratio × η = 177 kN·m")
+    coupler = "valve-regulated, smallest that fits: rated 619–1033 kW at 1489 r/min covers the 1000 kW motor"
+    sprocket = ("takes the 42x146 twin C, 6 teeth; pitch radius 0.2829 m gives the chain speed closest "
+                "to 1.537 m/s")
+    assert main(["design", str(example_path)]) == 0
+    lines = [line.strip() for line in capsys.readouterr().out.splitlines()]
+    assert {chain, gearbox, coupler, sprocket} <= set(lines)
+    forced = ["--choose", "chain=26x92 single C", "--choose", "head.motor=YBS-30/660",
+              "--choose", "gearbox=PKPL-65Z", "--choose", "tail.sprocket=42x146-T6"]
+    assert main(["design", str(example_path), *forced]) == 0
+    lines = [line.strip() for line in capsys.readouterr().out.splitlines()]
+    assert ("chosen by the user; rated 30 kW < 1.15 × 627 kW = 721 kW, 660 V 50 Hz (the supply is "
+            "3300 V 50 Hz) — does not fit") in lines
+    assert "chosen by the user; does not take the 26x92 single C; pitch radius 0.2829 m" in lines
+    weak = ("chosen by the user; breaking force 850 kN / maximum static tension 625 kN = safety factor 1.36 "
+            "< required 5 (single strand) — too weak; fatigue")
+    oversized = ("— oversized: rated output torque 200 kN·m is 37.26 × the 5.367 kN·m needed "
+                 "(more than 2 ×); chosen by the user")
+    assert any(line.startswith(weak) for line in lines)
+    assert any(line.endswith(oversized) for line in lines)
