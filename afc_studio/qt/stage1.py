@@ -107,6 +107,22 @@ SLACK_POINTS = (
     QT_TRANSLATE_NOOP("Stage1Page", "tail"),
     QT_TRANSLATE_NOOP("Stage1Page", "both"),
 )
+# A catalog record's key figures by kind (see specification).
+SPECIFICATIONS = {
+    "motors": QT_TRANSLATE_NOOP("Stage1Page", "{power:g} kW, {voltage:g} V, {speed:g} r/min, λm {ratio:g}"),
+    "couplers": QT_TRANSLATE_NOOP(
+        "Stage1Page", "{low:g}–{high:g} kW at {speed:g} r/min, D {diameter:g} m, {control}"),
+    "gearboxes": QT_TRANSLATE_NOOP("Stage1Page", "ratio {ratio:.2f}, {torque:g} kN·m, η {efficiency:g}"),
+    "chains": QT_TRANSLATE_NOOP("Stage1Page", "{force:g} kN breaking, {mass:g} kg/m, grade {grade}"),
+    "sprockets": QT_TRANSLATE_NOOP("Stage1Page", "{teeth} teeth, pitch radius {radius:g} m"),
+    "conveyors": QT_TRANSLATE_NOOP(
+        "Stage1Page", "{length:g} m, {capacity:g} t/h, {speed:g} m/s, {power:g} kW"),
+}
+# A coupler record's fill control (the specification line shows it translated).
+FILL_CONTROLS = {
+    "valve": QT_TRANSLATE_NOOP("Stage1Page", "valve-regulated"),
+    "constant": QT_TRANSLATE_NOOP("Stage1Page", "constant fill"),
+}
 PART_NAMES = {
     "chain": QT_TRANSLATE_NOOP("Stage1Page", "Chain"),
     "head.motor": QT_TRANSLATE_NOOP("Stage1Page", "Head motor"),
@@ -135,35 +151,36 @@ def design_text(text: str) -> str:
 
 
 def specification(record: Any) -> str:
-    """A catalog record's key figures in one line, with units."""
+    """A catalog record's key figures in one line, with units, in the interface's language."""
     kind = record.KIND
+    if kind not in SPECIFICATIONS:
+        return ""
     if kind == "motors":
-        return (
-            f"{record.rated_power_kW:g} kW, {record.line_voltage_V:g} V, {record.rated_speed_rpm:g} r/min, "
-            f"λm {record.breakdown_torque_ratio:g}"
-        )
-    if kind == "couplers":
-        return (
-            f"{record.min_power_kW:g}–{record.max_power_kW:g} kW at {record.reference_speed_rpm:g} r/min, "
-            f"D {record.diameter_m:g} m, {record.fill_control}"
-        )
-    if kind == "gearboxes":
-        return (
-            f"ratio {record.total_ratio:.2f}, {record.rated_output_torque_kNm:g} kN·m, "
-            f"η {record.efficiency:g}"
-        )
-    if kind == "chains":
-        return (
-            f"{record.breaking_force_kN:g} kN breaking, {record.mass_per_m_kg:g} kg/m, grade {record.grade}"
-        )
-    if kind == "sprockets":
-        return f"{record.teeth} teeth, pitch radius {record.pitch_radius_m:g} m"
-    if kind == "conveyors":
-        return (
-            f"{record.length_m:g} m, {record.capacity_t_h:g} t/h, {record.chain_speed_m_s:g} m/s, "
-            f"{record.installed_power_kW:g} kW"
-        )
-    return ""
+        values = {"power": record.rated_power_kW, "voltage": record.line_voltage_V,
+                  "speed": record.rated_speed_rpm, "ratio": record.breakdown_torque_ratio}
+    elif kind == "couplers":
+        values = {"low": record.min_power_kW, "high": record.max_power_kW,
+                  "speed": record.reference_speed_rpm, "diameter": record.diameter_m,
+                  "control": QCoreApplication.translate("Stage1Page", FILL_CONTROLS[record.fill_control])}
+    elif kind == "gearboxes":
+        values = {"ratio": record.total_ratio, "torque": record.rated_output_torque_kNm,
+                  "efficiency": record.efficiency}
+    elif kind == "chains":
+        values = {"force": record.breaking_force_kN, "mass": record.mass_per_m_kg, "grade": record.grade}
+    elif kind == "sprockets":
+        values = {"teeth": record.teeth, "radius": record.pitch_radius_m}
+    else:
+        values = {"length": record.length_m, "capacity": record.capacity_t_h,
+                  "speed": record.chain_speed_m_s, "power": record.installed_power_kW}
+    return QCoreApplication.translate("Stage1Page", SPECIFICATIONS[kind]).format(**values)
+
+
+def design_wording(why: Any) -> str:
+    """A reason of afc_studio.design (a phrase of afc_studio.design.wording, or a plain text) in
+    the interface's language: each template translated in context ``design``, then filled in."""
+    from afc_studio.design.wording import wording
+
+    return wording(why, lambda template: QCoreApplication.translate("design", template))
 
 
 class ReferenceDialog(QDialog):
@@ -529,10 +546,10 @@ class Stage1Page(QWidget):
         chosen = self.picked()
         overrides = self.overrides()
         needle = self.filter_edit.text().strip().lower()
-        reasons = {"chain": self.selection.chain.reason}
+        reasons = {"chain": design_wording(self.selection.chain.why)}
         for drive in self.selection.drives:
             for pick in drive.picks():
-                reasons.setdefault(_end_part(drive, pick), pick.reason)
+                reasons.setdefault(_end_part(drive, pick), design_wording(pick.why))
         for part, combo in self.pickers.items():
             kind = KIND_OF[part.split(".")[-1]]
             records = self._records.get(kind, [])
@@ -558,9 +575,11 @@ class Stage1Page(QWidget):
             index = combo.findData(current) if current else 0
             combo.setCurrentIndex(max(index, 0))
             combo.blockSignals(False)
-            shown = chosen.get(part)
+            shown, reason = chosen.get(part), reasons.get(part, "")
             self.reasons[part].setText(
-                (f"{shown.name}: {specification(shown)}. " if shown else "") + reasons.get(part, "")
+                self.tr("{name}: {specification}. {reason}").format(
+                    name=shown.name, specification=specification(shown), reason=reason)
+                if shown else reason
             )
 
     def apply_selection(self) -> None:

@@ -1426,6 +1426,38 @@ Recover them?</source>
       <translation>机头和机尾</translation>
     </message>
     <message>
+      <source>{power:g} kW, {voltage:g} V, {speed:g} r/min, λm {ratio:g}</source>
+      <translation>{power:g} kW，{voltage:g} V，{speed:g} r/min，λm {ratio:g}</translation>
+    </message>
+    <message>
+      <source>{low:g}–{high:g} kW at {speed:g} r/min, D {diameter:g} m, {control}</source>
+      <translation>{speed:g} r/min 时 {low:g}–{high:g} kW，D {diameter:g} m，{control}</translation>
+    </message>
+    <message>
+      <source>ratio {ratio:.2f}, {torque:g} kN·m, η {efficiency:g}</source>
+      <translation>传动比 {ratio:.2f}，{torque:g} kN·m，η {efficiency:g}</translation>
+    </message>
+    <message>
+      <source>{force:g} kN breaking, {mass:g} kg/m, grade {grade}</source>
+      <translation>破断载荷 {force:g} kN，{mass:g} kg/m，等级 {grade}</translation>
+    </message>
+    <message>
+      <source>{teeth} teeth, pitch radius {radius:g} m</source>
+      <translation>{teeth} 齿，节圆半径 {radius:g} m</translation>
+    </message>
+    <message>
+      <source>{length:g} m, {capacity:g} t/h, {speed:g} m/s, {power:g} kW</source>
+      <translation>{length:g} m，{capacity:g} t/h，{speed:g} m/s，{power:g} kW</translation>
+    </message>
+    <message>
+      <source>valve-regulated</source>
+      <translation>阀控充液</translation>
+    </message>
+    <message>
+      <source>constant fill</source>
+      <translation>恒定充液</translation>
+    </message>
+    <message>
       <source>Chain</source>
       <translation>链条</translation>
     </message>
@@ -1536,6 +1568,10 @@ Recover them?</source>
     <message>
       <source>The picks still changed after {rounds} rounds; check them.</source>
       <translation>经过 {rounds} 轮选型结果仍在变化，请检查。</translation>
+    </message>
+    <message>
+      <source>{name}: {specification}. {reason}</source>
+      <translation>{name}：{specification}。{reason}</translation>
     </message>
     <message>
       <source>Use the catalog selection</source>
@@ -5227,6 +5263,218 @@ Recover them?</source>
     <message>
       <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance.</source>
       <translation>设计系数 μ0 与 μx 有意取得保守：它们按磨损、脏污、弯曲的溜槽并留有启动裕量来确定驱动。仿真使用链条在溜槽上的等效滑动摩擦（第 2 阶段），因此功率较小；比值表示设计高估运行阻力的程度。</translation>
+    </message>
+    <message>
+      <source>{first}; {then}</source>
+      <translation>{first}；{then}</translation>
+    </message>
+    <message>
+      <source>{reason} — {warning}</source>
+      <translation>{reason}——{warning}</translation>
+    </message>
+    <message>
+      <source>chosen by the user; {check}</source>
+      <translation>用户指定；{check}</translation>
+    </message>
+    <message>
+      <source>chosen by the user; {check} — too weak</source>
+      <translation>用户指定；{check}——强度不足</translation>
+    </message>
+    <message>
+      <source>chosen by the user; {check} — does not fit</source>
+      <translation>用户指定；{check}——不符合要求</translation>
+    </message>
+    <message>
+      <source>chosen by the user; {speed}; {torque} — overloaded</source>
+      <translation>用户指定；{speed}；{torque}——过载</translation>
+    </message>
+    <message>
+      <source>chosen by the user; {speed}; {torque}</source>
+      <translation>用户指定；{speed}；{torque}</translation>
+    </message>
+    <message>
+      <source>chosen by the user; not checked (no motor)</source>
+      <translation>用户指定；未校核（无电动机）</translation>
+    </message>
+    <message>
+      <source>oversized: {what} {offered:.4g} {unit} is {ratio:.2f} × the {needed:.4g} {unit} needed (more than {factor:g} ×); {why}</source>
+      <translation>选型过大：{what} {offered:.4g} {unit} 是所需 {needed:.4g} {unit} 的 {ratio:.2f} 倍（超过 {factor:g} 倍）；{why}</translation>
+    </message>
+    <message>
+      <source>chosen by the user</source>
+      <translation>用户指定</translation>
+    </message>
+    <message>
+      <source>nothing smaller in the catalog meets the rules</source>
+      <translation>样本库中没有更小的规格满足要求</translation>
+    </message>
+    <message>
+      <source>breaking force</source>
+      <translation>破断载荷</translation>
+    </message>
+    <message>
+      <source>rated power</source>
+      <translation>额定功率</translation>
+    </message>
+    <message>
+      <source>top of the rated power range</source>
+      <translation>额定功率范围上限</translation>
+    </message>
+    <message>
+      <source>rated output torque</source>
+      <translation>额定输出转矩</translation>
+    </message>
+    <message>
+      <source>breaking force {breaking:.0f} kN / maximum static tension {tension:.0f} kN = safety factor {factor:.2f} {compare} required {need:g} ({sharing})</source>
+      <translation>破断载荷 {breaking:.0f} kN / 最大静张力 {tension:.0f} kN = 安全系数 {factor:.2f} {compare} 要求值 {need:g}（{sharing}）</translation>
+    </message>
+    <message>
+      <source>{strands} strands share it equally, {each:.0f} kN each against {per_strand:.0f} kN per strand</source>
+      <translation>{strands} 股链均分张力，每股 {each:.0f} kN，每股破断载荷 {per_strand:.0f} kN</translation>
+    </message>
+    <message>
+      <source>single strand</source>
+      <translation>单股链</translation>
+    </message>
+    <message>
+      <source>no sprocket in the catalog takes the chains that break above {need:.0f} kN ({chains})</source>
+      <translation>样本库中没有链轮适配破断载荷高于 {need:.0f} kN 的链条（{chains}）</translation>
+    </message>
+    <message>
+      <source>no chain in the catalog breaks above {need:.0f} kN; {offer}</source>
+      <translation>样本库中没有破断载荷高于 {need:.0f} kN 的链条；{offer}</translation>
+    </message>
+    <message>
+      <source>the strongest is {name}, {force:.0f} kN</source>
+      <translation>最强的是 {name}，{force:.0f} kN</translation>
+    </message>
+    <message>
+      <source>it has none</source>
+      <translation>样本库中没有链条</translation>
+    </message>
+    <message>
+      <source>lightest chain ({mass:g} kg/m) that is strong enough: {check}</source>
+      <translation>强度足够的最轻链条（{mass:g} kg/m）：{check}</translation>
+    </message>
+    <message>
+      <source>no chain_grades row for grade {grade!r}: the project's fatigue S-N curve is kept; add the grade to the catalog to use its curve</source>
+      <translation>chain_grades 中没有等级 {grade!r} 的记录：沿用项目的疲劳 S-N 曲线；将该等级加入样本库即可使用其曲线</translation>
+    </message>
+    <message>
+      <source>fatigue S-N curve of {grade!r}: Δσ_ref {range:g} MPa at {cycles:g} cycles, m = {slope:g}, limit {limit:g} MPa</source>
+      <translation>{grade!r} 的疲劳 S-N 曲线：{cycles:g} 次循环时 Δσ_ref {range:g} MPa，m = {slope:g}，疲劳极限 {limit:g} MPa</translation>
+    </message>
+    <message>
+      <source>rated {rated:g} kW {compare} {margin:g} × {demand:.0f} kW = {need:.0f} kW, {voltage:g} V {frequency:g} Hz</source>
+      <translation>额定 {rated:g} kW {compare} {margin:g} × {demand:.0f} kW = {need:.0f} kW，{voltage:g} V {frequency:g} Hz</translation>
+    </message>
+    <message>
+      <source>{check} (the supply is {voltage:g} V {frequency:g} Hz)</source>
+      <translation>{check}（供电为 {voltage:g} V {frequency:g} Hz）</translation>
+    </message>
+    <message>
+      <source>no {frequency:g} Hz motor in the catalog is rated ≥ {need:.0f} kW at the supply's {voltage:g} V (largest there: {largest:g} kW); a layout with more drives shares the power (afc-studio design --layout)</source>
+      <translation>样本库中没有供电电压 {voltage:g} V 下额定功率 ≥ {need:.0f} kW 的 {frequency:g} Hz 电动机（该电压下最大 {largest:g} kW）；驱动更多的布置可分担功率（afc-studio design --layout）</translation>
+    </message>
+    <message>
+      <source>smallest at the supply's {voltage:g} V: {check}</source>
+      <translation>供电电压 {voltage:g} V 下的最小规格：{check}</translation>
+    </message>
+    <message>
+      <source>rated {low:.0f}–{high:.0f} kW at {speed:g} r/min covers the {power:g} kW motor</source>
+      <translation>{speed:g} r/min 时额定 {low:.0f}–{high:.0f} kW，覆盖 {power:g} kW 电动机</translation>
+    </message>
+    <message>
+      <source>rated {low:.0f}–{high:.0f} kW at {speed:g} r/min does not cover the {power:g} kW motor</source>
+      <translation>{speed:g} r/min 时额定 {low:.0f}–{high:.0f} kW，不覆盖 {power:g} kW 电动机</translation>
+    </message>
+    <message>
+      <source>needs a motor first</source>
+      <translation>需先选定电动机</translation>
+    </message>
+    <message>
+      <source>needs a sprocket first</source>
+      <translation>需先选定链轮</translation>
+    </message>
+    <message>
+      <source>needs a chain first</source>
+      <translation>需先选定链条</translation>
+    </message>
+    <message>
+      <source>needs a gearbox first</source>
+      <translation>需先选定减速器</translation>
+    </message>
+    <message>
+      <source>no coupler in the catalog is rated for {power:g} kW at {speed:g} r/min</source>
+      <translation>样本库中没有 {speed:g} r/min 时额定 {power:g} kW 的液力偶合器</translation>
+    </message>
+    <message>
+      <source>valve-regulated</source>
+      <translation>阀控充液</translation>
+    </message>
+    <message>
+      <source>constant fill</source>
+      <translation>恒定充液</translation>
+    </message>
+    <message>
+      <source>{control}, smallest that fits: {check}</source>
+      <translation>{control}，满足要求的最小规格：{check}</translation>
+    </message>
+    <message>
+      <source>rated output {rated:g} kN·m {compare} motor torque × ratio × η = {torque:.0f} kN·m</source>
+      <translation>额定输出 {rated:g} kN·m {compare} 电动机转矩 × 传动比 × η = {torque:.0f} kN·m</translation>
+    </message>
+    <message>
+      <source>ratio {ratio:.2f} with pitch radius {radius:g} m gives {speed:.3f} m/s at {rpm:g} r/min, {error:+.1f} % from the target {target:g} m/s</source>
+      <translation>传动比 {ratio:.2f}、节圆半径 {radius:g} m，在 {rpm:g} r/min 时链速 {speed:.3f} m/s，偏离目标 {target:g} m/s {error:+.1f} %</translation>
+    </message>
+    <message>
+      <source>smallest that gives the target chain speed ± {tolerance:g} %</source>
+      <translation>达到目标链速 ± {tolerance:g} % 的最小规格</translation>
+    </message>
+    <message>
+      <source>closest to the target chain speed (none within ± {tolerance:g} %)</source>
+      <translation>最接近目标链速（无一在 ± {tolerance:g} % 以内）</translation>
+    </message>
+    <message>
+      <source>{rule}: {speed}; {torque}</source>
+      <translation>{rule}：{speed}；{torque}</translation>
+    </message>
+    <message>
+      <source>no gearbox in the catalog carries the {power:g} kW motor's torque (largest rated output {largest:g} kN·m)</source>
+      <translation>样本库中没有减速器能承受 {power:g} kW 电动机的转矩（最大额定输出 {largest:g} kN·m）</translation>
+    </message>
+    <message>
+      <source>no sprocket in the catalog takes the {chain}</source>
+      <translation>样本库中没有适配 {chain} 的链轮</translation>
+    </message>
+    <message>
+      <source>the {end} shaft's sprocket, shared with the {end}'s first drive; {teeth} teeth</source>
+      <translation>{end}轴的链轮，与{end}第一台驱动共用；{teeth} 齿</translation>
+    </message>
+    <message>
+      <source>chosen by the user; takes the {chain}; pitch radius {radius:g} m</source>
+      <translation>用户指定；适配 {chain}；节圆半径 {radius:g} m</translation>
+    </message>
+    <message>
+      <source>chosen by the user; does not take the {chain}; pitch radius {radius:g} m</source>
+      <translation>用户指定；不适配 {chain}；节圆半径 {radius:g} m</translation>
+    </message>
+    <message>
+      <source>takes the {chain}, {teeth} teeth; pitch radius {radius:g} m gives the chain speed closest to {target:g} m/s</source>
+      <translation>适配 {chain}，{teeth} 齿；节圆半径 {radius:g} m 使链速最接近 {target:g} m/s</translation>
+    </message>
+    <message>
+      <source>chain</source>
+      <translation>链条</translation>
+    </message>
+    <message>
+      <source>head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>tail</source>
+      <translation>机尾</translation>
     </message>
   </context>
 </TS>

@@ -17,6 +17,7 @@ run this script again.
 
 from __future__ import annotations
 
+import importlib
 import os
 import subprocess
 import sys
@@ -103,17 +104,21 @@ def help_strings() -> list[str]:
 def design_strings() -> list[str]:
     """The texts of afc_studio.design that stage 1 shows (context ``design``): the figure
     labels and word sources of the example's design, the check names (and the templates of
-    any layout's per-drive checks) and the friction note."""
+    any layout's per-drive checks), the friction note and the templates of the selection's
+    reasons (afc_studio.design.wording)."""
     from afc_studio.design.checks import CHECK_NAMES, DRIVE_CHECKS
     from afc_studio.design.figures import FRICTION_NOTE, design_figures
     from afc_studio.design.preliminary import preliminary_design
+    from afc_studio.design.wording import TEMPLATES
     from afc_studio.project import load_project
 
     design = preliminary_design(load_project(ROOT / "resources" / "examples" / "sgz1000-2000.afc"))
     figures = design_figures(design)
     sources = {f.source for f in figures if any(c.isalpha() for c in f.source) and "≥" not in f.source}
     sources |= {"from the material", "from the geometry"}
-    return [*(f.label for f in figures), *sorted(sources), *CHECK_NAMES, *DRIVE_CHECKS, FRICTION_NOTE]
+    importlib.import_module("afc_studio.design.selection")  # declares its templates on import
+    return [*(f.label for f in figures), *sorted(sources), *CHECK_NAMES, *DRIVE_CHECKS, FRICTION_NOTE,
+            *TEMPLATES]
 
 
 def _translations(ts: Path) -> dict[tuple[str, str], str]:

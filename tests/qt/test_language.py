@@ -251,6 +251,27 @@ def test_the_design_checks_name_the_drives_in_chinese(make_window) -> None:
     assert "kW per drive" not in window.stage1.layout_editor.proposal_text.text()
 
 
+def test_the_catalog_selection_explains_itself_in_chinese(make_window) -> None:
+    """Each pick's line (its key figures and its reason) reads in Chinese; only the catalog's
+    names and the units stay as they are. In English it is the design's reason word for word."""
+    window = make_window(load_project(paths.resources_dir() / "examples" / "sgz1000-2000.afc"))
+    window.stage1.update_selection()
+    chain = window.stage1.selection.chain
+    assert window.stage1.reasons["chain"].text().endswith(chain.reason)
+    window.guide.change_language(preferences.CHINESE)
+    stage1 = window.stage1
+    stage1.update_selection()
+    names = {record.name for record in stage1.picked().values() if record is not None}
+    assert stage1.reasons["chain"].text().startswith(f"{chain.name}：破断载荷 ")
+    for part, label in stage1.reasons.items():
+        text = label.text()
+        assert text, part
+        for name in sorted(names, key=len, reverse=True):
+            text = text.replace(name, "")
+        text = re.sub(r"'[^']*'|\b(kN·m|kN|kW|kg/m|m/s|r/min|MPa|Hz)\b|Δσ_ref", "", text)  # grades, units
+        assert not re.findall(r"[A-Za-z]{3,}", text), (part, label.text())
+
+
 def test_many_drives_share_one_tab_with_a_short_tab_each(make_window, qtbot) -> None:
     """3+3: a "Drives" tab holds a tab per drive; every tab title in sight, none scrolled away."""
     from afc_studio.qt.drive_layout import with_layout
