@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
     QComboBox,
@@ -84,10 +84,17 @@ OVERLAYS_AFTER = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension F(n/2+1) (entering the tail)"), "tension:half+1", "kN"),
     (QT_TRANSLATE_NOOP("Stage3Page", "Tension Fn (leaving the head)"), "tension:n", "kN"),
 )
+# A run's status as the comparison table shows it (the session's statuses of a run).
+RUN_STATUSES = {
+    "finished": QT_TRANSLATE_NOOP("Stage3Page", "finished"),
+    "cancelled": QT_TRANSLATE_NOOP("Stage3Page", "cancelled"),
+    "failed": QT_TRANSLATE_NOOP("Stage3Page", "failed"),
+}
 # Rows of the comparison table: (label, unit, how to read it from a RunSummary); the rows of
 # a drive read from the summary and the index of the drive in its run (None: not in the run).
 FIGURES_BEFORE: tuple[tuple[str, str, Any], ...] = (
-    (QT_TRANSLATE_NOOP("Stage3Page", "Status"), "", lambda s: s.status),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Status"), "", lambda s: QCoreApplication.translate(
+        "Stage3Page", RUN_STATUSES.get(s.status, s.status))),
     # RunSummary.drive; its figures are NaN ("—") in a summary kept by an older version.
     (QT_TRANSLATE_NOOP("Stage3Page", "Drive types"), "", lambda s: " + ".join(s.drive.types) or None),
     (QT_TRANSLATE_NOOP("Stage3Page", "Simulated time"), "s", lambda s: s.simulated_time_s),

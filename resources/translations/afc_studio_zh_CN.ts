@@ -1888,6 +1888,18 @@ Recover them?</source>
       <translation>{drive}功率分配</translation>
     </message>
     <message>
+      <source>finished</source>
+      <translation>已完成</translation>
+    </message>
+    <message>
+      <source>cancelled</source>
+      <translation>已取消</translation>
+    </message>
+    <message>
+      <source>failed</source>
+      <translation>失败</translation>
+    </message>
+    <message>
       <source>Drive types</source>
       <translation>驱动类型</translation>
     </message>

@@ -183,6 +183,8 @@ def test_the_runs_compared_stay_ticked_after_a_switch(make_window, short_project
     window.guide.change_language(preferences.CHINESE)
     assert window.stage3._ticked() == {window.stage2.scenarios.current_name}
     assert window.stage3._overlay_curves  # the overlay shows the run again
+    table = window.stage3.compare_table  # the run's status in words of the language
+    assert [table.item(0, c).text() for c in range(2)] == ["状态", "已完成"]
 
 
 def ts_messages() -> list[tuple[str, str, ET.Element]]:
