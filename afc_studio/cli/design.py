@@ -143,10 +143,17 @@ def _document(design: Any, checks: list[Any], settled: Any) -> dict[str, Any]:
 
     selected = design_checks(settled.project, settled.design)
     return {**design.to_json(), "selection": settled.selection.to_json(),
-            "checks": [dataclasses.asdict(check) for check in checks],
+            "checks": [_check_json(check) for check in checks],
             "proposed_layout": settled.proposal.to_json(),
             "selected_design": settled.design.to_json(),
-            "selected_checks": [dataclasses.asdict(check) for check in selected]}
+            "selected_checks": [_check_json(check) for check in selected]}
+
+
+def _check_json(check: Any) -> dict[str, Any]:
+    """A check's fields as JSON: those of every check (a design check's phrase is its detail)."""
+    from afc_studio.checks import Check
+
+    return {f.name: getattr(check, f.name) for f in dataclasses.fields(Check)}
 
 
 def run(args: argparse.Namespace) -> int:

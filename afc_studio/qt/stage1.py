@@ -453,7 +453,7 @@ class Stage1Page(QWidget):
         colour = QColor(PASSED_COLOUR if check.passed else FAILED_COLOUR)
         for item in items:
             item.setForeground(colour)
-            item.setToolTip(check.detail)
+            item.setToolTip(design_wording(getattr(check, "wording", None) or check.detail))
 
     @property
     def failed_checks(self) -> list[Any]:

@@ -5277,6 +5277,30 @@ Recover them?</source>
       <translation>设计系数 μ0 与 μx 有意取得保守：它们按磨损、脏污、弯曲的溜槽并留有启动裕量来确定驱动。仿真使用链条在溜槽上的等效滑动摩擦（第 2 阶段），因此功率较小；比值表示设计高估运行阻力的程度。</translation>
     </message>
     <message>
+      <source>Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:g} m/s</source>
+      <translation>Q = 3.6 m_b V，物料线质量 {mass:.1f} kg/m，链速 {speed:g} m/s</translation>
+    </message>
+    <message>
+      <source>{chain}: {breaking:.0f} kN breaking over {tension:.0f} kN maximum static tension</source>
+      <translation>{chain}：破断载荷 {breaking:.0f} kN / 最大静张力 {tension:.0f} kN</translation>
+    </message>
+    <message>
+      <source>{motor}: {installed:g} kW installed for {demand:.0f} kW demanded</source>
+      <translation>{motor}：装机 {installed:g} kW，需求 {demand:.0f} kW</translation>
+    </message>
+    <message>
+      <source>{rpm:g} r/min, ratio {ratio:.2f}, pitch radius {radius:g} m</source>
+      <translation>{rpm:g} r/min，传动比 {ratio:.2f}，节圆半径 {radius:g} m</translation>
+    </message>
+    <message>
+      <source>{motor}: {installed:g} kW for {need:.0f} kW needed ({margin:g} × {demand:.0f} kW demanded)</source>
+      <translation>{motor}：{installed:g} kW，所需 {need:.0f} kW（{margin:g} × 需求 {demand:.0f} kW）</translation>
+    </message>
+    <message>
+      <source>{chain}: {breaking:.0f} kN breaking for {need:.0f} kN needed</source>
+      <translation>{chain}：破断载荷 {breaking:.0f} kN，所需 {need:.0f} kN</translation>
+    </message>
+    <message>
       <source>{first}; {then}</source>
       <translation>{first}；{then}</translation>
     </message>

@@ -117,6 +117,7 @@ def design_strings() -> list[str]:
     sources = {f.source for f in figures if any(c.isalpha() for c in f.source) and "≥" not in f.source}
     sources |= {"from the material", "from the geometry"}
     importlib.import_module("afc_studio.design.selection")  # declares its templates on import
+    # (checks, imported above, declares those of its details)
     return [*(f.label for f in figures), *sorted(sources), *CHECK_NAMES, *DRIVE_CHECKS, FRICTION_NOTE,
             *TEMPLATES]
 

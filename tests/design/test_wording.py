@@ -25,3 +25,15 @@ def test_only_declared_templates_make_phrases() -> None:
     assert selection.GEARBOX_SPEED in TEMPLATES and len(set(TEMPLATES)) == len(TEMPLATES)
     with pytest.raises(ValueError, match="not a declared template"):
         Phrase("made up {here}", {"here": 1})
+
+
+def test_the_design_checks_details_are_their_phrases_in_english(example) -> None:
+    from afc_studio.design.checks import SAFETY_DETAIL, design_checks
+    from afc_studio.design.preliminary import preliminary_design
+
+    checks = design_checks(example, preliminary_design(example))
+    assert all(check.wording is not None and check.detail == str(check.wording) for check in checks)
+    safety = checks[1]
+    assert safety.wording.template == SAFETY_DETAIL
+    assert safety.detail.startswith(f"{example.chain.name}: ")
+    assert "kN maximum static tension" in safety.detail

@@ -272,6 +272,15 @@ def test_the_catalog_selection_explains_itself_in_chinese(make_window) -> None:
             text = text.replace(name, "")
         text = re.sub(r"'[^']*'|\b(kN·m|kN|kW|kg/m|m/s|r/min|MPa|Hz)\b|Δσ_ref", "", text)  # grades, units
         assert not re.findall(r"[A-Za-z]{3,}", text), (part, label.text())
+    # The checks' details (their tooltips): "42x152 twin, grade C: 4440 kN breaking over …" no more.
+    chain = stage1.document.project.chain.name
+    tips = [stage1.table.item(row, 0).toolTip() for row in range(1, len(stage1.checks) + 1)]
+    assert f"{chain}：破断载荷 " in tips[1] and all(tips)
+    for tip in tips:
+        for name in (chain, *(drive.motor.name for drive in stage1.document.project.drives)):
+            tip = tip.replace(name, "")
+        text = re.sub(r"\b(m_b|kg/m|m/s|r/min|kN|kW)\b", "", tip)
+        assert not re.findall(r"[A-Za-z]{3,}", text), tip
 
 
 def test_many_drives_share_one_tab_with_a_short_tab_each(make_window, qtbot) -> None:
