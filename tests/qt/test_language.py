@@ -183,6 +183,8 @@ def test_the_runs_compared_stay_ticked_after_a_switch(make_window, short_project
     window.guide.change_language(preferences.CHINESE)
     assert window.stage3._ticked() == {window.stage2.scenarios.current_name}
     assert window.stage3._overlay_curves  # the overlay shows the run again
+    table = window.stage3.compare_table  # the run's status in words of the language
+    assert [table.item(0, c).text() for c in range(2)] == ["状态", "已完成"]
 
 
 def ts_messages() -> list[tuple[str, str, ET.Element]]:
@@ -249,6 +251,36 @@ def test_the_design_checks_name_the_drives_in_chinese(make_window) -> None:
         assert not re.search(r"Head|Tail", window.navigator.item(0).toolTip())
     # The layout proposal's reason.
     assert "kW per drive" not in window.stage1.layout_editor.proposal_text.text()
+
+
+def test_the_catalog_selection_explains_itself_in_chinese(make_window) -> None:
+    """Each pick's line (its key figures and its reason) reads in Chinese; only the catalog's
+    names and the units stay as they are. In English it is the design's reason word for word."""
+    window = make_window(load_project(paths.resources_dir() / "examples" / "sgz1000-2000.afc"))
+    window.stage1.update_selection()
+    chain = window.stage1.selection.chain
+    assert window.stage1.reasons["chain"].text().endswith(chain.reason)
+    window.guide.change_language(preferences.CHINESE)
+    stage1 = window.stage1
+    stage1.update_selection()
+    names = {record.name for record in stage1.picked().values() if record is not None}
+    assert stage1.reasons["chain"].text().startswith(f"{chain.name}：破断载荷 ")
+    for part, label in stage1.reasons.items():
+        text = label.text()
+        assert text, part
+        for name in sorted(names, key=len, reverse=True):
+            text = text.replace(name, "")
+        text = re.sub(r"'[^']*'|\b(kN·m|kN|kW|kg/m|m/s|r/min|MPa|Hz)\b|Δσ_ref", "", text)  # grades, units
+        assert not re.findall(r"[A-Za-z]{3,}", text), (part, label.text())
+    # The checks' details (their tooltips): "42x152 twin, grade C: 4440 kN breaking over …" no more.
+    chain = stage1.document.project.chain.name
+    tips = [stage1.table.item(row, 0).toolTip() for row in range(1, len(stage1.checks) + 1)]
+    assert f"{chain}：破断载荷 " in tips[1] and all(tips)
+    for tip in tips:
+        for name in (chain, *(drive.motor.name for drive in stage1.document.project.drives)):
+            tip = tip.replace(name, "")
+        text = re.sub(r"\b(m_b|kg/m|m/s|r/min|kN|kW)\b", "", tip)
+        assert not re.findall(r"[A-Za-z]{3,}", text), tip
 
 
 def test_many_drives_share_one_tab_with_a_short_tab_each(make_window, qtbot) -> None:
