@@ -15,7 +15,7 @@ from typing import Any, Literal
 from afc_studio.design.physics import DesignError
 from afc_studio.design.preliminary import preliminary_design
 from afc_studio.project import model
-from afc_studio.project.consistency import follow_geometry
+from afc_studio.project.consistency import follow_geometry, follow_masters
 
 LayoutName = Literal["1+0", "1+1", "2+1", "2+2"]
 LAYOUTS: dict[str, tuple[int, int]] = {"1+0": (1, 0), "1+1": (1, 1), "2+1": (2, 1), "2+2": (2, 2)}
@@ -104,7 +104,7 @@ def project_for_layout(project: model.Project, layout: tuple[int, int]) -> model
         data["return_sprocket"] = project.tail_sprocket.model_dump()
     data["design"]["power_ratio_K"] = equal_drives_K(layout)
     data["scenarios"] = [_scenario_for(s, old_ends, ends) for s in data["scenarios"]]
-    return model.Project.model_validate(follow_geometry(data))
+    return model.Project.model_validate(follow_geometry(follow_masters(data)))
 
 
 @dataclass(frozen=True)

@@ -127,6 +127,34 @@ def follow_geometry(data: dict[str, Any], edited: str | None = None) -> dict[str
     return data
 
 
+def follow_masters(data: dict[str, Any], renamed: dict[str, str] | None = None,
+                   copies: set[int] | None = None) -> dict[str, Any]:
+    """A project document whose drives changed (another layout): each converter or CST
+    follower follows its master under the master's new name (``renamed``: old name → new),
+    else the first drive, which follows none; a new drive copied from a master (``copies``:
+    their indexes; default every drive but the first) follows the first drive. Without this
+    the copied followers named drives of the old layout ("head" in a 2+1) and the project
+    was refused, and a copied master ran its own speed loop on a shared shaft."""
+    from afc_studio.project.model import drive_names
+
+    drives = data["drives"]
+    names = drive_names([d["end"] for d in drives])
+    renamed = renamed or {}
+    copies = set(range(1, len(drives))) if copies is None else copies
+    for k, drive in enumerate(drives):
+        kind = drive.get("drive_type", "dol")
+        if kind not in ("vfd", "cst"):
+            continue
+        settings = drive.get(kind) or {}
+        master = renamed.get(settings.get("follow", ""), settings.get("follow", ""))
+        if k == 0:
+            master = ""
+        elif master in ("", names[k]) or master not in names:
+            master = names[0] if master or k in copies else ""
+        drive[kind] = {**settings, "follow": master}
+    return data
+
+
 def _upgrade_geometry(data: dict[str, Any]) -> None:
     """Fill the geometry inputs a file lacks (from its centre distance and loop) and the
     derived values it lacks (from its inputs)."""

@@ -26,7 +26,7 @@ from PySide6.QtWidgets import (
 )
 
 from afc_studio.project import model
-from afc_studio.project.consistency import follow_geometry
+from afc_studio.project.consistency import follow_geometry, follow_masters
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.forms import ModelForm, fit_rows, format_number, parse_number
 from afc_studio.qt.plots import drive_text
@@ -116,7 +116,8 @@ def with_layout(project: model.Project, heads: int, tails: int) -> model.Project
             delays[s] if s < len(delays) else max(delays) for s in sources)
         for trip in scenario["trips"]:
             trip["drive"] = renamed.get(trip["drive"], names[0])
-    return model.Project.model_validate(follow_geometry(data))
+    copies = {i for i, s in enumerate(sources) if s in sources[:i] or drives[i].end != old_ends[s]}
+    return model.Project.model_validate(follow_geometry(follow_masters(data, renamed, copies)))
 
 
 def drive_powers_kW(project: model.Project, design: Any) -> tuple[float, ...]:

@@ -156,3 +156,20 @@ def test_applying_another_layouts_selection_rebuilds_the_drives(example: Project
     assert applied.layout == (2, 2) and applied.drive_names == ("head1", "head2", "tail1", "tail2")
     assert [d.motor.name for d in applied.drives] == [d.motor.name for d in selection.drives]
     assert all(len(s.start_delay_s) == 4 for s in applied.scenarios)
+
+
+@pytest.mark.parametrize("example", ["sgz1000-2000-vfd.afc", "sgz1000-2000-cst.afc"])
+@pytest.mark.parametrize("layout", [(2, 1), (1, 0), (2, 2)])
+def test_a_new_layout_keeps_converter_and_cst_followers_on_a_master(example, layout) -> None:
+    """The examples' tails follow "head"; in another layout that name may be gone (head1 …):
+    every follower then follows the first drive, which follows none, and the project loads."""
+    from afc_studio import paths
+    from afc_studio.design.layout import project_for_layout
+    from afc_studio.project import load_project
+    from afc_studio.qt.drive_layout import with_layout
+
+    project = load_project(paths.examples()[paths.EXAMPLES.index(example)])
+    kind = project.drives[0].drive_type
+    for changed in (project_for_layout(project, layout), with_layout(project, *layout)):
+        follows = [getattr(d, kind).follow for d in changed.drives]
+        assert follows == ["", *[changed.drive_names[0]] * (len(follows) - 1)]
