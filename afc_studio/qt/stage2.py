@@ -585,7 +585,9 @@ class Stage2Page(QWidget):
             ).format(
                 name=result.meta["scenario"],
                 simulated=f"{result.duration:g}",
-                wall=f"{result.meta['solve_wall_time_s']:.2f}",
+                # A short run computes in milliseconds: two significant figures, not "0.00".
+                wall=f"{result.meta['solve_wall_time_s']:.2g}" if result.meta["solve_wall_time_s"] < 0.1
+                else f"{result.meta['solve_wall_time_s']:.2f}",
             ),
             error=False,
         )
