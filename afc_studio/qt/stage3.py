@@ -493,7 +493,7 @@ class Stage3Page(QWidget):
         self.headline.setStyleSheet("color: #c62828;" if failed or partial else "color: #1b5e20;")
         self._fill_checks()
         self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
-        self._show_envelope(result)
+        self._show_envelope(run)
         self.surface.show_result(result)
 
     def _fill_checks(self) -> None:
@@ -520,11 +520,17 @@ class Stage3Page(QWidget):
                 self.table.setItem(row, col, item)
         self.table.resizeRowsToContents()
 
-    def _show_envelope(self, result: SimulationResult) -> None:
-        """Maximum and minimum tension of each volume, and the tension the objectives allow."""
+    def _show_envelope(self, run: EvaluatedRun) -> None:
+        """Maximum and minimum tension of each volume, and the tension the objectives allow:
+        from the run's summary (the history is not read on this thread: 70 ms at n = 2000)."""
         from afc_studio.evaluate.objectives import tension_envelope
 
-        top, bottom = tension_envelope(result)
+        if run.summary is not None:
+            extremes = run.summary.extremes
+            top = np.asarray(extremes.max_tension_kN_by_element)
+            bottom = np.asarray(extremes.min_tension_kN_by_element)
+        else:
+            top, bottom = tension_envelope(run.result)
         volumes = np.arange(1, top.shape[0] + 1)
         self.env_max.setData(volumes, top)
         self.env_min.setData(volumes, bottom)

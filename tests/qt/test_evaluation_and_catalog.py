@@ -190,3 +190,17 @@ def test_catalog_csv_export_and_import_failures_show_a_message(qtbot, make_windo
     monkeypatch.setattr(repository.files, "read_csv", lambda *_a, **_k: full())
     catalog_window.import_csv()
     assert "No space left on device" in warnings[-1][1] and len(warnings) == 3
+
+
+def test_the_tension_envelope_is_the_history_s(qtbot, make_window, short_project):
+    """Stage 3 draws each volume's extremes from the run's summary (computed online, not read
+    back on the GUI thread): the same as the history's."""
+    import numpy as np
+
+    from afc_studio.evaluate.objectives import tension_envelope
+
+    window = make_window(short_project)
+    evaluated = run(qtbot, window, "start-pretension-200")
+    top, bottom = tension_envelope(evaluated.result)
+    np.testing.assert_allclose(window.stage3.env_max.getData()[1], top, rtol=1e-12)
+    np.testing.assert_allclose(window.stage3.env_min.getData()[1], bottom, rtol=1e-12)
