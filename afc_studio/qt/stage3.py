@@ -415,7 +415,8 @@ class Stage3Page(QWidget):
     def _earlier_name(self, name: str) -> str:
         """The column (and kept) name of the shadowed kept run ``name``: with its drive types."""
         types = self.document.project.compared_runs[name].get("drive", {}).get("types") or []
-        return f"{name} ({' + '.join(types) if types else self.tr('earlier')})"
+        label = " + ".join(types) if types else self.tr("earlier")
+        return f"{name} ({label})"
 
     def _item_text(self, name: str, saved: dict[str, Any]) -> str:
         """``name  (this session; out of date: …)``: where the run is kept, and if stale."""

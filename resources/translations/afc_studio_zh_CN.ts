@@ -1996,6 +1996,14 @@ Recover them?</source>
       <translation>勾选要对比的运行（本次会话的运行及项目中保存的运行）：</translation>
     </message>
     <message>
+      <source>earlier</source>
+      <translation>较早</translation>
+    </message>
+    <message>
+      <source>{name}  (kept in the project; an earlier run)</source>
+      <translation>{name}  （已存于项目；较早的一次运行）</translation>
+    </message>
+    <message>
       <source>this session</source>
       <translation>本次会话</translation>
     </message>
