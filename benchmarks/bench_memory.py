@@ -42,15 +42,8 @@ chosen = project.scenario(scenario).model_copy(update={"duration_s": duration})
 project = project.model_copy(update={"scenarios": [chosen]})
 options = {"store": store} if store else {}
 if store:  # the online summary's compiled functions loaded (or compiled) outside the timing too
-    from afc_studio.evaluate.online import OnlineSummary
-    short = project.model_copy(update={"scenarios": [chosen.model_copy(update={"duration_s": 1.0})]})
-    warm = Simulation(short, scenario, n, store=store)
-    online = OnlineSummary(warm.meta)
-    for chunk in warm.run():
-        online.add(chunk)
-    stored = warm.result()
-    online.summary(stored.meta, lambda j: stored.element_blocks("tension", j + 1))
-    stored.close()
+    from afc_studio.evaluate.online import compile_ahead
+    compile_ahead()
 sim = Simulation(project, scenario, n, **options)
 sim._advance(0, 0, record_end=False)  # load (or compile) the kernel outside the timing
 started = time.perf_counter()

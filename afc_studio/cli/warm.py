@@ -41,10 +41,11 @@ def run(args: argparse.Namespace) -> int:
         os.environ["NUMBA_CPU_NAME"] = llvm.get_host_cpu_name()  # what numba's default means
         os.environ.pop("NUMBA_CPU_FEATURES", None)
     from afc_studio.engine import cache
+    from afc_studio.evaluate.online import compile_ahead
 
     started = time.perf_counter()
     runs = cache.compile_kernels()
-    _compile_online_summary()
+    compile_ahead()
     folder = cache.user_cache_dir()
     try:
         cache.add_targets(folder, {cache.target()})
@@ -60,20 +61,3 @@ def run(args: argparse.Namespace) -> int:
               f"{time.perf_counter() - started:.1f} s) into {where}")
     return EXIT_OK
 
-
-def _compile_online_summary() -> None:
-    """Run the online summary (compiled too; every streamed run uses it) on a short run."""
-    from afc_studio.engine.simulation import Simulation
-    from afc_studio.evaluate.online import OnlineSummary
-    from afc_studio.paths import example_project
-    from afc_studio.project.io import load_project
-
-    project = load_project(example_project())
-    name = project.scenarios[0].name
-    cut = project.scenario(name).model_copy(update={"duration_s": 0.05, "output_interval_s": 0.01})
-    simulation = Simulation(project.model_copy(update={"scenarios": [cut]}), name, elements=8)
-    online = OnlineSummary(simulation.meta)
-    for chunk in simulation.run():
-        online.add(chunk)
-    result = simulation.result()
-    online.summary(result.meta, lambda j: [result["tension"][:, j]])

@@ -644,11 +644,11 @@ def _polygon(state: State, chain: Chain, work: Work) -> None:
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
-def _commit(state: State, chain: Chain, work: Work, drives: Drives, dt: float) -> None:
-    """After the chain step: the drives' new control states; the sprockets turn on."""
-    # Each array taken out of its tuple once: inside the loops every access would cost a
-    # reference count update (measured: a converter's step took twice as long).
-    now, following, kinds, polygon = state.control, work.control_next, drives.control, work.polygon
+def _commit(now: np.ndarray, following: np.ndarray, kinds: np.ndarray, state: State,
+            polygon: np.ndarray, dt: float) -> None:
+    """After the chain step: the drives' new control states (``following`` into ``now``, for
+    the drives whose ``kinds`` row is not DOL); the sprockets turn on. The control arrays
+    come out of their tuples once, in :func:`advance` (see the module's docstring)."""
     v = state.v
     half = v.shape[0] // 2
     for d in range(now.shape[0]):
@@ -899,7 +899,7 @@ def advance(
         if moving:
             _carry_bulk(v, bulk, totals, coef, vol, feed, dt, dt_over_m)
         if params.modern:
-            _commit(state, chain, work, drives, dt)
+            _commit(control_now, control_next, control_table, state, work.polygon, dt)
         if params.coupled or params.modern:
             for d in range(drives_n):
                 wm[d] += dt * motor_rate[d]

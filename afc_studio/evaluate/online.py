@@ -247,3 +247,22 @@ def summarize_blocks(
     for block in blocks:
         online.add(block)
     return online.summary(meta, history_kN)
+
+
+def compile_ahead() -> None:
+    """Run the online summary on a short run of the example, so that its compiled functions
+    load (or compile) now and not inside the first streamed run: the warm step's, and a
+    benchmark's before its timing."""
+    from afc_studio.engine.simulation import Simulation
+    from afc_studio.paths import example_project
+    from afc_studio.project.io import load_project
+
+    project = load_project(example_project())
+    name = project.scenarios[0].name
+    cut = project.scenario(name).model_copy(update={"duration_s": 0.05, "output_interval_s": 0.01})
+    simulation = Simulation(project.model_copy(update={"scenarios": [cut]}), name, elements=8)
+    online = OnlineSummary(simulation.meta)
+    for chunk in simulation.run():
+        online.add(chunk)
+    result = simulation.result()
+    online.summary(result.meta, lambda j: [result["tension"][:, j]])
