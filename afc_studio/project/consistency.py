@@ -135,7 +135,7 @@ def follow_masters(data: dict[str, Any], renamed: dict[str, str] | None = None,
     their indexes; default every drive but the first) follows the first drive. Without this
     the copied followers named drives of the old layout ("head" in a 2+1) and the project
     was refused, and a copied master ran its own speed loop on a shared shaft."""
-    from afc_studio.project.model import drive_names
+    from afc_studio.project.model import drive_names  # here: the model imports this module
 
     drives = data["drives"]
     names = drive_names([d["end"] for d in drives])
