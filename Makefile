@@ -3,12 +3,21 @@
 #   make test  set up and run the whole test suite (Qt offscreen) and every static check
 #   make quick the tests without the wall-clock ones (pytest -m "not slow") and the checks
 #   make fuzz  the long fuzz: 10,000 mutated projects and 2,500 catalog CSVs, with the counts
+#   make lock  regenerate requirements/lock.txt from pyproject.toml (a deliberate upgrade)
+#   make upgrade-check  the newest versions in a throw-away venv against the quick suite
 PY ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 EXAMPLE := resources/examples/sgz1000-2000.afc
+# Every dependency (runtime, test, lint, bundle, build backend) at an exact version with its
+# hashes: what setup, CI and the tests install. pyproject.toml keeps the lower bounds.
+LOCK := requirements/lock.txt
+LOCK_COMPILE = pyproject.toml requirements/build.in --extra test --extra bundle --generate-hashes \
+  --python-version 3.11 --custom-compile-command "make lock"
+# The suite on every core; the wall-clock tests (marker slow) after it, alone on the machine.
+XDIST := -n auto --dist loadgroup
 
-.PHONY: run test quick lint bench validate setup sysdeps bundle fuzz warm
+.PHONY: run test quick lint bench validate setup sysdeps displaydeps bundle fuzz warm lock upgrade-check
 
 # The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
 TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate afc_studio/study
@@ -25,28 +34,47 @@ sysdeps:
 	  else echo "Install the Qt runtime libraries (libegl1 libgl1 libxkbcommon0 libfontconfig1 libdbus-1-3)"; fi; \
 	fi
 
-$(VENV)/.stamp-installed: pyproject.toml
+# Installs exactly the lock (hash-checked, nothing resolved), then the project itself without
+# its dependencies; pip check proves the lock satisfies what pyproject.toml asks for.
+$(VENV)/.stamp-installed: $(LOCK) pyproject.toml
 	$(MAKE) sysdeps
 	test -x $(BIN)/python || $(PY) -m venv $(VENV)
-	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e ".[test,bundle]"
+	$(BIN)/pip install -q --require-hashes --no-deps -r $(LOCK)
+	$(BIN)/pip install -q --no-deps --no-build-isolation -e .
+	$(BIN)/pip check
 	$(MAKE) warm
 	touch $@
+
+# The libraries Qt's xcb platform (a real display) loads, found missing by ldd on the plugin
+# itself; installed as root, named otherwise (afc_studio/qt/platform_check.py, which the app
+# also runs before it starts Qt).
+displaydeps: setup
+	@$(BIN)/python -m afc_studio.qt.platform_check --install
+
+lock:
+	$(BIN)/uv pip compile -q $(LOCK_COMPILE) -o $(LOCK)
+
+# The newest release of everything in .venv-upgrade (thrown away first), the static checks and
+# the quick suite; it ends naming each package whose version differs from the lock.
+upgrade-check:
+	bash requirements/upgrade-check.sh
 
 # The engine compiled ahead for this machine, stored with the installation (afc_studio/_compiled):
 # a new data folder's first run loads it instead of compiling (afc_studio/engine/cache.py).
 warm:
 	$(BIN)/afc-studio warm --install
 
-run: setup
+run: setup displaydeps
 	$(BIN)/afc-studio $(EXAMPLE)
 
-# The static checks first: they take seconds and fail fast.
+# The static checks first: they take seconds and fail fast. Then the suite in parallel, then
+# the wall-clock tests on an otherwise idle machine (a loaded one is what they measure against).
 test: lint
-	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q $(XDIST) -m "not slow"
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -m slow
 
 quick: lint
-	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -m "not slow"
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q $(XDIST) -m "not slow"
 
 # Style, types and the import contracts (pyproject.toml [tool.importlinter]).
 lint: setup

@@ -343,19 +343,16 @@ def twin_forces(x: np.ndarray, v: np.ndarray, twin: Twin, out: np.ndarray) -> No
 def _schedule(t: float, times: np.ndarray, values: np.ndarray) -> float:
     """Piecewise-linear schedule; 1 when empty."""
     m = times.shape[0]
-    value: float = 1.0
     if m == 0:
-        return value
+        return 1.0
+    # float(): an array element is Any to the type checker (and a no-op to numba).
     if t <= times[0]:
-        value = values[0]
-        return value
+        return float(values[0])
     for q in range(1, m):
         if t < times[q]:
             a = (t - times[q - 1]) / (times[q] - times[q - 1])
-            value = values[q - 1] + a * (values[q] - values[q - 1])
-            return value
-    value = values[m - 1]
-    return value
+            return float(values[q - 1] + a * (values[q] - values[q - 1]))
+    return float(values[m - 1])
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

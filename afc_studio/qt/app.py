@@ -40,8 +40,29 @@ def create_application(argv: list[str] | None = None):  # -> QApplication (lazy 
     return app
 
 
+def _say_why_qt_aborts() -> None:
+    """Before Qt's own fatal "could not load the platform plugin" and abort, say it in our words."""
+    from PySide6.QtCore import QtMsgType, qInstallMessageHandler
+
+    from afc_studio.qt.platform_check import explain_fatal
+
+    def handler(kind: QtMsgType, _context: object, message: str) -> None:
+        print(message, file=sys.stderr)
+        if kind == QtMsgType.QtFatalMsg and (explanation := explain_fatal(message)):
+            print(explanation, file=sys.stderr)
+
+    qInstallMessageHandler(handler)
+
+
 def run_gui(project_path: Path | None) -> int:
-    """Open the main window on ``project_path`` (the example project when None); exit code."""
+    """Open the main window on ``project_path`` (the example project when None); exit code
+    (1 with the reason on standard error where this machine cannot show a window)."""
+    from afc_studio.qt.platform_check import platform_problem
+
+    if problem := platform_problem():
+        print(problem, file=sys.stderr)
+        return 1
+    _say_why_qt_aborts()
     from PySide6.QtCore import QCoreApplication
     from PySide6.QtWidgets import QMessageBox
 
