@@ -3,7 +3,8 @@
 #   make test  set up and run the whole test suite (Qt offscreen) and every static check
 #   make quick the tests without the wall-clock ones (pytest -m "not slow") and the checks
 #   make fuzz  the long fuzz: 10,000 mutated projects and 2,500 catalog CSVs, with the counts
-#   make lock  regenerate requirements/lock.txt from pyproject.toml (a deliberate upgrade)
+#   make lock  requirements/lock.txt after a change to pyproject.toml (keeps the locked versions)
+#   make lock-upgrade  the lock at today's newest versions (after make upgrade-check passed)
 #   make upgrade-check  the newest versions in a throw-away venv against the quick suite
 PY ?= python3
 VENV := .venv
@@ -17,7 +18,7 @@ LOCK_COMPILE = pyproject.toml requirements/build.in --extra test --extra bundle 
 # The suite on every core; the wall-clock tests (marker slow) after it, alone on the machine.
 XDIST := -n auto --dist loadgroup
 
-.PHONY: run test quick lint bench validate setup sysdeps displaydeps bundle fuzz warm lock upgrade-check
+.PHONY: run test quick lint bench validate setup sysdeps displaydeps bundle fuzz warm lock lock-upgrade upgrade-check
 
 # The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
 TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate afc_studio/study
@@ -53,6 +54,9 @@ displaydeps: setup
 
 lock:
 	$(BIN)/uv pip compile -q $(LOCK_COMPILE) -o $(LOCK)
+
+lock-upgrade:
+	$(BIN)/uv pip compile -q --upgrade $(LOCK_COMPILE) -o $(LOCK)
 
 # The newest release of everything in .venv-upgrade (thrown away first), the static checks and
 # the quick suite; it ends naming each package whose version differs from the lock.

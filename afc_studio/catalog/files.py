@@ -14,6 +14,7 @@ numbers (NaN, ±∞, 1e400) are refused on reading, in plain and in JSON cells.
 from __future__ import annotations
 
 import csv
+import functools
 import io
 import json
 import math
@@ -32,6 +33,7 @@ from afc_studio.catalog.records import (
     record_to_dict,
     record_type,
     structured_fields,
+    type_hints,
     validate_record,
 )
 
@@ -50,25 +52,29 @@ def csv_columns(kind: str) -> list[str]:
     return [f for f in record_fields(record_type(kind)) if f != "id"]
 
 
+@functools.cache
 def _hints(kind: str) -> dict[str, Any]:
     """Each column's type, ``| None`` removed (an empty cell leaves such a field empty)."""
     cls = record_type(kind)
-    hints = {name: optional_type(hint)[0] for name, hint in typing.get_type_hints(cls).items()}
+    hints = {name: optional_type(hint)[0] for name, hint in type_hints(cls).items()}
     # An old file's columns that the record still reads (e.g. a conveyor's drive count).
     return {**dict.fromkeys(cls.LEGACY_FIELDS, int), **hints}
 
 
-def _text_fields(kind: str) -> set[str]:
+@functools.cache
+def _text_fields(kind: str) -> frozenset[str]:
     """Fields holding text (str or a choice of words): the cells formula quoting applies to."""
     hints = _hints(kind)
-    return {name for name in csv_columns(kind)
-            if hints[name] is str or typing.get_origin(hints[name]) is typing.Literal}
+    return frozenset(name for name in csv_columns(kind)
+                     if hints[name] is str or typing.get_origin(hints[name]) is typing.Literal)
 
 
-def _whole_fields(kind: str) -> set[str]:
+@functools.cache
+def _whole_fields(kind: str) -> frozenset[str]:
     """Fields holding whole numbers: their cells become ``int`` (``2`` and ``2.0`` alike)."""
     hints = _hints(kind)
-    return {name for name in [*csv_columns(kind), *record_type(kind).LEGACY_FIELDS] if hints[name] is int}
+    return frozenset(name for name in [*csv_columns(kind), *record_type(kind).LEGACY_FIELDS]
+                     if hints[name] is int)
 
 
 def neutralise(text: str) -> str:

@@ -18,7 +18,7 @@ from sqlalchemy import JSON, Float, Integer, MetaData, String, Text
 from sqlalchemy.orm import DeclarativeBase, Mapped, MappedColumn, mapped_column
 from sqlalchemy.types import TypeEngine
 
-from afc_studio.catalog.records import RECORD_TYPES, CatalogRecord, optional_type
+from afc_studio.catalog.records import RECORD_TYPES, CatalogRecord, optional_type, type_hints
 
 NAMING = {
     "uq": "uq_%(table_name)s_%(column_0_name)s",
@@ -69,7 +69,7 @@ def _sql_type(hint: Any) -> TypeEngine[Any]:
 def _columns(record: type[CatalogRecord]) -> dict[str, MappedColumn[Any]]:
     """One column per field of ``record`` beyond the keyed ones: NOT NULL, but NULL allowed
     for a field that may be empty (``| None``, e.g. a single-speed motor's low speed)."""
-    hints = typing.get_type_hints(record, include_extras=True)
+    hints = type_hints(record, include_extras=True)
     keyed = {f.name for f in dataclasses.fields(CatalogRecord)}
     columns = {}
     for field in dataclasses.fields(record):

@@ -14,6 +14,7 @@ reader converts its cells to numbers itself (:mod:`afc_studio.catalog.files`).
 from __future__ import annotations
 
 import dataclasses
+import functools
 import json
 import math
 import types
@@ -582,15 +583,25 @@ def optional_type(hint: Any) -> tuple[Any, bool]:
     return hint, False
 
 
-def structured_fields(cls: type[CatalogRecord]) -> set[str]:
+@functools.cache
+def type_hints(cls: type, include_extras: bool = False) -> dict[str, Any]:
+    """``typing.get_type_hints`` of a record class, once per class: evaluating the annotations
+    costs milliseconds, and reading the seed data asked for them per cell (2 s per new catalog).
+    The result is shared: read it, do not change it."""
+    return typing.get_type_hints(cls, include_extras=include_extras)
+
+
+@functools.cache
+def structured_fields(cls: type[CatalogRecord]) -> frozenset[str]:
     """Fields holding lists or mappings (JSON in a CSV cell or a database column)."""
-    hints = typing.get_type_hints(cls)
-    return {name for name, hint in hints.items()
-            if typing.get_origin(optional_type(hint)[0]) in (list, dict) and name in record_fields(cls)}
+    hints = type_hints(cls)
+    fields = record_fields(cls)
+    return frozenset(name for name, hint in hints.items()
+                     if typing.get_origin(optional_type(hint)[0]) in (list, dict) and name in fields)
 
 
 def _limits(cls: type, field: str) -> str:
-    hint = optional_type(typing.get_type_hints(cls, include_extras=True).get(field))[0]
+    hint = optional_type(type_hints(cls, include_extras=True).get(field))[0]
     for info in getattr(hint, "__metadata__", ()):
         if isinstance(info, FieldInfo) and (text := allowed_range(info)):
             return text

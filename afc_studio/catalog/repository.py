@@ -589,10 +589,13 @@ class CatalogRepository:
         added = updated = unchanged = kept = 0
         names = tuple(record.name for record in records)
         with self._writing(f"cannot import {kind}", kind, names) as session:
+            # One query for the kind's rows, not one per record (a seed has hundreds).
+            rows = {row.name: row for row in session.scalars(select(ROW_TYPES[kind]))}
             for record in records:
-                row = self._find(session, kind, record.name)
+                row = rows.get(record.name)
                 if row is None:
-                    session.add(ROW_TYPES[kind](**self._row_values(record)))
+                    rows[record.name] = ROW_TYPES[kind](**self._row_values(record))
+                    session.add(rows[record.name])
                     added += 1
                     continue
                 stored = self._record(kind, row)
