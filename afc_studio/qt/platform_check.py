@@ -77,6 +77,11 @@ def missing_libraries(plugin: Path | None = None) -> list[str]:
         listing = subprocess.run(["ldd", str(plugin)], capture_output=True, text=True, timeout=30).stdout
     except (OSError, subprocess.SubprocessError):
         return []
+    return not_found(listing)
+
+
+def not_found(listing: str) -> list[str]:
+    """The sonames an ``ldd`` listing marks ``=> not found``, sorted, each once."""
     return sorted({m.group(1) for m in re.finditer(r"^\s*(\S+)\s+=>\s+not found", listing, re.MULTILINE)})
 
 
