@@ -41,15 +41,23 @@ def create_application(argv: list[str] | None = None):  # -> QApplication (lazy 
 
 
 def _say_why_qt_aborts() -> None:
-    """Before Qt's own fatal "could not load the platform plugin" and abort, say it in our words."""
+    """Before Qt's own fatal "could not load the platform plugin" and abort, say it in our words
+    (from what Qt said before it) and end with exit code 1 instead of a core dump."""
+    import os
+
     from PySide6.QtCore import QtMsgType, qInstallMessageHandler
 
     from afc_studio.qt.platform_check import explain_fatal
 
+    said: list[str] = []  # Qt's first messages: a platform plugin fails while the application starts
+
     def handler(kind: QtMsgType, _context: object, message: str) -> None:
         print(message, file=sys.stderr)
-        if kind == QtMsgType.QtFatalMsg and (explanation := explain_fatal(message)):
-            print(explanation, file=sys.stderr)
+        if len(said) < 100:
+            said.append(message)
+        if kind == QtMsgType.QtFatalMsg and (explanation := explain_fatal(message, said)):
+            print(explanation, file=sys.stderr, flush=True)
+            os._exit(1)  # Qt would abort(); nothing of ours has started that needs cleaning up
 
     qInstallMessageHandler(handler)
 

@@ -18,6 +18,7 @@ import re
 import shutil
 import subprocess
 import sys
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 # The Debian package of each shared library Qt's xcb platform and its widgets load.
@@ -97,7 +98,7 @@ def debian_package(soname: str) -> str:
     return f"lib{stem.lower()}{'-' if stem[-1].isdigit() else ''}{major}"
 
 
-def platform_problem(environ: dict[str, str] | None = None) -> str | None:
+def platform_problem(environ: Mapping[str, str] | None = None) -> str | None:
     """Why Qt cannot open a window here, in a user's words, or None when nothing stands in the way."""
     env = os.environ if environ is None else environ
     platform = env.get("QT_QPA_PLATFORM", "").split(":")[0].strip()
@@ -120,13 +121,31 @@ def platform_problem(environ: dict[str, str] | None = None) -> str | None:
             "`afc-studio --help`.")
 
 
-def explain_fatal(message: str) -> str | None:
-    """Our explanation for a fatal Qt message about its platform plugin, or None for others."""
+def explain_fatal(
+    message: str, earlier: Sequence[str] = (), environ: Mapping[str, str] | None = None
+) -> str | None:
+    """Our explanation for Qt's fatal message about its platform plugin (None for any other),
+    from what Qt said before it (``earlier``): Qt ends with the same words, and even names
+    libxcb-cursor0, whether a library is missing or the X display did not answer."""
     if "platform plugin" not in message:
         return None
-    return ("AFC Studio: Qt could not start its platform plugin (message above). On Linux, the X11 "
-            "plugin needs libxcb-cursor0 and the other xcb libraries (`make displaydeps` installs "
-            "them); the command line works without a display: `afc-studio --help`.")
+    env = os.environ if environ is None else environ
+    if missing := missing_libraries():
+        packages = " ".join(sorted({debian_package(name) for name in missing}))
+        cause = (f"the system libraries {', '.join(missing)} are missing: install them as root with "
+                 f"`apt-get install -y {packages}` (`make displaydeps` does this)")
+    elif any("could not connect to display" in line for line in earlier):
+        refused = any("Authorization required" in line for line in earlier)
+        cause = (f"it could not connect to the X display {env.get('DISPLAY', '')!r} (DISPLAY): "
+                 + ("the X server refused this user (its cookie, XAUTHORITY, is missing or wrong)"
+                    if refused else "no X server runs there, or it cannot be reached from here")
+                 + ". Qt's line about libxcb-cursor0 is not the cause: every library its xcb "
+                 "platform needs is installed")
+    else:
+        cause = ("on Linux, the X11 plugin needs libxcb-cursor0 and the other xcb libraries "
+                 "(`make displaydeps` installs them)")
+    return (f"AFC Studio: Qt could not start its platform plugin (message above): {cause}. "
+            "The command line works without a display: `afc-studio --help`.")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -140,7 +159,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     packages = sorted({debian_package(name) for name in missing})
     if args.install and os.geteuid() == 0 and shutil.which("apt-get"):
-        print(f"Installing what Qt's display platform lacks: {' '.join(packages)}")
+        # Flushed: apt-get writes to the same stream, and the line belongs before its output.
+        print(f"Installing what Qt's display platform lacks: {' '.join(packages)}", flush=True)
         env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
         subprocess.run(["apt-get", "update", "-qq"], check=False, env=env)
         done = subprocess.run(["apt-get", "install", "-y", "-qq", *packages], check=False, env=env)

@@ -9,6 +9,8 @@ import importlib.metadata
 import os
 import re
 import stat
+import subprocess
+import sys
 import tomllib
 from pathlib import Path
 
@@ -219,3 +221,68 @@ def test_the_lock_covers_the_extras_pyproject_asks_of_its_dependencies() -> None
                     and canonicalize_name(requirement.name) not in locked:
                 lacking.append(f"{name}[{extra}] needs {requirement.name}")
     assert lacking == []
+
+
+# Qt's own fatal message, and what it said before it, on a display it cannot open.
+
+QT_FATAL = ("This application failed to start because no Qt platform plugin could be initialized. "
+            "Reinstalling the application may fix this problem.")
+QT_BEFORE = [
+    "From 6.5.0, xcb-cursor0 or libxcb-cursor0 is needed to load the Qt xcb platform plugin.",
+    'Could not load the Qt platform plugin "xcb" in "" even though it was found.',
+]
+EVERY_LIBRARY = FRESH_DEBIAN_LDD.replace("=> not found", "=> /lib/x86_64-linux-gnu/installed.so (0x1)")
+
+
+@pytest.fixture
+def every_library(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """ldd finds every library the (fake) plugin needs."""
+    tools = _fake_tools(tmp_path / "bin", EVERY_LIBRARY)
+    monkeypatch.setenv("PATH", str(tools))
+    monkeypatch.setattr(platform_check, "xcb_plugin", lambda: tmp_path)
+    return tools
+
+
+def test_a_fatal_message_on_missing_libraries_names_them(fresh_debian: Path) -> None:
+    assert platform_check.explain_fatal(QT_FATAL, QT_BEFORE) == (
+        "AFC Studio: Qt could not start its platform plugin (message above): the system libraries "
+        f"{', '.join(FRESH_DEBIAN_MISSING)} are missing: install them as root with "
+        f"`apt-get install -y {FRESH_DEBIAN_PACKAGES}` (`make displaydeps` does this). "
+        "The command line works without a display: `afc-studio --help`."
+    )
+
+
+@pytest.mark.parametrize(("before", "cause"), [
+    (["could not connect to display :77"], "no X server runs there, or it cannot be reached from here"),
+    (["Authorization required, but no authorization protocol specified", "could not connect to display :77"],
+     "the X server refused this user (its cookie, XAUTHORITY, is missing or wrong)"),
+])
+def test_a_fatal_message_on_an_unreachable_display_says_so(
+    every_library: Path, before: list[str], cause: str
+) -> None:
+    # Qt names libxcb-cursor0 here too; with every library installed, the display is the cause.
+    assert platform_check.explain_fatal(QT_FATAL, [*before, *QT_BEFORE], {"DISPLAY": ":77"}) == (
+        f"AFC Studio: Qt could not start its platform plugin (message above): it could not connect "
+        f"to the X display ':77' (DISPLAY): {cause}. Qt's line about libxcb-cursor0 is not the cause: "
+        "every library its xcb platform needs is installed. The command line works without a display: "
+        "`afc-studio --help`."
+    )
+
+
+def test_other_fatal_messages_are_left_to_qt(every_library: Path) -> None:
+    assert platform_check.explain_fatal("QWidget: Must construct a QApplication before a QWidget") is None
+
+
+def test_qt_failing_to_start_its_platform_ends_in_our_words_with_exit_code_1(every_library: Path) -> None:
+    # A platform Qt does not have fails as xcb without its libraries does: Qt's fatal message,
+    # then abort() (exit code -6) unless the application's handler ends the process first.
+    script = ("from afc_studio.qt.app import _say_why_qt_aborts, create_application\n"
+              "_say_why_qt_aborts()\ncreate_application()\n")
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
+                          env={**os.environ, "QT_QPA_PLATFORM": "no-such-platform"})
+    assert done.returncode == 1
+    assert QT_FATAL in done.stderr
+    assert done.stderr.rstrip().endswith(
+        "AFC Studio: Qt could not start its platform plugin (message above): on Linux, the X11 plugin "
+        "needs libxcb-cursor0 and the other xcb libraries (`make displaydeps` installs them). "
+        "The command line works without a display: `afc-studio --help`.")
