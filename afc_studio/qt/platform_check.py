@@ -16,6 +16,7 @@ import argparse
 import os
 import re
 import shutil
+import socket
 import subprocess
 import sys
 from collections.abc import Mapping, Sequence
@@ -121,6 +122,31 @@ def platform_problem(environ: Mapping[str, str] | None = None) -> str | None:
             "`afc-studio --help`.")
 
 
+def x_server_listens(display: str, timeout_s: float = 1.0) -> bool | None:
+    """Does anything accept connections where ``display`` (``[host]:N[.screen]``) points: the
+    local socket of display N (abstract, then /tmp/.X11-unix/XN) or TCP port 6000 + N of the
+    host? None for a display string of another form. ``timeout_s`` in seconds."""
+    match = re.fullmatch(r"([^:/]*):(\d+)(?:\.\d+)?", display.strip())
+    if not match:
+        return None
+    host, number = match.group(1), int(match.group(2))
+    if host not in ("", "unix"):
+        try:
+            socket.create_connection((host, 6000 + number), timeout=timeout_s).close()
+        except OSError:
+            return False
+        return True
+    for path in (f"\0/tmp/.X11-unix/X{number}", f"/tmp/.X11-unix/X{number}"):
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as probe:
+            probe.settimeout(timeout_s)
+            try:
+                probe.connect(path)
+            except OSError:
+                continue
+            return True
+    return False
+
+
 def explain_fatal(
     message: str, earlier: Sequence[str] = (), environ: Mapping[str, str] | None = None
 ) -> str | None:
@@ -135,12 +161,14 @@ def explain_fatal(
         cause = (f"the system libraries {', '.join(missing)} are missing: install them as root with "
                  f"`apt-get install -y {packages}` (`make displaydeps` does this)")
     elif any("could not connect to display" in line for line in earlier):
-        refused = any("Authorization required" in line for line in earlier)
-        cause = (f"it could not connect to the X display {env.get('DISPLAY', '')!r} (DISPLAY): "
-                 + ("the X server refused this user (its cookie, XAUTHORITY, is missing or wrong)"
-                    if refused else "no X server runs there, or it cannot be reached from here")
-                 + ". Qt's line about libxcb-cursor0 is not the cause: every library its xcb "
-                 "platform needs is installed")
+        display = env.get("DISPLAY", "")
+        # xcb's own "Authorization required" goes straight to standard error, not through Qt.
+        why = {True: "an X server listens there but refused this user (its cookie, XAUTHORITY, is "
+                     "missing or wrong, or the server lets no one else in)",
+               False: "no X server runs there, or it cannot be reached from here",
+               None: "it did not answer"}[x_server_listens(display)]
+        cause = (f"it could not connect to the X display {display!r} (DISPLAY): {why}. Qt's line "
+                 "about libxcb-cursor0 is not the cause: every library its xcb platform needs is installed")
     else:
         cause = ("on Linux, the X11 plugin needs libxcb-cursor0 and the other xcb libraries "
                  "(`make displaydeps` installs them)")

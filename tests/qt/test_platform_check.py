@@ -8,10 +8,12 @@ from __future__ import annotations
 import importlib.metadata
 import os
 import re
+import socket
 import stat
 import subprocess
 import sys
 import tomllib
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -252,21 +254,55 @@ def test_a_fatal_message_on_missing_libraries_names_them(fresh_debian: Path) -> 
     )
 
 
-@pytest.mark.parametrize(("before", "cause"), [
-    (["could not connect to display :77"], "no X server runs there, or it cannot be reached from here"),
-    (["Authorization required, but no authorization protocol specified", "could not connect to display :77"],
-     "the X server refused this user (its cookie, XAUTHORITY, is missing or wrong)"),
+@pytest.mark.parametrize(("listens", "cause"), [
+    (False, "no X server runs there, or it cannot be reached from here"),
+    (True, "an X server listens there but refused this user (its cookie, XAUTHORITY, is missing or "
+           "wrong, or the server lets no one else in)"),
 ])
 def test_a_fatal_message_on_an_unreachable_display_says_so(
-    every_library: Path, before: list[str], cause: str
+    every_library: Path, monkeypatch: pytest.MonkeyPatch, listens: bool, cause: str
 ) -> None:
     # Qt names libxcb-cursor0 here too; with every library installed, the display is the cause.
-    assert platform_check.explain_fatal(QT_FATAL, [*before, *QT_BEFORE], {"DISPLAY": ":77"}) == (
+    monkeypatch.setattr(platform_check, "x_server_listens", lambda display: listens and display == ":77")
+    before = ["could not connect to display :77", *QT_BEFORE]
+    assert platform_check.explain_fatal(QT_FATAL, before, {"DISPLAY": ":77"}) == (
         f"AFC Studio: Qt could not start its platform plugin (message above): it could not connect "
         f"to the X display ':77' (DISPLAY): {cause}. Qt's line about libxcb-cursor0 is not the cause: "
         "every library its xcb platform needs is installed. The command line works without a display: "
         "`afc-studio --help`."
     )
+
+
+def _free_display(family: int, address: Callable[[int], str | tuple[str, int]]) -> tuple[socket.socket, int]:
+    """A listening socket where display N's server would be, for the first N nobody uses."""
+    for number in range(4000, 4100):
+        listener = socket.socket(family, socket.SOCK_STREAM)
+        try:
+            listener.bind(address(number))
+        except OSError:
+            listener.close()
+            continue
+        listener.listen(1)
+        return listener, number
+    raise AssertionError("displays 4000 to 4099 are all taken")
+
+
+@pytest.mark.parametrize(("family", "address", "display"), [
+    (socket.AF_UNIX, lambda n: f"\0/tmp/.X11-unix/X{n}", ":{}"),
+    (socket.AF_UNIX, lambda n: f"\0/tmp/.X11-unix/X{n}", "unix:{}.0"),
+    (socket.AF_INET, lambda n: ("127.0.0.1", 6000 + n), "127.0.0.1:{}"),
+])
+def test_x_server_listens_where_the_display_points(
+    family: int, address: Callable[[int], str | tuple[str, int]], display: str
+) -> None:
+    listener, number = _free_display(family, address)
+    with listener:
+        assert platform_check.x_server_listens(display.format(number)) is True
+    assert platform_check.x_server_listens(display.format(number)) is False
+
+
+def test_a_display_of_another_form_is_not_probed() -> None:
+    assert platform_check.x_server_listens("/private/tmp/launch-x/org.xquartz:0") is None
 
 
 def test_other_fatal_messages_are_left_to_qt(every_library: Path) -> None:
