@@ -258,12 +258,14 @@ def test_a_fatal_message_on_missing_libraries_names_them(fresh_debian: Path) -> 
     (False, "no X server runs there, or it cannot be reached from here"),
     (True, "an X server listens there but refused this user (its cookie, XAUTHORITY, is missing or "
            "wrong, or the server lets no one else in)"),
+    (None, "it did not answer"),
 ])
 def test_a_fatal_message_on_an_unreachable_display_says_so(
-    every_library: Path, monkeypatch: pytest.MonkeyPatch, listens: bool, cause: str
+    every_library: Path, monkeypatch: pytest.MonkeyPatch, listens: bool | None, cause: str
 ) -> None:
     # Qt names libxcb-cursor0 here too; with every library installed, the display is the cause.
-    monkeypatch.setattr(platform_check, "x_server_listens", lambda display: listens and display == ":77")
+    probed: list[str] = []
+    monkeypatch.setattr(platform_check, "x_server_listens", lambda display: probed.append(display) or listens)
     before = ["could not connect to display :77", *QT_BEFORE]
     assert platform_check.explain_fatal(QT_FATAL, before, {"DISPLAY": ":77"}) == (
         f"AFC Studio: Qt could not start its platform plugin (message above): it could not connect "
@@ -271,6 +273,7 @@ def test_a_fatal_message_on_an_unreachable_display_says_so(
         "every library its xcb platform needs is installed. The command line works without a display: "
         "`afc-studio --help`."
     )
+    assert probed == [":77"]
 
 
 def _free_display(family: int, address: Callable[[int], str | tuple[str, int]]) -> tuple[socket.socket, int]:
