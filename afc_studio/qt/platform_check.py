@@ -16,8 +16,10 @@ import argparse
 import os
 import re
 import shutil
+import socket
 import subprocess
 import sys
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 # The Debian package of each shared library Qt's xcb platform and its widgets load.
@@ -77,6 +79,11 @@ def missing_libraries(plugin: Path | None = None) -> list[str]:
         listing = subprocess.run(["ldd", str(plugin)], capture_output=True, text=True, timeout=30).stdout
     except (OSError, subprocess.SubprocessError):
         return []
+    return not_found(listing)
+
+
+def not_found(listing: str) -> list[str]:
+    """The sonames an ``ldd`` listing marks ``=> not found``, sorted, each once."""
     return sorted({m.group(1) for m in re.finditer(r"^\s*(\S+)\s+=>\s+not found", listing, re.MULTILINE)})
 
 
@@ -92,7 +99,7 @@ def debian_package(soname: str) -> str:
     return f"lib{stem.lower()}{'-' if stem[-1].isdigit() else ''}{major}"
 
 
-def platform_problem(environ: dict[str, str] | None = None) -> str | None:
+def platform_problem(environ: Mapping[str, str] | None = None) -> str | None:
     """Why Qt cannot open a window here, in a user's words, or None when nothing stands in the way."""
     env = os.environ if environ is None else environ
     platform = env.get("QT_QPA_PLATFORM", "").split(":")[0].strip()
@@ -115,13 +122,58 @@ def platform_problem(environ: dict[str, str] | None = None) -> str | None:
             "`afc-studio --help`.")
 
 
-def explain_fatal(message: str) -> str | None:
-    """Our explanation for a fatal Qt message about its platform plugin, or None for others."""
+def x_server_listens(display: str, timeout_s: float = 1.0) -> bool | None:
+    """Does anything accept connections where ``display`` (``[host]:N[.screen]``) points: the
+    local socket of display N (abstract, then /tmp/.X11-unix/XN) or TCP port 6000 + N of the
+    host? None for a display string of another form. ``timeout_s`` in seconds."""
+    match = re.fullmatch(r"([^:/]*):(\d+)(?:\.\d+)?", display.strip())
+    if not match:
+        return None
+    host, number = match.group(1), int(match.group(2))
+    if host not in ("", "unix"):
+        try:
+            socket.create_connection((host, 6000 + number), timeout=timeout_s).close()
+        except OSError:
+            return False
+        return True
+    for path in (f"\0/tmp/.X11-unix/X{number}", f"/tmp/.X11-unix/X{number}"):
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as probe:
+            probe.settimeout(timeout_s)
+            try:
+                probe.connect(path)
+            except OSError:
+                continue
+            return True
+    return False
+
+
+def explain_fatal(
+    message: str, earlier: Sequence[str] = (), environ: Mapping[str, str] | None = None
+) -> str | None:
+    """Our explanation for Qt's fatal message about its platform plugin (None for any other),
+    from what Qt said before it (``earlier``): Qt ends with the same words, and even names
+    libxcb-cursor0, whether a library is missing or the X display did not answer."""
     if "platform plugin" not in message:
         return None
-    return ("AFC Studio: Qt could not start its platform plugin (message above). On Linux, the X11 "
-            "plugin needs libxcb-cursor0 and the other xcb libraries (`make displaydeps` installs "
-            "them); the command line works without a display: `afc-studio --help`.")
+    env = os.environ if environ is None else environ
+    if missing := missing_libraries():
+        packages = " ".join(sorted({debian_package(name) for name in missing}))
+        cause = (f"the system libraries {', '.join(missing)} are missing: install them as root with "
+                 f"`apt-get install -y {packages}` (`make displaydeps` does this)")
+    elif any("could not connect to display" in line for line in earlier):
+        display = env.get("DISPLAY", "")
+        # xcb's own "Authorization required" goes straight to standard error, not through Qt.
+        why = {True: "an X server listens there but refused this user (its cookie, XAUTHORITY, is "
+                     "missing or wrong, or the server lets no one else in)",
+               False: "no X server runs there, or it cannot be reached from here",
+               None: "it did not answer"}[x_server_listens(display)]
+        cause = (f"it could not connect to the X display {display!r} (DISPLAY): {why}. Qt's line "
+                 "about libxcb-cursor0 is not the cause: every library its xcb platform needs is installed")
+    else:
+        cause = ("on Linux, the X11 plugin needs libxcb-cursor0 and the other xcb libraries "
+                 "(`make displaydeps` installs them)")
+    return (f"AFC Studio: Qt could not start its platform plugin (message above): {cause}. "
+            "The command line works without a display: `afc-studio --help`.")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -135,7 +187,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     packages = sorted({debian_package(name) for name in missing})
     if args.install and os.geteuid() == 0 and shutil.which("apt-get"):
-        print(f"Installing what Qt's display platform lacks: {' '.join(packages)}")
+        # Flushed: apt-get writes to the same stream, and the line belongs before its output.
+        print(f"Installing what Qt's display platform lacks: {' '.join(packages)}", flush=True)
         env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
         subprocess.run(["apt-get", "update", "-qq"], check=False, env=env)
         done = subprocess.run(["apt-get", "install", "-y", "-qq", *packages], check=False, env=env)
