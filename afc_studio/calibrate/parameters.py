@@ -4,9 +4,11 @@ The path handling is :mod:`afc_studio.project.field_paths` (shared with design s
 Values are written into the project's JSON form and the whole document is validated once,
 so that coupled constraints (static ≥ sliding friction) are checked on the final set and
 not on each assignment. Paths: ``friction.loaded.sliding``, ``chain.damping_ratio``,
-``drives[*].sprocket.pitch_radius_m`` (every drive), ``drives[k]…`` (drive k of the
+``drives[*].sprocket.inertia_kgm2`` (every drive), ``drives[k]…`` (drive k of the
 project's drives; a sprocket field also for the other drives on its shaft), and the coupler
-factors ``drives[*].coupler.lambda_scale`` / ``stall_scale`` (or ``drives[k]…``).
+factors ``drives[*].coupler.lambda_scale`` / ``stall_scale`` (or ``drives[k]…``). A
+catalogued part's dimensions (a sprocket's teeth and pitch radius, the chain's link size)
+are set by applying values but refused as a calibration's parameters (:data:`CATALOGUED`).
 """
 
 from __future__ import annotations
@@ -26,6 +28,14 @@ from afc_studio.project.model import Project
 
 # Where a coupler's running end begins: it passes its rated torque at 3–5 % slip.
 STALL_KNEE = 0.96
+# Dimensions a catalogued part fixes (a sprocket's teeth and pitch radius, the chain's link
+# pitch, wire and strands): choosing another part is a discrete choice, not a fit.
+CATALOGUED = {
+    "sprocket": ("teeth", "pitch_radius_m"),
+    "tail_sprocket": ("teeth", "pitch_radius_m"),
+    "return_sprocket": ("teeth", "pitch_radius_m"),
+    "chain": ("link_diameter_mm", "link_pitch_mm", "strands"),
+}
 Values = Sequence[float] | np.ndarray
 
 
@@ -76,9 +86,28 @@ def current_value(project: Project, path: str) -> float:
     return value
 
 
+def catalogued_dimension(path: str) -> str | None:
+    """Why ``path`` may not be fitted when it is a dimension of a catalogued part, else None."""
+    try:
+        tokens = [t for t in field_paths.parse_path(path) if isinstance(t, str)]
+    except FieldPathError:
+        return None  # not a path at all: current_value names it
+    if len(tokens) >= 2 and tokens[-1] in CATALOGUED.get(tokens[-2], ()):
+        part = "chain" if tokens[-2] == "chain" else "sprocket"
+        return (f"path = {path!r}: a catalogued {part} dimension; the calibration may not move "
+                f"it (a discrete choice is a choice, not a fit parameter): choose the catalogued "
+                f"{part} in the project instead")
+    return None
+
+
 def check_parameters(project: Project, parameters: Sequence[Parameter]) -> None:
-    """Raise :class:`CalibrationInputError` for a path the project does not have."""
+    """Raise :class:`CalibrationInputError` for a path the project does not have, or a
+    dimension of a catalogued part (:func:`catalogued_dimension`)."""
     for k, p in enumerate(parameters):
+        for path in (p.path, *(tie.path for tie in p.tied)):
+            if (problem := catalogued_dimension(path)) is not None:
+                field = f"parameters[{k}].path" if path == p.path else f"parameters[{k}].tied"
+                raise CalibrationInputError(problem, field)
         try:
             current_value(project, p.path)
             for tie in p.tied:

@@ -75,9 +75,9 @@ def figures(drives: tuple[str, ...]) -> list[Figure]:
     return [
         *(Figure(f"F_10, pretension {p} kN", f"start-pretension-{p}", v, v, "kN", 3.0, False,
                  _steady("tension_kN", 9)) for p, v in ((0, 0.0), (190, 1.0), (200, 10.0))),
-        Figure("steady chain speed", "start-pretension-190", 1.40, 1.40, "m/s", 0.03, True,
+        Figure("steady chain speed", "start-pretension-190", 1.40, 1.40, "m/s", 0.05, True,
                _steady("chain_speed_m_s")),
-        Figure("capacity", "start-pretension-190", 2326.0, 2326.0, "t/h", 0.03, True,
+        Figure("capacity", "start-pretension-190", 2326.0, 2326.0, "t/h", 0.05, True,
                _steady("capacity_t_h")),
         *(Figure(f"{d} motor power, share of rated", "start-pretension-190", 30.0, 35.0, "%", 0.03, True,
                  _steady("motor_power_pct_rated", k)) for k, d in enumerate(drives)),

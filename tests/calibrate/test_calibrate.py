@@ -204,10 +204,10 @@ def test_paths_reach_one_drive_both_drives_and_the_coupler_curve(example: Projec
 
 @pytest.mark.parametrize(("path", "message"), [
     ("friction.loaded.slidin", "no friction.loaded.slidin"),
-    ("drives[2].sprocket.teeth", "no drives.2"),
+    ("drives[2].sprocket.inertia_kgm2", "no drives.2"),
     ("name", "not a number"),
     ("friction..sliding", "not a field path"),
-    ("drives[0].sprocket.teeth", "a whole number"),
+    ("discretisation.elements", "a whole number"),
     ("drives[2].coupler.stall_scale", "no drives.2"),
 ])
 def test_a_bad_path_names_the_parameter(example: Project, path: str, message: str) -> None:
@@ -216,6 +216,28 @@ def test_a_bad_path_names_the_parameter(example: Project, path: str, message: st
     with pytest.raises(CalibrationInputError, match=message) as info:
         calibrate(example, cal)
     assert info.value.field == "parameters[0].path"
+
+
+@pytest.mark.parametrize(("path", "tied"), [
+    ("drives[*].sprocket.pitch_radius_m", None),
+    ("drives[0].sprocket.teeth", None),
+    ("chain.link_pitch_mm", None),
+    ("chain.damping_ratio", "drives[1].sprocket.pitch_radius_m"),
+])
+def test_a_catalogued_dimension_is_refused_as_a_parameter(example: Project, path: str, tied: str | None) -> None:
+    """A sprocket's teeth and radius and the chain's link size come from the catalog: choosing
+    another part is a discrete choice, which a fit may not make."""
+    moved = tied or path
+    ties = [{"path": tied, "factor": 1.0}] if tied else []
+    cal = Calibration.model_validate({"name": "wheel", "parameters": [_param(path, 0.1, 0.3, tied=ties)],
+                                      "targets": [SPEED]})
+    with pytest.raises(CalibrationInputError) as info:
+        calibrate(example, cal)
+    part = "chain" if moved.startswith("chain") else "sprocket"
+    assert str(info.value) == (
+        f"path = {moved!r}: a catalogued {part} dimension; the calibration may not move it (a discrete "
+        f"choice is a choice, not a fit parameter): choose the catalogued {part} in the project instead")
+    assert info.value.field == ("parameters[0].tied" if tied else "parameters[0].path")
 
 
 def test_bounds_that_make_an_invalid_project_are_refused(example: Project) -> None:

@@ -1,7 +1,8 @@
 """The example project against the paper's published figures (docs/validation.md).
 
-The tolerances are the issue's acceptance limits: F_10 within 3 kN at each pretension, power,
-speed and capacity within 3 %, the jam torque within 5 %. The example's unknowns were fitted
+The tolerances are the issues' acceptance limits: F_10 within 3 kN at each pretension, power
+within 3 %, speed and capacity within 5 % (the sprocket is a catalogued wheel, not fitted to the
+speed), the jam torque within 5 %. The example's unknowns were fitted
 to these figures by its calibration ``paper-5.1``; nothing here is tuned.
 """
 
@@ -34,7 +35,7 @@ def test_every_published_figure_is_reproduced_within_its_tolerance(evaluated) ->
 def test_the_tolerances_are_the_acceptance_limits() -> None:
     limits = {f.name: f.limit() for f in validation.FIGURES}
     assert limits["F_10, pretension 190 kN"] == 3.0
-    assert limits["steady chain speed"] == pytest.approx(0.042)
+    assert limits["steady chain speed"] == pytest.approx(0.07)
     assert limits["head motor power, share of rated"] == pytest.approx(0.03 * 35.0)
     assert limits["head motor torque under the jam, couplers"] == pytest.approx(0.05 * 8.2)
     band = next(f for f in validation.FIGURES if f.unit == "%")

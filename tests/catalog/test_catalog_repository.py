@@ -84,7 +84,7 @@ def test_every_seed_row_has_provenance_and_the_case_study_data(example_path: Pat
     assert curve.torque_coefficient == pytest.approx(example.torque_coefficient)
     assert coupler.fill_control == "valve"
     conveyor = next(c for c in rows["conveyors"] if c.name == "SGZ1000/2000")
-    assert (conveyor.length_m, conveyor.capacity_t_h, conveyor.installed_power_kW) == (299, 2500, 2000)
+    assert (conveyor.length_m, conveyor.capacity_t_h, conveyor.installed_power_kW) == (299, 2326, 2000)
     # Representative rows say so.
     assert any(REPRESENTATIVE in r.provenance for r in rows["motors"])
 
