@@ -224,7 +224,8 @@ def test_a_bad_path_names_the_parameter(example: Project, path: str, message: st
     ("chain.link_pitch_mm", None),
     ("chain.damping_ratio", "drives[1].sprocket.pitch_radius_m"),
 ])
-def test_a_catalogued_dimension_is_refused_as_a_parameter(example: Project, path: str, tied: str | None) -> None:
+def test_a_catalogued_dimension_is_refused_as_a_parameter(example: Project, path: str,
+                                                          tied: str | None) -> None:
     """A sprocket's teeth and radius and the chain's link size come from the catalog: choosing
     another part is a discrete choice, which a fit may not make."""
     moved = tied or path
