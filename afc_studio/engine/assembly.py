@@ -34,7 +34,7 @@ from afc_studio.project.positions import volume_at
 GRAVITY = 9.81  # m/s²
 STEP_SAFETY = 0.5  # fraction of the explicit stability limit used as the time step
 DQ_MAX_STEP_S = 1e-3  # a dq motor's torque follows the supply's electrical transients
-POLYGON_STEPS = 1000  # steps per tooth pitch at the most: the chordal action is resolved
+POLYGON_STEPS = 500  # steps per link pitch at the most: the chordal action is resolved
 
 
 @dataclass
@@ -295,10 +295,11 @@ def assemble(
     k_step = np.maximum(k, twin.stiffness.max(axis=0) * 2.0) if twin.on else k
     more = {"tensioner": tensioning.tail_step_limit(project, scenario, k), "polygon": None}
     if idler_polygon[0] and drives:
-        # A tooth pitch of the idler at the chain speed of the head motor's synchronous speed.
+        # A link pitch of the idler (2z links per turn) at the chain speed of the head motor's
+        # synchronous speed.
         head = drives[0]
         speed = head.motor.synchronous_speed / head.gearbox.ratio * head.radius
-        more["polygon"] = 2.0 * math.pi * idler_polygon[1] / (idler_polygon[0] * speed) / POLYGON_STEPS
+        more["polygon"] = math.pi * idler_polygon[1] / (idler_polygon[0] * speed) / POLYGON_STEPS
     limits = _step_limits(k_step, loop.chain_mass, zeta, drives, coupled, more)
     dt, stride = _time_step(limits, scenario.output_interval_s, step_scale)
     step_limit = min(limits, key=limits.__getitem__)
@@ -493,8 +494,9 @@ def _step_limits(
     if any(isinstance(d.motor, DqMotor) for d in drives):
         limits["dq"] = DQ_MAX_STEP_S
     if polygon := [d for d in drives if d.teeth]:
-        # A tooth pitch at the sprocket's speed with the motor at synchronous speed, in steps.
-        limits["polygon"] = min(2.0 * math.pi * d.gearbox.ratio / (d.teeth * d.motor.synchronous_speed)
+        # A link pitch (2z links per turn) at the sprocket's speed with the motor at
+        # synchronous speed, in steps.
+        limits["polygon"] = min(math.pi * d.gearbox.ratio / (d.teeth * d.motor.synchronous_speed)
                                 for d in polygon) / POLYGON_STEPS
     for name, limit in more.items():  # a moving tail frame, a polygonal idler
         if limit is not None:

@@ -138,8 +138,8 @@ def step_reason(project: Project, model: AssembledModel) -> str:
         dq = [f"drives[{k}].motor.model" for k, d in enumerate(project.drives) if d.motor.model == "dq"]
         return f"the dq motor model's step of at most 1 ms ({', '.join(dq)} = 'dq')"
     if model.step_limit == "polygon":
-        return (f"the polygon effect's {POLYGON_STEPS} steps per tooth pitch (sprocket.polygon_effect, "
-                "teeth, gearbox ratio and motor speed)")
+        return (f"the polygon effect's {POLYGON_STEPS} steps per link pitch, 2z links per turn of a "
+                "z-pocket wheel (sprocket.polygon_effect, teeth, gearbox ratio and motor speed)")
     k = project.drive_names.index(model.step_limit)
     drive, path = project.drives[k], f"drives[{k}]"
     if drive.drive_type == "vfd":

@@ -11,8 +11,9 @@ share of the clutch's highest pressure, 0 … 1.
   output; it transmits T = C·p·tanh(slip/band), C = μ·faces·r_mean·p_max·A, so nothing when
   open, the pressure's capacity while it slips, and what the load asks (|T| < C·p) once the
   slip has closed to the band (locked).
-- Polygon effect: the chain leaves the sprocket at the chordal radius ρ(θ) = r·cos φ,
-  φ = (θ mod 2π/z) − π/z, between r·cos(π/z) and r over each tooth pitch.
+- Polygon effect: a wheel of z pockets carries 2z links per turn, so the chain leaves it at
+  the chordal radius of a 2z-gon, ρ(θ) = r·cos φ, φ = (θ mod π/z) − π/2z, between
+  r·cos(π/2z) and r over each link pitch π/z.
 """
 
 from __future__ import annotations
@@ -97,9 +98,11 @@ def clutch_torque(capacity: float, pressure: float, w_motor: float, w_out: float
 def polygon_radius(angle: float, radius: float, teeth: int) -> tuple[float, float]:
     """The sprocket's chordal radius ρ (m) at angle θ (rad) and its derivative dρ/dθ (m).
 
-    θ = 0 is a tooth engaging: the link leaves at r·cos(π/z), rises to r at mid-pitch and
-    falls back as the next tooth engages."""
-    pitch = 2.0 * math.pi / teeth
+    A round-link chain wheel of z pockets carries 2z links per turn (the horizontal links in
+    the pockets, the vertical ones between them), so the chain leaves it from a 2z-gon: over
+    each link pitch π/z the radius goes from r·cos(π/2z) as a link seats, up to r at mid-pitch
+    and back as the next one seats."""
+    pitch = math.pi / teeth
     phi = angle - pitch * math.floor(angle / pitch) - 0.5 * pitch
     return radius * math.cos(phi), -radius * math.sin(phi)
 

@@ -220,7 +220,7 @@ class Sprocket(Document):
     inertia_kgm2: f.SprocketInertiaKgm2 = 60.0
     polygon_effect: bool = Field(
         False, description="Chordal action: the chain speed pulses with the sprocket's angle "
-        "over each tooth pitch (pitch radius between r·cos(π/z) and r)",
+        "over each link pitch, 2z links per turn of z pockets (pitch radius between r·cos(π/2z) and r)",
     )
 
 

@@ -127,8 +127,17 @@ def test_cst_motor_energy_goes_into_the_clutch(example: Project) -> None:
     assert clutch > 10 * kinetic, "the clutch carried the run"
 
 
-@pytest.mark.parametrize("teeth", [6, 7])
+def _ripple_frequency_Hz(t: np.ndarray, v: np.ndarray) -> float:
+    """Cycles per second of a periodic speed, from its first and last upward mean crossing."""
+    above = v > v.mean()
+    rises = np.flatnonzero(~above[:-1] & above[1:])
+    return (len(rises) - 1) / float(t[rises[-1]] - t[rises[0]])
+
+
+@pytest.mark.parametrize("teeth", [5, 6, 7])
 def test_polygon_ripple_matches_the_closed_form(example: Project, teeth: int) -> None:
+    """A wheel of z pockets carries 2z links per turn: the chain speed pulses 2z times a turn
+    by 1 − cos(π/2z) of its peak (the 2z-gon), within 2 %."""
     project = typed(example, "vfd", duration_s=25.0, output_interval_s=5e-4, load="empty")
     for drive in project.drives:
         drive.sprocket.polygon_effect = True
@@ -139,14 +148,16 @@ def test_polygon_ripple_matches_the_closed_form(example: Project, teeth: int) ->
     v = window.element("velocity", 1)
     omega = window["head_sprocket_speed"]
     ripple = (v.max() - v.min()) / v.max()
-    assert ripple == pytest.approx(1.0 - math.cos(math.pi / teeth), rel=0.02)
+    assert ripple == pytest.approx(1.0 - math.cos(math.pi / (2 * teeth)), rel=0.02)
+    turns_per_s = float(omega.mean()) / 60.0
+    assert _ripple_frequency_Hz(window.time, v) == pytest.approx(2 * teeth * turns_per_s, rel=0.02)
     assert (omega.max() - omega.min()) / omega.max() < 0.1 * ripple, "at constant sprocket speed"
 
 
 @pytest.mark.parametrize("polygon", [True, False])
 def test_a_polygonal_idler_gives_the_closed_form_ripple(polygon: bool) -> None:
     """The tail idler of a head-only face (no drive there) with the polygon effect: heavy,
-    it turns at a steady speed, and the chain leaving it pulses by 1 − cos(π/z); round, not."""
+    it turns at a steady speed, and the chain leaving it pulses by 1 − cos(π/2z); round, not."""
     project = load_project(paths.examples()[1])
     assert project.layout == (1, 0)
     project.return_sprocket.polygon_effect = polygon
@@ -158,7 +169,7 @@ def test_a_polygonal_idler_gives_the_closed_form_ripple(polygon: bool) -> None:
     window = result.between(35.0, 40.0)
     v = window.element("velocity", result.elements // 2 + 1)  # the idler's volume
     ripple = (v.max() - v.min()) / v.max()
-    closed = 1.0 - math.cos(math.pi / project.return_sprocket.teeth)
+    closed = 1.0 - math.cos(math.pi / (2 * project.return_sprocket.teeth))
     if polygon:
         assert ripple == pytest.approx(closed, rel=0.02)
     else:

@@ -58,12 +58,19 @@ def test_open_clutch_transmits_nothing_and_a_slipping_one_its_capacity() -> None
 
 @pytest.mark.parametrize("teeth", [5, 6, 7])
 def test_chordal_radius_gives_the_closed_form_speed_ripple(teeth: int) -> None:
-    angles = np.linspace(0.0, 4.0 * math.pi / teeth, 4001)
+    """A wheel of z pockets carries 2z links per turn: the chain leaves it from a 2z-gon,
+    2z pulses per turn, each of 1 − cos(π/2z), and a mean of r·sin(π/2z)/(π/2z)."""
+    angles = np.linspace(0.0, 2.0 * math.pi, 200_001)
     rho = np.array([polygon_radius(a, 0.257, teeth)[0] for a in angles])
     speed = 3.0 * rho  # v = ω·ρ at ω = 3 rad/s
     ripple = (speed.max() - speed.min()) / speed.max()
-    assert ripple == pytest.approx(1.0 - math.cos(math.pi / teeth), rel=1e-4)
-    assert rho.min() == pytest.approx(0.257 * math.cos(math.pi / teeth), rel=1e-9)
+    half = math.pi / (2 * teeth)
+    assert ripple == pytest.approx(1.0 - math.cos(half), rel=1e-4)
+    assert rho.min() == pytest.approx(0.257 * math.cos(half), rel=1e-9)
+    assert rho.mean() == pytest.approx(0.257 * math.sin(half) / half, rel=1e-5)
+    # A link seats at each minimum of ρ: inside (0, 2π) at kπ/z, k = 1 … 2z − 1.
+    seats = np.flatnonzero((rho[1:-1] < rho[:-2]) & (rho[1:-1] <= rho[2:])) + 1
+    assert angles[seats] == pytest.approx(np.arange(1, 2 * teeth) * math.pi / teeth, abs=1e-4)
     # dρ/dθ is the derivative of ρ (away from the tooth change).
     a, h = 0.2, 1e-7
     slope = polygon_radius(a, 0.257, teeth)[1]
@@ -89,4 +96,4 @@ def test_polygon_force_keeps_the_kinetic_energy_of_chain_and_sprocket() -> None:
     energy = 0.5 * m_c * v * v + 0.5 * m_rot * r * r * (v / rho) ** 2
     assert theta > 2.0 * 2.0 * math.pi / z, "the test spans two tooth pitches"
     assert energy == pytest.approx(energy0, rel=1e-4)
-    assert (max(speeds) - min(speeds)) / max(speeds) > 0.9 * (1.0 - math.cos(math.pi / z))
+    assert (max(speeds) - min(speeds)) / max(speeds) > 0.9 * (1.0 - math.cos(math.pi / (2 * z)))
