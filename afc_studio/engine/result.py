@@ -54,9 +54,10 @@ class SimulationResult:
     def duration(self) -> float:
         return float(self.time[-1] - self.time[0]) if len(self) else 0.0
 
-    def between(self, start: float, end: float) -> SimulationResult:
-        """The samples with start ≤ t ≤ end (times in s)."""
-        mask = (self.time >= start - 1e-9) & (self.time <= end + 1e-9)
+    def between(self, start: float, end: float, *, before_end: bool = False) -> SimulationResult:
+        """The samples with start ≤ t ≤ end (times in s); start ≤ t < end with ``before_end``."""
+        last = self.time < end - 1e-9 if before_end else self.time <= end + 1e-9
+        mask = (self.time >= start - 1e-9) & last
         return replace(self, time=self.time[mask],
                        signals={k: v[mask] for k, v in self.signals.items()})
 

@@ -356,11 +356,13 @@ class StoredResult:
     def duration(self) -> float:
         return float(self._time_at(-1) - self._time_at(0)) if len(self) else 0.0
 
-    def between(self, start: float, end: float) -> StoredResult:
-        """A view of the samples with start ≤ t ≤ end (s); nothing is read but the time."""
+    def between(self, start: float, end: float, *, before_end: bool = False) -> StoredResult:
+        """A view of the samples with start ≤ t ≤ end (s), start ≤ t < end with
+        ``before_end``; nothing is read but the time."""
         time = self.time
         first = int(np.searchsorted(time, start - 1e-9, side="left"))
-        last = int(np.searchsorted(time, end + 1e-9, side="right"))
+        last = int(np.searchsorted(time, end - 1e-9, side="left") if before_end
+                   else np.searchsorted(time, end + 1e-9, side="right"))
         view = StoredResult(self.path, slice(self._start + first, self._start + max(first, last)),
                             self._file, self.group)
         view._time = time[first:max(first, last)]

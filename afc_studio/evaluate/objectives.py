@@ -6,7 +6,14 @@ import numpy as np
 
 from afc_studio.checks import Check
 from afc_studio.engine.store import AnyResult
-from afc_studio.evaluate.summary import Extremes, RunSummary, SteadyFigures, steady_window, summarize
+from afc_studio.evaluate.summary import (
+    Extremes,
+    RunSummary,
+    SteadyFigures,
+    steady_samples,
+    steady_window,
+    summarize,
+)
 from afc_studio.project.model import Project, drive_label
 
 SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its steady value
@@ -15,8 +22,8 @@ SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its
 def time_to_steady(result: AnyResult) -> float | None:
     """Time in s after which the chain speed stays within ±2 % of its steady value, up to
     the first event; None when the chain has no steady motion (e.g. it never ran)."""
-    start, end = steady_window(result)
-    steady = float(result.between(start, end)["chain_speed"].mean())
+    _, end = steady_window(result)
+    steady = float(steady_samples(result)["chain_speed"].mean())
     if steady <= 1e-3:
         return None
     before = result.between(float(result.time[0]), end)

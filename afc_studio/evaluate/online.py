@@ -197,7 +197,9 @@ class OnlineSummary:
         end_time = float(self._last.time[-1])
         end = min(self._event, end_time)
         start = max(self._first_time, end - STEADY_WINDOW_S)
-        window = SimulationResult.concatenate(self._window, info).between(start, end)
+        # Half-open when the event ends it (see summary.steady_samples).
+        window = SimulationResult.concatenate(self._window, info).between(
+            start, end, before_end=self._event <= end_time)
         steady = _steady(window, window, (start, end))
         duration_h = max(end_time - self._first_time, 1e-9) / 3600.0
         history = history_kN or (lambda _j: [np.zeros(0)])

@@ -185,6 +185,20 @@ def steady_window(result: AnyResult) -> tuple[float, float]:
     return max(float(result.time[0]), end - STEADY_WINDOW_S), end
 
 
+def event_ends_window(result: AnyResult) -> bool:
+    """Whether an event (jam, trip) ends the steady window, which is then half-open."""
+    return any(t <= float(result.time[-1]) for t in result.meta.get("event_times_s", []))
+
+
+def steady_samples(result: AnyResult) -> AnyResult:
+    """The samples of the steady window (:func:`steady_window`): [start, end) when an event
+    ends it, since the event's own sample may already show it (a drive's sample is taken
+    after its step's drive law: a motor tripped at t reads 0 kW at t), [start, end] when the
+    run's end does."""
+    start, end = steady_window(result)
+    return result.between(start, end, before_end=event_ends_window(result))
+
+
 def drive_names(result: SimulationResult) -> tuple[str, ...]:
     """The names of a result's drives, which prefix its per-drive signals (head, tail, or
     head1, head2, tail …)."""
@@ -225,9 +239,7 @@ def summarize_with_spectrum(result: AnyResult) -> tuple[RunSummary, LoadSpectrum
         return summarize_blocks(result.meta, result.blocks(names),
                                 lambda j: result.element_blocks("tension", j + 1))
     start, end = steady_window(result)
-    # A sample holds the state at the start of its step, so the event's own sample is
-    # still undisturbed and belongs to the window.
-    window = result.between(start, end)
+    window = steady_samples(result)
     fatigue = _fatigue(result, window)
     summary = RunSummary(
         scenario=str(result.meta["scenario"]),

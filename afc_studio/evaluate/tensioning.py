@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
-from afc_studio.evaluate.summary import steady_window
+from afc_studio.evaluate.summary import event_ends_window, steady_window
 
 
 @dataclass(frozen=True)
@@ -44,7 +44,8 @@ def tension_figures(result: SimulationResult) -> TensionFigures:
     if len(result) == 0:
         raise ValueError("the run has no samples")
     start, end = steady_window(result)
-    steady = (result.time >= start - 1e-9) & (result.time <= end + 1e-9)
+    last = (result.time < end - 1e-9) if event_ends_window(result) else (result.time <= end + 1e-9)
+    steady = (result.time >= start - 1e-9) & last
     slack = tail_slack(result)
     stroke = extension = pressure = None
     if "tail_frame_extension" in result.signals:

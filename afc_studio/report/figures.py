@@ -19,7 +19,7 @@ from matplotlib.figure import Figure
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import tension_envelope
-from afc_studio.evaluate.summary import drive_names, steady_window
+from afc_studio.evaluate.summary import drive_names, steady_samples, steady_window
 from afc_studio.evaluate.surface import surface
 from afc_studio.project.model import Project
 
@@ -209,7 +209,7 @@ def envelope_figure(result: SimulationResult, project: Project | None = None) ->
     """Maximum, minimum and steady tension [kN] of every spring along the loop."""
     highest, lowest = tension_envelope(result)
     start, end = steady_window(result)
-    steady = result.between(start, end)["tension"].mean(axis=0)
+    steady = steady_samples(result)["tension"].mean(axis=0)
     j = np.arange(1, result.elements + 1)
     with _style():
         figure, (ax,) = _figure(2.9)

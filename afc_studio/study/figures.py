@@ -35,7 +35,7 @@ from afc_studio.evaluate.summary import (
     RunSummary,
     drive_names,
     head_share_pct,
-    steady_window,
+    steady_samples,
     summarize,
 )
 from afc_studio.project.field_paths import FieldPathError, get_value
@@ -67,7 +67,7 @@ class RunFigures:
 
     @functools.cached_property
     def window(self) -> SimulationResult:
-        return self.result.between(*steady_window(self.result))
+        return steady_samples(self.result)
 
     @functools.cached_property
     def steady_tension_kN(self) -> np.ndarray:

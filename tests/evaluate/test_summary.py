@@ -18,7 +18,7 @@ import pytest
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.run import EvaluationError, evaluate_run, evaluation_basis
-from afc_studio.evaluate.summary import RunSummary, finite_or_none, summarize
+from afc_studio.evaluate.summary import RunSummary, finite_or_none, steady_samples, summarize
 from afc_studio.project import Project
 from afc_studio.project.model import Chain
 
@@ -73,8 +73,9 @@ def test_every_figure_of_the_hand_run() -> None:
     assert steady.motor_power_kW == pytest.approx((300.0, 200.0))
     assert steady.motor_power_pct_rated == pytest.approx((75.0, 50.0))
     assert steady.head_load_share_pct == pytest.approx(60.0)
-    # Volume 4 over 8…18 s: 14 samples at 80 kN (8…14.5 s), 7 at 90 kN (15…18 s).
-    assert steady.tension_kN == pytest.approx((100.0, 50.0, 20.0, (14 * 80.0 + 7 * 90.0) / 21))
+    # Volume 4 over 8…18 s, half-open (the event's own sample at 18 s is not in it): 14
+    # samples at 80 kN (8…14.5 s), 6 at 90 kN (15…17.5 s).
+    assert steady.tension_kN == pytest.approx((100.0, 50.0, 20.0, (14 * 80.0 + 6 * 90.0) / 20))
     ext = s.extremes
     assert (ext.max_tension_kN, ext.max_tension_element, ext.max_tension_time_s) == (100.0, 1, 0.0)
     assert (ext.min_tension_kN, ext.min_tension_element, ext.min_tension_time_s) == (20.0, 3, 0.0)
@@ -89,6 +90,24 @@ def test_every_figure_of_the_hand_run() -> None:
     assert final.motor_torque_Nm == (2000.0, 1800.0)
     assert final.turbine_speed_rpm == (1490.0, 1480.0)  # no couplers: the motor speeds
     assert final.tension_kN == (100.0, 50.0, 20.0, 90.0)
+
+
+def test_the_steady_window_ends_before_the_events_sample() -> None:
+    """A motor tripped at 18 s already reads 0 kW in the sample at 18 s (a drive's sample is
+    taken after its step's drive law): the window [8, 18) leaves it out, so the head's power
+    and share are those of the running face, exactly."""
+    result = hand_run()
+    tripped = TIME >= 18.0
+    for name in ("head_motor_power", "head_motor_torque"):
+        result.signals[name][tripped] = 0.0
+    steady = summarize(result).steady
+    assert steady.window_s == (8.0, 18.0)
+    assert steady.motor_power_kW == (300.0, 200.0)
+    assert steady.head_load_share_pct == pytest.approx(60.0, abs=1e-12)
+    assert steady_samples(result).time[-1] == 17.5
+    # Without an event the window is closed: the run's last sample is in it.
+    result.meta["event_times_s"] = []
+    assert steady_samples(result).time[-1] == 20.0
 
 
 def test_fatigue_of_the_hand_run() -> None:
