@@ -150,7 +150,7 @@ class State(NamedTuple):
     x: np.ndarray  # m per volume
     v: np.ndarray  # m/s per volume
     wm: np.ndarray  # rad/s, speed of each coupled motor (unused for rigid drives)
-    locked: np.ndarray  # uint8 per volume: 1 once the obstacle holds it
+    locked: np.ndarray  # uint8 per volume: 1 while the obstacle holds it
     force: np.ndarray  # N per spring, from the start of the last step
     psi: np.ndarray  # (drives, 2) complex V·s: ψ_s, ψ_r (PSI_*) of each dq motor
     bulk: np.ndarray  # kg carried by each volume
@@ -259,7 +259,7 @@ class Jam(NamedTuple):
 
     element: int  # the volume, −1 when none
     step: int  # from this step on
-    force: float  # N, the braking force until the volume stops (then it holds)
+    force: float  # N, the braking force until the volume stops, then the most it holds
 
 
 class Events(NamedTuple):
@@ -589,7 +589,7 @@ def _chain_step(
     e = jam.element
     jam_on = e >= 0 and step >= jam.step
     jam_v = 0.0
-    if jam_on and not state.locked[e]:
+    if jam_on:
         external = (state.force[e - 1 if e > 0 else n - 1] - state.force[e]
                     + chain.volumes[V_F_GRAVITY, e] - work.feed[e] * state.v[e])
         m_eff = chain.volumes[V_MASS, e]
@@ -602,11 +602,12 @@ def _chain_step(
             if work.polygon[end, P_RHO] > 0.0:
                 external += work.polygon[end, P_FORCE]
                 m_eff += work.polygon[end, P_MASS]
-        # The obstacle brakes with a large force, then holds without limit.
+        # The obstacle brakes with its stopping force until the volume stops, then holds it
+        # while the force on it stays within that force; a larger force breaks it through,
+        # and the obstacle brakes it again (a friction whose limit is the stopping force).
         jam_v, stuck = _project(state.v[e], external, dt / m_eff, jam.force, jam.force,
                                 chain.volumes[V_F_VISCOUS, e], chain.stick_band)
-        if stuck:
-            state.locked[e] = 1
+        state.locked[e] = 1 if stuck else 0
     for i in range(n):
         external = (state.force[i - 1 if i > 0 else n - 1] - state.force[i]
                     + chain.volumes[V_F_GRAVITY, i] - work.feed[i] * state.v[i])
