@@ -124,18 +124,26 @@ FRICTION_NOTE = (
     "The design coefficients μ0 and μx are deliberately conservative: they size the drives for a "
     "worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent "
     "sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio "
-    "shows by how much the design overstates the running resistance."
+    "shows by how much the design overstates the running resistance. Both stages add the bend "
+    "friction μ·α·T of the snaked face, but on different lengths: the design on the conveying "
+    "length, the simulation on the sprocket centre distance, where the chain lies in the pans."
 )
 
 
 def friction_figures(design: DesignResult) -> list[DesignFigure]:
-    """The simulation's friction beside the design coefficients, and the ratio of the run
+    """The runs' length in each stage (this design integrates (2), (3) and the bend over the
+    conveying length, the simulation over the centre distance: it differs by the overhangs),
+    the simulation's friction beside the design coefficients, and the ratio of the run
     resistances (2), (3) computed with each."""
     d = design
     ratio = [a / b if b > 0 else float("nan")
              for a, b in zip((d.resistance_loaded_N_per_m, d.resistance_unloaded_N_per_m),
                              d.simulation_resistance_N_per_m, strict=True)]
     return [
+        DesignFigure("design_length_m", "Run length here: the conveying length L", "m", d.length_m,
+                     source="input"),
+        DesignFigure("simulation_length_m", "Run length in the simulation: the sprocket centre distance",
+                     "m", d.simulation_length_m, source="stage 2"),
         DesignFigure("simulation_mu_loaded", "Simulation's sliding friction, loaded run", "",
                      d.simulation_mu[0], digits=3, source="stage 2"),
         DesignFigure("simulation_mu_unloaded", "Simulation's sliding friction, return run", "",

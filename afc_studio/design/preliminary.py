@@ -84,6 +84,9 @@ class DesignResult:
     """Sliding friction the simulation uses on the loaded and the return run [1]."""
     simulation_resistance_N_per_m: tuple[float, float] = (0.0, 0.0)
     """(2), (3) with the simulation's friction: C0 and Cu as the simulation sees them [N/m]."""
+    simulation_length_m: float = 0.0
+    """Length of each run in the simulation: the sprocket centre distance, where the chain lies
+    in the pans (this design's runs are the conveying length ``length_m``) [m]."""
     drive_names: tuple[str, ...] = ("head", "tail")
     """Names of the drives (``Project.drive_names``): head1, head2, tail, …"""
     drive_ends: tuple[DriveEnd, ...] = ("head", "tail")
@@ -185,6 +188,7 @@ class DesignResult:
             "required_chain_safety_factor": self.required_chain_safety_factor,
             "power_margin": self.power_margin,
             "simulation_friction_mu": list(self.simulation_mu),
+            "simulation_length_m": self.simulation_length_m,
             "resistance_ratio_design_to_simulation": [f["resistance_ratio_loaded"],
                                                       f["resistance_ratio_unloaded"]],
         }
@@ -246,6 +250,7 @@ def preliminary_design(project: Project, drives: int | None = None) -> DesignRes
         chain_speed_tolerance=objectives.chain_speed_tolerance_pct / 100.0,
         simulation_mu=(project.friction.loaded.sliding, project.friction.unloaded.sliding),
         simulation_resistance_N_per_m=_as_simulated(project, m_L, m_b, beta),
+        simulation_length_m=conveyor.sprocket_centre_distance_m,
         drive_names=project.drive_names,
         drive_ends=tuple(d.end for d in project.drives),
     )

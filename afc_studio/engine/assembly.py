@@ -121,6 +121,9 @@ class AssembledModel:
     tail: kernel.Tail  # the tail tensioner (locked: a fixed loop); kernel_inputs copies its state
     twin: kernel.Twin  # the twin strands (off: one equivalent strand)
     lay_angle: np.ndarray = field(repr=False)  # rad per volume
+    # Bend friction per N of tension through each volume (μ·α·ℓ of the pan line under it,
+    # 1; zeros on a straight face), see bend_friction.
+    bend: np.ndarray = field(repr=False)
     # What set dt: "chain" (its stiffest mode), a drive's name (that motor's time
     # constant) or "dq" (the dq motor's cap); the run guard names it.
     step_limit: str = "chain"
@@ -148,6 +151,7 @@ class AssembledModel:
         volumes[kernel.V_F_SLIDING] = self.f_sliding
         volumes[kernel.V_F_VISCOUS] = self.f_viscous
         volumes[kernel.V_F_GRAVITY] = self.f_gravity
+        volumes[kernel.V_BEND] = self.bend
         tail, twin = tensioning.fresh(self.tail, self.twin)
         chain = kernel.Chain(volumes=volumes, stick_band=self.stick_band, bulk_coef=self.bulk_coef,
                              sprockets=self.sprocket_table(), tail=tail, twin=twin)
@@ -234,6 +238,32 @@ def pan_share(elements: int, loop_length: float, centre_distance: float) -> np.n
     return share
 
 
+def total_bend_angle_rad(project: Project) -> float:
+    """The snaked face's total bend angle θ = 4·arcsin(√(a·sin(α′/2)/(2l))) [rad] (the
+    preliminary design's (4) times its length): 0 for a straight face (no advance step or
+    pan angle). Raises ValueError naming the fields when the pans cannot follow the step."""
+    d = project.design
+    argument = d.advance_step_m * math.sin(math.radians(d.max_pan_angle_deg) / 2.0) / (2.0 * d.pan_length_m)
+    if not 0.0 <= argument <= 1.0:
+        raise ValueError(
+            f"design.advance_step_m = {d.advance_step_m:g}, design.max_pan_angle_deg = "
+            f"{d.max_pan_angle_deg:g}, design.pan_length_m = {d.pan_length_m:g}: a·sin(α′/2)/(2 l) = "
+            f"{argument:.3g} must lie in 0…1 (the advance step is too large for the pans to follow)")
+    return 4.0 * math.asin(math.sqrt(argument))
+
+
+def bend_friction(project: Project, elements: int) -> np.ndarray:
+    """Bend friction per N of tension through each volume, μ·α·ℓ [1]: the face's total bend
+    angle (:func:`total_bend_angle_rad`) spread evenly along each run's pan line (the
+    sprocket centre distance), α = θ/C per m, over the pan line ℓ·pan under the volume, with
+    the design's bend friction μ; 0 at the sprockets, which carry their chain, and all 0 on a
+    straight face. Each run then meets dT/ds = C + μ·α·T, as the preliminary design has it."""
+    conveyor = project.conveyor
+    alpha = total_bend_angle_rad(project) / conveyor.sprocket_centre_distance_m
+    pan = pan_share(elements, conveyor.chain_loop_length_m, conveyor.sprocket_centre_distance_m)
+    return np.asarray(project.design.mu_bend * alpha * (conveyor.chain_loop_length_m / elements) * pan)
+
+
 def face_position(elements: int, face_length: float) -> np.ndarray:
     """Distance of each volume's centre from the head along the face, m."""
     half = elements // 2
@@ -317,7 +347,7 @@ def assemble(
         substeps=max(1, math.ceil(dt / DQ_SUBSTEP_S - 1e-9)), **events,
         bulk=loop.carry * loop.bulk, bulk_coef=_bulk_coefficients(project, loop, mass),
         loading=loading, surges=surges, tail=tail, twin=twin, lay_angle=loop.lay,
-        step_limit=step_limit, idler=idler_polygon,
+        bend=bend_friction(project, n), step_limit=step_limit, idler=idler_polygon,
     )
 
 

@@ -132,8 +132,8 @@ POLYGON_TERMS = 3
 
 # Rows of the per-volume chain properties (Chain.volumes).
 (V_MASS, V_STIFFNESS, V_DAMPING, V_REST, V_F_STATIC, V_F_SLIDING, V_F_VISCOUS,
- V_F_GRAVITY) = range(8)
-VOLUME_ROWS = 8
+ V_F_GRAVITY, V_BEND) = range(9)
+VOLUME_ROWS = 9
 
 # The tail tensioner's modes, entries of Tail.state and columns of Output.tail.
 TAIL_LOCKED, TAIL_PRESSURE, TAIL_AUTOMATIC = 0, 1, 2
@@ -211,7 +211,8 @@ class Chain(NamedTuple):
     """The control volumes and springs."""
 
     # (VOLUME_ROWS, n), rows V_*: mass kg, stiffness N/m, damping N·s/m, rest stretch m,
-    # static, sliding friction N, viscous drag N·s/m, gravity N (springs: j joins j, j+1).
+    # static, sliding friction N, viscous drag N·s/m, gravity N, bend friction per N of
+    # tension through the volume (μ·α·ℓ on a bent pan line, 0 straight; springs: j joins j, j+1).
     # With a moving load the kernel refreshes mass, friction and gravity: pass a copy.
     volumes: np.ndarray
     stick_band: float  # m/s
@@ -609,10 +610,14 @@ def _chain_step(
                                 chain.volumes[V_F_VISCOUS, e], chain.stick_band)
         state.locked[e] = 1 if stuck else 0
     for i in range(n):
-        external = (state.force[i - 1 if i > 0 else n - 1] - state.force[i]
+        behind = state.force[i - 1 if i > 0 else n - 1]
+        external = (behind - state.force[i]
                     + chain.volumes[V_F_GRAVITY, i] - work.feed[i] * state.v[i])
+        # On a bent pan line the tension through the volume presses it against the pans'
+        # sides: dT/ds = C + μ·α·T, a friction μ·α·ℓ·T (exactly 0 on a straight face).
+        bend = chain.volumes[V_BEND, i] * 0.5 * (behind + state.force[i])
         state.v[i], _ = _project(state.v[i], external, work.dt_over_m[i],
-                                 chain.volumes[V_F_STATIC, i], chain.volumes[V_F_SLIDING, i],
+                                 chain.volumes[V_F_STATIC, i] + bend, chain.volumes[V_F_SLIDING, i] + bend,
                                  chain.volumes[V_F_VISCOUS, i], chain.stick_band)
     state.v[0] = head_v
     state.v[half] = tail_v

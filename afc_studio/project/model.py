@@ -107,8 +107,9 @@ class Material(Document):
 
 
 class DesignInputs(Document):
-    """Stage-1 inputs that only the preliminary design uses (section 1 of the model); its
-    targets are among the project's :class:`Objectives`."""
+    """Stage-1 inputs of the preliminary design (section 1 of the model); its targets are among
+    the project's :class:`Objectives`. The face's snake (advance step, pan angle, pan length and
+    the bend friction μ) also sets the dynamic model's bend friction."""
 
     chute_area_m2: float = quantity(
         0.2, "m²", "Usable chute cross-section for the bulk", gt=0, le=5
