@@ -239,7 +239,7 @@ def summarize_with_spectrum(result: AnyResult) -> tuple[RunSummary, LoadSpectrum
         return summarize_blocks(result.meta, result.blocks(names),
                                 lambda j: result.element_blocks("tension", j + 1))
     start, end = steady_window(result)
-    window = steady_samples(result)
+    window = result.between(start, end, before_end=event_ends_window(result))  # as steady_samples
     fatigue = _fatigue(result, window)
     summary = RunSummary(
         scenario=str(result.meta["scenario"]),
