@@ -158,7 +158,8 @@ class FluidCoupler:
 
 
 # Share of a gearbox's rated loss that does not depend on the load (oil churning, seals,
-# bearing drag): about a fifth for an oil-bath planetary gearbox at rated speed.
+# bearing drag): about a fifth for an oil-bath planetary gearbox at rated speed (the default
+# of the project's gearbox.no_load_loss_share).
 NO_LOAD_LOSS_SHARE = 0.2
 # The load-dependent loss fades out within this share of rated speed of standstill.
 LOSS_SPEED_BAND = 0.01
@@ -168,11 +169,13 @@ LOSS_SPEED_BAND = 0.01
 class GearboxModel:
     """Multi-stage gearbox reduced to its input shaft, (33)–(37), with a loss law.
 
-    The catalog's efficiency η holds at rated load and speed. Most of the loss is tooth and
-    bearing friction, in proportion to the transmitted torque (so η holds at any load);
-    a fifth is drag that does not depend on the load, in proportion to speed. The paper's
-    (38) puts the whole rated loss on the speed as viscous damping: 9 % of the power at a
-    third of rated load, where a gearbox of η = 0.97 loses about 4 %.
+    The catalog's efficiency η holds at rated load and speed. With the ``load`` law (the
+    default) most of the loss is tooth and bearing friction, in proportion to the transmitted
+    torque (so η holds at any load), and the gearbox's ``no_load_loss_share`` (a fifth by
+    default) is drag that does not depend on the load, in proportion to speed. The ``viscous``
+    law is the paper's (38), c_eq = (1 − η)·T_N/ω_N: the whole rated loss on the speed as
+    viscous damping, 9 % of the power at a third of rated load, where a gearbox of η = 0.97
+    loses about 4 % by the load law.
     """
 
     ratio: float
@@ -185,11 +188,12 @@ class GearboxModel:
     def from_catalog(cls, gearbox: Gearbox, motor: SimplifiedMotor | DqMotor) -> GearboxModel:
         rated_speed = motor.synchronous_speed * (1.0 - motor.rated_slip)
         loss = 1.0 - gearbox.efficiency
+        share = 1.0 if gearbox.loss_law == "viscous" else gearbox.no_load_loss_share
         return cls(
             ratio=gearbox.total_ratio,
             inertia=equivalent_inertia(gearbox.stage_ratios, gearbox.shaft_inertias_kgm2),
-            load_loss=(1.0 - NO_LOAD_LOSS_SHARE) * loss,
-            no_load_damping=NO_LOAD_LOSS_SHARE * loss * motor.rated_torque / rated_speed,
+            load_loss=(1.0 - share) * loss,
+            no_load_damping=share * loss * motor.rated_torque / rated_speed,
             loss_band=LOSS_SPEED_BAND * rated_speed,
         )
 

@@ -202,6 +202,15 @@ class Gearbox(Document):
     stage_ratios: f.StageRatios
     shaft_inertias_kgm2: f.ShaftInertiasKgm2
     efficiency: f.GearboxEfficiency = 0.97
+    loss_law: Literal["load", "viscous"] = Field(
+        "load", description="Gearbox loss law: load (a loss in proportion to the torque carried, "
+        "plus the no-load share as drag in proportion to speed) or viscous (the paper's (38): the "
+        "whole rated loss as damping c_eq = (1 − η)·T_N/ω_N)",
+    )
+    no_load_loss_share: float = quantity(
+        0.2, "1", "Share of the gearbox's rated loss that does not depend on the load (the load law)",
+        ge=0, le=1,
+    )
 
     @model_validator(mode="after")
     def _check_shafts(self) -> Gearbox:

@@ -67,6 +67,8 @@ CHOICE_LABELS = {
     "shearer": QT_TRANSLATE_NOOP("fields", "shearer cutting"),
     "simplified": QT_TRANSLATE_NOOP("fields", "simplified (catalog curve)"),
     "dq": QT_TRANSLATE_NOOP("fields", "dq (two-axis electrical)"),
+    "load": QT_TRANSLATE_NOOP("fields", "load-dependent plus no-load"),
+    "viscous": QT_TRANSLATE_NOOP("fields", "viscous, the paper's (38)"),
     "upper": QT_TRANSLATE_NOOP("fields", "upper (loaded) run"),
     "return": QT_TRANSLATE_NOOP("fields", "return run"),
     "head": QT_TRANSLATE_NOOP("fields", "head"),

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from pydantic import ValidationError
 
 from afc_studio.engine import drive_kernels
 from afc_studio.engine.components import (
@@ -93,6 +94,30 @@ def test_gearbox_equivalent_inertia_of_pkpl_65z(example: Project, motor: Simplif
         numeric = (float(model.output(torque + slope * h, speed + h))
                    - float(model.output(torque - slope * h, speed - h))) / (2 * h)
         assert out_slope == pytest.approx(numeric, rel=1e-6, abs=1e-6)
+
+
+def test_the_gearbox_loss_law_is_selectable(example: Project, motor: SimplifiedMotor) -> None:
+    """The viscous law is the paper's (38), c_eq = (1 − η)·T_N/ω_N; the load law's no-load
+    share is a field whose default 1/5 is the law before it was one."""
+    g = example.head.gearbox
+    assert (g.loss_law, g.no_load_loss_share) == ("load", 0.2)
+    rated = motor.synchronous_speed * (1 - motor.rated_slip)
+    viscous = GearboxModel.from_catalog(g.model_copy(update={"loss_law": "viscous"}), motor)
+    assert viscous.load_loss == 0.0
+    c_eq = (1 - g.efficiency) * motor.rated_torque / rated
+    assert viscous.no_load_damping == pytest.approx(c_eq, rel=1e-12)
+    third = motor.rated_torque / 3
+    assert (third - float(viscous.output(third, rated))) / third == pytest.approx(0.09, rel=1e-9)
+    for share in (0.0, 0.5, 1.0):
+        model = GearboxModel.from_catalog(g.model_copy(update={"no_load_loss_share": share}), motor)
+        loss = 1 - g.efficiency
+        assert (model.load_loss, model.no_load_damping * rated / motor.rated_torque) == pytest.approx(
+            ((1 - share) * loss, share * loss), rel=1e-12)
+        # Whatever the share, η holds at rated torque and speed.
+        t_n = motor.rated_torque
+        assert t_n - float(model.output(t_n, rated)) == pytest.approx(loss * t_n, rel=1e-9)
+    with pytest.raises(ValidationError, match="no_load_loss_share"):
+        g.model_validate({**g.model_dump(), "no_load_loss_share": 1.5})
 
 
 def test_coupler_follows_its_table_and_reverses_when_the_turbine_overruns(example: Project) -> None:
