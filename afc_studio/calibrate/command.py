@@ -16,7 +16,7 @@ from pathlib import Path
 
 from afc_studio.atomic import atomic_write_text
 from afc_studio.calibrate.fit import MAX_ITERATIONS, Fit, Iteration, calibrate
-from afc_studio.project.calibration import CalibrationResult
+from afc_studio.project.calibration import CalibrationResult, FittedParameter
 from afc_studio.project.io import load_project, save_project
 
 
@@ -30,16 +30,35 @@ def notes_entry(name: str, result: CalibrationResult) -> str:
     """What was fitted, to what and when, for the calibrated project's notes."""
     lines = [f"Calibration '{name}' ({result.status}, {result.date}, {result.runs} engine runs):"]
     for p in result.parameters:
-        error = f" ± {p.std_error:.2g}" if p.std_error is not None else ""
-        lines.append(f"- {p.path}: {p.initial:.6g} → {p.value:.6g}{error} (bounds {p.lower:g}–{p.upper:g})")
+        lines.append(f"- {parameter_text(p)} (bounds {p.lower:g}–{p.upper:g})")
     lines.append("to the targets (model value, target, tolerance):")
+    roles = {d.target: d for d in result.dependences}
     for t in result.targets:
         if t.target is None:
             lines.append(f"- {t.name}: RMS deviation {t.normalized:.3g} tolerances")
         else:
-            lines.append(f"- {t.name}: {t.model:.5g} for {t.target:g} ± {t.tolerance:g}")
+            role = f" ({roles[t.name].action})" if t.name in roles else ""
+            lines.append(f"- {t.name}: {t.model:.5g} for {t.target:g} ± {t.tolerance:g}{role}")
+    if result.degrees_of_freedom is not None:
+        lines.append(freedom_text(result))
     lines.extend(f"Warning: {w}" for w in result.warnings)
     return "\n".join(lines)
+
+
+def parameter_text(p: FittedParameter) -> str:
+    """A fitted value with its standard error, or a bound's mismatch with what it would take."""
+    if p.on_bound:
+        side = "lower" if abs(p.value - p.lower) <= abs(p.upper - p.value) else "upper"
+        wants = f"; the targets want {p.wanted:.4g}" if p.wanted is not None else ""
+        return f"{p.path}: {p.initial:.6g} → on its {side} bound {p.value:.6g}, a model mismatch{wants}"
+    error = f" ± {p.std_error:.2g}" if p.std_error is not None else ""
+    return f"{p.path}: {p.initial:.6g} → {p.value:.6g}{error}"
+
+
+def freedom_text(result: CalibrationResult) -> str:
+    """Independent targets, parameters and the degrees of freedom, in one line."""
+    return (f"{result.independent_targets} independent targets of {len(result.targets)} for "
+            f"{len(result.parameters)} parameters: {result.degrees_of_freedom} degrees of freedom")
 
 
 def report_json(name: str, project_path: str, result: CalibrationResult) -> str:

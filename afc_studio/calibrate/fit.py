@@ -25,6 +25,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import OptimizeResult, least_squares
 
+from afc_studio.calibrate.independence import Screen, screen
 from afc_studio.calibrate.parameters import (
     CalibrationInputError,
     Values,
@@ -110,6 +111,53 @@ class Problem:
         self.best: tuple[float, np.ndarray] = (math.inf, self.to_unit(self.initial))
         self.series: dict[int, MeasuredSeries] = {}
         self._base_dir = base_dir
+        # Which targets' residuals enter the fit: all until screen_targets refuses some.
+        self.used = [True] * len(calibration.targets)
+        self.screened: Screen | None = None
+
+    def _row_counts(self) -> list[int]:
+        """Residual entries per target: one, or a series' columns × samples."""
+        return [len(t.columns) * t.samples if isinstance(t, SeriesTarget) else 1
+                for t in self.calibration.targets]
+
+    def screen_at(
+        self, z: np.ndarray, mapper: Mapper
+    ) -> tuple[np.ndarray | None, list[float | np.ndarray] | None]:
+        """Screen the targets (:mod:`.independence`) from the model's sensitivities at unit
+        point ``z``, every target's; returns that Jacobian restricted to the targets in the
+        fit (``used``) and the model values (None, None when a run failed)."""
+        used, self.used = self.used, [True] * len(self.calibration.targets)
+        try:
+            jac, values = self.jacobian(z, mapper)
+        finally:
+            self.used = used
+        if values is None:
+            return None, None
+        counts = self._row_counts()
+        starts = np.cumsum([0, *counts])
+        rows = [jac[starts[k]] * (1.0 if isinstance(t, SeriesTarget) else t.tolerance)
+                for k, t in enumerate(self.calibration.targets)]
+        self.screened = screen(self.project, self.calibration.targets, values, np.array(rows), self.width)
+        keep = np.concatenate([np.full(c, u) for c, u in zip(counts, self.used, strict=True)])
+        return jac[keep], values
+
+    def screen_targets(self, mapper: Mapper) -> None:
+        """Screen the targets at the start and leave out of the fit the ones the model makes
+        copies of others (a target no parameter moves stays in: its residual is a constant
+        there, and it may not stay one, e.g. a tension that is slack only at the start)."""
+        try:
+            self.screen_at(self.to_unit(self.initial), mapper)
+        except _CancelledError:
+            return  # the fit stops at its first run and says so
+        if self.screened is not None:
+            self.used = [role != "refused" or d is None for role, d in
+                         zip(self.screened.roles, self._repeats(), strict=True)]
+
+    def _repeats(self) -> list[str | None]:
+        """Per target: the target it repeats by the screen, None when it repeats none."""
+        assert self.screened is not None
+        by_name = {d.target: d.repeats for d in self.screened.dependences}
+        return [by_name.get(t.name) for t in self.calibration.targets]
 
     def to_unit(self, values: np.ndarray) -> np.ndarray:
         return np.asarray(np.clip((values - self.lower) / self.width, 0.0, 1.0))
@@ -149,10 +197,12 @@ class Problem:
             values = self.model_values(self.to_values(z))
         except SolverError:
             size = sum(len(t.columns) * t.samples if isinstance(t, SeriesTarget) else 1
-                       for t in self.calibration.targets)
+                       for t, used in zip(self.calibration.targets, self.used, strict=True) if used)
             return np.full(size, FAILED_RUN_RESIDUAL), None
         parts = []
-        for t, v in zip(self.calibration.targets, values, strict=True):
+        for t, v, used in zip(self.calibration.targets, values, self.used, strict=True):
+            if not used:
+                continue
             if isinstance(t, SeriesTarget):
                 parts.append(np.asarray(v))
             else:
@@ -203,13 +253,14 @@ def calibrate(
         problem.cancel = cancel
     started = time.perf_counter()
     with ThreadPoolExecutor(workers or os.cpu_count() or 1) as pool:
+        problem.screen_targets(pool.map)
         status, message, iterations = _solve(problem, pool.map, progress, max_iterations, started)
         z = problem.best[1]
         problem.cancel = threading.Event()  # the final evaluation runs even after a cancel
         if status == "cancelled":
             jac, values = None, problem.evaluate(z)[1]
         else:
-            jac, values = problem.jacobian(z, pool.map)
+            jac, values = problem.screen_at(z, pool.map)  # the report's screen: at the solution
     if values is None:
         raise SolverError("the engine run failed at the best point of the fit", 0.0, None)
     record = build_result(problem, problem.to_values(z), values, jac, status, message, iterations,

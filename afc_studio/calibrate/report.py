@@ -43,31 +43,64 @@ def build_result(
     corr: list[list[float | None]] = [[None] * len(values) for _ in values]
     if jac is not None:
         std, corr, warnings = _uncertainty(problem, jac)
-    for t in targets:
-        if abs(t.normalized) > 1.0:
+    for t, used in zip(targets, problem.used, strict=True):
+        if used and abs(t.normalized) > 1.0:
             warnings.append(f"{t.name}: the model misses its target by {abs(t.normalized):.2f} tolerances")
-    fitted = []
-    for k, p in enumerate(problem.parameters):
-        width = p.upper - p.lower
-        on_bound = min(values[k] - p.lower, p.upper - values[k]) <= BOUND_SHARE * width
-        if on_bound:
-            side = "lower" if values[k] - p.lower <= BOUND_SHARE * width else "upper"
-            warnings.append(f"{p.path} = {values[k]:.6g} sits on its {side} bound")
-        error = std[k]
-        if error is not None and error > width:
-            warnings.append(f"{p.path}: not identifiable, its standard error {error:.3g} exceeds its "
-                            f"bound range {width:g}")
-        fitted.append(FittedParameter(
-            path=p.path, value=float(values[k]), initial=float(problem.initial[k]), std_error=std[k],
-            lower=p.lower, upper=p.upper, on_bound=bool(on_bound),
-        ))
-    residual = np.array([t.normalized for t in targets])
+    residual = _residuals(problem, model)
+    fitted = [_fitted(problem, k, values, std[k], jac, residual, warnings)
+              for k in range(len(problem.parameters))]
+    independent = problem.screened.independent if problem.screened else len(targets)
+    dof = independent - len(fitted)
+    if problem.screened:
+        warnings.extend(f"{d.target}: {d.action}, {d.reason}" for d in problem.screened.dependences)
+    if dof <= 0:
+        warnings.append(f"{independent} independent targets for {len(fitted)} parameters ({dof} degrees of "
+                        "freedom): the fit reproduces its targets and proves nothing beyond them")
     return CalibrationResult(
         date=date.isoformat(timespec="seconds"), status=status,
         message=message, cost=0.5 * float(residual @ residual), iterations=iterations,
         runs=problem.runs, wall_time_s=wall_time_s, parameters=fitted, correlation=corr,
-        targets=targets, warnings=warnings,
+        targets=targets, warnings=warnings, independent_targets=independent, degrees_of_freedom=dof,
+        dependences=list(problem.screened.dependences) if problem.screened else [],
     )
+
+
+def _residuals(problem: Problem, model: list[float | np.ndarray]) -> np.ndarray:
+    """The fit's weighted residuals at the solution: the used targets', as Problem.evaluate."""
+    parts = []
+    for t, v, used in zip(problem.calibration.targets, model, problem.used, strict=True):
+        if used:
+            parts.append(np.asarray(v, dtype=float).ravel() if isinstance(t, SeriesTarget)
+                         else np.array([(float(v) - t.value) / t.tolerance]))
+    return np.concatenate(parts) if parts else np.zeros(0)
+
+
+def _fitted(problem: Problem, k: int, values: np.ndarray, std: float | None, jac: np.ndarray | None,
+            residual: np.ndarray, warnings: list[str]) -> FittedParameter:
+    """Parameter k's record. On a bound it has no standard error: it is a model mismatch, with
+    the value the targets want beyond the bound (a Gauss-Newton step along it from there)."""
+    p = problem.parameters[k]
+    width = p.upper - p.lower
+    on_bound = min(values[k] - p.lower, p.upper - values[k]) <= BOUND_SHARE * width
+    wanted = None
+    if on_bound:
+        side, bound = ("lower", p.lower) if values[k] - p.lower <= BOUND_SHARE * width else ("upper", p.upper)
+        column = jac[:, k] if jac is not None else None
+        if column is not None and float(column @ column) > 0.0:
+            step = -float(column @ residual) / float(column @ column)
+            if (step < 0.0) == (side == "lower"):
+                wanted = float(values[k]) + step
+        beyond = ("" if wanted is None
+                  else f"; the targets want {wanted:.4g}, so the bound would have to move to it")
+        warnings.append(f"{p.path} = {values[k]:.6g} sits on its {side} bound {bound:g}: a model mismatch, "
+                        f"not a fitted value{beyond}")
+        std = None
+    if std is not None and std > width:
+        warnings.append(f"{p.path}: not identifiable, its standard error {std:.3g} exceeds its "
+                        f"bound range {width:g}")
+    return FittedParameter(path=p.path, value=float(values[k]), initial=float(problem.initial[k]),
+                           std_error=std, lower=p.lower, upper=p.upper, on_bound=bool(on_bound),
+                           wanted=wanted)
 
 
 def _target_results(problem: Problem, model: list[float | np.ndarray]) -> list[TargetResult]:

@@ -33,6 +33,7 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from afc_studio.calibrate import CalibrationInputError, Iteration, calibrate_file, progress_line
+    from afc_studio.calibrate.command import freedom_text
     from afc_studio.engine.simulation import SolverError
     from afc_studio.project import ProjectError
 
@@ -68,9 +69,17 @@ def run(args: argparse.Namespace) -> int:
         for w in r.warnings:
             print(f"warning: {w}", file=sys.stderr)
     for p in r.parameters:
+        if p.on_bound:
+            wants = f"; the targets want {p.wanted:.4g}" if p.wanted is not None else ""
+            print(f"{p.path} = {p.value:.6g} on its bound: a model mismatch, not a fitted value{wants}")
+            continue
         error = f" ± {p.std_error:.3g}" if p.std_error is not None else ""
         print(f"{p.path} = {p.value:.6g}{error}")
+    roles = {d.target: d for d in r.dependences}
     for t in r.targets:
         shown = f"{t.model:.6g} (target {t.target:g} ± {t.tolerance:g})" if t.model is not None else "series"
-        print(f"{t.name} [{t.scenario}]: {shown}, residual {t.residual:+.4g}")
+        role = f"; {roles[t.name].action}: {roles[t.name].reason}" if t.name in roles else ""
+        print(f"{t.name} [{t.scenario}]: {shown}, residual {t.residual:+.4g}{role}")
+    if r.degrees_of_freedom is not None:
+        print(freedom_text(r))
     return EXIT_OK if fit.ok else EXIT_FAILURE

@@ -121,10 +121,25 @@ class FittedParameter(_Data):
     path: str
     value: float
     initial: float
-    std_error: float | None = Field(description="From the Jacobian, with the tolerances as σ")
+    std_error: float | None = Field(
+        description="From the Jacobian, with the tolerances as σ; empty on a bound (no fitted value)")
     lower: float
     upper: float
     on_bound: bool
+    wanted: float | None = Field(
+        None, description="On a bound: the value the targets want beyond it (a linear step from "
+        "the bound, the others held), so where the bound would have to move: a model mismatch")
+
+
+class TargetDependence(_Data):
+    """A target that is not an independent figure, and why."""
+
+    target: str = Field(description="The target's name")
+    action: Literal["refused", "merged"] = Field(
+        description="refused: not counted (and left out of the fit when it copies another); merged: in "
+        "the fit, but counted with the one it repeats")
+    repeats: str | None = Field(None, description="The target whose information it repeats")
+    reason: str = Field(description="Why the model ties it to the other (or to nothing)")
 
 
 class TargetResult(_Data):
@@ -149,6 +164,13 @@ class CalibrationResult(_Data):
     correlation: list[list[float | None]]
     targets: list[TargetResult]
     warnings: list[str] = Field(default_factory=list)
+    independent_targets: int | None = Field(
+        None, description="Targets that are independent figures (merged ones counted once, refused ones not)")
+    degrees_of_freedom: int | None = Field(
+        None, description="Independent targets less parameters: at 0 or below the fit proves nothing "
+        "beyond reproducing its targets")
+    dependences: list[TargetDependence] = Field(
+        default_factory=list, description="The targets refused or merged, and why")
 
 
 class Calibration(_Data):

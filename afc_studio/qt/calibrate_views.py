@@ -84,6 +84,13 @@ def _item(text: str, editable: bool = False, tip: str = "") -> QTableWidgetItem:
     return item
 
 
+# What a target that is not an independent figure is called in the residuals table.
+DEPENDENCE_LABELS = {
+    "refused": QT_TRANSLATE_NOOP("calibrate", "refused"),
+    "merged": QT_TRANSLATE_NOOP("calibrate", "merged"),
+}
+
+
 def _g(value: float | None) -> str:
     return "—" if value is None or (isinstance(value, float) and math.isnan(value)) else f"{value:.5g}"
 
@@ -416,6 +423,12 @@ class ResultView:
                 t=result.wall_time_s,
             )
         )
+        if result.degrees_of_freedom is not None:
+            self.summary.setText(self.summary.text() + "\n" + QCoreApplication.translate(
+                "calibrate", "{independent} independent targets of {targets} for {parameters} parameters: "
+                "{dof} degrees of freedom").format(
+                    independent=result.independent_targets, targets=len(result.targets),
+                    parameters=len(result.parameters), dof=result.degrees_of_freedom))
         self._fill_fitted(result)
         self._fill_residuals(result)
         self._fill_correlation(result)
@@ -431,11 +444,14 @@ class ResultView:
             row = self.fitted.rowCount()
             self.fitted.insertRow(row)
             bound = QCoreApplication.translate("calibrate", " (on a bound)") if p.on_bound else ""
+            # On a bound the value is no fit: a mismatch, with what the targets want beyond it.
+            error = _g(p.std_error) if not p.on_bound else QCoreApplication.translate(
+                "calibrate", "mismatch, wants {wanted}").format(wanted=_g(p.wanted))
             for col, text in enumerate(
                 (
                     label,
                     f"{p.value:.6g}",
-                    _g(p.std_error),
+                    error,
                     unit,
                     f"{p.initial:.6g}",
                     f"{p.lower:.4g} – {p.upper:.4g}{bound}",
@@ -445,9 +461,15 @@ class ResultView:
 
     def _fill_residuals(self, result: CalibrationResult) -> None:
         names = []
+        roles = {d.target: d for d in result.dependences}
         for k, t in enumerate(result.targets):
             self.residuals.insertRow(k)
-            cells = (t.name, _g(t.target), _g(t.model), _g(t.residual), f"{t.normalized:+.3g}")
+            role = roles.get(t.name)
+            name = t.name if role is None else QCoreApplication.translate(
+                "calibrate", "{name} ({action})").format(
+                    name=t.name,
+                    action=QCoreApplication.translate("calibrate", DEPENDENCE_LABELS[role.action]))
+            cells = (name, _g(t.target), _g(t.model), _g(t.residual), f"{t.normalized:+.3g}")
             for col, text in enumerate(cells):
                 self.residuals.setItem(k, col, _item(text))
             names.append((k, t.name if len(t.name) <= 32 else t.name[:31] + "…"))

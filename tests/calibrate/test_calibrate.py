@@ -29,10 +29,12 @@ TIE_UNLOADED = [{"path": "friction.unloaded.static", "factor": 1.25}]
 
 @pytest.fixture(scope="module")
 def short(example: Project) -> Project:
-    """The example with short runs: steady after 40 s, the jam at 40 s of 50."""
+    """The example with short runs: steady after 40 s, the jam at 40 s of 50. The start at 250 kN
+    keeps the tail taut, so that F_10 moves with the loaded run's friction (at the paper's 190 kN
+    the example's tail is nearly slack, and a slack F_10 tells nothing)."""
     project = example.model_copy(deep=True)
     project.scenarios = [
-        project.scenario(STEADY).model_copy(update={"duration_s": 40.0}),
+        project.scenario(STEADY).model_copy(update={"duration_s": 40.0, "pretension_kN": 250.0}),
         project.scenario(JAM).model_copy(update={
             "duration_s": 50.0, "jam": project.scenario(JAM).jam.model_copy(update={"time_s": 40.0}),
         }),
@@ -106,7 +108,14 @@ def test_fit_recovers_the_example_friction_and_coupler_scale_from_a_perturbed_st
         assert p.std_error is not None and 0 < p.std_error < 0.05 * abs(p.value)
     corr = np.array(fit.result.correlation, dtype=float)
     assert np.allclose(np.diag(corr), 1.0) and np.allclose(corr, corr.T)
-    assert not fit.result.warnings
+    # The two frictions move speed and power only through the drives' total load: the speed
+    # repeats the power, so the four targets are three figures for three parameters.
+    assert [(d.target, d.action, d.repeats) for d in fit.result.dependences] == [("speed", "merged", "power")]
+    assert (fit.result.independent_targets, fit.result.degrees_of_freedom) == (3, 0)
+    assert fit.result.warnings == [
+        "speed: merged, moves with 'power' in proportion to every parameter: one figure's worth",
+        "3 independent targets for 3 parameters (0 degrees of freedom): the fit reproduces its targets "
+        "and proves nothing beyond them"]
 
 
 def test_a_parameter_no_target_sees_is_reported_not_identifiable(short: Project) -> None:
@@ -129,10 +138,20 @@ def test_a_parameter_held_by_its_bound_is_reported(short: Project) -> None:
         "targets": [_summary_target("F_10", "steady.tension_kN[9]", steady["steady"]["tension_kN"][9], 0.5)],
     })
     fit = calibrate(short, cal)
-    assert fit.result.parameters[0].on_bound
-    assert fit.result.parameters[0].value == pytest.approx(0.9 * true)
+    bound = fit.result.parameters[0]
+    assert bound.on_bound
+    assert bound.value == pytest.approx(0.9 * true)
     assert any("upper bound" in w for w in fit.result.warnings)
     assert any("misses its target" in w for w in fit.result.warnings)
+    # On its bound it is no fitted value: no standard error, a mismatch with what it would take
+    # (F_10 falls nearly in proportion to the friction: the step from the bound finds the truth).
+    assert bound.std_error is None
+    assert bound.wanted == pytest.approx(true, rel=0.02)
+    assert any(w.startswith(f"{LOADED} = ") and "a model mismatch, not a fitted value; the targets want "
+               f"{bound.wanted:.4g}" in w for w in fit.result.warnings)
+    # One target for one parameter: nothing is proved beyond reproducing it.
+    assert (fit.result.independent_targets, fit.result.degrees_of_freedom) == (1, 0)
+    assert any("proves nothing beyond them" in w for w in fit.result.warnings)
 
 
 def test_a_measured_series_in_other_units_is_fitted(short: Project, tmp_path: Path) -> None:

@@ -49,6 +49,11 @@ def test_calibrate_writes_the_project_and_the_report(project_file: Path, tmp_pat
     data = json.loads(report.read_text(encoding="utf-8"))
     assert data["parameters"][0]["value"] == calibrated.friction.loaded.sliding
     assert data["targets"][0]["name"] == "F_10" and "residual" in data["targets"][0]
+    # What the fit proved: its independent targets less its one parameter, said on stdout.
+    independent = data["independent_targets"]
+    assert data["degrees_of_freedom"] == independent - 1
+    assert (f"{independent} independent targets of 1 for 1 parameters: {independent - 1} degrees of freedom"
+            in captured.out.splitlines())
 
 
 def test_a_fit_that_does_not_converge_exits_1_and_still_writes(project_file: Path, tmp_path: Path) -> None:
