@@ -440,7 +440,8 @@ class Jam(Document):
     )
     time_s: float = quantity(100.0, "s", "Time the obstacle catches the chain", ge=0, le=MAX_TIME_S)
     stopping_force_kN: float = quantity(
-        5000.0, "kN", "Force of the obstacle while the volume still moves", gt=0, le=1e6
+        5000.0, "kN", "Force of the obstacle: it brakes the volume to rest, then holds it while the "
+        "force on it stays within this", gt=0, le=1e6
     )
 
 

@@ -2840,6 +2840,14 @@ Recover them?</source>
       <translation>残差 / 容差</translation>
     </message>
     <message>
+      <source>refused</source>
+      <translation>拒绝</translation>
+    </message>
+    <message>
+      <source>merged</source>
+      <translation>合并</translation>
+    </message>
+    <message>
       <source>Lower</source>
       <translation>下限</translation>
     </message>
@@ -2944,12 +2952,24 @@ Recover them?</source>
       <translation>{status}，{date}：代价 {cost:.4g}，{iterations} 次迭代，{runs} 次仿真，{t:.0f} s</translation>
     </message>
     <message>
+      <source>{independent} independent targets of {targets} for {parameters} parameters: {dof} degrees of freedom</source>
+      <translation>{targets} 个目标中有 {independent} 个独立目标，对应 {parameters} 个参数：自由度 {dof}</translation>
+    </message>
+    <message>
       <source>Warning: {w}</source>
       <translation>警告：{w}</translation>
     </message>
     <message>
       <source> (on a bound)</source>
       <translation>（位于边界）</translation>
+    </message>
+    <message>
+      <source>mismatch, wants {wanted}</source>
+      <translation>模型失配，需要 {wanted}</translation>
+    </message>
+    <message>
+      <source>{name} ({action})</source>
+      <translation>{name}（{action}）</translation>
     </message>
   </context>
   <context>
@@ -3243,6 +3263,10 @@ Recover them?</source>
       <translation>设定预紧力下蓄能器的气体容积（压力模式）</translation>
     </message>
     <message>
+      <source>Action</source>
+      <translation>处理</translation>
+    </message>
+    <message>
       <source>Active (turbine) diameter D</source>
       <translation>有效（涡轮）直径 D</translation>
     </message>
@@ -3351,8 +3375,8 @@ Recover them?</source>
       <translation>校核</translation>
     </message>
     <message>
-      <source>Chordal action: the chain speed pulses with the sprocket's angle over each tooth pitch (pitch radius between r·cos(π/z) and r)</source>
-      <translation>多边形效应：链速随链轮转角在每个齿距内脉动（节圆半径在 r·cos(π/z) 与 r 之间变化）</translation>
+      <source>Chordal action: the chain speed pulses with the sprocket's angle over each link pitch, 2z links per turn of z pockets (pitch radius between r·cos(π/2z) and r)</source>
+      <translation>多边形效应：链速随链轮转角在每个链环节距内脉动，z 个链窝每转啮合 2z 个链环（节圆半径在 r·cos(π/2z) 与 r 之间变化）</translation>
     </message>
     <message>
       <source>Closed loop's gain: full pressures per rated chain speed (or rated torque) of error</source>
@@ -3659,8 +3683,8 @@ Recover them?</source>
       <translation>对逐驱动指标：各驱动的平均值或最大值，或某驱动的名称（head、tail、head1、head2 …）</translation>
     </message>
     <message>
-      <source>Force of the obstacle while the volume still moves</source>
-      <translation>控制体仍在运动时障碍物的阻挡力</translation>
+      <source>Force of the obstacle: it brakes the volume to rest, then holds it while the force on it stays within this</source>
+      <translation>障碍物的力：以此力将该控制体制动至静止，此后只要作用于其上的力不超过此值即将其卡住</translation>
     </message>
     <message>
       <source>Friction area of one face</source>
@@ -3679,8 +3703,8 @@ Recover them?</source>
       <translation>弯曲段链条/物料与溜槽间的摩擦系数 μ</translation>
     </message>
     <message>
-      <source>From the Jacobian, with the tolerances as σ</source>
-      <translation>由雅可比矩阵求得，以容差作为 σ</translation>
+      <source>From the Jacobian, with the tolerances as σ; empty on a bound (no fitted value)</source>
+      <translation>由雅可比矩阵求得，以容差为 σ；处于边界时为空（不是拟合值）</translation>
     </message>
     <message>
       <source>Gearbox</source>
@@ -3689,6 +3713,10 @@ Recover them?</source>
     <message>
       <source>Gearbox efficiency η_G</source>
       <translation>减速器效率 η_G</translation>
+    </message>
+    <message>
+      <source>Gearbox loss law: load (a loss in proportion to the torque carried, plus the no-load share as drag in proportion to speed) or viscous (the paper's (38): the whole rated loss as damping c_eq = (1 − η)·T_N/ω_N)</source>
+      <translation>减速器损耗规律：load（与所传递转矩成正比的损耗，加上空载份额作为与转速成正比的阻力）或 viscous（论文式 (38)：全部额定损耗作为阻尼 c_eq = (1 − η)·T_N/ω_N）</translation>
     </message>
     <message>
       <source>Gearbox of each drive</source>
@@ -3773,6 +3801,10 @@ Recover them?</source>
     <message>
       <source>Impeller-shaft inertia J_Fin</source>
       <translation>泵轮轴转动惯量 J_Fin</translation>
+    </message>
+    <message>
+      <source>Independent targets less parameters: at 0 or below the fit proves nothing beyond reproducing its targets</source>
+      <translation>独立目标数减去参数数：为 0 或更小时，拟合除复现其目标外不能证明任何东西</translation>
     </message>
     <message>
       <source>Initial</source>
@@ -4019,6 +4051,10 @@ Recover them?</source>
       <translation>工作容积以外软管和油缸端部中的油液（自动模式）</translation>
     </message>
     <message>
+      <source>On a bound: the value the targets want beyond it (a linear step from the bound, the others held), so where the bound would have to move: a model mismatch</source>
+      <translation>处于边界时：目标要求的越出边界的值（自边界的线性步长，其余参数不变），即边界需移动到的位置：模型失配</translation>
+    </message>
+    <message>
       <source>On bound</source>
       <translation>位于边界</translation>
     </message>
@@ -4155,6 +4191,10 @@ Recover them?</source>
       <translation>依据</translation>
     </message>
     <message>
+      <source>Repeats</source>
+      <translation>重复</translation>
+    </message>
+    <message>
       <source>Required capacity: the design's (stage 1) and a run's steady capacity (stage 3)</source>
       <translation>要求运量：设计运量（第 1 阶段）与仿真稳态运量（第 3 阶段）</translation>
     </message>
@@ -4281,6 +4321,10 @@ Recover them?</source>
     <message>
       <source>Share of the chain's axial stiffness EA this strand has</source>
       <translation>该链股所占链条轴向刚度 EA 的份额</translation>
+    </message>
+    <message>
+      <source>Share of the gearbox's rated loss that does not depend on the load (the load law)</source>
+      <translation>减速器额定损耗中与负载无关的份额（load 规律）</translation>
     </message>
     <message>
       <source>Shearer's distance from the head at the start</source>
@@ -4507,6 +4551,10 @@ Recover them?</source>
       <translation>目标</translation>
     </message>
     <message>
+      <source>Targets that are independent figures (merged ones counted once, refused ones not)</source>
+      <translation>作为独立数据的目标（合并的只计一次，拒绝的不计）</translation>
+    </message>
+    <message>
       <source>Tensioner mode</source>
       <translation>张紧模式</translation>
     </message>
@@ -4541,6 +4589,18 @@ Recover them?</source>
     <message>
       <source>The project file text</source>
       <translation>项目文件文本</translation>
+    </message>
+    <message>
+      <source>The target whose information it repeats</source>
+      <translation>其信息被重复的目标</translation>
+    </message>
+    <message>
+      <source>The target's name</source>
+      <translation>目标名称</translation>
+    </message>
+    <message>
+      <source>The targets refused or merged, and why</source>
+      <translation>被拒绝或合并的目标及原因</translation>
     </message>
     <message>
       <source>The two strands a and b of the twin model (used when strand_model is twin)</source>
@@ -4667,6 +4727,10 @@ Recover them?</source>
       <translation>电压跌落</translation>
     </message>
     <message>
+      <source>Wanted</source>
+      <translation>所需值</translation>
+    </message>
+    <message>
       <source>Wear elongation</source>
       <translation>磨损伸长</translation>
     </message>
@@ -4689,6 +4753,10 @@ Recover them?</source>
     <message>
       <source>Where the sliding friction comes from: 'own' (these values), 'design' (stage 1's coefficients μ0 and μx) or 'calibration' (the project's fitted values, else μ0 and μx); static keeps its ratio to sliding</source>
       <translation>滑动摩擦的来源：'own'（此处数值）、'design'（第 1 阶段的系数 μ0 与 μx）或 'calibration'（项目标定的拟合值，否则为 μ0 与 μx）；静摩擦保持与滑动摩擦之比</translation>
+    </message>
+    <message>
+      <source>Why the model ties it to the other (or to nothing)</source>
+      <translation>模型为何将其与另一目标关联（或与任何参数无关）</translation>
     </message>
     <message>
       <source>Why the value is unknown and where the range comes from</source>
@@ -4783,6 +4851,10 @@ Recover them?</source>
       <translation>idle（空载运行）</translation>
     </message>
     <message>
+      <source>load-dependent plus no-load</source>
+      <translation>负载相关加空载</translation>
+    </message>
+    <message>
       <source>locked (cylinder held)</source>
       <translation>locked（油缸锁定）</translation>
     </message>
@@ -4805,6 +4877,10 @@ Recover them?</source>
     <message>
       <source>ramp (pressure ramp)</source>
       <translation>ramp（压力斜坡）</translation>
+    </message>
+    <message>
+      <source>refused: not counted (and left out of the fit when it copies another); merged: in the fit, but counted with the one it repeats</source>
+      <translation>refused：不计入（若复制了另一目标则不参与拟合）；merged：参与拟合，但与其重复的目标合计为一个</translation>
     </message>
     <message>
       <source>residual / tolerance</source>
@@ -4869,6 +4945,10 @@ Recover them?</source>
     <message>
       <source>vfd (frequency converter)</source>
       <translation>vfd（变频器）</translation>
+    </message>
+    <message>
+      <source>viscous, the paper's (38)</source>
+      <translation>黏性阻尼，论文式 (38)</translation>
     </message>
     <message>
       <source>½ Σ (residual / tolerance)²</source>
@@ -5137,6 +5217,14 @@ Recover them?</source>
       <translation>回空段运行阻力 Cu</translation>
     </message>
     <message>
+      <source>Run length here: the conveying length L</source>
+      <translation>本阶段的链道长度：输送长度 L</translation>
+    </message>
+    <message>
+      <source>Run length in the simulation: the sprocket centre distance</source>
+      <translation>仿真中的链道长度：链轮中心距</translation>
+    </message>
+    <message>
       <source>Simulation's sliding friction, loaded run</source>
       <translation>仿真滑动摩擦系数，重载段</translation>
     </message>
@@ -5225,6 +5313,10 @@ Recover them?</source>
       <translation>由物料参数</translation>
     </message>
     <message>
+      <source>input</source>
+      <translation>输入</translation>
+    </message>
+    <message>
       <source>objective</source>
       <translation>目标</translation>
     </message>
@@ -5281,8 +5373,8 @@ Recover them?</source>
       <translation>{drive}驱动电动机额定 / 所需功率</translation>
     </message>
     <message>
-      <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance.</source>
-      <translation>设计系数 μ0 与 μx 有意取得保守：它们按磨损、脏污、弯曲的溜槽并留有启动裕量来确定驱动。仿真使用链条在溜槽上的等效滑动摩擦（第 2 阶段），因此功率较小；比值表示设计高估运行阻力的程度。</translation>
+      <source>The design coefficients μ0 and μx are deliberately conservative: they size the drives for a worn, dirty, snaked pan line with start-up reserve. The simulation uses the equivalent sliding friction of the chain on the pans (stage 2), so it draws less power; the ratio shows by how much the design overstates the running resistance. Both stages add the bend friction μ·α·T of the snaked face, but on different lengths: the design on the conveying length, the simulation on the sprocket centre distance, where the chain lies in the pans.</source>
+      <translation>设计系数 μ0 和 μx 有意取得保守：按磨损、脏污、弯曲的溜槽并留有起动余量来确定驱动。仿真采用链条在溜槽上的等效滑动摩擦（阶段 2），因此所需功率较小；该比值表示设计高估运行阻力的程度。两个阶段都计入弯曲工作面的弯曲摩擦 μ·α·T，但所用长度不同：设计按输送长度，仿真按链轮中心距（链条位于溜槽内的长度）。</translation>
     </message>
     <message>
       <source>Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:g} m/s</source>
