@@ -48,7 +48,9 @@ def reference_rhs(
         f = np.where(stretch > 0, np.maximum(kelvin, 0.0), 0.0)
         force = np.roll(f, 1) - f - model.f_viscous * v + model.f_gravity
         if friction_band is not None:
-            force -= model.f_sliding * np.tanh(v / friction_band)
+            # Sliding friction, with the bend's μ·α·ℓ·T from the mean tension through a volume.
+            sliding = model.f_sliding + model.bend * 0.5 * (np.roll(f, 1) + f)
+            force -= sliding * np.tanh(v / friction_band)
         dwm = np.zeros(len(model.drives))
         for k, d in enumerate(model.drives):
             g = d.chain_to_input

@@ -1,6 +1,6 @@
 """The fast engine against SciPy's ``solve_ivp`` on the independent NumPy form of the model.
 
-Friction and gravity are switched off so that the reference ODE is smooth; what remains is
+Friction (the bend's too) and gravity are switched off so that the reference ODE is smooth; what remains is
 the whole drive train (motors, couplers, gearbox losses, reflected inertia) and the
 tension-only chain with its dampers and viscous drag.
 """
@@ -19,6 +19,7 @@ from afc_studio.project import Project
 def _smooth_start(example: Project) -> Project:
     project = example.model_copy(deep=True)
     project.conveyor.lay_angle_amplitude_deg = 0.0
+    project.design.max_pan_angle_deg = 0.0  # a straight face: no bend friction either
     for run in (project.friction.loaded, project.friction.unloaded):
         run.sliding = 0.0
         run.static = 0.0
