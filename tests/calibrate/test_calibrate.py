@@ -29,10 +29,12 @@ TIE_UNLOADED = [{"path": "friction.unloaded.static", "factor": 1.25}]
 
 @pytest.fixture(scope="module")
 def short(example: Project) -> Project:
-    """The example with short runs: steady after 40 s, the jam at 40 s of 50."""
+    """The example with short runs: steady after 40 s, the jam at 40 s of 50. The start at 250 kN
+    keeps the tail taut, so that F_10 moves with the loaded run's friction (at the paper's 190 kN
+    the example's tail is nearly slack, and a slack F_10 tells nothing)."""
     project = example.model_copy(deep=True)
     project.scenarios = [
-        project.scenario(STEADY).model_copy(update={"duration_s": 40.0}),
+        project.scenario(STEADY).model_copy(update={"duration_s": 40.0, "pretension_kN": 250.0}),
         project.scenario(JAM).model_copy(update={
             "duration_s": 50.0, "jam": project.scenario(JAM).jam.model_copy(update={"time_s": 40.0}),
         }),
@@ -106,7 +108,14 @@ def test_fit_recovers_the_example_friction_and_coupler_scale_from_a_perturbed_st
         assert p.std_error is not None and 0 < p.std_error < 0.05 * abs(p.value)
     corr = np.array(fit.result.correlation, dtype=float)
     assert np.allclose(np.diag(corr), 1.0) and np.allclose(corr, corr.T)
-    assert not fit.result.warnings
+    # The two frictions move speed and power only through the drives' total load: the speed
+    # repeats the power, so the four targets are three figures for three parameters.
+    assert [(d.target, d.action, d.repeats) for d in fit.result.dependences] == [("speed", "merged", "power")]
+    assert (fit.result.independent_targets, fit.result.degrees_of_freedom) == (3, 0)
+    assert fit.result.warnings == [
+        "speed: merged, moves with 'power' in proportion to every parameter: one figure's worth",
+        "3 independent targets for 3 parameters (0 degrees of freedom): the fit reproduces its targets "
+        "and proves nothing beyond them"]
 
 
 def test_a_parameter_no_target_sees_is_reported_not_identifiable(short: Project) -> None:
@@ -129,10 +138,20 @@ def test_a_parameter_held_by_its_bound_is_reported(short: Project) -> None:
         "targets": [_summary_target("F_10", "steady.tension_kN[9]", steady["steady"]["tension_kN"][9], 0.5)],
     })
     fit = calibrate(short, cal)
-    assert fit.result.parameters[0].on_bound
-    assert fit.result.parameters[0].value == pytest.approx(0.9 * true)
+    bound = fit.result.parameters[0]
+    assert bound.on_bound
+    assert bound.value == pytest.approx(0.9 * true)
     assert any("upper bound" in w for w in fit.result.warnings)
     assert any("misses its target" in w for w in fit.result.warnings)
+    # On its bound it is no fitted value: no standard error, a mismatch with what it would take
+    # (F_10 falls nearly in proportion to the friction: the step from the bound finds the truth).
+    assert bound.std_error is None
+    assert bound.wanted == pytest.approx(true, rel=0.02)
+    assert any(w.startswith(f"{LOADED} = ") and "a model mismatch, not a fitted value; the targets want "
+               f"{bound.wanted:.4g}" in w for w in fit.result.warnings)
+    # One target for one parameter: nothing is proved beyond reproducing it.
+    assert (fit.result.independent_targets, fit.result.degrees_of_freedom) == (1, 0)
+    assert any("proves nothing beyond them" in w for w in fit.result.warnings)
 
 
 def test_a_measured_series_in_other_units_is_fitted(short: Project, tmp_path: Path) -> None:
@@ -204,10 +223,10 @@ def test_paths_reach_one_drive_both_drives_and_the_coupler_curve(example: Projec
 
 @pytest.mark.parametrize(("path", "message"), [
     ("friction.loaded.slidin", "no friction.loaded.slidin"),
-    ("drives[2].sprocket.teeth", "no drives.2"),
+    ("drives[2].sprocket.inertia_kgm2", "no drives.2"),
     ("name", "not a number"),
     ("friction..sliding", "not a field path"),
-    ("drives[0].sprocket.teeth", "a whole number"),
+    ("discretisation.elements", "a whole number"),
     ("drives[2].coupler.stall_scale", "no drives.2"),
 ])
 def test_a_bad_path_names_the_parameter(example: Project, path: str, message: str) -> None:
@@ -216,6 +235,29 @@ def test_a_bad_path_names_the_parameter(example: Project, path: str, message: st
     with pytest.raises(CalibrationInputError, match=message) as info:
         calibrate(example, cal)
     assert info.value.field == "parameters[0].path"
+
+
+@pytest.mark.parametrize(("path", "tied"), [
+    ("drives[*].sprocket.pitch_radius_m", None),
+    ("drives[0].sprocket.teeth", None),
+    ("chain.link_pitch_mm", None),
+    ("chain.damping_ratio", "drives[1].sprocket.pitch_radius_m"),
+])
+def test_a_catalogued_dimension_is_refused_as_a_parameter(example: Project, path: str,
+                                                          tied: str | None) -> None:
+    """A sprocket's teeth and radius and the chain's link size come from the catalog: choosing
+    another part is a discrete choice, which a fit may not make."""
+    moved = tied or path
+    ties = [{"path": tied, "factor": 1.0}] if tied else []
+    cal = Calibration.model_validate({"name": "wheel", "parameters": [_param(path, 0.1, 0.3, tied=ties)],
+                                      "targets": [SPEED]})
+    with pytest.raises(CalibrationInputError) as info:
+        calibrate(example, cal)
+    part = "chain" if moved.startswith("chain") else "sprocket"
+    assert str(info.value) == (
+        f"path = {moved!r}: a catalogued {part} dimension; the calibration may not move it (a discrete "
+        f"choice is a choice, not a fit parameter): choose the catalogued {part} in the project instead")
+    assert info.value.field == ("parameters[0].tied" if tied else "parameters[0].path")
 
 
 def test_bounds_that_make_an_invalid_project_are_refused(example: Project) -> None:
