@@ -78,16 +78,18 @@ class ProgressBar:
 def run_with_progress(
     project: Any, scenario: str | None, elements: int | None, quiet: bool, label: str = "{name}",
     store: Path | None = None, on_chunk: Callable[[Any, Any], object] | None = None,
+    history: bool = True,
 ) -> tuple[Any, bool]:
     """Run one scenario with a progress bar on stderr: (the Simulation, whether it finished
     without a solver failure or Ctrl-C; its result holds what was computed either way). Bad
     input and a run beyond the run guard's limits raise :class:`UsageError`. With ``store``
-    the run streams to that result store; ``on_chunk(sim, chunk)`` sees each chunk as it comes."""
+    the run streams to that result store; ``on_chunk(sim, chunk)`` sees each chunk as it comes;
+    without ``history`` (and without a store) the run keeps none: ``on_chunk`` is all there is."""
     from afc_studio.engine.guard import CONFIRM_WALL_TIME_S
     from afc_studio.engine.simulation import Simulation, SolverError
 
     try:
-        sim = Simulation(project, scenario, elements, store=store)
+        sim = Simulation(project, scenario, elements, store=store, history=history)
     except (KeyError, ValueError) as exc:
         raise UsageError(str(exc).strip("'\"")) from None
     if sim.estimate.wall_time_s > CONFIRM_WALL_TIME_S and not quiet:

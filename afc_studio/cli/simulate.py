@@ -44,7 +44,9 @@ def run(args: argparse.Namespace) -> int:
     outputs = {"--summary": args.summary, "--timeseries": args.timeseries, "--store": args.store}
     check_paths(outputs, (args.project,))
     project = load(args.project)
-    online: list[Any] = []  # a stored run's summary, computed while it streams
+    online: list[Any] = []  # the summary, computed while the run streams (store or no history)
+    # Nobody asked for the time series: the run keeps none, its summary is computed online.
+    history = args.timeseries is not None
 
     def feed(running: Any, chunk: Any) -> None:
         if not online:
@@ -54,7 +56,8 @@ def run(args: argparse.Namespace) -> int:
         online[0].add(chunk)
 
     sim, ok = run_with_progress(project, args.scenario, args.elements, args.quiet,
-                                store=args.store, on_chunk=feed if args.store else None)
+                                store=args.store, on_chunk=feed if args.store or not history else None,
+                                history=history)
     code = EXIT_OK if ok else EXIT_FAILURE
     result = sim.result()
     if len(result) == 0:
@@ -63,8 +66,9 @@ def run(args: argparse.Namespace) -> int:
                   f"({sim.message or sim.status}); nothing written", file=sys.stderr)
         return EXIT_FAILURE
     computed = None
-    if online:
-        computed = online[0].summary(result.meta, lambda j: result.element_blocks("tension", j + 1))[0]
+    if online:  # the load spectrum is not in the summary: no history needed for it
+        history_kN = (lambda j: result.element_blocks("tension", j + 1)) if args.store else None
+        computed = online[0].summary(result.meta, history_kN)[0]
     summary = summary_document(result, summary=computed)
     if code != EXIT_OK:
         summary["failure"] = sim.message
@@ -78,7 +82,7 @@ def run(args: argparse.Namespace) -> int:
         written.append(write_output("--timeseries", args.timeseries,
                                     lambda: write_csv(result, args.timeseries)))
     if not args.quiet and code == EXIT_OK:
-        print(f"{sim.scenario.name}: {result.duration:g} s simulated in "
+        print(f"{sim.scenario.name}: {sim.simulated_time:g} s simulated in "
               f"{sim.solve_wall_time_s:.3f} s; {_steady_line(summary['steady'])}", file=sys.stderr)
     return max(code, *written)
 

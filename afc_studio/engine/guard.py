@@ -58,9 +58,9 @@ class RunEstimate:
 
     def describe(self) -> str:
         """One line: steps, step, wall time and memory, e.g. for a warning."""
-        return (f"{self.steps:.3g} steps of dt = {self.dt:.3g} s, about {_duration(self.wall_time_s)} "
-                f"of computing, {self.samples} samples × {self.columns} values "
-                f"({self.result_bytes / 1e6:.3g} MB)")
+        return (f"{self.steps:.3g} steps of dt = {self.dt:.3g} s, about "
+                f"{describe_duration(self.wall_time_s)} of computing, {self.samples} samples × "
+                f"{self.columns} values ({self.result_bytes / 1e6:.3g} MB)")
 
 
 def step_cost(model: AssembledModel) -> float:
@@ -82,11 +82,27 @@ def estimate(model: AssembledModel) -> RunEstimate:
     )
 
 
-def check(project: Project, model: AssembledModel, store_folder: Path | None = None) -> RunEstimate:
+def available_memory() -> int | None:
+    """Bytes of memory the system can give without swapping (Linux's MemAvailable), or None
+    where it does not say."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as handle:
+            for line in handle:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        return None
+    return None
+
+
+def check(project: Project, model: AssembledModel, store_folder: Path | None = None,
+          history: bool = True) -> RunEstimate:
     """The estimate of a run of ``model`` (assembled from ``project``); raises
     :class:`RunTooLargeError` when it stores fewer than two samples or exceeds a limit. A run
     streamed to a store in ``store_folder`` is bounded by that disk's free space (its
-    uncompressed size), not by memory."""
+    uncompressed size), not by memory; a run that keeps no ``history`` (its summary is
+    computed online) by neither. An in-memory run is refused beyond :data:`MAX_RESULT_BYTES`
+    and beyond the memory the machine has available now."""
     est = estimate(model)
     sc = model.scenario
     where = f"scenario {sc.name!r}"
@@ -99,8 +115,8 @@ def check(project: Project, model: AssembledModel, store_folder: Path | None = N
     if est.steps > MAX_STEPS:
         problems.append(f"{est.steps:.3g} steps (limit {MAX_STEPS:.0e})")
     if est.wall_time_s > MAX_WALL_TIME_S:
-        problems.append(f"about {_duration(est.wall_time_s)} of computing "
-                        f"(limit {_duration(MAX_WALL_TIME_S)})")
+        problems.append(f"about {describe_duration(est.wall_time_s)} of computing "
+                        f"(limit {describe_duration(MAX_WALL_TIME_S)})")
     if problems:
         raise RunTooLargeError(
             f"{where}: run refused: {' and '.join(problems)}: {duration} in steps of "
@@ -113,14 +129,30 @@ def check(project: Project, model: AssembledModel, store_folder: Path | None = N
                 f"and {store_folder} has {free / 1e9:.3g} GB free: {est.samples} samples × "
                 f"{est.columns} values; free some space, or use fewer elements, a longer output "
                 "interval or a shorter duration")
-    elif est.result_bytes > MAX_RESULT_BYTES:
+    elif history:
+        _check_memory(where, duration, sc.output_interval_s, model.elements, est)
+    return est
+
+
+def _check_memory(where: str, duration: str, interval_s: float, elements: int,
+                  est: RunEstimate) -> None:
+    """Refuse an in-memory history beyond :data:`MAX_RESULT_BYTES` or the available memory."""
+    available = available_memory()
+    if est.result_bytes <= MAX_RESULT_BYTES and (available is None or est.result_bytes <= available):
+        return
+    if est.result_bytes <= MAX_RESULT_BYTES:
+        assert available is not None
         raise RunTooLargeError(
+            f"{where}: run refused: its time series would take {est.result_bytes / 1e9:.3g} GB in "
+            f"memory and this machine has {available / 1e9:.3g} GB available: {est.samples} samples × "
+            f"{est.columns} values; stream it to a store (--store), or use fewer elements, a longer "
+            "output interval or a shorter duration")
+    raise RunTooLargeError(
             f"{where}: run refused: its time series would take {est.result_bytes / 1e9:.3g} GB "
             f"(limit {MAX_RESULT_BYTES / 1e9:.3g} GB): {duration} / output_interval_s = "
-            f"{sc.output_interval_s:g} s = {est.samples} samples × {est.columns} values "
-            f"(discretisation.elements = {model.elements}); fewer elements, a longer output "
-            "interval or a shorter duration fit")
-    return est
+            f"{interval_s:g} s = {est.samples} samples × {est.columns} values "
+            f"(discretisation.elements = {elements}); a store (--store), fewer elements, a longer "
+            "output interval or a shorter duration fit")
 
 
 def step_reason(project: Project, model: AssembledModel) -> str:
@@ -151,7 +183,7 @@ def step_reason(project: Project, model: AssembledModel) -> str:
             f"{path}.motor.rated_torque_Nm, breakdown_torque_ratio and rated_speed_rpm")
 
 
-def _duration(seconds: float) -> str:
+def describe_duration(seconds: float) -> str:
     """``seconds`` as a readable wall time: "0.4 s", "12 min", "3.2e+04 h"."""
     if seconds < 120:
         return f"{seconds:.2g} s"

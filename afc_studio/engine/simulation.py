@@ -64,13 +64,18 @@ class Simulation:
         elements: int | None = None,
         step_scale: float = 1.0,
         store: str | Path | None = None,
+        history: bool = True,
     ) -> None:
         self.project = project
         self.scenario = project.scenario(scenario)
         self.model: AssembledModel = assemble(project, self.scenario, elements, step_scale)
         self.store_path = None if store is None else Path(store)
+        # Without a store and without history, each chunk is handed out and dropped: for a
+        # caller that computes what it needs online (a summary, fatigue), so memory stays flat.
+        self.history = history or self.store_path is not None
         self.estimate = guard.check(project, self.model,
-                                    None if self.store_path is None else self.store_path.parent)
+                                    None if self.store_path is None else self.store_path.parent,
+                                    history=self.history)
         m = self.model
         self._state = kernel.State(
             x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(len(m.drives)),
@@ -86,6 +91,7 @@ class Simulation:
         self._result: SimulationResult | None = None
         self._writer: StoreWriter | None = None
         self._stored: StoredResult | None = None
+        self._ends: list[SimulationResult] = []  # first and last sample, when no history is kept
         self._last_time = 0.0
         self._cancel = threading.Event()
         self.status = "not started"
@@ -138,6 +144,8 @@ class Simulation:
 
     def run_to_end(self) -> SimulationResult | StoredResult:
         """Run without looking at the chunks; returns the whole result."""
+        if not self.history:
+            raise RuntimeError("a run without history hands out its chunks: iterate run()")
         for _ in self._run(None, chunks=self.store_path is not None):
             pass
         return self.result()
@@ -161,6 +169,8 @@ class Simulation:
             width, chunk_rows = row_width(self._signals(self._output(0)))
             align = m.stride * chunk_rows
             most = align * max(1, STORED_CHUNK_VALUES // width // chunk_rows)
+        elif not self.history:  # chunks of at most 4 MB, as a streamed run's
+            most = m.stride * max(1, STORED_CHUNK_VALUES // row_width(self._signals(self._output(0)))[0])
         while self._step < m.steps:
             if between is not None:
                 between()
@@ -199,14 +209,26 @@ class Simulation:
             return None
         self._rows = rows.stop
         assert self._out is not None
-        self._last_time = float(self._out.t[rows.stop - 1 - (rows.start if self._writer else 0)])
+        own = self._writer is not None or not self.history  # the chunk's own arrays
+        self._last_time = float(self._out.t[rows.stop - 1 - (rows.start if own else 0)])
         if not chunks:
             return None
-        if self._writer is not None:
+        if own:
             chunk = self._signals(kernel.Output(*(c[: rows.stop - rows.start] for c in self._out)))
-            self._writer.append(chunk)
+            if self._writer is not None:
+                self._writer.append(chunk)
+            else:
+                self._keep_ends(chunk)
             return chunk
         return self._signals(kernel.Output(*(c[rows] for c in self._out)))
+
+    def _keep_ends(self, chunk: SimulationResult) -> None:
+        """The run's first and latest sample (all a run without history keeps)."""
+        def row(k: int) -> SimulationResult:
+            return SimulationResult(chunk.time[k:k + 1].copy(),
+                                    {n: v[k:k + 1].copy() for n, v in chunk.signals.items()},
+                                    chunk.units, chunk.descriptions)
+        self._ends = [self._ends[0] if self._ends else row(0), row(len(chunk) - 1)]
 
     def result(self) -> SimulationResult | StoredResult:
         """Everything computed so far, with the run's status in ``meta``. A stored run's
@@ -222,6 +244,11 @@ class Simulation:
             return self._stored
         if self._writer is not None:
             raise RuntimeError("a stored run's result is read once the run has ended")
+        if not self.history:  # the first and the last sample, and that no history was kept
+            ends = self._ends[:1] if self._rows == 1 else self._ends
+            meta = {**meta, "history": "not kept"}
+            return (SimulationResult.concatenate(ends, meta) if ends
+                    else SimulationResult(np.zeros(0), {}, {}, meta=meta))
         if self._out is None or self._rows == 0:
             return SimulationResult(np.zeros(0), {}, {}, meta=meta)
         # The signals of the rows so far, made once (views of the run's arrays where they can).
@@ -277,7 +304,8 @@ class Simulation:
         rows = max(0, last - first + 1) if end > begin or record_end else 0
         if rows == 0:
             out = self._output(0)
-        elif self._writer is not None:  # new arrays: the writer's queue holds the last ones
+        elif self._writer is not None or not self.history:  # new arrays: the writer's queue
+            # (or the caller) holds the last ones
             out = self._out = self._output(rows)
         else:
             if self._out is None:

@@ -25,6 +25,7 @@ of objectives.
 
 from __future__ import annotations
 
+import json
 import math
 from typing import Any
 
@@ -183,15 +184,35 @@ def _upgrade_objectives(data: dict[str, Any]) -> None:
     if not isinstance(data.get("objectives", {}), dict):
         raise ValueError("design: holds targets of an older layout beside objectives given as a model")
     design, objectives = dict(design), _as_dict(data.get("objectives"))  # the caller's stay as they are
-    target = design.pop("target_capacity_t_h", None)
-    floor = objectives.get("min_capacity_t_h", 2200.0)
-    numbers = [x for x in (target, floor) if isinstance(x, int | float) and not isinstance(x, bool)]
-    if target is not None:
-        objectives["min_capacity_t_h"] = max(numbers) if len(numbers) == 2 else target
+    if "target_capacity_t_h" in design:
+        target = design.pop("target_capacity_t_h")
+        if not _capacity(target):
+            raise ValueError(f"design.target_capacity_t_h = {_shown(target)}: must be a number from "
+                             f"0 to {MAX_CAPACITY_T_H:g} t/h (an older layout's required capacity)")
+        floor = objectives.get("min_capacity_t_h", 2200.0)
+        # A floor that is no capacity is left for validation to name, never replaced by the target.
+        objectives["min_capacity_t_h"] = max(target, floor) if _capacity(floor) else floor
     for old, new in MOVED_OBJECTIVES.items():
         if old in design:
             objectives.setdefault(new, design.pop(old))
     data["design"], data["objectives"] = design, objectives
+
+
+MAX_CAPACITY_T_H = 10000.0  # objectives.min_capacity_t_h's upper bound
+
+
+def _capacity(value: Any) -> bool:
+    """Whether ``value`` is a required capacity a file may give: a finite number in range."""
+    return (isinstance(value, int | float) and not isinstance(value, bool)
+            and math.isfinite(value) and 0 <= value <= MAX_CAPACITY_T_H)
+
+
+def _shown(value: Any) -> str:
+    """A raw JSON value for a message (short)."""
+    try:
+        return json.dumps(value)[:60]
+    except ValueError:
+        return repr(value)[:60]
 
 
 def upgrade_layout(data: Any) -> Any:

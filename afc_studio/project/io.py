@@ -41,23 +41,62 @@ _BLAMED = re.compile(r"^([A-Za-z_][\w.\[\]]*) = ")
 MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {}
 
 
+class MigrationError(ValueError):
+    """A part of an older file that its migration cannot read; ``field`` names it."""
+
+    def __init__(self, message: str, field: str) -> None:
+        super().__init__(message)
+        self.field = field
+
+
+def _whole(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _section(data: dict[str, Any], name: str, kind: type = dict) -> Any:
+    """The section ``name`` of an older file, of JSON type ``kind`` (empty when absent)."""
+    section = data.get(name, kind())
+    if not isinstance(section, kind):
+        raise MigrationError(f"{name} = {json.dumps(section)[:60]}: must be a JSON "
+                             f"{'object' if kind is dict else 'array'}", name)
+    return section
+
+
 def _jam_volume_to_position(data: dict[str, Any]) -> dict[str, Any]:
     """Schema 1 → 2: a jam was a control volume (1-based) of the file's n; it becomes the place
     of that volume on the loop (run and metres from the head), so it stays put for any n."""
-    n = data.get("discretisation", {}).get("elements", Discretisation().elements)
-    centre = data.get("conveyor", {}).get(
+    jams = [(k, s["jam"]) for k, s in enumerate(_section(data, "scenarios", list))
+            if isinstance(s, dict) and isinstance(s.get("jam"), dict) and "element" in s["jam"]]
+    if not jams:
+        return data
+    n, centre = _jam_frame(data)
+    for k, jam in jams:
+        element = jam.pop("element")
+        if not _whole(element) or not 1 <= element <= n:
+            raise MigrationError(
+                f"scenarios[{k}].jam.element = {json.dumps(element)[:60]}: must be a whole number "
+                f"from 1 to discretisation.elements = {n} (schema 1's jammed volume)",
+                f"scenarios[{k}].jam.element")
+        run, from_head = position_of(element - 1, n, float(centre))
+        jam["run"], jam["position_m"] = run, round(from_head, 6)
+    return data
+
+
+def _jam_frame(data: dict[str, Any]) -> tuple[int, float]:
+    """(n, centre distance in m) of a schema-1 file, which placed its jams by them."""
+    n = _section(data, "discretisation").get("elements", Discretisation().elements)
+    centre = _section(data, "conveyor").get(
         "sprocket_centre_distance_m", Conveyor().sprocket_centre_distance_m
     )
-    for scenario in data.get("scenarios", []):
-        jam = scenario.get("jam") if isinstance(scenario, dict) else None
-        if isinstance(jam, dict) and "element" in jam:
-            element = jam.pop("element")
-            if isinstance(element, int) and isinstance(n, int) and 1 <= element <= n and n >= 2:
-                run, from_head = position_of(element - 1, n, float(centre))
-                jam["run"], jam["position_m"] = run, round(from_head, 6)
-            else:
-                jam["element"] = element  # left for validation to name
-    return data
+    if not _whole(n) or not 8 <= n <= 2000 or n % 2:
+        raise MigrationError(f"discretisation.elements = {json.dumps(n)[:60]}: must be an even whole "
+                             "number from 8 to 2000 (schema 1 places its jams by it)",
+                             "discretisation.elements")
+    if not isinstance(centre, int | float) or isinstance(centre, bool) or not 0 < centre <= 1e5:
+        raise MigrationError(f"conveyor.sprocket_centre_distance_m = {json.dumps(centre)[:60]}: must "
+                             "be a number above 0 m and at most 1e5 m (schema 1 places its jams by it)",
+                             "conveyor.sprocket_centre_distance_m")
+    return n, float(centre)
 
 
 MIGRATIONS[1] = _jam_volume_to_position
@@ -66,11 +105,16 @@ MIGRATIONS[1] = _jam_volume_to_position
 def _drive_ends(data: dict[str, Any]) -> dict[str, Any]:
     """Schema 2 → 3: the two drives were the head's and the tail's by their place in the list;
     each drive now names its end (any number of drives at each end)."""
-    drives = data.get("drives")
-    if isinstance(drives, list):
-        for drive, end in zip(drives, ("head", "tail"), strict=False):
-            if isinstance(drive, dict):
-                drive.setdefault("end", end)
+    drives = _section(data, "drives", list)
+    for k, drive in enumerate(drives):
+        if not isinstance(drive, dict):
+            raise MigrationError(f"drives[{k}] = {json.dumps(drive)[:60]}: must be a JSON object "
+                                 "(a drive)", f"drives[{k}]")
+    if len(drives) > 2:
+        raise MigrationError(f"drives: schema 2 has a head and a tail drive, the file {len(drives)}",
+                             "drives")
+    for drive, end in zip(drives, ("head", "tail"), strict=False):
+        drive.setdefault("end", end)
     return data
 
 
@@ -192,7 +236,10 @@ def migrate(data: dict[str, Any], version: int, source: str = "project") -> dict
             raise ProjectError(
                 f"{source}: schema_version = {version}: this AFC Studio has no migration from it "
                 f"to {version + 1}", "schema_version")
-        data = step(data)
+        try:
+            data = step(data)
+        except MigrationError as exc:
+            raise ProjectError(f"{source}: schema {version}: {exc}", exc.field) from None
         version += 1
         data["schema_version"] = version
     return data

@@ -17,6 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validat
 from afc_studio.project import consistency
 from afc_studio.project import fields as f
 from afc_studio.project.calibration import Calibration
+from afc_studio.project.calibration import element_problems as calibration_element_problems
 from afc_studio.project.drive_types import CstSettings, DriveType, VfdSettings
 from afc_studio.project.fields import allowed_range as allowed_range
 from afc_studio.project.fields import field_bounds as field_bounds
@@ -324,6 +325,14 @@ class Chain(Document):
     def _stiff_enough(self) -> Chain:
         if problem := f.stiffness_problem(self.axial_stiffness_MN, self.breaking_force_kN):
             raise ValueError(problem)
+        if self.strand_model == "twin":
+            if self.strands < 2:
+                raise ValueError(f"strand_model = 'twin': needs strands = 2 or more (has "
+                                 f"{self.strands}); a one-strand chain is the equivalent model")
+            shares = [s.stiffness_share for s in self.twin_strands]
+            if abs(sum(shares) - 1.0) > 1e-6:
+                raise ValueError(f"twin_strands: stiffness shares {' + '.join(f'{x:g}' for x in shares)} "
+                                 f"= {sum(shares):g}: must sum to 1 (each strand's share of EA)")
         return self
 
 
@@ -766,6 +775,9 @@ class Project(Document):
             if s.jam is not None and s.jam.position_m > centres:
                 raise ValueError(f"scenarios[{k}].jam.position_m = {s.jam.position_m:g}: must be from 0 to "
                                  f"conveyor.sprocket_centre_distance_m = {centres:g} m")
+        for k, c in enumerate(self.calibrations):
+            if problems := calibration_element_problems(c, self.discretisation.elements):
+                raise ValueError(f"calibrations[{k}].{problems[0]}")
         return self
 
     def _layout_problems(self) -> list[str]:

@@ -17,9 +17,19 @@ Running a study is done by :mod:`afc_studio.study`; this module is only the data
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal
+from typing import Annotated, Any, Literal
 
-from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
+
+from afc_studio.project.fields import control_problem
 
 Sampling = Literal["grid", "lhs", "sobol", "saltelli"]
 # "mean" or "max" over the drives, or one drive by its name (head, tail, head1, head2 …): a
@@ -28,20 +38,43 @@ DRIVE_AGGREGATES = ("mean", "max")
 DriveChoice = Annotated[str, Field(pattern=r"^(mean|max|head\d*|tail\d*)$", max_length=20)]
 
 
+# Parameter values, bounds and constraint bounds: finite and within ±1e15 (no field of a
+# project reaches that in its unit; a number beyond it is a slip, not a design value).
+LIMIT = 1e15
+Value = Annotated[float, Field(ge=-LIMIT, le=LIMIT, strict=True)]
+# The smallest step, tolerance or gap as a share of the values' magnitude: finer than float64
+# resolves, a range or tolerance stops meaning anything.
+RESOLUTION = 1e-12
+MAX_SEED = 2**32 - 1  # numpy's and scipy's seeds are 32-bit
+
+
 class _Data(BaseModel):
-    model_config = ConfigDict(extra="forbid", validate_assignment=True)
+    """Strict as the rest of the document: no "100" or true for a number, no 2.5 or "4" for a
+    whole number, no NaN or ±∞; texts without control characters."""
+
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, strict=True,
+                              allow_inf_nan=False)
+
+    @field_validator("*", mode="after")
+    @classmethod
+    def _printable(cls, value: Any, info: ValidationInfo) -> Any:
+        if isinstance(value, str) and (problem := control_problem(
+                str(info.field_name), value, free_text=info.field_name == "description")):
+            raise ValueError(problem)
+        return value
 
 
 class StudyParameter(_Data):
     """One varied field: explicit values, a range, or bounds (for a sample or an optimisation)."""
 
-    path: str = Field(min_length=1, description="Field path, e.g. scenario.pretension_kN")
-    values: list[float] | None = Field(None, description="Explicit values (the field's unit)")
-    start: float | None = Field(None, description="First value of a range")
-    stop: float | None = Field(None, description="Last value of a range (included when on a step)")
-    step: float | None = Field(None, gt=0, description="Step of a range")
-    lower: float | None = Field(None, description="Lowest value of a sample or an optimisation")
-    upper: float | None = Field(None, description="Highest value of a sample or an optimisation")
+    path: str = Field(min_length=1, max_length=200, description="Field path, e.g. scenario.pretension_kN")
+    values: list[Value] | None = Field(None, max_length=100000,
+                                       description="Explicit values (the field's unit)")
+    start: Value | None = Field(None, description="First value of a range")
+    stop: Value | None = Field(None, description="Last value of a range (included when on a step)")
+    step: float | None = Field(None, gt=0, le=2 * LIMIT, description="Step of a range")
+    lower: Value | None = Field(None, description="Lowest value of a sample or an optimisation")
+    upper: Value | None = Field(None, description="Highest value of a sample or an optimisation")
     count: int | None = Field(None, ge=2, le=100000, description="Grid points over lower … upper")
 
     @model_validator(mode="after")
@@ -59,15 +92,47 @@ class StudyParameter(_Data):
             raise ValueError(f"{self.path}: count needs lower and upper")
         if self.values is not None and not self.values:
             raise ValueError(f"{self.path}: values must not be empty")
+        if self.values is None and self.start is None and self.lower is None:
+            raise ValueError(f"{self.path}: give values, a range (start, stop, step) or bounds "
+                             "(lower, upper): a path alone varies nothing")
+        self._check_resolution()
         return self
+
+    def _check_resolution(self) -> None:
+        """A step or a pair of bounds finer than float64 tells apart (1e-12 of the values)."""
+        if self.start is not None and self.stop is not None and self.step is not None:
+            scale = max(abs(self.start), abs(self.stop), 1e-300)
+            if self.step < RESOLUTION * scale:
+                raise ValueError(f"{self.path}: step = {self.step:g}: must be at least "
+                                 f"{RESOLUTION * scale:g} ({RESOLUTION:g} of the range's largest "
+                                 f"value {scale:g}); smaller steps are not told apart")
+        if self.lower is not None and self.upper is not None:
+            scale = max(abs(self.lower), abs(self.upper))
+            if self.upper - self.lower < RESOLUTION * scale:
+                raise ValueError(f"{self.path}: lower = {self.lower:g} and upper = {self.upper:g}: "
+                                 f"must differ by at least {RESOLUTION:g} of their magnitude")
+
+    def range_count(self) -> int:
+        """How many values the range start … stop by step gives (without building them)."""
+        assert self.start is not None and self.stop is not None and self.step is not None
+        return math.floor((self.stop - self.start) / self.step + 1e-9) + 1
+
+    def grid_count(self) -> int:
+        """How many values :meth:`grid_values` gives, counted without building them."""
+        if self.values is not None:
+            return len(self.values)
+        if self.start is not None:
+            return self.range_count()
+        if self.count is not None:
+            return self.count
+        raise ValueError(f"{self.path}: a grid study needs values, a range or lower/upper/count")
 
     def grid_values(self) -> list[float]:
         """The values of a grid study: the list, the range, or ``count`` points over the bounds."""
         if self.values is not None:
             return list(self.values)
         if self.start is not None and self.stop is not None and self.step is not None:
-            steps = math.floor((self.stop - self.start) / self.step + 1e-9)
-            return [self.start + k * self.step for k in range(steps + 1)]
+            return [self.start + k * self.step for k in range(self.range_count())]
         if self.count is not None and self.lower is not None and self.upper is not None:
             width = (self.upper - self.lower) / (self.count - 1)
             return [self.lower + k * width for k in range(self.count)]
@@ -77,7 +142,10 @@ class StudyParameter(_Data):
         """(lower, upper): given, else the extent of the values or the range."""
         if self.lower is not None and self.upper is not None:
             return self.lower, self.upper
-        values = self.grid_values()
+        if self.start is not None and self.step is not None:  # a range rises: never built here
+            values = [self.start, self.start + (self.range_count() - 1) * self.step]
+        else:
+            values = self.grid_values()
         if min(values) == max(values):
             raise ValueError(f"{self.path}: needs lower and upper (its values do not span a range)")
         return min(values), max(values)
@@ -102,14 +170,18 @@ class StudyFigure(_Data):
 class Constraint(_Data):
     """A bound on a figure (or a parameter path) that a feasible case keeps."""
 
-    figure: str = Field(min_length=1, description="A study figure's name or a parameter's path")
-    lower: float | None = Field(None, description="Smallest allowed value")
-    upper: float | None = Field(None, description="Largest allowed value")
+    figure: str = Field(min_length=1, max_length=200,
+                        description="A study figure's name or a parameter's path")
+    lower: Value | None = Field(None, description="Smallest allowed value")
+    upper: Value | None = Field(None, description="Largest allowed value")
 
     @model_validator(mode="after")
     def _check(self) -> Constraint:
         if self.lower is None and self.upper is None:
             raise ValueError(f"constraint on {self.figure}: give lower, upper or both")
+        if self.lower is not None and self.upper is not None and self.lower > self.upper:
+            raise ValueError(f"constraint on {self.figure}: lower = {self.lower:g} must not be "
+                             f"above upper = {self.upper:g}")
         return self
 
     def violation(self, value: float) -> float:
@@ -131,15 +203,17 @@ class Optimisation(_Data):
     whose tail tension stays ≥ 1 kN").
     """
 
-    objective: str = Field(min_length=1, description="A study figure's name or a parameter's path")
+    objective: str = Field(min_length=1, max_length=200,
+                           description="A study figure's name or a parameter's path")
     sense: Literal["minimise", "maximise"] = "minimise"
-    constraints: list[Constraint] = Field(default_factory=list)
     method: Literal["differential_evolution", "bounded_scalar", "boundary"] = "differential_evolution"
-    tolerance: float = Field(0.1, gt=0, description="Tolerance on the parameter (boundary, bounded "
-                             "scalar; its unit) or relative on the objective (differential evolution)")
+    constraints: list[Constraint] = Field(default_factory=list, max_length=100)
+    tolerance: float = Field(0.1, gt=0, le=LIMIT, description="Tolerance on the parameter "
+                             "(boundary, bounded scalar; its unit) or relative on the objective "
+                             "(differential evolution)")
     max_iterations: int = Field(20, ge=1, le=10000, description="Generations or iterations at most")
     population: int = Field(8, ge=2, le=200, description="Differential evolution: population per parameter")
-    seed: int = Field(1, description="Random seed of differential evolution")
+    seed: int = Field(1, ge=0, le=MAX_SEED, description="Random seed of differential evolution")
 
 
 class Study(_Data):
@@ -147,14 +221,14 @@ class Study(_Data):
 
     name: str = Field(min_length=1, max_length=80, description="Unique study name")
     description: str = ""
-    scenario: str = Field(min_length=1, description="Name of the base scenario")
-    parameters: list[StudyParameter] = Field(min_length=1)
+    scenario: str = Field(min_length=1, max_length=200, description="Name of the base scenario")
+    parameters: list[StudyParameter] = Field(min_length=1, max_length=50)
     sampling: Sampling = Field("grid", description="grid, lhs, sobol or saltelli")
     samples: int = Field(
         64, ge=1, le=1_000_000, description="Points of a sample (lhs, sobol; base N of saltelli)"
     )
-    seed: int = Field(1, description="Random seed of a sample")
-    figures: list[StudyFigure] = Field(min_length=1)
+    seed: int = Field(1, ge=0, le=MAX_SEED, description="Random seed of a sample")
+    figures: list[StudyFigure] = Field(min_length=1, max_length=100)
     optimisation: Optimisation | None = None
     sensitivity: bool = Field(False, description="Share of each figure's variance per parameter")
 

@@ -9,6 +9,7 @@ starts with ``scenario.`` addresses the study's base scenario.
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -21,9 +22,10 @@ from afc_studio.project.consistency import follow_geometry
 from afc_studio.project.field_paths import FieldPathError, copy_along, set_number
 from afc_studio.project.io import format_validation_error
 from afc_studio.project.model import Project
-from afc_studio.project.study import Study
+from afc_studio.project.study import Study, StudyParameter
 
 Origin = Literal["study", "optimisation"]
+MAX_CASES = 1_000_000  # a study's own cases at most (see afc_studio.study.budget)
 SCENARIO_PREFIX = "scenario."
 
 
@@ -51,8 +53,21 @@ def saltelli_problem(study: Study) -> dict[str, Any]:
             "bounds": [list(p.bounds()) for p in study.parameters]}
 
 
+def case_count(study: Study) -> int:
+    """The number of the study's own cases, without building them (an exact Python int)."""
+    if study.sampling == "grid":
+        return math.prod(p.grid_count() for p in study.parameters)
+    if study.sampling == "saltelli":
+        return study.samples * (2 * len(study.parameters) + 2)  # SALib, second order
+    return study.samples
+
+
 def study_values(study: Study) -> list[tuple[float, ...]]:
-    """The value combinations of the study's cases, in case order."""
+    """The value combinations of the study's cases, in case order; a study of more than
+    :data:`MAX_CASES` is refused before any is built."""
+    if (count := case_count(study)) > MAX_CASES:
+        raise StudyInputError(f"study {study.name}: {count:.4g} cases: more than the limit "
+                              f"{MAX_CASES:.0e}", "parameters")
     if study.sampling == "grid":
         return [tuple(c) for c in itertools.product(*(p.grid_values() for p in study.parameters))]
     if study.sampling == "saltelli":
@@ -138,8 +153,20 @@ def check_study(project: Project, study: Study) -> None:
         except FieldPathError as exc:
             raise StudyInputError(str(exc), "figures") from None
     paths = [p.path for p in study.parameters]
-    first = [p.grid_values()[0] if study.sampling == "grid" else p.bounds()[0] for p in study.parameters]
+    first = [parameter_ends(p, study.sampling == "grid")[0] for p in study.parameters]
     apply_case(project.model_dump(mode="json"), index, paths, first)
+
+
+def parameter_ends(p: StudyParameter, grid: bool) -> tuple[float, float]:
+    """The parameter's first and last value in a grid (without building its values), or its
+    bounds for a sample."""
+    if grid and p.values is not None:
+        return p.values[0], p.values[-1]
+    if grid and p.start is not None and p.step is not None:
+        return p.start, p.start + (p.range_count() - 1) * p.step
+    if grid and p.lower is not None and p.upper is not None:
+        return p.lower, p.upper
+    return p.bounds()
 
 
 def values_array(cases: Sequence[Case], width: int) -> np.ndarray:

@@ -21,6 +21,7 @@ from typing import Literal
 
 from afc_studio.project.model import Project
 from afc_studio.project.study import Study
+from afc_studio.study.budget import check_study_size
 from afc_studio.study.cache import CaseCache, run_inputs
 from afc_studio.study.cases import Case, check_study, find_study, scenario_index, study_cases
 from afc_studio.study.executor import Executor, PoolExecutor
@@ -74,6 +75,8 @@ class StudyRun:
         else:
             self.study = find_study(project, study)[1]
         check_study(project, self.study)
+        # Counted and costed before a case is built: beyond the limits, refused here.
+        self.estimate = check_study_size(project, self.study, elements)
         self.project = project
         self.elements = elements
         document = project.model_dump(mode="json")
