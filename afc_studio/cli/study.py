@@ -3,12 +3,23 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import signal
 import sys
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, ProgressBar, UsageError, check_paths, load
+from afc_studio.cli.common import (
+    EXIT_FAILURE,
+    EXIT_OK,
+    ProgressBar,
+    UsageError,
+    check_paths,
+    load,
+    write_output,
+)
 
 
 def register(subparsers: Any) -> None:
@@ -59,12 +70,30 @@ class CasesBar(ProgressBar):
         sys.stderr.flush()
 
 
+PLOT_SUFFIXES = (".png", ".pdf", ".svg", ".jpg", ".jpeg")
+
+
 def _check_args(args: argparse.Namespace) -> None:
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"--workers = {args.workers}: must be at least 1")
+    from afc_studio.study.executor import ExecutorInputError, max_workers, resolve_scheduler
+
+    most = max_workers()
+    if args.workers is not None and not 1 <= args.workers <= most:
+        raise UsageError(f"--workers = {args.workers}: must be from 1 to {most} (the cores of this "
+                         "machine: one case fills a core); for more, use a Dask cluster (--scheduler)")
+    if args.scheduler is not None:
+        try:
+            resolve_scheduler(args.scheduler)
+        except ExecutorInputError as exc:
+            raise UsageError(str(exc)) from None
     if args.output is not None and args.output.suffix.lower() not in (".parquet", ".csv"):
         raise UsageError(f"--output {args.output}: the results table is .parquet or .csv")
+    if args.plot is not None and args.plot.suffix.lower() not in PLOT_SUFFIXES:
+        raise UsageError(f"--plot {args.plot}: the plot is an image: {', '.join(PLOT_SUFFIXES)}")
     check_paths({"--output": args.output, "--summary": args.summary, "--plot": args.plot}, (args.project,))
+    cache = _cache_dir(args)
+    if cache is not None and cache.exists() and not cache.is_dir():
+        raise UsageError(f"--cache {cache}: is a file, not a folder; give a folder (made when "
+                         "needed) or --no-cache")
 
 
 def _cache_dir(args: argparse.Namespace) -> Path | None:
@@ -79,16 +108,20 @@ def _cache_dir(args: argparse.Namespace) -> Path | None:
 
 def _executor(args: argparse.Namespace) -> Any:
     from afc_studio.study import make_executor
+    from afc_studio.study.executor import ExecutorInputError
 
     try:
         return make_executor(args.workers, args.scheduler)
-    except (OSError, TimeoutError) as exc:
-        raise UsageError(f"--scheduler {args.scheduler}: cannot reach the Dask scheduler ({exc})") from None
+    except ExecutorInputError as exc:
+        raise UsageError(str(exc)) from None
+    except (OSError, TimeoutError, ValueError) as exc:  # dask's own refusals of an address too
+        raise UsageError(f"--scheduler {args.scheduler}: cannot reach the Dask scheduler "
+                         f"({type(exc).__name__}: {exc})") from None
 
 
 def run(args: argparse.Namespace) -> int:
     from afc_studio.study import StudyInputError, StudyRun
-    from afc_studio.study.results import save_plot, table, write_summary, write_table
+    from afc_studio.study.budget import CONFIRM_COMPUTE_S
 
     _check_args(args)
     project = load(args.project)
@@ -97,9 +130,11 @@ def run(args: argparse.Namespace) -> int:
     except StudyInputError as exc:
         named = exc.field and exc.field not in str(exc)
         raise UsageError(f"{exc.field}: {exc}" if named else str(exc)) from None
+    if not args.quiet and study.estimate.compute_s > CONFIRM_COMPUTE_S:
+        print(f"afc-studio: study: a long study: {study.estimate.describe()}", file=sys.stderr)
     bar = CasesBar(study.study.name, not args.quiet)
     interrupted = False
-    with _executor(args) as executor:
+    with _executor(args) as executor, _terminate_as_interrupt():
         study.executor = executor
         try:
             for _ in study.run():
@@ -109,14 +144,44 @@ def run(args: argparse.Namespace) -> int:
             interrupted = True
     bar.cases(study.progress, force=True)
     bar.close()
-    results = study.ordered_results()
+    for warning in study.warnings:
+        print(f"afc-studio: study: {warning}", file=sys.stderr)
+    written = _write_outputs(args, study)
+    return max(_report(study, study.ordered_results(), interrupted, args.quiet), written)
+
+
+def _write_outputs(args: argparse.Namespace, study: Any) -> int:
+    """Each output on its own (a full disk or a failing plot keeps the others): the worst
+    exit code of the writes, 0 when all were written."""
+    from afc_studio.study.results import save_plot, table, write_summary, write_table
+
+    codes = [EXIT_OK]
     if args.output:
-        write_table(table(study.study, results), args.output)
+        codes.append(write_output("--output", args.output, lambda: write_table(
+            table(study.study, study.ordered_results()), args.output)))
     if args.summary:
-        write_summary(study, args.summary)
+        codes.append(write_output("--summary", args.summary, lambda: write_summary(study, args.summary)))
     if args.plot:
-        save_plot(study, args.plot)
-    return _report(study, results, interrupted, args.quiet)
+        codes.append(write_output("--plot", args.plot, lambda: save_plot(study, args.plot)))
+    return max(codes)
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt() -> Iterator[None]:
+    """SIGTERM (a killed job, a stopped container) stops the study as Ctrl-C does: the
+    workers end and what was computed is written."""
+    def interrupt(_signum: int, _frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    try:
+        previous = signal.signal(signal.SIGTERM, interrupt)
+    except ValueError:  # not the main thread (an in-process caller): leave it as it is
+        yield
+        return
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 def _report(study: Any, results: list[Any], interrupted: bool, quiet: bool) -> int:

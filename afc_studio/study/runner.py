@@ -90,6 +90,7 @@ class StudyRun:
         self.cache = CaseCache(Path(folder), run_inputs(document), job_key(self.job)) if folder else None
         self.cases: list[Case] = study_cases(self.study)
         self.results: dict[int, CaseResult] = {}
+        self.warnings: list[str] = []  # what went wrong beside the cases (the cache)
         self.optimisation: dict[str, object] | None = None
         self.executor = executor  # may be set until run() starts
         self._batch_size = batch_size
@@ -153,10 +154,21 @@ class StudyRun:
         batches = [todo[k:k + size] for k in range(0, len(todo), size)]
         for batch in executor.run(self.document, self.job, batches, self._cancel):
             for result in batch:
-                if self.cache:
-                    self.cache.put(result)
+                self._keep(result)
                 self.results[result.index] = result
                 yield result
+
+    def _keep(self, result: CaseResult) -> None:
+        """Cache a finished case; a cache that cannot be written (a full disk, a file where
+        its folder should be) is given up with a warning, the study goes on."""
+        if self.cache is None:
+            return
+        try:
+            self.cache.put(result)
+        except OSError as exc:
+            self.warnings.append(f"cache {self.cache.folder}: not written ({exc.strerror or exc}); "
+                                 "the rest of the cases are not cached")
+            self.cache = None
 
     def _optimise(self, executor: Executor) -> Iterator[CaseResult]:
         """The optimisation in a thread of its own (scipy calls back; this generator yields)."""
