@@ -122,6 +122,7 @@ def _executor(args: argparse.Namespace) -> Any:
 def run(args: argparse.Namespace) -> int:
     from afc_studio.study import StudyInputError, StudyRun
     from afc_studio.study.budget import CONFIRM_COMPUTE_S
+    from afc_studio.study.results import write_table  # noqa: F401 - loaded now, not after a Ctrl-C
 
     _check_args(args)
     project = load(args.project)

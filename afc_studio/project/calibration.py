@@ -27,7 +27,6 @@ Value = Annotated[float, Field(ge=-LIMIT, le=LIMIT, strict=True)]
 # The tightest tolerance a target may have, relative to its value (at least 1 in its unit ×
 # this): tighter than the solver resolves, and ½ Σ (residual / tolerance)² overflows.
 RELATIVE_TOLERANCE = 1e-9
-Tolerance = Annotated[float, Field(gt=0, le=LIMIT, strict=True)]
 MAX_WINDOW_S = 86400.0  # a scenario lasts a day at most
 
 
@@ -75,14 +74,15 @@ class Parameter(_Data):
     """One unknown: bounds for the fit inside a stated physically plausible range."""
 
     path: str = Field(min_length=1, max_length=200, description="Field path, e.g. friction.loaded.sliding")
-    lower: Value = Field(description="Lowest value the fit may try (the field's unit)")
-    upper: Value = Field(description="Highest value the fit may try (the field's unit)")
+    lower: float = Field(ge=-LIMIT, le=LIMIT, description="Lowest value the fit may try (the field's unit)")
+    upper: float = Field(ge=-LIMIT, le=LIMIT, description="Highest value the fit may try (the field's unit)")
     plausible: tuple[Value, Value] = Field(
         description="Range of physically plausible values; the bounds must lie inside it",
         strict=False,  # a JSON array; its numbers stay strict
     )
-    initial: Value | None = Field(
-        None, description="Start value; empty = the project's value (1 for a coupler factor)"
+    initial: float | None = Field(
+        None, ge=-LIMIT, le=LIMIT,
+        description="Start value; empty = the project's value (1 for a coupler factor)",
     )
     reason: str = Field("", description="Why the value is unknown and where the range comes from")
     tied: list[Tie] = Field(default_factory=list, max_length=20,
@@ -119,8 +119,8 @@ class SummaryTarget(_Target):
 
     kind: Literal["summary"] = "summary"
     figure: str = Field(min_length=1, max_length=200, description="Key path in the run summary")
-    value: Value = Field(description="Target value, in the figure's unit")
-    tolerance: Tolerance = Field(description="Accepted deviation; residuals are divided by it")
+    value: float = Field(ge=-LIMIT, le=LIMIT, description="Target value, in the figure's unit")
+    tolerance: float = Field(gt=0, le=LIMIT, description="Accepted deviation; residuals are divided by it")
     unit: str = Field("", max_length=20, description="Unit of value and tolerance (for reports)")
 
     @model_validator(mode="after")
@@ -140,8 +140,8 @@ class SignalTarget(_Target):
     start_s: float = Field(0.0, ge=0, le=MAX_WINDOW_S, description="Window start, s")
     end_s: float | None = Field(None, gt=0, le=MAX_WINDOW_S,
                                 description="Window end, s; empty = the end of the run")
-    value: Value = Field(description="Target value, in the signal's unit")
-    tolerance: Tolerance = Field(description="Accepted deviation; residuals are divided by it")
+    value: float = Field(ge=-LIMIT, le=LIMIT, description="Target value, in the signal's unit")
+    tolerance: float = Field(gt=0, le=LIMIT, description="Accepted deviation; residuals are divided by it")
     unit: str = Field("", max_length=20, description="Unit of value and tolerance (for reports)")
 
     @model_validator(mode="after")
@@ -160,7 +160,7 @@ class SeriesColumn(_Data):
     element: int | None = Field(None, ge=1, le=2000, description="Control volume of a per-volume signal")
     unit: str = Field(min_length=1, max_length=20,
                       description="Unit of the measured column (kW, kN, r/min, …)")
-    tolerance: Tolerance = Field(description="Accepted RMS deviation, in the column's unit")
+    tolerance: float = Field(gt=0, le=LIMIT, description="Accepted RMS deviation, in the column's unit")
 
     @model_validator(mode="after")
     def _check(self) -> SeriesColumn:

@@ -70,11 +70,14 @@ class StudyParameter(_Data):
     path: str = Field(min_length=1, max_length=200, description="Field path, e.g. scenario.pretension_kN")
     values: list[Value] | None = Field(None, max_length=100000,
                                        description="Explicit values (the field's unit)")
-    start: Value | None = Field(None, description="First value of a range")
-    stop: Value | None = Field(None, description="Last value of a range (included when on a step)")
+    start: float | None = Field(None, ge=-LIMIT, le=LIMIT, description="First value of a range")
+    stop: float | None = Field(None, ge=-LIMIT, le=LIMIT,
+                               description="Last value of a range (included when on a step)")
     step: float | None = Field(None, gt=0, le=2 * LIMIT, description="Step of a range")
-    lower: Value | None = Field(None, description="Lowest value of a sample or an optimisation")
-    upper: Value | None = Field(None, description="Highest value of a sample or an optimisation")
+    lower: float | None = Field(None, ge=-LIMIT, le=LIMIT,
+                                description="Lowest value of a sample or an optimisation")
+    upper: float | None = Field(None, ge=-LIMIT, le=LIMIT,
+                                description="Highest value of a sample or an optimisation")
     count: int | None = Field(None, ge=2, le=100000, description="Grid points over lower … upper")
 
     @model_validator(mode="after")
@@ -172,8 +175,8 @@ class Constraint(_Data):
 
     figure: str = Field(min_length=1, max_length=200,
                         description="A study figure's name or a parameter's path")
-    lower: Value | None = Field(None, description="Smallest allowed value")
-    upper: Value | None = Field(None, description="Largest allowed value")
+    lower: float | None = Field(None, ge=-LIMIT, le=LIMIT, description="Smallest allowed value")
+    upper: float | None = Field(None, ge=-LIMIT, le=LIMIT, description="Largest allowed value")
 
     @model_validator(mode="after")
     def _check(self) -> Constraint:

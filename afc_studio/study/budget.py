@@ -105,7 +105,7 @@ def check_study_size(project: Project, study: Study, elements: int | None = None
 def _too_many(study: Study, count: int) -> str:
     """The refusal of a study of ``count`` cases, naming what makes them."""
     if study.sampling == "grid":
-        made = " × ".join(f"{p.grid_count()} ({p.path})" for p in study.parameters)
+        made = " × ".join(f"{p.grid_count():.4g} values of {p.path}" for p in study.parameters)
     elif study.sampling == "saltelli":
         made = f"samples = {study.samples} × (2 × {len(study.parameters)} parameters + 2)"
     else:
