@@ -276,6 +276,9 @@ class DaskExecutor(Executor):
                             return_when="FIRST_COMPLETED").done
             except TimeoutError:
                 done = set()
+            except Exception as exc:  # FuturesCancelledError: the client lost its scheduler
+                yield from self._give_up(futures, pending, _cancel_reason(exc))
+                return
             for future in done:
                 pending.discard(future)
                 yield self._result(future, futures[future])
@@ -283,9 +286,17 @@ class DaskExecutor(Executor):
             if not problem:
                 healthy = time.monotonic()
             elif time.monotonic() - healthy > LOST_AFTER_S:
-                for future in pending:
-                    yield lost(futures[future], f"not run: {problem} for {LOST_AFTER_S:g} s")
+                yield from self._give_up(futures, pending, f"{problem} for {LOST_AFTER_S:g} s")
                 return
+
+    def _give_up(self, futures: dict[Any, Batch], pending: set[Any],
+                 problem: str) -> Iterator[list[CaseResult]]:
+        """The pending batches: those that finished after all, the others as errors."""
+        for future in pending:
+            if getattr(future, "status", "") == "finished":
+                yield self._result(future, futures[future])
+            else:
+                yield lost(futures[future], f"not run: {problem}")
 
     def _trouble(self) -> str:
         """What keeps the cluster from computing now ("" when it can)."""
@@ -309,6 +320,15 @@ class DaskExecutor(Executor):
         if self._own:
             with contextlib.suppress(Exception):  # a lost scheduler: the client is closed anyway
                 self.client.close(timeout=5)
+
+
+def _cancel_reason(exc: Exception) -> str:
+    """Why Dask cancelled the study's futures, in a few words."""
+    text = str(exc)
+    if "scheduler-connection-lost" in text or "lost the connection" in text:
+        return "the Dask scheduler was lost"
+    found = re.search(r"reason: ([^\n.]{1,80})", text)
+    return f"Dask cancelled the cases ({found.group(1).strip() if found else type(exc).__name__})"
 
 
 # A scheduler's address: tcp://HOST:PORT (or HOST:PORT); HOST a name, IPv4 or [IPv6].

@@ -329,5 +329,8 @@ def test_a_lost_dask_cluster_is_reported_with_every_finished_case_written(
     assert len(statuses) == 6 and "ok" in statuses and "error" in statuses, statuses
     written = json.loads(summary.read_text())
     assert written["ok"] == statuses.count("ok") and written["error"] == statuses.count("error")
-    lost = "the Dask scheduler" if lose == "scheduler" else "the Dask cluster has no worker"
-    assert any(lost in f["message"] for f in written["failures"]), written["failures"]
+    # The last worker held the project document: Dask cancels what needs it, or finds no worker.
+    lost = ("the Dask scheduler",) if lose == "scheduler" else (
+        "the Dask cluster has no worker", "Dask cancelled the cases")
+    assert all(f["message"].startswith("not run: ") for f in written["failures"])
+    assert any(m in f["message"] for f in written["failures"] for m in lost), written["failures"]
