@@ -245,6 +245,11 @@ class Study(_Data):
             raise ValueError(
                 f"study {self.name}: figure names {names} must be unique and not parameter paths"
             )
+        if self.sampling == "grid" and (
+                boundless := [p.path for p in self.parameters
+                              if p.values is None and p.start is None and p.count is None]):
+            raise ValueError(f"study {self.name}: {boundless} need values, a range or a count for "
+                             "a grid (lower and upper alone are a sample's or an optimisation's)")
         unbounded = [p.path for p in self.parameters if p.lower is None]
         if self.sampling != "grid" and unbounded:
             raise ValueError(f"study {self.name}: {unbounded} need bounds for a {self.sampling} sample")

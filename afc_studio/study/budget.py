@@ -68,8 +68,9 @@ def optimisation_count(study: Study) -> int:
 
 
 def estimate_study(project: Project, study: Study, elements: int | None = None) -> StudyEstimate:
-    """The study's cost (see the module); raises :class:`StudyInputError` when a corner case
-    is no valid project or the run guard refuses it."""
+    """The study's cost (see the module); a corner case that is no valid project or that the
+    run guard refuses fails on its own when run, and the other corner is costed; raises
+    :class:`StudyInputError` when neither can run."""
     count = case_count(study)
     if count > MAX_CASES:  # before any case is built or assembled
         raise StudyTooLargeError(_too_many(study, count), "parameters")
@@ -77,15 +78,16 @@ def estimate_study(project: Project, study: Study, elements: int | None = None) 
     paths = [p.path for p in study.parameters]
     ends = [parameter_ends(p, study.sampling == "grid") for p in study.parameters]
     data = project.model_dump(mode="json")
-    costs = []
+    costs, refusals = [], []
     for corner in (tuple(e[0] for e in ends), tuple(e[1] for e in ends)):
-        case = apply_case(data, index, paths, corner)
+        shown = ", ".join(f"{p} = {v:g}" for p, v in zip(paths, corner, strict=True))
         try:
-            model = assemble(case, case.scenarios[index], elements)
-            costs.append(guard.check(case, model))
-        except ValueError as exc:  # the run guard's refusal names the fields
-            shown = ", ".join(f"{p} = {v:g}" for p, v in zip(paths, corner, strict=True))
-            raise StudyInputError(f"the case {shown}: {exc}", "parameters") from None
+            case = apply_case(data, index, paths, corner)
+            costs.append(guard.check(case, assemble(case, case.scenarios[index], elements)))
+        except ValueError as exc:  # that case will fail on its own; the other may be costed
+            refusals.append(f"the case {shown}: {exc}")
+    if not costs:  # no case can run: the run guard's (or the model's) reason, naming the fields
+        raise StudyInputError(refusals[0], "parameters")
     return StudyEstimate(count, optimisation_count(study), max(costs, key=lambda e: e.wall_time_s))
 
 

@@ -93,9 +93,13 @@ def test_a_study_beyond_a_week_of_computing_is_refused(make_project: Any) -> Non
         StudyRun(long, "s", elements=200, cache_dir=None)
 
 
-def test_a_corner_case_the_run_guard_refuses_is_named(make_project: Any) -> None:
-    project = make_project({"figures": FIGURES, "parameters": [
+def test_a_study_whose_cases_the_run_guard_refuses_is_refused_naming_the_case(make_project: Any) -> None:
+    one = make_project({"figures": FIGURES, "parameters": [
         {"path": "scenario.duration_s", "values": [25.0, 20000.0]}]})
+    # One corner too large: that case fails on its own when run, the other is the estimate.
+    assert StudyRun(one, "s", elements=200, cache_dir=None).estimate.case.samples == 2501
+    project = make_project({"figures": FIGURES, "parameters": [
+        {"path": "scenario.duration_s", "values": [20000.0, 30000.0]}]})
     with pytest.raises(StudyInputError, match=r"the case scenario.duration_s = 20000: .*run refused: its "
                        r"time series would take 10.1 GB \(limit 4.29 GB\)"):
         StudyRun(project, "s", elements=200, cache_dir=None)
