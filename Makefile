@@ -87,6 +87,7 @@ lint: setup
 FUZZ_PROJECTS ?= 10000
 fuzz: setup
 	QT_QPA_PLATFORM=offscreen $(BIN)/python tests/project/fuzz_projects.py $(FUZZ_PROJECTS)
+	QT_QPA_PLATFORM=offscreen $(BIN)/python tests/study/fuzz_runs.py $(FUZZ_RUNS)
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -p no:cacheprovider --hypothesis-profile=fuzz \
 	  --hypothesis-show-statistics tests/catalog/test_catalog_csv_fuzz.py
 

@@ -40,6 +40,13 @@ from hypothesis import strategies as st
 
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT))
+
+# Loaded before any case's time limit starts: on a loaded machine the first import of the
+# table and plot libraries alone takes tens of seconds, which is no hang of a case.
+import afc_studio.calibrate.fit  # noqa: E402
+import afc_studio.cli.study  # noqa: E402
+import afc_studio.study.results  # noqa: E402, F401
+
 EXAMPLES = sorted((ROOT / "resources" / "examples").glob("*.afc"))
 BASE = json.loads((ROOT / "resources" / "examples" / "sgz1000-2000.afc").read_text(encoding="utf-8"))
 TIME_LIMIT_S = 60  # per case
