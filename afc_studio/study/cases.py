@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any, Literal
@@ -73,12 +74,16 @@ def study_values(study: Study) -> list[tuple[float, ...]]:
     if study.sampling == "saltelli":
         from SALib.sample import sobol as saltelli
 
-        points = saltelli.sample(saltelli_problem(study), study.samples, seed=study.seed)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            points = saltelli.sample(saltelli_problem(study), study.samples, seed=study.seed)
         return [tuple(float(v) for v in row) for row in points]
     d = len(study.parameters)
     engine: qmc.QMCEngine = (qmc.LatinHypercube(d=d, seed=study.seed) if study.sampling == "lhs"
                              else qmc.Sobol(d=d, scramble=True, seed=study.seed))
-    unit = engine.random(study.samples)
+    with warnings.catch_warnings():  # Sobol's balance wants 2^k points; any count is the user's
+        warnings.simplefilter("ignore", UserWarning)
+        unit = engine.random(study.samples)
     lower, upper = zip(*(p.bounds() for p in study.parameters), strict=True)
     scaled = qmc.scale(unit, lower, upper)
     return [tuple(float(v) for v in row) for row in scaled]
