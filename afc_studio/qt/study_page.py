@@ -48,6 +48,7 @@ from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 from afc_studio.study import CaseResult, Executor, StudyInputError, StudyRun, default_cache_dir, make_executor
 from afc_studio.study import results as study_results
 from afc_studio.study.cases import apply_case, scenario_index
+from afc_studio.study.executor import max_workers
 from afc_studio.study.optimise import best_case
 from afc_studio.study.results import parameter_unit
 
@@ -204,8 +205,8 @@ class StudyPage(QWidget):
 
     def _run_bar(self) -> QGridLayout:
         self.workers = QSpinBox()
-        self.workers.setRange(1, 256)
-        self.workers.setValue(2)
+        self.workers.setRange(1, max_workers())  # one case fills a core; more is a cluster's job
+        self.workers.setValue(min(2, max_workers()))
         self.workers.setToolTip(self.tr("Processes of the local pool"))
         self.scheduler = QLineEdit()
         self.scheduler.setPlaceholderText(self.tr("tcp://host:8786 or a scheduler file (empty: local pool)"))
@@ -383,6 +384,8 @@ class StudyPage(QWidget):
         except (StudyInputError, OSError, ValueError) as exc:
             self.status.setText(self.tr("The study cannot run: {message}").format(message=exc))
             return False
+        if not self._confirm_long_study(run):
+            return False
         self.run, self.results, self._basis = run, [], run_basis(project)
         self._show_results(study)
         self.progress.setRange(0, len(run.cases))
@@ -394,6 +397,18 @@ class StudyPage(QWidget):
         self._update_buttons()
         self.session.states_changed.emit()
         return True
+
+    def _confirm_long_study(self, run: StudyRun) -> bool:
+        """Ask before a study estimated at more than CONFIRM_COMPUTE_S of computing."""
+        from afc_studio.study.budget import CONFIRM_COMPUTE_S
+
+        if run.estimate.compute_s <= CONFIRM_COMPUTE_S:
+            return True
+        answer = QMessageBox.question(
+            self, self.tr("Long study"),
+            self.tr("{name}: {estimate}. Run it?").format(name=run.study.name,
+                                                          estimate=run.estimate.describe()))
+        return answer == QMessageBox.StandardButton.Yes
 
     def cancel(self) -> None:
         """Stop at the next finished case; the finished cases stay."""

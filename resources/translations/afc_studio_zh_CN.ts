@@ -2444,6 +2444,14 @@ Recover them?</source>
       <translation>正在运行 {name}（{count} 个工况）…</translation>
     </message>
     <message>
+      <source>Long study</source>
+      <translation>耗时较长的研究</translation>
+    </message>
+    <message>
+      <source>{name}: {estimate}. Run it?</source>
+      <translation>{name}：{estimate}。是否运行？</translation>
+    </message>
+    <message>
       <source>Cancelling: waiting for the cases under way…</source>
       <translation>正在取消：等待进行中的工况…</translation>
     </message>
