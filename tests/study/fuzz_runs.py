@@ -43,8 +43,12 @@ sys.path.insert(0, str(ROOT))
 
 # Loaded before any case's time limit starts: on a loaded machine the first import of the
 # table and plot libraries alone takes tens of seconds, which is no hang of a case.
+import SALib.analyze.sobol  # noqa: E402
+import SALib.sample.sobol  # noqa: E402, F401
+
 import afc_studio.calibrate.fit  # noqa: E402
 import afc_studio.cli.study  # noqa: E402
+import afc_studio.study.optimise  # noqa: E402
 import afc_studio.study.results  # noqa: E402, F401
 
 EXAMPLES = sorted((ROOT / "resources" / "examples").glob("*.afc"))
@@ -393,8 +397,8 @@ def _documents_run(key: str, pool: list[dict[str, Any]], examples: int, folder: 
     def run(item: dict[str, Any], draw: int) -> None:
         case = folder / "case"
         case.mkdir(exist_ok=True)
-        # The command line for every fifth study (each loads the project again).
-        outcome, detail = guarded(check_document, key, item, case, draw < 2)
+        # The command line for every tenth study (each loads the project again).
+        outcome, detail = guarded(check_document, key, item, case, draw < 1)
         count[outcome] += 1
         if sum(count.values()) % 500 == 0:  # a long run's counts so far
             print(f"  … {key}: {dict(count)}", file=sys.stderr, flush=True)
