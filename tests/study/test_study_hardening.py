@@ -8,6 +8,7 @@ import contextlib
 import csv
 import errno
 import json
+import math
 import os
 import signal
 import subprocess
@@ -338,3 +339,45 @@ def test_a_lost_dask_cluster_is_reported_with_every_finished_case_written(
         "the Dask cluster has no worker", "Dask cancelled the cases")
     assert all(f["message"].startswith("not run: ") for f in written["failures"])
     assert any(m in f["message"] for f in written["failures"] for m in lost), written["failures"]
+
+
+# -- definitions the validation let through crashed the commands -------------------------
+def _first(data: dict[str, Any]) -> dict[str, Any]:
+    return data["studies"][0]["parameters"][0]  # type: ignore[no-any-return]
+
+
+@pytest.mark.parametrize(("edit", "field"), [
+    (lambda d: _first(d).update(stop=math.inf), "studies[0].parameters[0].stop = Infinity"),
+    (lambda d: _first(d).update(start=math.nan), "studies[0].parameters[0].start = NaN"),
+    (lambda d: _first(d).update(start=None, stop=None, step=None),
+     "a path alone varies nothing"),
+    (lambda d: d["studies"][0].update(seed=-1), "studies[0].seed = -1"),
+])
+def test_a_study_the_validation_let_through_exits_2_naming_the_field(
+        example_path: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], edit: Any,
+        field: str) -> None:
+    data = json.loads(example_path.read_text(encoding="utf-8"))
+    edit(data)
+    path = tmp_path / "p.afc"
+    path.write_text(json.dumps(data), encoding="utf-8")
+    assert main(["study", str(path), "pretension-sweep", "--quiet", "--no-cache"]) == 2
+    err = capsys.readouterr().err
+    assert field in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize(("edit", "field"), [
+    (lambda t: t[0].update(value=math.nan), "calibrations[0].targets[0].summary.value = NaN"),
+    (lambda t: t[0].update(value=math.inf), "calibrations[0].targets[0].summary.value = Infinity"),
+    (lambda t: t[0].update(tolerance=1e-300), "tolerance = 1e-300: must be at least"),
+    (lambda t: t[7].update(element=99), "calibrations[0].targets[7].element = 99: must be from 1 to"),
+])
+def test_a_calibration_the_validation_let_through_exits_2_naming_the_field(
+        example_path: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str], edit: Any,
+        field: str) -> None:
+    data = json.loads(example_path.read_text(encoding="utf-8"))
+    edit(data["calibrations"][0]["targets"])
+    path = tmp_path / "p.afc"
+    path.write_text(json.dumps(data), encoding="utf-8")
+    assert main(["calibrate", str(path), "--quiet", "--json", str(tmp_path / "r.json")]) == 2
+    err = capsys.readouterr().err
+    assert field in err and "Traceback" not in err and not (tmp_path / "r.json").exists()
