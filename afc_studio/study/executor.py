@@ -194,8 +194,8 @@ def start_worker(document: str, digest: str, parent: int) -> None:
 
 def _exit_with(parent: int) -> None:
     """End this process as soon as process ``parent`` has ended (a pidfd where Linux has
-    one, else a look twice a second; POSIX only: Windows ends a spawned pool's workers with
-    its job)."""
+    one, else a look twice a second). POSIX only: elsewhere the workers end with the pool's
+    shutdown, as before."""
     import select
 
     if os.name != "posix":  # os.kill(pid, 0) would end the process there, not look at it
