@@ -21,6 +21,7 @@ from typing import Literal
 
 from afc_studio.project.model import Project
 from afc_studio.project.study import Study
+from afc_studio.study.budget import check_study_size
 from afc_studio.study.cache import CaseCache, run_inputs
 from afc_studio.study.cases import Case, check_study, find_study, scenario_index, study_cases
 from afc_studio.study.executor import Executor, PoolExecutor
@@ -74,6 +75,8 @@ class StudyRun:
         else:
             self.study = find_study(project, study)[1]
         check_study(project, self.study)
+        # Counted and costed before a case is built: beyond the limits, refused here.
+        self.estimate = check_study_size(project, self.study, elements)
         self.project = project
         self.elements = elements
         document = project.model_dump(mode="json")
@@ -87,6 +90,7 @@ class StudyRun:
         self.cache = CaseCache(Path(folder), run_inputs(document), job_key(self.job)) if folder else None
         self.cases: list[Case] = study_cases(self.study)
         self.results: dict[int, CaseResult] = {}
+        self.warnings: list[str] = []  # what went wrong beside the cases (the cache)
         self.optimisation: dict[str, object] | None = None
         self.executor = executor  # may be set until run() starts
         self._batch_size = batch_size
@@ -150,10 +154,21 @@ class StudyRun:
         batches = [todo[k:k + size] for k in range(0, len(todo), size)]
         for batch in executor.run(self.document, self.job, batches, self._cancel):
             for result in batch:
-                if self.cache:
-                    self.cache.put(result)
+                self._keep(result)
                 self.results[result.index] = result
                 yield result
+
+    def _keep(self, result: CaseResult) -> None:
+        """Cache a finished case; a cache that cannot be written (a full disk, a file where
+        its folder should be) is given up with a warning, the study goes on."""
+        if self.cache is None:
+            return
+        try:
+            self.cache.put(result)
+        except OSError as exc:
+            self.warnings.append(f"cache {self.cache.folder}: not written ({exc.strerror or exc}); "
+                                 "the rest of the cases are not cached")
+            self.cache = None
 
     def _optimise(self, executor: Executor) -> Iterator[CaseResult]:
         """The optimisation in a thread of its own (scipy calls back; this generator yields)."""
