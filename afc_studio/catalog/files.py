@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from afc_studio.atomic import atomic_output
+from afc_studio.files_policy import InputError, neutralise, read_bytes, unneutralise
 from afc_studio.catalog.records import (
     CatalogRecord,
     RecordError,
@@ -37,10 +38,6 @@ from afc_studio.catalog.records import (
 
 # Columns the caller sets, not the file.
 _ASSIGNED = ("id", "source")
-# Leading characters that make a spreadsheet evaluate a cell (OWASP "CSV injection"), and the
-# quote that neutralises them.
-FORMULA_STARTS = ("=", "+", "-", "@", "\t", "\r")
-_QUOTE = "'"
 # Larger files are refused before reading: a catalog CSV is kilobytes, /dev/zero is endless.
 MAX_FILE_BYTES = 20_000_000
 
@@ -69,16 +66,6 @@ def _whole_fields(kind: str) -> set[str]:
     """Fields holding whole numbers: their cells become ``int`` (``2`` and ``2.0`` alike)."""
     hints = _hints(kind)
     return {name for name in [*csv_columns(kind), *record_type(kind).LEGACY_FIELDS] if hints[name] is int}
-
-
-def neutralise(text: str) -> str:
-    """A text cell as written to CSV: a leading ``'`` if a spreadsheet would take it for a formula."""
-    return _QUOTE + text if text.startswith((*FORMULA_STARTS, _QUOTE)) else text
-
-
-def unneutralise(cell: str) -> str:
-    """The text :func:`neutralise` was given (a hand-typed ``'abc`` stays as it is)."""
-    return cell[1:] if cell.startswith(_QUOTE) and cell[1:].startswith((*FORMULA_STARTS, _QUOTE)) else cell
 
 
 def _no_constant(name: str) -> float:
@@ -182,17 +169,14 @@ def _as_typed(problem: str, row: dict[str, str]) -> str:
 
 
 def _read_text(path: Path) -> str:
-    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES`; RecordError if not."""
+    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES` (the input policy
+    of :mod:`afc_studio.files_policy`); RecordError if not."""
+    if not path.exists() and not path.is_symlink():
+        raise RecordError([f"{path}: cannot read the file (it is missing)"])
     try:
-        if not path.is_file():
-            what = "a folder" if path.is_dir() else "not a regular file" if path.exists() else "missing"
-            raise RecordError([f"{path}: cannot read the file (it is {what})"])
-        if path.stat().st_size > MAX_FILE_BYTES:
-            raise RecordError([f"{path}: the file is larger than {MAX_FILE_BYTES // 1_000_000} MB; "
-                               "a catalog file is far smaller, is it the right one?"])
-        data = path.read_bytes()
-    except OSError as exc:
-        raise RecordError([f"{path}: cannot read the file ({exc.strerror})"]) from None
+        data = read_bytes(path, "a catalog file", MAX_FILE_BYTES)
+    except InputError as exc:
+        raise RecordError([str(exc)]) from None
     try:
         return data.decode("utf-8-sig")
     except UnicodeDecodeError as exc:

@@ -11,7 +11,6 @@ from __future__ import annotations
 import json
 import os
 import re
-import stat
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -19,6 +18,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from afc_studio.atomic import atomic_write_text
+from afc_studio.files_policy import InputError, read_text, too_deep
 from afc_studio.project.model import (
     SCHEMA_VERSION,
     Conveyor,
@@ -199,44 +199,18 @@ def migrate(data: dict[str, Any], version: int, source: str = "project") -> dict
 
 
 def _read_text(path: Path) -> str:
-    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES`; ProjectError if not."""
+    """The UTF-8 text of a regular file of at most :data:`MAX_FILE_BYTES` (the input policy
+    of :mod:`afc_studio.files_policy`); ProjectError if not."""
     try:
-        info = path.stat()
-        if not stat.S_ISREG(info.st_mode):
-            what = "a folder" if stat.S_ISDIR(info.st_mode) else (
-                "a FIFO" if stat.S_ISFIFO(info.st_mode) else "a device or other special file")
-            raise ProjectError(f"{path}: cannot read the file: it is {what}, not a project file")
-        if info.st_size > MAX_FILE_BYTES:
-            raise ProjectError(f"{path}: the file is {info.st_size / 1e6:.0f} MB, larger than "
-                               f"{MAX_FILE_BYTES // 1_000_000} MB; a project is far smaller, is it "
-                               "the right file?")
-        with path.open("rb") as handle:
-            raw = handle.read(MAX_FILE_BYTES + 1)
-    except OSError as exc:
-        raise ProjectError(f"{path}: cannot read the file ({exc.strerror})") from None
-    if len(raw) > MAX_FILE_BYTES:  # it grew while being read
-        raise ProjectError(f"{path}: the file is larger than {MAX_FILE_BYTES // 1_000_000} MB")
-    try:
-        return raw.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = raw[: exc.start].count(b"\n") + 1
-        raise ProjectError(f"{path}: not a text file (an .afc project is UTF-8 JSON; byte "
-                           f"{exc.start} on line {line} is not UTF-8)") from None
+        return read_text(path, "a project file", MAX_FILE_BYTES)
+    except InputError as exc:
+        raise ProjectError(str(exc)) from None
 
 
 def _too_deep(data: Any) -> str | None:
-    """The path of a place nested deeper than :data:`MAX_DEPTH` (``""`` for the top), or None;
-    without recursion."""
-    stack: list[tuple[Any, tuple[int | str, ...]]] = [(data, ())]
-    while stack:
-        item, loc = stack.pop()
-        if len(loc) >= MAX_DEPTH and isinstance(item, dict | list):
-            return field_path(loc[:4]) + ("…" if len(loc) > 4 else "")
-        if isinstance(item, dict):
-            stack.extend((child, (*loc, str(key))) for key, child in item.items())
-        elif isinstance(item, list):
-            stack.extend((child, (*loc, k)) for k, child in enumerate(item))
-    return None
+    """The path of a place nested deeper than :data:`MAX_DEPTH` (``""`` for the top), or None."""
+    loc = too_deep(data, MAX_DEPTH)
+    return None if loc is None else field_path(loc[:4]) + ("…" if len(loc) > 4 else "")
 
 
 def load_project(path: str | os.PathLike[str]) -> Project:
