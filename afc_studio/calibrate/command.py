@@ -11,13 +11,15 @@ from __future__ import annotations
 import json
 import os
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from pathlib import Path
 
 from afc_studio.atomic import atomic_write_text
 from afc_studio.calibrate.fit import MAX_ITERATIONS, Fit, Iteration, calibrate
-from afc_studio.project.calibration import CalibrationResult
+from afc_studio.calibrate.targets import series_path
+from afc_studio.project.calibration import CalibrationResult, SeriesTarget
 from afc_studio.project.io import load_project, save_project
+from afc_studio.project.model import Project
 
 
 def progress_line(it: Iteration) -> str:
@@ -48,6 +50,16 @@ def report_json(name: str, project_path: str, result: CalibrationResult) -> str:
     return json.dumps(data, indent=2, ensure_ascii=False) + "\n"
 
 
+def measured_inputs(project: Project, base_dir: Path, calibration: str | None = None) -> list[Path]:
+    """The measured files the calibration ``calibration`` (default: the first; every one when
+    the name is not the project's) reads: inputs, which no output may overwrite. A file named
+    outside ``base_dir`` raises :class:`CalibrationInputError`."""
+    chosen = [c for c in project.calibrations if c.name == calibration] or project.calibrations
+    if calibration is None:
+        chosen = chosen[:1]
+    return [series_path(t, base_dir) for c in chosen for t in c.targets if isinstance(t, SeriesTarget)]
+
+
 def calibrate_file(
     path: str | os.PathLike[str],
     calibration: str | None = None,
@@ -56,15 +68,17 @@ def calibrate_file(
     progress: Callable[[Iteration], None] | None = None,
     cancel: threading.Event | None = None,
     max_iterations: int = MAX_ITERATIONS,
+    chosen: Collection[Path] = (),
 ) -> Fit:
     """Fit a project file's calibration (default: its first); write the calibrated project
     (the fitted values, the result in its calibration, an entry in its notes) to ``output``
-    and the report to ``report`` when given. Raises ``ProjectError`` or
+    and the report to ``report`` when given. Measured files are read from the project's
+    folder (or are among the files the user ``chosen``). Raises ``ProjectError`` or
     ``CalibrationInputError`` for bad input, before any file is written."""
     source = Path(path)
     project = load_project(source)
     fit = calibrate(project, calibration, base_dir=source.parent, progress=progress, cancel=cancel,
-                    max_iterations=max_iterations)
+                    max_iterations=max_iterations, chosen=chosen)
     entry = notes_entry(fit.name, fit.result)
     fit.project.notes = f"{fit.project.notes.rstrip()}\n\n{entry}" if fit.project.notes.strip() else entry
     if output is not None:

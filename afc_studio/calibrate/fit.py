@@ -15,7 +15,7 @@ import math
 import os
 import threading
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Collection, Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from datetime import UTC, datetime
@@ -34,7 +34,13 @@ from afc_studio.calibrate.parameters import (
     rebase,
 )
 from afc_studio.calibrate.report import build_result
-from afc_studio.calibrate.targets import MeasuredSeries, load_series, series_residuals, target_value
+from afc_studio.calibrate.targets import (
+    MeasuredSeries,
+    load_series,
+    read_series_file,
+    series_residuals,
+    target_value,
+)
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.simulation import SolverError, simulate
 from afc_studio.evaluate.summary import summarize
@@ -85,7 +91,8 @@ class _CancelledError(Exception):
 class Problem:
     """Parameters → engine runs → weighted residuals, counting runs (thread-safe)."""
 
-    def __init__(self, project: Project, calibration: Calibration, base_dir: Path) -> None:
+    def __init__(self, project: Project, calibration: Calibration, base_dir: Path,
+                 chosen: Collection[Path] = ()) -> None:
         self.project, self.calibration = project, calibration
         self.parameters = calibration.parameters
         check_parameters(project, self.parameters)
@@ -110,6 +117,9 @@ class Problem:
         self.best: tuple[float, np.ndarray] = (math.inf, self.to_unit(self.initial))
         self.series: dict[int, MeasuredSeries] = {}
         self._base_dir = base_dir
+        # The measured files are read (and checked) before any run: a bad one costs nothing.
+        self._tables = {k: read_series_file(t, base_dir, chosen)
+                        for k, t in enumerate(calibration.targets) if isinstance(t, SeriesTarget)}
 
     def to_unit(self, values: np.ndarray) -> np.ndarray:
         return np.asarray(np.clip((values - self.lower) / self.width, 0.0, 1.0))
@@ -137,7 +147,7 @@ class Problem:
             result = results[t.scenario]
             if isinstance(t, SeriesTarget):
                 if k not in self.series:
-                    self.series[k] = load_series(t, self._base_dir, result.units)
+                    self.series[k] = load_series(t, self._base_dir, result.units, self._tables[k])
                 out.append(series_residuals(result, t, self.series[k]))
             else:
                 out.append(target_value(t, result, summaries.get(t.scenario)))
@@ -189,16 +199,18 @@ def calibrate(
     progress: Callable[[Iteration], None] | None = None,
     cancel: threading.Event | None = None,
     max_iterations: int = MAX_ITERATIONS,
+    chosen: Collection[Path] = (),
 ) -> Fit:
     """Fit the calibration's parameters (by name, given, or the project's first).
 
-    ``base_dir``: where relative measured-series files are; ``workers``: threads for the
+    ``base_dir``: the project's folder, where its measured-series files are (a file named
+    outside it is refused, unless it is one the user ``chosen`` in a dialog); ``workers``: threads for the
     Jacobian's runs (default: the CPU count); ``progress`` is called after each iteration;
     setting ``cancel`` stops the fit at the next run and returns the best point found.
     Raises :class:`CalibrationInputError` naming the field when the calibration cannot run.
     """
     cal = _choose(project, calibration)
-    problem = Problem(project, cal, Path(base_dir))
+    problem = Problem(project, cal, Path(base_dir), chosen)
     if cancel is not None:
         problem.cancel = cancel
     started = time.perf_counter()

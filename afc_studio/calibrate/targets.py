@@ -2,22 +2,25 @@
 
 Summary figures are addressed by their JSON key path (``steady.motor_power_pct_rated[0]``),
 so a plain dict and a typed summary with ``to_json()`` both work. Measured series are read
-once from CSV, converted to the unit of the model's signal and resampled with it onto an
+once (:mod:`afc_studio.calibrate.measured`, from the project's folder or a file the user
+chose), converted to the unit of the model's signal and resampled with it onto an
 even grid over the window.
 """
 
 from __future__ import annotations
 
-import csv
 import math
+from collections.abc import Collection
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from afc_studio.calibrate.measured import MeasuredFileError, MeasuredTable, read_table
 from afc_studio.calibrate.parameters import CalibrationInputError, parse_path
 from afc_studio.engine.result import SimulationResult
+from afc_studio.files_policy import InputError, inside
 from afc_studio.project.calibration import SeriesTarget, SignalTarget, SummaryTarget
 
 # Units a measured column may use: (dimension, factor to the dimension's base unit).
@@ -101,37 +104,48 @@ def _conversion(unit: str, to: str, what: str) -> float:
     return fa / fb
 
 
-def load_series(target: SeriesTarget, base_dir: Path, signal_units: dict[str, str]) -> MeasuredSeries:
-    """Read the target's CSV (header row of names, then numbers), converted to model units."""
-    path = base_dir / target.file
+def series_path(target: SeriesTarget, base_dir: Path, chosen: Collection[Path] = ()) -> Path:
+    """The measured file of a series target: inside the project's folder ``base_dir`` (an
+    absolute path or one leading out of it is refused, :mod:`afc_studio.files_policy`), or one
+    of the files the user ``chosen`` explicitly (in a dialog) wherever it is."""
+    named = Path(target.file)
+    wanted = named if named.is_absolute() else Path(base_dir) / named
+    for path in chosen:
+        if Path(path).resolve() == wanted.resolve():
+            return Path(path)
     try:
-        with open(path, newline="", encoding="utf-8") as handle:
-            rows = list(csv.reader(handle))
-    except OSError as exc:
-        raise CalibrationInputError(f"{target.name}: cannot read {path} ({exc.strerror})", "file") from None
-    if len(rows) < 3:
-        raise CalibrationInputError(f"{target.name}: {path} needs a header and at least two rows", "file")
-    header = [h.strip() for h in rows[0]]
+        return inside(base_dir, target.file, f"{target.name}: file")
+    except InputError as exc:
+        raise CalibrationInputError(str(exc), "file") from None
+
+
+def read_series_file(target: SeriesTarget, base_dir: Path, chosen: Collection[Path] = ()) -> MeasuredTable:
+    """The measured file of a series target, read and checked (see :func:`series_path`)."""
+    path = series_path(target, base_dir, chosen)
     try:
-        table = np.array([[float(c) for c in row] for row in rows[1:] if row], dtype=float)
-    except ValueError as exc:
-        raise CalibrationInputError(f"{target.name}: {path}: {exc}", "file") from None
+        table = read_table(path, target.time_column)
+    except MeasuredFileError as exc:
+        raise CalibrationInputError(f"{target.name}: {exc}", "file") from None
+    for c in target.columns:
+        if c.column not in table.header:
+            raise CalibrationInputError(f"{target.name}: {path} has no column {c.column!r}", "columns")
+    return table
 
-    def column(name: str) -> np.ndarray:
-        if name not in header:
-            raise CalibrationInputError(f"{target.name}: {path} has no column {name!r}", "columns")
-        return table[:, header.index(name)]
 
-    time = column(target.time_column)
-    if np.any(np.diff(time) <= 0):
-        raise CalibrationInputError(f"{target.name}: {target.time_column} must rise", "time_column")
+def load_series(target: SeriesTarget, base_dir: Path, signal_units: dict[str, str],
+                table: MeasuredTable | None = None) -> MeasuredSeries:
+    """The target's measured columns converted to model units (``table``: the file already
+    read by :func:`read_series_file`, else it is read now)."""
+    if table is None:
+        table = read_series_file(target, base_dir)
     columns = []
     for c in target.columns:
         if c.signal not in signal_units:
             raise CalibrationInputError(f"{target.name}: no model signal {c.signal!r}", "columns")
         factor = _conversion(c.unit, signal_units[c.signal], f"{target.name}: column {c.column}")
-        columns.append(MeasuredColumn(c.signal, c.element, column(c.column) * factor, c.tolerance * factor))
-    return MeasuredSeries(time, columns)
+        columns.append(MeasuredColumn(c.signal, c.element, table.column(c.column) * factor,
+                                      c.tolerance * factor))
+    return MeasuredSeries(table.column(target.time_column), columns)
 
 
 def series_residuals(result: SimulationResult, target: SeriesTarget, measured: MeasuredSeries) -> np.ndarray:

@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
+import signal
 import sys
+import threading
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
-from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths
+from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths, load, write_output
 
 
 def register(subparsers: Any) -> None:
@@ -33,34 +37,37 @@ def register(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     from afc_studio.calibrate import CalibrationInputError, Iteration, calibrate_file, progress_line
+    from afc_studio.calibrate.command import measured_inputs
     from afc_studio.engine.simulation import SolverError
     from afc_studio.project import ProjectError
 
     if args.max_iterations < 1:
         raise UsageError(f"--max-iterations = {args.max_iterations}: must be at least 1")
-    check_paths({"--output": args.output, "--json": args.json}, (args.project,))
+    outputs = {"--output": args.output, "--json": args.json}
+    check_paths(outputs, (args.project,))
+    try:  # the measured files are inputs too: no output may overwrite them
+        measured = measured_inputs(load(args.project), args.project.parent, args.calibration)
+    except CalibrationInputError as exc:
+        raise UsageError(_named(exc)) from None
+    check_paths(outputs, (args.project, *measured))
 
     def progress(it: Iteration) -> None:
         if not args.quiet:
             print(progress_line(it), file=sys.stderr)
 
+    cancel = threading.Event()
     try:
-        fit = calibrate_file(args.project, args.calibration, args.output, args.json, progress,
-                             max_iterations=args.max_iterations)
+        with _ctrl_c_cancels(cancel):
+            fit = calibrate_file(args.project, args.calibration, None, None, progress, cancel,
+                                 max_iterations=args.max_iterations)
     except CalibrationInputError as exc:
-        named = exc.field and exc.field not in str(exc)
-        raise UsageError(f"{exc.field}: {exc}" if named else str(exc)) from None
+        raise UsageError(_named(exc)) from None
     except ProjectError as exc:
         raise UsageError(str(exc)) from None
     except SolverError as exc:
         print(f"afc-studio: calibrate: {exc}", file=sys.stderr)
         return EXIT_FAILURE
-    except OSError as exc:  # the output policy's message and code: 1 disk full, 2 bad path
-        from afc_studio.outputs import write_error
-
-        error = write_error("output", Path(exc.filename or args.output or args.json), exc)
-        print(f"afc-studio: {error}", file=sys.stderr)
-        return error.code
+    written = _write_outputs(args, fit)
     r = fit.result
     if not args.quiet:
         print(f"{fit.name}: {r.status} after {r.iterations} iterations, {r.runs} runs, "
@@ -73,4 +80,46 @@ def run(args: argparse.Namespace) -> int:
     for t in r.targets:
         shown = f"{t.model:.6g} (target {t.target:g} ± {t.tolerance:g})" if t.model is not None else "series"
         print(f"{t.name} [{t.scenario}]: {shown}, residual {t.residual:+.4g}")
-    return EXIT_OK if fit.ok else EXIT_FAILURE
+    return max(EXIT_OK if fit.ok else EXIT_FAILURE, written)
+
+
+def _named(exc: Any) -> str:
+    """A calibration's input error with its field in front when the message does not name it."""
+    return f"{exc.field}: {exc}" if exc.field and exc.field not in str(exc) else str(exc)
+
+
+@contextlib.contextmanager
+def _ctrl_c_cancels(cancel: threading.Event) -> Iterator[None]:
+    """The first Ctrl-C stops the fit at its next engine run (the best point so far is then
+    written); a second one stops at once."""
+    def stop(signum: int, frame: Any) -> None:
+        if cancel.is_set():
+            raise KeyboardInterrupt
+        cancel.set()
+        print("afc-studio: calibrate: interrupted (Ctrl-C): stopping after the engine run under "
+              "way; the best point so far is written (Ctrl-C again stops at once)", file=sys.stderr)
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, stop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _write_outputs(args: argparse.Namespace, fit: Any) -> int:
+    """``-o`` and ``--json``, each on its own (one failing does not keep the other from being
+    written): the worst exit code of the two, 0 when both were written."""
+    from afc_studio.atomic import atomic_write_text
+    from afc_studio.calibrate.command import report_json
+    from afc_studio.project.io import save_project
+
+    codes = [EXIT_OK]
+    if args.output is not None:
+        codes.append(write_output("--output", args.output, lambda: save_project(fit.project, args.output)))
+    if args.json is not None:
+        text = report_json(fit.name, str(args.project), fit.result)
+        codes.append(write_output("--json", args.json, lambda: atomic_write_text(args.json, text)))
+    return max(codes)

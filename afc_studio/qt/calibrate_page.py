@@ -58,10 +58,13 @@ POLL_S = 0.05  # how often the task looks for a cancel while the fit computes
 
 
 def fit_task(
-    state: TaskState, project: Project, calibration: Calibration, base_dir: Path, max_iterations: int
+    state: TaskState, project: Project, calibration: Calibration, base_dir: Path, max_iterations: int,
+    chosen: tuple[Path, ...] = (),
 ) -> Generator[Iteration, None, Fit | None]:
     """The fit on its own thread, relayed: yields each :class:`Iteration`, returns the Fit.
-    A cancel stops the fit at its next engine run; the Fit then holds the best point."""
+    A cancel stops the fit at its next engine run; the Fit then holds the best point.
+    ``chosen``: the measured files the user picked in this session (read wherever they are;
+    any other file the calibration names must lie in the project's folder ``base_dir``)."""
     progress: queue.Queue[Iteration | None] = queue.Queue()
     cancel = threading.Event()
     outcome: dict[str, Any] = {}
@@ -69,7 +72,7 @@ def fit_task(
     def work() -> None:
         try:
             outcome["fit"] = calibrate(project, calibration, base_dir=base_dir, progress=progress.put,
-                                       cancel=cancel, max_iterations=max_iterations)
+                                       cancel=cancel, max_iterations=max_iterations, chosen=chosen)
         except Exception as exc:  # handed to the task thread, which reports it
             outcome["error"] = exc
         finally:
@@ -108,6 +111,7 @@ class CalibratePage(QWidget):
         self.setWindowTitle(self.tr("Calibrate — AFC Studio"))
         self.session, self.document = session, session.document
         self.runner = TaskRunner("calibrate", self)
+        self.chosen_files: set[Path] = set()  # measured files the user picked in a dialog
         self.fit: Fit | None = None
         self._ran: Calibration | None = None  # the calibration of self.fit
         self.parameters = ParameterTable(self.document)
@@ -294,6 +298,7 @@ class CalibratePage(QWidget):
         dialog = MeasuredDialog(self.document.project, self.document.path, self)
         if dialog.choose_file() and dialog.exec():
             target, measured = dialog.result_target({t.name for t in self.targets.targets})
+            self.chosen_files.add(measured.file.path.resolve())  # the user's own choice
             self.targets.add(target)
             self.session.measured.set(measured)
 
@@ -315,7 +320,8 @@ class CalibratePage(QWidget):
         self.apply_button.setEnabled(False)
         self.status.setText(self.tr("Fitting: each iteration runs every scenario the targets name…"))
         self.runner.start(fit_task, self.document.project, calibration,
-                          path.parent if path else Path.cwd(), self.max_iterations.value())
+                          path.parent if path else Path.cwd(), self.max_iterations.value(),
+                          tuple(self.chosen_files))
 
     def _on_iteration(self, it: Iteration) -> None:
         self.result.add_iteration(self.iterations, it, self.parameters.parameters)

@@ -1,16 +1,15 @@
-"""Measured time series of the session: a CSV read once, its columns mapped to model signals,
+"""Measured time series of the session: a CSV or .xlsx file read once, its columns mapped to model signals,
 overlaid as dashed curves on the plots of stage 2 and stage 3 and used by calibrations.
 
-A file has a header row of names (a unit may follow in brackets, ``power (kW)``, or as the
-name's last word, ``power_kW``), a time column in s and numeric rows. Each column used is
+A file has a header row of names (a unit may follow in brackets, ``power (kW)`` or
+``power [kW]``, or as the name's last word, ``power kW`` or ``power_kW``), a time column in s
+and numeric rows; :mod:`afc_studio.calibrate.measured` reads it. Each column used is
 mapped to a model signal (``head_motor_power``, ``tension`` of a volume, …) in a unit of
 :data:`afc_studio.calibrate.targets.UNITS`; an overlay converts it to the plot's unit.
 """
 
 from __future__ import annotations
 
-import csv
-import re
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,6 +19,7 @@ import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QObject, Signal
 
+from afc_studio.calibrate.measured import column_unit, read_table
 from afc_studio.calibrate.targets import UNITS
 from afc_studio.qt.plots import add_curve, drive_text
 
@@ -48,23 +48,6 @@ def model_signals(drives: Sequence[str]) -> list[tuple[str, str, str, bool]]:
                    for signal, label, unit, per in CHAIN_SIGNALS]
 
 
-_BRACKETED = re.compile(r"^(.*?)\s*[\(\[]([^\)\]]+)[\)\]]\s*$")
-# Unit spellings of column names (``power_kW``, ``speed_rpm``): the last word of the name.
-_SUFFIXES = {"kW": "kW", "W": "W", "MW": "MW", "kN": "kN", "N": "N", "Nm": "N·m", "kNm": "kN·m",
-             "rpm": "r/min", "A": "A", "m_s": "m/s", "t_h": "t/h", "s": "s"}
-
-
-def column_unit(name: str) -> tuple[str, str]:
-    """(name without its unit, unit or "") from a header cell."""
-    bracketed = _BRACKETED.match(name)
-    if bracketed:
-        return bracketed.group(1), bracketed.group(2).strip()
-    for suffix, unit in sorted(_SUFFIXES.items(), key=lambda s: -len(s[0])):
-        if name.endswith("_" + suffix):
-            return name[: -len(suffix) - 1], unit
-    return name, ""
-
-
 @dataclass
 class MeasuredFile:
     """The numbers of a CSV file: ``columns[name]`` against ``time`` (s)."""
@@ -77,29 +60,14 @@ class MeasuredFile:
 
 
 def read_measured(path: str | Path, time_column: str | None = None) -> MeasuredFile:
-    """Read a measured CSV; the time column is ``time_column`` or the first. Raises ValueError
-    (or OSError) saying what is wrong with the file."""
-    source = Path(path)
-    with open(source, newline="", encoding="utf-8-sig") as handle:
-        rows = [row for row in csv.reader(handle) if row]
-    if len(rows) < 3:
-        raise ValueError(f"{source.name}: needs a header row and at least two rows of numbers")
-    header = [h.strip() for h in rows[0]]
-    try:
-        table = np.array([[float(c) for c in row] for row in rows[1:]], dtype=float)
-    except ValueError as exc:
-        raise ValueError(f"{source.name}: {exc}") from None
-    if table.shape[1] != len(header):
-        raise ValueError(f"{source.name}: rows must have one number per header name")
-    time_column = time_column or header[0]
-    if time_column not in header:
-        raise ValueError(f"{source.name}: no column {time_column!r}")
-    time = table[:, header.index(time_column)]
-    if np.any(np.diff(time) <= 0):
-        raise ValueError(f"{source.name}: the time column {time_column!r} must rise")
-    columns = {h: table[:, k] for k, h in enumerate(header) if h != time_column}
+    """Read a measured CSV or .xlsx file (:func:`afc_studio.calibrate.measured.read_table`:
+    delimiter and decimal comma detected, units from the header); the time column is
+    ``time_column`` or the first. Raises ValueError saying what is wrong with the file."""
+    table = read_table(path, time_column)
+    time_column = time_column or table.header[0]
+    columns = {h: table.column(h) for h in table.header if h != time_column}
     units = {h: column_unit(h)[1] for h in columns}
-    return MeasuredFile(source, time_column, time, columns, units)
+    return MeasuredFile(table.path, time_column, table.column(time_column), columns, units)
 
 
 @dataclass(frozen=True)

@@ -30,7 +30,7 @@ from afc_studio.project.calibration import SeriesColumn, SeriesTarget
 from afc_studio.project.model import Project
 from afc_studio.qt.measured import Mapping, MeasuredFile, MeasuredSet, model_signals, read_measured
 
-CSV_FILTER = "CSV (*.csv);;All files (*)"
+CSV_FILTER = "Measured data (*.csv *.txt *.xlsx *.xlsm);;All files (*)"
 
 _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
 
