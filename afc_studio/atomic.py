@@ -58,31 +58,45 @@ def remove_stale_temporaries(path: str | os.PathLike[str]) -> list[Path]:
     return removed
 
 
-@contextmanager
-def atomic_output(path: str | os.PathLike[str]) -> Iterator[Path]:
-    """Yield a temporary path beside ``path``; on success it replaces ``path`` in one rename.
-
-    For writers that want a file name of their own (savemat, reportlab, matplotlib)."""
+def temporary_beside(path: str | os.PathLike[str]) -> Path:
+    """A new empty temporary file beside ``path``, named as this module's (stale ones of a
+    crashed write of ``path`` removed first); :func:`commit` puts it in place."""
     path = Path(path)
     remove_stale_temporaries(path)
     fd, tmp = tempfile.mkstemp(prefix=f"{_temp_prefix(path)}{os.getpid()}-", suffix=".tmp",
                                dir=path.parent)
     os.close(fd)
+    return Path(tmp)
+
+
+def commit(tmp: Path, path: str | os.PathLike[str]) -> None:
+    """Replace ``path`` by the complete temporary file ``tmp`` in one rename (flushed to the
+    disk first, with the old file's mode, else what open() would give)."""
+    path = Path(path)
+    with open(tmp, "rb+") as handle:
+        os.fsync(handle.fileno())
+    # mkstemp makes the file private; keep the old file's mode, else what open() gives.
+    if path.exists():
+        mode = path.stat().st_mode & 0o777
+    else:
+        umask = os.umask(0)
+        os.umask(umask)
+        mode = 0o666 & ~umask
+    os.chmod(tmp, mode)
+    os.replace(tmp, path)
+
+
+@contextmanager
+def atomic_output(path: str | os.PathLike[str]) -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; on success it replaces ``path`` in one rename.
+
+    For writers that want a file name of their own (savemat, reportlab, matplotlib)."""
+    tmp = temporary_beside(path)
     try:
-        yield Path(tmp)
-        with open(tmp, "rb+") as handle:
-            os.fsync(handle.fileno())
-        # mkstemp makes the file private; keep the old file's mode, else what open() gives.
-        if path.exists():
-            mode = path.stat().st_mode & 0o777
-        else:
-            umask = os.umask(0)
-            os.umask(umask)
-            mode = 0o666 & ~umask
-        os.chmod(tmp, mode)
-        os.replace(tmp, path)
+        yield tmp
+        commit(tmp, path)
     except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        tmp.unlink(missing_ok=True)
         raise
 
 

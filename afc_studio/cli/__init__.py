@@ -35,6 +35,7 @@ from afc_studio.cli import (
     warm,
 )
 from afc_studio.cli.common import EXIT_BAD_INPUT, EXIT_FAILURE, EXIT_OK, SafeStream, UsageError
+from afc_studio.outputs import release_outputs
 
 __all__ = ["EXIT_BAD_INPUT", "EXIT_FAILURE", "EXIT_OK", "UsageError", "build_parser", "main"]
 
@@ -66,6 +67,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return _main(argv)
     finally:
+        release_outputs()  # the outputs claimed by the command's output policy
         sys.stdout, sys.stderr = streams
 
 

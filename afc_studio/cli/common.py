@@ -10,7 +10,7 @@ from collections.abc import Callable, Mapping
 from pathlib import Path
 from typing import Any
 
-from afc_studio.outputs import OutputError, check_outputs, write_error
+from afc_studio.outputs import OutputError, check_outputs, claim_outputs, write_error
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -20,10 +20,12 @@ class UsageError(Exception):
 
 
 def check_paths(outputs: Mapping[str, Path | None], inputs: tuple[Path, ...] = ()) -> None:
-    """The output policy before anything is computed: each output (option → path) writable
-    and none an input or another output; else a :class:`UsageError` naming both."""
+    """The output policy before anything is computed: each output (option → path) writable,
+    none an input or another output, none being written by another process (each is claimed
+    until the command ends); else a :class:`UsageError` naming both."""
     try:
         check_outputs(outputs, inputs)
+        claim_outputs(outputs)
     except OutputError as exc:
         raise UsageError(str(exc)) from None
 
@@ -82,7 +84,8 @@ def run_with_progress(
     """Run one scenario with a progress bar on stderr: (the Simulation, whether it finished
     without a solver failure or Ctrl-C; its result holds what was computed either way). Bad
     input and a run beyond the run guard's limits raise :class:`UsageError`. With ``store``
-    the run streams to that result store; ``on_chunk(sim, chunk)`` sees each chunk as it comes."""
+    the run streams to that result store (one that cannot be written stops the run: see
+    :meth:`Simulation.store_failed`); ``on_chunk(sim, chunk)`` sees each chunk as it comes."""
     from afc_studio.engine.guard import CONFIRM_WALL_TIME_S
     from afc_studio.engine.simulation import Simulation, SolverError
 
@@ -102,6 +105,12 @@ def run_with_progress(
     except SolverError as exc:
         bar.close()
         print(f"afc-studio: {sim.scenario.name}: {exc}", file=sys.stderr)
+        return sim, False
+    except OSError as exc:  # the store could not be written: the caller reports it
+        if store is None:
+            raise
+        bar.close()
+        sim.store_failed(exc)
         return sim, False
     except KeyboardInterrupt:
         bar.close()

@@ -45,6 +45,7 @@ def run(args: argparse.Namespace) -> int:
     check_paths(outputs, (args.project,))
     project = load(args.project)
     online: list[Any] = []  # a stored run's summary, computed while it streams
+    last: list[Any] = []  # its last chunk: what the summary stands on if the store fails
 
     def feed(running: Any, chunk: Any) -> None:
         if not online:
@@ -52,19 +53,28 @@ def run(args: argparse.Namespace) -> int:
 
             online.append(OnlineSummary(running.meta))
         online[0].add(chunk)
+        last[:] = [chunk]
 
     sim, ok = run_with_progress(project, args.scenario, args.elements, args.quiet,
                                 store=args.store, on_chunk=feed if args.store else None)
     code = EXIT_OK if ok else EXIT_FAILURE
     result = sim.result()
-    if len(result) == 0:
+    if sim.store_error is not None:  # a full disk: the other outputs from what was computed
+        print(f"afc-studio: {sim.scenario.name}: --store {args.store}: {sim.message}; an earlier "
+              "store of that name is left as it was", file=sys.stderr)
+        code = EXIT_FAILURE
+    if len(result) == 0 and not last:
         if args.summary or args.timeseries:
             print(f"afc-studio: {sim.scenario.name}: no sample was computed "
                   f"({sim.message or sim.status}); nothing written", file=sys.stderr)
         return EXIT_FAILURE
     computed = None
     if online:
-        computed = online[0].summary(result.meta, lambda j: result.element_blocks("tension", j + 1))[0]
+        history = (lambda j: result.element_blocks("tension", j + 1)) if len(result) else None
+        computed = online[0].summary(sim.meta if len(result) == 0 else result.meta, history)[0]
+    if len(result) == 0:  # the store failed: the summary's own figures, from the last chunk's meta
+        last[0].meta = sim.meta
+        result = last[0]
     summary = summary_document(result, summary=computed)
     if code != EXIT_OK:
         summary["failure"] = sim.message
@@ -74,7 +84,10 @@ def run(args: argparse.Namespace) -> int:
         text = json.dumps(summary, indent=2, allow_nan=False) + "\n"
         written.append(write_output("--summary", args.summary,
                                     lambda: atomic_write_text(args.summary, text)))
-    if args.timeseries:
+    if args.timeseries and sim.store_error is not None:
+        print(f"afc-studio: --timeseries {args.timeseries}: not written: the series were in the "
+              "store that could not be written", file=sys.stderr)
+    elif args.timeseries:
         written.append(write_output("--timeseries", args.timeseries,
                                     lambda: write_csv(result, args.timeseries)))
     if not args.quiet and code == EXIT_OK:

@@ -86,6 +86,7 @@ class Simulation:
         self._result: SimulationResult | None = None
         self._writer: StoreWriter | None = None
         self._stored: StoredResult | None = None
+        self.store_error: OSError | None = None  # why the store could not be written
         self._last_time = 0.0
         self._cancel = threading.Event()
         self.status = "not started"
@@ -102,6 +103,19 @@ class Simulation:
         so that :meth:`result` says so and when."""
         self.status = "cancelled"
         self.message = f"{reason} at {self.simulated_time:.3f} s of {self.model.scenario.duration_s:g} s"
+
+    def store_failed(self, error: OSError) -> None:
+        """The run's store could not be written (a full disk, a failing device): the run
+        stops as failed, its temporary store is removed (an earlier store of that name stays
+        as it was) and :meth:`result` holds no samples; ``store_error`` keeps the error."""
+        self.store_error = error
+        if self._writer is not None:
+            self._writer.abandon()
+            self._writer = None
+        self._stored, self._out, self._rows = None, None, 0
+        self.status = "failed"
+        self.message = (f"the result store could not be written ({error.strerror or error}); "
+                        f"stopped at {self.simulated_time:.3f} s of {self.model.scenario.duration_s:g} s")
 
     @property
     def progress(self) -> float:
@@ -214,7 +228,11 @@ class Simulation:
         run starts it is an empty result with the meta."""
         meta = self.meta
         if self._writer is not None and self.status in ("finished", "cancelled", "failed"):
-            self._writer.close(meta)
+            try:
+                self._writer.close(meta)
+            except OSError as exc:  # its last rows or the completion flag: nothing is stored
+                self.store_failed(exc)
+                return SimulationResult(np.zeros(0), {}, {}, meta=self.meta)
             self._writer = None
             assert self.store_path is not None
             self._stored = open_store(self.store_path)

@@ -9,23 +9,36 @@ Layout of a store (one run per file):
   attributes ``unit`` and ``description``.
 
 Datasets are chunked by rows (and by columns for wide per-volume signals, so one volume is
-read without the others) and compressed with Blosc-LZ4 (fast: the store must not slow a run
-down; ``hdf5plugin`` provides the filter). Rows are buffered and written a whole chunk at a
-time, so a chunk is compressed once, on a writer thread.
+read without the others), compressed with Blosc-LZ4 (fast: the store must not slow a run
+down; ``hdf5plugin`` provides the filter) and carry a Fletcher-32 checksum per chunk (version
+2), which HDF5 verifies on every read: a damaged chunk is a :class:`DamagedStoreError` naming
+the file, the run and the signal, never numbers that silently changed. Rows are buffered and
+written a whole chunk at a time, so a chunk is compressed once, on a writer thread.
 
-A store whose ``complete`` flag is missing was written by a run that was killed (or by a
-machine that crashed): :func:`open_store` refuses it with :class:`IncompleteStoreError`,
-naming the file, so it is never read as a finished run.
+A store is written under a temporary name beside its path (``.NAME.afc-PID-XXXX.tmp``, as
+:mod:`afc_studio.atomic` names them) and renamed to its path when the run has ended, so an
+earlier store of that name survives a failed or killed run. A store whose ``complete`` flag is
+missing was written by a run that was killed (or by a machine that crashed):
+:func:`open_store` refuses it with :class:`IncompleteStoreError`, naming the file, so it is
+never read as a finished run.
+
+A store is read only when it is a store of this layout and nothing else (:func:`check_run`):
+no external links, external raw storage or virtual datasets (which would read other files),
+numeric datasets whose rows agree with the ``samples`` attribute and whose chunks are all
+there, checked before anything is read or allocated.
 """
 
 from __future__ import annotations
 
 import contextlib
 import ctypes
+import errno
 import functools
 import json
 import math
+import os
 import queue
+import re
 import sys
 import threading
 from collections.abc import Iterator, Mapping, Sequence
@@ -36,10 +49,16 @@ import h5py
 import hdf5plugin
 import numpy as np
 
+from afc_studio.atomic import commit, temporary_beside
 from afc_studio.engine.result import SimulationResult, write_csv
+from afc_studio.files_policy import InputError, check_regular
 
 FORMAT = "afc-studio-run"
-VERSION = 1
+VERSION = 2  # 2: every dataset with a Fletcher-32 checksum per chunk; 1 is still read
+MAX_STORE_BYTES = 1 << 40  # a store is read lazily: any size a disk holds, but a regular file
+MAX_COLUMNS = 4096  # volumes of a per-volume signal (the engine allows 2000)
+MAX_OBJECTS = 10_000  # groups and datasets of a sidecar: a few per signal and run
+MAX_DEPTH = 4  # sidecar → run → signals → dataset
 SUFFIX = ".afcrun.h5"
 BUFFER_VALUES = 1 << 18  # values per block written: 2 MB (h5py holds the GIL while it writes one)
 MAX_CHUNK_ROWS = 4096
@@ -51,7 +70,8 @@ M_MMAP_THRESHOLD = -3  # mallopt's parameter number, from glibc's malloc.h
 MMAP_THRESHOLD_BYTES = 1 << 20
 QUEUED_CHUNKS = 2  # chunks waiting for the writer thread, at most (each ≤ 4 MB, see Simulation)
 # Blosc's LZ4 with byte shuffling: GB/s, where zlib or LZF would take longer than the run.
-COMPRESSION = dict(hdf5plugin.Blosc(cname="lz4", clevel=1, shuffle=hdf5plugin.Blosc.SHUFFLE))
+COMPRESSION = dict(hdf5plugin.Blosc(cname="lz4", clevel=1, shuffle=hdf5plugin.Blosc.SHUFFLE),
+                   fletcher32=True)
 
 
 class StoreError(ValueError):
@@ -60,6 +80,10 @@ class StoreError(ValueError):
 
 class IncompleteStoreError(StoreError):
     """A store whose run never finished writing it (killed, or the machine stopped)."""
+
+
+class DamagedStoreError(StoreError):
+    """A store whose data fails its checksum (a damaged chunk), or cannot be read back."""
 
 
 @functools.cache
@@ -106,7 +130,9 @@ def _meta_text(meta: Mapping[str, Any]) -> str:
 
 
 class StoreWriter:
-    """Appends the chunks of one run to a new store at ``path`` (replaced if it exists).
+    """Appends the chunks of one run to a new store at ``path`` (which it replaces when
+    closed; until then the store is a temporary file beside it, and an earlier store at
+    ``path`` is untouched).
 
     A writer thread gathers the chunks into whole chunks of rows, compresses and writes
     them while the (GIL-free) kernel computes the next ones; at most :data:`QUEUED_CHUNKS`
@@ -117,10 +143,15 @@ class StoreWriter:
     def __init__(self, path: str | Path, meta: Mapping[str, Any]) -> None:
         bound_heap()
         self.path = Path(path)
+        self.temporary = temporary_beside(self.path)
         # No chunk cache: whole chunks are written, each once. HDF5's default cache (1 MB
         # per dataset) made a long run's resident memory grow by ~200 MB over its first
         # hours (measured), and cost time.
-        self._file = h5py.File(self.path, "w", rdcc_nbytes=0)
+        try:
+            self._file = h5py.File(self.temporary, "w", rdcc_nbytes=0)
+        except BaseException:
+            self.temporary.unlink(missing_ok=True)
+            raise
         attrs = self._file.attrs
         attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
         attrs["meta"], attrs["samples"] = _meta_text(meta), 0
@@ -152,6 +183,8 @@ class StoreWriter:
     def _guarded(self, action: Any, argument: Any) -> None:
         try:
             action(argument)
+        except OSError as exc:
+            self._failure = plain_os_error(exc, self.path)
         except BaseException as exc:
             self._failure = exc
 
@@ -216,16 +249,33 @@ class StoreWriter:
             return
         self._stop_writer()
         self._raise_failure()
-        self._file.attrs["meta"] = _meta_text(meta)
-        self._file.flush()
-        self._file.attrs["complete"] = True  # last: a store without it was never finished
-        self._file.close()
+        try:
+            self._file.attrs["meta"] = _meta_text(meta)
+            self._file.flush()
+            self._file.attrs["complete"] = True  # last: a store without it was never finished
+            self._file.close()
+        except OSError as exc:
+            raise plain_os_error(exc, self.path) from None
+        commit(self.temporary, self.path)
 
     def abandon(self) -> None:
-        """Close without the completion flag (the run did not end normally)."""
+        """Close without the completion flag and remove the temporary file (the run did not
+        end normally, or its store could not be written): an earlier store is left as it was."""
         self._stop_writer()
-        if self._file:
-            self._file.close()
+        with contextlib.suppress(OSError, RuntimeError):
+            if self._file:
+                self._file.close()
+        self.temporary.unlink(missing_ok=True)
+
+
+def plain_os_error(exc: OSError, path: Path) -> OSError:
+    """HDF5's write error as the system's: its ``errno`` (HDF5 gives it only in its text,
+    ``errno = 28``) and message, so that a full disk reads "No space left on device"."""
+    found = re.search(r"errno = (\d+)", str(exc))
+    number = exc.errno or (int(found.group(1)) if found else 0)
+    if not number:
+        return OSError(errno.EIO, f"cannot write the store ({str(exc).splitlines()[0][:200]})", str(path))
+    return OSError(number, os.strerror(number), str(path))
 
 
 def _rows(result: SimulationResult, rows: slice) -> SimulationResult:
@@ -235,17 +285,19 @@ def _rows(result: SimulationResult, rows: slice) -> SimulationResult:
 
 def store_info(path: str | Path, locking: bool = True) -> dict[str, Any]:
     """``{"complete", "samples", "meta"}`` of a store without opening it as a result; raises
-    :class:`StoreError` for a file that is not one, :class:`IncompleteStoreError` for an
-    HDF5 file left unreadable (its writer was killed in the middle of a write). Without
-    ``locking`` a store still being written can be looked at (what it says may be stale)."""
+    :class:`StoreError` for a file that is not one (or not a regular file),
+    :class:`IncompleteStoreError` for an HDF5 file left unreadable (its writer was killed in
+    the middle of a write). Without ``locking`` a store still being written can be looked at
+    (what it says may be stale)."""
+    _regular(path)
     try:
         with h5py.File(path, "r", locking=None if locking else False) as handle:
             attrs = handle.attrs
             if attrs.get("format") != FORMAT:
                 raise StoreError(f"{path}: not a result store of AFC Studio")
-            return {"complete": bool(attrs.get("complete", False)), "samples": int(attrs["samples"]),
-                    "meta": json.loads(attrs["meta"])}
-    except (OSError, KeyError, ValueError) as exc:
+            return {"complete": bool(attrs.get("complete", False)), "samples": _samples(attrs, path),
+                    "meta": _meta(attrs, path)}
+    except (OSError, KeyError, ValueError, TypeError) as exc:
         if isinstance(exc, StoreError):
             raise
         if _hdf5_signature(path):
@@ -253,6 +305,112 @@ def store_info(path: str | Path, locking: bool = True) -> dict[str, Any]:
                 f"{path}: incomplete result store: the file is damaged, its run was stopped "
                 f"(killed or crashed) while writing it ({exc}); run the scenario again") from None
         raise StoreError(f"{path}: not a readable result store ({exc})") from None
+
+
+def _regular(path: str | Path) -> None:
+    """The input policy: a store is a regular file (a FIFO or device is never opened)."""
+    try:
+        check_regular(Path(path), "a result store", MAX_STORE_BYTES)
+    except InputError as exc:
+        raise StoreError(str(exc)) from None
+
+
+def _samples(attrs: h5py.AttributeManager, where: str | Path) -> int:
+    value = attrs.get("samples")
+    if isinstance(value, np.ndarray) and value.shape == ():
+        value = value.item()
+    if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer) or value < 0:
+        raise StoreError(f"{where}: samples = {value!r}: not a count of samples")
+    return int(value)
+
+
+def _meta(attrs: h5py.AttributeManager, where: str | Path) -> dict[str, Any]:
+    try:
+        meta = json.loads(attrs["meta"])
+    except (KeyError, TypeError, ValueError, RecursionError):
+        raise StoreError(f"{where}: meta: not the JSON of a run's description") from None
+    if not isinstance(meta, dict):
+        raise StoreError(f"{where}: meta: not the JSON of a run's description")
+    return meta
+
+
+def check_run(root: h5py.Group, where: str) -> tuple[int, list[str]]:
+    """(samples, signal names) of the run stored in ``root`` (a file's root or a sidecar's
+    group) once its layout is the store's: numeric datasets of 1 or 2 dimensions holding
+    exactly ``samples`` rows with every chunk present, with a checksum from version 2 on; no
+    link, external storage or virtual dataset. Raises :class:`StoreError` naming ``where``;
+    reads no data and allocates nothing by what the attributes claim."""
+    attrs = root.attrs
+    if attrs.get("format") != FORMAT:
+        raise StoreError(f"{where}: not a result store of AFC Studio")
+    version = attrs.get("version")
+    if not isinstance(version, int | np.integer) or not 1 <= int(version) <= VERSION:
+        raise StoreError(f"{where}: version = {version!r}: this AFC Studio reads store versions 1 "
+                         f"to {VERSION}")
+    samples = _samples(attrs, where)
+    _meta(attrs, where)
+    try:
+        names = json.loads(attrs["signals"]) if "signals" in attrs else []
+    except (TypeError, ValueError, RecursionError):
+        names = None
+    if not isinstance(names, list) or not all(isinstance(n, str) and n for n in names):
+        raise StoreError(f"{where}: signals: not the list of the run's signal names")
+    _check_links(root, where, 0, [0])
+    if samples == 0:
+        return samples, names
+    signals = root.get("signals", getclass=True)
+    if "time" not in root or signals is not h5py.Group:
+        raise StoreError(f"{where}: samples = {samples} but the store holds no time or signals")
+    for name in ("time", *names):
+        if name != "time" and name not in root["signals"]:
+            raise StoreError(f"{where}: signals: {name!r} is named but not stored")
+        dataset = root["time"] if name == "time" else root["signals"][name]
+        _check_dataset(dataset, name, samples, int(version), where)
+    return samples, names
+
+
+def _check_links(group: h5py.Group, where: str, depth: int, count: list[int]) -> None:
+    """Every member of ``group`` a hard-linked group or numeric dataset, none an external or
+    soft link (which would read another file or place), at most :data:`MAX_DEPTH` deep and
+    :data:`MAX_OBJECTS` in all."""
+    for name in group:
+        count[0] += 1
+        if count[0] > MAX_OBJECTS or depth >= MAX_DEPTH:
+            raise StoreError(f"{where}: more objects or nesting than a store has")
+        link = group.get(name, getlink=True)
+        if isinstance(link, h5py.ExternalLink):
+            raise StoreError(f"{where}: {group.name.rstrip('/')}/{name} is an external link to "
+                             "another file; a store holds its own data, it is not read")
+        if not isinstance(link, h5py.HardLink):
+            raise StoreError(f"{where}: {group.name.rstrip('/')}/{name} is a soft link; a store "
+                             "holds no links, it is not read")
+        kind = group.get(name, getclass=True)
+        if kind is h5py.Group:
+            _check_links(group[name], where, depth + 1, count)
+        elif kind is not h5py.Dataset:
+            raise StoreError(f"{where}: {group.name.rstrip('/')}/{name}: not a group or a dataset")
+
+
+def _check_dataset(dataset: h5py.Dataset, name: str, samples: int, version: int, where: str) -> None:
+    what = f"{where}: signal {name!r}"
+    plist = dataset.id.get_create_plist()
+    if plist.get_layout() == h5py.h5d.VIRTUAL:
+        raise StoreError(f"{what}: a virtual dataset (it reads other files); not read")
+    if plist.get_external_count() > 0:
+        raise StoreError(f"{what}: its data is stored in an external file; not read")
+    if dataset.dtype.kind not in "fiub" or dataset.ndim not in (1, 2):
+        raise StoreError(f"{what}: not a numeric series ({dataset.dtype}, {dataset.ndim} dimensions)")
+    if dataset.shape[0] != samples or (dataset.ndim == 2 and not 1 <= dataset.shape[1] <= MAX_COLUMNS):
+        raise StoreError(f"{what}: shape {dataset.shape} does not hold the store's samples = {samples}")
+    if version >= 2 and not dataset.fletcher32:
+        raise StoreError(f"{what}: written without its checksum (a store of version {version} has one)")
+    if dataset.chunks is None:
+        return  # contiguous: its size is what the file holds
+    expected = math.prod(-(-size // chunk) for size, chunk in zip(dataset.shape, dataset.chunks,
+                                                                   strict=True))
+    if dataset.id.get_num_chunks() != expected:
+        raise DamagedStoreError(f"{what}: {dataset.id.get_num_chunks()} of its {expected} chunks "
+                                "are in the file; the store is damaged or was not written whole")
 
 
 def _hdf5_signature(path: str | Path) -> bool:
@@ -279,14 +437,18 @@ def read_handle(path: str | Path) -> h5py.File:
 
 def open_store(path: str | Path) -> StoredResult:
     """The finished run stored at ``path``. Raises :class:`IncompleteStoreError` for a store
-    its run never finished writing, :class:`StoreError` for a file that is not a store."""
+    its run never finished writing, :class:`StoreError` for a file that is not a store (or
+    not one of this layout only: see :func:`check_run`)."""
     info = store_info(path)
     if not info["complete"]:
         raise IncompleteStoreError(
             f"{path}: incomplete result store: the run that wrote it was stopped before it "
             f"finished (killed or crashed) after {info['samples']} samples were written; "
             "it is not a finished run — run the scenario again (and delete this file)")
-    return StoredResult(Path(path))
+    try:
+        return StoredResult(Path(path))
+    except (OSError, KeyError) as exc:
+        raise StoreError(f"{path}: not a readable result store ({exc})") from None
 
 
 class _LazySignals(Mapping[str, np.ndarray]):
@@ -311,20 +473,31 @@ class StoredResult:
     :class:`~afc_studio.engine.result.SimulationResult` (``result[name]``, ``time``,
     ``signals``, ``units``, ``meta``, ``between``, ``element``, ``to_csv``) reading only the
     rows, signals and volumes asked for. :meth:`between` gives a view of a time window (no
-    data read); :meth:`blocks` iterates the samples in bounded pieces. ``path`` is the file."""
+    data read); :meth:`blocks` iterates the samples in bounded pieces. ``path`` is the file.
+    A store is checked (:func:`check_run`) when opened, not for each view of it; a damaged
+    chunk met while reading is a :class:`DamagedStoreError` naming the run and the signal."""
 
     def __init__(self, path: Path, rows: slice = slice(None), handle: h5py.File | None = None,
-                 group: str = "/") -> None:
+                 group: str = "/", view: bool = False) -> None:
         self.path = path
         self._file = handle if handle is not None else read_handle(path)
         self.group = group
         self._root = self._file[group]
         attrs = self._root.attrs
-        total = int(attrs["samples"])
+        where = str(path) if group == "/" else f"{path} run {group.strip('/')}"
+        if view:
+            total, names = int(attrs["samples"]), json.loads(attrs["signals"]) if "signals" in attrs else []
+        else:
+            try:
+                total, names = check_run(self._root, where)
+            except StoreError:
+                if handle is None:
+                    self._file.close()
+                raise
         self._start, self._stop, _ = rows.indices(total)
         self._stop = max(self._stop, self._start)
         self.meta: dict[str, Any] = json.loads(attrs["meta"])
-        self._names: list[str] = json.loads(attrs["signals"]) if "signals" in attrs else []
+        self._names: list[str] = names
         signals = self._root.get("signals", {})
         self.units = {n: str(signals[n].attrs["unit"]) for n in self._names}
         self.descriptions = {n: str(signals[n].attrs["description"]) for n in self._names}
@@ -362,7 +535,7 @@ class StoredResult:
         first = int(np.searchsorted(time, start - 1e-9, side="left"))
         last = int(np.searchsorted(time, end + 1e-9, side="right"))
         view = StoredResult(self.path, slice(self._start + first, self._start + max(first, last)),
-                            self._file, self.group)
+                            self._file, self.group, view=True)
         view._time = time[first:max(first, last)]
         return view
 
@@ -371,7 +544,8 @@ class StoredResult:
         dataset = self._dataset(name)
         if dataset.ndim != 2 or not 1 <= number <= dataset.shape[1]:
             raise IndexError(f"{name}: element {number} is not from 1 to {self.elements}")
-        return np.asarray(dataset[self._start:self._stop, number - 1])
+        with self._reading(name):
+            return np.asarray(dataset[self._start:self._stop, number - 1])
 
     def element_blocks(self, name: str, number: int, rows: int = ELEMENT_BLOCK_ROWS) -> Iterator[np.ndarray]:
         """The series of volume ``number`` (1-based) in consecutive pieces of ``rows`` samples."""
@@ -379,7 +553,9 @@ class StoredResult:
         if dataset.ndim != 2 or not 1 <= number <= dataset.shape[1]:
             raise IndexError(f"{name}: element {number} is not from 1 to {self.elements}")
         for begin in range(self._start, self._stop, rows):
-            yield np.asarray(dataset[begin:min(self._stop, begin + rows), number - 1])
+            with self._reading(name):
+                piece = np.asarray(dataset[begin:min(self._stop, begin + rows), number - 1])
+            yield piece
 
     def columns(self) -> Iterator[tuple[str, np.ndarray]]:
         """Flat named columns, as :meth:`SimulationResult.columns` (each read when reached)."""
@@ -439,13 +615,31 @@ class StoredResult:
         if name == "time" and "time" not in self._root:
             return np.zeros(0)  # a run that stored no sample
         begin, end, _ = rows.indices(len(self))
-        return np.asarray(self._dataset(name)[self._start + begin:self._start + max(begin, end)])
+        with self._reading(name):
+            return np.asarray(self._dataset(name)[self._start + begin:self._start + max(begin, end)])
 
     def _time_at(self, index: int) -> float:
         if self._time is not None:
             return float(self._time[index])
         position = self._start + index if index >= 0 else self._stop + index
-        return float(self._root["time"][position])
+        with self._reading("time"):
+            return float(self._root["time"][position])
+
+    @contextlib.contextmanager
+    def _reading(self, name: str) -> Iterator[None]:
+        """A read of signal ``name``: HDF5's error (a chunk failing its checksum, or one that
+        does not decompress) becomes a :class:`DamagedStoreError` naming the run and signal."""
+        try:
+            yield
+        except OSError as exc:
+            run = self.meta.get("scenario", "?")
+            where = self.path if self.group == "/" else f"{self.path} ({self.group.strip('/')})"
+            checksum = "checksum" in str(exc).lower() or "fletcher" in str(exc).lower()
+            raise DamagedStoreError(
+                f"{where}: the run of {run!r}, signal {name!r}: "
+                + ("a damaged chunk (its checksum does not match)" if checksum
+                   else "a chunk that cannot be read back (damaged)")
+                + "; the stored run is not used — run the scenario again") from None
 
     def _empty(self) -> SimulationResult:
         """No samples, the signals' shapes: what :meth:`SimulationResult.columns` names."""

@@ -24,11 +24,13 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import math
 import os
 import re
 import shutil
 import time
 import uuid
+import zipfile
 from pathlib import Path
 from typing import IO
 
@@ -38,13 +40,17 @@ import numpy as np
 from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
-from afc_studio.engine.store import AnyResult, StoredResult, write_result
+from afc_studio.engine.store import MAX_OBJECTS, MAX_STORE_BYTES, AnyResult, StoredResult, write_result
+from afc_studio.files_policy import check_regular
 from afc_studio.paths import user_data_dir
 from afc_studio.project.model import Project
 
 SIDECAR_SUFFIX = ".runs.h5"
 OLD_SIDECAR_SUFFIX = ".runs.npz"  # before the store format: a NumPy archive, read only
 SIDECAR_FORMAT = "afc-studio-runs"
+MAX_SIDECAR_RUNS = 1000  # a project's scenarios are a handful
+# An older sidecar is read whole into memory: at most what the run guard lets a run hold.
+MAX_OLD_SIDECAR_BYTES = 4 << 30
 RUNS_FOLDER = "runs"  # in the user's data folder: the stores of the session's runs
 SESSION_PREFIX = "session-"
 LOCK_SUFFIX = ".lock"  # a session folder's lock file lies beside it, so the folder holds stores only
@@ -182,29 +188,48 @@ def save_series(path: Path, results: dict[str, AnyResult]) -> None:
 def load_runs(project_path: Path) -> dict[str, AnyResult]:
     """The runs kept beside the project ``project_path`` (scenario name → result): read
     lazily from its sidecar store, or whole from an older NumPy sidecar; {} when there is
-    none. Raises ValueError for a file that is not one, or holds an incomplete run."""
+    none. Raises ValueError for a file that is not one, holds an incomplete run, or is not
+    of the store's layout only (:func:`afc_studio.engine.store.check_run`: no links to other
+    files, external storage or virtual datasets, attributes that agree with the data)."""
     path = sidecar_path(project_path)
-    if not path.is_file():
+    if not path.exists() and not path.is_symlink():
         return load_old_series(old_sidecar_path(project_path))
+    results: dict[str, AnyResult] = {}
     try:
+        check_regular(path, "a runs file", MAX_STORE_BYTES)
         with h5py.File(path, "r") as handle:
             if handle.attrs.get("format") != SIDECAR_FORMAT:
                 raise ValueError("no runs index")
             names = json.loads(handle.attrs["runs"])
+            if not isinstance(names, list) or not all(isinstance(n, str) for n in names) \
+                    or len(names) > MAX_SIDECAR_RUNS or len(set(names)) != len(names):
+                raise ValueError("runs: not a list of distinct scenario names")
+            if set(handle) - {f"r{k}" for k in range(len(names))}:
+                raise ValueError("it holds more than its runs")
             for k, name in enumerate(names):
+                if handle.get(f"r{k}", getclass=True, getlink=True) is not h5py.HardLink:
+                    raise ValueError(f"the run of {name!r} is missing or a link")
                 if not bool(handle[f"r{k}"].attrs.get("complete", False)):
                     raise ValueError(f"the run of {name!r} is incomplete")
-        return {name: StoredResult(path, group=f"r{k}") for k, name in enumerate(names)}
-    except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError) as exc:
+        for k, name in enumerate(names):
+            results[name] = StoredResult(path, group=f"r{k}")
+    except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError, RecursionError) as exc:
+        for result in results.values():
+            discard(result)
         raise ValueError(f"{path}: not a runs file of AFC Studio ({exc})") from None
+    return results
 
 
 def load_old_series(path: Path) -> dict[str, AnyResult]:
     """The results kept in the older NumPy sidecar ``path`` (scenario name → result, in
-    memory); {} when there is none. Raises ValueError for a file that is not one."""
-    if not path.is_file():
+    memory); {} when there is none. Raises ValueError for a file that is not one, or whose
+    arrays would be larger than :data:`MAX_OLD_SIDECAR_BYTES` (checked in the archive's
+    headers before anything is unpacked)."""
+    if not path.exists() and not path.is_symlink():
         return {}
     try:
+        check_regular(path, "a runs file", MAX_OLD_SIDECAR_BYTES)
+        check_archive(path)
         with np.load(path, allow_pickle=False) as data:
             index = json.loads(str(data["index"]))
             results = {}
@@ -213,6 +238,33 @@ def load_old_series(path: Path) -> dict[str, AnyResult]:
                 results[entry["scenario"]] = SimulationResult(
                     time=data[f"r{k}_time"], signals=signals, units=entry["units"],
                     descriptions=entry["descriptions"], meta=entry["meta"])
-    except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError) as exc:
+    except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError, RecursionError,
+            zipfile.BadZipFile) as exc:
         raise ValueError(f"{path}: not a runs file of AFC Studio ({exc})") from None
     return results
+
+
+def check_archive(path: Path) -> None:
+    """An older sidecar's arrays, from the headers of its ``.npy`` members: each member's
+    unpacked size as its header says (a member claiming 12 GB in 12 MB is refused before it
+    is unpacked), and all of them together at most :data:`MAX_OLD_SIDECAR_BYTES`. Raises
+    ValueError naming the member."""
+    total = 0
+    with zipfile.ZipFile(path) as archive:
+        members = archive.infolist()
+        if len(members) > MAX_OBJECTS:
+            raise ValueError(f"{len(members)} members, more than a runs file holds")
+        for info in members:
+            with archive.open(info) as member:
+                version = np.lib.format.read_magic(member)
+                read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
+                               else np.lib.format.read_array_header_2_0)
+                shape, _fortran, dtype = read_header(member)
+                header = member.tell()
+            size = math.prod(shape) * dtype.itemsize
+            if dtype.hasobject or info.file_size != header + size:
+                raise ValueError(f"{info.filename}: its header says {size} bytes, the archive "
+                                 f"holds {info.file_size - header}")
+            total += size
+            if total > MAX_OLD_SIDECAR_BYTES:
+                raise ValueError(f"its arrays would take more than {MAX_OLD_SIDECAR_BYTES >> 30} GiB")

@@ -360,7 +360,12 @@ class Session(QObject):
             return
         for name, record in self.records.items():
             if record.series and name in series:
-                run = evaluate_run(series.pop(name), project)
+                try:  # reads the run through: a damaged chunk is reported here, not later
+                    run = evaluate_run(series[name], project)
+                except ValueError as exc:  # StoreError: the run and signal named
+                    self.load_problem = str(exc)
+                    continue
+                series.pop(name)
                 self._held.append(run.result)
                 self.runs[name] = run
                 self.last_run = run

@@ -124,8 +124,15 @@ for chunk in sim.run():
 """
 
 
-def test_a_killed_run_s_store_is_reported_incomplete_never_read(tmp_path):
+def test_a_killed_run_leaves_the_earlier_store_and_an_incomplete_temporary(example, tmp_path):
+    """A store is written under a temporary name and renamed when complete: a killed run
+    leaves the earlier store of that name as it was, and its own temporary file (which the
+    next write of that name removes) is reported incomplete, never read as a run."""
     path = tmp_path / "killed.afcrun.h5"
+    earlier = example.model_copy(deep=True)
+    earlier.scenario("jam-with-couplers").duration_s = 2.0
+    Simulation(earlier, "jam-with-couplers", store=path).run_to_end().close()
+    before = path.read_bytes()
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     child = subprocess.Popen([sys.executable, "-c", KILLED_RUN, str(path)], stdout=subprocess.PIPE,
                              env=env, text=True)
@@ -135,25 +142,21 @@ def test_a_killed_run_s_store_is_reported_incomplete_never_read(tmp_path):
         while time.monotonic() < deadline:  # killed once rows have reached the file
             line = child.stdout.readline()
             assert line, "the run ended before it could be killed"
-            if float(line) > 60.0 and written(path):  # whole chunks of rows reached the file
+            temporaries = list(tmp_path.glob(".killed.afcrun.h5.afc-*.tmp"))
+            if float(line) > 60.0 and temporaries and written(temporaries[0]):
                 break
         child.send_signal(signal.SIGKILL)
     finally:
         child.wait(30)
-    info = store_info(path)
+    assert path.read_bytes() == before
+    assert open_store(path).meta["scenario"] == "jam-with-couplers"
+    (temporary,) = tmp_path.glob(".killed.afcrun.h5.afc-*.tmp")
+    info = store_info(temporary)
     assert info["complete"] is False and info["samples"] > 0
     assert info["meta"]["scenario"] == "shearer-cutting"
     with pytest.raises(IncompleteStoreError, match=r"incomplete result store") as caught:
-        open_store(path)
-    assert str(path) in str(caught.value) and "killed" in str(caught.value)
-
-
-def written(path: Path) -> bool:
-    """Whether the store being written at ``path`` holds samples (read without its lock)."""
-    try:
-        return store_info(path, locking=False)["samples"] > 0
-    except StoreError:  # between two writes
-        return False
+        open_store(temporary)
+    assert str(temporary) in str(caught.value) and "killed" in str(caught.value)
 
 
 def test_simulate_store_writes_the_same_summary_and_series(example_path, tmp_path, capsys):
