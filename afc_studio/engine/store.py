@@ -317,7 +317,7 @@ def _regular(path: str | Path) -> None:
 
 def _samples(attrs: h5py.AttributeManager, where: str | Path) -> int:
     value = attrs.get("samples")
-    if isinstance(value, np.ndarray) and value.shape == ():
+    if isinstance(value, np.ndarray | np.generic) and np.ndim(value) == 0:
         value = value.item()
     if isinstance(value, bool | np.bool_) or not isinstance(value, int | np.integer) or value < 0:
         raise StoreError(f"{where}: samples = {value!r}: not a count of samples")
@@ -625,6 +625,12 @@ class StoredResult:
         with self._reading("time"):
             return float(self._root["time"][position])
 
+    def _checked(self, name: str) -> bool:
+        """Whether signal ``name`` carries a checksum per chunk (stores of version 2)."""
+        with contextlib.suppress(KeyError, OSError):
+            return bool(self._dataset(name).fletcher32)
+        return False
+
     @contextlib.contextmanager
     def _reading(self, name: str) -> Iterator[None]:
         """A read of signal ``name``: HDF5's error (a chunk failing its checksum, or one that
@@ -634,7 +640,9 @@ class StoredResult:
         except OSError as exc:
             run = self.meta.get("scenario", "?")
             where = self.path if self.group == "/" else f"{self.path} ({self.group.strip('/')})"
-            checksum = "checksum" in str(exc).lower() or "fletcher" in str(exc).lower()
+            # The checksum is the last filter written, so the first read: with one, a damaged
+            # chunk fails it before anything decompresses (HDF5 says only "filter failure").
+            checksum = self._checked(name)
             raise DamagedStoreError(
                 f"{where}: the run of {run!r}, signal {name!r}: "
                 + ("a damaged chunk (its checksum does not match)" if checksum
