@@ -15,6 +15,8 @@ from typing import Any
 
 import numpy as np
 
+from afc_studio.files_policy import neutralise
+
 CSV_BLOCK_CELLS = 1 << 20  # values formatted at a time: the CSV writer's memory, not the run's
 # How a unit is spelled in a column name (CSV, MAT): "head_motor_speed_rpm", "tension_1_kN".
 UNIT_SUFFIX = {"r/min": "rpm", "N·m": "Nm", "kW": "kW", "m/s": "m_s", "t/h": "t_h",
@@ -113,8 +115,11 @@ class SimulationResult:
 
 def write_csv(path: str | Path, header: SimulationResult, parts: Iterable[SimulationResult]) -> None:
     """The CSV of consecutive ``parts`` of one run under the column names of ``header`` (a
-    result with the same signals): rows formatted a block at a time (9 significant digits)."""
-    names = [name for name, _ in header.columns()]
+    result with the same signals): rows formatted a block at a time (9 significant digits).
+    A column name a spreadsheet would take for a formula gets a leading ``'``
+    (:func:`afc_studio.files_policy.neutralise`)."""
+    # A drive's name from the project heads its columns: quoted when it reads as a formula.
+    names = [neutralise(name) for name, _ in header.columns()]
     line = ",".join(["%.9g"] * len(names)) + "\r\n"  # csv's dialect: CRLF, no quoting needed
     block = max(1, CSV_BLOCK_CELLS // len(names))
     with open(path, "w", newline="", encoding="utf-8") as handle:

@@ -23,6 +23,7 @@ from pydantic import BaseModel
 
 from afc_studio.atomic import atomic_output, atomic_write_text
 from afc_studio.evaluate.summary import finite_or_none
+from afc_studio.files_policy import neutralise
 from afc_studio.project.field_paths import parse_path
 from afc_studio.project.fields import field_unit
 from afc_studio.project.model import Project, Scenario
@@ -66,7 +67,20 @@ def write_table(data: pa.Table, path: Path) -> None:
         if suffix == ".parquet":
             pq.write_table(data, tmp)
         else:
-            pcsv.write_csv(data, tmp)
+            pcsv.write_csv(csv_safe(data), tmp)
+
+
+def csv_safe(data: pa.Table) -> pa.Table:
+    """``data`` as a CSV holds it safely: every column name (a figure's name from the project)
+    and text cell a spreadsheet would run as a formula (``=HYPERLINK(…)``) with a leading
+    ``'``, as the catalog export writes them (:func:`afc_studio.files_policy.neutralise`)."""
+    columns = []
+    for column in data.columns:
+        if pa.types.is_string(column.type) or pa.types.is_large_string(column.type):
+            column = pa.array([None if v is None else neutralise(v) for v in column.to_pylist()],
+                              column.type)
+        columns.append(column)
+    return pa.table(columns, names=[neutralise(name) for name in data.column_names])
 
 
 def summary(run: StudyRun) -> dict[str, Any]:
