@@ -130,8 +130,8 @@ def test_a_killed_run_leaves_the_earlier_store_and_an_incomplete_temporary(examp
     next write of that name removes) is reported incomplete, never read as a run."""
     path = tmp_path / "killed.afcrun.h5"
     earlier = example.model_copy(deep=True)
-    earlier.scenario("jam-with-couplers").duration_s = 2.0
-    Simulation(earlier, "jam-with-couplers", store=path).run_to_end().close()
+    earlier.scenario("start-pretension-190").duration_s = 2.0
+    Simulation(earlier, "start-pretension-190", store=path).run_to_end().close()
     before = path.read_bytes()
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     child = subprocess.Popen([sys.executable, "-c", KILLED_RUN, str(path)], stdout=subprocess.PIPE,
@@ -149,7 +149,7 @@ def test_a_killed_run_leaves_the_earlier_store_and_an_incomplete_temporary(examp
     finally:
         child.wait(30)
     assert path.read_bytes() == before
-    assert open_store(path).meta["scenario"] == "jam-with-couplers"
+    assert open_store(path).meta["scenario"] == "start-pretension-190"
     (temporary,) = tmp_path.glob(".killed.afcrun.h5.afc-*.tmp")
     info = store_info(temporary)
     assert info["complete"] is False and info["samples"] > 0
@@ -157,6 +157,14 @@ def test_a_killed_run_leaves_the_earlier_store_and_an_incomplete_temporary(examp
     with pytest.raises(IncompleteStoreError, match=r"incomplete result store") as caught:
         open_store(temporary)
     assert str(temporary) in str(caught.value) and "killed" in str(caught.value)
+
+
+def written(path: Path) -> bool:
+    """Whether the store being written at ``path`` holds samples (read without its lock)."""
+    try:
+        return store_info(path, locking=False)["samples"] > 0
+    except StoreError:  # between two writes
+        return False
 
 
 def test_simulate_store_writes_the_same_summary_and_series(example_path, tmp_path, capsys):
