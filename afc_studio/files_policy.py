@@ -112,6 +112,8 @@ def inside(folder: str | os.PathLike[str], named: str, what: str) -> Path:
     base = Path(folder).resolve()
     if not named or not named.strip():
         raise InputError(f"{what} = {named!r}: give a file name relative to the folder {base}")
+    if any(ord(c) < 32 or ord(c) == 127 for c in named):
+        raise InputError(f"{what} = {named!r}: a file name holds no control characters")
     relative = Path(named)
     if relative.is_absolute() or relative.drive or named.startswith(("/", "\\")):
         raise InputError(f"{what} = {named!r}: an absolute path; a file a project names must lie "

@@ -59,6 +59,8 @@ MAX_STORE_BYTES = 1 << 40  # a store is read lazily: any size a disk holds, but 
 MAX_COLUMNS = 4096  # volumes of a per-volume signal (the engine allows 2000)
 MAX_OBJECTS = 10_000  # groups and datasets of a sidecar: a few per signal and run
 MAX_DEPTH = 4  # sidecar → run → signals → dataset
+# What h5py raises for a damaged file, by the part of HDF5 that meets the damage.
+HDF5_ERRORS = (OSError, RuntimeError, KeyError, TypeError, IndexError, ValueError)
 SUFFIX = ".afcrun.h5"
 BUFFER_VALUES = 1 << 18  # values per block written: 2 MB (h5py holds the GIL while it writes one)
 MAX_CHUNK_ROWS = 4096
@@ -297,7 +299,7 @@ def store_info(path: str | Path, locking: bool = True) -> dict[str, Any]:
                 raise StoreError(f"{path}: not a result store of AFC Studio")
             return {"complete": bool(attrs.get("complete", False)), "samples": _samples(attrs, path),
                     "meta": _meta(attrs, path)}
-    except (OSError, KeyError, ValueError, TypeError) as exc:
+    except HDF5_ERRORS as exc:
         if isinstance(exc, StoreError):
             raise
         if _hdf5_signature(path):
@@ -355,8 +357,15 @@ def check_run(root: h5py.Group, where: str) -> tuple[int, list[str]]:
         names = None
     if not isinstance(names, list) or not all(isinstance(n, str) and n for n in names):
         raise StoreError(f"{where}: signals: not the list of the run's signal names")
-    _check_links(root, where, 0, [0])
-    if samples == 0:
+    try:
+        _check_links(root, where, 0, [0])
+    except HDF5_ERRORS as exc:
+        if isinstance(exc, StoreError):
+            raise
+        raise DamagedStoreError(f"{where}: the store's structure is damaged ({exc})") from None
+    if samples == 0:  # a run that stored no sample made no dataset
+        if "time" in root or "signals" in root:
+            raise StoreError(f"{where}: samples = 0 but the store holds series")
         return samples, names
     signals = root.get("signals", getclass=True)
     if "time" not in root or signals is not h5py.Group:
@@ -391,8 +400,10 @@ def _check_links(group: h5py.Group, where: str, depth: int, count: list[int]) ->
             raise StoreError(f"{where}: {group.name.rstrip('/')}/{name}: not a group or a dataset")
 
 
-def _check_dataset(dataset: h5py.Dataset, name: str, samples: int, version: int, where: str) -> None:
+def _check_dataset(dataset: Any, name: str, samples: int, version: int, where: str) -> None:
     what = f"{where}: signal {name!r}"
+    if not isinstance(dataset, h5py.Dataset):
+        raise StoreError(f"{what}: not a dataset")
     plist = dataset.id.get_create_plist()
     if plist.get_layout() == h5py.h5d.VIRTUAL:
         raise StoreError(f"{what}: a virtual dataset (it reads other files); not read")
@@ -447,7 +458,9 @@ def open_store(path: str | Path) -> StoredResult:
             "it is not a finished run — run the scenario again (and delete this file)")
     try:
         return StoredResult(Path(path))
-    except (OSError, KeyError) as exc:
+    except HDF5_ERRORS as exc:
+        if isinstance(exc, StoreError):
+            raise
         raise StoreError(f"{path}: not a readable result store ({exc})") from None
 
 
@@ -637,7 +650,7 @@ class StoredResult:
         does not decompress) becomes a :class:`DamagedStoreError` naming the run and signal."""
         try:
             yield
-        except OSError as exc:
+        except (OSError, RuntimeError):
             run = self.meta.get("scenario", "?")
             where = self.path if self.group == "/" else f"{self.path} ({self.group.strip('/')})"
             # The checksum is the last filter written, so the first read: with one, a damaged

@@ -31,6 +31,7 @@ import shutil
 import time
 import uuid
 import zipfile
+import zlib
 from pathlib import Path
 from typing import IO
 
@@ -40,7 +41,14 @@ import numpy as np
 from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
-from afc_studio.engine.store import MAX_OBJECTS, MAX_STORE_BYTES, AnyResult, StoredResult, write_result
+from afc_studio.engine.store import (
+    HDF5_ERRORS,
+    MAX_OBJECTS,
+    MAX_STORE_BYTES,
+    AnyResult,
+    StoredResult,
+    write_result,
+)
 from afc_studio.files_policy import check_regular
 from afc_studio.paths import user_data_dir
 from afc_studio.project.model import Project
@@ -213,7 +221,7 @@ def load_runs(project_path: Path) -> dict[str, AnyResult]:
                     raise ValueError(f"the run of {name!r} is incomplete")
         for k, name in enumerate(names):
             results[name] = StoredResult(path, group=f"r{k}")
-    except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError, RecursionError) as exc:
+    except (*HDF5_ERRORS, RecursionError) as exc:
         for result in results.values():
             discard(result)
         raise ValueError(f"{path}: not a runs file of AFC Studio ({exc})") from None
@@ -238,8 +246,8 @@ def load_old_series(path: Path) -> dict[str, AnyResult]:
                 results[entry["scenario"]] = SimulationResult(
                     time=data[f"r{k}_time"], signals=signals, units=entry["units"],
                     descriptions=entry["descriptions"], meta=entry["meta"])
-    except (OSError, KeyError, TypeError, ValueError, json.JSONDecodeError, RecursionError,
-            zipfile.BadZipFile) as exc:
+    except (OSError, KeyError, TypeError, ValueError, RecursionError, zipfile.BadZipFile, EOFError,
+            IndexError, RuntimeError, zlib.error) as exc:
         raise ValueError(f"{path}: not a runs file of AFC Studio ({exc})") from None
     return results
 
