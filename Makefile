@@ -89,6 +89,7 @@ fuzz: setup
 	QT_QPA_PLATFORM=offscreen $(BIN)/python tests/project/fuzz_projects.py $(FUZZ_PROJECTS)
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -p no:cacheprovider --hypothesis-profile=fuzz \
 	  --hypothesis-show-statistics tests/catalog/test_catalog_csv_fuzz.py
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -W ignore tests/calibrate/fuzz_files.py 10000 1000
 
 bench: setup
 	$(BIN)/python benchmarks/bench_engine.py
