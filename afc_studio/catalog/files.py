@@ -24,7 +24,6 @@ from pathlib import Path
 from typing import Any
 
 from afc_studio.atomic import atomic_output
-from afc_studio.files_policy import InputError, neutralise, read_bytes, unneutralise
 from afc_studio.catalog.records import (
     CatalogRecord,
     RecordError,
@@ -35,6 +34,7 @@ from afc_studio.catalog.records import (
     structured_fields,
     validate_record,
 )
+from afc_studio.files_policy import InputError, neutralise, read_bytes, unneutralise
 
 # Columns the caller sets, not the file.
 _ASSIGNED = ("id", "source")

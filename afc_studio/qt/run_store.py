@@ -40,7 +40,6 @@ import numpy as np
 
 from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
-from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
 from afc_studio.engine.store import (
     HDF5_ERRORS,
     MAX_OBJECTS,
@@ -49,6 +48,7 @@ from afc_studio.engine.store import (
     StoredResult,
     write_result,
 )
+from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
 from afc_studio.files_policy import check_regular
 from afc_studio.paths import user_data_dir
 from afc_studio.project.model import Project

@@ -175,10 +175,13 @@ def watched(folder: Path) -> Iterator[list[str]]:
     def hook(event: str, args: tuple[Any, ...]) -> None:
         if active[0] and event == "open" and isinstance(args[0], str | bytes | os.PathLike):
             name = os.fsdecode(args[0])
-            real = os.path.realpath(name)
-            if "outside" in Path(real).parts and real.startswith(allowed):
-                outside.append(name)
-            elif name.startswith("/etc/") or name == "/dev/zero":
+            try:
+                real = os.path.realpath(name)
+            except ValueError:  # a NUL in the name: open refuses it itself
+                return
+            inside_case = real.startswith(allowed)
+            if (inside_case and "outside" in Path(real).parts) or name.startswith("/etc/") \
+                    or name == "/dev/zero":
                 outside.append(name)
 
     _HOOKS.append(hook)

@@ -71,7 +71,7 @@ def _fifo(tmp_path: Path) -> Path:
     return path
 
 
-def _written(content: bytes):  # noqa: ANN202 -- a maker of a file in the test's folder
+def _written(content: bytes):
     def make(tmp_path: Path) -> Path:
         path = tmp_path / "m.csv"
         path.write_bytes(content)
@@ -199,7 +199,7 @@ def test_ctrl_c_writes_the_best_point_so_far(example: Project, tmp_path: Path, m
     project = _series_project(example, tmp_path, "m.csv")
     real = command.progress_line
 
-    def interrupt(it):  # noqa: ANN001, ANN202 -- Ctrl-C after the first iteration
+    def interrupt(it):
         os.kill(os.getpid(), signal.SIGINT)
         return real(it)
 

@@ -5,6 +5,7 @@ full disk during ``--store`` a message with the summary still written."""
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import resource
@@ -77,7 +78,7 @@ def test_a_damaged_chunk_is_reported_naming_the_run_and_signal(stored: Path, tmp
 
 def test_a_damaged_sidecar_is_reported_when_the_project_opens(stored: Path, tmp_path: Path) -> None:
     project = tmp_path / "p.afc"
-    with _opened(stored) as result:
+    with contextlib.closing(open_store(stored)) as result:
         save_series(run_store.sidecar_path(project), {STEADY: result})
     sidecar = run_store.sidecar_path(project)
     damage_chunk(sidecar, "r0/signals/velocity")
@@ -86,19 +87,6 @@ def test_a_damaged_sidecar_is_reported_when_the_project_opens(stored: Path, tmp_
                                                 r"'velocity': a damaged chunk"):
         runs[STEADY]["velocity"]
     runs[STEADY].close()
-
-
-class _opened:
-    """``with _opened(path) as result``: a store opened and closed again."""
-
-    def __init__(self, path: Path) -> None:
-        self.result = open_store(path)
-
-    def __enter__(self):  # noqa: ANN204
-        return self.result
-
-    def __exit__(self, *exc: object) -> None:
-        self.result.close()
 
 
 def test_an_external_link_in_a_sidecar_is_refused(stored: Path, tmp_path: Path) -> None:
@@ -217,14 +205,14 @@ def test_an_old_sidecar_larger_than_memory_allows_is_refused(tmp_path: Path, mon
 
 # -- the output policy for stores ---------------------------------------------------------
 
-def _limited(limit: int):  # noqa: ANN202 -- a child's preexec: files larger than ``limit`` fail
+def _limited(limit: int):
     def apply() -> None:
         signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
         resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit))
     return apply
 
 
-def _simulate(args: list[str], **kwargs) -> subprocess.Popen[str]:  # noqa: ANN003
+def _simulate(args: list[str], **kwargs) -> subprocess.Popen[str]:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.Popen([sys.executable, "-m", "afc_studio", "simulate", *args], env=env,
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, **kwargs)
