@@ -31,7 +31,7 @@ _QUOTE = "'"
 class InputError(ValueError):
     """A file that may not or cannot be read; the message names it (``path``) and the reason."""
 
-    def __init__(self, message: str, path: Path | str = "") -> None:
+    def __init__(self, message: str, path: str | os.PathLike[str] = "") -> None:
         super().__init__(message)
         self.path = Path(path) if path else None
 
