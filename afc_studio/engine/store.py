@@ -59,6 +59,7 @@ MAX_STORE_BYTES = 1 << 40  # a store is read lazily: any size a disk holds, but 
 MAX_COLUMNS = 4096  # volumes of a per-volume signal (the engine allows 2000)
 MAX_OBJECTS = 10_000  # groups and datasets of a sidecar: a few per signal and run
 MAX_DEPTH = 4  # sidecar → run → signals → dataset
+MAX_TEXT_BYTES = 16 << 20  # a text attribute: a run's meta is kilobytes
 # What h5py raises for a damaged file, by the part of HDF5 that meets the damage.
 HDF5_ERRORS = (OSError, RuntimeError, KeyError, TypeError, IndexError, ValueError)
 SUFFIX = ".afcrun.h5"
@@ -155,8 +156,9 @@ class StoreWriter:
             self.temporary.unlink(missing_ok=True)
             raise
         attrs = self._file.attrs
-        attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
-        attrs["meta"], attrs["samples"] = _meta_text(meta), 0
+        put_text(attrs, "format", FORMAT)
+        attrs["version"], attrs["complete"], attrs["samples"] = VERSION, False, 0
+        put_text(attrs, "meta", _meta_text(meta))
         self._file.flush()
         self._pending: list[SimulationResult] = []
         self._pending_rows = 0
@@ -202,13 +204,13 @@ class StoreWriter:
         self._chunk = row_width(first)[1]
         group = self._file.create_group("signals")
         self._datasets["time"] = self._dataset(self._file, "time", first.time)
-        self._file["time"].attrs["unit"] = "s"
+        put_text(self._file["time"].attrs, "unit", "s")
         for name, data in first.signals.items():
             dataset = self._dataset(group, name, data)
-            dataset.attrs["unit"] = first.units.get(name, "")
-            dataset.attrs["description"] = first.descriptions.get(name, "")
+            put_text(dataset.attrs, "unit", first.units.get(name, ""))
+            put_text(dataset.attrs, "description", first.descriptions.get(name, ""))
             self._datasets[name] = dataset
-        self._file.attrs["signals"] = json.dumps(list(first.signals))
+        put_text(self._file.attrs, "signals", json.dumps(list(first.signals)))
 
     def _dataset(self, group: h5py.Group, name: str, like: np.ndarray) -> h5py.Dataset:
         columns = tuple(like.shape[1:])
@@ -252,7 +254,7 @@ class StoreWriter:
         self._stop_writer()
         self._raise_failure()
         try:
-            self._file.attrs["meta"] = _meta_text(meta)
+            put_text(self._file.attrs, "meta", _meta_text(meta))
             self._file.flush()
             self._file.attrs["complete"] = True  # last: a store without it was never finished
             self._file.close()
@@ -295,7 +297,7 @@ def store_info(path: str | Path, locking: bool = True) -> dict[str, Any]:
     try:
         with h5py.File(path, "r", locking=None if locking else False) as handle:
             attrs = handle.attrs
-            if attrs.get("format") != FORMAT:
+            if get_text(attrs, "format", path, _version(attrs)) != FORMAT:
                 raise StoreError(f"{path}: not a result store of AFC Studio")
             return {"complete": bool(attrs.get("complete", False)), "samples": _samples(attrs, path),
                     "meta": _meta(attrs, path)}
@@ -317,6 +319,42 @@ def _regular(path: str | Path) -> None:
         raise StoreError(str(exc)) from None
 
 
+def put_text(attrs: h5py.AttributeManager, name: str, text: str) -> None:
+    """A text attribute as a fixed-length UTF-8 string (from version 2): its size is in its
+    type, so a reader checks it before reading. A variable-length string lives in the file's
+    global heap, whose damaged reference made HDF5 allocate 3 GB (measured) before failing."""
+    attrs[name] = np.bytes_(text.encode("utf-8"))
+
+
+def get_text(attrs: h5py.AttributeManager, name: str, where: str | Path, version: int = VERSION) -> str:
+    """A text attribute: fixed-length of at most :data:`MAX_TEXT_BYTES` (checked in its type,
+    before it is read), or in a store of version 1 also variable-length. KeyError if missing."""
+    kind = attrs.get_id(name).dtype
+    info = h5py.check_string_dtype(kind)
+    if info is None or (info.length is None and version >= 2):
+        raise StoreError(f"{where}: attribute {name!r}: not a fixed-length text")
+    if info.length is not None and info.length > MAX_TEXT_BYTES:
+        raise StoreError(f"{where}: attribute {name!r}: {info.length} bytes, more than "
+                         f"{MAX_TEXT_BYTES} a store's text holds")
+    value = attrs[name]
+    if isinstance(value, bytes):
+        try:
+            return value.decode("utf-8")
+        except UnicodeDecodeError:
+            raise StoreError(f"{where}: attribute {name!r}: not UTF-8 text") from None
+    if not isinstance(value, str):
+        raise StoreError(f"{where}: attribute {name!r}: not a text")
+    return value
+
+
+def _version(attrs: h5py.AttributeManager) -> int:
+    """The store's version (0 when it is not a whole number)."""
+    value = attrs.get("version")
+    if isinstance(value, np.ndarray | np.generic) and np.ndim(value) == 0:
+        value = value.item()
+    return int(value) if isinstance(value, int) and not isinstance(value, bool) else 0
+
+
 def _samples(attrs: h5py.AttributeManager, where: str | Path) -> int:
     value = attrs.get("samples")
     if isinstance(value, np.ndarray | np.generic) and np.ndim(value) == 0:
@@ -328,7 +366,7 @@ def _samples(attrs: h5py.AttributeManager, where: str | Path) -> int:
 
 def _meta(attrs: h5py.AttributeManager, where: str | Path) -> dict[str, Any]:
     try:
-        meta = json.loads(attrs["meta"])
+        meta = json.loads(get_text(attrs, "meta", where, _version(attrs)))
     except (KeyError, TypeError, ValueError, RecursionError):
         raise StoreError(f"{where}: meta: not the JSON of a run's description") from None
     if not isinstance(meta, dict):
@@ -343,16 +381,16 @@ def check_run(root: h5py.Group, where: str) -> tuple[int, list[str]]:
     link, external storage or virtual dataset. Raises :class:`StoreError` naming ``where``;
     reads no data and allocates nothing by what the attributes claim."""
     attrs = root.attrs
-    if attrs.get("format") != FORMAT:
+    version = _version(attrs)
+    if not 1 <= version <= VERSION:
+        raise StoreError(f"{where}: version = {attrs.get('version')!r}: this AFC Studio reads store "
+                         f"versions 1 to {VERSION}")
+    if get_text(attrs, "format", where, version) != FORMAT:
         raise StoreError(f"{where}: not a result store of AFC Studio")
-    version = attrs.get("version")
-    if not isinstance(version, int | np.integer) or not 1 <= int(version) <= VERSION:
-        raise StoreError(f"{where}: version = {version!r}: this AFC Studio reads store versions 1 "
-                         f"to {VERSION}")
     samples = _samples(attrs, where)
     _meta(attrs, where)
     try:
-        names = json.loads(attrs["signals"]) if "signals" in attrs else []
+        names = json.loads(get_text(attrs, "signals", where, version)) if "signals" in attrs else []
     except (TypeError, ValueError, RecursionError):
         names = None
     if not isinstance(names, list) or not all(isinstance(n, str) and n for n in names):
@@ -498,8 +536,10 @@ class StoredResult:
         self._root = self._file[group]
         attrs = self._root.attrs
         where = str(path) if group == "/" else f"{path} run {group.strip('/')}"
+        version = _version(attrs)
         if view:
-            total, names = int(attrs["samples"]), json.loads(attrs["signals"]) if "signals" in attrs else []
+            total = int(attrs["samples"])
+            names = json.loads(get_text(attrs, "signals", where, version)) if "signals" in attrs else []
         else:
             try:
                 total, names = check_run(self._root, where)
@@ -509,11 +549,12 @@ class StoredResult:
                 raise
         self._start, self._stop, _ = rows.indices(total)
         self._stop = max(self._stop, self._start)
-        self.meta: dict[str, Any] = json.loads(attrs["meta"])
+        self.meta: dict[str, Any] = _meta(attrs, where)
         self._names: list[str] = names
         signals = self._root.get("signals", {})
-        self.units = {n: str(signals[n].attrs["unit"]) for n in self._names}
-        self.descriptions = {n: str(signals[n].attrs["description"]) for n in self._names}
+        self.units = {n: get_text(signals[n].attrs, "unit", where, version) for n in self._names}
+        self.descriptions = {n: get_text(signals[n].attrs, "description", where, version)
+                             for n in self._names}
         self._total = total
         self.signals: Mapping[str, np.ndarray] = _LazySignals(self)
         self._time: np.ndarray | None = None
@@ -675,9 +716,10 @@ def write_result(group: h5py.Group, result: AnyResult) -> None:
     """A complete store of ``result`` in ``group`` (a file's root or a group of it), written
     a block at a time (a stored run is not loaded whole)."""
     attrs = group.attrs
-    attrs["format"], attrs["version"], attrs["complete"] = FORMAT, VERSION, False
-    attrs["meta"], attrs["samples"] = _meta_text(result.meta), len(result)
-    attrs["signals"] = json.dumps(list(result.signals))
+    put_text(attrs, "format", FORMAT)
+    attrs["version"], attrs["complete"], attrs["samples"] = VERSION, False, len(result)
+    put_text(attrs, "meta", _meta_text(result.meta))
+    put_text(attrs, "signals", json.dumps(list(result.signals)))
     if len(result) == 0:
         attrs["complete"] = True
         return
@@ -685,12 +727,12 @@ def write_result(group: h5py.Group, result: AnyResult) -> None:
     first = next(iter(result.blocks(names)))
     rows = row_width(first)[1]
     datasets = {"time": _fixed_dataset(group, "time", first.time, len(result), rows)}
-    datasets["time"].attrs["unit"] = "s"
+    put_text(datasets["time"].attrs, "unit", "s")
     signals = group.create_group("signals")
     for name in names:
         dataset = _fixed_dataset(signals, name, first.signals[name], len(result), rows)
-        dataset.attrs["unit"] = result.units.get(name, "")
-        dataset.attrs["description"] = result.descriptions.get(name, "")
+        put_text(dataset.attrs, "unit", result.units.get(name, ""))
+        put_text(dataset.attrs, "description", result.descriptions.get(name, ""))
         datasets[name] = dataset
     at = 0
     for block in result.blocks(names):

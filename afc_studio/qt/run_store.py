@@ -46,6 +46,8 @@ from afc_studio.engine.store import (
     MAX_STORE_BYTES,
     AnyResult,
     StoredResult,
+    get_text,
+    put_text,
     write_result,
 )
 from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
@@ -56,6 +58,7 @@ from afc_studio.project.model import Project
 SIDECAR_SUFFIX = ".runs.h5"
 OLD_SIDECAR_SUFFIX = ".runs.npz"  # before the store format: a NumPy archive, read only
 SIDECAR_FORMAT = "afc-studio-runs"
+SIDECAR_VERSION = 2  # 2: text attributes of fixed length (as the stores' of version 2)
 MAX_SIDECAR_RUNS = 1000  # a project's scenarios are a handful
 # An older sidecar is read whole into memory: at most what the run guard lets a run hold.
 MAX_OLD_SIDECAR_BYTES = 4 << 30
@@ -184,8 +187,9 @@ def save_series(path: Path, results: dict[str, AnyResult]) -> None:
     """Write the results (scenario name → result) to the sidecar store ``path`` atomically
     (a stored run's compressed chunks are copied, not read)."""
     with atomic_output(path) as tmp, h5py.File(tmp, "w") as out:
-        out.attrs["format"] = SIDECAR_FORMAT
-        out.attrs["runs"] = json.dumps(list(results), ensure_ascii=False)
+        put_text(out.attrs, "format", SIDECAR_FORMAT)
+        out.attrs["version"] = SIDECAR_VERSION
+        put_text(out.attrs, "runs", json.dumps(list(results), ensure_ascii=False))
         for k, result in enumerate(results.values()):
             if isinstance(result, StoredResult):
                 result.copy_to(out, f"r{k}")
@@ -206,9 +210,11 @@ def load_runs(project_path: Path) -> dict[str, AnyResult]:
     try:
         check_regular(path, "a runs file", MAX_STORE_BYTES)
         with h5py.File(path, "r") as handle:
-            if handle.attrs.get("format") != SIDECAR_FORMAT:
+            version = 2 if handle.attrs.get("version") == SIDECAR_VERSION else 1
+            attrs = handle.attrs
+            if "format" not in attrs or get_text(attrs, "format", path, version) != SIDECAR_FORMAT:
                 raise ValueError("no runs index")
-            names = json.loads(handle.attrs["runs"])
+            names = json.loads(get_text(handle.attrs, "runs", path, version))
             if not isinstance(names, list) or not all(isinstance(n, str) for n in names) \
                     or len(names) > MAX_SIDECAR_RUNS or len(set(names)) != len(names):
                 raise ValueError("runs: not a list of distinct scenario names")

@@ -98,8 +98,8 @@ def _mutate_table(rng: random.Random, table: list[list[str]]) -> None:
             "  3 ", "1e-320", "١٢", "∞"])
     elif kind == 1 and row:
         row.pop(rng.randrange(len(row)))
-    elif kind == 2:
-        row.append(rng.choice(["", "1", SECRET]))
+    elif kind == 2:  # SECRET only as a cell: a column's name is named in messages, by design
+        row.append(rng.choice(["", "1", SECRET] if r else ["", "x", "t"]))
     elif kind == 3 and len(table) > 2:
         a, b = rng.randrange(1, len(table)), rng.randrange(1, len(table))
         table[a], table[b] = table[b], table[a]
