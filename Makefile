@@ -94,6 +94,7 @@ fuzz: setup
 	QT_QPA_PLATFORM=offscreen $(BIN)/python tests/study/fuzz_runs.py $(FUZZ_RUNS)
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -p no:cacheprovider --hypothesis-profile=fuzz \
 	  --hypothesis-show-statistics tests/catalog/test_catalog_csv_fuzz.py
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -W ignore tests/calibrate/fuzz_files.py 10000 1000
 
 bench: setup
 	$(BIN)/python benchmarks/bench_engine.py
