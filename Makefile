@@ -2,7 +2,8 @@
 #   make run   set up and open the example project in AFC Studio
 #   make test  set up and run the whole test suite (Qt offscreen) and every static check
 #   make quick the tests without the wall-clock ones (pytest -m "not slow") and the checks
-#   make fuzz  the long fuzz: 10,000 mutated projects and 2,500 catalog CSVs, with the counts
+#   make fuzz  the long fuzz: 10,000 mutated projects, 10,000 studies, calibrations and scheduler
+#              addresses, 2,500 catalog CSVs, 10,000 measured files, 1,000 damaged stores
 #   make lock  requirements/lock.txt after a change to pyproject.toml (keeps the locked versions)
 #   make lock-upgrade  the lock at today's newest versions (after make upgrade-check passed)
 #   make upgrade-check  the newest versions in a throw-away venv against the quick suite
