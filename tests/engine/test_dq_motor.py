@@ -96,7 +96,8 @@ def test_halving_the_electrical_substep_changes_little(motors: tuple[DqMotor, Si
 def test_dq_drives_run_the_jam_with_couplers(example: Project) -> None:
     result = Simulation(_dq_project(example), "jam-with-couplers").run_to_end()
     steady = result.between(90.0, 100.0)
-    assert steady["chain_speed"].mean() == pytest.approx(1.4, rel=0.03)
+    # The paper's speed within issue 24's 5 %: the catalogued wheel's radius is not fitted.
+    assert steady["chain_speed"].mean() == pytest.approx(1.4, rel=0.05)
     for drive in ("head", "tail"):
         current = result[f"{drive}_stator_current"]
         assert current.max() > 4 * steady[f"{drive}_stator_current"].mean(), "start-up current"

@@ -57,7 +57,10 @@ def test_converter_drives_balance_friction_and_gravity_at_steady_state(example: 
         speed = window[f"{d.name}_motor_speed"] * math.pi / 30
         drive += float(np.mean(d.chain_to_input * d.gearbox.output(window[f"{d.name}_motor_torque"], speed)))
     v = window["velocity"].mean(axis=0)
-    resistance = float(np.sum(m.f_sliding + m.f_viscous * v) - np.sum(m.f_gravity))
+    # The bend friction μ·α·ℓ·T from the mean tension through each volume (N; kN recorded).
+    tension = 1e3 * window["tension"].mean(axis=0)
+    bend = m.bend * 0.5 * (np.roll(tension, 1) + tension)
+    resistance = float(np.sum(m.f_sliding + bend + m.f_viscous * v) - np.sum(m.f_gravity))
     assert drive == pytest.approx(resistance, rel=0.005)
 
 
@@ -162,6 +165,8 @@ def test_a_polygonal_idler_gives_the_closed_form_ripple(polygon: bool) -> None:
     assert project.layout == (1, 0)
     project.return_sprocket.polygon_effect = polygon
     project.return_sprocket.inertia_kgm2 = 3e4  # ~1.4 Mt at its pitch radius: a steady speed
+    # A straight face: the bend friction's pull on the tension ripple would add to the pulse.
+    project.design.max_pan_angle_deg = 0.0
     project.scenarios = [project.scenario("start").model_copy(
         update={"duration_s": 40.0, "output_interval_s": 5e-4, "load": "empty"})]
     project = Project.model_validate(project.model_dump())

@@ -21,10 +21,12 @@ def _variant(project: Project, **scenario_changes) -> Project:
 
 def test_steady_state_reproduces_the_case_study(run, example: Project) -> None:
     steady = summarize(run("start-pretension-190")).to_json()["steady"]
-    assert steady["chain_speed_m_s"] == pytest.approx(1.4, rel=0.03)
-    assert steady["capacity_t_h"] == pytest.approx(2326, rel=0.03)
-    # The paper's 30–35 %, within the 3 % acceptance of issue 11: fitted to every published
-    # figure at once, the example draws 35.4 % (docs/validation.md says why).
+    # Within the 5 % acceptance of issue 24: the sprocket is the catalogued 5-pocket wheel, the
+    # nearest to the paper's speed, whose radius is not fitted (docs/validation.md).
+    assert steady["chain_speed_m_s"] == pytest.approx(1.4, rel=0.05)
+    assert steady["capacity_t_h"] == pytest.approx(2326, rel=0.05)
+    # The paper's 30–35 %, within the 3 % acceptance of issue 11: fitted to the published
+    # figures, the example draws 35.7 % (docs/validation.md says why).
     for pct in steady["motor_power_pct_rated"]:
         assert 0.97 * 30.0 <= pct <= 1.03 * 35.0
     f = steady["tension_kN"]
@@ -44,7 +46,10 @@ def test_drive_forces_balance_friction_and_gravity_at_steady_state(example: Proj
         drive += float(np.mean(d.chain_to_input * d.gearbox.output(torque, turbine)))
     v = window["velocity"].mean(axis=0)
     assert np.all(v > 0), "every volume slides at steady state"
-    resistance = float(np.sum(m.f_sliding + m.f_viscous * v) - np.sum(m.f_gravity))
+    # The bend friction μ·α·ℓ·T from the mean tension through each volume (N; kN recorded).
+    tension = 1e3 * window["tension"].mean(axis=0)
+    bend = m.bend * 0.5 * (np.roll(tension, 1) + tension)
+    resistance = float(np.sum(m.f_sliding + bend + m.f_viscous * v) - np.sum(m.f_gravity))
     assert drive == pytest.approx(resistance, rel=0.005)
 
 

@@ -132,15 +132,35 @@ def test_a_file_of_the_old_two_drive_format_runs_as_before_layouts(tmp_path: Pat
     # summaries-before-layouts.json: `summarize(simulate(p, name)).to_json()` of these
     # scenarios of sgz1000-2000-schema2.afc, computed by commit b871cea (before layouts),
     # without its wall time.
+    # Since then (issue 24) a snaked face has bend friction in the dynamic model too: the file's
+    # face is made straight, which runs as the model did. And a steady window that a jam ends
+    # leaves the jam's own sample out: the steady and fatigue figures of the jams (their
+    # circulation cycle is the steady tension's) move by that one sample of a thousand.
     before = json.loads((DATA / "summaries-before-layouts.json").read_text())
     project = load_project(DATA / "sgz1000-2000-schema2.afc")
+    project.design.max_pan_angle_deg = 0.0
     assert project.drive_names == ("head", "tail")
     for name, document in before.items():
         now = finite_or_none(summarize(Simulation(project, name).run_to_end()).to_json())
         now.pop("solve_wall_time_s")
         # The figures the summary had then, unchanged (it has gained the drive figures since).
-        assert {key: now[key] for key in document} == document, name
+        windowed = {"steady", "fatigue"} if name.startswith("jam") else set()
+        assert {key: now[key] for key in document if key not in windowed} == {
+            key: value for key, value in document.items() if key not in windowed}, name
+        for key in windowed:
+            assert _numbers(now[key]) == pytest.approx(_numbers(document[key]), rel=2e-3, abs=1e-9), name
         assert set(now) - set(document) == {"drive"}
+
+
+def _numbers(document: object) -> list[float]:
+    """Every number of a JSON document, in order (None as NaN)."""
+    if isinstance(document, dict):
+        return [x for value in document.values() for x in _numbers(value)]
+    if isinstance(document, list | tuple):
+        return [x for value in document for x in _numbers(value)]
+    if isinstance(document, bool) or document is None or isinstance(document, str):
+        return []
+    return [float(document)]
 
 
 def test_layout_mistakes_name_their_field(example: Project) -> None:
