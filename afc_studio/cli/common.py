@@ -24,10 +24,21 @@ def check_paths(outputs: Mapping[str, Path | None], inputs: tuple[Path, ...] = (
     none an input or another output, none being written by another process (each is claimed
     until the command ends); else a :class:`UsageError` naming both."""
     try:
-        check_outputs(outputs, inputs)
+        check_outputs(outputs, with_sidecars(inputs))
         claim_outputs(outputs)
     except OutputError as exc:
         raise UsageError(str(exc)) from None
+
+
+# The files beside a project ``NAME.afc`` that hold its kept runs (afc_studio.qt.run_store).
+SIDECAR_SUFFIXES = (".runs.h5", ".runs.npz")
+
+
+def with_sidecars(inputs: tuple[Path, ...]) -> list[Path]:
+    """The inputs and, for each project among them, the sidecars that hold its runs: inputs
+    too, which no output may overwrite."""
+    return [*inputs, *(path.with_name(path.stem + suffix) for path in inputs
+                       if path.suffix.lower() == ".afc" for suffix in SIDECAR_SUFFIXES)]
 
 
 def write_output(label: str, path: Path, write: Callable[[], None]) -> int:

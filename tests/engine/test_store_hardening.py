@@ -258,3 +258,20 @@ def test_a_second_simulate_on_the_same_store_is_refused(example_path: Path, tmp_
     assert result.meta["status"] == "finished" and len(result) == 14_001
     result.close()
     assert not (tmp_path / ".S.h5.afc-lock").exists()
+
+
+def test_an_output_that_is_the_project_s_sidecar_is_refused(example_path: Path, tmp_path: Path,
+                                                           capsys) -> None:
+    """A project's kept runs are an input: no output of a command on it may replace them."""
+    from afc_studio.cli import main
+    from afc_studio.cli.common import with_sidecars
+
+    project = tmp_path / "p.afc"
+    project.write_bytes(example_path.read_bytes())
+    assert with_sidecars((project,))[1:] == [run_store.sidecar_path(project),
+                                             run_store.old_sidecar_path(project)]
+    sidecar = run_store.sidecar_path(project)
+    sidecar.write_bytes(b"the runs")
+    assert main(["simulate", str(project), "--summary", str(sidecar), "--quiet"]) == 2
+    assert f"--summary {sidecar}: is the input file {sidecar}" in capsys.readouterr().err
+    assert sidecar.read_bytes() == b"the runs"
