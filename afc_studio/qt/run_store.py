@@ -51,7 +51,7 @@ from afc_studio.engine.store import (
     write_result,
 )
 from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
-from afc_studio.files_policy import check_regular
+from afc_studio.files_policy import check_regular, inside
 from afc_studio.paths import user_data_dir
 from afc_studio.project.model import Project
 
@@ -208,6 +208,7 @@ def load_runs(project_path: Path) -> dict[str, AnyResult]:
         return load_old_series(old_sidecar_path(project_path))
     results: dict[str, AnyResult] = {}
     try:
+        inside(path.parent, path.name, "runs file")  # a symbolic link out of the folder is not read
         check_regular(path, "a runs file", MAX_STORE_BYTES)
         with h5py.File(path, "r") as handle:
             version = 2 if handle.attrs.get("version") == SIDECAR_VERSION else 1
@@ -242,6 +243,7 @@ def load_old_series(path: Path) -> dict[str, AnyResult]:
     if not path.exists() and not path.is_symlink():
         return {}
     try:
+        inside(path.parent, path.name, "runs file")
         check_regular(path, "a runs file", MAX_OLD_SIDECAR_BYTES)
         check_archive(path)
         with np.load(path, allow_pickle=False) as data:

@@ -275,3 +275,14 @@ def test_an_output_that_is_the_project_s_sidecar_is_refused(example_path: Path, 
     assert main(["simulate", str(project), "--summary", str(sidecar), "--quiet"]) == 2
     assert f"--summary {sidecar}: is the input file {sidecar}" in capsys.readouterr().err
     assert sidecar.read_bytes() == b"the runs"
+
+
+def test_a_sidecar_that_links_out_of_the_project_folder_is_refused(stored: Path, tmp_path: Path) -> None:
+    project, elsewhere = tmp_path / "project", tmp_path / "elsewhere"
+    project.mkdir()
+    elsewhere.mkdir()
+    with contextlib.closing(open_store(stored)) as result:
+        save_series(elsewhere / "x.runs.h5", {STEADY: result})
+    run_store.sidecar_path(project / "p.afc").symlink_to(elsewhere / "x.runs.h5")
+    with pytest.raises(ValueError, match=r"runs file = 'p.runs.h5': leads out of the project's folder"):
+        load_runs(project / "p.afc")
