@@ -258,3 +258,31 @@ def test_a_second_simulate_on_the_same_store_is_refused(example_path: Path, tmp_
     assert result.meta["status"] == "finished" and len(result) == 14_001
     result.close()
     assert not (tmp_path / ".S.h5.afc-lock").exists()
+
+
+def test_an_output_that_is_the_project_s_sidecar_is_refused(example_path: Path, tmp_path: Path,
+                                                           capsys) -> None:
+    """A project's kept runs are an input: no output of a command on it may replace them."""
+    from afc_studio.cli import main
+    from afc_studio.cli.common import with_sidecars
+
+    project = tmp_path / "p.afc"
+    project.write_bytes(example_path.read_bytes())
+    assert with_sidecars((project,))[1:] == [run_store.sidecar_path(project),
+                                             run_store.old_sidecar_path(project)]
+    sidecar = run_store.sidecar_path(project)
+    sidecar.write_bytes(b"the runs")
+    assert main(["simulate", str(project), "--summary", str(sidecar), "--quiet"]) == 2
+    assert f"--summary {sidecar}: is the input file {sidecar}" in capsys.readouterr().err
+    assert sidecar.read_bytes() == b"the runs"
+
+
+def test_a_sidecar_that_links_out_of_the_project_folder_is_refused(stored: Path, tmp_path: Path) -> None:
+    project, elsewhere = tmp_path / "project", tmp_path / "elsewhere"
+    project.mkdir()
+    elsewhere.mkdir()
+    with contextlib.closing(open_store(stored)) as result:
+        save_series(elsewhere / "x.runs.h5", {STEADY: result})
+    run_store.sidecar_path(project / "p.afc").symlink_to(elsewhere / "x.runs.h5")
+    with pytest.raises(ValueError, match=r"runs file = 'p.runs.h5': leads out of the project's folder"):
+        load_runs(project / "p.afc")
