@@ -18,7 +18,7 @@ import numpy as np
 from afc_studio.engine import duty, kernel, tensioning
 from afc_studio.engine.components import FluidCoupler, GearboxModel, SimplifiedMotor
 from afc_studio.engine.dq_motor import DqMotor
-from afc_studio.engine.drive_kernels import DQ_SUBSTEP_S
+from afc_studio.engine.drive_kernels import COUPLER_PARAMS, DQ_SUBSTEP_S
 from afc_studio.engine.drive_setup import control_row
 from afc_studio.engine.modern_drives import (
     CONTROL_PARAMS,
@@ -169,12 +169,20 @@ class AssembledModel:
             trip_step=tuple(int(s) for s in self.trip_step),
             coupled=bool(self.coupled),
             modern=self.modern,
+            rated_torque=each(lambda d: d.motor.rated_torque),
+            fill_control=bool(self.coupled) and any(
+                d.drive_type == "dol" and d.coupler.dynamic for d in ds),
         )
         drives = kernel.Drives(
             motor=np.vstack([d.motor.params() for d in ds]),
             coupler_table=np.vstack([d.coupler.table for d in ds]),
             params=params,
             control=np.vstack([d.control for d in ds]),
+            coupler=np.vstack([d.coupler.control_row(self.dt, int(s), d.motor.synchronous_speed)
+                               if d.drive_type == "dol" else np.zeros(COUPLER_PARAMS)
+                               for d, s in zip(ds, self.start_step, strict=True)]),
+            coupler_state=np.vstack([d.coupler.initial_state() for d in ds]),
+            flow_table=np.vstack([d.coupler.flow_table() for d in ds]),
         )
         jam = kernel.Jam(element=int(self.jam_element), step=int(self.jam_step),
                          force=float(self.jam_force))

@@ -13,8 +13,30 @@ from dataclasses import dataclass
 import numpy as np
 
 from afc_studio.engine.dq_motor import DqMotor
-from afc_studio.engine.drive_kernels import MOTOR_PARAMS, MOTOR_SIMPLIFIED
-from afc_studio.project.model import Coupler, Gearbox, Motor
+from afc_studio.engine.drive_kernels import (
+    COUPLER_PARAMS,
+    COUPLER_STATES,
+    CP_ALPHA,
+    CP_DRAIN_DELAY,
+    CP_DRAIN_RATE,
+    CP_FILL_RATE,
+    CP_HIGH,
+    CP_HOLD_STEP,
+    CP_INITIAL,
+    CP_LOW,
+    CP_MIN_FILL,
+    CP_ON,
+    CP_REFILL_DELAY,
+    CP_SIGNAL,
+    CP_START_SPEED,
+    CS_FILL,
+    MOTOR_PARAMS,
+    MOTOR_SIMPLIFIED,
+    SIGNAL_NONE,
+    SIGNAL_SLIP,
+    SIGNAL_TORQUE,
+)
+from afc_studio.project.model import Coupler, FillControl, Gearbox, Motor
 
 COUPLER_TABLE_POINTS = 2001
 
@@ -137,6 +159,8 @@ class FluidCoupler:
     impeller_inertia: float
     turbine_inertia: float
     table: np.ndarray  # λ at i = 0 … 1, COUPLER_TABLE_POINTS values
+    flow_time_constant: float = 0.0  # s, the circulating flow's lag (0: static)
+    fill_control: FillControl | None = None  # valves and controller (None: constant fill)
 
     @classmethod
     def from_catalog(cls, coupler: Coupler) -> FluidCoupler:
@@ -148,13 +172,75 @@ class FluidCoupler:
             impeller_inertia=coupler.impeller_inertia_kgm2,
             turbine_inertia=coupler.turbine_inertia_kgm2,
             table=table,
+            flow_time_constant=coupler.flow_time_constant_s,
+            fill_control=coupler.fill_control,
         )
+
+    @property
+    def dynamic(self) -> bool:
+        """The kernel runs the coupler's own states: a fill control, or a lagging flow."""
+        return self.fill_control is not None or self.flow_time_constant > 0.0
+
+    def flow_table(self) -> np.ndarray:
+        """h(i) = λ(i)/√(1 − i²) on the table's grid (the torque per unit of circulating flow,
+        :func:`~afc_studio.engine.drive_kernels.flow_torque`); at i = 1, where both vanish,
+        the line through the two points before (exact for the one-dimensional family)."""
+        grid = np.linspace(0.0, 1.0, self.table.shape[0])
+        head = np.zeros_like(self.table)
+        head[:-1] = self.table[:-1] / np.sqrt(1.0 - grid[:-1] ** 2)
+        head[-1] = 2.0 * head[-2] - head[-3]
+        return head
+
+    def control_row(self, dt: float, start_step: int, synchronous_speed: float) -> np.ndarray:
+        """The kernel's settings row (drive_kernels CP_*) for steps of dt s, the motor switched
+        on at ``start_step``, its synchronous speed rad/s."""
+        row = np.zeros(COUPLER_PARAMS)
+        if not self.dynamic:
+            return row
+        tau = self.flow_time_constant
+        row[CP_ALPHA] = 1.0 if tau == 0.0 else -math.expm1(-dt / tau)
+        control = self.fill_control
+        if control is None:  # a lagging flow at constant fill
+            row[CP_ON] = 1.0
+            return row
+        row[CP_ON] = 2.0
+        row[CP_FILL_RATE], row[CP_DRAIN_RATE] = control.fill_rate_per_s, control.drain_rate_per_s
+        row[CP_INITIAL], row[CP_MIN_FILL] = control.initial_fill, control.minimum_fill
+        row[CP_HOLD_STEP] = start_step + round(control.start_hold_s / dt)
+        row[CP_START_SPEED] = control.start_speed_pct / 100.0 * synchronous_speed
+        signals = {"none": SIGNAL_NONE, "torque": SIGNAL_TORQUE, "slip": SIGNAL_SLIP}
+        row[CP_SIGNAL] = signals[control.limit_signal]
+        row[CP_HIGH] = control.limit_pct / 100.0
+        row[CP_LOW] = (control.limit_pct - control.hysteresis_pct) / 100.0
+        row[CP_DRAIN_DELAY], row[CP_REFILL_DELAY] = control.drain_delay_s, control.refill_delay_s
+        return row
+
+    def initial_state(self) -> np.ndarray:
+        """The coupler's state at a run's start (drive_kernels CS_*): the fill control's initial
+        fill (full without one), no circulating flow, the controller waiting for the start."""
+        state = np.zeros(COUPLER_STATES)
+        state[CS_FILL] = 1.0 if self.fill_control is None else self.fill_control.initial_fill
+        return state
 
     def torque(self, impeller_speed: float, turbine_speed: float) -> float:
         """Transmitted torque in N·m for speeds in rad/s, at full fill."""
         from afc_studio.engine.drive_kernels import coupler_torque
 
         return coupler_torque(self.table, self.size_factor, 1.0, impeller_speed, turbine_speed)
+
+
+# One-dimensional coupling theory (docs/model.md): (r_i/r_o)², the turbine's exit radius over
+# the pump's exit radius squared, for the usual torus of a coupling (r_i ≈ r_o/2).
+RADIUS_RATIO_SQUARED = 0.25
+
+
+def one_dimensional_lambda(speed_ratio: float | np.ndarray, stall: float,
+                           radius_ratio_squared: float = RADIUS_RATIO_SQUARED) -> np.ndarray:
+    """λ(i) = λ(0)·√(1 − i²)·(1 − a·i) of a hydrodynamic coupling at one fill (docs/model.md):
+    the circulating flow ∝ √(1 − i²) (centrifugal head against a turbulent loss), each unit of
+    it carrying the angular momentum r_o²·ω_p − r_i²·ω_t = r_o²·ω_p·(1 − a·i), a = (r_i/r_o)²."""
+    i = np.asarray(speed_ratio, dtype=float)
+    return np.asarray(stall * np.sqrt(np.clip(1.0 - i * i, 0.0, None)) * (1.0 - radius_ratio_squared * i))
 
 
 # Share of a gearbox's rated loss that does not depend on the load (oil churning, seals,

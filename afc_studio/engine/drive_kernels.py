@@ -80,6 +80,80 @@ def coupler_torque(
     return -torque if mirrored else torque
 
 
+# A fill-controlled or dynamic coupler (docs/model.md): its row of Drives.coupler, columns CP_*,
+# and its state, a row of Drives.coupler_state advanced in place, columns CS_*.
+(CP_ON, CP_ALPHA, CP_FILL_RATE, CP_DRAIN_RATE, CP_INITIAL, CP_MIN_FILL, CP_HOLD_STEP,
+ CP_START_SPEED, CP_SIGNAL, CP_HIGH, CP_LOW, CP_DRAIN_DELAY, CP_REFILL_DELAY) = range(13)
+COUPLER_PARAMS = 13
+SIGNAL_NONE, SIGNAL_TORQUE, SIGNAL_SLIP = 0, 1, 2
+(CS_FILL, CS_FLOW, CS_OVER, CS_UNDER, CS_MODE, CS_STARTED) = range(6)
+COUPLER_STATES = 6
+FILL_HOLD, FILL_FILLING, FILL_DRAINING = 0, 1, 2
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def flow_frame(w_in: float, w_out: float) -> tuple[float, float, float]:
+    """(speed of the faster wheel rad/s, speed ratio of the slower to it, direction ±1 of the
+    torque from impeller to turbine): the roles of :func:`coupler_torque`."""
+    mirrored = w_in < 0.0 or (w_in == 0.0 and w_out < 0.0)
+    sign = -1.0 if mirrored else 1.0
+    if mirrored:
+        w_in, w_out = -w_in, -w_out
+    if w_out <= w_in:
+        return w_in, (max(w_out / w_in, 0.0) if w_in > 0.0 else 0.0), sign
+    return w_out, max(w_in / w_out, 0.0), -sign
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def steady_flow(fill: float, w_in: float, w_out: float) -> float:
+    """The circulating flow's steady value, rad/s: f·ω·√(1 − i²) with the faster wheel's ω,
+    signed with the torque's direction (one-dimensional theory, docs/model.md)."""
+    fast, i, sign = flow_frame(w_in, w_out)
+    return sign * fill * fast * math.sqrt(max(1.0 - i * i, 0.0))
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def flow_torque(head: np.ndarray, size: float, w_in: float, w_out: float, flow: float) -> float:
+    """Torque from impeller to turbine, N·m, carried by the circulating flow ``flow`` (rad/s):
+    T = h(i)·ρ·D⁵·ω·q with h = λ/√(1 − i²) (the table ``head``), ω the faster wheel's speed.
+    At the steady flow it is :func:`coupler_torque` exactly."""
+    fast, i, _ = flow_frame(w_in, w_out)
+    return _lambda(head, i) * size * fast * flow
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def fill_control(row: np.ndarray, state: np.ndarray, torque: float, rated: float, w_in: float,
+                 w_out: float, powered: bool, step: int, dt: float) -> None:
+    """One step of a fill-controlled coupler's valves (``state`` CS_* advanced in place) after
+    a step that transmitted ``torque`` N·m (``rated`` N·m its motor's rated torque) at
+    impeller and turbine speeds rad/s; ``row`` its settings CP_* (see FillControl)."""
+    if state[CS_STARTED] == 0.0:
+        if not (powered and step >= row[CP_HOLD_STEP] and w_in >= row[CP_START_SPEED]):
+            return
+        state[CS_STARTED] = 1.0
+        state[CS_MODE] = FILL_FILLING
+    signal = int(row[CP_SIGNAL])
+    if signal != SIGNAL_NONE:
+        if signal == SIGNAL_TORQUE:
+            measured = abs(torque) / rated
+        else:
+            measured = 1.0 - w_out / w_in if w_in > 0.0 else 1.0
+        state[CS_OVER] = state[CS_OVER] + dt if measured > row[CP_HIGH] else 0.0
+        state[CS_UNDER] = state[CS_UNDER] + dt if measured < row[CP_LOW] else 0.0
+        mode = state[CS_MODE]
+        if state[CS_OVER] >= row[CP_DRAIN_DELAY] and measured > row[CP_HIGH]:
+            mode = FILL_DRAINING
+        elif mode == FILL_DRAINING:  # back below the threshold: hold what is left
+            mode = FILL_HOLD
+        if mode == FILL_HOLD and state[CS_UNDER] >= row[CP_REFILL_DELAY] and measured < row[CP_LOW]:
+            mode = FILL_FILLING
+        state[CS_MODE] = mode
+    if state[CS_MODE] == FILL_FILLING:
+        state[CS_FILL] = min(state[CS_FILL] + dt * row[CP_FILL_RATE], 1.0)
+    elif state[CS_MODE] == FILL_DRAINING:
+        state[CS_FILL] = max(state[CS_FILL] - dt * row[CP_DRAIN_RATE], row[CP_MIN_FILL])
+
+
 @numba.njit(cache=True, nogil=True, error_model="numpy")
 def gearbox_output(
     load_loss: float, no_load_damping: float, band: float, torque: float, slope: float, speed: float

@@ -71,6 +71,10 @@ import numba
 import numpy as np
 
 from afc_studio.engine.drive_kernels import (
+    CP_ALPHA,
+    CP_ON,
+    CS_FILL,
+    CS_FLOW,
     M_MODEL,
     M_SYNC_SPEED,
     MOTOR_DQ,
@@ -78,8 +82,11 @@ from afc_studio.engine.drive_kernels import (
     dq_currents,
     dq_step,
     dq_torque,
+    fill_control,
+    flow_torque,
     gearbox_output,
     motor_torque,
+    steady_flow,
     supply_voltage,
 )
 from afc_studio.engine.modern_drives import (
@@ -243,6 +250,8 @@ class DriveParams(NamedTuple):
     trip_step: tuple[int, ...]  # step the motor is switched off
     coupled: bool  # fluid couplers between motor and gearbox (the dol drives)
     modern: bool  # a converter or CST drive, or a polygon effect: run their code at all
+    rated_torque: tuple[float, ...]  # N·m, the motor's (a fill control's torque signal)
+    fill_control: bool  # a coupler with fill control or flow lag (Drives.coupler): run its code
 
 
 class Drives(NamedTuple):
@@ -252,6 +261,12 @@ class Drives(NamedTuple):
     coupler_table: np.ndarray  # (drives, m): λ on an even grid of speed ratio 0 … 1
     params: DriveParams
     control: np.ndarray  # (drives, CONTROL_PARAMS): kind and settings, see modern_drives
+    # A fill-controlled or dynamic coupler (drive_kernels CP_*, CS_*): (drives, COUPLER_PARAMS)
+    # settings, CP_ON 0 for a constant-fill static coupler; (drives, COUPLER_STATES) its fill,
+    # circulating flow and controller, advanced in place; (drives, m) h(i) = λ/√(1 − i²).
+    coupler: np.ndarray
+    coupler_state: np.ndarray
+    flow_table: np.ndarray
 
 
 class Jam(NamedTuple):
@@ -524,6 +539,52 @@ def _coupled_drive(
     tfo_p = coupler_torque(drives.coupler_table[d], size, fill, w, wt + h)
     tfo_m = coupler_torque(drives.coupler_table[d], size, fill, w, wt - h)
     return tm, tf, (tfo_p - tfo_m) / (2.0 * h), rate / (1.0 - dt * min(slope, 0.0))
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _flow_drive(
+    drives: Drives, d: int, flow: float, w: float, wt: float, powered: bool, dt: float,
+) -> tuple[float, float, float, float]:
+    """Drive d's simplified motor behind a coupler whose circulating flow lags (``flow``,
+    rad/s, from the step's start); as :func:`_coupled_drive`, the slopes at a fixed flow."""
+    h = 1e-4 * drives.motor[d, M_SYNC_SPEED]
+    size, inertia = drives.params.coupler_size[d], drives.params.motor_inertia[d]
+    tm = motor_torque(drives.motor[d], w) if powered else 0.0
+    tf = flow_torque(drives.flow_table[d], size, w, wt, flow)
+    tmp = motor_torque(drives.motor[d], w + h) if powered else 0.0
+    tmm = motor_torque(drives.motor[d], w - h) if powered else 0.0
+    tfp = flow_torque(drives.flow_table[d], size, w + h, wt, flow)
+    tfm = flow_torque(drives.flow_table[d], size, w - h, wt, flow)
+    rate = (tm - tf) / inertia
+    slope = ((tmp - tfp) - (tmm - tfm)) / (2.0 * h * inertia)
+    tfo_p = flow_torque(drives.flow_table[d], size, w, wt + h, flow)
+    tfo_m = flow_torque(drives.flow_table[d], size, w, wt - h, flow)
+    return tm, tf, (tfo_p - tfo_m) / (2.0 * h), rate / (1.0 - dt * min(slope, 0.0))
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
+def _controlled_coupler(
+    drives: Drives, rows: np.ndarray, states: np.ndarray, d: int, fill: float, w: float,
+    wt: float, step: int, dt: float,
+) -> tuple[float, float, float, float, float]:
+    """Drive d (a simplified motor) behind its fill-controlled or dynamic coupler over step
+    ``step``, at the coupler's fill × the schedule's ``fill``: as :func:`_drive_step`; then its
+    circulating flow and its controller advance (``rows``, ``states``: Drives.coupler and
+    Drives.coupler_state, taken out of their tuple once in :func:`advance`)."""
+    params = drives.params
+    powered = params.start_step[d] <= step < params.trip_step[d]
+    level = fill * states[d, CS_FILL]
+    if rows[d, CP_ALPHA] >= 1.0:  # no lag: the static curve at the controlled fill
+        tm, tf, slope, rate = _coupled_drive(drives, d, params.coupler_size[d], level, w, wt,
+                                             params.motor_inertia[d], powered, dt)
+    else:
+        tm, tf, slope, rate = _flow_drive(drives, d, states[d, CS_FLOW], w, wt, powered, dt)
+        # The flow relaxes toward its steady value: exact for a steady value held over the step.
+        target = steady_flow(level, w, wt)
+        states[d, CS_FLOW] += rows[d, CP_ALPHA] * (target - states[d, CS_FLOW])
+    if rows[d, CP_ON] > 1.0:  # valves and controller fitted
+        fill_control(rows[d], states[d], tf, params.rated_torque[d], w, wt, powered, step, dt)
+    return tm, tf, tf, slope, rate
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -821,6 +882,7 @@ def advance(
                 np.zeros((2, POLYGON_TERMS)))
     # The converter's and the CST's arrays, out of their tuples once (see vfd_step).
     control_table, control_now, control_next = drives.control, state.control, work.control_next
+    coupler_rows, coupler_states = drives.coupler, drives.coupler_state
     for step in range(k_begin, k_end + 1):
         if step == k_end and not record_end:
             break
@@ -857,12 +919,23 @@ def advance(
                 transmitted, control = tf, control_now[d, C_PRESSURE]
             elif int(motor[d, M_MODEL]) == MOTOR_DQ:
                 powered = params.start_step[d] <= step < params.trip_step[d]
+                held = params.fill_control and params.coupled and coupler_rows[d, CP_ON] > 1.0
+                if held:  # the dq motor's coupler: the controlled fill on the static curve
+                    control = fill * coupler_states[d, CS_FILL]
                 tm, tf, transmitted, slope, motor_rate[d] = _dq_drive(
-                    motor[d], psi[d], tables[d], params.coupler_size[d], fill, w, wt,
+                    motor[d], psi[d], tables[d], params.coupler_size[d], control, w, wt,
                     params.motor_inertia[d], params.coupled, powered, level, t, dt, substeps,
                 )
+                if held:
+                    fill_control(coupler_rows[d], coupler_states[d], tf, params.rated_torque[d], w,
+                                 wt, powered, step, dt)
                 if record:
                     _dq_sample(motor[d], psi[d], powered, level, t + dt, sample[d])
+            elif params.fill_control and params.coupled and coupler_rows[d, CP_ON] > 0.0:
+                control = fill * coupler_states[d, CS_FILL]
+                tm, tf, transmitted, slope, motor_rate[d] = _controlled_coupler(
+                    drives, coupler_rows, coupler_states, d, fill, w, wt, step, dt
+                )
             else:
                 tm, tf, transmitted, slope, motor_rate[d] = _drive_step(
                     drives, d, w, wt, step, dt, fill

@@ -77,6 +77,21 @@ def _drive_ends(data: dict[str, Any]) -> dict[str, Any]:
 MIGRATIONS[2] = _drive_ends
 
 
+def _couplers_keep_constant_fill(data: dict[str, Any]) -> dict[str, Any]:
+    """Schema 3 → 4: a coupler may carry a fill control and a flow time constant; a file of
+    schema 3 has neither, so each of its couplers stays a constant-fill coupler with the
+    static curve (stated explicitly, so the file reads the same in any later default)."""
+    for drive in data.get("drives", []) if isinstance(data.get("drives"), list) else []:
+        coupler = drive.get("coupler") if isinstance(drive, dict) else None
+        if isinstance(coupler, dict):
+            coupler.setdefault("fill_control", None)
+            coupler.setdefault("flow_time_constant_s", 0.0)
+    return data
+
+
+MIGRATIONS[3] = _couplers_keep_constant_fill
+
+
 class ProjectError(ValueError):
     """A project file that cannot be used; the message names the field, value and range."""
 

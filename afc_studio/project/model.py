@@ -24,7 +24,7 @@ from afc_studio.project.fields import field_unit as field_unit
 from afc_studio.project.fields import quantity
 from afc_studio.project.study import Studies
 
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 
 
 # Free texts that may hold line breaks; every other text (names) holds no control character.
@@ -180,6 +180,50 @@ class FillingPoint(Document):
     fill: float = quantity(1.0, "1", "Filling level, 1 = full working fill", ge=0, le=1)
 
 
+class FillControl(Document):
+    """A valve-regulated (fill-controlled) coupler's valves and controller (docs/model.md).
+
+    The fill f (0 empty … 1 the working fill) scales the torque, T = f·λ(i)·ρ·D⁵·ω_in². The
+    fill valve raises f at ``fill_rate_per_s`` and the drain valve lowers it at
+    ``drain_rate_per_s``. Start sequencing: the coupler holds ``initial_fill`` until its motor
+    has been on for ``start_hold_s`` and turns at ``start_speed_pct`` of synchronous speed,
+    then fills. Limitation: when the measured ``limit_signal`` (transmitted torque as a share
+    of the motor's rated torque, or slip) stays above ``limit_pct`` for ``drain_delay_s``, the
+    coupler drains until it falls back below it (then holds); when it stays below
+    ``limit_pct − hysteresis_pct`` for ``refill_delay_s``, it fills again.
+    """
+
+    fill_rate_per_s: float = quantity(0.05, "1/s", "Fill valve: fill gained per second", gt=0, le=10)
+    drain_rate_per_s: float = quantity(0.1, "1/s", "Drain valve: fill lost per second", gt=0, le=10)
+    initial_fill: float = quantity(0.0, "1", "Fill at the start of a run (0 = empty)", ge=0, le=1)
+    minimum_fill: float = quantity(0.0, "1", "Fill the drain valve leaves (residual)", ge=0, lt=1)
+    start_hold_s: float = quantity(0.0, "s", "Fill held after the motor's switch-on", ge=0, le=600)
+    start_speed_pct: float = quantity(
+        0.0, "%", "Motor speed, share of synchronous, before filling starts (0 = none)", ge=0, le=100
+    )
+    limit_signal: Literal["none", "torque", "slip"] = Field(
+        "torque", description="What the limitation measures: 'torque' (share of the motor's "
+        "rated torque), 'slip' (1 − turbine/impeller speed), or 'none' (no limitation)",
+    )
+    limit_pct: float = quantity(120.0, "%", "Limitation threshold: drain above it", gt=0, le=500)
+    hysteresis_pct: float = quantity(
+        20.0, "%", "Refill below the threshold less this (same unit as the threshold)", ge=0, le=500
+    )
+    drain_delay_s: float = quantity(1.0, "s", "Time above the threshold before draining", ge=0, le=600)
+    refill_delay_s: float = quantity(5.0, "s", "Time below threshold − hysteresis before refilling",
+                                     ge=0, le=3600)
+
+    @model_validator(mode="after")
+    def _check(self) -> FillControl:
+        if self.minimum_fill > self.initial_fill and self.initial_fill > 0.0:
+            raise ValueError(f"initial_fill = {self.initial_fill:g}: must be 0 or at least "
+                             f"minimum_fill = {self.minimum_fill:g}")
+        if self.hysteresis_pct >= self.limit_pct:
+            raise ValueError(f"hysteresis_pct = {self.hysteresis_pct:g}: must be below "
+                             f"limit_pct = {self.limit_pct:g} %")
+        return self
+
+
 class Coupler(Document):
     name: str = Field("562DTPKWL2-800", description="Catalog designation")
     diameter_m: f.CouplerDiameterM = 0.517
@@ -188,6 +232,14 @@ class Coupler(Document):
     turbine_inertia_kgm2: f.TurbineInertiaKgm2 = 2.2
     speed_ratio: f.SpeedRatios
     torque_coefficient: f.TorqueCoefficients
+    flow_time_constant_s: float = quantity(
+        0.0, "s", "Lag of the circulating flow in the torus (its fluid's inertia); 0 = the "
+        "static curve at every instant", ge=0, le=2,
+    )
+    fill_control: FillControl | None = Field(
+        None, description="Valves and controller of a fill-controlled (valve-regulated) coupler; "
+        "none = constant fill (the scenario's filling schedule only)",
+    )
 
     @model_validator(mode="after")
     def _check_table(self) -> Coupler:
