@@ -208,7 +208,7 @@ class FluidCoupler:
         row[CP_INITIAL], row[CP_MIN_FILL] = control.initial_fill, control.minimum_fill
         row[CP_HOLD_STEP] = start_step + round(control.start_hold_s / dt)
         row[CP_START_SPEED] = control.start_speed_pct / 100.0 * synchronous_speed
-        signals = {"none": SIGNAL_NONE, "torque": SIGNAL_TORQUE, "slip": SIGNAL_SLIP}
+        signals = {"none": SIGNAL_NONE, "transmitted_torque": SIGNAL_TORQUE, "slip": SIGNAL_SLIP}
         row[CP_SIGNAL] = signals[control.limit_signal]
         row[CP_HIGH] = control.limit_pct / 100.0
         row[CP_LOW] = (control.limit_pct - control.hysteresis_pct) / 100.0

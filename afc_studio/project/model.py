@@ -201,9 +201,9 @@ class FillControl(Document):
     start_speed_pct: float = quantity(
         0.0, "%", "Motor speed, share of synchronous, before filling starts (0 = none)", ge=0, le=100
     )
-    limit_signal: Literal["none", "torque", "slip"] = Field(
-        "torque", description="What the limitation measures: 'torque' (share of the motor's "
-        "rated torque), 'slip' (1 − turbine/impeller speed), or 'none' (no limitation)",
+    limit_signal: Literal["none", "transmitted_torque", "slip"] = Field(
+        "transmitted_torque", description="What the limitation measures: the coupler's "
+        "transmitted torque (share of the motor's rated torque), its slip, or none (no limitation)",
     )
     limit_pct: float = quantity(120.0, "%", "Limitation threshold: drain above it", gt=0, le=500)
     hysteresis_pct: float = quantity(

@@ -92,6 +92,9 @@ CHOICE_LABELS = {
     "cut_to_head": QT_TRANSLATE_NOOP("fields", "cut_to_head (cutting toward the head)"),
     "cut_to_tail": QT_TRANSLATE_NOOP("fields", "cut_to_tail (cutting toward the tail)"),
     "idle": QT_TRANSLATE_NOOP("fields", "idle (chain empty)"),
+    "transmitted_torque": QT_TRANSLATE_NOOP("fields", "transmitted torque (share of rated motor torque)"),
+    "slip": QT_TRANSLATE_NOOP("fields", "slip (1 − turbine/impeller speed)"),
+    "none": QT_TRANSLATE_NOOP("fields", "none"),
 }
 
 
