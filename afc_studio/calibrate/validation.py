@@ -1,9 +1,11 @@
 """The example project against the paper's published results (section 5.1 of Nie et al. 2015).
 
 ``python -m afc_studio.calibrate.validation`` (``make validate``) runs the example's scenarios
-and rewrites the generated table of ``docs/validation.md`` (between its markers); the test
-suite checks the same figures against the same tolerances. The tolerances are the issue's
-acceptance limits; the model's unknowns were fitted (the example's calibration), not these.
+and rewrites the two generated tables of ``docs/validation.md`` (between their markers): the
+*fitted* figures (those the example's calibration was fitted to, against the paper's values and
+the issue's acceptance limits) and the *predicted* jam tensions (figures the fit never saw, the
+model's value and how it moves with the parameters the paper does not publish). The test suite
+checks the same figures against the same tolerances and that both tables are current.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from afc_studio import paths
+from afc_studio.atomic import atomic_write_text
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.simulation import simulate
 from afc_studio.evaluate.summary import drive_names, summarize
@@ -23,8 +26,11 @@ from afc_studio.project.io import load_project
 from afc_studio.project.model import Project
 
 BEGIN, END = "<!-- validation:begin -->", "<!-- validation:end -->"
+PREDICTED_BEGIN, PREDICTED_END = "<!-- prediction:begin -->", "<!-- prediction:end -->"
 JAM_TIME_S = 100.0
 JAM_SETTLE_S = 0.5  # the motor torque is read from this long after the jam on
+JAMMED_FROM_S = 120.0  # the jammed state: the fill control has settled (the run ends at 140 s)
+SETTLED_S = 10.0  # the settled jam tensions: means over the run's last 10 s
 
 
 @dataclass(frozen=True)
@@ -69,6 +75,15 @@ def _jam_torque(drive: str) -> Callable[[dict[str, Any], SimulationResult], floa
     return get
 
 
+def _jammed_power(drive: str) -> Callable[[dict[str, Any], SimulationResult], float]:
+    def get(_: dict[str, Any], result: SimulationResult) -> float:
+        jammed = result.between(JAMMED_FROM_S, float(result.time[-1]))
+        rated = float(result.meta["rated_power_kW"][drive_names(result).index(drive)])
+        return 100.0 * float(jammed[f"{drive}_motor_power"].mean()) / rated
+
+    return get
+
+
 def figures(drives: tuple[str, ...]) -> list[Figure]:
     """The published figures, the per-motor ones for each of the ``drives`` (by name): the
     paper's figures hold for every motor of its equal drives."""
@@ -83,6 +98,8 @@ def figures(drives: tuple[str, ...]) -> list[Figure]:
                  _steady("motor_power_pct_rated", k)) for k, d in enumerate(drives)),
         *(Figure(f"{d} motor torque under the jam, couplers", "jam-with-couplers", 8.2, 8.2, "kN·m", 0.05,
                  True, _jam_torque(d)) for d in drives),
+        *(Figure(f"{d} motor power while jammed, couplers", "jam-with-couplers", 80.0, 85.0, "% of rated",
+                 3.0, False, _jammed_power(d)) for d in drives),
     ]
 
 
@@ -101,7 +118,7 @@ class Row:
 
 
 def evaluate(project: Project) -> tuple[list[Row], dict[str, bool]]:
-    """Every figure's model value, and the qualitative results (name → holds)."""
+    """Every fitted figure's model value, and the qualitative results (name → holds)."""
     runs: dict[str, tuple[dict[str, Any], SimulationResult]] = {}
     published = figures(project.drive_names)
     for name in dict.fromkeys([f.scenario for f in published] + ["jam-without-couplers"]):
@@ -112,18 +129,34 @@ def evaluate(project: Project) -> tuple[list[Row], dict[str, bool]]:
     for p in (190, 200):
         t = runs[f"start-pretension-{p}"][0]["steady"]["tension_kN"]
         checks[f"F_1 > F_11 > F_20 > F_10 at {p} kN"] = t[0] > t[10] > t[19] > t[9]
-    rigid = runs["jam-without-couplers"][1]
-    jammed = rigid.between(JAM_TIME_S, rigid.duration)
-    checks["without couplers the jam pulls the motors below breakdown speed"] = all(
-        float(jammed[f"{d}_motor_speed"].min()) < rigid.meta["breakdown_speed_rpm"][k]
-        for k, d in enumerate(drive_names(rigid))
-    )
-    coupled = runs["jam-with-couplers"][1].between(JAM_TIME_S, rigid.duration)
-    checks["with couplers the motors stay above breakdown speed under the jam"] = all(
-        float(coupled[f"{d}_motor_speed"].min()) > coupled.meta["breakdown_speed_rpm"][k]
-        for k, d in enumerate(drive_names(coupled))
-    )
-    return rows, checks
+    return rows, checks | _jam_checks(runs["jam-with-couplers"][1], runs["jam-without-couplers"][1])
+
+
+def _breakdown_times(result: SimulationResult) -> list[float]:
+    """When each motor first runs below its breakdown speed after the jam, s (inf: never)."""
+    jammed = result.between(JAM_TIME_S, float(result.time[-1]))
+    times = []
+    for k, d in enumerate(drive_names(result)):
+        below = jammed[f"{d}_motor_speed"] < result.meta["breakdown_speed_rpm"][k]
+        times.append(float(jammed.time[below.argmax()]) if below.any() else float("inf"))
+    return times
+
+
+def _jam_checks(coupled: SimulationResult, rigid: SimulationResult) -> dict[str, bool]:
+    """The paper's qualitative jam results: stable with couplers; without, every motor is
+    driven past breakdown, the head motor first."""
+    rigid_times, coupled_times = _breakdown_times(rigid), _breakdown_times(coupled)
+    names = drive_names(rigid)
+    head = [t for t, d in zip(rigid_times, names, strict=True) if d.startswith("head")]
+    tail = [t for t, d in zip(rigid_times, names, strict=True) if d.startswith("tail")]
+    return {
+        "without couplers the jam pulls the motors below breakdown speed":
+            all(t < float("inf") for t in rigid_times),
+        "without couplers the head motor passes breakdown first":
+            bool(head) and (not tail or min(head) < min(tail)),
+        "with couplers the motors stay above breakdown speed under the jam":
+            all(t == float("inf") for t in coupled_times),
+    }
 
 
 def render(rows: list[Row], checks: dict[str, bool]) -> str:
@@ -150,23 +183,136 @@ def render(rows: list[Row], checks: dict[str, bool]) -> str:
     return "\n".join(lines)
 
 
-def write(document: Path, table: str) -> None:
-    """Replace the text between the markers of ``document`` with ``table``."""
-    text = document.read_text(encoding="utf-8")
-    start, end = text.index(BEGIN) + len(BEGIN), text.index(END)
-    document.write_text(f"{text[:start]}\n{table}\n{text[end:]}", encoding="utf-8")
+@dataclass(frozen=True)
+class JamTensions:
+    """The chain's tensions after a jam, kN: each run's maximum over the jam, its settled
+    maximum (the run's last SETTLED_S), and the jam's peak over the steady maximum before it."""
+
+    upper_max: float
+    return_max: float
+    ratio: float
+    upper_settled: float
+    return_settled: float
+
+
+def jam_tensions(result: SimulationResult) -> JamTensions:
+    """The tensions of a jam run (springs 0 … n/2 − 1 on the upper run, the rest the return)."""
+    half = result.elements // 2
+    end = float(result.time[-1])
+    steady = result.between(JAM_TIME_S - 10.0, JAM_TIME_S)["tension"].mean(axis=0).max()
+    jam = result.between(JAM_TIME_S, end)["tension"]
+    settled = result.between(end - SETTLED_S, end)["tension"].mean(axis=0)
+    upper, lower = float(jam[:, :half].max()), float(jam[:, half:].max())
+    return JamTensions(upper, lower, max(upper, lower) / float(steady),
+                       float(settled[:half].max()), float(settled[half:].max()))
+
+
+# The unpublished parameters the predicted tensions are checked against: (label, change).
+Variant = tuple[str, Callable[[Project], None]]
+
+
+def _scale_chain(field: str, factor: float) -> Callable[[Project], None]:
+    def change(project: Project) -> None:
+        setattr(project.chain, field, getattr(project.chain, field) * factor)
+
+    return change
+
+
+def _shift_limit(points: float) -> Callable[[Project], None]:
+    def change(project: Project) -> None:
+        for drive in project.drives:
+            if drive.coupler.fill_control is not None:
+                control = drive.coupler.fill_control
+                control.limit_pct = control.limit_pct + points
+
+    return change
+
+
+def _elements(n: int) -> Callable[[Project], None]:
+    def change(project: Project) -> None:
+        project.discretisation.elements = n
+
+    return change
+
+
+VARIANTS: list[Variant] = [
+    ("the example", lambda project: None),
+    ("stiffness ×0.5", _scale_chain("axial_stiffness_MN", 0.5)),
+    ("stiffness ×2", _scale_chain("axial_stiffness_MN", 2.0)),
+    ("damping ×0.5", _scale_chain("damping_ratio", 0.5)),
+    ("damping ×2", _scale_chain("damping_ratio", 2.0)),
+    ("n = 40", _elements(40)),
+    ("threshold −10 points", _shift_limit(-10.0)),
+    ("threshold +10 points", _shift_limit(10.0)),
+]
+
+
+def predict(project: Project) -> dict[str, dict[str, JamTensions | None]]:
+    """Each variant's jam tensions with and without couplers (None: the variant does not
+    change that run, as a fill-control threshold for the rigid drive)."""
+    out: dict[str, dict[str, JamTensions | None]] = {}
+    for label, change in VARIANTS:
+        varied = project.model_copy(deep=True)
+        change(varied)
+        rigid_same = label.startswith("threshold")  # the rigid drive has no fill control
+        rigid = None if rigid_same else jam_tensions(simulate(varied, "jam-without-couplers"))
+        out[label] = {"jam-with-couplers": jam_tensions(simulate(varied, "jam-with-couplers")),
+                      "jam-without-couplers": rigid}
+    return out
+
+
+PREDICTED_ROWS = [
+    ("upper run, maximum after the jam", "upper_max", "kN"),
+    ("return run, maximum after the jam", "return_max", "kN"),
+    ("jam peak / steady maximum", "ratio", ""),
+    ("upper run, settled maximum", "upper_settled", "kN"),
+    ("return run, settled maximum", "return_settled", "kN"),
+]
+
+
+def render_predicted(predicted: dict[str, dict[str, JamTensions | None]]) -> str:
+    """The predicted table: a row per figure and scenario, the example's value, then each
+    variant's."""
+    labels = list(predicted)
+    lines = ["| figure | scenario | " + " | ".join(labels) + " |",
+             "|---|---|" + "---|" * len(labels)]
+    for scenario in ("jam-with-couplers", "jam-without-couplers"):
+        for name, key, unit in PREDICTED_ROWS:
+            cells = []
+            for label in labels:
+                value = predicted[label][scenario]
+                number = 0.0 if value is None else float(getattr(value, key))
+                shown = f"{number:.2f}" if not unit else f"{number:.0f} {unit}"
+                cells.append("—" if value is None else shown)
+            lines.append(f"| {name} | `{scenario}` | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def _replace(text: str, begin: str, end: str, table: str) -> str:
+    start, stop = text.index(begin) + len(begin), text.index(end)
+    return f"{text[:start]}\n{table}\n{text[stop:]}"
+
+
+def write(document: Path, table: str, predicted: str | None = None) -> None:
+    """Replace the text between the markers of ``document`` with ``table`` (and the predicted
+    table between its own markers, when given)."""
+    text = _replace(document.read_text(encoding="utf-8"), BEGIN, END, table)
+    if predicted is not None:
+        text = _replace(text, PREDICTED_BEGIN, PREDICTED_END, predicted)
+    atomic_write_text(document, text)
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--project", default=str(paths.example_project()))
-    parser.add_argument("--write", metavar="DOC", help="rewrite the table in this Markdown file")
+    parser.add_argument("--write", metavar="DOC", help="rewrite the tables in this Markdown file")
     args = parser.parse_args(argv)
-    rows, checks = evaluate(load_project(args.project))
-    table = render(rows, checks)
+    project = load_project(args.project)
+    rows, checks = evaluate(project)
+    table, predicted = render(rows, checks), render_predicted(predict(project))
     if args.write:
-        write(Path(args.write), table)
-    print(table)
+        write(Path(args.write), table, predicted)
+    print(table, predicted, sep="\n\n")
     return 0 if all(r.ok for r in rows) and all(checks.values()) else 1
 
 

@@ -76,12 +76,16 @@ def test_every_seed_row_has_provenance_and_the_case_study_data(example_path: Pat
     assert motor.rotor_inertia_kgm2 == pytest.approx(1115 * 0.216**2 / 2, abs=0.1)
     gearbox = next(g for g in rows["gearboxes"] if g.name == "PKPL-65Z")
     assert gearbox.total_ratio == pytest.approx(28.39, abs=0.01)
-    # The seeded coupler curve is the example project's curve.
+    # The example runs the seeded coupler at a working fill: its curve is the catalog's full-fill
+    # curve times one factor (the torque scales with the fill), of the same family.
     coupler = next(c for c in rows["couplers"] if c.name == "562DTPKWL2-800")
     example = load_project(example_path).head.coupler
     curve = coupler.full_fill_curve()
     assert curve.speed_ratio == example.speed_ratio
-    assert curve.torque_coefficient == pytest.approx(example.torque_coefficient)
+    working = example.torque_coefficient[0] / curve.torque_coefficient[0]
+    assert 0.1 < working < 1.0
+    assert example.torque_coefficient == pytest.approx([working * x for x in curve.torque_coefficient],
+                                                       rel=1e-5, abs=1e-9)
     assert coupler.fill_control == "valve"
     conveyor = next(c for c in rows["conveyors"] if c.name == "SGZ1000/2000")
     assert (conveyor.length_m, conveyor.capacity_t_h, conveyor.installed_power_kW) == (299, 2326, 2000)

@@ -159,3 +159,24 @@ def test_the_one_dimensional_family_has_the_theory_ratios() -> None:
     assert lam[3] == 0.0 and lam[0] == 1.0
     fine = one_dimensional_lambda(np.linspace(0.0, 1.0, 1001), 1.0)
     assert np.all(np.diff(fine) < 0.0)
+
+
+def test_the_catalog_couplers_are_of_the_family_with_fills_in_proportion() -> None:
+    """Every seeded coupler's full-fill curve is the one-dimensional family at one λ(0) (the
+    scaled siblings share the curve of the 562DTPKWL2-800), a partial fill f is f × full."""
+    import json
+
+    from afc_studio import paths
+
+    rows = json.loads((paths.database_dir() / "couplers.json").read_text(encoding="utf-8"))
+    stalls = set()
+    for row in rows:
+        full = next(c for c in row["torque_curves"] if c["fill"] == 1.0)
+        stall = full["torque_coefficient"][0]
+        stalls.add(stall)
+        family = one_dimensional_lambda(full["speed_ratio"], stall)
+        assert full["torque_coefficient"] == pytest.approx(list(family), abs=1e-7), row["name"]
+        for curve in row["torque_curves"]:
+            assert curve["torque_coefficient"] == pytest.approx(
+                [curve["fill"] * x for x in full["torque_coefficient"]], abs=1e-7), row["name"]
+    assert len(stalls) == 1
