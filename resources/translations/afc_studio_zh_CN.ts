@@ -3351,8 +3351,8 @@ Recover them?</source>
       <translation>校核</translation>
     </message>
     <message>
-      <source>Chordal action: the chain speed pulses with the sprocket's angle over each tooth pitch (pitch radius between r·cos(π/z) and r)</source>
-      <translation>多边形效应：链速随链轮转角在每个齿距内脉动（节圆半径在 r·cos(π/z) 与 r 之间变化）</translation>
+      <source>Chordal action: the chain speed pulses with the sprocket's angle over each link pitch, 2z links per turn of z pockets (pitch radius between r·cos(π/2z) and r)</source>
+      <translation type="unfinished" />
     </message>
     <message>
       <source>Closed loop's gain: full pressures per rated chain speed (or rated torque) of error</source>
@@ -3503,6 +3503,10 @@ Recover them?</source>
       <translation>机头与机尾链轮中心距（= 输送长度 − 伸出长度）</translation>
     </message>
     <message>
+      <source>Drain valve: fill lost per second</source>
+      <translation>排液阀：每秒减少的充液率</translation>
+    </message>
+    <message>
       <source>Drive</source>
       <translation>驱动</translation>
     </message>
@@ -3625,6 +3629,22 @@ Recover them?</source>
     <message>
       <source>Fill</source>
       <translation>充液率</translation>
+    </message>
+    <message>
+      <source>Fill at the start of a run (0 = empty)</source>
+      <translation>运行开始时的充液率（0 = 空）</translation>
+    </message>
+    <message>
+      <source>Fill held after the motor's switch-on</source>
+      <translation>电机合闸后保持充液不变的时间</translation>
+    </message>
+    <message>
+      <source>Fill the drain valve leaves (residual)</source>
+      <translation>排液阀排空后剩余的充液率</translation>
+    </message>
+    <message>
+      <source>Fill valve: fill gained per second</source>
+      <translation>充液阀：每秒增加的充液率</translation>
     </message>
     <message>
       <source>Filling</source>
@@ -3823,6 +3843,10 @@ Recover them?</source>
       <translation>报告中该目标的标签</translation>
     </message>
     <message>
+      <source>Lag of the circulating flow in the torus (its fluid's inertia); 0 = the static curve at every instant</source>
+      <translation>工作腔内循环流量的滞后（液体惯性）；0 = 每一时刻均按静态特性曲线</translation>
+    </message>
+    <message>
       <source>Largest allowed value</source>
       <translation>允许的最大值</translation>
     </message>
@@ -3861,6 +3885,10 @@ Recover them?</source>
     <message>
       <source>Length offset</source>
       <translation>长度偏差</translation>
+    </message>
+    <message>
+      <source>Limitation threshold: drain above it</source>
+      <translation>限矩阈值：超过即排液</translation>
     </message>
     <message>
       <source>Link pitch p</source>
@@ -3973,6 +4001,10 @@ Recover them?</source>
     <message>
       <source>Motor speed set, share of its rated speed</source>
       <translation>电动机转速设定值，占其额定转速的比例</translation>
+    </message>
+    <message>
+      <source>Motor speed, share of synchronous, before filling starts (0 = none)</source>
+      <translation>开始充液前电机须达到的转速（占同步转速的百分比，0 = 不限）</translation>
     </message>
     <message>
       <source>Motor switch-on time of each drive</source>
@@ -4153,6 +4185,10 @@ Recover them?</source>
     <message>
       <source>Reason</source>
       <translation>依据</translation>
+    </message>
+    <message>
+      <source>Refill below the threshold less this (same unit as the threshold)</source>
+      <translation>低于阈值减去此值时重新充液（单位同阈值）</translation>
     </message>
     <message>
       <source>Required capacity: the design's (stage 1) and a run's steady capacity (stage 3)</source>
@@ -4555,6 +4591,14 @@ Recover them?</source>
       <translation>时间</translation>
     </message>
     <message>
+      <source>Time above the threshold before draining</source>
+      <translation>超过阈值多久后开始排液</translation>
+    </message>
+    <message>
+      <source>Time below threshold − hysteresis before refilling</source>
+      <translation>低于（阈值 − 回差）多久后重新充液</translation>
+    </message>
+    <message>
       <source>Time from catching the jam until the controller holds</source>
       <translation>自检测到卡链至控制器保持的时间</translation>
     </message>
@@ -4651,6 +4695,10 @@ Recover them?</source>
       <translation>取值</translation>
     </message>
     <message>
+      <source>Valves and controller of a fill-controlled (valve-regulated) coupler; none = constant fill (the scenario's filling schedule only)</source>
+      <translation>调速型（阀控充液）耦合器的阀门与控制器；无 = 限矩型恒充液（仅按工况的充液时间表）</translation>
+    </message>
+    <message>
       <source>Version of this file format</source>
       <translation>文件格式版本</translation>
     </message>
@@ -4677,6 +4725,10 @@ Recover them?</source>
     <message>
       <source>What the automatic controller measures: the lower of the two tensions at the tail sprocket, or the cylinder pressure</source>
       <translation>自动控制器的测量量：机尾链轮处两侧张力中的较小者，或油缸压力</translation>
+    </message>
+    <message>
+      <source>What the limitation measures: the coupler's transmitted torque (share of the motor's rated torque), its slip, or none (no limitation)</source>
+      <translation>限矩控制的测量量：耦合器传递的转矩（占电机额定转矩的百分比）、转差率，或无（不限矩）</translation>
     </message>
     <message>
       <source>What the shearer does: cut toward the head, toward the tail, or idle</source>
@@ -4791,6 +4843,10 @@ Recover them?</source>
       <translation>模型值 − 目标值（时间序列为均方根偏差），单位同目标</translation>
     </message>
     <message>
+      <source>none</source>
+      <translation>无</translation>
+    </message>
+    <message>
       <source>own (these values)</source>
       <translation>own（本处数值）</translation>
     </message>
@@ -4827,6 +4883,10 @@ Recover them?</source>
       <translation>slack_tension（机尾松边张力）</translation>
     </message>
     <message>
+      <source>slip (1 − turbine/impeller speed)</source>
+      <translation>转差率（1 − 涡轮/泵轮转速）</translation>
+    </message>
+    <message>
       <source>source</source>
       <translation>来源</translation>
     </message>
@@ -4853,6 +4913,10 @@ Recover them?</source>
     <message>
       <source>toward the tail</source>
       <translation>向机尾</translation>
+    </message>
+    <message>
+      <source>transmitted torque (share of rated motor torque)</source>
+      <translation>传递转矩（占电机额定转矩的百分比）</translation>
     </message>
     <message>
       <source>twin (two coupled strands)</source>
