@@ -176,6 +176,9 @@ AGAINST_CASES = {
     "n = 20, shearer": ("shearer-cutting", None, "simplified", 20000),
     "n = 200, couplers": ("start-pretension-190", 200, "simplified", 20000),
     "n = 20, dq motors": ("jam-with-couplers", None, "dq", 2000),
+    # The whole 140 s jam (0 steps: the scenario's own): a fill-controlled coupler's in a tree
+    # whose example has one, against a constant-fill one's.
+    "n = 20, coupler jam": ("jam-with-couplers", None, "simplified", 0),
 }
 
 
@@ -195,8 +198,9 @@ def against_worker() -> None:
     print("ready", flush=True)
     for line in sys.stdin:
         sim = simulation(line.strip())
+        steps = AGAINST_CASES[line.strip()][3] or sim.model.steps
         started = time.process_time()
-        sim._advance(0, AGAINST_CASES[line.strip()][3], True)
+        sim._advance(0, steps, True)
         print(time.process_time() - started, flush=True)
 
 
@@ -220,7 +224,8 @@ def against(other: str, repeat: int) -> None:
                 best[case][i] = min(best[case][i], float(w.stdout.readline()))
     print(f"{'case':20} {'steps':>6} {'this ms':>9} {'other ms':>9} {'ratio':>7}")
     for case, (this, that) in best.items():
-        print(f"{case:20} {AGAINST_CASES[case][3]:6d} {this * 1e3:9.2f} {that * 1e3:9.2f} {this / that:7.3f}")
+        steps = str(AGAINST_CASES[case][3] or "run")
+        print(f"{case:20} {steps:>6} {this * 1e3:9.2f} {that * 1e3:9.2f} {this / that:7.3f}")
     for w in workers:
         assert w.stdin
         w.stdin.close()

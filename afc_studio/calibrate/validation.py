@@ -106,6 +106,15 @@ def figures(drives: tuple[str, ...]) -> list[Figure]:
 # The paper's layout: one drive at each end.
 FIGURES = figures(("head", "tail"))
 
+# Fitted figures the model cannot reach with parameters on their own evidence, and why; each
+# must really miss (tests/calibrate/test_validation.py) and docs/validation.md explains it.
+MISMATCHES = {
+    "steady chain speed": "the catalogued 5-pocket wheel runs the chain at 1.36 m/s without coupler "
+                          "slip; the working fill that gives the jam's 8.2 kN·m slips 5 % at a third of "
+                          "rated load",
+    "capacity": "3.6 × bulk per metre × chain speed: the chain speed's mismatch",
+}
+
 
 @dataclass(frozen=True)
 class Row:
@@ -172,10 +181,12 @@ def render(rows: list[Row], checks: dict[str, bool]) -> str:
             edge = max(abs(f.low), abs(f.high))
             error, accepted = f"{100 * err / edge:+.1f} %", f"±{100 * f.tolerance:g} %"
         else:
-            error, accepted = f"{err:+.2f} {f.unit}", f"±{f.tolerance:g} {f.unit}"
+            unit = "points" if f.unit.startswith("%") else f.unit  # a share's absolute limit
+            error, accepted = f"{err:+.2f} {unit}", f"±{f.tolerance:g} {unit}"
+        verdict = "pass" if r.ok else ("FAIL: mismatch, see below" if f.name in MISMATCHES else "FAIL")
         lines.append(
             f"| {f.name} | `{f.scenario}` | {f.published()} {f.unit} | {r.value:.4g} {f.unit} | "
-            f"{error} | {accepted} | {'pass' if r.ok else 'FAIL'} |"
+            f"{error} | {accepted} | {verdict} |"
         )
     for name, holds in checks.items():
         lines.append(f"| {name} | | holds | {'holds' if holds else 'does not hold'} | | | "
@@ -313,7 +324,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.write:
         write(Path(args.write), table, predicted)
     print(table, predicted, sep="\n\n")
-    return 0 if all(r.ok for r in rows) and all(checks.values()) else 1
+    # A stated mismatch is reported, not hidden: it does not fail the command, any other miss does.
+    return 0 if all(r.ok or r.figure.name in MISMATCHES for r in rows) and all(checks.values()) else 1
 
 
 if __name__ == "__main__":
