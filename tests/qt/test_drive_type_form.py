@@ -19,3 +19,19 @@ def test_a_converter_drive_is_chosen_and_runs(qtbot, make_window, short_project)
         stage2.run()
     result = ended.args[0].result
     assert "head_speed_reference" in result.signals and "head_coupler_torque" not in result.signals
+
+
+def test_stage_2_shows_the_coupler_fill_control_and_edits_it(qtbot, make_window, short_project):
+    from PySide6.QtWidgets import QCheckBox, QLineEdit
+
+    window = make_window(short_project)
+    # The example's couplers are fill-controlled: the optional part is on, its fields editable.
+    check = window.findChild(QCheckBox, "drives[0].coupler.fill_control?")
+    assert check is not None and check.isChecked()
+    for field in ("fill_control.fill_rate_per_s", "fill_control.drain_rate_per_s", "fill_control.limit_pct",
+                  "fill_control.drain_delay_s", "fill_control.refill_delay_s", "flow_time_constant_s"):
+        assert window.findChild(QLineEdit, f"drives[0].coupler.{field}") is not None, field
+    editor = window.findChild(QLineEdit, "drives[0].coupler.fill_control.limit_pct")
+    editor.setText("95")
+    editor.textEdited.emit("95")
+    assert window.document.project.drives[0].coupler.fill_control.limit_pct == 95.0
