@@ -122,36 +122,62 @@ def flow_torque(head: np.ndarray, size: float, w_in: float, w_out: float, flow: 
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")
-def fill_control(row: np.ndarray, state: np.ndarray, torque: float, rated: float, w_in: float,
-                 w_out: float, powered: bool, step: int, dt: float) -> None:
-    """One step of a fill-controlled coupler's valves (``state`` CS_* advanced in place) after
-    a step that transmitted ``torque`` N·m (``rated`` N·m its motor's rated torque) at
-    impeller and turbine speeds rad/s; ``row`` its settings CP_* (see FillControl)."""
-    if state[CS_STARTED] == 0.0:
-        if not (powered and step >= row[CP_HOLD_STEP] and w_in >= row[CP_START_SPEED]):
+def flow_torque_slopes(head: np.ndarray, size: float, w_in: float, w_out: float,
+                       flow: float) -> tuple[float, float, float]:
+    """:func:`flow_torque` and its slopes in the impeller's and the turbine's speed at a fixed
+    flow (N·m, N·m·s, N·m·s): in the driving range 0 ≤ ω_out < ω_in from one table lookup,
+    T = h(i)·S·ω_in·q, dT/dω_in = S·q·(h − i·h'), dT/dω_out = S·q·h'; elsewhere (the turbine
+    overrunning or reversed, standstill) by central differences."""
+    if 0.0 <= w_out < w_in:
+        i = w_out / w_in
+        last = head.shape[0] - 1
+        j = min(int(i * last), last - 1)
+        slope = (head[j + 1] - head[j]) * last
+        value = head[j] + slope * (i * last - j) / last
+        sq = size * flow
+        return value * sq * w_in, sq * (value - i * slope), sq * slope
+    h = 1e-4 * max(abs(w_in), abs(w_out), 1.0)
+    torque = flow_torque(head, size, w_in, w_out, flow)
+    d_in = (flow_torque(head, size, w_in + h, w_out, flow)
+            - flow_torque(head, size, w_in - h, w_out, flow)) / (2.0 * h)
+    d_out = (flow_torque(head, size, w_in, w_out + h, flow)
+             - flow_torque(head, size, w_in, w_out - h, flow)) / (2.0 * h)
+    return torque, d_in, d_out
+
+
+@numba.njit(cache=True, nogil=True, error_model="numpy")
+def fill_control(rows: np.ndarray, states: np.ndarray, d: int, torque: float, rated: float,
+                 w_in: float, w_out: float, powered: bool, step: int, dt: float) -> None:
+    """One step of drive d's fill-controlled coupler's valves (row d of ``states``, CS_*, advanced
+    in place) after a step that transmitted ``torque`` N·m (``rated`` N·m its motor's rated
+    torque) at impeller and turbine speeds rad/s; row d of ``rows`` its settings CP_* (see
+    FillControl). The tables come whole: a row taken out would cost reference counting."""
+    if states[d, CS_STARTED] == 0.0:
+        if not (powered and step >= rows[d, CP_HOLD_STEP] and w_in >= rows[d, CP_START_SPEED]):
             return
-        state[CS_STARTED] = 1.0
-        state[CS_MODE] = FILL_FILLING
-    signal = int(row[CP_SIGNAL])
+        states[d, CS_STARTED] = 1.0
+        states[d, CS_MODE] = FILL_FILLING
+    signal = int(rows[d, CP_SIGNAL])
     if signal != SIGNAL_NONE:
         if signal == SIGNAL_TORQUE:
             measured = abs(torque) / rated
         else:
             measured = 1.0 - w_out / w_in if w_in > 0.0 else 1.0
-        state[CS_OVER] = state[CS_OVER] + dt if measured > row[CP_HIGH] else 0.0
-        state[CS_UNDER] = state[CS_UNDER] + dt if measured < row[CP_LOW] else 0.0
-        mode = state[CS_MODE]
-        if state[CS_OVER] >= row[CP_DRAIN_DELAY] and measured > row[CP_HIGH]:
+        states[d, CS_OVER] = states[d, CS_OVER] + dt if measured > rows[d, CP_HIGH] else 0.0
+        states[d, CS_UNDER] = states[d, CS_UNDER] + dt if measured < rows[d, CP_LOW] else 0.0
+        mode = states[d, CS_MODE]
+        if states[d, CS_OVER] >= rows[d, CP_DRAIN_DELAY] and measured > rows[d, CP_HIGH]:
             mode = FILL_DRAINING
         elif mode == FILL_DRAINING:  # back below the threshold: hold what is left
             mode = FILL_HOLD
-        if mode == FILL_HOLD and state[CS_UNDER] >= row[CP_REFILL_DELAY] and measured < row[CP_LOW]:
+        cleared = states[d, CS_UNDER] >= rows[d, CP_REFILL_DELAY] and measured < rows[d, CP_LOW]
+        if mode == FILL_HOLD and cleared:
             mode = FILL_FILLING
-        state[CS_MODE] = mode
-    if state[CS_MODE] == FILL_FILLING:
-        state[CS_FILL] = min(state[CS_FILL] + dt * row[CP_FILL_RATE], 1.0)
-    elif state[CS_MODE] == FILL_DRAINING:
-        state[CS_FILL] = max(state[CS_FILL] - dt * row[CP_DRAIN_RATE], row[CP_MIN_FILL])
+        states[d, CS_MODE] = mode
+    if states[d, CS_MODE] == FILL_FILLING:
+        states[d, CS_FILL] = min(states[d, CS_FILL] + dt * rows[d, CP_FILL_RATE], 1.0)
+    elif states[d, CS_MODE] == FILL_DRAINING:
+        states[d, CS_FILL] = max(states[d, CS_FILL] - dt * rows[d, CP_DRAIN_RATE], rows[d, CP_MIN_FILL])
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy")

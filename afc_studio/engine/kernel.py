@@ -83,7 +83,7 @@ from afc_studio.engine.drive_kernels import (
     dq_step,
     dq_torque,
     fill_control,
-    flow_torque,
+    flow_torque_slopes,
     gearbox_output,
     motor_torque,
     steady_flow,
@@ -548,18 +548,14 @@ def _flow_drive(
     """Drive d's simplified motor behind a coupler whose circulating flow lags (``flow``,
     rad/s, from the step's start); as :func:`_coupled_drive`, the slopes at a fixed flow."""
     h = 1e-4 * drives.motor[d, M_SYNC_SPEED]
-    size, inertia = drives.params.coupler_size[d], drives.params.motor_inertia[d]
+    inertia = drives.params.motor_inertia[d]
     tm = motor_torque(drives.motor[d], w) if powered else 0.0
-    tf = flow_torque(drives.flow_table[d], size, w, wt, flow)
+    tf, tf_in, tf_out = flow_torque_slopes(drives.flow_table[d], drives.params.coupler_size[d], w, wt, flow)
     tmp = motor_torque(drives.motor[d], w + h) if powered else 0.0
     tmm = motor_torque(drives.motor[d], w - h) if powered else 0.0
-    tfp = flow_torque(drives.flow_table[d], size, w + h, wt, flow)
-    tfm = flow_torque(drives.flow_table[d], size, w - h, wt, flow)
     rate = (tm - tf) / inertia
-    slope = ((tmp - tfp) - (tmm - tfm)) / (2.0 * h * inertia)
-    tfo_p = flow_torque(drives.flow_table[d], size, w, wt + h, flow)
-    tfo_m = flow_torque(drives.flow_table[d], size, w, wt - h, flow)
-    return tm, tf, (tfo_p - tfo_m) / (2.0 * h), rate / (1.0 - dt * min(slope, 0.0))
+    slope = ((tmp - tmm) / (2.0 * h) - tf_in) / inertia
+    return tm, tf, tf_out, rate / (1.0 - dt * min(slope, 0.0))
 
 
 @numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
@@ -583,7 +579,7 @@ def _controlled_coupler(
         target = steady_flow(level, w, wt)
         states[d, CS_FLOW] += rows[d, CP_ALPHA] * (target - states[d, CS_FLOW])
     if rows[d, CP_ON] > 1.0:  # valves and controller fitted
-        fill_control(rows[d], states[d], tf, params.rated_torque[d], w, wt, powered, step, dt)
+        fill_control(rows, states, d, tf, params.rated_torque[d], w, wt, powered, step, dt)
     return tm, tf, tf, slope, rate
 
 
@@ -928,7 +924,7 @@ def advance(
                     params.motor_inertia[d], params.coupled, powered, level, t, dt, substeps,
                 )
                 if held:
-                    fill_control(coupler_rows[d], coupler_states[d], tf, params.rated_torque[d], w,
+                    fill_control(coupler_rows, coupler_states, d, tf, params.rated_torque[d], w,
                                  wt, powered, step, dt)
                 if record:
                     _dq_sample(motor[d], psi[d], powered, level, t + dt, sample[d])

@@ -38,8 +38,9 @@ def step(row: np.ndarray, state: np.ndarray, torque: float, steps: int, dt: floa
     """The controller over ``steps`` steps at a steady torque (rated 1000 N·m, speeds 150 and
     140 rad/s, the motor on); the fill after each step."""
     fills = []
+    rows, states = row.reshape(1, -1), state.reshape(1, -1)  # drive 0's rows, the same memory
     for k in range(steps):
-        dk.fill_control(row, state, torque, 1000.0, 150.0, 140.0, True, k, dt)
+        dk.fill_control(rows, states, 0, torque, 1000.0, 150.0, 140.0, True, k, dt)
         fills.append(float(state[dk.CS_FILL]))
     return fills
 
@@ -73,11 +74,12 @@ def test_start_sequencing_holds_the_fill_until_the_time_and_the_speed() -> None:
     dt = 0.01
     row, state = coupler.control_row(dt, 100, 100.0), coupler.initial_state()
     assert row[dk.CP_HOLD_STEP] == 100 + 200
-    dk.fill_control(row, state, 0.0, 1.0, 90.0, 0.0, True, 400, dt)  # late enough, too slow
+    rows, states = row.reshape(1, -1), state.reshape(1, -1)
+    dk.fill_control(rows, states, 0, 0.0, 1.0, 90.0, 0.0, True, 400, dt)  # late enough, too slow
     assert state[dk.CS_STARTED] == 0.0 and state[dk.CS_FILL] == 0.0
-    dk.fill_control(row, state, 0.0, 1.0, 96.0, 0.0, True, 299, dt)  # fast enough, too early
+    dk.fill_control(rows, states, 0, 0.0, 1.0, 96.0, 0.0, True, 299, dt)  # fast enough, too early
     assert state[dk.CS_STARTED] == 0.0
-    dk.fill_control(row, state, 0.0, 1.0, 96.0, 0.0, True, 300, dt)
+    dk.fill_control(rows, states, 0, 0.0, 1.0, 96.0, 0.0, True, 300, dt)
     assert state[dk.CS_STARTED] == 1.0 and state[dk.CS_FILL] == pytest.approx(0.1 * dt)
 
 
@@ -90,6 +92,14 @@ def test_the_flow_torque_at_its_steady_flow_is_the_static_curve(w_in: float, w_o
     static = dk.coupler_torque(coupler.table, 37.0, 0.7, w_in, w_out)
     # Equal at the table's points; between them each table is interpolated on its own.
     assert dk.flow_torque(coupler.flow_table(), 37.0, w_in, w_out, flow) == pytest.approx(static, rel=1e-5)
+    # The kernel's torque with its slopes: the same torque, the slopes those of differences.
+    torque, d_in, d_out = dk.flow_torque_slopes(coupler.flow_table(), 37.0, w_in, w_out, flow)
+    assert torque == pytest.approx(dk.flow_torque(coupler.flow_table(), 37.0, w_in, w_out, flow), rel=1e-12)
+    h, table = 1e-3, coupler.flow_table()
+    if 0.0 <= w_out < w_in:  # the driving range, where they come from the table (else differences)
+        for slope, (a, b) in ((d_in, (w_in + h, w_out)), (d_out, (w_in, w_out + h))):
+            forward = (dk.flow_torque(table, 37.0, a, b, flow) - torque) / h
+            assert slope == pytest.approx(forward, rel=1e-2, abs=1e-6 * abs(torque))
 
 
 def test_the_flow_lag_steps_like_its_closed_form() -> None:
