@@ -4,7 +4,7 @@ It shares no code with the compiled kernel beyond the assembled parameters, so i
 as the independent cross-check of the kernel (tests) and as the baseline the benchmark
 compares against. Friction, which the kernel applies by velocity projection, needs a
 smooth law here: ``tanh(v / friction_band)`` times the sliding force (no stiction).
-Only drives with couplers are modelled.
+Only drives with constant-fill couplers on their static curve are modelled.
 """
 
 from __future__ import annotations
@@ -27,6 +27,9 @@ def reference_rhs(
     """
     if not model.coupled:
         raise ValueError("the reference model needs drives with couplers")
+    if any(d.coupler.dynamic for d in model.drives):
+        raise ValueError("the reference model has constant-fill couplers on their static curve "
+                         "(no fill control, flow_time_constant_s = 0)")
     n = model.elements
     start = [s * model.dt for s in model.start_step]
     grid = np.linspace(0.0, 1.0, 2001)
