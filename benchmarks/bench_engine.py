@@ -131,7 +131,7 @@ def scipy_baseline(project: Project, fast_wall: float) -> None:
     print("== SciPy LSODA on the NumPy form of the model (start-pretension-190, 100 s, constant fill)")
     project = project.model_copy(deep=True)
     for drive in project.drives:  # the reference's coupler law: constant fill, static curve
-        drive.coupler.fill_control = None
+        drive.coupler.control = None
         drive.coupler.flow_time_constant_s = 0.0
     sim = Simulation(project, "start-pretension-190")
     rhs = reference_rhs(project, sim.model, friction_band=0.01)

@@ -232,8 +232,8 @@ def _scale_chain(field: str, factor: float) -> Callable[[Project], None]:
 def _shift_limit(points: float) -> Callable[[Project], None]:
     def change(project: Project) -> None:
         for drive in project.drives:
-            if drive.coupler.fill_control is not None:
-                control = drive.coupler.fill_control
+            if drive.coupler.control is not None:
+                control = drive.coupler.control
                 control.limit_pct = control.limit_pct + points
 
     return change

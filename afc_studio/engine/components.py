@@ -173,7 +173,7 @@ class FluidCoupler:
             turbine_inertia=coupler.turbine_inertia_kgm2,
             table=table,
             flow_time_constant=coupler.flow_time_constant_s,
-            fill_control=coupler.fill_control,
+            fill_control=coupler.control,
         )
 
     @property

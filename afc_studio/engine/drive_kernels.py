@@ -121,7 +121,7 @@ def flow_torque(head: np.ndarray, size: float, w_in: float, w_out: float, flow: 
     return _lambda(head, i) * size * fast * flow
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def flow_torque_slopes(head: np.ndarray, size: float, w_in: float, w_out: float,
                        flow: float) -> tuple[float, float, float]:
     """:func:`flow_torque` and its slopes in the impeller's and the turbine's speed at a fixed
@@ -145,7 +145,7 @@ def flow_torque_slopes(head: np.ndarray, size: float, w_in: float, w_out: float,
     return torque, d_in, d_out
 
 
-@numba.njit(cache=True, nogil=True, error_model="numpy")
+@numba.njit(cache=True, nogil=True, error_model="numpy", inline="always")
 def fill_control(rows: np.ndarray, states: np.ndarray, d: int, torque: float, rated: float,
                  w_in: float, w_out: float, powered: bool, step: int, dt: float) -> None:
     """One step of drive d's fill-controlled coupler's valves (row d of ``states``, CS_*, advanced

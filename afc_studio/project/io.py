@@ -84,7 +84,7 @@ def _couplers_keep_constant_fill(data: dict[str, Any]) -> dict[str, Any]:
     for drive in data.get("drives", []) if isinstance(data.get("drives"), list) else []:
         coupler = drive.get("coupler") if isinstance(drive, dict) else None
         if isinstance(coupler, dict):
-            coupler.setdefault("fill_control", None)
+            coupler.setdefault("control", None)
             coupler.setdefault("flow_time_constant_s", 0.0)
     return data
 

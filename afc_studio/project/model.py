@@ -236,7 +236,7 @@ class Coupler(Document):
         0.0, "s", "Lag of the circulating flow in the torus (its fluid's inertia); 0 = the "
         "static curve at every instant", ge=0, le=2,
     )
-    fill_control: FillControl | None = Field(
+    control: FillControl | None = Field(
         None, description="Valves and controller of a fill-controlled (valve-regulated) coupler; "
         "none = constant fill (the scenario's filling schedule only)",
     )

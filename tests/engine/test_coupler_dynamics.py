@@ -26,7 +26,7 @@ def controlled(example: Project, tau: float, control: FillControl | None, interv
         drive.coupler = drive.coupler.model_copy(update={
             "speed_ratio": GRID,
             "torque_coefficient": [float(x) for x in one_dimensional_lambda(GRID, 0.012)],
-            "flow_time_constant_s": tau, "fill_control": control,
+            "flow_time_constant_s": tau, "control": control,
         })
     jam = project.scenario("jam-with-couplers")
     jam.output_interval_s = interval

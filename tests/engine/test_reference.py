@@ -21,7 +21,7 @@ def _smooth_start(example: Project) -> Project:
     fill control and the flow's lag have their own closed-form tests, test_coupler_dynamics)."""
     project = example.model_copy(deep=True)
     for drive in project.drives:
-        drive.coupler.fill_control = None
+        drive.coupler.control = None
         drive.coupler.flow_time_constant_s = 0.0
     project.conveyor.lay_angle_amplitude_deg = 0.0
     for run in (project.friction.loaded, project.friction.unloaded):

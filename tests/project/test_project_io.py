@@ -45,8 +45,9 @@ def _example_data(example_path: Path) -> dict:
         (lambda d: d["conveyor"].update(colour="red"), ["conveyor.colour"]),
         (lambda d: d["drives"][0]["motor"].update(rated_speed_rpm=1600),
          ["rated_speed_rpm = 1600", "synchronous speed 1500"]),
-        (lambda d: d["drives"][0]["coupler"].update(torque_coefficient=[0.01, 0.005, 0.001]),
-         ["speed_ratio has 12", "torque_coefficient 3"]),
+        (lambda d: d["drives"][0]["coupler"].update(speed_ratio=[0.0, 0.5, 0.9, 1.0],
+                                                    torque_coefficient=[0.01, 0.005, 0.001]),
+         ["speed_ratio has 4", "torque_coefficient 3"]),
         (lambda d: d["scenarios"].append(dict(d["scenarios"][0])), ["names", "unique"]),
     ],
 )

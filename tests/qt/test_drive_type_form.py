@@ -26,12 +26,12 @@ def test_stage_2_shows_the_coupler_fill_control_and_edits_it(qtbot, make_window,
 
     window = make_window(short_project)
     # The example's couplers are fill-controlled: the optional part is on, its fields editable.
-    check = window.findChild(QCheckBox, "drives[0].coupler.fill_control?")
+    check = window.findChild(QCheckBox, "drives[0].coupler.control?")
     assert check is not None and check.isChecked()
-    for field in ("fill_control.fill_rate_per_s", "fill_control.drain_rate_per_s", "fill_control.limit_pct",
-                  "fill_control.drain_delay_s", "fill_control.refill_delay_s", "flow_time_constant_s"):
+    for field in ("control.fill_rate_per_s", "control.drain_rate_per_s", "control.limit_pct",
+                  "control.drain_delay_s", "control.refill_delay_s", "flow_time_constant_s"):
         assert window.findChild(QLineEdit, f"drives[0].coupler.{field}") is not None, field
-    editor = window.findChild(QLineEdit, "drives[0].coupler.fill_control.limit_pct")
+    editor = window.findChild(QLineEdit, "drives[0].coupler.control.limit_pct")
     editor.setText("95")
     editor.textEdited.emit("95")
-    assert window.document.project.drives[0].coupler.fill_control.limit_pct == 95.0
+    assert window.document.project.drives[0].coupler.control.limit_pct == 95.0
