@@ -107,8 +107,9 @@ class Material(Document):
 
 
 class DesignInputs(Document):
-    """Stage-1 inputs that only the preliminary design uses (section 1 of the model); its
-    targets are among the project's :class:`Objectives`."""
+    """Stage-1 inputs of the preliminary design (section 1 of the model); its targets are among
+    the project's :class:`Objectives`. The face's snake (advance step, pan angle, pan length and
+    the bend friction μ) also sets the dynamic model's bend friction."""
 
     chute_area_m2: float = quantity(
         0.2, "m²", "Usable chute cross-section for the bulk", gt=0, le=5
@@ -253,6 +254,15 @@ class Gearbox(Document):
     stage_ratios: f.StageRatios
     shaft_inertias_kgm2: f.ShaftInertiasKgm2
     efficiency: f.GearboxEfficiency = 0.97
+    loss_law: Literal["load", "viscous"] = Field(
+        "load", description="Gearbox loss law: load (a loss in proportion to the torque carried, "
+        "plus the no-load share as drag in proportion to speed) or viscous (the paper's (38): the "
+        "whole rated loss as damping c_eq = (1 − η)·T_N/ω_N)",
+    )
+    no_load_loss_share: float = quantity(
+        0.2, "1", "Share of the gearbox's rated loss that does not depend on the load (the load law)",
+        ge=0, le=1,
+    )
 
     @model_validator(mode="after")
     def _check_shafts(self) -> Gearbox:
@@ -482,7 +492,8 @@ class Jam(Document):
     )
     time_s: float = quantity(100.0, "s", "Time the obstacle catches the chain", ge=0, le=MAX_TIME_S)
     stopping_force_kN: float = quantity(
-        5000.0, "kN", "Force of the obstacle while the volume still moves", gt=0, le=1e6
+        5000.0, "kN", "Force of the obstacle: it brakes the volume to rest, then holds it while the "
+        "force on it stays within this", gt=0, le=1e6
     )
 
 
