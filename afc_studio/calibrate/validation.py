@@ -110,8 +110,8 @@ FIGURES = figures(("head", "tail"))
 # must really miss (tests/calibrate/test_validation.py) and docs/validation.md explains it.
 MISMATCHES = {
     "steady chain speed": "the catalogued 5-pocket wheel runs the chain at 1.36 m/s without coupler "
-                          "slip; the working fill that gives the jam's 8.2 kN·m slips 5 % at a third of "
-                          "rated load",
+                          "slip; the working fill that gives the jam's 8.2 kN·m slips 5–6 % at a third "
+                          "of rated load",
     "capacity": "3.6 × bulk per metre × chain speed: the chain speed's mismatch",
 }
 
