@@ -18,7 +18,12 @@ from afc_studio.project.consistency import follow_geometry
 
 
 def _smooth_start(example: Project) -> Project:
+    """The example, smooth, with constant-fill static couplers: the reference's coupler law (the
+    fill control and the flow's lag have their own closed-form tests, test_coupler_dynamics)."""
     project = example.model_copy(deep=True)
+    for drive in project.drives:
+        drive.coupler.control = None
+        drive.coupler.flow_time_constant_s = 0.0
     project.conveyor.lay_angle_amplitude_deg = 0.0
     project.design.max_pan_angle_deg = 0.0  # a straight face: no bend friction either
     # The sprocket the tolerances below were set with (before issue 24 put in the catalogued
