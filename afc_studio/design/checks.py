@@ -1,35 +1,46 @@
 """Stage 1's checks: every shortfall of the preliminary design against the objectives.
 
 The design's figures and the project's own components (what stage 2 simulates) are checked:
-capacity, the chain's static safety factor, installed over demanded power per drive and the
-drives' chain speed against the target, and the motors and chain oversized for the job
-(more than :data:`OVERSIZE_FACTOR` × their need). Each check has the shape of stage 3's (name, value,
-unit, limit, passed, margin in the unit; positive passes), so the table, the navigator and the
-report treat both alike. Names are English; the GUI translates them (context ``design``), and
-the details, which are phrases (:class:`DesignCheck`), template by template.
+capacity at the chain speed the project's drives give (the target speed only sizes the
+design), the chain's static safety factor, installed over demanded power per drive, the
+drives' chain speed against the target, the spread of the drives' no-load chain speeds (all
+drives pull one chain: above :data:`SPEED_SPREAD_LIMIT` the fastest drives carry the load and
+the others are dragged along as generators), and the motors and chain against their need on
+both sides (too small below 1 ×, oversized above :data:`OVERSIZE_FACTOR` ×). Each check has
+the shape of stage 3's (name, value, unit, limit, passed, margin in the unit; positive passes),
+so the table, the navigator and the report treat both alike. Names are English; the GUI
+translates them (context ``design``), and the details, which are phrases
+(:class:`DesignCheck`), template by template.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 from afc_studio.checks import Check
+from afc_studio.design.physics import capacity_from_bulk_mass_t_h
 from afc_studio.design.preliminary import DesignResult
 from afc_studio.design.wording import Phrase, phrase, template
 from afc_studio.engine.components import rated_chain_speed_m_s
-from afc_studio.project.model import Project
+from afc_studio.project.model import Drive, Project, drive_label
 
 OVERSIZE_FACTOR = 2.0
 """A component offering more than this × its need (motor power, coupler power, gearbox torque,
 chain breaking force) is oversized: twice the need is more than any margin asks, so the design
 pays for a component the catalog has nothing smaller in place of (or the user forced). The
 selection flags such picks; the checks flag such project components."""
+SPEED_SPREAD_LIMIT = 0.01
+"""Largest spread (fastest − slowest)/slowest of the drives' no-load chain speeds [1]. The drives
+of one chain run at one speed; a drive whose no-load speed is 1 % above another's takes the
+load of a motor slip (about 1 % at rated power) more, so beyond it the load shares leave the
+design split and the slow drives can be driven as generators."""
 # The check names of a head-and-tail conveyor, in the order of design_checks (translation
 # sources of context "design"); other layouts name their drives head1, head2, … the same way.
 CHECK_NAMES = (
     "Capacity", "Chain static safety factor",
     "Head drive installed / demanded power", "Tail drive installed / demanded power",
-    "Head drive chain speed", "Tail drive chain speed",
+    "Head drive chain speed", "Tail drive chain speed", "Spread of the drives' no-load chain speeds",
     "Chain breaking force / needed", "Head drive motor rated / needed power",
     "Tail drive motor rated / needed power",
 )
@@ -42,7 +53,15 @@ DRIVE_CHECKS = (
 
 
 # The details' wording (translation sources of context "design").
-CAPACITY_DETAIL = template("Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:g} m/s")
+CAPACITY_DETAIL = template("Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:.3f} m/s, the mean chain speed "
+                           "of the project's drives at rated motor speed (the target {target:g} m/s "
+                           "only sizes the design)")
+SPREAD_DETAIL = template("no-load chain speeds (synchronous motor speed, ratio, pitch radius): {speeds}")
+SPREAD_FAST = template("; {fast} {compare} {slow}: the fastest drives take the load and the "
+                       "slowest are dragged as generators")
+THEN_CLAUSE = template("{first}{then}")
+TOO_SMALL = template("{detail} — too small (below 1 ×)")
+TOO_BIG = template("{detail} — oversized (above {factor:g} ×)")
 SAFETY_DETAIL = template("{chain}: {breaking:.0f} kN breaking over {tension:.0f} kN maximum static tension")
 INSTALLED_DETAIL = template("{motor}: {installed:g} kW installed for {demand:.0f} kW demanded")
 SPEED_DETAIL = template("{rpm:g} r/min, ratio {ratio:.2f}, pitch radius {radius:g} m")
@@ -79,8 +98,53 @@ def _at_least(name: str, value: float, unit: str, limit: float, detail: Phrase) 
     return _check(name, value, unit, shown, value >= limit, value - limit, detail)
 
 
-def _at_most(name: str, value: float, limit: float, detail: Phrase) -> DesignCheck:
-    return _check(name, value, "", f"≤ {limit:g}", value <= limit, limit - value, detail)
+def _sized(name: str, value: float, detail: Phrase) -> DesignCheck:
+    """A part's offer over its need, both sides: 1 … :data:`OVERSIZE_FACTOR`; the detail of a
+    failing one names its side (too small or oversized)."""
+    low, high = 1.0, OVERSIZE_FACTOR
+    if value < low:
+        detail = phrase(TOO_SMALL, detail=detail)
+    elif value > high:
+        detail = phrase(TOO_BIG, detail=detail, factor=high)
+    return _check(name, value, "", f"{low:g} … {high:g}", low <= value <= high,
+                  min(value - low, high - value), detail)
+
+
+def no_load_chain_speed_m_s(drive: Drive) -> float:
+    """The chain speed ``drive`` gives at its motor's synchronous speed 60 f/p [m/s]: where
+    the drives of one chain agree when none pulls (slip and coupler slip added under load)."""
+    motor = drive.motor
+    return rated_chain_speed_m_s(60.0 * motor.frequency_Hz / motor.pole_pairs, drive.gearbox.total_ratio,
+                                 drive.sprocket.pitch_radius_m)
+
+
+def speed_spread(speeds: Sequence[float]) -> float:
+    """(fastest − slowest)/slowest of ``speeds`` [1]; 0 for one speed."""
+    return max(speeds) / min(speeds) - 1.0
+
+
+def drives_speed(project: Project) -> float:
+    """The mean chain speed of the project's drives at their motors' rated speed [m/s]: the
+    speed the design's capacity is checked at."""
+    speeds = [rated_chain_speed_m_s(d.motor.rated_speed_rpm, d.gearbox.total_ratio, d.sprocket.pitch_radius_m)
+              for d in project.drives]
+    return sum(speeds) / len(speeds)
+
+
+def _spread_check(project: Project) -> DesignCheck:
+    names = project.drive_names
+    speeds = [no_load_chain_speed_m_s(d) for d in project.drives]
+    spread = speed_spread(speeds)
+    listed = ", ".join(f"{drive_label(n)} {v:.3f} m/s" for n, v in zip(names, speeds, strict=True))
+    detail = phrase(SPREAD_DETAIL, speeds=listed)
+    if spread > SPEED_SPREAD_LIMIT:
+        fast, slow = int(max(range(len(speeds)), key=speeds.__getitem__)), speeds.index(min(speeds))
+        detail = phrase(THEN_CLAUSE, first=detail, then=phrase(
+            SPREAD_FAST, fast=f"{drive_label(names[fast])} {speeds[fast]:.3f} m/s", compare=">",
+            slow=f"{drive_label(names[slow])} {speeds[slow]:.3f} m/s"))
+    limit = 100 * SPEED_SPREAD_LIMIT
+    return _check("Spread of the drives' no-load chain speeds", 100 * spread, "%", f"≤ {limit:g} %",
+                  spread <= SPEED_SPREAD_LIMIT, limit - 100 * spread, detail)
 
 
 def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Check]:
@@ -102,17 +166,20 @@ def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Ch
         phrase(SPEED_DETAIL, rpm=drive.motor.rated_speed_rpm, ratio=drive.gearbox.total_ratio,
                radius=drive.sprocket.pitch_radius_m))
     need_kW = design.drive_need_W(index) / 1e3
-    oversize = _at_most(oversize_name, installed / need_kW, OVERSIZE_FACTOR,
-                        phrase(MOTOR_SIZE_DETAIL, motor=drive.motor.name, installed=installed, need=need_kW,
-                               margin=design.power_margin, demand=demand_kW))
+    oversize = _sized(oversize_name, installed / need_kW,
+                      phrase(MOTOR_SIZE_DETAIL, motor=drive.motor.name, installed=installed, need=need_kW,
+                             margin=design.power_margin, demand=demand_kW))
     return [power, chain_speed, oversize]
 
 
 def design_checks(project: Project, design: DesignResult) -> list[Check]:
     """Every check of ``design`` (computed from ``project``) with the project's components."""
+    speed = drives_speed(project)
     checks = [
-        _at_least("Capacity", design.capacity_t_h, "t/h", design.target_capacity_t_h,
-                  phrase(CAPACITY_DETAIL, mass=design.bulk_mass_per_m_kg, speed=design.chain_speed_m_s)),
+        _at_least("Capacity", capacity_from_bulk_mass_t_h(design.bulk_mass_per_m_kg, speed), "t/h",
+                  design.target_capacity_t_h,
+                  phrase(CAPACITY_DETAIL, mass=design.bulk_mass_per_m_kg, speed=speed,
+                         target=design.chain_speed_m_s)),
         _at_least("Chain static safety factor", design.chain_safety_factor, "",
                   design.required_chain_safety_factor,
                   phrase(SAFETY_DETAIL, chain=project.chain.name,
@@ -122,10 +189,11 @@ def design_checks(project: Project, design: DesignResult) -> list[Check]:
     per_drive = [c for index in range(design.drives) for c in _drive_checks(project, design, index)]
     need_kN = design.required_chain_safety_factor * design.max_static_tension_N / 1e3
     breaking = design.chain_breaking_force_N / 1e3
-    chain = _at_most("Chain breaking force / needed", breaking / need_kN, OVERSIZE_FACTOR,
-                     phrase(CHAIN_SIZE_DETAIL, chain=project.chain.name, breaking=breaking, need=need_kN))
-    # Power checks first, then chain speeds, then the sizes: the order of CHECK_NAMES.
-    return checks + per_drive[0::3] + per_drive[1::3] + [chain] + per_drive[2::3]
+    chain = _sized("Chain breaking force / needed", breaking / need_kN,
+                   phrase(CHAIN_SIZE_DETAIL, chain=project.chain.name, breaking=breaking, need=need_kN))
+    spread = [_spread_check(project)] if len(project.drives) > 1 else []
+    # Power checks first, then chain speeds and their spread, then the sizes: the order of CHECK_NAMES.
+    return checks + per_drive[0::3] + per_drive[1::3] + spread + [chain] + per_drive[2::3]
 
 
 def failed(checks: list[Check]) -> list[Check]:

@@ -17,6 +17,7 @@ that into a :class:`SelectionError`.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -31,7 +32,7 @@ from afc_studio.catalog.records import (
     record_to_dict,
 )
 from afc_studio.catalog.repository import CatalogRepository
-from afc_studio.design.checks import OVERSIZE_FACTOR
+from afc_studio.design.checks import OVERSIZE_FACTOR, SPEED_SPREAD_LIMIT
 from afc_studio.design.layout import layout_name, project_for_layout
 from afc_studio.design.preliminary import DesignResult
 from afc_studio.design.wording import Phrase, phrase, template
@@ -96,6 +97,9 @@ GEARBOX_TORQUE = template("rated output {rated:g} kN·m {compare} motor torque �
 GEARBOX_SPEED = template("ratio {ratio:.2f} with pitch radius {radius:g} m gives {speed:.3f} m/s at "
                          "{rpm:g} r/min, {error:+.1f} % from the target {target:g} m/s")
 WITHIN_TOLERANCE = template("smallest that gives the target chain speed ± {tolerance:g} %")
+MATCHED = template("{rule}, with every drive's no-load chain speed within {spread:g} % of the others'")
+UNMATCHED = template("{rule}; no choice gives every drive the same no-load chain speed (within "
+                     "{spread:g} %): choose the gearboxes or sprockets yourself")
 CLOSEST = template("closest to the target chain speed (none within ± {tolerance:g} %)")
 GEARBOX_RULE = template("{rule}: {speed}; {torque}")
 NO_GEARBOX = template("no gearbox in the catalog carries the {power:g} kW motor's torque (largest rated "
@@ -496,35 +500,6 @@ def _speed_text(motor: MotorRecord, gearbox: GearboxRecord, sprocket: SprocketRe
                   rpm=motor.rated_speed_rpm, error=100 * (speed / target - 1), target=target)
 
 
-def _best_pair(design: DesignResult, motor: MotorRecord, gearboxes: Sequence[GearboxRecord],
-               sprockets: Sequence[SprocketRecord]) -> tuple[GearboxRecord, SprocketRecord, Phrase]:
-    """The smallest gearbox (rated torque) that gives the target speed within the tolerance with
-    one of ``sprockets``, the closest to the target among those; the closest pair when none is
-    within. Ties go to fewer teeth: the smaller sprocket needs less torque for the same pull."""
-    target, tolerance = design.chain_speed_m_s, design.chain_speed_tolerance
-
-    def error(pair: tuple[GearboxRecord, SprocketRecord]) -> float:
-        return abs(_chain_speed(motor, *pair) / target - 1.0)
-
-    pairs = [(g, s) for g in gearboxes for s in sprockets]
-    within = [pair for pair in pairs if error(pair) <= tolerance]
-    if within:
-        g, s = min(within, key=lambda p: (p[0].rated_output_torque_kNm, error(p), p[1].teeth, p[0].name))
-        return g, s, phrase(WITHIN_TOLERANCE, tolerance=100 * tolerance)
-    g, s = min(pairs, key=lambda p: (error(p), p[1].teeth, p[0].name))
-    return g, s, phrase(CLOSEST, tolerance=100 * tolerance)
-
-
-def _sprockets_for(catalog: CatalogRepository, part: str, chain: ChainRecord | None,
-                   forced: str | int | None, shaft: SprocketRecord | None) -> list[SprocketRecord]:
-    if shaft is not None:
-        return [shaft]
-    if forced is not None:
-        return [_forced(catalog, part, forced)]
-    sprockets: list[SprocketRecord] = catalog.list("sprockets")  # type: ignore[assignment]
-    return [s for s in sprockets if chain is not None and s.fits(chain)]
-
-
 def _sprocket_reason(sprocket: SprocketRecord, chain: ChainRecord | None, forced: bool,
                      shaft: bool, end: str, target: float) -> Phrase:
     chain_name = chain.name if chain else phrase(A_CHAIN)
@@ -538,44 +513,111 @@ def _sprocket_reason(sprocket: SprocketRecord, chain: ChainRecord | None, forced
                   target=target)
 
 
-def _pick_gear_and_sprocket(catalog: CatalogRepository, design: DesignResult, drive: str, end: str,
-                            motor: MotorRecord | None, chain: ChainRecord | None,
-                            forced: tuple[str | int | None, str | int | None],
-                            shaft: SprocketRecord | None) -> tuple[Pick, Pick]:
-    """Gearbox and sprocket of ``drive``: ``forced`` (gearbox, sprocket) by the user; ``shaft``
-    is the sprocket its end already has (a later drive at the end turns the same shaft)."""
+def _no_load_speed(motor: MotorRecord, gearbox: GearboxRecord, sprocket: SprocketRecord) -> float:
+    """The chain speed at the motor's synchronous speed 60 f/p [m/s]: where the drives of one
+    chain must agree (see :data:`afc_studio.design.checks.SPEED_SPREAD_LIMIT`)."""
+    return rated_chain_speed_m_s(60.0 * motor.frequency_Hz / motor.pole_pairs, gearbox.total_ratio,
+                                 sprocket.pitch_radius_m)
+
+
+@dataclass(frozen=True)
+class _Train:
+    """What one drive's gearbox and sprocket are chosen from: its motor, the gearboxes strong
+    enough for it (or the one forced) and its end."""
+
+    drive: str
+    end: str
+    motor: MotorRecord
+    gearboxes: tuple[GearboxRecord, ...]
+
+
+def _match(trains: Sequence[_Train], shafts: Mapping[str, SprocketRecord], design: DesignResult
+           ) -> tuple[tuple[float, ...], tuple[GearboxRecord, ...]] | None:
+    """The gearbox of every drive for the ends' sprockets ``shafts`` whose no-load chain speeds
+    agree within SPEED_SPREAD_LIMIT, best first by: every drive within the target's tolerance,
+    the least rated torque in all, the smallest error from the target; None when no choice
+    agrees. The score comes first in the answer."""
+    target, tolerance = design.chain_speed_m_s, design.chain_speed_tolerance
+    options = [[(_no_load_speed(t.motor, g, shafts[t.end]), g) for g in t.gearboxes] for t in trains]
+    best: tuple[tuple[float, ...], tuple[GearboxRecord, ...]] | None = None
+    for low in sorted({v for drive in options for v, _g in drive}):
+        chosen = []
+        for drive in options:
+            band = [g for v, g in drive if low <= v <= low * (1.0 + SPEED_SPREAD_LIMIT)]
+            if not band:
+                break
+            chosen.append(min(band, key=lambda g: (g.rated_output_torque_kNm, g.name)))
+        else:
+            errors = [abs(_chain_speed(t.motor, g, shafts[t.end]) / target - 1.0)
+                      for t, g in zip(trains, chosen, strict=True)]
+            score = (float(max(errors) > tolerance), sum(g.rated_output_torque_kNm for g in chosen),
+                     max(errors), sum(s.teeth for s in shafts.values()))
+            if best is None or score < best[0]:
+                best = score, tuple(chosen)
+    return best
+
+
+def _closest(trains: Sequence[_Train], shafts: Mapping[str, SprocketRecord], design: DesignResult
+             ) -> tuple[tuple[float, ...], tuple[GearboxRecord, ...]]:
+    """No matching choice: each drive's gearbox closest to the target speed (stage 1's spread
+    check then fails, naming the drives)."""
+    target = design.chain_speed_m_s
+
+    def error(t: _Train, g: GearboxRecord) -> float:
+        return abs(_chain_speed(t.motor, g, shafts[t.end]) / target - 1.0)
+
+    chosen = tuple(min(t.gearboxes, key=lambda g, t=t: (error(t, g), g.name)) for t in trains)  # type: ignore[misc]
+    return (2.0, max(error(t, g) for t, g in zip(trains, chosen, strict=True))), chosen
+
+
+def _pick_trains(trains: Sequence[_Train], sprockets: Mapping[str, Sequence[SprocketRecord]],
+                 design: DesignResult) -> tuple[dict[str, SprocketRecord], tuple[GearboxRecord, ...], bool]:
+    """Each end's sprocket and each drive's gearbox: the best choice whose drives agree in
+    no-load chain speed (see :func:`_match`), over every pair of the ends' sprockets (one of each
+    pitch radius: only the radius sets the speed); without one, the closest per drive. The
+    flag says whether the drives agree."""
+    ends = sorted(sprockets)
+    per_end = [list({s.pitch_radius_m: s for s in sorted(sprockets[e], key=lambda s: s.name,
+                                                             reverse=True)}.values()) for e in ends]
+    best: tuple[tuple[float, ...], dict[str, SprocketRecord], tuple[GearboxRecord, ...]] | None = None
+    for combination in itertools.product(*per_end):
+        shafts = dict(zip(ends, combination, strict=True))
+        found = _match(trains, shafts, design)
+        if found is not None and (best is None or found[0] < best[0]):
+            best = found[0], shafts, found[1]
+    if best is not None:
+        return best[1], best[2], True
+    fallback = min((( *_closest(trains, dict(zip(ends, c, strict=True)), design),
+                      dict(zip(ends, c, strict=True))) for c in itertools.product(*per_end)),
+                   key=lambda found: found[0])
+    return fallback[2], fallback[1], False
+
+
+def _gear_picks(design: DesignResult, train: _Train, chosen: tuple[GearboxRecord, SprocketRecord],
+                chain: ChainRecord | None, forced: tuple[bool, bool], matched: bool | None,
+                first_at_end: bool) -> tuple[Pick, Pick]:
+    """The gearbox and sprocket picks of one drive with their reasons; ``matched`` says
+    whether the drives' no-load chain speeds agree (None: a single drive)."""
     forced_gearbox, forced_sprocket = forced
-    g_part, s_part = f"{drive}.gearbox", f"{drive}.sprocket"
-    sprockets = _sprockets_for(catalog, s_part, chain, forced_sprocket, shaft)
-    gearboxes: Sequence[GearboxRecord] = (
-        [_forced(catalog, g_part, forced_gearbox)] if forced_gearbox is not None
-        else catalog.list("gearboxes"))  # type: ignore[assignment]
-    if motor is None:
-        return Pick(g_part, None, phrase(NEEDS_MOTOR)), Pick(s_part, None, phrase(NEEDS_MOTOR))
-    if not sprockets:
-        why = phrase(NEEDS_CHAIN) if chain is None else phrase(NO_SPROCKET, chain=chain.name)
-        return Pick(g_part, None, phrase(NEEDS_SPROCKET)), Pick(s_part, None, why)
-    strong = [g for g in gearboxes if forced_gearbox is not None or _gearbox_torque(motor, g)[0]]
-    if not strong:
-        least = min(_gearbox_need_kNm(motor, g) for g in gearboxes)
-        largest = max(g.rated_output_torque_kNm for g in gearboxes)
-        need = Need("rated_output_torque_kNm", least, "kN·m", "motor torque × ratio × η, at the least ratio")
-        return (Pick(g_part, None, phrase(NO_GEARBOX, power=motor.rated_power_kW, largest=largest),
-                     need=need),
-                Pick(s_part, None, phrase(NEEDS_GEARBOX)))
-    gearbox, sprocket, rule = _best_pair(design, motor, strong, sprockets)
+    gearbox, sprocket = chosen
+    g_part, s_part = f"{train.drive}.gearbox", f"{train.drive}.sprocket"
+    motor, target = train.motor, design.chain_speed_m_s
+    within = abs(_chain_speed(motor, gearbox, sprocket) / target - 1.0) <= design.chain_speed_tolerance
+    rule = phrase(WITHIN_TOLERANCE if within else CLOSEST, tolerance=100 * design.chain_speed_tolerance)
+    if matched is not None:
+        rule = phrase(MATCHED if matched else UNMATCHED, rule=rule, spread=100 * SPEED_SPREAD_LIMIT)
     torque_ok, torque = _gearbox_torque(motor, gearbox)
-    speed = _speed_text(motor, gearbox, sprocket, design.chain_speed_m_s)
+    speed = _speed_text(motor, gearbox, sprocket, target)
     by_user = BY_USER_GEARBOX if torque_ok else BY_USER_OVERLOADED
-    g_reason = (phrase(by_user, speed=speed, torque=torque) if forced_gearbox is not None
+    g_reason = (phrase(by_user, speed=speed, torque=torque) if forced_gearbox
                 else phrase(GEARBOX_RULE, rule=rule, speed=speed, torque=torque))
     required = _gearbox_need_kNm(motor, gearbox)
-    g_pick = _flag(Pick(g_part, gearbox, g_reason, forced_gearbox is not None,
+    g_pick = _flag(Pick(g_part, gearbox, g_reason, forced_gearbox,
                         Need("rated_output_torque_kNm", required, "kN·m", "motor torque × ratio × η")),
                    gearbox.rated_output_torque_kNm, required, "kN·m", WHAT_TORQUE)
-    s_reason = _sprocket_reason(sprocket, chain, forced_sprocket is not None and shaft is None,
-                                shaft is not None, end, design.chain_speed_m_s)
-    return g_pick, Pick(s_part, sprocket, s_reason, forced_sprocket is not None and shaft is None)
+    s_reason = _sprocket_reason(sprocket, chain, forced_sprocket and first_at_end, not first_at_end,
+                                train.end, target)
+    return g_pick, Pick(s_part, sprocket, s_reason, forced_sprocket and first_at_end)
 
 
 def _drive_index(design: DesignResult, group: str) -> int | None:
@@ -610,20 +652,82 @@ def fits(part: str, record: Any, design: DesignResult, chosen: Mapping[str, Any]
     return True
 
 
-def _select_drive(catalog: CatalogRepository, design: DesignResult, index: int, chain: ChainRecord | None,
-                  overrides: Mapping[str, str | int], shaft: SprocketRecord | None) -> DriveSelection:
+def _gear_failure(catalog: CatalogRepository, design: DesignResult, index: int, motor: MotorRecord | None,
+                  chain: ChainRecord | None, gearboxes: Sequence[GearboxRecord],
+                  sprockets: Sequence[SprocketRecord]) -> tuple[Pick, Pick] | None:
+    """The empty gearbox and sprocket picks of a drive that cannot have them (no motor, no
+    sprocket for the chain, no gearbox strong enough), or None when it can."""
+    name = design.drive_names[index]
+    g_part, s_part = f"{name}.gearbox", f"{name}.sprocket"
+    if motor is None:
+        return Pick(g_part, None, phrase(NEEDS_MOTOR)), Pick(s_part, None, phrase(NEEDS_MOTOR))
+    if not sprockets:
+        why = phrase(NEEDS_CHAIN) if chain is None else phrase(NO_SPROCKET, chain=chain.name)
+        return Pick(g_part, None, phrase(NEEDS_SPROCKET)), Pick(s_part, None, why)
+    if gearboxes:
+        return None
+    every: list[GearboxRecord] = catalog.list("gearboxes")  # type: ignore[assignment]
+    least = min(_gearbox_need_kNm(motor, g) for g in every)
+    largest = max(g.rated_output_torque_kNm for g in every)
+    need = Need("rated_output_torque_kNm", least, "kN·m", "motor torque × ratio × η, at the least ratio")
+    return (Pick(g_part, None, phrase(NO_GEARBOX, power=motor.rated_power_kW, largest=largest), need=need),
+            Pick(s_part, None, phrase(NEEDS_GEARBOX)))
+
+
+def _end_sprockets(catalog: CatalogRepository, design: DesignResult, chain: ChainRecord | None,
+                   overrides: Mapping[str, str | int]) -> dict[str, list[SprocketRecord]]:
+    """The sprockets each end's shaft may take: the one forced for it, else those that take the chain."""
+    every: list[SprocketRecord] = catalog.list("sprockets")  # type: ignore[assignment]
+    out = {}
+    for end in dict.fromkeys(design.drive_ends):
+        forced = _sprocket_override(overrides, design, end)
+        first = design.drive_names[design.drive_ends.index(end)]
+        out[end] = ([_forced(catalog, f"{first}.sprocket", forced)] if forced is not None
+                    else [s for s in every if chain is not None and s.fits(chain)])
+    return out
+
+
+def _drive_gearboxes(catalog: CatalogRepository, design: DesignResult, index: int, motor: MotorRecord | None,
+                     overrides: Mapping[str, str | int]) -> list[GearboxRecord]:
+    """The gearboxes drive ``index`` may take: the one forced, else those strong enough for its motor."""
     name, end = design.drive_names[index], design.drive_ends[index]
-    demand = design.drive_power_W[index]
-    motor = _pick_motor(catalog, design, f"{name}.motor", demand, _override(overrides, name, end, "motor"))
-    coupler = _pick_coupler(catalog, motor.record, f"{name}.coupler",
-                            _override(overrides, name, end, "coupler"))
-    gearbox, sprocket = _pick_gear_and_sprocket(
-        catalog, design, name, end, motor.record, chain,
-        (_override(overrides, name, end, "gearbox"), _sprocket_override(overrides, design, end)), shaft)
-    speed = (_chain_speed(motor.record, gearbox.record, sprocket.record)
-             if None not in (motor.record, gearbox.record, sprocket.record) else None)
-    return DriveSelection(name, demand, motor, coupler, gearbox, sprocket, speed,
-                          None if speed is None else speed / design.chain_speed_m_s - 1.0)
+    forced = _override(overrides, name, end, "gearbox")
+    if forced is not None:
+        return [_forced(catalog, f"{name}.gearbox", forced)]
+    every: list[GearboxRecord] = catalog.list("gearboxes")  # type: ignore[assignment]
+    return [g for g in every if motor is not None and _gearbox_torque(motor, g)[0]]
+
+
+def _drive_trains(catalog: CatalogRepository, design: DesignResult, chain: ChainRecord | None,
+                  motors: Sequence[MotorRecord | None],
+                  overrides: Mapping[str, str | int]) -> list[tuple[Pick, Pick]]:
+    """Every drive's gearbox and sprocket picks, chosen together so that the drives' no-load
+    chain speeds agree (:func:`_pick_trains`) among the drives that can have them."""
+    sprockets = _end_sprockets(catalog, design, chain, overrides)
+    picks: dict[int, tuple[Pick, Pick]] = {}
+    trains: dict[int, _Train] = {}
+    for index, motor in enumerate(motors):
+        gearboxes = _drive_gearboxes(catalog, design, index, motor, overrides)
+        end = design.drive_ends[index]
+        failure = _gear_failure(catalog, design, index, motor, chain, gearboxes, sprockets[end])
+        if failure is not None:
+            picks[index] = failure
+        else:
+            assert motor is not None
+            trains[index] = _Train(design.drive_names[index], end, motor, tuple(gearboxes))
+    if trains:
+        used = {t.end: sprockets[t.end] for t in trains.values()}
+        shafts, gearboxes, matched = _pick_trains(list(trains.values()), used, design)
+        seen: set[str] = set()
+        for (index, train), gearbox in zip(trains.items(), gearboxes, strict=True):
+            name, end = train.drive, train.end
+            forced = (_override(overrides, name, end, "gearbox") is not None,
+                      _sprocket_override(overrides, design, end) is not None)
+            first = end not in seen
+            seen.add(end)
+            picks[index] = _gear_picks(design, train, (gearbox, shafts[end]), chain, forced,
+                                       matched if len(trains) > 1 else None, first)
+    return [picks[index] for index in range(len(motors))]
 
 
 def select_components(design: DesignResult, catalog: CatalogRepository,
@@ -633,21 +737,31 @@ def select_components(design: DesignResult, catalog: CatalogRepository,
     ``overrides`` maps a component to a catalog name or id: ``chain``, ``head.motor`` (every
     head drive), ``head2.gearbox`` (one drive), …, or ``motor`` (etc.) for every drive. Unknown
     keys or names, and a supply the catalog has no motor for, raise :class:`SelectionError`; a
-    forced item is used even when it does not fit, and its reason says so.
+    forced item is used even when it does not fit, and its reason says so. The gearboxes and
+    sprockets of all drives are chosen together: only trains whose drives give the same no-load
+    chain speed (within :data:`~afc_studio.design.checks.SPEED_SPREAD_LIMIT`) are proposed while
+    the catalog and the user's choices allow one.
     """
     overrides = dict(overrides or {})
     _check_overrides(overrides, design)
     _check_supply(catalog, design)
     sprockets: list[SprocketRecord] = catalog.list("sprockets")  # type: ignore[assignment]
     chain, grade = _with_grade(catalog, _pick_chain(catalog, design, overrides.get("chain"), sprockets))
-    drives: list[DriveSelection] = []
-    shafts: dict[str, SprocketRecord] = {}
-    for index in range(design.drives):
-        drive = _select_drive(catalog, design, index, chain.record, overrides,
-                              shafts.get(design.drive_ends[index]))
-        if drive.sprocket.record is not None:
-            shafts.setdefault(drive.end, drive.sprocket.record)
-        drives.append(drive)
+    firsts = []
+    for index, (name, end) in enumerate(zip(design.drive_names, design.drive_ends, strict=True)):
+        demand = design.drive_power_W[index]
+        motor = _pick_motor(catalog, design, f"{name}.motor", demand,
+                            _override(overrides, name, end, "motor"))
+        coupler = _pick_coupler(catalog, motor.record, f"{name}.coupler",
+                                _override(overrides, name, end, "coupler"))
+        firsts.append((name, demand, motor, coupler))
+    trains = _drive_trains(catalog, design, chain.record, [m.record for _n, _d, m, _c in firsts], overrides)
+    drives = []
+    for (name, demand, motor, coupler), (gearbox, sprocket) in zip(firsts, trains, strict=True):
+        speed = (_chain_speed(motor.record, gearbox.record, sprocket.record)
+                 if None not in (motor.record, gearbox.record, sprocket.record) else None)
+        drives.append(DriveSelection(name, demand, motor, coupler, gearbox, sprocket, speed,
+                                     None if speed is None else speed / design.chain_speed_m_s - 1.0))
     return Selection(chain, tuple(drives), grade)
 
 

@@ -10,6 +10,7 @@ units of catalogs and data sheets; the engine converts to SI once, in
 from __future__ import annotations
 
 import math
+import re
 from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
@@ -25,6 +26,8 @@ from afc_studio.project.fields import quantity
 from afc_studio.project.study import Studies
 
 SCHEMA_VERSION = 3
+SELECTION_PART = re.compile(r"chain|(head|tail)\.(motor|coupler|gearbox|sprocket)")
+"""A part stage 1's selection lets the user choose (:attr:`Project.selection_choices`)."""
 
 
 # Free texts that may hold line breaks; every other text (names) holds no control character.
@@ -738,6 +741,12 @@ class Project(Document):
         description="Design studies: parameter sweeps, samples and optimisations over a base scenario",
     )
 
+    selection_choices: dict[str, str] = Field(
+        default_factory=dict,
+        description="Components the user chose by hand in stage 1's catalog selection: part "
+        "(chain, head.motor, tail.gearbox, …) → catalog name; every other part is picked by the "
+        "selection's rules",
+    )
     info: ProjectInfo = Field(default_factory=ProjectInfo, description="Project metadata for the report")
     kept_runs: list[KeptRun] = Field(
         default_factory=list, description="Runs saved with the project, the last one run last"
@@ -747,6 +756,17 @@ class Project(Document):
     @classmethod
     def _earlier_layouts(cls, data: Any) -> Any:
         return consistency.follow_friction(consistency.upgrade_layout(data))
+
+    @field_validator("selection_choices")
+    @classmethod
+    def _choice_parts(cls, choices: dict[str, str]) -> dict[str, str]:
+        for part, name in choices.items():
+            if not SELECTION_PART.fullmatch(part):
+                raise ValueError(f"selection_choices: part {part!r} must be 'chain' or an end and a part "
+                                 "('head.motor', 'tail.gearbox', …: motor, coupler, gearbox or sprocket)")
+            if not name.strip():
+                raise ValueError(f"selection_choices[{part!r}] = {name!r}: must name a catalog component")
+        return choices
 
     @model_validator(mode="after")
     def _check(self) -> Project:

@@ -52,8 +52,13 @@ FLAT_STORE_AGE_S = 7 * 24 * 3600.0
 _FLAT_STORE = re.compile(r"[0-9a-f]{32}" + re.escape(STORE_SUFFIX) + r"\Z")
 # This process's session folder and its open, locked lock file (kept open while it is used).
 _session: list[tuple[Path, IO[bytes]]] = []
-# Project parts a run does not depend on (bookkeeping, metadata and the evaluation's objectives).
-NOT_SIMULATED = {"objectives", "compared_runs", "name", "notes", "stage_states", "info", "kept_runs"}
+# Project parts a run does not depend on (bookkeeping, metadata, the evaluation's objectives, the
+# user's choices in the catalog selection and the design studies, which are runs of their own).
+NOT_SIMULATED = {"objectives", "compared_runs", "name", "notes", "stage_states", "info", "kept_runs",
+                 "selection_choices", "studies"}
+# Of those, the parts the hash of a run had before they were left out: kept at their default, so
+# the runs saved by earlier versions keep their hash.
+HASHED_EMPTY = {"studies": []}
 
 
 def inputs_hash(project: Project, scenario: str) -> str:
@@ -64,6 +69,7 @@ def inputs_hash(project: Project, scenario: str) -> str:
     if chosen is None:
         return ""
     data = project.model_dump(mode="json", exclude=NOT_SIMULATED | {"scenarios"})
+    data.update(HASHED_EMPTY)
     data["scenario"] = chosen.model_dump(mode="json", exclude={"name", "description"})
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode("utf-8")).hexdigest()
 

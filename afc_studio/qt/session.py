@@ -5,11 +5,12 @@ session, so the document (with its undo history), the runs and the stage states 
 are. The logic is plain Python over the document's project (tests drive it without widgets);
 the QObject only announces changes.
 
-Stage states: stage 1 is done when the design inputs match those the catalog selection was
-applied to (the *design baseline*), stage 2 when the simulated inputs match those of the last
-finished run (the *run baseline*) and stage 1 is not out of date, stage 3 when a run is
-evaluated and stage 2 is done. They are saved in the project file (``Project.stage_states``)
-and restored when it is opened.
+Stage states, each from its own inputs only: stage 1 is done when the design inputs (and the
+user's choices in the selection) match those the catalog selection (or a reference conveyor)
+was applied to (the *design baseline*), stage 2 when the simulated inputs match those of the
+last finished run (the *run baseline*: the design studies, objectives and selection choices
+are no inputs of a run), stage 3 when a run is evaluated and stage 2 is done. They are saved
+in the project file (``Project.stage_states``) and restored when it is opened.
 """
 
 from __future__ import annotations
@@ -59,11 +60,13 @@ def design_basis(project: Project) -> Basis:
     objectives stage 1 checks."""
     basis = {part: getattr(project, part).model_dump() for part in DESIGN_INPUTS}
     basis["objectives"] = {key: getattr(project.objectives, key) for key in DESIGN_OBJECTIVES}
+    basis["selection_choices"] = dict(project.selection_choices)
     return basis
 
 
 def run_basis(project: Project) -> Basis:
-    """What a run depends on: every input but objectives and bookkeeping."""
+    """What a run depends on: every input but objectives, bookkeeping, the selection's choices
+    and the design studies."""
     return project.model_dump(exclude=NOT_SIMULATED)
 
 
@@ -295,7 +298,7 @@ class Session(QObject):
             second = RUNNING
         elif self.run_basis is None:
             second = NOT_STARTED
-        elif run_basis(project) == self.run_basis and first != OUT_OF_DATE:
+        elif run_basis(project) == self.run_basis:
             second = DONE
         else:
             second = OUT_OF_DATE

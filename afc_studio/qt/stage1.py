@@ -366,7 +366,7 @@ class Stage1Page(QWidget):
             combo.setObjectName(f"pick:{part}")
             combo.setMinimumContentsLength(28)
             combo.setSizeAdjustPolicy(QComboBox.SizeAdjustPolicy.AdjustToMinimumContentsLengthWithIcon)
-            combo.activated.connect(lambda _i: self._schedule_selection())
+            combo.activated.connect(lambda _i, part=part, combo=combo: self.choose(part, combo.currentData()))
             reason = QLabel()
             reason.setWordWrap(True)
             reason.setStyleSheet("color: #444444;")
@@ -510,15 +510,28 @@ class Stage1Page(QWidget):
         return f"{found} {basis}"
 
     def overrides(self) -> dict[str, str]:
-        """The parts the user chose by hand (catalog names); a head.* or tail.* choice holds
-        for every drive at that end, and is left out when the project has no drive there."""
+        """The parts the user chose by hand (catalog names), as the project keeps them
+        (``Project.selection_choices``); a head.* or tail.* choice holds for every drive at
+        that end, and is left out when the project has no drive there."""
         ends = {d.end for d in self.document.project.drives}
-        chosen = {}
-        for part, combo in self.pickers.items():
-            name = combo.currentData()
-            if name and (part == "chain" or part.split(".")[0] in ends):
-                chosen[part] = name
-        return chosen
+        return {part: name for part, name in self.document.project.selection_choices.items()
+                if part == "chain" or part.split(".")[0] in ends}
+
+    def choose(self, part: str, name: str | None) -> None:
+        """The user's choice for ``part`` (a catalog name; None: automatic) into the project,
+        one undo step; the selection follows the document's change."""
+        project = self.document.project
+        choices = dict(project.selection_choices)
+        if name is None:
+            choices.pop(part, None)
+        else:
+            choices[part] = name
+        if choices == project.selection_choices:
+            return
+        text = (self.tr("Choose {part}: {name}").format(part=self.tr(PART_NAMES[part]), name=name)
+                if name is not None else
+                self.tr("Choose {part} automatically").format(part=self.tr(PART_NAMES[part])))
+        self.document.replace(project.model_copy(update={"selection_choices": choices}), text)
 
     def picked(self) -> dict[str, Any]:
         """The record now selected for each part (None where nothing fits)."""
@@ -620,11 +633,8 @@ class Stage1Page(QWidget):
             self.message.setText(str(exc))
             self.message.show()
             return
+        # The reference's parts are the project's own (its drives and chain), not choices of the
+        # user: the selection proposes for the new project afresh.
         self.document.replace(project, self.tr("Start from {name}").format(name=reference.name))
-        # The reference names its chain in words; prefer it only if the catalog has it by that name.
-        if any(r.name == reference.chain for r in self.catalog().list("chains")):
-            chain = self.pickers["chain"]
-            if chain.findData(reference.chain) < 0:
-                chain.addItem(reference.chain, reference.chain)
-            chain.setCurrentIndex(chain.findData(reference.chain))
+        self.design_applied.emit()  # the project is the reference's complete design: stage 1 is done
         self._schedule_selection()

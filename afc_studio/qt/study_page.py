@@ -75,6 +75,14 @@ def case_name(study: Study, result: CaseResult) -> str:
     return f"{study.name} · case {result.index}"
 
 
+def study_basis(project: Project, name: str) -> dict[str, Any]:
+    """What the state of study ``name`` depends on: the inputs of its runs (the design and the
+    scenarios, not the other studies nor the objectives) and its own definition."""
+    study = next((s for s in project.studies if s.name == name), None)
+    return {**run_basis(project), "study_name": name,
+            "study": None if study is None else study.model_dump()}
+
+
 def case_project(project: Project, study: Study, result: CaseResult) -> Project:
     """``project`` with the case's values, its base scenario named after the case (the
     studies left out: the case is one run, not a study)."""
@@ -160,7 +168,8 @@ class StudyPage(QWidget):
             return RUNNING
         if self._basis is None:
             return NOT_STARTED
-        return DONE if run_basis(self.document.project) == self._basis else OUT_OF_DATE
+        return DONE if study_basis(self.document.project, self._basis["study_name"]) == self._basis \
+            else OUT_OF_DATE
 
     def kept(self) -> tuple[int, StudyRun | None, list[CaseResult], dict[str, Any] | None]:
         """What a rebuilt page (another language) takes over: the study shown, its last run."""
@@ -383,7 +392,7 @@ class StudyPage(QWidget):
         except (StudyInputError, OSError, ValueError) as exc:
             self.status.setText(self.tr("The study cannot run: {message}").format(message=exc))
             return False
-        self.run, self.results, self._basis = run, [], run_basis(project)
+        self.run, self.results, self._basis = run, [], study_basis(project, study.name)
         self._show_results(study)
         self.progress.setRange(0, len(run.cases))
         self.progress.setValue(0)

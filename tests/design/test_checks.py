@@ -37,12 +37,19 @@ def at_length(project: Project, length_m: float) -> Project:
     return Project.model_validate(follow_geometry(data))
 
 
-def test_the_example_passes_every_check(example: Project) -> None:
+def test_the_example_passes_every_check_but_the_capacity_its_drives_really_give(example: Project) -> None:
     checks = design_checks(example, preliminary_design(example))
     assert [c.name for c in checks] == list(CHECK_NAMES)
-    assert failed(checks) == []
+    # The paper's drives (ratio 28.39, pitch radius 0.2534 m at 1489 r/min) give 1.392 m/s, not
+    # the 1.537 m/s aimed at: 461.5 kg/m of bulk is 2312 t/h there, short of 2500 t/h.
+    assert [c.name for c in failed(checks)] == ["Capacity"]
+    capacity = failed(checks)[0]
+    speed = 1489 * math.pi / 30 / 28.391 * 0.25342
+    assert capacity.value == pytest.approx(3.6 * 461.5 * speed, rel=1e-3)
+    assert "1.392 m/s" in capacity.detail and "the target 1.537 m/s only sizes the design" in capacity.detail
     for check in checks:
-        assert check.margin >= 0 and check.limit and check.detail
+        assert check.limit and check.detail
+        assert (check.margin >= 0) == check.passed
 
 
 def test_a_3000_t_h_target_fails_the_capacity_check(example: Project) -> None:
@@ -50,7 +57,8 @@ def test_a_3000_t_h_target_fails_the_capacity_check(example: Project) -> None:
     design = preliminary_design(example)
     capacity = next(c for c in design_checks(example, design) if c.name == "Capacity")
     assert not capacity.passed
-    assert capacity.margin == pytest.approx(design.capacity_t_h - 3000.0)
+    assert capacity.margin == pytest.approx(capacity.value - 3000.0)
+    assert capacity.value < design.capacity_t_h  # the drives' 1.392 m/s, not the target's 1.537
     assert capacity.limit == "≥ 3000 t/h"
 
 

@@ -137,7 +137,8 @@ def test_design_prints_the_reasons_worded_in_english(example_path: Path,
              "static tension 772 kN = safety factor 5.75 ≥ required 5 (2 strands share it equally, "
              "386 kN each against 2217 kN per strand); fatigue S-N curve of 'grade C': Δσ_ref 100 MPa "
              "at 120000 cycles, m = 3, limit 20 MPa")
-    gearbox = ("smallest that gives the target chain speed ± 10 %: ratio 28.39 with pitch radius 0.2829 m "
+    gearbox = ("smallest that gives the target chain speed ± 10 %, with every drive's no-load chain "
+               "speed within 1 % of the others': ratio 28.39 with pitch radius 0.2829 m "
                "gives 1.554 m/s at 1489 r/min, +1.1 % from the target 1.537 m/s; rated output 200 kN·m ≥ "
                "motor torque × ratio × η = 177 kN·m")
     coupler = "valve-regulated, smallest that fits: rated 619–1033 kW at 1489 r/min covers the 1000 kW motor"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Iterator
 from pathlib import Path
@@ -10,6 +11,7 @@ import pytest
 
 from afc_studio.catalog.records import record_to_dict
 from afc_studio.catalog.repository import CatalogRepository, open_catalog
+from afc_studio.design.checks import SPEED_SPREAD_LIMIT
 from afc_studio.design.preliminary import DesignResult, preliminary_design
 from afc_studio.design.selection import SelectionError, apply_selection, select_components
 from afc_studio.project import Project, load_project
@@ -62,20 +64,10 @@ def test_each_pick_meets_its_rule_and_is_the_best_that_does(project: Project,
         gearbox, sprocket = drive.gearbox.record, drive.sprocket.record
         assert sprocket.fits(chain)
         assert strong_enough(gearbox, motor)
-        # Within the speed tolerance; no strong enough gearbox of a lower rating gets there with
-        # a fitting sprocket, and none of the same rating comes closer to V.
+        # Within the speed tolerance (the drives are chosen together: see the next test).
         tolerance = design.chain_speed_tolerance
         error = abs(chain_speed(motor, gearbox, sprocket) / design.chain_speed_m_s - 1)
         assert error <= tolerance
-        for g in catalog.list("gearboxes"):
-            if not strong_enough(g, motor) or g.rated_output_torque_kNm > gearbox.rated_output_torque_kNm:
-                continue
-            for s in (s for s in catalog.list("sprockets") if s.fits(chain)):
-                other = abs(chain_speed(motor, g, s) / design.chain_speed_m_s - 1)
-                if g.rated_output_torque_kNm < gearbox.rated_output_torque_kNm:
-                    assert other > tolerance
-                else:
-                    assert other >= error - 1e-12
         speed = chain_speed(motor, gearbox, sprocket)
         assert drive.speed_error == pytest.approx(speed / design.chain_speed_m_s - 1)
         for pick in drive.picks():
@@ -83,6 +75,29 @@ def test_each_pick_meets_its_rule_and_is_the_best_that_does(project: Project,
     head, tail = selection.drives
     assert head.demand_W == pytest.approx(2 * tail.demand_W)
     assert head.motor.record.rated_power_kW >= tail.motor.record.rated_power_kW
+    # The drives pull one chain: their no-load chain speeds agree within 1 %, and no pair of
+    # gearboxes strong enough for the motors that agrees with fitting sprockets, each drive within
+    # the tolerance, has a lower rating in all.
+    speeds = [no_load(d.motor.record, d.gearbox.record, d.sprocket.record) for d in selection.drives]
+    assert max(speeds) / min(speeds) - 1 <= SPEED_SPREAD_LIMIT
+    assert "within 1 % of the others'" in head.gearbox.reason
+    chosen = sum(d.gearbox.record.rated_output_torque_kNm for d in selection.drives)
+    sprockets = [s for s in catalog.list("sprockets") if s.fits(chain)]
+    for gh, gt in itertools.product(catalog.list("gearboxes"), repeat=2):
+        if not (strong_enough(gh, head.motor.record) and strong_enough(gt, tail.motor.record)):
+            continue
+        for sh, st in itertools.product(sprockets, repeat=2):
+            pairs = ((head.motor.record, gh, sh), (tail.motor.record, gt, st))
+            v = [no_load(*pair) for pair in pairs]
+            errors = [abs(chain_speed(*pair) / design.chain_speed_m_s - 1) for pair in pairs]
+            if max(v) / min(v) - 1 <= SPEED_SPREAD_LIMIT and max(errors) <= tolerance:
+                assert gh.rated_output_torque_kNm + gt.rated_output_torque_kNm >= chosen
+
+
+def no_load(motor, gearbox, sprocket) -> float:
+    """The chain speed at the motor's synchronous speed [m/s]."""
+    synchronous_rpm = 60 * motor.frequency_Hz / motor.pole_pairs
+    return synchronous_rpm * math.pi / 30 / gearbox.total_ratio * sprocket.pitch_radius_m
 
 
 def test_overrides_are_used_and_checked(project: Project, catalog: CatalogRepository) -> None:
