@@ -1,15 +1,38 @@
-"""Stage 3: the figures of a run against the project's objectives, each pass or fail."""
+"""Stage 3: the figures of a run against the project's objectives, each pass, fail or not
+applicable.
+
+Every run is checked for its steady figures (chain speed, capacity, each motor's utilisation
+on both sides: a motor below 0 % of rated regenerates, it is driven by the others; each drive's
+load share against the design split), its peak tension and its running minimum tension. A run
+with a jam is a transient, not a duty that repeats: its fatigue life does not apply (marked so,
+with the reason), the running minimum tension is taken while the chain still runs (before the
+jam stops it), and the jam's own checks are added: each motor stays on the stable side of its
+torque curve (above its breakdown speed), and each fluid coupler's slip heat from the jam on
+stays within what its fill can take up to the fusible plug (:data:`COUPLER_ALLOWED_RISE_K`).
+"""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from afc_studio.checks import Check
+from afc_studio.checks import Check, not_applicable
+from afc_studio.engine.components import SimplifiedMotor
 from afc_studio.engine.store import AnyResult
 from afc_studio.evaluate.summary import Extremes, RunSummary, SteadyFigures, steady_window, summarize
-from afc_studio.project.model import Project, drive_label
+from afc_studio.project.model import Project, Scenario, drive_label
 
 SETTLE_TOLERANCE = 0.02  # the chain speed counts as settled within ±2 % of its steady value
+STOPPED_FRACTION = 0.5  # below half its steady speed the chain counts as stopped (a jam, a trip)
+COUPLER_FILL_PER_D3 = 0.085
+"""Working fill of a fluid coupler over its profile diameter cubed [m³/m³]: 15 l in a 562 mm
+coupler, 36 l in a 750 mm one (the makers' fills of mining couplers)."""
+COUPLER_SPECIFIC_HEAT_J_KG_K = 4186.0
+"""Specific heat of the fill [J/(kg·K)]: water, the fill of couplers underground."""
+COUPLER_ALLOWED_RISE_K = 60.0
+"""Temperature rise the fill may take from the slip heat of a jam [K]: from about 60 °C in
+running to the 120 °C of the usual fusible plug (which empties the coupler)."""
 
 
 def time_to_steady(result: AnyResult) -> float | None:
@@ -55,13 +78,23 @@ def evaluate(
     """All stage-3 checks of one run, in the order an engineer reads them. Pass the run's
     :func:`summarize` when it is at hand: its fatigue count is the costly part."""
     summary = summarize(result) if summary is None else summary
-    return [
+    scenario = _scenario(project, result)
+    jammed = scenario is not None and scenario.jam is not None
+    checks = [
         *_steady_checks(project, summary.steady),
         _peak_check(project, summary.extremes),
         *_strand_checks(project, result),
         *_running_checks(project, result),
-        _fatigue_check(project, summary, result.duration),
+        _fatigue_check(project, summary, result.duration, jammed),
     ]
+    if jammed:
+        checks += [*_stability_checks(project, summary.extremes), *_coupler_heat_checks(project, result)]
+    return checks
+
+
+def _scenario(project: Project, result: AnyResult) -> Scenario | None:
+    name = result.meta.get("scenario")
+    return next((s for s in project.scenarios if s.name == name), None)
 
 
 def _steady_checks(project: Project, steady: SteadyFigures) -> list[Check]:
@@ -83,11 +116,12 @@ def _steady_checks(project: Project, steady: SteadyFigures) -> list[Check]:
     ]
     names = project.drive_names
     for name, pct, kw in zip(names, steady.motor_power_pct_rated, steady.motor_power_kW, strict=True):
+        top = obj.max_motor_utilisation_pct
+        side = (" — regenerates: the motor is driven by the others as a generator" if pct < 0 else
+                " — overloaded" if pct > top else "")
         checks.append(Check(
-            f"{drive_label(name)} motor utilisation", pct, "%",
-            f"≤ {obj.max_motor_utilisation_pct:g} % of rated",
-            pct <= obj.max_motor_utilisation_pct, obj.max_motor_utilisation_pct - pct,
-            f"{kw:.0f} kW",
+            f"{drive_label(name)} motor utilisation", pct, "%", f"0 … {top:g} % of rated",
+            0.0 <= pct <= top, min(pct, top - pct), f"{kw:.0f} kW{side}",
         ))
     if names == ("head", "tail"):
         k = project.design.power_ratio_K
@@ -150,18 +184,9 @@ def _strand_checks(project: Project, result: AnyResult) -> list[Check]:
 def _running_checks(project: Project, result: AnyResult) -> list[Check]:
     """The lowest tension once the chain runs, and the time it takes to get there."""
     obj = project.objectives
-    # Slack matters once the chain runs: at standstill a chain without pretension is slack
-    # by definition. So the minimum is taken from the end of the run-up on.
     settle = time_to_steady(result)
-    running = result.between(settle, float(result.time[-1])) if settle is not None else result
-    low, low_time, low_element = lowest(running)
     return [
-        Check(
-            "Minimum tension while running", low, "kN", f"> {obj.min_tension_kN:g} kN (else slack chain)",
-            low > obj.min_tension_kN, low - obj.min_tension_kN,
-            f"element {low_element}, t = {low_time:.2f} s"
-            + (f" (from the end of run-up at {settle:.1f} s)" if settle is not None else ""),
-        ),
+        _minimum_check(project, result, settle),
         Check(
             "Time to steady state", float("nan") if settle is None else settle, "s",
             f"≤ {obj.max_time_to_steady_s:g} s",
@@ -173,9 +198,106 @@ def _running_checks(project: Project, result: AnyResult) -> list[Check]:
     ]
 
 
-def _fatigue_check(project: Project, summary: RunSummary, duration_s: float) -> Check:
-    """The chain's fatigue life (Miner's rule) if the simulated duty repeats."""
+def stop_time(result: AnyResult, settle: float, jam_s: float | None = None) -> float:
+    """When the chain stops running after running steadily from ``settle`` [s]: the time a
+    jam catches it (``jam_s``; the chain behind the obstacle slackens at once), else the first
+    time its speed falls below :data:`STOPPED_FRACTION` of the steady speed (trips), else the
+    end of the run."""
+    if jam_s is not None:
+        return min(jam_s, float(result.time[-1]))
+    start, end = steady_window(result)
+    steady = float(result.between(start, end)["chain_speed"].mean())
+    after = result.between(settle, float(result.time[-1]))
+    below = np.flatnonzero(after["chain_speed"] < STOPPED_FRACTION * steady)
+    return float(after.time[below[0]]) if below.size else float(result.time[-1])
+
+
+def _minimum_check(project: Project, result: AnyResult, settle: float | None) -> Check:
+    """The lowest tension while the chain runs: from the end of the run-up (at standstill a
+    chain without pretension is slack by definition) until it stops; not applicable to a chain
+    that never ran steadily."""
     obj = project.objectives
+    name, limit = "Minimum tension while running", f"> {obj.min_tension_kN:g} kN (else slack chain)"
+    if settle is None:
+        return not_applicable(name, "kN", limit, "the chain never ran at a steady speed")
+    scenario = _scenario(project, result)
+    jam = scenario.jam.time_s if scenario is not None and scenario.jam is not None else None
+    stop = stop_time(result, settle, jam)
+    if stop <= settle:
+        return not_applicable(name, "kN", limit, f"the chain stopped at {stop:.1f} s, before it ran steadily")
+    low, low_time, low_element = lowest(result.between(settle, stop))
+    until = ("the end of the run" if stop >= float(result.time[-1]) else
+             f"the jam catches the chain at {stop:.2f} s" if jam is not None else
+             f"the chain stops at {stop:.2f} s")
+    return Check(name, low, "kN", limit, low > obj.min_tension_kN, low - obj.min_tension_kN,
+                 f"element {low_element}, t = {low_time:.2f} s (from the end of run-up at {settle:.1f} s "
+                 f"until {until})")
+
+
+def _stability_checks(project: Project, extremes: Extremes) -> list[Check]:
+    """Each motor's lowest speed once run up against its breakdown speed n_s (1 − s_m): below
+    it the motor has left the stable side of its torque curve and stalls (a jam without
+    couplers)."""
+    checks = []
+    lows = extremes.motor_min_speed_rpm
+    for name, drive, low in zip(project.drive_names, project.drives, lows, strict=True):
+        slip = SimplifiedMotor.from_catalog(drive.motor).breakdown_slip
+        breakdown = drive.motor.synchronous_speed_rpm * (1.0 - slip)
+        checks.append(Check(
+            f"{drive_label(name)} motor stability", low, "r/min",
+            f"≥ {breakdown:.0f} r/min (breakdown speed)", low >= breakdown, low - breakdown,
+            "lowest motor speed once run up"
+            + ("" if low >= breakdown else " — stalls: below its breakdown speed")))
+    return checks
+
+
+def coupler_heat_J(result: AnyResult, drive: str, start_s: float,
+                   limit_J: float = math.inf) -> tuple[float, float | None]:
+    """Slip heat of ``drive``'s fluid coupler from ``start_s`` to the end [J], ∫ T (ω_m − ω_t) dt
+    (the motor's torque passes the coupler at the slip between motor and turbine), and the
+    time it first exceeds ``limit_J`` [s] (None: never)."""
+    heat, crossed = 0.0, None
+    names = [f"{drive}_motor_torque", f"{drive}_motor_speed", f"{drive}_turbine_speed"]
+    for block in result.between(start_s, float(result.time[-1])).blocks(names):
+        if len(block) < 2:
+            continue
+        power = block[names[0]] * (block[names[1]] - block[names[2]]) * math.pi / 30.0
+        steps = np.concatenate([[0.0], np.cumsum(0.5 * (power[1:] + power[:-1]) * np.diff(block.time))])
+        if crossed is None and heat + steps[-1] > limit_J:
+            crossed = float(block.time[int(np.argmax(heat + steps > limit_J))])
+        heat += float(steps[-1])
+    return heat, crossed
+
+
+def _coupler_heat_checks(project: Project, result: AnyResult) -> list[Check]:
+    """Each fluid coupler's fill warming by the jam's slip heat, against the rise to the plug."""
+    scenario = _scenario(project, result)
+    assert scenario is not None and scenario.jam is not None
+    checks = []
+    for name, drive in zip(project.drive_names, project.drives, strict=True):
+        if f"{name}_turbine_speed" not in result.signals:
+            continue  # no coupler on this drive in this run
+        coupler = drive.coupler
+        mass = COUPLER_FILL_PER_D3 * coupler.diameter_m**3 * coupler.fluid_density_kg_m3
+        capacity = mass * COUPLER_SPECIFIC_HEAT_J_KG_K  # J/K
+        heat, crossed = coupler_heat_J(result, name, scenario.jam.time_s, COUPLER_ALLOWED_RISE_K * capacity)
+        rise = heat / capacity
+        plug = "" if crossed is None else f"; the fusible plug would blow at about {crossed:.1f} s"
+        checks.append(Check(
+            f"{drive_label(name)} coupler heat", rise, "K", f"≤ {COUPLER_ALLOWED_RISE_K:g} K",
+            rise <= COUPLER_ALLOWED_RISE_K, COUPLER_ALLOWED_RISE_K - rise,
+            f"{heat / 1e6:.2f} MJ of slip heat from the jam at {scenario.jam.time_s:g} s into "
+            f"{mass:.0f} kg of fill{plug}"))
+    return checks
+
+
+def _fatigue_check(project: Project, summary: RunSummary, duration_s: float, jammed: bool) -> Check:
+    """The chain's fatigue life (Miner's rule) if the simulated duty repeats; not applicable
+    to a jam, a transient that no duty repeats."""
+    obj = project.objectives
+    if jammed:
+        return not_applicable("Chain fatigue life", "h", f"≥ {obj.min_fatigue_life_h:g} h",
+                              "a jam is a transient, not a duty that repeats")
     life = summary.fatigue.life_hours_min
     return Check(
         "Chain fatigue life", life, "h", f"≥ {obj.min_fatigue_life_h:g} h",

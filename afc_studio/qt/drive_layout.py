@@ -1,8 +1,9 @@
 """Stage 1's drive layout: how many drives at the head and the tail, and what each one is.
 
 :func:`with_layout` is the document change behind the layout choice (pure, so it is tested
-without widgets); :class:`DriveLayoutEditor` is the group box of stage 1 that makes it, shows
-each drive's parts, end share and design split, and picks parts from the catalog.
+without widgets); :class:`DriveLayoutEditor` is the group box of stage 1 that makes it, then
+selects every drive again from the catalog for its new share (one undo step), shows each
+drive's parts, end share and design split, and picks parts from the catalog.
 """
 
 from __future__ import annotations
@@ -290,9 +291,31 @@ class DriveLayoutEditor(QGroupBox):
             self._show(str(exc))
             self.refresh()
             return
-        self.document.replace(changed, self.tr("Drive layout {layout}").format(
+        self.document.replace(self.reselected(changed), self.tr("Drive layout {layout}").format(
             layout=layout_text(heads, tails)))
         self.layout_changed.emit()
+
+    def reselected(self, project: model.Project) -> model.Project:
+        """``project`` (of a new layout) with every drive selected again from the catalog for
+        its new share of the power, the user's choices kept: copied drives would keep parts
+        chosen for another share, whose chain speeds need not agree. Without a selection (no
+        catalog, nothing fits) the drives stay copies, and the message says why."""
+        from afc_studio.catalog.repository import CatalogError
+        from afc_studio.design.physics import DesignError
+        from afc_studio.design.selection import SelectionError, apply_selection
+        from afc_studio.design.settle import settle_selection
+
+        ends = {d.end for d in project.drives}
+        choices = {p: n for p, n in project.selection_choices.items()
+                   if p == "chain" or p.split(".")[0] in ends}
+        try:
+            settled = settle_selection(project, self._catalog(), choices)
+        except (CatalogError, SelectionError, DesignError, ValueError) as exc:
+            self._show(self.tr("The drives of the new layout are copies of the old ones: no "
+                               "selection ({error})").format(error=exc))
+            return project
+        self._show(None)
+        return apply_selection(project, settled.selection)
 
     def equal_drives(self) -> None:
         """Every drive the same power: K = heads/tails, equal shares at each end (one undo step)."""
@@ -337,7 +360,7 @@ class DriveLayoutEditor(QGroupBox):
         heads, tails = parse_layout(self.proposal.layout)
         data = with_layout(self.document.project, heads, tails).model_dump()
         data["design"]["power_ratio_K"] = equal_drives_K((heads, tails))
-        self.document.replace(model.Project.model_validate(data), self.tr(
+        self.document.replace(self.reselected(model.Project.model_validate(data)), self.tr(
             "Apply the proposed layout {layout}").format(layout=self.proposal.layout))
         self.layout_changed.emit()
 

@@ -148,7 +148,8 @@ class MainWindow(QMainWindow):
 
     def update_states(self) -> None:
         failed = [check.name for check in self.stage1.failed_checks]
-        self.navigator.show_states([*self.stage_states(), self.study_page.state()], [failed])
+        self.navigator.show_states([*self.stage_states(), self.study_page.state()], [failed],
+                                   self.stage3.failed_names())
         self.stage_states_changed.emit()
 
     def update_title(self) -> None:

@@ -46,19 +46,29 @@ class StageNavigator(QListWidget):
         for _ in STAGES:
             self.addItem(QListWidgetItem())
 
-    def show_states(self, states: list[str], warnings: Sequence[Sequence[str]] = ()) -> None:
+    def show_states(self, states: list[str], warnings: Sequence[Sequence[str]] = (),
+                    failures: Sequence[str] = ()) -> None:
         """Each stage's state; ``warnings`` are the names of a stage's failed checks (stage 1's
-        design checks), shown as "done with 2 warnings" in amber with the names as the tip."""
+        design checks), shown as "done with 2 warnings" in red with the names as the tip;
+        ``failures`` are the (translated) names of the failed checks of the run stage 3
+        evaluates, shown as "done with 7 failures"."""
+        translate = QCoreApplication.translate
         for index, (name, state) in enumerate(zip(STAGES, states, strict=True)):
             item = self.item(index)
             failed = list(warnings[index]) if index < len(warnings) else []
             text, tip, colour = _tr(state), _tr(STATE_TIP[state]), STATE_COLOUR[state]
             if state == DONE and failed:
-                translate = QCoreApplication.translate
                 text = (translate("MainWindow", "done with 1 warning") if len(failed) == 1 else
                         translate("MainWindow", "done with {count} warnings").format(count=len(failed)))
                 names = [design_text(name) for name in failed]
                 tip = "\n".join([translate("MainWindow", "Checks of the design that fail:"), *names])
+                colour = WARNING_COLOUR
+            elif index == 2 and state in (DONE, OUT_OF_DATE) and failures:
+                count = len(failures)
+                done = (translate("MainWindow", "done with 1 failure") if count == 1 else
+                        translate("MainWindow", "done with {count} failures").format(count=count))
+                text = done if state == DONE else f"{text} ({done})"
+                tip = "\n".join([translate("MainWindow", "Checks of the run that fail:"), *failures])
                 colour = WARNING_COLOUR
             item.setText(f"{index + 1}  {_tr(name)}\n     {STATE_MARK[state]} {text}")
             item.setToolTip(tip)

@@ -66,6 +66,8 @@ CHECK_NAMES = (
 DRIVE_CHECKS = (
     QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor utilisation"),
     QT_TRANSLATE_NOOP("Stage3Page", "{drive} load share"),
+    QT_TRANSLATE_NOOP("Stage3Page", "{drive} motor stability"),
+    QT_TRANSLATE_NOOP("Stage3Page", "{drive} coupler heat"),
 )
 # Signals offered for overlaying runs: (label, signal name, unit); a drive's signals are
 # offered for each drive of the runs (``{name}`` its name, ``{drive}`` its label).
@@ -376,6 +378,13 @@ class Stage3Page(QWidget):
         run = self.current_run
         return None if run is None else run.result
 
+    def failed_names(self) -> list[str]:
+        """The translated names of the failed checks of the run evaluated (the navigator's)."""
+        run = self.current_run
+        if run is None or len(run.result) == 0:
+            return []
+        return [self.check_text(c.name) for c in self.session.reevaluate(run).checks if not c.passed]
+
     def refresh_runs(self, _added: str | None = None) -> None:
         """Show the session's runs, the current one evaluated, and those compared ticked."""
         current = self.session.current_name
@@ -474,6 +483,8 @@ class Stage3Page(QWidget):
             return
         self.checks = run.checks
         failed = [self.check_text(c.name) for c in self.checks if not c.passed]
+        applicable = [c for c in self.checks if c.applicable]
+        skipped = len(self.checks) - len(applicable)
         status = result.meta.get("status", "")
         partial = (
             ""
@@ -485,11 +496,12 @@ class Stage3Page(QWidget):
         self.headline.setText(
             self.tr("{name}: {passed} of {total} checks pass{partial}.").format(
                 name=result.meta["scenario"],
-                passed=len(self.checks) - len(failed),
-                total=len(self.checks),
+                passed=len(applicable) - len(failed),
+                total=len(applicable),
                 partial=partial,
             )
             + (self.tr(" Failing: {names}.").format(names=", ".join(failed)) if failed else "")
+            + (self.tr(" {count} not applicable to this run.").format(count=skipped) if skipped else "")
         )
         self.headline.setStyleSheet("color: #c62828;" if failed or partial else "color: #1b5e20;")
         self._fill_checks()
@@ -502,20 +514,22 @@ class Stage3Page(QWidget):
         self.table.setRowCount(len(self.checks))
         for row, check in enumerate(self.checks):
             unit = "" if check.unit == "1" else check.unit
+            verdict = (self.tr("n/a") if not check.applicable else
+                       self.tr("PASS") if check.passed else self.tr("FAIL"))
             cells = (
                 self.check_text(check.name),
-                _text(float(check.value)),
+                _text(float(check.value)) if check.applicable else "—",
                 unit,
                 check.limit,
-                self.tr("PASS") if check.passed else self.tr("FAIL"),
-                _text(float(check.margin), 3),
+                verdict,
+                _text(float(check.margin), 3) if check.applicable else "—",
                 check.detail,
             )
             for col, text in enumerate(cells):
                 item = QTableWidgetItem(text)
                 if col in (1, 5):
                     item.setTextAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
-                if col == 4:
+                if col == 4 and check.applicable:
                     item.setBackground(QBrush(PASS_COLOUR if check.passed else FAIL_COLOUR))
                     item.setTextAlignment(Qt.AlignmentFlag.AlignCenter)
                 self.table.setItem(row, col, item)

@@ -553,8 +553,9 @@ def _drive_figures_table(summary: RunSummary, names: tuple[str, ...], caption: s
 
 
 def _evaluation_table(checks: Sequence[Check], caption: str) -> Table:
-    rows = [[c.name, fmt_unit(c.value, c.unit), _unit(c.unit), c.limit, _signed(c.margin, c.unit),
-             "PASS" if c.passed else "FAIL", c.detail] for c in checks]
+    rows = [[c.name, fmt_unit(c.value, c.unit) if c.applicable else "—", _unit(c.unit), c.limit,
+             _signed(c.margin, c.unit) if c.applicable else "—",
+             "N/A" if not c.applicable else "PASS" if c.passed else "FAIL", c.detail] for c in checks]
     return Table(["Check", "Value", "Unit", "Required", "Margin", "Result", "Detail"], rows, "lrllrcl",
                  [2.9, 1.0, 0.6, 1.9, 1.0, 0.9, 3.3], caption,
                  verdicts=[c.passed for c in checks], verdict_column=5)
@@ -575,11 +576,14 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
         return section
     assert evaluation is not None
     summary, checks = evaluation
-    passed = sum(c.passed for c in checks)
+    applicable = [c for c in checks if c.applicable]
+    passed = sum(c.passed for c in applicable)
     failed = [c.name.lower() for c in checks if not c.passed]
-    verdict = (f"All {len(checks)} checks pass." if not failed else
-               f"{passed} of {len(checks)} checks pass; fails: {', '.join(failed)}.")
+    verdict = (f"All {len(applicable)} checks pass." if not failed else
+               f"{passed} of {len(applicable)} checks pass; fails: {', '.join(failed)}.")
     blocks.append(Paragraph(f"Evaluation: {verdict}", "note" if not failed else "warning"))
+    if skipped := [c.name.lower() for c in checks if not c.applicable]:
+        blocks.append(Paragraph(f"Not applicable to this run: {', '.join(skipped)}.", "note"))
     blocks.append(_evaluation_table(checks, f"Table {number}.2 — Evaluation against the objectives "
                                     "(a positive margin passes)"))
     blocks.append(_key_figures_table(summary, time_to_steady(result), result.elements,
@@ -623,10 +627,11 @@ def _overview_section(runs: list[tuple[Scenario, SimulationResult, Evaluation | 
             continue
         s, checks = evaluation
         failed = [c.name.lower() for c in checks if not c.passed]
+        applicable = [c for c in checks if c.applicable]
         rows.append([scenario.name, fmt(s.steady.chain_speed_m_s, 3),
                      fmt(s.steady.capacity_t_h, 0), fmt(s.extremes.max_tension_kN, 1),
                      fmt(s.extremes.min_tension_kN, 1),
-                     f"{len(checks) - len(failed)} of {len(checks)} pass"
+                     f"{len(applicable) - len(failed)} of {len(applicable)} pass"
                      + (f"; fails: {', '.join(failed)}" if failed else "")])
         verdicts.append(not failed)
     section.blocks.append(Table(

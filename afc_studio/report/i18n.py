@@ -42,7 +42,7 @@ ZH_CN: dict[str, str] = {
     "Max tension [kN]": "最大张力 [kN]", "Min tension [kN]": "最小张力 [kN]",
     "Head [% rated]": "机头 [% 额定]", "Tail [% rated]": "机尾 [% 额定]",
     "Head share [%]": "机头分担 [%]", "To steady [s]": "达到稳态 [s]",
-    "PASS": "通过", "FAIL": "不通过",
+    "PASS": "通过", "FAIL": "不通过", "N/A": "不适用",
     # input groups
     "Conveyor": "输送机", "Bulk material": "物料", "Preliminary design (stage 1)": "初步设计（阶段 1）",
     "Chain friction in the dynamic model": "动力学模型中的链条摩擦", "Model resolution": "模型分辨率",

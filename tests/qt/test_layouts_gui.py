@@ -7,6 +7,7 @@ from __future__ import annotations
 import pytest
 from PySide6.QtCore import Qt
 
+from afc_studio.design.checks import SPEED_SPREAD_LIMIT, no_load_chain_speed_m_s
 from afc_studio.project import model
 from afc_studio.qt.calibrate_inputs import ParameterPicker, TargetDialog
 from afc_studio.qt.drive_layout import LAYOUTS, with_end_share, with_layout
@@ -56,9 +57,13 @@ def test_changing_the_layout_is_one_undo_step_and_keeps_a_valid_project(qtbot, m
     for old, new in zip(before.scenarios, project.scenarios, strict=True):
         head, tail = old.start_delay_s
         assert new.start_delay_s == (head, head, tail)  # the new head drive starts with the head
-    # Each drive's parts kept; the new drive a copy of the first at its end.
-    assert project.drives[0] == before.drives[0] and project.drives[2] == before.drives[1]
-    assert project.drives[1].motor == before.drives[0].motor
+    # Every drive selected again for its new share: the motors cover share × margin and the
+    # drives' no-load chain speeds agree (the copied parts were chosen for a 1+1).
+    design = window.stage1.design
+    for index, drive in enumerate(project.drives):
+        assert drive.motor.rated_power_kW >= design.drive_need_W(index) / 1e3
+    speeds = [no_load_chain_speed_m_s(d) for d in project.drives]
+    assert max(speeds) / min(speeds) - 1 <= SPEED_SPREAD_LIMIT
     table = window.stage1.layout_editor.table
     assert [table.item(r, 0).text() for r in range(table.rowCount())] == ["Head 1", "Head 2", "Tail"]
     demand = window.stage1.design.power_demand_W / 1e3
@@ -74,8 +79,8 @@ def test_changing_the_layout_is_one_undo_step_and_keeps_a_valid_project(qtbot, m
     assert window.stage1.layout_editor.choice.currentData() == "1+1"
     window.redo_action.trigger()
     assert window.document.project.layout == (2, 1)
-    choose_layout(window, 1, 1)  # and back: the project as it was
-    assert window.document.project.model_dump() == before.model_dump()
+    choose_layout(window, 1, 1)  # and back: a 1+1 selected afresh, one more step
+    assert window.document.project.layout == (1, 1)
     assert window.document.undo_stack.count() == 2
 
 
