@@ -11,16 +11,23 @@ from collections.abc import Iterator
 import numpy as np
 import pytest
 
+from afc_studio import paths
 from afc_studio.catalog.records import ConveyorRecord
 from afc_studio.catalog.repository import CatalogRepository, open_catalog
-from afc_studio.design.reference import START_STEP_S, ReferenceConveyorError, project_from_reference
+from afc_studio.design.reference import (
+    JAM_FORCE_SHARE,
+    PRETENSION_SHARE,
+    START_STEP_S,
+    TEMPLATES,
+    ReferenceConveyorError,
+    project_from_reference,
+    size_class,
+)
 from afc_studio.engine.assembly import assemble
 from afc_studio.engine.simulation import simulate
-from afc_studio.project import Project, project_from_dict
+from afc_studio.project import Project, load_project, project_from_dict
 from afc_studio.project.io import project_to_json
 from afc_studio.project.model import Trip
-
-START = "start-pretension-190"
 
 
 @pytest.fixture
@@ -80,27 +87,48 @@ def test_every_reference_gives_a_valid_project_with_its_layout_and_parts(
         assert project_from_dict(json.loads(project_to_json(project))) == project
 
 
-def test_trips_go_to_a_drive_of_the_new_layout(example: Project, catalog: CatalogRepository) -> None:
-    base = with_trips(example, "head", "tail")
-    trips = {}
-    for name in ("SGB420/40", "SGZ1000/2000", "SGZ1400/4800"):
-        project = project_from_reference(catalog, catalog.get("conveyors", name), base)
-        tripped = next(s for s in project.scenarios if s.trips)
-        trips[project.layout] = [t.drive for t in tripped.trips]
-    assert trips == {(1, 0): ["head", "head"], (1, 1): ["head", "tail"], (2, 1): ["head1", "tail"]}
+def test_a_reference_replaces_the_whole_project(example: Project, catalog: CatalogRepository) -> None:
+    """Issue 25: nothing of the project open before leaks into a reference's project (the 2+1
+    example with trips and a choice of the user gives the same project as the example)."""
+    other = with_trips(load_project(next(p for p in paths.examples() if "2+1" in p.name)), "head1")
+    other = other.model_copy(update={"selection_choices": {"chain": "60x181 twin D"}})
+    for ref in catalog.list("conveyors"):
+        project = project_from_reference(catalog, ref, example)
+        assert project == project_from_reference(catalog, ref, other), ref.name
+        size = size_class(ref.capacity_t_h)
+        conveyor = project.conveyor
+        assert (conveyor.head_overhang_m, conveyor.tail_overhang_m, conveyor.chain_extra_length_m) == (
+            size.overhang_m, size.overhang_m, size.extra_chain_m), ref.name
+        assert project.material.bulk_thickness_m == size.bulk_height_m
+        # The chute carries the reference's capacity at its speed, no more.
+        material = project.material
+        chute_t_h = (3600 * project.design.chute_area_m2 * ref.chain_speed_m_s * material.bulk_density_t_m3
+                     * 1000 * material.loading_coefficient / 1000)
+        assert chute_t_h == pytest.approx(ref.capacity_t_h)
+        assert project.selection_choices == {} and project.studies == [] and project.kept_runs == []
+        assert project.name == ref.name and project.stage_states is None
 
 
-def test_the_scenarios_follow_the_face(example: Project, catalog: CatalogRepository) -> None:
-    ref = catalog.get("conveyors", "SGB420/40")
+def test_the_scenarios_are_written_in_the_references_terms(example: Project,
+                                                          catalog: CatalogRepository) -> None:
+    ref = catalog.get("conveyors", "SGB420/40")  # 1+0, 100 m, 150 t/h, a 14x50 twin chain
     project = project_from_reference(catalog, ref, example)
-    place = project.conveyor.sprocket_centre_distance_m / example.conveyor.sprocket_centre_distance_m
-    force = project.chain.breaking_force_kN / example.chain.breaking_force_kN
-    for new, old in zip(project.scenarios, example.scenarios, strict=True):
-        assert new.pretension_kN == pytest.approx(old.pretension_kN * force)
-        assert new.loading.feed_t_h == pytest.approx(old.loading.feed_t_h * 150 / 2500)
-        if old.jam is not None:
-            assert new.jam.position_m == pytest.approx(old.jam.position_m * place)
-            assert new.jam.stopping_force_kN == pytest.approx(old.jam.stopping_force_kN * force)
+    breaking = catalog.get("chains", ref.chain).breaking_force_kN
+    pretension = 5 * round(PRETENSION_SHARE * breaking / 5)
+    centres = project.conveyor.sprocket_centre_distance_m
+    assert [s.name for s in project.scenarios] == [
+        TEMPLATES[0].format(P=f"{pretension:g}"), *TEMPLATES[1:]]
+    for scenario in project.scenarios:
+        assert scenario.pretension_kN == pretension and scenario.loading.feed_t_h == ref.capacity_t_h
+        assert f"{pretension:g} kN pretension" in scenario.description or \
+            f"pretension {pretension:g} kN" in scenario.description
+        assert "both motors" not in scenario.description and "190" not in scenario.description
+        if scenario.jam is not None:
+            assert scenario.jam.position_m == round(centres / 2)
+            assert scenario.jam.stopping_force_kN == 10 * round(JAM_FORCE_SHARE * breaking / 10)
+            assert f"{round(centres / 2):g} m from the head" in scenario.description
+    assert project.scenarios[0].description == (
+        f"Direct start of the motor at full load, pretension {pretension:g} kN.")
 
 
 def test_an_old_reference_without_parts_keeps_the_projects_own(example: Project,
@@ -127,7 +155,7 @@ def test_a_part_the_catalog_lacks_is_named(example: Project, catalog: CatalogRep
 def test_every_reference_project_assembles(example: Project, catalog: CatalogRepository) -> None:
     for ref in catalog.list("conveyors"):
         project = project_from_reference(catalog, ref, example)
-        model = assemble(project, project.scenario(START))
+        model = assemble(project, project.scenarios[0])
         assert len(model.drives) == ref.drive_count, ref.name
         assert np.all(np.isfinite(model.mass)) and model.dt > 0, ref.name
 
@@ -136,11 +164,11 @@ def test_every_reference_project_assembles(example: Project, catalog: CatalogRep
 def test_a_reference_project_runs_its_start(example: Project, catalog: CatalogRepository, name: str) -> None:
     ref = catalog.get("conveyors", name)
     data = project_from_reference(catalog, ref, example).model_dump()
-    start = next(s for s in data["scenarios"] if s["name"] == START)
+    start = data["scenarios"][0]
     start["duration_s"] = 2.0
     data["scenarios"] = [start]
     project = Project.model_validate(data)
-    result = simulate(project, START)
+    result = simulate(project, start["name"])
     drives = result.meta["drives"]
     assert list(drives) == list(project.drive_names)
     # Every motor was switched on by 2 s and turns; the chain has started to move.
