@@ -98,6 +98,7 @@ GEARBOX_SPEED = template("ratio {ratio:.2f} with pitch radius {radius:g} m gives
                          "{rpm:g} r/min, {error:+.1f} % from the target {target:g} m/s")
 WITHIN_TOLERANCE = template("smallest that gives the target chain speed ± {tolerance:g} %")
 MATCHED = template("{rule}, with every drive's no-load chain speed within {spread:g} % of the others'")
+FORCED_UNMATCHED = template("{reason}; the drives' no-load chain speeds do not agree within {spread:g} %")
 UNMATCHED = template("{rule}; no choice gives every drive the same no-load chain speed (within "
                      "{spread:g} %): choose the gearboxes or sprockets yourself")
 CLOSEST = template("closest to the target chain speed (none within ± {tolerance:g} %)")
@@ -611,6 +612,8 @@ def _gear_picks(design: DesignResult, train: _Train, chosen: tuple[GearboxRecord
     by_user = BY_USER_GEARBOX if torque_ok else BY_USER_OVERLOADED
     g_reason = (phrase(by_user, speed=speed, torque=torque) if forced_gearbox
                 else phrase(GEARBOX_RULE, rule=rule, speed=speed, torque=torque))
+    if forced_gearbox and matched is False:
+        g_reason = phrase(FORCED_UNMATCHED, reason=g_reason, spread=100 * SPEED_SPREAD_LIMIT)
     required = _gearbox_need_kNm(motor, gearbox)
     g_pick = _flag(Pick(g_part, gearbox, g_reason, forced_gearbox,
                         Need("rated_output_torque_kNm", required, "kN·m", "motor torque × ratio × η")),

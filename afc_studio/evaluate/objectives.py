@@ -6,8 +6,8 @@ on both sides: a motor below 0 % of rated regenerates, it is driven by the other
 load share against the design split), its peak tension and its running minimum tension. A run
 with a jam is a transient, not a duty that repeats: its fatigue life does not apply (marked so,
 with the reason), the running minimum tension is taken while the chain still runs (before the
-jam stops it), and the jam's own checks are added: each motor stays on the stable side of its
-torque curve (above its breakdown speed), and each fluid coupler's slip heat from the jam on
+jam stops it), and the jam's own checks are added: each motor ends the jam on the stable side of
+its torque curve (above its breakdown speed), and each fluid coupler's slip heat from the jam on
 stays within what its fill can take up to the fusible plug (:data:`COUPLER_ALLOWED_RISE_K`).
 """
 
@@ -88,7 +88,7 @@ def evaluate(
         _fatigue_check(project, summary, result.duration, jammed),
     ]
     if jammed:
-        checks += [*_stability_checks(project, summary.extremes), *_coupler_heat_checks(project, result)]
+        checks += [*_stability_checks(project, summary), *_coupler_heat_checks(project, result)]
     return checks
 
 
@@ -234,20 +234,20 @@ def _minimum_check(project: Project, result: AnyResult, settle: float | None) ->
                  f"until {until})")
 
 
-def _stability_checks(project: Project, extremes: Extremes) -> list[Check]:
-    """Each motor's lowest speed once run up against its breakdown speed n_s (1 − s_m): below
-    it the motor has left the stable side of its torque curve and stalls (a jam without
-    couplers)."""
+def _stability_checks(project: Project, summary: RunSummary) -> list[Check]:
+    """Each motor's speed at the end of the jam against its breakdown speed n_s (1 − s_m): a
+    motor pulled past its breakdown point for a moment that comes back runs stable; one that
+    stays below it has stalled (a jam without couplers)."""
     checks = []
-    lows = extremes.motor_min_speed_rpm
-    for name, drive, low in zip(project.drive_names, project.drives, lows, strict=True):
+    lows, ends = summary.extremes.motor_min_speed_rpm, summary.final.motor_speed_rpm
+    for name, drive, low, end in zip(project.drive_names, project.drives, lows, ends, strict=True):
         slip = SimplifiedMotor.from_catalog(drive.motor).breakdown_slip
         breakdown = drive.motor.synchronous_speed_rpm * (1.0 - slip)
         checks.append(Check(
-            f"{drive_label(name)} motor stability", low, "r/min",
-            f"≥ {breakdown:.0f} r/min (breakdown speed)", low >= breakdown, low - breakdown,
-            "lowest motor speed once run up"
-            + ("" if low >= breakdown else " — stalls: below its breakdown speed")))
+            f"{drive_label(name)} motor stability", end, "r/min",
+            f"≥ {breakdown:.0f} r/min (breakdown speed)", end >= breakdown, end - breakdown,
+            f"motor speed at the end of the jam; lowest once run up {low:.0f} r/min"
+            + ("" if end >= breakdown else " — stalled: below its breakdown speed")))
     return checks
 
 

@@ -96,7 +96,7 @@ class ProjectFiles(QObject):
         self._load(
             template.model_copy(
                 update={"name": "Untitled", "notes": "", "compared_runs": {}, "stage_states": blank,
-                        "kept_runs": [], "info": ProjectInfo()}
+                        "kept_runs": [], "info": ProjectInfo(), "selection_choices": {}}
             ),
             None,
         )

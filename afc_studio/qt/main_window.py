@@ -144,6 +144,7 @@ class MainWindow(QMainWindow):
             inner.setCurrentIndex(drive)
         self.study_page.restore(*study)
         self.navigator.setCurrentRow(max(row, 0))
+        self.update_states()  # the studies' states came back with restore, after the views' first
         return True
 
     def update_states(self) -> None:

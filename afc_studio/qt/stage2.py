@@ -273,6 +273,7 @@ class Stage2Page(QWidget):
         document.changed.connect(self._on_layout)
         document.changed.connect(lambda _path: self._update_loop())
         self.scenarios.selected.connect(lambda _row: self._update_loop())
+        self.scenarios.selected.connect(lambda _row: self._show_last_run())
         self._set_plot_volumes(typical_volumes(document.project.discretisation.elements))
         self.scenario_editor.show_scenario(0)
         self._update_loop()
@@ -293,12 +294,25 @@ class Stage2Page(QWidget):
             for overlay in self.measured_overlays:  # a measured drive's curve on its drive's plot
                 overlay.refresh()
 
+    @property
+    def shown_run(self) -> EvaluatedRun | None:
+        """The run the plots show: the session's latest run of the selected scenario (None
+        when it has none), so a measured overlay lands on the run of the scenario chosen."""
+        name = self.scenarios.current_name
+        return self.session.runs.get(name) if name else None
+
     def _show_last_run(self) -> None:
-        """The plots of the session's last run (one reopened with its time series too)."""
-        run = self.session.last_run
+        """The plots of the selected scenario's latest run (one reopened with its time series
+        too); empty plots when the scenario has no run yet."""
+        if self.controller.running:
+            return
+        run = self.shown_run
         if run is not None:
             self.plots.show(run.result)
             self.plots.set_run(self._label_of(run.scenario))
+        elif self.plots.run_label:
+            self.plots.clear()
+            self.plots.set_run("")
 
     def _label_of(self, scenario: str) -> str:
         record = self.session.records.get(scenario)
@@ -330,8 +344,9 @@ class Stage2Page(QWidget):
 
     @property
     def last_result(self) -> SimulationResult | None:
-        """The run this page showed last (the session's, so it outlives the page)."""
-        run = self.session.last_run
+        """The result the plots show: the selected scenario's latest run (the session's, so it
+        outlives the page)."""
+        run = self.shown_run
         return None if run is None else run.result
 
     def _parameter_tabs(self) -> QTabWidget:

@@ -45,7 +45,7 @@ def test_selection_from_the_catalog_and_reference_conveyor(qtbot, make_window, t
     reference = next(c for c in window.tools.catalog().list("conveyors") if c.name == "SGZ1250/3200")
     stage1.apply_reference(reference)
     assert window.document.project.objectives.min_capacity_t_h == reference.capacity_t_h
-    assert window.stage_states()[0] == OUT_OF_DATE
+    assert window.stage_states()[0] == DONE  # the reference is a complete design
     stage1.update_selection()
     stage1.apply_selection()
     assert window.stage_states()[0] == DONE
