@@ -102,6 +102,12 @@ ZH_CN: dict[str, str] = {
     "Minimum tension while running": "运行中最小张力", "minimum tension while running": "运行中最小张力",
     "time to steady state": "达到稳态时间",
     "Chain fatigue life": "链条疲劳寿命", "chain fatigue life": "链条疲劳寿命",
+    "Head motor stability": "机头电机稳定性", "head motor stability": "机头电机稳定性",
+    "Tail motor stability": "机尾电机稳定性", "tail motor stability": "机尾电机稳定性",
+    "Head coupler heat": "机头偶合器发热", "head coupler heat": "机头偶合器发热",
+    "Tail coupler heat": "机尾偶合器发热", "tail coupler heat": "机尾偶合器发热",
+    "Spread of the drives' no-load chain speeds": "各驱动空载链速差",
+    "spread of the drives' no-load chain speeds": "各驱动空载链速差",
     # table captions
     "Inputs of the project": "项目输入", "Objectives every scenario is checked against": "各工况的校核目标",
     "Preliminary design": "初步设计",
@@ -133,6 +139,7 @@ ZH_CN: dict[str, str] = {
     # the parts of a numbered drive's labels ("Head 2 motor steady power") and other layouts
     "drive": "驱动",
     "motor steady power": "电机稳态功率", "load share": "负荷分担", "motor utilisation": "电机负载率",
+    "motor stability": "电机稳定性", "coupler heat": "偶合器发热",
     "[% rated]": "[% 额定]", "head drives / all drives": "机头驱动 / 全部驱动",
     "Return sprocket (tail, no drive): designation": "回程链轮（机尾，无驱动）：型号",
     "Return sprocket: teeth / pitch radius": "回程链轮：齿数 / 节圆半径",

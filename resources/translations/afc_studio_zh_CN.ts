@@ -532,6 +532,10 @@
       <translation>驱动布置 {layout}</translation>
     </message>
     <message>
+      <source>The drives of the new layout are copies of the old ones: no selection ({error})</source>
+      <translation>新布置的驱动是原驱动的副本：无法选型（{error}）</translation>
+    </message>
+    <message>
       <source>Equal power per drive</source>
       <translation>各驱动功率相同</translation>
     </message>
@@ -1032,6 +1036,18 @@
     <message>
       <source>Checks of the design that fail:</source>
       <translation>未通过的设计校核：</translation>
+    </message>
+    <message>
+      <source>done with 1 failure</source>
+      <translation>已完成，1 项未通过</translation>
+    </message>
+    <message>
+      <source>done with {count} failures</source>
+      <translation>已完成，{count} 项未通过</translation>
+    </message>
+    <message>
+      <source>Checks of the run that fail:</source>
+      <translation>本次运行未通过的校核：</translation>
     </message>
     <message>
       <source>AFC Studio project (*.afc);;All files (*)</source>
@@ -1570,6 +1586,14 @@ Recover them?</source>
       <translation>经过 {rounds} 轮选型结果仍在变化，请检查。</translation>
     </message>
     <message>
+      <source>Choose {part}: {name}</source>
+      <translation>选择{part}：{name}</translation>
+    </message>
+    <message>
+      <source>Choose {part} automatically</source>
+      <translation>自动选择{part}</translation>
+    </message>
+    <message>
       <source>{name}: {specification}. {reason}</source>
       <translation>{name}：{specification}。{reason}</translation>
     </message>
@@ -1876,6 +1900,14 @@ Recover them?</source>
       <translation>{drive}电动机功率</translation>
     </message>
     <message>
+      <source>{drive} motor stability</source>
+      <translation>{drive}电机稳定性</translation>
+    </message>
+    <message>
+      <source>{drive} coupler heat</source>
+      <translation>{drive}偶合器发热</translation>
+    </message>
+    <message>
       <source>{drive} motor speed</source>
       <translation>{drive}电动机转速</translation>
     </message>
@@ -2038,6 +2070,14 @@ Recover them?</source>
     <message>
       <source> Failing: {names}.</source>
       <translation> 未通过：{names}。</translation>
+    </message>
+    <message>
+      <source> {count} not applicable to this run.</source>
+      <translation> {count} 项不适用于本次运行。</translation>
+    </message>
+    <message>
+      <source>n/a</source>
+      <translation>不适用</translation>
     </message>
     <message>
       <source>PASS</source>
@@ -3381,6 +3421,10 @@ Recover them?</source>
     <message>
       <source>Column of time in s</source>
       <translation>时间列（s）</translation>
+    </message>
+    <message>
+      <source>Components the user chose by hand in stage 1's catalog selection: part (chain, head.motor, tail.gearbox, …) → catalog name; every other part is picked by the selection's rules</source>
+      <translation>用户在阶段 1 样本选型中手动选定的部件：部件（chain、head.motor、tail.gearbox 等）→ 样本型号；其余部件按选型规则选取</translation>
     </message>
     <message>
       <source>Control mode</source>
@@ -5257,6 +5301,10 @@ Recover them?</source>
       <translation>机尾驱动链速</translation>
     </message>
     <message>
+      <source>Spread of the drives' no-load chain speeds</source>
+      <translation>各驱动空载链速差</translation>
+    </message>
+    <message>
       <source>Chain breaking force / needed</source>
       <translation>链条破断力 / 所需</translation>
     </message>
@@ -5285,8 +5333,28 @@ Recover them?</source>
       <translation>设计系数 μ0 与 μx 有意取得保守：它们按磨损、脏污、弯曲的溜槽并留有启动裕量来确定驱动。仿真使用链条在溜槽上的等效滑动摩擦（第 2 阶段），因此功率较小；比值表示设计高估运行阻力的程度。</translation>
     </message>
     <message>
-      <source>Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:g} m/s</source>
-      <translation>Q = 3.6 m_b V，物料线质量 {mass:.1f} kg/m，链速 {speed:g} m/s</translation>
+      <source>Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:.3f} m/s, the mean chain speed of the project's drives at rated motor speed (the target {target:g} m/s only sizes the design)</source>
+      <translation>Q = 3.6 m_b V，物料线质量 {mass:.1f} kg/m，链速 {speed:.3f} m/s，即项目各驱动在电机额定转速下的平均链速（目标链速 {target:g} m/s 仅用于设计计算）</translation>
+    </message>
+    <message>
+      <source>no-load chain speeds (synchronous motor speed, ratio, pitch radius): {speeds}</source>
+      <translation>空载链速（电机同步转速、传动比、节圆半径）：{speeds}</translation>
+    </message>
+    <message>
+      <source>; {fast} {compare} {slow}: the fastest drives take the load and the slowest are dragged as generators</source>
+      <translation>；{fast} {compare} {slow}：最快的驱动承担负载，最慢的驱动被拖动成为发电机</translation>
+    </message>
+    <message>
+      <source>{first}{then}</source>
+      <translation>{first}{then}</translation>
+    </message>
+    <message>
+      <source>{detail} — too small (below 1 ×)</source>
+      <translation>{detail} —— 偏小（低于 1 倍）</translation>
+    </message>
+    <message>
+      <source>{detail} — oversized (above {factor:g} ×)</source>
+      <translation>{detail} —— 偏大（超过 {factor:g} 倍）</translation>
     </message>
     <message>
       <source>{chain}: {breaking:.0f} kN breaking over {tension:.0f} kN maximum static tension</source>
@@ -5475,6 +5543,18 @@ Recover them?</source>
     <message>
       <source>smallest that gives the target chain speed ± {tolerance:g} %</source>
       <translation>达到目标链速 ± {tolerance:g} % 的最小规格</translation>
+    </message>
+    <message>
+      <source>{rule}, with every drive's no-load chain speed within {spread:g} % of the others'</source>
+      <translation>{rule}，各驱动空载链速相差不超过 {spread:g} %</translation>
+    </message>
+    <message>
+      <source>{reason}; the drives' no-load chain speeds do not agree within {spread:g} %</source>
+      <translation>{reason}；各驱动空载链速相差超过 {spread:g} %</translation>
+    </message>
+    <message>
+      <source>{rule}; no choice gives every drive the same no-load chain speed (within {spread:g} %): choose the gearboxes or sprockets yourself</source>
+      <translation>{rule}；没有任何组合能使各驱动空载链速一致（相差不超过 {spread:g} %）：请自行选择减速器或链轮</translation>
     </message>
     <message>
       <source>closest to the target chain speed (none within ± {tolerance:g} %)</source>
