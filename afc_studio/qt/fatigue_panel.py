@@ -132,6 +132,15 @@ class FatiguePanel(QGroupBox):
 
         life = fatigue.life_hours_min
         life_text = self.tr("unlimited") if math.isinf(life) else f"{life:,.0f} h"
+        check = next((c for c in run.checks if c.name == "Chain fatigue life"), None)
+        if check is not None and not check.applicable:
+            # A transient (a jam) repeats no duty: its damage is shown, no life is judged.
+            self.life_label.setText(self.tr(
+                "The fatigue life does not apply to this run: a jam is a transient, not a duty that "
+                "repeats. Damage at control volume {0} of {1}; {2:,.0f} cycles counted there.").format(
+                critical, damage.shape[0], counts.sum()))
+            self.life_label.setStyleSheet("color: #444444;")
+            return
         verdict = self.tr("meets") if life >= objective_h else self.tr("is below")
         self.life_label.setText(
             self.tr(

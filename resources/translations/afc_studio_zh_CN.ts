@@ -701,6 +701,10 @@
       <translation>无限</translation>
     </message>
     <message>
+      <source>The fatigue life does not apply to this run: a jam is a transient, not a duty that repeats. Damage at control volume {0} of {1}; {2:,.0f} cycles counted there.</source>
+      <translation>疲劳寿命不适用于本次运行：卡链是瞬态过程，而非重复的工作循环。损伤最大处为控制体 {0}（共 {1} 个）；该处计得 {2:,.0f} 次循环。</translation>
+    </message>
+    <message>
       <source>meets</source>
       <translation>满足</translation>
     </message>
