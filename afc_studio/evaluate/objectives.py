@@ -81,7 +81,7 @@ def evaluate(
     scenario = _scenario(project, result)
     jammed = scenario is not None and scenario.jam is not None
     checks = [
-        *_steady_checks(project, summary.steady),
+        *_steady_checks(project, summary.steady, scenario),
         _peak_check(project, summary.extremes),
         *_strand_checks(project, result),
         *_running_checks(project, result),
@@ -97,10 +97,25 @@ def _scenario(project: Project, result: AnyResult) -> Scenario | None:
     return next((s for s in project.scenarios if s.name == name), None)
 
 
-def _steady_checks(project: Project, steady: SteadyFigures) -> list[Check]:
+def _capacity_check(project: Project, steady: SteadyFigures, scenario: Scenario | None) -> Check:
+    """The steady capacity at the head against the required capacity: what the conveyor carries
+    when it runs full. A run that starts empty, or is fed less than the required capacity, shows
+    its feed, not the conveyor's capacity: not applicable to it."""
+    obj = project.objectives
+    name, limit = "Steady capacity", f"≥ {obj.min_capacity_t_h:g} t/h"
+    full = scenario is None or (scenario.load == "full" and scenario.loading.mode == "constant")
+    if not full and scenario is not None and scenario.loading.feed_t_h < obj.min_capacity_t_h:
+        return not_applicable(name, "t/h", limit, f"the run is fed {scenario.loading.feed_t_h:g} t/h, less "
+                              "than the required capacity: it shows its feed, not the conveyor's capacity")
+    capacity = steady.capacity_t_h
+    return Check(name, capacity, "t/h", limit, capacity >= obj.min_capacity_t_h,
+                 capacity - obj.min_capacity_t_h)
+
+
+def _steady_checks(project: Project, steady: SteadyFigures, scenario: Scenario | None) -> list[Check]:
     """Chain speed, capacity, each motor's utilisation and the head's load share."""
     obj = project.objectives
-    speed, capacity = steady.chain_speed_m_s, steady.capacity_t_h
+    speed = steady.chain_speed_m_s
     checks = [
         Check(
             "Steady chain speed", speed, "m/s",
@@ -109,10 +124,7 @@ def _steady_checks(project: Project, steady: SteadyFigures) -> list[Check]:
             min(speed - obj.min_chain_speed_m_s, obj.max_chain_speed_m_s - speed),
             "mean over {:.0f}–{:.0f} s".format(*steady.window_s),
         ),
-        Check(
-            "Steady capacity", capacity, "t/h", f"≥ {obj.min_capacity_t_h:g} t/h",
-            capacity >= obj.min_capacity_t_h, capacity - obj.min_capacity_t_h,
-        ),
+        _capacity_check(project, steady, scenario),
     ]
     names = project.drive_names
     for name, pct, kw in zip(names, steady.motor_power_pct_rated, steady.motor_power_kW, strict=True):
