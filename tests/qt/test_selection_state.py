@@ -190,3 +190,41 @@ def test_a_study_is_no_input_of_a_run_and_a_run_state_follows_its_inputs(make_wi
     window.document.set_value(("scenarios", 1, "pretension_kN"), 180.0, "pretension")
     assert session.stage_states()[1] == OUT_OF_DATE
     assert NOT_STARTED not in session.stage_states()[:2]
+
+
+def run(qtbot, window, scenario: str):
+    window.navigator.setCurrentRow(1)
+    window.stage2.scenarios.select(scenario)
+    window.stage2.playback.setValue(0.0)
+    with qtbot.waitSignal(window.controller.finished, timeout=180_000) as finished:
+        window.stage2.run()
+    return finished.args[0]
+
+
+def test_stage_2_shows_the_selected_scenarios_run_and_stage_3_its_failures(qtbot, make_window, short_project):
+    window = make_window(short_project)
+    first = run(qtbot, window, "start-pretension-190")
+    run(qtbot, window, "start-pretension-200")
+    stage2 = window.stage2
+    stage2.scenarios.select("start-pretension-190")
+    assert stage2.plots.run_label.startswith("start-pretension-190")
+    assert stage2.last_result is first.result
+    stage2.scenarios.select("jam-with-couplers")  # no run yet: nothing of another run shown
+    assert stage2.plots.run_label == "" and stage2.last_result is None
+    window.session.choose("start-pretension-190")
+    window.update_states()
+    failed = [c for c in window.session.current_run.checks if not c.passed]
+    assert failed  # the example's drives give 2291 t/h of the 2500 t/h required, among others
+    item = window.navigator.item(2)
+    assert f"done with {len(failed)} failure" in item.text()
+    assert window.stage3.check_text(failed[0].name) in item.toolTip()
+
+
+def test_after_a_reference_conveyor_a_run_leaves_stage_2_done(qtbot, make_window, example):
+    window = make_window(example)
+    window.stage1.apply_reference(window.tools.catalog().get("conveyors", "SGB420/40"))
+    data = window.document.project.model_dump()
+    data["scenarios"][0]["duration_s"] = 12.0
+    window.document.replace(Project.model_validate(data), "shorter")
+    run(qtbot, window, data["scenarios"][0]["name"])
+    assert window.stage_states()[:2] == [DONE, DONE]
