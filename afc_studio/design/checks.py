@@ -80,7 +80,7 @@ class DesignCheck(Check):
 
 def _check(name: str, value: float, unit: str, limit: str, passed: bool, margin: float,
            detail: Phrase) -> DesignCheck:
-    return DesignCheck(name, value, unit, limit, passed, margin, str(detail), detail)
+    return DesignCheck(name, value, unit, limit, passed, margin, str(detail), wording=detail)
 
 
 def drive_check(name: str) -> tuple[str, str] | None:

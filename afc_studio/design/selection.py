@@ -681,7 +681,7 @@ def _end_sprockets(catalog: CatalogRepository, design: DesignResult, chain: Chai
                    overrides: Mapping[str, str | int]) -> dict[str, list[SprocketRecord]]:
     """The sprockets each end's shaft may take: the one forced for it, else those that take the chain."""
     every: list[SprocketRecord] = catalog.list("sprockets")  # type: ignore[assignment]
-    out = {}
+    out: dict[str, list[SprocketRecord]] = {}
     for end in dict.fromkeys(design.drive_ends):
         forced = _sprocket_override(overrides, design, end)
         first = design.drive_names[design.drive_ends.index(end)]
@@ -720,15 +720,14 @@ def _drive_trains(catalog: CatalogRepository, design: DesignResult, chain: Chain
             trains[index] = _Train(design.drive_names[index], end, motor, tuple(gearboxes))
     if trains:
         used = {t.end: sprockets[t.end] for t in trains.values()}
-        shafts, gearboxes, matched = _pick_trains(list(trains.values()), used, design)
+        shafts, chosen, matched = _pick_trains(list(trains.values()), used, design)
         seen: set[str] = set()
-        for (index, train), gearbox in zip(trains.items(), gearboxes, strict=True):
-            name, end = train.drive, train.end
-            forced = (_override(overrides, name, end, "gearbox") is not None,
-                      _sprocket_override(overrides, design, end) is not None)
-            first = end not in seen
-            seen.add(end)
-            picks[index] = _gear_picks(design, train, (gearbox, shafts[end]), chain, forced,
+        for (index, train), gearbox in zip(trains.items(), chosen, strict=True):
+            forced = (_override(overrides, train.drive, train.end, "gearbox") is not None,
+                      _sprocket_override(overrides, design, train.end) is not None)
+            first = train.end not in seen
+            seen.add(train.end)
+            picks[index] = _gear_picks(design, train, (gearbox, shafts[train.end]), chain, forced,
                                        matched if len(trains) > 1 else None, first)
     return [picks[index] for index in range(len(motors))]
 
