@@ -228,3 +228,21 @@ def test_after_a_reference_conveyor_a_run_leaves_stage_2_done(qtbot, make_window
     window.document.replace(Project.model_validate(data), "shorter")
     run(qtbot, window, data["scenarios"][0]["name"])
     assert window.stage_states()[:2] == [DONE, DONE]
+
+
+def test_a_runs_hash_leaves_out_studies_and_choices_and_keeps_the_old_files_hashes(example):
+    import hashlib
+    import json
+
+    from afc_studio.qt.run_store import inputs_hash
+
+    plain = example.model_copy(update={"studies": []})
+    # The hash as versions before issue 25 computed it, for a project without studies.
+    old = plain.model_dump(mode="json", exclude={"objectives", "compared_runs", "name", "notes",
+                                                 "stage_states", "info", "kept_runs", "scenarios",
+                                                 "selection_choices"})
+    old["scenario"] = plain.scenarios[1].model_dump(mode="json", exclude={"name", "description"})
+    expected = hashlib.sha256(json.dumps(old, sort_keys=True).encode("utf-8")).hexdigest()
+    assert inputs_hash(plain, SCENARIO) == expected
+    changed = plain.model_copy(update={"studies": example.studies, "selection_choices": {"chain": "x"}})
+    assert inputs_hash(changed, SCENARIO) == expected  # neither is simulated: the run stays current

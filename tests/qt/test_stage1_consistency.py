@@ -9,6 +9,7 @@ import pytest
 from PySide6.QtGui import QColor
 
 from afc_studio.design.preliminary import preliminary_design
+from afc_studio.design.reference import size_class
 from afc_studio.engine.assembly import assemble
 from afc_studio.project import load_project, save_project
 from afc_studio.qt.main_window import DONE, OUT_OF_DATE
@@ -45,12 +46,15 @@ def test_a_reference_conveyor_fills_the_geometry(make_window, example):
     window.stage1.apply_reference(reference)
     project = window.document.project
     assert project.conveyor.conveying_length_m == reference.length_m == 330.0
-    assert project.conveyor.sprocket_centre_distance_m == pytest.approx(330.0 - 19.0)
-    # The loop wraps the reference's sprockets and keeps the example's extra chain.
+    # The overhangs and extra chain of its size class (3500 t/h: extra heavy), not the example's.
+    size = size_class(reference.capacity_t_h)
+    centres = 330.0 - 2 * size.overhang_m
+    assert size.name == "extra heavy" and size.overhang_m != example.conveyor.head_overhang_m
+    assert project.conveyor.sprocket_centre_distance_m == pytest.approx(centres)
+    # The loop wraps the reference's sprockets.
     radius = project.head.sprocket.pitch_radius_m
     assert project.head.sprocket.name == reference.sprocket
-    extra = example.conveyor.chain_extra_length_m
-    assert simulated_loop_m(project) == pytest.approx(2 * 311 + 2 * math.pi * radius + extra)
+    assert simulated_loop_m(project) == pytest.approx(2 * centres + 2 * math.pi * radius + size.extra_chain_m)
     assert project.objectives.min_capacity_t_h == reference.capacity_t_h
 
 
@@ -101,7 +105,7 @@ def test_a_3000_t_h_target_is_a_warning_in_stage_1_the_navigator_and_the_report(
     row = check_row(stage1.table, "Capacity")
     assert stage1.table.item(row, 0).text().startswith("✘")
     assert stage1.table.item(row, 0).foreground().color() == QColor("#c62828")
-    assert stage1.table.item(row, 3).text().endswith("margin -446")
+    assert stage1.table.item(row, 3).text().endswith("margin -688")  # 2312 t/h at the drives' 1.392 m/s
     stage1.update_selection()
     stage1.apply_selection()
     assert window.stage_states()[0] == DONE
