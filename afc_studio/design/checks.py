@@ -23,7 +23,7 @@ from afc_studio.design.physics import capacity_from_bulk_mass_t_h
 from afc_studio.design.preliminary import DesignResult
 from afc_studio.design.wording import Phrase, phrase, template
 from afc_studio.engine.components import rated_chain_speed_m_s
-from afc_studio.project.model import Drive, Project, drive_label
+from afc_studio.project.model import Drive, Project, drive_end
 
 OVERSIZE_FACTOR = 2.0
 """A component offering more than this × its need (motor power, coupler power, gearbox torque,
@@ -60,6 +60,10 @@ SPREAD_DETAIL = template("no-load chain speeds (synchronous motor speed, ratio, 
 SPREAD_FAST = template("; {fast} {compare} {slow}: the fastest drives take the load and the "
                        "slowest are dragged as generators")
 THEN_CLAUSE = template("{first}{then}")
+LISTED = template("{first}, {then}")
+DRIVE_SPEED = template("{drive} {speed:.3f} m/s")
+DRIVE_LABELS = {"head": template("Head"), "tail": template("Tail")}
+NUMBERED = template("{label} {number}")
 TOO_SMALL = template("{detail} — too small (below 1 ×)")
 TOO_BIG = template("{detail} — oversized (above {factor:g} ×)")
 SAFETY_DETAIL = template("{chain}: {breaking:.0f} kN breaking over {tension:.0f} kN maximum static tension")
@@ -131,17 +135,30 @@ def drives_speed(project: Project) -> float:
     return sum(speeds) / len(speeds)
 
 
+def _label(name: str) -> Phrase:
+    """A drive's label as a phrase ("Head", "Head 2"), so the GUI translates it."""
+    end, number = drive_end(name)
+    label = phrase(DRIVE_LABELS[end])
+    return phrase(NUMBERED, label=label, number=number) if number else label
+
+
+def _speed_of(name: str, speed: float) -> Phrase:
+    return phrase(DRIVE_SPEED, drive=_label(name), speed=speed)
+
+
 def _spread_check(project: Project) -> DesignCheck:
     names = project.drive_names
     speeds = [no_load_chain_speed_m_s(d) for d in project.drives]
     spread = speed_spread(speeds)
-    listed = ", ".join(f"{drive_label(n)} {v:.3f} m/s" for n, v in zip(names, speeds, strict=True))
+    listed = _speed_of(names[-1], speeds[-1])
+    for name, speed in zip(names[-2::-1], speeds[-2::-1], strict=True):
+        listed = phrase(LISTED, first=_speed_of(name, speed), then=listed)
     detail = phrase(SPREAD_DETAIL, speeds=listed)
     if spread > SPEED_SPREAD_LIMIT:
-        fast, slow = int(max(range(len(speeds)), key=speeds.__getitem__)), speeds.index(min(speeds))
+        fast, slow = speeds.index(max(speeds)), speeds.index(min(speeds))
         detail = phrase(THEN_CLAUSE, first=detail, then=phrase(
-            SPREAD_FAST, fast=f"{drive_label(names[fast])} {speeds[fast]:.3f} m/s", compare=">",
-            slow=f"{drive_label(names[slow])} {speeds[slow]:.3f} m/s"))
+            SPREAD_FAST, fast=_speed_of(names[fast], speeds[fast]), compare=">",
+            slow=_speed_of(names[slow], speeds[slow])))
     limit = 100 * SPEED_SPREAD_LIMIT
     return _check("Spread of the drives' no-load chain speeds", 100 * spread, "%", f"≤ {limit:g} %",
                   spread <= SPEED_SPREAD_LIMIT, limit - 100 * spread, detail)

@@ -281,6 +281,8 @@ class Stage2Page(QWidget):
         self._arrange_plots()
         session.runs_changed.connect(lambda _name: self._on_project_replaced(False))
         document.file_changed.connect(lambda *_args: self._on_project_replaced(True))
+        if session.last_run is not None:  # a project opened with its runs: its last run's scenario
+            self.scenarios.select(session.last_run.scenario)
         self._show_last_run()
 
     def _on_layout(self, path: FieldPath | None) -> None:
@@ -328,7 +330,8 @@ class Stage2Page(QWidget):
         if self.controller.running:
             return
         if self.session.last_run is not None:
-            if opened:
+            if opened:  # the scenario of the run reopened last is the one shown
+                self.scenarios.select(self.session.last_run.scenario)
                 self._show_last_run()
             return
         self.status.setText(self.tr("Choose a scenario and press Run."))

@@ -5353,6 +5353,26 @@ Recover them?</source>
       <translation>{first}{then}</translation>
     </message>
     <message>
+      <source>{first}, {then}</source>
+      <translation>{first}，{then}</translation>
+    </message>
+    <message>
+      <source>{drive} {speed:.3f} m/s</source>
+      <translation>{drive} {speed:.3f} m/s</translation>
+    </message>
+    <message>
+      <source>Head</source>
+      <translation>机头</translation>
+    </message>
+    <message>
+      <source>Tail</source>
+      <translation>机尾</translation>
+    </message>
+    <message>
+      <source>{label} {number}</source>
+      <translation>{label} {number}</translation>
+    </message>
+    <message>
       <source>{detail} — too small (below 1 ×)</source>
       <translation>{detail} —— 偏小（低于 1 倍）</translation>
     </message>
