@@ -82,8 +82,11 @@ def test_summary_reports_fatigue_and_the_jam_shortens_life(run) -> None:
 def test_fatigue_life_is_an_evaluation_check(run, example: Project) -> None:
     from afc_studio.evaluate.objectives import evaluate
 
-    checks = {c.name: c for c in evaluate(run("jam-with-couplers"), example)}
+    checks = {c.name: c for c in evaluate(run("start-pretension-190"), example)}
     life = checks["Chain fatigue life"]
-    assert life.value == pytest.approx(summarize(run("jam-with-couplers")).fatigue.life_hours_min)
+    assert life.value == pytest.approx(summarize(run("start-pretension-190")).fatigue.life_hours_min)
     assert life.passed is (life.value >= example.objectives.min_fatigue_life_h)
     assert life.margin == pytest.approx(life.value - example.objectives.min_fatigue_life_h)
+    # A jam repeats no duty: its life is not judged (the damage stays in the summary).
+    jam = {c.name: c for c in evaluate(run("jam-with-couplers"), example)}["Chain fatigue life"]
+    assert not jam.applicable and jam.passed and "not a duty that repeats" in jam.detail
