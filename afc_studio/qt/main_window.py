@@ -144,11 +144,13 @@ class MainWindow(QMainWindow):
             inner.setCurrentIndex(drive)
         self.study_page.restore(*study)
         self.navigator.setCurrentRow(max(row, 0))
+        self.update_states()  # the studies' states came back with restore, after the views' first
         return True
 
     def update_states(self) -> None:
         failed = [check.name for check in self.stage1.failed_checks]
-        self.navigator.show_states([*self.stage_states(), self.study_page.state()], [failed])
+        self.navigator.show_states([*self.stage_states(), self.study_page.state()], [failed],
+                                   self.stage3.failed_names())
         self.stage_states_changed.emit()
 
     def update_title(self) -> None:
