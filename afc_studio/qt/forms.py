@@ -18,7 +18,7 @@ from typing import Any, Literal
 
 from pydantic import BaseModel
 from pydantic.fields import FieldInfo
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
+from PySide6.QtCore import QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QCheckBox,
     QComboBox,
@@ -36,6 +36,7 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from afc_studio.project.choices import CHOICE_LABELS
 from afc_studio.project.io import field_path as dotted
 from afc_studio.project.model import field_bounds, field_unit
 from afc_studio.qt.document import FieldPath, ProjectDocument
@@ -54,45 +55,6 @@ def field_text(text: str) -> str:
     resources/translations/update_translations.py lists every description for translators
     under the context "fields"; a description without a translation shows in English."""
     return QCoreApplication.translate("fields", text)
-
-
-# What a choice of a Literal field is called in the interface (the stored value is the key).
-CHOICE_LABELS = {
-    "full": QT_TRANSLATE_NOOP("fields", "full load"),
-    "empty": QT_TRANSLATE_NOOP("fields", "empty"),
-    "to_head": QT_TRANSLATE_NOOP("fields", "toward the head"),
-    "to_tail": QT_TRANSLATE_NOOP("fields", "toward the tail"),
-    "constant": QT_TRANSLATE_NOOP("fields", "constant load"),
-    "uniform": QT_TRANSLATE_NOOP("fields", "uniform feed along the face"),
-    "shearer": QT_TRANSLATE_NOOP("fields", "shearer cutting"),
-    "simplified": QT_TRANSLATE_NOOP("fields", "simplified (catalog curve)"),
-    "dq": QT_TRANSLATE_NOOP("fields", "dq (two-axis electrical)"),
-    "upper": QT_TRANSLATE_NOOP("fields", "upper (loaded) run"),
-    "return": QT_TRANSLATE_NOOP("fields", "return run"),
-    "head": QT_TRANSLATE_NOOP("fields", "head"),
-    "tail": QT_TRANSLATE_NOOP("fields", "tail"),
-    # The descriptions name these by their key: the label keeps it.
-    "dol": QT_TRANSLATE_NOOP("fields", "dol (direct on line)"),
-    "vfd": QT_TRANSLATE_NOOP("fields", "vfd (frequency converter)"),
-    "cst": QT_TRANSLATE_NOOP("fields", "cst (controlled-start transmission)"),
-    "torque": QT_TRANSLATE_NOOP("fields", "torque (the master's torque × share)"),
-    "droop": QT_TRANSLATE_NOOP("fields", "droop (own speed control with droop)"),
-    "equivalent": QT_TRANSLATE_NOOP("fields", "equivalent (one strand)"),
-    "twin": QT_TRANSLATE_NOOP("fields", "twin (two coupled strands)"),
-    "own": QT_TRANSLATE_NOOP("fields", "own (these values)"),
-    "design": QT_TRANSLATE_NOOP("fields", "design (stage 1's coefficients)"),
-    "calibration": QT_TRANSLATE_NOOP("fields", "calibration (the fitted values)"),
-    "project": QT_TRANSLATE_NOOP("fields", "project (the tensioner's own mode)"),
-    "locked": QT_TRANSLATE_NOOP("fields", "locked (cylinder held)"),
-    "pressure": QT_TRANSLATE_NOOP("fields", "pressure (cylinder pressure)"),
-    "automatic": QT_TRANSLATE_NOOP("fields", "automatic (controller)"),
-    "slack_tension": QT_TRANSLATE_NOOP("fields", "slack_tension (tail slack tension)"),
-    "ramp": QT_TRANSLATE_NOOP("fields", "ramp (pressure ramp)"),
-    "speed": QT_TRANSLATE_NOOP("fields", "speed (closed loop on chain speed)"),
-    "cut_to_head": QT_TRANSLATE_NOOP("fields", "cut_to_head (cutting toward the head)"),
-    "cut_to_tail": QT_TRANSLATE_NOOP("fields", "cut_to_tail (cutting toward the tail)"),
-    "idle": QT_TRANSLATE_NOOP("fields", "idle (chain empty)"),
-}
 
 
 def choice_text(value: Any) -> str:

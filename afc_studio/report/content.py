@@ -12,7 +12,7 @@ import datetime as dt
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from typing import Any, Literal, get_origin
 
 from matplotlib.figure import Figure
 from pydantic import BaseModel
@@ -25,9 +25,16 @@ from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
 from afc_studio.evaluate.summary import RunSummary, summarize
 from afc_studio.evaluate.tensioning import tension_figures
+from afc_studio.project.choices import CHOICE_LABELS
 from afc_studio.project.model import Chain, Drive, Project, Scenario, Sprocket, drive_label
 from afc_studio.report import figures
-from afc_studio.report.i18n import translate_report
+from afc_studio.report.i18n import (
+    ASSUMPTIONS_EN,
+    DQ_MOTOR_EN,
+    SIMPLIFIED_MOTOR_EN,
+    translate_report,
+    translator,
+)
 
 # -- the document model ---------------------------------------------------------------------
 
@@ -36,6 +43,9 @@ from afc_studio.report.i18n import translate_report
 class Paragraph:
     text: str
     kind: Literal["body", "note", "warning", "subheading", "small", "bullet"] = "body"
+    verbatim: bool = False
+    """The user's own text (notes, a scenario's description) or a citation: never translated,
+    and marked as such (HTML ``translate="no"``)."""
 
 
 @dataclass
@@ -160,7 +170,9 @@ def _field_rows(document: BaseModel, skip: tuple[str, ...] = ()) -> list[list[st
         if name in skip or isinstance(value, BaseModel):
             continue
         extra = info.json_schema_extra if isinstance(info.json_schema_extra, dict) else {}
-        rows.append([info.description or name, _plain(value), _unit(str(extra.get("unit", "")))])
+        # A choice reads as its key with words ("own (these values)"), which translate.
+        shown = CHOICE_LABELS.get(str(value), str(value)) if get_origin(info.annotation) is Literal else value
+        rows.append([info.description or name, _plain(shown), _unit(str(extra.get("unit", "")))])
     return rows
 
 
@@ -202,9 +214,9 @@ def _inputs_section(project: Project, number: str) -> Section:
         section.blocks.append(Paragraph("Project notes: sources and choices of the inputs", "subheading"))
         for line in (line.strip() for line in project.notes.splitlines()):
             if line.startswith(("- ", "* ", "• ")):
-                section.blocks.append(Paragraph(line[2:].strip(), "bullet"))
+                section.blocks.append(Paragraph(line[2:].strip(), "bullet", verbatim=True))
             elif line:
-                section.blocks.append(Paragraph(line, "small"))
+                section.blocks.append(Paragraph(line, "small", verbatim=True))
     return section
 
 
@@ -372,7 +384,7 @@ def _components_table(project: Project, number: str, demand_kW: list[float] | No
                  group_rows=frozenset(groups), merged_rows=frozenset(merged))
 
 
-def _design_section(project: Project, number: str) -> Section:
+def _design_section(project: Project, number: str, language: str = "en") -> Section:
     section = Section(number, "Preliminary design and selected components", "design", 1)
     design = _design_rows(project)
     demand = None
@@ -395,7 +407,7 @@ def _design_section(project: Project, number: str) -> Section:
     if not isinstance(design, str):
         section.blocks.append(_evaluation_table(
             checks, f"Table {number}.3 — Checks of the design and the project's components against "
-            "the objectives"))
+            "the objectives", translator(language)))
     return section
 
 
@@ -552,9 +564,15 @@ def _drive_figures_table(summary: RunSummary, names: tuple[str, ...], caption: s
     return Table(["Figure", "Value", "Unit", "Where / how"], rows, "lrll", [4.3, 1.6, 1.3, 3.2], caption)
 
 
-def _evaluation_table(checks: Sequence[Check], caption: str) -> Table:
+def _evaluation_table(checks: Sequence[Check], caption: str,
+                      translate: Callable[[str], str] = str) -> Table:
+    """The checks' table; a detail worded as a phrase (the design's) is worded in the report's
+    language by ``translate`` here, since its values are not in the finished English text."""
+    from afc_studio.design.wording import wording
+
     rows = [[c.name, fmt_unit(c.value, c.unit), _unit(c.unit), c.limit, _signed(c.margin, c.unit),
-             "PASS" if c.passed else "FAIL", c.detail] for c in checks]
+             "PASS" if c.passed else "FAIL", wording(getattr(c, "wording", None) or c.detail, translate)]
+            for c in checks]
     return Table(["Check", "Value", "Unit", "Required", "Margin", "Result", "Detail"], rows, "lrllrcl",
                  [2.9, 1.0, 0.6, 1.9, 1.0, 0.9, 3.3], caption,
                  verdicts=[c.passed for c in checks], verdict_column=5)
@@ -565,7 +583,7 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
     section = Section(number, f"Scenario “{scenario.name}”", f"scenario-{number}", 1, new_page=True)
     blocks = section.blocks
     if scenario.description:
-        blocks.append(Paragraph(scenario.description))
+        blocks.append(Paragraph(scenario.description, verbatim=True))
     names = project.drive_names
     blocks.append(Table(["Definition", "Value"], _scenario_rows(scenario, result, names), "ll", [3.5, 6.5],
                         f"Table {number}.1 — Definition of the scenario"))
@@ -669,34 +687,12 @@ def _comparison_section(finished: dict[str, tuple[SimulationResult, RunSummary]]
     return section
 
 
-ASSUMPTIONS = [
-    "Preliminary design: steady state along both runs, dT/ds = C + μαT with the run resistances (2), (3) "
-    "and the mean bend angle (4) of the snaked pan line; the drive split (5)–(12) puts zero tension at "
-    "exactly one slack point; power (13) with the overall drive efficiency η.",
-    "Fluid couplers: transmitted torque λ(i)·ρ·D⁵·ω² of the impeller speed, λ(i) interpolated "
-    "monotonically from the project's table and scaled by the filling level; without couplers the motor "
-    "drives the gearbox rigidly.",
-    "Gearboxes: rigid stages, inertias referred to the input shaft (33); the rated loss (1 − η_G)·T_N "
-    "taken four fifths in proportion to the transmitted torque and one fifth as no-load drag in "
-    "proportion to speed (instead of the viscous damping of (38)).",
-    "Chain: the loop split into n fixed (Euler) control volumes joined by Kelvin spring–dampers "
-    "k = EA/ℓ that carry no compression; pretension as an initial stretch; Karnopp friction with "
-    "separate static and sliding coefficients on the loaded and return runs; gravity along the "
-    "undulating pan line; bulk either held at a constant load per metre (full or empty) or fed along the "
-    "face and carried with the chain (uniform feed or shearer), as each scenario states.",
-    "Every figure and check in this report is computed from the stored time series of the runs; "
-    "steady values are means over the 10 s before the first event (jam, trip), else over the last 10 s.",
-]
-
-
-SIMPLIFIED_MOTOR = (
-    "Motors: the simplified catalog model (18)–(27), Kloss's formula below breakdown slip and a critical "
-    "point moving linearly toward the locked rotor for start-up (skin effect), fitted to the catalog's "
-    "rated, breakdown and starting torques; mechanical speed only, ideal stiff supply.")
-DQ_MOTOR = (
-    "Motors: the two-axis (dq) model (14)–(17) of the squirrel-cage motor on stationary axes, with the "
-    "equivalent circuit given in the project or estimated from the nameplate; supply voltage as the "
-    "scenario states (including any dip).")
+# The assumptions are worded once, beside their translations; the method's paper is cited as
+# it is published (a title, not words to translate).
+CITATION = ("Nie, He, Yuan, Zhang & Li, Novel approach to and implementation of design and analysis of "
+            "armored face conveyor power train, Sci China Tech Sci 58(12):2153–2168, 2015, "
+            "doi 10.1007/s11431-015-5895-z.")
+ASSUMPTIONS, SIMPLIFIED_MOTOR, DQ_MOTOR = list(ASSUMPTIONS_EN), SIMPLIFIED_MOTOR_EN, DQ_MOTOR_EN
 
 
 def _assumptions_section(project: Project, number: str) -> Section:
@@ -708,9 +704,7 @@ def _assumptions_section(project: Project, number: str) -> Section:
     texts = [ASSUMPTIONS[0], motors, *ASSUMPTIONS[1:]]
     section.blocks.extend(Paragraph(text) for text in texts)
     section.blocks.append(Paragraph(
-        "Method: Nie, He, Yuan, Zhang & Li, Novel approach to and implementation of design and analysis of "
-        "armored face conveyor power train, Sci China Tech Sci 58(12):2153–2168, 2015, "
-        "doi 10.1007/s11431-015-5895-z.", "note"))
+        "Method: " + CITATION, "note"))
     return section
 
 
@@ -753,7 +747,7 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
             runs.append((scenario, result, _evaluation(result, project) if complete else None))
     sections = [_overview_section(runs, "1")] if runs else []
     sections.append(_inputs_section(project, str(len(sections) + 1)))
-    sections.append(_design_section(project, str(len(sections) + 1)))
+    sections.append(_design_section(project, str(len(sections) + 1), language))
     for scenario, result, evaluation in runs:
         sections.append(_scenario_section(project, scenario, result, str(len(sections) + 1), evaluation))
     finished = {s.name: (r, evaluation[0]) for s, r, evaluation in runs if evaluation is not None}

@@ -3,32 +3,42 @@
 Figures are built on :class:`matplotlib.figure.Figure` directly, never through pyplot: no
 global figure registry and no GUI backend, so a GUI worker thread can render them while the
 main window runs. Sizes are in inches for an A4 page's 17.4 cm text width.
+
+Every word a figure writes goes through :func:`_t`, the translation of the figure being drawn
+(:func:`in_language`; English by default), and Chinese is lettered in the shipped CJK font,
+matplotlib's fallback after DejaVu Sans. Mathtext is off (user names are text), so log axes
+write their ticks themselves, as 10⁻³ (:class:`DecadeFormatter`).
 """
 
 from __future__ import annotations
 
+import math
 import os
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
+from contextvars import ContextVar
 from pathlib import Path
-from typing import IO
+from typing import IO, Any
 
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
+from matplotlib.ticker import Formatter, LogLocator
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import tension_envelope
 from afc_studio.evaluate.summary import drive_names, steady_window
 from afc_studio.evaluate.surface import surface
-from afc_studio.project.model import Project
+from afc_studio.project.model import Project, drive_label
+from afc_studio.report.fonts import CJK_FAMILY, register_matplotlib
 
 TEXT_WIDTH_IN = 6.85  # A4 less 2 × 18 mm margins
 # Head drives in blues, tail drives in oranges (the first of each as in a two-drive report).
 DRIVE_COLOURS = {"head": ("#1f4e9c", "#4f8fd6", "#0b2a5e"), "tail": ("#d2691e", "#e8a35a", "#8b4513")}
 SERIES_COLOURS = ("#1f4e9c", "#d2691e", "#2e8b57", "#8b1a1a", "#6a3d9a", "#b8860b", "#008b8b", "#555555")
 STYLE = {
-    "font.family": "DejaVu Sans",
+    "font.family": ["DejaVu Sans", CJK_FAMILY],
     "font.size": 8.0,
     "axes.titlesize": 8.5,
     "axes.labelsize": 8.0,
@@ -54,6 +64,67 @@ COMPARISON_HEIGHT_IN = 6.4
 STARTUP_WINDOW_S = 30.0
 PLOT_POINTS = 1500  # min/max pairs per curve: finer than the printed line resolves
 SURFACE_FIGURE_ROWS = 200  # time bins of the printed tension surface (under 1 mm each)
+
+
+_TRANSLATE: ContextVar[Callable[[str], str]] = ContextVar("figure_translation", default=str)
+SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+MAX_DECADE_LABELS = 6  # labelled powers of ten on a log axis: more would pile up in 3 inches
+
+
+def in_language(translate: Callable[[str], str], make: Callable[[], Figure]) -> Figure:
+    """The figure ``make()`` draws with its words passed through ``translate``."""
+    token = _TRANSLATE.set(translate)
+    try:
+        return make()
+    finally:
+        _TRANSLATE.reset(token)
+
+
+def _t(text: str, **values: Any) -> str:
+    """``text`` (a template with named fields when ``values`` are given) in the figure's
+    language, filled with ``values``."""
+    translated = _TRANSLATE.get()(text)
+    return translated.format(**values) if values else translated
+
+
+def _drive(name: str) -> str:
+    """A drive's name in a legend: "head", "tail2" in English, its label translated otherwise."""
+    label = drive_label(name)
+    translated = _TRANSLATE.get()(label)
+    return name if translated == label else translated
+
+
+def decade_label(value: float) -> str:
+    """A log tick as text: ``10⁻³`` at a power of ten, ``2×10⁻³`` between them."""
+    if not (value > 0 and math.isfinite(value)):
+        return ""
+    exponent = math.floor(math.log10(value) + 1e-9)
+    mantissa = value / 10.0**exponent
+    power = "10" + str(exponent).translate(SUPERSCRIPT)
+    return power if abs(mantissa - 1.0) < 1e-6 else f"{mantissa:.0f}×{power}"
+
+
+class DecadeFormatter(Formatter):
+    """Log-axis tick labels without mathtext: the powers of ten; the ticks at 2 and 5 as well
+    when the view spans less than a decade (else it would carry no label at all)."""
+
+    def __call__(self, x: float, pos: int | None = None) -> str:
+        low, high = sorted(self.axis.get_view_interval()) if self.axis is not None else (x, x)
+        text = decade_label(x)
+        if "×" not in text:
+            return text
+        narrow = low > 0 and math.log10(high / low) < 1.0
+        return text if narrow and text[0] in "25" else ""
+
+
+def log_axis(ax: Axes, axis: str = "y") -> None:
+    """A logarithmic axis with ticks as 10⁻³, at most :data:`MAX_DECADE_LABELS` of them."""
+    target = ax.yaxis if axis == "y" else ax.xaxis
+    (ax.set_yscale if axis == "y" else ax.set_xscale)("log")
+    target.set_major_locator(LogLocator(base=10.0, numticks=MAX_DECADE_LABELS))
+    target.set_minor_locator(LogLocator(base=10.0, subs=(2.0, 5.0), numticks=3 * MAX_DECADE_LABELS))
+    target.set_major_formatter(DecadeFormatter())
+    target.set_minor_formatter(DecadeFormatter())
 
 
 def decimate(time: np.ndarray, values: np.ndarray,
@@ -90,10 +161,12 @@ def _event_labels(result: SimulationResult, project: Project | None) -> list[tup
         if scenario is not None:
             if scenario.jam is not None:
                 jam = scenario.jam
-                named.append((jam.time_s, f"jam at {jam.position_m:g} m ({jam.run} run)"))
-            named += [(trip.time_s, f"{trip.drive} motor trips") for trip in scenario.trips]
+                named.append((jam.time_s, _t("jam at {position:g} m ({run} run)", position=jam.position_m,
+                                              run=_t(jam.run))))
+            named += [(trip.time_s, _t("{drive} motor trips", drive=_drive(trip.drive)))
+                      for trip in scenario.trips]
     times = result.meta.get("event_times_s", [])
-    return sorted(named) if named else [(t, "event") for t in times]
+    return sorted(named) if named else [(t, _t("event")) for t in times]
 
 
 def _events(ax: Axes, result: SimulationResult, project: Project | None) -> None:
@@ -103,7 +176,7 @@ def _events(ax: Axes, result: SimulationResult, project: Project | None) -> None
 
 
 def _finish_time_axis(axes: list[Axes], result: SimulationResult, project: Project | None) -> None:
-    axes[-1].set_xlabel("time [s]")
+    axes[-1].set_xlabel(_t("time [s]"))
     axes[-1].set_xlim(float(result.time[0]), float(result.time[-1]))
     for ax in axes:
         _events(ax, result, project)
@@ -129,25 +202,25 @@ def motor_figure(result: SimulationResult, project: Project | None = None) -> Fi
         colours = drive_colours(drive_names(result))
         for k, (d, colour) in enumerate(colours.items()):
             # Equal drives on one shaft run on one curve: the later ones dashed over the first.
-            style = {"color": colour, "label": f"{d} motor",
+            style = {"color": colour, "label": _t("{drive} motor", drive=_drive(d)),
                      "linestyle": "-" if d in ("head", "tail", "head1", "tail1") else (0, (4, 2))}
             _plot(speed, result, result[f"{d}_motor_speed"], **style)
             _plot(torque, result, result[f"{d}_motor_torque"] / 1e3, **style)
             _plot(power, result, result[f"{d}_motor_power"], **style)
             if k == 0:
                 speed.axhline(result.meta["synchronous_speed_rpm"][0], color="#777777", linewidth=0.6,
-                              linestyle=":", label="synchronous")
+                              linestyle=":", label=_t("synchronous"))
                 speed.axhline(result.meta["breakdown_speed_rpm"][0], color="#777777", linewidth=0.6,
-                              linestyle="--", label="breakdown")
+                              linestyle="--", label=_t("breakdown"))
                 power.axhline(result.meta["rated_power_kW"][0], color="#777777", linewidth=0.6,
-                              linestyle="--", label="rated")
+                              linestyle="--", label=_t("rated"))
                 if project is not None:
                     torque.axhline(project.head.motor.rated_torque_Nm / 1e3, color="#777777",
-                                   linewidth=0.6, linestyle="--", label="rated")
-        speed.set_ylabel("speed [r/min]")
-        torque.set_ylabel("torque [kN·m]")
-        power.set_ylabel("power [kW]")
-        speed.set_title("Motor speed, torque and power")
+                                   linewidth=0.6, linestyle="--", label=_t("rated"))
+        speed.set_ylabel(_t("speed [r/min]"))
+        torque.set_ylabel(_t("torque [kN·m]"))
+        power.set_ylabel(_t("power [kW]"))
+        speed.set_title(_t("Motor speed, torque and power"))
         _finish_time_axis([speed, torque, power], result, project)
     return figure
 
@@ -164,14 +237,15 @@ def coupler_figure(result: SimulationResult, project: Project | None = None) -> 
                          strict=True))
         for d, colour in colours.items():
             if coupled:
-                _plot(ax, result, result[f"{d}_impeller_speed"], color=colour, label=f"{d} impeller")
+                _plot(ax, result, result[f"{d}_impeller_speed"], color=colour,
+                      label=_t("{drive} impeller", drive=_drive(d)))
                 _plot(ax, result, result[f"{d}_turbine_speed"], color=colour, linestyle="--",
-                      label=f"{d} turbine")
+                      label=_t("{drive} turbine", drive=_drive(d)))
             else:
-                rigid = " (rigid)" if types[d] != "cst" else ""
-                _plot(ax, result, result[f"{d}_motor_speed"], color=colour, label=f"{d} motor{rigid}")
-        ax.set_ylabel("speed [r/min]")
-        ax.set_title("Fluid coupler speeds" if coupled else "Drive speeds (no fluid couplers)")
+                label = "{drive} motor (rigid)" if types[d] != "cst" else "{drive} motor"
+                _plot(ax, result, result[f"{d}_motor_speed"], color=colour, label=_t(label, drive=_drive(d)))
+        ax.set_ylabel(_t("speed [r/min]"))
+        ax.set_title(_t("Fluid coupler speeds" if coupled else "Drive speeds (no fluid couplers)"))
         _finish_time_axis([ax], result, project)
     return figure
 
@@ -188,9 +262,9 @@ def tension_figure(result: SimulationResult, project: Project | None = None) -> 
     with _style():
         figure, (ax,) = _figure(3.1)
         for colour, (j, where) in zip(SERIES_COLOURS, typical_volumes(result.elements), strict=False):
-            _plot(ax, result, result.element("tension", j), color=colour, label=f"F{j} ({where})")
-        ax.set_ylabel("tension [kN]")
-        ax.set_title("Chain tension of the typical volumes")
+            _plot(ax, result, result.element("tension", j), color=colour, label=f"F{j} ({_t(where)})")
+        ax.set_ylabel(_t("tension [kN]"))
+        ax.set_title(_t("Chain tension of the typical volumes"))
         _finish_time_axis([ax], result, project)
     return figure
 
@@ -202,7 +276,7 @@ def _loop_axis(ax: Axes, elements: int) -> None:
     ax.set_xlim(0.5, elements + 0.5)
     ticks = sorted({1, half // 2 + 1, half, half + 1, half + half // 2 + 1, elements})
     ax.set_xticks(ticks)
-    ax.set_xlabel("spring j (1 enters the head sprocket, n/2+1 the tail; shaded: loaded upper run)")
+    ax.set_xlabel(_t("spring j (1 enters the head sprocket, n/2+1 the tail; shaded: loaded upper run)"))
 
 
 def envelope_figure(result: SimulationResult, project: Project | None = None) -> Figure:
@@ -214,15 +288,15 @@ def envelope_figure(result: SimulationResult, project: Project | None = None) ->
     with _style():
         figure, (ax,) = _figure(2.9)
         ax.fill_between(j, lowest, highest, color="#1f4e9c", alpha=0.15, linewidth=0,
-                        label="range over the run")
-        ax.plot(j, highest, color="#1f4e9c", marker="^", markersize=3, label="maximum")
-        ax.plot(j, lowest, color="#1f4e9c", marker="v", markersize=3, linestyle="--", label="minimum")
+                        label=_t("range over the run"))
+        ax.plot(j, highest, color="#1f4e9c", marker="^", markersize=3, label=_t("maximum"))
+        ax.plot(j, lowest, color="#1f4e9c", marker="v", markersize=3, linestyle="--", label=_t("minimum"))
         ax.plot(j, steady, color="#2e8b57", marker="o", markersize=2.5,
-                label=f"steady mean {start:.0f}–{end:.0f} s")
+                label=_t("steady mean {start:.0f}–{end:.0f} s", start=start, end=end))
         ax.axhline(0.0, color="#8b1a1a", linewidth=0.6)
         _loop_axis(ax, result.elements)
-        ax.set_ylabel("tension [kN]")
-        ax.set_title("Tension envelope along the chain loop")
+        ax.set_ylabel(_t("tension [kN]"))
+        ax.set_title(_t("Tension envelope along the chain loop"))
         ax.legend(loc="best", ncols=2)
     return figure
 
@@ -242,29 +316,29 @@ def surface_figure(result: SimulationResult, project: Project | None = None) -> 
         # Vector cells, not an embedded bitmap: the HTML report holds no linked or encoded image.
         mesh = ax.pcolormesh(edges_t, edges_p, found.values.T, cmap="viridis", shading="flat",
                              edgecolors="none", antialiased=False)
-        bar = figure.colorbar(mesh, ax=ax, label="tension [kN], peak per time bin", pad=0.01)
+        bar = figure.colorbar(mesh, ax=ax, label=_t("tension [kN], peak per time bin"), pad=0.01)
         if bar.solids is not None:
             bar.solids.set_rasterized(False)
         ax.axhline(found.tail_position_m, color="white", linestyle="--", linewidth=0.7)
-        ax.text(found.time[-1], found.tail_position_m, "tail sprocket ", color="white", ha="right",
+        ax.text(found.time[-1], found.tail_position_m, _t("tail sprocket") + " ", color="white", ha="right",
                 va="bottom", fontsize=7)
         if found.jam is not None:
             ax.axhline(found.jam[1], color="#c62828", linestyle=":", linewidth=0.8)
             ax.plot([found.jam[0]], [found.jam[1]], marker="x", color="#c62828", markersize=7,
-                    markeredgewidth=1.8, label="jam caught")
+                    markeredgewidth=1.8, label=_t("jam caught"))
             ax.legend(loc="upper left", frameon=True, facecolor="white", framealpha=0.85)
-        ax.set_ylabel("place along the loop [m]")
-        ax.set_title("Chain tension over time and place (0 = head sprocket, loaded run first)")
+        ax.set_ylabel(_t("place along the loop [m]"))
+        ax.set_title(_t("Chain tension over time and place (0 = head sprocket, loaded run first)"))
         ax.grid(False)
         if tensioner:
             assert found.tail_extension_m is not None
             strip = figure.add_subplot(grid[1], sharex=ax)
             strip.plot(found.time, found.tail_extension_m * 1e3, color=DRIVE_COLOURS["tail"][0])
-            strip.set_ylabel("extension [mm]")
-            strip.set_title("Tail tensioner: cylinder extension", fontsize=7.5)
-            strip.set_xlabel("time [s]")
+            strip.set_ylabel(_t("extension [mm]"))
+            strip.set_title(_t("Tail tensioner: cylinder extension"), fontsize=7.5)
+            strip.set_xlabel(_t("time [s]"))
         else:
-            ax.set_xlabel("time [s]")
+            ax.set_xlabel(_t("time [s]"))
     return figure
 
 
@@ -294,17 +368,18 @@ def comparison_figure(results: Mapping[str, SimulationResult]) -> Figure:
             highest, _ = tension_envelope(result)
             envelope.plot(np.arange(1, result.elements + 1), highest, color=colour, marker="o",
                           markersize=2.5, label=plain_label(name))
-        speed.set_ylabel("chain speed [m/s]")
-        speed.set_title(f"Mean chain speed during start-up (first {end:g} s)")
+        speed.set_ylabel(_t("chain speed [m/s]"))
+        speed.set_title(_t("Mean chain speed during start-up (first {end:g} s)", end=end))
         tension.set_ylabel("F1 [kN]")
-        tension.set_title(f"Tension entering the head sprocket F1 during start-up (first {end:g} s)")
+        tension.set_title(_t("Tension entering the head sprocket F1 during start-up (first {end:g} s)",
+                             end=end))
         for ax in (speed, tension):
-            ax.set_xlabel("time [s]")
+            ax.set_xlabel(_t("time [s]"))
             ax.set_xlim(0.0, end)
         elements = {r.elements for r in results.values()}
         _loop_axis(envelope, max(elements))
-        envelope.set_ylabel("maximum tension [kN]")
-        envelope.set_title("Maximum tension along the loop over the whole run")
+        envelope.set_ylabel(_t("maximum tension [kN]"))
+        envelope.set_title(_t("Maximum tension along the loop over the whole run"))
         for ax in (speed, tension, envelope):
             ax.legend(loc="best", ncols=2)
     return figure
@@ -325,28 +400,28 @@ def fatigue_figure(result: SimulationResult, project: Project | None = None) -> 
         left, right = figure.subplots(1, 2)
         # A volume without a damaging cycle has no place on a log axis: a gap, not −∞.
         left.plot(j, np.where(damage > 0, damage, np.nan), color="#1f4e9c", marker="o", markersize=2.5,
-                  label="each volume (rainflow)")
+                  label=_t("each volume (rainflow)"))
         if fatigue.circulation_damage_per_hour > 0:
             left.axhline(fatigue.circulation_damage_per_hour, color="#d55e00", linestyle="--",
-                         label="circulation (all links)")
+                         label=_t("circulation (all links)"))
         left.axvline(critical, color="#8b1a1a", linestyle=(0, (4, 3)), linewidth=0.8,
-                     label=f"critical volume {critical}")
+                     label=_t("critical volume {element}", element=critical))
         if np.any(damage > 0):
-            left.set_yscale("log")
+            log_axis(left)
         left.set_xlim(0.5, damage.shape[0] + 0.5)
-        left.set_xlabel("control volume (1 = head sprocket)")
-        left.set_ylabel("damage per hour [1/h]")
-        left.set_title("Damage per hour along the loop")
+        left.set_xlabel(_t("control volume (1 = head sprocket)"))
+        left.set_ylabel(_t("damage per hour [1/h]"))
+        left.set_title(_t("Damage per hour along the loop"))
         left.legend(loc="best")
         counts = np.asarray(spectrum.counts, dtype=float)
         m, r = spectrum.mean_edges_kN, spectrum.range_edges_kN
         image = right.pcolormesh(m, r, np.where(counts > 0, counts, np.nan), cmap="viridis")
-        bar = figure.colorbar(image, ax=right, label="cycles counted")
+        bar = figure.colorbar(image, ax=right, label=_t("cycles counted"))
         if bar.solids is not None:
             bar.solids.set_rasterized(False)  # vector, so the HTML report embeds no image file
-        right.set_xlabel("mean tension [kN]")
-        right.set_ylabel("tension range [kN]")
-        right.set_title(f"Rainflow histogram, volume {critical}")
+        right.set_xlabel(_t("mean tension [kN]"))
+        right.set_ylabel(_t("tension range [kN]"))
+        right.set_title(_t("Rainflow histogram, volume {element}", element=critical))
     return figure
 
 
@@ -364,10 +439,13 @@ def _cycle(count: int) -> list[str]:
     return [SERIES_COLOURS[k % len(SERIES_COLOURS)] for k in range(count)]
 
 
-def _style():
+@contextmanager
+def _style() -> Iterator[None]:
     import matplotlib
 
-    return matplotlib.rc_context(STYLE)
+    register_matplotlib()  # the CJK fallback must be known before a text is laid out
+    with matplotlib.rc_context(STYLE):
+        yield
 
 
 FigureMaker = Callable[[SimulationResult, "Project | None"], Figure]

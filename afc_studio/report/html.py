@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import io
 import os
+import re
 from collections.abc import Callable
 from html import escape
 
@@ -17,7 +18,7 @@ from afc_studio.atomic import atomic_write_text
 from afc_studio.report import content
 from afc_studio.report.escaping import css_string
 from afc_studio.report.figures import save_figure_to
-from afc_studio.report.i18n import translator
+from afc_studio.report.i18n import PAGE_OF_KEY, translator
 
 HTML_LANG = {"en": "en", "zh_CN": "zh-CN"}  # BCP 47 tags of the report languages
 
@@ -56,7 +57,7 @@ nav.contents a { color: var(--ink); text-decoration: none; }
 footer { margin-top: 24pt; border-top: 0.5pt solid var(--rule); font-size: 8pt; color: #444; }
 @page { size: A4; margin: 18mm;
         @bottom-left { content: "@FOOTER@"; font-size: 8pt; }
-        @bottom-right { content: "Page " counter(page) " of " counter(pages); font-size: 8pt; } }
+        @bottom-right { content: @PAGE_OF@; font-size: 8pt; } }
 @media print {
   body { max-width: none; margin: 0; padding: 0; font-size: 9pt; }
   section.new-page { break-before: page; }
@@ -117,6 +118,14 @@ def _title(report: content.Report) -> str:
     return f"<header>{''.join(parts)}</header>"
 
 
+def _page_counter(language: str) -> str:
+    """The CSS content of the printed footer's page number, "Page 3 of 12" in ``language``."""
+    text = translator(language)(PAGE_OF_KEY)
+    parts = re.split(r"(\{page\}|\{total\})", text)
+    counters = {"{page}": "counter(page)", "{total}": "counter(pages)"}
+    return " ".join(counters.get(part) or f'"{css_string(part)}"' for part in parts if part)
+
+
 def write_html(report: content.Report, path: str | os.PathLike[str],
                progress: Callable[[float, str], None] | None = None) -> None:
     """Write ``report`` as a self-contained HTML file at ``path`` (atomically).
@@ -128,7 +137,9 @@ def write_html(report: content.Report, path: str | os.PathLike[str],
         parts = [f"<h2>{escape(section.heading)}</h2>"]
         for block in section.blocks:
             if isinstance(block, content.Paragraph):
-                parts.append(f'<p class="{block.kind}">{escape(block.text)}</p>')
+                # The user's own text is marked: a translating reader leaves it alone.
+                keep = ' translate="no"' if block.verbatim else ""
+                parts.append(f'<p class="{block.kind}"{keep}>{escape(block.text)}</p>')
             elif isinstance(block, content.Table):
                 parts.append(_table(block))
             else:
@@ -140,7 +151,8 @@ def write_html(report: content.Report, path: str | os.PathLike[str],
         body.append(f'<section id="{escape(section.anchor)}"{css_class}>{"".join(parts)}</section>')
     body.append(f"<footer>{escape(report.footer_left)}</footer>")
     # The footer text goes into a CSS string inside <style>: nothing in it may end either.
-    css = CSS.replace("@FOOTER@", css_string(report.footer_left))
+    css = CSS.replace("@FOOTER@", css_string(report.footer_left)).replace(
+        "@PAGE_OF@", _page_counter(report.language))
     lang = HTML_LANG.get(report.language, "en")
     document = (f'<!DOCTYPE html>\n<html lang="{lang}">\n<head>\n<meta charset="utf-8">\n'
                 f"<title>{escape(report.title)} — {escape(report.header_right)}</title>\n"

@@ -5,14 +5,23 @@ every heading, label, caption and cell through the catalog of the language asked
 strings are looked up first; strings with numbers or names in them are matched by the
 patterns of :data:`PATTERNS`, whose parts are translated in turn. A string not in the catalog
 stays English (values, designations and the user's own text are never translated).
+
+The catalog is the report's own (:data:`ZH_CN`) over the interface's: the finished
+translations of the Qt translation source's contexts :data:`SHARED_CONTEXTS` (the field
+descriptions, the design's and the evaluation's wording), read as XML without Qt, so the
+report and the interface say the same thing in the same words.
 """
 
 from __future__ import annotations
 
 import re
+import xml.etree.ElementTree as ET
 from collections.abc import Callable
 from dataclasses import replace
+from functools import cache
 from typing import TYPE_CHECKING
+
+from afc_studio import paths
 
 if TYPE_CHECKING:
     from afc_studio.report.content import Report
@@ -20,6 +29,35 @@ if TYPE_CHECKING:
 ENGLISH = "en"
 CHINESE = "zh_CN"
 LANGUAGES = (ENGLISH, CHINESE)
+
+PAGE_OF_KEY = "Page {page} of {total}"
+# The model assumptions of the report (afc_studio.report.content), the sources of their Chinese.
+ASSUMPTIONS_EN = (
+    "Preliminary design: steady state along both runs, dT/ds = C + μαT with the run resistances (2), (3) "
+    "and the mean bend angle (4) of the snaked pan line; the drive split (5)–(12) puts zero tension at "
+    "exactly one slack point; power (13) with the overall drive efficiency η.",
+    "Fluid couplers: transmitted torque λ(i)·ρ·D⁵·ω² of the impeller speed, λ(i) interpolated "
+    "monotonically from the project's table and scaled by the filling level; without couplers the motor "
+    "drives the gearbox rigidly.",
+    "Gearboxes: rigid stages, inertias referred to the input shaft (33); the rated loss (1 − η_G)·T_N "
+    "taken four fifths in proportion to the transmitted torque and one fifth as no-load drag in "
+    "proportion to speed (instead of the viscous damping of (38)).",
+    "Chain: the loop split into n fixed (Euler) control volumes joined by Kelvin spring–dampers "
+    "k = EA/ℓ that carry no compression; pretension as an initial stretch; Karnopp friction with "
+    "separate static and sliding coefficients on the loaded and return runs; gravity along the "
+    "undulating pan line; bulk either held at a constant load per metre (full or empty) or fed along the "
+    "face and carried with the chain (uniform feed or shearer), as each scenario states.",
+    "Every figure and check in this report is computed from the stored time series of the runs; "
+    "steady values are means over the 10 s before the first event (jam, trip), else over the last 10 s.",
+)
+SIMPLIFIED_MOTOR_EN = (
+    "Motors: the simplified catalog model (18)–(27), Kloss's formula below breakdown slip and a critical "
+    "point moving linearly toward the locked rotor for start-up (skin effect), fitted to the catalog's "
+    "rated, breakdown and starting torques; mechanical speed only, ideal stiff supply.")
+DQ_MOTOR_EN = (
+    "Motors: the two-axis (dq) model (14)–(17) of the squirrel-cage motor on stationary axes, with the "
+    "equivalent circuit given in the project or estimated from the nameplate; supply voltage as the "
+    "scenario states (including any dip).")
 
 ZH_CN: dict[str, str] = {
     # title page and running heads
@@ -151,6 +189,77 @@ ZH_CN: dict[str, str] = {
     "share of the motor power, steady window": "占全部电机功率的份额，稳态窗口",
     "Load share error": "负荷分担偏差",
     "steady mean of the largest deviation from the rated share": "稳态窗口内与额定份额最大偏差的均值",
+    PAGE_OF_KEY: "第 {page} 页，共 {total} 页",
+    # design section, evaluation and run status
+    "Checks of the design and the project's components against the objectives":
+        "设计及项目部件按目标的校核",
+    "Tail tensioner and strands": "机尾张紧装置与链股",
+    "Tension over time and place along the loop (peak per time bin); the tail tensioner's extension "
+    "below it when one is fitted.":
+        "张力随时间与沿链环位置的分布（每个时间段取峰值）；装有机尾张紧装置时，其下为张紧行程。",
+    "N·s/m per t": "N·s/(m·t)",
+    "of all drives' power": "占全部驱动功率", "chain never reached a steady speed": "链条未达到稳态速度",
+    "Tail slack tension, steady mean": "机尾松边张力，稳态均值",
+    "lower of F(n/2), F(n/2+1)": "F(n/2) 与 F(n/2+1) 中较小者",
+    "Tensioner stroke used": "张紧装置已用行程", "Peak cylinder pressure": "油缸峰值压力",
+    "Strand load share a / b": "链股负荷分担 a / b", "steady window": "稳态窗口",
+    "Maximum strand tension": "链股最大张力", "Strand safety factor": "链股安全系数",
+    "toward the head": "朝机头", "toward the tail": "朝机尾",
+    "head": "机头", "tail": "机尾", "yes": "是", "no": "否",
+    # figure lettering (afc_studio.report.figures)
+    "time [s]": "时间 [s]", "event": "事件", "{drive} motor trips": "{drive}电动机跳闸",
+    "jam at {position:g} m ({run} run)": "卡链：{run} {position:g} m 处",
+    "{drive} motor": "{drive}电动机", "{drive} motor (rigid)": "{drive}电动机（刚性连接）",
+    "{drive} impeller": "{drive}泵轮", "{drive} turbine": "{drive}涡轮",
+    "synchronous": "同步转速", "breakdown": "临界转速", "rated": "额定值",
+    "speed [r/min]": "转速 [r/min]", "torque [kN·m]": "转矩 [kN·m]", "power [kW]": "功率 [kW]",
+    "Motor speed, torque and power": "电动机转速、转矩与功率", "Fluid coupler speeds": "液力偶合器转速",
+    "Drive speeds (no fluid couplers)": "驱动转速（无液力偶合器）", "tension [kN]": "张力 [kN]",
+    "Chain tension of the typical volumes": "典型控制体的链条张力",
+    "spring j (1 enters the head sprocket, n/2+1 the tail; shaded: loaded upper run)":
+        "弹簧 j（1 进入机头链轮，n/2+1 进入机尾链轮；阴影：重载上链）",
+    "range over the run": "运行全程范围", "maximum": "最大值", "minimum": "最小值",
+    "steady mean {start:.0f}–{end:.0f} s": "稳态均值 {start:.0f}–{end:.0f} s",
+    "Tension envelope along the chain loop": "沿链环的张力包络",
+    "tension [kN], peak per time bin": "张力 [kN]，每个时间段的峰值", "tail sprocket": "机尾链轮",
+    "jam caught": "卡链位置", "place along the loop [m]": "沿链环位置 [m]",
+    "Chain tension over time and place (0 = head sprocket, loaded run first)":
+        "链条张力随时间与位置的分布（0 = 机头链轮，先重载段）",
+    "extension [mm]": "伸出量 [mm]", "Tail tensioner: cylinder extension": "机尾张紧装置：油缸伸出量",
+    "chain speed [m/s]": "链速 [m/s]",
+    "Mean chain speed during start-up (first {end:g} s)": "起动阶段平均链速（前 {end:g} s）",
+    "Tension entering the head sprocket F1 during start-up (first {end:g} s)":
+        "起动阶段进入机头链轮的张力 F1（前 {end:g} s）",
+    "maximum tension [kN]": "最大张力 [kN]",
+    "Maximum tension along the loop over the whole run": "全程沿链环的最大张力",
+    "each volume (rainflow)": "各控制体（雨流计数）", "circulation (all links)": "循环（全部链环）",
+    "critical volume {element}": "危险控制体 {element}",
+    "control volume (1 = head sprocket)": "控制体（1 = 机头链轮）",
+    "damage per hour [1/h]": "每小时损伤 [1/h]", "Damage per hour along the loop": "沿链环的每小时损伤",
+    "cycles counted": "循环次数", "mean tension [kN]": "平均张力 [kN]", "tension range [kN]": "张力幅 [kN]",
+    "Rainflow histogram, volume {element}": "雨流直方图，控制体 {element}",
+    # model assumptions
+    ASSUMPTIONS_EN[0]: "初步设计：沿上下链按稳态计算，dT/ds = C + μαT，"
+                       "取运行阻力 (2)、(3) 与弯曲溜槽的平均弯曲角 (4)；"
+                       "驱动分配 (5)–(12) 使恰好一个松边点张力为零；功率 (13) 计入驱动总效率 η。",
+    ASSUMPTIONS_EN[1]: "液力偶合器：传递转矩为泵轮转速的 λ(i)·ρ·D⁵·ω²，"
+                       "λ(i) 由项目的表格单调插值并按充液率缩放；"
+                       "无偶合器时电动机刚性驱动减速器。",
+    ASSUMPTIONS_EN[2]: "减速器：各级为刚性，转动惯量折算到输入轴 (33)；"
+                       "额定损耗 (1 − η_G)·T_N 的五分之四与传递转矩成正比，"
+                       "五分之一作为与转速成正比的空载拖曳（代替 (38) 的粘性阻尼）。",
+    ASSUMPTIONS_EN[3]: "链条：链环划分为 n 个固定（欧拉）控制体，"
+                       "由只受拉的 Kelvin 弹簧–阻尼器 k = EA/ℓ 相连；"
+                       "预紧力作为初始伸长；上下链采用静、滑动系数分开的 Karnopp 摩擦；沿起伏溜槽计入重力；"
+                       "物料或按每米恒定载荷（满载或空载）保持，或沿工作面装入并随链条运走（均匀给料或采煤机），按各工况设定。",
+    ASSUMPTIONS_EN[4]: "本报告中的所有指标与校核均由各次运行存储的时间序列计算；"
+                       "稳态值为首个事件（卡链、跳闸）前 10 s 的均值，"
+                       "否则为最后 10 s 的均值。",
+    SIMPLIFIED_MOTOR_EN: "电动机：简化样本模型 (18)–(27)，临界转差以下用 Kloss 公式，"
+                         "起动时临界点向堵转线性移动（集肤效应），"
+                         "按样本的额定、最大与起动转矩拟合；仅计机械转速，电网为理想刚性。",
+    DQ_MOTOR_EN: "电动机：鼠笼电动机在静止坐标系下的双轴（dq）模型 (14)–(17)，等效电路取自项目或由铭牌估算；"
+                 "电网电压按工况设定（含电压跌落）。",
 }
 
 # (pattern, template): the groups of a match are translated, then put into the template.
@@ -173,6 +282,7 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
         (re.compile(r"^Tail (\d+)$"), "机尾 {0!r}"),
         # a conveyor of mixed drive types: "Head: frequency converter; Tail: fluid coupler"
         (re.compile(r"^(.+?): (fluid coupler|rigid|frequency converter|CST clutch)(; .+)?$"), "{0}：{1}{2}"),
+        (re.compile(r"^; fails: (.+)$"), "；未通过：{0!l}"),
         (re.compile(r"^; (.+)$"), "；{0}"),
         (re.compile(r"^Figure (\S+) — (.+)$", re.S), "图 {0} — {1}"),
         (re.compile(r"^Scenario “(.+)”$"), "工况“{0!r}”"),
@@ -181,7 +291,6 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
         (re.compile(r"^(\d+) of (\d+) checks pass; fails: (.+)\.$"),
          "{1!r} 项中 {0!r} 项通过；未通过：{2!l}。"),
         (re.compile(r"^(\d+) of (\d+) pass(; fails: (.+))?$"), "{1!r} 项中 {0!r} 项通过{2}"),
-        (re.compile(r"^; fails: (.+)$"), "；未通过：{0!l}"),
         (re.compile(r"^Power-train design and dynamic analysis of the (.+) armored face conveyor$"),
          "{0!r} 刮板输送机动力传动系统设计与动力学分析"),
         (re.compile(r"^Steady tension (F\d+) \((.+)\)$"), "稳态张力 {0!r}（{1}）"),
@@ -191,18 +300,70 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
         (re.compile(r"^Installed / demanded power \(required ≥ (.+)\)$"), "装机 / 需求功率（要求 ≥ {0!r}）"),
         (re.compile(r"^(upper|return) run at (.+) m from the head, at (.+) s, stopping force (.+) kN$"),
          "{0}距机头 {1!r} m 处，{2!r} s 时，阻挡力 {3!r} kN"),
+        # the evaluation's limits and details (afc_studio.evaluate.objectives)
+        (re.compile(r"^(\d+) checks? of the design fails?: (.+)\.$"), "设计有 {0!r} 项校核未通过：{1!l}。"),
+        (re.compile(r"^Steady-state design by the closed forms \(1\)–\(13\) of the method, at the target "
+                    r"chain "
+                    r"speed (\S+) m/s; equation numbers refer to Nie et al\. \(2015\)\.$"),
+         "按该方法的闭式解 (1)–(13) 进行稳态设计，目标链速 {0!r} m/s；公式编号见 Nie 等 (2015)。"),
+        (re.compile(r"^The preliminary design cannot be computed: (.+)$", re.S), "无法计算初步设计：{0!r}"),
+        (re.compile(r"^(.+) kN at element (\d+), t = (.+) s; breaking force (.+) kN$"),
+         "{0!r} kN，位于控制体 {1!r}，t = {2!r} s；破断力 {3!r} kN"),
+        (re.compile(r"^strand (\w) (.+) kN at element (\d+), t = (.+) s; "
+                    r"one strand's breaking force (.+) kN$"),
+         "链股 {0!r} {1!r} kN，位于控制体 {2!r}，t = {3!r} s；单股破断力 {4!r} kN"),
+        (re.compile(r"^element (\d+), t = (\S+) s( \(from the end of run-up at (\S+) s\))?$"),
+         "控制体 {0!r}，t = {1!r} s{2}"),
+        (re.compile(r"^ \(from the end of run-up at (\S+) s\)$"), "（自 {0!r} s 起动结束起）"),
+        (re.compile(r"^Miner's rule, worst at element (\d+), if the (\S+) s duty repeats$"),
+         "Miner 准则，最不利为控制体 {0!r}，按 {1!r} s 工况重复计"),
+        (re.compile(r"^> (\S+) kN \(else slack chain\)$"), "> {0!r} kN（否则链条松弛）"),
+        (re.compile(r"^≤ (\S+) % of rated$"), "≤ 额定值的 {0!r} %"),
+        (re.compile(r"^power ratio K = (\S+)$"), "功率比 K = {0!r}"),
+        (re.compile(r"^safety factor (\S+) on one strand's breaking force$"), "按单股破断力的安全系数 {0!r}"),
+        (re.compile(r"^extension (\S+) mm$"), "伸出量 {0!r} mm"),
+        (re.compile(r"^F(\d+) at t = (\S+) s$"), "F{0!r}，t = {1!r} s"),
+        (re.compile(r"^Method: (.+)$", re.S), "方法：{0!r}"),
         (re.compile(r"^(.+) — (.+)$", re.S), "{0} — {1}"),
         (re.compile(r"^(.+) \((.+)\)$", re.S), "{0}（{1}）"),
     ],
 }
 CATALOGS = {CHINESE: ZH_CN}
+SHARED_CONTEXTS = ("fields", "design", "evaluate")
+"""The contexts of the interface's translations (resources/translations) the report uses."""
+
+
+@cache
+def interface_catalog(language: str) -> dict[str, str]:
+    """Source → translation of the finished messages of :data:`SHARED_CONTEXTS` in the Qt
+    translation source of ``language`` (empty when there is none)."""
+    path = paths.resources_dir() / "translations" / f"afc_studio_{language}.ts"
+    if not path.is_file():
+        return {}
+    found: dict[str, str] = {}
+    for context in ET.parse(path).getroot().iter("context"):
+        if context.findtext("name") not in SHARED_CONTEXTS:
+            continue
+        for message in context.iter("message"):
+            source, translation = message.findtext("source"), message.find("translation")
+            if source and translation is not None and translation.text and \
+                    translation.get("type") not in ("unfinished", "obsolete", "vanished"):
+                found.setdefault(source, translation.text)
+    return found
+
+
+@cache
+def catalog_of(language: str) -> dict[str, str]:
+    """The whole catalog of ``language``: the report's own entries over the interface's."""
+    own = CATALOGS.get(language)
+    return {} if own is None else {**interface_catalog(language), **own}
 
 
 def translator(language: str) -> Callable[[str], str]:
     """The function that translates one report string into ``language`` (English: itself)."""
-    catalog = CATALOGS.get(language)
-    if catalog is None:
+    if language not in CATALOGS:
         return lambda text: text
+    catalog = catalog_of(language)
     patterns = PATTERNS.get(language, [])
 
     def translate(text: str) -> str:
@@ -226,22 +387,28 @@ def translator(language: str) -> Callable[[str], str]:
 
 def page_of(language: str, page: int, total: int) -> str:
     """The footer's page number: ``Page 3 of 12``."""
-    if language == CHINESE:
-        return f"第 {page} 页，共 {total} 页"
-    return f"Page {page} of {total}"
+    return translator(language)(PAGE_OF_KEY).format(page=page, total=total)
 
 
 def _part(text: str, how: str | None, translate: Callable[[str], str]) -> str:
     if not text or how == "!r":
         return text
     if how == "!l":
-        return "、".join(translate(item.strip()) for item in text.split(","))
+        return "、".join(_item(item.strip(), translate) for item in text.split(","))
     return translate(text)
+
+
+def _item(text: str, translate: Callable[[str], str]) -> str:
+    """An item of a lower-cased list of names ("chain static safety factor"), translated as
+    itself or as its capitalised name."""
+    translated = translate(text)
+    return translate(text.capitalize()) if translated == text else translated
 
 
 def translate_report(report: Report, language: str) -> Report:
     """``report`` with its words in ``language`` (English: itself, unchanged)."""
     from afc_studio.report.content import FigureBlock, Paragraph, Table
+    from afc_studio.report.figures import in_language
 
     if language not in CATALOGS:
         return report
@@ -251,13 +418,14 @@ def translate_report(report: Report, language: str) -> Report:
         blocks = []
         for block in section.blocks:
             if isinstance(block, Paragraph):
-                blocks.append(replace(block, text=tr(block.text)))
+                blocks.append(block if block.verbatim else replace(block, text=tr(block.text)))
             elif isinstance(block, Table):
                 blocks.append(replace(block, columns=[tr(c) for c in block.columns],
                                       rows=[[tr(c) for c in row] for row in block.rows],
                                       caption=tr(block.caption)))
             elif isinstance(block, FigureBlock):
-                blocks.append(replace(block, caption=tr(block.caption)))
+                blocks.append(replace(block, caption=tr(block.caption),
+                                      make=lambda make=block.make: in_language(tr, make)))
         sections.append(replace(section, title=tr(section.title), blocks=blocks))
     return replace(
         report, subtitle=tr(report.subtitle), sections=sections, language=language,

@@ -5,7 +5,8 @@ page without further libraries (pdfrw, svglib), and redrawing the plots with
 reportlab.graphics would fork every figure's code from the HTML report's. 250 dpi is above
 what a laser printer resolves in a line plot, and keeps a five-scenario report to a few MB.
 Text uses DejaVu Sans, the font matplotlib ships, so the PDF shows μ, ≥, ± and · everywhere
-and the figures' lettering matches the body text.
+and the figures' lettering matches the body text; Chinese is set in the shipped subset of Noto
+Sans CJK SC (:mod:`afc_studio.report.fonts`), embedded like DejaVu Sans.
 """
 
 from __future__ import annotations
@@ -45,13 +46,13 @@ from afc_studio.atomic import atomic_output
 from afc_studio.report import content
 from afc_studio.report.escaping import markup
 from afc_studio.report.figures import save_figure_to
+from afc_studio.report.fonts import register_reportlab
 from afc_studio.report.i18n import page_of, translator
 
 FIGURE_DPI = 250
 MARGIN = 18 * mm
 TEXT_WIDTH = A4[0] - 2 * MARGIN
 FONT, BOLD, ITALIC = "DejaVuSans", "DejaVuSans-Bold", "DejaVuSans-Oblique"
-CJK_FONT = "STSong-Light"
 # Han, kana, CJK punctuation and full-width forms: the characters DejaVu Sans lacks.
 CJK_RUN = re.compile("[\u2e80-\u9fff\u3000-\u303f\uf900-\ufaff\uff00-\uffef]+")
 INK = colors.HexColor("#1a1a1a")
@@ -77,12 +78,8 @@ def _register_fonts() -> None:
 
 
 def _cjk_font() -> str:
-    """reportlab's built-in CID font for Chinese: no file needed, embedded by name."""
-    from reportlab.pdfbase.cidfonts import UnicodeCIDFont
-
-    if CJK_FONT not in pdfmetrics.getRegisteredFontNames():
-        pdfmetrics.registerFont(UnicodeCIDFont(CJK_FONT))
-    return CJK_FONT
+    """The shipped Chinese font (embedded as the subset of the glyphs the PDF uses)."""
+    return register_reportlab()
 
 
 def _styles(language: str = "en") -> dict[str, ParagraphStyle]:

@@ -158,7 +158,9 @@ def update(language: str) -> Path:
     done = _translations(ts)
     # Collected before lupdate rewrites the file without these contexts: a failure here must
     # not leave a .ts whose generated contexts (and their translations) are gone.
-    fields = set(model_strings()) | set(catalog_strings())
+    from afc_studio.project.choices import CHOICE_LABELS
+
+    fields = set(model_strings()) | set(catalog_strings()) | set(CHOICE_LABELS.values())
     help_texts, design_texts = help_strings(), design_strings()
     sources = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "afc_studio" / "qt").glob("*.py"))
     subprocess.run(

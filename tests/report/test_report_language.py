@@ -40,9 +40,12 @@ def test_a_report_under_the_chinese_interface_is_in_chinese(
         assert heading in text, heading
     assert "Design inputs" not in text and "Results at a glance" not in text
     assert re.search(r"第 \d+ 页，共 \d+ 页", text)
-    fonts = {str(font.get("/BaseFont")) for page in PdfReader(path).pages
-             for font in page["/Resources"]["/Font"].values() if hasattr(font, "get")}
-    assert any("STSong-Light" in f for f in fonts), fonts
+    fonts = [font.get_object() for page in PdfReader(path).pages
+             for font in page["/Resources"]["/Font"].values()]
+    cjk = [f for f in fonts if "NotoSansCJKsc" in str(f.get("/BaseFont"))]
+    # Embedded, not referenced: a reader without any Asian font shows the same glyphs.
+    assert cjk and all("/FontFile2" in f["/FontDescriptor"] for f in cjk), fonts
+    assert not any("STSong" in str(f.get("/BaseFont")) for f in fonts)
 
 
 def test_the_html_report_says_its_language(with_info: Project, finished: dict[str, SimulationResult],
