@@ -26,6 +26,8 @@ def register(subparsers: Any) -> None:
     )
     parser.add_argument("project", type=Path, help="project file (.afc)")
     parser.add_argument("--json", type=Path, metavar="FILE", help="write the figures and selection as JSON")
+    parser.add_argument("--xlsx", type=Path, metavar="FILE.xlsx",
+                        help="write the design table, its checks and the selection as an Excel workbook")
     parser.add_argument(
         "--choose", action="append", default=[], metavar="PART=NAME",
         help="force a catalog item: chain, motor, coupler, gearbox, sprocket (every drive), "
@@ -165,7 +167,9 @@ def run(args: argparse.Namespace) -> int:
     from afc_studio.project import ProjectError, load_project
 
     overrides = _overrides(args.choose)
-    check_paths({"--json": args.json}, (args.project,))
+    if args.xlsx is not None and args.xlsx.suffix.lower() != ".xlsx":
+        raise UsageError(f"--xlsx {args.xlsx}: the workbook's extension is .xlsx")
+    check_paths({"--json": args.json, "--xlsx": args.xlsx}, (args.project,))
     try:
         project = load_project(args.project)
         design = preliminary_design(project)
@@ -179,6 +183,13 @@ def run(args: argparse.Namespace) -> int:
     except CatalogError as exc:
         print(f"afc-studio: {exc}", file=sys.stderr)
         return EXIT_FAILURE
+    if args.xlsx:
+        from afc_studio.report.workbook import selection_sheet, write_design_workbook
+
+        written = write_output("--xlsx", args.xlsx, lambda: write_design_workbook(
+            project, args.xlsx, [selection_sheet(settled.selection)]))
+        if written != EXIT_OK or not args.json:
+            return written
     if args.json:
         from afc_studio.atomic import atomic_write_text
 

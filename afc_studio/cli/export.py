@@ -23,17 +23,18 @@ IMAGE_HELP = "one of the report's figures as an image (.png at 200 dpi, .svg vec
 def register(subparsers: Any) -> None:
     export = subparsers.add_parser(
         "export",
-        help="run a scenario and export its time series (CSV, MAT), summary (JSON) or a figure",
+        help="run a scenario and export its time series (CSV, MAT), summary (JSON), both (XLSX) or a figure",
         description="Run one scenario and write FILE in the format of its extension: .csv time "
         "series (names and units in the header), .mat MATLAB variables with a units struct, "
-        f".json summary and evaluation, or {IMAGE_HELP}. Exit 0 on success, 2 on bad input, "
+        f".json summary and evaluation, .xlsx Excel workbook (summary, checks and the time series, "
+        f"a sheet per group, units in the heads), or {IMAGE_HELP}. Exit 0 on success, 2 on bad input, "
         "1 on a solver failure (what was computed is still written).",
     )
     export.add_argument("project", type=Path, help="project file (.afc)")
     export.add_argument("--scenario", help="scenario name (default: the project's first)")
     export.add_argument("--elements", type=int, help="number of control volumes n (even, 8–2000)")
     export.add_argument("-o", "--output", type=Path, required=True,
-                        metavar="FILE.csv|FILE.mat|FILE.json|FILE.png|FILE.svg", help="output file")
+                        metavar="FILE.csv|FILE.mat|FILE.json|FILE.xlsx|FILE.png|FILE.svg", help="output file")
     export.add_argument("--figure", default="motors",
                         help="for .png/.svg: motors, couplers, tensions or envelope (default: motors)")
     export.add_argument("--quiet", action="store_true", help="no progress line")

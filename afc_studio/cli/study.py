@@ -29,7 +29,7 @@ def register(subparsers: Any) -> None:
     where.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: cores)")
     where.add_argument("--scheduler", metavar="ADDR",
                        help="Dask scheduler address (tcp://HOST:8786) or scheduler file (.json)")
-    parser.add_argument("-o", "--output", type=Path, metavar="RESULTS.parquet|.csv",
+    parser.add_argument("-o", "--output", type=Path, metavar="RESULTS.parquet|.csv|.xlsx",
                         help="write the table of cases × figures")
     parser.add_argument("--summary", type=Path, metavar="FILE.json",
                         help="write the summary: best case, constraint violations, sensitivity")
@@ -62,8 +62,8 @@ class CasesBar(ProgressBar):
 def _check_args(args: argparse.Namespace) -> None:
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers = {args.workers}: must be at least 1")
-    if args.output is not None and args.output.suffix.lower() not in (".parquet", ".csv"):
-        raise UsageError(f"--output {args.output}: the results table is .parquet or .csv")
+    if args.output is not None and args.output.suffix.lower() not in (".parquet", ".csv", ".xlsx"):
+        raise UsageError(f"--output {args.output}: the results table is .parquet, .csv or .xlsx")
     check_paths({"--output": args.output, "--summary": args.summary, "--plot": args.plot}, (args.project,))
 
 
@@ -88,7 +88,7 @@ def _executor(args: argparse.Namespace) -> Any:
 
 def run(args: argparse.Namespace) -> int:
     from afc_studio.study import StudyInputError, StudyRun
-    from afc_studio.study.results import save_plot, table, write_summary, write_table
+    from afc_studio.study.results import save_plot, table, table_heads, write_summary, write_table
 
     _check_args(args)
     project = load(args.project)
@@ -111,7 +111,7 @@ def run(args: argparse.Namespace) -> int:
     bar.close()
     results = study.ordered_results()
     if args.output:
-        write_table(table(study.study, results), args.output)
+        write_table(table(study.study, results), args.output, table_heads(study.study))
     if args.summary:
         write_summary(study, args.summary)
     if args.plot:

@@ -3,12 +3,13 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import csv
+from collections.abc import Callable, Mapping
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from PySide6.QtCore import QObject, Qt, Signal
-from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog
+from PySide6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog, QTableWidget
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.outputs import OutputError, check_outputs, write_error
@@ -35,6 +36,41 @@ def report_task(
     except OSError as exc:
         raise ValueError(str(write_error("report", Path(path), exc))) from None
     return path
+
+
+def widget_cells(table: QTableWidget) -> tuple[list[str], list[list[Any]]]:
+    """The header and the cells of a table widget; a cell that reads as a number is one."""
+    heads = [table.horizontalHeaderItem(c).text() if table.horizontalHeaderItem(c) else ""
+             for c in range(table.columnCount())]
+    rows = []
+    for r in range(table.rowCount()):
+        row: list[Any] = []
+        for c in range(table.columnCount()):
+            item = table.item(r, c)
+            text = item.text() if item is not None else ""
+            try:
+                row.append(float(text.replace("−", "-")))
+            except ValueError:
+                row.append(text)
+        rows.append(row)
+    return heads, rows
+
+
+def write_widget_table(table: QTableWidget, path: str) -> None:
+    """The cells of ``table`` to ``path``: an Excel workbook (.xlsx) or CSV (otherwise), atomic;
+    text cells that a spreadsheet would take for formulas are neutralised in both."""
+    from afc_studio.atomic import atomic_output
+    from afc_studio.catalog.files import neutralise
+    from afc_studio.workbook import Sheet, write_workbook
+
+    heads, rows = widget_cells(table)
+    if Path(path).suffix.lower() == ".xlsx":
+        write_workbook(path, [Sheet(table.objectName() or "table", heads, rows)])
+        return
+    with atomic_output(path) as tmp, open(tmp, "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow([neutralise(h) for h in heads])
+        writer.writerows([[v if isinstance(v, float) else neutralise(v) for v in row] for row in rows])
 
 
 class Exports(QObject):
@@ -69,12 +105,49 @@ class Exports(QObject):
             self.window,
             self.tr("Export run"),
             f"{safe_file_stem(run.scenario, 'run')}.csv",
-            self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)"),
+            self.tr("Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json);;"
+                    "Excel workbook: summary, checks, time series (*.xlsx)"),
         )
         if not path or not self._writable(path, self.tr("Export failed")):
             return
         try:
             export_result(run.result, path, self.session.document.project)
+        except OSError as exc:
+            QMessageBox.critical(self.window, self.tr("Export failed"),
+                                 str(write_error("export", Path(path), exc)))
+            return
+        except ValueError as exc:
+            QMessageBox.critical(self.window, self.tr("Export failed"), str(exc))
+            return
+        self.window.statusBar().showMessage(self.tr("Exported {path}").format(path=path), 5000)
+
+    def export_design(self) -> None:
+        """Ask for a file and write stage 1's design table, checks and selection as a workbook."""
+        from afc_studio.report.workbook import selection_sheet, write_design_workbook
+
+        project = self.session.document.project
+        path, _ = QFileDialog.getSaveFileName(
+            self.window, self.tr("Export design"), f"{safe_file_stem(project.name)}-design.xlsx",
+            self.tr("Excel workbook (*.xlsx)"),
+        )
+        if not path or not self._writable(path, self.tr("Export failed")):
+            return
+        selection = getattr(self.window.stage1, "selection", None)
+        extra = [selection_sheet(selection)] if selection is not None else []
+        self._write(path, lambda: write_design_workbook(project, path, extra))
+
+    def export_table(self, table: QTableWidget, caption: str, suggested: str) -> None:
+        """Ask for a file and write the cells of ``table`` (its header row first) as CSV or Excel."""
+        path, _ = QFileDialog.getSaveFileName(
+            self.window, caption, suggested, self.tr("Excel workbook (*.xlsx);;CSV table (*.csv)"),
+        )
+        if path and self._writable(path, self.tr("Export failed")):
+            self._write(path, lambda: write_widget_table(table, path))
+
+    def _write(self, path: str, write: Callable[[], None]) -> None:
+        """Run ``write``; a failure in a message box, success in the status bar."""
+        try:
+            write()
         except OSError as exc:
             QMessageBox.critical(self.window, self.tr("Export failed"),
                                  str(write_error("export", Path(path), exc)))

@@ -113,7 +113,7 @@ class MainMenuBar(QMenuBar):
         export = menu.addMenu(self.tr("&Export"))
         add_action(
             export,
-            self.tr("Run results (CSV, MAT or JSON summary)…"),
+            self.tr("Run results (CSV, MAT, JSON summary or Excel)…"),
             window.exports.export_run,
             "Ctrl+E",
             self.tr("The evaluated run's time series or summary, by the file's extension"),
@@ -127,11 +127,17 @@ class MainMenuBar(QMenuBar):
         )
         add_action(
             export,
-            self.tr("Study table (Parquet or CSV)…"),
+            self.tr("Study table (Parquet, CSV or Excel)…"),
             lambda: window.study_page.ask_export_table(),
             tip=self.tr("The cases of the last design study with their figures"),
         )
         add_action(export, self.tr("Study plot (PNG or SVG)…"), lambda: window.study_page.ask_export_plot())
+        add_action(
+            export,
+            self.tr("Design workbook (Excel)…"),
+            window.exports.export_design,
+            tip=self.tr("Stage 1's design table, its checks and the selection from the catalog"),
+        )
         menu.addSeparator()
         add_action(menu, self.tr("&Quit"), window.close, Keys.Quit)
 

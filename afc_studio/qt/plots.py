@@ -121,11 +121,46 @@ def power_of_ten(exponent: float) -> str:
     return f"{10 ** exponent:.2g}"
 
 
+LOG_LABEL_SPACING_PX = 28.0  # least room between two labelled powers of ten on a log axis
+
+
+def log_ticks(low: float, high: float, size_px: float) -> list[tuple[float | None, list[float]]]:
+    """pyqtgraph's tick levels of a log axis over exponents ``low``…``high`` on ``size_px``
+    pixels: whole powers of ten, every k-th so that labels stay :data:`LOG_LABEL_SPACING_PX`
+    apart; then unlabelled ticks at 2…9 × 10ⁿ while a decade is wide enough for them."""
+    low, high = sorted((low, high))
+    span = max(high - low, 1e-12)
+    stride = max(1, math.ceil(span * LOG_LABEL_SPACING_PX / max(size_px, 1.0)))
+    first = math.ceil(low / stride) * stride
+    decades = [float(e) for e in range(int(first), math.floor(high) + 1, stride)]
+    minor: list[float] = []
+    if stride == 1 and size_px / span >= 4 * LOG_LABEL_SPACING_PX:
+        minor = [e + math.log10(m) for e in range(math.floor(low), math.ceil(high))
+                 for m in range(2, 10) if low < e + math.log10(m) < high]
+    return [(float(stride), decades), (None, minor)]
+
+
 class PowerOfTenAxis(pg.AxisItem):
-    """A log axis whose ticks read 10⁻⁴, 10⁻³ … instead of 1e-04, 0.001."""
+    """A log axis whose ticks read 10⁻⁴, 10⁻³ … instead of 1e-04, 0.001, and never pile up:
+    :func:`log_ticks` thins the powers and leaves the ticks between them unlabelled (but 2 and
+    5 × 10ⁿ when the view spans less than a decade and has no power of ten to label)."""
+
+    def logTickValues(self, minVal: float, maxVal: float, size: float,
+                      stdTicks: list[Any]) -> list[tuple[float | None, list[float]]]:
+        return log_ticks(minVal, maxVal, size)
 
     def logTickStrings(self, values: list[float], scale: float, spacing: float) -> list[str]:
-        return [power_of_ten(v) for v in values]
+        whole = [abs(v - round(v)) < 1e-6 for v in values]
+        narrow = not any(whole)
+        return [power_of_ten(v) if w else (mantissa_label(v) if narrow else "")
+                for v, w in zip(values, whole, strict=True)]
+
+
+def mantissa_label(exponent: float) -> str:
+    """``2×10⁻³`` for log10(0.002) at 2 and 5 × 10ⁿ; "" between."""
+    power = math.floor(exponent + 1e-9)
+    mantissa = round(10 ** (exponent - power))
+    return f"{mantissa}×{power_of_ten(power)}" if mantissa in (2, 5) else ""
 
 
 class Crosshair:

@@ -32,6 +32,7 @@ from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.lod import DIRECT_POINTS, envelope
 from afc_studio.qt.measured import overlay_choice_plot
 from afc_studio.qt.plots import TWO_DRIVES, add_curve, drive_text, make_plot
+from afc_studio.qt.preferences import current_language
 from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
 from afc_studio.qt.tension_surface import TensionSurfacePanel
@@ -93,13 +94,34 @@ RUN_STATUSES = {
     "cancelled": QT_TRANSLATE_NOOP("Stage3Page", "cancelled"),
     "failed": QT_TRANSLATE_NOOP("Stage3Page", "failed"),
 }
+# The drive types as the interface names them (the stored keys are dol, vfd and cst).
+DRIVE_TYPE_WORDS = {
+    "dol": QT_TRANSLATE_NOOP("Stage3Page", "dol"),
+    "vfd": QT_TRANSLATE_NOOP("Stage3Page", "vfd"),
+    "cst": QT_TRANSLATE_NOOP("Stage3Page", "cst"),
+}
+
+
+def drive_types_text(types: Any) -> str:
+    """A run's drive types in the interface's language: "dol + dol" (直接起动 + 直接起动)."""
+    return " + ".join(QCoreApplication.translate("Stage3Page", DRIVE_TYPE_WORDS.get(t, t)) for t in types)
+
+
+def words(text: str) -> str:
+    """An evaluation text of afc_studio.evaluate (a check's limit or detail) in the interface's
+    language, from the report's catalog (afc_studio.report.i18n), which shares the interface's."""
+    from afc_studio.report.i18n import translator
+
+    return translator(current_language())(text)
+
+
 # Rows of the comparison table: (label, unit, how to read it from a RunSummary); the rows of
 # a drive read from the summary and the index of the drive in its run (None: not in the run).
 FIGURES_BEFORE: tuple[tuple[str, str, Any], ...] = (
     (QT_TRANSLATE_NOOP("Stage3Page", "Status"), "", lambda s: QCoreApplication.translate(
         "Stage3Page", RUN_STATUSES.get(s.status, s.status))),
     # RunSummary.drive; its figures are NaN ("—") in a summary kept by an older version.
-    (QT_TRANSLATE_NOOP("Stage3Page", "Drive types"), "", lambda s: " + ".join(s.drive.types) or None),
+    (QT_TRANSLATE_NOOP("Stage3Page", "Drive types"), "", lambda s: drive_types_text(s.drive.types) or None),
     (QT_TRANSLATE_NOOP("Stage3Page", "Simulated time"), "s", lambda s: s.simulated_time_s),
     (QT_TRANSLATE_NOOP("Stage3Page", "Steady chain speed"), "m/s", lambda s: s.steady.chain_speed_m_s),
     (QT_TRANSLATE_NOOP("Stage3Page", "Steady capacity"), "t/h", lambda s: s.steady.capacity_t_h),
@@ -347,6 +369,11 @@ class Stage3Page(QWidget):
         controls.addWidget(QLabel(self.tr("Overlay")))
         controls.addWidget(self.overlay_choice, 1)
         controls.addWidget(self.keep_button)
+        self.export_compare_button = QPushButton(self.tr("Export table…"))
+        self.export_compare_button.setObjectName("exportComparison")
+        self.export_compare_button.setToolTip(self.tr("The comparison table as an Excel workbook or CSV"))
+        self.export_compare_button.clicked.connect(self.export_comparison)
+        controls.addWidget(self.export_compare_button)
         compare_layout = QVBoxLayout(compare_box)
         compare_layout.addWidget(
             QLabel(self.tr("Tick the runs to compare (this session's runs, and runs kept in the project):"))
@@ -415,7 +442,7 @@ class Stage3Page(QWidget):
     def _earlier_name(self, name: str) -> str:
         """The column (and kept) name of the shadowed kept run ``name``: with its drive types."""
         types = self.document.project.compared_runs[name].get("drive", {}).get("types") or []
-        label = " + ".join(types) if types else self.tr("earlier")
+        label = drive_types_text(types) if types else self.tr("earlier")
         return f"{name} ({label})"
 
     def _item_text(self, name: str, saved: dict[str, Any]) -> str:
@@ -506,10 +533,10 @@ class Stage3Page(QWidget):
                 self.check_text(check.name),
                 _text(float(check.value)),
                 unit,
-                check.limit,
+                words(check.limit),
                 self.tr("PASS") if check.passed else self.tr("FAIL"),
                 _text(float(check.margin), 3),
-                check.detail,
+                words(check.detail),
             )
             for col, text in enumerate(cells):
                 item = QTableWidgetItem(text)
@@ -676,6 +703,13 @@ class Stage3Page(QWidget):
                 self.compare_table.setItem(row, col, cell)
         self._summaries = {name: summary for name, (summary, _drives) in summaries.items()}
         self._summary_drives = {name: drives for name, (_summary, drives) in summaries.items()}
+
+    def export_comparison(self) -> None:
+        """Ask for a file and write the comparison table to it (Excel or CSV)."""
+        window = self.window()
+        exports = getattr(window, "exports", None)
+        if exports is not None:
+            exports.export_table(self.compare_table, self.tr("Export comparison"), "comparison.xlsx")
 
     def keep_comparison(self) -> None:
         """Store the ticked runs' summaries in the project (one undo step)."""

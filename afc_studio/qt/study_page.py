@@ -51,7 +51,7 @@ from afc_studio.study.cases import apply_case, scenario_index
 from afc_studio.study.optimise import best_case
 from afc_studio.study.results import parameter_unit
 
-TABLE_FILTER = "Parquet table (*.parquet);;CSV table (*.csv)"
+TABLE_FILTER = "Parquet table (*.parquet);;CSV table (*.csv);;Excel workbook (*.xlsx)"
 PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
 HEADER_WIDTH = 16  # characters a line of a column's header
 REDRAW_INTERVAL_S = 0.3  # a study of many quick cases redraws at most this often
@@ -512,10 +512,11 @@ class StudyPage(QWidget):
 
     # -- exports -----------------------------------------------------------------------
     def export_table(self, path: Path) -> None:
-        """The results so far as Parquet or CSV (by the suffix); raises ValueError, OSError."""
+        """The results so far as Parquet, CSV or Excel (by the suffix); raises ValueError, OSError."""
         if self.run is None:
             raise ValueError(self.tr("Run the study first: there is no result to export."))
-        study_results.write_table(study_results.table(self.run.study, self.results), path)
+        study_results.write_table(study_results.table(self.run.study, self.results), path,
+                                  study_results.table_heads(self.run.study))
 
     def ask_export_table(self) -> None:
         if self.run is None:

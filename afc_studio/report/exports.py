@@ -1,4 +1,4 @@
-"""Data exports of one run: time series to CSV and MATLAB, the summary to JSON.
+"""Data exports of one run: time series to CSV and MATLAB, the summary to JSON, both to Excel.
 
 Every file is written atomically (a temporary file in the target folder, then a rename), so
 an interrupted export never leaves half a file under the user's chosen name.
@@ -19,7 +19,8 @@ from afc_studio.engine.store import AnyResult
 from afc_studio.evaluate.summary import RunSummary, finite_or_none
 from afc_studio.project.model import Project
 
-DATA_FORMATS = {".csv": "time series, CSV", ".mat": "time series, MATLAB", ".json": "summary, JSON"}
+DATA_FORMATS = {".csv": "time series, CSV", ".mat": "time series, MATLAB", ".json": "summary, JSON",
+                ".xlsx": "summary, checks and time series, Excel"}
 MATLAB_NAME_MAX = 63  # namelengthmax of MATLAB
 
 
@@ -28,7 +29,7 @@ class ExportError(ValueError):
 
 
 def data_format(path: str | os.PathLike[str]) -> str:
-    """The export format of ``path`` from its extension (".csv", ".mat", ".json")."""
+    """The export format of ``path`` from its extension (".csv", ".mat", ".json", ".xlsx")."""
     suffix = Path(path).suffix.lower()
     if suffix not in DATA_FORMATS:
         allowed = ", ".join(f"{k} ({v})" for k, v in DATA_FORMATS.items())
@@ -41,12 +42,17 @@ def export_result(result: AnyResult, path: str | os.PathLike[str],
                   project: Project | None = None) -> None:
     """Write ``result`` in the format named by the extension of ``path`` (see :data:`DATA_FORMATS`).
 
-    ``project`` adds the pass/fail evaluation to a JSON summary."""
+    ``project`` adds the pass/fail evaluation to a JSON summary and a workbook."""
     suffix = data_format(path)
     if suffix == ".csv":
         write_csv(result, path)
     elif suffix == ".mat":
         write_mat(result, path)
+    elif suffix == ".xlsx":
+        from afc_studio.report.workbook import write_run_workbook
+
+        _require_samples(result)
+        write_run_workbook(result, path, project)
     else:
         write_summary_json(result, path, project)
 

@@ -34,8 +34,15 @@ from afc_studio.study.runner import StudyRun
 from afc_studio.study.sensitivity import sensitivity
 from afc_studio.study.worker import CaseResult
 
-TABLE_SUFFIXES = (".parquet", ".csv")
+TABLE_SUFFIXES = (".parquet", ".csv", ".xlsx")
 FEW_VALUES = 5  # a parameter with this many values or fewer gets a line per value, not a map
+
+
+def table_heads(study: Study) -> list[str]:
+    """The heads of :func:`table`'s columns for a reader, with units: parameters by their path
+    ("scenario.pretension_kN [kN]"), figures by their name ("tail tension [kN]")."""
+    return ["case", "origin", *(_label(p.path, parameter_unit(p.path)) for p in study.parameters),
+            *(figure_label(f.name, f.source) for f in study.figures), "status", "message", "wall time [s]"]
 
 
 def table(study: Study, results: Sequence[CaseResult]) -> pa.Table:
@@ -54,14 +61,21 @@ def table(study: Study, results: Sequence[CaseResult]) -> pa.Table:
     return pa.table(columns)
 
 
-def write_table(data: pa.Table, path: Path) -> None:
-    """Write ``data`` atomically as Parquet (``.parquet``) or CSV (``.csv``)."""
+def write_table(data: pa.Table, path: Path, heads: Sequence[str] | None = None) -> None:
+    """Write ``data`` atomically as Parquet (``.parquet``), CSV (``.csv``) or an Excel workbook
+    (``.xlsx``, whose column heads are ``heads`` when given: names with units)."""
     import pyarrow.csv as pcsv
     import pyarrow.parquet as pq
 
     suffix = path.suffix.lower()
     if suffix not in TABLE_SUFFIXES:
-        raise ValueError(f"{path}: the results table is .parquet or .csv")
+        raise ValueError(f"{path}: the results table is .parquet, .csv or .xlsx")
+    if suffix == ".xlsx":
+        from afc_studio.workbook import Sheet, write_workbook
+
+        rows = zip(*(column.to_pylist() for column in data.columns), strict=True)
+        write_workbook(path, [Sheet("results", list(heads or data.column_names), rows)])
+        return
     with atomic_output(path) as tmp:
         if suffix == ".parquet":
             pq.write_table(data, tmp)
