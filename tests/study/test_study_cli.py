@@ -8,6 +8,8 @@ from typing import Any
 
 import pyarrow.csv as pcsv
 import pyarrow.parquet as pq
+import pytest
+from python_calamine import CalamineWorkbook
 
 from afc_studio.cli import main
 from afc_studio.project import save_project
@@ -42,6 +44,14 @@ def test_study_writes_table_summary_and_plot(make_project: Any, tmp_path: Path, 
     assert main([*args[:5], "-o", str(csv), "--cache", str(tmp_path / "r.parquet.cache"), "--quiet"]) == 0
     again = pcsv.read_csv(csv)
     assert again.column("tail_tension_kN").to_pylist() == data.column("tail_tension_kN").to_pylist()
+    book = tmp_path / "r.xlsx"  # Excel: units in the heads, numbers as numbers
+    assert main([*args[:5], "-o", str(book), "--cache", str(tmp_path / "r.parquet.cache"), "--quiet"]) == 0
+    rows = CalamineWorkbook.from_path(str(book)).get_sheet_by_name("results").to_python()
+    assert rows[0][:5] == ["case", "origin", "scenario.pretension_kN [kN]", "scenario.start_delay_s[1] [s]",
+                           "tail tension [kN]"]
+    # 16 significant digits in the file (Excel keeps 15): equal to the last bit.
+    expected = data.column("tail_tension_kN").to_pylist()
+    assert [row[4] for row in rows[1:]] == pytest.approx(expected, rel=1e-15)
 
 
 def test_a_failed_case_exits_1_and_bad_input_2(make_project: Any, tmp_path: Path, capsys: Any) -> None:
@@ -55,5 +65,5 @@ def test_a_failed_case_exits_1_and_bad_input_2(make_project: Any, tmp_path: Path
     assert main(["study", str(path), "nope", "--quiet"]) == 2
     assert "study = 'nope'" in capsys.readouterr().err
     assert main(["study", str(path), "s", "-o", str(tmp_path / "missing" / "r.csv")]) == 2
-    assert main(["study", str(path), "s", "-o", str(tmp_path / "r.xlsx")]) == 2
+    assert main(["study", str(path), "s", "-o", str(tmp_path / "r.xls")]) == 2
     assert main(["study", str(path), "s", "--workers", "0"]) == 2
