@@ -17,7 +17,7 @@ from collections.abc import Callable, Generator
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QFileDialog,
@@ -51,8 +51,9 @@ from afc_studio.study.cases import apply_case, scenario_index
 from afc_studio.study.optimise import best_case
 from afc_studio.study.results import parameter_unit
 
-TABLE_FILTER = "Parquet table (*.parquet);;CSV table (*.csv);;Excel workbook (*.xlsx)"
-PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
+TABLE_FILTER = QT_TRANSLATE_NOOP("StudyPage",
+                                 "Parquet table (*.parquet);;CSV table (*.csv);;Excel workbook (*.xlsx)")
+PLOT_FILTER = QT_TRANSLATE_NOOP("StudyPage", "PNG image (*.png);;SVG drawing (*.svg)")
 HEADER_WIDTH = 16  # characters a line of a column's header
 REDRAW_INTERVAL_S = 0.3  # a study of many quick cases redraws at most this often
 FAILED_COLOUR = QColor("#fdecea")

@@ -594,8 +594,8 @@
       <translation>请先运行一个工况（阶段 2）。</translation>
     </message>
     <message>
-      <source>Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json)</source>
-      <translation>时间序列 (*.csv);;MATLAB (*.mat);;含评价的摘要 (*.json)</translation>
+      <source>Time series (*.csv);;MATLAB (*.mat);;Summary with evaluation (*.json);;Excel workbook: summary, checks, time series (*.xlsx)</source>
+      <translation>时间序列 (*.csv);;MATLAB (*.mat);;含评价的摘要 (*.json);;Excel 工作簿：摘要、校核、时间序列 (*.xlsx)</translation>
     </message>
     <message>
       <source>Export failed</source>
@@ -604,6 +604,18 @@
     <message>
       <source>Exported {path}</source>
       <translation>已导出 {path}</translation>
+    </message>
+    <message>
+      <source>Export design</source>
+      <translation>导出设计</translation>
+    </message>
+    <message>
+      <source>Excel workbook (*.xlsx)</source>
+      <translation>Excel 工作簿 (*.xlsx)</translation>
+    </message>
+    <message>
+      <source>Excel workbook (*.xlsx);;CSV table (*.csv)</source>
+      <translation>Excel 工作簿 (*.xlsx);;CSV 表格 (*.csv)</translation>
     </message>
     <message>
       <source>A report is being written; wait for it first.</source>
@@ -911,8 +923,12 @@
       <translation>导出(&amp;E)</translation>
     </message>
     <message>
-      <source>Run results (CSV, MAT or JSON summary)…</source>
-      <translation>运行结果（CSV、MAT 或 JSON 摘要）…</translation>
+      <source>Run results (CSV, MAT, JSON summary or Excel)…</source>
+      <translation>运行结果（CSV、MAT、JSON 摘要或 Excel）…</translation>
+    </message>
+    <message>
+      <source>Study table (Parquet, CSV or Excel)…</source>
+      <translation>研究结果表（Parquet、CSV 或 Excel）…</translation>
     </message>
     <message>
       <source>The evaluated run's time series or summary, by the file's extension</source>
@@ -927,16 +943,20 @@
       <translation>项目、设计及本次会话的全部运行</translation>
     </message>
     <message>
-      <source>Study table (Parquet or CSV)…</source>
-      <translation>研究结果表（Parquet 或 CSV）…</translation>
-    </message>
-    <message>
       <source>The cases of the last design study with their figures</source>
       <translation>最近一次设计研究的工况及其指标</translation>
     </message>
     <message>
       <source>Study plot (PNG or SVG)…</source>
       <translation>研究图表（PNG 或 SVG）…</translation>
+    </message>
+    <message>
+      <source>Design workbook (Excel)…</source>
+      <translation>设计工作簿（Excel）…</translation>
+    </message>
+    <message>
+      <source>Stage 1's design table, its checks and the selection from the catalog</source>
+      <translation>阶段 1 的设计表、校核及从样本库中的选型</translation>
     </message>
     <message>
       <source>&amp;Quit</source>
@@ -1900,6 +1920,18 @@ Recover them?</source>
       <translation>失败</translation>
     </message>
     <message>
+      <source>dol</source>
+      <translation>直接起动</translation>
+    </message>
+    <message>
+      <source>vfd</source>
+      <translation>变频</translation>
+    </message>
+    <message>
+      <source>cst</source>
+      <translation>CST 可控起动</translation>
+    </message>
+    <message>
       <source>Drive types</source>
       <translation>驱动类型</translation>
     </message>
@@ -1992,6 +2024,14 @@ Recover them?</source>
       <translation>叠加曲线</translation>
     </message>
     <message>
+      <source>Export table…</source>
+      <translation>导出表格…</translation>
+    </message>
+    <message>
+      <source>The comparison table as an Excel workbook or CSV</source>
+      <translation>将对比表导出为 Excel 工作簿或 CSV</translation>
+    </message>
+    <message>
       <source>Tick the runs to compare (this session's runs, and runs kept in the project):</source>
       <translation>勾选要对比的运行（本次会话的运行及项目中保存的运行）：</translation>
     </message>
@@ -2054,6 +2094,10 @@ Recover them?</source>
     <message>
       <source>Compared runs: {signal}</source>
       <translation>运行对比：{signal}</translation>
+    </message>
+    <message>
+      <source>Export comparison</source>
+      <translation>导出对比</translation>
     </message>
   </context>
   <context>
@@ -2331,6 +2375,14 @@ Recover them?</source>
   </context>
   <context>
     <name>StudyPage</name>
+    <message>
+      <source>Parquet table (*.parquet);;CSV table (*.csv);;Excel workbook (*.xlsx)</source>
+      <translation>Parquet 表格 (*.parquet);;CSV 表格 (*.csv);;Excel 工作簿 (*.xlsx)</translation>
+    </message>
+    <message>
+      <source>PNG image (*.png);;SVG drawing (*.svg)</source>
+      <translation>PNG 图像 (*.png);;SVG 矢量图 (*.svg)</translation>
+    </message>
     <message>
       <source>&lt;b&gt;Studies of the project&lt;/b&gt;</source>
       <translation>&lt;b&gt;项目的设计研究&lt;/b&gt;</translation>
