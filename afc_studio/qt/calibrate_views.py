@@ -32,6 +32,7 @@ from afc_studio.project.io import format_validation_error
 from afc_studio.qt.calibrate_inputs import parameter_label, target_label
 from afc_studio.qt.document import ProjectDocument
 from afc_studio.qt.plots import add_curve, make_plot, pen
+from afc_studio.qt.preferences import catalog_text
 
 INVALID = "#fdecea"
 FITTED_COLUMNS = (
@@ -421,7 +422,8 @@ class ResultView:
         self._fill_correlation(result)
         self.warnings.setText(
             "\n".join(
-                QCoreApplication.translate("calibrate", "Warning: {w}").format(w=w) for w in result.warnings
+                QCoreApplication.translate("calibrate", "Warning: {w}").format(w=catalog_text(w))
+                for w in result.warnings
             )
         )
 

@@ -85,6 +85,16 @@ def current_language() -> str:
     return _current[0]
 
 
+def catalog_text(text: str) -> str:
+    """A text of the layers below the interface (an evaluation's limit or detail, a
+    calibration's warning, an optimisation's message: English, with numbers and names in it)
+    in the interface's language, from the report's catalog (afc_studio.report.i18n), which
+    holds the interface's own translations as well."""
+    from afc_studio.report.i18n import translator
+
+    return translator(current_language())(text)
+
+
 class PreferencesDialog(QDialog):
     """Settings ▸ Preferences: the interface language."""
 

@@ -32,7 +32,7 @@ from afc_studio.qt.forms import ModelForm
 from afc_studio.qt.lod import DIRECT_POINTS, envelope
 from afc_studio.qt.measured import overlay_choice_plot
 from afc_studio.qt.plots import TWO_DRIVES, add_curve, drive_text, make_plot
-from afc_studio.qt.preferences import current_language
+from afc_studio.qt.preferences import catalog_text
 from afc_studio.qt.session import Session
 from afc_studio.qt.stage2 import column, scroll
 from afc_studio.qt.tension_surface import TensionSurfacePanel
@@ -105,14 +105,6 @@ DRIVE_TYPE_WORDS = {
 def drive_types_text(types: Any) -> str:
     """A run's drive types in the interface's language: "dol + dol" (直接起动 + 直接起动)."""
     return " + ".join(QCoreApplication.translate("Stage3Page", DRIVE_TYPE_WORDS.get(t, t)) for t in types)
-
-
-def words(text: str) -> str:
-    """An evaluation text of afc_studio.evaluate (a check's limit or detail) in the interface's
-    language, from the report's catalog (afc_studio.report.i18n), which shares the interface's."""
-    from afc_studio.report.i18n import translator
-
-    return translator(current_language())(text)
 
 
 # Rows of the comparison table: (label, unit, how to read it from a RunSummary); the rows of
@@ -533,10 +525,10 @@ class Stage3Page(QWidget):
                 self.check_text(check.name),
                 _text(float(check.value)),
                 unit,
-                words(check.limit),
+                catalog_text(check.limit),
                 self.tr("PASS") if check.passed else self.tr("FAIL"),
                 _text(float(check.margin), 3),
-                words(check.detail),
+                catalog_text(check.detail),
             )
             for col, text in enumerate(cells):
                 item = QTableWidgetItem(text)

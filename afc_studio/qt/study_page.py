@@ -40,6 +40,7 @@ from PySide6.QtWidgets import (
 from afc_studio.project.model import Project
 from afc_studio.project.study import Study
 from afc_studio.qt.forms import format_number
+from afc_studio.qt.preferences import catalog_text
 from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Session, run_basis
 from afc_studio.qt.study_editor import StudyEditor, StudyList
 from afc_studio.qt.study_fields import figure_label, parameter_label
@@ -494,7 +495,8 @@ class StudyPage(QWidget):
                 lines.append(self.tr("Best case {case}: {values}.").format(case=best["case"], values=values))
             report = document.get("optimisation") or {}
             if report.get("message"):
-                lines.append(self.tr("Optimisation: {message}.").format(message=report["message"]))
+                message = catalog_text(report["message"])
+                lines.append(self.tr("Optimisation: {message}.").format(message=message))
             violated = {v["case"] for v in document.get("constraint_violations", [])}
             lines.append(self.tr("{count} cases violate a constraint.").format(count=len(violated)))
         for name, indices in (document.get("sensitivity") or {}).get("figures", {}).items():

@@ -161,6 +161,8 @@ def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
 
     class NumberedCanvas(pdf_canvas.Canvas):
         def __init__(self, *args: Any, **kwargs: Any) -> None:
+            # Not reportlab's default Helvetica, which a PDF references without embedding it.
+            kwargs.setdefault("initialFontName", FONT)
             super().__init__(*args, **kwargs)
             self._pages: list[dict[str, Any]] = []
 

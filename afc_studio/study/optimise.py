@@ -123,8 +123,13 @@ def _boundary(study: Study, opt: Optimisation, results: Sequence[CaseResult],
         return known[x]
 
     root = optimize.brentq(g, outside, inside, xtol=opt.tolerance, maxiter=opt.max_iterations)
-    return {"success": True, "message": f"feasible edge between {outside:g} and {inside:g}",
-            "boundary": float(root)}
+    return {"success": True, "message": _bisect_message(outside, inside), "boundary": float(root)}
+
+
+def _bisect_message(outside: float, inside: float) -> str:
+    """The message of a feasible edge found between two parameter values (English; the
+    interface translates it through the report's catalog)."""
+    return f"feasible edge between {outside:g} and {inside:g}"
 
 
 def _bounded_scalar(study: Study, opt: Optimisation, results: Sequence[CaseResult],

@@ -139,6 +139,21 @@ def test_the_interface_words_of_the_checks_are_chinese(project: Project,
     assert {w: runs for w, runs in leaks.items() if runs} == {}
 
 
+def test_the_calibration_and_study_wording_is_chinese(project: Project) -> None:
+    """The calibration's stored warnings (the example's fit) and an optimisation's messages, as
+    the Calibrate and Studies pages show them; parameter paths and target names are names."""
+    from afc_studio.study.optimise import _bisect_message
+
+    tr = translator("zh_CN")
+    results = [c.last_result for c in project.calibrations if c.last_result is not None]
+    warnings = [w for r in results for w in r.warnings]
+    assert warnings  # the example's fit warns: power off target, a friction on its bound
+    names = [t.name for r in results for t in r.targets] + [p.path for r in results for p in r.parameters]
+    names.sort(key=len, reverse=True)
+    texts = [tr(w) for w in warnings] + [tr(_bisect_message(150.0, 230.0))]
+    assert {t: runs for t in texts if (runs := english_runs(_without(t, names)))} == {}
+
+
 def test_english_runs_are_found() -> None:
     """The test's own yardstick: it finds English and passes units, symbols and keys."""
     assert english_runs("稳态链速 1.379 m/s，机头 / 机尾 1489 r/min，'own'（本处数值）") == []
