@@ -8,7 +8,7 @@ stays English (values, designations and the user's own text are never translated
 
 The catalog is the report's own (:data:`ZH_CN`) over the interface's: the finished
 translations of the Qt translation source's contexts :data:`SHARED_CONTEXTS` (the field
-descriptions, the design's and the evaluation's wording), read as XML without Qt, so the
+descriptions and the design's wording), read as XML without Qt, so the
 report and the interface say the same thing in the same words.
 """
 
@@ -340,7 +340,7 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
     ],
 }
 CATALOGS = {CHINESE: ZH_CN}
-SHARED_CONTEXTS = ("fields", "design", "evaluate")
+SHARED_CONTEXTS = ("fields", "design")
 """The contexts of the interface's translations (resources/translations) the report uses."""
 
 

@@ -161,8 +161,6 @@ def _numbered_canvas(report: content.Report) -> type[pdf_canvas.Canvas]:
 
     class NumberedCanvas(pdf_canvas.Canvas):
         def __init__(self, *args: Any, **kwargs: Any) -> None:
-            # Not reportlab's default Helvetica, which a PDF references without embedding it.
-            kwargs.setdefault("initialFontName", FONT)
             super().__init__(*args, **kwargs)
             self._pages: list[dict[str, Any]] = []
 
@@ -213,6 +211,7 @@ def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flow
     head_styles = [ParagraphStyle(f"head-{a}", styles["head"], alignment=align[a]) for a in table.align]
     data: list[list[Any]] = [[_p(c, s) for c, s in zip(table.columns, head_styles, strict=True)]]
     commands: list[tuple[Any, ...]] = [
+        ("FONTNAME", (0, 0), (-1, -1), FONT),  # empty cells too: not the unembedded Helvetica
         ("BACKGROUND", (0, 0), (-1, 0), ACCENT),
         ("VALIGN", (0, 0), (-1, -1), "TOP"),
         ("LINEBELOW", (0, -1), (-1, -1), 0.6, RULE),
@@ -271,7 +270,8 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
                              _p(report.subtitle, styles["subtitle"])]
     rows = [[_p(k, styles["group"]), _p(v, styles["cell"])] for k, v in report.title_block]
     block = Table(rows, colWidths=[0.22 * TEXT_WIDTH, 0.78 * TEXT_WIDTH], hAlign="LEFT")
-    block.setStyle(TableStyle([("LINEABOVE", (0, 0), (-1, 0), 0.8, ACCENT),
+    block.setStyle(TableStyle([("FONTNAME", (0, 0), (-1, -1), FONT),
+                               ("LINEABOVE", (0, 0), (-1, 0), 0.8, ACCENT),
                                ("LINEBELOW", (0, -1), (-1, -1), 0.8, ACCENT),
                                ("ROWBACKGROUNDS", (0, 0), (-1, -1), [colors.white, STRIPE]),
                                ("VALIGN", (0, 0), (-1, -1), "TOP")]))
@@ -283,7 +283,8 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
     sign_off = Table(sign, colWidths=[0.16 * TEXT_WIDTH, 0.34 * TEXT_WIDTH, 0.32 * TEXT_WIDTH,
                                       0.18 * TEXT_WIDTH], rowHeights=[None, 9 * mm, 9 * mm, 9 * mm],
                      hAlign="LEFT")
-    sign_off.setStyle(TableStyle([("BACKGROUND", (0, 0), (-1, 0), ACCENT),
+    sign_off.setStyle(TableStyle([("FONTNAME", (0, 0), (-1, -1), FONT),
+                                  ("BACKGROUND", (0, 0), (-1, 0), ACCENT),
                                   ("GRID", (0, 0), (-1, -1), 0.5, RULE),
                                   ("VALIGN", (0, 1), (-1, -1), "MIDDLE")]))
     story += [sign_off, Spacer(1, 2 * mm)]
@@ -328,7 +329,9 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
     with atomic_output(path) as tmp:
         doc = _ReportDocument(str(tmp), pagesize=A4, leftMargin=MARGIN, rightMargin=MARGIN,
                               topMargin=MARGIN, bottomMargin=MARGIN, title=report.title,
-                              author=report.footer_left, subject=report.subtitle, creator="AFC Studio")
+                              author=report.footer_left, subject=report.subtitle, creator="AFC Studio",
+                              # not reportlab's Helvetica, which a PDF names without embedding it
+                              initialFontName=FONT)
         frame = Frame(MARGIN, MARGIN, TEXT_WIDTH, A4[1] - 2 * MARGIN, id="text", leftPadding=0,
                       rightPadding=0, topPadding=0, bottomPadding=0)
         doc.addPageTemplates([PageTemplate("page", frames=[frame])])

@@ -23,10 +23,10 @@ def project_file(project: Project, tmp_path: Path) -> Path:
 
 def test_export_unknown_extension_exits_2(project_file: Path, tmp_path: Path,
                                           capsys: pytest.CaptureFixture[str]) -> None:
-    assert main(["export", str(project_file), "-o", str(tmp_path / "run.xlsx")]) == 2
+    assert main(["export", str(project_file), "-o", str(tmp_path / "run.xls")]) == 2
     err = capsys.readouterr().err
-    assert "'.xlsx'" in err and ".csv" in err and ".mat" in err and ".json" in err
-    assert not (tmp_path / "run.xlsx").exists()
+    assert "'.xls'" in err and ".csv" in err and ".mat" in err and ".json" in err and ".xlsx" in err
+    assert not (tmp_path / "run.xls").exists()
 
 
 def test_export_csv_of_a_named_scenario(project_file: Path, tmp_path: Path,

@@ -107,8 +107,8 @@ def test_non_finite_numbers_become_null() -> None:
 
 def test_unknown_extension_names_the_file_and_the_formats(finished: dict[str, SimulationResult],
                                                           tmp_path: Path) -> None:
-    with pytest.raises(ExportError, match=r"run\.xlsx.*'\.xlsx'.*\.csv.*\.mat.*\.json"):
-        export_result(finished[STARTUP], tmp_path / "run.xlsx")
+    with pytest.raises(ExportError, match=r"run\.xls.*'\.xls'.*\.csv.*\.mat.*\.json.*\.xlsx"):
+        export_result(finished[STARTUP], tmp_path / "run.xls")
     assert list(tmp_path.iterdir()) == []
 
 

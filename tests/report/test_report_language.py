@@ -46,6 +46,8 @@ def test_a_report_under_the_chinese_interface_is_in_chinese(
     # Embedded, not referenced: a reader without any Asian font shows the same glyphs.
     assert cjk and all("/FontFile2" in f["/FontDescriptor"] for f in cjk), fonts
     assert not any("STSong" in str(f.get("/BaseFont")) for f in fonts)
+    # Every font of the report is embedded (none named only, as Helvetica would be).
+    assert all("/FontFile2" in f.get("/FontDescriptor", {}) for f in fonts), fonts
 
 
 def test_the_html_report_says_its_language(with_info: Project, finished: dict[str, SimulationResult],
