@@ -289,7 +289,9 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
                                   ("VALIGN", (0, 1), (-1, -1), "MIDDLE")]))
     story += [sign_off, Spacer(1, 2 * mm)]
     if report.with_contents:
-        toc = TableOfContents(dotsMinLevel=0)
+        toc = TableOfContents(dotsMinLevel=0, tableStyle=TableStyle([
+            ("FONTNAME", (0, 0), (-1, -1), FONT), ("VALIGN", (0, 0), (-1, -1), "TOP"),
+            ("RIGHTPADDING", (0, 0), (-1, -1), 0), ("LEFTPADDING", (0, 0), (-1, -1), 0)]))
         toc.levelStyles = [styles["toc1"]]
         story += [_p(tr("Contents"), styles["toc-title"]), toc]
     return story
