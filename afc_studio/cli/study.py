@@ -40,7 +40,7 @@ def register(subparsers: Any) -> None:
     where.add_argument("--workers", type=int, metavar="N", help="local worker processes (default: cores)")
     where.add_argument("--scheduler", metavar="ADDR",
                        help="Dask scheduler address (tcp://HOST:8786) or scheduler file (.json)")
-    parser.add_argument("-o", "--output", type=Path, metavar="RESULTS.parquet|.csv",
+    parser.add_argument("-o", "--output", type=Path, metavar="RESULTS.parquet|.csv|.xlsx",
                         help="write the table of cases × figures")
     parser.add_argument("--summary", type=Path, metavar="FILE.json",
                         help="write the summary: best case, constraint violations, sensitivity")
@@ -85,8 +85,8 @@ def _check_args(args: argparse.Namespace) -> None:
             resolve_scheduler(args.scheduler)
         except ExecutorInputError as exc:
             raise UsageError(str(exc)) from None
-    if args.output is not None and args.output.suffix.lower() not in (".parquet", ".csv"):
-        raise UsageError(f"--output {args.output}: the results table is .parquet or .csv")
+    if args.output is not None and args.output.suffix.lower() not in (".parquet", ".csv", ".xlsx"):
+        raise UsageError(f"--output {args.output}: the results table is .parquet, .csv or .xlsx")
     if args.plot is not None and args.plot.suffix.lower() not in PLOT_SUFFIXES:
         raise UsageError(f"--plot {args.plot}: the plot is an image: {', '.join(PLOT_SUFFIXES)}")
     check_paths({"--output": args.output, "--summary": args.summary, "--plot": args.plot}, (args.project,))
@@ -154,12 +154,12 @@ def run(args: argparse.Namespace) -> int:
 def _write_outputs(args: argparse.Namespace, study: Any) -> int:
     """Each output on its own (a full disk or a failing plot keeps the others): the worst
     exit code of the writes, 0 when all were written."""
-    from afc_studio.study.results import save_plot, table, write_summary, write_table
+    from afc_studio.study.results import save_plot, table, table_heads, write_summary, write_table
 
     codes = [EXIT_OK]
     if args.output:
         codes.append(write_output("--output", args.output, lambda: write_table(
-            table(study.study, study.ordered_results()), args.output)))
+            table(study.study, study.ordered_results()), args.output, table_heads(study.study))))
     if args.summary:
         codes.append(write_output("--summary", args.summary, lambda: write_summary(study, args.summary)))
     if args.plot:

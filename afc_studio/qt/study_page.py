@@ -17,7 +17,7 @@ from collections.abc import Callable, Generator
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QFileDialog,
@@ -40,6 +40,7 @@ from PySide6.QtWidgets import (
 from afc_studio.project.model import Project
 from afc_studio.project.study import Study
 from afc_studio.qt.forms import format_number
+from afc_studio.qt.preferences import catalog_text
 from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Session, run_basis
 from afc_studio.qt.study_editor import StudyEditor, StudyList
 from afc_studio.qt.study_fields import figure_label, parameter_label
@@ -52,8 +53,9 @@ from afc_studio.study.executor import max_workers
 from afc_studio.study.optimise import best_case
 from afc_studio.study.results import parameter_unit
 
-TABLE_FILTER = "Parquet table (*.parquet);;CSV table (*.csv)"
-PLOT_FILTER = "PNG image (*.png);;SVG drawing (*.svg)"
+TABLE_FILTER = QT_TRANSLATE_NOOP("StudyPage",
+                                 "Parquet table (*.parquet);;CSV table (*.csv);;Excel workbook (*.xlsx)")
+PLOT_FILTER = QT_TRANSLATE_NOOP("StudyPage", "PNG image (*.png);;SVG drawing (*.svg)")
 HEADER_WIDTH = 16  # characters a line of a column's header
 REDRAW_INTERVAL_S = 0.3  # a study of many quick cases redraws at most this often
 FAILED_COLOUR = QColor("#fdecea")
@@ -517,7 +519,8 @@ class StudyPage(QWidget):
                 lines.append(self.tr("Best case {case}: {values}.").format(case=best["case"], values=values))
             report = document.get("optimisation") or {}
             if report.get("message"):
-                lines.append(self.tr("Optimisation: {message}.").format(message=report["message"]))
+                message = catalog_text(report["message"])
+                lines.append(self.tr("Optimisation: {message}.").format(message=message))
             violated = {v["case"] for v in document.get("constraint_violations", [])}
             lines.append(self.tr("{count} cases violate a constraint.").format(count=len(violated)))
         for name, indices in (document.get("sensitivity") or {}).get("figures", {}).items():
@@ -536,10 +539,11 @@ class StudyPage(QWidget):
 
     # -- exports -----------------------------------------------------------------------
     def export_table(self, path: Path) -> None:
-        """The results so far as Parquet or CSV (by the suffix); raises ValueError, OSError."""
+        """The results so far as Parquet, CSV or Excel (by the suffix); raises ValueError, OSError."""
         if self.run is None:
             raise ValueError(self.tr("Run the study first: there is no result to export."))
-        study_results.write_table(study_results.table(self.run.study, self.results), path)
+        study_results.write_table(study_results.table(self.run.study, self.results), path,
+                                  study_results.table_heads(self.run.study))
 
     def ask_export_table(self) -> None:
         if self.run is None:

@@ -5,7 +5,8 @@ page without further libraries (pdfrw, svglib), and redrawing the plots with
 reportlab.graphics would fork every figure's code from the HTML report's. 250 dpi is above
 what a laser printer resolves in a line plot, and keeps a five-scenario report to a few MB.
 Text uses DejaVu Sans, the font matplotlib ships, so the PDF shows μ, ≥, ± and · everywhere
-and the figures' lettering matches the body text.
+and the figures' lettering matches the body text; Chinese is set in the shipped subset of Noto
+Sans CJK SC (:mod:`afc_studio.report.fonts`), embedded like DejaVu Sans.
 """
 
 from __future__ import annotations
@@ -45,13 +46,13 @@ from afc_studio.atomic import atomic_output
 from afc_studio.report import content
 from afc_studio.report.escaping import markup
 from afc_studio.report.figures import save_figure_to
+from afc_studio.report.fonts import register_reportlab
 from afc_studio.report.i18n import page_of, translator
 
 FIGURE_DPI = 250
 MARGIN = 18 * mm
 TEXT_WIDTH = A4[0] - 2 * MARGIN
 FONT, BOLD, ITALIC = "DejaVuSans", "DejaVuSans-Bold", "DejaVuSans-Oblique"
-CJK_FONT = "STSong-Light"
 # Han, kana, CJK punctuation and full-width forms: the characters DejaVu Sans lacks.
 CJK_RUN = re.compile("[\u2e80-\u9fff\u3000-\u303f\uf900-\ufaff\uff00-\uffef]+")
 INK = colors.HexColor("#1a1a1a")
@@ -77,12 +78,8 @@ def _register_fonts() -> None:
 
 
 def _cjk_font() -> str:
-    """reportlab's built-in CID font for Chinese: no file needed, embedded by name."""
-    from reportlab.pdfbase.cidfonts import UnicodeCIDFont
-
-    if CJK_FONT not in pdfmetrics.getRegisteredFontNames():
-        pdfmetrics.registerFont(UnicodeCIDFont(CJK_FONT))
-    return CJK_FONT
+    """The shipped Chinese font (embedded as the subset of the glyphs the PDF uses)."""
+    return register_reportlab()
 
 
 def _styles(language: str = "en") -> dict[str, ParagraphStyle]:
@@ -214,6 +211,7 @@ def _table(table: content.Table, styles: dict[str, ParagraphStyle]) -> list[Flow
     head_styles = [ParagraphStyle(f"head-{a}", styles["head"], alignment=align[a]) for a in table.align]
     data: list[list[Any]] = [[_p(c, s) for c, s in zip(table.columns, head_styles, strict=True)]]
     commands: list[tuple[Any, ...]] = [
+        ("FONTNAME", (0, 0), (-1, -1), FONT),  # empty cells too: not the unembedded Helvetica
         ("BACKGROUND", (0, 0), (-1, 0), ACCENT),
         ("VALIGN", (0, 0), (-1, -1), "TOP"),
         ("LINEBELOW", (0, -1), (-1, -1), 0.6, RULE),
@@ -272,7 +270,8 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
                              _p(report.subtitle, styles["subtitle"])]
     rows = [[_p(k, styles["group"]), _p(v, styles["cell"])] for k, v in report.title_block]
     block = Table(rows, colWidths=[0.22 * TEXT_WIDTH, 0.78 * TEXT_WIDTH], hAlign="LEFT")
-    block.setStyle(TableStyle([("LINEABOVE", (0, 0), (-1, 0), 0.8, ACCENT),
+    block.setStyle(TableStyle([("FONTNAME", (0, 0), (-1, -1), FONT),
+                               ("LINEABOVE", (0, 0), (-1, 0), 0.8, ACCENT),
                                ("LINEBELOW", (0, -1), (-1, -1), 0.8, ACCENT),
                                ("ROWBACKGROUNDS", (0, 0), (-1, -1), [colors.white, STRIPE]),
                                ("VALIGN", (0, 0), (-1, -1), "TOP")]))
@@ -284,12 +283,15 @@ def _title_page(report: content.Report, styles: dict[str, ParagraphStyle]) -> li
     sign_off = Table(sign, colWidths=[0.16 * TEXT_WIDTH, 0.34 * TEXT_WIDTH, 0.32 * TEXT_WIDTH,
                                       0.18 * TEXT_WIDTH], rowHeights=[None, 9 * mm, 9 * mm, 9 * mm],
                      hAlign="LEFT")
-    sign_off.setStyle(TableStyle([("BACKGROUND", (0, 0), (-1, 0), ACCENT),
+    sign_off.setStyle(TableStyle([("FONTNAME", (0, 0), (-1, -1), FONT),
+                                  ("BACKGROUND", (0, 0), (-1, 0), ACCENT),
                                   ("GRID", (0, 0), (-1, -1), 0.5, RULE),
                                   ("VALIGN", (0, 1), (-1, -1), "MIDDLE")]))
     story += [sign_off, Spacer(1, 2 * mm)]
     if report.with_contents:
-        toc = TableOfContents(dotsMinLevel=0)
+        toc = TableOfContents(dotsMinLevel=0, tableStyle=TableStyle([
+            ("FONTNAME", (0, 0), (-1, -1), FONT), ("VALIGN", (0, 0), (-1, -1), "TOP"),
+            ("RIGHTPADDING", (0, 0), (-1, -1), 0), ("LEFTPADDING", (0, 0), (-1, -1), 0)]))
         toc.levelStyles = [styles["toc1"]]
         story += [_p(tr("Contents"), styles["toc-title"]), toc]
     return story
@@ -329,7 +331,9 @@ def write_pdf(report: content.Report, path: str | os.PathLike[str],
     with atomic_output(path) as tmp:
         doc = _ReportDocument(str(tmp), pagesize=A4, leftMargin=MARGIN, rightMargin=MARGIN,
                               topMargin=MARGIN, bottomMargin=MARGIN, title=report.title,
-                              author=report.footer_left, subject=report.subtitle, creator="AFC Studio")
+                              author=report.footer_left, subject=report.subtitle, creator="AFC Studio",
+                              # not reportlab's Helvetica, which a PDF names without embedding it
+                              initialFontName=FONT)
         frame = Frame(MARGIN, MARGIN, TEXT_WIDTH, A4[1] - 2 * MARGIN, id="text", leftPadding=0,
                       rightPadding=0, topPadding=0, bottomPadding=0)
         doc.addPageTemplates([PageTemplate("page", frames=[frame])])
