@@ -27,6 +27,7 @@ from __future__ import annotations
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Literal
 
 import numpy as np
 
@@ -34,6 +35,9 @@ from afc_studio.project.calibration import SeriesTarget, SignalTarget, SummaryTa
 from afc_studio.project.model import Project
 
 # Sensitivities within this share of a target's tolerance over a parameter's bound width are none.
+Action = Literal["refused", "merged"]
+"""What the screen does with a target that repeats another."""
+
 INSENSITIVE = 1e-6
 # Model values within this share of a target's tolerance are equal (a run's steady means
 # settle to it; a tie holds to it).
@@ -84,7 +88,7 @@ def _pretension_apart(project: Project, a: str, b: str) -> float | None:
 
 
 def _reason(project: Project, first: ScalarTarget, later: ScalarTarget,
-            values: tuple[float, float]) -> tuple[str, str, bool]:
+            values: tuple[float, float]) -> tuple[Action, str, bool]:
     """(action, reason, whether the model ties them whatever the parameters) for ``later``,
     whose sensitivities are proportional to ``first``'s."""
     drives = project.drive_names
@@ -126,7 +130,7 @@ def screen(project: Project, targets: Sequence[SummaryTarget | SignalTarget | Se
     rank = (np.linalg.matrix_rank(np.array([rows[k] / np.linalg.norm(rows[k]) for k in live]), tol=1e-6)
             if live else 0)
     for j in live:
-        found: list[tuple[int, str, str, bool]] = []
+        found: list[tuple[int, Action, str, bool]] = []
         for i in live:
             if i >= j or roles[i] == "refused":
                 continue

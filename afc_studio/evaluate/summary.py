@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, fields
-from typing import Any
+from typing import Any, overload
 
 import numpy as np
 
@@ -190,6 +190,12 @@ def event_ends_window(result: AnyResult) -> bool:
     return any(t <= float(result.time[-1]) for t in result.meta.get("event_times_s", []))
 
 
+@overload
+def steady_samples(result: SimulationResult) -> SimulationResult: ...
+@overload
+def steady_samples(result: StoredResult) -> StoredResult: ...
+@overload
+def steady_samples(result: AnyResult) -> AnyResult: ...
 def steady_samples(result: AnyResult) -> AnyResult:
     """The samples of the steady window (:func:`steady_window`): [start, end) when an event
     ends it, since the event's own sample may already show it (a drive's sample is taken
