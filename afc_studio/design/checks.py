@@ -15,14 +15,17 @@ translates them (context ``design``), and the details, which are phrases
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 from afc_studio.checks import Check
 from afc_studio.design.physics import capacity_from_bulk_mass_t_h
 from afc_studio.design.preliminary import DesignResult
 from afc_studio.design.wording import Phrase, phrase, template
-from afc_studio.engine.components import rated_chain_speed_m_s
+from afc_studio.engine.components import pchip, rated_chain_speed_m_s
 from afc_studio.project.model import Drive, Project, drive_end
 
 OVERSIZE_FACTOR = 2.0
@@ -54,7 +57,7 @@ DRIVE_CHECKS = (
 
 # The details' wording (translation sources of context "design").
 CAPACITY_DETAIL = template("Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:.3f} m/s, the mean chain speed "
-                           "of the project's drives at rated motor speed (the target {target:g} m/s "
+                           "of the project's drives running with its friction (the target {target:g} m/s "
                            "only sizes the design)")
 SPREAD_DETAIL = template("no-load chain speeds (synchronous motor speed, ratio, pitch radius): {speeds}")
 SPREAD_FAST = template("; {fast} {compare} {slow}: the fastest drives take the load and the "
@@ -68,7 +71,8 @@ TOO_SMALL = template("{detail} — too small (below 1 ×)")
 TOO_BIG = template("{detail} — oversized (above {factor:g} ×)")
 SAFETY_DETAIL = template("{chain}: {breaking:.0f} kN breaking over {tension:.0f} kN maximum static tension")
 INSTALLED_DETAIL = template("{motor}: {installed:g} kW installed for {demand:.0f} kW demanded")
-SPEED_DETAIL = template("{rpm:g} r/min, ratio {ratio:.2f}, pitch radius {radius:g} m")
+SPEED_DETAIL = template("running with the project's friction: motor {rpm:.0f} r/min, coupler slip "
+                        "{slip:.1f} %, ratio {ratio:.2f}, pitch radius {radius:g} m")
 MOTOR_SIZE_DETAIL = template("{motor}: {installed:g} kW for {need:.0f} kW needed "
                              "({margin:g} × {demand:.0f} kW demanded)")
 CHAIN_SIZE_DETAIL = template("{chain}: {breaking:.0f} kN breaking for {need:.0f} kN needed")
@@ -127,11 +131,50 @@ def speed_spread(speeds: Sequence[float]) -> float:
     return max(speeds) / min(speeds) - 1.0
 
 
-def drives_speed(project: Project) -> float:
-    """The mean chain speed of the project's drives at their motors' rated speed [m/s]: the
-    speed the design's capacity is checked at."""
-    speeds = [rated_chain_speed_m_s(d.motor.rated_speed_rpm, d.gearbox.total_ratio, d.sprocket.pitch_radius_m)
-              for d in project.drives]
+def motor_torque_Nm(project: Project, design: DesignResult, index: int) -> float:
+    """The motor torque drive ``index`` of ``project`` carries running with the project's own
+    friction [N·m]: its share of the runs' resistance (C0 + Cu)·L as the simulation sees them,
+    times r/(N·η). A run of the project settles near it; it does not depend on the speed."""
+    drive = project.drives[index]
+    loaded, unloaded = design.simulation_resistance_N_per_m
+    share = design.drive_power_W[index] / design.power_demand_W
+    force = (loaded + unloaded) * design.simulation_length_m * share
+    return force * drive.sprocket.pitch_radius_m / (drive.gearbox.total_ratio * design.drive_efficiency)
+
+
+def loaded_speeds(drive: Drive, torque_Nm: float) -> tuple[float, float]:
+    """(motor speed [r/min], coupler speed ratio i [1]) of a direct-on-line ``drive`` carrying
+    ``torque_Nm``: the motor's slip in proportion to its torque (its curve below rated torque)
+    and the coupler's ratio from its λ(i) at that motor speed (i = 0: the coupler cannot carry
+    the torque and stalls). A converter or a CST drive sets its speed itself: the rated speed
+    and no coupler slip, as the selection assumes."""
+    motor = drive.motor
+    if drive.drive_type != "dol":
+        return motor.rated_speed_rpm, 1.0
+    synchronous = 60.0 * motor.frequency_Hz / motor.pole_pairs
+    slip = (1.0 - motor.rated_speed_rpm / synchronous) * torque_Nm / motor.rated_torque_Nm
+    rpm = synchronous * (1.0 - slip)
+    coupler, grid = drive.coupler, np.linspace(0.0, 1.0, 2001)
+    # T(i) = λ(i)·ρ·D⁵·ω² falls with i: read i where it equals the torque.
+    carried = (np.clip(pchip(coupler.speed_ratio, coupler.torque_coefficient, grid), 0.0, None)
+               * coupler.fluid_density_kg_m3 * coupler.diameter_m**5 * (rpm * math.pi / 30.0) ** 2)
+    ratio = 0.0 if torque_Nm >= carried[0] else float(np.interp(torque_Nm, carried[::-1], grid[::-1]))
+    return rpm, ratio
+
+
+def loaded_chain_speed_m_s(drive: Drive, torque_Nm: float) -> float:
+    """The chain speed ``drive`` gives carrying ``torque_Nm`` at its motor [m/s]
+    (:func:`loaded_speeds`)."""
+    rpm, ratio = loaded_speeds(drive, torque_Nm)
+    return rated_chain_speed_m_s(rpm * ratio, drive.gearbox.total_ratio, drive.sprocket.pitch_radius_m)
+
+
+def drives_speed(project: Project, design: DesignResult) -> float:
+    """The mean chain speed of the project's drives running with the project's friction [m/s]:
+    the speed the design's capacity is checked at, with the motors' and the couplers' slip
+    (where a run of the project settles, :func:`motor_torque_Nm`)."""
+    speeds = [loaded_chain_speed_m_s(drive, motor_torque_Nm(project, design, k))
+              for k, drive in enumerate(project.drives)]
     return sum(speeds) / len(speeds)
 
 
@@ -173,14 +216,14 @@ def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Ch
                       design.power_margin,
                       phrase(INSTALLED_DETAIL, motor=drive.motor.name, installed=installed, demand=demand_kW))
     target, tolerance = design.chain_speed_m_s, design.chain_speed_tolerance
-    speed = rated_chain_speed_m_s(drive.motor.rated_speed_rpm, drive.gearbox.total_ratio,
-                                  drive.sprocket.pitch_radius_m)
+    rpm, ratio = loaded_speeds(drive, motor_torque_Nm(project, design, index))
+    speed = rated_chain_speed_m_s(rpm * ratio, drive.gearbox.total_ratio, drive.sprocket.pitch_radius_m)
     low, high = target * (1.0 - tolerance), target * (1.0 + tolerance)
     margin = min(speed - low, high - speed)
     chain_speed = _check(
         speed_name, speed, "m/s",
         f"{target:g} m/s ± {100 * tolerance:g} % ({low:.3f} … {high:.3f})", margin >= 0, margin,
-        phrase(SPEED_DETAIL, rpm=drive.motor.rated_speed_rpm, ratio=drive.gearbox.total_ratio,
+        phrase(SPEED_DETAIL, rpm=rpm, slip=100 * (1.0 - ratio), ratio=drive.gearbox.total_ratio,
                radius=drive.sprocket.pitch_radius_m))
     need_kW = design.drive_need_W(index) / 1e3
     oversize = _sized(oversize_name, installed / need_kW,
@@ -191,7 +234,7 @@ def _drive_checks(project: Project, design: DesignResult, index: int) -> list[Ch
 
 def design_checks(project: Project, design: DesignResult) -> list[Check]:
     """Every check of ``design`` (computed from ``project``) with the project's components."""
-    speed = drives_speed(project)
+    speed = drives_speed(project, design)
     checks = [
         _at_least("Capacity", capacity_from_bulk_mass_t_h(design.bulk_mass_per_m_kg, speed), "t/h",
                   design.target_capacity_t_h,

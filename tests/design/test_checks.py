@@ -7,15 +7,19 @@ import math
 from collections.abc import Iterator
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from afc_studio.catalog.repository import CatalogRepository, open_catalog
 from afc_studio.cli import main
-from afc_studio.design.checks import CHECK_NAMES, design_checks, failed
+from afc_studio.design.checks import CHECK_NAMES, design_checks, failed, loaded_chain_speed_m_s, loaded_speeds
 from afc_studio.design.figures import design_figures
 from afc_studio.design.preliminary import preliminary_design
 from afc_studio.design.selection import apply_selection, select_components
 from afc_studio.design.settle import settle_selection
+from afc_studio.engine.components import pchip
+from afc_studio.engine.simulation import simulate
+from afc_studio.evaluate.summary import summarize
 from afc_studio.project import Project, load_project, save_project
 from afc_studio.project.consistency import follow_geometry
 
@@ -37,19 +41,43 @@ def at_length(project: Project, length_m: float) -> Project:
     return Project.model_validate(follow_geometry(data))
 
 
-def test_the_example_passes_every_check_but_the_capacity_its_drives_really_give(example: Project) -> None:
+def test_the_example_fails_only_what_its_drives_really_give(example: Project) -> None:
     checks = design_checks(example, preliminary_design(example))
     assert [c.name for c in checks] == list(CHECK_NAMES)
-    # The paper's drives (ratio 28.39, pitch radius 0.2534 m at 1489 r/min) give 1.392 m/s, not
-    # the 1.537 m/s aimed at: 461.5 kg/m of bulk is 2312 t/h there, short of 2500 t/h.
-    assert [c.name for c in failed(checks)] == ["Capacity"]
-    capacity = failed(checks)[0]
-    speed = 1489 * math.pi / 30 / 28.391 * 0.25342
-    assert capacity.value == pytest.approx(3.6 * 461.5 * speed, rel=1e-3)
-    assert "1.392 m/s" in capacity.detail and "the target 1.537 m/s only sizes the design" in capacity.detail
+    # The paper's drives on the catalogued 5-pocket wheel, their couplers at the fitted working
+    # fill, run the chain at about 1.28 m/s, not the 1.537 m/s aimed at (± 10 %): 461.5 kg/m of
+    # bulk is about 2120 t/h there, short of 2500 t/h. Stage 1 tells it from the motors' and
+    # couplers' slip; a run of the example settles at the same speed.
+    assert [c.name for c in failed(checks)] == ["Capacity", "Head drive chain speed", "Tail drive chain speed"]
+    steady = summarize(simulate(example, "start-pretension-190")).steady
+    capacity, *speeds = failed(checks)
+    assert capacity.value == pytest.approx(steady.capacity_t_h, rel=0.01)
+    assert "the target 1.537 m/s only sizes the design" in capacity.detail
+    for speed in speeds:
+        assert speed.value == pytest.approx(steady.chain_speed_m_s, rel=0.01)
+        assert speed.value < 1.537 * 0.9 and "coupler slip" in speed.detail
     for check in checks:
         assert check.limit and check.detail
         assert (check.margin >= 0) == check.passed
+
+
+def test_a_drives_loaded_speed_is_where_its_coupler_carries_the_torque(example: Project) -> None:
+    drive = example.drives[0]
+    torque = 0.5 * drive.motor.rated_torque_Nm
+    rpm, ratio = loaded_speeds(drive, torque)
+    synchronous = 60 * drive.motor.frequency_Hz / drive.motor.pole_pairs
+    # Half the rated torque: half the rated slip.
+    assert synchronous - rpm == pytest.approx(0.5 * (synchronous - drive.motor.rated_speed_rpm))
+    coupler = drive.coupler
+    lam = float(pchip(coupler.speed_ratio, coupler.torque_coefficient, np.array([ratio]))[0])
+    carried = lam * coupler.fluid_density_kg_m3 * coupler.diameter_m**5 * (rpm * math.pi / 30) ** 2
+    assert carried == pytest.approx(torque, rel=2e-3)
+    assert loaded_chain_speed_m_s(drive, torque) == pytest.approx(
+        rpm * ratio * math.pi / 30 / drive.gearbox.total_ratio * drive.sprocket.pitch_radius_m)
+    # Beyond the stall torque the coupler cannot carry it; a converter sets its speed itself.
+    assert loaded_speeds(drive, 10 * drive.motor.rated_torque_Nm)[1] == 0.0
+    vfd = drive.model_copy(update={"drive_type": "vfd"})
+    assert loaded_speeds(vfd, torque) == (drive.motor.rated_speed_rpm, 1.0)
 
 
 def test_a_3000_t_h_target_fails_the_capacity_check(example: Project) -> None:

@@ -40,7 +40,7 @@ def test_stage_1_stage_3_and_the_report_agree_on_capacity(path: Path) -> None:
     project = first_start(load_project(path))
     design = preliminary_design(project)
     stage1 = next(c for c in design_checks(project, design) if c.name == "Capacity")
-    assert stage1.value == pytest.approx(3.6 * design.bulk_mass_per_m_kg * drives_speed(project))
+    assert stage1.value == pytest.approx(3.6 * design.bulk_mass_per_m_kg * drives_speed(project, design))
     assert "the mean chain speed of the project's drives" in stage1.detail
     scenario = project.scenarios[0].name
     result = simulate(project, scenario)
