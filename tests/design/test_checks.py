@@ -48,7 +48,8 @@ def test_the_example_fails_only_what_its_drives_really_give(example: Project) ->
     # fill, run the chain at about 1.28 m/s, not the 1.537 m/s aimed at (± 10 %): 461.5 kg/m of
     # bulk is about 2120 t/h there, short of 2500 t/h. Stage 1 tells it from the motors' and
     # couplers' slip; a run of the example settles at the same speed.
-    assert [c.name for c in failed(checks)] == ["Capacity", "Head drive chain speed", "Tail drive chain speed"]
+    assert [c.name for c in failed(checks)] == [
+        "Capacity", "Head drive chain speed", "Tail drive chain speed"]
     steady = summarize(simulate(example, "start-pretension-190")).steady
     capacity, *speeds = failed(checks)
     assert capacity.value == pytest.approx(steady.capacity_t_h, rel=0.01)
