@@ -108,14 +108,11 @@ def test_fit_recovers_the_example_friction_and_coupler_scale_from_a_perturbed_st
         assert p.std_error is not None and 0 < p.std_error < 0.05 * abs(p.value)
     corr = np.array(fit.result.correlation, dtype=float)
     assert np.allclose(np.diag(corr), 1.0) and np.allclose(corr, corr.T)
-    # The two frictions move speed and power only through the drives' total load: the speed
-    # repeats the power, so the four targets are three figures for three parameters.
-    assert [(d.target, d.action, d.repeats) for d in fit.result.dependences] == [("speed", "merged", "power")]
-    assert (fit.result.independent_targets, fit.result.degrees_of_freedom) == (3, 0)
-    assert fit.result.warnings == [
-        "speed: merged, moves with 'power' in proportion to every parameter: one figure's worth",
-        "3 independent targets for 3 parameters (0 degrees of freedom): the fit reproduces its targets "
-        "and proves nothing beyond them"]
+    # The couplers' running slip (5–6 % at the example's working fill) makes the speed move with
+    # the coupler scale as well as with the load: speed and power are two figures here, so the
+    # four targets are four independent figures for three parameters.
+    assert fit.result.dependences == []
+    assert (fit.result.independent_targets, fit.result.degrees_of_freedom) == (4, 1)
 
 
 def test_a_parameter_no_target_sees_is_reported_not_identifiable(short: Project) -> None:

@@ -46,7 +46,7 @@ def test_a_sprocket_of_one_head_drive_is_the_shaft_of_both() -> None:
 
 def test_the_papers_figures_follow_the_drive_names() -> None:
     names = [f.name for f in validation.figures(("head1", "head2", "tail"))]
-    assert [n for n in names if "motor power" in n] == [f"{d} motor power, share of rated"
+    assert [n for n in names if "share of rated" in n] == [f"{d} motor power, share of rated"
                                                        for d in ("head1", "head2", "tail")]
     assert [f.name for f in validation.FIGURES] == [f.name for f in validation.figures(("head", "tail"))]
 

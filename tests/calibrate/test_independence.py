@@ -17,8 +17,9 @@ CAPACITY_PER_SPEED = 3.6 * 461.5  # t/h per m/s at the example's bulk
 
 def _paper_targets(example: Project) -> list:
     """The example's nine targets of section 5.1 (F_10 at 0, 190, 200 kN, speed, capacity,
-    head and tail power, head and tail motor torque under the jam)."""
-    return list(example.calibrations[0].targets)
+    head and tail power, head and tail motor torque under the jam); the powers while jammed,
+    its other two, are left out."""
+    return [t for t in example.calibrations[0].targets if "while jammed" not in t.name]
 
 
 def test_the_papers_nine_targets_are_four_independent_figures(example: Project) -> None:

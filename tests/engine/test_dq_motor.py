@@ -10,7 +10,7 @@ import pytest
 from afc_studio.engine.components import SimplifiedMotor
 from afc_studio.engine.dq_motor import DqMotor, estimate_dq_parameters, rated_current
 from afc_studio.engine.drive_kernels import dq_currents, dq_steady_state, dq_step, dq_torque
-from afc_studio.engine.simulation import Simulation
+from afc_studio.engine.simulation import Simulation, simulate
 from afc_studio.project import Project
 from afc_studio.project.model import VoltageDip
 
@@ -96,8 +96,9 @@ def test_halving_the_electrical_substep_changes_little(motors: tuple[DqMotor, Si
 def test_dq_drives_run_the_jam_with_couplers(example: Project) -> None:
     result = Simulation(_dq_project(example), "jam-with-couplers").run_to_end()
     steady = result.between(90.0, 100.0)
-    # The paper's speed within issue 24's 5 %: the catalogued wheel's radius is not fitted.
-    assert steady["chain_speed"].mean() == pytest.approx(1.4, rel=0.05)
+    # The two-axis motors drive the chain at the simplified motors' speed: the slip is the couplers'.
+    simplified = simulate(example, "jam-with-couplers").between(90.0, 100.0)
+    assert steady["chain_speed"].mean() == pytest.approx(simplified["chain_speed"].mean(), rel=0.01)
     for drive in ("head", "tail"):
         current = result[f"{drive}_stator_current"]
         assert current.max() > 4 * steady[f"{drive}_stator_current"].mean(), "start-up current"

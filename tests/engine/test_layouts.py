@@ -143,13 +143,26 @@ def test_a_file_of_the_old_two_drive_format_runs_as_before_layouts(tmp_path: Pat
     for name, document in before.items():
         now = finite_or_none(summarize(Simulation(project, name).run_to_end()).to_json())
         now.pop("solve_wall_time_s")
-        # The figures the summary had then, unchanged (it has gained the drive figures since).
+        # The figures the summary had then, unchanged to rounding (it has gained the drive figures
+        # since; the coupler's table lookup now computes its torque in another order, 1e-13).
         windowed = {"steady", "fatigue"} if name.startswith("jam") else set()
-        assert {key: now[key] for key in document if key not in windowed} == {
-            key: value for key, value in document.items() if key not in windowed}, name
+        for key in document:
+            if key in windowed:
+                continue
+            assert _numbers(now[key]) == pytest.approx(_numbers(document[key]), rel=1e-9, abs=1e-6), name
+            assert _shape(now[key]) == _shape(document[key]), name
         for key in windowed:
             assert _numbers(now[key]) == pytest.approx(_numbers(document[key]), rel=2e-3, abs=1e-9), name
         assert set(now) - set(document) == {"drive"}
+
+
+def _shape(document: object) -> object:
+    """A JSON document with each number replaced by its type: what must match exactly."""
+    if isinstance(document, dict):
+        return {key: _shape(value) for key, value in document.items()}
+    if isinstance(document, list | tuple):
+        return [_shape(value) for value in document]
+    return type(document).__name__ if isinstance(document, int | float) else document
 
 
 def _numbers(document: object) -> list[float]:

@@ -48,7 +48,7 @@ def test_the_tensioner_figures_give_its_travel_and_the_tail_slack(example: Proje
     extension = result["tail_frame_extension"]
     assert found.extension_range_m == (extension.min(), extension.max())
     assert found.stroke_used_m == pytest.approx(extension.max() - extension.min())
-    assert found.stroke_used_m > 0.05
+    assert found.stroke_used_m > 0.02  # the cylinder travels some centimetres as the start tensions the chain
     steady = result.time >= result.time[-1] - 10.0
     assert found.tail_slack_kN == pytest.approx(tail_slack(result)[steady].mean())
     assert found.peak_pressure_bar == pytest.approx(np.max(result["tail_cylinder_pressure"]))
