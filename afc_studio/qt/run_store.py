@@ -30,6 +30,7 @@ import re
 import shutil
 import time
 import uuid
+import warnings
 import zipfile
 import zlib
 from pathlib import Path
@@ -269,7 +270,8 @@ def load_old_series(path: Path) -> dict[str, AnyResult]:
 def check_archive(path: Path) -> None:
     """An older sidecar's arrays, from the headers of its ``.npy`` members: each member's
     unpacked size as its header says (a member claiming 12 GB in 12 MB is refused before it
-    is unpacked), and all of them together at most :data:`MAX_OLD_SIDECAR_BYTES`. Raises
+    is unpacked), and all of them together at most :data:`MAX_OLD_SIDECAR_BYTES`; each header
+    a Python literal, as NumPy writes it (one NumPy reads only as Python 2's is damaged). Raises
     ValueError naming the member."""
     total = 0
     with zipfile.ZipFile(path) as archive:
@@ -281,7 +283,16 @@ def check_archive(path: Path) -> None:
                 version = np.lib.format.read_magic(member)
                 read_header = (np.lib.format.read_array_header_1_0 if version == (1, 0)
                                else np.lib.format.read_array_header_2_0)
-                shape, _fortran, dtype = read_header(member)
+                with warnings.catch_warnings():
+                    # NumPy reads a header that is not a Python literal as Python 2's, warning:
+                    # Python 3's NumPy never writes one, so it is a damaged header.
+                    warnings.simplefilter("error", UserWarning)
+                    try:
+                        shape, _fortran, dtype = read_header(member)
+                    except UserWarning:
+                        raise ValueError(f"{info.filename}: its array header is not a Python literal "
+                                         f"(NumPy writes one; only Python 2's NumPy wrote another)"
+                                         ) from None
                 header = member.tell()
             size = math.prod(shape) * dtype.itemsize
             if dtype.hasobject or info.file_size != header + size:

@@ -7,6 +7,7 @@ the case's folder (issue 26). The cases and the contract are in fuzz_files.py (a
 
 from __future__ import annotations
 
+import io
 import json
 import random
 import zipfile
@@ -116,4 +117,26 @@ def test_an_old_sidecar_whose_compressed_data_is_damaged_is_refused(tmp_path: Pa
         data[k] ^= 0xFF
     path.write_bytes(bytes(data))
     with pytest.raises(ValueError, match=r"p.runs.npz: not a runs file of AFC Studio"):
+        load_runs(project)
+
+
+def test_an_old_sidecar_whose_header_parses_only_as_python_2s_is_refused(tmp_path: Path) -> None:
+    """NumPy reads such a header with a warning (an error under the test's filters), not a
+    refusal: a damaged header that happens to read as Python 2's must be refused by name."""
+    project = tmp_path / "p.afc"
+    path = old_sidecar_path(project)
+    index = [{"scenario": "s", "signals": ["tension"], "units": {"tension": "kN"},
+              "descriptions": {"tension": ""}, "meta": {}}]
+    members = {"index": np.array(json.dumps(index)), "r0_time": np.linspace(0, 1, 11),
+               "r0_s0": np.ones((11, 8))}
+    with zipfile.ZipFile(path, "w") as archive:
+        for name, array in members.items():
+            buffer = io.BytesIO()
+            np.save(buffer, array)
+            member = buffer.getvalue()
+            if name == "r0_s0":  # of the same length: the header's length stays right
+                member = member.replace(b"(11, 8)", b"(11L,8)", 1)
+            archive.writestr(f"{name}.npy", member)
+    with pytest.raises(ValueError, match=r"p.runs.npz: not a runs file of AFC Studio \(r0_s0.npy: "
+                                         r"its array header is not a Python literal"):
         load_runs(project)
