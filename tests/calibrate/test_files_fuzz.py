@@ -23,6 +23,7 @@ from hypothesis import settings
 from afc_studio.calibrate.parameters import CalibrationInputError
 from afc_studio.calibrate.targets import read_series_file
 from afc_studio.engine.store import StoreError, open_store
+from afc_studio.project import Project, ProjectError, project_from_dict
 from afc_studio.project.calibration import SeriesTarget
 from afc_studio.qt.run_store import load_runs, old_sidecar_path
 
@@ -56,10 +57,23 @@ def test_damaged_stores_and_sidecars_keep_the_contract(base: Path, tmp_path: Pat
 
 # -- what the fuzzing found --------------------------------------------------------------
 
-def test_a_control_character_in_a_measured_file_name_is_refused(tmp_path: Path) -> None:
-    target = SeriesTarget.model_validate({
-        "kind": "series", "name": "logger", "scenario": "s", "file": "m.csv\x00x", "time_column": "t",
-        "columns": [{"column": "p", "signal": "tension", "element": 1, "unit": "kN", "tolerance": 1.0}]})
+_LOGGER = {"kind": "series", "name": "logger", "scenario": "s", "file": "m.csv\x00x", "time_column": "t",
+           "columns": [{"column": "p", "signal": "tension", "element": 1, "unit": "kN",
+                        "tolerance": 1.0}]}
+
+
+def test_a_control_character_in_a_measured_file_name_is_refused(example: Project, tmp_path: Path) -> None:
+    """Refused where the project is read (the calibration's texts hold no control characters,
+    issue 26), naming the field and its value; and by the reader too, for a target that was
+    never validated (built in code)."""
+    data = example.model_dump(mode="json")
+    data["calibrations"][0]["targets"].append(_LOGGER)
+    with pytest.raises(ProjectError) as caught:
+        project_from_dict(data, "p.afc")
+    field = f"calibrations[0].targets[{len(data['calibrations'][0]['targets']) - 1}].series.file"
+    assert caught.value.field == field, caught.value.field
+    assert f'{field} = "m.csv\\u0000x": holds the control character \'\\x00\'' in str(caught.value)
+    target = SeriesTarget.model_construct(**_LOGGER)
     with pytest.raises(CalibrationInputError, match=r"logger: file = 'm.csv\\x00x': a file name "
                                                    r"holds no control characters"):
         read_series_file(target, tmp_path)
