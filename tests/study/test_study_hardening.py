@@ -232,8 +232,8 @@ def _running(pid: int) -> bool:
 def _start_study(path: Path, *extra: str) -> subprocess.Popen[str]:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.Popen(
-        [sys.executable, "-m", "afc_studio", "study", str(path), "s", "--workers", "2", "--no-cache",
-         *extra], env=env, stderr=subprocess.PIPE, text=True,
+        [sys.executable, "-m", "afc_studio", "study", str(path), "s", "--workers", "2", *extra], env=env,
+        stderr=subprocess.PIPE, text=True,
         preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
 
 
@@ -249,8 +249,20 @@ def _wait_for_workers(process: subprocess.Popen[str], count: int, timeout_s: flo
     raise AssertionError("the study's workers did not start")
 
 
+def _wait_for_a_case(process: subprocess.Popen[str], cache: Path, timeout_s: float = 120.0) -> None:
+    """Until the study has finished a case: its result is in the study's cache (kept as each
+    case arrives, before the next one is taken)."""
+    deadline = time.monotonic() + timeout_s
+    while time.monotonic() < deadline:
+        assert process.poll() is None, process.stderr.read() if process.stderr else ""
+        if any(cache.glob("*/*.json")):
+            return
+        time.sleep(0.05)
+    raise AssertionError("the study finished no case")
+
+
 def test_a_killed_local_study_leaves_no_process_behind(make_project: Any, tmp_path: Path) -> None:
-    process = _start_study(_file(tmp_path, _sweep(make_project, 40)), "--quiet")
+    process = _start_study(_file(tmp_path, _sweep(make_project, 40)), "--quiet", "--no-cache")
     kids = _wait_for_workers(process, 4)  # tracker, fork server, two workers
     process.kill()
     process.wait()
@@ -262,10 +274,14 @@ def test_a_killed_local_study_leaves_no_process_behind(make_project: Any, tmp_pa
 
 def test_ctrl_c_stops_a_local_study_promptly_and_writes_what_was_computed(
         make_project: Any, tmp_path: Path) -> None:
-    out = tmp_path / "r.csv"
-    process = _start_study(_file(tmp_path, _sweep(make_project, 40)), "--quiet", "-o", str(out),
-                           "--summary", str(tmp_path / "s.json"))
+    """Ctrl-C once a case is done: at n = 1000 a case takes about half a second, so most of
+    the 40 are still to come (at the conftest's n = 20 a warm engine runs all 40 in a second,
+    before a fixed wait is over)."""
+    out, cache = tmp_path / "r.csv", tmp_path / "cache"
+    process = _start_study(_file(tmp_path, _sweep(make_project, 40)), "--quiet", "--elements", "1000",
+                           "--cache", str(cache), "-o", str(out), "--summary", str(tmp_path / "s.json"))
     kids = _wait_for_workers(process, 4)
+    _wait_for_a_case(process, cache)
     started = time.monotonic()
     process.send_signal(signal.SIGINT)
     _, err = process.communicate(timeout=60)
@@ -273,8 +289,9 @@ def test_ctrl_c_stops_a_local_study_promptly_and_writes_what_was_computed(
     assert process.returncode == 1, err
     assert "interrupted" in err and "Traceback" not in err
     statuses = _statuses(out)
-    assert len(statuses) == 40 and set(statuses) <= {"ok", "cancelled"} and "cancelled" in statuses
-    assert json.loads((tmp_path / "s.json").read_text())["cancelled"] == statuses.count("cancelled")
+    assert len(statuses) == 40 and set(statuses) == {"ok", "cancelled"}
+    summary = json.loads((tmp_path / "s.json").read_text())
+    assert (summary["ok"], summary["cancelled"]) == (statuses.count("ok"), statuses.count("cancelled"))
     time.sleep(1.0)
     assert not [p for p in kids if _running(p)]
 
