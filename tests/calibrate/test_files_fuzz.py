@@ -7,6 +7,7 @@ the case's folder (issue 26). The cases and the contract are in fuzz_files.py (a
 
 from __future__ import annotations
 
+import io
 import json
 import random
 import zipfile
@@ -22,6 +23,7 @@ from hypothesis import settings
 from afc_studio.calibrate.parameters import CalibrationInputError
 from afc_studio.calibrate.targets import read_series_file
 from afc_studio.engine.store import StoreError, open_store
+from afc_studio.project import Project, ProjectError, project_from_dict
 from afc_studio.project.calibration import SeriesTarget
 from afc_studio.qt.run_store import load_runs, old_sidecar_path
 
@@ -55,10 +57,23 @@ def test_damaged_stores_and_sidecars_keep_the_contract(base: Path, tmp_path: Pat
 
 # -- what the fuzzing found --------------------------------------------------------------
 
-def test_a_control_character_in_a_measured_file_name_is_refused(tmp_path: Path) -> None:
-    target = SeriesTarget.model_validate({
-        "kind": "series", "name": "logger", "scenario": "s", "file": "m.csv\x00x", "time_column": "t",
-        "columns": [{"column": "p", "signal": "tension", "element": 1, "unit": "kN", "tolerance": 1.0}]})
+_LOGGER = {"kind": "series", "name": "logger", "scenario": "s", "file": "m.csv\x00x", "time_column": "t",
+           "columns": [{"column": "p", "signal": "tension", "element": 1, "unit": "kN",
+                        "tolerance": 1.0}]}
+
+
+def test_a_control_character_in_a_measured_file_name_is_refused(example: Project, tmp_path: Path) -> None:
+    """Refused where the project is read (the calibration's texts hold no control characters,
+    issue 26), naming the field and its value; and by the reader too, for a target that was
+    never validated (built in code)."""
+    data = example.model_dump(mode="json")
+    data["calibrations"][0]["targets"].append(_LOGGER)
+    with pytest.raises(ProjectError) as caught:
+        project_from_dict(data, "p.afc")
+    field = f"calibrations[0].targets[{len(data['calibrations'][0]['targets']) - 1}].series.file"
+    assert caught.value.field == field, caught.value.field
+    assert f'{field} = "m.csv\\u0000x": holds the control character \'\\x00\'' in str(caught.value)
+    target = SeriesTarget.model_construct(**_LOGGER)
     with pytest.raises(CalibrationInputError, match=r"logger: file = 'm.csv\\x00x': a file name "
                                                    r"holds no control characters"):
         read_series_file(target, tmp_path)
@@ -116,4 +131,26 @@ def test_an_old_sidecar_whose_compressed_data_is_damaged_is_refused(tmp_path: Pa
         data[k] ^= 0xFF
     path.write_bytes(bytes(data))
     with pytest.raises(ValueError, match=r"p.runs.npz: not a runs file of AFC Studio"):
+        load_runs(project)
+
+
+def test_an_old_sidecar_whose_header_parses_only_as_python_2s_is_refused(tmp_path: Path) -> None:
+    """NumPy reads such a header with a warning (an error under the test's filters), not a
+    refusal: a damaged header that happens to read as Python 2's must be refused by name."""
+    project = tmp_path / "p.afc"
+    path = old_sidecar_path(project)
+    index = [{"scenario": "s", "signals": ["tension"], "units": {"tension": "kN"},
+              "descriptions": {"tension": ""}, "meta": {}}]
+    members = {"index": np.array(json.dumps(index)), "r0_time": np.linspace(0, 1, 11),
+               "r0_s0": np.ones((11, 8))}
+    with zipfile.ZipFile(path, "w") as archive:
+        for name, array in members.items():
+            buffer = io.BytesIO()
+            np.save(buffer, array)
+            member = buffer.getvalue()
+            if name == "r0_s0":  # of the same length: the header's length stays right
+                member = member.replace(b"(11, 8)", b"(11L,8)", 1)
+            archive.writestr(f"{name}.npy", member)
+    with pytest.raises(ValueError, match=r"p.runs.npz: not a runs file of AFC Studio \(r0_s0.npy: "
+                                         r"its array header is not a Python literal"):
         load_runs(project)
