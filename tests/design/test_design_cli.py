@@ -22,7 +22,8 @@ def test_design_json(example_path: Path, tmp_path: Path) -> None:
     assert main(["design", str(example_path), "--json", str(out)]) == 0
     data = json.loads(out.read_text(encoding="utf-8"))
     assert set(REQUIRED) <= set(data)
-    assert set(data["checks"][0]) == {"name", "value", "unit", "limit", "passed", "margin", "detail"}
+    assert set(data["checks"][0]) == {"name", "value", "unit", "limit", "passed", "margin", "detail",
+                                     "applicable"}
     result = preliminary_design(load_project(example_path))
     assert data["power_demand_kW"] == pytest.approx(result.power_demand_W / 1e3)
     assert data["drive_power_kW"] == pytest.approx([p / 1e3 for p in result.drive_power_W])

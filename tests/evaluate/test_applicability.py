@@ -59,7 +59,7 @@ def test_a_jam_is_no_duty_and_has_its_own_checks(example: Project) -> None:
 
 
 def test_a_run_without_jam_has_a_fatigue_life_and_no_jam_checks(example: Project) -> None:
-    project = only(example, "start-pretension-190", duration_s=14.0)
+    project = only(example, "start-pretension-190", duration_s=30.0)
     checks = by_name(evaluate(simulate(project, "start-pretension-190"), project))
     assert checks["Chain fatigue life"].applicable and not math.isnan(checks["Chain fatigue life"].value)
     assert not any("stability" in n or "coupler heat" in n for n in checks)

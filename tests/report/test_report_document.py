@@ -77,15 +77,17 @@ def test_key_figures_at_the_precision_shown(full_pdf: tuple[str, PdfReader],
 def test_evaluation_table_has_verdicts_and_margins(full_pdf: tuple[str, PdfReader], project: Project,
                                                    finished: dict[str, SimulationResult]) -> None:
     text, _ = full_pdf
-    verdicts = len(design_checks(project, preliminary_design(project)))  # the design section's
-    for result in finished.values():
-        checks = evaluate(result, project)
-        verdicts += len(checks)
+    runs = [evaluate(result, project) for result in finished.values()]
+    for checks in runs:
         speed = checks[0]
         assert speed.name == "Steady chain speed"
         verdict = "PASS" if speed.passed else "FAIL"
         assert f"{speed.value:.3f} m/s {speed.limit} {speed.margin:+.3f} {verdict}" in text
+    every = [c for checks in (design_checks(project, preliminary_design(project)), *runs) for c in checks]
+    verdicts = sum(c.applicable for c in every)  # a check that does not apply is N/A, not PASS or FAIL
+    skipped = len(every) - verdicts
     assert len(re.findall(r"\b(PASS|FAIL)\b", text)) == verdicts
+    assert skipped and len(re.findall(r"\bN/A\b", text)) == skipped  # the jam's fatigue life
 
 
 def test_figures_are_sharp_enough_to_print(full_pdf: tuple[str, PdfReader]) -> None:
