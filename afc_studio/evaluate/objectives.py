@@ -243,7 +243,10 @@ def _minimum_check(project: Project, result: AnyResult, settle: float | None) ->
     jam = scenario.jam.time_s if scenario is not None and scenario.jam is not None else None
     stop = stop_time(result, settle, jam)
     if stop <= settle:
-        return not_applicable(name, "kN", limit, f"the chain stopped at {stop:.1f} s, before it ran steadily")
+        ended = stop >= float(result.time[-1])  # no stop: the run ended while the chain still ran up
+        return not_applicable(name, "kN", limit,
+                              f"the run ended at {stop:.1f} s, before the chain ran steadily" if ended
+                              else f"the chain stopped at {stop:.1f} s, before it ran steadily")
     low, low_time, low_element = lowest(result.between(settle, stop))
     until = ("the end of the run" if stop >= float(result.time[-1]) else
              f"the jam catches the chain at {stop:.2f} s" if jam is not None else

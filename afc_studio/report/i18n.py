@@ -215,6 +215,18 @@ ZH_CN: dict[str, str] = {
     "no case of the study is feasible": "研究中没有可行的算例",
     "the first value of the study is already feasible": "研究的第一个取值已经可行",
     "head": "机头", "tail": "机尾", "yes": "是", "no": "否",
+    # stage 3's details and reasons a check does not apply (afc_studio.evaluate.objectives)
+    "the end of the run": "运行结束",
+    "a jam is a transient, not a duty that repeats": "卡链是一次瞬态过程，而非重复的工况",
+    "the chain never ran at a steady speed": "链条从未以稳态速度运行",
+    "breakdown speed": "临界转速", "overloaded": "过载",
+    "regenerates: the motor is driven by the others as a generator":
+        "再生发电：该电动机被其他驱动拖动，作为发电机运行",
+    "stalled: below its breakdown speed": "失速：低于其临界转速",
+    # a calibration's screening of its targets (afc_studio.calibrate.independence)
+    "refused": "拒绝", "merged": "合并", "no parameter moves it": "没有参数能改变它",
+    "zero by slackness: the chain is slack there, whatever the parameters":
+        "因松弛而为零：无论参数如何，该处链条都是松弛的",
     # figure lettering (afc_studio.report.figures)
     "time [s]": "时间 [s]", "event": "事件", "{drive} motor trips": "{drive}电动机跳闸",
     "jam at {position:g} m ({run} run)": "卡链：{run} {position:g} m 处",
@@ -321,9 +333,23 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
         (re.compile(r"^strand (\w) (.+) kN at element (\d+), t = (.+) s; "
                     r"one strand's breaking force (.+) kN$"),
          "链股 {0!r} {1!r} kN，位于控制体 {2!r}，t = {3!r} s；单股破断力 {4!r} kN"),
-        (re.compile(r"^element (\d+), t = (\S+) s( \(from the end of run-up at (\S+) s\))?$"),
-         "控制体 {0!r}，t = {1!r} s{2}"),
-        (re.compile(r"^ \(from the end of run-up at (\S+) s\)$"), "（自 {0!r} s 起动结束起）"),
+        (re.compile(r"^element (\d+), t = (\S+) s \(from the end of run-up at (\S+) s until (.+)\)$"),
+         "控制体 {0!r}，t = {1!r} s（自 {2!r} s 起动结束起，直至{3}）"),
+        (re.compile(r"^the jam catches the chain at (\S+) s$"), "卡链于 {0!r} s 卡住链条"),
+        (re.compile(r"^the chain stops at (\S+) s$"), "链条于 {0!r} s 停止"),
+        (re.compile(r"^the chain stopped at (\S+) s, before it ran steadily$"),
+         "链条未及稳定运行，已于 {0!r} s 停止"),
+        (re.compile(r"^the run ended at (\S+) s, before the chain ran steadily$"),
+         "链条未及稳定运行，运行已于 {0!r} s 结束"),
+        (re.compile(r"^the run is fed (\S+) t/h, less than the required capacity: it shows its feed, not the "
+                    r"conveyor's capacity$"),
+         "本次运行给料 {0!r} t/h，低于要求运量：它反映的是给料量，而非输送机的运量"),
+        (re.compile(r"^motor speed at the end of the jam; lowest once run up (\S+) r/min$"),
+         "卡链结束时的电机转速；起动后最低 {0!r} r/min"),
+        (re.compile(r"^(\S+) MJ of slip heat from the jam at (\S+) s into (\S+) kg of fill(; .+)?$"),
+         "自 {1!r} s 卡链起，{0!r} MJ 滑差热进入 {2!r} kg 工作液{3}"),
+        (re.compile(r"^the fusible plug would blow at about (\S+) s$"), "易熔塞约在 {0!r} s 熔断"),
+        (re.compile(r"^Not applicable to this run: (.+)\.$"), "不适用于本次运行：{0!l}。"),
         (re.compile(r"^Miner's rule, worst at element (\d+), if the (\S+) s duty repeats$"),
          "Miner 准则，最不利为控制体 {0!r}，按 {1!r} s 工况重复计"),
         (re.compile(r"^> (\S+) kN \(else slack chain\)$"), "> {0!r} kN（否则链条松弛）"),
@@ -338,6 +364,33 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
          "{0!r}：模型偏离目标 {1!r} 个容差"),
         (re.compile(r"^(\S+) = (\S+) sits on its lower bound$"), "{0!r} = {1!r} 位于其下界"),
         (re.compile(r"^(\S+) = (\S+) sits on its upper bound$"), "{0!r} = {1!r} 位于其上界"),
+        (re.compile(r"^(\S+) = (\S+) sits on its lower bound (\S+): a model mismatch, not a fitted "
+                    r"value(; .+)?$"),
+         "{0!r} = {1!r} 位于其下界 {2!r}：这是模型失配，并非拟合值{3}"),
+        (re.compile(r"^(\S+) = (\S+) sits on its upper bound (\S+): a model mismatch, not a fitted "
+                    r"value(; .+)?$"),
+         "{0!r} = {1!r} 位于其上界 {2!r}：这是模型失配，并非拟合值{3}"),
+        (re.compile(r"^the targets want (\S+), so the bound would have to move to it$"),
+         "目标要求 {0!r}，边界须移到该值"),
+        (re.compile(r"^(\S+): not identifiable, no target responds to it$"),
+         "{0!r}：不可辨识，没有目标对它有响应"),
+        (re.compile(r"^not identifiable together \(near-singular Jacobian\): (.+) — the targets fix only a "
+                    r"combination of them$", re.S),
+         "无法分别辨识（雅可比矩阵接近奇异）：{0!r} — 目标只确定了它们的某种组合"),
+        (re.compile(r"^(\d+) independent targets for (\d+) parameters \((-?\d+) degrees of freedom\): "
+                    r"the fit reproduces its targets and proves nothing beyond them$"),
+         "{0!r} 个独立目标对应 {1!r} 个参数（自由度 {2!r}）：拟合只是复现了这些目标，除此之外什么也证明不了"),
+        # a screened target: "F_10 at 200 kN: merged, moves with 'F_10 at 190 kN' …"
+        (re.compile(r"^(.+?): (refused|merged), (.+)$", re.S), "{0!r}：{1}，{2}"),
+        (re.compile(r"^capacity = 3\.6·m_b·v in the model: it repeats the chain speed '(.+)'$"),
+         "模型中运量 = 3.6·m_b·v：它重复了链速“{0!r}”"),
+        (re.compile(r"^equal to '(.+)' by the symmetry of the drives \(the same parts\)$"),
+         "因驱动对称（部件相同）而等于“{0!r}”"),
+        (re.compile(r"^'(.+)' = '(.+)' \+ (\S+) kN while the loop is taut \(its mean tension is the "
+                    r"pretension\): one figure measured twice$"),
+         "链环张紧时“{0!r}” = “{1!r}” + {2!r} kN（其平均张力即预紧力）：同一指标测了两次"),
+        (re.compile(r"^moves with '(.+)' in proportion to every parameter: one figure's worth$"),
+         "随每个参数与“{0!r}”成比例变化：只相当于一个指标"),
         (re.compile(r"^(\S+): not identifiable, its standard error (\S+) exceeds its bound range (\S+)$"),
          "{0!r}：不可辨识，其标准误差 {1!r} 超过其取值范围 {2!r}"),
         (re.compile(r"^feasible edge between (\S+) and (\S+)$"), "可行边界位于 {0!r} 与 {1!r} 之间"),
