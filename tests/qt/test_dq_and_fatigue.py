@@ -65,10 +65,11 @@ def test_capacity_plot_only_for_varying_loading(qtbot, make_window, short_projec
 
 
 def test_fatigue_panel_filled_after_a_run(qtbot, make_window, short_project):
+    """A start is a duty that repeats: its damage, spectrum and the life it gives."""
     window = make_window(short_project)
     panel = window.stage3.fatigue
     assert "No run" in panel.life_label.text()
-    evaluated = run(qtbot, window, "jam-with-couplers")
+    evaluated = run(qtbot, window, "start-pretension-190")
     result = evaluated.result
     assert evaluated.spectrum is not None  # counted on the worker thread
     fatigue = evaluated.summary.fatigue
@@ -77,7 +78,7 @@ def test_fatigue_panel_filled_after_a_run(qtbot, make_window, short_project):
     x, y = panel.damage_curve.getData()
     assert len(x) == result.elements
     damage = np.asarray(fatigue.damage_per_hour_by_element)
-    assert damage.max() > 0  # a jam loads the chain: some volume is damaged
+    assert damage.max() > 0  # a start loads the chain: some volume is damaged
     # So the life is finite: one over the worst volume's damage per hour plus the circulation's.
     life = fatigue.life_hours_min
     assert math.isfinite(life)
@@ -94,6 +95,22 @@ def test_fatigue_panel_filled_after_a_run(qtbot, make_window, short_project):
     rect = panel.histogram.boundingRect()
     assert rect.width() > 0
     assert panel.colour_bar.levels()[1] == max(float(spectrum.counts.max()), 1.0)
+
+
+def test_a_jams_fatigue_life_does_not_apply_and_its_damage_is_shown(qtbot, make_window, short_project):
+    """A jam is a transient that no duty repeats: the panel judges no life, it shows the damage."""
+    window = make_window(short_project)
+    panel = window.stage3.fatigue
+    evaluated = run(qtbot, window, "jam-with-couplers")
+    check = next(c for c in evaluated.checks if c.name == "Chain fatigue life")
+    assert not check.applicable
+    text = panel.life_label.text()
+    assert "does not apply to this run" in text and check.detail in text
+    assert "of this duty" not in text and "objective" not in text
+    critical = evaluated.summary.fatigue.life_critical_element
+    assert f"control volume {critical} of {evaluated.result.elements}" in text
+    assert panel.critical_line.value() == critical
+    assert panel.histogram.image is not None and panel.histogram.image.sum() > 0
 
 
 def test_dq_choice_shows_the_estimate_and_the_override_is_undoable(qtbot, make_window, short_project):

@@ -78,8 +78,11 @@ def test_run_shows_live_data_then_evaluation(qtbot, make_window, type_text, shor
         "Head load share", "Maximum tension safety factor", "Minimum tension while running",
         "Time to steady state", "Chain fatigue life",
     ]
+    # A check that does not apply to the run (the lowest tension of a 12 s run whose chain is still
+    # running up) is n/a, not passed.
     assert [table.item(r, 4).text() for r in range(table.rowCount())] == [
-        "PASS" if check.passed else "FAIL" for check in window.stage3.checks]
+        "n/a" if not check.applicable else "PASS" if check.passed else "FAIL"
+        for check in window.stage3.checks]
     assert window.stage_states() == [DONE, DONE, DONE]
     type_text(window, "scenarios[1].pretension_kN", "200")
     assert window.stage_states()[1:] == [OUT_OF_DATE, OUT_OF_DATE]
