@@ -5553,8 +5553,8 @@ Recover them?</source>
       <translation>设计系数 μ0 和 μx 有意取得保守：按磨损、脏污、弯曲的溜槽并留有起动余量来确定驱动。仿真采用链条在溜槽上的等效滑动摩擦（阶段 2），因此所需功率较小；该比值表示设计高估运行阻力的程度。两个阶段都计入弯曲工作面的弯曲摩擦 μ·α·T，但所用长度不同：设计按输送长度，仿真按链轮中心距（链条位于溜槽内的长度）。</translation>
     </message>
     <message>
-      <source>Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:.3f} m/s, the mean chain speed of the project's drives at rated motor speed (the target {target:g} m/s only sizes the design)</source>
-      <translation>Q = 3.6 m_b V，物料线质量 {mass:.1f} kg/m，链速 {speed:.3f} m/s，即项目各驱动在电机额定转速下的平均链速（目标链速 {target:g} m/s 仅用于设计计算）</translation>
+      <source>Q = 3.6 m_b V with {mass:.1f} kg/m at {speed:.3f} m/s, the mean chain speed of the project's drives running with its friction (the target {target:g} m/s only sizes the design)</source>
+      <translation>Q = 3.6 m_b V，{mass:.1f} kg/m，{speed:.3f} m/s：项目各驱动在其自身摩擦下运行的平均链速（目标 {target:g} m/s 仅用于设计选型）</translation>
     </message>
     <message>
       <source>no-load chain speeds (synchronous motor speed, ratio, pitch radius): {speeds}</source>
@@ -5605,8 +5605,8 @@ Recover them?</source>
       <translation>{motor}：装机 {installed:g} kW，需求 {demand:.0f} kW</translation>
     </message>
     <message>
-      <source>{rpm:g} r/min, ratio {ratio:.2f}, pitch radius {radius:g} m</source>
-      <translation>{rpm:g} r/min，传动比 {ratio:.2f}，节圆半径 {radius:g} m</translation>
+      <source>running with the project's friction: motor {rpm:.0f} r/min, coupler slip {slip:.1f} %, ratio {ratio:.2f}, pitch radius {radius:g} m</source>
+      <translation>在项目摩擦下运行：电机 {rpm:.0f} r/min，耦合器滑差 {slip:.1f} %，传动比 {ratio:.2f}，节圆半径 {radius:g} m</translation>
     </message>
     <message>
       <source>{motor}: {installed:g} kW for {need:.0f} kW needed ({margin:g} × {demand:.0f} kW demanded)</source>
