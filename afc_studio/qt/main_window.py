@@ -9,7 +9,15 @@ from typing import TYPE_CHECKING
 
 from PySide6.QtCore import Qt, QTimer, Signal
 from PySide6.QtGui import QAction, QCloseEvent, QGuiApplication, QIcon
-from PySide6.QtWidgets import QMainWindow, QSplitter, QStackedWidget, QTabWidget
+from PySide6.QtWidgets import (
+    QFrame,
+    QMainWindow,
+    QScrollArea,
+    QSizePolicy,
+    QSplitter,
+    QStackedWidget,
+    QTabWidget,
+)
 
 from afc_studio import paths
 from afc_studio.project.io import load_project
@@ -87,11 +95,20 @@ class MainWindow(QMainWindow):
         self.pages = QStackedWidget()
         for page in (self.stage1, self.stage2, self.stage3, self.study_page):
             self.pages.addWidget(page)
+        self.pages.currentChanged.connect(self._size_pages)
+        self._size_pages(self.pages.currentIndex())
+        # The pages scroll where the window is smaller than the page shown (a laptop's
+        # 1366×768 screen), so the window's minimum is not the largest page's.
+        page_scroll = QScrollArea()
+        page_scroll.setObjectName("pageScroll")
+        page_scroll.setWidgetResizable(True)
+        page_scroll.setFrameShape(QFrame.Shape.NoFrame)
+        page_scroll.setWidget(self.pages)
         self.navigator = StageNavigator()
         self.navigator.currentRowChanged.connect(self.pages.setCurrentIndex)
         splitter = QSplitter(Qt.Orientation.Horizontal)
         splitter.addWidget(self.navigator)
-        splitter.addWidget(self.pages)
+        splitter.addWidget(page_scroll)
         splitter.setStretchFactor(1, 1)
         splitter.setSizes([210, 1390])
         self.setCentralWidget(splitter)
@@ -110,6 +127,13 @@ class MainWindow(QMainWindow):
         self.navigator.setCurrentRow(0)
         self.update_states()
         self.update_title()
+
+    def _size_pages(self, current: int) -> None:
+        """Only the page shown sizes the stack (the others' size policy is Ignored): the page
+        scroll area then scrolls as far as that page needs, not as the largest page would."""
+        for index in range(self.pages.count()):
+            policy = QSizePolicy.Policy.Preferred if index == current else QSizePolicy.Policy.Ignored
+            self.pages.widget(index).setSizePolicy(policy, policy)
 
     def _drive_tab_index(self) -> int | None:
         """The drive shown inside stage 2's Drives tab (a layout of many drives), else None."""
