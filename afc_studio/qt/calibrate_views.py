@@ -15,8 +15,10 @@ from pydantic import ValidationError
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
 from PySide6.QtWidgets import (
     QAbstractItemView,
+    QFrame,
     QHeaderView,
     QLabel,
+    QScrollArea,
     QSplitter,
     QTableWidget,
     QTableWidgetItem,
@@ -306,8 +308,15 @@ class ResultView:
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(QLabel(QCoreApplication.translate("calibrate", "<b>Result</b>")))
         layout.addWidget(self.summary)
-        layout.addWidget(tabs, 1)
-        layout.addWidget(self.warnings)
+        layout.addWidget(tabs, 2)
+        # A long list of warnings scrolls under the tables rather than running off a laptop's
+        # screen; the area is hidden while there are none.
+        self.warnings_area = QScrollArea()
+        self.warnings_area.setWidgetResizable(True)
+        self.warnings_area.setFrameShape(QFrame.Shape.NoFrame)
+        self.warnings_area.setWidget(self.warnings)
+        self.warnings_area.hide()
+        layout.addWidget(self.warnings_area, 1)
         self._build_plots()
 
     def _build_plots(self) -> None:
@@ -410,6 +419,7 @@ class ResultView:
         if result is None:
             self.summary.setText(QCoreApplication.translate("calibrate", "No result yet."))
             self.warnings.setText("")
+            self.warnings_area.hide()
             return
         self.summary.setText(
             QCoreApplication.translate(
@@ -439,6 +449,7 @@ class ResultView:
                 for w in result.warnings
             )
         )
+        self.warnings_area.setVisible(bool(result.warnings))
 
     def _fill_fitted(self, result: CalibrationResult) -> None:
         for p in result.parameters:

@@ -246,8 +246,9 @@ class DriveLayoutEditor(QGroupBox):
         row.addWidget(self.apply_proposal_button)
         return row
 
-    def _top_row(self) -> QHBoxLayout:
-        """The layout choice, the drives' names and the equal-power button."""
+    def _top_row(self) -> QVBoxLayout:
+        """The layout choice and the drives' names, the equal-power button under them (two
+        lines, so the editor fits the narrow column of a laptop's screen)."""
         self.choice = QComboBox()
         self.choice.setObjectName("driveLayout")
         for heads, tails in LAYOUTS:
@@ -261,11 +262,16 @@ class DriveLayoutEditor(QGroupBox):
             "Set the power ratio K to the drives at the head / the drives at the tail and share "
             "each end equally, so every drive takes the same power (one motor type on the face)"))
         self.equal_button.clicked.connect(self.equal_drives)
-        top = QHBoxLayout()
-        top.addWidget(QLabel(self.tr("Drives at the head + at the tail")))
-        top.addWidget(self.choice)
-        top.addWidget(self.names, 1)
-        top.addWidget(self.equal_button)
+        choice = QHBoxLayout()
+        choice.addWidget(QLabel(self.tr("Drives at the head + at the tail")))
+        choice.addWidget(self.choice)
+        choice.addWidget(self.names, 1)
+        equal = QHBoxLayout()
+        equal.addWidget(self.equal_button)
+        equal.addStretch(1)
+        top = QVBoxLayout()
+        top.addLayout(choice)
+        top.addLayout(equal)
         return top
 
     def _choice_text(self, heads: int, tails: int) -> str:
