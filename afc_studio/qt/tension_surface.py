@@ -72,7 +72,7 @@ class TensionSurfacePanel(QGroupBox):
             self.tr("Chain tension over time and place"), self.tr("Place along the loop from the head"),
             "m", self.tr("Time"), "s", legend_columns=3,
         )
-        self.map_plot.setMinimumHeight(260)
+        self.map_plot.setMinimumHeight(180)  # stage 3 whole in a 1600×1000 window
         self.image = pg.ImageItem(axisOrder="col-major")  # image[x = time bin, y = place]
         self.map_plot.addItem(self.image)
         self.colour_bar = pg.ColorBarItem(values=(0.0, 1.0), width=14, colorMap=COLOURS["tension"],
@@ -93,7 +93,7 @@ class TensionSurfacePanel(QGroupBox):
             self.map_plot.addItem(item)
 
         self.strip = make_plot(self.tr("Tail tensioner"), self.tr("Extension"), "mm", self.tr("Time"), "s")
-        self.strip.setMinimumHeight(150)
+        self.strip.setMinimumHeight(110)
         self.strip.setXLink(self.map_plot)
         self.strip_curve = add_curve(self.strip, self.tr("cylinder extension"), 1)
 
