@@ -181,6 +181,7 @@ class DriveLayoutEditor(QGroupBox):
         self._catalog = catalog
         self._records: dict[str, list[Any]] = {}
         self.design: Any = None
+        self._proposal()
         top = self._top_row()
         self._drive_table()
         rule = QLabel(self.tr(END_RULE))
@@ -196,7 +197,7 @@ class DriveLayoutEditor(QGroupBox):
             ("return_sprocket",), model.Sprocket)
         layout = QVBoxLayout(self)
         layout.addLayout(top)
-        layout.addLayout(self._proposal_row())
+        layout.addWidget(self.proposal_text)
         layout.addWidget(self.table)
         layout.addWidget(rule)
         layout.addWidget(self.message)
@@ -224,7 +225,7 @@ class DriveLayoutEditor(QGroupBox):
         self.table.setSizeAdjustPolicy(QAbstractScrollArea.SizeAdjustPolicy.AdjustToContents)
         self.table.itemChanged.connect(self._on_share_edited)
 
-    def _proposal_row(self) -> QHBoxLayout:
+    def _proposal(self) -> None:
         """The layout the design's power calls for, and the button applying it."""
         self.proposal: Any = None
         self.proposal_text = QLabel()
@@ -241,14 +242,11 @@ class DriveLayoutEditor(QGroupBox):
         self._proposal_timer.setSingleShot(True)
         self._proposal_timer.setInterval(300)
         self._proposal_timer.timeout.connect(self.update_proposal)
-        row = QHBoxLayout()
-        row.addWidget(self.proposal_text, 1)
-        row.addWidget(self.apply_proposal_button)
-        return row
 
     def _top_row(self) -> QVBoxLayout:
-        """The layout choice and the drives' names, the equal-power button under them (two
-        lines, so the editor fits the narrow column of a laptop's screen)."""
+        """The layout choice and the drives' names, the equal-power and proposal buttons under
+        them (two lines, so the editor fits the narrow column of a laptop's screen; the proposal's
+        text then has a line of its own, whole)."""
         self.choice = QComboBox()
         self.choice.setObjectName("driveLayout")
         for heads, tails in LAYOUTS:
@@ -268,6 +266,7 @@ class DriveLayoutEditor(QGroupBox):
         choice.addWidget(self.names, 1)
         equal = QHBoxLayout()
         equal.addWidget(self.equal_button)
+        equal.addWidget(self.apply_proposal_button)
         equal.addStretch(1)
         top = QVBoxLayout()
         top.addLayout(choice)
