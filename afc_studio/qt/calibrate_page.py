@@ -15,12 +15,13 @@ from __future__ import annotations
 
 import queue
 import threading
-from collections.abc import Generator
+from collections.abc import Callable, Generator
 from pathlib import Path
 from typing import Any
 
 from pydantic import ValidationError
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
+from PySide6.QtGui import QKeySequence
 from PySide6.QtWidgets import (
     QComboBox,
     QGridLayout,
@@ -55,6 +56,7 @@ STATUS_TEXT = {
     "failed": QT_TRANSLATE_NOOP("CalibratePage", "Not converged: the best point found is kept"),
 }
 POLL_S = 0.05  # how often the task looks for a cancel while the fit computes
+StatusText = Callable[["CalibratePage"], str]  # the status line, said by a page (in its language)
 
 
 def fit_task(
@@ -114,6 +116,10 @@ class CalibratePage(QWidget):
         self.chosen_files: set[Path] = set()  # measured files the user picked in a dialog
         self.fit: Fit | None = None
         self._ran: Calibration | None = None  # the calibration of self.fit
+        self._iterations: list[Iteration] = []  # of the fit shown (or running)
+        self._shown: CalibrationResult | None = None  # the result in the tables and plots
+        self._applied: Project | None = None  # the project the fitted values were applied to
+        self._status: StatusText = lambda page: page.tr("Add parameters and targets, then Run.")
         self.parameters = ParameterTable(self.document)
         self.targets = TargetTable(lambda: self.document.project.drive_names)
         self.result = ResultView(lambda: self.document.project.drive_names)
@@ -125,11 +131,17 @@ class CalibratePage(QWidget):
         layout = QVBoxLayout(self)
         layout.addLayout(self._header())
         layout.addWidget(splitter, 1)
-        self.runner.yielded.connect(self._on_iteration)
-        self.runner.finished.connect(self._on_end)
-        self.runner.cancelled.connect(self._on_end)
-        self.runner.failed.connect(self._on_failed)
+        self._connect_runner()
         self.document.changed.connect(self._on_document_changed)
+        self.document.loaded.connect(self._on_loaded)
+        # Ctrl+Z and its kin in this window too: the edits are the project's (Edit ▸ Undo).
+        for action in (self.document.undo_stack.createUndoAction(self, self.tr("Undo")),
+                       self.document.undo_stack.createRedoAction(self, self.tr("Redo"))):
+            action.setShortcutContext(Qt.ShortcutContext.WidgetWithChildrenShortcut)
+            self.addAction(action)
+        self.undo_action, self.redo_action = self.actions()
+        self.undo_action.setShortcut(QKeySequence.StandardKey.Undo)
+        self.redo_action.setShortcut(QKeySequence.StandardKey.Redo)
         self._refresh_choices()
         if self.document.project.calibrations:
             self.open_calibration(self.document.project.calibrations[0].name)
@@ -206,7 +218,7 @@ class CalibratePage(QWidget):
         self.save_button.setToolTip(
             self.tr("Keep this calibration (and its last result) in the project file"))
         self.save_button.clicked.connect(self.save_calibration)
-        self.status = QLabel(self.tr("Add parameters and targets, then Run."))
+        self.status = QLabel(self._status(self))
         self.status.setObjectName("calibrateStatus")
         self.status.setWordWrap(True)
         bar = QGridLayout()
@@ -230,8 +242,35 @@ class CalibratePage(QWidget):
         return column
 
     # -- the calibration being edited ----------------------------------------------------
+    def _connect_runner(self) -> None:
+        self.runner.yielded.connect(self._on_iteration)
+        self.runner.finished.connect(self._on_end)
+        self.runner.cancelled.connect(self._on_end)
+        self.runner.failed.connect(self._on_failed)
+
+    def _say(self, text: StatusText) -> None:
+        """The status line, kept as ``text(page)`` so a page in another language says it again."""
+        self._status = text
+        self.status.setText(text(self))
+
     def _on_document_changed(self, _path: object) -> None:
         self._refresh_choices()
+        if self._applied is not None and self.document.project != self._applied:
+            self._applied = None
+            self._say(lambda page: page.tr("The project changed since the fitted values were applied."))
+
+    def _on_loaded(self) -> None:
+        """Another project (File ▸ New, Open): its first calibration, or an empty one; the
+        fit of the previous project stopped and forgotten."""
+        self.runner.cancel()
+        self.chosen_files.clear()
+        self._applied = None
+        self._refresh_choices()
+        if self.document.project.calibrations:
+            self.open_calibration(self.document.project.calibrations[0].name)
+        else:
+            self.new_calibration()
+        self._say(lambda page: page.tr("Add parameters and targets, then Run."))
 
     def _refresh_choices(self) -> None:
         current = self.choice.currentText()
@@ -263,7 +302,8 @@ class CalibratePage(QWidget):
         self.parameters.set_parameters(parameters)
         self.targets.set_targets(targets)
         self.iterations.setRowCount(0)
-        self.fit, self._ran = None, None
+        self.result.clear_costs()  # of a fit on another calibration, or another project's
+        self.fit, self._ran, self._iterations, self._shown = None, None, [], result
         self.apply_button.setEnabled(False)
         self.result.show_result(result, self.parameters.parameters)
 
@@ -286,7 +326,7 @@ class CalibratePage(QWidget):
         try:
             self.parameters.add(default_parameter(self.document.project, path))
         except ValueError as exc:
-            self.status.setText(str(exc))
+            self._say(lambda _page, message=str(exc): message)
 
     def pick_target(self) -> None:
         dialog = TargetDialog(self.document.project, self)
@@ -308,43 +348,47 @@ class CalibratePage(QWidget):
         try:
             calibration = self.calibration()
         except ValueError as exc:
-            self.status.setText(self.tr("Cannot run: {message}").format(message=exc))
+            self._say(lambda page, message=str(exc): page.tr("Cannot run: {message}").format(message=message))
             return
         path = self.document.path
-        self._ran, self.fit = calibration, None
+        self._ran, self.fit, self._iterations, self._shown = calibration, None, [], None
         self.iterations.setRowCount(0)
         self.iterations.setColumnCount(4 + len(calibration.parameters))
         self.result.start(calibration)
         self.run_button.setEnabled(False)
         self.cancel_button.setEnabled(True)
         self.apply_button.setEnabled(False)
-        self.status.setText(self.tr("Fitting: each iteration runs every scenario the targets name…"))
+        self._say(lambda page: page.tr("Fitting: each iteration runs every scenario the targets name…"))
         self.runner.start(fit_task, self.document.project, calibration,
                           path.parent if path else Path.cwd(), self.max_iterations.value(),
                           tuple(self.chosen_files))
 
     def _on_iteration(self, it: Iteration) -> None:
+        self._iterations.append(it)
         self.result.add_iteration(self.iterations, it, self.parameters.parameters)
-        text = self.tr("Iteration {i}: cost {cost:.4g} after {runs} engine runs, {t:.0f} s")
-        self.status.setText(text.format(i=it.iteration, cost=it.cost, runs=it.runs, t=it.wall_time_s))
+        self._say(lambda page: page.tr("Iteration {i}: cost {cost:.4g} after {runs} engine runs, {t:.0f} s")
+                  .format(i=it.iteration, cost=it.cost, runs=it.runs, t=it.wall_time_s))
 
     def _on_end(self, fit: Fit | None) -> None:
         self.run_button.setEnabled(True)
         self.cancel_button.setEnabled(False)
         self.fit = fit
         if fit is not None:
-            r = fit.result
-            self.result.show_result(r, self._ran.parameters if self._ran else [])
-            self.apply_button.setEnabled(True)
-            done = self.tr("{what}: cost {cost:.4g}, {runs} engine runs, {t:.0f} s.")
-            what = QCoreApplication.translate("CalibratePage", STATUS_TEXT[r.status])
-            self.status.setText(done.format(what=what, cost=r.cost, runs=r.runs, t=r.wall_time_s))
+            self._show_fit(fit)
+            self._say(lambda page: page.tr("{what}: cost {cost:.4g}, {runs} engine runs, {t:.0f} s.").format(
+                what=QCoreApplication.translate("CalibratePage", STATUS_TEXT[fit.result.status]),
+                cost=fit.result.cost, runs=fit.result.runs, t=fit.result.wall_time_s))
         self.fit_ended.emit(fit)
+
+    def _show_fit(self, fit: Fit) -> None:
+        self._shown = fit.result
+        self.result.show_result(fit.result, self._ran.parameters if self._ran else [])
+        self.apply_button.setEnabled(True)
 
     def _on_failed(self, message: str) -> None:
         self.run_button.setEnabled(True)
         self.cancel_button.setEnabled(False)
-        self.status.setText(self.tr("The fit failed: {message}").format(message=message))
+        self._say(lambda page: page.tr("The fit failed: {message}").format(message=message))
         self.fit_ended.emit(None)
 
     # -- into the project ---------------------------------------------------------------
@@ -356,7 +400,7 @@ class CalibratePage(QWidget):
         try:
             project = apply_values(self.document.project, self._ran.parameters, values)
         except ValueError as exc:
-            self.status.setText(str(exc))
+            self._say(lambda _page, message=str(exc): message)
             return
         kept = self._ran.model_copy(update={"last_result": self.fit.result,
                                             "parameters": rebase(self._ran.parameters, values)})
@@ -365,14 +409,15 @@ class CalibratePage(QWidget):
         project.notes = f"{project.notes.rstrip()}\n\n{entry}" if project.notes.strip() else entry
         self.document.replace(project, self.tr("Apply calibration {name}").format(name=kept.name))
         self.open_calibration(kept.name)
-        self.status.setText(self.tr("The fitted values are in the project (Edit ▸ Undo takes them back)."))
+        self._applied = self.document.project
+        self._say(lambda page: page.tr("The fitted values are in the project (Edit ▸ Undo takes them back)."))
 
     def save_calibration(self) -> None:
         """Keep the page's calibration (with the result of its last run) in the project."""
         try:
             calibration = self.calibration()
         except ValueError as exc:
-            self.status.setText(self.tr("Cannot save: {message}").format(message=exc))
+            self._say(lambda page, message=str(exc): page.tr("Cannot save: {message}").format(message=message))
             return
         if self.fit is not None and self._ran is not None and self._ran.parameters == calibration.parameters:
             calibration = calibration.model_copy(update={"last_result": self.fit.result})
@@ -380,11 +425,59 @@ class CalibratePage(QWidget):
         project.calibrations = _with(project.calibrations, calibration)
         self.document.replace(project, self.tr("Save calibration {name}").format(name=calibration.name))
         self.choice.setCurrentText(calibration.name)
-        kept = self.tr("Calibration {name} is kept in the project.")
-        self.status.setText(kept.format(name=calibration.name))
+        name = calibration.name
+        self._say(lambda page: page.tr("Calibration {name} is kept in the project.").format(name=name))
 
     def shutdown(self) -> None:
         self.runner.shutdown()
+
+    # -- in another language -------------------------------------------------------------
+    def kept(self) -> dict[str, Any]:
+        """What the page shows and has not saved, for a page built in another language
+        (:meth:`restore`); a fit under way goes with it (this page lets go of its runner)."""
+        state = {
+            "choice": self.choice.currentText(), "name": self.name.text(),
+            "description": self.description.text(), "parameters": list(self.parameters.parameters),
+            "targets": list(self.targets.targets), "fit": self.fit, "ran": self._ran,
+            "iterations": list(self._iterations), "shown": self._shown, "applied": self._applied,
+            "status": self._status, "chosen": set(self.chosen_files),
+            "max_iterations": self.max_iterations.value(), "runner": None,
+        }
+        if self.runner.running:
+            for signal in (self.runner.yielded, self.runner.finished, self.runner.cancelled,
+                           self.runner.failed):
+                signal.disconnect()
+            state["runner"], self.runner = self.runner, TaskRunner("calibrate", self)
+        return state
+
+    def restore(self, state: dict[str, Any]) -> None:
+        """Show what :meth:`kept` took from the page this one replaces."""
+        self.chosen_files = state["chosen"]
+        self.max_iterations.setValue(state["max_iterations"])
+        self._show_definition(state["name"], state["description"], state["parameters"], state["targets"],
+                              state["shown"])
+        self.description.setText(state["description"])
+        if state["choice"]:
+            self.choice.setCurrentText(state["choice"])
+        ran = self._ran = state["ran"]
+        if ran is not None:
+            self.iterations.setColumnCount(4 + len(ran.parameters))
+            self.result.start(ran)
+            self.result.show_result(state["shown"], ran.parameters)
+            for it in state["iterations"]:
+                self._on_iteration(it)
+        if state["fit"] is not None:
+            self.fit = state["fit"]
+            self._show_fit(self.fit)
+        self._applied = state["applied"]
+        if state["runner"] is not None:
+            self.runner.deleteLater()
+            self.runner = state["runner"]
+            self.runner.setParent(self)
+            self._connect_runner()
+            self.run_button.setEnabled(False)
+            self.cancel_button.setEnabled(True)
+        self._say(state["status"])
 
 
 def _with(calibrations: list[Calibration], calibration: Calibration) -> list[Calibration]:

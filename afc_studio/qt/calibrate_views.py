@@ -375,9 +375,13 @@ class ResultView:
 
     def start(self, calibration: Calibration) -> None:
         """A fit of ``calibration`` starts: the plots and tables empty."""
+        self.clear_costs()
+        self.show_result(None, list(calibration.parameters))
+
+    def clear_costs(self) -> None:
+        """No iteration drawn in the cost plot."""
         self._costs = []
         self.cost_curve.setData([], [])
-        self.show_result(None, list(calibration.parameters))
 
     def add_iteration(self, table: QTableWidget, it: Iteration, parameters: list[Parameter]) -> None:
         """A row of the iterations table and a point of the cost plot."""

@@ -80,13 +80,16 @@ class ProjectDocument(QObject):
     """The project being edited, its file, its undo history and its unfinished inputs.
 
     ``changed(path)`` follows every change of the project: ``path`` is the edited field, or
-    None when the whole document changed (open, new, multi-part edits, undo of those).
+    None when the whole document changed (open, new, multi-part edits, undo of those);
+    ``loaded()`` comes first when another project was opened, begun or recovered (its views
+    forget what they showed of the previous one).
     """
 
     changed = Signal(object)
     dirty_changed = Signal(bool)
     file_changed = Signal(object)
     validity_changed = Signal(bool)
+    loaded = Signal()
 
     def __init__(self, project: Project, path: Path | None = None, parent: QObject | None = None) -> None:
         super().__init__(parent)
@@ -161,6 +164,7 @@ class ProjectDocument(QObject):
         self._project = project
         self._set_path(path)
         self.validity_changed.emit(True)
+        self.loaded.emit()
         self.changed.emit(None)
         self.dirty_changed.emit(False)
 

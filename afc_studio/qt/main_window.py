@@ -141,13 +141,15 @@ class MainWindow(QMainWindow):
         return None if inner is None else inner.currentIndex()
 
     def retranslate_ui(self) -> bool:
-        """Show the window in the newly installed language; False if that waits for the run
-        in progress to end (it is not interrupted).
+        """Show the window in the newly installed language; False if that waits for stage 2's
+        simulation in progress to end (it is not interrupted).
 
         Every text is set when a widget is built (forms come from the model's metadata), so the
         views are built again rather than each re-labelled; the session (document, undo
-        history, runs, stage baselines) stays as it is."""
-        if self.controller.running or self.study_page.running:
+        history, runs, stage baselines) stays as it is, and what the views hold that is not
+        in it goes across: a study under way goes on in the new Studies page, the Calibrate
+        window is built again with its unsaved calibration, its result and a fit under way."""
+        if self.controller.running:
             self._language_pending = True
             return False
         self._language_pending = False
@@ -157,7 +159,7 @@ class MainWindow(QMainWindow):
         study = self.study_page.kept()
         self.session.release_views()
         self.tools.close_catalog_window()
-        self.close_calibrate()
+        self._rebuild_calibrate()
         # Out of the window at once (findChild must not meet them), deleted when idle; the new
         # menu bar replaces and deletes the old menus.
         self.takeCentralWidget().deleteLater()
@@ -196,14 +198,12 @@ class MainWindow(QMainWindow):
     def _on_run_ended(self, _run: EvaluatedRun | None) -> None:
         self.statusBar().showMessage(self.stage2.status.text(), 8000)
         self.update_states()
-        if self._language_pending and not self.study_page.running:
+        if self._language_pending:
             # After the other handlers of this run's end: the views are rebuilt.
             QTimer.singleShot(0, self.retranslate_ui)
 
     def _on_study_ended(self, text: str) -> None:
         self.statusBar().showMessage(text, 8000)
-        if self._language_pending and not self.controller.running:
-            QTimer.singleShot(0, self.retranslate_ui)
 
     # -- reports (the window's signals and state of the report being written) -------------
     def export_report(self) -> None:
@@ -238,13 +238,32 @@ class MainWindow(QMainWindow):
                 return
             self.session.measured.set(measured)
 
+    def _rebuild_calibrate(self) -> None:
+        """The Calibrate window in the installed language, where and as it was, showing what
+        the one it replaces showed (nothing of it saved or lost)."""
+        old = self.calibrate_page
+        if old is None:
+            return
+        state, geometry, visible = old.kept(), old.geometry(), old.isVisible()
+        self.calibrate_page = None
+        self.close_calibrate_page(old)
+        page = self.calibrate_page = CalibratePage(self.session, self)
+        page.setWindowFlag(Qt.WindowType.Window)
+        page.restore(state)
+        page.setGeometry(geometry)
+        page.setVisible(visible)
+
     def close_calibrate(self) -> None:
-        """Close the Calibrate page (its fit stopped): the views are rebuilt or the window closes."""
+        """Close the Calibrate page (its fit stopped): the window closes."""
         if self.calibrate_page is not None:
-            self.calibrate_page.shutdown()
-            self.calibrate_page.close()
-            self.calibrate_page.deleteLater()
+            self.close_calibrate_page(self.calibrate_page)
             self.calibrate_page = None
+
+    @staticmethod
+    def close_calibrate_page(page: CalibratePage) -> None:
+        page.shutdown()
+        page.close()
+        page.deleteLater()
 
     # -- closing -------------------------------------------------------------------------
     def closeEvent(self, event: QCloseEvent) -> None:

@@ -487,8 +487,7 @@ class Stage3Page(QWidget):
                 if not self.runs
                 else self.tr("Choose a run.")
             )
-            self.env_max.setData([], [])
-            self.env_min.setData([], [])
+            self._clear_envelope()
             self.fatigue.show_result(None, self.document.project.objectives.min_fatigue_life_h)
             self.surface.show_result(None)
             return
@@ -499,6 +498,8 @@ class Stage3Page(QWidget):
             self.headline.setText(self.tr("This run cannot be evaluated: {error}").format(error=run.error))
             self.headline.setStyleSheet("color: #c62828;")
             self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
+            self._clear_envelope()
+            self.surface.show_result(None)
             return
         self.checks = run.checks
         failed = [self.check_text(c.name) for c in self.checks if not c.passed]
@@ -554,6 +555,12 @@ class Stage3Page(QWidget):
                 self.table.setItem(row, col, item)
         self.table.resizeRowsToContents()
 
+    def _clear_envelope(self) -> None:
+        """No run shown: no envelope, and no allowed tension of a project it was drawn for."""
+        self.env_max.setData([], [])
+        self.env_min.setData([], [])
+        self.allowed_line.hide()
+
     def _show_envelope(self, run: EvaluatedRun) -> None:
         """Maximum and minimum tension of each volume, and the tension the objectives allow:
         from the run's summary (the history is not read on this thread: 70 ms at n = 2000)."""
@@ -570,6 +577,7 @@ class Stage3Page(QWidget):
         self.env_min.setData(volumes, bottom)
         factor = self.document.project.objectives.min_safety_factor
         self.allowed_line.setPos(self.document.project.chain.breaking_force_kN / factor)
+        self.allowed_line.show()
         self.allowed_line.label.setFormat(
             self.tr("breaking force / {factor} = ").format(factor=f"{factor:g}") + "{value:.0f} kN"
         )

@@ -149,10 +149,7 @@ class StudyPage(QWidget):
         self._build()
         self.studies.current_changed.connect(self._on_study_chosen)
         self.document.changed.connect(self._on_document_changed)
-        self.runner.yielded.connect(self._on_case)
-        self.runner.finished.connect(self._on_finished)
-        self.runner.failed.connect(self._on_failed)
-        self.runner.cancelled.connect(self._on_finished)
+        self._connect_runner()
         session.runs_changed.connect(self._on_run_added)
         self._on_study_chosen(self.studies.current)
 
@@ -174,16 +171,38 @@ class StudyPage(QWidget):
         return DONE if study_basis(self.document.project, self._basis["study_name"]) == self._basis \
             else OUT_OF_DATE
 
-    def kept(self) -> tuple[int, StudyRun | None, list[CaseResult], dict[str, Any] | None]:
-        """What a rebuilt page (another language) takes over: the study shown, its last run."""
-        return self.studies.current, self.run, self.results, self._basis
+    def _connect_runner(self) -> None:
+        self.runner.yielded.connect(self._on_case)
+        self.runner.finished.connect(self._on_finished)
+        self.runner.failed.connect(self._on_failed)
+        self.runner.cancelled.connect(self._on_finished)
+
+    def kept(self) -> tuple[int, StudyRun | None, list[CaseResult], dict[str, Any] | None, TaskRunner | None]:
+        """What a rebuilt page (another language) takes over: the study shown, its last run,
+        and the runner of a study under way (this page lets go of it: the study goes on)."""
+        runner = None
+        if self.runner.running:
+            for signal in (self.runner.yielded, self.runner.finished, self.runner.failed,
+                           self.runner.cancelled):
+                signal.disconnect()
+            runner, self.runner = self.runner, TaskRunner("study", self)
+        return self.studies.current, self.run, self.results, self._basis, runner
 
     def restore(
-        self, row: int, run: StudyRun | None, results: list[CaseResult], basis: dict[str, Any] | None
+        self, row: int, run: StudyRun | None, results: list[CaseResult], basis: dict[str, Any] | None,
+        runner: TaskRunner | None = None,
     ) -> None:
         self.run, self.results, self._basis = run, results, basis
+        if runner is not None:
+            self.runner.deleteLater()
+            self.runner = runner
+            runner.setParent(self)
+            self._connect_runner()
         self.studies.list.setCurrentRow(row)
         self._on_study_chosen(self.studies.current)
+        if self.running and run is not None:  # the cases so far, and the progress
+            self._show_results(run.study)
+            self._show_progress(run)
 
     # -- building ----------------------------------------------------------------------
     def _build(self) -> None:

@@ -139,6 +139,7 @@ class TensionSurfacePanel(QGroupBox):
             self.jam_mark.setData([], [])
             self.jam_line.hide()
             self.tail_line.hide()
+            self.map_plot.getPlotItem().setTitle(None)  # not the run drawn before
             self.note.setText(self.tr("No run evaluated yet."))
             return
         label, signal, bar = CHOICES[self.choice.currentIndex()]
