@@ -56,7 +56,7 @@ STATUS_TEXT = {
     "failed": QT_TRANSLATE_NOOP("CalibratePage", "Not converged: the best point found is kept"),
 }
 POLL_S = 0.05  # how often the task looks for a cancel while the fit computes
-StatusText = Callable[["CalibratePage"], str]  # the status line, said by a page (in its language)
+StatusText = Callable[[], str]  # the status line, in the language installed when it is called
 
 
 def fit_task(
@@ -119,7 +119,8 @@ class CalibratePage(QWidget):
         self._iterations: list[Iteration] = []  # of the fit shown (or running)
         self._shown: CalibrationResult | None = None  # the result in the tables and plots
         self._applied: Project | None = None  # the project the fitted values were applied to
-        self._status: StatusText = lambda page: page.tr("Add parameters and targets, then Run.")
+        self._status: StatusText = lambda: QCoreApplication.translate(
+            "CalibratePage", "Add parameters and targets, then Run.")
         self.parameters = ParameterTable(self.document)
         self.targets = TargetTable(lambda: self.document.project.drive_names)
         self.result = ResultView(lambda: self.document.project.drive_names)
@@ -218,7 +219,7 @@ class CalibratePage(QWidget):
         self.save_button.setToolTip(
             self.tr("Keep this calibration (and its last result) in the project file"))
         self.save_button.clicked.connect(self.save_calibration)
-        self.status = QLabel(self._status(self))
+        self.status = QLabel(self._status())
         self.status.setObjectName("calibrateStatus")
         self.status.setWordWrap(True)
         bar = QGridLayout()
@@ -249,15 +250,16 @@ class CalibratePage(QWidget):
         self.runner.failed.connect(self._on_failed)
 
     def _say(self, text: StatusText) -> None:
-        """The status line, kept as ``text(page)`` so a page in another language says it again."""
+        """The status line, kept as ``text()`` so a page in another language says it again."""
         self._status = text
-        self.status.setText(text(self))
+        self.status.setText(text())
 
     def _on_document_changed(self, _path: object) -> None:
         self._refresh_choices()
         if self._applied is not None and self.document.project != self._applied:
             self._applied = None
-            self._say(lambda page: page.tr("The project changed since the fitted values were applied."))
+            self._say(lambda: QCoreApplication.translate(
+                "CalibratePage", "The project changed since the fitted values were applied."))
 
     def _on_loaded(self) -> None:
         """Another project (File ▸ New, Open): its first calibration, or an empty one; the
@@ -270,7 +272,8 @@ class CalibratePage(QWidget):
             self.open_calibration(self.document.project.calibrations[0].name)
         else:
             self.new_calibration()
-        self._say(lambda page: page.tr("Add parameters and targets, then Run."))
+        self._say(lambda: QCoreApplication.translate(
+            "CalibratePage", "Add parameters and targets, then Run."))
 
     def _refresh_choices(self) -> None:
         current = self.choice.currentText()
@@ -326,7 +329,7 @@ class CalibratePage(QWidget):
         try:
             self.parameters.add(default_parameter(self.document.project, path))
         except ValueError as exc:
-            self._say(lambda _page, message=str(exc): message)
+            self._say(lambda message=str(exc): message)
 
     def pick_target(self) -> None:
         dialog = TargetDialog(self.document.project, self)
@@ -348,7 +351,8 @@ class CalibratePage(QWidget):
         try:
             calibration = self.calibration()
         except ValueError as exc:
-            self._say(lambda page, message=str(exc): page.tr("Cannot run: {message}").format(message=message))
+            self._say(lambda message=str(exc): QCoreApplication.translate(
+                "CalibratePage", "Cannot run: {message}").format(message=message))
             return
         path = self.document.path
         self._ran, self.fit, self._iterations, self._shown = calibration, None, [], None
@@ -358,7 +362,8 @@ class CalibratePage(QWidget):
         self.run_button.setEnabled(False)
         self.cancel_button.setEnabled(True)
         self.apply_button.setEnabled(False)
-        self._say(lambda page: page.tr("Fitting: each iteration runs every scenario the targets name…"))
+        self._say(lambda: QCoreApplication.translate(
+            "CalibratePage", "Fitting: each iteration runs every scenario the targets name…"))
         self.runner.start(fit_task, self.document.project, calibration,
                           path.parent if path else Path.cwd(), self.max_iterations.value(),
                           tuple(self.chosen_files))
@@ -366,7 +371,8 @@ class CalibratePage(QWidget):
     def _on_iteration(self, it: Iteration) -> None:
         self._iterations.append(it)
         self.result.add_iteration(self.iterations, it, self.parameters.parameters)
-        self._say(lambda page: page.tr("Iteration {i}: cost {cost:.4g} after {runs} engine runs, {t:.0f} s")
+        self._say(lambda: QCoreApplication.translate(
+            "CalibratePage", "Iteration {i}: cost {cost:.4g} after {runs} engine runs, {t:.0f} s")
                   .format(i=it.iteration, cost=it.cost, runs=it.runs, t=it.wall_time_s))
 
     def _on_end(self, fit: Fit | None) -> None:
@@ -375,7 +381,8 @@ class CalibratePage(QWidget):
         self.fit = fit
         if fit is not None:
             self._show_fit(fit)
-            self._say(lambda page: page.tr("{what}: cost {cost:.4g}, {runs} engine runs, {t:.0f} s.").format(
+            self._say(lambda: QCoreApplication.translate(
+                "CalibratePage", "{what}: cost {cost:.4g}, {runs} engine runs, {t:.0f} s.").format(
                 what=QCoreApplication.translate("CalibratePage", STATUS_TEXT[fit.result.status]),
                 cost=fit.result.cost, runs=fit.result.runs, t=fit.result.wall_time_s))
         self.fit_ended.emit(fit)
@@ -388,7 +395,8 @@ class CalibratePage(QWidget):
     def _on_failed(self, message: str) -> None:
         self.run_button.setEnabled(True)
         self.cancel_button.setEnabled(False)
-        self._say(lambda page: page.tr("The fit failed: {message}").format(message=message))
+        self._say(lambda: QCoreApplication.translate(
+            "CalibratePage", "The fit failed: {message}").format(message=message))
         self.fit_ended.emit(None)
 
     # -- into the project ---------------------------------------------------------------
@@ -400,7 +408,7 @@ class CalibratePage(QWidget):
         try:
             project = apply_values(self.document.project, self._ran.parameters, values)
         except ValueError as exc:
-            self._say(lambda _page, message=str(exc): message)
+            self._say(lambda message=str(exc): message)
             return
         kept = self._ran.model_copy(update={"last_result": self.fit.result,
                                             "parameters": rebase(self._ran.parameters, values)})
@@ -410,14 +418,17 @@ class CalibratePage(QWidget):
         self.document.replace(project, self.tr("Apply calibration {name}").format(name=kept.name))
         self.open_calibration(kept.name)
         self._applied = self.document.project
-        self._say(lambda page: page.tr("The fitted values are in the project (Edit ▸ Undo takes them back)."))
+        self._say(lambda: QCoreApplication.translate(
+            "CalibratePage", "The fitted values are in the project (Edit ▸ Undo takes them back)."))
 
     def save_calibration(self) -> None:
         """Keep the page's calibration (with the result of its last run) in the project."""
         try:
             calibration = self.calibration()
         except ValueError as exc:
-            self._say(lambda page, message=str(exc): page.tr("Cannot save: {message}").format(message=message))
+            message = str(exc)
+            self._say(lambda: QCoreApplication.translate(
+                "CalibratePage", "Cannot save: {message}").format(message=message))
             return
         if self.fit is not None and self._ran is not None and self._ran.parameters == calibration.parameters:
             calibration = calibration.model_copy(update={"last_result": self.fit.result})
@@ -426,7 +437,8 @@ class CalibratePage(QWidget):
         self.document.replace(project, self.tr("Save calibration {name}").format(name=calibration.name))
         self.choice.setCurrentText(calibration.name)
         name = calibration.name
-        self._say(lambda page: page.tr("Calibration {name} is kept in the project.").format(name=name))
+        self._say(lambda: QCoreApplication.translate(
+            "CalibratePage", "Calibration {name} is kept in the project.").format(name=name))
 
     def shutdown(self) -> None:
         self.runner.shutdown()

@@ -24,6 +24,14 @@
       <translation>标定 — AFC Studio</translation>
     </message>
     <message>
+      <source>Undo</source>
+      <translation>撤销</translation>
+    </message>
+    <message>
+      <source>Redo</source>
+      <translation>重做</translation>
+    </message>
+    <message>
       <source>Calibrations kept in the project: choose one to open it</source>
       <translation>项目中保存的标定：选择一个以打开</translation>
     </message>
@@ -114,6 +122,10 @@
     <message>
       <source>Iterations (cost ½ Σ (residual / tolerance)²)</source>
       <translation>迭代（代价 ½ Σ (残差 / 容差)²）</translation>
+    </message>
+    <message>
+      <source>The project changed since the fitted values were applied.</source>
+      <translation>应用拟合值之后项目已更改。</translation>
     </message>
     <message>
       <source>Cannot run: {message}</source>

@@ -190,11 +190,12 @@ def test_a_measured_csv_is_a_target_and_overlays_the_plots(make_window, tmp_path
     assert not any(t.startswith("measured") for t in _legend(window.stage2.plots.power))
 
 
-def test_the_page_closes_with_a_language_switch_and_opens_again(make_window) -> None:
+def test_the_page_is_built_again_in_another_language_and_follows_the_document(make_window) -> None:
     window = make_window()
     window.show_calibrate()
     assert window.retranslate_ui()
-    assert window.calibrate_page is None
-    page = window.show_calibrate()
+    page = window.calibrate_page
+    assert page is not None and page.isVisible()
+    assert window.show_calibrate() is page
     window.document.replace(window.document.project.model_copy(update={"notes": "edited"}), "notes")
     assert page.choice.count() == 1  # the new page follows the document

@@ -4,6 +4,7 @@ the Calibrate page and stage 3 on another project, Ctrl+Z in the Calibrate windo
 
 from __future__ import annotations
 
+import threading
 from collections.abc import Iterator
 
 import pytest
@@ -15,6 +16,7 @@ from afc_studio.calibrate.fit import Fit
 from afc_studio.project.io import save_project
 from afc_studio.qt import preferences
 from afc_studio.study import SerialExecutor
+from afc_studio.study.worker import run_batch
 
 STUDY_STAGE = 3
 
@@ -24,6 +26,22 @@ def english_afterwards() -> Iterator[None]:
     """The translators are per process: leave the next test in English."""
     yield
     preferences.install_language(preferences.ENGLISH)
+
+
+class Gated(SerialExecutor):
+    """The cases in this process, one at a time; after the first, the others wait for
+    ``gate`` (the test's switches happen while the study is surely under way)."""
+
+    def __init__(self) -> None:
+        self.gate = threading.Event()
+
+    def run(self, document, job, batches, cancel):
+        for number, case in enumerate(case for batch in batches for case in batch):
+            if number == 1:
+                self.gate.wait(60)
+            if cancel.is_set():
+                return
+            yield run_batch(document, job, [case])
 
 
 def _edited_with_result(page) -> tuple[float, Fit]:
@@ -48,7 +66,8 @@ def test_a_switch_keeps_the_calibration_and_the_running_study(make_window, short
     page = window.show_calibrate()
     edited, fit = _edited_with_result(page)
     study_page = window.study_page
-    study_page.executor_factory = lambda _workers, _scheduler: SerialExecutor()
+    executor = Gated()
+    study_page.executor_factory = lambda _workers, _scheduler: executor
     study_page.cache_dir = None
     study_page.editor.parameter_table.item(0, 1).setText("100; 120; 140; 160; 180; 200")
     study_page.editor.optimisation_box.setChecked(False)
@@ -78,8 +97,9 @@ def test_a_switch_keeps_the_calibration_and_the_running_study(make_window, short
         or page.status.text().startswith("Stopped")
     assert window.document.dirty == dirty and window.document.undo_stack.count() == undo_steps
     # The study finishes in the page shown, with all its cases.
+    assert study_page.running and study_page.table.rowCount() == 1
     with qtbot.waitSignal(study_page.study_ended, timeout=120_000) as ended:
-        pass
+        executor.gate.set()
     assert ended.args[0].startswith("Finished: 6 of 6 cases")
     assert study_page.table.rowCount() == 6 and len(study_page.results) == 6
     assert study_page.run_button.isEnabled()
@@ -94,6 +114,8 @@ def test_new_shows_the_new_projects_calibration_and_ctrl_z_works_in_the_window(m
     applied = window.document.project
     # Ctrl+Z in the Calibrate window undoes the apply (the project's last edit).
     assert page.undo_action.shortcut().toString() == "Ctrl+Z" and page.undo_action.isEnabled()
+    page.activateWindow()
+    qtbot.waitUntil(page.isActiveWindow)
     qtbot.keyClick(page, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
     assert window.document.project != applied
     assert not page.status.text().startswith("The fitted values are in the project")
@@ -115,7 +137,8 @@ def test_new_shows_the_new_projects_calibration_and_ctrl_z_works_in_the_window(m
     assert not window.document.undo_stack.canUndo()
 
 
-def test_open_clears_stage_3s_stale_line_and_surface_title(make_window, short_project, tmp_path, qtbot) -> None:
+def test_open_clears_stage_3s_stale_line_and_surface_title(make_window, short_project, tmp_path,
+                                                           qtbot) -> None:
     window = make_window(short_project)
     with qtbot.waitSignal(window.session.runs_changed, timeout=120_000):
         window.session.start_run(short_project.scenarios[0].name, 0.0)
