@@ -18,7 +18,7 @@ from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QEvent, QObject, QTimer
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QTimer
 from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
 
 from afc_studio.atomic import atomic_output
@@ -163,13 +163,11 @@ def mantissa_label(exponent: float) -> str:
     return f"{mantissa}×{power_of_ten(power)}" if mantissa in (2, 5) else ""
 
 
-class Crosshair(QObject):
+class Crosshair:
     """A cursor over a plot: a vertical and a horizontal line under the mouse, and the values
-    there (x, y and each curve's value at x), while the mouse is over the data area (hidden
-    when it leaves the plot, which no move over the plot's scene tells)."""
+    there (x, y and each curve's value at x), while the mouse is over the data area."""
 
     def __init__(self, widget: pg.PlotWidget) -> None:
-        super().__init__(widget)
         self.widget = widget
         item = widget.getPlotItem()
         line = pg.mkPen("#777777", width=1, style=pg.QtCore.Qt.PenStyle.DotLine)
@@ -181,16 +179,6 @@ class Crosshair(QObject):
             item.addItem(part, ignoreBounds=True)
             part.hide()
         widget.scene().sigMouseMoved.connect(self.move_to)
-        widget.viewport().installEventFilter(self)
-
-    def eventFilter(self, watched: QObject, event: QEvent) -> bool:
-        if event.type() == QEvent.Type.Leave:
-            self.hide()
-        return False
-
-    def hide(self) -> None:
-        for part in (self.vline, self.hline, self.label):
-            part.hide()
 
     def move_to(self, scene_pos: Any) -> None:
         """Follow the mouse at ``scene_pos`` (scene coordinates); hide outside the data area."""

@@ -8,8 +8,7 @@ import threading
 from collections.abc import Iterator
 
 import pytest
-from PySide6.QtCore import QEvent, Qt
-from PySide6.QtWidgets import QApplication
+from PySide6.QtCore import Qt
 
 from afc_studio.calibrate import Iteration
 from afc_studio.calibrate.fit import Fit
@@ -155,14 +154,3 @@ def test_open_clears_stage_3s_stale_line_and_surface_title(make_window, short_pr
     assert not stage3.allowed_line.isVisible()
     assert not title.isVisible() or short_project.scenarios[0].name not in title.text
 
-
-def test_the_crosshair_hides_when_the_mouse_leaves_the_plot(make_window, qtbot) -> None:
-    window = make_window()
-    plot = window.stage3.envelope
-    window.navigator.setCurrentRow(2)
-    crosshair = plot.crosshair
-    box = plot.getPlotItem().getViewBox()
-    crosshair.move_to(box.sceneBoundingRect().center())
-    assert crosshair.vline.isVisible() and crosshair.label.isVisible()
-    QApplication.sendEvent(plot.viewport(), QEvent(QEvent.Type.Leave))
-    assert not crosshair.vline.isVisible() and not crosshair.label.isVisible()
