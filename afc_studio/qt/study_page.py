@@ -6,6 +6,13 @@ The study runs as a generator task on the page's :class:`~afc_studio.qt.tasks.Ta
 each :class:`~afc_studio.study.CaseResult` that :meth:`StudyRun.run` yields reaches the GUI
 thread as a partial result; Cancel asks the run to stop at its next result, so the finished
 cases stay in the table.
+
+The cases that arrive are shown together, at most every :data:`FLUSH_INTERVAL_MS` (the rows
+in one go, the plot's curves moved at most every :data:`REDRAW_INTERVAL_S`): on a machine whose
+cores the workers fill, a redraw per case took the workers' time and let the cases queue up
+behind the GUI. The progress counts the rows shown. The local pool stays up between runs (its
+workers have the engine loaded); a Dask scheduler is connected to on the task's thread, so an
+unreachable one leaves the window responsive until the connection times out.
 """
 
 from __future__ import annotations
@@ -17,7 +24,7 @@ from collections.abc import Callable, Generator
 from pathlib import Path
 from typing import Any
 
-from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, Signal
+from PySide6.QtCore import QT_TRANSLATE_NOOP, Qt, QTimer, Signal
 from PySide6.QtGui import QColor
 from PySide6.QtWidgets import (
     QFileDialog,
@@ -49,7 +56,7 @@ from afc_studio.qt.tasks import TaskCancelled, TaskRunner, TaskState
 from afc_studio.study import CaseResult, Executor, StudyInputError, StudyRun, default_cache_dir, make_executor
 from afc_studio.study import results as study_results
 from afc_studio.study.cases import apply_case, scenario_index
-from afc_studio.study.executor import max_workers
+from afc_studio.study.executor import max_workers, resolve_scheduler
 from afc_studio.study.optimise import best_case
 from afc_studio.study.results import parameter_unit
 
@@ -57,19 +64,39 @@ TABLE_FILTER = QT_TRANSLATE_NOOP("StudyPage",
                                  "Parquet table (*.parquet);;CSV table (*.csv);;Excel workbook (*.xlsx)")
 PLOT_FILTER = QT_TRANSLATE_NOOP("StudyPage", "PNG image (*.png);;SVG drawing (*.svg)")
 HEADER_WIDTH = 16  # characters a line of a column's header
-REDRAW_INTERVAL_S = 0.3  # a study of many quick cases redraws at most this often
+REDRAW_INTERVAL_S = 0.3  # a study of many quick cases redraws its plot at most this often
+FLUSH_INTERVAL_MS = 100  # the cases that arrived are added to the table at most this often
+CONNECT_TIMEOUT_S = 10.0  # a Dask scheduler that does not answer within this is unreachable
+CONNECTED = "connected"  # the task's progress text once its executor is made
 FAILED_COLOUR = QColor("#fdecea")
 ExecutorFactory = Callable[[int, str], Executor]
 
 
-def study_task(state: TaskState, run: StudyRun) -> Generator[CaseResult, None, StudyRun]:
-    """Yield each case as it finishes; the run when it ends (finished or cancelled)."""
+class SchedulerUnreachableError(OSError):
+    """The study's executor could not be made: its Dask scheduler did not answer."""
+
+
+def study_task(
+    state: TaskState, run: StudyRun, connect: Callable[[], Executor] | None = None
+) -> Generator[CaseResult, None, StudyRun]:
+    """Yield each case as it finishes; the run when it ends (finished or cancelled).
+    ``connect`` makes the run's executor here, on the task's thread (a Dask client waits for
+    its scheduler), reports :data:`CONNECTED`, and closes it when the run ends."""
+    if connect is not None:
+        try:
+            run.executor = connect()
+        except Exception as exc:  # whatever the client raised: the scheduler is not usable
+            raise SchedulerUnreachableError(f"{type(exc).__name__}: {exc}") from exc
+        state.set_progress(0.0, CONNECTED)
     cases = run.run()
     try:
         yield from cases
     except TaskCancelled:  # the window closes: stop the workers, keep what is done
         run.cancel()
         cases.close()
+    finally:
+        if connect is not None and run.executor is not None:
+            run.executor.close()
     return run
 
 
@@ -134,15 +161,25 @@ class StudyPage(QWidget):
         self.session = session
         self.document = session.document
         self.runner = TaskRunner("study", self)
+        self.connect_timeout_s = CONNECT_TIMEOUT_S
         self.executor_factory: ExecutorFactory = lambda workers, scheduler: make_executor(
-            workers, scheduler or None
+            workers, scheduler or None, timeout_s=self.connect_timeout_s
         )
+        # The local pool kept between runs, and what it was made from (factory, workers).
+        self._pool: Executor | None = None
+        self._pool_key: tuple[ExecutorFactory, int] | None = None
+        self._connecting = ""  # the scheduler being connected to
+        self._arrived: list[CaseResult] = []  # cases not in the table yet
+        self._flush = QTimer(self)
+        self._flush.setSingleShot(True)
+        self._flush.timeout.connect(self._show_arrived)
         self.cache_dir: Path | None = default_cache_dir()
         self.run: StudyRun | None = None
         self.results: list[CaseResult] = []
         self._basis: dict[str, Any] | None = None  # the inputs the last study ran on
         self._pending_case: str | None = None
         self._last_redraw = 0.0
+        self._plot_behind = False  # rows in the table that the plot does not show yet
         self.studies = StudyList(self.document)
         self.editor = StudyEditor(self.document)
         self.plot = StudyPlot(lambda: self.document.project.drive_names)
@@ -153,6 +190,7 @@ class StudyPage(QWidget):
         self.runner.finished.connect(self._on_finished)
         self.runner.failed.connect(self._on_failed)
         self.runner.cancelled.connect(self._on_finished)
+        self.runner.progress.connect(self._on_task_progress)
         session.runs_changed.connect(self._on_run_added)
         self._on_study_chosen(self.studies.current)
 
@@ -174,14 +212,21 @@ class StudyPage(QWidget):
         return DONE if study_basis(self.document.project, self._basis["study_name"]) == self._basis \
             else OUT_OF_DATE
 
-    def kept(self) -> tuple[int, StudyRun | None, list[CaseResult], dict[str, Any] | None]:
-        """What a rebuilt page (another language) takes over: the study shown, its last run."""
-        return self.studies.current, self.run, self.results, self._basis
+    def kept(
+        self,
+    ) -> tuple[int, StudyRun | None, list[CaseResult], dict[str, Any] | None, tuple[Any, ...]]:
+        """What a rebuilt page (another language) takes over: the study shown, its last run,
+        the local pool."""
+        pool = (self._pool, self._pool_key)
+        self._pool = self._pool_key = None  # the new page's now
+        return self.studies.current, self.run, self.results, self._basis, pool
 
     def restore(
-        self, row: int, run: StudyRun | None, results: list[CaseResult], basis: dict[str, Any] | None
+        self, row: int, run: StudyRun | None, results: list[CaseResult], basis: dict[str, Any] | None,
+        pool: tuple[Any, ...] = (None, None),
     ) -> None:
         self.run, self.results, self._basis = run, results, basis
+        self._pool, self._pool_key = pool
         self.studies.list.setCurrentRow(row)
         self._on_study_chosen(self.studies.current)
 
@@ -309,8 +354,9 @@ class StudyPage(QWidget):
             self.tr("Wall time (s)"),
         ]
 
-    def _show_results(self, study: Study | None) -> None:
-        """The table and the plot from scratch (another study, or a new run)."""
+    def _show_results(self, study: Study | None, fresh: bool = True) -> None:
+        """The table from scratch and the plot (from scratch if ``fresh``: another study, or a
+        new run; else the curves of the one shown moved, see :meth:`StudyPlot.show_results`)."""
         self.table.setSortingEnabled(False)
         self.table.clear()
         self.table.setRowCount(0)
@@ -323,7 +369,7 @@ class StudyPage(QWidget):
                 self.table.horizontalHeaderItem(col).setToolTip(title)
             for result in self.results:
                 self._add_row(study, result)
-            self.plot.show_results(study, self.results)
+            self.plot.show_results(study, self.results, fresh)
             self.table.resizeColumnsToContents()
         else:
             self.plot.clear()
@@ -383,6 +429,7 @@ class StudyPage(QWidget):
             self.status.setText(self.tr("Fix the marked inputs first."))
             return False
         project = self.document.project
+        workers, scheduler = self.workers.value(), self.scheduler.text().strip()
         try:
             run = StudyRun(
                 project,
@@ -391,23 +438,57 @@ class StudyPage(QWidget):
                 elements=self.elements.value() or None,
                 cache_dir=self.cache_dir,
             )
-            run.executor = self.executor_factory(self.workers.value(), self.scheduler.text().strip())
+            if scheduler:
+                resolve_scheduler(scheduler)  # a malformed address or file is refused here
+            else:
+                run.executor = self._local_pool(workers)
         except (StudyInputError, OSError, ValueError) as exc:
             self.status.setText(self.tr("The study cannot run: {message}").format(message=exc))
             return False
         if not self._confirm_long_study(run):
             return False
         self.run, self.results, self._basis = run, [], study_basis(project, study.name)
+        self._arrived = []
         self._show_results(study)
         self.progress.setRange(0, len(run.cases))
         self.progress.setValue(0)
-        self.status.setText(
-            self.tr("Running {name} ({count} cases)…").format(name=study.name, count=len(run.cases))
-        )
-        self.runner.start(study_task, run)
+        self._connecting = scheduler
+        if scheduler:
+            self.status.setText(
+                self.tr("Connecting to the Dask scheduler {address}…").format(address=scheduler)
+            )
+            factory = self.executor_factory
+            self.runner.start(study_task, run, lambda: factory(workers, scheduler))
+        else:
+            self._show_running(run)
+            self.runner.start(study_task, run)
         self._update_buttons()
         self.session.states_changed.emit()
         return True
+
+    def _local_pool(self, workers: int) -> Executor:
+        """The local pool of ``workers`` processes: the one kept from the last run if it has
+        as many (its workers are up, the engine loaded), else a new one."""
+        key = (self.executor_factory, workers)
+        if self._pool is None or self._pool_key != key:
+            self._close_pool()
+            self._pool, self._pool_key = self.executor_factory(workers, ""), key
+        return self._pool
+
+    def _close_pool(self) -> None:
+        if self._pool is not None:
+            self._pool.close()
+        self._pool = self._pool_key = None
+
+    def _show_running(self, run: StudyRun) -> None:
+        self.status.setText(
+            self.tr("Running {name} ({count} cases)…").format(name=run.study.name, count=len(run.cases))
+        )
+
+    def _on_task_progress(self, _fraction: float, text: str) -> None:
+        if text == CONNECTED and self.run is not None:
+            self._connecting = ""
+            self._show_running(self.run)
 
     def _confirm_long_study(self, run: StudyRun) -> bool:
         """Ask before a study estimated at more than CONFIRM_COMPUTE_S of computing."""
@@ -432,47 +513,83 @@ class StudyPage(QWidget):
         if self.run is not None:
             self.run.cancel()
         self.runner.shutdown()
+        self._flush.stop()
+        self._close_pool()
 
     def _on_case(self, result: CaseResult) -> None:
-        run = self.run
+        """A case arrived: shown with the others that arrive within FLUSH_INTERVAL_MS."""
+        if self.run is None:
+            return
+        self._arrived.append(result)
+        if not self._flush.isActive():
+            self._flush.start(FLUSH_INTERVAL_MS)
+
+    def _show_arrived(self, final: bool = False) -> None:
+        """The cases that arrived since the last time: their rows, the progress, a signal
+        each, and the plot once REDRAW_INTERVAL_S have passed since it was drawn (a later
+        call draws it if not yet; none when ``final``: the run ended, the caller draws it)."""
+        run, arrived = self.run, self._arrived
         if run is None:
             return
-        self.results.append(result)
-        self.table.setSortingEnabled(False)
-        self._add_row(run.study, result)
-        self.table.setSortingEnabled(True)
-        self._show_progress(run)
-        if time.monotonic() - self._last_redraw >= REDRAW_INTERVAL_S or len(self.results) < 100:
-            self.plot.show_results(run.study, self.results)
+        self._arrived = []
+        if arrived:
+            self.results.extend(arrived)
+            self.table.setUpdatesEnabled(False)
+            self.table.setSortingEnabled(False)
+            for result in arrived:
+                self._add_row(run.study, result)
+            self.table.setSortingEnabled(True)
+            self.table.setUpdatesEnabled(True)
+            self._show_progress(run)
+            self._plot_behind = True
+        wait_s = REDRAW_INTERVAL_S - (time.monotonic() - self._last_redraw)
+        if final:
+            self._plot_behind = False
+        elif self._plot_behind and wait_s <= 0:
+            self.plot.show_results(run.study, self.results, fresh=False)
             self._last_redraw = time.monotonic()
-        self.case_finished.emit(result)
+            self._plot_behind = False
+        elif self._plot_behind and not self._flush.isActive():
+            self._flush.start(math.ceil(wait_s * 1000))
+        for result in arrived:
+            self.case_finished.emit(result)
 
     def _show_progress(self, run: StudyRun) -> None:
-        progress = run.progress
-        self.progress.setRange(0, max(progress.total, 1))
-        self.progress.setValue(progress.done)
+        """The cases in the table of the run's cases so far (the run's own count runs ahead
+        of what the GUI has shown)."""
+        total = run.progress.total
+        done = len(self.results)
+        failed = sum(1 for r in self.results if r.status in ("failed", "error"))
+        cached = sum(1 for r in self.results if r.cached)
+        remaining = run.progress.remaining_s
+        self.progress.setRange(0, max(total, 1))
+        self.progress.setValue(done)
         left = (
             self.tr("time left unknown")
-            if progress.remaining_s is None
-            else self.tr("about {s} s left").format(s=f"{progress.remaining_s:.0f}")
+            if remaining is None
+            else self.tr("about {s} s left").format(s=f"{remaining:.0f}")
         )
         self.status.setText(
             self.tr("{done} of {total} cases, {failed} failed, {cached} from the cache; {left}").format(
-                done=progress.done,
-                total=progress.total,
-                failed=progress.failed,
-                cached=progress.cached,
+                done=done,
+                total=total,
+                failed=failed,
+                cached=cached,
                 left=left,
             )
         )
 
     def _on_finished(self, run: StudyRun | None) -> None:
+        self._flush.stop()
+        self._show_arrived(final=True)  # the signals of the cases not shown yet
         run = run or self.run
         if run is None:
             return
+        if run.cancelled and run.executor is self._pool:
+            self._close_pool()  # its workers may still run cancelled cases: a new pool next time
         self.run = run
         self.results = [r for r in run.ordered_results() if r.status != "cancelled"]
-        self._show_results(run.study)
+        self._show_results(run.study, fresh=False)
         progress = run.progress
         text = (
             self.tr("Cancelled: {done} of {total} cases finished, {failed} failed.")
@@ -490,7 +607,17 @@ class StudyPage(QWidget):
         self._end(self.status.text())
 
     def _on_failed(self, message: str) -> None:
-        self.status.setText(self.tr("The study stopped: {message}").format(message=message))
+        self._flush.stop()
+        self._show_arrived(final=True)
+        if self.run is not None:
+            self.plot.show_results(self.run.study, self.results, fresh=False)
+        if self._connecting:
+            text = self.tr("Cannot reach the Dask scheduler {address}: {message}").format(
+                address=self._connecting, message=message)
+        else:
+            text = self.tr("The study stopped: {message}").format(message=message)
+        self._connecting = ""
+        self.status.setText(text)
         self._end(self.status.text())
 
     def _end(self, text: str) -> None:

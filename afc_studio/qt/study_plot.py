@@ -63,6 +63,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
         self.setObjectName("studyPlot")
         self.setMinimumHeight(260)
         self.plots: list[pg.PlotItem] = []
+        self._lines_of: Study | None = None  # the one-parameter study whose plots are shown
 
     def curves(self) -> list[pg.PlotDataItem]:
         """The line of each figure (one parameter), in the study's order."""
@@ -70,18 +71,27 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             item for plot in self.plots for item in plot.listDataItems() if isinstance(item, pg.PlotDataItem)
         ]
 
-    def show_results(self, study: Study, results: Sequence[CaseResult]) -> None:
-        """Redraw from the cases computed so far (failed ones are left out)."""
-        self.clear()
-        self.plots = []
+    def show_results(self, study: Study, results: Sequence[CaseResult], fresh: bool = True) -> None:
+        """Draw from the cases computed so far (failed ones are left out). Not ``fresh``
+        (more cases of the study shown): the plots of a one-parameter study only get their
+        curves' new points (building a plot takes tens of milliseconds, moving a curve's
+        points a fraction of one); the other layouts are built again."""
         ok = sorted((r for r in results if r.status == "ok"), key=lambda r: r.values)
         x = np.array([r.values for r in ok], dtype=float).reshape(len(ok), len(study.parameters))
         figures = {
             f.name: np.array([r.figures.get(f.name, math.nan) for r in ok], dtype=float)
             for f in study.figures
         }
+        shown = self._lines_of == study and bool(self.plots) and self.plots[0] in self.ci.items
+        if not fresh and len(study.parameters) == 1 and shown:
+            self._move_lines(study, x[:, 0], figures)
+            return
+        self.clear()
+        self.plots = []
+        self._lines_of = None
         if len(study.parameters) == 1:
             self._lines(study, x[:, 0], figures)
+            self._lines_of = study
         elif len(study.parameters) == 2:
             self._heat_maps(study, x, figures)
         else:
@@ -138,6 +148,19 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             if self.plots:
                 item.setXLink(self.plots[0])
             self.plots.append(item)
+
+    def _move_lines(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
+        """The shown plots' curves through the new points (the best case's mark removed: a
+        later :meth:`mark_best` draws it again)."""
+        for item, figure in zip(self.plots, study.figures, strict=True):
+            for line in [i for i in item.items if isinstance(i, pg.InfiniteLine)]:
+                item.removeItem(line)
+            y = figures[figure.name]
+            shown = np.isfinite(y)
+            curve = item.listDataItems()[0]
+            curve.setData(x[shown], y[shown])
+            item.enableAutoRange(axis="y")
+            _steady_range(item, y[shown])
 
     def _heat_maps(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray]) -> None:
         x_label, y_label = (parameter_label(p.path, names=self.drive_names()) for p in study.parameters)

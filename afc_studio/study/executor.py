@@ -394,10 +394,11 @@ def resolve_scheduler(scheduler: str) -> str:
     return scheduler_address(scheduler)
 
 
-def make_executor(workers: int | None = None, scheduler: str | None = None) -> Executor:
-    """A Dask executor for ``scheduler`` (see :func:`resolve_scheduler`), else a local pool
-    of ``workers`` processes (default: the core count). Raises :class:`ExecutorInputError`
-    for bad input before connecting."""
+def make_executor(workers: int | None = None, scheduler: str | None = None,
+                  timeout_s: float = 10.0) -> Executor:
+    """A Dask executor for ``scheduler`` (see :func:`resolve_scheduler`; connected within
+    ``timeout_s``), else a local pool of ``workers`` processes (default: the core count).
+    Raises :class:`ExecutorInputError` for bad input before connecting."""
     if scheduler is not None:
-        return DaskExecutor(resolve_scheduler(scheduler))
+        return DaskExecutor(resolve_scheduler(scheduler), timeout_s=timeout_s)
     return PoolExecutor(workers)
