@@ -162,9 +162,7 @@ class StudyPage(QWidget):
         self.document = session.document
         self.runner = TaskRunner("study", self)
         self.connect_timeout_s = CONNECT_TIMEOUT_S
-        self.executor_factory: ExecutorFactory = lambda workers, scheduler: make_executor(
-            workers, scheduler or None, timeout_s=self.connect_timeout_s
-        )
+        self.executor_factory: ExecutorFactory = self.make_executor
         # The local pool kept between runs, and what it was made from (factory, workers).
         self._pool: Executor | None = None
         self._pool_key: tuple[ExecutorFactory, int] | None = None
@@ -193,6 +191,12 @@ class StudyPage(QWidget):
         self.runner.progress.connect(self._on_task_progress)
         session.runs_changed.connect(self._on_run_added)
         self._on_study_chosen(self.studies.current)
+
+    def make_executor(self, workers: int, scheduler: str) -> Executor:
+        """The executor of a run (the default ``executor_factory``): a local pool of
+        ``workers`` processes, or a Dask client on ``scheduler`` (it waits up to
+        ``connect_timeout_s`` for it)."""
+        return make_executor(workers, scheduler or None, timeout_s=self.connect_timeout_s)
 
     @property
     def running(self) -> bool:

@@ -246,3 +246,50 @@ def test_exports_write_the_table_and_the_plot(qtbot, page, tmp_path):
     assert "<svg" in (tmp_path / "sweep.svg").read_text()
     with pytest.raises(ValueError):
         page.plot.export(tmp_path / "sweep.gif")
+
+
+class Instant(SerialExecutor):
+    """Every case at once, made up (no engine): the cases arrive faster than a GUI draws them."""
+
+    def run(self, document, job, batches, cancel):
+        for batch in batches:
+            yield [CaseResult(c.index, c.values, "ok", figures={f.name: c.values[0] + k for k, f in
+                                                                 enumerate(job.figures)}) for c in batch]
+
+
+def test_the_progress_counts_the_rows_shown_and_the_plot_is_not_rebuilt_per_case(qtbot, page):
+    page.executor_factory = lambda _workers, _scheduler: Instant()
+    set_values(page, "; ".join(str(v) for v in range(0, 310, 10)))  # the example's 31 cases
+    seen: list[tuple[int, int]] = []
+    page.case_finished.connect(lambda _r: seen.append((page.progress.value(), page.table.rowCount())))
+    with qtbot.waitSignal(page.study_ended, timeout=60_000) as ended:
+        assert page.start()
+        plots = list(page.plot.plots)  # built once for the run
+    assert ended.args[0].startswith("Finished: 31 of 31 cases")
+    assert len(seen) == 31 and all(count == rows for count, rows in seen)
+    assert page.progress.value() == page.progress.maximum() == page.table.rowCount() == 31
+    assert page.plot.plots == plots  # the curves moved, the plots kept
+    assert all(len(c.xData) == 31 for c in page.plot.curves()[:3])
+
+
+def test_an_unreachable_scheduler_leaves_the_page_responsive_and_is_named(qtbot, page):
+    from PySide6.QtCore import QTimer
+
+    page.executor_factory = page.make_executor  # a real Dask client
+    page.connect_timeout_s = 2.0
+    page.scheduler.setText("tcp://127.0.0.1:9")
+    set_values(page, "100; 200")
+    ticks: list[int] = []
+    timer = QTimer(page)
+    timer.timeout.connect(lambda: ticks.append(1))
+    timer.start(50)
+    with qtbot.waitSignal(page.study_ended, timeout=60_000) as ended:
+        assert page.start()
+        # start() returned while the client waits for the scheduler: the page says so.
+        assert page.running and "Connecting to the Dask scheduler tcp://127.0.0.1:9" in page.status.text()
+        assert not page.run_button.isEnabled() and page.cancel_button.isEnabled()
+    timer.stop()
+    assert len(ticks) >= 5  # the event loop ran while the client waited (2 s)
+    text = ended.args[0]
+    assert text.startswith("Cannot reach the Dask scheduler tcp://127.0.0.1:9") and "Timed out" in text
+    assert page.status.text() == text and page.run_button.isEnabled() and not page.running
