@@ -2536,6 +2536,10 @@ Recover them?</source>
       <translation>研究无法运行：{message}</translation>
     </message>
     <message>
+      <source>Connecting to the Dask scheduler {address}…</source>
+      <translation>正在连接 Dask 调度器 {address}…</translation>
+    </message>
+    <message>
       <source>Running {name} ({count} cases)…</source>
       <translation>正在运行 {name}（{count} 个工况）…</translation>
     </message>
@@ -2570,6 +2574,10 @@ Recover them?</source>
     <message>
       <source>Finished: {done} of {total} cases, {failed} failed, in {s} s.</source>
       <translation>已完成：{total} 个工况中 {done} 个，失败 {failed} 个，用时 {s} 秒。</translation>
+    </message>
+    <message>
+      <source>Cannot reach the Dask scheduler {address}: {message}</source>
+      <translation>无法连接 Dask 调度器 {address}：{message}</translation>
     </message>
     <message>
       <source>The study stopped: {message}</source>
