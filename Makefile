@@ -72,10 +72,18 @@ warm:
 run: setup displaydeps
 	$(BIN)/afc-studio $(EXAMPLE)
 
-# The static checks first: they take seconds and fail fast. Then the suite in parallel, then
-# the wall-clock tests on an otherwise idle machine (a loaded one is what they measure against).
-test: lint
-	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q $(XDIST) -m "not slow"
+# The static checks first: they fail fast. Then the suite in parallel, then the wall-clock
+# tests on an otherwise idle machine (a loaded one is what they measure against). The bundle
+# those test (PyInstaller, mostly one core for two minutes) is built meanwhile, beside the
+# checks and the suite, and its log kept in build/; the slow tests reuse it (--if-stale).
+BUNDLE_LOG := build/bundle-build.log
+test: setup
+	@mkdir -p build
+	@( $(BIN)/python packaging/build.py --if-stale > $(BUNDLE_LOG) 2>&1 || \
+	   echo "the bundle's build failed: $(BUNDLE_LOG); the slow tests build it again" ) & \
+	$(MAKE) --no-print-directory lint && \
+	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q $(XDIST) -m "not slow"; \
+	status=$$?; wait; exit $$status
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q -m slow
 
 quick: lint
