@@ -209,3 +209,30 @@ def test_ctrl_c_writes_the_best_point_so_far(example: Project, tmp_path: Path, m
     result = load_project(out).calibrations[0].last_result
     assert result is not None and result.status == "cancelled"
     assert json.loads(report.read_text(encoding="utf-8"))["status"] == "cancelled"
+
+
+def test_a_german_logger_file_imports_and_fits(example: Project, tmp_path: Path) -> None:
+    # What a German logger or Excel writes: semicolons, decimal commas, units in the heads. The
+    # series is the model's own running tension at volume 1 (the head's, which the loaded run's
+    # friction sets; volume 10's is slack at this pretension) with the loaded friction at 0.21;
+    # the fit starts from the example's and must find 0.21 again from the file.
+    from afc_studio.engine.simulation import simulate
+
+    truth = example.model_copy(deep=True)
+    truth.friction.loaded.sliding, truth.friction.loaded.static = 0.21, 0.21 * 1.25
+    truth.scenarios = [truth.scenario(STEADY).model_copy(update={"duration_s": 30.0})]
+    run = simulate(truth, STEADY)
+    keep = run.time >= 20.0
+    rows = "".join(f"{t:.2f};{f:.3f}\n".replace(".", ",")
+                   for t, f in zip(run.time[keep], run["tension"][keep, 0], strict=True))  # kN
+    (tmp_path / "Kettenzug.csv").write_bytes(("\ufeffZeit s;Kettenzug kN\n" + rows).encode())
+    data = json.loads(_series_project(example, tmp_path, "Kettenzug.csv").read_text())
+    data["scenarios"][0]["duration_s"] = 30.0
+    data["calibrations"][0]["targets"][0]["start_s"] = 20.0
+    data["calibrations"][0]["targets"][0]["columns"][0]["element"] = 1
+    project = tmp_path / "p.afc"
+    save_project(Project.model_validate(data), project)
+    report = tmp_path / "fit.json"
+    assert main(["calibrate", str(project), "--quiet", "--json", str(report)]) == 0
+    (fitted,) = json.loads(report.read_text())["parameters"]
+    assert fitted["value"] == pytest.approx(0.21, rel=0.01)
