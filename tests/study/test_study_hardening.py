@@ -262,7 +262,10 @@ def _wait_for_a_case(process: subprocess.Popen[str], cache: Path, timeout_s: flo
 
 
 def test_a_killed_local_study_leaves_no_process_behind(make_project: Any, tmp_path: Path) -> None:
-    process = _start_study(_file(tmp_path, _sweep(make_project, 40)), "--quiet", "--no-cache")
+    # At n = 1000 a case takes about half a second: the study is still running when its workers
+    # are seen (at n = 20 a warm engine may finish all 40 cases first).
+    process = _start_study(_file(tmp_path, _sweep(make_project, 40)), "--quiet", "--no-cache",
+                           "--elements", "1000")
     kids = _wait_for_workers(process, 4)  # tracker, fork server, two workers
     process.kill()
     process.wait()
