@@ -85,7 +85,7 @@ def make_plot(
     """A plot with a title, unit-labelled axes, a grid, a legend below the axis and a crosshair
     cursor; ``log_y`` gives a logarithmic y axis with ticks written as powers of ten."""
     axes = {"left": PowerOfTenAxis("left")} if log_y else None
-    widget = pg.PlotWidget(parent=parent, axisItems=axes)
+    widget = CursorPlot(parent=parent, axisItems=axes)
     item = widget.getPlotItem()
     if log_y:
         item.setLogMode(y=True)
@@ -163,6 +163,17 @@ def mantissa_label(exponent: float) -> str:
     return f"{mantissa}×{power_of_ten(power)}" if mantissa in (2, 5) else ""
 
 
+class CursorPlot(pg.PlotWidget):
+    """A plot widget whose crosshair (see :func:`make_plot`) hides when the mouse leaves it:
+    the scene reports moves only, not the mouse going away."""
+
+    def leaveEvent(self, event: Any) -> None:
+        crosshair = getattr(self, "crosshair", None)
+        if crosshair is not None:
+            crosshair.hide()
+        super().leaveEvent(event)
+
+
 class Crosshair:
     """A cursor over a plot: a vertical and a horizontal line under the mouse, and the values
     there (x, y and each curve's value at x), while the mouse is over the data area."""
@@ -194,6 +205,12 @@ class Crosshair:
         self.hline.setPos(point.y())
         self.label.setText(self.text_at(point.x(), point.y()))
         self.label.setPos(point)
+
+    def hide(self) -> None:
+        """Hide the lines and the read-out (the mouse left, or the plot's data changed)."""
+        for part in (self.vline, self.hline, self.label):
+            part.hide()
+        self.label.setText("")
 
     def text_at(self, x: float, y: float) -> str:
         """``x = 12.3 · y = 450`` and, below, each curve's value at x (log axes: their values)."""
@@ -488,6 +505,8 @@ class RunPlots:
         self.samples_received = 0
         for curve in self._curves.values():
             curve.setData([], [])
+        for widget in self.widgets:  # the old run's values under a cursor are gone
+            widget.crosshair.hide()
 
     def expect(self, duration_s: float) -> None:
         """A run of ``duration_s`` starts: fix the time axis, so the curves show how far it got."""
@@ -508,6 +527,8 @@ class RunPlots:
         as its envelope (min/max per pixel bucket), read again at full detail over the
         visible window after a zoom; a stored run is read one curve at a time."""
         self.speed.getPlotItem().enableAutoRange(x=True)
+        for widget in self.widgets:  # values read at the cursor belong to the run shown before
+            widget.crosshair.hide()
         same_drives = tuple(drive_names(result)) == self.drives
         self.set_drives(drive_names(result))
         self._source = result if len(result) else None

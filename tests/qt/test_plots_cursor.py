@@ -39,3 +39,46 @@ def pg_point(x: float, y: float):
     from PySide6.QtCore import QPointF
 
     return QPointF(x, y)
+
+
+def shown_crosshair(qtbot):
+    widget = make_plot("Motor speed", "Speed", "r/min")
+    qtbot.addWidget(widget)
+    widget.resize(500, 300)
+    widget.show()
+    curve = add_curve(widget, "head", 0)
+    curve.setData(np.array([0.0, 10.0]), np.array([0.0, 1000.0]))
+    box = widget.getPlotItem().getViewBox()
+    box.setRange(xRange=(0, 10), yRange=(0, 1000), padding=0)
+    qtbot.wait(50)
+    widget.crosshair.move_to(box.mapViewToScene(pg_point(5.0, 200.0)))
+    assert widget.crosshair.label.isVisible()
+    return widget
+
+
+def test_the_crosshair_hides_when_the_mouse_leaves_the_plot(qtbot) -> None:
+    from PySide6.QtCore import QEvent
+    from PySide6.QtWidgets import QApplication
+
+    widget = shown_crosshair(qtbot)
+    QApplication.sendEvent(widget, QEvent(QEvent.Type.Leave))
+    crosshair = widget.crosshair
+    assert not crosshair.vline.isVisible() and not crosshair.hline.isVisible()
+    assert not crosshair.label.isVisible()
+
+
+def test_a_new_run_clears_the_crosshair_read_out(qtbot) -> None:
+    from afc_studio.qt.plots import RunPlots
+
+    plots = RunPlots()
+    widget = plots.speed
+    qtbot.addWidget(widget)
+    widget.resize(500, 300)
+    widget.show()
+    box = widget.getPlotItem().getViewBox()
+    box.setRange(xRange=(0, 10), yRange=(0, 1000), padding=0)
+    qtbot.wait(50)
+    widget.crosshair.move_to(box.mapViewToScene(pg_point(5.0, 200.0)))
+    assert widget.crosshair.label.isVisible()
+    plots.clear()
+    assert not widget.crosshair.label.isVisible() and not widget.crosshair.vline.isVisible()
