@@ -34,6 +34,20 @@ def remove_autosave() -> None:
     autosave_path().unlink(missing_ok=True)
 
 
+def local_time_text(stamp: str | None, now: datetime | None = None) -> str:
+    """An ISO time stamp of a file (``2026-12-23T12:50:29+00:00``) as the user reads it: in
+    local time, ``13:50:29`` today and ``2026-12-22 13:50:29`` another day. A stamp that is
+    not ISO is shown as it is; one without a zone is taken as local time already."""
+    if not stamp:
+        return ""
+    try:
+        moment = datetime.fromisoformat(stamp).astimezone()
+    except ValueError:
+        return stamp
+    today = (now or datetime.now().astimezone()).date()
+    return moment.strftime("%H:%M:%S" if moment.date() == today else "%Y-%m-%d %H:%M:%S")
+
+
 def recent_files() -> list[str]:
     """The recently opened or saved projects that still exist, newest first."""
     return [p for p in settings().value("recent", [], list) if Path(p).is_file()]
@@ -249,7 +263,8 @@ class ProjectFiles(QObject):
             self.tr(
                 "AFC Studio was closed without saving {project} ({file}); its changes were "
                 "autosaved at {time}.\n\nRecover them?"
-            ).format(project=project.name, file=original or self.tr("a new project"), time=saved_at),
+            ).format(project=project.name, file=original or self.tr("a new project"),
+                     time=local_time_text(saved_at)),
             buttons.Yes | buttons.No,
             buttons.Yes,
         )

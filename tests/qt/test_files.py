@@ -119,3 +119,34 @@ def test_stage_states_are_saved_and_come_back_on_open(qtbot, make_window, exampl
     assert window.files.open_path(target)
     assert window.stage_states()[0] == "out of date"
     assert window.navigator.item(0).data(256) == "out of date"  # Qt.UserRole
+
+
+def test_the_recovery_question_shows_the_autosave_time_in_local_time(
+    qtbot, make_window, type_text, example, monkeypatch
+):
+    from datetime import UTC, datetime, timedelta
+
+    from afc_studio.qt.files import local_time_text
+
+    window = make_window(example)
+    type_text(window, "conveyor.conveying_length_m", "334")
+    window.files.autosave()
+    payload = json.loads(autosave_path().read_text(encoding="utf-8"))
+    saved_at = payload["saved_at"]
+    assert saved_at.endswith("+00:00")  # the file keeps ISO time in UTC
+    asked: list[str] = []
+
+    def question(_parent, _title, text, *args):
+        asked.append(text)
+        return QMessageBox.StandardButton.No
+
+    monkeypatch.setattr(QMessageBox, "question", question)
+    window.document.undo_stack.setClean()
+    assert not make_window(example).files.offer_recovery()
+    local = datetime.fromisoformat(saved_at).astimezone()
+    assert f"autosaved at {local:%H:%M:%S}." in asked[0] and "+00:00" not in asked[0]
+    # Another day's stamp names its date too, in local time.
+    stamp = datetime(2026, 12, 23, 12, 50, 29, tzinfo=UTC)
+    later = stamp.astimezone() + timedelta(days=2)
+    assert local_time_text(stamp.isoformat(), now=later) == f"{stamp.astimezone():%Y-%m-%d %H:%M:%S}"
+    assert local_time_text(stamp.isoformat(), now=stamp.astimezone()) == f"{stamp.astimezone():%H:%M:%S}"
