@@ -44,7 +44,7 @@ class MainMenuBar(QMenuBar):
     def _build(self, window: MainWindow) -> None:
         self._file_menu(window, self.addMenu(self.tr("&File")))
         self._edit_menu(window, self.addMenu(self.tr("&Edit")))
-        stage = self.addMenu(self.tr("&Stage"))
+        stage = self.addMenu(self.tr("Sta&ge"))
         for index, name in enumerate(STAGES):
             add_action(
                 stage,
@@ -74,7 +74,7 @@ class MainMenuBar(QMenuBar):
             tip=self.tr("Show a measured series as dashed curves on the stage 2 and stage 3 plots"),
         )
         add_action(tools, self.tr("Clear measured overlay"), lambda: window.session.measured.set(None))
-        settings_menu = self.addMenu(self.tr("Setti&ngs"))
+        settings_menu = self.addMenu(self.tr("&Settings"))
         add_action(
             settings_menu,
             self.tr("&Preferences…"),

@@ -847,10 +847,6 @@
       <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-      <source>&amp;Stage</source>
-      <translation>阶段(&amp;S)</translation>
-    </message>
-    <message>
       <source>&amp;Tools</source>
       <translation>工具(&amp;T)</translation>
     </message>
@@ -881,10 +877,6 @@
     <message>
       <source>Clear measured overlay</source>
       <translation>清除实测叠加曲线</translation>
-    </message>
-    <message>
-      <source>Setti&amp;ngs</source>
-      <translation>设置(&amp;N)</translation>
     </message>
     <message>
       <source>&amp;Preferences…</source>
@@ -953,6 +945,14 @@
     <message>
       <source>The evaluated run's time series or summary, by the file's extension</source>
       <translation>所评价运行的时间序列或摘要，格式由文件扩展名决定</translation>
+    </message>
+    <message>
+      <source>Sta&amp;ge</source>
+      <translation>阶段(&amp;G)</translation>
+    </message>
+    <message>
+      <source>&amp;Settings</source>
+      <translation>设置(&amp;S)</translation>
     </message>
     <message>
       <source>Report (PDF or HTML)…</source>

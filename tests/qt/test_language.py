@@ -336,3 +336,24 @@ def test_every_form_label_of_the_model_is_in_the_translation() -> None:
     missing = sorted((set(script.model_strings()) | set(script.catalog_strings())) - fields)
     assert missing == []
     assert "Catalog designation of the converter" in fields  # a drive type's field
+
+
+def mnemonic(text: str) -> str:
+    """The letter after the single "&" of a menu text ("设置(&S)" → "S"); "" for none."""
+    found = re.search(r"&([^&])", text.replace("&&", ""))
+    return found[1].upper() if found else ""
+
+
+@pytest.mark.parametrize("language", [preferences.ENGLISH, preferences.CHINESE])
+def test_the_main_menus_have_unique_mnemonics(make_window, language) -> None:
+    window = make_window()
+    window.guide.change_language(language)
+    menus = window.menuBar().actions()
+    letters = [mnemonic(action.text()) for action in menus]
+    assert all(letters) and len(set(letters)) == len(letters), menu_titles(window)
+    # File, Edit, Stage, Tools, Settings, Help: Alt+S is Settings, the Stage menu Alt+G.
+    assert letters == ["F", "E", "G", "T", "S", "H"], menu_titles(window)
+    for action in menus:  # and within each menu, each entry's letter leads to one entry
+        inner = [mnemonic(a.text()) for a in action.menu().actions() if not a.isSeparator()]
+        inner = [letter for letter in inner if letter]
+        assert len(set(inner)) == len(inner), [a.text() for a in action.menu().actions()]

@@ -75,7 +75,7 @@ def column(page: StudyPage, title: str) -> int:
 
 def test_a_sweep_fills_the_table_and_the_plot(qtbot, window):
     window.navigator.setCurrentRow(0)
-    stage_menu = next(a for a in window.menuBar().actions() if a.text() == "&Stage").menu()
+    stage_menu = next(a for a in window.menuBar().actions() if a.text() == "Sta&ge").menu()
     stage_menu.actions()[STUDY_STAGE].trigger()  # Stage ▸ 4 Design studies
     page = window.study_page
     assert window.pages.currentWidget() is page
