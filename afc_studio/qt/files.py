@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import errno
 import json
 from datetime import UTC, datetime
 from pathlib import Path
@@ -189,9 +190,8 @@ class ProjectFiles(QObject):
             save_project(project, path)
             self.session.save_series(path)
         except OSError as exc:
-            QMessageBox.critical(
-                self.window, self.tr("Cannot save the project"), f"{path}: {exc.strerror or exc}"
-            )
+            if self._ask_save_elsewhere(path, exc):
+                return self.save_as()
             return False
         self.session.document.mark_saved(path.resolve(), project)
         add_recent(path.resolve())
@@ -212,6 +212,29 @@ class ProjectFiles(QObject):
             menu.addAction(self.tr("(no recent projects)")).setEnabled(False)
         for path in files:
             menu.addAction(path, lambda p=path: self.open_path(Path(p)))
+
+    def _ask_save_elsewhere(self, path: Path, error: OSError) -> bool:
+        """Say that ``path`` could not be written and why; True if the user chose Save As…."""
+        box = QMessageBox(QMessageBox.Icon.Critical, self.tr("Cannot save the project"),
+                          self.tr("The project could not be saved to {path}: {reason}.").format(
+                              path=path, reason=self.save_error_reason(error)), parent=self.window)
+        box.setInformativeText(self.tr("Save it to another file with Save As…, or cancel."))
+        save_as = box.addButton(self.tr("Save As…"), QMessageBox.ButtonRole.AcceptRole)
+        box.addButton(QMessageBox.StandardButton.Cancel)
+        box.setDefaultButton(save_as)
+        box.exec()
+        return box.clickedButton() is save_as
+
+    def save_error_reason(self, error: OSError) -> str:
+        """Why a file could not be written, in the interface's words (the system's as a last resort)."""
+        reasons = {
+            errno.EROFS: self.tr("the disk or folder is read-only"),
+            errno.EACCES: self.tr("you have no permission to write there"),
+            errno.EPERM: self.tr("you have no permission to write there"),
+            errno.ENOSPC: self.tr("the disk is full"),
+            errno.ENOENT: self.tr("its folder does not exist"),
+        }
+        return reasons.get(error.errno or 0, error.strerror or str(error))
 
     # -- autosave ------------------------------------------------------------------------
     def autosave(self) -> None:

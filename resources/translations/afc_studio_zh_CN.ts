@@ -1260,6 +1260,34 @@
       <translation>（无最近项目）</translation>
     </message>
     <message>
+      <source>The project could not be saved to {path}: {reason}.</source>
+      <translation>项目无法保存到 {path}：{reason}。</translation>
+    </message>
+    <message>
+      <source>Save it to another file with Save As…, or cancel.</source>
+      <translation>可用“另存为…”保存到其他文件，或取消。</translation>
+    </message>
+    <message>
+      <source>Save As…</source>
+      <translation>另存为…</translation>
+    </message>
+    <message>
+      <source>the disk or folder is read-only</source>
+      <translation>磁盘或文件夹为只读</translation>
+    </message>
+    <message>
+      <source>you have no permission to write there</source>
+      <translation>您没有写入该位置的权限</translation>
+    </message>
+    <message>
+      <source>the disk is full</source>
+      <translation>磁盘已满</translation>
+    </message>
+    <message>
+      <source>its folder does not exist</source>
+      <translation>其所在文件夹不存在</translation>
+    </message>
+    <message>
       <source>Autosave failed: {error}</source>
       <translation>自动保存失败：{error}</translation>
     </message>

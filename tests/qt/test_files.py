@@ -150,3 +150,44 @@ def test_the_recovery_question_shows_the_autosave_time_in_local_time(
     later = stamp.astimezone() + timedelta(days=2)
     assert local_time_text(stamp.isoformat(), now=later) == f"{stamp.astimezone():%Y-%m-%d %H:%M:%S}"
     assert local_time_text(stamp.isoformat(), now=stamp.astimezone()) == f"{stamp.astimezone():%H:%M:%S}"
+
+
+def test_a_read_only_file_is_reported_in_our_words_and_offers_save_as(
+    qtbot, make_window, type_text, example, tmp_path, monkeypatch
+):
+    import errno
+
+    from afc_studio.qt import files
+
+    window = make_window(example)
+    type_text(window, "conveyor.conveying_length_m", "335")
+    locked, elsewhere = tmp_path / "locked.afc", tmp_path / "elsewhere.afc"
+    real_save = files.save_project
+
+    def save_project(project, path):
+        if path == locked:
+            raise OSError(errno.EROFS, "Read-only file system")
+        real_save(project, path)
+
+    monkeypatch.setattr(files, "save_project", save_project)
+    shown: list[tuple[str, list[str]]] = []
+
+    def choose(label):
+        def exec_(box):
+            shown.append((box.text(), [b.text() for b in box.buttons()]))
+            next(b for b in box.buttons() if b.text() == label).click()
+            return 0
+
+        return exec_
+
+    answers = iter([locked, locked, elsewhere])
+    monkeypatch.setattr(QFileDialog, "getSaveFileName", lambda *a, **k: (str(next(answers)), ""))
+    monkeypatch.setattr(QMessageBox, "exec", choose("Cancel"))
+    assert not window.files.save_as()
+    text, buttons = shown[0]
+    assert str(locked) in text and "read-only" in text and "Read-only file system" not in text
+    assert "Save As…" in buttons and window.isWindowModified()
+    monkeypatch.setattr(QMessageBox, "exec", choose("Save As…"))
+    assert window.files.save_as()  # Save As… chosen: saved to the file then asked for
+    assert load_project(elsewhere).conveyor.conveying_length_m == 335.0
+    assert window.document.path == elsewhere.resolve() and not window.isWindowModified()
