@@ -358,6 +358,9 @@ class Stage3Page(QWidget):
         self.compare_table.verticalHeader().hide()
         self.compare_table.verticalHeader().setDefaultSectionSize(22)
         self.compare_table.setEditTriggers(QTableWidget.EditTrigger.NoEditTriggers)
+        # A run's name too long for its column ends in "…" (its tooltip is the whole name):
+        # the header's default clips a centred name at both ends, mid-word.
+        self.compare_table.horizontalHeader().setTextElideMode(Qt.TextElideMode.ElideRight)
         self._set_figure_rows(self.document.project.drive_names)
         controls = QHBoxLayout()
         controls.addWidget(QLabel(self.tr("Overlay")))
@@ -702,7 +705,7 @@ class Stage3Page(QWidget):
         for col, name in enumerate(summaries, start=1):
             header_item = self.compare_table.horizontalHeaderItem(col)
             if header_item is not None:
-                header_item.setToolTip(name)  # a narrow column elides the name
+                header_item.setToolTip(name)  # a narrow column elides the name at its end
         header = self.compare_table.horizontalHeader()
         header.setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         header.setSectionResizeMode(0, QHeaderView.ResizeMode.ResizeToContents)

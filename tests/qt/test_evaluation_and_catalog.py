@@ -207,3 +207,17 @@ def test_the_tension_envelope_is_the_history_s(qtbot, make_window, short_project
     top, bottom = tension_envelope(evaluated.result)
     np.testing.assert_allclose(window.stage3.env_max.getData()[1], top, rtol=1e-12)
     np.testing.assert_allclose(window.stage3.env_min.getData()[1], bottom, rtol=1e-12)
+
+
+def test_a_long_run_name_in_the_compare_header_is_cut_at_its_end(qtbot, make_window, short_project):
+    window = make_window(short_project)
+    run(qtbot, window, "start-pretension-200")
+    stage3 = window.stage3
+    stage3.compare_list.item(0).setCheckState(Qt.CheckState.Checked)
+    table = stage3.compare_table
+    header = table.horizontalHeader()
+    name = table.horizontalHeaderItem(1).text()
+    assert name == "start-pretension-200" and table.horizontalHeaderItem(1).toolTip() == name
+    # A column too narrow for the name cuts it at the end ("start-pre…"), never clips a centred
+    # name at both ends ("art-pretension").
+    assert header.textElideMode() == Qt.TextElideMode.ElideRight
