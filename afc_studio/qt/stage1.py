@@ -501,9 +501,17 @@ class Stage1Page(QWidget):
                 "the project keeps its own for those."
             )
         )
-        demand = max(settled.design.drive_power_W) / 1e3
-        basis = self.tr("Selected for the design with the {chain} chain: {demand:.0f} kW per drive.").format(
-            chain=settled.project.chain.name, demand=demand)
+        design = settled.design
+        demands = [round(power / 1e3) for power in design.drive_power_W]
+        if len(set(demands)) == 1:
+            basis = self.tr("Selected for the design with the {chain} chain: {demand} kW per drive.").format(
+                chain=settled.project.chain.name, demand=demands[0])
+        else:  # drives of unequal shares (K, end shares): each drive's own demand
+            each = self.tr(", ").join(
+                self.tr("{drive} {demand} kW").format(drive=drive_text(name), demand=demand)
+                for name, demand in zip(design.drive_names, demands, strict=True))
+            basis = self.tr("Selected for the design with the {chain} chain: {demands}.").format(
+                chain=settled.project.chain.name, demands=each)
         if not settled.converged:
             basis += " " + self.tr("The picks still changed after {rounds} rounds; check them.").format(
                 rounds=settled.rounds)

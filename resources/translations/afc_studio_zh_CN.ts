@@ -1578,6 +1578,22 @@ Recover them?</source>
       <translation>公式 / 要求</translation>
     </message>
     <message>
+      <source>Selected for the design with the {chain} chain: {demand} kW per drive.</source>
+      <translation>按采用 {chain} 链条的设计选型：每台驱动 {demand} kW。</translation>
+    </message>
+    <message>
+      <source>, </source>
+      <translation>，</translation>
+    </message>
+    <message>
+      <source>{drive} {demand} kW</source>
+      <translation>{drive} {demand} kW</translation>
+    </message>
+    <message>
+      <source>Selected for the design with the {chain} chain: {demands}.</source>
+      <translation>按采用 {chain} 链条的设计选型：{demands}。</translation>
+    </message>
+    <message>
       <source>Start from a reference conveyor…</source>
       <translation>以参考输送机为起点…</translation>
     </message>
@@ -1640,10 +1656,6 @@ Recover them?</source>
     <message>
       <source>Some components are missing from the catalog (see the reasons); the project keeps its own for those.</source>
       <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
-    </message>
-    <message>
-      <source>Selected for the design with the {chain} chain: {demand:.0f} kW per drive.</source>
-      <translation>按采用 {chain} 链条的设计选型：每台驱动 {demand:.0f} kW。</translation>
     </message>
     <message>
       <source>The picks still changed after {rounds} rounds; check them.</source>

@@ -131,3 +131,25 @@ def test_an_objective_stage_1_checks_puts_it_out_of_date(make_window, type_text,
     window.undo_action.trigger()
     type_text(window, "objectives.min_fatigue_life_h", "2000")  # stage 3's alone
     assert window.stage_states()[0] == DONE
+
+
+def test_the_selection_names_each_drives_demand_when_the_drives_differ(make_window, example) -> None:
+    from afc_studio.design.layout import project_for_layout
+
+    project = project_for_layout(example, (2, 1))
+    # K = 1: the tail end draws as much as both head drives together.
+    project = project.model_copy(update={"design": project.design.model_copy(update={"power_ratio_K": 1.0})})
+    window = make_window(project)
+    stage1 = window.stage1
+    stage1.update_selection()
+    design = stage1.settled.design
+    head, _head2, tail = (round(p / 1e3) for p in design.drive_power_W)
+    assert tail > 1.5 * head  # the tail drive alone carries the tail end's share
+    text = stage1.selection_status.text()
+    assert f"{tail} kW per drive" not in text
+    assert f"Head 1 {head} kW, Head 2 {head} kW, Tail {tail} kW." in text
+    # Equal drives keep the short form.
+    window.document.set_value(("design", "power_ratio_K"), 2.0, "K")
+    stage1.update_selection()
+    equal = round(stage1.settled.design.drive_power_W[0] / 1e3)
+    assert f"{equal} kW per drive." in stage1.selection_status.text()
