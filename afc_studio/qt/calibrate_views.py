@@ -33,6 +33,7 @@ from afc_studio.project.calibration import Calibration, CalibrationResult, Param
 from afc_studio.project.io import format_validation_error
 from afc_studio.qt.calibrate_inputs import parameter_label, target_label
 from afc_studio.qt.document import ProjectDocument
+from afc_studio.qt.files import local_time_text
 from afc_studio.qt.plots import add_curve, make_plot, pen
 from afc_studio.qt.preferences import catalog_text
 
@@ -428,10 +429,10 @@ class ResultView:
         self.summary.setText(
             QCoreApplication.translate(
                 "calibrate",
-                "{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s",
+                "{status} at {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s",
             ).format(
                 status=result.status,
-                date=result.date,
+                date=local_time_text(result.date),  # kept as ISO UTC, shown in local time
                 cost=result.cost,
                 iterations=result.iterations,
                 runs=result.runs,

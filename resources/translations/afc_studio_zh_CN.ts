@@ -3112,7 +3112,7 @@ Recover them?</source>
       <translation>尚无结果。</translation>
     </message>
     <message>
-      <source>{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s</source>
+      <source>{status} at {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s</source>
       <translation>{status}，{date}：代价 {cost:.4g}，{iterations} 次迭代，{runs} 次仿真，{t:.0f} s</translation>
     </message>
     <message>

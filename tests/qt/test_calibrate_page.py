@@ -199,3 +199,18 @@ def test_the_page_is_built_again_in_another_language_and_follows_the_document(ma
     assert window.show_calibrate() is page
     window.document.replace(window.document.project.model_copy(update={"notes": "edited"}), "notes")
     assert page.choice.count() == 1  # the new page follows the document
+
+
+def test_the_stored_result_shows_its_date_in_local_time(make_window) -> None:
+    from datetime import datetime
+
+    from afc_studio.qt.files import local_time_text
+
+    window = make_window()
+    page = window.show_calibrate()
+    stored = window.document.project.calibrations[0].last_result
+    assert stored is not None and stored.date.endswith("+00:00")  # the file keeps ISO UTC
+    text = page.result.summary.text()
+    local = datetime.fromisoformat(stored.date).astimezone()
+    assert f" at {local_time_text(stored.date)}: cost" in text and stored.date not in text
+    assert f"{local:%H:%M:%S}" in text
