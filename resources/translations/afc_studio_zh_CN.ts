@@ -847,10 +847,6 @@
       <translation>编辑(&amp;E)</translation>
     </message>
     <message>
-      <source>&amp;Stage</source>
-      <translation>阶段(&amp;S)</translation>
-    </message>
-    <message>
       <source>&amp;Tools</source>
       <translation>工具(&amp;T)</translation>
     </message>
@@ -881,10 +877,6 @@
     <message>
       <source>Clear measured overlay</source>
       <translation>清除实测叠加曲线</translation>
-    </message>
-    <message>
-      <source>Setti&amp;ngs</source>
-      <translation>设置(&amp;N)</translation>
     </message>
     <message>
       <source>&amp;Preferences…</source>
@@ -953,6 +945,14 @@
     <message>
       <source>The evaluated run's time series or summary, by the file's extension</source>
       <translation>所评价运行的时间序列或摘要，格式由文件扩展名决定</translation>
+    </message>
+    <message>
+      <source>Sta&amp;ge</source>
+      <translation>阶段(&amp;G)</translation>
+    </message>
+    <message>
+      <source>&amp;Settings</source>
+      <translation>设置(&amp;S)</translation>
     </message>
     <message>
       <source>Report (PDF or HTML)…</source>
@@ -1260,6 +1260,34 @@
       <translation>（无最近项目）</translation>
     </message>
     <message>
+      <source>The project could not be saved to {path}: {reason}.</source>
+      <translation>项目无法保存到 {path}：{reason}。</translation>
+    </message>
+    <message>
+      <source>Save it to another file with Save As…, or cancel.</source>
+      <translation>可用“另存为…”保存到其他文件，或取消。</translation>
+    </message>
+    <message>
+      <source>Save As…</source>
+      <translation>另存为…</translation>
+    </message>
+    <message>
+      <source>the disk or folder is read-only</source>
+      <translation>磁盘或文件夹为只读</translation>
+    </message>
+    <message>
+      <source>you have no permission to write there</source>
+      <translation>您没有写入该位置的权限</translation>
+    </message>
+    <message>
+      <source>the disk is full</source>
+      <translation>磁盘已满</translation>
+    </message>
+    <message>
+      <source>its folder does not exist</source>
+      <translation>其所在文件夹不存在</translation>
+    </message>
+    <message>
       <source>Autosave failed: {error}</source>
       <translation>自动保存失败：{error}</translation>
     </message>
@@ -1550,6 +1578,22 @@ Recover them?</source>
       <translation>公式 / 要求</translation>
     </message>
     <message>
+      <source>Selected for the design with the {chain} chain: {demand} kW per drive.</source>
+      <translation>按采用 {chain} 链条的设计选型：每台驱动 {demand} kW。</translation>
+    </message>
+    <message>
+      <source>, </source>
+      <translation>，</translation>
+    </message>
+    <message>
+      <source>{drive} {demand} kW</source>
+      <translation>{drive} {demand} kW</translation>
+    </message>
+    <message>
+      <source>Selected for the design with the {chain} chain: {demands}.</source>
+      <translation>按采用 {chain} 链条的设计选型：{demands}。</translation>
+    </message>
+    <message>
       <source>Start from a reference conveyor…</source>
       <translation>以参考输送机为起点…</translation>
     </message>
@@ -1612,10 +1656,6 @@ Recover them?</source>
     <message>
       <source>Some components are missing from the catalog (see the reasons); the project keeps its own for those.</source>
       <translation>部件库中缺少部分部件（见原因说明）；这些部件保留项目原有参数。</translation>
-    </message>
-    <message>
-      <source>Selected for the design with the {chain} chain: {demand:.0f} kW per drive.</source>
-      <translation>按采用 {chain} 链条的设计选型：每台驱动 {demand:.0f} kW。</translation>
     </message>
     <message>
       <source>The picks still changed after {rounds} rounds; check them.</source>
@@ -3072,7 +3112,7 @@ Recover them?</source>
       <translation>尚无结果。</translation>
     </message>
     <message>
-      <source>{status} on {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s</source>
+      <source>{status} at {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s</source>
       <translation>{status}，{date}：代价 {cost:.4g}，{iterations} 次迭代，{runs} 次仿真，{t:.0f} s</translation>
     </message>
     <message>
