@@ -5,7 +5,9 @@ docs/screenshots/laptop-<page>-<language>.png.
 
 The window opens the example project as a user's first start does (no runs yet), is resized
 to 1366×768 and shows each stage, the Studies page and the Calibrate page (a window of its
-own, at the same size); each is saved with ``QWidget.grab()``. The settings live in a
+own, at the same size); then the main dialogs at the size they open with (the catalog, the
+reference conveyor, the measured-file import, the preferences and the project's properties),
+each checked to fit the screen; each is saved with ``QWidget.grab()``. The settings live in a
 temporary folder, so the user's stored language is not touched.
 """
 
@@ -48,6 +50,7 @@ def main() -> None:
         calibrate.resize(*SIZE)
         QApplication.processEvents()
         shots.append(("calibrate", calibrate.grab()))
+        shots += _dialogs(window)
         for page, pixmap in shots:
             target = HERE / f"laptop-{page}-{language}.png"
             if not pixmap.save(str(target)):
@@ -59,6 +62,43 @@ def main() -> None:
         window.close()
         window.deleteLater()
     preferences.install_language(preferences.ENGLISH)
+
+
+def _dialogs(window: object) -> list[tuple[str, object]]:
+    """The main dialogs as they open (not run modally), each within the laptop's screen."""
+    from PySide6.QtWidgets import QApplication
+
+    from afc_studio.qt.measured_dialog import MeasuredDialog
+    from afc_studio.qt.preferences import PreferencesDialog
+    from afc_studio.qt.project_properties import ProjectPropertiesDialog
+    from afc_studio.qt.stage1 import ReferenceDialog
+
+    project = window.document.project  # type: ignore[attr-defined]
+    window.tools.show_catalog()  # type: ignore[attr-defined]
+    measured = MeasuredDialog(project, window.document.path, window)  # type: ignore[attr-defined]
+    # A German logger's file, as the import dialog shows it once chosen.
+    logger = Path(tempfile.mkdtemp()) / "Messung 3. Schicht.csv"
+    logger.write_bytes("\ufeffZeit s;Kettenzug kN;Kettengeschw. m/s;Leistung Kopf kW\n".encode()
+                       + "".join(f"{t / 2:g};{180 + t:.1f};{1.2 + t / 100:.3f};{300 + 2 * t:.1f}\n"
+                                 .replace(".", ",") for t in range(40)).encode())
+    measured.load(logger)
+    dialogs = [
+        ("catalog", window.tools.catalog_window),  # type: ignore[attr-defined]
+        ("reference", ReferenceDialog(window.tools.catalog().list("conveyors"), window)),  # type: ignore[attr-defined]
+        ("measured", measured),
+        ("preferences", PreferencesDialog(window)),  # type: ignore[arg-type]
+        ("properties", ProjectPropertiesDialog(window.document, window)),  # type: ignore[attr-defined]
+    ]
+    shots = []
+    for name, dialog in dialogs:
+        dialog.show()
+        QApplication.processEvents()
+        size = dialog.frameGeometry().size()
+        if size.width() > SIZE[0] or size.height() > SIZE[1]:
+            raise SystemExit(f"the {name} dialog opens at {size.width()}×{size.height()}: beyond the screen")
+        shots.append((name, dialog.grab()))
+        dialog.close()
+    return shots
 
 
 if __name__ == "__main__":
