@@ -32,6 +32,9 @@ def register(subparsers: Any) -> None:
     report.add_argument("--elements", type=int, help="number of control volumes n (even, 8–2000)")
     report.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.pdf|FILE.html",
                         help="report file; the format follows the extension")
+    report.add_argument("--language", choices=("en", "zh_CN"), default="en",
+                        help="language of the report's text: en (English, the default) or zh_CN "
+                        "(Simplified Chinese, with the CJK font that ships embedded)")
     report.add_argument("--quiet", action="store_true", help="no progress line")
     report.set_defaults(handler=run)
 
@@ -66,7 +69,8 @@ def run(args: argparse.Namespace) -> int:
             sys.stderr.flush()
 
     written = write_output("--output", args.output,
-                           lambda: write_report(project, results, args.output, progress))
+                           lambda: write_report(project, results, args.output, progress,
+                                                        language=args.language))
     if not args.quiet and written == EXIT_OK:
         sys.stderr.write(f"\nreport written to {args.output}\n")
     return max(written, EXIT_OK if ok else EXIT_FAILURE)

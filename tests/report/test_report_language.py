@@ -91,3 +91,18 @@ def test_every_heading_and_table_head_has_a_chinese_text(project: Project,
 ])
 def test_report_file_names_are_safe_everywhere(name: str, stem: str) -> None:
     assert safe_file_stem(name) == stem
+
+
+def test_the_command_line_writes_the_report_in_the_language_asked(tmp_path: Path, capsys) -> None:
+    from afc_studio.cli import main
+    from afc_studio.paths import example_project
+
+    path = tmp_path / "报告.html"
+    args = ["report", str(example_project()), "--scenario", "start-pretension-0", "--elements", "8",
+            "--quiet", "-o", str(path)]
+    assert main([*args, "--language", "zh_CN"]) == 0
+    html = path.read_text(encoding="utf-8")
+    assert '<html lang="zh-CN">' in html and "设计输入" in html
+    with pytest.raises(SystemExit) as refused:
+        main([*args, "--language", "de"])
+    assert refused.value.code == 2 and "--language: invalid choice: 'de'" in capsys.readouterr().err
