@@ -37,6 +37,14 @@ from afc_studio.qt.files import local_time_text
 from afc_studio.qt.plots import add_curve, make_plot, pen
 from afc_studio.qt.preferences import catalog_text
 
+# A stored result's status as its summary line words it (the status is a key in the file).
+RESULT_STATUS = {
+    "converged": QT_TRANSLATE_NOOP("calibrate", "Converged"),
+    "stopped": QT_TRANSLATE_NOOP("calibrate", "Stopped at the most iterations"),
+    "cancelled": QT_TRANSLATE_NOOP("calibrate", "Cancelled"),
+    "failed": QT_TRANSLATE_NOOP("calibrate", "Not converged"),
+}
+
 INVALID = "#fdecea"
 FITTED_COLUMNS = (
     QT_TRANSLATE_NOOP("calibrate", "Parameter"),
@@ -431,7 +439,8 @@ class ResultView:
                 "calibrate",
                 "{status} at {date}: cost {cost:.4g}, {iterations} iterations, {runs} engine runs, {t:.0f} s",
             ).format(
-                status=result.status,
+                status=QCoreApplication.translate("calibrate",
+                                                  RESULT_STATUS.get(result.status, result.status)),
                 date=local_time_text(result.date),  # kept as ISO UTC, shown in local time
                 cost=result.cost,
                 iterations=result.iterations,

@@ -2960,6 +2960,22 @@ Recover them?</source>
       <translation>实测序列 {file}</translation>
     </message>
     <message>
+      <source>Converged</source>
+      <translation>已收敛</translation>
+    </message>
+    <message>
+      <source>Stopped at the most iterations</source>
+      <translation>已达最大迭代次数而停止</translation>
+    </message>
+    <message>
+      <source>Cancelled</source>
+      <translation>已取消</translation>
+    </message>
+    <message>
+      <source>Not converged</source>
+      <translation>未收敛</translation>
+    </message>
+    <message>
       <source>Parameter</source>
       <translation>参数</translation>
     </message>

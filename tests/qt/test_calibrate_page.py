@@ -214,3 +214,19 @@ def test_the_stored_result_shows_its_date_in_local_time(make_window) -> None:
     local = datetime.fromisoformat(stored.date).astimezone()
     assert f" at {local_time_text(stored.date)}: cost" in text and stored.date not in text
     assert f"{local:%H:%M:%S}" in text
+
+
+def test_the_stored_results_status_is_worded_in_the_interfaces_language(make_window) -> None:
+    from afc_studio.qt import preferences
+
+    window = make_window()
+    page = window.show_calibrate()
+    assert window.document.project.calibrations[0].last_result.status == "converged"
+    assert page.result.summary.text().startswith("Converged at ")
+    try:
+        window.guide.change_language(preferences.CHINESE)
+        page = window.show_calibrate()
+        text = page.result.summary.text()
+        assert text.startswith("已收敛") and "converged" not in text, text
+    finally:
+        preferences.install_language(preferences.ENGLISH)
