@@ -239,7 +239,7 @@ class CalibratePage(QWidget):
         column = QSplitter(Qt.Orientation.Vertical)
         column.addWidget(top)
         column.addWidget(self.result.plots)
-        column.setSizes([360, 620])
+        column.setSizes([240, 740])
         return column
 
     # -- the calibration being edited ----------------------------------------------------

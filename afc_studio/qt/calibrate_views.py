@@ -13,6 +13,7 @@ import numpy as np
 import pyqtgraph as pg
 from pydantic import ValidationError
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt
+from PySide6.QtGui import QFont, QFontMetrics
 from PySide6.QtWidgets import (
     QAbstractItemView,
     QFrame,
@@ -380,6 +381,7 @@ class ResultView:
         self.plots = QSplitter(Qt.Orientation.Vertical)
         self.plots.addWidget(self.targets_plot)
         self.plots.addWidget(self.cost_plot)
+        self.plots.setSizes([440, 260])  # the targets' names need the height more than the cost
         self._costs: list[tuple[int, float]] = []
 
     def start(self, calibration: Calibration) -> None:
@@ -507,7 +509,16 @@ class ResultView:
         item = self.targets_plot.getPlotItem()
         reach = max(1.5, float(np.max(np.abs(deviation), initial=0.0)) + 0.3)
         item.setXRange(-reach, reach, padding=0)
-        item.getAxis("left").setTicks([names])
+        axis = item.getAxis("left")
+        axis.setTicks([names])
+        # Every name shown, at a size its row has room for, and the axis as wide as the longest
+        # (pyqtgraph would drop the labels that touch and let the longest run into the title).
+        font = QFont(axis.font())
+        if len(names) > 6:  # a dozen names in the plot's height: the small size that reads
+            font.setPointSizeF(7.5)
+        axis.setStyle(tickFont=font, textFillLimits=[(0, 1.0)])
+        longest = max((QFontMetrics(font).horizontalAdvance(text) for _, text in names), default=0)
+        axis.setWidth(longest + 36)  # the ticks and the axis title beside the names
         item.setYRange(-1.6, max(len(names) - 0.3, 0.5), padding=0)  # a free row for the legend
 
     def _fill_correlation(self, result: CalibrationResult) -> None:
