@@ -24,13 +24,17 @@ from __future__ import annotations
 import dataclasses
 import functools
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterable, Mapping
+from typing import Any
 
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.drive_figures import DRIVES
+from afc_studio.evaluate.kept import SteadyKeeper, WindowKeeper
 from afc_studio.evaluate.objectives import time_to_steady
 from afc_studio.evaluate.summary import (
+    EvaluationError,
     PerDrive,
     RunSummary,
     drive_names,
@@ -44,22 +48,38 @@ from afc_studio.project.study import DriveChoice, StudyFigure
 
 
 class RunFigures:
-    """What the figures read from one run, each computed once when first asked for. The
-    full summary (with its costly fatigue count) only for ``fatigue_life_h`` and summary
-    paths; the rest as :func:`afc_studio.evaluate.summary.summarize` computes it."""
+    """What the figures read from one run, each computed once when first asked for.
 
-    def __init__(self, result: SimulationResult, project: Project) -> None:
+    ``result`` holds the whole run's few series the figures read (:func:`_series_names`, with the
+    tension's highest and lowest over the volumes at each sample as ``tension_max`` and
+    ``tension_min``), ``tension`` the steady window's tensions, ``full`` the whole history
+    when the case kept it: the full summary (with its costly fatigue count) is read from it,
+    only for ``fatigue_life_h`` and summary paths (:func:`needs_history`). Made from a whole
+    history by :meth:`of_history`, or from a run without history by :class:`CaseKeeper`."""
+
+    def __init__(self, result: SimulationResult, tension: SimulationResult, project: Project,
+                 full: SimulationResult | None = None) -> None:
         self.project = project
-        self.full = result
+        self.result = result
+        self._tension = tension
+        self._full = full
         self.drives = drive_names(result)
-        # Windows of the run copy every signal; the figures need only these few.
-        wanted = {*_SIGNALS, *(f"{d}_motor_{q}" for d in self.drives for q in ("power", "torque"))}
-        kept = {k: v for k, v in result.signals.items() if k in wanted}
-        self.result: SimulationResult = dataclasses.replace(result, signals=kept)
+
+    @classmethod
+    def of_history(cls, full: SimulationResult, project: Project) -> RunFigures:
+        """The figures of a run's whole history."""
+        tension = full["tension"]
+        series = {n: full[n] for n in _series_names(drive_names(full))}
+        series["tension_max"], series["tension_min"] = tension.max(axis=1), tension.min(axis=1)
+        result = dataclasses.replace(full, signals=series)
+        window = steady_samples(dataclasses.replace(full, signals={"tension": tension}))
+        return cls(result, window, project, full)
 
     @functools.cached_property
     def summary(self) -> RunSummary:
-        return summarize(self.full)
+        if self._full is None:
+            raise RuntimeError("the case kept no history: its figures do not read the summary")
+        return summarize(self._full)
 
     @functools.cached_property
     def document(self) -> dict[str, object]:
@@ -67,7 +87,10 @@ class RunFigures:
 
     @functools.cached_property
     def window(self) -> SimulationResult:
-        return steady_samples(self.result)
+        window = steady_samples(self.result)
+        tension = self._tension["tension"]
+        assert len(tension) == len(window), "the steady window's tension is that of its samples"
+        return dataclasses.replace(window, signals={**window.signals, "tension": tension})
 
     @functools.cached_property
     def steady_tension_kN(self) -> np.ndarray:
@@ -88,14 +111,17 @@ class RunFigures:
         return float(self.window[signal].mean())
 
     def max_tension_kN(self) -> float:
-        return float(np.max(self.result["tension"]))
+        return float(np.max(self.result["tension_max"]))
+
+    def min_tension_kN(self) -> float:
+        return float(np.min(self.result["tension_min"]))
 
     def min_running_tension_kN(self) -> float:
         # As the stage-3 check: at standstill an unpretensioned chain is slack by definition.
         settle = time_to_steady(self.result)
         result = self.result
         running = result.between(settle, float(result.time[-1])) if settle is not None else result
-        return float(np.min(running["tension"]))
+        return float(np.min(running["tension_min"]))
 
     def safety_factor(self) -> float:
         peak = self.max_tension_kN()
@@ -109,14 +135,55 @@ class RunFigures:
         return math.nan if settle is None else settle
 
 
-_SIGNALS = frozenset({"tension", "chain_speed", "capacity"})
+def _series_names(drives: tuple[str, ...]) -> tuple[str, ...]:
+    """The whole-run series the figures read besides the tension's range."""
+    return ("chain_speed", "capacity", *(f"{d}_motor_{q}" for d in drives for q in ("power", "torque")))
+
+
+def _tension_range(chunk: SimulationResult) -> SimulationResult:
+    """The chunk with each sample's highest and lowest tension over the volumes."""
+    tension = chunk["tension"]
+    return dataclasses.replace(chunk, signals={**chunk.signals, "tension_max": tension.max(axis=1),
+                                               "tension_min": tension.min(axis=1)})
+
+
+class CaseKeeper:
+    """Fed the chunks of a case's run without history (``Simulation(..., history=False)``),
+    keeps what the vocabulary figures other than ``fatigue_life_h`` read: the series of
+    :func:`_series_names` and the tension's range at each sample over the whole run, the
+    tensions of the steady window only. ``meta`` is the run's (known before it starts)."""
+
+    def __init__(self, meta: Mapping[str, Any]) -> None:
+        drives = tuple(meta.get("drives", DRIVES))
+        self._whole = WindowKeeper((*_series_names(drives), "tension_max", "tension_min"))
+        self._steady = SteadyKeeper(meta, ("tension",))
+
+    def add(self, chunk: SimulationResult) -> None:
+        """The next samples of the run."""
+        if len(chunk):
+            self._whole.add(_tension_range(chunk))
+            self._steady.add(chunk)
+
+    def figures(self, meta: Mapping[str, Any], project: Project) -> RunFigures:
+        """The run's figures once it has ended, with its final ``meta``."""
+        if self._steady.first_time is None:
+            raise EvaluationError("the run computed no samples")
+        return RunFigures(self._whole.result(meta), self._steady.window(meta), project)
+
+
+def needs_history(figures: Iterable[StudyFigure]) -> bool:
+    """Whether a figure reads the full run summary (``fatigue_life_h``, a summary path): the
+    case then keeps the run's whole history, else only what :class:`CaseKeeper` keeps."""
+    return any(f.source == "fatigue_life_h" or f.source not in VOCABULARY for f in figures)
+
+
 Reader = Callable[[RunFigures], float]
 PerDriveReader = Callable[[RunFigures], PerDrive]
 
 SCALARS: dict[str, tuple[str, Reader]] = {
-    "tail_tension_kN": ("kN", lambda r: float(r.steady_tension_kN[r.result.elements // 2 - 1])),
+    "tail_tension_kN": ("kN", lambda r: float(r.steady_tension_kN[r.steady_tension_kN.shape[0] // 2 - 1])),
     "max_tension_kN": ("kN", RunFigures.max_tension_kN),
-    "min_tension_kN": ("kN", lambda r: float(np.min(r.result["tension"]))),
+    "min_tension_kN": ("kN", RunFigures.min_tension_kN),
     "min_running_tension_kN": ("kN", RunFigures.min_running_tension_kN),
     "max_tension_safety_factor": ("1", RunFigures.safety_factor),
     "fatigue_life_h": ("h", lambda r: r.summary.fatigue.life_hours_min),

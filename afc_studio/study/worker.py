@@ -93,7 +93,7 @@ def run_case(data: dict[str, Any], job: CaseJob, case: Case) -> CaseResult:
     """One case: set its values on a copy of the project's JSON form, run, read the figures."""
     from afc_studio.engine.result import SimulationResult
     from afc_studio.engine.simulation import Simulation, SolverError
-    from afc_studio.study.figures import RunFigures, read_figure
+    from afc_studio.study.figures import CaseKeeper, RunFigures, needs_history, read_figure
 
     started = time.perf_counter()
     nan = {f.name: math.nan for f in job.figures}
@@ -104,11 +104,20 @@ def run_case(data: dict[str, Any], job: CaseJob, case: Case) -> CaseResult:
 
     try:
         project = apply_case(data, job.scenario_index, job.paths, case.values)
-        sim = Simulation(project, job.scenario, job.elements)
+        # The whole history only for the figures that read the full summary; else the run
+        # keeps none, and the case only the few series (and the steady window) it reads.
+        history = needs_history(job.figures)
+        sim = Simulation(project, job.scenario, job.elements, history=history)
         _RUNS[0] += 1
-        result = sim.run_to_end()
-        assert isinstance(result, SimulationResult)  # a study's runs stay in memory (no store)
-        run = RunFigures(result, project)
+        if history:
+            result = sim.run_to_end()
+            assert isinstance(result, SimulationResult)  # a study's runs stay in memory (no store)
+            run = RunFigures.of_history(result, project)
+        else:
+            keeper = CaseKeeper(sim.meta)
+            for chunk in sim.run():
+                keeper.add(chunk)
+            run = keeper.figures(sim.result().meta, project)
         figures = {f.name: read_figure(f, run) for f in job.figures}
     except StudyInputError as exc:
         return failed(str(exc))
