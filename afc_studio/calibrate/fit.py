@@ -15,9 +15,9 @@ import math
 import os
 import threading
 import time
-from collections.abc import Callable, Collection, Iterator
+from collections.abc import Callable, Collection, Iterator, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -43,12 +43,14 @@ from afc_studio.calibrate.targets import (
     target_value,
 )
 from afc_studio.engine.result import SimulationResult
-from afc_studio.engine.simulation import SolverError, simulate
-from afc_studio.evaluate.summary import summarize
+from afc_studio.engine.simulation import Simulation, SolverError, simulate
+from afc_studio.evaluate.kept import SteadyKeeper, WindowKeeper
+from afc_studio.evaluate.summary import EvaluationError, _lists, _steady, summarize
 from afc_studio.project.calibration import (
     Calibration,
     CalibrationResult,
     SeriesTarget,
+    SignalTarget,
     Status,
     SummaryTarget,
 )
@@ -107,6 +109,12 @@ class Problem:
         self.scenarios = list(dict.fromkeys(t.scenario for t in calibration.targets))
         # The run summary (with its fatigue count) only where a target reads it.
         self._summarized = {t.scenario for t in calibration.targets if isinstance(t, SummaryTarget)}
+        # A run keeps its whole history only where a summary target reads beyond the steady
+        # figures (extremes, fatigue, ...); elsewhere it keeps the signals the targets read
+        # over their windows (:func:`_windows`) and the steady window's samples.
+        self._full = {t.scenario for t in calibration.targets
+                      if isinstance(t, SummaryTarget) and not t.figure.startswith("steady.")}
+        self._windows = _windows(calibration.targets)
         self.lower = np.array([p.lower for p in self.parameters])
         self.width = np.array([p.upper - p.lower for p in self.parameters])
         self.initial = np.array([
@@ -179,13 +187,42 @@ class Problem:
         """Every scenario the targets use, at these parameter values."""
         project = apply_values(self.project, self.parameters, values)
         results: dict[str, SimulationResult] = {}
+        summaries: dict[str, Any] = {}
         for name in self.scenarios:
             if self.cancel.is_set():
                 raise _CancelledError
             with self._lock:
                 self.runs += 1
-            results[name] = simulate(project, name)
-        return results, {name: summarize(results[name]).to_json() for name in self._summarized}
+            if name in self._full:
+                results[name] = simulate(project, name)
+                summaries[name] = summarize(results[name]).to_json()
+            else:
+                results[name], steady = self._lean_run(project, name)
+                if steady is not None:
+                    summaries[name] = {"steady": steady}
+        return results, summaries
+
+    def _lean_run(self, project: Project, name: str) -> tuple[SimulationResult, dict[str, Any] | None]:
+        """A run without history: the targets' signals over their windows, and the steady
+        figures when a summary target reads them (the same samples as the whole history's)."""
+        sim = Simulation(project, name, history=False)
+        drives = [d.name for d in sim.model.drives]
+        window = self._windows[name]
+        kept = WindowKeeper(*window)
+        steady = (SteadyKeeper(sim.meta, ("chain_speed", "capacity", "tension",
+                                          *(f"{d}_motor_power" for d in drives)))
+                  if name in self._summarized else None)
+        for chunk in sim.run():
+            kept.add(chunk)
+            if steady is not None:
+                steady.add(chunk)
+        meta = sim.result().meta
+        if steady is None:
+            return kept.result(meta), None
+        if steady.first_time is None:
+            raise EvaluationError("the run computed no samples")
+        samples = steady.window(meta)
+        return kept.result(meta), _lists(asdict(_steady(samples, samples, steady.span())))
 
     def model_values(self, values: Values) -> list[float | np.ndarray]:
         """Per target: the model's value, or a series target's normalised residual vector."""
@@ -238,6 +275,25 @@ class Problem:
         base, values = evaluated[0]
         columns = [(r - base) / steps[j] for j, (r, _) in enumerate(evaluated[1:])]
         return np.column_stack(columns) / self.width, values
+
+
+def _windows(targets: Sequence[SummaryTarget | SignalTarget | SeriesTarget],
+             ) -> dict[str, tuple[tuple[str, ...], float, float]]:
+    """Per scenario: the signals its signal and series targets read and the time window that
+    holds all of theirs (names, start s, end s; the end infinite for a target up to the run's end)."""
+    out: dict[str, tuple[tuple[str, ...], float, float]] = {}
+    for t in targets:
+        names, start, end = out.get(t.scenario, ((), math.inf, -math.inf))
+        if isinstance(t, SignalTarget):
+            names = (*names, t.signal)
+        elif isinstance(t, SeriesTarget):
+            names = (*names, *(c.signal for c in t.columns))
+        else:
+            out.setdefault(t.scenario, (names, start, end))
+            continue
+        out[t.scenario] = (tuple(dict.fromkeys(names)), min(start, t.start_s),
+                           max(end, math.inf if t.end_s is None else t.end_s))
+    return out
 
 
 def calibrate(
