@@ -3,6 +3,7 @@
     python benchmarks/bench_memory.py                  # old = this tree's in-memory mode
     python benchmarks/bench_memory.py --against 7a7737b  # old = that revision (a git worktree)
     python benchmarks/bench_memory.py --quick          # 10 min instead of 1 h, 1 h instead of 8 h
+    python benchmarks/bench_memory.py --study          # a study worker's 3 cases: whole → lean
 
 Each run is a fresh process (``resource.getrusage`` gives its peak resident memory) that runs
 the scenario of the SGZ1000/2000 example and summarizes it, as ``afc-studio simulate
@@ -62,6 +63,43 @@ print(json.dumps({"wall_s": wall, "peak_MB": peak, "life_h": summary.fatigue.lif
                   "samples": len(sim.result())}))
 """
 
+# A design study's worker in a fresh process: argv = duration s, n, "whole" or "lean". Three
+# cases of the shearer scenario (pretension 170, 190, 210 kN) one after the other, as one
+# worker runs them, reading the study vocabulary's figures but the fatigue life: "whole" from
+# each run's whole history (as before), "lean" as a case runs now (no history kept).
+STUDY_CHILD = r"""
+import json, resource, sys, time
+from afc_studio.engine.simulation import Simulation
+from afc_studio.paths import example_project
+from afc_studio.project import load_project
+from afc_studio.project.study import StudyFigure
+from afc_studio.study.cases import Case, apply_case
+from afc_studio.study.figures import VOCABULARY, RunFigures, read_figure
+from afc_studio.study.worker import CaseJob, run_case
+
+duration, n, mode = float(sys.argv[1]), int(sys.argv[2]), sys.argv[3]
+project = load_project(example_project())
+chosen = project.scenario("shearer-cutting").model_copy(update={"duration_s": duration})
+project = project.model_copy(update={"scenarios": [chosen]})
+data = project.model_dump(mode="json")
+figures = tuple(StudyFigure.model_validate({"name": f, "figure": f}) for f in VOCABULARY
+                if f != "fatigue_life_h")
+job = CaseJob("bench", "shearer-cutting", 0, n, ("scenario.pretension_kN",), figures)
+Simulation(project, "shearer-cutting", n)._advance(0, 0, record_end=False)  # the kernel loaded
+started, values = time.perf_counter(), []
+for k, pretension in enumerate((170.0, 190.0, 210.0)):
+    if mode == "lean":
+        values.append(run_case(data, job, Case(k, (pretension,))).figures)
+    else:
+        case = apply_case(data, 0, job.paths, (pretension,))
+        run = RunFigures.of_history(Simulation(case, "shearer-cutting", n).run_to_end(), case)
+        values.append({f.name: read_figure(f, run) for f in figures})
+wall = time.perf_counter() - started
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(json.dumps({"wall_s": wall, "peak_MB": peak, "figures": values}))
+"""
+STUDY_CASE = ("study of 3 cases, shearer cutting, 1 h, n = 200", HOUR, 200)
+
 CASES = (  # label, scenario, duration, n
     ("shearer cutting, 1 h, n = 20", "shearer-cutting", HOUR, 20),
     ("shearer cutting, 1 h, n = 200", "shearer-cutting", HOUR, 200),
@@ -94,8 +132,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--against", metavar="REV", help="old = this git revision (default: in-memory mode)")
     parser.add_argument("--quick", action="store_true", help="1/6 of the durations (a smoke run)")
+    parser.add_argument("--study", action="store_true",
+                        help="only the study worker's case: whole histories → lean cases")
     args = parser.parse_args()
     scale = 1 / 6 if args.quick else 1.0
+    if args.study:
+        study(scale)
+        return
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
         old = old_tree(args.against, folder)
@@ -117,6 +160,23 @@ def run_cases(old: Path, folder: Path, scale: float) -> list[tuple[str, dict | N
         rows.append((label, before, after))
         print(f"  {label}: done", file=sys.stderr)
     return rows
+
+
+def study(scale: float) -> None:
+    """A study worker's peak memory over three cases: before (whole histories) → after."""
+    label, duration, n = STUDY_CASE
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    out = {}
+    for mode in ("whole", "lean"):
+        args = [sys.executable, "-c", STUDY_CHILD, repr(duration * scale), str(n), mode]
+        done = subprocess.run(args, env=env, check=True, capture_output=True, text=True)
+        out[mode] = json.loads(done.stdout.strip().splitlines()[-1])
+    same = out["whole"]["figures"] == out["lean"]["figures"]
+    print(f"== Study worker: peak memory and wall time, whole histories → lean cases"
+          f"{f' (durations × {scale:.3g})' if scale != 1.0 else ''}")
+    print(f"{label}: peak {out['whole']['peak_MB']:.0f} → {out['lean']['peak_MB']:.0f} MB, "
+          f"wall {out['whole']['wall_s']:.1f} → {out['lean']['wall_s']:.1f} s, "
+          f"figures {'identical' if same else 'DIFFER'}")
 
 
 def report(rows: list[tuple[str, dict | None, dict]], against: str, scale: float) -> None:
