@@ -213,6 +213,8 @@ class Problem:
                                           *(f"{d}_motor_power" for d in drives)))
                   if name in self._summarized else None)
         for chunk in sim.run():
+            if not kept.seen:
+                self._check_signals(name, chunk)
             kept.add(chunk)
             if steady is not None:
                 steady.add(chunk)
@@ -223,6 +225,20 @@ class Problem:
             raise EvaluationError("the run computed no samples")
         samples = steady.window(meta)
         return kept.result(meta), _lists(asdict(_steady(samples, samples, steady.span())))
+
+    def _check_signals(self, scenario: str, chunk: SimulationResult) -> None:
+        """Every signal the scenario's targets read is one the run has (a lean run keeps only
+        those, so the whole history's own refusal would not name the target)."""
+        for target in self.calibration.targets:
+            if target.scenario != scenario or isinstance(target, SummaryTarget):
+                continue
+            names = ([target.signal] if isinstance(target, SignalTarget)
+                     else [column.signal for column in target.columns])
+            for signal in names:
+                if signal not in chunk.signals:
+                    raise CalibrationInputError(
+                        f"{target.name}: signal = {signal!r}: the run of {scenario!r} has no such "
+                        f"signal; it has {', '.join(chunk.signals)}")
 
     def model_values(self, values: Values) -> list[float | np.ndarray]:
         """Per target: the model's value, or a series target's normalised residual vector."""

@@ -43,6 +43,11 @@ class WindowKeeper:
         self._last: SimulationResult | None = None
         self._after_done = False
 
+    @property
+    def seen(self) -> bool:
+        """Whether a sample has been added."""
+        return self._first is not None
+
     def add(self, chunk: SimulationResult) -> None:
         """The next samples of the run."""
         if len(chunk) == 0:

@@ -7,7 +7,9 @@ import csv
 from pathlib import Path
 
 import numpy as np
+import pytest
 
+from afc_studio.calibrate import CalibrationInputError
 from afc_studio.calibrate.fit import Problem
 from afc_studio.engine.simulation import simulate
 from afc_studio.project import Project
@@ -85,3 +87,17 @@ def test_a_lean_run_keeps_the_targets_signals_over_their_window_only(example, tm
     assert len(jam) == 2503 and jam.time[0] == 0.0 and jam.time[-1] == 45.0
     assert steady.signals == {} and len(steady) == 2  # summary targets only: their steady figures
     assert set(summaries[STEADY]) == {"steady"}
+
+
+def test_a_target_naming_a_signal_the_run_lacks_is_refused_naming_it(example, tmp_path):
+    project = _short(example)
+    _measured(project, tmp_path)
+    data = _calibration(False).model_dump(mode="json")
+    data["targets"][3]["signal"] = "head_coupler_temperature"  # 'jam torque': no such signal
+    problem = Problem(project, Calibration.model_validate(data), tmp_path)
+    with pytest.raises(CalibrationInputError) as refused:
+        problem.run(problem.to_values(np.array([0.4])))
+    message = str(refused.value)
+    assert message.startswith("jam torque: signal = 'head_coupler_temperature': the run of "
+                              "'jam-with-couplers' has no such signal; it has ")
+    assert "head_motor_torque" in message
