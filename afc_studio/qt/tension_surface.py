@@ -78,10 +78,13 @@ class TensionSurfacePanel(QGroupBox):
         self.colour_bar = pg.ColorBarItem(values=(0.0, 1.0), width=14, colorMap=COLOURS["tension"],
                                           interactive=False, colorMapMenu=False)
         self.colour_bar.setImageItem(self.image, insert_in=self.map_plot.getPlotItem())
+        # As wide as its tick values and title need (pyqtgraph fixes 45 px: the title then
+        # overlaps four-digit ticks).
+        self.colour_bar.axis.setWidth(None)
         self.tail_line = pg.InfiniteLine(
             angle=0, pen=pg.mkPen("#ffffff", width=1.0, style=Qt.PenStyle.DashLine),
-            label=self.tr("tail sprocket (tensioner)"),
-            labelOpts={"position": 0.85, "color": "#ffffff", "anchors": [(0.5, 1), (0.5, 1)]},
+            label=self.tr("tail sprocket"),  # right-aligned at the view's right edge: never cut
+            labelOpts={"position": 0.99, "color": "#ffffff", "anchors": [(1, 1), (1, 1)]},
         )
         self.jam_line = pg.InfiniteLine(
             angle=0, pen=pg.mkPen(MARK, width=1.2, style=Qt.PenStyle.DotLine), label=self.tr("jam"),
@@ -194,7 +197,9 @@ class TensionSurfacePanel(QGroupBox):
         self.colour_bar.axis.setLabel(bar)
         self.colour_bar.axis.enableAutoSIPrefix(False)
         self.tail_line.setPos(found.tail_position_m)
-        self.tail_line.show()
+        self.tail_line.show()  # first: a hidden label does not take its new text
+        self.tail_line.label.setFormat(self.tr("tail sprocket (tensioner)") if found.tail_extension_m
+                                       is not None else self.tr("tail sprocket"))
         if found.jam is None:
             self.jam_mark.setData([], [])
             self.jam_line.hide()

@@ -126,3 +126,25 @@ def test_a_fixed_tail_has_no_tensioner_strip(qtbot, example: Project) -> None:
     panel.show_result(result)
     assert not panel.strip.isVisible() and not panel.jam_line.isVisible()
     assert panel.image.image.shape == (len(result), result.elements), "fewer samples than bins"
+
+
+def test_a_fixed_tail_s_sprocket_label_is_whole_and_names_no_tensioner(qtbot, example: Project) -> None:
+    """The tail line's label fits a narrow panel and says no tensioner without one; the
+    colour bar is wide enough for its tick values and its title side by side."""
+    create_application()
+    scenario = example.scenario("start-pretension-190").model_copy(update={"duration_s": 2.0})
+    result = simulate(example.model_copy(update={"scenarios": [scenario]}))
+    panel = TensionSurfacePanel()
+    qtbot.addWidget(panel)
+    panel.resize(560, 700)
+    panel.show()
+    panel.show_result(result)
+    qtbot.wait(50)
+    label = panel.tail_line.label
+    assert label.toPlainText() == "tail sprocket"
+    view = panel.map_plot.getPlotItem().getViewBox().sceneBoundingRect()
+    assert view.contains(label.sceneBoundingRect()), "the label inside the view, not cut"
+    axis = panel.colour_bar.axis
+    title = 0.8 * axis.label.boundingRect().height()  # pyqtgraph's room for an axis title
+    assert axis.width() >= axis.textWidth + axis.style["tickLength"] + title
+
