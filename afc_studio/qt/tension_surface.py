@@ -91,7 +91,7 @@ class TensionSurfacePanel(QGroupBox):
             labelOpts={"position": 0.05, "color": MARK, "anchors": [(0, 1), (0, 1)]},
         )
         self.jam_mark = pg.ScatterPlotItem(symbol="x", size=14, pen=pg.mkPen(MARK, width=2.5),
-                                           brush=None, name=self.tr("jam caught"))
+                                           brush=None)  # in the legend only with a jam
         for item in (self.tail_line, self.jam_line, self.jam_mark):
             self.map_plot.addItem(item)
 
@@ -140,6 +140,7 @@ class TensionSurfacePanel(QGroupBox):
             self.image.clear()
             self.strip_curve.setData([], [])
             self.jam_mark.setData([], [])
+            self.map_plot.getPlotItem().legend.removeItem(self.jam_mark)
             self.jam_line.hide()
             self.tail_line.hide()
             self.map_plot.getPlotItem().setTitle(None)  # not the run drawn before
@@ -200,11 +201,14 @@ class TensionSurfacePanel(QGroupBox):
         self.tail_line.show()  # first: a hidden label does not take its new text
         self.tail_line.label.setFormat(self.tr("tail sprocket (tensioner)") if found.tail_extension_m
                                        is not None else self.tr("tail sprocket"))
+        legend = self.map_plot.getPlotItem().legend
+        legend.removeItem(self.jam_mark)
         if found.jam is None:
             self.jam_mark.setData([], [])
             self.jam_line.hide()
         else:
             self.jam_mark.setData([found.jam[0]], [found.jam[1]])
+            legend.addItem(self.jam_mark, self.tr("jam caught"))
             self.jam_line.setPos(found.jam[1])
             self.jam_line.show()
 

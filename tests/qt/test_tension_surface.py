@@ -148,3 +148,18 @@ def test_a_fixed_tail_s_sprocket_label_is_whole_and_names_no_tensioner(qtbot, ex
     title = 0.8 * axis.label.boundingRect().height()  # pyqtgraph's room for an axis title
     assert axis.width() >= axis.textWidth + axis.style["tickLength"] + title
 
+
+def test_the_jam_mark_is_in_the_legend_only_with_a_jam(qtbot, jammed, example: Project) -> None:
+    create_application()
+    panel = TensionSurfacePanel()
+    qtbot.addWidget(panel)
+    panel.show()
+    legend = panel.map_plot.getPlotItem().legend
+    panel.show_result(jammed)
+    assert [label.text for _sample, label in legend.items] == ["jam caught"]
+    assert panel.tail_line.label.toPlainText() == "tail sprocket (tensioner)"
+    scenario = example.scenario("start-pretension-190").model_copy(update={"duration_s": 2.0})
+    panel.show_result(simulate(example.model_copy(update={"scenarios": [scenario]})))
+    assert legend.items == [], "a start-up without a jam"
+    panel.show_result(None)
+    assert legend.items == []
