@@ -350,8 +350,9 @@ class _Series:
 
 
 # The live plots of stage 2, in their order: (attribute, title, axis, unit, make_plot options).
-# Only a dq drive has a stator circuit, and only a varying loading a varying capacity: those
-# plots are shown when they can receive data (see ``RunPlots.visible_widgets``).
+# Only a dq drive has a stator circuit, only a direct-on-line drive a fluid coupler, and only a
+# varying loading a varying capacity: those plots are shown when they can receive data
+# (see ``RunPlots.visible_widgets``).
 LIVE_PLOTS: tuple[tuple[str, str, str, str, dict[str, Any]], ...] = (
     (
         "speed",
@@ -459,10 +460,14 @@ class RunPlots:
                 self._curves[f"{drive}_{signal}"] = add_curve(
                     getattr(self, plot), legend, d, dashed, width=1.6 + 1.4 * later)
 
-    def visible_widgets(self, dq_drives: bool, varying_load: bool) -> list[pg.PlotWidget]:
+    def visible_widgets(self, dq_drives: bool, varying_load: bool,
+                        couplers: bool = True) -> list[pg.PlotWidget]:
         """The plots worth showing: stator current and electrical power only with a dq drive,
-        capacity only when the loading varies (a constant load gives a flat line)."""
+        capacity only when the loading varies (a constant load gives a flat line), the coupler
+        speeds only with a coupler in use (a direct-on-line drive with the scenario's couplers)."""
         hidden = set()
+        if not couplers:
+            hidden.add(id(self.coupler))
         if not dq_drives:
             hidden |= {id(self.current), id(self.electric_power)}
         if not varying_load:

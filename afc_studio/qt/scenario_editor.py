@@ -136,6 +136,16 @@ class ScenarioEditor(ModelForm):
             custom={"start_delay_s": lambda label, path: StartDelayTable(label, document, path),
                     "trips": trips},
         )
+        document.changed.connect(lambda _path: self._show_couplers())
+        self._show_couplers()
+
+    def _show_couplers(self) -> None:
+        """The couplers' check box only while a drive is direct on line: converter and CST
+        drives have no fluid coupler for it to fit or take out."""
+        shown = any(d.drive_type == "dol" for d in self.document.project.drives)
+        editor = self.editors["couplers"]
+        for widget in (editor.label, editor.editor, editor.unit):
+            widget.setVisible(shown)
 
     def show_scenario(self, index: int) -> None:
         if index != self.base_path[1]:

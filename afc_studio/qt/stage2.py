@@ -700,13 +700,17 @@ class Stage2Page(QWidget):
 
     def _arrange_plots(self) -> None:
         """Lay out the live plots that apply to the project and the selected scenario, two a
-        row: stator current and electrical power with a dq drive, capacity with a varying load."""
+        row: stator current and electrical power with a dq drive, capacity with a varying load,
+        the coupler speeds with a coupler in use (converter and CST drives have none)."""
         project = self.document.project
         scenarios = project.scenarios
-        loading = scenarios[self.scenarios.current].loading if scenarios else None
+        scenario = scenarios[self.scenarios.current] if scenarios else None
+        loading = scenario.loading if scenario is not None else None
+        dol = any(d.drive_type == "dol" for d in project.drives)
         shown = self.plots.visible_widgets(
             dq_drives=any(d.motor.model == "dq" for d in project.drives),
             varying_load=loading is not None and loading.mode != "constant",
+            couplers=dol and (scenario is None or scenario.couplers),
         )
         placed = [self.plot_grid.itemAt(i).widget() for i in range(self.plot_grid.count())]
         if placed == shown:
