@@ -360,6 +360,7 @@ class Stage1Page(QWidget):
         grid.addWidget(self.fitting_only, 0, 2)
         self.pickers: dict[str, QComboBox] = {}
         self.reasons: dict[str, QLabel] = {}
+        self.picker_labels: dict[str, QLabel] = {}
         for row, part in enumerate(PARTS, start=1):
             label = QLabel(self.tr(PART_NAMES[part]))
             combo = QComboBox()
@@ -375,6 +376,7 @@ class Stage1Page(QWidget):
             grid.addWidget(reason, row, 2)
             self.pickers[part] = combo
             self.reasons[part] = reason
+            self.picker_labels[part] = label
         grid.setColumnStretch(2, 1)
         self.apply_button = QPushButton(self.tr("Use these components in the project"))
         self.apply_button.setObjectName("applySelection")
@@ -558,9 +560,19 @@ class Stage1Page(QWidget):
         self.layout_editor.reload_catalog()
         self._schedule_selection()
 
+    def _show_picker_rows(self) -> None:
+        """A picker row per end the layout has drives at: a 1+0 layout shows no tail rows
+        (nothing is picked there, and "none fits" would read as a failed search)."""
+        ends = {d.end for d in self.document.project.drives}
+        for part, combo in self.pickers.items():
+            shown = part == "chain" or part.split(".")[0] in ends
+            for widget in (self.picker_labels[part], combo, self.reasons[part]):
+                widget.setVisible(shown)
+
     def _fill_pickers(self) -> None:
         from afc_studio.design.selection import fits
 
+        self._show_picker_rows()
         if self.selection is None or self.settled is None:
             return
         design = self.settled.design  # the design the picks were made for (their chain)

@@ -285,3 +285,22 @@ def test_the_proposed_layout_is_applied_as_one_step(qtbot, make_window):
     assert not editor.apply_proposal_button.isEnabled()  # the project has the proposed layout
     window.undo_action.trigger()
     assert window.document.project.layout == (1, 1)
+
+
+def test_a_head_only_layout_shows_no_tail_pickers(qtbot, make_window, example):
+    """A 1+0 conveyor picks nothing at its tail: stage 1 shows no tail rows (they read
+    "none fits"); going to 1+1 brings them back."""
+    from afc_studio import paths
+    from afc_studio.project import load_project
+
+    window = make_window(load_project(paths.example_project().parent / "sgb620-40t-single-drive.afc"))
+    stage1 = window.stage1
+    stage1.update_selection()
+    for part, combo in stage1.pickers.items():
+        tail = part.startswith("tail.")
+        assert combo.isHidden() is tail and stage1.picker_labels[part].isHidden() is tail, part
+        if not tail:
+            assert "none fits" not in combo.itemText(0), part
+    choose_layout(window, 1, 1)
+    stage1.update_selection()
+    assert not any(combo.isHidden() for combo in stage1.pickers.values())
