@@ -193,6 +193,26 @@ def parameter_label(path: str, unit: bool = True, names: Sequence[str] = TWO_DRI
     return with_unit(text, field_unit(info)) if unit else text
 
 
+def _is_bool(annotation: Any) -> bool:
+    """``bool``, also when optional or annotated with its bounds."""
+    if annotation is bool:
+        return True
+    origin = typing.get_origin(annotation)
+    if origin is typing.Annotated:
+        return _is_bool(typing.get_args(annotation)[0])
+    if origin in (typing.Union, types.UnionType):
+        args = [a for a in typing.get_args(annotation) if a is not type(None)]
+        return len(args) == 1 and _is_bool(args[0])
+    return False
+
+
+def is_switch(path: str) -> bool:
+    """Whether a parameter's field is a switch (a bool, such as the couplers fitted): its
+    values are categories, not points of a continuous axis."""
+    info, _drives = _field_info(path, TWO_DRIVES)
+    return info is not None and _is_bool(info.annotation)
+
+
 def figure_label(name: str, source: str = "", unit: bool = True) -> str:
     """A study figure in words with its unit (the column name when it is not in the vocabulary)."""
     source = source or name

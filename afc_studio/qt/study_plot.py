@@ -1,7 +1,9 @@
 """The design study's plot, redrawn as cases finish (pyqtgraph).
 
 One parameter: a plot per figure over it, one curve each, x axes linked. Two parameters: a
-heat map per figure over the grid of the two, with contour lines and a colour bar. More: a
+heat map per figure over the grid of the two, with contour lines and a colour bar; when one
+of them is a switch (the couplers fitted or not), a plot per figure over the other, a line per
+setting of the switch (no colour between "on" and "off" means anything). More: a
 scatter matrix, a row per figure and a column per parameter. Axis labels are the fields'
 descriptions with their units, as in the other plots (:mod:`afc_studio.qt.plots`).
 """
@@ -21,7 +23,7 @@ from PySide6.QtWidgets import QWidget
 from afc_studio.atomic import atomic_output
 from afc_studio.project.study import Study
 from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, TWO_DRIVES, pen
-from afc_studio.qt.study_fields import figure_label, parameter_label, shown_unit
+from afc_studio.qt.study_fields import figure_label, is_switch, parameter_label, shown_unit
 from afc_studio.study import CaseResult
 
 CONTOUR_LEVELS = 6
@@ -64,6 +66,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
         self.setMinimumHeight(260)
         self.plots: list[pg.PlotItem] = []
         self._lines_of: Study | None = None  # the one-parameter study whose plots are shown
+        self._switch: int | None = None  # of two parameters, the switch drawn as lines
 
     def curves(self) -> list[pg.PlotDataItem]:
         """The line of each figure (one parameter), in the study's order."""
@@ -89,9 +92,14 @@ class StudyPlot(pg.GraphicsLayoutWidget):
         self.clear()
         self.plots = []
         self._lines_of = None
+        self._switch = None
+        switches = [k for k, p in enumerate(study.parameters) if is_switch(p.path)]
         if len(study.parameters) == 1:
             self._lines(study, x[:, 0], figures)
             self._lines_of = study
+        elif len(study.parameters) == 2 and switches:
+            self._switch = switches[-1]
+            self._switch_lines(study, x, figures, self._switch)
         elif len(study.parameters) == 2:
             self._heat_maps(study, x, figures)
         else:
@@ -103,10 +111,12 @@ class StudyPlot(pg.GraphicsLayoutWidget):
         if best is None or len(study.parameters) > 2:
             return
         text = QCoreApplication.translate("study", "best")
+        lines = len(study.parameters) == 1 or self._switch is not None
+        at = best.values[0] if self._switch is None else best.values[1 - self._switch]
         for item in self.plots:
-            if len(study.parameters) == 1:
+            if lines:
                 line = pg.InfiniteLine(
-                    best.values[0],
+                    at,
                     angle=90,
                     pen=pg.mkPen("#c62828", width=1.2, style=Qt.PenStyle.DashLine),
                     label=text,
@@ -145,6 +155,33 @@ class StudyPlot(pg.GraphicsLayoutWidget):
                 name=figure.name,
             )
             _steady_range(item, y[shown])
+            if self.plots:
+                item.setXLink(self.plots[0])
+            self.plots.append(item)
+
+    def _switch_lines(self, study: Study, x: np.ndarray, figures: dict[str, np.ndarray], switch: int) -> None:
+        """Two parameters, ``switch`` (its index) a switch: a plot per figure over the other
+        parameter, a line per setting of the switch, x axes linked."""
+        other = 1 - switch
+        names = self.drive_names()
+        x_label = parameter_label(study.parameters[other].path, names=names)
+        what = parameter_label(study.parameters[switch].path, unit=False, names=names)
+        settings = np.unique(x[:, switch])
+        for index, figure in enumerate(study.figures):
+            item = self.addPlot(row=index, col=0)
+            unit = shown_unit(figure.source)
+            _axes(item, x_label if index == len(study.figures) - 1 else "", f"({unit})" if unit else "")
+            item.setTitle(figure_label(figure.name, figure.source, unit=False), size="9pt")
+            item.addLegend(offset=(-8, 8), labelTextSize="8pt")
+            y = figures[figure.name]
+            for k, setting in enumerate(settings[::-1]):  # "on" first
+                rows = (x[:, switch] == setting) & np.isfinite(y)
+                state = QCoreApplication.translate("study", "on" if setting else "off")
+                item.plot(x[rows, other], y[rows], pen=pen(k), symbol="o", symbolSize=5,
+                          symbolBrush=PALETTE[k % len(PALETTE)],
+                          name=QCoreApplication.translate("study", "{parameter}: {state}").format(
+                              parameter=what, state=state))
+            _steady_range(item, y[np.isfinite(y)])
             if self.plots:
                 item.setXLink(self.plots[0])
             self.plots.append(item)

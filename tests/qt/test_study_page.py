@@ -232,6 +232,29 @@ def test_two_parameters_draw_heat_maps_and_more_a_scatter_matrix(page):
     assert len(plot.plots) == 6  # figures × parameters
 
 
+def test_a_switch_parameter_draws_a_line_per_setting_not_a_heat_map(page, short_project):
+    """The jam-position study varies the place and whether couplers are fitted (0/1): a line
+    per setting over the place, no colours or contours between "on" and "off"."""
+    plot = page.plot
+    study = next(s for s in short_project.studies if s.name == "jam-position")
+    assert [p.path for p in study.parameters] == ["scenario.jam.position_m", "scenario.couplers"]
+    places = (28.0, 56.0, 84.0)
+    results = _fake(study, [(a, b) for a in places for b in (1.0, 0.0)])
+    plot.show_results(study, results)
+    assert not [i for p in plot.plots for i in p.items if isinstance(i, pg.ImageItem)]
+    assert len(plot.plots) == len(study.figures) == 1
+    curves = plot.plots[0].listDataItems()
+    assert [c.name() for c in curves] == [
+        "Fluid couplers fitted (else rigid motor–gearbox): on",
+        "Fluid couplers fitted (else rigid motor–gearbox): off"]
+    assert list(curves[0].xData) == list(places) and list(curves[0].yData) == [a + 1.0 for a in places]
+    assert list(curves[1].yData) == list(places)
+    assert plot.plots[0].getAxis("bottom").labelText.startswith("Place of the jam")
+    plot.mark_best(study, results[2])
+    lines = [i for i in plot.plots[0].items if isinstance(i, pg.InfiniteLine)]
+    assert len(lines) == 1 and lines[0].value() == 56.0
+
+
 def test_exports_write_the_table_and_the_plot(qtbot, page, tmp_path):
     set_values(page, "100; 200")
     run_study(qtbot, page)
