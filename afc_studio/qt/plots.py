@@ -11,7 +11,7 @@ import html
 import math
 import os
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -420,6 +420,8 @@ class RunPlots:
             widget.setXLink(self.speed)
         self._curves: dict[str, pg.PlotDataItem] = {}
         self.drives: tuple[str, ...] = ()
+        # The drives named in a drive plot's legend, where not all (see set_legend_drives).
+        self._legend_drives: dict[str, frozenset[str]] = {}
         self.set_drives(TWO_DRIVES)
         self._curves["capacity"] = add_curve(
             self.capacity, QCoreApplication.translate("plots", "at the head discharge"), 2
@@ -459,6 +461,22 @@ class RunPlots:
                 legend = QCoreApplication.translate("plots", text).format(label)
                 self._curves[f"{drive}_{signal}"] = add_curve(
                     getattr(self, plot), legend, d, dashed, width=1.6 + 1.4 * later)
+        for plot, drives in self._legend_drives.items():
+            self.set_legend_drives(plot, drives)
+
+    def set_legend_drives(self, plot: str, drives: Iterable[str]) -> None:
+        """Name only ``drives`` in the legend of the drive plot ``plot`` ("current",
+        "coupler"…): the others have no such signal (a head-only dq drive has no tail stator
+        current), and an entry for a curve that stays empty says nothing."""
+        wanted = self._legend_drives[plot] = frozenset(drives)
+        legend = getattr(self, plot).getPlotItem().legend
+        entries = [(drive, self._curves[f"{drive}_{signal}"]) for drive in self.drives
+                   for name, signal, _text, _dashed in DRIVE_CURVES if name == plot]
+        for _drive, curve in entries:
+            legend.removeItem(curve)
+        for drive, curve in entries:  # again in their order, the wanted ones
+            if drive in wanted:
+                legend.addItem(curve, curve.name())
 
     def visible_widgets(self, dq_drives: bool, varying_load: bool,
                         couplers: bool = True) -> list[pg.PlotWidget]:
@@ -536,6 +554,9 @@ class RunPlots:
             widget.crosshair.hide()
         same_drives = tuple(drive_names(result)) == self.drives
         self.set_drives(drive_names(result))
+        for plot in {plot for plot, *_rest in DRIVE_CURVES}:  # the drives with the plot's signals
+            self.set_legend_drives(plot, [drive for drive in self.drives if any(
+                f"{drive}_{signal}" in result.signals for name, signal, *_r in DRIVE_CURVES if name == plot)])
         self._source = result if len(result) else None
         if same_drives and self._holds_whole(len(result)):
             # The run just streamed: its live curves hold every sample already. Reading the

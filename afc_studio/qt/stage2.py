@@ -536,6 +536,7 @@ class Stage2Page(QWidget):
             return
         self._set_plot_volumes(volumes)
         self.plots.set_drives(self.document.project.drive_names)
+        self._project_legends()
         self.plots.clear()
         self.plots.set_run(run_label(name, datetime.now()))
         self.plots.expect(self.document.project.scenario(name).duration_s)
@@ -698,6 +699,17 @@ class Stage2Page(QWidget):
         if not self.controller.running and self.last_result is not None:
             self.plots.show(self.last_result)
 
+    def _project_legends(self) -> None:
+        """The drive plots' legends name the project's drives with the plot's signals: the dq
+        drives in the stator current and electrical power, the direct-on-line ones in the
+        coupler speeds."""
+        project = self.document.project
+        pairs = list(zip(project.drive_names, project.drives, strict=True))
+        dq = [name for name, d in pairs if d.motor.model == "dq"]
+        for plot in ("current", "electric_power"):
+            self.plots.set_legend_drives(plot, dq)
+        self.plots.set_legend_drives("coupler", [name for name, d in pairs if d.drive_type == "dol"])
+
     def _arrange_plots(self) -> None:
         """Lay out the live plots that apply to the project and the selected scenario, two a
         row: stator current and electrical power with a dq drive, capacity with a varying load,
@@ -707,6 +719,8 @@ class Stage2Page(QWidget):
         scenario = scenarios[self.scenarios.current] if scenarios else None
         loading = scenario.loading if scenario is not None else None
         dol = any(d.drive_type == "dol" for d in project.drives)
+        if self.last_result is None:  # else the legends name the drives of the run shown
+            self._project_legends()
         shown = self.plots.visible_widgets(
             dq_drives=any(d.motor.model == "dq" for d in project.drives),
             varying_load=loading is not None and loading.mode != "constant",

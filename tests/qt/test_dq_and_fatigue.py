@@ -53,6 +53,23 @@ def test_dq_run_feeds_the_stator_current_plot(qtbot, make_window, short_project)
     assert "tail_stator_current" not in result.signals  # the tail stays simplified
     _x, tail = plots._curves["tail_stator_current"].getData()
     assert tail is None or len(tail) == 0
+    for plot in (plots.current, plots.electric_power):  # no entry for the tail's empty curve
+        assert legend_texts(plot) == ["Head"]
+
+
+def legend_texts(plot) -> list[str]:
+    return [label.text for _sample, label in plot.getPlotItem().legend.items]
+
+
+def test_a_head_only_dq_drive_has_no_tail_entries_in_the_dq_plots(qtbot, make_window, short_project):
+    window = make_window(short_project)
+    plots = window.stage2.plots
+    choose_dq(qtbot, window, 0)
+    for plot in (plots.current, plots.electric_power):
+        assert legend_texts(plot) == ["Head"]
+    assert legend_texts(plots.speed) == ["Head", "Tail"], "every drive has a motor"
+    choose_dq(qtbot, window, 1)
+    assert legend_texts(plots.current) == ["Head", "Tail"]
 
 
 def test_capacity_plot_only_for_varying_loading(qtbot, make_window, short_project):
