@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pyqtgraph as pg
-from PySide6.QtCore import QCoreApplication, QRectF, Qt
+from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QRectF, Qt
 from PySide6.QtWidgets import QWidget
 
 from afc_studio.atomic import atomic_output
@@ -27,6 +27,7 @@ from afc_studio.qt.study_fields import figure_label, is_switch, parameter_label,
 from afc_studio.study import CaseResult
 
 CONTOUR_LEVELS = 6
+SWITCH_STATES = (QT_TRANSLATE_NOOP("study", "off"), QT_TRANSLATE_NOOP("study", "on"))  # a switch's 0, 1
 
 
 def _axes(item: pg.PlotItem, x: str, y: str) -> None:
@@ -176,7 +177,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             y = figures[figure.name]
             for k, setting in enumerate(settings[::-1]):  # "on" first
                 rows = (x[:, switch] == setting) & np.isfinite(y)
-                state = QCoreApplication.translate("study", "on" if setting else "off")
+                state = QCoreApplication.translate("study", SWITCH_STATES[int(bool(setting))])
                 item.plot(x[rows, other], y[rows], pen=pen(k), symbol="o", symbolSize=5,
                           symbolBrush=PALETTE[k % len(PALETTE)],
                           name=QCoreApplication.translate("study", "{parameter}: {state}").format(

@@ -2785,6 +2785,10 @@ Recover them?</source>
       <translation>机尾张紧装置</translation>
     </message>
     <message>
+      <source>tail sprocket</source>
+      <translation>机尾链轮</translation>
+    </message>
+    <message>
       <source>Extension</source>
       <translation>伸出量</translation>
     </message>
@@ -3368,8 +3372,20 @@ Recover them?</source>
       <translation>电机最大转矩</translation>
     </message>
     <message>
+      <source>off</source>
+      <translation>关</translation>
+    </message>
+    <message>
+      <source>on</source>
+      <translation>开</translation>
+    </message>
+    <message>
       <source>best</source>
       <translation>最佳</translation>
+    </message>
+    <message>
+      <source>{parameter}: {state}</source>
+      <translation>{parameter}：{state}</translation>
     </message>
     <message>
       <source>{file}: use .png or .svg</source>
