@@ -78,17 +78,20 @@ class TensionSurfacePanel(QGroupBox):
         self.colour_bar = pg.ColorBarItem(values=(0.0, 1.0), width=14, colorMap=COLOURS["tension"],
                                           interactive=False, colorMapMenu=False)
         self.colour_bar.setImageItem(self.image, insert_in=self.map_plot.getPlotItem())
+        # As wide as its tick values and title need (pyqtgraph fixes 45 px: the title then
+        # overlaps four-digit ticks).
+        self.colour_bar.axis.setWidth(None)
         self.tail_line = pg.InfiniteLine(
             angle=0, pen=pg.mkPen("#ffffff", width=1.0, style=Qt.PenStyle.DashLine),
-            label=self.tr("tail sprocket (tensioner)"),
-            labelOpts={"position": 0.85, "color": "#ffffff", "anchors": [(0.5, 1), (0.5, 1)]},
+            label=self.tr("tail sprocket"),  # right-aligned at the view's right edge: never cut
+            labelOpts={"position": 0.99, "color": "#ffffff", "anchors": [(1, 1), (1, 1)]},
         )
         self.jam_line = pg.InfiniteLine(
             angle=0, pen=pg.mkPen(MARK, width=1.2, style=Qt.PenStyle.DotLine), label=self.tr("jam"),
             labelOpts={"position": 0.05, "color": MARK, "anchors": [(0, 1), (0, 1)]},
         )
         self.jam_mark = pg.ScatterPlotItem(symbol="x", size=14, pen=pg.mkPen(MARK, width=2.5),
-                                           brush=None, name=self.tr("jam caught"))
+                                           brush=None)  # in the legend only with a jam
         for item in (self.tail_line, self.jam_line, self.jam_mark):
             self.map_plot.addItem(item)
 
@@ -137,6 +140,7 @@ class TensionSurfacePanel(QGroupBox):
             self.image.clear()
             self.strip_curve.setData([], [])
             self.jam_mark.setData([], [])
+            self.map_plot.getPlotItem().legend.removeItem(self.jam_mark)
             self.jam_line.hide()
             self.tail_line.hide()
             self.map_plot.getPlotItem().setTitle(None)  # not the run drawn before
@@ -194,12 +198,17 @@ class TensionSurfacePanel(QGroupBox):
         self.colour_bar.axis.setLabel(bar)
         self.colour_bar.axis.enableAutoSIPrefix(False)
         self.tail_line.setPos(found.tail_position_m)
-        self.tail_line.show()
+        self.tail_line.show()  # first: a hidden label does not take its new text
+        self.tail_line.label.setFormat(self.tr("tail sprocket (tensioner)") if found.tail_extension_m
+                                       is not None else self.tr("tail sprocket"))
+        legend = self.map_plot.getPlotItem().legend
+        legend.removeItem(self.jam_mark)
         if found.jam is None:
             self.jam_mark.setData([], [])
             self.jam_line.hide()
         else:
             self.jam_mark.setData([found.jam[0]], [found.jam[1]])
+            legend.addItem(self.jam_mark, self.tr("jam caught"))
             self.jam_line.setPos(found.jam[1])
             self.jam_line.show()
 
