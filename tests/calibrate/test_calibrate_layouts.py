@@ -98,4 +98,5 @@ def test_a_signal_of_a_drive_the_layout_lacks_is_named(tmp_path: Path, capsys) -
     save_project(project, file)
     assert main(["calibrate", str(file), "--quiet"]) == 2
     err = capsys.readouterr().err
-    assert "no signal 'head_motor_torque'" in err and "head1_motor_torque" in err
+    assert "head torque: signal = 'head_motor_torque': the run of 'start' has no such signal" in err
+    assert "head1_motor_torque" in err
