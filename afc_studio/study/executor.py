@@ -316,8 +316,15 @@ class DaskExecutor(Executor):
     def _result(future: Any, batch: Batch) -> list[CaseResult]:
         try:
             return list(future.result())
-        except Exception as exc:  # a task Dask gave up on (e.g. its workers kept dying)
-            return lost(batch, f"{type(exc).__name__}: {exc}")
+        except Exception as exc:
+            # run_batch turns a case's own failure into its result, so a task that raises is one
+            # Dask did not run to its end: cancelled with the lost worker that held the project
+            # document, or given up on after its workers kept dying.
+            from dask.distributed import CancelledError
+
+            cancelled = isinstance(exc, CancelledError)
+            reason = _cancel_reason(exc) if cancelled else f"{type(exc).__name__}: {exc}"
+            return lost(batch, f"not run: {reason}")
 
     def close(self) -> None:
         if self._own:
