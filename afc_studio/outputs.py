@@ -95,8 +95,9 @@ def lock_path(path: Path) -> Path:
     return path.with_name(f".{path.name}{LOCK_SUFFIX}")
 
 
-def _lock(handle: IO[bytes]) -> bool:
-    """An exclusive lock on an open file without waiting; whether it was free."""
+def try_lock(handle: IO[bytes]) -> bool:
+    """An exclusive lock on an open file without waiting; whether it was free. A process's
+    locks end with it, so a crashed process leaves the file unlocked."""
     try:
         if os.name == "nt":
             import msvcrt
@@ -123,7 +124,7 @@ def claim_output(label: str, path: Path) -> None:
             handle = open(target, "a+b")  # noqa: SIM115 -- held open (locked) while writing
         except OSError:
             return  # a folder where no lock file can be made: check_output reports the folder
-        if not _lock(handle):
+        if not try_lock(handle):
             handle.seek(0)
             holder = handle.read(32).decode("ascii", "replace").strip() or "?"
             handle.close()

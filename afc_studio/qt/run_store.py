@@ -53,6 +53,7 @@ from afc_studio.engine.store import (
 )
 from afc_studio.engine.store import SUFFIX as STORE_SUFFIX
 from afc_studio.files_policy import check_regular, inside
+from afc_studio.outputs import try_lock
 from afc_studio.paths import user_data_dir
 from afc_studio.project.model import Project
 
@@ -92,23 +93,6 @@ def inputs_hash(project: Project, scenario: str) -> str:
     return hashlib.sha256(json.dumps(data, sort_keys=True).encode("utf-8")).hexdigest()
 
 
-def _try_lock(handle: IO[bytes]) -> bool:
-    """Take an exclusive lock on an open file without waiting; whether it was free. A
-    process's locks end with it, so a crashed session leaves its folder unlocked."""
-    try:
-        if os.name == "nt":
-            import msvcrt
-
-            msvcrt.locking(handle.fileno(), msvcrt.LK_NBLCK, 1)
-        else:
-            import fcntl
-
-            fcntl.flock(handle.fileno(), fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except OSError:
-        return False
-    return True
-
-
 def runs_folder() -> Path:
     """Where this process's GUI runs stream their stores: its session folder in ``runs/`` of
     the user's data folder, made (and locked) on first use, when the stale ones are removed.
@@ -121,7 +105,7 @@ def runs_folder() -> Path:
     folder = base / f"{SESSION_PREFIX}{os.getpid()}-{uuid.uuid4().hex[:8]}"
     folder.mkdir()
     handle = open(_lock_path(folder), "wb")  # noqa: SIM115 -- held open (locked) for the session
-    _try_lock(handle)
+    try_lock(handle)
     if _session:
         _session.pop()[1].close()
     _session.append((folder, handle))
@@ -158,7 +142,7 @@ def _session_ended(folder: Path) -> bool:
         return False
     try:
         with open(_lock_path(folder), "rb") as handle:
-            return _try_lock(handle)  # the lock ends when the file closes
+            return try_lock(handle)  # the lock ends when the file closes
     except FileNotFoundError:
         # A folder being made has no lock file for a moment: leave a young one alone.
         return time.time() - folder.stat().st_mtime > 60.0
