@@ -110,16 +110,7 @@ class Exports(QObject):
         )
         if not path or not self._writable(path, self.tr("Export failed")):
             return
-        try:
-            export_result(run.result, path, self.session.document.project)
-        except OSError as exc:
-            QMessageBox.critical(self.window, self.tr("Export failed"),
-                                 str(write_error("export", Path(path), exc)))
-            return
-        except ValueError as exc:
-            QMessageBox.critical(self.window, self.tr("Export failed"), str(exc))
-            return
-        self.window.statusBar().showMessage(self.tr("Exported {path}").format(path=path), 5000)
+        self._write(path, lambda: export_result(run.result, path, self.session.document.project))
 
     def export_design(self) -> None:
         """Ask for a file and write stage 1's design table, checks and selection as a workbook."""
