@@ -17,8 +17,9 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from afc_studio.atomic import atomic_write_text
 from afc_studio.calibrate import calibrate
-from afc_studio.calibrate.validation import JAM_TIME_S, evaluate
+from afc_studio.calibrate.validation import JAM_TIME_S, evaluate, replace_between
 from afc_studio.catalog.repository import open_catalog
 from afc_studio.engine.simulation import simulate
 from afc_studio.paths import example_project
@@ -68,7 +69,7 @@ def table(project: Project) -> str:
     fitted["sliding"] = next(p for p in fit.result.parameters if p.path == "friction.loaded.sliding")
     columns = [("the example", project), ("working fill, drain rate and delay fitted", fit.project)]
     evaluated = [(name, evaluate(p)[0], _jam_peaks_kN_m(p)) for name, p in columns]
-    lines = [BEGIN, "| figure | accepted | " + " | ".join(name for name, _, _ in evaluated) + " |",
+    lines = ["| figure | accepted | " + " | ".join(name for name, _, _ in evaluated) + " |",
              "|---|---|" + "---|" * len(evaluated)]
     for k, row in enumerate(evaluated[0][1]):
         f = row.figure
@@ -90,15 +91,13 @@ def table(project: Project) -> str:
               f"{1 / fitted['drain_rate_per_s'].value:.2f} s), delay {value(fitted['drain_delay_s'])} s, "
               f"threshold {value(fitted['limit_pct'])} %, loaded friction {value(fitted['sliding'])}; "
               f"{fit.result.independent_targets} independent targets for {len(fit.result.parameters)} "
-              f"parameters.", END]
+              f"parameters."]
     return "\n".join(lines)
 
 
 def write(path: Path, section: str) -> None:
     """Replace the section between the markers in ``path`` (which must hold them)."""
-    text = path.read_text(encoding="utf-8")
-    head, rest = text.split(BEGIN, 1)
-    path.write_text(head + section + rest.split(END, 1)[1], encoding="utf-8")
+    atomic_write_text(path, replace_between(path.read_text(encoding="utf-8"), BEGIN, END, section))
 
 
 def main() -> None:

@@ -299,7 +299,8 @@ def render_predicted(predicted: dict[str, dict[str, JamTensions | None]]) -> str
     return "\n".join(lines)
 
 
-def _replace(text: str, begin: str, end: str, table: str) -> str:
+def replace_between(text: str, begin: str, end: str, table: str) -> str:
+    """``text`` with what stands between its markers ``begin`` and ``end`` replaced by ``table``."""
     start, stop = text.index(begin) + len(begin), text.index(end)
     return f"{text[:start]}\n{table}\n{text[stop:]}"
 
@@ -307,9 +308,9 @@ def _replace(text: str, begin: str, end: str, table: str) -> str:
 def write(document: Path, table: str, predicted: str | None = None) -> None:
     """Replace the text between the markers of ``document`` with ``table`` (and the predicted
     table between its own markers, when given)."""
-    text = _replace(document.read_text(encoding="utf-8"), BEGIN, END, table)
+    text = replace_between(document.read_text(encoding="utf-8"), BEGIN, END, table)
     if predicted is not None:
-        text = _replace(text, PREDICTED_BEGIN, PREDICTED_END, predicted)
+        text = replace_between(text, PREDICTED_BEGIN, PREDICTED_END, predicted)
     atomic_write_text(document, text)
 
 
