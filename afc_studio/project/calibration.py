@@ -13,11 +13,11 @@ Fitting is done by :mod:`afc_studio.calibrate`; this module is only the data.
 
 from __future__ import annotations
 
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator, model_validator
+from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from afc_studio.project.fields import control_problem
+from afc_studio.project.fields import StrictData
 
 COUPLER_FACTORS = ("lambda_scale", "stall_scale")
 Status = Literal["converged", "stopped", "cancelled", "failed"]
@@ -30,21 +30,11 @@ RELATIVE_TOLERANCE = 1e-9
 MAX_WINDOW_S = 86400.0  # a scenario lasts a day at most
 
 
-class _Data(BaseModel):
-    """Strict as the rest of the document: no "0.15" or true for a number, no NaN or ±∞, no
-    2.5 for a whole number; texts without control characters."""
+class _Data(StrictData):
+    """Strict as the rest of the document (:class:`StrictData`); a result's messages and a
+    parameter's reason are free texts too."""
 
-    model_config = ConfigDict(extra="forbid", validate_assignment=True, strict=True,
-                              allow_inf_nan=False)
-
-    @field_validator("*", mode="after")
-    @classmethod
-    def _printable(cls, value: Any, info: ValidationInfo) -> Any:
-        if isinstance(value, str) and (problem := control_problem(
-                str(info.field_name), value, free_text=info.field_name in ("description", "message",
-                                                                          "reason"))):
-            raise ValueError(problem)
-        return value
+    FREE_TEXT = frozenset({"description", "message", "reason"})
 
 
 class _Record(BaseModel):

@@ -18,9 +18,9 @@ import itertools
 import json
 import math
 import re
-from typing import Annotated, Any
+from typing import Annotated, Any, ClassVar
 
-from pydantic import Field
+from pydantic import BaseModel, ConfigDict, Field, ValidationInfo, field_validator
 from pydantic.fields import FieldInfo
 
 # Control characters (C0, DEL, C1) would reach terminals and reports raw (escape sequences).
@@ -42,6 +42,24 @@ def control_problem(name: str, text: str, free_text: bool = False) -> str:
         return ""
     return (f"{name} = {json.dumps(text[:40], ensure_ascii=True)}: holds the control character "
             f"{found.group()!r} at position {found.start()}; use printable characters only")
+
+
+class StrictData(BaseModel):
+    """A part of the document as strict as the rest: no "0.15" or true for a number, no 2.5
+    for a whole number, no NaN or ±∞, no unknown key; texts without control characters (the
+    fields named in ``FREE_TEXT`` may hold line breaks and tabs)."""
+
+    FREE_TEXT: ClassVar[frozenset[str]] = frozenset({"description"})
+    model_config = ConfigDict(extra="forbid", validate_assignment=True, strict=True,
+                              allow_inf_nan=False)
+
+    @field_validator("*", mode="after")
+    @classmethod
+    def _printable(cls, value: Any, info: ValidationInfo) -> Any:
+        if isinstance(value, str) and (problem := control_problem(
+                str(info.field_name), value, free_text=info.field_name in cls.FREE_TEXT)):
+            raise ValueError(problem)
+        return value
 
 
 def quantity(default: Any, unit: str, description: str, **limits: Any) -> Any:

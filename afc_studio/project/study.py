@@ -17,19 +17,15 @@ Running a study is done by :mod:`afc_studio.study`; this module is only the data
 from __future__ import annotations
 
 import math
-from typing import Annotated, Any, Literal
+from typing import Annotated, Literal
 
 from pydantic import (
     AfterValidator,
-    BaseModel,
-    ConfigDict,
     Field,
-    ValidationInfo,
-    field_validator,
     model_validator,
 )
 
-from afc_studio.project.fields import control_problem
+from afc_studio.project.fields import StrictData
 
 Sampling = Literal["grid", "lhs", "sobol", "saltelli"]
 # "mean" or "max" over the drives, or one drive by its name (head, tail, head1, head2 …): a
@@ -48,20 +44,8 @@ RESOLUTION = 1e-12
 MAX_SEED = 2**32 - 1  # numpy's and scipy's seeds are 32-bit
 
 
-class _Data(BaseModel):
-    """Strict as the rest of the document: no "100" or true for a number, no 2.5 or "4" for a
-    whole number, no NaN or ±∞; texts without control characters."""
-
-    model_config = ConfigDict(extra="forbid", validate_assignment=True, strict=True,
-                              allow_inf_nan=False)
-
-    @field_validator("*", mode="after")
-    @classmethod
-    def _printable(cls, value: Any, info: ValidationInfo) -> Any:
-        if isinstance(value, str) and (problem := control_problem(
-                str(info.field_name), value, free_text=info.field_name == "description")):
-            raise ValueError(problem)
-        return value
+class _Data(StrictData):
+    """Strict as the rest of the document (:class:`StrictData`)."""
 
 
 class StudyParameter(_Data):
