@@ -1,0 +1,180 @@
+"""The model advanced window by window beside a measured stream: the monitor's ensemble member.
+
+:class:`~afc_studio.engine.simulation.Simulation` runs a scenario to its end in chunks sized
+for speed. A state estimator instead advances many copies of the model in lockstep with a
+face's signals, a short window at a time, reads what each predicts, corrects their states
+and parameters between windows, and goes back to an earlier window when it learns of a jam.
+:class:`Lockstep` is that: the same compiled kernel and inputs, a window's output arrays made
+once and reused, copies of everything the kernel changes in place (:meth:`snapshot`,
+:meth:`restore`), and the few inputs an estimator moves (friction, feed, a jam) as methods.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from afc_studio.engine import kernel
+from afc_studio.engine.assembly import AssembledModel, assemble
+from afc_studio.engine.modern_drives import CONTROL_STATES
+from afc_studio.project.model import MAX_TIME_S, Project, Scenario
+
+RPM = 30.0 / math.pi
+# Friction rows of the volume table and of the bulk coefficients (a moving load recomputes the
+# first from the second): a friction factor scales all of them, gravity not.
+_FRICTION_ROWS = (kernel.V_F_STATIC, kernel.V_F_SLIDING, kernel.V_F_VISCOUS)
+_BULK_FRICTION_ROWS = (kernel.B_FS, kernel.B_FC, kernel.B_FV, kernel.B_FS_KG, kernel.B_FC_KG,
+                       kernel.B_FV_KG)
+
+
+@dataclass
+class Snapshot:
+    """Everything the kernel changes in place, at ``step``; restore it to go back there."""
+
+    step: int
+    arrays: list[np.ndarray]
+    jam: kernel.Jam
+    friction: float
+    feed: float
+
+
+class Lockstep:
+    """One copy of the project's model on ``scenario`` (its start sequence and loading; the
+    run has no end: it lasts as long as the stream), ``elements`` volumes.
+
+    Windows are whole output intervals (``scenario.output_interval_s``); :meth:`advance` returns
+    the rows the kernel recorded in them, as views of arrays reused by the next call."""
+
+    def __init__(self, project: Project, scenario: Scenario, elements: int | None = None) -> None:
+        # A monitored face runs until it is stopped: the scenario lasts the longest a run may,
+        # with neither its jam nor its trips (the stream tells of those).
+        endless = scenario.model_copy(update={"duration_s": MAX_TIME_S, "jam": None, "trips": []})
+        self.model: AssembledModel = assemble(project, endless, elements)
+        m = self.model
+        self.state = kernel.State(
+            x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(len(m.drives)),
+            locked=np.zeros(m.elements, dtype=np.uint8), force=np.zeros(m.elements),
+            psi=np.zeros((len(m.drives), 2), dtype=np.complex128), bulk=m.bulk.copy(),
+            totals=np.zeros(2), control=np.zeros((len(m.drives), CONTROL_STATES)),
+            angle=np.zeros(2),
+        )
+        self.chain, self.drives, self.events = m.kernel_inputs()
+        self.step = 0
+        self.friction = 1.0  # factor on the project's friction
+        self.feed = 1.0  # factor on the scenario's feed
+        self._base_feed = float(self.events.loading[kernel.L_RATE])
+        self._out: kernel.Output | None = None
+        self.tensioner = project.tensioner is not None
+        self.radius = np.array([d.radius for d in m.drives])
+        self.ratio = np.array([d.gearbox.ratio for d in m.drives])
+        self.teeth = np.array([d.teeth for d in m.drives])
+        self.elements = np.array([d.element for d in m.drives])
+
+    @property
+    def time_s(self) -> float:
+        """Model time reached, s."""
+        return self.step * self.model.dt
+
+    @property
+    def interval_s(self) -> float:
+        """The output interval: windows are whole multiples of it, s."""
+        return self.model.stride * self.model.dt
+
+    def advance(self, samples: int) -> kernel.Output:
+        """Advance by ``samples`` output intervals; the rows recorded at their starts (the
+        first at the time the window began; raises ``FloatingPointError`` when the state stops
+        being finite or a motor runs away)."""
+        m = self.model
+        if self._out is None or self._out.t.shape[0] != samples:
+            self._out = _output(m, samples, self.tensioner)
+        begin, end = self.step, self.step + samples * m.stride
+        status, at = kernel.advance(self.state, self.chain, self.drives, self.events, m.dt,
+                                    m.substeps, m.stride, begin, end, False, self._out)
+        if status != kernel.STATUS_OK:
+            raise FloatingPointError(f"the model broke down at t = {at * m.dt:.3f} s")
+        self.step = end
+        return self._out
+
+    def measured(self, out: kernel.Output, names: dict[str, tuple[int, str]]) -> dict[str, np.ndarray]:
+        """The measurable signals ``names`` (signal → (drive index or −1, kind)) of a window's
+        rows, in the units of the run's signals (kW, r/min, bar, m)."""
+        values: dict[str, np.ndarray] = {}
+        for name, (d, kind) in names.items():
+            if kind == "tail_cylinder_pressure":
+                values[name] = out.tail[:, kernel.TO_PRESSURE] / 1e5
+                continue
+            if kind == "tail_frame_extension":
+                values[name] = out.tail[:, kernel.TO_EXTENSION]
+                continue
+            row = out.drive[:, d]
+            w = row[:, kernel.OUT_MOTOR_SPEED]
+            if kind == "motor_power":
+                values[name] = row[:, kernel.OUT_MOTOR_TORQUE] * w / 1e3
+            elif kind == "motor_speed":
+                values[name] = w * RPM
+            elif kind == "motor_torque":
+                values[name] = row[:, kernel.OUT_MOTOR_TORQUE].copy()
+            elif kind == "sprocket_speed":
+                values[name] = (row[:, kernel.OUT_TURBINE_SPEED] / self.ratio[d] * RPM if self.teeth[d]
+                                else out.v[:, self.elements[d]] / self.radius[d] * RPM)
+            elif kind == "stator_current":
+                values[name] = row[:, kernel.OUT_CURRENT_RMS].copy()
+            elif kind == "coupler_fill":
+                values[name] = row[:, kernel.OUT_FILL].copy()
+            else:
+                raise KeyError(f"{name}: not a measurable signal of the model")
+        return values
+
+    def set_friction(self, factor: float) -> None:
+        """Scale the chain's friction (static, sliding, viscous; not gravity) to ``factor``
+        times the project's."""
+        ratio = factor / self.friction
+        for r in _FRICTION_ROWS:
+            self.chain.volumes[r] *= ratio
+        for r in _BULK_FRICTION_ROWS:
+            self.chain.bulk_coef[r] *= ratio
+        self.friction = factor
+
+    def set_feed(self, factor: float) -> None:
+        """Feed ``factor`` times the scenario's (a moving load; a constant load has no feed)."""
+        self.events.loading[kernel.L_RATE] = self._base_feed * factor
+        self.feed = factor
+
+    def set_jam(self, element: int, step: int, force_N: float) -> None:
+        """An obstacle catches volume ``element`` from ``step`` on (``element`` −1: none)."""
+        self.events = self.events._replace(jam=kernel.Jam(element=element, step=step, force=force_N))
+
+    def _mutable(self) -> list[np.ndarray]:
+        tail, twin = self.chain.tail, self.chain.twin
+        return [*self.state, self.chain.volumes, tail.state, twin.rest, twin.d, twin.dv, twin.force,
+                self.drives.coupler_state]
+
+    def snapshot(self) -> Snapshot:
+        """A copy of the model's state now."""
+        return Snapshot(self.step, [a.copy() for a in self._mutable()], self.events.jam,
+                        self.friction, self.feed)
+
+    def restore(self, snap: Snapshot) -> None:
+        """Back to ``snap`` (of this model or of another of the same project and scenario)."""
+        # The bulk coefficients are not copied (only friction changes them): rescaled instead.
+        for r in _BULK_FRICTION_ROWS:
+            self.chain.bulk_coef[r] *= snap.friction / self.friction
+        for target, saved in zip(self._mutable(), snap.arrays, strict=True):
+            target[...] = saved
+        self.step = snap.step
+        self.events = self.events._replace(jam=snap.jam)
+        self.friction = snap.friction
+        self.feed = snap.feed
+        self.events.loading[kernel.L_RATE] = self._base_feed * snap.feed
+
+
+def _output(m: AssembledModel, rows: int, tensioner: bool) -> kernel.Output:
+    return kernel.Output(
+        t=np.zeros(rows), drive=np.zeros((rows, len(m.drives), kernel.DRIVE_OUTPUTS)),
+        v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
+        bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
+        tail=np.zeros((rows, kernel.TAIL_OUTPUTS if tensioner else 0)),
+        strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
+    )

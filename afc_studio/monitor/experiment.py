@@ -1,0 +1,140 @@
+"""The monitor against a hidden truth: a face the monitor does not know, measured with noise.
+
+The truth is the project's model on its operating scenario with what a monitor cannot be told:
+the chain's friction changed, surges of the feed, and a jam at a time and place of its own.
+Its drive signals, with the noise of a face's transducers, are what the monitor sees (served by
+the replay server in the tests, or handed over directly here); its tensions are what the
+monitor must find. The same stream through the open-loop model (no correction) shows what the
+estimator adds. ``benchmarks/monitor_truth.py`` runs it and writes the table of docs/monitor.md.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.simulation import Simulation
+from afc_studio.monitor.estimator import Estimate, Estimator, EstimatorSettings
+from afc_studio.monitor.frames import Frame
+from afc_studio.project.model import Jam, Project, Scenario, Surge
+
+# The transducers' noise (relative standard deviation per sample): power and current 1 %,
+# speeds 0.2 %.
+NOISE = {"motor_power": 0.01, "stator_current": 0.01, "motor_speed": 0.002, "sprocket_speed": 0.002}
+
+
+@dataclass(frozen=True)
+class HiddenTruth:
+    """What the monitor is not told: friction factor, feed surges (start s, length s, factor)
+    and the jam (time s, place m from the head along the face, or no jam)."""
+
+    friction: float = 1.2
+    surges: tuple[tuple[float, float, float], ...] = ((40.0, 15.0, 1.8), (70.0, 10.0, 0.4))
+    jam_time_s: float | None = 97.3
+    jam_position_m: float = 152.0
+    duration_s: float = 140.0
+
+
+def truth_case(project: Project, operating: Scenario, hidden: HiddenTruth) -> tuple[Project, Scenario]:
+    """The face's own project and scenario: ``operating`` with what ``hidden`` says."""
+    f = project.friction
+    friction = f.model_copy(update={
+        "loaded": f.loaded.model_copy(update={"static": f.loaded.static * hidden.friction,
+                                              "sliding": f.loaded.sliding * hidden.friction}),
+        "unloaded": f.unloaded.model_copy(update={"static": f.unloaded.static * hidden.friction,
+                                                  "sliding": f.unloaded.sliding * hidden.friction}),
+        "viscous_Ns_m_per_t": f.viscous_Ns_m_per_t * hidden.friction,
+    })
+    loading = operating.loading.model_copy(update={"surges": [
+        Surge(time_s=t, duration_s=d, factor=k) for t, d, k in hidden.surges]})
+    jam = None if hidden.jam_time_s is None else Jam(
+        time_s=hidden.jam_time_s, position_m=hidden.jam_position_m, run="upper",
+        stopping_force_kN=5000.0)
+    scenario = operating.model_copy(update={"duration_s": hidden.duration_s, "loading": loading,
+                                            "jam": jam, "name": f"{operating.name} (the face)"})
+    return project.model_copy(update={"friction": friction}), scenario
+
+
+def run_truth(project: Project, operating: Scenario, hidden: HiddenTruth, elements: int) -> SimulationResult:
+    """The face's run (its own project, its own scenario) at ``elements`` volumes."""
+    face, scenario = truth_case(project, operating, hidden)
+    face = face.model_copy(update={"scenarios": [scenario]})
+    result = Simulation(face, scenario.name, elements).run_to_end()
+    assert isinstance(result, SimulationResult)
+    return result
+
+
+def measured_signals(result: SimulationResult, drives: Iterable[str]) -> list[str]:
+    """The drive signals a face measures that ``result`` has."""
+    return [f"{d}_{kind}" for d in drives for kind in NOISE if f"{d}_{kind}" in result.signals]
+
+
+def noisy_frames(result: SimulationResult, signals: list[str], seed: int = 1) -> Iterator[Frame]:
+    """The truth's ``signals`` sample by sample, with the transducers' noise (:data:`NOISE`)."""
+    rng = np.random.default_rng(seed)
+    columns = {}
+    for name in signals:
+        kind = next(k for k in NOISE if name.endswith(k))
+        clean = result.signals[name]
+        columns[name] = clean * (1.0 + NOISE[kind] * rng.standard_normal(clean.shape))
+    for k, t in enumerate(result.time):
+        yield Frame(float(t), {n: float(c[k]) for n, c in columns.items()})
+
+
+@dataclass(frozen=True)
+class Comparison:
+    """Normalised RMS errors of the estimated tension against the truth (RMS of the error over
+    RMS of the truth) at the chosen volumes, and the jam's detection."""
+
+    rms: dict[str, float]  # label → relative RMS error over the whole run
+    rms_running: dict[str, float]  # … over the run before the jam (the chain running)
+    jam_detected_s: float | None  # stream time the estimator first held a jam
+    jam_place_m: float | None
+    false_jam: bool  # a jam held before the truth's, or with no jam in the truth
+
+
+def places(elements: int) -> dict[str, int]:
+    """The volumes compared: the head sprocket's, the tail's, the middle of each run."""
+    half = elements // 2
+    return {"head": 0, "upper run middle": half // 2, "tail": half, "return run middle": half + half // 2}
+
+
+def estimate_run(project: Project, operating: Scenario, frames: Iterable[Frame], elements: int,
+                 settings: EstimatorSettings) -> list[Estimate]:
+    """Every window's estimate of ``frames`` through the estimator."""
+    estimator = Estimator(project, operating.name, elements, settings)
+    estimates: list[Estimate] = []
+    for frame in frames:
+        estimates.extend(estimator.push(frame))
+    estimates.extend(estimator.flush())
+    return estimates
+
+
+def compare(truth: SimulationResult, estimates: list[Estimate], hidden: HiddenTruth) -> Comparison:
+    """The estimate against the truth over the whole run."""
+    times = np.concatenate([e.times_s for e in estimates])
+    tension = np.concatenate([e.tension_kN for e in estimates])
+    index = np.searchsorted(truth.time, times - 1e-9)
+    keep = index < len(truth.time)
+    true = truth.signals["tension"][index[keep]]
+    tension = tension[keep]
+    running = times[keep] < (hidden.jam_time_s if hidden.jam_time_s is not None else math.inf)
+    rms, rms_running = {}, {}
+    for label, j in places(tension.shape[1]).items():
+        rms[label] = _relative_rms(tension[:, j], true[:, j])
+        rms_running[label] = _relative_rms(tension[running, j], true[running, j])
+    detected = next((float(e.jam_since_s if e.jam_since_s is not None else e.times_s[-1])
+                     for e in estimates if e.jam_place_m is not None), None)
+    first_held = next((float(e.times_s[-1]) for e in estimates if e.jam_place_m is not None), None)
+    place = next((e.jam_place_m for e in reversed(estimates) if e.jam_place_m is not None), None)
+    false = first_held is not None and (hidden.jam_time_s is None or first_held < hidden.jam_time_s)
+    return Comparison(rms, rms_running, first_held if detected is not None else None, place, false)
+
+
+def _relative_rms(estimate: np.ndarray, truth: np.ndarray) -> float:
+    """RMS of the error over the RMS of the truth (1)."""
+    return float(math.sqrt(np.mean((estimate - truth) ** 2)) / math.sqrt(np.mean(truth**2)))
