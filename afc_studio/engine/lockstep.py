@@ -6,7 +6,7 @@ face's signals, a short window at a time, reads what each predicts, corrects the
 and parameters between windows, and goes back to an earlier window when it learns of a jam.
 :class:`Lockstep` is that: the same compiled kernel and inputs, a window's output arrays made
 once and reused, copies of everything the kernel changes in place (:meth:`snapshot`,
-:meth:`restore`), and the few inputs an estimator moves (friction, feed, a jam) as methods.
+:meth:`restore`), and the few inputs an estimator moves (friction, a jam) as methods.
 """
 
 from __future__ import annotations
@@ -25,8 +25,8 @@ RPM = 30.0 / math.pi
 # Friction rows of the volume table and of the bulk coefficients (a moving load recomputes the
 # first from the second): a friction factor scales all of them, gravity not.
 _FRICTION_ROWS = (kernel.V_F_STATIC, kernel.V_F_SLIDING, kernel.V_F_VISCOUS)
-_BULK_FRICTION_ROWS = (kernel.B_FS, kernel.B_FC, kernel.B_FV, kernel.B_FS_KG, kernel.B_FC_KG,
-                       kernel.B_FV_KG)
+_BULK_FRICTION_ROWS = [kernel.B_FS, kernel.B_FC, kernel.B_FV, kernel.B_FS_KG, kernel.B_FC_KG,
+                       kernel.B_FV_KG]
 
 
 @dataclass
@@ -37,7 +37,6 @@ class Snapshot:
     arrays: list[np.ndarray]
     jam: kernel.Jam
     friction: float
-    feed: float
 
 
 class Lockstep:
@@ -63,8 +62,7 @@ class Lockstep:
         self.chain, self.drives, self.events = m.kernel_inputs()
         self.step = 0
         self.friction = 1.0  # factor on the project's friction
-        self.feed = 1.0  # factor on the scenario's feed
-        self._base_feed = float(self.events.loading[kernel.L_RATE])
+        self._bulk_friction = self.chain.bulk_coef[_BULK_FRICTION_ROWS, :].copy()
         self._out: kernel.Output | None = None
         self.tensioner = project.tensioner is not None
         self.radius = np.array([d.radius for d in m.drives])
@@ -131,16 +129,13 @@ class Lockstep:
         """Scale the chain's friction (static, sliding, viscous; not gravity) to ``factor``
         times the project's."""
         ratio = factor / self.friction
+        # The volume table holds the friction of the bulk carried now (the kernel recomputes it
+        # from the coefficients as the bulk moves): scaled; the coefficients are set from the
+        # project's, so that going back and forth leaves no rounding behind.
         for r in _FRICTION_ROWS:
             self.chain.volumes[r] *= ratio
-        for r in _BULK_FRICTION_ROWS:
-            self.chain.bulk_coef[r] *= ratio
+        self.chain.bulk_coef[_BULK_FRICTION_ROWS, :] = self._bulk_friction * factor
         self.friction = factor
-
-    def set_feed(self, factor: float) -> None:
-        """Feed ``factor`` times the scenario's (a moving load; a constant load has no feed)."""
-        self.events.loading[kernel.L_RATE] = self._base_feed * factor
-        self.feed = factor
 
     def set_jam(self, element: int, step: int, force_N: float) -> None:
         """An obstacle catches volume ``element`` from ``step`` on (``element`` −1: none)."""
@@ -153,21 +148,17 @@ class Lockstep:
 
     def snapshot(self) -> Snapshot:
         """A copy of the model's state now."""
-        return Snapshot(self.step, [a.copy() for a in self._mutable()], self.events.jam,
-                        self.friction, self.feed)
+        return Snapshot(self.step, [a.copy() for a in self._mutable()], self.events.jam, self.friction)
 
     def restore(self, snap: Snapshot) -> None:
         """Back to ``snap`` (of this model or of another of the same project and scenario)."""
-        # The bulk coefficients are not copied (only friction changes them): rescaled instead.
-        for r in _BULK_FRICTION_ROWS:
-            self.chain.bulk_coef[r] *= snap.friction / self.friction
+        # The bulk coefficients are not copied (only friction changes them): set again.
+        self.chain.bulk_coef[_BULK_FRICTION_ROWS, :] = self._bulk_friction * snap.friction
         for target, saved in zip(self._mutable(), snap.arrays, strict=True):
             target[...] = saved
         self.step = snap.step
         self.events = self.events._replace(jam=snap.jam)
         self.friction = snap.friction
-        self.feed = snap.feed
-        self.events.loading[kernel.L_RATE] = self._base_feed * snap.feed
 
 
 def _output(m: AssembledModel, rows: int, tensioner: bool) -> kernel.Output:

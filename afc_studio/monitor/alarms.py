@@ -14,12 +14,14 @@ Each alarm has a condition checked every window and a threshold from the project
 
 A condition must hold for ``raise_s`` to raise its alarm and be gone for ``clear_s`` to clear it
 (the jam and a signal loss are raised at once); thresholds clear with a margin of
-``hysteresis`` (a share of the threshold), so a value at the threshold does not chatter.
+``hysteresis`` (a share of the threshold; slack, whose threshold is often 0 kN, at least
+``slack_margin_kN`` above it), so a value at the threshold does not chatter.
 """
 
 from __future__ import annotations
 
 import json
+import math
 from dataclasses import asdict, dataclass, field
 
 import numpy as np
@@ -55,6 +57,7 @@ class AlarmSettings:
     raise_s: float = 0.5
     clear_s: float = 2.0
     hysteresis: float = 0.05
+    slack_margin_kN: float = 10.0  # slack clears above the minimum tension by at least this
 
 
 @dataclass
@@ -73,6 +76,13 @@ class Alarms:
     settings: AlarmSettings = field(default_factory=AlarmSettings)
     log: list[AlarmEvent] = field(default_factory=list)
     _state: dict[str, _Condition] = field(default_factory=lambda: {a: _Condition() for a in ALARMS})
+
+    def __post_init__(self) -> None:
+        # The chain speed of the drives at their synchronous speed, m/s: "running" is near it.
+        p = self.project
+        sprocket = p.drives[0].sprocket
+        self._running_speed = (p.drives[0].motor.rated_speed_rpm * math.pi / 30
+                               / p.drives[0].gearbox.total_ratio * sprocket.pitch_radius_m)
 
     @property
     def active(self) -> list[str]:
@@ -100,7 +110,8 @@ class Alarms:
         slack = float(min(tension[half - 1], tension[half]))
         limit = obj.min_tension_kN
         was = self._state["slack"].raised
-        events += self._update("slack", slack <= (limit * (1 + hyst) + hyst if was else limit), t,
+        margin = max(hyst * limit, self.settings.slack_margin_kN)
+        events += self._update("slack", slack <= (limit + margin if was else limit), t,
                                f"slack chain at the tail sprocket: {slack:.0f} kN", value=slack,
                                threshold=limit, unit="kN")
         # Overload: the highest tension against breaking force / dynamic safety factor.
@@ -132,8 +143,11 @@ class Alarms:
         if not tails or not heads:
             return []
         total = sum(powers.values())
-        rated = sum(d.motor.rated_power_kW for d in self.project.drives)
-        if total < 0.1 * rated:  # standing, or starting: the split means nothing
+        # Standing, starting (a drive still off) or slowed: the split means nothing then.
+        running = all(powers[name] >= 0.1 * d.motor.rated_power_kW for name, d in named
+                      if name in powers)
+        speed = estimate.velocity_m_s[-1].mean()
+        if not running or speed < 0.8 * self._running_speed:
             return self._update("load_share", False, t, "", value=None)
         k = self.project.design.power_ratio_K
         expected = 100.0 * k / (1.0 + k)

@@ -18,6 +18,7 @@ import numpy as np
 
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.simulation import Simulation
+from afc_studio.monitor.alarms import AlarmEvent
 from afc_studio.monitor.estimator import Estimate, Estimator, EstimatorSettings
 from afc_studio.monitor.frames import Frame
 from afc_studio.project.model import Jam, Project, Scenario, Surge
@@ -138,3 +139,43 @@ def compare(truth: SimulationResult, estimates: list[Estimate], hidden: HiddenTr
 def _relative_rms(estimate: np.ndarray, truth: np.ndarray) -> float:
     """RMS of the error over the RMS of the truth (1)."""
     return float(math.sqrt(np.mean((estimate - truth) ** 2)) / math.sqrt(np.mean(truth**2)))
+
+
+def truth_estimates(truth: SimulationResult, window: int) -> list[Estimate]:
+    """The truth as a perfect estimator would give it, ``window`` samples at a time: what the
+    alarms say of the face itself (the reference for false and missed alarms)."""
+    drives = tuple(truth.meta.get("drives", ())) if truth.meta else ()
+    signals = measured_signals(truth, drives)
+    jam_time = truth.meta.get("jam_time_s") if truth.meta else None
+    jam_place = truth.meta.get("jam_place_m") if truth.meta else None
+    estimates = []
+    for start in range(0, len(truth.time) - window + 1, window):
+        rows = slice(start, start + window)
+        t = truth.time[rows]
+        held = jam_time is not None and t[-1] >= jam_time
+        tension = truth.signals["tension"][rows]
+        estimates.append(Estimate(
+            times_s=t, model_times_s=t, tension_kN=tension, tension_sd_kN=np.zeros_like(tension),
+            velocity_m_s=truth.signals["velocity"][rows],
+            predicted={n: truth.signals[n][rows] for n in signals},
+            measured={n: truth.signals[n][rows] for n in signals}, factors={}, factor_sd={},
+            jam_place_m=jam_place if held else None, jam_since_s=jam_time if held else None,
+            corrected=False))
+    return estimates
+
+
+def false_alarms(monitor: list[AlarmEvent], truth: list[AlarmEvent], tolerance_s: float) -> list[AlarmEvent]:
+    """The monitor's raised alarms with no raised alarm of the truth of the same kind within
+    ``tolerance_s`` (s) of them, nor one active then."""
+    def active(alarm: str, t: float) -> bool:
+        state = False
+        for e in truth:
+            if e.alarm != alarm:
+                continue
+            if abs(e.time_s - t) <= tolerance_s:
+                return True
+            if e.time_s <= t:
+                state = e.state == "raised"
+        return state
+
+    return [e for e in monitor if e.state == "raised" and not active(e.alarm, e.time_s)]

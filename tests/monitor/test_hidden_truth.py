@@ -1,0 +1,93 @@
+"""The monitor against a hidden truth (issue 28's first Must show, without the network: the
+same run through the replay server is in test_monitor_over_opcua.py).
+
+The face is the example on its operating scenario with friction +20 %, feed surges and a jam at
+a time and place of its own; the monitor sees its drive signals with 1 % noise on power and
+0.2 % on speed. Tolerances: the tension at the head, the tail and the middle of each run within
+10 % RMS of the truth over the run; the jam held within 0.5 s of its onset and at its place; the
+open-loop model (the estimator off) worse at every one of those places.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from afc_studio.monitor import experiment as ex
+from afc_studio.monitor.alarms import Alarms
+from afc_studio.monitor.estimator import EstimatorSettings
+
+N = 50
+OPERATING = "start-empty-then-load"
+
+
+@pytest.fixture(scope="module")
+def jam_case(example):
+    hidden = ex.HiddenTruth()
+    operating = example.scenario(OPERATING)
+    truth = ex.run_truth(example, operating, hidden, N)
+    signals = ex.measured_signals(truth, ("head", "tail"))
+    runs = {correct: ex.estimate_run(example, operating, ex.noisy_frames(truth, signals), N,
+                                     EstimatorSettings(correct=correct))
+            for correct in (True, False)}
+    return hidden, truth, runs
+
+
+def test_tension_within_ten_percent_rms_and_the_jam_found_in_time(jam_case):
+    hidden, truth, runs = jam_case
+    result = ex.compare(truth, runs[True], hidden)
+    assert max(result.rms.values()) < 0.10, result.rms
+    assert result.jam_detected_s is not None
+    assert 0 <= result.jam_detected_s - hidden.jam_time_s <= 0.5
+    assert result.jam_place_m == pytest.approx(truth.meta["jam_place_m"], abs=truth.meta["loop_length_m"] / N)
+    assert not result.false_jam
+
+
+def test_the_open_loop_model_is_worse_everywhere(jam_case):
+    hidden, truth, runs = jam_case
+    closed, open_loop = ex.compare(truth, runs[True], hidden), ex.compare(truth, runs[False], hidden)
+    for place in closed.rms:
+        assert closed.rms[place] < open_loop.rms[place], place
+    # Also while the chain runs (before the jam), where only the friction and bulk differ.
+    assert closed.rms_running["head"] < open_loop.rms_running["head"]
+    assert closed.rms_running["tail"] < open_loop.rms_running["tail"]
+    assert open_loop.jam_detected_s is None  # the model alone knows of no jam
+
+
+def test_the_uncertainty_band_covers_the_truth_mostly_while_running(jam_case):
+    """The ensemble's ±2 sd band holds the truth at the head most of the time before the jam:
+    the spread is an uncertainty, not decoration (a share, not every sample: the band is the
+    friction's and bulk's, not the model's own error)."""
+    import numpy as np
+
+    hidden, truth, runs = jam_case
+    inside = total = 0
+    for e in runs[True]:
+        if e.times_s[-1] >= hidden.jam_time_s or e.times_s[0] < 30:
+            continue
+        k = np.searchsorted(truth.time, e.times_s - 1e-9)
+        true = truth.signals["tension"][k, 0]
+        inside += int(np.sum(np.abs(e.tension_kN[:, 0] - true) <= 2 * e.tension_sd_kN[:, 0] + 0.02 * true))
+        total += len(k)
+    assert inside / total > 0.6
+
+
+def test_an_hour_without_a_jam_raises_no_false_alarm(example):
+    """1 h of a shearer's shift with friction +20 % and three surges (n = 20, 8 members, 10 Hz,
+    to keep the suite quick): every alarm the monitor raises, the face itself raised within 10 s
+    (the truth's own tensions through the same alarms), and no jam is ever held."""
+    operating = example.scenario("shift").model_copy(update={"output_interval_s": 0.1, "duration_s": 3600.0})
+    project = example.model_copy(update={"scenarios": [operating]})
+    hidden = ex.HiddenTruth(jam_time_s=None, duration_s=3600.0,
+                            surges=((300.0, 60.0, 1.8), (1500.0, 120.0, 0.5), (2500.0, 30.0, 2.0)))
+    truth = ex.run_truth(project, operating, hidden, 20)
+    signals = ex.measured_signals(truth, ("head", "tail"))
+    estimates = ex.estimate_run(project, operating, ex.noisy_frames(truth, signals), 20,
+                                EstimatorSettings(members=8, window_s=0.5, analysis_s=1.0))
+    monitor, face = Alarms(project), Alarms(project)
+    for e in estimates:
+        monitor.check(e)
+    for e in ex.truth_estimates(truth, 5):
+        face.check(e)
+    assert all(e.jam_place_m is None for e in estimates)
+    assert ex.false_alarms(monitor.log, face.log, tolerance_s=10.0) == []
+    assert max(ex.compare(truth, estimates, hidden).rms.values()) < 0.10
