@@ -22,7 +22,7 @@ XDIST := -n auto --dist loadgroup
 .PHONY: run test quick lint bench validate setup sysdeps displaydeps bundle fuzz warm lock lock-upgrade upgrade-check
 
 # The packages mypy checks (strict per pyproject.toml); the rest is typed loosely.
-TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate afc_studio/study
+TYPED := afc_studio/project afc_studio/engine afc_studio/evaluate afc_studio/calibrate afc_studio/study afc_studio/monitor
 
 setup: $(VENV)/.stamp-installed
 
