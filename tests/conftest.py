@@ -64,3 +64,82 @@ for _name, _examples in HYPOTHESIS_PROFILES.items():
     settings.register_profile(_name, max_examples=_examples, deadline=None, database=None, print_blob=True)
 if settings.get_current_profile_name() == "default":
     settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
+
+
+# -- result stores opened as runs: a stored run and monitor recordings ---------------------
+RECORDING = {"endpoint": "opc.tcp://face-7.example:4840", "start": "2026-12-23T06:00:00+08:00",
+             "estimator": {"elements": 20, "process_noise_kN": 2.0}}
+
+
+def _stored_run(scenario: str, path: Path, **changes) -> Path:
+    """``scenario`` of the example (with ``changes``) run at n = 20 into the store ``path``."""
+    from afc_studio.engine.simulation import Simulation
+
+    project = load_project(paths.example_project())
+    chosen = project.scenario(scenario).model_copy(update=changes)
+    data = project.model_dump()
+    data["scenarios"] = [chosen.model_dump() if s["name"] == scenario else s for s in data["scenarios"]]
+    Simulation(Project.model_validate(data), scenario, elements=20, store=path).run_to_end().close()
+    return path
+
+
+@pytest.fixture(scope="session")
+def stored_start(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A stored run as ``afc-studio simulate --store`` writes it: the example's start with
+    190 kN pretension cut to 12 s."""
+    folder = tmp_path_factory.mktemp("stored")
+    return _stored_run("start-pretension-190", folder / "start-190.afcrun.h5", duration_s=12.0)
+
+
+@pytest.fixture(scope="session")
+def recorded_start(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A monitor recording made by rewriting a stored run's meta in place (the 12 s start):
+    the monitor's ``source`` and ``recording`` keys added, the rest as the run wrote it."""
+    import json
+
+    import h5py
+
+    from afc_studio.engine.store import put_text
+
+    folder = tmp_path_factory.mktemp("recorded")
+    path = _stored_run("start-pretension-190", folder / "start-2026-12-23.h5", duration_s=12.0)
+    with h5py.File(path, "r+") as handle:
+        meta = json.loads(handle.attrs["meta"].decode("utf-8"))
+        meta.update(source="monitor recording", recording=RECORDING)
+        put_text(handle.attrs, "meta", json.dumps(meta))
+    return path
+
+
+@pytest.fixture(scope="session")
+def recorded_hour(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A monitor recording of an hour written by StoreWriter as the monitor writes one: the
+    example's shift cut to an hour (a sample every 10 s, n = 20) as the "measured" drive
+    signals and the estimate (tension, tension_sd, velocity, chain_speed, estimated_NAME)."""
+    import numpy as np
+
+    from afc_studio.engine.result import SimulationResult
+    from afc_studio.engine.store import StoreWriter, open_store
+
+    folder = tmp_path_factory.mktemp("hour")
+    model = open_store(_stored_run("shift", folder / "model-hour.afcrun.h5",
+                                   duration_s=3600.0, output_interval_s=10.0))
+    measured = ("head_motor_power", "tail_motor_power", "head_motor_speed", "tail_motor_speed",
+                "head_sprocket_speed", "tail_sprocket_speed")
+    # What the face measures, and the estimate of the rest (tension, velocity, chain speed,
+    # capacity, torques …: the monitor's model of the face, here the run's own).
+    signals = {name: model[name] for name in model.signals if name != "bulk"}
+    units = {name: model.units[name] for name in signals}
+    # The estimate's spread, and the model's prediction of each measured signal (here the
+    # measured one off by 1 %: the monitor's filter never matches the plant exactly).
+    signals["tension_sd"] = 0.02 * np.abs(signals["tension"]) + 1.0
+    units["tension_sd"] = "kN"
+    for name in measured:
+        signals[f"estimated_{name}"] = 1.01 * signals[name]
+        units[f"estimated_{name}"] = units[name]
+    meta = {**model.meta, "source": "monitor recording", "recording": RECORDING}
+    path = folder / "shift-2026-12-23.h5"
+    writer = StoreWriter(path, meta)
+    writer.append(SimulationResult(model.time, signals, units, {}, meta))
+    writer.close(meta)
+    model.close()
+    return path

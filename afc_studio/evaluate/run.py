@@ -47,7 +47,9 @@ def critical_spectrum(result: AnyResult, summary: RunSummary) -> LoadSpectrum:
 class EvaluatedRun:
     """One run with what stage 3 computed from it against ``basis`` (see
     :func:`evaluation_basis`). ``error`` says why the run could not be evaluated; then
-    ``summary`` and ``spectrum`` may be None and ``checks`` is empty."""
+    ``summary`` and ``spectrum`` may be None and ``checks`` is empty. ``label`` names a run
+    that is not its scenario's, a result store opened as a run (``recorded: shift-2``, see
+    :mod:`afc_studio.evaluate.stored`)."""
 
     result: AnyResult
     summary: RunSummary | None
@@ -55,10 +57,12 @@ class EvaluatedRun:
     spectrum: LoadSpectrum | None
     basis: dict[str, Any]
     error: str | None = None
+    label: str | None = None
 
     @property
     def scenario(self) -> str:
-        return str(self.result.meta["scenario"])
+        """The run's name: its ``label``, else its scenario's (the session keeps runs by it)."""
+        return self.label if self.label is not None else str(self.result.meta["scenario"])
 
     def reevaluated(self, project: Project) -> EvaluatedRun:
         """The run checked against ``project``'s current objectives; the summary (its costly
@@ -67,7 +71,7 @@ class EvaluatedRun:
         if basis == self.basis:
             return self
         if self.summary is None:
-            return evaluate_run(self.result, project)
+            return evaluate_run(self.result, project, label=self.label)
         try:
             checks = evaluate(self.result, project, self.summary)
         except FAILURES as exc:
@@ -76,17 +80,19 @@ class EvaluatedRun:
 
 
 def evaluate_run(result: AnyResult, project: Project,
-                 computed: tuple[RunSummary, LoadSpectrum] | None = None) -> EvaluatedRun:
+                 computed: tuple[RunSummary, LoadSpectrum] | None = None,
+                 label: str | None = None) -> EvaluatedRun:
     """Summary, checks and critical load spectrum of ``result`` against ``project`` (the
     summary and spectrum given as ``computed`` when they are at hand, e.g. computed online);
-    a run that cannot be evaluated is returned with the reason in ``error``, not raised."""
+    a run that cannot be evaluated is returned with the reason in ``error``, not raised.
+    ``label``: the run's name when it is not its scenario's (see :class:`EvaluatedRun`)."""
     basis = evaluation_basis(project)
     try:
         summary, load = summarize_with_spectrum(result) if computed is None else computed
     except FAILURES as exc:
-        return EvaluatedRun(result, None, [], None, basis, str(exc))
+        return EvaluatedRun(result, None, [], None, basis, str(exc), label)
     try:
         checks = evaluate(result, project, summary)
     except FAILURES as exc:
-        return EvaluatedRun(result, summary, [], load, basis, str(exc))
-    return EvaluatedRun(result, summary, checks, load, basis)
+        return EvaluatedRun(result, summary, [], load, basis, str(exc), label)
+    return EvaluatedRun(result, summary, checks, load, basis, label=label)

@@ -225,6 +225,11 @@ class MainWindow(QMainWindow):
             self.calibrate_page.raise_()
         return self.calibrate_page
 
+    def open_stored(self) -> None:
+        """File ▸ Open Recording or Stored Run…: stage 3, which asks for the file."""
+        self.navigator.setCurrentRow(2)
+        self.stage3.open_stored_dialog()
+
     def load_measured(self) -> None:
         """Tools ▸ Overlay measured CSV…: a measured series on the plots of stages 2 and 3."""
         from afc_studio.qt.measured_dialog import MeasuredDialog
@@ -271,6 +276,7 @@ class MainWindow(QMainWindow):
             event.ignore()
             return
         self.controller.shutdown()
+        self.session.opening.shutdown()  # a store being opened: its thread ended first
         self.session.close_runs()
         self.study_page.shutdown()
         self.close_calibrate()

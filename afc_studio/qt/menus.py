@@ -96,6 +96,8 @@ class MainMenuBar(QMenuBar):
         add_action(menu, self.tr("&Open…"), files.open_dialog, Keys.Open)
         recent = menu.addMenu(self.tr("Open &Recent"))
         recent.aboutToShow.connect(lambda: files.fill_recent(recent))
+        add_action(menu, self.tr("Open Recor&ding or Stored Run…"), window.open_stored,
+                   tip=self.tr("Evaluate a monitor recording or a stored run (.h5) in stage 3"))
         menu.addSeparator()
         add_action(menu, self.tr("&Save"), files.save, Keys.Save)
         add_action(menu, self.tr("Save &As…"), files.save_as, Keys.SaveAs)

@@ -35,7 +35,7 @@ from afc_studio.qt.run_store import (
     save_series,
     sidecar_path,
 )
-from afc_studio.qt.tasks import TaskRunner
+from afc_studio.qt.tasks import TaskRunner, TaskState
 from afc_studio.qt.worker import RunController
 
 if TYPE_CHECKING:
@@ -70,6 +70,17 @@ def run_basis(project: Project) -> Basis:
     return project.model_dump(exclude=NOT_SIMULATED)
 
 
+def stored_run_task(_state: TaskState, path: Path, project: Project) -> EvaluatedRun:
+    """The result store ``path`` (a monitor recording or a stored run) checked against
+    ``project`` and evaluated as a run named after its file, on the task's thread (an hour's
+    fatigue count takes a while). Raises ValueError naming the file and what differs."""
+    from afc_studio.evaluate.run import evaluate_run
+    from afc_studio.evaluate.stored import open_stored_run, stored_run_name
+
+    result = open_stored_run(path, project)
+    return evaluate_run(result, project, label=stored_run_name(path, result.meta))
+
+
 def _restored(state: str | None, basis: Basis) -> Basis | None:
     """A baseline from a saved stage state: done → the file's inputs, out of date → STALE."""
     return {DONE: basis, OUT_OF_DATE: STALE}.get(state or NOT_STARTED)
@@ -81,17 +92,24 @@ class Session(QObject):
     Signals: ``runs_changed(str | None)`` a run was added (its scenario's name) or another run
     became current (None);
     ``states_changed()`` the stage states may have changed (after every document change, run
-    start and run end).
+    start and run end);
+    ``stored_failed(str)`` a result store asked for (:meth:`open_stored`) cannot be used: why.
     """
 
     runs_changed = Signal(object)
     states_changed = Signal()
+    stored_failed = Signal(str)
 
     def __init__(self, project: Project, path: Path | None = None, parent: QObject | None = None) -> None:
         super().__init__(parent)
         self.document = ProjectDocument(project, path, self)
         self.controller = RunController(self)
         self.reports = TaskRunner("report", self)
+        # Result stores opened as runs, evaluated off the GUI thread; connected here, not in
+        # _link, as no view listens to the runner itself (release_views leaves it alone).
+        self.opening = TaskRunner("stored run", self)
+        self.opening.finished.connect(self.add_stored)
+        self.opening.failed.connect(self.stored_failed.emit)
         self.measured = MeasuredSeries(self)  # a measured CSV overlaid on the plots
         self.runs: dict[str, EvaluatedRun] = {}
         self.current_name: str | None = None
@@ -137,6 +155,7 @@ class Session(QObject):
             controller.cancelled,
             self.runs_changed,
             self.states_changed,
+            self.stored_failed,
             self.measured.changed,
         ):
             with warnings.catch_warnings():  # a signal no view listened to has nothing to drop
@@ -194,15 +213,44 @@ class Session(QObject):
         if run is not None and len(run.result):
             if run.result.meta.get("status") == "finished":
                 self.run_basis = run_basis(self.document.project)
-            self.runs.pop(run.scenario, None)  # the newest run last
-            self.runs[run.scenario] = run
-            self.records.pop(run.scenario, None)
-            self.records[run.scenario] = self._record(run)
-            self.current_name = run.scenario
-            self.compared.add(run.scenario)  # a new run is compared with those before
-            self._release_unused()
-            self.runs_changed.emit(run.scenario)
+            self._keep(run, self._record(run))
         self.states_changed.emit()
+
+    def open_stored(self, path: Path) -> None:
+        """Open the result store ``path`` (the file the user chose) as a run: checked and
+        evaluated off the GUI thread, then :meth:`add_stored`, or ``stored_failed``."""
+        self.opening.start(stored_run_task, Path(path), self.document.project)
+
+    def add_stored(self, run: EvaluatedRun) -> None:
+        """A result store opened as a run (a monitor recording, a stored run): the session's
+        run of its name and the current run, compared and saved like the others. It is no run
+        of stage 2 (not its last run, no run baseline: it simulated nothing of this session).
+        The project's runs are saved with their time series from now on, or the recording
+        would be back as a summary only, its file being elsewhere."""
+        from afc_studio.evaluate.stored import is_recording
+
+        self._held.append(run.result)
+        meta = run.result.meta
+        recording = meta.get("recording") if is_recording(meta) else None
+        started = str(recording.get("start", "")) if isinstance(recording, dict) else ""
+        status = meta.get("status", "finished")
+        self._keep(run, KeptRun(
+            scenario=run.scenario, started=started,
+            status=status if status in ("finished", "cancelled", "failed") else "finished"))
+        self.keep_series = True
+        self.states_changed.emit()
+
+    def _keep(self, run: EvaluatedRun, record: KeptRun) -> None:
+        """``run`` the session's run of its name (replacing and freeing an earlier one), with
+        ``record``, current and compared."""
+        self.runs.pop(run.scenario, None)  # the newest run last
+        self.runs[run.scenario] = run
+        self.records.pop(run.scenario, None)
+        self.records[run.scenario] = record
+        self.current_name = run.scenario
+        self.compared.add(run.scenario)  # a new run is compared with those before
+        self._release_unused()
+        self.runs_changed.emit(run.scenario)
 
     def _release_unused(self, keep_none: bool = False) -> None:
         """Free the results no run of the session (nor stage 2's last run) holds any more."""
@@ -364,7 +412,8 @@ class Session(QObject):
         for name, record in self.records.items():
             if record.series and name in series:
                 try:  # reads the run through: a damaged chunk is reported here, not later
-                    run = evaluate_run(series[name], project)
+                    # Named as it was kept: a store opened as a run is no scenario's.
+                    run = evaluate_run(series[name], project, label=name)
                 except ValueError as exc:  # StoreError: the run and signal named
                     self.load_problem = str(exc)
                     continue
@@ -387,6 +436,7 @@ class Session(QObject):
         """Stop every task and wait for its thread (at window close); free every run's store."""
         self.controller.shutdown()
         self.reports.shutdown()
+        self.opening.shutdown()
         self.close_runs()
 
     def close_runs(self) -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -11,12 +12,14 @@ from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, Qt, Signal
 from PySide6.QtGui import QBrush, QColor
 from PySide6.QtWidgets import (
     QComboBox,
+    QFileDialog,
     QGroupBox,
     QHBoxLayout,
     QHeaderView,
     QLabel,
     QListWidget,
     QListWidgetItem,
+    QMessageBox,
     QPushButton,
     QSplitter,
     QTableWidget,
@@ -26,6 +29,7 @@ from PySide6.QtWidgets import (
 )
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.evaluate.stored import RECORDED_PREFIX, STORED_PREFIX, is_recording, recording_text
 from afc_studio.project import model
 from afc_studio.qt.fatigue_panel import FatiguePanel
 from afc_studio.qt.forms import ModelForm
@@ -42,6 +46,7 @@ if TYPE_CHECKING:
     from afc_studio.evaluate.summary import RunSummary
 
 PASS_COLOUR, FAIL_COLOUR = QColor("#d7f0dd"), QColor("#f9d6d5")
+STORE_FILTER = QT_TRANSLATE_NOOP("Stage3Page", "Recordings and result stores (*.h5 *.hdf5);;All files (*)")
 # The list key of a kept run that a newer run of its scenario shadows (another drive type or
 # design): listed apart, so the two compare. The separator cannot be typed into a name.
 EARLIER = "earlier\x1f"
@@ -246,6 +251,13 @@ class Stage3Page(QWidget):
             self.tr("Store this project and its key figures as a design scheme in the catalog")
         )
         self.scheme_button.clicked.connect(self.scheme_requested)
+        self.open_stored_button = QPushButton(self.tr("Open recording or stored run…"))
+        self.open_stored_button.setObjectName("openStoredRun")
+        self.open_stored_button.setToolTip(self.tr(
+            "Evaluate a monitor recording or a stored run (an .h5 result store) of this project's "
+            "conveyor as a run: figures, fatigue, comparison; saved with the project"))
+        self.open_stored_button.clicked.connect(self.open_stored_dialog)
+        top.addWidget(self.open_stored_button)
         top.addWidget(self.scheme_button)
 
         self._build_checks_table()
@@ -287,7 +299,26 @@ class Stage3Page(QWidget):
         layout.addWidget(splitter)
         document.changed.connect(self._on_changed)
         session.runs_changed.connect(self.refresh_runs)
+        session.stored_failed.connect(self._on_stored_failed)
         self.refresh_runs()
+
+    def open_stored_dialog(self) -> None:
+        """Ask for a result store (a monitor recording or a stored run) and open it as a run:
+        only the file chosen is read; it is checked against the project off the GUI thread."""
+        path = self.document.path
+        chosen, _ = QFileDialog.getOpenFileName(
+            self, self.tr("Open recording or stored run"), str(path.parent) if path else "",
+            self.tr(str(STORE_FILTER)))
+        if chosen:
+            self.headline.setText(self.tr("Opening {file}…").format(file=chosen))
+            self.headline.setStyleSheet("")
+            self.session.open_stored(Path(chosen))
+
+    def _on_stored_failed(self, message: str) -> None:
+        """The store chosen cannot be evaluated with this project: the message names the file
+        and what differs."""
+        self.evaluate()  # the headline of the run shown, not "Opening …"
+        QMessageBox.warning(self, self.tr("Open recording or stored run"), message)
 
     def _build_checks_table(self) -> None:
         """The checks of the evaluated run against the objectives."""
@@ -457,6 +488,10 @@ class Stage3Page(QWidget):
         where = (self.tr("this session") if name in self.runs
                  else self.tr("saved with the project") if name in saved
                  else self.tr("kept in the project"))
+        if name.startswith(RECORDED_PREFIX):  # the name says so; said in the user's language too
+            where = self.tr("monitor recording") + "; " + where
+        elif name.startswith(STORED_PREFIX):
+            where = self.tr("stored run from a file") + "; " + where
         if self.session.is_stale(name):
             where += self.tr("; out of date: the design or scenario changed since")
         return f"{name}  ({where})"
@@ -518,19 +553,34 @@ class Stage3Page(QWidget):
         )
         self.headline.setText(
             self.tr("{name}: {passed} of {total} checks pass{partial}.").format(
-                name=result.meta["scenario"],
+                name=run.scenario,
                 passed=len(applicable) - len(failed),
                 total=len(applicable),
                 partial=partial,
             )
             + (self.tr(" Failing: {names}.").format(names=", ".join(failed)) if failed else "")
             + (self.tr(" {count} not applicable to this run.").format(count=skipped) if skipped else "")
+            + self._origin_text(run)
         )
         self.headline.setStyleSheet("color: #c62828;" if failed or partial else "color: #1b5e20;")
         self._fill_checks()
         self.fatigue.show_result(run, self.document.project.objectives.min_fatigue_life_h)
         self._show_envelope(run)
         self.surface.show_result(result)
+
+    def _origin_text(self, run: EvaluatedRun) -> str:
+        """Where a run opened from a file came from: a recording's tension is the monitor's
+        estimate, not a simulation of a scenario; "" for a run of this session's scenarios."""
+        meta = run.result.meta
+        if is_recording(meta):
+            where = recording_text(meta)
+            return (self.tr(" A monitor recording ({where}): its tension is the monitor's estimate.")
+                    .format(where=where) if where else
+                    self.tr(" A monitor recording: its tension is the monitor's estimate."))
+        if run.scenario.startswith(STORED_PREFIX):
+            return self.tr(" A stored run of scenario {scenario}, opened from its file.").format(
+                scenario=meta.get("scenario", "?"))
+        return ""
 
     def _fill_checks(self) -> None:
         """One row a check: figure, value, unit, objective, pass or fail, margin, detail."""
