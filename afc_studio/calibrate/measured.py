@@ -7,6 +7,13 @@ detected, a byte-order mark is dropped, and a unit in the header is read from ``
 ``(kN)``, a last word ``kN`` or a suffix ``_kN`` (see :func:`column_unit`). An ``.xlsx`` (or
 ``.xlsm``) workbook's first sheet is read the same way (python-calamine).
 
+A result store (``.h5``: a monitor recording, or a run ``afc-studio simulate --store`` wrote;
+:mod:`afc_studio.engine.store`) is a table too: its time (column :data:`STORE_TIME_COLUMN`, s)
+and each of its signals with one value per sample, named as the signal (``head_motor_power``)
+in the store's unit (``kW``); the signals of each control volume (``tension``) are not
+columns. Only those columns are read (never the volumes'), at most :data:`MAX_STORE_VALUES`
+values, every one finite and below :data:`MAX_MAGNITUDE`, as a CSV's.
+
 The input policy of :mod:`afc_studio.files_policy` holds: a regular file of at most
 :data:`MAX_FILE_BYTES` (an .xlsx also at most that much unpacked), UTF-8 text, cells of at most
 :data:`MAX_CELL_CHARS` characters, every value finite and below :data:`MAX_MAGNITUDE`, the
@@ -36,6 +43,10 @@ MAX_COLUMNS = 1000
 # No measured quantity of a conveyor (W, N, N·m, rad/s, s …) comes near it; 1e308 is refused.
 MAX_MAGNITUDE = 1e15
 XLSX_SUFFIXES = (".xlsx", ".xlsm")
+STORE_SUFFIXES = (".h5", ".hdf5")  # a result store (afc_studio.engine.store), .afcrun.h5 too
+STORE_TIME_COLUMN = "time_s"  # as the CSV of a run names its time (SeriesTarget's default)
+# What a store's columns may hold in memory: as many numbers as the largest CSV (200 MB).
+MAX_STORE_VALUES = MAX_FILE_BYTES // 8
 DELIMITERS = (";", "\t", ",")  # tried in this order: ``;`` and tab leave ``,`` free for decimals
 _DECIMAL_COMMA = re.compile(r"^\s*[-+]?\d*,\d+(?:[eE][-+]?\d+)?\s*$")
 _BRACKETED = re.compile(r"^(.*?)\s*[\(\[]([^\)\]]+)[\)\]]\s*$")
@@ -57,8 +68,9 @@ class MeasuredTable:
     path: Path
     header: list[str]  # as written, units included
     data: np.ndarray  # (rows, columns), finite
-    delimiter: str  # "," ";" "\t", or "xlsx"
+    delimiter: str  # "," ";" "\t", "xlsx", or "store"
     decimal: str  # "." or ","
+    stored_units: tuple[str, ...] = ()  # a store's: the unit of each column, which names none
 
     def column(self, name: str) -> np.ndarray:
         """The values of the column ``name`` (as in the header)."""
@@ -66,7 +78,9 @@ class MeasuredTable:
 
     @property
     def units(self) -> dict[str, str]:
-        """Each column's unit from its header ("" when it names none)."""
+        """Each column's unit: a store's own, else from its header ("" when it names none)."""
+        if self.stored_units:
+            return dict(zip(self.header, self.stored_units, strict=True))
         return {h: column_unit(h)[1] for h in self.header}
 
 
@@ -87,6 +101,10 @@ def read_table(path: str | Path, time_column: str | None = None) -> MeasuredTabl
     """Read a measured CSV or .xlsx file whole, checked as the module says; the time column
     (``time_column``, else the first) must rise. Raises :class:`MeasuredFileError`."""
     source = Path(path)
+    if source.suffix.lower() in STORE_SUFFIXES:
+        table = _store_table(source)
+        _check_time(table, time_column or STORE_TIME_COLUMN)
+        return table
     try:
         raw = read_bytes(source, "a measured file", MAX_FILE_BYTES)
     except InputError as exc:
@@ -102,6 +120,43 @@ def read_table(path: str | Path, time_column: str | None = None) -> MeasuredTabl
     table = MeasuredTable(source, header, data, delimiter, decimal)
     _check_time(table, time_column or header[0])
     return table
+
+
+def _store_table(source: Path) -> MeasuredTable:
+    """A result store's time and signals of one value per sample as a table (the input
+    policy of the store's reader, :func:`afc_studio.engine.store.open_store`: a complete store
+    of its layout and nothing else, a regular file)."""
+    from afc_studio.engine.store import StoreError, open_store
+
+    try:
+        store = open_store(source)
+    except StoreError as exc:
+        raise MeasuredFileError(str(exc), source) from None
+    try:
+        names = [n for n in store.signals if len(store.shape(n)) == 1]  # not the volumes' signals
+        rows = len(store)
+        if rows < 2 or not names:
+            raise MeasuredFileError(f"{source}: needs at least two samples of a signal with one "
+                                    "value per sample (the store holds "
+                                    f"{rows} samples, {len(names)} such signals)", source)
+        if rows * (len(names) + 1) > MAX_STORE_VALUES:
+            raise MeasuredFileError(
+                f"{source}: {rows} samples of {len(names)} signals are {rows * (len(names) + 1)} "
+                f"values, more than the {MAX_STORE_VALUES} a measured file holds; keep the signals "
+                "and the stretch of time wanted (afc-studio export writes a CSV of them)", source)
+        data = np.column_stack([store.time, *(store[n] for n in names)]).astype(float)
+        units = ("s", *(store.units[n] for n in names))
+    except StoreError as exc:  # a damaged chunk, named with its signal
+        raise MeasuredFileError(str(exc), source) from None
+    finally:
+        store.close()
+    header = [STORE_TIME_COLUMN, *names]
+    bad = ~(np.abs(data) < MAX_MAGNITUDE)  # also NaN and ±∞
+    if bad.any():
+        row, k = (int(i) for i in np.argwhere(bad)[0])
+        raise MeasuredFileError(f"{source}: sample {row + 1}, signal {header[k]!r}: not a finite number "
+                                f"below ±{MAX_MAGNITUDE:g}", source)
+    return MeasuredTable(source, header, data, "store", ".", units)
 
 
 def _text(source: Path, raw: bytes) -> str:

@@ -595,6 +595,10 @@ class StoredResult:
         view._time = time[first:max(first, last)]
         return view
 
+    def shape(self, name: str) -> tuple[int, ...]:
+        """The shape of signal ``name`` in the view, (samples,) or (samples, volumes); nothing read."""
+        return (len(self), *self._dataset(name).shape[1:])
+
     def element(self, name: str, number: int) -> np.ndarray:
         """The series of volume ``number`` (1-based) of a per-volume signal (one column read)."""
         dataset = self._dataset(name)

@@ -66,7 +66,7 @@ def read_measured(path: str | Path, time_column: str | None = None) -> MeasuredF
     table = read_table(path, time_column)
     time_column = time_column or table.header[0]
     columns = {h: table.column(h) for h in table.header if h != time_column}
-    units = {h: column_unit(h)[1] for h in columns}
+    units = {h: table.units[h] for h in columns}  # a store says its units, a CSV its header
     return MeasuredFile(table.path, time_column, table.column(time_column), columns, units)
 
 
