@@ -25,12 +25,16 @@ from PySide6.QtWidgets import (
     QWidget,
 )
 
+from afc_studio.calibrate.measured import STORE_SUFFIXES
 from afc_studio.calibrate.targets import UNITS
 from afc_studio.project.calibration import SeriesColumn, SeriesTarget
 from afc_studio.project.model import Project
 from afc_studio.qt.measured import Mapping, MeasuredFile, MeasuredSet, model_signals, read_measured
 
-CSV_FILTER = "Measured data (*.csv *.txt *.xlsx *.xlsm);;All files (*)"
+# A result store (.h5, a monitor recording or a stored run) is measured data too: its signals
+# are the columns (afc_studio.calibrate.measured).
+CSV_FILTER = QT_TRANSLATE_NOOP(
+    "MeasuredDialog", "Measured data (*.csv *.txt *.xlsx *.xlsm *.h5 *.hdf5);;All files (*)")
 
 _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel
 
@@ -38,6 +42,9 @@ _OK_CANCEL = QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButto
 def _guess_signal(name: str, unit: str, signals: Sequence[tuple[str, str, str, bool]]) -> int:
     """The index in ``signals`` a column's name suggests (power, speed, tension…), else 0."""
     lowered = name.lower()
+    exact = [signal for signal, *_rest in signals]
+    if lowered in exact:  # a store's column, named as the signal
+        return exact.index(lowered)
     for k, (signal, _label, _model_unit, _per) in enumerate(signals):
         words = signal.split("_")
         if all(w in lowered for w in words) or (signal in ("tension", "capacity") and signal in lowered):
@@ -99,7 +106,7 @@ class MeasuredDialog(QDialog):
     def choose_file(self) -> bool:
         """Ask for the file and read it; False if none was read (a message says why)."""
         start = str(self._project_path.parent) if self._project_path else ""
-        path, _ = QFileDialog.getOpenFileName(self, self.windowTitle(), start, self.tr(CSV_FILTER))
+        path, _ = QFileDialog.getOpenFileName(self, self.windowTitle(), start, self.tr(str(CSV_FILTER)))
         if not path:
             return False
         try:
@@ -116,15 +123,19 @@ class MeasuredDialog(QDialog):
         self.start.setValue(float(self.file.time[0]))
         self.end.setValue(float(self.file.time[-1]))
         self.table.setRowCount(0)
+        # A store's columns are the model's signals by name, and many: those named as a
+        # signal a column may stand for are ticked, the rest (estimates, couplers) offered.
+        store = self.file.path.suffix.lower() in STORE_SUFFIXES
+        offered = {signal for signal, _label, _unit, _per in self.signals}
         for name, unit in self.file.units.items():
-            self._add_row(name, unit)
+            self._add_row(name, unit, not store or name in offered)
         self.table.resizeColumnsToContents()
 
-    def _add_row(self, name: str, unit: str) -> None:
+    def _add_row(self, name: str, unit: str, ticked: bool = True) -> None:
         row = self.table.rowCount()
         self.table.insertRow(row)
         use = QCheckBox()
-        use.setChecked(True)
+        use.setChecked(ticked)
         signal = QComboBox()
         for _signal, label, model_unit, _per in self.signals:
             signal.addItem(f"{label} ({model_unit})")

@@ -130,3 +130,59 @@ def test_the_report_names_the_recording(qtbot, make_window, example, recorded_st
     text = target.read_text(encoding="utf-8")
     assert "Monitor recording “recorded: start-2026-12-23”" in text
     assert "opc.tcp://face-7.example:4840" in text
+
+
+def test_a_recorded_hour_is_a_calibration_target_and_a_fit_runs(make_window, example, recorded_hour,
+                                                                 qtbot, monkeypatch):
+    """Calibrate ▸ Import measured…: the recording's signals are the columns, the recorded head
+    power becomes a series target of the shift and one parameter is fitted to it (n = 20)."""
+    from afc_studio.project.model import Project
+    from afc_studio.qt.measured_dialog import MeasuredDialog
+
+    data = example.model_dump()
+    data["scenarios"] = [dict(s, duration_s=60.0, output_interval_s=1.0)
+                         for s in data["scenarios"] if s["name"] == "shift"]
+    data["friction"]["loaded"]["sliding"] *= 0.9  # off by 10 %: what the recording puts right
+    data["friction"]["loaded"]["static"] = 1.25 * data["friction"]["loaded"]["sliding"]
+    window = make_window(Project.model_validate(data))
+    page = window.show_calibrate()
+    page.parent().stage1.update_selection()  # stage 1's first selection done before the fit
+    page.new_calibration()
+    page.add_parameter("friction.loaded.sliding")
+    monkeypatch.setattr(QFileDialog, "getOpenFileName", lambda *a, **k: (str(recorded_hour), ""))
+    offered = {}
+
+    def accept(dialog: MeasuredDialog) -> bool:
+        table = dialog.table
+        offered["columns"] = {table.item(r, 1).text(): table.cellWidget(r, 0).isChecked()
+                              for r in range(table.rowCount())}
+        offered["units"] = {table.item(r, 1).text(): table.cellWidget(r, 4).currentText()
+                            for r in range(table.rowCount())}
+        for row in range(table.rowCount()):  # the head motor's power alone, within 2 kW
+            table.cellWidget(row, 0).setChecked(table.item(row, 1).text() == "head_motor_power")
+            table.cellWidget(row, 5).setValue(2.0)
+        dialog.start.setValue(20.0)
+        dialog.end.setValue(60.0)
+        dialog.samples.setValue(5)
+        return True
+
+    monkeypatch.setattr(MeasuredDialog, "exec", accept)
+    page.import_measured()
+    columns = offered["columns"]
+    assert columns["head_motor_power"] and columns["tail_motor_speed"]  # the model's signals
+    assert not columns["estimated_head_motor_power"]  # the estimate is offered, not ticked
+    assert "tension" not in columns and offered["units"]["head_motor_power"] == "kW"
+    target = page.targets.targets[-1]
+    assert target.kind == "series" and target.file.endswith("shift-2026-12-23.h5")
+    assert target.time_column == "time_s" and target.scenario == "shift"
+    assert [(c.column, c.signal, c.unit) for c in target.columns] == [
+        ("head_motor_power", "head_motor_power", "kW")]
+    before = window.document.project.friction.loaded.sliding
+    page.max_iterations.setValue(4)
+    with qtbot.waitSignal(page.fit_ended, timeout=120_000) as ended:
+        page.run_button.click()
+    fit = ended.args[0]
+    assert fit is not None and page.result.residuals.rowCount() == 1
+    fitted = fit.result.parameters[0].value
+    # The recording was made with the example's friction: the fit moves toward it.
+    assert abs(fitted - example.friction.loaded.sliding) < 0.5 * abs(before - example.friction.loaded.sliding)
