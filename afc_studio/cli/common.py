@@ -6,11 +6,14 @@ from __future__ import annotations
 
 import sys
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from afc_studio.outputs import OutputError, check_outputs, claim_outputs, write_error
+
+if TYPE_CHECKING:
+    from afc_studio.project.model import Project
 
 EXIT_OK, EXIT_FAILURE, EXIT_BAD_INPUT = 0, 1, 2
 
@@ -159,3 +162,20 @@ class SafeStream:
 
     def __getattr__(self, name: str) -> Any:
         return getattr(self._stream, name)
+
+
+def open_runs(paths: Sequence[Path], project: Project, option: str = "--run") -> dict[str, Any]:
+    """The result stores ``paths`` (the files named on the command line, nothing else) opened
+    as runs of ``project``, by the name stage 3 gives them (``recorded: NAME`` …). A file that
+    is not a complete store, or whose drives or volumes are not the project's, is bad input
+    (exit 2) naming the file and what differs."""
+    from afc_studio.evaluate.stored import open_stored_run, stored_run_name
+
+    runs: dict[str, Any] = {}
+    for path in paths:
+        try:
+            result = open_stored_run(path, project)
+        except ValueError as exc:  # StoreError, StoredRunError: the file named
+            raise UsageError(f"{option}: {exc}") from None
+        runs[stored_run_name(path, result.meta)] = result
+    return runs

@@ -13,6 +13,7 @@ from afc_studio.cli.common import (
     UsageError,
     check_paths,
     load,
+    open_runs,
     run_with_progress,
     write_output,
 )
@@ -22,13 +23,18 @@ def register(subparsers: Any) -> None:
     report = subparsers.add_parser(
         "report",
         help="run scenarios of a project and write the design report (PDF or HTML)",
-        description="Run the named scenarios (all of the project's when none is named) and write "
-        "the report. Exit 0 on success, 2 on bad input, 1 when a run failed (the report is "
-        "still written and says so).",
+        description="Run the named scenarios (all of the project's when none is named and no "
+        "--run is given) and write the report; each --run FILE.h5 (a monitor recording or a stored "
+        "run) is evaluated as a run of the project and reported after them. Exit 0 on success, 2 on "
+        "bad input, 1 when a run failed (the report is still written and says so).",
     )
     report.add_argument("project", type=Path, help="project file (.afc)")
     report.add_argument("--scenario", action="append", metavar="NAME",
                         help="scenario to run and report; repeat for several (default: all)")
+    report.add_argument("--run", action="append", type=Path, metavar="FILE.h5",
+                        help="a result store to report as a run (a monitor recording, or a run "
+                        "'afc-studio simulate --store' wrote); its drives and volumes must be the "
+                        "project's; repeat for several")
     report.add_argument("--elements", type=int, help="number of control volumes n (even, 8–2000)")
     report.add_argument("-o", "--output", type=Path, required=True, metavar="FILE.pdf|FILE.html",
                         help="report file; the format follows the extension")
@@ -46,9 +52,10 @@ def run(args: argparse.Namespace) -> int:
         report_format(args.output)
     except ValueError as exc:
         raise UsageError(f"--output: {exc}") from None
-    check_paths({"--output": args.output}, (args.project,))
+    check_paths({"--output": args.output}, (args.project, *(args.run or ())))
     project = load(args.project)
-    names = args.scenario or [s.name for s in project.scenarios]
+    stored = open_runs(args.run or [], project)
+    names = args.scenario or ([] if stored else [s.name for s in project.scenarios])
     for name in names:
         try:
             project.scenario(name)
@@ -62,6 +69,7 @@ def run(args: argparse.Namespace) -> int:
         ok = ok and finished
         if sim.status == "cancelled":  # Ctrl-C: report what was computed, run no more
             break
+    results.update(stored)
 
     def progress(fraction: float, text: str) -> None:
         if not args.quiet:

@@ -23,6 +23,7 @@ from afc_studio.design.figures import FRICTION_NOTE
 from afc_studio.engine.components import rated_chain_speed_m_s, stall_torque_Nm
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.objectives import evaluate, time_to_steady
+from afc_studio.evaluate.stored import RECORDED_PREFIX, STORED_PREFIX, is_recording, recording_text
 from afc_studio.evaluate.summary import RunSummary, summarize
 from afc_studio.evaluate.tensioning import tension_figures
 from afc_studio.project.choices import CHOICE_LABELS
@@ -593,6 +594,37 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
         blocks.append(Paragraph(status, "warning"))
         return section
     assert evaluation is not None
+    _run_blocks(project, result, number, evaluation, section)
+    return section
+
+
+def _stored_section(project: Project, name: str, result: SimulationResult, number: str,
+                    evaluation: Evaluation) -> Section:
+    """A result store opened as a run (:mod:`afc_studio.evaluate.stored`): where it came from
+    in place of a scenario's definition, then the figures of any run."""
+    recording = is_recording(result.meta)
+    title = f"Monitor recording “{name}”" if recording else f"Stored run “{name}”"
+    section = Section(number, title, f"stored-{number}", 1, new_page=True)
+    rows = [["Recorded", recording_text(result.meta) or "—"]] if recording else []
+    rows += [["Scenario of the model", str(result.meta.get("scenario", "—"))],
+             ["Duration / samples", f"{result.duration:g} s / {len(result)}"],
+             ["Control volumes", str(result.elements)]]
+    section.blocks.append(Table(["Definition", "Value"], rows, "ll", [3.5, 6.5],
+                                f"Table {number}.1 — Origin of the run"))
+    if recording:
+        section.blocks.append(Paragraph(
+            "The tension of this run is the monitor's estimate from the drive signals measured at the "
+            "face, not a simulation of a scenario; its fatigue figures are those of the recorded duty.",
+            "note"))
+    _run_blocks(project, result, number, evaluation, section)
+    return section
+
+
+def _run_blocks(project: Project, result: SimulationResult, number: str, evaluation: Evaluation,
+                section: Section) -> None:
+    """The evaluation, key figures, drive figures and figures of a finished run."""
+    blocks = section.blocks
+    names = project.drive_names
     summary, checks = evaluation
     applicable = [c for c in checks if c.applicable]
     passed = sum(c.passed for c in applicable)
@@ -630,23 +662,22 @@ def _scenario_section(project: Project, scenario: Scenario, result: SimulationRe
         maker = figures.RESULT_FIGURES[kind][1]
         blocks.append(FigureBlock(lambda maker=maker: maker(result, project),
                                   f"Figure {number}.{k} — {captions[kind]}"))
-    return section
 
 
-def _overview_section(runs: list[tuple[Scenario, SimulationResult, Evaluation | None]],
+def _overview_section(runs: list[tuple[str, SimulationResult, Evaluation | None]],
                       number: str) -> Section:
     section = Section(number, "Results at a glance", "overview", 1)
     rows, verdicts = [], []
-    for scenario, result, evaluation in runs:
+    for name, result, evaluation in runs:
         if evaluation is None:
             status = str(result.meta.get("status", "not run"))
-            rows.append([scenario.name, "—", "—", "—", "—", f"run {status}: not evaluated"])
+            rows.append([name, "—", "—", "—", "—", f"run {status}: not evaluated"])
             verdicts.append(False)
             continue
         s, checks = evaluation
         failed = [c.name.lower() for c in checks if not c.passed]
         applicable = [c for c in checks if c.applicable]
-        rows.append([scenario.name, fmt(s.steady.chain_speed_m_s, 3),
+        rows.append([name, fmt(s.steady.chain_speed_m_s, 3),
                      fmt(s.steady.capacity_t_h, 0), fmt(s.extremes.max_tension_kN, 1),
                      fmt(s.extremes.min_tension_kN, 1),
                      f"{len(applicable) - len(failed)} of {len(applicable)} pass"
@@ -737,10 +768,12 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
 
     Scenarios appear in the project's order; a result whose run was cancelled or failed is
     reported as such, without figures or evaluation. Raises ``KeyError`` naming a result
-    whose scenario is not in the project."""
+    whose scenario is not in the project, unless it is a result store opened as a run (named
+    ``recorded: …`` or ``stored: …``, :mod:`afc_studio.evaluate.stored`): those are reported
+    after the scenarios, each with its origin."""
     known = {s.name for s in project.scenarios}
     for name in results:
-        if name not in known:
+        if name not in known and not name.startswith((RECORDED_PREFIX, STORED_PREFIX)):
             raise KeyError(f"results: scenario {name!r} is not in the project "
                            f"(has {', '.join(sorted(known)) or 'none'})")
     date = date or dt.date.today()
@@ -750,16 +783,22 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
             result = results[scenario.name]
             complete = _status_text(result, scenario) is None
             runs.append((scenario, result, _evaluation(result, project) if complete else None))
-    sections = [_overview_section(runs, "1")] if runs else []
+    # Stores opened as runs (recordings, stored runs) after the scenarios, as they were opened.
+    stored = [(name, result, _evaluation(result, project)) for name, result in results.items()
+              if name not in known]
+    labelled = [(s.name, r, e) for s, r, e in runs] + [(n, r, e) for n, r, e in stored]
+    sections = [_overview_section(labelled, "1")] if labelled else []
     sections.append(_inputs_section(project, str(len(sections) + 1)))
     sections.append(_design_section(project, str(len(sections) + 1), language))
     for scenario, result, evaluation in runs:
         sections.append(_scenario_section(project, scenario, result, str(len(sections) + 1), evaluation))
-    finished = {s.name: (r, evaluation[0]) for s, r, evaluation in runs if evaluation is not None}
+    for name, result, evaluation in stored:
+        sections.append(_stored_section(project, name, result, str(len(sections) + 1), evaluation))
+    finished = {n: (r, evaluation[0]) for n, r, evaluation in labelled if evaluation is not None}
     if len(finished) >= 2:
         sections.append(_comparison_section(finished, str(len(sections) + 1), project.drive_names))
     sections.append(_assumptions_section(project, str(len(sections) + 1)))
-    scenario_names = ", ".join(s.name for s, _, _ in runs) or "none (no scenario was run)"
+    scenario_names = ", ".join(n for n, _, _ in labelled) or "none (no scenario was run)"
     title_block = _title_block(project, date, scenario_names)
     return translate_report(Report(
         title=project.name,
@@ -767,7 +806,7 @@ def build_report(project: Project, results: Mapping[str, SimulationResult],
                  "armored face conveyor",
         title_block=title_block,
         sections=sections,
-        with_contents=len(runs) > 1,
+        with_contents=len(labelled) > 1,
         header_left=f"{project.name} — {project.conveyor.type_name}",
         header_right="Power-train report",
         footer_left=f"AFC Studio {__version__} · {date.isoformat()}",

@@ -150,6 +150,9 @@ def summary_document(result: AnyResult, project: Project | None = None,
     summary = summarize(result) if summary is None else summary
     document = summary.to_json()
     document["message"] = result.meta.get("message", "")
+    for key in ("source", "recording"):  # a monitor recording says so (afc_studio.evaluate.stored)
+        if key in result.meta:
+            document[key] = result.meta[key]
     if project is not None:
         document["evaluation"] = [asdict(check) for check in evaluate(result, project, summary)]
     return finite_or_none(document)

@@ -151,6 +151,12 @@ ZH_CN: dict[str, str] = {
     "Preliminary design": "初步设计",
     "Components of the project (the power train simulated below)": "项目部件（下文仿真的动力传动系统）",
     "Definition of the scenario": "工况定义",
+    "Origin of the run": "运行来源",
+    "Recorded": "记录", "Scenario of the model": "模型的工况", "Duration / samples": "时长 / 样本数",
+    "Control volumes": "控制体",
+    "The tension of this run is the monitor's estimate from the drive signals measured at the face, not a "
+    "simulation of a scenario; its fatigue figures are those of the recorded duty.":
+        "本次运行的张力是监测系统根据工作面实测驱动信号得到的估计值，而非某一工况的仿真；其疲劳指标对应所记录的实际工况。",
     "Evaluation against the objectives (a positive margin passes)": "按目标评价（裕量为正即通过）",
     "Key figures of the run": "运行关键指标",
     "Steady figures, tension extremes and evaluation of each scenario": "各工况的稳态指标、张力极值与评价",
@@ -307,6 +313,8 @@ PATTERNS: dict[str, list[tuple[re.Pattern[str], str]]] = {
         (re.compile(r"^; (.+)$"), "；{0}"),
         (re.compile(r"^Figure (\S+) — (.+)$", re.S), "图 {0} — {1}"),
         (re.compile(r"^Scenario “(.+)”$"), "工况“{0!r}”"),
+        (re.compile(r"^Monitor recording “(.+)”$"), "监测记录“{0!r}”"),
+        (re.compile(r"^Stored run “(.+)”$"), "已存储的运行“{0!r}”"),
         (re.compile(r"^Evaluation: (.+)$"), "评价：{0}"),
         (re.compile(r"^All (\d+) checks pass\.$"), "全部 {0!r} 项校核通过。"),
         (re.compile(r"^(\d+) of (\d+) checks pass; fails: (.+)\.$"),
