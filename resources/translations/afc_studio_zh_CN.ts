@@ -907,6 +907,14 @@
       <translation>最近打开(&amp;R)</translation>
     </message>
     <message>
+      <source>Open Recor&amp;ding or Stored Run…</source>
+      <translation>打开监测记录或已存储的运行(&amp;D)…</translation>
+    </message>
+    <message>
+      <source>Evaluate a monitor recording or a stored run (.h5) in stage 3</source>
+      <translation>在第 3 阶段评价监测记录或已存储的运行（.h5）</translation>
+    </message>
+    <message>
       <source>&amp;Save</source>
       <translation>保存(&amp;S)</translation>
     </message>
@@ -1104,6 +1112,10 @@
   </context>
   <context>
     <name>MeasuredDialog</name>
+    <message>
+      <source>Measured data (*.csv *.txt *.xlsx *.xlsm *.h5 *.hdf5);;All files (*)</source>
+      <translation>实测数据 (*.csv *.txt *.xlsx *.xlsm *.h5 *.hdf5);;所有文件 (*)</translation>
+    </message>
     <message>
       <source>Use</source>
       <translation>使用</translation>
@@ -1976,6 +1988,10 @@ Recover them?</source>
       <translation>{drive}电动机功率</translation>
     </message>
     <message>
+      <source>Recordings and result stores (*.h5 *.hdf5);;All files (*)</source>
+      <translation>监测记录与结果存储 (*.h5 *.hdf5);;所有文件 (*)</translation>
+    </message>
+    <message>
       <source>{drive} motor stability</source>
       <translation>{drive}电机稳定性</translation>
     </message>
@@ -2068,8 +2084,24 @@ Recover them?</source>
       <translation>将本项目及其关键指标作为设计方案存入部件库</translation>
     </message>
     <message>
+      <source>Open recording or stored run…</source>
+      <translation>打开监测记录或已存储的运行…</translation>
+    </message>
+    <message>
+      <source>Evaluate a monitor recording or a stored run (an .h5 result store) of this project's conveyor as a run: figures, fatigue, comparison; saved with the project</source>
+      <translation>将本项目输送机的监测记录或已存储的运行（.h5 结果存储）作为一次运行进行评价：指标、疲劳、对比；随项目保存</translation>
+    </message>
+    <message>
       <source>Objectives (edit to re-evaluate)</source>
       <translation>评价目标（修改后重新评价）</translation>
+    </message>
+    <message>
+      <source>Open recording or stored run</source>
+      <translation>打开监测记录或已存储的运行</translation>
+    </message>
+    <message>
+      <source>Opening {file}…</source>
+      <translation>正在打开 {file}…</translation>
     </message>
     <message>
       <source>Tension envelope along the loop</source>
@@ -2144,6 +2176,14 @@ Recover them?</source>
       <translation>已存于项目</translation>
     </message>
     <message>
+      <source>monitor recording</source>
+      <translation>监测记录</translation>
+    </message>
+    <message>
+      <source>stored run from a file</source>
+      <translation>来自文件的已存储运行</translation>
+    </message>
+    <message>
       <source>; out of date: the design or scenario changed since</source>
       <translation>；已过期：此后设计或工况已更改</translation>
     </message>
@@ -2170,6 +2210,18 @@ Recover them?</source>
     <message>
       <source> {count} not applicable to this run.</source>
       <translation> {count} 项不适用于本次运行。</translation>
+    </message>
+    <message>
+      <source> A monitor recording ({where}): its tension is the monitor's estimate.</source>
+      <translation> 监测记录（{where}）：其张力为监测系统的估计值。</translation>
+    </message>
+    <message>
+      <source> A monitor recording: its tension is the monitor's estimate.</source>
+      <translation> 监测记录：其张力为监测系统的估计值。</translation>
+    </message>
+    <message>
+      <source> A stored run of scenario {scenario}, opened from its file.</source>
+      <translation> 工况 {scenario} 的已存储运行，从其文件打开。</translation>
     </message>
     <message>
       <source>n/a</source>
