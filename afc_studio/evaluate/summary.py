@@ -205,7 +205,7 @@ def steady_samples(result: AnyResult) -> AnyResult:
     return result.between(start, end, before_end=event_ends_window(result))
 
 
-def drive_names(result: SimulationResult) -> tuple[str, ...]:
+def drive_names(result: SimulationResult | StoredResult) -> tuple[str, ...]:
     """The names of a result's drives, which prefix its per-drive signals (head, tail, or
     head1, head2, tail …)."""
     return tuple(result.meta.get("drives", DRIVES))
