@@ -86,7 +86,8 @@ class Estimate:
     tension_kN: np.ndarray
     tension_sd_kN: np.ndarray
     velocity_m_s: np.ndarray
-    predicted: dict[str, np.ndarray]
+    predicted: dict[str, np.ndarray]  # each measured signal, every drive's power, speed and
+    # torque, and the capacity (t/h)
     measured: dict[str, np.ndarray]  # the window's measured samples (NaN where none)
     factors: dict[str, float]
     factor_sd: dict[str, float]
@@ -134,6 +135,9 @@ class Estimator:
         self.samples = max(1, round(s.window_s / lead.interval_s))
         self.interval_s = lead.interval_s
         self.drive_names = tuple(d.name for d in lead.model.drives)
+        # What a run's evaluation needs of every drive, estimated whether measured or not.
+        self._drive_estimates = {f"{d}_{kind}": (k, kind) for k, d in enumerate(self.drive_names)
+                                 for kind in ("motor_power", "motor_speed", "motor_torque")}
         self._rng = np.random.default_rng(s.seed)
         # The friction factor's logarithm, one row per member (the bulk is each member's own
         # state, scaled by the prior); the open-loop model keeps the project's values.
@@ -258,12 +262,14 @@ class Estimator:
                      ) -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray]:
         """Every member through the window: predicted signals (members, samples), tension and
         velocity (members, samples, volumes)."""
-        predicted: dict[str, list[np.ndarray]] = {n: [] for n in names}
+        every = {**self._drive_estimates, **names}
+        predicted: dict[str, list[np.ndarray]] = {n: [] for n in [*every, "capacity"]}
         tension, velocity = [], []
         for member in self.members:
             out = member.advance(self.samples)
-            for n, v in member.measured(out, names).items():
+            for n, v in member.measured(out, every).items():
                 predicted[n].append(v)
+            predicted["capacity"].append(3.6 * out.discharge)
             tension.append(out.force.copy())
             velocity.append(out.v.copy())
         return ({n: np.array(v) for n, v in predicted.items()}, np.array(tension), np.array(velocity))

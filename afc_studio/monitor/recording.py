@@ -4,8 +4,10 @@ The store has the layout of any run's (:mod:`afc_studio.engine.store`), so a rec
 stage 3 as a run (its fatigue is the real duty's) and serves as a calibration's measured target.
 Its signals are the measured ones under the model's names (``head_motor_power`` kW …; NaN where
 a sample was missing or dropped), the estimate's ``tension`` and ``velocity`` of every volume,
-``tension_sd`` (the ensemble's spread), ``chain_speed``, and ``estimated_<signal>`` for the
-model's prediction of each measured signal. Its meta is the model's (drives, ratings, volumes) with
+``tension_sd`` (the ensemble's spread), ``chain_speed``, ``estimated_<signal>`` for the model's
+prediction of each measured signal, and the estimate of what a run's evaluation needs that
+the face did not measure (``capacity``, a drive's ``motor_torque`` …: their descriptions say
+so). Its meta is the model's (drives, ratings, volumes) with
 ``source`` "monitor recording" and a ``recording`` entry saying where the signals came from.
 """
 
@@ -18,6 +20,7 @@ from typing import Any
 import numpy as np
 
 from afc_studio.engine.result import SimulationResult
+from afc_studio.engine.simulation import Simulation
 from afc_studio.engine.store import StoreWriter
 from afc_studio.monitor.estimator import Estimate, Estimator
 from afc_studio.monitor.frames import signal_unit
@@ -33,28 +36,17 @@ class Recorder:
     def __init__(self, path: str | Path, estimator: Estimator, origin: str) -> None:
         self.path = Path(path)
         self.estimator = estimator
-        model = estimator.model
-        drives = estimator.project.drives
+        # A run's meta, as the simulation of the operating scenario gives it (drives, ratings,
+        # chain …: what stage 3 reads), then what makes it a recording.
+        meta = Simulation(estimator.project, estimator.scenario.name, estimator.model.elements,
+                          history=False).meta
         self._meta: dict[str, Any] = {
-            "scenario": estimator.scenario.name, "elements": model.elements, "dt_s": estimator.interval_s,
-            "status": "recording", "message": "", "source": SOURCE,
+            **meta, "dt_s": estimator.interval_s, "status": "recording", "message": "",
+            "solve_wall_time_s": 0.0, "event_times_s": [], "jam_time_s": None, "jam_place_m": None,
+            "source": SOURCE,
             "recording": {"origin": origin, "started": datetime.now(UTC).isoformat(timespec="seconds"),
                           "members": len(estimator.members), "window_s": estimator.settings.window_s,
                           "corrected": estimator.settings.correct},
-            "drives": list(estimator.drive_names),
-            "drive_types": [d.drive_type for d in model.drives],
-            "rated_speed_rpm": [d.motor.rated_speed_rpm for d in drives],
-            "motor_efficiency": [d.motor.efficiency for d in drives],
-            "converter_efficiency": [d.vfd_settings.efficiency if d.drive_type == "vfd" else 1.0
-                                     for d in drives],
-            "rated_power_kW": [d.motor.rated_power / 1e3 for d in model.drives],
-            "synchronous_speed_rpm": list(estimator.rated_speed_rpm),
-            "bulk_per_m_kg": model.bulk_per_m, "couplers": model.coupled,
-            "breaking_force_kN": estimator.project.chain.breaking_force_kN,
-            "chain": estimator.project.chain.model_dump(mode="json"),
-            "loop_length_m": estimator.loop_length_m, "jam_time_s": None, "jam_place_m": None,
-            "tensioner_mode": estimator.project.tensioner_mode(estimator.scenario),
-            "strand_model": estimator.project.chain.strand_model, "event_times_s": [],
         }
         self._writer = StoreWriter(self.path, self._meta)
         self._pending: list[Estimate] = []
@@ -66,6 +58,9 @@ class Recorder:
         """Keep one window's estimate (written in chunks)."""
         if self._signals is None:
             self._signals = sorted(estimate.measured)
+        if estimate.jam_place_m is not None and self._meta["jam_time_s"] is None:
+            # The first jam the monitor held: the run's jam, as a simulated run has its own.
+            self._meta.update(jam_time_s=estimate.jam_since_s, jam_place_m=estimate.jam_place_m)
         self._pending.append(estimate)
         if sum(len(e.times_s) for e in self._pending) >= ROWS_PER_CHUNK:
             self._write()
@@ -93,6 +88,12 @@ class Recorder:
             text = name.replace("_", " ")
             add(name, joined("measured", name), unit, f"{text}, measured")
             add(f"estimated_{name}", joined("predicted", name), unit, f"{text}, the model's estimate")
+        # What the evaluation of a run needs and the face did not measure: the estimate's.
+        for name in pending[0].predicted:
+            if name not in signals:
+                unit = "t/h" if name == "capacity" else signal_unit(name, self.estimator.drive_names) or ""
+                add(name, joined("predicted", name), unit,
+                    f"{name.replace('_', ' ')}, the model's estimate (not measured)")
         add("tension", np.concatenate([e.tension_kN for e in pending]), "kN",
             "estimated tension F_j of each spring (j ahead, j+1 behind)")
         add("tension_sd", np.concatenate([e.tension_sd_kN for e in pending]), "kN",

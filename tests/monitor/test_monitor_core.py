@@ -181,3 +181,24 @@ def test_a_stopped_session_keeps_what_it_recorded(example, face, tmp_path):
     stored = open_store(path)
     assert stored.meta["status"] == "stopped" and 0 < len(stored.time) < len(frames) * 50
     stored.close()
+
+
+def test_a_recording_opens_as_a_run_of_the_project(example, face, tmp_path):
+    """What stage 3 needs and the face did not measure (capacity, the torques) is the estimate's,
+    so the recording is a run of the project with its fatigue from the estimated tension."""
+    from afc_studio.evaluate.run import evaluate_run
+    from afc_studio.evaluate.stored import open_stored_run, stored_run_name
+
+    _, frames = face
+    path = tmp_path / "hour.h5"
+    session = MonitorSession(example, ListSource(frames), scenario=OPERATING, elements=20,
+                             settings=SETTINGS, record=path)
+    asyncio.run(session.run())
+    stored = open_stored_run(path, example)
+    assert stored_run_name(path, stored.meta).startswith("recorded:")
+    assert "not measured" in stored.descriptions["head_motor_torque"]
+    assert stored.descriptions["head_motor_power"].endswith(", measured")
+    evaluated = evaluate_run(stored, example, label=stored_run_name(path, stored.meta))
+    assert evaluated.error is None, evaluated.error
+    assert evaluated.spectrum is not None and evaluated.summary is not None
+    stored.close()
