@@ -62,7 +62,8 @@ UNITS: dict[str, tuple[str, float]] = {
     "MPa": ("pressure", 1e6),
     "m": ("length", 1.0), "mm": ("length", 1e-3), "cm": ("length", 1e-2),
 }
-SECURITY_MODES = ("None", "Basic256Sha256_Sign", "Basic256Sha256_SignAndEncrypt")
+SecurityMode = Literal["None", "Basic256Sha256_Sign", "Basic256Sha256_SignAndEncrypt"]
+SECURITY_MODES: tuple[SecurityMode, ...] = ("None", "Basic256Sha256_Sign", "Basic256Sha256_SignAndEncrypt")
 # Keys that would hold a secret itself; the mapping names where the secret is instead.
 _SECRET_KEY = re.compile(r"(pass(word|wd|phrase)?|pwd|secret|token|credential|api_?key)$",
                          re.IGNORECASE)
@@ -116,7 +117,7 @@ class SourceSettings(StrictData):
                                    strict=True)]
     sampling_interval_ms: Interval = 10.0
     publishing_interval_ms: Interval = 100.0
-    security: Literal["None", "Basic256Sha256_Sign", "Basic256Sha256_SignAndEncrypt"] = "None"
+    security: SecurityMode = "None"
     certificate: RelativeFile | None = None
     private_key: RelativeFile | None = None
     server_certificate: RelativeFile | None = None

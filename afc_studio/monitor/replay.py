@@ -65,6 +65,7 @@ class ReplaySource:
         self._factors: dict[str, float] = {}  # signal → factor from the file's unit
         self._columns: dict[str, str] = {}  # signal → the file's column (measured files)
         self._table: MeasuredTable | None = None
+        self._interval: float | None = None
         if self.path.suffix.lower() in STORE_SUFFIXES:
             self._open_store()
         else:
@@ -127,7 +128,14 @@ class ReplaySource:
         for name, unit in store.units.items():
             self._measurable(name, unit, name)
 
-    def _blocks(self) -> Iterator[Block]:
+    @property
+    def interval_s(self) -> float | None:
+        """The recording's nominal sample interval (s): the median of its first steps."""
+        if self._interval is None:
+            self._interval = _interval(next(self.blocks())[0])
+        return self._interval
+
+    def blocks(self) -> Iterator[Block]:
         """The recording in blocks of rows, converted to model units."""
         if self._table is not None:
             table = self._table
@@ -155,11 +163,11 @@ class ReplaySource:
         clock: Clock | None = None
         wall0 = first = 0.0
         count = 0
-        for time, columns in self._blocks():
+        for time, columns in self.blocks():
             keep = time >= self.start_s - 1e-12
             time, columns = time[keep], {s: v[keep] for s, v in columns.items()}
             if clock is None and len(time):
-                clock = Clock(_interval(time), origin=0.0)
+                clock = Clock(self.interval_s, origin=0.0)
                 wall0, first = loop.time(), float(time[0])
             rows = {s: v.tolist() for s, v in columns.items()}
             for k, stamp in enumerate(time.tolist()):
