@@ -12,11 +12,13 @@ intervals is a Gap over the missing time.
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+from collections.abc import Hashable, Mapping
 from dataclasses import dataclass
+from typing import Generic, TypeVar
 
 from afc_studio.monitor.frames import Frame, Gap
 
+K = TypeVar("K", bound=Hashable)  # what a source keys its raw values by (a name, a handle)
 JUMP_INTERVALS = 5.0  # a step of more sample intervals than this is a gap, not jitter
 
 
@@ -34,13 +36,13 @@ class Channel:
     unit: str = ""  # the mapping's unit, for the flags' text
 
 
-class Conditioner:
-    """Applies :class:`Channel` s to raw samples (``signal → value``)."""
+class Conditioner(Generic[K]):
+    """Applies :class:`Channel` s to raw samples (``key → value``)."""
 
-    def __init__(self, channels: Mapping[str, Channel]) -> None:
+    def __init__(self, channels: Mapping[K, Channel]) -> None:
         self.channels = dict(channels)
 
-    def value(self, key: str, raw: object) -> tuple[float | None, str]:
+    def value(self, key: K, raw: object) -> tuple[float | None, str]:
         """(model value, "") or (None, why it was dropped) for the raw value of ``key``."""
         channel = self.channels[key]
         if isinstance(raw, bool) or not isinstance(raw, int | float):
@@ -55,7 +57,7 @@ class Conditioner:
             return None, f"{value:.6g}{unit} above the allowed max {channel.high:g}{unit}"
         return value * channel.factor, ""
 
-    def frame(self, time_s: float, raw: Mapping[str, object],
+    def frame(self, time_s: float, raw: Mapping[K, object],
               flags: Mapping[str, str] | None = None) -> Frame:
         """The frame of one sample: ``raw`` by key, ``flags`` already known (a bad status)."""
         values: dict[str, float] = {}

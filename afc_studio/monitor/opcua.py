@@ -1,0 +1,445 @@
+"""The face's controller as a source: an OPC UA client subscribed to the mapped nodes.
+
+:class:`OpcUaSource` connects as its mapping (:mod:`afc_studio.monitor.mapping`) says: the
+endpoint, the security mode with this client's certificate and key (and the server's, to pin
+it), the user from an environment variable and the password from another or from the system
+keyring. It checks that every mapped node exists and holds a number, then subscribes to all
+of them at the mapping's sampling interval. Each monitored item asks the server to keep a
+queue of samples long enough for a publishing interval several times over, and to report
+every new time stamp (``StatusValueTimestamp``, not only changed values): at 100 Hz and a
+publishing interval of 100 ms, ten samples of each node come in each publish, none lost.
+
+Samples are grouped into frames by their ``SourceTimestamp`` (the controller's time of the
+sample; frame time = seconds since the first one), converted and checked by the mapping (a NaN,
+a value out of range, or a bad status code is named in ``Frame.flags``). A lost connection is
+retried with exponential back-off (:data:`BACKOFF_S`), the nodes checked and subscribed again;
+when samples flow again a :class:`~afc_studio.monitor.frames.Gap` covers the outage, with its
+reason. The clock checks of :class:`~afc_studio.monitor.stream.Clock` give gaps for time stamps
+that jump. :attr:`OpcUaSource.status` says at any moment whether the source is connected or
+reconnecting, how many attempts it made and the last error (a GUI shows it).
+
+No password or secret is logged or kept beyond the client that needs it.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import datetime
+import heapq
+import logging
+import math
+import os
+import time
+from collections.abc import AsyncIterator, Callable, Mapping
+from dataclasses import dataclass, replace
+from typing import Any, Literal
+
+from afc_studio.monitor.frames import Frame, Gap
+from afc_studio.monitor.mapping import Mapping as MonitorMapping
+from afc_studio.monitor.server import certificate_uri, read_security_file
+from afc_studio.monitor.stream import Channel, Clock, Conditioner
+
+BACKOFF_S = (0.5, 10.0)  # the first retry after 0.5 s, doubling up to 10 s between attempts
+QUEUE_PUBLISHES = 4  # samples a node's queue holds: this many publishing intervals' worth
+MAX_QUEUE = 10_000
+# A sample whose fellows (same time stamp, other nodes) have not all come within this many
+# publishing intervals is passed on with what it has (a node the server updates less often).
+FLUSH_PUBLISHES = 3
+EVENT_QUEUE = 1_000_000  # the client's buffer of notifications: minutes at 100 Hz × 10 nodes
+_log = logging.getLogger(__name__)
+
+State = Literal["connecting", "connected", "reconnecting", "closed"]
+
+
+class OpcUaError(ValueError):
+    """The server cannot be used as mapped: the message says which node, setting or refusal."""
+
+
+@dataclass(frozen=True)
+class SourceStatus:
+    """What the source is doing (for a status line): ``state``; reconnect ``attempts`` since
+    the connection was lost; the ``last_error`` met; ``since`` (time.time() of the change)."""
+
+    state: State = "connecting"
+    attempts: int = 0
+    last_error: str = ""
+    since: float = 0.0
+    frames: int = 0
+    gaps: int = 0
+
+
+class OpcUaSource:
+    """The mapped nodes of an OPC UA server as a :class:`~afc_studio.monitor.frames.Source`.
+
+    ``mapping``: a loaded mapping; ``drives``: the project's drive names (the units are
+    those of its signals); ``environ``: where the environment variables named in the mapping
+    are read (default ``os.environ``); ``backoff_s``: (first, longest) wait between reconnect
+    attempts, s; ``on_status``: called with every new :class:`SourceStatus`."""
+
+    def __init__(self, mapping: MonitorMapping, *, drives: tuple[str, ...] | None = None,
+                 environ: Mapping[str, str] | None = None,
+                 backoff_s: tuple[float, float] = BACKOFF_S, watchdog_s: float = 1.0,
+                 on_status: Callable[[SourceStatus], None] | None = None) -> None:
+        self.mapping = mapping
+        self.environ = os.environ if environ is None else environ
+        self.backoff_s = backoff_s
+        self.watchdog_s = watchdog_s
+        self.on_status = on_status
+        settings = mapping.source
+        self.sampling_s = settings.sampling_interval_ms / 1000.0
+        self.publishing_s = settings.publishing_interval_ms / 1000.0
+        self.queue_size = int(min(MAX_QUEUE, max(2, math.ceil(
+            QUEUE_PUBLISHES * settings.publishing_interval_ms / settings.sampling_interval_ms))))
+        # One channel per node, keyed by the monitored item's client handle (1, 2, …).
+        self._channels = {k + 1: Channel(s.signal, mapping.factor(s, drives), s.scale, s.offset,
+                                         s.min, s.max, s.unit)
+                          for k, s in enumerate(mapping.signals)}
+        self._conditioner = Conditioner(self._channels)
+        self._status = SourceStatus(since=time.time())
+        self._client: Any = None
+        self._subscription: Any = None
+        self._closed = False
+        self._lost = ""  # why the connection was lost, set by the client's callback
+
+    # -- status ---------------------------------------------------------------------------
+    @property
+    def status(self) -> SourceStatus:
+        return self._status
+
+    def _set_status(self, **changes: Any) -> None:
+        if "state" in changes and changes["state"] != self._status.state:
+            changes["since"] = time.time()
+        self._status = replace(self._status, **changes)
+        if self.on_status is not None:
+            self.on_status(self._status)
+
+    # -- connecting -----------------------------------------------------------------------
+    def _credentials(self) -> tuple[str | None, str | None]:
+        """(user, password) from the environment variables and keyring the mapping names."""
+        source = self.mapping.source
+        if source.user_env is None:
+            return None, None
+        user = self.environ.get(source.user_env)
+        if not user:
+            raise OpcUaError(f"source.user_env = {source.user_env!r}: the environment variable "
+                             f"{source.user_env} is not set (it holds the OPC UA user)")
+        password: str | None = None
+        if source.password_env is not None:
+            password = self.environ.get(source.password_env)
+            if password is None:
+                raise OpcUaError(f"source.password_env = {source.password_env!r}: the environment "
+                                 f"variable {source.password_env} is not set (it holds the password)")
+        elif source.keyring_service is not None:
+            import keyring
+            from keyring.errors import KeyringError
+
+            try:
+                password = keyring.get_password(source.keyring_service, user)
+            except KeyringError as exc:
+                raise OpcUaError(f"source.keyring_service = {source.keyring_service!r}: the "
+                                 f"system keyring cannot be read ({type(exc).__name__})") from None
+            if password is None:
+                raise OpcUaError(f"source.keyring_service = {source.keyring_service!r}: the keyring "
+                                 f"holds no password for the user {user!r} of that service")
+        return user, password
+
+    async def _open(self) -> None:
+        """Connect, check the nodes and subscribe; :class:`OpcUaError` (or the transport's
+        error) when it fails, with nothing left open."""
+        from asyncua.client.client import Client
+
+        source = self.mapping.source
+        user, password = self._credentials()
+        client = Client(source.endpoint, timeout=source.timeout_s, watchdog_intervall=self.watchdog_s)
+        client.application_uri = "urn:afc-studio:monitor"
+        client.name = client.description = "AFC Studio monitor"
+        if source.security != "None":
+            await self._secure(client)
+        if user is not None:
+            client.set_user(user)
+        if password is not None:
+            client.set_password(password)
+        del password  # held by the client only
+
+        async def lost(exc: Exception) -> None:
+            self._lost = ("the server closed the connection"
+                          if isinstance(exc, ConnectionError) and not isinstance(exc, ConnectionRefusedError)
+                          else _describe(exc, self.mapping))
+
+        client.connection_lost_callback = lost
+        self._lost = ""
+        try:
+            await client.connect()
+        except BaseException as exc:
+            with contextlib.suppress(Exception):
+                await client.disconnect()
+            if isinstance(exc, Exception):
+                raise OpcUaError(_describe(exc, self.mapping)) from None
+            raise
+        try:
+            await self._check_nodes(client)
+            self._subscription = await self._subscribe(client)
+        except BaseException:
+            with contextlib.suppress(Exception):
+                await client.disconnect()
+            raise
+        self._client = client
+
+    async def _secure(self, client: Any) -> None:
+        from asyncua import ua
+        from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
+        from asyncua.crypto.uacrypto import CertProperties
+
+        source, files, raw = self.mapping.source, {}, {}
+        for key in ("certificate", "private_key", "server_certificate"):
+            path = self.mapping.file(key)
+            if path is not None:
+                raw[key] = read_security_file(path, f"source.{key}")
+                files[key] = CertProperties(raw[key], ".pem" if path.suffix.lower() == ".pem" else ".der")
+        uri = certificate_uri(raw["certificate"])
+        if uri:  # the client's URI must be the one in its certificate, or servers refuse it
+            client.application_uri = uri
+        mode = (ua.MessageSecurityMode.Sign if source.security == "Basic256Sha256_Sign"
+                else ua.MessageSecurityMode.SignAndEncrypt)
+        try:
+            await client.set_security(SecurityPolicyBasic256Sha256, files["certificate"],
+                                      files["private_key"], None, files.get("server_certificate"),
+                                      mode)
+        except Exception as exc:
+            with contextlib.suppress(Exception):
+                await client.disconnect()
+            raise OpcUaError(_describe(exc, self.mapping)) from None
+
+    async def _check_nodes(self, client: Any) -> None:
+        """Every mapped node exists, is a variable and holds a number; else OpcUaError."""
+        from asyncua import ua
+        from asyncua.ua.status_codes import StatusCodes
+        from asyncua.ua.uaerrors import UaStatusCodeError
+
+        for item in self.mapping.signals:
+            node = client.get_node(item.node)
+            where = f"node {item.node} (signal {item.signal})"
+            try:
+                node_class = await node.read_node_class()
+                data_type = await node.read_data_type() if node_class == ua.NodeClass.Variable else None
+            except UaStatusCodeError as exc:
+                if exc.code in (StatusCodes.BadNodeIdUnknown, StatusCodes.BadNodeIdInvalid):
+                    raise OpcUaError(f"{where}: the server has no such node; check the node id in "
+                                     "the mapping (namespace index and name)") from None
+                raise OpcUaError(f"{where}: cannot be read ({exc})") from None
+            if data_type is None:
+                raise OpcUaError(f"{where}: is a {node_class.name}, not a variable")
+            if data_type.NamespaceIndex != 0 or data_type.Identifier not in _NUMERIC_TYPES:
+                name = await _type_name(client, data_type)
+                raise OpcUaError(f"{where}: holds {name}, not a number (Double, Float or an "
+                                 "integer type)")
+
+    async def _subscribe(self, client: Any) -> Any:
+        from asyncua import ua
+        from asyncua.common.subscription import OverflowPolicy
+        from asyncua.ua.attribute_ids import AttributeIds
+
+        subscription = await client.create_subscription(
+            self.mapping.source.publishing_interval_ms, None, queue_maxsize=EVENT_QUEUE,
+            overflow=OverflowPolicy.DROP_OLDEST)
+        requests = []
+        for handle, item in zip(self._channels, self.mapping.signals, strict=True):
+            read = ua.ReadValueId(NodeId=ua.NodeId.from_string(item.node),
+                                  AttributeId=ua.UInt32(AttributeIds.Value))
+            parameters = ua.MonitoringParameters(
+                ClientHandle=handle, SamplingInterval=self.mapping.source.sampling_interval_ms,
+                # Every sample, not only changed values: a steady signal is sampled too.
+                Filter=ua.DataChangeFilter(Trigger=ua.DataChangeTrigger.StatusValueTimestamp),
+                QueueSize=self.queue_size, DiscardOldest=True)
+            requests.append(ua.MonitoredItemCreateRequest(
+                ItemToMonitor=read, MonitoringMode=ua.MonitoringMode.Reporting,
+                RequestedParameters=parameters))
+        results = await subscription.create_monitored_items(requests)
+        for item, result in zip(self.mapping.signals, results, strict=True):
+            if isinstance(result, ua.StatusCode):
+                raise OpcUaError(f"node {item.node} (signal {item.signal}): the server refused to "
+                                 f"monitor it ({result.name})")
+        return subscription
+
+    async def _disconnect(self) -> None:
+        client, self._client, self._subscription = self._client, None, None
+        if client is not None:
+            with contextlib.suppress(Exception):  # a dead connection has nothing to close
+                await asyncio.wait_for(client.disconnect(), self.mapping.source.timeout_s)
+
+    async def _reconnect(self, reason: str) -> str:
+        """Retry until connected (or closed); the outage's reason for its Gap."""
+        await self._disconnect()
+        self._set_status(state="reconnecting", attempts=0, last_error=reason)
+        delay, attempts = self.backoff_s[0], 0
+        while not self._closed:
+            attempts += 1
+            self._set_status(attempts=attempts)
+            try:
+                await self._open()
+            except (TimeoutError, OpcUaError, OSError) as exc:
+                self._set_status(last_error=str(exc))
+                _log.info("reconnect attempt %d failed: %s", attempts, exc)
+                await asyncio.sleep(delay)
+                delay = min(2.0 * delay, self.backoff_s[1])
+                continue
+            self._set_status(state="connected")
+            return (f"connection lost ({reason}); reconnected after {attempts} "
+                    f"attempt{'s' if attempts > 1 else ''}")
+        return reason
+
+    # -- the stream -----------------------------------------------------------------------
+    async def frames(self) -> AsyncIterator[Frame | Gap]:
+        """Connect (an :class:`OpcUaError` when the first connection fails: a wrong setting is
+        said at once) and yield the frames as they come, until :meth:`close`."""
+        from asyncua.common.subscription import DataChangeEvent, StatusChangeEvent
+        from asyncua.ua.status_codes import StatusCodes
+
+        self._set_status(state="connecting")
+        await self._open()
+        self._set_status(state="connected")
+        clock = Clock(self.sampling_s)
+        flush_s = max(FLUSH_PUBLISHES * self.publishing_s, 0.2)
+        pending: dict[float, tuple[dict[int, object], dict[str, str], float]] = {}
+        order: list[float] = []  # heap of pending stamps
+        latest: dict[int, float] = {}  # handle → its newest stamp since subscribing
+        fresh: set[int] = set()  # handles whose first sample since resubscribing is to come
+        outage = ""
+        waiting = StatusCodes.BadWaitingForInitialData
+        # Stamps count from here (the clock's own origin is the first sample's stamp).
+        reference = datetime.datetime.now(datetime.UTC).replace(microsecond=0)
+        try:
+            while not self._closed:
+                subscription = self._subscription
+                event = None if subscription is None else await subscription.next_event(
+                    min(flush_s, 0.25))
+                lost = self._lost or _lost_status(event, StatusChangeEvent)
+                if lost:
+                    for item in self._emit(pending, order, math.inf, clock, outage):
+                        outage = ""
+                        yield item
+                    outage = await self._reconnect(lost)
+                    latest, fresh = {}, set(self._channels)
+                    continue
+                if isinstance(event, DataChangeEvent):
+                    notification = event.data.monitored_item
+                    value = notification.Value
+                    status = value.StatusCode
+                    if status is not None and status.value == waiting:
+                        continue  # no sample yet: nothing to pass on
+                    stamp = _seconds(value.SourceTimestamp or value.ServerTimestamp, reference)
+                    handle = notification.ClientHandle
+                    if stamp is None or handle not in self._channels:
+                        continue
+                    if handle in fresh:
+                        fresh.discard(handle)
+                        last = clock.last_stamp
+                        # A server sends each node's current value on subscribing: after a
+                        # reconnect to a server that ran on, the last sample again.
+                        if last is not None and stamp <= last:
+                            continue
+                    latest[handle] = stamp
+                    if stamp not in pending:
+                        pending[stamp] = ({}, {}, time.monotonic())
+                        heapq.heappush(order, stamp)
+                    raw, flags, _received = pending[stamp]
+                    if status is not None and not status.is_good():
+                        flags[self._channels[handle].signal] = f"status {status.name}"
+                    else:
+                        raw[handle] = event.value
+                complete = min(latest.values()) if len(latest) == len(self._channels) else -math.inf
+                for item in self._emit(pending, order, complete, clock, outage, flush_s):
+                    outage = ""
+                    yield item
+        finally:
+            await self._disconnect()
+            self._set_status(state="closed")
+
+    def _emit(self, pending: dict[float, tuple[dict[int, object], dict[str, str], float]],
+              order: list[float], complete: float, clock: Clock, outage: str,
+              flush_s: float = 0.0) -> list[Frame | Gap]:
+        """The frames of the pending stamps up to ``complete`` (every node has reported it
+        or a later one), and of older ones that waited longer than ``flush_s``."""
+        out: list[Frame | Gap] = []
+        now = time.monotonic()
+        while order and (order[0] <= complete or now - pending[order[0]][2] > flush_s > 0):
+            stamp = heapq.heappop(order)
+            raw, flags, _received = pending.pop(stamp)
+            time_s, gap = clock.step(stamp, outage)
+            outage = ""
+            if gap is not None:
+                out.append(gap)
+                self._set_status(gaps=self._status.gaps + 1)
+            out.append(self._conditioner.frame(time_s, raw, flags))
+        if out:
+            self._set_status(frames=self._status.frames + sum(isinstance(o, Frame) for o in out))
+        return out
+
+    async def close(self) -> None:
+        """Stop: the stream ends at its next turn, the connection closes."""
+        self._closed = True
+        await self._disconnect()
+        self._set_status(state="closed")
+
+
+# Built-in numeric DataTypes (namespace 0): SByte … UInt64, Float, Double, Number, Integer,
+# UInteger, Decimal.
+_NUMERIC_TYPES = frozenset({2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 26, 27, 28, 50})
+
+
+async def _type_name(client: Any, data_type: Any) -> str:
+    with contextlib.suppress(Exception):
+        return str((await client.get_node(data_type).read_browse_name()).Name)
+    return str(data_type.to_string())
+
+
+def _seconds(stamp: datetime.datetime | None, reference: datetime.datetime) -> float | None:
+    """A time stamp as seconds since ``reference`` (UTC; asyncua's may come without a zone).
+    From a near reference the seconds are exact to the stamp's microsecond (from 1970 a
+    double would keep only a few tenths of a microsecond, and 0.01 s steps came out ragged)."""
+    if stamp is None:
+        return None
+    if stamp.tzinfo is None:
+        stamp = stamp.replace(tzinfo=datetime.UTC)
+    return (stamp - reference).total_seconds()
+
+
+def _lost_status(event: Any, status_type: type[Any]) -> str:
+    """The reason of a subscription status change that means the connection is gone."""
+    if isinstance(event, status_type):
+        status = event.notification.Status
+        if not status.is_good():
+            return f"the subscription ended ({status.name})"
+    return ""
+
+
+def _describe(exc: BaseException, mapping: MonitorMapping) -> str:
+    """A connection error in words, with what to do; never the credentials."""
+    from asyncua.ua.uaerrors import UaStatusCodeError
+
+    endpoint = mapping.source.endpoint
+    if isinstance(exc, OpcUaError):
+        return str(exc)
+    if isinstance(exc, UaStatusCodeError):
+        name = type(exc).__name__
+        if name in ("BadCertificateUntrusted", "BadCertificateInvalid", "BadSecurityChecksFailed"):
+            return (f"{endpoint}: the server refused this client's certificate ({name}): add "
+                    f"{mapping.source.certificate} to the server's trusted certificates")
+        if name in ("BadUserAccessDenied", "BadIdentityTokenRejected", "BadIdentityTokenInvalid"):
+            return (f"{endpoint}: the server refused the user ({name}): check the user and "
+                    f"password in the environment variables {mapping.source.user_env} and "
+                    f"{mapping.source.password_env or mapping.source.keyring_service}")
+        if name in ("BadSecurityPolicyRejected", "BadSecurityModeRejected"):
+            return (f"{endpoint}: the server does not offer security = "
+                    f"{mapping.source.security!r} ({name})")
+        return f"{endpoint}: the server answered {name}"
+    if isinstance(exc, ConnectionRefusedError):
+        return f"{endpoint}: no server listens there (connection refused)"
+    if isinstance(exc, TimeoutError):
+        return f"{endpoint}: no answer within {mapping.source.timeout_s:g} s"
+    if isinstance(exc, OSError):
+        return f"{endpoint}: cannot connect ({exc.strerror or type(exc).__name__})"
+    if type(exc).__name__ == "UaError" and "certificate" in str(exc).lower():
+        return f"{endpoint}: {exc} (is server_certificate in the mapping the server's?)"
+    return f"{endpoint}: {type(exc).__name__}: {exc}"
