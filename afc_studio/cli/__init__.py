@@ -1,7 +1,7 @@
 """The ``afc-studio`` command line: the GUI and every headless command.
 
 One module per command in this package (``simulate``, ``export``, ``report``, ``design``,
-``calibrate``, ``study``, ``catalog``, ``examples``, ``gui``, ``warm``); each exposes
+``calibrate``, ``study``, ``catalog``, ``monitor``, ``examples``, ``gui``, ``warm``); each exposes
 ``register(subparsers)``, which adds its parser and sets ``handler`` to a function
 ``(args) -> int`` returning the exit code. This package sits on top of the layers: it
 imports the others, none imports it. Handlers import heavy modules themselves, so
@@ -29,6 +29,7 @@ from afc_studio.cli import (
     examples,
     export,
     gui,
+    monitor,
     report,
     simulate,
     study,
@@ -40,7 +41,8 @@ from afc_studio.outputs import release_outputs
 __all__ = ["EXIT_BAD_INPUT", "EXIT_FAILURE", "EXIT_OK", "UsageError", "build_parser", "main"]
 
 # In the order `afc-studio --help` lists them.
-COMMANDS = (simulate, export, report, design, calibrate, study, catalog, examples, gui, warm)
+COMMANDS = (simulate, export, report, design, calibrate, study, catalog, monitor, examples, gui,
+            warm)
 
 
 def build_parser() -> argparse.ArgumentParser:

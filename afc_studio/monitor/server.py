@@ -385,6 +385,14 @@ def write_client_mapping(server: ReplayServer, path: str | os.PathLike[str], **o
         raise ServerError(str(exc)) from None
 
 
+def name_problem(name: str) -> str:
+    """Why ``name`` cannot name a certificate's files and URI; empty when it can."""
+    if not name or not all(c.isascii() and (c.isalnum() or c in "-_.") for c in name) \
+            or name.startswith(".") or len(name) > 64:
+        return f"name = {name!r}: 1 to 64 letters, digits, '-', '_' and '.' (not first)"
+    return ""
+
+
 def make_certificate(directory: str | os.PathLike[str], name: str, *,
                      hostnames: Sequence[str] = ("localhost",), days: int = 365) -> tuple[Path, Path]:
     """A self-signed certificate and private key for an OPC UA application ``name`` (client
@@ -401,8 +409,8 @@ def make_certificate(directory: str | os.PathLike[str], name: str, *,
     from cryptography.hazmat.primitives.serialization import Encoding
     from cryptography.x509.oid import ExtendedKeyUsageOID
 
-    if not name or not all(c.isalnum() or c in "-_." for c in name) or name.startswith("."):
-        raise ServerError(f"name = {name!r}: letters, digits, '-', '_' and '.' only")
+    if problem := name_problem(name):
+        raise ServerError(problem)
     folder = Path(directory)
     folder.mkdir(parents=True, exist_ok=True)
     alternative: list[x509.GeneralName] = [x509.UniformResourceIdentifier(f"urn:afc-studio:{name}")]
