@@ -26,18 +26,22 @@ from __future__ import annotations
 import asyncio
 import contextlib
 import datetime
-import heapq
 import logging
 import math
 import os
 import time
 from collections.abc import AsyncIterator, Callable, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Any, Literal
 
 from afc_studio.monitor.frames import Frame, Gap
 from afc_studio.monitor.mapping import Mapping as MonitorMapping
-from afc_studio.monitor.server import certificate_uri, read_security_file
+from afc_studio.monitor.server import (
+    certificate_uri,
+    file_format,
+    quiet_debug_log,
+    read_security_file,
+)
 from afc_studio.monitor.stream import Channel, Clock, Conditioner
 
 BACKOFF_S = (0.5, 10.0)  # the first retry after 0.5 s, doubling up to 10 s between attempts
@@ -159,6 +163,7 @@ class OpcUaSource:
         if user is not None:
             client.set_user(user)
         if password is not None:
+            quiet_debug_log()
             client.set_password(password)
         del password  # held by the client only
 
@@ -196,7 +201,7 @@ class OpcUaSource:
             path = self.mapping.file(key)
             if path is not None:
                 raw[key] = read_security_file(path, f"source.{key}")
-                files[key] = CertProperties(raw[key], ".pem" if path.suffix.lower() == ".pem" else ".der")
+                files[key] = CertProperties(raw[key], file_format(path))
         uri = certificate_uri(raw["certificate"])
         if uri:  # the client's URI must be the one in its certificate, or servers refuse it
             client.application_uri = uri
@@ -301,9 +306,7 @@ class OpcUaSource:
         self._set_status(state="connected")
         clock = Clock(self.sampling_s)
         flush_s = max(FLUSH_PUBLISHES * self.publishing_s, 0.2)
-        pending: dict[float, tuple[dict[int, object], dict[str, str], float]] = {}
-        order: list[float] = []  # heap of pending stamps
-        latest: dict[int, float] = {}  # handle → its newest stamp since subscribing
+        pending: dict[float, _Pending] = {}  # by stamp, in the order they came
         fresh: set[int] = set()  # handles whose first sample since resubscribing is to come
         outage = ""
         waiting = StatusCodes.BadWaitingForInitialData
@@ -316,11 +319,11 @@ class OpcUaSource:
                     min(flush_s, 0.25))
                 lost = self._lost or _lost_status(event, StatusChangeEvent)
                 if lost:
-                    for item in self._emit(pending, order, math.inf, clock, outage):
+                    for item in self._emit(pending, clock, outage, flush_s=-1.0):
                         outage = ""
                         yield item
                     outage = await self._reconnect(lost)
-                    latest, fresh = {}, set(self._channels)
+                    fresh = set(self._channels)
                     continue
                 if isinstance(event, DataChangeEvent):
                     notification = event.data.monitored_item
@@ -339,33 +342,39 @@ class OpcUaSource:
                         # reconnect to a server that ran on, the last sample again.
                         if last is not None and stamp <= last:
                             continue
-                    latest[handle] = stamp
-                    if stamp not in pending:
-                        pending[stamp] = ({}, {}, time.monotonic())
-                        heapq.heappush(order, stamp)
-                    raw, flags, _received = pending[stamp]
+                    entry = pending.get(stamp)
+                    if entry is None:
+                        entry = pending[stamp] = _Pending(set(self._channels))
+                    # A node's samples come in their order: one that reports this stamp has
+                    # none left to report for the stamps before it.
+                    for other in pending.values():
+                        if other is entry:
+                            break
+                        other.missing.discard(handle)
+                    entry.missing.discard(handle)
                     if status is not None and not status.is_good():
-                        flags[self._channels[handle].signal] = f"status {status.name}"
+                        entry.flags[self._channels[handle].signal] = f"status {status.name}"
                     else:
-                        raw[handle] = event.value
-                complete = min(latest.values()) if len(latest) == len(self._channels) else -math.inf
-                for item in self._emit(pending, order, complete, clock, outage, flush_s):
+                        entry.raw[handle] = event.value
+                for item in self._emit(pending, clock, outage, flush_s):
                     outage = ""
                     yield item
         finally:
             await self._disconnect()
             self._set_status(state="closed")
 
-    def _emit(self, pending: dict[float, tuple[dict[int, object], dict[str, str], float]],
-              order: list[float], complete: float, clock: Clock, outage: str,
-              flush_s: float = 0.0) -> list[Frame | Gap]:
-        """The frames of the pending stamps up to ``complete`` (every node has reported it
-        or a later one), and of older ones that waited longer than ``flush_s``."""
+    def _emit(self, pending: dict[float, _Pending], clock: Clock, outage: str,
+              flush_s: float) -> list[Frame | Gap]:
+        """The frames of the oldest pending stamps that every node has reported (or gone past),
+        and of those that waited longer than ``flush_s`` (all of them when it is negative)."""
         out: list[Frame | Gap] = []
         now = time.monotonic()
-        while order and (order[0] <= complete or now - pending[order[0]][2] > flush_s > 0):
-            stamp = heapq.heappop(order)
-            raw, flags, _received = pending.pop(stamp)
+        while pending:
+            stamp, first = next(iter(pending.items()))
+            if first.missing and now - first.received <= flush_s:
+                break
+            del pending[stamp]
+            raw, flags = first.raw, first.flags
             time_s, gap = clock.step(stamp, outage)
             outage = ""
             if gap is not None:
@@ -381,6 +390,17 @@ class OpcUaSource:
         self._closed = True
         await self._disconnect()
         self._set_status(state="closed")
+
+
+@dataclass
+class _Pending:
+    """A time stamp's samples so far: ``raw`` by handle, ``flags`` by signal, the handles
+    still ``missing``, when it was first ``received`` (time.monotonic())."""
+
+    missing: set[int]
+    raw: dict[int, object] = field(default_factory=dict)
+    flags: dict[str, str] = field(default_factory=dict)
+    received: float = field(default_factory=time.monotonic)
 
 
 # Built-in numeric DataTypes (namespace 0): SByte … UInt64, Float, Double, Number, Integer,

@@ -115,8 +115,17 @@ def _node_id(text: str, index: int) -> Any:
     return ua.NodeId(ua.String(text), ua.Int16(index))
 
 
-def _extension(path: str | os.PathLike[str]) -> str:
-    return ".pem" if str(path).lower().endswith(".pem") else ".der"
+def file_format(path: str | os.PathLike[str]) -> str:
+    """``"pem"`` or ``"der"`` (asyncua's name of a certificate's or key's format), by suffix."""
+    return "pem" if str(path).lower().endswith(".pem") else "der"
+
+
+def quiet_debug_log() -> None:
+    """Keep asyncua's loggers at INFO at least: at DEBUG they log every request whole, the
+    password of a session's activation included (in plain text, even on an encrypted channel)."""
+    logger = logging.getLogger("asyncua")
+    if logger.getEffectiveLevel() < logging.INFO:
+        logger.setLevel(logging.INFO)
 
 
 class ReplayServer:
@@ -181,6 +190,8 @@ class ReplayServer:
         from asyncua.server.user_managers import UserManager
 
         credentials = self._credentials
+        if credentials is not None:
+            quiet_debug_log()
 
         class _Users(UserManager):
             """Admits the one user of ``credentials`` (compared in constant time)."""
@@ -203,8 +214,8 @@ class ReplayServer:
             assert self.certificate is not None and self.private_key is not None
             cert = read_security_file(self.certificate, "a certificate")
             key = read_security_file(self.private_key, "a private key")
-            await server.load_certificate(cert, _extension(self.certificate))
-            await server.load_private_key(key, None, _extension(self.private_key))
+            await server.load_certificate(cert, file_format(self.certificate))
+            await server.load_private_key(key, None, file_format(self.private_key))
             if uri := certificate_uri(cert):
                 await server.set_application_uri(uri)
             server.set_security_policy([ua.SecurityPolicyType.Basic256Sha256_SignAndEncrypt,
