@@ -49,7 +49,7 @@ def recording(tmp_path: Path) -> Callable[..., Path]:
     at row k of signal j, in the units of its header)."""
 
     def _make(seconds: float = 2.0, rate_hz: float = 100.0, name: str = "run.csv") -> Path:
-        rows = int(round(seconds * rate_hz))
+        rows = round(seconds * rate_hz)
         header = ["time [s]"] + [f"{s} [{UNITS[s.split('_', 1)[1]]}]" for s in SIGNALS]
         lines = [",".join(header)]
         for k in range(rows):

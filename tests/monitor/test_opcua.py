@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import asyncio
 import datetime
+import itertools
 import logging
 import math
 from pathlib import Path
@@ -99,7 +100,7 @@ def test_restarted_server_gives_a_gap_then_frames(recording, endpoint, tmp_path,
     before, after = frames_of(items[:k]), frames_of(items[k + 1:])
     assert gap.start_s == before[-1].time_s and gap.end_s == after[0].time_s
     assert gap.end_s - gap.start_s > 0.5  # the outage
-    assert all(b.time_s > a.time_s for a, b in zip(after, after[1:], strict=False))
+    assert all(b.time_s > a.time_s for a, b in itertools.pairwise(after))
     assert all(len(f.values) == 10 for f in after)
     assert source.status.gaps == 1
 
