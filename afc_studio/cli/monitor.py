@@ -5,10 +5,10 @@
 - ``monitor serve RECORDING``: publish a recorded run over OPC UA as a face's controller
   would (:class:`afc_studio.monitor.server.ReplayServer`), optionally writing the mapping
   file a client needs;
-- ``monitor certs --out DIR --name NAME``: a self-signed certificate and key for OPC UA.
-
-The monitor itself (``monitor run PROJECT (--opcua URL --mapping FILE | --replay FILE) …``) is
-registered here the same way: a ``_register_run(actions)`` beside :func:`_register_serve`.
+- ``monitor certs --out DIR --name NAME``: a self-signed certificate and key for OPC UA;
+- ``monitor run PROJECT (--opcua URL --mapping FILE | --replay FILE) …``: the monitor itself
+  (:class:`afc_studio.monitor.session.MonitorSession`): alarms on stdout as JSON lines, a
+  summary line at the end, optionally the recording as a result store.
 """
 
 from __future__ import annotations
@@ -27,13 +27,49 @@ from afc_studio.cli.common import EXIT_FAILURE, EXIT_OK, UsageError, check_paths
 def register(subparsers: Any) -> None:
     parser = subparsers.add_parser(
         "monitor",
-        help="the virtual chain-tension monitor: replay server, certificates",
+        help="the virtual chain-tension monitor of a running face; its replay server, certificates",
         description="The monitor of a running face and its tools; see afc-studio monitor ACTION "
         "--help. Exit 0 on success, 2 on bad input, 1 when the server cannot run.",
     )
     actions = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
+    _register_run(actions)
     _register_serve(actions)
     _register_certs(actions)
+
+
+def _register_run(actions: Any) -> None:
+    parser = actions.add_parser(
+        "run",
+        help="estimate the chain's tension of a running face from its drive signals",
+        description="Run PROJECT's model in lockstep with a face's drive signals (OPC UA, or a "
+        "replayed recording), corrected by an ensemble Kalman filter: the tension of every "
+        "volume with its uncertainty, alarms (jam, slack, overload, load share, signal loss) on "
+        "stdout as JSON lines, a summary line at the end, and with --record the measured and "
+        "estimated signals to a result store that opens in stage 3 as a run. Ctrl-C stops and "
+        "keeps the recording.",
+    )
+    parser.add_argument("project", type=Path, help="project file (.afc)")
+    source = parser.add_mutually_exclusive_group(required=True)
+    source.add_argument("--opcua", metavar="URL", help="the face's OPC UA endpoint (opc.tcp://…); "
+                        "overrides the mapping file's")
+    source.add_argument("--replay", type=Path, metavar="FILE",
+                        help="a recording to replay: measured CSV/xlsx or result store (.h5)")
+    parser.add_argument("--mapping", type=Path, metavar="FILE",
+                        help="mapping file (TOML) of node ids to signals (needed with --opcua)")
+    parser.add_argument("--record", type=Path, metavar="FILE.h5", help="record to this result store")
+    parser.add_argument("--speed", type=float, default=1.0, metavar="X",
+                        help="replay at X times real time (default 1; 0 or inf: as fast as possible)")
+    parser.add_argument("--duration", type=float, metavar="S", help="stop after S s of stream time")
+    parser.add_argument("--scenario", metavar="NAME", help="the operating scenario (its start "
+                        "sequence and feed; default: the project's first without a jam or trips)")
+    parser.add_argument("--elements", type=int, default=50, metavar="N",
+                        help="control volumes of the model (even, 8 … 400; default 50)")
+    parser.add_argument("--members", type=int, default=16, metavar="M",
+                        help="ensemble members (4 … 64; default 16)")
+    parser.add_argument("--open-loop", action="store_true",
+                        help="the model alone, not corrected by the measurements (for comparison)")
+    parser.add_argument("--quiet", action="store_true", help="no summary line")
+    parser.set_defaults(handler=run)
 
 
 def _register_serve(actions: Any) -> None:
@@ -211,3 +247,93 @@ def certs(args: argparse.Namespace) -> int:
         return EXIT_FAILURE
     print(f"certificate {cert}\nprivate key {key} (readable by you only)")
     return EXIT_OK
+
+
+def run(args: argparse.Namespace) -> int:
+    import asyncio
+    import json
+
+    from afc_studio.monitor.estimator import EstimatorSettings
+    from afc_studio.monitor.frames import Source
+
+    if args.opcua is not None and args.mapping is None:
+        raise UsageError("--opcua needs --mapping FILE (which node carries which signal)")
+    if args.replay is not None and args.mapping is not None:
+        raise UsageError("--mapping is for --opcua; a replayed file names its signals itself")
+    if not (args.speed >= 0):
+        raise UsageError(f"--speed = {args.speed}: must be ≥ 0 (0 or inf: as fast as possible)")
+    if args.duration is not None and not 0 < args.duration <= 86400:
+        raise UsageError(f"--duration = {args.duration}: must be from 0 to 86400 s")
+    if args.elements % 2 or not 8 <= args.elements <= 400:
+        raise UsageError(f"--elements = {args.elements}: must be even, from 8 to 400")
+    if not 4 <= args.members <= 64:
+        raise UsageError(f"--members = {args.members}: must be from 4 to 64")
+    if args.record is not None and args.record.suffix != ".h5":
+        raise UsageError(f"--record = {args.record}: a result store's name ends in .h5")
+    inputs = tuple(p for p in (args.project, args.replay, args.mapping) if p is not None)
+    check_paths({"--record": args.record}, inputs)
+    project = load(args.project)
+    if args.scenario is not None and args.scenario not in [s.name for s in project.scenarios]:
+        raise UsageError(f"--scenario = {args.scenario!r}: not a scenario of the project (has "
+                         f"{', '.join(s.name for s in project.scenarios)})")
+    drives = project.drive_names
+    source: Source
+    if args.replay is not None:
+        from afc_studio.monitor.replay import ReplayError, ReplaySource
+
+        try:
+            source = ReplaySource(args.replay, args.speed, drives=drives)
+        except ReplayError as exc:
+            raise UsageError(str(exc)) from None
+        origin = f"replay of {args.replay}"
+    else:
+        from afc_studio.monitor.mapping import MappingError, load_mapping
+        from afc_studio.monitor.opcua import OpcUaSource
+
+        try:
+            mapping = load_mapping(args.mapping, drives)
+            settings = mapping.settings.model_copy(update={"source": mapping.source.model_copy(
+                update={"endpoint": args.opcua})})
+            mapping = type(mapping)(type(mapping.settings).model_validate(settings.model_dump()),
+                                    mapping.base_dir)
+        except (MappingError, ValueError) as exc:
+            raise UsageError(str(exc)) from None
+        source = OpcUaSource(mapping, drives=drives)
+        origin = args.opcua
+    from afc_studio.monitor.session import MonitorSession, Update
+
+    try:
+        session = MonitorSession(project, source, scenario=args.scenario, elements=args.elements,
+                                 settings=EstimatorSettings(members=args.members, correct=not args.open_loop),
+                                 record=args.record, origin=origin, duration_s=args.duration)
+    except ValueError as exc:
+        raise UsageError(str(exc)) from None
+
+    def alarms(update: Update) -> None:
+        for event in update.events:
+            print(event.json(), flush=True)
+
+    def gap(_gap: object, events: list[Any]) -> None:
+        for event in events:
+            print(event.json(), flush=True)
+
+    try:
+        asyncio.run(session.run(alarms, gap))
+    except KeyboardInterrupt:
+        session.status, session.message = "stopped", "Ctrl-C"
+    except (OSError, ValueError) as exc:
+        print(f"afc-studio: monitor run: {exc}", file=sys.stderr)
+        return EXIT_FAILURE
+    stats = session.stats
+    if not args.quiet:
+        latencies = sorted(stats.latencies_s) or [0.0]
+        print(json.dumps({
+            "summary": session.status, "message": session.message, "frames": stats.frames,
+            "gaps": stats.gaps, "windows": stats.windows,
+            "latency_ms_median": round(1e3 * latencies[len(latencies) // 2], 2),
+            "latency_ms_max": round(1e3 * latencies[-1], 2),
+            "estimator_cpu_s": round(stats.cpu_s, 3),
+            "active_alarms": session.alarms.active,
+            "recording": None if args.record is None else str(args.record),
+        }, ensure_ascii=False), flush=True)
+    return EXIT_OK if session.status in ("finished", "stopped") else EXIT_FAILURE

@@ -100,8 +100,9 @@ class Alarms:
         t = float(estimate.times_s[-1])
         hyst = self.settings.hysteresis
         events: list[AlarmEvent] = []
-        held = estimate.jam_place_m is not None
-        where = "" if not held else f" {estimate.jam_place_m:.0f} m along the loop from the head"
+        held = estimate.jam
+        where = ("" if estimate.jam_place_m is None
+                 else f" {estimate.jam_place_m:.0f} m along the loop from the head")
         events += self._update("jam", held, t, f"jam{where}", immediate=True,
                                value=estimate.jam_place_m, unit="m")
         # Slack: the lower tension at the tail sprocket (springs n/2 − 1 and n/2).

@@ -33,6 +33,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -72,6 +73,7 @@ class EstimatorSettings:
     jam_review_s: tuple[float, ...] = (0.3, 0.6, 1.0, 1.5, 2.0, 3.0)  # place chosen again then
     history_s: float = 4.0  # snapshots kept to go back to a jam's onset
     jam_force_kN: float = 5000.0  # the assumed obstacle's stopping force
+    search_s: float = 0.25  # stream time the search for the jam's place runs beside the stream
     seed: int = 0
 
 
@@ -91,7 +93,8 @@ class Estimate:
     measured: dict[str, np.ndarray]  # the window's measured samples (NaN where none)
     factors: dict[str, float]
     factor_sd: dict[str, float]
-    jam_place_m: float | None  # along the loop from the head sprocket
+    jam: bool  # the estimator holds a jam
+    jam_place_m: float | None  # along the loop from the head sprocket (None: not yet found)
     jam_since_s: float | None  # stream time of the jam's estimated onset
     corrected: bool  # the analysis ran on this window
 
@@ -112,9 +115,12 @@ class _Jam:
     the obstacle holds volume ``element`` from ``onset_step``."""
 
     base_step: int
+    first_step: int  # the first window departing from the model began here
     onset_step: int
-    element: int
+    element: int  # −1 until the first search's result is in
     detected_at_s: float
+    search: Future[tuple[int, int]] | None = None  # (onset, place) being searched
+    search_due: int = 0  # the step its result is taken at
     reviews: list[float] = field(default_factory=list)
 
 
@@ -155,6 +161,7 @@ class Estimator:
         self._snapshots: deque[list[Snapshot]] = deque(maxlen=max(2, int(s.history_s / s.window_s) + 2))
         self._windows: deque[_Window] = deque(maxlen=self._snapshots.maxlen)
         self._jam: _Jam | None = None
+        self._searcher: ThreadPoolExecutor | None = None  # made at the first jam
         self._speed_ok_since: float | None = None
         self.rated_speed_rpm = np.array([d.motor.synchronous_speed for d in lead.model.drives]) * 30 / math.pi
         self.loop_length_m = project.conveyor.chain_loop_length_m
@@ -180,6 +187,12 @@ class Estimator:
         if model_t >= self._window_end() - self.interval_s - 1e-9:
             done.append(self._close_window())
         return done
+
+    def close(self) -> None:
+        """Let go of the jam search's thread (the estimator can still be read)."""
+        if self._searcher is not None:
+            self._searcher.shutdown(wait=True, cancel_futures=True)
+            self._searcher = None
 
     def flush(self) -> list[Estimate]:
         """The estimate of a window the stream ended in, if it holds samples."""
@@ -235,7 +248,8 @@ class Estimator:
             tension_kN=tension.mean(axis=0), tension_sd_kN=tension.std(axis=0),
             velocity_m_s=velocity.mean(axis=0), predicted=pred_mean, measured=measured,
             factors=self._factors(), factor_sd=self._factor_sd(),
-            jam_place_m=None if jam is None else jam.element * self.volume_length_m,
+            jam=jam is not None,
+            jam_place_m=None if jam is None or jam.element < 0 else jam.element * self.volume_length_m,
             jam_since_s=None if jam is None else jam.onset_step * self.model.dt + offset,
             corrected=corrected,
         )
@@ -446,7 +460,16 @@ class Estimator:
         """Start, review or end the jam hypothesis; True when the members must be replayed."""
         s = self.settings
         now = self.members[0].time_s
-        if self._jam is None:
+        jam = self._jam
+        if jam is not None and jam.search is not None:
+            if self.members[0].step < jam.search_due:
+                return False
+            onset, element = jam.search.result()  # waits only when the search is late
+            jam.search = None
+            changed = (onset, element) != (jam.onset_step, jam.element)
+            jam.onset_step, jam.element = onset, element
+            return changed
+        if jam is None:
             if not self._caught(means, {k: float(v.mean()) for k, v in predicted.items()}):
                 return False
             first = self._departure()
@@ -455,10 +478,10 @@ class Estimator:
             # drives felt it.
             back = self._travel_steps + self.samples * self.model.stride
             base = next(w.model_step for w in self._windows if w.model_step >= first - back)
-            self._jam = _Jam(base_step=base, onset_step=first, element=-1, detected_at_s=now)
-            self._search(range(self.model.elements))
-            return True
-        jam = self._jam
+            self._jam = _Jam(base_step=base, first_step=first, onset_step=first, element=-1,
+                             detected_at_s=now)
+            self._launch(range(self.model.elements))
+            return False
         # Running again (the obstacle gave way, or the chain was freed): the hypothesis ends.
         speed = self._chain_speed(means)
         if speed is not None and speed > 0.8 and now - jam.detected_at_s > 1.0:
@@ -469,10 +492,26 @@ class Estimator:
         due = [r for r in s.jam_review_s if r not in jam.reviews and now - jam.detected_at_s >= r]
         if due:
             jam.reviews.extend(due)
-            before = (jam.onset_step, jam.element)
-            self._search(range(jam.element, jam.element + 1), reach=2)
-            return (jam.onset_step, jam.element) != before
+            self._launch(range(jam.element - 2, jam.element + 3))
         return False
+
+    def _launch(self, elements: range) -> None:
+        """Search the jam's place among ``elements`` and its onset beside the stream (a thread:
+        the compiled model releases the interpreter), on copies of what the search reads; its
+        result is taken ``search_s`` of stream time later, so that the estimate does not depend
+        on how fast the machine is, and the stream is not held up while it runs."""
+        jam = self._jam
+        assert jam is not None
+        if self._searcher is None:
+            self._searcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="jam search")
+        windows = [w for w in self._windows if w.model_step >= jam.base_step]
+        start = self._snapshot_at(jam.base_step)[0]
+        friction = float(np.exp(self._z[:, 0].mean()))
+        onsets = list(range(jam.base_step, jam.first_step + self.samples * self.model.stride,
+                            self.model.stride))
+        jam.search = self._searcher.submit(self._search, start, windows, friction, onsets, elements,
+                                           (jam.onset_step, jam.element))
+        jam.search_due = self.members[0].step + round(self.settings.search_s / self.model.dt)
 
     def _departure(self) -> int:
         """The start of the earliest of the windows before the detection that depart from the
@@ -485,61 +524,57 @@ class Estimator:
             first = w.model_step
         return first
 
-    def _search(self, elements: range, reach: int = 8) -> None:
-        """The obstacle's place and onset that explain the measurements since best. The best
-        place among ``elements`` at the current onset first; then a pattern search on the grid
-        of (onset in samples, place in volumes), diagonals included (an earlier onset nearer a
-        drive looks much like a later one farther away: the misfit's valley runs diagonally),
-        from steps of ``reach`` samples down to one."""
-        jam = self._jam
-        assert jam is not None
-        stride = self.model.stride
-        first_onset = jam.base_step
-        last_onset = jam.onset_step + self.samples * stride - stride
+    def _search(self, start: Snapshot, windows: list[_Window], friction: float, onsets: list[int],
+                elements: range, current: tuple[int, int]) -> tuple[int, int]:
+        """The obstacle's (onset step, place) among ``onsets`` and ``elements`` that explains the
+        measured ``windows`` best, replayed from ``start``: for each place the best onset by a
+        ternary search (the misfit is unimodal in the onset at one place), then the best of the
+        places. Both are needed: an earlier onset nearer a drive looks much like a later one
+        farther away, so the misfit's valley runs diagonally across the grid of the two."""
         sprockets = {d.element for d in self.model.drives}
-        costs: dict[tuple[int, int], float] = {}
-
-        def cost(onset: int, element: int) -> float:
-            if not first_onset <= onset <= last_onset or element in sprockets \
-                    or not 0 <= element < self.model.elements:
-                return math.inf
-            if (onset, element) not in costs:
-                costs[onset, element] = self._cost(onset, element)
-            return costs[onset, element]
-
-        onset = jam.onset_step
-        element = min(elements, key=lambda e: cost(onset, e))
-        step = reach
-        while step >= 1:
-            moves = [(onset + a * step * stride, element + b) for a in (-1, 0, 1) for b in (-1, 0, 1)]
-            best = min(moves, key=lambda m: cost(*m))
-            if best == (onset, element):
-                step //= 2
-            else:
-                onset, element = best
-        jam.onset_step, jam.element = onset, element
-
-    def _cost(self, onset: int, element: int) -> float:
-        """Misfit (sum of squared normalised residuals of the window means) of the mean-factor
-        model with an obstacle at ``element`` from step ``onset``, over the windows since the
-        replays' start."""
-        jam = self._jam
-        assert jam is not None
-        probe = self._probe
-        probe.restore(self._snapshot_at(jam.base_step)[0])
-        probe.set_friction(float(np.exp(self._z[:, 0].mean())))
-        probe.set_jam(element, onset, self.settings.jam_force_kN * 1e3)
-        cost = 0.0
-        for w in self._windows:
-            if w.model_step < jam.base_step:
+        best = (math.inf, *current)
+        for element in elements:
+            if element in sprockets or not 0 <= element < self.model.elements:
                 continue
-            names = {n: where for n in w.means if (where := self._where(n)) is not None}
-            try:
-                got = probe.measured(probe.advance(self.samples), names)
-            except FloatingPointError:
-                return math.inf
-            cost += sum(((float(v.mean()) - w.means[n]) / w.sds[n]) ** 2 for n, v in got.items())
-        return cost
+            costs: dict[int, float] = {}
+
+            def cost(k: int, element: int = element, costs: dict[int, float] = costs) -> float:
+                if k not in costs:
+                    costs[k] = self._cost(start, windows, friction, onsets[k], element)
+                return costs[k]
+
+            low, high = 0, len(onsets) - 1
+            while high - low > 2:
+                a, b = low + (high - low) // 3, high - (high - low) // 3
+                if cost(a) <= cost(b):
+                    high = b
+                else:
+                    low = a
+            k = min(range(low, high + 1), key=cost)
+            best = min(best, (cost(k), onsets[k], element))
+        return best[1], best[2]
+
+    def _cost(self, start: Snapshot, windows: list[_Window], friction: float, onset: int,
+              element: int) -> float:
+        """Misfit (sum of squared normalised residuals of the window means) of the model with
+        the ensemble's mean friction and an obstacle at ``element`` from step ``onset``, over
+        ``windows`` from ``start`` on (advanced in one call: the replays are the search's cost)."""
+        probe = self._probe
+        probe.restore(start)
+        probe.set_friction(friction)
+        probe.set_jam(element, onset, self.settings.jam_force_kN * 1e3)
+        names = {n: where for w in windows for n in w.means if (where := self._where(n)) is not None}
+        try:
+            got = probe.measured(probe.advance(self.samples * len(windows)), names)
+        except FloatingPointError:
+            return math.inf
+        cost = 0.0
+        for name, values in got.items():
+            means = values.reshape(len(windows), self.samples).mean(axis=1)
+            for w, mean in zip(windows, means, strict=True):
+                if name in w.means:
+                    cost += ((mean - w.means[name]) / w.sds[name]) ** 2
+        return float(cost)
 
     def _snapshot_at(self, step: int) -> list[Snapshot]:
         return next(snaps for snaps in self._snapshots if snaps[0].step == step)
@@ -553,13 +588,14 @@ class Estimator:
             member.restore(snap)
             member.set_jam(jam.element, jam.onset_step, self.settings.jam_force_kN * 1e3)
         self._z[:, 0] = np.log([m.friction for m in self.members])
-        result: tuple[dict[str, np.ndarray], np.ndarray, np.ndarray] | None = None
-        for w in self._windows:
-            if w.model_step < jam.base_step:
-                continue
-            names = {n: where for n in w.means if (where := self._where(n)) is not None}
-            result = self._advance_all(names)
-        assert result is not None
+        # Up to the last window in one call per member (its output is not wanted), then the
+        # last window as any other.
+        windows = [w for w in self._windows if w.model_step >= jam.base_step]
+        if len(windows) > 1:
+            for member in self.members:
+                member.advance(self.samples * (len(windows) - 1))
+        names = {n: where for n in windows[-1].means if (where := self._where(n)) is not None}
+        result = self._advance_all(names)
         # The snapshots kept after the replays' start are of members without the jam.
         while self._snapshots and self._snapshots[-1][0].step > jam.base_step:
             self._snapshots.pop()

@@ -112,6 +112,7 @@ def estimate_run(project: Project, operating: Scenario, frames: Iterable[Frame],
     for frame in frames:
         estimates.extend(estimator.push(frame))
     estimates.extend(estimator.flush())
+    estimator.close()
     return estimates
 
 
@@ -128,12 +129,10 @@ def compare(truth: SimulationResult, estimates: list[Estimate], hidden: HiddenTr
     for label, j in places(tension.shape[1]).items():
         rms[label] = _relative_rms(tension[:, j], true[:, j])
         rms_running[label] = _relative_rms(tension[running, j], true[running, j])
-    detected = next((float(e.jam_since_s if e.jam_since_s is not None else e.times_s[-1])
-                     for e in estimates if e.jam_place_m is not None), None)
-    first_held = next((float(e.times_s[-1]) for e in estimates if e.jam_place_m is not None), None)
+    first_held = next((float(e.times_s[-1]) for e in estimates if e.jam), None)
     place = next((e.jam_place_m for e in reversed(estimates) if e.jam_place_m is not None), None)
     false = first_held is not None and (hidden.jam_time_s is None or first_held < hidden.jam_time_s)
-    return Comparison(rms, rms_running, first_held if detected is not None else None, place, false)
+    return Comparison(rms, rms_running, first_held, place, false)
 
 
 def _relative_rms(estimate: np.ndarray, truth: np.ndarray) -> float:
@@ -159,7 +158,7 @@ def truth_estimates(truth: SimulationResult, window: int) -> list[Estimate]:
             velocity_m_s=truth.signals["velocity"][rows],
             predicted={n: truth.signals[n][rows] for n in signals},
             measured={n: truth.signals[n][rows] for n in signals}, factors={}, factor_sd={},
-            jam_place_m=jam_place if held else None, jam_since_s=jam_time if held else None,
+            jam=held, jam_place_m=jam_place if held else None, jam_since_s=jam_time if held else None,
             corrected=False))
     return estimates
 

@@ -95,10 +95,14 @@ class MonitorSession:
                 self.status, self.message = "finished", f"{self.duration_s:g} s monitored"
             for estimate in self.estimator.flush():
                 self._hand_out(estimate, time.perf_counter(), on_update)
+        except (asyncio.CancelledError, KeyboardInterrupt):
+            self.status, self.message = "stopped", "interrupted"
+            raise
         except BaseException as exc:
             self.status, self.message = "failed", str(exc) or type(exc).__name__
             raise
         finally:
+            self.estimator.close()
             await self.source.close()
             if self.recorder is not None:
                 self.recorder.close(self.status if self.status != "running" else "failed", self.message)

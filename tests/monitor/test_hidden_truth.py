@@ -88,6 +88,6 @@ def test_an_hour_without_a_jam_raises_no_false_alarm(example):
         monitor.check(e)
     for e in ex.truth_estimates(truth, 5):
         face.check(e)
-    assert all(e.jam_place_m is None for e in estimates)
+    assert not any(e.jam for e in estimates)
     assert ex.false_alarms(monitor.log, face.log, tolerance_s=10.0) == []
     assert max(ex.compare(truth, estimates, hidden).rms.values()) < 0.10

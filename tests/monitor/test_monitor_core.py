@@ -108,7 +108,8 @@ def _estimate(t: float, tension: np.ndarray, power=(400.0, 400.0), jam: float | 
         tension_sd_kN=np.zeros_like(rows), velocity_m_s=np.full((1, len(tension)), 1.3),
         predicted={}, measured={"head_motor_power": np.array([power[0]]),
                                 "tail_motor_power": np.array([power[1]])},
-        factors={}, factor_sd={}, jam_place_m=jam, jam_since_s=None if jam is None else t,
+        factors={}, factor_sd={}, jam=jam is not None, jam_place_m=jam,
+        jam_since_s=None if jam is None else t,
         corrected=True)
 
 
