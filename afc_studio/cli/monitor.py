@@ -302,6 +302,9 @@ def run(args: argparse.Namespace) -> int:
         origin = args.opcua
     from afc_studio.monitor.session import MonitorSession, Update
 
+    # asyncua notes each setting a server revised (a session's timeout …) as a warning: not news.
+    logging.getLogger("asyncua").setLevel(logging.ERROR)
+
     try:
         session = MonitorSession(project, source, scenario=args.scenario, elements=args.elements,
                                  settings=EstimatorSettings(members=args.members, correct=not args.open_loop),

@@ -6,7 +6,7 @@ face's signals, a short window at a time, reads what each predicts, corrects the
 and parameters between windows, and goes back to an earlier window when it learns of a jam.
 :class:`Lockstep` is that: the same compiled kernel and inputs, a window's output arrays made
 once and reused, copies of everything the kernel changes in place (:meth:`snapshot`,
-:meth:`restore`), and the few inputs an estimator moves (friction, a jam) as methods.
+:meth:`restore`), and the few inputs an estimator moves (friction, a jam, a motor's switch-on) as methods.
 """
 
 from __future__ import annotations
@@ -18,10 +18,12 @@ import numpy as np
 
 from afc_studio.engine import kernel
 from afc_studio.engine.assembly import AssembledModel, assemble
+from afc_studio.engine.drive_kernels import CP_HOLD_STEP, CP_ON
 from afc_studio.engine.modern_drives import CONTROL_STATES
 from afc_studio.project.model import MAX_TIME_S, Project, Scenario
 
 RPM = 30.0 / math.pi
+OFF = 1 << 50  # the switch-on step of a motor not yet switched on (exact also as a float)
 # Friction rows of the volume table and of the bulk coefficients (a moving load recomputes the
 # first from the second): a friction factor scales all of them, gravity not.
 _FRICTION_ROWS = (kernel.V_F_STATIC, kernel.V_F_SLIDING, kernel.V_F_VISCOUS)
@@ -63,6 +65,8 @@ class Lockstep:
         self.step = 0
         self.friction = 1.0  # factor on the project's friction
         self._bulk_friction = self.chain.bulk_coef[_BULK_FRICTION_ROWS, :].copy()
+        # Steps from a motor's switch-on to the end of its coupler's start hold.
+        self._hold_after = self.drives.coupler[:, CP_HOLD_STEP] - np.array(self.drives.params.start_step)
         self._out: kernel.Output | None = None
         self.tensioner = project.tensioner is not None
         self.radius = np.array([d.radius for d in m.drives])
@@ -136,6 +140,15 @@ class Lockstep:
             self.chain.volumes[r] *= ratio
         self.chain.bulk_coef[_BULK_FRICTION_ROWS, :] = self._bulk_friction * factor
         self.friction = factor
+
+    def switch_on(self, drive: int, step: int) -> None:
+        """Drive ``drive``'s motor switched on at ``step`` (instead of the scenario's time; the
+        monitor takes it from the measured signals), its coupler's start hold moved with it."""
+        params = self.drives.params
+        starts = tuple(step if d == drive else s for d, s in enumerate(params.start_step))
+        self.drives = self.drives._replace(params=params._replace(start_step=starts))
+        if self.drives.coupler[drive, CP_ON] > 1.0:  # a fill control: its start hold follows
+            self.drives.coupler[drive, CP_HOLD_STEP] = step + self._hold_after[drive]
 
     def set_jam(self, element: int, step: int, force_N: float) -> None:
         """An obstacle catches volume ``element`` from ``step`` on (``element`` −1: none)."""

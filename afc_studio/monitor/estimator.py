@@ -33,12 +33,13 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from collections.abc import Mapping
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from afc_studio.engine.lockstep import Lockstep, Snapshot
+from afc_studio.engine.lockstep import OFF, Lockstep, Snapshot
 from afc_studio.monitor.frames import DRIVE_SIGNALS, TAIL_SIGNALS, Frame, Gap
 from afc_studio.project.model import Project, Scenario
 
@@ -74,6 +75,7 @@ class EstimatorSettings:
     history_s: float = 4.0  # snapshots kept to go back to a jam's onset
     jam_force_kN: float = 5000.0  # the assumed obstacle's stopping force
     search_s: float = 0.25  # stream time the search for the jam's place runs beside the stream
+    settle_s: float = 60.0  # of the start-up run before joining a face already running
     seed: int = 0
 
 
@@ -162,6 +164,7 @@ class Estimator:
         self._windows: deque[_Window] = deque(maxlen=self._snapshots.maxlen)
         self._jam: _Jam | None = None
         self._searcher: ThreadPoolExecutor | None = None  # made at the first jam
+        self._drives_on: list[bool] | None = None  # known from the first sample on
         self._speed_ok_since: float | None = None
         self.rated_speed_rpm = np.array([d.motor.synchronous_speed for d in lead.model.drives]) * 30 / math.pi
         self.loop_length_m = project.conveyor.chain_loop_length_m
@@ -176,8 +179,12 @@ class Estimator:
         if isinstance(item, Gap):
             return self._gap(item)
         if self._offset is None:
+            if self._drives_on is None:
+                self._begin(item)
             self._offset = item.time_s - self.members[0].time_s
         model_t = item.time_s - self._offset
+        if not all(self._drives_on or ()):
+            self._watch_switch_on(item, model_t)
         done: list[Estimate] = []
         # Windows the model must run through before this sample (no samples: open loop).
         while model_t >= self._window_end() - 1e-9:
@@ -187,6 +194,52 @@ class Estimator:
         if model_t >= self._window_end() - self.interval_s - 1e-9:
             done.append(self._close_window())
         return done
+
+    def _begin(self, frame: Frame) -> None:
+        """The stream's first sample: a face standing still (every measured speed below a
+        twentieth of its drive's) is watched for each motor's switch-on (:meth:`_watch_switch_on`);
+        a face already running is joined at the end of the operating scenario's start-up
+        (``settle_s`` of it, run before the first sample)."""
+        speeds = self._speed_ratios(frame.values)
+        if speeds and max(speeds.values()) > 0.05:
+            self._drives_on = [True] * len(self.drive_names)
+            windows = round(self.settings.settle_s / (self.samples * self.interval_s))
+            for member in self.members:
+                member.advance(self.samples * windows)
+            self._probe.advance(self.samples * windows)
+            return
+        self._drives_on = [False] * len(self.drive_names)
+        for d in range(len(self.drive_names)):
+            for model in (*self.members, self._probe):
+                model.switch_on(d, OFF)
+
+    def _watch_switch_on(self, frame: Frame, model_t: float) -> None:
+        """Switch on, in every copy of the model, each motor whose measured power or speed
+        rose above 2 % of its rating, at the sample before the one that shows it."""
+        assert self._drives_on is not None
+        speeds = self._speed_ratios(frame.values)
+        for d, name in enumerate(self.drive_names):
+            if self._drives_on[d]:
+                continue
+            motor = self.model.drives[d].motor
+            power = frame.values.get(f"{name}_motor_power")
+            if speeds.get(name, 0.0) > 0.02 or (power is not None and power > 0.02 * motor.rated_power / 1e3):
+                step = max(self.members[0].step, round((model_t - self.interval_s) / self.model.dt))
+                step -= step % self.model.stride
+                for model in (*self.members, self._probe):
+                    model.switch_on(d, step)
+                self._drives_on[d] = True
+
+    def _speed_ratios(self, values: Mapping[str, float]) -> dict[str, float]:
+        """Each drive's measured speed (sprocket, else motor) over its synchronous one."""
+        ratios = {}
+        for d, drive in enumerate(self.model.drives):
+            for kind, scale in (("sprocket_speed", drive.gearbox.ratio), ("motor_speed", 1.0)):
+                value = values.get(f"{drive.name}_{kind}")
+                if value is not None and math.isfinite(value):
+                    ratios[drive.name] = abs(value) * scale / self.rated_speed_rpm[d]
+                    break
+        return ratios
 
     def close(self) -> None:
         """Let go of the jam search's thread (the estimator can still be read)."""
@@ -411,16 +464,10 @@ class Estimator:
             member.state.bulk[...] *= factor
 
     # -- jams -------------------------------------------------------------------------------
-    def _chain_speed(self, values: dict[str, float] | dict[str, np.ndarray]) -> float | None:
-        """The chain speed a window says (sprocket speeds, else motor speeds), r/min of rated."""
-        speeds = []
-        for d, drive in enumerate(self.model.drives):
-            for kind, scale in (("sprocket_speed", drive.gearbox.ratio), ("motor_speed", 1.0)):
-                value = values.get(f"{drive.name}_{kind}")
-                if value is not None:
-                    speeds.append(float(np.mean(value)) * scale / self.rated_speed_rpm[d])
-                    break
-        return float(np.mean(speeds)) if speeds else None
+    def _chain_speed(self, values: Mapping[str, float]) -> float | None:
+        """The chain speed a window's means say, as a share of the drives' synchronous speed."""
+        ratios = self._speed_ratios(values)
+        return float(np.mean(list(ratios.values()))) if ratios else None
 
     def _ratios(self, means: dict[str, float], predicted: dict[str, float]) -> list[tuple[float, float]]:
         """Per drive whose speed the face measures: (measured / model speed, measured / model

@@ -203,3 +203,38 @@ def test_a_recording_opens_as_a_run_of_the_project(example, face, tmp_path):
     assert evaluated.error is None, evaluated.error
     assert evaluated.spectrum is not None and evaluated.summary is not None
     stored.close()
+
+
+def test_motors_switch_on_when_the_face_says_so(example, face):
+    """A monitor started while the face stands waits for each motor's switch-on in the stream:
+    4 s of standstill before the start give the same start 4 s later (the motors' speed rises
+    at the same time after it, to a sample) and the same tension (within 2 %: the factors'
+    random walk went on through the 4 s)."""
+    _, frames = face
+    still = [Frame(0.01 * k, {n: 0.0 for n in frames[0].values}) for k in range(400)]
+    later = [Frame(f.time_s + 4.0, f.values) for f in frames[:1500]]
+    direct, waited = _run(example, frames[:1500]), _run(example, [*still, *later])
+
+    def started(estimates: list[Estimate], drive: str) -> float:
+        times = np.concatenate([e.model_times_s for e in estimates])
+        speed = np.concatenate([e.predicted[f"{drive}_motor_speed"] for e in estimates])
+        return float(times[np.argmax(speed > 100.0)])
+
+    for drive in ("head", "tail"):
+        assert started(waited, drive) - started(direct, drive) == pytest.approx(4.0, abs=0.011)
+    first = np.concatenate([e.tension_kN for e in direct])
+    second = np.concatenate([e.tension_kN for e in waited])[400:]
+    assert np.sqrt(np.mean((second - first) ** 2)) < 0.02 * np.abs(first).mean()
+
+
+def test_joining_a_running_face_starts_from_the_run_s_steady_state(example, face):
+    """Frames from 30 s on (the face long running): the model joins after its own start-up and
+    its tension at the head is within 5 % of the truth's within 5 s."""
+    truth, frames = face
+    estimates = _run(example, frames[3000:])
+    late = [e for e in estimates if e.times_s[0] >= 35.0]
+    assert late
+    times = np.concatenate([e.times_s for e in late])
+    estimate = np.concatenate([e.tension_kN[:, 0] for e in late])[times <= truth.time[-1]]
+    true = truth.signals["tension"][np.searchsorted(truth.time, times[times <= truth.time[-1]] - 1e-9), 0]
+    assert np.sqrt(np.mean((estimate - true) ** 2)) < 0.05 * true.mean()
