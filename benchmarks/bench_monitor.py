@@ -37,7 +37,6 @@ sys.path.insert(0, str(ROOT))
 from afc_studio import paths  # noqa: E402
 from afc_studio.monitor import experiment as ex  # noqa: E402
 from afc_studio.monitor.estimator import EstimatorSettings  # noqa: E402
-from afc_studio.monitor.frames import signal_unit  # noqa: E402
 from afc_studio.monitor.mapping import load_mapping, mapping_to_toml  # noqa: E402
 from afc_studio.monitor.opcua import OpcUaSource  # noqa: E402
 from afc_studio.monitor.session import MonitorSession  # noqa: E402
@@ -57,17 +56,13 @@ def main() -> None:
     project = load_project(paths.example_project())
     operating = project.scenario(OPERATING)
     # A jam half way: the search for its place runs beside the stream then (the worst case).
-    hidden = ex.HiddenTruth(jam_time_s=WARM_UP_S + args.seconds / 2, duration_s=args.seconds + WARM_UP_S + 5.0,
-                            surges=())
+    hidden = ex.HiddenTruth(jam_time_s=WARM_UP_S + args.seconds / 2,
+                            duration_s=args.seconds + WARM_UP_S + 5.0, surges=())
     truth = ex.run_truth(project, operating, hidden, args.elements)
     signals = ex.measured_signals(truth, project.drive_names)
     with tempfile.TemporaryDirectory() as folder:
-        recording = Path(folder) / "face.csv"
-        header = ["time [s]", *(f"{s} [{signal_unit(s, project.drive_names)}]" for s in signals)]
-        lines = [",".join(header)]
-        lines += [",".join([f"{f.time_s:.2f}", *(f"{f.values[s]:.6g}" for s in signals)])
-                  for f in ex.noisy_frames(truth, signals)]
-        recording.write_text("\n".join(lines) + "\n", encoding="utf-8")
+        recording = ex.write_frames_csv(Path(folder) / "face.csv", ex.noisy_frames(truth, signals), signals,
+                                        project.drive_names)
         with socket.socket() as probe:
             probe.bind(("127.0.0.1", 0))
             port = probe.getsockname()[1]
@@ -91,8 +86,8 @@ def main() -> None:
     latencies.sort()
     p99 = latencies[min(len(latencies) - 1, int(0.99 * len(latencies)))]
     print(f"n = {args.elements}, {args.members} members, {len(signals)} signals at 100 Hz")
-    print(f"{frames} frames in {wall:.1f} s of stream ({frames / wall:.1f} per s); jam at "
-          f"{hidden.jam_time_s:g} s, held from {jam_held:g} s")
+    print(f"{frames} frames in {wall:.1f} s of stream ({frames / wall:.1f} per s); the jam held at "
+          f"{jam_held:.2f} s of the monitor's stream (from the first sample it got)")
     print(f"CPU {cpu:.2f} s over {wall:.1f} s: {100 * cpu / wall:.1f} % of one core (target < 50 %); "
           f"the estimator and alarms {100 * estimator_cpu / wall:.1f} %")
     print(f"latency median {1e3 * statistics.median(latencies):.1f} ms, 99th percentile "

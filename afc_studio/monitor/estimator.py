@@ -69,6 +69,7 @@ class EstimatorSettings:
     least_sd: tuple[float, float] = (0.02, 0.03)  # spread kept (the inflation's floor)
     jam_speed_ratio: float = 0.85  # a drive this much slower than the model …
     jam_power_ratio: float = 1.5  # … while pulling this much more power: a jam
+    jam_windows: int = 2  # … for this many windows in a row
     onset_speed_ratio: float = 0.99  # the jam began in the first window of those before it
     onset_power_ratio: float = 1.2  # slower or pulling harder than this
     jam_review_s: tuple[float, ...] = (0.3, 0.6, 1.0, 1.5, 2.0, 3.0)  # place chosen again then
@@ -113,14 +114,16 @@ class _Window:
 
 @dataclass
 class _Jam:
-    """The jam hypothesis: replays start at ``base_step`` (a window's start, kept snapshots),
-    the obstacle holds volume ``element`` from ``onset_step``."""
+    """The jam hypothesis: replays start at ``base_step`` (a window's start, from the members'
+    snapshots ``start``), the obstacle holds volume ``element`` from ``onset_step``."""
 
     base_step: int
     first_step: int  # the first window departing from the model began here
     onset_step: int
     element: int  # −1 until the first search's result is in
     detected_at_s: float
+    start: list[Snapshot]  # the members at base_step (kept here: the ring moves on)
+    windows: list[_Window]  # the measured windows from base_step on, while searches may come
     search: Future[tuple[int, int]] | None = None  # (onset, place) being searched
     search_due: int = 0  # the step its result is taken at
     reviews: list[float] = field(default_factory=list)
@@ -165,6 +168,7 @@ class Estimator:
         self._jam: _Jam | None = None
         self._searcher: ThreadPoolExecutor | None = None  # made at the first jam
         self._drives_on: list[bool] | None = None  # known from the first sample on
+        self._caught_windows = 0  # windows in a row that said jam
         self._speed_ok_since: float | None = None
         self.rated_speed_rpm = np.array([d.motor.synchronous_speed for d in lead.model.drives]) * 30 / math.pi
         self.loop_length_m = project.conveyor.chain_loop_length_m
@@ -277,8 +281,11 @@ class Estimator:
         names = self._names(frames)
         predicted, tension, velocity = self._advance_all(names)
         measured, means, sds = self._measured(frames, names, predicted)
-        self._windows.append(_Window(start_step, means, sds,
-                                     {k: float(v.mean()) for k, v in predicted.items()}))
+        window = _Window(start_step, means, sds, {k: float(v.mean()) for k, v in predicted.items()})
+        self._windows.append(window)
+        if self._jam is not None and (self._jam.search is not None
+                                      or len(self._jam.reviews) < len(s.jam_review_s)):
+            self._jam.windows.append(window)  # a search to come replays them
         # The open-loop model is the model alone: it learns of nothing, a jam included.
         jam_changed = s.correct and self._watch_jam(means, predicted)
         if jam_changed:
@@ -518,17 +525,33 @@ class Estimator:
             return changed
         if jam is None:
             if not self._caught(means, {k: float(v.mean()) for k, v in predicted.items()}):
+                self._caught_windows = 0
                 return False
+            # Held for jam_windows windows in a row: one odd window is not a jam.
+            self._caught_windows += 1
+            if self._caught_windows < s.jam_windows:
+                return False
+            self._caught_windows = 0
             first = self._departure()
             # Replays start before the first departing window by the time a wave takes from
             # the far side of the loop to a drive: the obstacle caught the chain before the
             # drives felt it.
             back = self._travel_steps + self.samples * self.model.stride
-            base = next(w.model_step for w in self._windows if w.model_step >= first - back)
-            self._jam = _Jam(base_step=base, first_step=first, onset_step=first, element=-1,
-                             detected_at_s=now)
-            self._launch(range(self.model.elements))
-            return False
+            # The latest kept snapshot at or before then (a replay after an earlier jam keeps
+            # none of the windows it replayed), else the earliest there is.
+            kept = [snaps[0].step for snaps in self._snapshots]
+            base = max((k for k in kept if k <= first - back), default=kept[0])
+            jam = self._jam = _Jam(base_step=base, first_step=first, onset_step=first, element=-1,
+                                   detected_at_s=now, start=self._snapshot_at(base),
+                                   windows=[w for w in self._windows if w.model_step >= base])
+            # A first guess now, on every ``coarse``-th volume (the jam's tension is wanted at
+            # once); the volumes round it searched beside the stream.
+            coarse = max(1, self.model.elements // 16)
+            jam.onset_step, jam.element = self._search(*self._search_inputs(),
+                                                       range(0, self.model.elements, coarse),
+                                                       (jam.onset_step, jam.element))
+            self._launch(range(jam.element - coarse + 1, jam.element + coarse))
+            return True
         # Running again (the obstacle gave way, or the chain was freed): the hypothesis ends.
         speed = self._chain_speed(means)
         if speed is not None and speed > 0.8 and now - jam.detected_at_s > 1.0:
@@ -551,12 +574,7 @@ class Estimator:
         assert jam is not None
         if self._searcher is None:
             self._searcher = ThreadPoolExecutor(max_workers=1, thread_name_prefix="jam search")
-        windows = [w for w in self._windows if w.model_step >= jam.base_step]
-        start = self._snapshot_at(jam.base_step)[0]
-        friction = float(np.exp(self._z[:, 0].mean()))
-        onsets = list(range(jam.base_step, jam.first_step + self.samples * self.model.stride,
-                            self.model.stride))
-        jam.search = self._searcher.submit(self._search, start, windows, friction, onsets, elements,
+        jam.search = self._searcher.submit(self._search, *self._search_inputs(), elements,
                                            (jam.onset_step, jam.element))
         jam.search_due = self.members[0].step + round(self.settings.search_s / self.model.dt)
 
@@ -570,6 +588,18 @@ class Estimator:
                 break
             first = w.model_step
         return first
+
+    def _search_inputs(self) -> tuple[Snapshot, list[_Window], float, list[int]]:
+        """Copies of what a search reads: the replays' start, the windows since, the ensemble's
+        mean friction, the onsets to try (every sample from the start to the first departing
+        window's end)."""
+        jam = self._jam
+        assert jam is not None
+        windows = list(jam.windows)
+        onsets = list(range(jam.base_step, jam.first_step + self.samples * self.model.stride,
+                            self.model.stride))
+        return (jam.start[0], windows, float(np.exp(self._z[:, 0].mean())),
+                onsets)
 
     def _search(self, start: Snapshot, windows: list[_Window], friction: float, onsets: list[int],
                 elements: range, current: tuple[int, int]) -> tuple[int, int]:
@@ -624,6 +654,7 @@ class Estimator:
         return float(cost)
 
     def _snapshot_at(self, step: int) -> list[Snapshot]:
+        """The members' snapshots at ``step`` (a jam's replays' start: one is kept there)."""
         return next(snaps for snaps in self._snapshots if snaps[0].step == step)
 
     def _replay_jam(self) -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray]:
@@ -631,13 +662,13 @@ class Estimator:
         onset, run up to now again; the last window's predictions, tension and velocity."""
         jam = self._jam
         assert jam is not None
-        for member, snap in zip(self.members, self._snapshot_at(jam.base_step), strict=True):
+        for member, snap in zip(self.members, jam.start, strict=True):
             member.restore(snap)
             member.set_jam(jam.element, jam.onset_step, self.settings.jam_force_kN * 1e3)
         self._z[:, 0] = np.log([m.friction for m in self.members])
         # Up to the last window in one call per member (its output is not wanted), then the
         # last window as any other.
-        windows = [w for w in self._windows if w.model_step >= jam.base_step]
+        windows = jam.windows
         if len(windows) > 1:
             for member in self.members:
                 member.advance(self.samples * (len(windows) - 1))

@@ -13,14 +13,16 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from afc_studio.atomic import atomic_write_text
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.simulation import Simulation
 from afc_studio.monitor.alarms import AlarmEvent
 from afc_studio.monitor.estimator import Estimate, Estimator, EstimatorSettings
-from afc_studio.monitor.frames import Frame
+from afc_studio.monitor.frames import Frame, signal_unit
 from afc_studio.project.model import Jam, Project, Scenario, Surge
 
 # The transducers' noise (relative standard deviation per sample): power and current 1 %,
@@ -178,3 +180,14 @@ def false_alarms(monitor: list[AlarmEvent], truth: list[AlarmEvent], tolerance_s
         return state
 
     return [e for e in monitor if e.state == "raised" and not active(e.alarm, e.time_s)]
+
+
+def write_frames_csv(path: Path, frames: Iterable[Frame], signals: list[str],
+                     drives: tuple[str, ...]) -> Path:
+    """``frames`` as a measured CSV (``time [s]`` then each signal with its unit in the header:
+    what a logger writes and the replay reads), written atomically."""
+    header = ["time [s]", *(f"{s} [{signal_unit(s, drives)}]" for s in signals)]
+    lines = [",".join(header)]
+    lines += [",".join([f"{f.time_s:.4f}", *(f"{f.values[s]:.7g}" for s in signals)]) for f in frames]
+    atomic_write_text(path, "\n".join(lines) + "\n")
+    return path
