@@ -29,6 +29,7 @@ from afc_studio.qt.exports import Exports
 from afc_studio.qt.files import ProjectFiles
 from afc_studio.qt.guide import LanguageAndHelp
 from afc_studio.qt.menus import MainMenuBar
+from afc_studio.qt.monitor_page import MonitorPage
 from afc_studio.qt.navigator import StageNavigator
 from afc_studio.qt.session import DONE, NOT_STARTED, OUT_OF_DATE, RUNNING, Session
 from afc_studio.qt.stage1 import Stage1Page
@@ -92,8 +93,9 @@ class MainWindow(QMainWindow):
         self.stage2 = Stage2Page(self.session)
         self.stage3 = Stage3Page(self.session)
         self.study_page = StudyPage(self.session)
+        self.monitor_page = MonitorPage(self.session)
         self.pages = QStackedWidget()
-        for page in (self.stage1, self.stage2, self.stage3, self.study_page):
+        for page in (self.stage1, self.stage2, self.stage3, self.study_page, self.monitor_page):
             self.pages.addWidget(page)
         self.pages.currentChanged.connect(self._size_pages)
         self._size_pages(self.pages.currentIndex())
@@ -120,7 +122,8 @@ class MainWindow(QMainWindow):
         self.stage2.run_ended.connect(self._on_run_ended)
         self.stage3.scheme_requested.connect(self.tools.save_scheme)
         self.study_page.open_stage.connect(self.navigator.setCurrentRow)
-        self.study_page.study_ended.connect(self._on_study_ended)
+        self.study_page.study_ended.connect(self._on_page_ended)
+        self.monitor_page.monitor_ended.connect(self._on_page_ended)
         self.session.states_changed.connect(self.update_states)
         self.document.dirty_changed.connect(lambda _dirty: self.update_title())
         self.document.file_changed.connect(lambda _path: self.update_title())
@@ -133,7 +136,9 @@ class MainWindow(QMainWindow):
         scroll area then scrolls as far as that page needs, not as the largest page would."""
         for index in range(self.pages.count()):
             policy = QSizePolicy.Policy.Preferred if index == current else QSizePolicy.Policy.Ignored
-            self.pages.widget(index).setSizePolicy(policy, policy)
+            page = self.pages.widget(index)
+            assert page is not None  # every index below count() holds a page
+            page.setSizePolicy(policy, policy)
 
     def _drive_tab_index(self) -> int | None:
         """The drive shown inside stage 2's Drives tab (a layout of many drives), else None."""
@@ -157,25 +162,30 @@ class MainWindow(QMainWindow):
         scenario, tab = self.stage2.scenarios.current, self.stage2.tabs.currentIndex()
         drive = self._drive_tab_index()
         study = self.study_page.kept()
+        monitor = self.monitor_page.kept()
         self.session.release_views()
         self.tools.close_catalog_window()
         self._rebuild_calibrate()
         # Out of the window at once (findChild must not meet them), deleted when idle; the new
         # menu bar replaces and deletes the old menus.
-        self.takeCentralWidget().deleteLater()
+        central = self.takeCentralWidget()
+        assert central is not None  # the splitter _build_views set
+        central.deleteLater()
         self._build_views()
         self.stage2.scenarios.list.setCurrentRow(scenario)
         self.stage2.tabs.setCurrentIndex(tab)
         if drive is not None and (inner := self.stage2.findChild(QTabWidget, "driveTabs")) is not None:
             inner.setCurrentIndex(drive)
         self.study_page.restore(*study)
+        self.monitor_page.restore(monitor)
         self.navigator.setCurrentRow(max(row, 0))
         self.update_states()  # the studies' states came back with restore, after the views' first
         return True
 
     def update_states(self) -> None:
         failed = [check.name for check in self.stage1.failed_checks]
-        self.navigator.show_states([*self.stage_states(), self.study_page.state()], [failed],
+        self.navigator.show_states([*self.stage_states(), self.study_page.state(), self.monitor_page.state()],
+                                   [failed],
                                    self.stage3.failed_names())
         self.stage_states_changed.emit()
 
@@ -202,7 +212,7 @@ class MainWindow(QMainWindow):
             # After the other handlers of this run's end: the views are rebuilt.
             QTimer.singleShot(0, self.retranslate_ui)
 
-    def _on_study_ended(self, text: str) -> None:
+    def _on_page_ended(self, text: str) -> None:
         self.statusBar().showMessage(text, 8000)
 
     # -- reports (the window's signals and state of the report being written) -------------
@@ -273,6 +283,7 @@ class MainWindow(QMainWindow):
         self.controller.shutdown()
         self.session.close_runs()
         self.study_page.shutdown()
+        self.monitor_page.shutdown()
         self.close_calibrate()
         if self.engine_warmer is not None:
             self.engine_warmer.shutdown()

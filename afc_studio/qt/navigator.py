@@ -1,5 +1,5 @@
-"""The stage navigator: the three stages and the design studies, each with its state (mark,
-colour, explanation)."""
+"""The stage navigator: the three stages, the design studies and the monitor, each with its
+state (mark, colour, explanation)."""
 
 from __future__ import annotations
 
@@ -18,6 +18,7 @@ STAGES = (
     QT_TRANSLATE_NOOP("MainWindow", "Dynamic simulation"),
     QT_TRANSLATE_NOOP("MainWindow", "Result evaluation"),
     QT_TRANSLATE_NOOP("MainWindow", "Design studies"),
+    QT_TRANSLATE_NOOP("MainWindow", "Monitor"),
 )
 STATE_MARK = {NOT_STARTED: "○", DONE: "✔", OUT_OF_DATE: "⚠", RUNNING: "▶"}
 STATE_COLOUR = {NOT_STARTED: "#666666", DONE: "#1b5e20", OUT_OF_DATE: "#b26a00", RUNNING: "#0d47a1"}
@@ -30,8 +31,9 @@ STATE_TIP = {
 }
 
 
-def _tr(text: str) -> str:
-    return QCoreApplication.translate("MainWindow", text)
+def _tr(text: object) -> str:
+    """A text of this module (QT_TRANSLATE_NOOP's, typed ``object``) translated."""
+    return QCoreApplication.translate("MainWindow", str(text))
 
 
 class StageNavigator(QListWidget):

@@ -21,7 +21,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 SIZE = (1366, 768)
-PAGES = ("stage1", "stage2", "stage3", "studies")  # the navigator's rows, in order
+PAGES = ("stage1", "stage2", "stage3", "studies", "monitor")  # the navigator's rows, in order
 
 
 def main() -> None:

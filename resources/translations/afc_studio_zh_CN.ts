@@ -1046,6 +1046,10 @@
       <translation>设计研究</translation>
     </message>
     <message>
+      <source>Monitor</source>
+      <translation>在线监测</translation>
+    </message>
+    <message>
       <source>Not started yet</source>
       <translation>尚未开始</translation>
     </message>
@@ -1166,6 +1170,424 @@
     <message>
       <source>Model reference</source>
       <translation>模型说明</translation>
+    </message>
+  </context>
+  <context>
+    <name>MonitorPage</name>
+    <message>
+      <source>Result store (*.h5)</source>
+      <translation>结果存储 (*.h5)</translation>
+    </message>
+    <message>
+      <source>Recordings (*.csv *.xlsx *.h5);;All files (*)</source>
+      <translation>记录文件 (*.csv *.xlsx *.h5);;所有文件 (*)</translation>
+    </message>
+    <message>
+      <source>OPC UA mapping (*.toml)</source>
+      <translation>OPC UA 映射 (*.toml)</translation>
+    </message>
+    <message>
+      <source>Jam</source>
+      <translation>卡链</translation>
+    </message>
+    <message>
+      <source>Slack chain</source>
+      <translation>链条松弛</translation>
+    </message>
+    <message>
+      <source>Overload</source>
+      <translation>过载</translation>
+    </message>
+    <message>
+      <source>Load share</source>
+      <translation>功率分配</translation>
+    </message>
+    <message>
+      <source>Signal loss</source>
+      <translation>信号丢失</translation>
+    </message>
+    <message>
+      <source>raised</source>
+      <translation>触发</translation>
+    </message>
+    <message>
+      <source>cleared</source>
+      <translation>解除</translation>
+    </message>
+    <message>
+      <source>Time (s)</source>
+      <translation>时间 (s)</translation>
+    </message>
+    <message>
+      <source>Alarm</source>
+      <translation>报警</translation>
+    </message>
+    <message>
+      <source>State</source>
+      <translation>状态</translation>
+    </message>
+    <message>
+      <source>Message</source>
+      <translation>信息</translation>
+    </message>
+    <message>
+      <source>Value</source>
+      <translation>数值</translation>
+    </message>
+    <message>
+      <source>Choose a source and press Start.</source>
+      <translation>选择数据源，然后按“开始”。</translation>
+    </message>
+    <message>
+      <source>Choose the file</source>
+      <translation>选择文件</translation>
+    </message>
+    <message>
+      <source>Connect</source>
+      <translation>连接</translation>
+    </message>
+    <message>
+      <source>OPC UA server</source>
+      <translation>OPC UA 服务器</translation>
+    </message>
+    <message>
+      <source>Replay a recording</source>
+      <translation>回放记录</translation>
+    </message>
+    <message>
+      <source>Source</source>
+      <translation>数据源</translation>
+    </message>
+    <message>
+      <source>opc.tcp://host:4840 (empty: the mapping's)</source>
+      <translation>opc.tcp://主机:4840（留空：使用映射中的）</translation>
+    </message>
+    <message>
+      <source>mapping of nodes to signals (.toml)</source>
+      <translation>节点到信号的映射 (.toml)</translation>
+    </message>
+    <message>
+      <source>This installation has no OPC UA client yet: replay a recording.</source>
+      <translation>本安装尚无 OPC UA 客户端：请回放记录。</translation>
+    </message>
+    <message>
+      <source>Endpoint URL</source>
+      <translation>端点 URL</translation>
+    </message>
+    <message>
+      <source>Mapping file</source>
+      <translation>映射文件</translation>
+    </message>
+    <message>
+      <source>measured CSV, .xlsx or result store (.h5)</source>
+      <translation>实测 CSV、.xlsx 或结果存储 (.h5)</translation>
+    </message>
+    <message>
+      <source>as fast as it computes</source>
+      <translation>按计算速度尽快</translation>
+    </message>
+    <message>
+      <source>Replay at this many times real time (0: as fast as the estimator takes the samples)</source>
+      <translation>以实时的若干倍回放（0：估计器取样本有多快就多快）</translation>
+    </message>
+    <message>
+      <source>Recording</source>
+      <translation>记录</translation>
+    </message>
+    <message>
+      <source>Speed (× real time)</source>
+      <translation>速度（× 实时）</translation>
+    </message>
+    <message>
+      <source>The scenario the face runs as: its loading, tensioning and drive settings are the model's</source>
+      <translation>工作面按此工况运行：模型采用其装载、张紧和驱动设置</translation>
+    </message>
+    <message>
+      <source>Operating scenario</source>
+      <translation>运行工况</translation>
+    </message>
+    <message>
+      <source>Control volumes n of the model (even, {low}–{high}); fewer compute faster</source>
+      <translation>模型的控制体数 n（偶数，{low}–{high}）；越少计算越快</translation>
+    </message>
+    <message>
+      <source>Control volumes n</source>
+      <translation>控制体数 n</translation>
+    </message>
+    <message>
+      <source>Models run side by side, each with its own guess of friction and bulk ({low}–{high}); their spread is the band</source>
+      <translation>并行运行的模型数，各自对摩擦和物料量有不同的猜测（{low}–{high}）；其离散程度即为不确定带</translation>
+    </message>
+    <message>
+      <source>Ensemble members</source>
+      <translation>集合成员数</translation>
+    </message>
+    <message>
+      <source>Correct the model from the measurements</source>
+      <translation>用实测值校正模型</translation>
+    </message>
+    <message>
+      <source>On: the ensemble Kalman filter follows friction, bulk and a jam. Off: the open-loop model alone, one member</source>
+      <translation>开：集合卡尔曼滤波跟踪摩擦、物料量和卡链。关：仅开环模型，一个成员</translation>
+    </message>
+    <message>
+      <source>Estimator</source>
+      <translation>估计器</translation>
+    </message>
+    <message>
+      <source>Record to a result store</source>
+      <translation>记录到结果存储</translation>
+    </message>
+    <message>
+      <source>Measured and estimated signals, written as a run that stage 3 can evaluate</source>
+      <translation>实测与估计信号，写成第 3 阶段可评价的运行</translation>
+    </message>
+    <message>
+      <source>empty: a new file beside the project (.h5)</source>
+      <translation>留空：在项目旁新建文件 (.h5)</translation>
+    </message>
+    <message>
+      <source>Start</source>
+      <translation>开始</translation>
+    </message>
+    <message>
+      <source>Stop</source>
+      <translation>停止</translation>
+    </message>
+    <message>
+      <source>End the session; the recording is closed complete</source>
+      <translation>结束本次监测；记录完整关闭</translation>
+    </message>
+    <message>
+      <source>Alarms</source>
+      <translation>报警</translation>
+    </message>
+    <message>
+      <source>OPC UA mapping file</source>
+      <translation>OPC UA 映射文件</translation>
+    </message>
+    <message>
+      <source>Recording to replay</source>
+      <translation>要回放的记录</translation>
+    </message>
+    <message>
+      <source>Record to</source>
+      <translation>记录到</translation>
+    </message>
+    <message>
+      <source>an even whole number from {low} to {high}</source>
+      <translation>{low} 到 {high} 之间的偶数</translation>
+    </message>
+    <message>
+      <source>a whole number from {low} to {high}</source>
+      <translation>{low} 到 {high} 之间的整数</translation>
+    </message>
+    <message>
+      <source>{field} = {value}: not a whole number; allowed: {allowed}</source>
+      <translation>{field} = {value}：不是整数；允许：{allowed}</translation>
+    </message>
+    <message>
+      <source>{field} = {value}: out of range; allowed: {allowed}</source>
+      <translation>{field} = {value}：超出范围；允许：{allowed}</translation>
+    </message>
+    <message>
+      <source>{field}: choose a file</source>
+      <translation>{field}：请选择文件</translation>
+    </message>
+    <message>
+      <source>{field} = {value}: no such file</source>
+      <translation>{field} = {value}：文件不存在</translation>
+    </message>
+    <message>
+      <source>Endpoint URL = {value}: allowed: opc.tcp://host:port, or empty for the mapping's</source>
+      <translation>端点 URL = {value}：允许：opc.tcp://主机:端口，或留空使用映射中的</translation>
+    </message>
+    <message>
+      <source>Operating scenario: the project has none</source>
+      <translation>运行工况：项目中没有工况</translation>
+    </message>
+    <message>
+      <source>Recording file = {value}: allowed: a file name ending in .h5</source>
+      <translation>记录文件 = {value}：允许：以 .h5 结尾的文件名</translation>
+    </message>
+    <message>
+      <source>Recording file = {value}: its folder does not exist</source>
+      <translation>记录文件 = {value}：其文件夹不存在</translation>
+    </message>
+    <message>
+      <source>Recording file = {value}: {problem}</source>
+      <translation>记录文件 = {value}：{problem}</translation>
+    </message>
+    <message>
+      <source>Starting: reading the source and building {members} models of {n} volumes…</source>
+      <translation>正在启动：读取数据源并建立 {members} 个 {n} 控制体的模型…</translation>
+    </message>
+    <message>
+      <source>Stopping…</source>
+      <translation>正在停止…</translation>
+    </message>
+    <message>
+      <source>Friction factor —  ·  bulk on the chain —  ·  jam: none</source>
+      <translation>摩擦系数倍数 —  ·  链上物料 —  ·  卡链：无</translation>
+    </message>
+    <message>
+      <source>none</source>
+      <translation>无</translation>
+    </message>
+    <message>
+      <source>at {place} m along the loop from the head, since {since} s</source>
+      <translation>自机头沿链环 {place} m 处，始于 {since} s</translation>
+    </message>
+    <message>
+      <source>Friction factor &lt;b&gt;{friction}&lt;/b&gt; ± {friction_sd}  ·  bulk on the chain &lt;b&gt;{bulk} t&lt;/b&gt; ± {bulk_sd} %  ·  jam: {jam}</source>
+      <translation>摩擦系数倍数 &lt;b&gt;{friction}&lt;/b&gt; ± {friction_sd}  ·  链上物料 &lt;b&gt;{bulk} t&lt;/b&gt; ± {bulk_sd} %  ·  卡链：{jam}</translation>
+    </message>
+    <message>
+      <source>Replaying {file} ({speed})</source>
+      <translation>正在回放 {file}（{speed}）</translation>
+    </message>
+    <message>
+      <source>Connecting to {endpoint}</source>
+      <translation>正在连接 {endpoint}</translation>
+    </message>
+    <message>
+      <source>Connected to {endpoint}</source>
+      <translation>已连接 {endpoint}</translation>
+    </message>
+    <message>
+      <source>Reconnecting to {endpoint}</source>
+      <translation>正在重新连接 {endpoint}</translation>
+    </message>
+    <message>
+      <source>Disconnected from {endpoint}</source>
+      <translation>已断开 {endpoint}</translation>
+    </message>
+    <message>
+      <source>the mapping's server</source>
+      <translation>映射中的服务器</translation>
+    </message>
+    <message>
+      <source>{frames} frames · {gaps} gaps · latency {latency} ms · CPU {cpu} % of a core</source>
+      <translation>{frames} 帧 · {gaps} 次中断 · 延迟 {latency} ms · CPU 占单核 {cpu} %</translation>
+    </message>
+    <message>
+      <source>{alarm} cleared</source>
+      <translation>{alarm}已解除</translation>
+    </message>
+    <message>
+      <source>Jam {place} m along the loop from the head</source>
+      <translation>卡链：自机头沿链环 {place} m 处</translation>
+    </message>
+    <message>
+      <source>Slack chain at the tail sprocket: {value} kN (minimum {limit} kN)</source>
+      <translation>机尾链轮处链条松弛：{value} kN（最小 {limit} kN）</translation>
+    </message>
+    <message>
+      <source>Tension {value} kN above the allowed {limit} kN</source>
+      <translation>张力 {value} kN 超过允许的 {limit} kN</translation>
+    </message>
+    <message>
+      <source>Head share of the power {value} % against {expected} %</source>
+      <translation>机头功率份额 {value} %，应为 {expected} %</translation>
+    </message>
+    <message>
+      <source>No data for {seconds} s: {reason}</source>
+      <translation>{seconds} s 无数据：{reason}</translation>
+    </message>
+    <message>
+      <source>No valid value of {signals}</source>
+      <translation>{signals} 无有效值</translation>
+    </message>
+    <message>
+      <source>Stopped before the session started.</source>
+      <translation>监测开始前已停止。</translation>
+    </message>
+    <message>
+      <source>Stopped</source>
+      <translation>已停止</translation>
+    </message>
+    <message>
+      <source>Finished: the source ended</source>
+      <translation>已完成：数据源结束</translation>
+    </message>
+    <message>
+      <source>Stopped (the source did not answer and was cancelled)</source>
+      <translation>已停止（数据源无响应，已取消）</translation>
+    </message>
+    <message>
+      <source>The monitor stopped: {message}</source>
+      <translation>监测已停止：{message}</translation>
+    </message>
+    <message>
+      <source>. Recorded {samples} samples to {file}</source>
+      <translation>。已记录 {samples} 个样本到 {file}</translation>
+    </message>
+  </context>
+  <context>
+    <name>MonitorPlots</name>
+    <message>
+      <source>head sprocket</source>
+      <translation>机头链轮</translation>
+    </message>
+    <message>
+      <source>upper run, middle</source>
+      <translation>上链中部</translation>
+    </message>
+    <message>
+      <source>tail sprocket</source>
+      <translation>机尾链轮</translation>
+    </message>
+    <message>
+      <source>return run, middle</source>
+      <translation>回空段中部</translation>
+    </message>
+    <message>
+      <source>Motor power: measured and model</source>
+      <translation>电动机功率：实测与模型</translation>
+    </message>
+    <message>
+      <source>Power</source>
+      <translation>功率</translation>
+    </message>
+    <message>
+      <source>Sprocket speed: measured and model</source>
+      <translation>链轮转速：实测与模型</translation>
+    </message>
+    <message>
+      <source>Speed</source>
+      <translation>转速</translation>
+    </message>
+    <message>
+      <source>Estimated chain tension (band: ±2 sd)</source>
+      <translation>估计的链条张力（带：±2 倍标准差）</translation>
+    </message>
+    <message>
+      <source>Tension</source>
+      <translation>张力</translation>
+    </message>
+    <message>
+      <source>Tension along the loop now (band: ±2 sd)</source>
+      <translation>当前沿链环的张力（带：±2 倍标准差）</translation>
+    </message>
+    <message>
+      <source>Place along the loop from the head</source>
+      <translation>自机头起沿链环的位置</translation>
+    </message>
+    <message>
+      <source>estimated tension</source>
+      <translation>估计张力</translation>
+    </message>
+    <message>
+      <source>jam</source>
+      <translation>卡链</translation>
+    </message>
+    <message>
+      <source>{drive} measured</source>
+      <translation>{drive}实测</translation>
+    </message>
+    <message>
+      <source>{drive} model</source>
+      <translation>{drive}模型</translation>
     </message>
   </context>
   <context>

@@ -11,7 +11,7 @@ from afc_studio.qt import preferences
 
 # 1366×768 less a window frame and a taskbar.
 ROOM_W, ROOM_H = 1340, 700
-PAGES = ("stage 1", "stage 2", "stage 3", "studies")  # the navigator's rows
+PAGES = ("stage 1", "stage 2", "stage 3", "studies", "monitor")  # the navigator's rows
 
 
 @pytest.fixture(params=[preferences.ENGLISH, preferences.CHINESE])

@@ -60,7 +60,8 @@ def test_the_compiled_translation_loads_and_holds_the_stage_names() -> None:
 def test_switching_language_relabels_navigator_menus_and_pages(make_window) -> None:
     window = make_window()
     assert stage_names(window) == [
-        "1  Preliminary design", "2  Dynamic simulation", "3  Result evaluation", "4  Design studies"
+        "1  Preliminary design", "2  Dynamic simulation", "3  Result evaluation", "4  Design studies",
+        "5  Monitor",
     ]
     assert "&File" in menu_titles(window) and "Conveyor" in group_titles(window.stage1)
     window.document.set_value(("conveyor", "conveying_length_m"), 250.0, "conveying length")
@@ -70,7 +71,7 @@ def test_switching_language_relabels_navigator_menus_and_pages(make_window) -> N
 
     window.guide.change_language(preferences.CHINESE)
 
-    assert stage_names(window) == ["1  初步设计", "2  动态仿真", "3  结果评价", "4  设计研究"]
+    assert stage_names(window) == ["1  初步设计", "2  动态仿真", "3  结果评价", "4  设计研究", "5  在线监测"]
     # Where the user was: the stage, the scenario and the parameter tab.
     assert window.navigator.currentRow() == 1 and window.pages.currentWidget() is window.stage2
     assert window.stage2.scenarios.current == 2 and window.stage2.tabs.currentIndex() == 1
