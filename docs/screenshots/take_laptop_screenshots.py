@@ -4,11 +4,13 @@ docs/screenshots/laptop-<page>-<language>.png.
     QT_QPA_PLATFORM=offscreen python docs/screenshots/take_laptop_screenshots.py
 
 The window opens the example project as a user's first start does (no runs yet), is resized
-to 1366×768 and shows each stage, the Studies page and the Calibrate page (a window of its
-own, at the same size); then the main dialogs at the size they open with (the catalog, the
-reference conveyor, the measured-file import, the preferences and the project's properties),
-each checked to fit the screen; each is saved with ``QWidget.grab()``. The settings live in a
-temporary folder, so the user's stored language is not touched.
+to 1366×768 and shows each stage, the Studies page, the Monitor page (after replaying a short
+recording of the example's jam, so that its plots and alarm list show what a session looks
+like) and the Calibrate page (a window of its own, at the same size); then the main dialogs
+at the size they open with (the catalog, the reference conveyor, the measured-file import,
+the preferences and the project's properties), each checked to fit the screen; each is saved
+with ``QWidget.grab()``. The settings live in a temporary folder, so the user's stored language
+is not touched.
 """
 
 from __future__ import annotations
@@ -45,6 +47,8 @@ def main() -> None:
         for row, page in enumerate(PAGES):
             window.navigator.setCurrentRow(row)
             QApplication.processEvents()
+            if page == "monitor":
+                _replay_a_jam(window)
             shots.append((page, window.grab()))
         calibrate = window.show_calibrate()
         calibrate.resize(*SIZE)
@@ -62,6 +66,42 @@ def main() -> None:
         window.close()
         window.deleteLater()
     preferences.install_language(preferences.ENGLISH)
+
+
+def _replay_a_jam(window: object) -> None:
+    """The Monitor page after a replay, unpaced, of 24 s of the example's jam with couplers
+    (the jam at 20 s) at n = 20: a CSV of its drive signals with the transducers' noise."""
+    import time
+
+    from PySide6.QtWidgets import QApplication
+
+    from afc_studio.engine.simulation import Simulation
+    from afc_studio.monitor.experiment import measured_signals, noisy_frames
+
+    project = window.document.project  # type: ignore[attr-defined]
+    scenario = project.scenario("jam-with-couplers")
+    jam = scenario.jam.model_copy(update={"time_s": 20.0})
+    scenario = scenario.model_copy(update={"duration_s": 24.0, "jam": jam})
+    face = project.model_copy(update={"scenarios": [scenario]})
+    result = Simulation(face, scenario.name, 20).run_to_end()
+    signals = measured_signals(result, project.drive_names)
+    units = {name: result.units[name] for name in signals}
+    recording = Path(tempfile.mkdtemp()) / "face-jam.csv"
+    with recording.open("w", encoding="utf-8") as out:
+        out.write(",".join(["time [s]", *(f"{n} [{units[n]}]" for n in signals)]) + "\n")
+        for frame in noisy_frames(result, signals):
+            out.write(",".join([f"{frame.time_s:.2f}", *(f"{frame.values[n]:.4f}" for n in signals)]) + "\n")
+    page = window.monitor_page  # type: ignore[attr-defined]
+    page.replay_file.setText(str(recording))
+    page.speed.setValue(0.0)
+    page.elements.setText("20")
+    page.members.setText("8")
+    if not page.start():
+        raise SystemExit(f"the Monitor page did not start: {page.message.text()}")
+    while page.running:
+        QApplication.processEvents()
+        time.sleep(0.01)
+    QApplication.processEvents()
 
 
 def _dialogs(window: object) -> list[tuple[str, object]]:
