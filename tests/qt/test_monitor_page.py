@@ -24,17 +24,22 @@ JAM_S = 10.0
 
 
 class FrameSource:
-    """Frames handed over as a source yields them, ``pause_s`` apart (s of wall time)."""
+    """Frames handed over as a source yields them, ``pause_s`` apart (s of wall time), at real
+    time (10 ms apart) from stream time ``slow_from_s`` on: the session is still running when
+    the test looks at what came before."""
 
-    def __init__(self, frames: list[Frame | Gap], pause_s: float = 0.0) -> None:
-        self.items, self.pause_s = frames, pause_s
+    def __init__(self, frames: list[Frame | Gap], pause_s: float = 0.0,
+                 slow_from_s: float = float("inf")) -> None:
+        self.items, self.pause_s, self.slow_from_s = frames, pause_s, slow_from_s
         self.closed = False
 
     async def frames(self) -> AsyncIterator[Frame | Gap]:
         for k, item in enumerate(self.items):
             if self.closed:
                 return
-            if self.pause_s:
+            if isinstance(item, Frame) and item.time_s >= self.slow_from_s:
+                await asyncio.sleep(0.01)
+            elif self.pause_s:
                 await asyncio.sleep(self.pause_s)
             elif k % 50 == 0:
                 await asyncio.sleep(0)
@@ -83,7 +88,7 @@ def test_the_page_monitors_a_jam_and_records_it(make_window, jam_project, jam_fr
 
     def factory(choice: SourceChoice, project: Project) -> FrameSource:
         chosen.append(choice)
-        return FrameSource(jam_frames, pause_s=0.004)  # 2.5 times real time at 100 Hz
+        return FrameSource(jam_frames, pause_s=0.002, slow_from_s=JAM_S)  # 5× real time, then 1×
 
     page.source_factory = factory
     record = tmp_path / "watch.h5"
@@ -207,3 +212,29 @@ def test_a_source_that_cannot_be_made_is_reported(make_window, jam_project, tmp_
     assert page.status.text().startswith("The monitor stopped: ")
     assert "no column names a signal" in page.status.text()
     assert page.start_button.isEnabled()
+
+
+def test_a_session_goes_on_across_a_language_switch(make_window, jam_project, jam_frames, tmp_path,
+                                                    qtbot) -> None:
+    from afc_studio.qt import preferences
+
+    window, page = monitor_page(make_window, jam_project, tmp_path)
+    page.source_factory = lambda choice, project: FrameSource(jam_frames, pause_s=0.002, slow_from_s=JAM_S)
+    assert page.start()
+    qtbot.waitUntil(lambda: "jam" in page.active_alarms, timeout=60_000)
+    shown = page.history.windows
+    try:
+        window.guide.change_language(preferences.CHINESE)
+        rebuilt = window.monitor_page
+        assert rebuilt is not page and rebuilt.running
+        assert rebuilt.stop_button.text() == "停止" and rebuilt.elements.text() == "20"
+        assert window.navigator.item(4).text().splitlines()[0] == "5  在线监测"
+        # The alarms so far, in Chinese, the jam still highlighted; the plots go on filling.
+        assert rebuilt.active_alarms == page.active_alarms
+        assert any(rebuilt.alarms.item(r, 1).text() == "卡链" for r in range(rebuilt.alarms.rowCount()))
+        qtbot.waitUntil(lambda: rebuilt.history.windows > shown + 5, timeout=30_000)
+        rebuilt.stop()
+        qtbot.waitUntil(lambda: not rebuilt.running, timeout=20_000)
+        assert rebuilt.status.text().startswith("已停止")
+    finally:
+        preferences.install_language(preferences.ENGLISH)
