@@ -124,6 +124,7 @@ class MainWindow(QMainWindow):
         self.study_page.open_stage.connect(self.navigator.setCurrentRow)
         self.study_page.study_ended.connect(self._on_page_ended)
         self.monitor_page.monitor_ended.connect(self._on_page_ended)
+        self.monitor_page.open_stage.connect(self.navigator.setCurrentRow)
         self.session.states_changed.connect(self.update_states)
         self.document.dirty_changed.connect(lambda _dirty: self.update_title())
         self.document.file_changed.connect(lambda _path: self.update_title())

@@ -104,6 +104,7 @@ class MonitorHistory:
         self.profile: tuple[np.ndarray, np.ndarray] | None = None  # tension, sd along the loop (kN)
         self.factors: dict[str, float] = {}
         self.factor_sd: dict[str, float] = {}
+        self.jam = False  # the estimator holds a jam (its place may not be found yet)
         self.jam_place_m: float | None = None
         self.jam_since_s: float | None = None
         self.windows = 0
@@ -139,7 +140,7 @@ class MonitorHistory:
         last = estimates[-1]
         self.profile = (last.tension_kN[-1].copy(), last.tension_sd_kN[-1].copy())
         self.factors, self.factor_sd = dict(last.factors), dict(last.factor_sd)
-        self.jam_place_m, self.jam_since_s = last.jam_place_m, last.jam_since_s
+        self.jam, self.jam_place_m, self.jam_since_s = last.jam, last.jam_place_m, last.jam_since_s
         self.windows += len(updates)
 
     def series(self, key: str) -> tuple[np.ndarray, np.ndarray]:

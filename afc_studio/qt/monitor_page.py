@@ -56,7 +56,7 @@ from afc_studio.project.model import Project
 from afc_studio.qt.forms import INVALID_STYLE
 from afc_studio.qt.monitor_live import REFRESH_MS, LiveMonitor, MonitorHistory, monitor_task
 from afc_studio.qt.monitor_plots import MonitorPlots
-from afc_studio.qt.monitor_sources import OPCUA, REPLAY, SourceChoice, make_source, opcua_available
+from afc_studio.qt.monitor_sources import OPCUA, REPLAY, SourceChoice, make_source
 from afc_studio.qt.session import DONE, NOT_STARTED, RUNNING, Session
 from afc_studio.qt.tasks import TaskRunner
 
@@ -119,6 +119,7 @@ class MonitorKept:
     history: MonitorHistory | None
     events: list[AlarmEvent]
     ended: bool
+    recording: Path | None
 
 
 def operating_scenario(project: Project) -> str | None:
@@ -140,10 +141,12 @@ class MonitorPage(QWidget):
     """The Monitor page of the session's project.
 
     Signals: ``monitor_ended(str)`` the status text when a session ends (stopped, finished
-    or failed); ``recording_written(str)`` the path of a complete recording."""
+    or failed); ``recording_written(str)`` the path of a complete recording; ``open_stage(int)``
+    show that stage (0-based): stage 3 once it opens the recording."""
 
     monitor_ended = Signal(str)
     recording_written = Signal(str)
+    open_stage = Signal(int)
 
     def __init__(self, session: Session, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -158,6 +161,7 @@ class MonitorPage(QWidget):
         self.events: list[AlarmEvent] = []  # every alarm event of the session shown
         self._active_rows: dict[str, int] = {}  # alarm → the table row that raised it
         self._ended = False  # a session ran and ended (the navigator's "done")
+        self.recording: Path | None = None  # the last session's complete recording
         self.plots = MonitorPlots()
         self.plots.set_drives(tuple(self.document.project.drive_names))
         self._timer = QTimer(self)
@@ -188,6 +192,12 @@ class MonitorPage(QWidget):
         self.status = QLabel(self.tr("Choose a source and press Start."))
         self.status.setObjectName("monitorStatus")
         self.status.setWordWrap(True)
+        self.open_button = QPushButton(self.tr("Open the recording in stage 3"))
+        self.open_button.setObjectName("monitorOpenRecording")
+        self.open_button.setToolTip(self.tr("Evaluate the recording as a run: its checks, fatigue "
+                                            "and tension surface"))
+        self.open_button.clicked.connect(self.open_recording)
+        self.open_button.hide()
         self.readouts = QLabel()
         self.readouts.setObjectName("monitorReadouts")
         self.readouts.setWordWrap(True)
@@ -207,7 +217,10 @@ class MonitorPage(QWidget):
         right = QWidget()
         side = QVBoxLayout(right)
         side.setContentsMargins(4, 4, 4, 4)
-        side.addWidget(self.status)
+        status_row = QHBoxLayout()
+        status_row.addWidget(self.status, 1)
+        status_row.addWidget(self.open_button)
+        side.addLayout(status_row)
         side.addWidget(self.readouts)
         side.addWidget(results, 1)
 
@@ -251,15 +264,11 @@ class MonitorPage(QWidget):
         self.mapping = QLineEdit()
         self.mapping.setObjectName("monitorMapping")
         self.mapping.setPlaceholderText(self.tr("mapping of nodes to signals (.toml)"))
-        self.opcua_note = QLabel(self.tr("This installation has no OPC UA client yet: replay a recording."))
-        self.opcua_note.setWordWrap(True)
-        self.opcua_note.setStyleSheet("color: #b26a00;")
         self.opcua_widgets = QWidget()
         opcua = QFormLayout(self.opcua_widgets)
         opcua.setContentsMargins(0, 0, 0, 0)
         opcua.addRow(self.tr("Endpoint URL"), self.endpoint)
         opcua.addRow(self.tr("Mapping file"), self._file_row(self.mapping, self._pick_mapping))
-        opcua.addRow(self.opcua_note)
         form.addRow(self.opcua_widgets)
 
         self.replay_file = QLineEdit()
@@ -384,7 +393,6 @@ class MonitorPage(QWidget):
         opcua = self.kind.currentData() == OPCUA
         self.opcua_widgets.setVisible(opcua)
         self.replay_widgets.setVisible(not opcua)
-        self.opcua_note.setVisible(opcua and not opcua_available())
 
     def _fill_scenarios(self) -> None:
         project = self.document.project
@@ -522,6 +530,8 @@ class MonitorPage(QWidget):
         self.live, self.inputs = live, inputs
         self.history = MonitorHistory(places(inputs.elements))
         self.events, self._active_rows = [], {}
+        self.recording = None
+        self.open_button.hide()
         self.alarms.setRowCount(0)
         self.plots.set_drives(tuple(project.drive_names))
         self.plots.clear()
@@ -575,16 +585,20 @@ class MonitorPage(QWidget):
             self.readouts.setText(self.tr("Friction factor —  ·  bulk on the chain —  ·  jam: none"))
             return
         f, sd = history.factors, history.factor_sd
-        jam = (self.tr("none") if history.jam_place_m is None else
-               self.tr("at {place} m along the loop from the head, since {since} s").format(
-                   place=f"{history.jam_place_m:.0f}",
-                   since=f"{history.jam_since_s:.2f}" if history.jam_since_s is not None else "?"))
+        if not history.jam:
+            jam = self.tr("none")
+        elif history.jam_place_m is None:
+            jam = self.tr("detected, finding its place…")
+        else:
+            jam = self.tr("at {place} m along the loop from the head, since {since} s").format(
+                place=f"{history.jam_place_m:.0f}",
+                since=f"{history.jam_since_s:.2f}" if history.jam_since_s is not None else "?")
         text = self.tr("Friction factor <b>{friction}</b> ± {friction_sd}  ·  bulk on the chain "
                        "<b>{bulk} t</b> ± {bulk_sd} %  ·  jam: {jam}").format(
             friction=f"{f.get('friction', math.nan):.3f}",
             friction_sd=f"{f.get('friction', math.nan) * sd.get('friction', math.nan):.3f}",
             bulk=f"{f.get('bulk_t', math.nan):.2f}", bulk_sd=f"{100 * sd.get('bulk_t', math.nan):.1f}",
-            jam=f"<b style='color:#c62828'>{jam}</b>" if history.jam_place_m is not None else jam)
+            jam=f"<b style='color:#c62828'>{jam}</b>" if history.jam else jam)
         self.readouts.setText(text)
 
     def _source_text(self) -> str:
@@ -632,7 +646,8 @@ class MonitorPage(QWidget):
         value, threshold = event.value, event.threshold
         if event.alarm == "jam":
             return (self.tr("Jam {place} m along the loop from the head").format(place=f"{value:.0f}")
-                    if value is not None else name)
+                    if value is not None else self.tr("Jam: the drives stall against the model; "
+                                                      "its place is being found"))
         if event.alarm == "slack" and value is not None and threshold is not None:
             return self.tr("Slack chain at the tail sprocket: {value} kN (minimum {limit} kN)").format(
                 value=f"{value:.0f}", limit=f"{threshold:g}")
@@ -717,6 +732,8 @@ class MonitorPage(QWidget):
         recorder = session.recorder
         if recorder is None or not recorder.path.is_file():
             return ""
+        self.recording = recorder.path
+        self.open_button.show()
         self.recording_written.emit(str(recorder.path))
         return self.tr(". Recorded {samples} samples to {file}").format(
             samples=recorder.samples, file=str(recorder.path))
@@ -728,6 +745,14 @@ class MonitorPage(QWidget):
         self._update_buttons()
         self.session.states_changed.emit()
         self.monitor_ended.emit(text)
+
+    def open_recording(self) -> None:
+        """The last session's recording as a run in stage 3 (checked and evaluated off the GUI
+        thread by the session, like File ▸ Open Recording)."""
+        if self.recording is None:
+            return
+        self.session.open_stored(self.recording)
+        self.open_stage.emit(2)
 
     # -- a language switch ------------------------------------------------------------------------
     def kept(self) -> MonitorKept:
@@ -744,7 +769,8 @@ class MonitorPage(QWidget):
             for signal in (self.runner.finished, self.runner.failed, self.runner.cancelled):
                 signal.disconnect()
             runner, self.runner = self.runner, TaskRunner("monitor", self)
-        return MonitorKept(fields, runner, self.live, self.inputs, self.history, self.events, self._ended)
+        return MonitorKept(fields, runner, self.live, self.inputs, self.history, self.events, self._ended,
+                           self.recording)
 
     def restore(self, kept: MonitorKept) -> None:
         f = kept.fields
@@ -761,6 +787,8 @@ class MonitorPage(QWidget):
         self.record.setChecked(f["record"])
         self.record_path.setText(f["record_path"])
         self.live, self.inputs, self.history, self._ended = kept.live, kept.inputs, kept.history, kept.ended
+        self.recording = kept.recording
+        self.open_button.setVisible(self.recording is not None and kept.runner is None)
         self._add_events(kept.events)
         if kept.runner is not None:
             self.runner.deleteLater()

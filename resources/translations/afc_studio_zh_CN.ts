@@ -1251,6 +1251,14 @@
       <translation>选择数据源，然后按“开始”。</translation>
     </message>
     <message>
+      <source>Open the recording in stage 3</source>
+      <translation>在第 3 阶段打开记录</translation>
+    </message>
+    <message>
+      <source>Evaluate the recording as a run: its checks, fatigue and tension surface</source>
+      <translation>将记录作为一次运行评价：校核、疲劳和张力曲面</translation>
+    </message>
+    <message>
       <source>Choose the file</source>
       <translation>选择文件</translation>
     </message>
@@ -1277,10 +1285,6 @@
     <message>
       <source>mapping of nodes to signals (.toml)</source>
       <translation>节点到信号的映射 (.toml)</translation>
-    </message>
-    <message>
-      <source>This installation has no OPC UA client yet: replay a recording.</source>
-      <translation>本安装尚无 OPC UA 客户端：请回放记录。</translation>
     </message>
     <message>
       <source>Endpoint URL</source>
@@ -1447,6 +1451,10 @@
       <translation>无</translation>
     </message>
     <message>
+      <source>detected, finding its place…</source>
+      <translation>已检测到，正在确定位置…</translation>
+    </message>
+    <message>
       <source>at {place} m along the loop from the head, since {since} s</source>
       <translation>自机头沿链环 {place} m 处，始于 {since} s</translation>
     </message>
@@ -1489,6 +1497,10 @@
     <message>
       <source>Jam {place} m along the loop from the head</source>
       <translation>卡链：自机头沿链环 {place} m 处</translation>
+    </message>
+    <message>
+      <source>Jam: the drives stall against the model; its place is being found</source>
+      <translation>卡链：驱动相对模型失速；正在确定卡链位置</translation>
     </message>
     <message>
       <source>Slack chain at the tail sprocket: {value} kN (minimum {limit} kN)</source>

@@ -113,12 +113,13 @@ def test_the_page_monitors_a_jam_and_records_it(make_window, jam_project, jam_fr
     assert page.running, "the stream goes on after the jam: Stop ends it"
     row = next(r for r in range(page.alarms.rowCount()) if page.alarms.item(r, 1).text() == "Jam")
     assert page.alarms.item(row, 2).text() == "raised"
-    assert "m along the loop from the head" in page.alarms.item(row, 3).text()
-    assert page.alarms.item(row, 4).text().endswith(" m")
+    assert page.alarms.item(row, 3).text().startswith("Jam")
     assert page.alarms.item(row, 0).background().color().name() == "#fdecea"
     time_s = float(page.alarms.item(row, 0).text())
     assert JAM_S < time_s < JAM_S + 2.0
-    assert "m along the loop from the head, since" in page.readouts.text()
+    # The place follows (the search runs beside the stream): in the readouts and on the profile.
+    qtbot.waitUntil(lambda: "m along the loop from the head, since" in page.readouts.text(),
+                    timeout=30_000)
     assert page.plots.jam_line.isVisible()
 
     page.stop_button.click()
@@ -134,6 +135,14 @@ def test_the_page_monitors_a_jam_and_records_it(make_window, jam_project, jam_fr
         assert stored.time[-1] > JAM_S
     finally:
         stored.close()
+    # The recording is offered to stage 3, which evaluates it as a run.
+    assert page.open_button.isVisible() and page.recording == record
+    page.open_button.click()
+    assert window.pages.currentWidget() is window.stage3
+    qtbot.waitUntil(lambda: any(name.startswith("recorded:") for name in window.session.runs),
+                    timeout=60_000)
+    run = window.session.current_run
+    assert run is not None and run.result.meta["source"] == "monitor recording"
 
 
 def test_closing_the_window_stops_the_session_and_keeps_the_recording(

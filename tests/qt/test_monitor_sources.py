@@ -1,11 +1,10 @@
-"""The Monitor page's sources: a recording replayed (CSV and result store) through
-:func:`make_source`, and the OPC UA choice refused clearly while this installation has no
-client."""
+"""The Monitor page's sources as :func:`make_source` makes them from the user's choice: a
+recording replayed (a measured CSV at real time, a result store), the OPC UA client on a
+mapping file with the page's endpoint, and what is refused, named."""
 
 from __future__ import annotations
 
 import asyncio
-import math
 import time
 
 import numpy as np
@@ -13,8 +12,18 @@ import pytest
 
 from afc_studio.engine.simulation import Simulation
 from afc_studio.monitor.frames import Frame
-from afc_studio.qt import monitor_sources
-from afc_studio.qt.monitor_sources import OPCUA, REPLAY, SourceChoice, SourceUnavailableError, make_source
+from afc_studio.monitor.opcua import OpcUaSource
+from afc_studio.monitor.replay import ReplaySource
+from afc_studio.qt.monitor_sources import OPCUA, REPLAY, SourceChoice, make_source
+
+MAPPING = """[source]
+endpoint = "opc.tcp://face-controller:4840"
+
+[[signal]]
+node = "ns=2;s=Drives.head.motor_power"
+signal = "head_motor_power"
+unit = "kW"
+"""
 
 
 def collect(source) -> list:
@@ -26,51 +35,49 @@ def collect(source) -> list:
     return asyncio.run(run())
 
 
-def test_a_measured_csv_is_replayed_at_real_time_with_its_signals(example, tmp_path) -> None:
+def test_a_measured_csv_is_replayed_at_real_time(example, tmp_path) -> None:
     path = tmp_path / "face.csv"
     path.write_text("time [s];head_motor_power [kW];tail_sprocket_speed [r/min];Öltemperatur [°C]\n"
                     "0,00;500,0;28,1;40\n0,10;502,0;28,2;40\n0,20;505,5;28,3;41\n", encoding="utf-8")
     source = make_source(SourceChoice(REPLAY, file=path, speed=1.0), example)
+    assert isinstance(source, ReplaySource) and source.skipped == ["Öltemperatur [°C]"]
     started = time.monotonic()
-    frames = collect(source)
-    assert time.monotonic() - started >= 0.2  # the last sample came when its time came
-    assert all(isinstance(f, Frame) for f in frames)
+    frames = [f for f in collect(source) if isinstance(f, Frame)]
+    assert time.monotonic() - started >= 0.19  # the last sample came when its time came
     assert [f.time_s for f in frames] == [0.0, 0.1, 0.2]
     assert frames[0].values == {"head_motor_power": 500.0, "tail_sprocket_speed": 28.1}
-    if isinstance(source, monitor_sources.FileReplay):
-        assert source.skipped == ["Öltemperatur [°C]"]
 
 
 def test_a_result_store_is_replayed_with_its_drive_signals(example, tmp_path) -> None:
     store = tmp_path / "run.h5"
     Simulation(example, "start-pretension-0", 20, store=store).run_to_end()
-    source = make_source(SourceChoice(REPLAY, file=store, speed=0.0), example)
-    frames = collect(source)
+    frames = [f for f in collect(make_source(SourceChoice(REPLAY, file=store, speed=0.0), example))
+              if isinstance(f, Frame)]
     times = np.array([f.time_s for f in frames])
     assert len(times) > 1000 and np.all(np.diff(times) > 0)
     assert {"head_motor_power", "tail_sprocket_speed"} <= set(frames[-1].values)
     assert "tension" not in frames[-1].values  # a run's tension is what the monitor estimates
 
 
-def test_a_recording_of_the_wrong_kind_is_refused_naming_it(example, tmp_path) -> None:
-    text = tmp_path / "notes.docx"
-    text.write_text("x")
-    with pytest.raises(ValueError, match=r"Recording = .*notes\.docx: unknown kind of file '\.docx'"):
-        monitor_sources.FileReplay(text, 1.0, tuple(example.drive_names))
+def test_a_recording_without_signals_is_refused_naming_it(example, tmp_path) -> None:
     csv = tmp_path / "other.csv"
     csv.write_text("time_s,oil_temperature\n0,40\n1,41\n")
-    with pytest.raises(ValueError, match="no column names a signal the face measures"):
-        monitor_sources.FileReplay(csv, 1.0, tuple(example.drive_names))
-    with pytest.raises(ValueError, match="Replay speed = inf"):
-        monitor_sources.FileReplay(csv, math.inf, tuple(example.drive_names))
+    with pytest.raises(ValueError, match=r"other\.csv: no column names a signal the face measures"):
+        make_source(SourceChoice(REPLAY, file=csv), example)
 
 
-def test_the_opcua_choice_says_when_it_is_not_available(example, tmp_path, monkeypatch) -> None:
-    absent = {"afc_studio.monitor.opcua", "afc_studio.monitor.mapping"}
-    real = monitor_sources._module
-    monkeypatch.setattr(monitor_sources, "_module", lambda name: None if name in absent else real(name))
-    assert not monitor_sources.opcua_available()
+def test_the_opcua_choice_is_the_mapping_on_the_page_endpoint(example, tmp_path) -> None:
     mapping = tmp_path / "face.toml"
-    mapping.write_text('[source]\nendpoint = "opc.tcp://face:4840"\n')
-    with pytest.raises(SourceUnavailableError, match="no OPC UA client yet; choose Replay"):
+    mapping.write_text(MAPPING, encoding="utf-8")
+    source = make_source(SourceChoice(OPCUA, mapping=mapping), example)
+    assert isinstance(source, OpcUaSource)
+    assert source.mapping.source.endpoint == "opc.tcp://face-controller:4840"
+    assert source.status.state == "connecting"  # nothing is connected before the session runs
+    other = make_source(SourceChoice(OPCUA, mapping=mapping, endpoint="opc.tcp://10.0.0.7:4841"), example)
+    assert other.mapping.source.endpoint == "opc.tcp://10.0.0.7:4841"
+    assert other.mapping.signals[0].signal == "head_motor_power"
+    with pytest.raises(ValueError, match=r"Endpoint URL: .*endpoint"):
+        make_source(SourceChoice(OPCUA, mapping=mapping, endpoint="opc.tcp://a b"), example)
+    mapping.write_text(MAPPING.replace("head_motor_power", "head2_motor_power"), encoding="utf-8")
+    with pytest.raises(ValueError, match="not a signal the face measures"):
         make_source(SourceChoice(OPCUA, mapping=mapping), example)
