@@ -726,7 +726,12 @@ class MonitorPage(QWidget):
         live = self.live
         session = live.session if live is not None else None
         recording = self._recording_text(session) if session is not None else ""
-        self._end(self.tr("The monitor stopped: {message}").format(message=message) + recording, error=True)
+        # A bug's traceback (tasks.py reports one for an unexpected error) would push the plots
+        # off the page: its last line in the status, the whole of it in the tip.
+        lines = [line for line in message.strip().splitlines() if line.strip()] or [""]
+        short = lines[-1] if lines[0].startswith("Traceback") else lines[0]
+        self._end(self.tr("The monitor stopped: {message}").format(message=short) + recording, error=True)
+        self.status.setToolTip(message)
 
     def _recording_text(self, session: MonitorSession) -> str:
         recorder = session.recorder
@@ -741,6 +746,7 @@ class MonitorPage(QWidget):
     def _end(self, text: str, error: bool) -> None:
         self._ended = True
         self.status.setText(text)
+        self.status.setToolTip("")
         self.status.setStyleSheet(ERROR_STYLE if error else "")
         self._update_buttons()
         self.session.states_changed.emit()

@@ -69,7 +69,7 @@ def main() -> None:
 
 
 def _replay_a_jam(window: object) -> None:
-    """The Monitor page after a replay, unpaced, of 24 s of the example's jam with couplers
+    """The Monitor page after a replay, at four times real time, of 24 s of the example's jam with couplers
     (the jam at 20 s) at n = 20: a CSV of its drive signals with the transducers' noise."""
     import time
 
@@ -93,7 +93,7 @@ def _replay_a_jam(window: object) -> None:
             out.write(",".join([f"{frame.time_s:.2f}", *(f"{frame.values[n]:.4f}" for n in signals)]) + "\n")
     page = window.monitor_page  # type: ignore[attr-defined]
     page.replay_file.setText(str(recording))
-    page.speed.setValue(0.0)
+    page.speed.setValue(4.0)
     page.elements.setText("20")
     page.members.setText("8")
     if not page.start():

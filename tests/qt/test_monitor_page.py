@@ -247,3 +247,17 @@ def test_a_session_goes_on_across_a_language_switch(make_window, jam_project, ja
         assert rebuilt.status.text().startswith("已停止")
     finally:
         preferences.install_language(preferences.ENGLISH)
+
+
+def test_a_bug_in_the_session_shows_its_last_line_not_its_traceback(make_window, jam_project, tmp_path,
+                                                                    qtbot) -> None:
+    _window, page = monitor_page(make_window, jam_project, tmp_path)
+
+    def broken(choice: SourceChoice, project: Project) -> FrameSource:
+        raise RuntimeError("the source broke")  # not an expected error: tasks.py sends its traceback
+
+    page.source_factory = broken
+    assert page.start()
+    qtbot.waitUntil(lambda: not page.running, timeout=20_000)
+    assert page.status.text() == "The monitor stopped: RuntimeError: the source broke"
+    assert page.status.toolTip().startswith("Traceback")
