@@ -13,7 +13,7 @@ from __future__ import annotations
 import asyncio
 import threading
 import time
-from collections.abc import Callable
+from collections.abc import AsyncIterator, Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -59,12 +59,39 @@ class MonitorSession:
         self.duration_s = duration_s
         self.stats = SessionStats()
         self._stop = threading.Event()
+        self._loop: asyncio.AbstractEventLoop | None = None  # the loop run() runs in
+        self._wake: asyncio.Event | None = None  # set by stop() in that loop
         self.status = "not started"
         self.message = ""
 
     def stop(self) -> None:
-        """Ask the session to end after the item in hand (safe from any thread)."""
+        """Ask the session to end (safe from any thread): after the item in hand, or at once
+        when the source is waiting for one (a silent server, a replay's pause)."""
         self._stop.set()
+        loop, wake = self._loop, self._wake
+        if loop is not None and wake is not None and not loop.is_closed():
+            loop.call_soon_threadsafe(wake.set)
+
+    async def _items(self) -> AsyncIterator[Frame | Gap]:
+        """The source's items until it ends or :meth:`stop` wakes the wait for the next one."""
+        self._loop, self._wake = asyncio.get_running_loop(), asyncio.Event()
+        if self._stop.is_set():
+            return
+        items = aiter(self.source.frames())
+        stopping = asyncio.ensure_future(self._wake.wait())
+        try:
+            while True:
+                following = asyncio.ensure_future(anext(items))
+                await asyncio.wait({following, stopping}, return_when=asyncio.FIRST_COMPLETED)
+                if not following.done():
+                    following.cancel()
+                    return
+                try:
+                    yield following.result()
+                except StopAsyncIteration:
+                    return
+        finally:
+            stopping.cancel()
 
     async def run(self, on_update: Callable[[Update], object] | None = None,
                   on_gap: Callable[[Gap, list[AlarmEvent]], object] | None = None) -> SessionStats:
@@ -72,12 +99,14 @@ class MonitorSession:
         :meth:`stop`; the recording (if any) is then complete."""
         self.status = "running"
         first: float | None = None
+        ended = "the source ended"
         try:
-            async for item in self.source.frames():
+            async for item in self._items():
                 if isinstance(item, Frame):
                     first = item.time_s if first is None else first
                     self.stats.frames += 1
                     if self.duration_s is not None and item.time_s - first >= self.duration_s:
+                        ended = f"{self.duration_s:g} s monitored"
                         break
                 else:
                     self.stats.gaps += 1
@@ -86,13 +115,10 @@ class MonitorSession:
                         on_gap(item, events)
                 self._take(item, on_update)
                 if self._stop.is_set():
-                    self.status, self.message = "stopped", "stopped by the user"
                     break
                 await asyncio.sleep(0)  # let the client's own tasks run
-            else:
-                self.status, self.message = "finished", "the source ended"
-            if self.status == "running":
-                self.status, self.message = "finished", f"{self.duration_s:g} s monitored"
+            self.status, self.message = (("stopped", "stopped by the user") if self._stop.is_set()
+                                         else ("finished", ended))
             for estimate in self.estimator.flush():
                 self._hand_out(estimate, time.perf_counter(), on_update)
         except (asyncio.CancelledError, KeyboardInterrupt):
