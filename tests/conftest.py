@@ -143,3 +143,43 @@ def recorded_hour(tmp_path_factory: pytest.TempPathFactory) -> Path:
     writer.close(meta)
     model.close()
     return path
+
+
+@pytest.fixture(scope="session")
+def monitored_hour(tmp_path_factory: pytest.TempPathFactory):
+    """An hour of a face monitored and recorded: the example's shift (10 Hz, n = 20) with
+    friction +20 % and three feed surges, its drive signals with 1 % noise on power and 0.2 % on
+    speed through the monitor (8 members), recorded to ``shift-hour.h5``. Returns the project
+    the monitor ran on (the shift at 10 Hz), the truth, the estimates, the monitor's alarm log and
+    the recording. Tests using it share one xdist group, so it is made once."""
+    import asyncio
+    from types import SimpleNamespace
+
+    from afc_studio.monitor import experiment as ex
+    from afc_studio.monitor.estimator import EstimatorSettings
+    from afc_studio.monitor.session import MonitorSession
+
+    example = load_project(paths.example_project())
+    operating = example.scenario("shift").model_copy(update={"output_interval_s": 0.1, "duration_s": 3600.0})
+    project = example.model_copy(update={"scenarios": [operating]})
+    hidden = ex.HiddenTruth(jam_time_s=None, duration_s=3600.0,
+                            surges=((300.0, 60.0, 1.8), (1500.0, 120.0, 0.5), (2500.0, 30.0, 2.0)))
+    truth = ex.run_truth(project, operating, hidden, 20)
+    frames = list(ex.noisy_frames(truth, ex.measured_signals(truth, project.drive_names)))
+
+    class Frames:
+        async def frames(self):
+            for frame in frames:
+                yield frame
+
+        async def close(self) -> None:
+            return None
+
+    path = tmp_path_factory.mktemp("monitored") / "shift-hour.h5"
+    session = MonitorSession(project, Frames(), scenario="shift", elements=20,
+                             settings=EstimatorSettings(members=8, window_s=0.5, analysis_s=1.0),
+                             record=path, origin="replay of the face's hour")
+    updates = []
+    asyncio.run(session.run(updates.append))
+    return SimpleNamespace(project=project, hidden=hidden, truth=truth, path=path,
+                           estimates=[u.estimate for u in updates], alarms=session.alarms)

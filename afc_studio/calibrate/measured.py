@@ -151,7 +151,13 @@ def _store_table(source: Path) -> MeasuredTable:
     finally:
         store.close()
     header = [STORE_TIME_COLUMN, *names]
-    bad = ~(np.abs(data) < MAX_MAGNITUDE)  # also NaN and ±∞
+    # NaN in a store is a sample not measured (a monitor recording's gap, a dropped value):
+    # such rows are left out, and the resampling bridges them; ±∞ and huge values are errors.
+    data = data[~np.isnan(data).any(axis=1)]
+    if len(data) < 2:
+        raise MeasuredFileError(f"{source}: fewer than two samples with every signal measured "
+                                "(a sample with a signal not measured, NaN, is left out)", source)
+    bad = ~(np.abs(data) < MAX_MAGNITUDE)  # ±∞
     if bad.any():
         row, k = (int(i) for i in np.argwhere(bad)[0])
         raise MeasuredFileError(f"{source}: sample {row + 1}, signal {header[k]!r}: not a finite number "

@@ -252,8 +252,17 @@ class Estimator:
             self._searcher = None
 
     def flush(self) -> list[Estimate]:
-        """The estimate of a window the stream ended in, if it holds samples."""
-        return [self._close_window()] if self._pending else []
+        """The estimate of a window the stream ended in, if it holds samples: up to the last."""
+        if not self._pending:
+            return []
+        last = self._pending[-1].time_s
+        estimate = self._close_window()
+        keep = estimate.times_s <= last + 1e-9
+        for name in ("times_s", "model_times_s", "tension_kN", "tension_sd_kN", "velocity_m_s"):
+            setattr(estimate, name, getattr(estimate, name)[keep])
+        estimate.predicted = {n: v[keep] for n, v in estimate.predicted.items()}
+        estimate.measured = {n: v[keep] for n, v in estimate.measured.items()}
+        return [estimate]
 
     def _gap(self, gap: Gap) -> list[Estimate]:
         """A gap: the window in progress closes with what it has; the model then runs on open

@@ -13,7 +13,6 @@ from __future__ import annotations
 import pytest
 
 from afc_studio.monitor import experiment as ex
-from afc_studio.monitor.alarms import Alarms
 from afc_studio.monitor.estimator import EstimatorSettings
 
 N = 50
@@ -69,25 +68,3 @@ def test_the_uncertainty_band_covers_the_truth_mostly_while_running(jam_case):
         inside += int(np.sum(np.abs(e.tension_kN[:, 0] - true) <= 2 * e.tension_sd_kN[:, 0] + 0.02 * true))
         total += len(k)
     assert inside / total > 0.6
-
-
-def test_an_hour_without_a_jam_raises_no_false_alarm(example):
-    """1 h of a shearer's shift with friction +20 % and three surges (n = 20, 8 members, 10 Hz,
-    to keep the suite quick): every alarm the monitor raises, the face itself raised within 10 s
-    (the truth's own tensions through the same alarms), and no jam is ever held."""
-    operating = example.scenario("shift").model_copy(update={"output_interval_s": 0.1, "duration_s": 3600.0})
-    project = example.model_copy(update={"scenarios": [operating]})
-    hidden = ex.HiddenTruth(jam_time_s=None, duration_s=3600.0,
-                            surges=((300.0, 60.0, 1.8), (1500.0, 120.0, 0.5), (2500.0, 30.0, 2.0)))
-    truth = ex.run_truth(project, operating, hidden, 20)
-    signals = ex.measured_signals(truth, ("head", "tail"))
-    estimates = ex.estimate_run(project, operating, ex.noisy_frames(truth, signals), 20,
-                                EstimatorSettings(members=8, window_s=0.5, analysis_s=1.0))
-    monitor, face = Alarms(project), Alarms(project)
-    for e in estimates:
-        monitor.check(e)
-    for e in ex.truth_estimates(truth, 5):
-        face.check(e)
-    assert not any(e.jam for e in estimates)
-    assert ex.false_alarms(monitor.log, face.log, tolerance_s=10.0) == []
-    assert max(ex.compare(truth, estimates, hidden).rms.values()) < 0.10

@@ -238,3 +238,22 @@ def test_joining_a_running_face_starts_from_the_run_s_steady_state(example, face
     estimate = np.concatenate([e.tension_kN[:, 0] for e in late])[times <= truth.time[-1]]
     true = truth.signals["tension"][np.searchsorted(truth.time, times[times <= truth.time[-1]] - 1e-9), 0]
     assert np.sqrt(np.mean((estimate - true) ** 2)) < 0.05 * true.mean()
+
+
+def test_a_recording_with_dropped_values_reads_as_a_measured_table(example, face, tmp_path):
+    """Samples not measured are NaN in the recording and left out of it read as a calibration's
+    measured table (the resampling bridges them); the stream's end is the recording's."""
+    from afc_studio.calibrate.measured import read_table
+
+    _, frames = face
+    dropped = [Frame(f.time_s, {**f.values, "head_motor_power": math.nan}, {"head_motor_power": "NaN"})
+               if 500 <= k < 600 else f for k, f in enumerate(frames[:1000])]
+    path = tmp_path / "gappy.h5"
+    asyncio.run(MonitorSession(example, ListSource(dropped), scenario=OPERATING, elements=20,
+                               settings=SETTINGS, record=path).run())
+    stored = open_store(path)
+    power = stored.signals["head_motor_power"][:]
+    assert len(power) == 1000 and np.isnan(power[500:600]).all() and np.isfinite(power[:500]).all()
+    stored.close()
+    table = read_table(path)
+    assert len(table.data) == 900 and np.isfinite(table.data).all()
