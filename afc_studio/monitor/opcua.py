@@ -45,7 +45,11 @@ from afc_studio.monitor.server import (
 from afc_studio.monitor.stream import Channel, Clock, Conditioner
 
 BACKOFF_S = (0.5, 10.0)  # the first retry after 0.5 s, doubling up to 10 s between attempts
-QUEUE_PUBLISHES = 4  # samples a node's queue holds: this many publishing intervals' worth
+# Samples a node's queue on the server holds: this many publishing intervals' worth, and at
+# least QUEUE_S of them, so that a monitor busy for a moment (a jam's first search, a loaded
+# machine) loses nothing; the server keeps them, a few kB a node.
+QUEUE_PUBLISHES = 4
+QUEUE_S = 5.0
 MAX_QUEUE = 10_000
 # A sample whose fellows (same time stamp, other nodes) have not all come within this many
 # publishing intervals is passed on with what it has (a node the server updates less often).
@@ -94,7 +98,8 @@ class OpcUaSource:
         self.sampling_s = settings.sampling_interval_ms / 1000.0
         self.publishing_s = settings.publishing_interval_ms / 1000.0
         self.queue_size = int(min(MAX_QUEUE, max(2, math.ceil(
-            QUEUE_PUBLISHES * settings.publishing_interval_ms / settings.sampling_interval_ms))))
+            max(QUEUE_PUBLISHES * settings.publishing_interval_ms, 1000.0 * QUEUE_S)
+            / settings.sampling_interval_ms))))
         # One channel per node, keyed by the monitored item's client handle (1, 2, …).
         self._channels = {k + 1: Channel(s.signal, mapping.factor(s, drives), s.scale, s.offset,
                                          s.min, s.max, s.unit)
