@@ -80,6 +80,12 @@ class Lockstep:
         return self.step * self.model.dt
 
     @property
+    def moving_load(self) -> bool:
+        """The bulk moves with the chain (is fed and carried): else it is the scenario's fixed
+        load, and the bulk state has no effect."""
+        return int(self.events.loading[kernel.L_MODE]) != kernel.LOAD_CONSTANT
+
+    @property
     def interval_s(self) -> float:
         """The output interval: windows are whole multiples of it, s."""
         return self.model.stride * self.model.dt

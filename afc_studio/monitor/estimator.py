@@ -138,7 +138,7 @@ class Estimator:
                  settings: EstimatorSettings | None = None) -> None:
         self.settings = s = settings or EstimatorSettings()
         self.project = project
-        self.scenario = _operating(project, scenario)
+        self.scenario = operating_scenario(project, scenario)
         count = s.members if s.correct else 1
         self.members = [Lockstep(project, self.scenario, elements) for _ in range(count)]
         lead = self.members[0]
@@ -397,7 +397,10 @@ class Estimator:
 
     # -- the analysis -----------------------------------------------------------------------
     def _bulk_logs(self) -> np.ndarray | None:
-        """log of each member's bulk on the chain (kg), None while any carries none."""
+        """log of each member's bulk on the chain (kg), None while any carries none or the load
+        is the scenario's fixed one."""
+        if not self.members[0].moving_load:
+            return None
         totals = np.array([float(m.state.bulk.sum()) for m in self.members])
         return np.log(totals) if np.all(totals > 1.0) else None
 
@@ -476,6 +479,8 @@ class Estimator:
             member.set_friction(float(np.exp(z[0])))
 
     def _scale_bulk(self, factors: np.ndarray) -> None:
+        if not self.members[0].moving_load:  # a fixed load: nothing to estimate
+            return
         for member, factor in zip(self.members, factors, strict=True):
             member.state.bulk[...] *= factor
 
@@ -689,7 +694,7 @@ class Estimator:
         return result
 
 
-def _operating(project: Project, name: str | None) -> Scenario:
+def operating_scenario(project: Project, name: str | None = None) -> Scenario:
     """The operating scenario: ``name``, else the project's first without a jam or trips."""
     if name is not None:
         return project.scenario(name)

@@ -48,11 +48,10 @@ from PySide6.QtWidgets import (
 
 from afc_studio import paths
 from afc_studio.monitor.alarms import AlarmEvent
-from afc_studio.monitor.estimator import EstimatorSettings
+from afc_studio.monitor.estimator import EstimatorSettings, operating_scenario
 from afc_studio.monitor.experiment import places
 from afc_studio.monitor.frames import Source
 from afc_studio.monitor.session import MonitorSession, SessionStats
-from afc_studio.project.model import Project
 from afc_studio.qt.forms import INVALID_STYLE
 from afc_studio.qt.monitor_live import REFRESH_MS, LiveMonitor, MonitorHistory, monitor_task
 from afc_studio.qt.monitor_plots import MonitorPlots
@@ -120,14 +119,6 @@ class MonitorKept:
     events: list[AlarmEvent]
     ended: bool
     recording: Path | None
-
-
-def operating_scenario(project: Project) -> str | None:
-    """The scenario the estimator takes by default: the first without a jam or trips."""
-    for scenario in project.scenarios:
-        if scenario.jam is None and not scenario.trips:
-            return scenario.name
-    return project.scenarios[0].name if project.scenarios else None
 
 
 def default_recording(project_path: Path | None, when: datetime) -> Path:
@@ -402,7 +393,8 @@ class MonitorPage(QWidget):
         current = self.scenario.currentText()
         self.scenario.clear()
         self.scenario.addItems(names)
-        chosen = current if current in names else operating_scenario(project)
+        chosen = current if current in names else (
+            operating_scenario(project).name if project.scenarios else None)
         if chosen is not None:
             self.scenario.setCurrentText(chosen)
 

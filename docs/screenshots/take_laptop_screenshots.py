@@ -96,6 +96,7 @@ def _replay_a_jam(window: object) -> None:
     page.speed.setValue(4.0)
     page.elements.setText("20")
     page.members.setText("8")
+    page.scenario.setCurrentText("start-pretension-190")  # the face's own start: 190 kN
     if not page.start():
         raise SystemExit(f"the Monitor page did not start: {page.message.text()}")
     while page.running:
