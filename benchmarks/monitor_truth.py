@@ -77,7 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     hour = project.model_copy(update={"scenarios": [shift]})
     hidden = ex.HiddenTruth(jam_time_s=None, duration_s=3600.0,
                             surges=((300.0, 60.0, 1.8), (1500.0, 120.0, 0.5), (2500.0, 30.0, 2.0)))
-    hour_rows, _ = _case(hour, shift, hidden, 20, {"members": 8, "window_s": 0.5, "analysis_s": 1.0},
+    hour_rows, _ = _case(hour, shift, hidden, 20, {"members": 8, "window_s": 1.0, "analysis_s": 2.0},
                          "1 h, no jam, n = 20")
     table = "\n".join([
         "Tension error: RMS of (estimate − truth) over RMS of the truth, % — whole run / while the "

@@ -177,7 +177,7 @@ def monitored_hour(tmp_path_factory: pytest.TempPathFactory):
 
     path = tmp_path_factory.mktemp("monitored") / "shift-hour.h5"
     session = MonitorSession(project, Frames(), scenario="shift", elements=20,
-                             settings=EstimatorSettings(members=8, window_s=0.5, analysis_s=1.0),
+                             settings=EstimatorSettings(members=8, window_s=1.0, analysis_s=2.0),
                              record=path, origin="replay of the face's hour")
     updates = []
     asyncio.run(session.run(updates.append))

@@ -52,8 +52,12 @@ QUEUE_PUBLISHES = 4
 QUEUE_S = 5.0
 MAX_QUEUE = 10_000
 # A sample whose fellows (same time stamp, other nodes) have not all come within this many
-# publishing intervals is passed on with what it has (a node the server updates less often).
+# publishing intervals, and at least FLUSH_S, is passed on with what it has (a node the server
+# updates less often). Not less than a second: a loaded server or client may take that long to
+# send or read the rest of a sample split over two publishes, which passed on early would come
+# back as a sample of its own, out of order.
 FLUSH_PUBLISHES = 3
+FLUSH_S = 1.0
 EVENT_QUEUE = 1_000_000  # the client's buffer of notifications: minutes at 100 Hz × 10 nodes
 _log = logging.getLogger(__name__)
 
@@ -310,7 +314,7 @@ class OpcUaSource:
         await self._open()
         self._set_status(state="connected")
         clock = Clock(self.sampling_s)
-        flush_s = max(FLUSH_PUBLISHES * self.publishing_s, 0.2)
+        flush_s = max(FLUSH_PUBLISHES * self.publishing_s, FLUSH_S)
         pending: dict[float, _Pending] = {}  # by stamp, in the order they came
         fresh: set[int] = set()  # handles whose first sample since resubscribing is to come
         outage = ""

@@ -15,6 +15,9 @@ import pytest
 from afc_studio.monitor import experiment as ex
 from afc_studio.monitor.estimator import EstimatorSettings
 
+# Its module fixture (the face and both estimates) is made once, on one worker.
+pytestmark = pytest.mark.xdist_group("hidden-truth")
+
 N = 50
 OPERATING = "start-empty-then-load"
 

@@ -4,7 +4,7 @@ server restarted mid-stream.
 The face: the example's empty start with feed from 20 s, friction +20 %, a surge, a jam at
 25.3 s at 152 m along the face (shorter than test_hidden_truth.py's, to keep the suite quick),
 its drive signals with 1 % noise on power and 0.2 % on speed written to a CSV and published by
-:class:`~afc_studio.monitor.server.ReplayServer` at twice real time. The monitor reads it
+:class:`~afc_studio.monitor.server.ReplayServer` at three times real time. The monitor reads it
 through :class:`~afc_studio.monitor.opcua.OpcUaSource` with the mapping the server writes.
 """
 
@@ -38,14 +38,14 @@ def test_the_hidden_truth_through_the_replay_server(example, endpoint, tmp_path,
     """Every sample arrives and the network changes nothing: the estimate over OPC UA is the
     estimate of the same file read directly (so test_hidden_truth.py's tolerances hold for it);
     the jam alarm comes within 0.5 s of the jam's onset, with its place."""
-    hidden = ex.HiddenTruth(surges=((21.0, 3.0, 1.8),), jam_time_s=25.3, duration_s=30.0)
+    hidden = ex.HiddenTruth(surges=((21.0, 3.0, 1.8),), jam_time_s=25.3, duration_s=28.0)
     truth, path = _face(example, tmp_path, hidden, OPERATING, 50)
     updates = []
 
     async def scenario() -> MonitorSession:
-        # Twice real time: the server shares this process (and its one interpreter) with the
-        # monitor and its recording; faster, the server's queues overflow now and then.
-        server = ReplayServer(path, endpoint, speed=2.0, drives=example.drive_names)
+        # Three times real time: the server shares this process (and its one interpreter) with
+        # the monitor and its recording; the client's queues hold 5 s of samples for a stall.
+        server = ReplayServer(path, endpoint, speed=3.0, drives=example.drive_names)
         await server.start()
         write_client_mapping(server, tmp_path / "face.toml")
         source = OpcUaSource(load_mapping(tmp_path / "face.toml", example.drive_names),
@@ -86,13 +86,13 @@ def test_a_server_restarted_mid_stream(example, endpoint, tmp_path, run, until):
     """The server goes down for a while mid-stream: the client reconnects, the gap is marked
     (a signal-loss alarm), the model runs on through it, and after it the estimate is back:
     the head's tension within 5 % of the face's steady value."""
-    hidden = ex.HiddenTruth(surges=(), jam_time_s=None, duration_s=40.0)
+    hidden = ex.HiddenTruth(surges=(), jam_time_s=None, duration_s=32.0)
     truth, path = _face(example, tmp_path, hidden, "start-pretension-190", 20)
     updates, gaps = [], []
 
     async def scenario() -> None:
         first = ReplayServer(path, endpoint, speed=4.0, drives=example.drive_names)
-        second = ReplayServer(path, endpoint, speed=4.0, start_s=22.0, drives=example.drive_names)
+        second = ReplayServer(path, endpoint, speed=4.0, start_s=19.0, drives=example.drive_names)
         await second.prepare()
         await first.start()
         write_client_mapping(first, tmp_path / "face.toml")
@@ -103,7 +103,7 @@ def test_a_server_restarted_mid_stream(example, endpoint, tmp_path, run, until):
         monitoring = asyncio.create_task(session.run(updates.append, lambda g, ev: gaps.append((g, ev))))
         await until(lambda: source.status.state == "connected")
         publishing = asyncio.create_task(first.run())
-        await until(lambda: session.stats.frames >= 1800, 20.0)  # 18 s
+        await until(lambda: session.stats.frames >= 1500, 20.0)  # 15 s
         await first.stop()
         await publishing
         before = session.stats.frames

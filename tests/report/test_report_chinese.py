@@ -26,6 +26,9 @@ from afc_studio.report.content import CITATION
 from afc_studio.report.figures import RESULT_FIGURES, comparison_figure, in_language
 from afc_studio.report.i18n import translator
 
+# Its module fixture (the reports) is made once, on one worker.
+pytestmark = pytest.mark.xdist_group("report-chinese")
+
 # Units, symbols and names of laws and people the Chinese text keeps as they are.
 ALLOWED = {
     "min", "kWh", "mrad", "mm", "kg", "Hz", "MPa", "bar", "rad",  # units (r/min, mrad/m …)

@@ -19,6 +19,9 @@ from afc_studio.report import pdf, write_report
 from afc_studio.report.content import build_report
 from afc_studio.report.figures import RESULT_FIGURES
 
+# Its module fixture (the reports) is made once, on one worker.
+pytestmark = pytest.mark.xdist_group("report-document")
+
 STARTUP, JAM = "start-pretension-190", "jam-with-couplers"  # scenarios of the conftest project
 
 
