@@ -196,6 +196,18 @@ class MonitorMapping(StrictData):
         return self
 
 
+def settings_file(source: SourceSettings, base_dir: str | os.PathLike[str], key: str) -> Path | None:
+    """The file ``source.key`` names (certificate, private_key, server_certificate), resolved
+    inside ``base_dir`` (the mapping file's folder); :class:`MappingError` when it leads out."""
+    named = getattr(source, key)
+    if named is None:
+        return None
+    try:
+        return inside(Path(base_dir), named, f"source.{key}")
+    except InputError as exc:
+        raise MappingError(str(exc).replace("project", "mapping"), f"source.{key}") from None
+
+
 @dataclass(frozen=True)
 class Mapping:
     """A validated mapping and the folder of its file (``base_dir``, for the files it names)."""
@@ -214,13 +226,7 @@ class Mapping:
     def file(self, key: str) -> Path | None:
         """The file ``[source].key`` names (certificate, private_key, server_certificate),
         resolved inside :attr:`base_dir`; :class:`MappingError` when it leads out of it."""
-        named = getattr(self.source, key)
-        if named is None:
-            return None
-        try:
-            return inside(self.base_dir, named, f"source.{key}")
-        except InputError as exc:
-            raise MappingError(str(exc).replace("project", "mapping"), f"source.{key}") from None
+        return settings_file(self.source, self.base_dir, key)
 
     def factor(self, item: SignalMapping, drives: tuple[str, ...] | None = None) -> float:
         """The factor taking ``item``'s value (in its ``unit``) to its model signal's unit."""

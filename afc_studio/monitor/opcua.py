@@ -18,6 +18,10 @@ reason. The clock checks of :class:`~afc_studio.monitor.stream.Clock` give gaps 
 that jump. :attr:`OpcUaSource.status` says at any moment whether the source is connected or
 reconnecting, how many attempts it made and the last error (a GUI shows it).
 
+:func:`browse` connects the same way (the same security and credentials) and lists the
+server's numeric variables under Objects, with their units and ranges; :func:`suggest`
+proposes mappings for those whose browse path names a model signal (the mapping editor's).
+
 No password or secret is logged or kept beyond the client that needs it.
 """
 
@@ -29,14 +33,18 @@ import datetime
 import logging
 import math
 import os
+import re
 import time
-from collections.abc import AsyncIterator, Callable, Mapping
+from collections.abc import AsyncIterator, Callable, Coroutine, Mapping
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any, Literal
 
-from afc_studio.monitor.frames import Frame, Gap
+from afc_studio.monitor.frames import TAIL_SIGNALS, Frame, Gap, signal_unit
+from afc_studio.monitor.mapping import UNITS, MappingError, SignalMapping, SourceSettings, settings_file
 from afc_studio.monitor.mapping import Mapping as MonitorMapping
 from afc_studio.monitor.server import (
+    ServerError,
     certificate_uri,
     file_format,
     quiet_debug_log,
@@ -58,6 +66,12 @@ EVENT_QUEUE = 1_000_000  # the client's buffer of notifications: minutes at 100 
 _log = logging.getLogger(__name__)
 
 State = Literal["connecting", "connected", "reconnecting", "closed"]
+FileOf = Callable[[str], Path | None]  # a [source] key (certificate, …) → the file it names
+# A browse's bounds: levels below Objects, nodes looked at, and the time it may take (s).
+BROWSE_DEPTH = 8
+BROWSE_LIMIT = 5000
+BROWSE_TIMEOUT_S = 30.0
+BROWSE_BATCH = 200  # nodes per Read request (servers cap a request's size; 200 is well below)
 
 
 class OpcUaError(ValueError):
@@ -124,69 +138,19 @@ class OpcUaSource:
             self.on_status(self._status)
 
     # -- connecting -----------------------------------------------------------------------
-    def _credentials(self) -> tuple[str | None, str | None]:
-        """(user, password) from the environment variables and keyring the mapping names."""
-        source = self.mapping.source
-        if source.user_env is None:
-            return None, None
-        user = self.environ.get(source.user_env)
-        if not user:
-            raise OpcUaError(f"source.user_env = {source.user_env!r}: the environment variable "
-                             f"{source.user_env} is not set (it holds the OPC UA user)")
-        password: str | None = None
-        if source.password_env is not None:
-            password = self.environ.get(source.password_env)
-            if password is None:
-                raise OpcUaError(f"source.password_env = {source.password_env!r}: the environment "
-                                 f"variable {source.password_env} is not set (it holds the password)")
-        elif source.keyring_service is not None:
-            import keyring
-            from keyring.errors import KeyringError
-
-            try:
-                password = keyring.get_password(source.keyring_service, user)
-            except KeyringError as exc:
-                raise OpcUaError(f"source.keyring_service = {source.keyring_service!r}: the "
-                                 f"system keyring cannot be read ({type(exc).__name__})") from None
-            if password is None:
-                raise OpcUaError(f"source.keyring_service = {source.keyring_service!r}: the keyring "
-                                 f"holds no password for the user {user!r} of that service")
-        return user, password
-
     async def _open(self) -> None:
         """Connect, check the nodes and subscribe; :class:`OpcUaError` (or the transport's
         error) when it fails, with nothing left open."""
-        from asyncua.client.client import Client
-
         source = self.mapping.source
-        user, password = self._credentials()
-        client = Client(source.endpoint, timeout=source.timeout_s, watchdog_intervall=self.watchdog_s)
-        client.application_uri = "urn:afc-studio:monitor"
-        client.name = client.description = "AFC Studio monitor"
-        if source.security != "None":
-            await self._secure(client)
-        if user is not None:
-            client.set_user(user)
-        if password is not None:
-            quiet_debug_log()
-            client.set_password(password)
-        del password  # held by the client only
 
         async def lost(exc: Exception) -> None:
             self._lost = ("the server closed the connection"
                           if isinstance(exc, ConnectionError) and not isinstance(exc, ConnectionRefusedError)
-                          else _describe(exc, self.mapping))
+                          else _describe(exc, source))
 
-        client.connection_lost_callback = lost
         self._lost = ""
-        try:
-            await client.connect()
-        except BaseException as exc:
-            with contextlib.suppress(Exception):
-                await client.disconnect()
-            if isinstance(exc, Exception):
-                raise OpcUaError(_describe(exc, self.mapping)) from None
-            raise
+        client = await connect(source, self.mapping.file, self.environ, watchdog_s=self.watchdog_s,
+                               on_lost=lost)
         try:
             await self._check_nodes(client)
             self._subscription = await self._subscribe(client)
@@ -195,31 +159,6 @@ class OpcUaSource:
                 await client.disconnect()
             raise
         self._client = client
-
-    async def _secure(self, client: Any) -> None:
-        from asyncua import ua
-        from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
-        from asyncua.crypto.uacrypto import CertProperties
-
-        source, files, raw = self.mapping.source, {}, {}
-        for key in ("certificate", "private_key", "server_certificate"):
-            path = self.mapping.file(key)
-            if path is not None:
-                raw[key] = read_security_file(path, f"source.{key}")
-                files[key] = CertProperties(raw[key], file_format(path))
-        uri = certificate_uri(raw["certificate"])
-        if uri:  # the client's URI must be the one in its certificate, or servers refuse it
-            client.application_uri = uri
-        mode = (ua.MessageSecurityMode.Sign if source.security == "Basic256Sha256_Sign"
-                else ua.MessageSecurityMode.SignAndEncrypt)
-        try:
-            await client.set_security(SecurityPolicyBasic256Sha256, files["certificate"],
-                                      files["private_key"], None, files.get("server_certificate"),
-                                      mode)
-        except Exception as exc:
-            with contextlib.suppress(Exception):
-                await client.disconnect()
-            raise OpcUaError(_describe(exc, self.mapping)) from None
 
     async def _check_nodes(self, client: Any) -> None:
         """Every mapped node exists, is a variable and holds a number; else OpcUaError."""
@@ -397,6 +336,95 @@ class OpcUaSource:
         self._set_status(state="closed")
 
 
+# -- connecting (the source and a browse alike) -----------------------------------------------
+def _credentials(source: SourceSettings, environ: Mapping[str, str]) -> tuple[str | None, str | None]:
+    """(user, password) from the environment variables and keyring ``source`` names."""
+    if source.user_env is None:
+        return None, None
+    user = environ.get(source.user_env)
+    if not user:
+        raise OpcUaError(f"source.user_env = {source.user_env!r}: the environment variable "
+                         f"{source.user_env} is not set (it holds the OPC UA user)")
+    password: str | None = None
+    if source.password_env is not None:
+        password = environ.get(source.password_env)
+        if password is None:
+            raise OpcUaError(f"source.password_env = {source.password_env!r}: the environment "
+                             f"variable {source.password_env} is not set (it holds the password)")
+    elif source.keyring_service is not None:
+        import keyring
+        from keyring.errors import KeyringError
+
+        try:
+            password = keyring.get_password(source.keyring_service, user)
+        except KeyringError as exc:
+            raise OpcUaError(f"source.keyring_service = {source.keyring_service!r}: the "
+                             f"system keyring cannot be read ({type(exc).__name__})") from None
+        if password is None:
+            raise OpcUaError(f"source.keyring_service = {source.keyring_service!r}: the keyring "
+                             f"holds no password for the user {user!r} of that service")
+    return user, password
+
+
+async def _secure(client: Any, source: SourceSettings, file: FileOf) -> None:
+    from asyncua import ua
+    from asyncua.crypto.security_policies import SecurityPolicyBasic256Sha256
+    from asyncua.crypto.uacrypto import CertProperties
+
+    files, raw = {}, {}
+    for key in ("certificate", "private_key", "server_certificate"):
+        path = file(key)
+        if path is not None:
+            raw[key] = read_security_file(path, f"source.{key}")
+            files[key] = CertProperties(raw[key], file_format(path))
+    uri = certificate_uri(raw["certificate"])
+    if uri:  # the client's URI must be the one in its certificate, or servers refuse it
+        client.application_uri = uri
+    mode = (ua.MessageSecurityMode.Sign if source.security == "Basic256Sha256_Sign"
+            else ua.MessageSecurityMode.SignAndEncrypt)
+    try:
+        await client.set_security(SecurityPolicyBasic256Sha256, files["certificate"],
+                                  files["private_key"], None, files.get("server_certificate"),
+                                  mode)
+    except Exception as exc:
+        with contextlib.suppress(Exception):
+            await client.disconnect()
+        raise OpcUaError(_describe(exc, source)) from None
+
+
+async def connect(source: SourceSettings, file: FileOf, environ: Mapping[str, str], *,
+                  watchdog_s: float = 1.0,
+                  on_lost: Callable[[Exception], Coroutine[Any, Any, None]] | None = None) -> Any:
+    """An asyncua client connected as ``source`` says: its security with the certificate
+    files ``file(key)`` resolves, the user and password from ``environ`` or the keyring.
+    :class:`OpcUaError` naming the setting or the server's refusal, with nothing left open."""
+    from asyncua.client.client import Client
+
+    user, password = _credentials(source, environ)
+    client = Client(source.endpoint, timeout=source.timeout_s, watchdog_intervall=watchdog_s)
+    client.application_uri = "urn:afc-studio:monitor"
+    client.name = client.description = "AFC Studio monitor"
+    if source.security != "None":
+        await _secure(client, source, file)
+    if user is not None:
+        client.set_user(user)
+    if password is not None:
+        quiet_debug_log()
+        client.set_password(password)
+    del password  # held by the client only
+    if on_lost is not None:
+        client.connection_lost_callback = on_lost
+    try:
+        await client.connect()
+    except BaseException as exc:
+        with contextlib.suppress(Exception):
+            await client.disconnect()
+        if isinstance(exc, Exception):
+            raise OpcUaError(_describe(exc, source)) from None
+        raise
+    return client
+
+
 @dataclass
 class _Pending:
     """A time stamp's samples so far: ``raw`` by handle, ``flags`` by signal, the handles
@@ -439,32 +467,220 @@ def _lost_status(event: Any, status_type: type[Any]) -> str:
     return ""
 
 
-def _describe(exc: BaseException, mapping: MonitorMapping) -> str:
+def _describe(exc: BaseException, source: SourceSettings) -> str:
     """A connection error in words, with what to do; never the credentials."""
     from asyncua.ua.uaerrors import UaStatusCodeError
 
-    endpoint = mapping.source.endpoint
+    endpoint = source.endpoint
     if isinstance(exc, OpcUaError):
         return str(exc)
     if isinstance(exc, UaStatusCodeError):
         name = type(exc).__name__
         if name in ("BadCertificateUntrusted", "BadCertificateInvalid", "BadSecurityChecksFailed"):
             return (f"{endpoint}: the server refused this client's certificate ({name}): add "
-                    f"{mapping.source.certificate} to the server's trusted certificates")
+                    f"{source.certificate} to the server's trusted certificates")
         if name in ("BadUserAccessDenied", "BadIdentityTokenRejected", "BadIdentityTokenInvalid"):
             return (f"{endpoint}: the server refused the user ({name}): check the user and "
-                    f"password in the environment variables {mapping.source.user_env} and "
-                    f"{mapping.source.password_env or mapping.source.keyring_service}")
+                    f"password in the environment variables {source.user_env} and "
+                    f"{source.password_env or source.keyring_service}")
         if name in ("BadSecurityPolicyRejected", "BadSecurityModeRejected"):
             return (f"{endpoint}: the server does not offer security = "
-                    f"{mapping.source.security!r} ({name})")
+                    f"{source.security!r} ({name})")
         return f"{endpoint}: the server answered {name}"
     if isinstance(exc, ConnectionRefusedError):
         return f"{endpoint}: no server listens there (connection refused)"
     if isinstance(exc, TimeoutError):
-        return f"{endpoint}: no answer within {mapping.source.timeout_s:g} s"
+        return f"{endpoint}: no answer within {source.timeout_s:g} s"
     if isinstance(exc, OSError):
         return f"{endpoint}: cannot connect ({exc.strerror or type(exc).__name__})"
     if type(exc).__name__ == "UaError" and "certificate" in str(exc).lower():
         return f"{endpoint}: {exc} (is server_certificate in the mapping the server's?)"
     return f"{endpoint}: {type(exc).__name__}: {exc}"
+
+
+# -- browsing the server (the mapping editor's "Browse server…") --------------------------------
+@dataclass(frozen=True)
+class NodeInfo:
+    """A numeric variable found under Objects: its ``node`` id (``ns=2;s=Drives.head.motor_power``),
+    ``path`` of browse names from Objects (``Drives/head/motor_power``), ``data_type`` (Double,
+    Int32, …), engineering ``unit`` (its EUInformation's display name, "" without one) and
+    ``eu_range`` (low, high, in that unit; None without one)."""
+
+    node: str
+    path: str
+    data_type: str
+    unit: str = ""
+    eu_range: tuple[float, float] | None = None
+
+
+async def browse(target: MonitorMapping | SourceSettings, *, base_dir: str | os.PathLike[str] = ".",
+                 environ: Mapping[str, str] | None = None, limit: int = BROWSE_LIMIT,
+                 depth: int = BROWSE_DEPTH, timeout_s: float = BROWSE_TIMEOUT_S) -> list[NodeInfo]:
+    """Every variable holding a number (as the source accepts: Double, Float, an integer type)
+    under the server's Objects folder, in browse order. ``target``: a loaded mapping, or the
+    ``[source]`` settings alone with ``base_dir`` the folder their certificate files lie in;
+    ``environ``: where the user and password variables are read (default ``os.environ``).
+    Bounded: ``depth`` levels below Objects, ``limit`` nodes looked at, ``timeout_s`` s in all.
+    OPC UA's own nodes (namespace 0: the Server object's diagnostics) are left out, and so are
+    properties (a variable's EngineeringUnits, EURange: read as its unit and range).
+    :class:`OpcUaError` when the server cannot be reached or refuses, as the source says it."""
+    if isinstance(target, SourceSettings):
+        source = target
+        folder = Path(base_dir)
+
+        def file(key: str) -> Path | None:
+            return settings_file(source, folder, key)
+    else:
+        source, file = target.source, target.file
+    try:
+        for key in ("certificate", "private_key", "server_certificate"):
+            file(key)  # a file out of the mapping's folder is said before connecting
+    except MappingError as exc:
+        raise OpcUaError(str(exc)) from None
+    try:
+        client = await connect(source, file, os.environ if environ is None else environ)
+    except ServerError as exc:  # a certificate or key file that cannot be read
+        raise OpcUaError(str(exc)) from None
+    try:
+        async with asyncio.timeout(timeout_s):
+            return await _walk(client, limit, depth)
+    except TimeoutError:
+        raise OpcUaError(f"{source.endpoint}: browsing took longer than {timeout_s:g} s (the "
+                         "server is slow or its address space large); the nodes can be typed "
+                         "in by their ids") from None
+    except OpcUaError:
+        raise
+    except Exception as exc:
+        raise OpcUaError(_describe(exc, source)) from None
+    finally:
+        with contextlib.suppress(Exception):  # a dead connection has nothing to close
+            await asyncio.wait_for(client.disconnect(), source.timeout_s)
+
+
+async def _walk(client: Any, limit: int, depth: int) -> list[NodeInfo]:
+    """Breadth first from Objects: the numeric variables, their units and ranges."""
+    from asyncua import ua
+    from asyncua.ua.attribute_ids import AttributeIds
+    from asyncua.ua.object_ids import ObjectIdNames, ObjectIds
+
+    mask: Any = ua.NodeClass.Object | ua.NodeClass.Variable  # a mask (an int), no member
+    level: list[tuple[Any, str]] = [(client.nodes.objects, "")]
+    seen = {client.nodes.objects.nodeid}
+    variables: list[tuple[Any, str]] = []
+    properties: dict[Any, dict[str, Any]] = {}  # a variable's NodeId → {"EURange": node, …}
+    browsed: set[Any] = set()
+
+    def is_property(ref: Any) -> bool:
+        kind = ref.ReferenceTypeId
+        return bool(kind.NamespaceIndex == 0 and kind.Identifier == ObjectIds.HasProperty)
+
+    def keep_property(parent: Any, ref: Any) -> None:
+        name = str(ref.BrowseName.Name)
+        if name in ("EngineeringUnits", "EURange"):
+            properties.setdefault(parent, {})[name] = client.get_node(ref.NodeId)
+
+    for _level in range(depth):
+        below: list[tuple[Any, str]] = []
+        for node, path in level:
+            if len(seen) > limit:
+                break
+            browsed.add(node.nodeid)
+            for ref in await node.get_children_descriptions(nodeclassmask=mask):
+                if is_property(ref):  # describes its parent: read as its unit and range
+                    keep_property(node.nodeid, ref)
+                    continue
+                # OPC UA's own nodes (the Server object, its diagnostics) are no face's signals.
+                if ref.NodeId in seen or ref.NodeId.NamespaceIndex == 0 or len(seen) > limit:
+                    continue
+                seen.add(ref.NodeId)
+                child = client.get_node(ref.NodeId)
+                child_path = f"{path}/{ref.BrowseName.Name}" if path else str(ref.BrowseName.Name)
+                if ref.NodeClass == ua.NodeClass.Variable:
+                    variables.append((child, child_path))
+                below.append((child, child_path))
+        level = below
+    # The variables of the deepest level (or those past the limit) were not browsed: their
+    # properties are looked up on their own.
+    for node, _path in variables:
+        if node.nodeid not in browsed:
+            for ref in await node.get_children_descriptions(refs=ObjectIds.HasProperty):
+                keep_property(node.nodeid, ref)
+    types = await _read(client, [v for v, _p in variables], AttributeIds.DataType)
+    found = []
+    for (node, path), value in zip(variables, types, strict=True):
+        data_type = value.Value.Value if value.Value is not None else None
+        if not isinstance(data_type, ua.NodeId) or data_type.NamespaceIndex != 0 \
+                or data_type.Identifier not in _NUMERIC_TYPES:
+            continue
+        found.append((node, path, str(ObjectIdNames.get(int(data_type.Identifier), data_type))))
+    wanted = [(node.nodeid, name, prop) for node, _p, _t in found
+              for name, prop in properties.get(node.nodeid, {}).items()]
+    values = await _read(client, [prop for _id, _name, prop in wanted], AttributeIds.Value)
+    described: dict[Any, dict[str, Any]] = {}
+    for (nodeid, name, _prop), value in zip(wanted, values, strict=True):
+        if value.Value is not None:
+            described.setdefault(nodeid, {})[name] = value.Value.Value
+    infos = []
+    for node, path, type_name in found:
+        extra = described.get(node.nodeid, {})
+        eu, eu_range = extra.get("EngineeringUnits"), extra.get("EURange")
+        unit = str(eu.DisplayName.Text or "") if isinstance(eu, ua.EUInformation) and eu.DisplayName else ""
+        bounds = ((float(eu_range.Low), float(eu_range.High)) if isinstance(eu_range, ua.Range)
+                  else None)
+        infos.append(NodeInfo(node.nodeid.to_string(), path, type_name, unit, bounds))
+    return infos
+
+
+async def _read(client: Any, nodes: list[Any], attribute: Any) -> list[Any]:
+    """One attribute of many nodes, :data:`BROWSE_BATCH` a request."""
+    out: list[Any] = []
+    for k in range(0, len(nodes), BROWSE_BATCH):
+        out += await client.read_attributes(nodes[k:k + BROWSE_BATCH], attribute)
+    return out
+
+
+def _snake(name: str) -> str:
+    """A browse name as a model signal's word: ``MotorPower``, ``motor-power`` → ``motor_power``."""
+    name = re.sub(r"(?<=[a-z0-9])(?=[A-Z])", "_", name)
+    return re.sub(r"[^a-z0-9]+", "_", name.lower()).strip("_")
+
+
+def suggested_signal(path: str, drives: tuple[str, ...]) -> str | None:
+    """The model signal a browse path names, if any: ``Drives/head/motor_power`` →
+    ``head_motor_power``, ``Tensioner/cylinder_pressure`` → ``tail_cylinder_pressure``, a leaf
+    ``head_motor_power`` itself."""
+    parts = [_snake(p) for p in path.split("/") if p]
+    if not parts:
+        return None
+    leaf = parts[-1]
+    candidates = [f"{parts[-2]}_{leaf}"] if len(parts) > 1 else []
+    candidates.append(leaf)
+    for name in candidates:
+        if signal_unit(name, drives) is not None:
+            return name
+    # The tensioner's quantities under a folder of their own (the replay server's Tensioner).
+    return f"tail_{leaf}" if f"tail_{leaf}" in TAIL_SIGNALS else None
+
+
+def suggest(nodes: list[NodeInfo], drives: tuple[str, ...]) -> list[SignalMapping]:
+    """Mappings for the ``nodes`` whose browse path names a model signal of a face with
+    ``drives`` (:func:`suggested_signal`), the first node of each signal. The unit is the
+    node's engineering unit when it is one the mapping converts to the signal's (kW, W …),
+    with its EURange as the allowed [min, max]; else the model signal's unit and no range."""
+    mappings: list[SignalMapping] = []
+    taken: set[str] = set()
+    for info in nodes:
+        signal = suggested_signal(info.path, drives)
+        if signal is None or signal in taken:
+            continue
+        model = signal_unit(signal, drives)
+        assert model is not None
+        unit, low, high = model, None, None
+        if info.unit in UNITS and UNITS[info.unit][0] == UNITS[model][0]:
+            unit = info.unit
+            if info.eu_range is not None and all(map(math.isfinite, info.eu_range)) \
+                    and info.eu_range[0] < info.eu_range[1]:
+                low, high = info.eu_range
+        taken.add(signal)
+        mappings.append(SignalMapping(node=info.node, signal=signal, unit=unit, min=low, max=high))
+    return mappings
