@@ -53,6 +53,7 @@ from afc_studio.monitor.experiment import places
 from afc_studio.monitor.frames import Source
 from afc_studio.monitor.session import MonitorSession, SessionStats
 from afc_studio.qt.forms import INVALID_STYLE
+from afc_studio.qt.mapping_editor import MappingEditor
 from afc_studio.qt.monitor_live import REFRESH_MS, LiveMonitor, MonitorHistory, monitor_task
 from afc_studio.qt.monitor_plots import MonitorPlots
 from afc_studio.qt.monitor_sources import OPCUA, REPLAY, SourceChoice, make_source
@@ -259,7 +260,18 @@ class MonitorPage(QWidget):
         opcua = QFormLayout(self.opcua_widgets)
         opcua.setContentsMargins(0, 0, 0, 0)
         opcua.addRow(self.tr("Endpoint URL"), self.endpoint)
-        opcua.addRow(self.tr("Mapping file"), self._file_row(self.mapping, self._pick_mapping))
+        mapping_row = self._file_row(self.mapping, self._pick_mapping)
+        self.edit_mapping = QPushButton()
+        self.edit_mapping.setObjectName("monitorEditMapping")
+        self.edit_mapping.setToolTip(self.tr("The mapping editor: the server's settings, a browse of "
+                                             "its nodes and the signals they carry"))
+        self.edit_mapping.clicked.connect(lambda: self.edit_mapping_file())
+        self.mapping.textChanged.connect(lambda _text: self._name_edit_mapping())
+        self._name_edit_mapping()
+        row_layout = mapping_row.layout()
+        assert row_layout is not None
+        row_layout.addWidget(self.edit_mapping)
+        opcua.addRow(self.tr("Mapping file"), mapping_row)
         form.addRow(self.opcua_widgets)
 
         self.replay_file = QLineEdit()
@@ -419,6 +431,27 @@ class MonitorPage(QWidget):
 
     def _pick_mapping(self) -> None:
         self._pick(self.mapping, self.tr("OPC UA mapping file"), self.tr(str(MAPPING_FILTER)))
+
+    def _name_edit_mapping(self) -> None:
+        named = Path(self.mapping.text().strip()).expanduser()
+        self.edit_mapping.setText(self.tr("Edit…") if self.mapping.text().strip() and named.is_file()
+                                  else self.tr("New…"))
+
+    def edit_mapping_file(self) -> MappingEditor:
+        """Open the mapping editor on the field's file (a new mapping when it names none); the
+        file it saves becomes the field's, which Start then uses."""
+        text = self.mapping.text().strip()
+        editor = MappingEditor(Path(text).expanduser() if text else None,
+                               tuple(self.document.project.drive_names), self)
+
+        def edited(_result: int) -> None:
+            if editor.saved is not None:
+                self.mapping.setText(str(editor.saved))
+            editor.deleteLater()
+
+        editor.finished.connect(edited)
+        editor.open()
+        return editor
 
     def _pick_replay(self) -> None:
         self._pick(self.replay_file, self.tr("Recording to replay"), self.tr(str(REPLAY_FILTER)))
