@@ -1115,6 +1115,313 @@
     </message>
   </context>
   <context>
+    <name>MappingEditor</name>
+    <message>
+      <source>OPC UA mapping (*.toml)</source>
+      <translation>OPC UA 映射 (*.toml)</translation>
+    </message>
+    <message>
+      <source>Certificates and keys (*.pem *.der);;All files (*)</source>
+      <translation>证书和密钥 (*.pem *.der);;所有文件 (*)</translation>
+    </message>
+    <message>
+      <source>None (no signing, no encryption)</source>
+      <translation>无（不签名、不加密）</translation>
+    </message>
+    <message>
+      <source>Sign (Basic256Sha256)</source>
+      <translation>签名 (Basic256Sha256)</translation>
+    </message>
+    <message>
+      <source>Sign and encrypt (Basic256Sha256)</source>
+      <translation>签名并加密 (Basic256Sha256)</translation>
+    </message>
+    <message>
+      <source>Node id</source>
+      <translation>节点 ID</translation>
+    </message>
+    <message>
+      <source>Model signal</source>
+      <translation>模型信号</translation>
+    </message>
+    <message>
+      <source>Node's unit</source>
+      <translation>节点单位</translation>
+    </message>
+    <message>
+      <source>Scale (×)</source>
+      <translation>比例 (×)</translation>
+    </message>
+    <message>
+      <source>Offset (in unit)</source>
+      <translation>偏移（节点单位）</translation>
+    </message>
+    <message>
+      <source>Min (in unit)</source>
+      <translation>最小值（节点单位）</translation>
+    </message>
+    <message>
+      <source>Max (in unit)</source>
+      <translation>最大值（节点单位）</translation>
+    </message>
+    <message>
+      <source>Path</source>
+      <translation>路径</translation>
+    </message>
+    <message>
+      <source>Type</source>
+      <translation>类型</translation>
+    </message>
+    <message>
+      <source>Unit</source>
+      <translation>单位</translation>
+    </message>
+    <message>
+      <source>Range (in unit)</source>
+      <translation>范围（节点单位）</translation>
+    </message>
+    <message>
+      <source>Mapping editor</source>
+      <translation>映射编辑器</translation>
+    </message>
+    <message>
+      <source>Load…</source>
+      <translation>载入…</translation>
+    </message>
+    <message>
+      <source>Read another mapping file into the editor</source>
+      <translation>将另一个映射文件读入编辑器</translation>
+    </message>
+    <message>
+      <source>Save</source>
+      <translation>保存</translation>
+    </message>
+    <message>
+      <source>Save as…</source>
+      <translation>另存为…</translation>
+    </message>
+    <message>
+      <source>Cancel</source>
+      <translation>取消</translation>
+    </message>
+    <message>
+      <source>Close without writing: every change is discarded</source>
+      <translation>关闭而不写入：放弃所有更改</translation>
+    </message>
+    <message>
+      <source>Undo</source>
+      <translation>撤销</translation>
+    </message>
+    <message>
+      <source>Choose the file (it must lie in the mapping file's folder)</source>
+      <translation>选择文件（须位于映射文件所在文件夹中）</translation>
+    </message>
+    <message>
+      <source>Server</source>
+      <translation>服务器</translation>
+    </message>
+    <message>
+      <source>Endpoint URL</source>
+      <translation>端点 URL</translation>
+    </message>
+    <message>
+      <source>The controller's sample period: how often the server samples each node</source>
+      <translation>控制器的采样周期：服务器对每个节点采样的间隔</translation>
+    </message>
+    <message>
+      <source>How often the server sends what it sampled</source>
+      <translation>服务器发送所采样数据的间隔</translation>
+    </message>
+    <message>
+      <source>How long an answer of the server may take</source>
+      <translation>服务器应答的最长等待时间</translation>
+    </message>
+    <message>
+      <source>sampling</source>
+      <translation>采样</translation>
+    </message>
+    <message>
+      <source>publishing</source>
+      <translation>发布</translation>
+    </message>
+    <message>
+      <source>timeout</source>
+      <translation>超时</translation>
+    </message>
+    <message>
+      <source>Intervals</source>
+      <translation>间隔</translation>
+    </message>
+    <message>
+      <source>Security</source>
+      <translation>安全</translation>
+    </message>
+    <message>
+      <source>this client's certificate, e.g. pki/monitor-cert.pem</source>
+      <translation>本客户端的证书，例如 pki/monitor-cert.pem</translation>
+    </message>
+    <message>
+      <source>this client's private key</source>
+      <translation>本客户端的私钥</translation>
+    </message>
+    <message>
+      <source>optional: the server's, to be sure it is the face's</source>
+      <translation>可选：服务器的证书，用以确认是该工作面的服务器</translation>
+    </message>
+    <message>
+      <source>Certificate</source>
+      <translation>证书</translation>
+    </message>
+    <message>
+      <source>Private key</source>
+      <translation>私钥</translation>
+    </message>
+    <message>
+      <source>Server certificate</source>
+      <translation>服务器证书</translation>
+    </message>
+    <message>
+      <source>or: a keyring service, e.g. afc-studio-face</source>
+      <translation>或：密钥环服务，例如 afc-studio-face</translation>
+    </message>
+    <message>
+      <source>user</source>
+      <translation>用户</translation>
+    </message>
+    <message>
+      <source>password</source>
+      <translation>密码</translation>
+    </message>
+    <message>
+      <source>keyring</source>
+      <translation>密钥环</translation>
+    </message>
+    <message>
+      <source>Variable names</source>
+      <translation>变量名</translation>
+    </message>
+    <message>
+      <source>The NAMES of the environment variables holding the user and the password (or a keyring service holding the password): the password itself is never stored in the mapping. Empty: no user.</source>
+      <translation>此处填写保存用户名和密码的环境变量的名称（或保存密码的密钥环服务）：映射文件中从不保存密码本身。留空：不使用用户。</translation>
+    </message>
+    <message>
+      <source>Signals</source>
+      <translation>信号</translation>
+    </message>
+    <message>
+      <source>value = node × scale + offset, in the node's unit; a value outside [min, max] is flagged, not passed on (empty: no limit)</source>
+      <translation>值 = 节点值 × 比例 + 偏移，单位为节点单位；超出 [最小值, 最大值] 的值被标记而不传递（留空：无限制）</translation>
+    </message>
+    <message>
+      <source>Add row</source>
+      <translation>添加行</translation>
+    </message>
+    <message>
+      <source>Remove rows</source>
+      <translation>删除行</translation>
+    </message>
+    <message>
+      <source>Remove the selected rows (Undo, Ctrl+Z, brings them back)</source>
+      <translation>删除所选行（撤销 Ctrl+Z 可恢复）</translation>
+    </message>
+    <message>
+      <source>Undo removal</source>
+      <translation>撤销删除</translation>
+    </message>
+    <message>
+      <source>The server's nodes</source>
+      <translation>服务器的节点</translation>
+    </message>
+    <message>
+      <source>Browse server…</source>
+      <translation>浏览服务器…</translation>
+    </message>
+    <message>
+      <source>Connect with the settings on the left and list the variables holding a number under Objects</source>
+      <translation>按左侧设置连接，并列出 Objects 下保存数值的变量</translation>
+    </message>
+    <message>
+      <source>Not browsed yet.</source>
+      <translation>尚未浏览。</translation>
+    </message>
+    <message>
+      <source>Add selected</source>
+      <translation>添加所选</translation>
+    </message>
+    <message>
+      <source>A row for each selected node (double-click adds one)</source>
+      <translation>为每个所选节点添加一行（双击添加一个）</translation>
+    </message>
+    <message>
+      <source>Suggest</source>
+      <translation>建议</translation>
+    </message>
+    <message>
+      <source>A row for each node whose path names a model signal (Drives/head/motor_power → head_motor_power) not mapped yet</source>
+      <translation>为路径指明某个尚未映射的模型信号的每个节点添加一行（Drives/head/motor_power → head_motor_power）</translation>
+    </message>
+    <message>
+      <source>Mapping file: {path}</source>
+      <translation>映射文件：{path}</translation>
+    </message>
+    <message>
+      <source>Mapping file: new (Save asks where)</source>
+      <translation>映射文件：新建（保存时询问位置）</translation>
+    </message>
+    <message>
+      <source>Certificate or key file</source>
+      <translation>证书或密钥文件</translation>
+    </message>
+    <message>
+      <source>Signals row {row}: {field} = (empty): give a number ({default} by default)</source>
+      <translation>信号第 {row} 行：{field} = （空）：请填写数值（默认 {default}）</translation>
+    </message>
+    <message>
+      <source>Signals row {row}: {field} = {value}: not a number</source>
+      <translation>信号第 {row} 行：{field} = {value}：不是数值</translation>
+    </message>
+    <message>
+      <source>Signals: map at least one node (Add row, or Browse server… then Suggest)</source>
+      <translation>信号：至少映射一个节点（添加行，或浏览服务器…后点建议）</translation>
+    </message>
+    <message>
+      <source>signals row {row}: </source>
+      <translation>信号第 {row} 行：</translation>
+    </message>
+    <message>
+      <source>Save the mapping</source>
+      <translation>保存映射</translation>
+    </message>
+    <message>
+      <source>{path}: cannot be written ({problem})</source>
+      <translation>{path}：无法写入（{problem}）</translation>
+    </message>
+    <message>
+      <source>Load a mapping</source>
+      <translation>载入映射</translation>
+    </message>
+    <message>
+      <source>Cannot browse: {problem}</source>
+      <translation>无法浏览：{problem}</translation>
+    </message>
+    <message>
+      <source>Browsing {endpoint}…</source>
+      <translation>正在浏览 {endpoint}…</translation>
+    </message>
+    <message>
+      <source>{count} variables holding a number found; {signals} of them name a model signal</source>
+      <translation>找到 {count} 个保存数值的变量；其中 {signals} 个指明模型信号</translation>
+    </message>
+    <message>
+      <source>Browsing failed: {message}</source>
+      <translation>浏览失败：{message}</translation>
+    </message>
+    <message>
+      <source>Suggest added {count} rows.</source>
+      <translation>建议添加了 {count} 行。</translation>
+    </message>
+  </context>
+  <context>
     <name>MeasuredDialog</name>
     <message>
       <source>Measured data (*.csv *.txt *.xlsx *.xlsm *.h5 *.hdf5);;All files (*)</source>
@@ -1291,6 +1598,10 @@
       <translation>端点 URL</translation>
     </message>
     <message>
+      <source>The mapping editor: the server's settings, a browse of its nodes and the signals they carry</source>
+      <translation>映射编辑器：服务器设置、浏览其节点及节点所载信号</translation>
+    </message>
+    <message>
       <source>Mapping file</source>
       <translation>映射文件</translation>
     </message>
@@ -1381,6 +1692,14 @@
     <message>
       <source>OPC UA mapping file</source>
       <translation>OPC UA 映射文件</translation>
+    </message>
+    <message>
+      <source>Edit…</source>
+      <translation>编辑…</translation>
+    </message>
+    <message>
+      <source>New…</source>
+      <translation>新建…</translation>
     </message>
     <message>
       <source>Recording to replay</source>
