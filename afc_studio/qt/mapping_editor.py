@@ -90,7 +90,6 @@ NODE_COLUMNS = (
     QT_TRANSLATE_NOOP("MappingEditor", "Node id"),
     QT_TRANSLATE_NOOP("MappingEditor", "Type"),
     QT_TRANSLATE_NOOP("MappingEditor", "Unit"),
-    QT_TRANSLATE_NOOP("MappingEditor", "Range (in unit)"),
 )
 NUMBER_COLUMNS = ("scale", "offset", "min", "max")
 CANCEL_POLL_S = 0.05  # how often a browse's thread looks whether the dialog went away
@@ -144,6 +143,7 @@ class MappingEditor(QDialog):
         self.environ = environ
         self.saved: Path | None = None
         self.nodes: list[NodeInfo] = []
+        self._found = ""  # what the last browse found, in words
         self.signals = measurable_signals(drives)
         self._removed: list[list[tuple[int, dict[str, Any]]]] = []  # undo: rows removed, by action
         self.runner = TaskRunner("browse", self)
@@ -154,7 +154,7 @@ class MappingEditor(QDialog):
             self._set_defaults()
             self._show_path()
         self._on_security_changed()
-        self.resize(1240, 700)
+        self.resize(1340, 700)  # within a 1366×768 laptop's screen
 
     # -- building ------------------------------------------------------------------------
     def _build(self) -> None:
@@ -171,7 +171,7 @@ class MappingEditor(QDialog):
         splitter.addWidget(self._nodes_box())
         splitter.setStretchFactor(0, 3)
         splitter.setStretchFactor(1, 2)
-        splitter.setSizes([740, 500])
+        splitter.setSizes([860, 480])
 
         self.message = QLabel()
         self.message.setObjectName("mappingMessage")
@@ -286,13 +286,14 @@ class MappingEditor(QDialog):
         self.password_env.setPlaceholderText("AFC_OPCUA_PASSWORD")
         self.keyring_service = QLineEdit()
         self.keyring_service.setObjectName("mappingKeyring")
-        self.keyring_service.setPlaceholderText(self.tr("or: a keyring service, e.g. afc-studio-face"))
+        self.keyring_service.setPlaceholderText(self.tr(
+            "or: the password from the system keyring's entry of this service, e.g. afc-studio-face"))
         credentials = QHBoxLayout()
-        for label, widget in ((self.tr("user"), self.user_env), (self.tr("password"), self.password_env),
-                              (self.tr("keyring"), self.keyring_service)):
+        for label, widget in ((self.tr("user"), self.user_env), (self.tr("password"), self.password_env)):
             credentials.addWidget(QLabel(label))
             credentials.addWidget(widget, 1)
-        form.addRow(self.tr("Variable names"), credentials)
+        form.addRow(self.tr("Environment variables"), credentials)
+        form.addRow(self.tr("Keyring service"), self.keyring_service)
         note = QLabel(self.tr("The NAMES of the environment variables holding the user and the "
                               "password (or a keyring service holding the password): the password "
                               "itself is never stored in the mapping. Empty: no user."))
@@ -309,6 +310,8 @@ class MappingEditor(QDialog):
         self.table.setHorizontalHeaderLabels([self.tr(str(title)) for _key, title in COLUMNS])
         self.table.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.table.verticalHeader().setDefaultSectionSize(26)
+        # A long node id keeps its end, where its ids differ (ns=2;s=…head.motor_power).
+        self.table.setTextElideMode(Qt.TextElideMode.ElideLeft)
         header = self.table.horizontalHeader()
         header.setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
         for col in range(1, len(COLUMNS)):
@@ -364,10 +367,12 @@ class MappingEditor(QDialog):
         self.node_list.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.node_list.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
         self.node_list.verticalHeader().setVisible(False)
+        self.node_list.setWordWrap(False)
+        self.node_list.setTextElideMode(Qt.TextElideMode.ElideLeft)
         header = self.node_list.horizontalHeader()
-        header.setSectionResizeMode(0, QHeaderView.ResizeMode.Stretch)
-        for col in range(1, len(NODE_COLUMNS)):
+        for col in range(len(NODE_COLUMNS)):
             header.setSectionResizeMode(col, QHeaderView.ResizeMode.ResizeToContents)
+        header.setSectionResizeMode(1, QHeaderView.ResizeMode.Stretch)
         self.node_list.doubleClicked.connect(lambda _index: self.add_selected_nodes())
         layout.addWidget(self.node_list, 1)
         self.add_nodes = QPushButton(self.tr("Add selected"))
@@ -684,12 +689,17 @@ class MappingEditor(QDialog):
         for info in nodes:
             row = self.node_list.rowCount()
             self.node_list.insertRow(row)
-            bounds = "" if info.eu_range is None else f"{info.eu_range[0]:g} … {info.eu_range[1]:g}"
-            for col, text in enumerate((info.path, info.node, info.data_type, info.unit, bounds)):
-                self.node_list.setItem(row, col, QTableWidgetItem(text))
-        self.browse_status.setText(self.tr("{count} variables holding a number found; "
-                                           "{signals} of them name a model signal").format(
-            count=len(nodes), signals=sum(suggested_signal(n.path, self.drives) is not None for n in nodes)))
+            # The range in the tip: a column of its own would crowd out the path and id.
+            tip = "" if info.eu_range is None else self.tr("EURange {low} … {high} {unit}").format(
+                low=f"{info.eu_range[0]:g}", high=f"{info.eu_range[1]:g}", unit=info.unit)
+            for col, text in enumerate((info.path, info.node, info.data_type, info.unit)):
+                item = QTableWidgetItem(text)
+                item.setToolTip(tip)
+                self.node_list.setItem(row, col, item)
+        self._found = self.tr("{count} variables holding a number found; {signals} of them name a "
+                              "model signal.").format(
+            count=len(nodes), signals=sum(suggested_signal(n.path, self.drives) is not None for n in nodes))
+        self.browse_status.setText(self._found)
         self._update_node_buttons()
 
     def _on_browse_failed(self, message: str) -> None:
@@ -734,7 +744,9 @@ class MappingEditor(QDialog):
             if item.node not in nodes and item.signal not in signals:
                 self.add_row(item.model_dump())
                 added += 1
-        self.browse_status.setText(self.tr("Suggest added {count} rows.").format(count=added))
+        self.browse_status.setStyleSheet("")
+        self.browse_status.setText(self._found + " " + self.tr("Suggest added {count} rows.").format(
+            count=added))
         return added
 
     def done(self, result: int) -> None:

@@ -1177,10 +1177,6 @@
       <translation>单位</translation>
     </message>
     <message>
-      <source>Range (in unit)</source>
-      <translation>范围（节点单位）</translation>
-    </message>
-    <message>
       <source>Mapping editor</source>
       <translation>映射编辑器</translation>
     </message>
@@ -1281,10 +1277,6 @@
       <translation>服务器证书</translation>
     </message>
     <message>
-      <source>or: a keyring service, e.g. afc-studio-face</source>
-      <translation>或：密钥环服务，例如 afc-studio-face</translation>
-    </message>
-    <message>
       <source>user</source>
       <translation>用户</translation>
     </message>
@@ -1293,12 +1285,16 @@
       <translation>密码</translation>
     </message>
     <message>
-      <source>keyring</source>
-      <translation>密钥环</translation>
+      <source>or: the password from the system keyring's entry of this service, e.g. afc-studio-face</source>
+      <translation>或：密码取自系统密钥环中该服务的条目，例如 afc-studio-face</translation>
     </message>
     <message>
-      <source>Variable names</source>
-      <translation>变量名</translation>
+      <source>Environment variables</source>
+      <translation>环境变量</translation>
+    </message>
+    <message>
+      <source>Keyring service</source>
+      <translation>密钥环服务</translation>
     </message>
     <message>
       <source>The NAMES of the environment variables holding the user and the password (or a keyring service holding the password): the password itself is never stored in the mapping. Empty: no user.</source>
@@ -1409,8 +1405,12 @@
       <translation>正在浏览 {endpoint}…</translation>
     </message>
     <message>
-      <source>{count} variables holding a number found; {signals} of them name a model signal</source>
-      <translation>找到 {count} 个保存数值的变量；其中 {signals} 个指明模型信号</translation>
+      <source>EURange {low} … {high} {unit}</source>
+      <translation>量程 (EURange) {low} … {high} {unit}</translation>
+    </message>
+    <message>
+      <source>{count} variables holding a number found; {signals} of them name a model signal.</source>
+      <translation>找到 {count} 个保存数值的变量；其中 {signals} 个指明模型信号。</translation>
     </message>
     <message>
       <source>Browsing failed: {message}</source>

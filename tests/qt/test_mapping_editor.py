@@ -91,7 +91,7 @@ def test_browse_suggest_and_save_reads_back_equal(qtbot, server, tmp_path) -> No
     assert (editor.sampling.value(), editor.publishing.value(), editor.timeout.value()) == (10.0, 100.0, 4.0)
     editor.endpoint.setText(server.endpoint)
     browsed(qtbot, editor)
-    assert editor.browse_status.text() == "6 variables holding a number found; 6 of them name a model signal"
+    assert editor.browse_status.text() == "6 variables holding a number found; 6 of them name a model signal."
     listed = {editor.node_list.item(r, 1).text(): (editor.node_list.item(r, 0).text(),
                                                    editor.node_list.item(r, 2).text(),
                                                    editor.node_list.item(r, 3).text())
