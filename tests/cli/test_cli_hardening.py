@@ -161,7 +161,10 @@ def test_sigint_stops_a_long_run_and_keeps_it(tmp_path: Path, example_path: Path
     process = subprocess.Popen(
         [sys.executable, "-m", "afc_studio", "simulate", str(example_path), "--scenario",
          "jam-with-couplers", "--elements", "2000", "--summary", str(summary)],
-        stderr=subprocess.PIPE, text=True, env={**os.environ, "PYTHONPATH": os.getcwd()})
+        stderr=subprocess.PIPE, text=True, env={**os.environ, "PYTHONPATH": os.getcwd()},
+        # Ctrl-C as at a terminal: a shell's background job (a suite started with &) passes
+        # SIGINT on ignored, and Python then never raises KeyboardInterrupt.
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     # Wait for the progress bar: the run has started.
     assert process.stderr is not None
     seen = ""
