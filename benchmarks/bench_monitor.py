@@ -11,7 +11,8 @@ own (so that only the monitor's work is counted), publishing every 20 ms. This p
 whole monitor on it: the OPC UA client, the estimator, the alarms. Printed:
 
 - CPU: this process's CPU time (user + system) over the stream's wall time, as a share of one
-  core (target: under half), and the estimator's own thread time apart;
+  core (target: under half), the estimator's own thread time apart from the OPC UA client's
+  and the rest;
 - latency: wall time from a window's last sample reaching the monitor to its estimate, median,
   99th percentile and largest (target: under 100 ms); the server's publishing interval (20 ms)
   comes on top of it between the controller and the monitor;
@@ -88,8 +89,9 @@ def main() -> None:
     print(f"n = {args.elements}, {args.members} members, {len(signals)} signals at 100 Hz")
     print(f"{frames} frames in {wall:.1f} s of stream ({frames / wall:.1f} per s); the jam held at "
           f"{jam_held:.2f} s of the monitor's stream (from the first sample it got)")
-    print(f"CPU {cpu:.2f} s over {wall:.1f} s: {100 * cpu / wall:.1f} % of one core (target < 50 %); "
-          f"the estimator and alarms {100 * estimator_cpu / wall:.1f} %")
+    print(f"CPU {cpu:.2f} s over {wall:.1f} s: {100 * cpu / wall:.1f} % of one core (target < 50 %): "
+          f"the estimator and alarms {100 * estimator_cpu / wall:.1f} %, the OPC UA client and the "
+          f"rest {100 * (cpu - estimator_cpu) / wall:.1f} %")
     print(f"latency median {1e3 * statistics.median(latencies):.1f} ms, 99th percentile "
           f"{1e3 * p99:.1f} ms, largest {1e3 * latencies[-1]:.1f} ms (target < 100 ms)")
 

@@ -22,6 +22,7 @@ from afc_studio.engine.drive_kernels import COUPLER_PARAMS, DQ_SUBSTEP_S
 from afc_studio.engine.drive_setup import control_row
 from afc_studio.engine.modern_drives import (
     CONTROL_PARAMS,
+    CONTROL_STATES,
     K_LAG,
     SP_RADIUS,
     SP_ROTATING_MASS,
@@ -138,6 +139,26 @@ class AssembledModel:
     @property
     def output_interval(self) -> float:
         return self.dt * self.stride
+
+    def initial_state(self) -> kernel.State:
+        """The kernel's state of the chain at rest with the scenario's load, motors still."""
+        n, drives = self.elements, len(self.drives)
+        return kernel.State(
+            x=np.zeros(n), v=np.zeros(n), wm=np.zeros(drives), locked=np.zeros(n, dtype=np.uint8),
+            force=np.zeros(n), psi=np.zeros((drives, 2), dtype=np.complex128), bulk=self.bulk.copy(),
+            totals=np.zeros(2), control=np.zeros((drives, CONTROL_STATES)), angle=np.zeros(2),
+        )
+
+    def output(self, rows: int, tensioner: bool) -> kernel.Output:
+        """Arrays for ``rows`` samples of the kernel's output (zero pages: rows never written
+        cost no memory); ``tensioner``: the project has a tail tensioner to record."""
+        n = self.elements
+        return kernel.Output(
+            t=np.zeros(rows), drive=np.zeros((rows, len(self.drives), kernel.DRIVE_OUTPUTS)),
+            v=np.zeros((rows, n)), force=np.zeros((rows, n)), bulk=np.zeros((rows, n)),
+            discharge=np.zeros(rows), tail=np.zeros((rows, kernel.TAIL_OUTPUTS if tensioner else 0)),
+            strand=np.zeros((rows, 2, n if self.twin.on else 0)),
+        )
 
     def kernel_inputs(self) -> tuple[kernel.Chain, kernel.Drives, kernel.Events]:
         """The kernel's grouped inputs. A moving load changes mass and friction as it

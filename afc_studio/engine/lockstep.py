@@ -19,7 +19,6 @@ import numpy as np
 from afc_studio.engine import kernel
 from afc_studio.engine.assembly import AssembledModel, assemble
 from afc_studio.engine.drive_kernels import CP_HOLD_STEP, CP_ON
-from afc_studio.engine.modern_drives import CONTROL_STATES
 from afc_studio.project.model import MAX_TIME_S, Project, Scenario
 
 RPM = 30.0 / math.pi
@@ -54,13 +53,7 @@ class Lockstep:
         endless = scenario.model_copy(update={"duration_s": MAX_TIME_S, "jam": None, "trips": []})
         self.model: AssembledModel = assemble(project, endless, elements)
         m = self.model
-        self.state = kernel.State(
-            x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(len(m.drives)),
-            locked=np.zeros(m.elements, dtype=np.uint8), force=np.zeros(m.elements),
-            psi=np.zeros((len(m.drives), 2), dtype=np.complex128), bulk=m.bulk.copy(),
-            totals=np.zeros(2), control=np.zeros((len(m.drives), CONTROL_STATES)),
-            angle=np.zeros(2),
-        )
+        self.state = m.initial_state()
         self.chain, self.drives, self.events = m.kernel_inputs()
         self.step = 0
         self.friction = 1.0  # factor on the project's friction
@@ -96,7 +89,7 @@ class Lockstep:
         being finite or a motor runs away)."""
         m = self.model
         if self._out is None or self._out.t.shape[0] != samples:
-            self._out = _output(m, samples, self.tensioner)
+            self._out = m.output(samples, self.tensioner)
         begin, end = self.step, self.step + samples * m.stride
         status, at = kernel.advance(self.state, self.chain, self.drives, self.events, m.dt,
                                     m.substeps, m.stride, begin, end, False, self._out)
@@ -178,13 +171,3 @@ class Lockstep:
         self.step = snap.step
         self.events = self.events._replace(jam=snap.jam)
         self.friction = snap.friction
-
-
-def _output(m: AssembledModel, rows: int, tensioner: bool) -> kernel.Output:
-    return kernel.Output(
-        t=np.zeros(rows), drive=np.zeros((rows, len(m.drives), kernel.DRIVE_OUTPUTS)),
-        v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
-        bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
-        tail=np.zeros((rows, kernel.TAIL_OUTPUTS if tensioner else 0)),
-        strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
-    )

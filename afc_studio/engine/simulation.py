@@ -27,7 +27,6 @@ import numpy as np
 from afc_studio.engine import guard, kernel
 from afc_studio.engine.assembly import AssembledModel, DriveModel, assemble
 from afc_studio.engine.dq_motor import DqMotor
-from afc_studio.engine.modern_drives import CONTROL_STATES
 from afc_studio.engine.result import SimulationResult
 from afc_studio.engine.store import StoredResult, StoreWriter, open_store, row_width
 from afc_studio.project.model import Project
@@ -77,13 +76,7 @@ class Simulation:
                                     None if self.store_path is None else self.store_path.parent,
                                     history=self.history)
         m = self.model
-        self._state = kernel.State(
-            x=np.zeros(m.elements), v=np.zeros(m.elements), wm=np.zeros(len(m.drives)),
-            locked=np.zeros(m.elements, dtype=np.uint8), force=np.zeros(m.elements),
-            psi=np.zeros((len(m.drives), 2), dtype=np.complex128), bulk=m.bulk.copy(),
-            totals=np.zeros(2), control=np.zeros((len(m.drives), CONTROL_STATES)),
-            angle=np.zeros(2),
-        )
+        self._state = m.initial_state()
         self._chain, self._drives, self._events = m.kernel_inputs()
         self._step = 0
         self._out: kernel.Output | None = None  # the kernel's output arrays (see _advance)
@@ -343,14 +336,7 @@ class Simulation:
     def _output(self, rows: int) -> kernel.Output:
         """Arrays for ``rows`` samples of the kernel's output (zero pages: untouched rows
         of a run cancelled early cost no memory)."""
-        m = self.model
-        return kernel.Output(
-            t=np.zeros(rows), drive=np.zeros((rows, len(m.drives), kernel.DRIVE_OUTPUTS)),
-            v=np.zeros((rows, m.elements)), force=np.zeros((rows, m.elements)),
-            bulk=np.zeros((rows, m.elements)), discharge=np.zeros(rows),
-            tail=np.zeros((rows, kernel.TAIL_OUTPUTS if self.project.tensioner is not None else 0)),
-            strand=np.zeros((rows, 2, m.elements if m.twin.on else 0)),
-        )
+        return self.model.output(rows, self.project.tensioner is not None)
 
     def _signals(self, out: kernel.Output) -> SimulationResult:
         """The named signals of a stretch of kernel output."""
