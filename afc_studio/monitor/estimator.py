@@ -16,17 +16,18 @@ its band the ensemble's spread.
 
 A jam is a discrete change of state the factors cannot explain: the sprockets stop while the
 model's run on. When a drive slows below ``jam_speed_ratio`` of the model's speed while it
-pulls more than ``jam_power_ratio`` of the model's power, the estimator goes back to just
-before the windows where the drives began to depart from the model (kept snapshots), tries the
-obstacle at every volume of the loop and at every sample of the onset's window (replaying the
-mean model through the measurements since), keeps the place and onset whose predicted drive
-signals fit the measurements best, and replays the ensemble with that jam. The choice is
-revisited while the jam develops (``jam_review_s``): the place shows ever more clearly.
-Friction and bulk are not observable while the chain stands: they are held then.
+pulls more than ``jam_power_ratio`` of the model's power (two windows in a row), the estimator
+goes back to just before the windows where the drives began to depart from the model (kept
+snapshots) and searches the obstacle's place and onset whose replay of the mean model through
+the measurements since fits them best: a first guess at once on every few volumes, refined in a
+thread beside the stream and taken ``search_s`` of stream time later, and again while the jam
+develops (``jam_review_s``): the place shows ever more clearly. Each choice is replayed through
+the whole ensemble. Friction and bulk are not observable while the chain stands: they are held
+then. A face watched from standstill has its motors switched on when the stream shows it.
 
-Why not a library: the analysis is a few lines of linear algebra on a 3-dimensional parameter
-space; the Python state-estimation packages (filterpy, pykalman) would call back into Python
-per member and step, and none keeps a jam hypothesis.
+Why not a library: the analysis is a few lines of linear algebra on two numbers per member;
+the Python state-estimation packages (filterpy, pykalman) would call back into Python per
+member and step, and none keeps a jam hypothesis.
 """
 
 from __future__ import annotations
