@@ -124,6 +124,20 @@ def parse_number(text: str, integer: bool) -> float | int:
     return int(cleaned) if integer else float(cleaned)
 
 
+def file_row(edit: QLineEdit, pick: Callable[[], object], tooltip: str) -> QWidget:
+    """A path field and its "…" button, which calls ``pick`` (a file dialog)."""
+    holder = QWidget()
+    row = QHBoxLayout(holder)
+    row.setContentsMargins(0, 0, 0, 0)
+    row.addWidget(edit, 1)
+    button = QPushButton("…")
+    button.setMaximumWidth(32)
+    button.setToolTip(tooltip)
+    button.clicked.connect(pick)
+    row.addWidget(button)
+    return holder
+
+
 def fit_rows(table: QTableWidget, scroll_bar: bool = False) -> None:
     """Make ``table`` as tall as its header and rows (and a horizontal scroll bar when it may
     need one): a few rows leave no empty space below."""

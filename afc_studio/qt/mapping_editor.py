@@ -20,6 +20,7 @@ written. Cancel discards every change; rows removed are restored by Undo (Ctrl+Z
 from __future__ import annotations
 
 import asyncio
+import functools
 import os
 import re
 from collections.abc import Mapping as EnvMapping
@@ -64,6 +65,7 @@ from afc_studio.monitor.mapping import (
 )
 from afc_studio.monitor.opcua import NodeInfo, browse, suggest, suggested_signal
 from afc_studio.project.io import format_validation_error
+from afc_studio.qt.forms import file_row
 from afc_studio.qt.tasks import TaskRunner, TaskState
 
 ERROR_STYLE = "color: #c62828;"
@@ -220,18 +222,6 @@ class MappingEditor(QDialog):
         box.setToolTip(tip)
         return box
 
-    def _file_row(self, edit: QLineEdit) -> QWidget:
-        holder = QWidget()
-        row = QHBoxLayout(holder)
-        row.setContentsMargins(0, 0, 0, 0)
-        row.addWidget(edit, 1)
-        button = QPushButton("…")
-        button.setMaximumWidth(32)
-        button.setToolTip(self.tr("Choose the file (it must lie in the mapping file's folder)"))
-        button.clicked.connect(lambda: self._pick_certificate(edit))
-        row.addWidget(button)
-        return holder
-
     def _source_box(self) -> QGroupBox:
         box = QGroupBox(self.tr("Server"))
         form = QFormLayout(box)
@@ -273,8 +263,9 @@ class MappingEditor(QDialog):
         self.server_certificate.setObjectName("mappingServerCertificate")
         self.server_certificate.setPlaceholderText(
             self.tr("optional: the server's, to be sure it is the face's"))
-        self.certificate_rows = [self._file_row(e) for e in
-                                 (self.certificate, self.private_key, self.server_certificate)]
+        hint = self.tr("Choose the file (it must lie in the mapping file's folder)")
+        self.certificate_rows = [file_row(e, functools.partial(self._pick_certificate, e), hint)
+                                 for e in (self.certificate, self.private_key, self.server_certificate)]
         for label, row in zip((self.tr("Certificate"), self.tr("Private key"), self.tr("Server certificate")),
                               self.certificate_rows, strict=True):
             form.addRow(label, row)

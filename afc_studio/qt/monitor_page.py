@@ -52,7 +52,7 @@ from afc_studio.monitor.estimator import EstimatorSettings, operating_scenario
 from afc_studio.monitor.experiment import places
 from afc_studio.monitor.frames import Source
 from afc_studio.monitor.session import MonitorSession, SessionStats
-from afc_studio.qt.forms import INVALID_STYLE
+from afc_studio.qt.forms import INVALID_STYLE, file_row
 from afc_studio.qt.mapping_editor import MappingEditor
 from afc_studio.qt.monitor_live import REFRESH_MS, LiveMonitor, MonitorHistory, monitor_task
 from afc_studio.qt.monitor_plots import MonitorPlots
@@ -225,19 +225,6 @@ class MonitorPage(QWidget):
         layout.setContentsMargins(0, 0, 0, 0)
         layout.addWidget(splitter)
 
-    def _file_row(self, edit: QLineEdit, pick: Any) -> QWidget:
-        """A path field and its "…" button (which opens a file dialog)."""
-        holder = QWidget()
-        row = QHBoxLayout(holder)
-        row.setContentsMargins(0, 0, 0, 0)
-        row.addWidget(edit, 1)
-        button = QPushButton("…")
-        button.setMaximumWidth(32)
-        button.setToolTip(self.tr("Choose the file"))
-        button.clicked.connect(pick)
-        row.addWidget(button)
-        return holder
-
     def _connect_box(self) -> QGroupBox:
         box = QGroupBox(self.tr("Connect"))
         form = QFormLayout(box)
@@ -260,7 +247,7 @@ class MonitorPage(QWidget):
         opcua = QFormLayout(self.opcua_widgets)
         opcua.setContentsMargins(0, 0, 0, 0)
         opcua.addRow(self.tr("Endpoint URL"), self.endpoint)
-        mapping_row = self._file_row(self.mapping, self._pick_mapping)
+        mapping_row = file_row(self.mapping, self._pick_mapping, self.tr("Choose the file"))
         self.edit_mapping = QPushButton()
         self.edit_mapping.setObjectName("monitorEditMapping")
         self.edit_mapping.setToolTip(self.tr("The mapping editor: the server's settings, a browse of "
@@ -289,7 +276,8 @@ class MonitorPage(QWidget):
         self.replay_widgets = QWidget()
         replay = QFormLayout(self.replay_widgets)
         replay.setContentsMargins(0, 0, 0, 0)
-        replay.addRow(self.tr("Recording"), self._file_row(self.replay_file, self._pick_replay))
+        replay.addRow(self.tr("Recording"),
+                      file_row(self.replay_file, self._pick_replay, self.tr("Choose the file")))
         replay.addRow(self.tr("Speed (× real time)"), self.speed)
         form.addRow(self.replay_widgets)
 
@@ -323,7 +311,7 @@ class MonitorPage(QWidget):
         self.record_path = QLineEdit()
         self.record_path.setObjectName("monitorRecordPath")
         self.record_path.setPlaceholderText(self.tr("empty: a new file beside the project (.h5)"))
-        self.record_row = self._file_row(self.record_path, self._pick_record)
+        self.record_row = file_row(self.record_path, self._pick_record, self.tr("Choose the file"))
         self.record_row.setEnabled(False)
         self.record.toggled.connect(self.record_row.setEnabled)
         form.addRow(self.tr("Recording"), self.record)
