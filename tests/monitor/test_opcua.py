@@ -30,6 +30,19 @@ def frames_of(items: list[Frame | Gap]) -> list[Frame]:
     return [item for item in items if isinstance(item, Frame)]
 
 
+async def receive_all(server: ReplayServer, source: OpcUaSource, until) -> list[Frame | Gap]:
+    """Everything ``source`` yields while ``server`` (started) publishes its recording once;
+    the source is closed after the last sample has come."""
+    items: list[Frame | Gap] = []
+    task = asyncio.create_task(collect(source, items))
+    await until(lambda: source.status.state == "connected")
+    published = await server.run()
+    await until(lambda: len(frames_of(items)) >= published, 5.0)
+    await source.close()
+    await task
+    return items
+
+
 def test_replayed_recording_at_100_hz_arrives_whole(recording, endpoint, tmp_path, run, until):
     """1.5 s of ten signals at 100 Hz, published at a 100 ms publishing interval: every
     sample arrives (ten of each node per publish), one frame per time stamp, in model units."""
@@ -41,13 +54,7 @@ def test_replayed_recording_at_100_hz_arrives_whole(recording, endpoint, tmp_pat
         mapping_path = tmp_path / "face.toml"
         write_client_mapping(server, mapping_path)
         source = OpcUaSource(load_mapping(mapping_path))
-        items: list[Frame | Gap] = []
-        task = asyncio.create_task(collect(source, items))
-        await until(lambda: source.status.state == "connected")
-        published = await server.run()
-        await until(lambda: len(frames_of(items)) >= published, 5.0)
-        await source.close()
-        await task
+        items = await receive_all(server, source, until)
         await server.stop()
         assert source.status.state == "closed"
         return items
@@ -217,13 +224,7 @@ def test_sign_and_encrypt_with_trusted_certificates(recording, endpoint, tmp_pat
         mapping = load_mapping(tmp_path / "face.toml")
         assert mapping.source.security == "Basic256Sha256_SignAndEncrypt"
         source = OpcUaSource(mapping)
-        items: list[Frame | Gap] = []
-        task = asyncio.create_task(collect(source, items))
-        await until(lambda: source.status.state == "connected")
-        published = await server.run()
-        await until(lambda: len(frames_of(items)) >= published, 5.0)
-        await source.close()
-        await task
+        items = await receive_all(server, source, until)
         write_client_mapping(server, tmp_path / "stranger.toml", client_certificate=pki["stranger"][0],
                              client_key=pki["stranger"][1])
         with pytest.raises(OpcUaError) as refused:
@@ -253,13 +254,7 @@ def test_user_and_password_from_the_environment_and_never_written(
         mapping_path = tmp_path / "face.toml"
         write_client_mapping(server, mapping_path, user_env="FACE_USER", password_env="FACE_PASSWORD")
         source = OpcUaSource(load_mapping(mapping_path))
-        items: list[Frame | Gap] = []
-        task = asyncio.create_task(collect(source, items))
-        await until(lambda: source.status.state == "connected")
-        published = await server.run()
-        await until(lambda: len(frames_of(items)) >= published, 5.0)
-        await source.close()
-        await task
+        items = await receive_all(server, source, until)
         wrong = OpcUaSource(load_mapping(mapping_path), environ={"FACE_USER": "steiger",
                                                                  "FACE_PASSWORD": "wrong"})
         with pytest.raises(OpcUaError) as refused:
