@@ -376,11 +376,15 @@ class Estimator:
             got = values[np.isfinite(values)]
             if got.size == 0:
                 continue
-            kind = names[n][1]
-            scale = max(abs(float(got.mean())), self._floor(n, kind))
             means[n] = float(got.mean())
-            sds[n] = scale * math.hypot(SAMPLE_NOISE[kind] / math.sqrt(got.size), MODEL_ERROR[kind])
+            sds[n] = self._mean_sd(n, names[n][1], means[n], got.size)
         return grid, means, sds
+
+    def _mean_sd(self, name: str, kind: str, mean: float, samples: int) -> float:
+        """The standard deviation of a mean of ``samples`` measured values of ``name``: their
+        noise averaged down, and the model's own error, which is not."""
+        scale = max(abs(mean), self._floor(name, kind))
+        return scale * math.hypot(SAMPLE_NOISE[kind] / math.sqrt(samples), MODEL_ERROR[kind])
 
     def _floor(self, name: str, kind: str) -> float:
         """A signal's scale where its value is near zero (a stopped drive): a tenth of rated."""
@@ -430,8 +434,7 @@ class Estimator:
             kind = parts[0][2]
             rows.append(np.concatenate([p[1] for p in parts], axis=1).mean(axis=1))
             means.append(float(values.mean()))
-            scale = max(abs(means[-1]), self._floor(n, kind))
-            sds.append(scale * math.hypot(SAMPLE_NOISE[kind] / math.sqrt(values.size), MODEL_ERROR[kind]))
+            sds.append(self._mean_sd(n, kind, means[-1], values.size))
         h, y, r = np.array(rows).T, np.array(means), np.array(sds)  # h: (members, signals)
         bulk = self._bulk_logs()
         x = self._z if bulk is None else np.column_stack([self._z, bulk])
