@@ -6,8 +6,10 @@ coupling slips less, and its jam torque must then be cut by the fill control dra
 fill control's drain rate and delay are not published, so this refits the example's calibration
 with them as two more unknowns, the working fill free up to a full coupling, and compares the
 fitted figures with the example's (the figures as ``make validate`` reads them, and the jam's
-maximum from the jam's onset too). It writes its table into its own section of
-docs/validation.md between the markers below; the rest of the file is left as it is.
+maximum from the jam's onset too). A third column takes the other catalogued wheel for the chain,
+the 6-pocket 42x152-T6, at the working fill whose slip gives the paper's 1.40 m/s. It writes its
+table into its own section of docs/validation.md between the markers below; the rest of the file
+is left as it is.
 
     python benchmarks/drain_fit.py [--write docs/validation.md]
 """
@@ -17,19 +19,25 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from scipy.optimize import brentq
+
 from afc_studio.atomic import atomic_write_text
 from afc_studio.calibrate import calibrate
-from afc_studio.calibrate.validation import JAM_TIME_S, evaluate, replace_between
+from afc_studio.calibrate.validation import evaluate, replace_between
 from afc_studio.catalog.repository import open_catalog
 from afc_studio.engine.simulation import simulate
+from afc_studio.evaluate.summary import summarize
 from afc_studio.paths import example_project
 from afc_studio.project import Project, load_project
+from afc_studio.project.consistency import follow_geometry
 
 BEGIN, END = "<!-- drain-fit:begin -->", "<!-- drain-fit:end -->"
 FULL_FILL_START = 0.63  # of full: where the search starts, the speed's −4 % (a scan of the fill)
 DRAIN = {"path": "drives[*].coupler.control.drain_rate_per_s", "lower": 0.1, "upper": 5.0,
          "reason": "Drain rate of the fill control, share of the working fill per second: not published; "
                    "from a slow drain (10 s to empty) to a quick-emptying valve (0.2 s)"}
+WHEEL = "42x152-T6"
+SPEED_M_S = 1.40  # the paper's steady chain speed
 DELAY = {"path": "drives[*].coupler.control.drain_delay_s", "lower": 0.05, "upper": 1.0,
          "reason": "Delay before the fill control drains above its threshold, s: not published"}
 
@@ -56,42 +64,73 @@ def variant(project: Project) -> Project:
     return Project.model_validate(data)
 
 
-def _jam_peaks_kN_m(project: Project) -> tuple[float, float]:
-    """The head and the tail motor's maximum torque from the jam's onset on [kN·m]."""
-    result = simulate(project, "jam-with-couplers").between(JAM_TIME_S, float("inf"))
-    return (float(result["head_motor_torque"].max()) / 1e3, float(result["tail_motor_torque"].max()) / 1e3)
+def _scaled(project: Project, factor: float, wheel: dict[str, object]) -> Project:
+    """``project`` on ``wheel`` (a sprocket's fields), its couplers' curve × ``factor``."""
+    data = project.model_dump(mode="json")
+    for drive in data["drives"]:
+        drive["sprocket"].update(wheel)
+        coupler = drive["coupler"]
+        coupler["torque_coefficient"] = [x * factor for x in coupler["torque_coefficient"]]
+    return Project.model_validate(follow_geometry(data, "chain_loop_length_m"))
+
+
+def other_wheel(project: Project) -> Project:
+    """The example on the catalog's 6-pocket 42x152 twin wheel, its couplers' working fill (a
+    factor on its curve, from a fifth to three times the example's) the one whose running slip
+    gives :data:`SPEED_M_S` in the start-up at 190 kN."""
+    with open_catalog() as catalog:
+        record = catalog.get("sprockets", WHEEL)
+    wheel = {"name": WHEEL, "teeth": record.teeth, "pitch_radius_m": record.pitch_radius_m,
+             "inertia_kgm2": record.inertia_kgm2}
+
+    def miss(factor: float) -> float:
+        run = simulate(_scaled(project, factor, wheel), "start-pretension-190")
+        return float(summarize(run).steady.chain_speed_m_s) - SPEED_M_S
+
+    return _scaled(project, brentq(miss, 0.2, 3.0, xtol=1e-4), wheel)
+
+
+def _working_fill(project: Project) -> float:
+    """The couplers' working fill, share of full: their λ(0) over the catalog's full curve's."""
+    coupler = project.drives[0].coupler
+    with open_catalog() as catalog:
+        record = catalog.get("couplers", coupler.name)
+    return coupler.torque_coefficient[0] / record.full_fill_curve().torque_coefficient[0]
 
 
 def table(project: Project) -> str:
-    """The section's Markdown: the example's fitted figures against the drain-fitted variant's."""
+    """The section's Markdown: the example's fitted figures against the drain-fitted variant's
+    and the other wheel's."""
     fit = calibrate(variant(project))
     fitted = {p.path.split(".")[-1]: p for p in fit.result.parameters}
     fitted["sliding"] = next(p for p in fit.result.parameters if p.path == "friction.loaded.sliding")
-    columns = [("the example", project), ("working fill, drain rate and delay fitted", fit.project)]
-    evaluated = [(name, evaluate(p)[0], _jam_peaks_kN_m(p)) for name, p in columns]
-    lines = ["| figure | accepted | " + " | ".join(name for name, _, _ in evaluated) + " |",
+    wheel = other_wheel(project)
+    columns = [("the example", project), ("working fill, drain rate and delay fitted", fit.project),
+               (f"the {WHEEL} wheel, working fill for {SPEED_M_S:.2f} m/s", wheel)]
+    evaluated = [(name, evaluate(p)[0]) for name, p in columns]
+    lines = ["| figure | accepted | " + " | ".join(name for name, _ in evaluated) + " |",
              "|---|---|" + "---|" * len(evaluated)]
     for k, row in enumerate(evaluated[0][1]):
         f = row.figure
         cells = []
-        for _, rows, _ in evaluated:
+        for _, rows in evaluated:
             r = rows[k]
             cells.append(f"{r.value:.4g} {f.unit} ({'pass' if r.ok else 'FAIL'})")
         limit = f"±{100 * f.tolerance:g} %" if f.relative else f"±{f.tolerance:g} {f.unit}"
         lines.append(f"| {f.name} | {limit} | " + " | ".join(cells) + " |")
-    lines.append("| head / tail motor torque from the jam's onset | | "
-                 + " | ".join(f"{h:.2f} / {t:.2f} kN·m" for _, _, (h, t) in evaluated) + " |")
     def value(p: object) -> str:
         bound = " (on its bound)" if getattr(p, "on_bound", False) else ""
         return f"{p.value:.4g}{bound}"  # type: ignore[attr-defined]
 
     lines += ["", f"The fit ({fit.result.iterations} iterations, {fit.result.runs} runs): working fill "
-              f"{FULL_FILL_START * fitted['lambda_scale'].value:.3f} of full, drain "
+              f"{_working_fill(fit.project):.3f} of full, drain "
               f"{value(fitted['drain_rate_per_s'])} per second (empty in "
               f"{1 / fitted['drain_rate_per_s'].value:.2f} s), delay {value(fitted['drain_delay_s'])} s, "
               f"threshold {value(fitted['limit_pct'])} %, loaded friction {value(fitted['sliding'])}; "
               f"{fit.result.independent_targets} independent targets for {len(fit.result.parameters)} "
-              f"parameters."]
+              f"parameters. The {WHEEL} wheel ({wheel.drives[0].sprocket.pitch_radius_m:g} m) reaches "
+              f"{SPEED_M_S:.2f} m/s at a working fill of {_working_fill(wheel):.3f} of full (the example "
+              f"{_working_fill(project):.3f}), the rest of the example unchanged."]
     return "\n".join(lines)
 
 

@@ -28,7 +28,6 @@ from afc_studio.project.model import Project
 BEGIN, END = "<!-- validation:begin -->", "<!-- validation:end -->"
 PREDICTED_BEGIN, PREDICTED_END = "<!-- prediction:begin -->", "<!-- prediction:end -->"
 JAM_TIME_S = 100.0
-JAM_SETTLE_S = 0.5  # the motor torque is read from this long after the jam on
 JAMMED_FROM_S = 120.0  # the jammed state: the fill control has settled (the run ends at 140 s)
 SETTLED_S = 10.0  # the settled jam tensions: means over the run's last 10 s
 
@@ -69,7 +68,8 @@ def _steady(key: str, index: int | None = None) -> Callable[[dict[str, Any], Sim
 
 def _jam_torque(drive: str) -> Callable[[dict[str, Any], SimulationResult], float]:
     def get(_: dict[str, Any], result: SimulationResult) -> float:
-        after = result.between(JAM_TIME_S + JAM_SETTLE_S, result.duration)
+        # From the jam's onset, as the calibration's target reads it: the transient is the figure.
+        after = result.between(JAM_TIME_S, result.duration)
         return float(after[f"{drive}_motor_torque"].max()) / 1e3
 
     return get
