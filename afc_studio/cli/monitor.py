@@ -61,7 +61,8 @@ def _register_run(actions: Any) -> None:
                         help="replay at X times real time (default 1; 0 or inf: as fast as possible)")
     parser.add_argument("--duration", type=float, metavar="S", help="stop after S s of stream time")
     parser.add_argument("--scenario", metavar="NAME", help="the operating scenario (its start "
-                        "sequence and feed; default: the project's first without a jam or trips)")
+                        "sequence and feed; default: the project's first pretensioned one without "
+                        "a jam or trips)")
     parser.add_argument("--elements", type=int, default=50, metavar="N",
                         help="control volumes of the model (even, 8 … 400; default 50)")
     parser.add_argument("--members", type=int, default=16, metavar="M",

@@ -131,9 +131,9 @@ class _Jam:
 
 
 class Estimator:
-    """The virtual tension sensor on ``project``'s model (``scenario``: the operating one, the
-    project's first without a jam when None) at ``elements`` volumes. Feed it the source's items
-    with :meth:`push`; each completed window returns an :class:`Estimate`."""
+    """The virtual tension sensor on ``project``'s model (``scenario``: the operating one,
+    :func:`operating_scenario`'s choice when None) at ``elements`` volumes. Feed it the
+    source's items with :meth:`push`; each completed window returns an :class:`Estimate`."""
 
     def __init__(self, project: Project, scenario: str | None = None, elements: int = 50,
                  settings: EstimatorSettings | None = None) -> None:
@@ -699,12 +699,15 @@ class Estimator:
 
 
 def operating_scenario(project: Project, name: str | None = None) -> Scenario:
-    """The operating scenario: ``name``, else the project's first without a jam or trips."""
+    """The operating scenario: ``name``, else the project's first without a jam or trips
+    whose chain is pretensioned (else the first without a jam or trips, else the first). A face
+    is run taut: a model started slack mistakes the take-up of a taut face's start for a jam."""
     if name is not None:
         return project.scenario(name)
-    for scenario in project.scenarios:
-        if scenario.jam is None and not scenario.trips:
+    undisturbed = [s for s in project.scenarios if s.jam is None and not s.trips]
+    for scenario in undisturbed:
+        if scenario.pretension_kN > 0.0:
             return scenario
-    return project.scenario(None)
+    return undisturbed[0] if undisturbed else project.scenario(None)
 
 

@@ -12,7 +12,7 @@ import pytest
 from afc_studio.engine.store import open_store
 from afc_studio.monitor import experiment as ex
 from afc_studio.monitor.alarms import Alarms, AlarmSettings
-from afc_studio.monitor.estimator import Estimate, Estimator, EstimatorSettings
+from afc_studio.monitor.estimator import Estimate, Estimator, EstimatorSettings, operating_scenario
 from afc_studio.monitor.frames import Frame, Gap
 from afc_studio.monitor.session import MonitorSession
 
@@ -257,3 +257,16 @@ def test_a_recording_with_dropped_values_reads_as_a_measured_table(example, face
     stored.close()
     table = read_table(path)
     assert len(table.data) == 900 and np.isfinite(table.data).all()
+
+
+def test_without_a_named_scenario_a_taut_face_is_watched_taut(example, face):
+    """The default operating scenario is the first pretensioned one without a jam or trips:
+    the example's start-pretension-190, not its slack start-pretension-0, which mistakes the
+    take-up of a taut face's start for a jam (docs/monitor.md)."""
+    assert operating_scenario(example).name == OPERATING
+    _, frames = face
+    estimator = Estimator(example, None, 20, SETTINGS)
+    estimates = [e for item in frames for e in estimator.push(item)] + estimator.flush()
+    assert estimates and not any(e.jam for e in estimates)
+    slack = Estimator(example, "start-pretension-0", 20, SETTINGS)
+    assert any(e.jam for item in frames for e in slack.push(item))  # what the old default did
