@@ -11,7 +11,6 @@ once and reused, copies of everything the kernel changes in place (:meth:`snapsh
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,9 +18,9 @@ import numpy as np
 from afc_studio.engine import kernel
 from afc_studio.engine.assembly import AssembledModel, assemble
 from afc_studio.engine.drive_kernels import CP_HOLD_STEP, CP_ON
+from afc_studio.engine.simulation import drive_signals, tail_signals
 from afc_studio.project.model import MAX_TIME_S, Project, Scenario
 
-RPM = 30.0 / math.pi
 OFF = 1 << 50  # the switch-on step of a motor not yet switched on (exact also as a float)
 # Friction rows of the volume table and of the bulk coefficients (a moving load recomputes the
 # first from the second): a friction factor scales all of them, gravity not.
@@ -62,10 +61,6 @@ class Lockstep:
         self._hold_after = self.drives.coupler[:, CP_HOLD_STEP] - np.array(self.drives.params.start_step)
         self._out: kernel.Output | None = None
         self.tensioner = project.tensioner is not None
-        self.radius = np.array([d.radius for d in m.drives])
-        self.ratio = np.array([d.gearbox.ratio for d in m.drives])
-        self.teeth = np.array([d.teeth for d in m.drives])
-        self.elements = np.array([d.element for d in m.drives])
 
     @property
     def time_s(self) -> float:
@@ -100,32 +95,22 @@ class Lockstep:
 
     def measured(self, out: kernel.Output, names: dict[str, tuple[int, str]]) -> dict[str, np.ndarray]:
         """The measurable signals ``names`` (signal → (drive index or −1, kind)) of a window's
-        rows, in the units of the run's signals (kW, r/min, bar, m)."""
+        rows, as a simulated run computes them (``simulation.drive_signals``), in its units
+        (kW, r/min, bar, m); copies, as the rows are reused."""
         values: dict[str, np.ndarray] = {}
-        for name, (d, kind) in names.items():
-            if kind == "tail_cylinder_pressure":
-                values[name] = out.tail[:, kernel.TO_PRESSURE] / 1e5
-                continue
-            if kind == "tail_frame_extension":
-                values[name] = out.tail[:, kernel.TO_EXTENSION]
-                continue
-            row = out.drive[:, d]
-            w = row[:, kernel.OUT_MOTOR_SPEED]
-            if kind == "motor_power":
-                values[name] = row[:, kernel.OUT_MOTOR_TORQUE] * w / 1e3
-            elif kind == "motor_speed":
-                values[name] = w * RPM
-            elif kind == "motor_torque":
-                values[name] = row[:, kernel.OUT_MOTOR_TORQUE].copy()
-            elif kind == "sprocket_speed":
-                values[name] = (row[:, kernel.OUT_TURBINE_SPEED] / self.ratio[d] * RPM if self.teeth[d]
-                                else out.v[:, self.elements[d]] / self.radius[d] * RPM)
-            elif kind == "stator_current":
-                values[name] = row[:, kernel.OUT_CURRENT_RMS].copy()
-            elif kind == "coupler_fill":
-                values[name] = row[:, kernel.OUT_FILL].copy()
-            else:
-                raise KeyError(f"{name}: not a measurable signal of the model")
+
+        def add(name: str, data: np.ndarray, _unit: str, _text: str) -> None:
+            if name in names:
+                values[name] = np.array(data)
+
+        m = self.model
+        for d in sorted({d for d, _ in names.values() if d >= 0}):
+            dm = m.drives[d]
+            drive_signals(add, dm, out.drive[:, d], out.v[:, dm.element], m.coupled)
+        if self.tensioner:
+            tail_signals(add, out.tail)
+        if missing := sorted(set(names) - set(values)):
+            raise KeyError(f"{missing[0]}: not a measurable signal of the model")
         return values
 
     def set_friction(self, factor: float) -> None:

@@ -349,14 +349,14 @@ class Simulation:
             signals[name], units[name], desc[name] = data, unit, text
 
         for d, dm in enumerate(m.drives):
-            _drive_signals(add, dm, out.drive[:, d], out.v[:, dm.element], m.coupled)
+            drive_signals(add, dm, out.drive[:, d], out.v[:, dm.element], m.coupled)
         add("chain_speed", out.v.mean(axis=1), "m/s", "mean chain speed over the loop")
         add("capacity", 3.6 * out.discharge, "t/h", "conveyed capacity at the head discharge")
         add("bulk", out.bulk, "kg/m", "bulk carried per metre of each volume's loaded run")
         add("tension", out.force, "kN", "tension F_j of each spring (j ahead, j+1 behind)")
         add("velocity", out.v, "m/s", "velocity of each control volume")
         if self.project.tensioner is not None:
-            _tail_signals(add, out.tail)
+            tail_signals(add, out.tail)
         if m.twin.on:
             for s, name in enumerate(STRANDS):
                 add(f"strand_{name}_tension", out.strand[:, s], "kN",
@@ -377,7 +377,7 @@ def _chunk_steps(stride: int, wanted: float) -> int:
     return stride * (wanted // stride) if wanted >= stride else wanted
 
 
-def _tail_signals(add: Callable[[str, np.ndarray, str, str], None], tail: np.ndarray) -> None:
+def tail_signals(add: Callable[[str, np.ndarray, str, str], None], tail: np.ndarray) -> None:
     """The tail tensioner's signals from its kernel columns ``tail`` (samples, TAIL_OUTPUTS)."""
     add("tail_frame_extension", tail[:, kernel.TO_EXTENSION], "m",
         "tail tensioner: cylinder extension (0 … stroke)")
@@ -390,7 +390,7 @@ def _tail_signals(add: Callable[[str, np.ndarray, str, str], None], tail: np.nda
         "tail tensioner: end stops' force on the frame (+ the retracted stop, − the extended one)")
 
 
-def _drive_signals(
+def drive_signals(
     add: Callable[[str, np.ndarray, str, str], None], dm: DriveModel, drive: np.ndarray,
     sprocket_v: np.ndarray, coupled: bool,
 ) -> None:
