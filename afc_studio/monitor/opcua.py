@@ -517,14 +517,27 @@ class NodeInfo:
     eu_range: tuple[float, float] | None = None
 
 
+@dataclass(frozen=True)
+class Browsed:
+    """What a browse found: the ``nodes``, and ``stopped``, what kept it from looking further:
+    "" (it saw the whole address space under Objects), "limit" (it looked at ``limit`` nodes) or
+    "depth" (nodes ``depth`` levels below Objects were not looked into)."""
+
+    nodes: list[NodeInfo]
+    stopped: Literal["", "limit", "depth"] = ""
+    limit: int = BROWSE_LIMIT
+    depth: int = BROWSE_DEPTH
+
+
 async def browse(target: MonitorMapping | SourceSettings, *, base_dir: str | os.PathLike[str] = ".",
                  environ: Mapping[str, str] | None = None, limit: int = BROWSE_LIMIT,
-                 depth: int = BROWSE_DEPTH, timeout_s: float = BROWSE_TIMEOUT_S) -> list[NodeInfo]:
+                 depth: int = BROWSE_DEPTH, timeout_s: float = BROWSE_TIMEOUT_S) -> Browsed:
     """Every variable holding a number (as the source accepts: Double, Float, an integer type)
     under the server's Objects folder, in browse order. ``target``: a loaded mapping, or the
     ``[source]`` settings alone with ``base_dir`` the folder their certificate files lie in;
     ``environ``: where the user and password variables are read (default ``os.environ``).
-    Bounded: ``depth`` levels below Objects, ``limit`` nodes looked at, ``timeout_s`` s in all.
+    Bounded: ``depth`` levels below Objects, ``limit`` nodes looked at (which of them stopped
+    it is in :attr:`Browsed.stopped`), ``timeout_s`` s in all.
     OPC UA's own nodes (namespace 0: the Server object's diagnostics) are left out, and so are
     properties (a variable's EngineeringUnits, EURange: read as its unit and range).
     :class:`OpcUaError` when the server cannot be reached or refuses, as the source says it."""
@@ -561,7 +574,7 @@ async def browse(target: MonitorMapping | SourceSettings, *, base_dir: str | os.
             await asyncio.wait_for(client.disconnect(), source.timeout_s)
 
 
-async def _walk(client: Any, limit: int, depth: int) -> list[NodeInfo]:
+async def _walk(client: Any, limit: int, depth: int) -> Browsed:
     """Breadth first from Objects: the numeric variables, their units and ranges."""
     from asyncua import ua
     from asyncua.ua.attribute_ids import AttributeIds
@@ -603,6 +616,7 @@ async def _walk(client: Any, limit: int, depth: int) -> list[NodeInfo]:
                     variables.append((child, child_path))
                 below.append((child, child_path))
         level = below
+    stopped: Literal["", "limit", "depth"] = "limit" if len(seen) > limit else "depth" if level else ""
     # The variables of the deepest level (or those past the limit) were not browsed: their
     # properties are looked up on their own.
     for node, _path in variables:
@@ -632,7 +646,7 @@ async def _walk(client: Any, limit: int, depth: int) -> list[NodeInfo]:
         bounds = ((float(eu_range.Low), float(eu_range.High)) if isinstance(eu_range, ua.Range)
                   else None)
         infos.append(NodeInfo(node.nodeid.to_string(), path, type_name, unit, bounds))
-    return infos
+    return Browsed(infos, stopped, limit, depth)
 
 
 async def _read(client: Any, nodes: list[Any], attribute: Any) -> list[Any]:

@@ -63,7 +63,13 @@ from afc_studio.monitor.mapping import (
     model_unit,
     write_mapping,
 )
-from afc_studio.monitor.opcua import NodeInfo, browse, suggest, suggested_signal
+from afc_studio.monitor.opcua import (
+    Browsed,
+    NodeInfo,
+    browse,
+    suggest,
+    suggested_signal,
+)
 from afc_studio.project.io import format_validation_error
 from afc_studio.qt.forms import file_row
 from afc_studio.qt.tasks import TaskRunner, TaskState
@@ -114,17 +120,17 @@ def units_for(signal: str) -> list[str]:
 
 
 def browse_task(state: TaskState, settings: SourceSettings, base_dir: Path,
-                environ: EnvMapping[str, str] | None) -> list[NodeInfo]:
+                environ: EnvMapping[str, str] | None) -> Browsed:
     """Browse on the runner's thread in an asyncio loop of its own; a dialog closed meanwhile
     cancels it (polled every :data:`CANCEL_POLL_S`), so closing never waits for the server."""
 
-    async def run() -> list[NodeInfo]:
+    async def run() -> Browsed:
         task = asyncio.ensure_future(browse(settings, base_dir=base_dir, environ=environ))
         while not task.done():
             await asyncio.wait({task}, timeout=CANCEL_POLL_S)
             if state.cancelled:
                 task.cancel()
-                return []
+                return Browsed([])
         return task.result()
 
     return asyncio.run(run())
@@ -673,9 +679,9 @@ class MappingEditor(QDialog):
                           else os.environ)
         return True
 
-    def _on_browsed(self, nodes: list[NodeInfo]) -> None:
+    def _on_browsed(self, browsed: Browsed) -> None:
         self._browse_ended()
-        self.nodes = nodes
+        self.nodes = nodes = browsed.nodes
         self.node_list.setRowCount(0)
         for info in nodes:
             row = self.node_list.rowCount()
@@ -690,6 +696,13 @@ class MappingEditor(QDialog):
         self._found = self.tr("{count} variables holding a number found; {signals} of them name a "
                               "model signal.").format(
             count=len(nodes), signals=sum(suggested_signal(n.path, self.drives) is not None for n in nodes))
+        if browsed.stopped == "limit":
+            self._found += " " + self.tr("The browse stopped after {limit} nodes: the server has "
+                                         "more; type their node ids in.").format(limit=browsed.limit)
+        elif browsed.stopped == "depth":
+            self._found += " " + self.tr("The browse stopped {depth} levels below Objects: deeper "
+                                         "nodes were not looked at; type their node ids in.").format(
+                depth=browsed.depth)
         self.browse_status.setText(self._found)
         self._update_node_buttons()
 

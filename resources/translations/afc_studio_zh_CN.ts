@@ -1413,6 +1413,14 @@
       <translation>找到 {count} 个保存数值的变量；其中 {signals} 个指明模型信号。</translation>
     </message>
     <message>
+      <source>The browse stopped after {limit} nodes: the server has more; type their node ids in.</source>
+      <translation>浏览在查看 {limit} 个节点后停止：服务器还有更多节点，请手动输入其节点 ID。</translation>
+    </message>
+    <message>
+      <source>The browse stopped {depth} levels below Objects: deeper nodes were not looked at; type their node ids in.</source>
+      <translation>浏览在 Objects 以下 {depth} 层处停止：更深的节点未被查看，请手动输入其节点 ID。</translation>
+    </message>
+    <message>
       <source>Browsing failed: {message}</source>
       <translation>浏览失败：{message}</translation>
     </message>

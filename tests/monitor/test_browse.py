@@ -7,7 +7,7 @@ from __future__ import annotations
 import pytest
 
 from afc_studio.monitor.mapping import MonitorMapping, SourceSettings, load_mapping, write_mapping
-from afc_studio.monitor.opcua import NodeInfo, OpcUaError, browse, suggest, suggested_signal
+from afc_studio.monitor.opcua import Browsed, NodeInfo, OpcUaError, browse, suggest, suggested_signal
 from afc_studio.monitor.server import ReplayServer, make_certificate, write_client_mapping
 from tests.monitor.conftest import SIGNALS, UNITS
 
@@ -20,8 +20,9 @@ def test_browse_finds_every_published_node_with_its_unit_and_suggest_maps_them(
 
     async def scenario() -> tuple[list[NodeInfo], dict[str, str], dict[str, tuple[float, float]]]:
         async with ReplayServer(path, endpoint) as server:
-            nodes = await browse(SourceSettings(endpoint=endpoint), base_dir=tmp_path)
-            return nodes, dict(server.node_ids), server._ranges()
+            browsed = await browse(SourceSettings(endpoint=endpoint), base_dir=tmp_path)
+            assert browsed.stopped == ""  # the whole address space was looked at
+            return browsed.nodes, dict(server.node_ids), server._ranges()
 
     nodes, node_ids, ranges = run(scenario())
     by_id = {n.node: n for n in nodes}
@@ -50,7 +51,7 @@ def test_a_string_node_is_not_offered(face, run):
     async def scenario() -> list[NodeInfo]:
         server = await face(["power", "head_motor_speed"]).start()
         try:
-            return await browse(SourceSettings(endpoint=server.url))
+            return (await browse(SourceSettings(endpoint=server.url))).nodes
         finally:
             await server.stop()
 
@@ -64,16 +65,21 @@ def test_a_string_node_is_not_offered(face, run):
         ("ns=2;s=head_motor_speed", "head_motor_speed", "r/min")]
 
 
-def test_the_limit_bounds_the_walk(recording, endpoint, tmp_path, run):
+def test_the_limit_and_the_depth_bound_the_walk_and_say_so(recording, endpoint, tmp_path, run):
     path = recording(seconds=0.2)
 
-    async def scenario() -> list[NodeInfo]:
+    async def scenario() -> tuple[Browsed, Browsed]:
         async with ReplayServer(path, endpoint):
             # Breadth first: Drives, head, tail, head's five variables: eight nodes looked at.
-            return await browse(SourceSettings(endpoint=endpoint), limit=8)
+            limited = await browse(SourceSettings(endpoint=endpoint), limit=8)
+            # Two levels: Drives and its head and tail, whose variables are not looked at.
+            shallow = await browse(SourceSettings(endpoint=endpoint), depth=2)
+            return limited, shallow
 
-    nodes = run(scenario())
-    assert [n.path for n in nodes] == [f"Drives/head/{q}" for q in UNITS]
+    limited, shallow = run(scenario())
+    assert [n.path for n in limited.nodes] == [f"Drives/head/{q}" for q in UNITS]
+    assert limited.stopped == "limit"
+    assert shallow.nodes == [] and shallow.stopped == "depth"
 
 
 @pytest.mark.parametrize(("path", "signal"), [
@@ -109,9 +115,9 @@ def test_browse_of_a_secured_server_with_certificates(recording, endpoint, tmp_p
                                  client_key=pki["monitor"][1])
             mapping = load_mapping(tmp_path / "face.toml")
             assert mapping.source.security == "Basic256Sha256_SignAndEncrypt"
-            nodes = await browse(mapping)
+            nodes = (await browse(mapping)).nodes
             # The [source] settings alone, their files relative to base_dir, alike.
-            again = await browse(mapping.source, base_dir=tmp_path)
+            again = (await browse(mapping.source, base_dir=tmp_path)).nodes
             assert again == nodes
             stranger = mapping.source.model_copy(update={"certificate": "pki/stranger-cert.pem",
                                                          "private_key": "pki/stranger-key.pem"})

@@ -9,7 +9,11 @@ import logging
 import math
 from pathlib import Path
 
+import keyring
+import keyring.backends.fail
+import keyring.backends.null
 import pytest
+from keyring.backend import KeyringBackend
 
 from afc_studio.monitor.frames import Frame, Gap
 from afc_studio.monitor.mapping import load_mapping
@@ -275,3 +279,66 @@ def test_user_and_password_from_the_environment_and_never_written(
     assert written and not [p for p in written if secret.encode() in p.read_bytes()]
     assert secret not in caplog.text and secret not in refused + missing
     assert 'password_env = "FACE_PASSWORD"' in (tmp_path / "face.toml").read_text(encoding="utf-8")
+
+
+class MemoryKeyring(KeyringBackend):
+    """A keyring backend holding its passwords in memory (the system's is not the test's)."""
+
+    priority = 1
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.stored: dict[tuple[str, str], str] = {}
+
+    def get_password(self, service: str, username: str) -> str | None:
+        return self.stored.get((service, username))
+
+    def set_password(self, service: str, username: str, password: str) -> None:
+        self.stored[(service, username)] = password
+
+    def delete_password(self, service: str, username: str) -> None:
+        del self.stored[(service, username)]
+
+
+def test_the_password_from_the_keyring_and_a_keyring_that_fails_is_named(
+        recording, endpoint, tmp_path, run, until):
+    secret = "Hobel-3!geheim"
+    memory = MemoryKeyring()
+    memory.set_password("afc-studio-face-7", "steiger", secret)
+    path, mapping_path = recording(seconds=0.5), tmp_path / "face.toml"
+    user = {"FACE_USER": "steiger"}
+
+    async def read(backend: KeyringBackend) -> list[Frame | Gap] | str:
+        keyring.set_keyring(backend)
+        try:
+            source = OpcUaSource(load_mapping(mapping_path), environ=user)
+            if backend is not memory:
+                with pytest.raises(OpcUaError) as refused:
+                    async for _item in source.frames():
+                        pass
+                return str(refused.value)
+            return await receive_all(server, source, until)
+        finally:
+            keyring.set_keyring(previous)
+
+    async def scenario() -> tuple[list[Frame | Gap] | str, ...]:
+        await server.start()
+        write_client_mapping(server, mapping_path, user_env="FACE_USER", password_env="FACE_PASSWORD")
+        text = mapping_path.read_text(encoding="utf-8")
+        mapping_path.write_text(text.replace('password_env = "FACE_PASSWORD"',
+                                             'keyring_service = "afc-studio-face-7"'), encoding="utf-8")
+        try:
+            return (await read(memory), await read(keyring.backends.null.Keyring()),
+                    await read(keyring.backends.fail.Keyring()))
+        finally:
+            await server.stop()
+
+    previous = keyring.get_keyring()
+    server = ReplayServer(path, endpoint, credentials=("steiger", secret))
+    items, empty, failing = run(scenario())
+    assert isinstance(items, list) and len(frames_of(items)) == 50
+    assert empty == ("source.keyring_service = 'afc-studio-face-7': the keyring holds no password "
+                     "for the user 'steiger' of that service")
+    assert failing == ("source.keyring_service = 'afc-studio-face-7': the system keyring cannot be "
+                       "read (NoKeyringError)")
+    assert secret not in mapping_path.read_text(encoding="utf-8")

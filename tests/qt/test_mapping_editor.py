@@ -7,6 +7,7 @@ page opening the editor and using the file it saved."""
 from __future__ import annotations
 
 import asyncio
+import functools
 import threading
 from collections.abc import Iterator
 from pathlib import Path
@@ -284,3 +285,17 @@ def test_the_monitor_page_opens_the_editor_and_uses_the_saved_file(make_window, 
     reopened = page.edit_mapping_file()
     assert reopened.row_values(0)["node"] == "ns=2;s=Drives.head.motor_power"
     reopened.reject()
+
+
+def test_a_browse_cut_short_says_so(qtbot, server, tmp_path, monkeypatch) -> None:
+    """A server larger than the browse's node limit: the status says where it stopped."""
+    import afc_studio.qt.mapping_editor as module
+
+    monkeypatch.setattr(module, "browse", functools.partial(module.browse, limit=4))
+    editor = editor_on(qtbot, tmp_path / "face.toml")
+    editor.endpoint.setText(server.endpoint)
+    browsed(qtbot, editor)
+    # Breadth first: Drives, head, tail and one of head's variables.
+    assert editor.browse_status.text() == (
+        "1 variables holding a number found; 1 of them name a model signal. The browse stopped "
+        "after 4 nodes: the server has more; type their node ids in.")
