@@ -26,8 +26,9 @@ from afc_studio.monitor.frames import Frame, signal_unit
 from afc_studio.project.model import Jam, Project, Scenario, Surge
 
 # The transducers' noise (relative standard deviation per sample): power and current 1 %,
-# speeds 0.2 %.
-NOISE = {"motor_power": 0.01, "stator_current": 0.01, "motor_speed": 0.002, "sprocket_speed": 0.002}
+# speeds 0.2 %, a hydraulic pressure transducer 0.5 %.
+DRIVE_NOISE = {"motor_power": 0.01, "stator_current": 0.01, "motor_speed": 0.002, "sprocket_speed": 0.002}
+NOISE = {**DRIVE_NOISE, "cylinder_pressure": 0.005}
 
 
 @dataclass(frozen=True)
@@ -72,8 +73,10 @@ def run_truth(project: Project, operating: Scenario, hidden: HiddenTruth, elemen
 
 
 def measured_signals(result: SimulationResult, drives: Iterable[str]) -> list[str]:
-    """The drive signals a face measures that ``result`` has."""
-    return [f"{d}_{kind}" for d in drives for kind in NOISE if f"{d}_{kind}" in result.signals]
+    """The signals a face measures that ``result`` has: its drives', and its tail tensioner's
+    cylinder pressure where it has one."""
+    names = [f"{d}_{kind}" for d in drives for kind in DRIVE_NOISE if f"{d}_{kind}" in result.signals]
+    return names + [name for name in ("tail_cylinder_pressure",) if name in result.signals]
 
 
 def noisy_frames(result: SimulationResult, signals: list[str], seed: int = 1) -> Iterator[Frame]:
