@@ -693,8 +693,8 @@ class MappingEditor(QDialog):
                 item = QTableWidgetItem(text)
                 item.setToolTip(tip)
                 self.node_list.setItem(row, col, item)
-        self._found = self.tr("{count} variables holding a number found; {signals} of them name a "
-                              "model signal.").format(
+        self._found = self.tr("Variables holding a number: {count}; naming a model signal: "
+                              "{signals}.").format(
             count=len(nodes), signals=sum(suggested_signal(n.path, self.drives) is not None for n in nodes))
         if browsed.stopped == "limit":
             self._found += " " + self.tr("The browse stopped after {limit} nodes: the server has "

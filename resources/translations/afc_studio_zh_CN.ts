@@ -1409,8 +1409,8 @@
       <translation>量程 (EURange) {low} … {high} {unit}</translation>
     </message>
     <message>
-      <source>{count} variables holding a number found; {signals} of them name a model signal.</source>
-      <translation>找到 {count} 个保存数值的变量；其中 {signals} 个指明模型信号。</translation>
+      <source>Variables holding a number: {count}; naming a model signal: {signals}.</source>
+      <translation>保存数值的变量：{count} 个；其中指明模型信号的：{signals} 个。</translation>
     </message>
     <message>
       <source>The browse stopped after {limit} nodes: the server has more; type their node ids in.</source>

@@ -92,7 +92,7 @@ def test_browse_suggest_and_save_reads_back_equal(qtbot, server, tmp_path) -> No
     assert (editor.sampling.value(), editor.publishing.value(), editor.timeout.value()) == (10.0, 100.0, 4.0)
     editor.endpoint.setText(server.endpoint)
     browsed(qtbot, editor)
-    assert editor.browse_status.text() == "6 variables holding a number found; 6 of them name a model signal."
+    assert editor.browse_status.text() == "Variables holding a number: 6; naming a model signal: 6."
     listed = {editor.node_list.item(r, 1).text(): (editor.node_list.item(r, 0).text(),
                                                    editor.node_list.item(r, 2).text(),
                                                    editor.node_list.item(r, 3).text())
@@ -297,5 +297,5 @@ def test_a_browse_cut_short_says_so(qtbot, server, tmp_path, monkeypatch) -> Non
     browsed(qtbot, editor)
     # Breadth first: Drives, head, tail and one of head's variables.
     assert editor.browse_status.text() == (
-        "1 variables holding a number found; 1 of them name a model signal. The browse stopped "
+        "Variables holding a number: 1; naming a model signal: 1. The browse stopped "
         "after 4 nodes: the server has more; type their node ids in.")
