@@ -66,6 +66,10 @@ MAX_QUEUE = 10_000
 # back as a sample of its own, out of order.
 FLUSH_PUBLISHES = 3
 FLUSH_S = 1.0
+# A node's value for a stamp passed on without it comes later still: it is dropped (the frame
+# went without it), not passed on as a sample of its own, out of order (a false clock jump).
+# The stamps passed on incomplete are remembered this many deep.
+LATE_KEPT = 1000
 EVENT_QUEUE = 1_000_000  # the client's buffer of notifications: minutes at 100 Hz × 10 nodes
 _log = logging.getLogger(__name__)
 
@@ -85,7 +89,9 @@ class OpcUaError(ValueError):
 @dataclass(frozen=True)
 class SourceStatus:
     """What the source is doing (for a status line): ``state``; reconnect ``attempts`` since
-    the connection was lost; the ``last_error`` met; ``since`` (time.time() of the change)."""
+    the connection was lost; the ``last_error`` met; ``since`` (time.time() of the change);
+    the ``frames`` and ``gaps`` passed on, and the ``late`` node values dropped (they came
+    after their sample had been passed on without them)."""
 
     state: State = "connecting"
     attempts: int = 0
@@ -93,6 +99,7 @@ class SourceStatus:
     since: float = 0.0
     frames: int = 0
     gaps: int = 0
+    late: int = 0
 
 
 class OpcUaSource:
@@ -255,6 +262,7 @@ class OpcUaSource:
         clock = Clock(self.sampling_s)
         flush_s = max(FLUSH_PUBLISHES * self.publishing_s, FLUSH_S)
         pending: dict[float, _Pending] = {}  # by stamp, in the order they came
+        late: dict[float, set[int]] = {}  # stamps passed on incomplete: the handles they lacked
         fresh: set[int] = set()  # handles whose first sample since resubscribing is to come
         outage = ""
         waiting = StatusCodes.BadWaitingForInitialData
@@ -267,7 +275,7 @@ class OpcUaSource:
                     min(flush_s, 0.25))
                 lost = self._lost or _lost_status(event, StatusChangeEvent)
                 if lost:
-                    for item in self._emit(pending, clock, outage, flush_s=-1.0):
+                    for item in self._emit(pending, late, clock, outage, flush_s=-1.0):
                         outage = ""
                         yield item
                     outage = await self._reconnect(lost)
@@ -290,6 +298,10 @@ class OpcUaSource:
                         # reconnect to a server that ran on, the last sample again.
                         if last is not None and stamp <= last:
                             continue
+                    if handle in late.get(stamp, ()):
+                        late[stamp].discard(handle)
+                        self._set_status(late=self._status.late + 1)
+                        continue
                     entry = pending.get(stamp)
                     if entry is None:
                         entry = pending[stamp] = _Pending(set(self._channels))
@@ -304,17 +316,18 @@ class OpcUaSource:
                         entry.flags[self._channels[handle].signal] = f"status {status.name}"
                     else:
                         entry.raw[handle] = event.value
-                for item in self._emit(pending, clock, outage, flush_s):
+                for item in self._emit(pending, late, clock, outage, flush_s):
                     outage = ""
                     yield item
         finally:
             await self._disconnect()
             self._set_status(state="closed")
 
-    def _emit(self, pending: dict[float, _Pending], clock: Clock, outage: str,
-              flush_s: float) -> list[Frame | Gap]:
+    def _emit(self, pending: dict[float, _Pending], late: dict[float, set[int]], clock: Clock,
+              outage: str, flush_s: float) -> list[Frame | Gap]:
         """The frames of the oldest pending stamps that every node has reported (or gone past),
-        and of those that waited longer than ``flush_s`` (all of them when it is negative)."""
+        and of those that waited longer than ``flush_s`` (all of them when it is negative);
+        those passed on incomplete are kept in ``late`` with the handles they lacked."""
         out: list[Frame | Gap] = []
         now = time.monotonic()
         while pending:
@@ -322,6 +335,10 @@ class OpcUaSource:
             if first.missing and now - first.received <= flush_s:
                 break
             del pending[stamp]
+            if first.missing:
+                late[stamp] = first.missing
+                if len(late) > LATE_KEPT:
+                    del late[next(iter(late))]
             raw, flags = first.raw, first.flags
             time_s, gap = clock.step(stamp, outage)
             outage = ""

@@ -211,6 +211,40 @@ def test_clock_jump_is_a_gap(face, write_mapping, run, until):
     assert [f.values["head_motor_power"] for f in frames_of(items)] == [float(k) for k in range(9)]
 
 
+def test_a_node_value_later_than_its_flushed_sample_is_dropped_not_a_clock_jump(
+        face, write_mapping, run, until):
+    """The speed of the sample at 0.01 s comes after the flush passed that sample on without
+    it (a loaded server): it is counted as late and dropped, and no false clock jump follows."""
+
+    async def scenario() -> tuple[list[Frame | Gap], int]:
+        server = await face(["power", "speed"]).start()
+        path = write_mapping(server.url, {"power": "head_motor_power", "speed": "head_motor_speed"})
+        source = OpcUaSource(load_mapping(path))
+        items: list[Frame | Gap] = []
+        task = asyncio.create_task(collect(source, items))
+        await until(lambda: source.status.state == "connected")
+        at = _stamps(datetime.datetime.now(datetime.UTC), [0.0, 0.01, 0.02])
+        await server.write(at[0], {"power": 1.0, "speed": 1.0})
+        await server.write(at[1], {"power": 2.0})
+        await until(lambda: len(frames_of(items)) >= 2, 5.0)  # 0.01 s flushed without its speed
+        await server.write(at[1], {"speed": 2.0})
+        await server.write(at[2], {"power": 3.0, "speed": 3.0})
+        await until(lambda: source.status.late >= 1, 5.0)
+        await asyncio.sleep(0.3)
+        await source.close()
+        await task
+        await server.stop()
+        return items, source.status.late
+
+    items, late = run(scenario())
+    assert late == 1 and not [item for item in items if isinstance(item, Gap)]
+    frames = frames_of(items)
+    assert [round(f.time_s, 3) for f in frames] == [0.0, 0.01, 0.02]
+    assert [dict(f.values) for f in frames] == [
+        {"head_motor_power": 1.0, "head_motor_speed": 1.0}, {"head_motor_power": 2.0},
+        {"head_motor_power": 3.0, "head_motor_speed": 3.0}]
+
+
 def _pki(tmp_path: Path) -> dict[str, tuple[Path, Path]]:
     return {name: make_certificate(tmp_path / "pki", name) for name in ("face", "monitor", "stranger")}
 
