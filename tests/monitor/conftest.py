@@ -90,6 +90,9 @@ class Face:
 
         server = Server()
         await server.init()
+        # Without the server's clock (the ServerStatus time it writes each second, which
+        # nothing here reads), stop() does not wait out the clock's one-second sleep.
+        server.disable_clock()
         server.set_endpoint(self.url)
         server.set_security_policy([ua.SecurityPolicyType.NoSecurity])
         index = await server.register_namespace("urn:test:face")
