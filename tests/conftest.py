@@ -8,6 +8,7 @@ run for ``make fuzz``: ``pytest --hypothesis-profile=fuzz tests/catalog/test_cat
 
 from __future__ import annotations
 
+import gc
 import os
 from pathlib import Path
 
@@ -16,6 +17,14 @@ from hypothesis import settings
 
 from afc_studio import paths
 from afc_studio.project import Project, load_project
+
+
+def pytest_collection_finish(session: pytest.Session) -> None:
+    """Freeze what the collection imported (numba, scipy, Qt, pyqtgraph …: some 300,000
+    objects that live as long as the process): Python's collections during the tests then no
+    longer walk them each time."""
+    gc.collect()
+    gc.freeze()
 
 
 @pytest.fixture(autouse=True)
