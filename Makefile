@@ -76,10 +76,13 @@ run: setup displaydeps
 # tests on an otherwise idle machine (a loaded one is what they measure against). The bundle
 # those test (PyInstaller, mostly one core for two minutes) is built meanwhile, beside the
 # checks and the suite, and its log kept in build/; the slow tests reuse it (--if-stale).
+# It builds at low priority: the single-core checks leave it a core, and it fills the suite's
+# idle moments (tests waiting on servers, subprocesses, the last worker's tail) without
+# taking time from the suite's workers, whose replay and interrupt tests keep real time.
 BUNDLE_LOG := build/bundle-build.log
 test: setup
 	@mkdir -p build
-	@( $(BIN)/python packaging/build.py --if-stale > $(BUNDLE_LOG) 2>&1 || \
+	@( nice -n 10 $(BIN)/python packaging/build.py --if-stale > $(BUNDLE_LOG) 2>&1 || \
 	   echo "the bundle's build failed: $(BUNDLE_LOG); the slow tests build it again" ) & \
 	$(MAKE) --no-print-directory lint && \
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q $(XDIST) -m "not slow"; \
