@@ -15,7 +15,7 @@ import pyqtgraph as pg
 from PySide6.QtCore import QRectF, Qt
 from PySide6.QtWidgets import QGroupBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
-from afc_studio.qt.plots import add_curve, make_plot
+from afc_studio.qt.plots import add_curve, adopted_menus, make_plot
 
 if TYPE_CHECKING:
     from afc_studio.evaluate.run import EvaluatedRun
@@ -71,14 +71,15 @@ class FatiguePanel(QGroupBox):
         )
         self.histogram = pg.ImageItem(axisOrder="col-major")
         self.histogram_plot.addItem(self.histogram)
-        self.colour_bar = pg.ColorBarItem(
-            values=(0.0, 1.0),
-            width=14,
-            colorMap=COUNT_COLOURS,
-            label=self.tr("cycles counted"),
-            interactive=False,
-            colorMapMenu=False,
-        )
+        with adopted_menus(self.histogram_plot):  # a colour bar is a plot item, with its menus
+            self.colour_bar = pg.ColorBarItem(
+                values=(0.0, 1.0),
+                width=14,
+                colorMap=COUNT_COLOURS,
+                label=self.tr("cycles counted"),
+                interactive=False,
+                colorMapMenu=False,
+            )
         self.colour_bar.setImageItem(self.histogram, insert_in=self.histogram_plot.getPlotItem())
 
         plots = QHBoxLayout()

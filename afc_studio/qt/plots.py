@@ -11,7 +11,8 @@ import html
 import math
 import os
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, Sequence
+from contextlib import contextmanager
 from functools import partial
 from pathlib import Path
 from typing import Any
@@ -19,7 +20,7 @@ from typing import Any
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QTimer
-from PySide6.QtWidgets import QFileDialog, QMessageBox, QWidget
+from PySide6.QtWidgets import QApplication, QFileDialog, QMenu, QMessageBox, QWidget
 
 from afc_studio.atomic import atomic_output
 from afc_studio.engine.result import SimulationResult
@@ -85,7 +86,10 @@ def make_plot(
     """A plot with a title, unit-labelled axes, a grid, a legend below the axis and a crosshair
     cursor; ``log_y`` gives a logarithmic y axis with ticks written as powers of ten."""
     axes = {"left": PowerOfTenAxis("left")} if log_y else None
-    widget = CursorPlot(parent=parent, axisItems=axes)
+    with adopted_menus() as menus:
+        widget = CursorPlot(parent=parent, axisItems=axes)
+    for menu in menus:
+        menu.setParent(widget, menu.windowFlags())
     item = widget.getPlotItem()
     if log_y:
         item.setLogMode(y=True)
@@ -109,6 +113,26 @@ def make_plot(
     add_export_action(widget)
     widget.crosshair = Crosshair(widget)  # type: ignore[attr-defined]  # kept with its plot
     return widget
+
+
+def parentless_menus() -> set[QMenu]:
+    """The application's menus that have no parent widget."""
+    return {w for w in QApplication.topLevelWidgets() if isinstance(w, QMenu) and w.parent() is None}
+
+
+@contextmanager
+def adopted_menus(owner: QWidget | None = None) -> Iterator[list[QMenu]]:
+    """The menus made without a parent within the block, given ``owner`` as their parent (as
+    a popup still) when there is one. pyqtgraph makes each plot item's context menus (some 600
+    widgets a window, with their submenus and popups) without a parent: they outlived their
+    plots, piled up over rebuilt views, and each was repolished on every style change."""
+    before = parentless_menus()
+    made: list[QMenu] = []
+    yield made
+    made.extend(parentless_menus() - before)
+    if owner is not None:
+        for menu in made:
+            menu.setParent(owner, menu.windowFlags())
 
 
 SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")

@@ -18,11 +18,11 @@ from pathlib import Path
 import numpy as np
 import pyqtgraph as pg
 from PySide6.QtCore import QT_TRANSLATE_NOOP, QCoreApplication, QRectF, Qt
-from PySide6.QtWidgets import QWidget
+from PySide6.QtWidgets import QMenu, QWidget
 
 from afc_studio.atomic import atomic_output
 from afc_studio.project.study import Study
-from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, TWO_DRIVES, pen
+from afc_studio.qt.plots import PALETTE, PNG_EXPORT_WIDTH_PX, TWO_DRIVES, adopted_menus, pen
 from afc_studio.qt.study_fields import figure_label, is_switch, parameter_label, shown_unit
 from afc_studio.study import CaseResult
 
@@ -68,6 +68,7 @@ class StudyPlot(pg.GraphicsLayoutWidget):
         self.plots: list[pg.PlotItem] = []
         self._lines_of: Study | None = None  # the one-parameter study whose plots are shown
         self._switch: int | None = None  # of two parameters, the switch drawn as lines
+        self._menus: list[QMenu] = []  # the context menus of the plot items drawn now
 
     def curves(self) -> list[pg.PlotDataItem]:
         """The line of each figure (one parameter), in the study's order."""
@@ -91,20 +92,23 @@ class StudyPlot(pg.GraphicsLayoutWidget):
             self._move_lines(study, x[:, 0], figures)
             return
         self.clear()
+        for menu in self._menus:  # the cleared plot items' (pyqtgraph leaves them)
+            menu.deleteLater()
         self.plots = []
         self._lines_of = None
         self._switch = None
         switches = [k for k, p in enumerate(study.parameters) if is_switch(p.path)]
-        if len(study.parameters) == 1:
-            self._lines(study, x[:, 0], figures)
-            self._lines_of = study
-        elif len(study.parameters) == 2 and switches:
-            self._switch = switches[-1]
-            self._switch_lines(study, x, figures, self._switch)
-        elif len(study.parameters) == 2:
-            self._heat_maps(study, x, figures)
-        else:
-            self._scatter_matrix(study, x, figures)
+        with adopted_menus(self) as self._menus:
+            if len(study.parameters) == 1:
+                self._lines(study, x[:, 0], figures)
+                self._lines_of = study
+            elif len(study.parameters) == 2 and switches:
+                self._switch = switches[-1]
+                self._switch_lines(study, x, figures, self._switch)
+            elif len(study.parameters) == 2:
+                self._heat_maps(study, x, figures)
+            else:
+                self._scatter_matrix(study, x, figures)
 
     def mark_best(self, study: Study, best: CaseResult | None) -> None:
         """The optimisation's best case: a dashed line across the plots of one parameter, a

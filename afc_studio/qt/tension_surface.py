@@ -28,7 +28,7 @@ from PySide6.QtWidgets import (
 from afc_studio.engine.result import SimulationResult
 from afc_studio.evaluate.surface import Surface, surface, write_surface_csv
 from afc_studio.evaluate.tensioning import tension_figures
-from afc_studio.qt.plots import add_curve, export_plot, make_plot
+from afc_studio.qt.plots import add_curve, adopted_menus, export_plot, make_plot
 
 # The surfaces offered: (label, signal, what the colour bar says).
 CHOICES = (
@@ -75,8 +75,9 @@ class TensionSurfacePanel(QGroupBox):
         self.map_plot.setMinimumHeight(180)  # stage 3 whole in a 1600×1000 window
         self.image = pg.ImageItem(axisOrder="col-major")  # image[x = time bin, y = place]
         self.map_plot.addItem(self.image)
-        self.colour_bar = pg.ColorBarItem(values=(0.0, 1.0), width=14, colorMap=COLOURS["tension"],
-                                          interactive=False, colorMapMenu=False)
+        with adopted_menus(self.map_plot):  # a colour bar is a plot item, with its menus
+            self.colour_bar = pg.ColorBarItem(values=(0.0, 1.0), width=14, colorMap=COLOURS["tension"],
+                                              interactive=False, colorMapMenu=False)
         self.colour_bar.setImageItem(self.image, insert_in=self.map_plot.getPlotItem())
         # As wide as its tick values and title need (pyqtgraph fixes 45 px: the title then
         # overlaps four-digit ticks).

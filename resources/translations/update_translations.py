@@ -9,7 +9,10 @@
    the project model's and the catalog records' fields (context ``fields``), the column titles
    of the list tables, and
    the help pages' texts (context ``Help``, recorded by building the pages).
-3. ``pyside6-lrelease`` compiles each ``.ts`` to the ``.qm`` the application loads.
+3. The texts of pyqtgraph's context menus (a plot's and its view box's: its own contexts
+   ``PlotItem``, ``ViewBox``, ``Form``, ``GraphicsScene``), read from pyqtgraph's sources, so
+   that a right click on a plot reads in the interface's language too.
+4. ``pyside6-lrelease`` compiles each ``.ts`` to the ``.qm`` the application loads.
 
 Translate with Qt Linguist (``pyside6-linguist afc_studio_zh_CN.ts``) or any XML editor, then
 run this script again.
@@ -17,6 +20,7 @@ run this script again.
 
 from __future__ import annotations
 
+import ast
 import importlib
 import os
 import subprocess
@@ -30,6 +34,13 @@ ROOT = HERE.parents[1]
 LANGUAGES = ("zh_CN",)
 # Contexts this script owns; lupdate would drop them as obsolete.
 GENERATED = ("fields", "Help", "design")
+# pyqtgraph's files that build a plot's context menus (relative to its package), whose
+# translate("Context", "text") calls lupdate does not all see (the templates' _translate).
+PYQTGRAPH_MENUS = ("graphicsItems/PlotItem/PlotItem.py",
+                   "graphicsItems/PlotItem/plotConfigTemplate_generic.py",
+                   "graphicsItems/ViewBox/ViewBoxMenu.py",
+                   "graphicsItems/ViewBox/axisCtrlTemplate_generic.py",
+                   "GraphicsScene/GraphicsScene.py")
 
 
 def model_strings() -> list[str]:
@@ -122,6 +133,25 @@ def design_strings() -> list[str]:
             *TEMPLATES]
 
 
+def pyqtgraph_strings() -> dict[str, list[str]]:
+    """Context → texts of pyqtgraph's context menus: every translate/_translate call with two
+    string literals in :data:`PYQTGRAPH_MENUS`, in the order they come."""
+    import pyqtgraph
+
+    package = Path(pyqtgraph.__file__).parent
+    found: dict[str, list[str]] = {}
+    for name in PYQTGRAPH_MENUS:
+        for node in ast.walk(ast.parse((package / name).read_text(encoding="utf-8"))):
+            if not isinstance(node, ast.Call) or len(node.args) < 2:
+                continue
+            called = getattr(node.func, "id", getattr(node.func, "attr", ""))
+            context, text = node.args[0], node.args[1]
+            if (called in ("translate", "_translate") and isinstance(context, ast.Constant)
+                    and isinstance(text, ast.Constant) and isinstance(text.value, str)):
+                found.setdefault(str(context.value), []).append(text.value)
+    return {context: list(dict.fromkeys(texts)) for context, texts in found.items()}
+
+
 def _translations(ts: Path) -> dict[tuple[str, str], str]:
     """(context, source) → translation of an existing .ts file."""
     if not ts.is_file():
@@ -161,7 +191,7 @@ def update(language: str) -> Path:
     from afc_studio.project.choices import CHOICE_LABELS
 
     fields = set(model_strings()) | set(catalog_strings()) | set(CHOICE_LABELS.values())
-    help_texts, design_texts = help_strings(), design_strings()
+    help_texts, design_texts, menus = help_strings(), design_strings(), pyqtgraph_strings()
     sources = sorted(str(p.relative_to(ROOT)) for p in (ROOT / "afc_studio" / "qt").glob("*.py"))
     subprocess.run(
         ["pyside6-lupdate", *sources, "-no-obsolete", "-locations", "none", "-ts", str(ts)],
@@ -175,13 +205,17 @@ def update(language: str) -> Path:
     found: dict[str, list[str]] = {name: [] for name in GENERATED}
     for context in list(root.iter("context")):
         name = context.findtext("name", "")
-        if name in GENERATED:
+        if name in menus:  # pyqtgraph's, added below whole
+            root.remove(context)
+        elif name in GENERATED:
             found[name] = [m.findtext("source", "") for m in context.iter("message")]
             root.remove(context)
     _add_context(root, "fields", sorted(fields | set(found["fields"])), done)
     _add_context(root, "Help", list(dict.fromkeys([*found["Help"], *help_texts])), done)
     _add_context(root, "design", list(dict.fromkeys([*found["design"], *design_texts])), done,
                  fallback="Stage1Page")
+    for name, texts in menus.items():
+        _add_context(root, name, texts, done)
     ET.indent(tree)
     ts.write_text(
         '<?xml version="1.0" encoding="utf-8"?>\n<!DOCTYPE TS>\n'

@@ -7,7 +7,7 @@ from collections.abc import Iterator
 
 import pytest
 from PySide6.QtCore import QEvent, QtMsgType
-from PySide6.QtWidgets import QApplication, QMenu
+from PySide6.QtWidgets import QApplication
 
 from afc_studio.project import load_project
 from afc_studio.project.model import Project
@@ -70,7 +70,6 @@ def make_window(qtbot):
     Not registered with ``qtbot.addWidget``: pytest-qt closes those before fixtures tear down,
     which would ask about unsaved changes."""
     create_application()
-    menus_before = set(_parentless_menus())
     windows: list[MainWindow] = []
 
     def make(project: Project | None = None, path=None) -> MainWindow:
@@ -82,21 +81,9 @@ def make_window(qtbot):
     yield make
     while windows:
         _close(windows.pop())
-    # pyqtgraph makes each plot's context menus (the plot's and its view box's, with their
-    # submenus and combo box popups: some 600 widgets a window) without a parent, so they
-    # outlive the window. Left, they piled up over a run, and each later window's
-    # QApplication.setStyle (create_application) repolished them all: a GUI test's set-up
-    # grew from 0.02 s to a second and more late in a run.
-    for menu in _parentless_menus():
-        if menu not in menus_before:
-            menu.deleteLater()
     # Free the windows here, on the GUI thread, not in a later test's simulation thread.
     QApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
     gc.collect()
-
-
-def _parentless_menus() -> list[QMenu]:
-    return [w for w in QApplication.topLevelWidgets() if isinstance(w, QMenu) and w.parent() is None]
 
 
 def _close(window: MainWindow) -> None:

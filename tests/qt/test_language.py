@@ -9,13 +9,15 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
-from PySide6.QtCore import QLocale, QTranslator
+from PySide6.QtCore import QEvent, QLocale, Qt, QTranslator
 from PySide6.QtWidgets import (
     QAbstractButton,
+    QApplication,
     QComboBox,
     QDialog,
     QGroupBox,
     QLabel,
+    QMenu,
     QTableWidget,
     QTabWidget,
     QWidget,
@@ -24,6 +26,7 @@ from PySide6.QtWidgets import (
 from afc_studio import paths
 from afc_studio.project import load_project
 from afc_studio.qt import preferences
+from afc_studio.qt.plots import parentless_menus
 from afc_studio.qt.preferences import PreferencesDialog
 
 TS_FILE = Path(preferences.translations_dir()) / "afc_studio_zh_CN.ts"
@@ -358,3 +361,17 @@ def test_the_main_menus_have_unique_mnemonics(make_window, language) -> None:
         inner = [mnemonic(a.text()) for a in action.menu().actions() if not a.isSeparator()]
         inner = [letter for letter in inner if letter]
         assert len(set(inner)) == len(inner), [a.text() for a in action.menu().actions()]
+
+
+def test_a_switch_leaves_no_plot_menus_behind(make_window) -> None:
+    """pyqtgraph makes each plot's context menus without a parent; the plots own them
+    (plots.make_plot), so rebuilding the views on a switch leaves none behind."""
+    window = make_window()
+    before = len(parentless_menus())
+    for language in (preferences.CHINESE, preferences.ENGLISH, preferences.CHINESE):
+        window.guide.change_language(language)
+        QApplication.sendPostedEvents(None, QEvent.Type.DeferredDelete)
+        assert len(parentless_menus()) == before
+    # The plots' menus are still there, and still pop up as menus.
+    menus = [m for m in window.findChildren(QMenu) if m.isWindow()]
+    assert menus and all(m.windowFlags() & Qt.WindowType.Popup for m in menus)
