@@ -106,12 +106,16 @@ def _cache_dir(args: argparse.Namespace) -> Path | None:
     return args.output.with_name(args.output.name + ".cache") if args.output else default_cache_dir()
 
 
+# s a named Dask scheduler has to answer before the study is refused
+SCHEDULER_TIMEOUT_S = 10.0
+
+
 def _executor(args: argparse.Namespace) -> Any:
     from afc_studio.study import make_executor
     from afc_studio.study.executor import ExecutorInputError
 
     try:
-        return make_executor(args.workers, args.scheduler)
+        return make_executor(args.workers, args.scheduler, timeout_s=SCHEDULER_TIMEOUT_S)
     except ExecutorInputError as exc:
         raise UsageError(str(exc)) from None
     except (OSError, TimeoutError, ValueError) as exc:  # dask's own refusals of an address too

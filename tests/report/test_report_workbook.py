@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from python_calamine import CalamineWorkbook
 
+from afc_studio import workbook
 from afc_studio.cli import main
 from afc_studio.design.checks import design_checks
 from afc_studio.design.figures import design_figures
@@ -71,9 +72,13 @@ def test_sheet_names_are_valid_and_unique() -> None:
     assert names == ["head", "Head (2)", "x" * 31, "x" * 27 + " (2)", "_a__"]
 
 
-def test_a_sheet_too_long_for_excel_is_refused(tmp_path: Path) -> None:
-    rows = ([float(k)] for k in range(MAX_ROWS + 1))
-    with pytest.raises(ValueError, match=r"sheet 'long': more than 1048575 rows"):
+def test_a_sheet_too_long_for_excel_is_refused(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    assert MAX_ROWS == 1_048_576  # Excel's rows per sheet, the title row included
+    # The refusal at a sheet 50 rows long: the same code as at Excel's limit, without writing a
+    # million rows first (10 s).
+    monkeypatch.setattr(workbook, "MAX_ROWS", 50)
+    rows = ([float(k)] for k in range(51))
+    with pytest.raises(ValueError, match=r"sheet 'long': more than 49 rows"):
         write_workbook(tmp_path / "long.xlsx", [Sheet("long", ["k"], rows)])
     assert not (tmp_path / "long.xlsx").exists()  # atomic: nothing half-written
 

@@ -149,7 +149,11 @@ def test_a_bad_scheduler_is_refused_without_a_traceback_or_a_wait(
 
 
 def test_an_unreachable_scheduler_is_refused(sweep: Project, tmp_path: Path,
-                                             capsys: pytest.CaptureFixture[str]) -> None:
+                                             capsys: pytest.CaptureFixture[str],
+                                             monkeypatch: pytest.MonkeyPatch) -> None:
+    import afc_studio.cli.study as command
+
+    monkeypatch.setattr(command, "SCHEDULER_TIMEOUT_S", 1.0)  # refused after 1 s, not 10
     with _deadline(60):
         assert main(["study", str(_file(tmp_path, sweep)), "s", "--scheduler", "tcp://127.0.0.1:1",
                      "--quiet", "--no-cache"]) == 2
