@@ -16,10 +16,8 @@ EXAMPLE := resources/examples/sgz1000-2000.afc
 LOCK := requirements/lock.txt
 LOCK_COMPILE = pyproject.toml requirements/build.in --extra test --extra bundle --generate-hashes \
   --python-version 3.11 --custom-compile-command "make lock"
-# The suite on every core and one worker more (many tests wait on servers, subprocesses or
-# real time, and the extra worker computes meanwhile: on 2 cores 6:38 against 7:18); the
-# wall-clock tests (marker slow) after it, alone on the machine.
-XDIST := -n $(shell expr $$(nproc) + 1) --dist loadgroup
+# The suite on every core; the wall-clock tests (marker slow) after it, alone on the machine.
+XDIST := -n auto --dist loadgroup
 
 .PHONY: run test quick lint bench validate setup sysdeps displaydeps bundle fuzz warm lock lock-upgrade upgrade-check
 
@@ -76,14 +74,15 @@ run: setup displaydeps
 
 # The static checks first: they fail fast. Then the suite in parallel, then the wall-clock
 # tests on an otherwise idle machine (a loaded one is what they measure against). The bundle
-# those test (PyInstaller and the engine's generic compilation: one core for 3 minutes) is
-# built meanwhile, beside the checks and the suite, and its log kept in build/; the slow tests
-# reuse it (--if-stale). At the suite's priority: at a lower one it got no core until the
-# suite ended, and then ran alone for minutes.
+# those test (PyInstaller, mostly one core for two minutes) is built meanwhile, beside the
+# checks and the suite, and its log kept in build/; the slow tests reuse it (--if-stale).
+# It builds at low priority: the single-core checks leave it a core, and it fills the suite's
+# idle moments (tests waiting on servers, subprocesses, the last worker's tail) without
+# taking time from the suite's workers, whose replay and interrupt tests keep real time.
 BUNDLE_LOG := build/bundle-build.log
 test: setup
 	@mkdir -p build
-	@( $(BIN)/python packaging/build.py --if-stale > $(BUNDLE_LOG) 2>&1 || \
+	@( nice -n 10 $(BIN)/python packaging/build.py --if-stale > $(BUNDLE_LOG) 2>&1 || \
 	   echo "the bundle's build failed: $(BUNDLE_LOG); the slow tests build it again" ) & \
 	$(MAKE) --no-print-directory lint && \
 	QT_QPA_PLATFORM=offscreen $(BIN)/python -m pytest -q $(XDIST) -m "not slow"; \
