@@ -5,11 +5,10 @@ gives the jam's 8.2 kN·m transient slips 5–6 % at the start-up's third of rat
 coupling slips less, and its jam torque must then be cut by the fill control draining fast. The
 fill control's drain rate and delay are not published, so this refits the example's calibration
 with them as two more unknowns, the working fill free up to a full coupling, and compares the
-fitted figures with the example's (the figures as ``make validate`` reads them, and the jam's
-maximum from the jam's onset too). A third column takes the other catalogued wheel for the chain,
-the 6-pocket 42x152-T6, at the working fill whose slip gives the paper's 1.40 m/s. It writes its
-table into its own section of docs/validation.md between the markers below; the rest of the file
-is left as it is.
+fitted figures with the example's (the figures as ``make validate`` reads them). A third
+column takes the other catalogued wheel for the chain, the 6-pocket 42x152-T6, at the working
+fill whose slip gives the paper's 1.40 m/s. It writes its table into its own section of
+docs/validation.md between the markers below; the rest of the file is left as it is.
 
     python benchmarks/drain_fit.py [--write docs/validation.md]
 """
@@ -51,10 +50,8 @@ def variant(project: Project) -> Project:
     (fill,) = [p for p in calibration["parameters"] if p["path"].endswith("lambda_scale")]
     for drive in data["drives"]:
         coupler = drive["coupler"]
-        with open_catalog() as catalog:  # the example's curve is its working fill × the catalog's full one
-            record = catalog.get("couplers", coupler["name"])
-        full = next(c for c in record.torque_curves if c.fill == 1.0).torque_coefficient
-        coupler["torque_coefficient"] = [x * FULL_FILL_START for x in full]
+        # The example's curve is its working fill × the catalog's full one.
+        coupler["torque_coefficient"] = [x * FULL_FILL_START for x in _full_curve(coupler["name"])]
         coupler["control"].update(drain_rate_per_s=2.0, drain_delay_s=0.1)
     fill.update(lower=0.19 / FULL_FILL_START, upper=1.0 / FULL_FILL_START)
     fill["plausible"] = [fill["lower"], fill["upper"]]
@@ -90,12 +87,16 @@ def other_wheel(project: Project) -> Project:
     return _scaled(project, brentq(miss, 0.2, 3.0, xtol=1e-4), wheel)
 
 
+def _full_curve(coupler: str) -> list[float]:
+    """The catalog's λ(i) of ``coupler`` at full fill."""
+    with open_catalog() as catalog:
+        return list(catalog.get("couplers", coupler).full_fill_curve().torque_coefficient)
+
+
 def _working_fill(project: Project) -> float:
     """The couplers' working fill, share of full: their λ(0) over the catalog's full curve's."""
     coupler = project.drives[0].coupler
-    with open_catalog() as catalog:
-        record = catalog.get("couplers", coupler.name)
-    return coupler.torque_coefficient[0] / record.full_fill_curve().torque_coefficient[0]
+    return coupler.torque_coefficient[0] / _full_curve(coupler.name)[0]
 
 
 def table(project: Project) -> str:
