@@ -88,8 +88,7 @@ def make_plot(
     axes = {"left": PowerOfTenAxis("left")} if log_y else None
     with adopted_menus() as menus:
         widget = CursorPlot(parent=parent, axisItems=axes)
-    for menu in menus:
-        menu.setParent(widget, menu.windowFlags())
+    adopt(menus, widget)
     item = widget.getPlotItem()
     if log_y:
         item.setLogMode(y=True)
@@ -131,8 +130,13 @@ def adopted_menus(owner: QWidget | None = None) -> Iterator[list[QMenu]]:
     yield made
     made.extend(parentless_menus() - before)
     if owner is not None:
-        for menu in made:
-            menu.setParent(owner, menu.windowFlags())
+        adopt(made, owner)
+
+
+def adopt(menus: Iterable[QMenu], owner: QWidget) -> None:
+    """Give ``menus`` the parent ``owner``, keeping their popup window flags."""
+    for menu in menus:
+        menu.setParent(owner, menu.windowFlags())
 
 
 SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
